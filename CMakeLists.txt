@@ -1,0 +1,107 @@
+# paprsek — a real-time hybrid ray tracer.
+cmake_minimum_required(VERSION 3.22)
+project(paprsek VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+    set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+
+option(PAPRSEK_WERROR "Treat compiler warnings as errors" OFF)
+option(PAPRSEK_BUILD_TESTS "Build the test suite" ON)
+option(PAPRSEK_BUILD_BENCH "Build the Google Benchmark microbenchmarks" ON)
+
+# All warnings in one INTERFACE target. -ffp-contract=off keeps every optimised code path
+# bit-identical to the reference (no FMA contraction that one path gets and another does not).
+add_library(paprsek_warnings INTERFACE)
+target_compile_options(paprsek_warnings INTERFACE -Wall -Wextra -Wpedantic -ffp-contract=off
+                       $<$<BOOL:${PAPRSEK_WERROR}>:-Werror>)
+
+find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+find_package(glm CONFIG REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(tinyobjloader CONFIG REQUIRED)
+find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
+find_package(glfw3 3.3 REQUIRED)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+
+include(cmake/embed.cmake)
+include(cmake/glad.cmake)
+
+# ---- paprsek_core: everything that renders without GL ----------------------------------------
+add_library(paprsek_core STATIC
+    src/core/image.cpp
+    src/core/thread_pool.cpp
+    src/core/rng.cpp
+    src/core/image_compare.cpp
+    src/geometry/transform.cpp
+    src/geometry/bvh.cpp
+    src/geometry/shapes.cpp
+    src/geometry/csg.cpp
+    src/geometry/mesh.cpp
+    src/scene/json_value.cpp
+    src/scene/scene_loader.cpp
+    src/scene/texture.cpp
+    src/scene/scene.cpp
+    src/trace/tracer.cpp
+    src/frame/frame_renderer.cpp
+    src/frame/views.cpp
+)
+target_include_directories(paprsek_core PUBLIC src)
+target_link_libraries(paprsek_core
+    PUBLIC glm::glm Threads::Threads
+    PRIVATE paprsek_warnings nlohmann_json::nlohmann_json tinyobjloader::tinyobjloader PkgConfig::STB)
+
+# ---- paprsek_gl: the GL side (glad generated at build time) ----------------------------------
+add_library(paprsek_gl STATIC
+    ${PAPRSEK_GLAD_SOURCES}
+    src/platform/gl_context.cpp
+    src/platform/egl_context.cpp
+    src/platform/osmesa_context.cpp
+)
+target_include_directories(paprsek_gl PUBLIC src ${PAPRSEK_GLAD_INCLUDE})
+target_link_libraries(paprsek_gl PUBLIC paprsek_core OpenGL::EGL PkgConfig::OSMESA ${CMAKE_DL_LIBS}
+                      PRIVATE paprsek_warnings)
+# glad's generated C is not ours to lint.
+set_source_files_properties(${PAPRSEK_GLAD_SOURCES} PROPERTIES COMPILE_OPTIONS "-w")
+
+# ---- the paprsek executable --------------------------------------------------------------------
+paprsek_embed(paprsek_embedded_assets ${CMAKE_CURRENT_BINARY_DIR}/embedded_assets.cpp
+    default_scene assets/scenes/default.json)
+add_executable(paprsek
+    src/apps/main.cpp
+    src/apps/render_cmd.cpp
+    src/apps/info_cmd.cpp
+    src/apps/generate_cmd.cpp
+    ${CMAKE_CURRENT_BINARY_DIR}/embedded_assets.cpp
+)
+target_link_libraries(paprsek PRIVATE paprsek_core paprsek_gl paprsek_warnings CLI11::CLI11
+                      nlohmann_json::nlohmann_json glfw)
+
+# The scaling family (1,000 / 10,000 / 100,000 spheres) is generated, not committed.
+set(PAPRSEK_GENERATED_SCENES "")
+foreach(count 1000 10000 100000)
+    set(out ${CMAKE_CURRENT_BINARY_DIR}/scenes/spheres${count}.json)
+    add_custom_command(OUTPUT ${out}
+        COMMAND paprsek generate spheres --count ${count} -o ${out}
+        DEPENDS paprsek COMMENT "Generating spheres${count}.json")
+    list(APPEND PAPRSEK_GENERATED_SCENES ${out})
+endforeach()
+add_custom_target(paprsek_scenes ALL DEPENDS ${PAPRSEK_GENERATED_SCENES})
+
+if(PAPRSEK_BUILD_TESTS)
+    enable_testing()
+    add_subdirectory(tests)
+endif()
+if(PAPRSEK_BUILD_BENCH)
+    find_package(benchmark REQUIRED)
+    add_subdirectory(bench)
+endif()

@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# Sets paprsek up on Debian 12: installs the packages it builds with (only those missing), then
+# configures and builds a Release (-O3) tree in build/. Idempotent: a second run only rebuilds
+# what changed. Warnings are errors when CI is set.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+packages=(
+    build-essential cmake ninja-build pkg-config git
+    libglm-dev libglfw3-dev libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri libosmesa6-dev
+    libstb-dev nlohmann-json3-dev libcli11-dev libtinyobjloader-dev
+    libgtest-dev libbenchmark-dev python3-glad
+)
+missing=()
+for p in "${packages[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+    echo "setup: installing ${missing[*]}"
+    if [ "$(id -u)" -ne 0 ]; then sudo=sudo; else sudo=; fi
+    $sudo apt-get update -qq
+    DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends \
+        "${missing[@]}" >/dev/null
+fi
+
+werror=OFF
+[ -n "${CI:-}" ] && werror=ON
+if [ ! -f build/build.ninja ]; then
+    cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DPAPRSEK_WERROR="$werror" >/dev/null
+else
+    cmake -S . -B build -DPAPRSEK_WERROR="$werror" >/dev/null
+fi
+cmake --build build --parallel "$(nproc)"

@@ -1,0 +1,23 @@
+// The subcommands of the paprsek executable. Each adds itself to the CLI11 app and returns the
+// function that runs it; apps/ is the only code that prints and exits.
+#pragma once
+
+#include <functional>
+
+#include <CLI/CLI.hpp>
+
+namespace paprsek {
+
+using Command = std::function<int()>;
+
+Command addRenderCommand(CLI::App& app);
+Command addInfoCommand(CLI::App& app);
+Command addGenerateCommand(CLI::App& app);
+
+// Exit codes shared by all subcommands.
+constexpr int kExitOk = 0;
+constexpr int kExitError = 1;
+constexpr int kExitUsage = 2;
+constexpr int kExitCompareFailed = 3;
+
+}  // namespace paprsek

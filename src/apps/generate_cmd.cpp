@@ -1,0 +1,167 @@
+// `paprsek generate`: the project's own generated assets: the scaling family of sphere scenes
+// and the bitmap textures of the shipped scenes. Deterministic: same seed, same bytes.
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "apps/commands.h"
+#include "core/error.h"
+#include "core/image.h"
+#include "core/rng.h"
+#include "scene/texture.h"
+
+namespace paprsek {
+
+namespace {
+
+nlohmann::json vec(float x, float y, float z) { return nlohmann::json::array({x, y, z}); }
+
+// Rounds to 4 decimals so the files stay short and diff well.
+float r4(float v) { return std::round(v * 10000.0f) / 10000.0f; }
+
+int generateSpheres(int count, std::uint64_t seed, const std::string& out) {
+    Rng rng(seed);
+    // Density stays constant as the count grows: the cube's side grows with the cube root.
+    float side = 1.6f * std::cbrt(float(count));
+    nlohmann::json scene;
+    scene["description"] = "paprsek generate spheres --count " + std::to_string(count) +
+                           " --seed " + std::to_string(seed);
+    scene["camera"] = {{"position", vec(0.0f, r4(0.9f * side), r4(-1.25f * side))},
+                       {"look_at", vec(0.0f, r4(0.25f * side), 0.0f)},
+                       {"fov", 50},
+                       {"resolution", {640, 480}}};
+    scene["background"] = vec(0.05f, 0.06f, 0.1f);
+    scene["ambient"] = vec(0.15f, 0.15f, 0.15f);
+    scene["lights"] = nlohmann::json::array(
+        {{{"position", vec(r4(0.6f * side), r4(2.0f * side), r4(-1.0f * side))}, {"intensity", 1.0f}}});
+    nlohmann::json materials = nlohmann::json::object();
+    const float palette[8][3] = {{0.9f, 0.2f, 0.2f}, {0.2f, 0.8f, 0.3f}, {0.2f, 0.4f, 0.9f},
+                                 {0.9f, 0.8f, 0.2f}, {0.8f, 0.3f, 0.8f}, {0.2f, 0.8f, 0.8f},
+                                 {0.9f, 0.5f, 0.1f}, {0.85f, 0.85f, 0.85f}};
+    for (int i = 0; i < 8; ++i)
+        materials["m" + std::to_string(i)] = {
+            {"diffuse", vec(palette[i][0], palette[i][1], palette[i][2])},
+            {"specular", 0.4f},
+            {"shininess", 40}};
+    materials["ground"] = {{"diffuse", 0.6f}};
+    scene["materials"] = materials;
+    nlohmann::json objects = nlohmann::json::array();
+    objects.push_back({{"type", "plane"}, {"normal", vec(0, 1, 0)}, {"offset", 0}, {"material", "ground"}});
+    float half = 0.5f * side;
+    for (int i = 0; i < count; ++i) {
+        float radius = r4(rng.uniform(0.15f, 0.4f));
+        objects.push_back({{"type", "sphere"},
+                           {"center", vec(r4(rng.uniform(-half, half)), r4(rng.uniform(radius, 0.5f * side)),
+                                          r4(rng.uniform(-half, half)))},
+                           {"radius", radius},
+                           {"material", "m" + std::to_string(rng.next() % 8)}});
+    }
+    scene["objects"] = objects;
+    std::string text = scene.dump(1) + "\n";
+    writeFileAtomic(out, text);
+    std::printf("generate: %d spheres -> %s\n", count, out.c_str());
+    return kExitOk;
+}
+
+// Bitmap textures of the shipped scenes, drawn here so that every texture is the project's own.
+Image bricks(int w, int h) {
+    Image img(w, h);
+    Rng rng(11);
+    const int rows = 8, cols = 4;
+    std::vector<float> tint(size_t(rows * (cols + 1)));
+    for (float& t : tint) t = rng.uniform(0.8f, 1.15f);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            float v = float(y) / float(h) * rows;
+            int row = int(v);
+            float u = float(x) / float(w) * cols + (row % 2 ? 0.5f : 0.0f);
+            int col = int(u);
+            float fu = u - float(col), fv = v - float(row);
+            bool mortar = fu < 0.04f || fu > 0.96f || fv < 0.07f || fv > 0.93f;
+            float n = 0.85f + 0.15f * gradientNoise(Vec3(float(x) * 0.15f, float(y) * 0.15f, 0.5f));
+            Rgb c = mortar ? Rgb(0.78f, 0.76f, 0.72f) * n
+                           : Rgb(0.62f, 0.22f, 0.14f) * tint[size_t(row * (cols + 1) + col % (cols + 1))] * n;
+            img.at(x, y) = glm::clamp(c, Rgb(0.0f), Rgb(1.0f));
+        }
+    return img;
+}
+
+Image planet(int w, int h) {
+    Image img(w, h);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            // Sample noise on the sphere so the texture wraps without a seam.
+            float phi = 2.0f * kPi * (float(x) + 0.5f) / float(w);
+            float theta = kPi * (float(y) + 0.5f) / float(h);
+            Vec3 p(std::sin(theta) * std::cos(phi), std::cos(theta), std::sin(theta) * std::sin(phi));
+            float land = gradientNoise(p * 2.5f) + 0.5f * gradientNoise(p * 5.0f) +
+                         0.25f * gradientNoise(p * 10.0f);
+            float lat = std::abs(std::cos(theta));
+            Rgb c;
+            if (lat > 0.88f)
+                c = Rgb(0.95f, 0.97f, 1.0f);
+            else if (land > 0.08f)
+                c = glm::mix(Rgb(0.2f, 0.55f, 0.2f), Rgb(0.6f, 0.5f, 0.3f), std::clamp(land * 2.0f, 0.0f, 1.0f));
+            else
+                c = glm::mix(Rgb(0.05f, 0.2f, 0.55f), Rgb(0.1f, 0.35f, 0.7f), std::clamp(land + 0.6f, 0.0f, 1.0f));
+            img.at(x, y) = c;
+        }
+    return img;
+}
+
+Image tiles(int w, int h) {
+    Image img(w, h);
+    const int n = 8;
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            int tx = x * n / w, ty = y * n / h;
+            float fx = float(x * n % w) / float(w), fy = float(y * n % h) / float(h);
+            bool grout = fx < 0.05f || fy < 0.05f;
+            Rgb base = ((tx + ty) % 2) ? Rgb(0.85f, 0.82f, 0.7f) : Rgb(0.25f, 0.35f, 0.5f);
+            float n2 = 0.9f + 0.1f * gradientNoise(Vec3(float(x) * 0.3f, float(y) * 0.3f, 2.0f));
+            img.at(x, y) = grout ? Rgb(0.35f) : base * n2;
+        }
+    return img;
+}
+
+int generateTextures(const std::string& dir) {
+    auto save = [&](const std::string& name, const Image& img) {
+        std::string path = (std::filesystem::path(dir) / name).string();
+        writePng(path, toRgba8(img));
+        std::printf("generate: %s\n", path.c_str());
+    };
+    save("bricks.png", bricks(256, 256));
+    save("planet.png", planet(512, 256));
+    save("tiles.png", tiles(256, 256));
+    return kExitOk;
+}
+
+}  // namespace
+
+Command addGenerateCommand(CLI::App& app) {
+    CLI::App* cmd = app.add_subcommand("generate", "Generate the project's scenes and textures");
+    cmd->require_subcommand(1);
+    struct Args {
+        int count = 1000;
+        std::uint64_t seed = 1;
+        std::string out;
+        std::string dir = "assets/textures";
+    };
+    auto args = std::make_shared<Args>();
+    CLI::App* spheres = cmd->add_subcommand("spheres", "A scene of N random spheres over a plane");
+    spheres->add_option("--count", args->count, "Number of spheres")
+        ->capture_default_str()
+        ->check(CLI::Range(1, 10000000));
+    spheres->add_option("--seed", args->seed, "Random seed")->capture_default_str();
+    spheres->add_option("-o,--output", args->out, "Scene file to write")->required();
+    CLI::App* textures = cmd->add_subcommand("textures", "The bitmap textures of the shipped scenes");
+    textures->add_option("-o,--output", args->dir, "Folder to write into")->capture_default_str();
+    return [args, spheres] {
+        if (spheres->parsed()) return generateSpheres(args->count, args->seed, args->out);
+        return generateTextures(args->dir);
+    };
+}
+
+}  // namespace paprsek

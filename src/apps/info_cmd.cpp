@@ -1,0 +1,49 @@
+// `paprsek info`: the machine and every GL backend, whether it works here and what it reports.
+#include <GLFW/glfw3.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <thread>
+
+#include "apps/commands.h"
+#include "core/error.h"
+#include "platform/gl_context.h"
+
+namespace paprsek {
+
+namespace {
+
+void probe(const char* name, std::unique_ptr<GlContext> (*create)()) {
+    try {
+        std::unique_ptr<GlContext> ctx = create();
+        GlInfo info = currentGlInfo();
+        std::printf("  %-8s works: %s | %s | %s (%s)\n", name, info.vendor.c_str(),
+                    info.renderer.c_str(), info.version.c_str(), ctx->name().c_str());
+    } catch (const Error& e) {
+        std::printf("  %-8s unavailable: %s\n", name, e.what());
+    }
+}
+
+int run() {
+    std::printf("paprsek 0.1.0\n");
+    std::printf("cpu threads: %u\n", std::thread::hardware_concurrency());
+    std::printf("GL backends:\n");
+    probe("egl", createEglContext);
+    probe("osmesa", createOsMesaContext);
+    const char* display = std::getenv("DISPLAY");
+    if (display && *display)
+        std::printf("  %-8s DISPLAY=%s (GLFW %s)\n", "glfw", display, glfwGetVersionString());
+    else
+        std::printf("  %-8s unavailable: no DISPLAY (GLFW %s needs a window system)\n", "glfw",
+                    glfwGetVersionString());
+    return kExitOk;
+}
+
+}  // namespace
+
+Command addInfoCommand(CLI::App& app) {
+    app.add_subcommand("info", "List the GL backends and whether they work here");
+    return run;
+}
+
+}  // namespace paprsek

@@ -1,0 +1,41 @@
+// paprsek: a real-time hybrid ray tracer. One executable, one subcommand per use.
+#include <cstdio>
+#include <exception>
+
+#include "apps/commands.h"
+#include "core/error.h"
+
+int main(int argc, char** argv) {
+    CLI::App app{"paprsek: a real-time hybrid ray tracer", "paprsek"};
+    app.require_subcommand(1);
+    app.set_version_flag("--version", "paprsek 0.1.0");
+    std::vector<std::pair<CLI::App*, paprsek::Command>> commands;
+    auto add = [&](paprsek::Command (*make)(CLI::App&)) {
+        size_t before = app.get_subcommands({}).size();
+        paprsek::Command cmd = make(app);
+        commands.emplace_back(app.get_subcommands({})[before], std::move(cmd));
+    };
+    add(paprsek::addRenderCommand);
+    add(paprsek::addInfoCommand);
+    add(paprsek::addGenerateCommand);
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        int rc = app.exit(e);
+        return rc == 0 ? 0 : paprsek::kExitUsage;
+    }
+    try {
+        for (auto& [sub, run] : commands)
+            if (sub->parsed()) return run();
+    } catch (const paprsek::Error& e) {
+        std::fprintf(stderr, "paprsek: %s\n", e.what());
+        return paprsek::kExitError;
+    } catch (const std::bad_alloc&) {
+        std::fprintf(stderr, "paprsek: out of memory\n");
+        return paprsek::kExitError;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "paprsek: internal error: %s\n", e.what());
+        return paprsek::kExitError;
+    }
+    return paprsek::kExitUsage;
+}

@@ -1,0 +1,39 @@
+// Errors of paprsek. Inside the library everything throws; only apps/ catches, prints one line and
+// exits non-zero. Each message starts with its subsystem ("scene: ", "png: ", "EGL: ", ...).
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+namespace paprsek {
+
+class Error : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+// A location inside a text file, 1-based; line 0 means "the file as a whole".
+struct SourceLoc {
+    std::string file;
+    int line = 0;
+    int column = 0;
+    std::string str() const {
+        if (line <= 0) return file;
+        return file + ":" + std::to_string(line) + ":" + std::to_string(column);
+    }
+};
+
+// An error in a scene file: "file:line:column: scene: message".
+class SceneError : public Error {
+public:
+    SceneError(const SourceLoc& loc, const std::string& message)
+        : Error(loc.str() + ": scene: " + message), loc_(loc), message_(message) {}
+    const SourceLoc& loc() const { return loc_; }
+    const std::string& message() const { return message_; }
+
+private:
+    SourceLoc loc_;
+    std::string message_;
+};
+
+}  // namespace paprsek

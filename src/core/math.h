@@ -1,0 +1,91 @@
+// Math vocabulary of paprsek on top of GLM: vectors, rays, parameter intervals and boxes.
+// Floats throughout (as Embree and pbrt): the hot paths and, later, SIMD lanes want 32-bit values.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <glm/glm.hpp>
+
+namespace paprsek {
+
+using Vec2 = glm::vec2;
+using Vec3 = glm::vec3;
+using Mat3 = glm::mat3;
+using Mat4 = glm::mat4;
+
+constexpr float kInfinity = std::numeric_limits<float>::infinity();
+constexpr float kPi = 3.14159265358979323846f;
+
+// A ray o + t d. World-space rays always carry a unit direction (the sphere kernels rely on it).
+struct Ray {
+    Vec3 origin{0.0f};
+    Vec3 dir{0.0f, 0.0f, 1.0f};
+    Vec3 at(float t) const { return origin + t * dir; }
+};
+
+// An open parameter interval (tMin, tMax) along a ray.
+struct Interval {
+    float tMin = 0.0f;
+    float tMax = kInfinity;
+    bool contains(float t) const { return t > tMin && t < tMax; }
+};
+
+struct Aabb {
+    Vec3 lo{kInfinity};
+    Vec3 hi{-kInfinity};
+    void extend(const Vec3& p) {
+        lo = glm::min(lo, p);
+        hi = glm::max(hi, p);
+    }
+    void extend(const Aabb& b) {
+        lo = glm::min(lo, b.lo);
+        hi = glm::max(hi, b.hi);
+    }
+    bool empty() const { return lo.x > hi.x; }
+    Vec3 center() const { return 0.5f * (lo + hi); }
+    Vec3 extent() const { return hi - lo; }
+    float area() const {
+        if (empty()) return 0.0f;
+        Vec3 e = extent();
+        return 2.0f * (e.x * e.y + e.y * e.z + e.z * e.x);
+    }
+    bool finite() const {
+        return std::isfinite(lo.x) && std::isfinite(lo.y) && std::isfinite(lo.z) &&
+               std::isfinite(hi.x) && std::isfinite(hi.y) && std::isfinite(hi.z);
+    }
+};
+
+inline float maxAbs(const Vec3& v) {
+    return std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
+}
+
+// Slab test of a ray against a box. invDir = 1 / dir (infinities allowed).
+inline bool hitsBox(const Aabb& b, const Vec3& origin, const Vec3& invDir, Interval iv,
+                    float& tEnter) {
+    Vec3 t0 = (b.lo - origin) * invDir;
+    Vec3 t1 = (b.hi - origin) * invDir;
+    Vec3 tNear = glm::min(t0, t1);
+    Vec3 tFar = glm::max(t0, t1);
+    float enter = std::max({tNear.x, tNear.y, tNear.z, iv.tMin});
+    float exit = std::min({tFar.x, tFar.y, tFar.z, iv.tMax});
+    tEnter = enter;
+    return enter <= exit;
+}
+
+// The one place where secondary rays leave a surface. The offset scales with the magnitude of the
+// hit point, so scenes from millimetres to kilometres leave their surfaces without acne, and it
+// moves along the normal to the side that the new ray travels into.
+constexpr float kRayOffsetScale = 1.0e-5f;
+constexpr float kRayOffsetRelative = 4.0e-6f;
+inline Vec3 offsetRayOrigin(const Vec3& p, const Vec3& geometricNormal, const Vec3& dir,
+                            float sceneScale) {
+    float eps = kRayOffsetScale * sceneScale + kRayOffsetRelative * maxAbs(p);
+    return glm::dot(dir, geometricNormal) >= 0.0f ? p + eps * geometricNormal
+                                                  : p - eps * geometricNormal;
+}
+
+inline Vec3 reflect(const Vec3& d, const Vec3& n) { return d - 2.0f * glm::dot(d, n) * n; }
+
+}  // namespace paprsek

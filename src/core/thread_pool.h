@@ -1,0 +1,48 @@
+// A fixed set of worker threads that run an indexed loop ("task i of n") to completion.
+// Tasks are taken from an atomic counter, so the work split is dynamic, but each task writes only
+// its own output: results do not depend on the thread count.
+#pragma once
+
+#include <atomic>
+#include <condition_variable>
+#include <algorithm>
+#include <cstddef>
+#include <exception>
+#include <functional>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+namespace paprsek {
+
+class ThreadPool {
+public:
+    // threads == 0 picks std::thread::hardware_concurrency().
+    explicit ThreadPool(unsigned threads = 0);
+    ~ThreadPool();
+    ThreadPool(const ThreadPool&) = delete;
+    ThreadPool& operator=(const ThreadPool&) = delete;
+
+    unsigned size() const { return unsigned(workers_.size()) + 1; }
+    // Runs fn(task, worker) for task in [0, count); the calling thread works too (worker 0).
+    // Returns when all tasks are done; rethrows the first exception a task threw.
+    void run(std::size_t count, const std::function<void(std::size_t, unsigned)>& fn);
+
+private:
+    void workerLoop(unsigned worker);
+    void drain(unsigned worker);
+
+    std::vector<std::thread> workers_;
+    std::mutex mutex_;
+    std::condition_variable wake_;
+    std::condition_variable done_;
+    const std::function<void(std::size_t, unsigned)>* job_ = nullptr;
+    std::size_t count_ = 0;
+    std::atomic<std::size_t> next_{0};
+    unsigned busy_ = 0;
+    std::size_t generation_ = 0;
+    bool stop_ = false;
+    std::exception_ptr error_;
+};
+
+}  // namespace paprsek

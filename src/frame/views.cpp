@@ -1,0 +1,94 @@
+#include "frame/views.h"
+
+#include "core/error.h"
+
+namespace paprsek {
+
+View parseView(const std::string& name) {
+    if (name == "shaded") return View::Shaded;
+    if (name == "id") return View::Id;
+    if (name == "normal") return View::Normal;
+    if (name == "depth") return View::Depth;
+    if (name == "cost") return View::Cost;
+    throw Error("view: unknown view \"" + name + "\" (shaded, id, normal, depth, cost)");
+}
+
+Rgb idColor(ObjectId id) {
+    if (id == kNoObject) return Rgb(0.0f);
+    // A hash of the ID picks a hue; saturation and value stay high so neighbours differ.
+    std::uint32_t h = id * 0x9E3779B1u;
+    h ^= h >> 15;
+    h *= 0x85EBCA77u;
+    h ^= h >> 13;
+    float hue = float(h & 0xffffu) / 65536.0f * 6.0f;
+    float v = 0.65f + 0.35f * float((h >> 16) & 0xffu) / 255.0f;
+    float f = hue - std::floor(hue);
+    float p = v * 0.25f, q = v * (1.0f - 0.75f * f), t = v * (0.25f + 0.75f * f);
+    switch (int(hue)) {
+        case 0:
+            return Rgb(v, t, p);
+        case 1:
+            return Rgb(q, v, p);
+        case 2:
+            return Rgb(p, v, t);
+        case 3:
+            return Rgb(p, q, v);
+        case 4:
+            return Rgb(t, p, v);
+        default:
+            return Rgb(v, p, q);
+    }
+}
+
+namespace {
+Rgb heat(float x) {
+    // Black, blue, red, yellow, white.
+    x = std::clamp(x, 0.0f, 1.0f) * 4.0f;
+    const Rgb stops[5] = {Rgb(0, 0, 0), Rgb(0, 0, 1), Rgb(1, 0, 0), Rgb(1, 1, 0), Rgb(1, 1, 1)};
+    int i = std::min(int(x), 3);
+    return glm::mix(stops[i], stops[i + 1], x - float(i));
+}
+}  // namespace
+
+Image makeViewImage(const FrameBuffers& b, View view) {
+    Image out(b.color.width(), b.color.height());
+    std::vector<Rgb>& px = out.pixels();
+    switch (view) {
+        case View::Shaded:
+            return b.color;
+        case View::Id:
+            for (size_t i = 0; i < px.size(); ++i) px[i] = idColor(b.ids[i]);
+            break;
+        case View::Normal:
+            for (size_t i = 0; i < px.size(); ++i)
+                px[i] = b.ids[i] == kNoObject ? Rgb(0.0f) : 0.5f * (b.normals[i] + Vec3(1.0f));
+            break;
+        case View::Depth: {
+            float lo = kInfinity, hi = 0.0f;
+            for (float d : b.depth)
+                if (std::isfinite(d)) lo = std::min(lo, d), hi = std::max(hi, d);
+            float range = hi > lo ? hi - lo : 1.0f;
+            for (size_t i = 0; i < px.size(); ++i)
+                px[i] = std::isfinite(b.depth[i]) ? Rgb(1.0f - 0.9f * (b.depth[i] - lo) / range)
+                                                  : Rgb(0.0f);
+            break;
+        }
+        case View::Cost: {
+            std::uint32_t hi = 1;
+            for (std::uint32_t c : b.cost) hi = std::max(hi, c);
+            for (size_t i = 0; i < px.size(); ++i) px[i] = heat(float(b.cost[i]) / float(hi));
+            break;
+        }
+    }
+    return out;
+}
+
+Rgba8Image rawIdImage(const FrameBuffers& b) {
+    Rgba8Image out{b.color.width(), b.color.height(), {}};
+    out.bytes.resize(b.ids.size() * 4);
+    for (size_t i = 0; i < b.ids.size(); ++i)
+        for (int k = 0; k < 4; ++k) out.bytes[4 * i + size_t(k)] = std::uint8_t(b.ids[i] >> (8 * k));
+    return out;
+}
+
+}  // namespace paprsek

@@ -1,0 +1,31 @@
+// Triangle meshes: world-space triangles (the object's transform is baked in when the scene is
+// built), optional vertex normals and texture coordinates, and a BVH over the triangles.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "core/math.h"
+#include "geometry/bvh.h"
+
+namespace paprsek {
+
+struct MeshData {
+    std::vector<Vec3> positions;
+    std::vector<Vec3> normals;  // per vertex; empty: flat shading
+    std::vector<Vec2> uvs;      // per vertex; empty: planar coordinates from the bounds
+    std::vector<std::uint32_t> indices;  // three per triangle
+    Aabb bounds;
+    Bvh bvh;
+    int uAxis = 0, vAxis = 2;  // planar fallback axes
+
+    std::size_t triangleCount() const { return indices.size() / 3; }
+    // Computes bounds and the BVH; drops no triangle (degenerate ones are never hit).
+    void finalize();
+};
+
+// Möller–Trumbore; returns t and barycentrics.
+bool intersectTriangle(const Vec3& p0, const Vec3& p1, const Vec3& p2, const Ray& ray,
+                       const Interval& iv, float& t, float& b1, float& b2);
+
+}  // namespace paprsek

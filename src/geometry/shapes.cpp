@@ -1,0 +1,319 @@
+#include "geometry/shapes.h"
+
+#include <algorithm>
+
+#include "geometry/csg.h"
+#include "geometry/mesh.h"
+
+namespace paprsek {
+
+namespace {
+
+Ray toObject(const Primitive& prim, const Ray& ray) {
+    if (prim.worldFromObject.isIdentity()) return ray;
+    // The direction is not renormalised, so t means the same in both spaces.
+    return Ray{prim.worldFromObject.pointToObject(ray.origin),
+               prim.worldFromObject.vectorToObject(ray.dir)};
+}
+
+// Both roots of a ray-sphere equation for any direction; false if the line misses.
+bool sphereRoots(const Sphere& s, const Ray& r, bool unitDir, float& t0, float& t1) {
+    Vec3 oc = r.origin - s.center;
+    if (unitDir) {
+        float c = sphereConstant(oc, s.radius);
+        float b = glm::dot(oc, r.dir);
+        float disc = b * b - c;
+        if (disc < 0.0f) return false;
+        float q = std::sqrt(disc);
+        t0 = -b - q;
+        t1 = -b + q;
+        return true;
+    }
+    float a = glm::dot(r.dir, r.dir);
+    float b = glm::dot(oc, r.dir);
+    float c = sphereConstant(oc, s.radius);
+    float disc = b * b - a * c;
+    if (disc < 0.0f || a == 0.0f) return false;
+    float q = std::sqrt(disc);
+    t0 = (-b - q) / a;
+    t1 = (-b + q) / a;
+    return true;
+}
+
+bool boxSlabs(const Box& box, const Ray& r, float& tNear, float& tFar) {
+    Vec3 inv = 1.0f / r.dir;
+    Vec3 a = (box.lo - r.origin) * inv;
+    Vec3 b = (box.hi - r.origin) * inv;
+    Vec3 lo = glm::min(a, b), hi = glm::max(a, b);
+    tNear = std::max({lo.x, lo.y, lo.z});
+    tFar = std::min({hi.x, hi.y, hi.z});
+    // NaN (origin on a slab plane with a parallel ray) fails this comparison: a miss.
+    return tNear <= tFar;
+}
+
+bool pickRoot(float t0, float t1, const Interval& iv, float& t) {
+    if (t0 > iv.tMin && t0 < iv.tMax) {
+        t = t0;
+        return true;
+    }
+    if (t1 > iv.tMin && t1 < iv.tMax) {
+        t = t1;
+        return true;
+    }
+    return false;
+}
+
+bool intersectMesh(const Primitive& prim, const MeshData& m, const Ray& ray, const Interval& iv,
+                   Hit& hit, TestCounter& counter) {
+    Interval range = iv;
+    bool found = false;
+    m.bvh.traverse(ray, range, [&](std::uint32_t tri, Interval& r) {
+        ++counter.tests;
+        float t, b1, b2;
+        const std::uint32_t* ix = &m.indices[3 * size_t(tri)];
+        if (intersectTriangle(m.positions[ix[0]], m.positions[ix[1]], m.positions[ix[2]], ray, r,
+                              t, b1, b2)) {
+            r.tMax = t;
+            hit = Hit{t, &prim, tri, b1, b2, false};
+            found = true;
+        }
+        return false;
+    });
+    return found;
+}
+
+bool occludedMesh(const MeshData& m, const Ray& ray, const Interval& iv, TestCounter& counter) {
+    Interval range = iv;
+    bool found = false;
+    m.bvh.traverse(ray, range, [&](std::uint32_t tri, Interval& r) {
+        ++counter.tests;
+        float t, b1, b2;
+        const std::uint32_t* ix = &m.indices[3 * size_t(tri)];
+        found = intersectTriangle(m.positions[ix[0]], m.positions[ix[1]], m.positions[ix[2]], ray,
+                                  r, t, b1, b2);
+        return found;
+    });
+    return found;
+}
+
+// Spans of a closed mesh: crossings sorted along the line; entering where the ray runs against
+// the outward normal.
+bool meshSpans(const Primitive& prim, const MeshData& m, const Ray& ray, SpanList& out,
+               TestCounter& counter) {
+    constexpr int kMaxCrossings = 2 * kMaxSpans;
+    Hit crossings[kMaxCrossings];
+    int n = 0;
+    bool overflow = false;
+    Interval all{-kInfinity, kInfinity};
+    m.bvh.traverse(ray, all, [&](std::uint32_t tri, Interval& r) {
+        ++counter.tests;
+        float t, b1, b2;
+        const std::uint32_t* ix = &m.indices[3 * size_t(tri)];
+        if (intersectTriangle(m.positions[ix[0]], m.positions[ix[1]], m.positions[ix[2]], ray, r,
+                              t, b1, b2)) {
+            if (n == kMaxCrossings)
+                overflow = true;
+            else
+                crossings[n++] = Hit{t, &prim, tri, b1, b2, false};
+        }
+        return false;
+    });
+    std::sort(crossings, crossings + n, [](const Hit& a, const Hit& b) { return a.t < b.t; });
+    bool inside = false;
+    Span current;
+    for (int i = 0; i < n; ++i) {
+        const std::uint32_t* ix = &m.indices[3 * size_t(crossings[i].triangle)];
+        Vec3 ng = glm::cross(m.positions[ix[1]] - m.positions[ix[0]],
+                             m.positions[ix[2]] - m.positions[ix[0]]);
+        bool entering = glm::dot(ng, ray.dir) < 0.0f;
+        if (entering && !inside) {
+            current.enter = crossings[i];
+            inside = true;
+        } else if (!entering && inside) {
+            current.exit = crossings[i];
+            inside = false;
+            if (!out.push(current)) overflow = true;
+        }
+    }
+    return !overflow;
+}
+
+}  // namespace
+
+bool intersect(const Primitive& prim, const Ray& ray, const Interval& iv, Hit& hit,
+               TestCounter& counter) {
+    switch (prim.shape.index()) {
+        case 0: {  // Sphere
+            ++counter.tests;
+            const Sphere& s = *std::get_if<Sphere>(&prim.shape);
+            float t;
+            if (prim.worldFromObject.isIdentity()) {
+                Vec3 oc = ray.origin - s.center;
+                if (!intersectSphereUnit(oc, sphereConstant(oc, s.radius), ray.dir, iv, t))
+                    return false;
+            } else {
+                float t0, t1;
+                if (!sphereRoots(s, toObject(prim, ray), false, t0, t1) ||
+                    !pickRoot(t0, t1, iv, t))
+                    return false;
+            }
+            hit = Hit{t, &prim, 0, 0.0f, 0.0f, false};
+            return true;
+        }
+        case 1: {  // Plane
+            ++counter.tests;
+            const Plane& pl = *std::get_if<Plane>(&prim.shape);
+            Ray r = toObject(prim, ray);
+            float t;
+            if (!intersectPlaneWorld(pl, pl.offset - glm::dot(pl.normal, r.origin), r.dir, iv, t))
+                return false;
+            hit = Hit{t, &prim, 0, 0.0f, 0.0f, false};
+            return true;
+        }
+        case 2: {  // Box
+            ++counter.tests;
+            float t0, t1, t;
+            if (!boxSlabs(*std::get_if<Box>(&prim.shape), toObject(prim, ray), t0, t1) ||
+                !pickRoot(t0, t1, iv, t))
+                return false;
+            hit = Hit{t, &prim, 0, 0.0f, 0.0f, false};
+            return true;
+        }
+        case 3:  // Mesh (world space)
+            return intersectMesh(prim, *std::get_if<Mesh>(&prim.shape)->data, ray, iv, hit,
+                                 counter);
+        default:
+            return intersectCsg(*std::get_if<Csg>(&prim.shape), ray, iv, hit, counter);
+    }
+}
+
+bool occluded(const Primitive& prim, const Ray& ray, const Interval& iv, TestCounter& counter) {
+    if (const Mesh* m = std::get_if<Mesh>(&prim.shape)) return occludedMesh(*m->data, ray, iv, counter);
+    Hit ignored;
+    return intersect(prim, ray, iv, ignored, counter);
+}
+
+bool spans(const Primitive& prim, const Ray& ray, SpanList& out, TestCounter& counter) {
+    switch (prim.shape.index()) {
+        case 0: {
+            ++counter.tests;
+            float t0, t1;
+            bool unit = prim.worldFromObject.isIdentity();
+            if (sphereRoots(*std::get_if<Sphere>(&prim.shape), toObject(prim, ray), unit, t0, t1))
+                return out.push(Span{Hit{t0, &prim, 0, 0, 0, false}, Hit{t1, &prim, 0, 0, 0, false}});
+            return true;
+        }
+        case 2: {
+            ++counter.tests;
+            float t0, t1;
+            if (boxSlabs(*std::get_if<Box>(&prim.shape), toObject(prim, ray), t0, t1))
+                return out.push(Span{Hit{t0, &prim, 0, 0, 0, false}, Hit{t1, &prim, 0, 0, 0, false}});
+            return true;
+        }
+        case 3:
+            return meshSpans(prim, *std::get_if<Mesh>(&prim.shape)->data, ray, out, counter);
+        case 4:
+            return csgSpans(*std::get_if<Csg>(&prim.shape), ray, out, counter);
+        default:
+            return true;  // planes are unbounded: the loader keeps them out of CSG
+    }
+}
+
+SurfacePoint surfaceAt(const Ray& ray, const Hit& hit) {
+    const Primitive& leaf = *hit.leaf;
+    const Transform& xf = leaf.worldFromObject;
+    SurfacePoint sp;
+    sp.p = ray.at(hit.t);
+    sp.material = leaf.material;
+    Vec3 po = xf.isIdentity() ? sp.p : xf.pointToObject(sp.p);
+    sp.objectPoint = po;
+    Vec3 n(0.0f, 1.0f, 0.0f), ng(0.0f);
+    switch (leaf.shape.index()) {
+        case 0: {
+            const Sphere& s = *std::get_if<Sphere>(&leaf.shape);
+            n = (po - s.center) / s.radius;
+            float len = glm::length(n);
+            if (len > 0.0f) n /= len;
+            sp.uv = Vec2(0.5f + std::atan2(n.z, n.x) / (2.0f * kPi),
+                         std::acos(std::clamp(n.y, -1.0f, 1.0f)) / kPi);
+            break;
+        }
+        case 1: {
+            const Plane& pl = *std::get_if<Plane>(&leaf.shape);
+            n = pl.normal;
+            sp.uv = Vec2(glm::dot(po, pl.uAxis), glm::dot(po, pl.vAxis)) / pl.uvScale;
+            break;
+        }
+        case 2: {
+            const Box& b = *std::get_if<Box>(&leaf.shape);
+            Vec3 c = 0.5f * (b.lo + b.hi), h = 0.5f * (b.hi - b.lo);
+            Vec3 q = (po - c) / h;  // in [-1, 1]^3
+            int axis = 0;
+            if (std::abs(q.y) > std::abs(q[axis])) axis = 1;
+            if (std::abs(q.z) > std::abs(q[axis])) axis = 2;
+            n = Vec3(0.0f);
+            n[axis] = q[axis] >= 0.0f ? 1.0f : -1.0f;
+            int ua = axis == 0 ? 2 : 0, va = axis == 1 ? 2 : 1;
+            // Each face maps its two other axes onto [0, 1]^2.
+            sp.uv = Vec2(0.5f + 0.5f * q[ua], 0.5f - 0.5f * q[va]);
+            break;
+        }
+        case 3: {
+            const MeshData& m = *std::get_if<Mesh>(&leaf.shape)->data;
+            const std::uint32_t* ix = &m.indices[3 * size_t(hit.triangle)];
+            float b0 = 1.0f - hit.b1 - hit.b2;
+            ng = glm::normalize(glm::cross(m.positions[ix[1]] - m.positions[ix[0]],
+                                           m.positions[ix[2]] - m.positions[ix[0]]));
+            n = ng;
+            if (!m.normals.empty()) {
+                Vec3 sn = b0 * m.normals[ix[0]] + hit.b1 * m.normals[ix[1]] +
+                          hit.b2 * m.normals[ix[2]];
+                float len = glm::length(sn);
+                if (len > 0.0f) n = sn / len;
+            }
+            if (!m.uvs.empty()) {
+                sp.uv = b0 * m.uvs[ix[0]] + hit.b1 * m.uvs[ix[1]] + hit.b2 * m.uvs[ix[2]];
+            } else {
+                Vec3 e = glm::max(m.bounds.extent(), Vec3(1e-20f));
+                sp.uv = Vec2((po[m.uAxis] - m.bounds.lo[m.uAxis]) / e[m.uAxis],
+                             (po[m.vAxis] - m.bounds.lo[m.vAxis]) / e[m.vAxis]);
+            }
+            break;
+        }
+        default:
+            break;
+    }
+    if (!xf.isIdentity()) {
+        n = xf.normalToWorld(n);
+        if (ng != Vec3(0.0f)) ng = xf.normalToWorld(ng);
+    }
+    if (ng == Vec3(0.0f)) ng = n;
+    if (hit.flip) {
+        n = -n;
+        ng = -ng;
+    }
+    sp.n = n;
+    sp.ng = ng;
+    return sp;
+}
+
+Aabb shapeBounds(const Shape& shape, const Transform& xf) {
+    switch (shape.index()) {
+        case 0: {
+            const Sphere& s = *std::get_if<Sphere>(&shape);
+            return xf.boundsToWorld(Aabb{s.center - Vec3(s.radius), s.center + Vec3(s.radius)});
+        }
+        case 2: {
+            const Box& b = *std::get_if<Box>(&shape);
+            return xf.boundsToWorld(Aabb{b.lo, b.hi});
+        }
+        case 3:
+            return xf.boundsToWorld(std::get_if<Mesh>(&shape)->data->bounds);
+        case 4:
+            return csgBounds(*std::get_if<Csg>(&shape));
+        default:
+            return Aabb();
+    }
+}
+
+}  // namespace paprsek

@@ -1,0 +1,148 @@
+// The exact shapes of paprsek: sphere, infinite plane, box, triangle mesh and CSG nodes.
+//
+// Shape is a closed set (a std::variant): the hot loops switch on it, with no virtual call per ray.
+// Every shape answers closest-hit (intersect), any-hit (occluded) and the entry/exit spans that
+// CSG combines (thesis section 2.6). A hit records only what the closest-hit search needs (t and
+// which leaf); the surface (point, normal, texture coordinates) is computed once, for the winner.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <variant>
+#include <vector>
+
+#include "core/math.h"
+#include "geometry/transform.h"
+
+namespace paprsek {
+
+struct Primitive;
+struct MeshData;
+
+struct Sphere {
+    Vec3 center{0.0f};
+    float radius = 1.0f;
+};
+
+// The plane dot(normal, p) = offset; texture coordinates are planar along uAxis/vAxis / uvScale.
+struct Plane {
+    Vec3 normal{0.0f, 1.0f, 0.0f};
+    float offset = 0.0f;
+    Vec3 uAxis{1.0f, 0.0f, 0.0f};
+    Vec3 vAxis{0.0f, 0.0f, 1.0f};
+    float uvScale = 1.0f;
+};
+
+struct Box {
+    Vec3 lo{-0.5f};
+    Vec3 hi{0.5f};
+};
+
+struct Mesh {
+    std::shared_ptr<const MeshData> data;
+};
+
+enum class CsgOp : std::uint8_t { Union, Intersection, Difference };
+
+struct Csg {
+    CsgOp op = CsgOp::Union;
+    std::shared_ptr<const Primitive> a, b;
+};
+
+using Shape = std::variant<Sphere, Plane, Box, Mesh, Csg>;
+
+// A shape placed in the world: its object-to-world transform and material. Transforms of CSG
+// nodes are folded into their leaves when the scene is built, so a Csg's own transform is identity.
+struct Primitive {
+    Shape shape;
+    Transform worldFromObject;
+    std::uint32_t material = 0;
+    Aabb bounds;  // world space; empty-infinite for planes
+    bool bounded() const { return !std::holds_alternative<Plane>(shape); }
+};
+
+// The closest-hit record. leaf is the primitive actually hit (a CSG child for CSG nodes).
+struct Hit {
+    float t = kInfinity;
+    const Primitive* leaf = nullptr;
+    std::uint32_t triangle = 0;
+    float b1 = 0.0f, b2 = 0.0f;  // barycentrics of a mesh hit
+    bool flip = false;           // normal points into the solid (CSG difference cuts)
+};
+
+// What shading needs of a hit, computed once per shaded point.
+struct SurfacePoint {
+    Vec3 p{0.0f};        // world
+    Vec3 n{0.0f, 1.0f, 0.0f};  // unit shading normal, world, outward of the solid
+    Vec3 ng{0.0f, 1.0f, 0.0f}; // unit geometric normal, world, outward of the solid
+    Vec2 uv{0.0f};
+    Vec3 objectPoint{0.0f};  // for solid procedural textures
+    std::uint32_t material = 0;
+};
+
+// Counts intersection tests (the thesis's measure of work; the "cost" debug view shows it).
+struct TestCounter {
+    std::uint64_t tests = 0;
+};
+
+// An interval of a ray inside a solid, with the hits that bound it.
+struct Span {
+    Hit enter, exit;
+};
+constexpr int kMaxSpans = 16;
+struct SpanList {
+    Span items[kMaxSpans];
+    int count = 0;
+    bool push(const Span& s) {
+        if (count == kMaxSpans) return false;
+        items[count++] = s;
+        return true;
+    }
+};
+
+// Ray-sphere for a unit direction, with oc = origin - centre and c = |oc|^2 - r^2 given: the form
+// in which the thesis precomputes C (section 3.1.2.3). Every world-space sphere test goes through
+// it, so the precomputed and the plain path agree to the last bit.
+inline bool intersectSphereUnit(const Vec3& oc, float c, const Vec3& dir, const Interval& iv,
+                                float& tHit) {
+    float b = glm::dot(oc, dir);
+    float disc = b * b - c;
+    if (disc < 0.0f) return false;
+    float s = std::sqrt(disc);
+    float t = -b - s;
+    if (!(t > iv.tMin)) t = -b + s;
+    if (!(t > iv.tMin && t < iv.tMax)) return false;
+    tHit = t;
+    return true;
+}
+inline float sphereConstant(const Vec3& oc, float radius) {
+    return glm::dot(oc, oc) - radius * radius;
+}
+
+// Ray-plane in world space with the numerator offset - dot(n, origin) given (precomputable for
+// primary rays, whose origin is fixed).
+inline bool intersectPlaneWorld(const Plane& pl, float numerator, const Vec3& dir,
+                                const Interval& iv, float& tHit) {
+    float den = glm::dot(pl.normal, dir);
+    if (den == 0.0f) return false;
+    float t = numerator / den;
+    if (!(t > iv.tMin && t < iv.tMax)) return false;
+    tHit = t;
+    return true;
+}
+
+// Closest hit within iv; on success shrinks nothing itself but fills hit and returns true.
+bool intersect(const Primitive& prim, const Ray& ray, const Interval& iv, Hit& hit,
+               TestCounter& counter);
+// Any hit within iv.
+bool occluded(const Primitive& prim, const Ray& ray, const Interval& iv, TestCounter& counter);
+// All intervals of the whole line o + t d (t from -inf to +inf) inside the solid, sorted.
+// Only bounded solids have spans. Returns false if the list overflowed.
+bool spans(const Primitive& prim, const Ray& ray, SpanList& out, TestCounter& counter);
+// The surface at a hit.
+SurfacePoint surfaceAt(const Ray& ray, const Hit& hit);
+
+// World bounds of a shape under a transform (planes: empty).
+Aabb shapeBounds(const Shape& shape, const Transform& worldFromObject);
+
+}  // namespace paprsek

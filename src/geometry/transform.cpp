@@ -1,0 +1,56 @@
+#include "geometry/transform.h"
+
+namespace paprsek {
+
+Transform::Transform(const Mat3& linear, const Vec3& offset)
+    : linear_(linear), offset_(offset), inverse_(glm::inverse(linear)) {
+    identity_ = linear_ == Mat3(1.0f) && offset_ == Vec3(0.0f);
+}
+
+Transform Transform::scale(const Vec3& s) {
+    Mat3 m(1.0f);
+    m[0][0] = s.x;
+    m[1][1] = s.y;
+    m[2][2] = s.z;
+    return Transform(m, Vec3(0.0f));
+}
+
+Transform Transform::rotateXyz(const Vec3& degrees) {
+    Vec3 r = degrees * (kPi / 180.0f);
+    auto rot = [](float a, int axis) {
+        float c = std::cos(a), s = std::sin(a);
+        Mat3 m(1.0f);
+        int i = (axis + 1) % 3, j = (axis + 2) % 3;
+        m[i][i] = c;
+        m[j][i] = -s;
+        m[i][j] = s;
+        m[j][j] = c;
+        return m;
+    };
+    return Transform(rot(r.z, 2) * rot(r.y, 1) * rot(r.x, 0), Vec3(0.0f));
+}
+
+Transform operator*(const Transform& a, const Transform& b) {
+    return Transform(a.linear_ * b.linear_, a.linear_ * b.offset_ + a.offset_);
+}
+
+bool Transform::isTranslateUniformScale(float* scale) const {
+    float s = linear_[0][0];
+    for (int c = 0; c < 3; ++c)
+        for (int r = 0; r < 3; ++r)
+            if (linear_[c][r] != (c == r ? s : 0.0f)) return false;
+    if (!(s > 0.0f)) return false;
+    if (scale) *scale = s;
+    return true;
+}
+
+Aabb Transform::boundsToWorld(const Aabb& b) const {
+    Aabb out;
+    for (int i = 0; i < 8; ++i) {
+        Vec3 c((i & 1) ? b.hi.x : b.lo.x, (i & 2) ? b.hi.y : b.lo.y, (i & 4) ? b.hi.z : b.lo.z);
+        out.extend(pointToWorld(c));
+    }
+    return out;
+}
+
+}  // namespace paprsek

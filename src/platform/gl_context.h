@@ -1,0 +1,36 @@
+// GL contexts behind one small interface: headless EGL (a device, then Mesa's surfaceless
+// platform), OSMesa, and (for the viewer) a GLFW window. Code that renders assumes a current
+// context and never creates one; only apps/ chooses a backend.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace paprsek {
+
+enum class GlBackend { Auto, Egl, OsMesa };
+
+class GlContext {
+public:
+    virtual ~GlContext() = default;
+    virtual void makeCurrent() = 0;
+    // Which backend and platform this is, e.g. "egl (device)" or "osmesa".
+    virtual std::string name() const = 0;
+};
+
+// Creates a headless GL 4.5 core context, makes it current and loads GL. Throws Error with the
+// backend's prefix ("EGL: ...", "OSMesa: ...") when it cannot.
+std::unique_ptr<GlContext> createEglContext();
+std::unique_ptr<GlContext> createOsMesaContext();
+// Auto tries EGL, then OSMesa; the error of the last failure names both reasons.
+std::unique_ptr<GlContext> createHeadlessContext(GlBackend backend);
+GlBackend parseGlBackend(const std::string& name);
+
+// GL_VENDOR, GL_RENDERER, GL_VERSION of the current context.
+struct GlInfo {
+    std::string vendor, renderer, version;
+};
+GlInfo currentGlInfo();
+
+}  // namespace paprsek

@@ -1,0 +1,238 @@
+#include "scene/scene.h"
+
+#include <tiny_obj_loader.h>
+
+#include <filesystem>
+
+#include "geometry/mesh.h"
+#include "scene/scene_loader.h"
+
+namespace paprsek {
+
+Camera Camera::fromDesc(const CameraDesc& d, int width, int height) {
+    Camera c;
+    c.position = d.position;
+    c.forward = glm::normalize(d.lookAt - d.position);
+    c.right = glm::normalize(glm::cross(c.forward, d.up));
+    c.up = glm::cross(c.right, c.forward);
+    c.tanHalfFovY = std::tan(0.5f * d.fovY * kPi / 180.0f);
+    c.width = width;
+    c.height = height;
+    return c;
+}
+
+namespace {
+
+class Builder {
+public:
+    explicit Builder(const SceneDesc& desc) : desc_(desc) {}
+
+    Scene build() {
+        Scene s;
+        s.file = desc_.file;
+        s.cameraDesc = desc_.camera;
+        s.background = desc_.background;
+        s.ambient = desc_.ambient;
+        s.maxDepth = desc_.maxDepth;
+        for (const LightDesc& l : desc_.lights) s.lights.push_back({l.position, l.color * l.intensity});
+        for (const TextureDesc& t : desc_.textures) s.textures.push_back(loadTexture(t));
+        s.materials.push_back(Material{});
+        for (const MaterialDesc& m : desc_.materials) {
+            Material mat;
+            mat.diffuse = m.diffuse;
+            mat.ambient = m.ambient;
+            mat.specular = m.specular;
+            mat.shininess = m.shininess;
+            mat.reflectivity = m.reflectivity;
+            mat.transparency = m.transparency;
+            mat.ior = m.ior;
+            for (size_t i = 0; i < desc_.textures.size(); ++i)
+                if (desc_.textures[i].name == m.texture) mat.texture = int(i);
+            s.materials.push_back(mat);
+        }
+        std::vector<Aabb> boxes;
+        for (size_t i = 0; i < desc_.objects.size(); ++i) {
+            SceneObject o;
+            o.prim = makePrimitive(desc_.objects[i], Transform(), 0);
+            o.id = objectIdFromIndex(std::uint32_t(i));
+            o.name = desc_.objects[i].name;
+            if (o.prim.bounded()) {
+                // An empty solid (e.g. a CSG intersection of disjoint parts) is never tested.
+                if (!o.prim.bounds.empty()) {
+                    s.bounded.push_back(std::uint32_t(i));
+                    boxes.push_back(o.prim.bounds);
+                    s.bounds.extend(o.prim.bounds);
+                }
+            } else {
+                s.planes.push_back(std::uint32_t(i));
+            }
+            s.objects.push_back(std::move(o));
+        }
+        s.bvh = Bvh(boxes);
+        s.scale = s.bounds.empty() ? std::max(1.0f, glm::length(desc_.camera.position))
+                                   : std::max(maxAbs(s.bounds.lo), maxAbs(s.bounds.hi));
+        s.scale = std::max(s.scale, 1e-6f);
+        return s;
+    }
+
+private:
+    Texture loadTexture(const TextureDesc& t) {
+        if (t.kind != TextureKind::Image) return Texture::procedural(t);
+        try {
+            return Texture::bitmap(readImageFloat(t.path), t.clamp);
+        } catch (const Error& e) {
+            std::string why = e.what();
+            if (why.rfind("image: ", 0) == 0) why = why.substr(7);
+            throw SceneError(t.loc, "cannot read texture " + why);
+        }
+    }
+
+    std::uint32_t materialIndex(const std::string& name, std::uint32_t inherited) const {
+        if (name.empty()) return inherited;
+        for (size_t i = 0; i < desc_.materials.size(); ++i)
+            if (desc_.materials[i].name == name) return std::uint32_t(i + 1);
+        return 0;  // unreachable: the loader checked the names
+    }
+
+    Primitive makePrimitive(const ObjectDesc& d, const Transform& parent, std::uint32_t material) {
+        Transform world = parent * d.transform.toTransform();
+        Primitive p;
+        p.material = materialIndex(d.material, material);
+        float s = 1.0f;
+        switch (d.type) {
+            case ObjectType::Sphere:
+                if (world.isTranslateUniformScale(&s)) {
+                    // Exact: a translated, uniformly scaled sphere is a world-space sphere.
+                    p.shape = Sphere{world.pointToWorld(d.center), d.radius * s};
+                } else {
+                    p.shape = Sphere{d.center, d.radius};
+                    p.worldFromObject = world;
+                }
+                break;
+            case ObjectType::Plane: {
+                Vec3 n = world.normalToWorld(d.normal);
+                Vec3 onPlane = world.pointToWorld(d.normal * d.offset);
+                Plane pl;
+                pl.normal = n;
+                pl.offset = glm::dot(n, onPlane);
+                Vec3 helper = std::abs(n.y) < 0.9f ? Vec3(0, 1, 0) : Vec3(0, 0, 1);
+                pl.uAxis = glm::normalize(glm::cross(helper, n));
+                pl.vAxis = glm::cross(n, pl.uAxis);
+                pl.uvScale = d.uvScale;
+                p.shape = pl;
+                break;
+            }
+            case ObjectType::Box: {
+                const Mat3& m = world.linear();
+                bool diagonal = m[0][1] == 0 && m[0][2] == 0 && m[1][0] == 0 && m[1][2] == 0 &&
+                                m[2][0] == 0 && m[2][1] == 0 && m[0][0] > 0 && m[1][1] > 0 &&
+                                m[2][2] > 0;
+                if (diagonal)
+                    p.shape = Box{world.pointToWorld(d.lo), world.pointToWorld(d.hi)};
+                else {
+                    p.shape = Box{d.lo, d.hi};
+                    p.worldFromObject = world;
+                }
+                break;
+            }
+            case ObjectType::Mesh:
+                p.shape = Mesh{makeMesh(d, world)};
+                break;
+            case ObjectType::Csg: {
+                auto child = [&](size_t i) {
+                    return std::make_shared<const Primitive>(
+                        makePrimitive(d.children[i], world, p.material));
+                };
+                Csg node{d.op, child(0), child(1)};
+                for (size_t i = 2; i < d.children.size(); ++i) {
+                    Primitive folded;
+                    folded.shape = node;
+                    folded.material = p.material;
+                    folded.bounds = shapeBounds(folded.shape, Transform());
+                    node = Csg{d.op, std::make_shared<const Primitive>(std::move(folded)), child(i)};
+                }
+                p.shape = node;
+                break;
+            }
+        }
+        p.bounds = shapeBounds(p.shape, p.worldFromObject);
+        return p;
+    }
+
+    std::shared_ptr<const MeshData> makeMesh(const ObjectDesc& d, const Transform& world) {
+        auto m = std::make_shared<MeshData>();
+        if (!d.objPath.empty()) {
+            loadObj(d, *m);
+        } else {
+            m->positions = d.vertices;
+            m->normals = d.normals;
+            m->uvs = d.uvs;
+            m->indices = d.indices;
+        }
+        for (Vec3& v : m->positions) v = world.pointToWorld(v);
+        for (Vec3& n : m->normals) n = world.normalToWorld(n);
+        m->finalize();
+        return m;
+    }
+
+    void loadObj(const ObjectDesc& d, MeshData& m) {
+        tinyobj::ObjReaderConfig config;
+        config.triangulate = true;
+        config.vertex_color = false;
+        config.mtl_search_path = "";
+        tinyobj::ObjReader reader;
+        auto fail = [&](const std::string& why) {
+            throw SceneError(d.fileLoc, "cannot read OBJ file " + d.objPath + ": " + why);
+        };
+        std::error_code ec;
+        if (!std::filesystem::is_regular_file(d.objPath, ec)) fail("no such file");
+        if (!reader.ParseFromFile(d.objPath, config)) {
+            std::string e = reader.Error();
+            while (!e.empty() && (e.back() == '\n' || e.back() == '\r')) e.pop_back();
+            fail(e.empty() ? "parse error" : e);
+        }
+        const tinyobj::attrib_t& a = reader.GetAttrib();
+        bool normals = true, uvs = true;
+        for (const auto& shape : reader.GetShapes())
+            for (const auto& ix : shape.mesh.indices) {
+                if (ix.vertex_index < 0 || size_t(3 * ix.vertex_index + 2) >= a.vertices.size())
+                    fail("vertex index out of range");
+                normals = normals && ix.normal_index >= 0 &&
+                          size_t(3 * ix.normal_index + 2) < a.normals.size();
+                uvs = uvs && ix.texcoord_index >= 0 &&
+                      size_t(2 * ix.texcoord_index + 1) < a.texcoords.size();
+            }
+        for (const auto& shape : reader.GetShapes())
+            for (const auto& ix : shape.mesh.indices) {
+                size_t v = size_t(ix.vertex_index);
+                m.indices.push_back(std::uint32_t(m.positions.size()));
+                m.positions.emplace_back(a.vertices[3 * v], a.vertices[3 * v + 1],
+                                         a.vertices[3 * v + 2]);
+                if (normals) {
+                    size_t n = size_t(ix.normal_index);
+                    m.normals.emplace_back(a.normals[3 * n], a.normals[3 * n + 1],
+                                           a.normals[3 * n + 2]);
+                }
+                if (uvs) {
+                    size_t t = size_t(ix.texcoord_index);
+                    m.uvs.emplace_back(a.texcoords[2 * t], 1.0f - a.texcoords[2 * t + 1]);
+                }
+            }
+        if (m.indices.empty()) fail("no triangles");
+        for (const Vec3& p : m.positions)
+            if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+                fail("a vertex is not finite");
+    }
+
+    const SceneDesc& desc_;
+};
+
+}  // namespace
+
+Scene buildScene(const SceneDesc& desc) { return Builder(desc).build(); }
+
+std::shared_ptr<const Scene> loadScene(const std::string& path) {
+    return std::make_shared<const Scene>(buildScene(loadSceneDesc(path)));
+}
+
+}  // namespace paprsek

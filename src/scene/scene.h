@@ -1,0 +1,65 @@
+// Scene: the render-ready, immutable scene built from a SceneDesc in one step (buildScene):
+// materials and textures resolved to indices, textures and OBJ files loaded, transforms folded
+// into world-space shapes where that is exact, a BVH over the bounded objects, planes beside it.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/object_id.h"
+#include "geometry/bvh.h"
+#include "scene/camera.h"
+#include "scene/scene_desc.h"
+#include "scene/texture.h"
+
+namespace paprsek {
+
+struct Material {
+    Rgb ambient{0.8f};
+    Rgb diffuse{0.8f};
+    Rgb specular{0.0f};
+    float shininess = 32.0f;
+    float reflectivity = 0.0f;
+    float transparency = 0.0f;
+    float ior = 1.5f;
+    int texture = -1;  // index into Scene::textures, -1: none
+};
+
+struct Light {
+    Vec3 position{0.0f};
+    Rgb color{1.0f};  // colour times intensity
+};
+
+struct SceneObject {
+    Primitive prim;
+    ObjectId id = kNoObject;
+    std::string name;
+};
+
+struct Scene {
+    std::string file;
+    CameraDesc cameraDesc;
+    Rgb background{0.0f};
+    Rgb ambient{0.1f};
+    int maxDepth = 5;
+    std::vector<Light> lights;
+    std::vector<Texture> textures;
+    std::vector<Material> materials;  // [0] is the default material
+    std::vector<SceneObject> objects;  // objects[i].id == objectIdFromIndex(i)
+    std::vector<std::uint32_t> bounded;  // object indices under the BVH
+    std::vector<std::uint32_t> planes;   // unbounded object indices, tested beside it
+    Bvh bvh;                             // over bounded: leaf index k means objects[bounded[k]]
+    Aabb bounds;                         // of the bounded objects
+    float scale = 1.0f;                  // size of the scene, for ray offsets
+
+    Camera camera(int width, int height) const { return Camera::fromDesc(cameraDesc, width, height); }
+    Camera camera() const { return camera(cameraDesc.width, cameraDesc.height); }
+    const SceneObject& object(ObjectId id) const { return objects[indexFromObjectId(id)]; }
+};
+
+// Throws SceneError (with the file location) when a texture or OBJ file cannot be read.
+Scene buildScene(const SceneDesc& desc);
+std::shared_ptr<const Scene> loadScene(const std::string& path);
+
+}  // namespace paprsek

@@ -1,0 +1,113 @@
+// SceneDesc: the plain, parsed description of a scene, exactly as the file says it, with the file
+// location of every part. The render-ready Scene is built from it in one step (scene.h); the
+// viewer and tests can hold a SceneDesc without loading a texture or building a BVH.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/error.h"
+#include "core/rgb.h"
+#include "geometry/shapes.h"
+
+namespace paprsek {
+
+struct CameraDesc {
+    Vec3 position{0.0f, 1.0f, -6.0f};
+    Vec3 lookAt{0.0f};
+    Vec3 up{0.0f, 1.0f, 0.0f};
+    float fovY = 45.0f;  // vertical field of view, degrees
+    int width = 640;
+    int height = 480;
+    SourceLoc loc;
+};
+
+struct LightDesc {
+    Vec3 position{0.0f};
+    Rgb color{1.0f};
+    float intensity = 1.0f;
+    SourceLoc loc;
+};
+
+enum class TextureKind { Image, Checker, Marble, Wood };
+
+struct TextureDesc {
+    std::string name;
+    TextureKind kind = TextureKind::Checker;
+    std::string path;  // image: resolved against the scene file's folder
+    bool clamp = false;  // image: clamp instead of repeat
+    Rgb colorA{1.0f}, colorB{0.0f};
+    float scale = 1.0f;  // checker: squares per uv unit; marble, wood: pattern frequency
+    SourceLoc loc;
+};
+
+struct MaterialDesc {
+    std::string name;
+    Rgb diffuse{0.8f};
+    Rgb ambient{0.8f};
+    bool ambientGiven = false;
+    Rgb specular{0.0f};
+    float shininess = 32.0f;
+    float reflectivity = 0.0f;
+    float transparency = 0.0f;
+    float ior = 1.5f;
+    std::string texture;  // empty: none
+    SourceLoc loc;
+    SourceLoc textureLoc;
+};
+
+struct TransformDesc {
+    Vec3 translate{0.0f};
+    Vec3 rotate{0.0f};  // Euler angles in degrees, applied X, Y, Z
+    Vec3 scale{1.0f};
+    // worldFromObject = T * R * S
+    Transform toTransform() const {
+        return Transform::translate(translate) * Transform::rotateXyz(rotate) *
+               Transform::scale(scale);
+    }
+};
+
+enum class ObjectType { Sphere, Plane, Box, Mesh, Csg };
+
+struct ObjectDesc {
+    ObjectType type = ObjectType::Sphere;
+    std::string name;
+    std::string material;  // empty: the parent's (CSG) or the default material
+    SourceLoc materialLoc;
+    TransformDesc transform;
+    // sphere
+    Vec3 center{0.0f};
+    float radius = 1.0f;
+    // plane: dot(normal, p) = offset
+    Vec3 normal{0.0f, 1.0f, 0.0f};
+    float offset = 0.0f;
+    float uvScale = 1.0f;
+    // box
+    Vec3 lo{-0.5f}, hi{0.5f};
+    // mesh: inline data, or an OBJ file
+    std::string objPath;
+    SourceLoc fileLoc;
+    std::vector<Vec3> vertices;
+    std::vector<Vec3> normals;
+    std::vector<Vec2> uvs;
+    std::vector<std::uint32_t> indices;
+    // csg: children combined left to right
+    CsgOp op = CsgOp::Union;
+    std::vector<ObjectDesc> children;
+    SourceLoc loc;
+};
+
+struct SceneDesc {
+    std::string file;  // where it came from ("<built-in>" for the default scene)
+    CameraDesc camera;
+    Rgb background{0.0f};
+    Rgb ambient{0.1f};
+    int maxDepth = 5;  // reflection/refraction depth
+    std::vector<LightDesc> lights;
+    std::vector<TextureDesc> textures;
+    std::vector<MaterialDesc> materials;
+    std::vector<ObjectDesc> objects;
+};
+
+}  // namespace paprsek

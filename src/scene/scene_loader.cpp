@@ -1,0 +1,472 @@
+#include "scene/scene_loader.h"
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <initializer_list>
+#include <sstream>
+
+#include "scene/json_value.h"
+
+namespace paprsek {
+
+int editDistance(const std::string& a, const std::string& b) {
+    std::vector<int> row(b.size() + 1);
+    for (size_t j = 0; j <= b.size(); ++j) row[j] = int(j);
+    for (size_t i = 1; i <= a.size(); ++i) {
+        int diag = row[0];
+        row[0] = int(i);
+        for (size_t j = 1; j <= b.size(); ++j) {
+            int up = row[j];
+            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+            diag = up;
+        }
+    }
+    return row[b.size()];
+}
+
+namespace {
+
+using Kind = JsonValue::Kind;
+
+std::string suggestion(const std::string& word, const std::vector<std::string>& candidates) {
+    std::string best;
+    int bestDist = std::max(2, int(word.size()) / 3) + 1;
+    for (const std::string& c : candidates) {
+        int d = editDistance(word, c);
+        if (d < bestDist) {
+            bestDist = d;
+            best = c;
+        }
+    }
+    return best.empty() ? "" : " (did you mean \"" + best + "\"?)";
+}
+
+[[noreturn]] void fail(const JsonValue& v, const std::string& message) {
+    throw SceneError(v.loc, message);
+}
+
+void expectKind(const JsonValue& v, Kind kind, const std::string& what) {
+    if (v.kind != kind)
+        fail(v, what + " must be " + JsonValue::kindName(kind) + ", not " +
+                    JsonValue::kindName(v.kind));
+}
+
+float readNumber(const JsonValue& v, const std::string& what) {
+    expectKind(v, Kind::Number, what);
+    double d = v.number;
+    if (std::abs(d) > 3.0e38) fail(v, what + " is out of range");
+    return float(d);
+}
+
+int readInt(const JsonValue& v, const std::string& what, int lo, int hi) {
+    expectKind(v, Kind::Number, what);
+    if (!v.integer || v.number < lo || v.number > hi)
+        fail(v, what + " must be a whole number from " + std::to_string(lo) + " to " +
+                    std::to_string(hi));
+    return int(v.number);
+}
+
+Vec3 readVec3(const JsonValue& v, const std::string& what) {
+    if (v.kind != Kind::Array || v.items.size() != 3)
+        fail(v, what + " must be an array of 3 numbers");
+    return Vec3(readNumber(v.items[0], what), readNumber(v.items[1], what),
+                readNumber(v.items[2], what));
+}
+
+Rgb readColor(const JsonValue& v, const std::string& what) {
+    if (v.kind == Kind::Number) return Rgb(readNumber(v, what));
+    Rgb c = readVec3(v, what);
+    if (c.r < 0 || c.g < 0 || c.b < 0) fail(v, what + " must not be negative");
+    return c;
+}
+
+std::string readString(const JsonValue& v, const std::string& what) {
+    expectKind(v, Kind::String, what);
+    return v.string;
+}
+
+// Reads the members of one JSON object, remembering which keys were asked for; finish() then
+// rejects every other key, suggesting the nearest known one.
+class Fields {
+public:
+    Fields(const JsonValue& v, const std::string& what) : v_(v), what_(what) {
+        expectKind(v, Kind::Object, what);
+    }
+    const JsonValue* get(const std::string& key) {
+        known_.push_back(key);
+        return v_.find(key);
+    }
+    const JsonValue& require(const std::string& key) {
+        const JsonValue* f = get(key);
+        if (!f) fail(v_, what_ + " needs \"" + key + "\"");
+        return *f;
+    }
+    void allow(std::initializer_list<const char*> keys) {
+        for (const char* k : keys) known_.push_back(k);
+    }
+    float number(const std::string& key, float fallback) {
+        const JsonValue* f = get(key);
+        return f ? readNumber(*f, "\"" + key + "\"") : fallback;
+    }
+    float positive(const std::string& key, float fallback) {
+        const JsonValue* f = get(key);
+        if (!f) return fallback;
+        float x = readNumber(*f, "\"" + key + "\"");
+        if (!(x > 0.0f)) fail(*f, "\"" + key + "\" must be > 0, got " + shortNumber(f->number));
+        return x;
+    }
+    float unit(const std::string& key, float fallback) {
+        const JsonValue* f = get(key);
+        if (!f) return fallback;
+        float x = readNumber(*f, "\"" + key + "\"");
+        if (x < 0.0f || x > 1.0f) fail(*f, "\"" + key + "\" must be between 0 and 1");
+        return x;
+    }
+    Vec3 vec3(const std::string& key, Vec3 fallback) {
+        const JsonValue* f = get(key);
+        return f ? readVec3(*f, "\"" + key + "\"") : fallback;
+    }
+    Rgb color(const std::string& key, Rgb fallback) {
+        const JsonValue* f = get(key);
+        return f ? readColor(*f, "\"" + key + "\"") : fallback;
+    }
+    std::string string(const std::string& key, const std::string& fallback) {
+        const JsonValue* f = get(key);
+        return f ? readString(*f, "\"" + key + "\"") : fallback;
+    }
+    void finish() const {
+        for (const JsonMember& m : v_.members) {
+            if (std::find(known_.begin(), known_.end(), m.key) != known_.end()) continue;
+            throw SceneError(m.keyLoc, "unknown key \"" + m.key + "\" in " + what_ +
+                                           suggestion(m.key, known_));
+        }
+    }
+    const JsonValue& value() const { return v_; }
+
+    static std::string shortNumber(double d) {
+        std::ostringstream s;
+        s << d;
+        return s.str();
+    }
+
+private:
+    const JsonValue& v_;
+    std::string what_;
+    std::vector<std::string> known_;
+};
+
+std::string resolvePath(const std::string& baseDir, const std::string& path) {
+    std::filesystem::path p(path);
+    if (p.is_absolute() || baseDir.empty()) return p.lexically_normal().string();
+    return (std::filesystem::path(baseDir) / p).lexically_normal().string();
+}
+
+CameraDesc readCamera(const JsonValue& v) {
+    Fields f(v, "camera");
+    CameraDesc c;
+    c.loc = v.loc;
+    c.position = f.vec3("position", c.position);
+    c.lookAt = f.vec3("look_at", c.lookAt);
+    c.up = f.vec3("up", c.up);
+    if (const JsonValue* fov = f.get("fov")) {
+        c.fovY = readNumber(*fov, "\"fov\"");
+        if (!(c.fovY > 0.0f && c.fovY < 180.0f))
+            fail(*fov, "\"fov\" must be between 0 and 180 degrees");
+    }
+    if (const JsonValue* r = f.get("resolution")) {
+        if (r->kind != Kind::Array || r->items.size() != 2)
+            fail(*r, "\"resolution\" must be [width, height]");
+        c.width = readInt(r->items[0], "width", 1, 16384);
+        c.height = readInt(r->items[1], "height", 1, 16384);
+    }
+    f.finish();
+    if (glm::length(c.lookAt - c.position) == 0.0f)
+        fail(v, "camera \"look_at\" must differ from its \"position\"");
+    Vec3 fwd = glm::normalize(c.lookAt - c.position);
+    if (glm::length(glm::cross(fwd, c.up)) < 1e-6f)
+        fail(v, "camera \"up\" must not be parallel to the viewing direction");
+    return c;
+}
+
+LightDesc readLight(const JsonValue& v) {
+    Fields f(v, "light");
+    LightDesc l;
+    l.loc = v.loc;
+    l.position = f.vec3("position", l.position);
+    if (!f.value().find("position")) fail(v, "light needs \"position\"");
+    l.color = f.color("color", l.color);
+    if (const JsonValue* i = f.get("intensity")) {
+        l.intensity = readNumber(*i, "\"intensity\"");
+        if (l.intensity < 0.0f) fail(*i, "\"intensity\" must not be negative");
+    }
+    f.finish();
+    return l;
+}
+
+TextureDesc readTexture(const std::string& name, const JsonValue& v, const std::string& baseDir) {
+    Fields f(v, "texture \"" + name + "\"");
+    TextureDesc t;
+    t.name = name;
+    t.loc = v.loc;
+    const JsonValue& type = f.require("type");
+    std::string kind = readString(type, "\"type\"");
+    if (kind == "image") {
+        t.kind = TextureKind::Image;
+        const JsonValue& file = f.require("file");
+        t.path = resolvePath(baseDir, readString(file, "\"file\""));
+        t.loc = file.loc;
+        std::string wrap = f.string("wrap", "repeat");
+        if (wrap != "repeat" && wrap != "clamp")
+            fail(*f.get("wrap"), "\"wrap\" must be \"repeat\" or \"clamp\"");
+        t.clamp = wrap == "clamp";
+    } else if (kind == "checker" || kind == "marble" || kind == "wood") {
+        t.kind = kind == "checker" ? TextureKind::Checker
+                                   : (kind == "marble" ? TextureKind::Marble : TextureKind::Wood);
+        t.colorA = f.color("color_a", kind == "wood" ? Rgb(0.75f, 0.52f, 0.3f) : Rgb(0.9f));
+        t.colorB = f.color("color_b", kind == "wood" ? Rgb(0.45f, 0.27f, 0.12f) : Rgb(0.1f));
+        t.scale = f.positive("scale", kind == "checker" ? 8.0f : 1.0f);
+    } else {
+        fail(type, "unknown texture type \"" + kind + "\"" +
+                       suggestion(kind, {"image", "checker", "marble", "wood"}));
+    }
+    f.finish();
+    return t;
+}
+
+MaterialDesc readMaterial(const std::string& name, const JsonValue& v) {
+    Fields f(v, "material \"" + name + "\"");
+    MaterialDesc m;
+    m.name = name;
+    m.loc = v.loc;
+    if (const JsonValue* tex = f.get("texture")) {
+        m.texture = readString(*tex, "\"texture\"");
+        m.textureLoc = tex->loc;
+        m.diffuse = Rgb(1.0f);
+    }
+    m.diffuse = f.color("diffuse", m.diffuse);
+    m.ambientGiven = f.value().find("ambient") != nullptr;
+    m.ambient = f.color("ambient", m.diffuse);
+    m.specular = f.color("specular", m.specular);
+    m.shininess = f.positive("shininess", m.shininess);
+    m.reflectivity = f.unit("reflect", m.reflectivity);
+    m.transparency = f.unit("transparency", m.transparency);
+    if (const JsonValue* ior = f.get("ior")) {
+        m.ior = readNumber(*ior, "\"ior\"");
+        if (!(m.ior >= 1.0f && m.ior <= 10.0f)) fail(*ior, "\"ior\" must be between 1 and 10");
+    }
+    f.finish();
+    return m;
+}
+
+TransformDesc readTransform(const JsonValue& v) {
+    Fields f(v, "transform");
+    TransformDesc t;
+    t.translate = f.vec3("translate", t.translate);
+    t.rotate = f.vec3("rotate", t.rotate);
+    if (const JsonValue* s = f.get("scale")) {
+        t.scale = s->kind == Kind::Number ? Vec3(readNumber(*s, "\"scale\""))
+                                          : readVec3(*s, "\"scale\"");
+        if (t.scale.x == 0.0f || t.scale.y == 0.0f || t.scale.z == 0.0f)
+            fail(*s, "\"scale\" must not be 0");
+    }
+    f.finish();
+    return t;
+}
+
+std::vector<Vec3> readVec3List(const JsonValue& v, const std::string& what) {
+    expectKind(v, Kind::Array, what);
+    std::vector<Vec3> out;
+    for (const JsonValue& item : v.items) out.push_back(readVec3(item, what + " item"));
+    return out;
+}
+
+void readInlineMesh(Fields& f, ObjectDesc& o) {
+    o.vertices = readVec3List(f.require("vertices"), "\"vertices\"");
+    const JsonValue& tris = f.require("triangles");
+    expectKind(tris, Kind::Array, "\"triangles\"");
+    int n = int(o.vertices.size());
+    for (const JsonValue& t : tris.items) {
+        if (t.kind != Kind::Array || t.items.size() != 3)
+            fail(t, "each triangle must be an array of 3 vertex indices");
+        std::uint32_t ix[3];
+        for (int k = 0; k < 3; ++k)
+            ix[k] = std::uint32_t(readInt(t.items[size_t(k)], "vertex index", 0, n - 1));
+        if (ix[0] == ix[1] || ix[1] == ix[2] || ix[0] == ix[2])
+            fail(t, "degenerate triangle (a vertex index repeats)");
+        o.indices.insert(o.indices.end(), ix, ix + 3);
+    }
+    if (o.indices.empty()) fail(tris, "a mesh needs at least one triangle");
+    if (const JsonValue* nv = f.get("normals")) {
+        o.normals = readVec3List(*nv, "\"normals\"");
+        if (o.normals.size() != o.vertices.size())
+            fail(*nv, "\"normals\" must have one entry per vertex");
+    }
+    if (const JsonValue* uv = f.get("uvs")) {
+        expectKind(*uv, Kind::Array, "\"uvs\"");
+        for (const JsonValue& item : uv->items) {
+            if (item.kind != Kind::Array || item.items.size() != 2)
+                fail(item, "each uv must be an array of 2 numbers");
+            o.uvs.emplace_back(readNumber(item.items[0], "uv"), readNumber(item.items[1], "uv"));
+        }
+        if (o.uvs.size() != o.vertices.size()) fail(*uv, "\"uvs\" must have one entry per vertex");
+    }
+}
+
+ObjectDesc readObject(const JsonValue& v, const std::string& baseDir, int depth) {
+    if (depth > 64) fail(v, "CSG nesting is deeper than 64");
+    Fields f(v, "object");
+    ObjectDesc o;
+    o.loc = v.loc;
+    const JsonValue& typeV = f.require("type");
+    std::string type = readString(typeV, "\"type\"");
+    o.name = f.string("name", "");
+    if (const JsonValue* m = f.get("material")) {
+        o.material = readString(*m, "\"material\"");
+        o.materialLoc = m->loc;
+    }
+    if (const JsonValue* t = f.get("transform")) o.transform = readTransform(*t);
+    if (type == "sphere") {
+        o.type = ObjectType::Sphere;
+        o.center = f.vec3("center", o.center);
+        o.radius = f.positive("radius", o.radius);
+    } else if (type == "plane") {
+        o.type = ObjectType::Plane;
+        const JsonValue* nv = f.get("normal");
+        o.normal = nv ? readVec3(*nv, "\"normal\"") : o.normal;
+        if (glm::length(o.normal) == 0.0f) fail(*nv, "\"normal\" must not be zero");
+        o.normal = glm::normalize(o.normal);
+        o.offset = f.number("offset", 0.0f);
+        if (const JsonValue* p = f.get("point")) {
+            if (f.value().find("offset")) fail(*p, "give \"point\" or \"offset\", not both");
+            o.offset = glm::dot(o.normal, readVec3(*p, "\"point\""));
+        }
+        o.uvScale = f.positive("uv_scale", 1.0f);
+    } else if (type == "box") {
+        o.type = ObjectType::Box;
+        const JsonValue* size = f.get("size");
+        if (size) {
+            Vec3 s = readVec3(*size, "\"size\"");
+            if (!(s.x > 0 && s.y > 0 && s.z > 0)) fail(*size, "\"size\" must be > 0 in x, y and z");
+            Vec3 c = f.vec3("center", Vec3(0.0f));
+            o.lo = c - 0.5f * s;
+            o.hi = c + 0.5f * s;
+            if (const JsonValue* bad = f.get("min")) fail(*bad, "give \"size\" or \"min\"/\"max\", not both");
+        } else {
+            o.lo = f.vec3("min", o.lo);
+            const JsonValue* hi = f.get("max");
+            o.hi = hi ? readVec3(*hi, "\"max\"") : o.hi;
+            if (!(o.hi.x > o.lo.x && o.hi.y > o.lo.y && o.hi.z > o.lo.z))
+                fail(hi ? *hi : v, "box \"max\" must exceed \"min\" in x, y and z");
+            f.allow({"center"});
+            if (const JsonValue* c = v.find("center")) fail(*c, "\"center\" goes with \"size\"");
+        }
+    } else if (type == "mesh") {
+        o.type = ObjectType::Mesh;
+        if (const JsonValue* file = f.get("file")) {
+            o.objPath = resolvePath(baseDir, readString(*file, "\"file\""));
+            o.fileLoc = file->loc;
+            f.allow({"vertices", "triangles", "normals", "uvs"});
+            if (v.find("vertices")) fail(*file, "give \"file\" or \"vertices\", not both");
+        } else {
+            readInlineMesh(f, o);
+        }
+    } else if (type == "csg") {
+        o.type = ObjectType::Csg;
+        const JsonValue& opV = f.require("op");
+        std::string op = readString(opV, "\"op\"");
+        if (op == "union")
+            o.op = CsgOp::Union;
+        else if (op == "intersection")
+            o.op = CsgOp::Intersection;
+        else if (op == "difference")
+            o.op = CsgOp::Difference;
+        else
+            fail(opV, "unknown CSG op \"" + op + "\"" +
+                          suggestion(op, {"union", "intersection", "difference"}));
+        const JsonValue& kids = f.require("children");
+        expectKind(kids, Kind::Array, "\"children\"");
+        if (kids.items.size() < 2) fail(kids, "a CSG node needs at least 2 children");
+        for (const JsonValue& k : kids.items) {
+            ObjectDesc child = readObject(k, baseDir, depth + 1);
+            if (child.type == ObjectType::Plane)
+                fail(k, "a plane is unbounded and cannot be a CSG child");
+            o.children.push_back(std::move(child));
+        }
+    } else {
+        fail(typeV, "unknown object type \"" + type + "\"" +
+                        suggestion(type, {"sphere", "plane", "box", "mesh", "csg"}));
+    }
+    f.finish();
+    return o;
+}
+
+void checkMaterialNames(const ObjectDesc& o, const std::vector<MaterialDesc>& materials,
+                        std::vector<std::string>& names) {
+    if (!o.material.empty() &&
+        std::find(names.begin(), names.end(), o.material) == names.end())
+        throw SceneError(o.materialLoc,
+                         "unknown material \"" + o.material + "\"" + suggestion(o.material, names));
+    for (const ObjectDesc& c : o.children) checkMaterialNames(c, materials, names);
+}
+
+}  // namespace
+
+SceneDesc parseSceneDesc(const std::string& text, const std::string& file,
+                         const std::string& baseDir) {
+    JsonValue root = parseJson(text, file);
+    Fields f(root, "the scene");
+    SceneDesc s;
+    s.file = file;
+    if (const JsonValue* c = f.get("camera")) s.camera = readCamera(*c);
+    s.background = f.color("background", s.background);
+    s.ambient = f.color("ambient", s.ambient);
+    if (const JsonValue* d = f.get("max_depth")) s.maxDepth = readInt(*d, "\"max_depth\"", 0, 64);
+    f.allow({"description"});
+    if (const JsonValue* l = f.get("lights")) {
+        expectKind(*l, Kind::Array, "\"lights\"");
+        for (const JsonValue& item : l->items) s.lights.push_back(readLight(item));
+    }
+    if (const JsonValue* t = f.get("textures")) {
+        expectKind(*t, Kind::Object, "\"textures\"");
+        for (const JsonMember& m : t->members)
+            s.textures.push_back(readTexture(m.key, m.value, baseDir));
+    }
+    if (const JsonValue* m = f.get("materials")) {
+        expectKind(*m, Kind::Object, "\"materials\"");
+        for (const JsonMember& mm : m->members) s.materials.push_back(readMaterial(mm.key, mm.value));
+    }
+    const JsonValue& objects = f.require("objects");
+    expectKind(objects, Kind::Array, "\"objects\"");
+    for (const JsonValue& o : objects.items) s.objects.push_back(readObject(o, baseDir, 0));
+    f.finish();
+
+    std::vector<std::string> textureNames, materialNames;
+    for (const TextureDesc& t : s.textures) textureNames.push_back(t.name);
+    for (const MaterialDesc& m : s.materials) {
+        materialNames.push_back(m.name);
+        if (!m.texture.empty() &&
+            std::find(textureNames.begin(), textureNames.end(), m.texture) == textureNames.end())
+            throw SceneError(m.textureLoc, "unknown texture \"" + m.texture + "\"" +
+                                               suggestion(m.texture, textureNames));
+    }
+    for (const ObjectDesc& o : s.objects) checkMaterialNames(o, s.materials, materialNames);
+    return s;
+}
+
+SceneDesc loadSceneDesc(const std::string& path) {
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec))
+        throw Error("scene: " + path + " is a folder, not a scene file");
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw Error("scene: cannot read " + path + ": " + std::strerror(errno));
+    std::ostringstream buf;
+    buf << in.rdbuf();
+    if (in.bad()) throw Error("scene: cannot read " + path);
+    std::string dir = std::filesystem::path(path).parent_path().string();
+    return parseSceneDesc(buf.str(), path, dir);
+}
+
+}  // namespace paprsek

@@ -1,0 +1,20 @@
+// Loads a scene file (JSON, documented in docs/scene-format.md) into a SceneDesc. Every error is
+// a SceneError naming file:line:column; paths inside the scene resolve against the scene's folder.
+#pragma once
+
+#include <string>
+
+#include "scene/scene_desc.h"
+
+namespace paprsek {
+
+// Reads and parses a scene file. Throws SceneError (bad content) or Error (unreadable file).
+SceneDesc loadSceneDesc(const std::string& path);
+// Parses scene text; `file` names it in errors and `baseDir` resolves relative paths.
+SceneDesc parseSceneDesc(const std::string& text, const std::string& file,
+                         const std::string& baseDir);
+
+// Edit distance, for "did you mean" suggestions.
+int editDistance(const std::string& a, const std::string& b);
+
+}  // namespace paprsek

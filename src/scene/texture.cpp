@@ -1,0 +1,124 @@
+#include "scene/texture.h"
+
+#include <array>
+
+#include "core/rng.h"
+
+namespace paprsek {
+
+namespace {
+
+const std::array<std::uint8_t, 512>& permutation() {
+    static const std::array<std::uint8_t, 512> table = [] {
+        std::array<std::uint8_t, 512> t{};
+        for (int i = 0; i < 256; ++i) t[size_t(i)] = std::uint8_t(i);
+        Rng rng(0x7061707273656bull);
+        for (int i = 255; i > 0; --i) std::swap(t[size_t(i)], t[size_t(rng.next() % std::uint64_t(i + 1))]);
+        for (int i = 0; i < 256; ++i) t[size_t(256 + i)] = t[size_t(i)];
+        return t;
+    }();
+    return table;
+}
+
+float fade(float t) { return t * t * t * (t * (t * 6.0f - 15.0f) + 10.0f); }
+
+float grad(int hash, float x, float y, float z) {
+    int h = hash & 15;
+    float u = h < 8 ? x : y;
+    float v = h < 4 ? y : (h == 12 || h == 14 ? x : z);
+    return ((h & 1) ? -u : u) + ((h & 2) ? -v : v);
+}
+
+float wrapCoord(float x, int size, bool clamp) {
+    if (clamp) return std::clamp(x, 0.0f, float(size - 1));
+    float m = std::fmod(x, float(size));
+    return m < 0.0f ? m + float(size) : m;
+}
+
+}  // namespace
+
+float gradientNoise(const Vec3& p) {
+    const auto& perm = permutation();
+    Vec3 f = glm::floor(p);
+    int X = int(f.x) & 255, Y = int(f.y) & 255, Z = int(f.z) & 255;
+    Vec3 d = p - f;
+    float u = fade(d.x), v = fade(d.y), w = fade(d.z);
+    int A = perm[size_t(X)] + Y, AA = perm[size_t(A)] + Z, AB = perm[size_t(A + 1)] + Z;
+    int B = perm[size_t(X + 1)] + Y, BA = perm[size_t(B)] + Z, BB = perm[size_t(B + 1)] + Z;
+    auto lerp = [](float t, float a, float b) { return a + t * (b - a); };
+    return lerp(w,
+                lerp(v, lerp(u, grad(perm[size_t(AA)], d.x, d.y, d.z),
+                             grad(perm[size_t(BA)], d.x - 1, d.y, d.z)),
+                     lerp(u, grad(perm[size_t(AB)], d.x, d.y - 1, d.z),
+                          grad(perm[size_t(BB)], d.x - 1, d.y - 1, d.z))),
+                lerp(v, lerp(u, grad(perm[size_t(AA + 1)], d.x, d.y, d.z - 1),
+                             grad(perm[size_t(BA + 1)], d.x - 1, d.y, d.z - 1)),
+                     lerp(u, grad(perm[size_t(AB + 1)], d.x, d.y - 1, d.z - 1),
+                          grad(perm[size_t(BB + 1)], d.x - 1, d.y - 1, d.z - 1))));
+}
+
+float turbulence(const Vec3& p, int octaves) {
+    float sum = 0.0f, amp = 1.0f;
+    Vec3 q = p;
+    for (int i = 0; i < octaves; ++i) {
+        sum += amp * std::abs(gradientNoise(q));
+        amp *= 0.5f;
+        q *= 2.0f;
+    }
+    return sum;
+}
+
+Texture Texture::bitmap(Image image, bool clamp) {
+    Texture t;
+    t.kind_ = TextureKind::Image;
+    t.image_ = std::move(image);
+    t.clamp_ = clamp;
+    return t;
+}
+
+Texture Texture::procedural(const TextureDesc& desc) {
+    Texture t;
+    t.kind_ = desc.kind;
+    t.a_ = desc.colorA;
+    t.b_ = desc.colorB;
+    t.scale_ = desc.scale;
+    return t;
+}
+
+Rgb Texture::bilinear(const Vec2& uv) const {
+    int w = image_.width(), h = image_.height();
+    float x = wrapCoord(uv.x * float(w) - 0.5f, w, clamp_);
+    float y = wrapCoord(uv.y * float(h) - 0.5f, h, clamp_);
+    int x0 = std::min(int(x), w - 1), y0 = std::min(int(y), h - 1);
+    float fx = x - float(x0), fy = y - float(y0);
+    int x1 = clamp_ ? std::min(x0 + 1, w - 1) : (x0 + 1) % w;
+    int y1 = clamp_ ? std::min(y0 + 1, h - 1) : (y0 + 1) % h;
+    Rgb top = glm::mix(image_.at(x0, y0), image_.at(x1, y0), fx);
+    Rgb bottom = glm::mix(image_.at(x0, y1), image_.at(x1, y1), fx);
+    return glm::mix(top, bottom, fy);
+}
+
+Rgb Texture::eval(const Vec2& uv, const Vec3& p) const {
+    switch (kind_) {
+        case TextureKind::Image:
+            if (!std::isfinite(uv.x) || !std::isfinite(uv.y)) return image_.at(0, 0);
+            return bilinear(uv);
+        case TextureKind::Checker: {
+            long long i = (long long)std::floor(uv.x * scale_) + (long long)std::floor(uv.y * scale_);
+            return (i & 1) ? b_ : a_;
+        }
+        case TextureKind::Marble: {
+            Vec3 q = p * scale_;
+            float v = 0.5f + 0.5f * std::sin(4.0f * q.x + 6.0f * turbulence(q, 5));
+            return glm::mix(a_, b_, v * v);
+        }
+        default: {  // wood: rings around the object's y axis, disturbed by noise
+            Vec3 q = p * scale_;
+            float r = 6.0f * std::sqrt(q.x * q.x + q.z * q.z) + 1.5f * gradientNoise(q * 2.0f);
+            float ring = r - std::floor(r);
+            return glm::mix(a_, b_, ring * ring * (3.0f - 2.0f * ring));
+        }
+    }
+}
+
+}  // namespace paprsek

@@ -1,0 +1,33 @@
+// Textures (thesis section 2.5): bitmaps with bilinear filtering and repeat or clamp wrapping, and
+// procedural checker (over uv), marble and wood (over the object-space point, from gradient noise).
+#pragma once
+
+#include "core/image.h"
+#include "scene/scene_desc.h"
+
+namespace paprsek {
+
+class Texture {
+public:
+    static Texture bitmap(Image image, bool clamp);
+    static Texture procedural(const TextureDesc& desc);
+
+    Rgb eval(const Vec2& uv, const Vec3& objectPoint) const;
+    TextureKind kind() const { return kind_; }
+    const Image& image() const { return image_; }
+
+private:
+    Rgb bilinear(const Vec2& uv) const;
+
+    TextureKind kind_ = TextureKind::Checker;
+    Image image_;
+    bool clamp_ = false;
+    Rgb a_{1.0f}, b_{0.0f};
+    float scale_ = 1.0f;
+};
+
+// Gradient noise in [-1, 1] (a fixed permutation, the same on every machine) and its turbulence.
+float gradientNoise(const Vec3& p);
+float turbulence(const Vec3& p, int octaves);
+
+}  // namespace paprsek

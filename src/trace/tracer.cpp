@@ -1,0 +1,269 @@
+#include "trace/tracer.h"
+
+namespace paprsek {
+
+float schlick(float cosTheta, float n1, float n2) {
+    float r0 = (n1 - n2) / (n1 + n2);
+    r0 *= r0;
+    float m = 1.0f - std::clamp(cosTheta, 0.0f, 1.0f);
+    return r0 + (1.0f - r0) * m * m * m * m * m;
+}
+
+bool refractDir(const Vec3& d, const Vec3& n, float eta, Vec3& out) {
+    float cosI = -glm::dot(d, n);
+    float k = 1.0f - eta * eta * (1.0f - cosI * cosI);
+    if (k < 0.0f) return false;
+    out = glm::normalize(eta * d + (eta * cosI - std::sqrt(k)) * n);
+    return true;
+}
+
+Tracer::Tracer(const Scene& scene, const TraceOptions& options)
+    : scene_(scene),
+      options_(options),
+      maxDepth_(options.maxDepth >= 0 ? options.maxDepth : scene.maxDepth),
+      primaryConstants_(scene.objects.size(), glm::vec4(0.0f)) {
+    setCamera(scene.camera());
+}
+
+void Tracer::setCamera(const Camera& camera) {
+    camera_ = camera;
+    for (size_t i = 0; i < scene_.objects.size(); ++i) {
+        const Primitive& p = scene_.objects[i].prim;
+        if (!p.worldFromObject.isIdentity()) continue;
+        if (const Sphere* s = std::get_if<Sphere>(&p.shape)) {
+            Vec3 oc = camera.position - s->center;
+            primaryConstants_[i] = glm::vec4(oc, sphereConstant(oc, s->radius));
+        } else if (const Plane* pl = std::get_if<Plane>(&p.shape)) {
+            primaryConstants_[i] = glm::vec4(0.0f, 0.0f, 0.0f,
+                                             pl->offset - glm::dot(pl->normal, camera.position));
+        }
+    }
+}
+
+Tracer::State Tracer::makeState() const {
+    State st;
+    st.shadowCache.assign(scene_.lights.size(), 0u);
+    return st;
+}
+
+bool Tracer::closestHit(const Ray& ray, Interval iv, Hit& hit, std::uint32_t& object,
+                        TestCounter& counter) const {
+    bool found = false;
+    auto test = [&](std::uint32_t obj, Interval& r) {
+        if (intersect(scene_.objects[obj].prim, ray, r, hit, counter)) {
+            r.tMax = hit.t;
+            object = obj;
+            found = true;
+        }
+    };
+    for (std::uint32_t p : scene_.planes) test(p, iv);
+    if (options_.useBvh) {
+        scene_.bvh.traverse(ray, iv, [&](std::uint32_t k, Interval& r) {
+            test(scene_.bounded[k], r);
+            return false;
+        });
+    } else {
+        for (std::uint32_t b : scene_.bounded) test(b, iv);
+    }
+    return found;
+}
+
+bool Tracer::intersectPrimary(std::uint32_t object, const Ray& ray, const Interval& iv, Hit& hit,
+                              TestCounter& counter) const {
+    const Primitive& p = scene_.objects[object].prim;
+    if (p.worldFromObject.isIdentity()) {
+        // The same expressions as intersect() evaluates, with the per-frame parts looked up.
+        if (const Sphere* s = std::get_if<Sphere>(&p.shape)) {
+            ++counter.tests;
+            const glm::vec4& k = primaryConstants_[object];
+            Vec3 oc = options_.cameraSpace ? Vec3(k) : ray.origin - s->center;
+            float c = options_.precompute ? k.w : sphereConstant(oc, s->radius);
+            float t;
+            if (!intersectSphereUnit(oc, c, ray.dir, iv, t)) return false;
+            hit = Hit{t, &p, 0, 0.0f, 0.0f, false};
+            return true;
+        }
+        if (const Plane* pl = std::get_if<Plane>(&p.shape)) {
+            ++counter.tests;
+            float num = options_.precompute ? primaryConstants_[object].w
+                                            : pl->offset - glm::dot(pl->normal, ray.origin);
+            float t;
+            if (!intersectPlaneWorld(*pl, num, ray.dir, iv, t)) return false;
+            hit = Hit{t, &p, 0, 0.0f, 0.0f, false};
+            return true;
+        }
+    }
+    return intersect(p, ray, iv, hit, counter);
+}
+
+bool Tracer::closestHitPrimary(const Ray& ray, Hit& hit, std::uint32_t& object,
+                               TestCounter& counter) const {
+    Interval iv;
+    bool found = false;
+    auto test = [&](std::uint32_t obj, Interval& r) {
+        if (intersectPrimary(obj, ray, r, hit, counter)) {
+            r.tMax = hit.t;
+            object = obj;
+            found = true;
+        }
+    };
+    for (std::uint32_t p : scene_.planes) test(p, iv);
+    if (options_.useBvh) {
+        scene_.bvh.traverse(ray, iv, [&](std::uint32_t k, Interval& r) {
+            test(scene_.bounded[k], r);
+            return false;
+        });
+    } else {
+        for (std::uint32_t b : scene_.bounded) test(b, iv);
+    }
+    return found;
+}
+
+bool Tracer::occluded(const Ray& ray, float maxT, int light, State& st) const {
+    Interval iv{0.0f, maxT};
+    if (!options_.anyHitShadows) {
+        Hit h;
+        std::uint32_t obj;
+        return closestHit(ray, iv, h, obj, st.counter);
+    }
+    std::uint32_t cached = 0;
+    if (options_.shadowCache && light >= 0) {
+        cached = st.shadowCache[size_t(light)];
+        if (cached != 0 && paprsek::occluded(scene_.objects[cached - 1].prim, ray, iv, st.counter))
+            return true;
+    }
+    std::uint32_t blocker = 0;
+    auto test = [&](std::uint32_t obj) {
+        if (obj + 1 == cached) return false;
+        if (paprsek::occluded(scene_.objects[obj].prim, ray, iv, st.counter)) {
+            blocker = obj + 1;
+            return true;
+        }
+        return false;
+    };
+    bool found = false;
+    for (std::uint32_t p : scene_.planes)
+        if (test(p)) {
+            found = true;
+            break;
+        }
+    if (!found) {
+        if (options_.useBvh) {
+            scene_.bvh.traverse(ray, iv, [&](std::uint32_t k, Interval&) {
+                found = test(scene_.bounded[k]);
+                return found;
+            });
+        } else {
+            for (std::uint32_t b : scene_.bounded)
+                if (test(b)) {
+                    found = true;
+                    break;
+                }
+        }
+    }
+    if (found && options_.shadowCache && light >= 0) st.shadowCache[size_t(light)] = blocker;
+    return found;
+}
+
+Rgb Tracer::shade(const Ray& ray, const Hit& hit, int depth, State& st) const {
+    return shadeSurface(ray, surfaceAt(ray, hit), depth, st);
+}
+
+Rgb Tracer::shadeSurface(const Ray& ray, const SurfacePoint& sp, int depth, State& st) const {
+    const Material& mat = scene_.materials[sp.material];
+    Rgb tex(1.0f);
+    if (mat.texture >= 0) tex = scene_.textures[size_t(mat.texture)].eval(sp.uv, sp.objectPoint);
+
+    // Shade the side the ray sees.
+    bool outside = glm::dot(ray.dir, sp.ng) < 0.0f;
+    Vec3 n = outside ? sp.n : -sp.n;
+    Vec3 ng = outside ? sp.ng : -sp.ng;
+    Vec3 toEye = -ray.dir;
+
+    Rgb color = scene_.ambient * mat.ambient * tex;
+    for (size_t i = 0; i < scene_.lights.size(); ++i) {
+        const Light& light = scene_.lights[i];
+        Vec3 toLight = light.position - sp.p;
+        float dist = glm::length(toLight);
+        if (!(dist > 0.0f)) continue;
+        Vec3 l = toLight / dist;
+        float nDotL = glm::dot(n, l);
+        if (nDotL <= 0.0f || glm::dot(ng, l) <= 0.0f) continue;
+        Ray shadow{offsetRayOrigin(sp.p, ng, l, scene_.scale), l};
+        ++st.stats.shadow;
+        if (occluded(shadow, glm::length(light.position - shadow.origin), int(i), st)) continue;
+        color += mat.diffuse * tex * light.color * nDotL;
+        if (mat.specular != Rgb(0.0f)) {
+            float rDotV = glm::dot(reflect(-l, n), toEye);
+            if (rDotV > 0.0f) color += mat.specular * light.color * std::pow(rDotV, mat.shininess);
+        }
+    }
+    if (depth >= maxDepth_) return color;
+
+    Vec3 mirror = glm::normalize(reflect(ray.dir, n));
+    if (mat.reflectivity > 0.0f) {
+        Ray r{offsetRayOrigin(sp.p, ng, mirror, scene_.scale), mirror};
+        color += mat.reflectivity * trace(r, depth + 1, RayKind::Reflection, st);
+    }
+    if (mat.transparency > 0.0f) {
+        float n1 = outside ? 1.0f : mat.ior, n2 = outside ? mat.ior : 1.0f;
+        float cosI = glm::dot(toEye, n);
+        Vec3 refracted;
+        Rgb through(0.0f);
+        float fresnel = 1.0f;  // total internal reflection: everything is reflected
+        if (refractDir(ray.dir, n, n1 / n2, refracted)) {
+            // Schlick wants the angle on the side of the lower index.
+            float cosT = -glm::dot(refracted, n);
+            fresnel = schlick(n1 <= n2 ? cosI : cosT, n1, n2);
+            Ray t{offsetRayOrigin(sp.p, ng, refracted, scene_.scale), refracted};
+            through = trace(t, depth + 1, RayKind::Refraction, st);
+        }
+        Ray r{offsetRayOrigin(sp.p, ng, mirror, scene_.scale), mirror};
+        Rgb reflected = trace(r, depth + 1, RayKind::Reflection, st);
+        color += mat.transparency * ((1.0f - fresnel) * through + fresnel * reflected);
+    }
+    return color;
+}
+
+Rgb Tracer::trace(const Ray& ray, int depth, RayKind kind, State& st) const {
+    switch (kind) {
+        case RayKind::Primary:
+            ++st.stats.primary;
+            break;
+        case RayKind::Shadow:
+            ++st.stats.shadow;
+            break;
+        case RayKind::Reflection:
+            ++st.stats.reflection;
+            break;
+        case RayKind::Refraction:
+            ++st.stats.refraction;
+            break;
+    }
+    Hit hit;
+    std::uint32_t object = 0;
+    if (!closestHit(ray, Interval{}, hit, object, st.counter)) return scene_.background;
+    return shade(ray, hit, depth, st);
+}
+
+PixelSample Tracer::tracePixel(int x, int y, State& st) const {
+    PixelSample out;
+    std::uint64_t before = st.counter.tests;
+    Ray ray = camera_.primaryRay(x, y);
+    ++st.stats.primary;
+    Hit hit;
+    std::uint32_t object = 0;
+    if (closestHitPrimary(ray, hit, object, st.counter)) {
+        out.id = scene_.objects[object].id;
+        out.depth = hit.t;
+        SurfacePoint sp = surfaceAt(ray, hit);
+        out.normal = sp.n;
+        out.color = shadeSurface(ray, sp, 0, st);
+    } else {
+        out.color = scene_.background;
+    }
+    out.tests = std::uint32_t(st.counter.tests - before);
+    return out;
+}
+
+}  // namespace paprsek

@@ -1,0 +1,106 @@
+// The Whitted ray tracer: the correctness reference for every faster path in paprsek.
+//
+// Closest hit through the BVH (planes beside it); hard shadows from any-hit shadow rays; Phong per
+// light; recursive reflection and refraction (Snell, total internal reflection, Schlick's Fresnel
+// weight) to a configurable depth (thesis chapter 2). The quality-neutral optimisations of the
+// thesis's section 3.1 are switches in TraceOptions; each leaves every pixel unchanged.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "core/object_id.h"
+#include "scene/scene.h"
+
+namespace paprsek {
+
+struct TraceOptions {
+    int maxDepth = -1;         // reflection/refraction depth; -1: the scene's
+    bool precompute = true;    // 3.1.1: per-frame constant C = |o-c|^2 - r^2 of primary rays
+    bool cameraSpace = true;   // 3.1.2.1: primary rays relative to the camera origin
+    bool anyHitShadows = true; // 3.1.2.2: shadow rays stop at the first occluder
+    bool shadowCache = true;   // 3.1.5.1: each light tests its last occluder first
+    bool useBvh = true;        // off: test every object (for tests and measurements)
+};
+
+enum class RayKind : std::uint8_t { Primary, Shadow, Reflection, Refraction };
+
+struct RayStats {
+    std::uint64_t primary = 0, shadow = 0, reflection = 0, refraction = 0;
+    std::uint64_t tests = 0;  // ray-primitive intersection tests
+    std::uint64_t total() const { return primary + shadow + reflection + refraction; }
+    RayStats& operator+=(const RayStats& o) {
+        primary += o.primary;
+        shadow += o.shadow;
+        reflection += o.reflection;
+        refraction += o.refraction;
+        tests += o.tests;
+        return *this;
+    }
+};
+
+// What one primary ray found: the pixel's colour and the data of the debug views.
+struct PixelSample {
+    Rgb color{0.0f};
+    ObjectId id = kNoObject;
+    Vec3 normal{0.0f};
+    float depth = kInfinity;
+    std::uint32_t tests = 0;
+};
+
+class Tracer {
+public:
+    // Per-thread mutable state: counters and the shadow cache. Reset the cache at the start of
+    // each tile so that results never depend on which thread traced what.
+    struct State {
+        RayStats stats;
+        TestCounter counter;
+        std::vector<std::uint32_t> shadowCache;  // per light: last occluder's object index + 1
+        void beginTile() { std::fill(shadowCache.begin(), shadowCache.end(), 0u); }
+    };
+
+    Tracer(const Scene& scene, const TraceOptions& options);
+
+    // Sets the camera of the primary rays and precomputes their per-object constants.
+    void setCamera(const Camera& camera);
+    const Camera& camera() const { return camera_; }
+    const Scene& scene() const { return scene_; }
+    const TraceOptions& options() const { return options_; }
+    State makeState() const;
+
+    PixelSample tracePixel(int x, int y, State& st) const;
+    // Colour seen along a ray (kind is counted; depth 0 is the primary level).
+    Rgb trace(const Ray& ray, int depth, RayKind kind, State& st) const;
+
+    // Closest hit over the whole scene; object is the top-level object index.
+    bool closestHit(const Ray& ray, Interval iv, Hit& hit, std::uint32_t& object,
+                    TestCounter& counter) const;
+    // Closest hit of a primary ray (origin at the camera), using the per-frame constants.
+    bool closestHitPrimary(const Ray& ray, Hit& hit, std::uint32_t& object,
+                           TestCounter& counter) const;
+    // Primary-ray test against one object only (the hybrid mode's per-pixel test).
+    bool intersectPrimary(std::uint32_t object, const Ray& ray, const Interval& iv, Hit& hit,
+                          TestCounter& counter) const;
+    // Is anything between the ray origin and maxT? light >= 0 uses that light's shadow cache.
+    bool occluded(const Ray& ray, float maxT, int light, State& st) const;
+    // Whitted shading at a primary or secondary hit.
+    Rgb shade(const Ray& ray, const Hit& hit, int depth, State& st) const;
+    Rgb shadeSurface(const Ray& ray, const SurfacePoint& sp, int depth, State& st) const;
+
+private:
+    const Scene& scene_;
+    TraceOptions options_;
+    int maxDepth_;
+    Camera camera_;
+    // Per object: xyz = o - c of a world-space sphere for the camera origin, w = C; for planes
+    // w = offset - dot(n, o).
+    std::vector<glm::vec4> primaryConstants_;
+};
+
+// Schlick's approximation of the Fresnel reflectance; cosTheta on the side of the lower index.
+float schlick(float cosTheta, float n1, float n2);
+// Refracts unit d through unit n (facing against d) with eta = n1 / n2; false on total internal
+// reflection.
+bool refractDir(const Vec3& d, const Vec3& n, float eta, Vec3& out);
+
+}  // namespace paprsek
