@@ -1,1 +1,34 @@
-# filled below
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# unit/: no GL, no files beyond the repo's assets; render/: the CPU pipeline on the shipped
+# scenes; cli/: the paprsek executable as a user runs it.
+function(paprsek_test name)
+    add_executable(${name} ${ARGN})
+    target_link_libraries(${name} PRIVATE paprsek_core paprsek_warnings GTest::gtest_main)
+    target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    target_compile_definitions(${name} PRIVATE
+        PAPRSEK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+        PAPRSEK_BUILD_DIR="${PROJECT_BINARY_DIR}"
+        PAPRSEK_EXE="$<TARGET_FILE:paprsek>")
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+paprsek_test(unit_tests
+    unit/test_shapes.cpp
+    unit/test_csg.cpp
+    unit/test_bvh.cpp
+    unit/test_optics.cpp
+    unit/test_json.cpp
+    unit/test_scene_loader.cpp
+    unit/test_texture.cpp
+    unit/test_image.cpp
+)
+paprsek_test(render_tests
+    render/test_render.cpp
+)
+add_dependencies(render_tests paprsek_scenes)
+paprsek_test(cli_tests
+    cli/test_cli.cpp
+)
+add_dependencies(cli_tests paprsek)

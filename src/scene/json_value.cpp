@@ -108,7 +108,20 @@ public:
         std::string what = ex.what();
         auto colon = what.find(": ");
         if (colon != std::string::npos) what = what.substr(colon + 2);
-        size_t offset = *last_ ? size_t(*last_ - text_.data()) : text_.size();
+        // The offending token: a number or literal was read one past its end, a string through
+        // its closing quote, anything else is the character last read.
+        size_t offset = current();
+        if (what.find("unexpected number literal") != std::string::npos ||
+            what.find("unexpected true literal") != std::string::npos ||
+            what.find("unexpected false literal") != std::string::npos ||
+            what.find("unexpected null literal") != std::string::npos)
+            offset = scalarStart();
+        else if (what.find("unexpected string literal") != std::string::npos)
+            offset = stringStart();
+        else if (what.find("unexpected end of input") != std::string::npos)
+            offset = text_.size();
+        else if (what.find("number overflow") != std::string::npos)
+            throw SceneError(locAt(scalarStart()), "number is not finite (" + what + ")");
         throw SceneError(locAt(std::min(offset, text_.size())), "malformed JSON: " + what);
     }
 

@@ -95,7 +95,10 @@ private:
     }
 
     Primitive makePrimitive(const ObjectDesc& d, const Transform& parent, std::uint32_t material) {
-        Transform world = parent * d.transform.toTransform();
+        Vec3 pivot(0.0f);
+        if (d.type == ObjectType::Sphere) pivot = d.center;
+        if (d.type == ObjectType::Box) pivot = 0.5f * (d.lo + d.hi);
+        Transform world = parent * d.transform.toTransform(pivot);
         Primitive p;
         p.material = materialIndex(d.material, material);
         float s = 1.0f;

@@ -61,10 +61,14 @@ struct TransformDesc {
     Vec3 translate{0.0f};
     Vec3 rotate{0.0f};  // Euler angles in degrees, applied X, Y, Z
     Vec3 scale{1.0f};
-    // worldFromObject = T * R * S
-    Transform toTransform() const {
-        return Transform::translate(translate) * Transform::rotateXyz(rotate) *
-               Transform::scale(scale);
+    bool pivotGiven = false;
+    Vec3 pivot{0.0f};  // rotation and scale happen about it
+    // worldFromObject = T * P * R * S * P^-1, where P moves to the pivot: the given one, else
+    // defaultPivot (a sphere's or box's centre, the origin for the others).
+    Transform toTransform(const Vec3& defaultPivot) const {
+        Vec3 p = pivotGiven ? pivot : defaultPivot;
+        return Transform::translate(translate + p) * Transform::rotateXyz(rotate) *
+               Transform::scale(scale) * Transform::translate(-p);
     }
 };
 

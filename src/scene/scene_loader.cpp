@@ -266,6 +266,10 @@ TransformDesc readTransform(const JsonValue& v) {
     TransformDesc t;
     t.translate = f.vec3("translate", t.translate);
     t.rotate = f.vec3("rotate", t.rotate);
+    if (const JsonValue* p = f.get("pivot")) {
+        t.pivot = readVec3(*p, "\"pivot\"");
+        t.pivotGiven = true;
+    }
     if (const JsonValue* s = f.get("scale")) {
         t.scale = s->kind == Kind::Number ? Vec3(readNumber(*s, "\"scale\""))
                                           : readVec3(*s, "\"scale\"");

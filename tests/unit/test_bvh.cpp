@@ -1,0 +1,110 @@
+// The BVH returns exactly the hits of brute force, closest and any, on random scenes.
+#include <gtest/gtest.h>
+
+#include "core/rng.h"
+#include "geometry/bvh.h"
+#include "geometry/shapes.h"
+
+namespace paprsek {
+namespace {
+
+std::vector<Primitive> randomPrimitives(Rng& rng, int n, float spread) {
+    std::vector<Primitive> prims;
+    for (int i = 0; i < n; ++i) {
+        Primitive p;
+        Vec3 c(rng.uniform(-spread, spread), rng.uniform(-spread, spread),
+               rng.uniform(-spread, spread));
+        if (i % 3 == 2) {
+            Vec3 h(rng.uniform(0.05f, 0.6f), rng.uniform(0.05f, 0.6f), rng.uniform(0.05f, 0.6f));
+            p.shape = Box{c - h, c + h};
+        } else {
+            p.shape = Sphere{c, rng.uniform(0.05f, 0.8f)};
+        }
+        p.bounds = shapeBounds(p.shape, p.worldFromObject);
+        prims.push_back(p);
+    }
+    return prims;
+}
+
+class BvhVsBruteForce : public ::testing::TestWithParam<int> {};
+
+TEST_P(BvhVsBruteForce, SameClosestHitAndSameOcclusion) {
+    const int n = GetParam();
+    Rng rng(std::uint64_t(n) * 7919u);
+    int hits = 0;
+    for (int scene = 0; scene < 5; ++scene) {
+        float spread = 2.0f + float(scene) * 3.0f;
+        std::vector<Primitive> prims = randomPrimitives(rng, n, spread);
+        std::vector<Aabb> boxes;
+        for (const Primitive& p : prims) boxes.push_back(p.bounds);
+        Bvh bvh(boxes);
+        ASSERT_LE(bvh.depth(), Bvh::kMaxDepth);
+        for (int i = 0; i < 3000; ++i) {
+            Vec3 o(rng.uniform(-2 * spread, 2 * spread), rng.uniform(-2 * spread, 2 * spread),
+                   rng.uniform(-2 * spread, 2 * spread));
+            // Aim near a random primitive so that most rays hit something.
+            Vec3 target = prims[rng.next() % prims.size()].bounds.center() +
+                          Vec3(rng.uniform(-.3f, .3f), rng.uniform(-.3f, .3f), rng.uniform(-.3f, .3f));
+            Vec3 d = glm::normalize(target - o);
+            Ray r{o, d};
+            TestCounter c;
+            Hit brute;
+            int bruteIndex = -1;
+            Interval iv;
+            for (size_t k = 0; k < prims.size(); ++k) {
+                Hit h;
+                if (intersect(prims[k], r, iv, h, c)) {
+                    iv.tMax = h.t;
+                    brute = h;
+                    bruteIndex = int(k);
+                }
+            }
+            Hit fast;
+            int fastIndex = -1;
+            Interval fiv;
+            bvh.traverse(r, fiv, [&](std::uint32_t k, Interval& range) {
+                Hit h;
+                if (intersect(prims[k], r, range, h, c)) {
+                    range.tMax = h.t;
+                    fast = h;
+                    fastIndex = int(k);
+                }
+                return false;
+            });
+            ASSERT_EQ(fastIndex >= 0, bruteIndex >= 0) << "ray " << i;
+            if (bruteIndex >= 0) {
+                ++hits;
+                ASSERT_EQ(fast.t, brute.t) << "ray " << i;
+                ASSERT_EQ(fastIndex, bruteIndex) << "ray " << i;
+            }
+            // Any hit within a random distance.
+            float maxT = rng.uniform(0.0f, 4.0f * spread);
+            bool bruteAny = false;
+            for (const Primitive& p : prims)
+                if (occluded(p, r, Interval{0, maxT}, c)) bruteAny = true;
+            bool fastAny = false;
+            Interval aiv{0, maxT};
+            bvh.traverse(r, aiv, [&](std::uint32_t k, Interval& range) {
+                fastAny = occluded(prims[k], r, range, c);
+                return fastAny;
+            });
+            ASSERT_EQ(fastAny, bruteAny) << "ray " << i;
+        }
+    }
+    EXPECT_GT(hits, 5000);  // of 15,000 rays: the comparison saw real hits
+}
+
+INSTANTIATE_TEST_SUITE_P(Sizes, BvhVsBruteForce, ::testing::Values(1, 2, 5, 17, 100, 1000));
+
+TEST(Bvh, CoincidentCentroidsStillMakeSmallLeaves) {
+    std::vector<Aabb> boxes(100, Aabb{Vec3(-1), Vec3(1)});
+    Bvh bvh(boxes);
+    for (const BvhNode& n : bvh.nodes()) EXPECT_LE(n.count, Bvh::kMaxLeafSize);
+    // Every primitive is referenced exactly once.
+    std::vector<int> seen(100, 0);
+    for (std::uint32_t i : bvh.indices()) ++seen[i];
+    for (int s : seen) EXPECT_EQ(s, 1);
+}
+
+}  // namespace
+}  // namespace paprsek

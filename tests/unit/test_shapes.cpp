@@ -1,0 +1,216 @@
+// Each primitive against hand-computed hits, normals and texture coordinates, and the ray
+// offset's promise: leaving a surface never hits that surface again.
+#include <gtest/gtest.h>
+
+#include "core/rng.h"
+#include "geometry/mesh.h"
+#include "geometry/shapes.h"
+
+namespace paprsek {
+namespace {
+
+Primitive make(Shape s, Transform xf = Transform()) {
+    Primitive p;
+    p.shape = std::move(s);
+    p.worldFromObject = xf;
+    p.bounds = shapeBounds(p.shape, xf);
+    return p;
+}
+
+std::shared_ptr<const MeshData> quadMesh() {
+    auto m = std::make_shared<MeshData>();
+    m->positions = {{-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0}};
+    m->indices = {0, 2, 1, 0, 3, 2};  // facing -z
+    m->uvs = {{0, 1}, {1, 1}, {1, 0}, {0, 0}};
+    m->finalize();
+    return m;
+}
+
+TEST(Sphere, HitFromOutsideGivesNearRootNormalAndUv) {
+    Primitive p = make(Sphere{{0, 0, 5}, 2});
+    Ray r{{0, 0, 0}, {0, 0, 1}};
+    Hit h;
+    TestCounter c;
+    ASSERT_TRUE(intersect(p, r, Interval{}, h, c));
+    EXPECT_FLOAT_EQ(h.t, 3.0f);
+    SurfacePoint sp = surfaceAt(r, h);
+    EXPECT_NEAR(sp.n.z, -1.0f, 1e-6f);
+    // Point (0, 0, -1) of the unit sphere: atan2(-1, 0) = -pi/2 gives u = 0.25; v = acos(0)/pi.
+    EXPECT_NEAR(sp.uv.x, 0.25f, 1e-6f);
+    EXPECT_NEAR(sp.uv.y, 0.5f, 1e-6f);
+    EXPECT_EQ(c.tests, 1u);
+}
+
+TEST(Sphere, HitFromInsideGivesFarRoot) {
+    Primitive p = make(Sphere{{0, 0, 0}, 2});
+    Ray r{{0, 0, 0}, {1, 0, 0}};
+    Hit h;
+    TestCounter c;
+    ASSERT_TRUE(intersect(p, r, Interval{}, h, c));
+    EXPECT_FLOAT_EQ(h.t, 2.0f);
+    EXPECT_NEAR(surfaceAt(r, h).n.x, 1.0f, 1e-6f);
+}
+
+TEST(Sphere, MissesBesideAndBehindAndOutsideTheInterval) {
+    Primitive p = make(Sphere{{0, 0, 5}, 1});
+    Hit h;
+    TestCounter c;
+    EXPECT_FALSE(intersect(p, Ray{{1.01f, 0, 0}, {0, 0, 1}}, Interval{}, h, c));
+    EXPECT_FALSE(intersect(p, Ray{{0, 0, 0}, {0, 0, -1}}, Interval{}, h, c));
+    EXPECT_FALSE(intersect(p, Ray{{0, 0, 0}, {0, 0, 1}}, Interval{0, 3.9f}, h, c));
+    EXPECT_TRUE(intersect(p, Ray{{0, 0, 0}, {0, 0, 1}}, Interval{0, 4.1f}, h, c));
+}
+
+TEST(Sphere, ScaledNonUniformlyIsAnEllipsoid) {
+    // Unit sphere scaled by (2, 1, 1): the ray along x meets it at x = -2.
+    Primitive p = make(Sphere{{0, 0, 0}, 1}, Transform::scale({2, 1, 1}));
+    Ray r{{-5, 0, 0}, {1, 0, 0}};
+    Hit h;
+    TestCounter c;
+    ASSERT_TRUE(intersect(p, r, Interval{}, h, c));
+    EXPECT_NEAR(h.t, 3.0f, 1e-5f);
+    // At (0, 1, 0) the ellipsoid's normal is +y; at 45 degrees it leans towards y (inverse
+    // transpose), not along the position.
+    Ray down{{1.0f, 5, 0}, {0, -1, 0}};
+    ASSERT_TRUE(intersect(p, down, Interval{}, h, c));
+    SurfacePoint sp = surfaceAt(down, h);
+    float y = std::sqrt(1.0f - 0.25f);  // x = 1 on the ellipsoid x^2/4 + y^2 = 1
+    EXPECT_NEAR(h.t, 5.0f - y, 1e-5f);
+    Vec3 expected = glm::normalize(Vec3(1.0f / 4.0f, y, 0.0f));
+    EXPECT_NEAR(glm::dot(sp.n, expected), 1.0f, 1e-5f);
+}
+
+TEST(Plane, HitNormalAndPlanarUv) {
+    Plane pl;
+    pl.normal = {0, 1, 0};
+    pl.offset = -1;
+    pl.uAxis = {1, 0, 0};
+    pl.vAxis = {0, 0, 1};
+    pl.uvScale = 2;
+    Primitive p = make(pl);
+    Ray r{{3, 1, 4}, glm::normalize(Vec3(0, -1, 0))};
+    Hit h;
+    TestCounter c;
+    ASSERT_TRUE(intersect(p, r, Interval{}, h, c));
+    EXPECT_FLOAT_EQ(h.t, 2.0f);
+    SurfacePoint sp = surfaceAt(r, h);
+    EXPECT_EQ(sp.n, Vec3(0, 1, 0));
+    EXPECT_FLOAT_EQ(sp.uv.x, 1.5f);
+    EXPECT_FLOAT_EQ(sp.uv.y, 2.0f);
+    EXPECT_FALSE(intersect(p, Ray{{0, 1, 0}, {1, 0, 0}}, Interval{}, h, c));  // parallel
+    EXPECT_FALSE(intersect(p, Ray{{0, 1, 0}, {0, 1, 0}}, Interval{}, h, c));  // away
+}
+
+TEST(Box, EachFaceHasItsNormalAndUv) {
+    Primitive p = make(Box{{-1, -2, -3}, {1, 2, 3}});
+    struct Case {
+        Ray ray;
+        float t;
+        Vec3 n;
+    } cases[] = {
+        {{{-5, 0, 0}, {1, 0, 0}}, 4, {-1, 0, 0}}, {{{5, 0, 0}, {-1, 0, 0}}, 4, {1, 0, 0}},
+        {{{0, -5, 0}, {0, 1, 0}}, 3, {0, -1, 0}}, {{{0, 5, 0}, {0, -1, 0}}, 3, {0, 1, 0}},
+        {{{0, 0, -5}, {0, 0, 1}}, 2, {0, 0, -1}}, {{{0, 0, 5}, {0, 0, -1}}, 2, {0, 0, 1}},
+    };
+    for (const Case& k : cases) {
+        Hit h;
+        TestCounter c;
+        ASSERT_TRUE(intersect(p, k.ray, Interval{}, h, c));
+        EXPECT_FLOAT_EQ(h.t, k.t);
+        SurfacePoint sp = surfaceAt(k.ray, h);
+        EXPECT_EQ(sp.n, k.n);
+        EXPECT_FLOAT_EQ(sp.uv.x, 0.5f);  // the centre of every face
+        EXPECT_FLOAT_EQ(sp.uv.y, 0.5f);
+    }
+    // A corner of the -z face: (x, y) = (1, 2) maps to u = 1, v = 0.
+    Ray corner{{0.999f, 1.999f, -5}, {0, 0, 1}};
+    Hit h;
+    TestCounter c;
+    ASSERT_TRUE(intersect(p, corner, Interval{}, h, c));
+    SurfacePoint sp = surfaceAt(corner, h);
+    EXPECT_NEAR(sp.uv.x, 1.0f, 1e-3f);
+    EXPECT_NEAR(sp.uv.y, 0.0f, 1e-3f);
+}
+
+TEST(Box, RotatedBoxHitsAtTheDiagonal) {
+    // A unit cube rotated 45 degrees about y: along x its half-width is sqrt(2)/2.
+    Primitive p = make(Box{{-0.5f, -0.5f, -0.5f}, {0.5f, 0.5f, 0.5f}},
+                       Transform::rotateXyz({0, 45, 0}));
+    Ray r{{-3, 0, 0}, {1, 0, 0}};
+    Hit h;
+    TestCounter c;
+    ASSERT_TRUE(intersect(p, r, Interval{}, h, c));
+    EXPECT_NEAR(h.t, 3.0f - std::sqrt(0.5f), 1e-5f);
+    SurfacePoint sp = surfaceAt(r, h);
+    EXPECT_NEAR(std::abs(sp.n.x), std::sqrt(0.5f), 1e-5f);
+    EXPECT_NEAR(std::abs(sp.n.z), std::sqrt(0.5f), 1e-5f);
+}
+
+TEST(Mesh, TriangleHitBarycentricUvAndMiss) {
+    Primitive p = make(Mesh{quadMesh()});
+    // uv = ((x + 1) / 2, (1 - y) / 2) over the quad.
+    Ray r{{0.5f, -0.5f, -2}, {0, 0, 1}};
+    Hit h;
+    TestCounter c;
+    ASSERT_TRUE(intersect(p, r, Interval{}, h, c));
+    EXPECT_FLOAT_EQ(h.t, 2.0f);
+    SurfacePoint sp = surfaceAt(r, h);
+    EXPECT_NEAR(sp.n.z, -1.0f, 1e-6f);
+    EXPECT_NEAR(sp.uv.x, 0.75f, 1e-6f);
+    EXPECT_NEAR(sp.uv.y, 0.75f, 1e-6f);
+    EXPECT_FALSE(intersect(p, Ray{{1.5f, 0, -2}, {0, 0, 1}}, Interval{}, h, c));
+}
+
+TEST(Mesh, DegenerateTriangleIsNeverHit) {
+    auto m = std::make_shared<MeshData>();
+    m->positions = {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}};
+    m->indices = {0, 1, 2};
+    m->finalize();
+    Primitive p = make(Mesh{m});
+    Hit h;
+    TestCounter c;
+    EXPECT_FALSE(intersect(p, Ray{{1, 0, -1}, {0, 0, 1}}, Interval{}, h, c));
+    EXPECT_FALSE(intersect(p, Ray{{-1, 0, 0}, {1, 0, 0}}, Interval{}, h, c));
+}
+
+// Property: from any hit, a ray leaving through the offset origin into the open side (outside
+// for reflections, inside for refractions) never hits the same surface at t ~ 0.
+TEST(RayOffset, NoSelfHitAtGrazingAnglesAcrossScales) {
+    Rng rng(42);
+    for (float scale : {1e-3f, 1.0f, 1e3f, 1e5f}) {
+        Primitive shapes[] = {
+            make(Sphere{Vec3(0.3f, -0.2f, 0.1f) * scale, 0.7f * scale}),
+            make(Box{Vec3(-0.5f) * scale, Vec3(0.6f, 0.4f, 0.5f) * scale}),
+            make(Sphere{Vec3(0.0f), 0.5f * scale}, Transform::rotateXyz({10, 20, 30}) *
+                                                       Transform::scale({1.0f, 2.0f, 0.5f})),
+        };
+        for (const Primitive& p : shapes) {
+            int selfHits = 0, hits = 0;
+            for (int i = 0; i < 2000; ++i) {
+                Vec3 o = Vec3(rng.uniform(-3, 3), rng.uniform(-3, 3), rng.uniform(-3, 3)) * scale;
+                Vec3 d = glm::normalize(p.bounds.center() - o +
+                                        Vec3(rng.uniform(-.5f, .5f), rng.uniform(-.5f, .5f),
+                                             rng.uniform(-.5f, .5f)) * scale);
+                Ray r{o, d};
+                Hit h;
+                TestCounter c;
+                if (!intersect(p, r, Interval{}, h, c)) continue;
+                ++hits;
+                SurfacePoint sp = surfaceAt(r, h);
+                // A grazing direction: almost in the tangent plane, on the outside.
+                Vec3 t = glm::normalize(glm::cross(sp.ng, Vec3(0.3f, 0.5f, 0.7f)));
+                Vec3 out = glm::normalize(t + 1e-3f * sp.ng);
+                float sceneScale = 3.0f * scale;
+                Ray leave{offsetRayOrigin(sp.p, sp.ng, out, sceneScale), out};
+                Hit again;
+                // For the convex shapes an outward tangent ray can only re-hit itself.
+                if (intersect(p, leave, Interval{0.0f, 1e-2f * scale}, again, c)) ++selfHits;
+            }
+            EXPECT_GT(hits, 500) << "scale " << scale;
+            EXPECT_EQ(selfHits, 0) << "scale " << scale;
+        }
+    }
+}
+
+}  // namespace
+}  // namespace paprsek
