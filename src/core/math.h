@@ -44,6 +44,12 @@ struct Aabb {
         hi = glm::max(hi, b.hi);
     }
     bool empty() const { return lo.x > hi.x; }
+    // Widens the box by a relative margin, so that rounded hit points on the primitive inside
+    // still lie within it.
+    Aabb padded() const {
+        Vec3 m = 1e-6f * (glm::abs(lo) + glm::abs(hi) + (hi - lo)) + Vec3(1e-30f);
+        return Aabb{lo - m, hi + m};
+    }
     Vec3 center() const { return 0.5f * (lo + hi); }
     Vec3 extent() const { return hi - lo; }
     float area() const {
@@ -61,13 +67,19 @@ inline float maxAbs(const Vec3& v) {
     return std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
 }
 
-// Slab test of a ray against a box. invDir = 1 / dir (infinities allowed).
+// Slab test of a ray against a box. invDir = 1 / dir (infinities allowed). Conservative: the
+// exit distance is widened by the rounding bound of its computation (3 operations, as pbrt's
+// gamma(3)), so a grazing ray that hits a primitive is never culled by the box around it. The
+// optimised paths test primitives in other orders than the BVH, and only a conservative box
+// test lets every one of them see the same hits.
+constexpr float kBoxExitWiden = 1.0f + 2.0f * 3.0f * 0.5f * std::numeric_limits<float>::epsilon() /
+                                           (1.0f - 3.0f * 0.5f * std::numeric_limits<float>::epsilon());
 inline bool hitsBox(const Aabb& b, const Vec3& origin, const Vec3& invDir, Interval iv,
                     float& tEnter) {
     Vec3 t0 = (b.lo - origin) * invDir;
     Vec3 t1 = (b.hi - origin) * invDir;
     Vec3 tNear = glm::min(t0, t1);
-    Vec3 tFar = glm::max(t0, t1);
+    Vec3 tFar = glm::max(t0, t1) * kBoxExitWiden;
     float enter = std::max({tNear.x, tNear.y, tNear.z, iv.tMin});
     float exit = std::min({tFar.x, tFar.y, tFar.z, iv.tMax});
     tEnter = enter;

@@ -15,10 +15,12 @@ Bvh::Bvh(const std::vector<Aabb>& boxes) {
     if (boxes.empty()) return;
     indices_.resize(boxes.size());
     std::iota(indices_.begin(), indices_.end(), 0u);
+    std::vector<Aabb> padded(boxes.size());
+    for (size_t i = 0; i < boxes.size(); ++i) padded[i] = boxes[i].padded();
     std::vector<Vec3> centers(boxes.size());
     for (size_t i = 0; i < boxes.size(); ++i) centers[i] = boxes[i].center();
     nodes_.reserve(2 * boxes.size() / kMaxLeafSize + 1);
-    buildNode(boxes, centers, 0, std::uint32_t(boxes.size()), 1);
+    buildNode(padded, centers, 0, std::uint32_t(boxes.size()), 1);
 }
 
 std::uint32_t Bvh::buildNode(const std::vector<Aabb>& boxes, const std::vector<Vec3>& centers,

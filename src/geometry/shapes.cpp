@@ -19,16 +19,7 @@ Ray toObject(const Primitive& prim, const Ray& ray) {
 // Both roots of a ray-sphere equation for any direction; false if the line misses.
 bool sphereRoots(const Sphere& s, const Ray& r, bool unitDir, float& t0, float& t1) {
     Vec3 oc = r.origin - s.center;
-    if (unitDir) {
-        float c = sphereConstant(oc, s.radius);
-        float b = glm::dot(oc, r.dir);
-        float disc = b * b - c;
-        if (disc < 0.0f) return false;
-        float q = std::sqrt(disc);
-        t0 = -b - q;
-        t1 = -b + q;
-        return true;
-    }
+    if (unitDir) return sphereRootsUnit(oc, s.radius, r.dir, t0, t1);
     float a = glm::dot(r.dir, r.dir);
     float b = glm::dot(oc, r.dir);
     float c = sphereConstant(oc, s.radius);
@@ -146,17 +137,10 @@ bool intersect(const Primitive& prim, const Ray& ray, const Interval& iv, Hit& h
         case 0: {  // Sphere
             ++counter.tests;
             const Sphere& s = *std::get_if<Sphere>(&prim.shape);
-            float t;
-            if (prim.worldFromObject.isIdentity()) {
-                Vec3 oc = ray.origin - s.center;
-                if (!intersectSphereUnit(oc, sphereConstant(oc, s.radius), ray.dir, iv, t))
-                    return false;
-            } else {
-                float t0, t1;
-                if (!sphereRoots(s, toObject(prim, ray), false, t0, t1) ||
-                    !pickRoot(t0, t1, iv, t))
-                    return false;
-            }
+            float t, t0, t1;
+            bool unit = prim.worldFromObject.isIdentity();
+            if (!sphereRoots(s, toObject(prim, ray), unit, t0, t1) || !pickRoot(t0, t1, iv, t))
+                return false;
             hit = Hit{t, &prim, 0, 0.0f, 0.0f, false};
             return true;
         }

@@ -100,11 +100,13 @@ struct SpanList {
     }
 };
 
-// Ray-sphere for a unit direction, with oc = origin - centre and c = |oc|^2 - r^2 given: the form
-// in which the thesis precomputes C (section 3.1.2.3). Every world-space sphere test goes through
-// it, so the precomputed and the plain path agree to the last bit.
-inline bool intersectSphereUnit(const Vec3& oc, float c, const Vec3& dir, const Interval& iv,
-                                float& tHit) {
+// Ray-sphere for a unit direction in the thesis's form (section 3.1.2.3): oc = origin - centre
+// and c = |oc|^2 - r^2 are given, so that a primary ray's c, which depends only on the camera,
+// can be computed once per frame. Primary rays use it with and without the precomputation,
+// so both agree to the last bit. b^2 - c cancels badly when |oc| >> r; primary rays start at
+// the camera, where that costs little, while secondary rays use intersectSphereRobust.
+inline bool intersectSpherePrimary(const Vec3& oc, float c, const Vec3& dir, const Interval& iv,
+                                   float& tHit) {
     float b = glm::dot(oc, dir);
     float disc = b * b - c;
     if (disc < 0.0f) return false;
@@ -117,6 +119,24 @@ inline bool intersectSphereUnit(const Vec3& oc, float c, const Vec3& dir, const 
 }
 inline float sphereConstant(const Vec3& oc, float radius) {
     return glm::dot(oc, oc) - radius * radius;
+}
+
+// Both roots of ray-sphere for a unit direction, robust for any distance: the discriminant
+// from the ray's closest approach (r^2 - |oc - b d|^2), the roots without cancellation
+// (Haines et al., "Precision Improvements for Ray/Sphere Intersection", Ray Tracing Gems 2019).
+inline bool sphereRootsUnit(const Vec3& oc, float radius, const Vec3& dir, float& t0, float& t1) {
+    float b = glm::dot(oc, dir);
+    Vec3 f = oc - b * dir;
+    float disc = radius * radius - glm::dot(f, f);
+    if (disc < 0.0f) return false;
+    float s = std::sqrt(disc);
+    float q = b > 0.0f ? -b - s : -b + s;
+    if (q == 0.0f) return false;  // the origin touches the sphere along a tangent
+    float c = sphereConstant(oc, radius);
+    t0 = c / q;
+    t1 = q;
+    if (t0 > t1) std::swap(t0, t1);
+    return true;
 }
 
 // Ray-plane in world space with the numerator offset - dot(n, origin) given (precomputable for

@@ -72,14 +72,14 @@ bool Tracer::intersectPrimary(std::uint32_t object, const Ray& ray, const Interv
                               TestCounter& counter) const {
     const Primitive& p = scene_.objects[object].prim;
     if (p.worldFromObject.isIdentity()) {
-        // The same expressions as intersect() evaluates, with the per-frame parts looked up.
+        // The thesis's primary-ray form; the per-frame parts are looked up or recomputed.
         if (const Sphere* s = std::get_if<Sphere>(&p.shape)) {
             ++counter.tests;
             const glm::vec4& k = primaryConstants_[object];
             Vec3 oc = options_.cameraSpace ? Vec3(k) : ray.origin - s->center;
             float c = options_.precompute ? k.w : sphereConstant(oc, s->radius);
             float t;
-            if (!intersectSphereUnit(oc, c, ray.dir, iv, t)) return false;
+            if (!intersectSpherePrimary(oc, c, ray.dir, iv, t)) return false;
             hit = Hit{t, &p, 0, 0.0f, 0.0f, false};
             return true;
         }

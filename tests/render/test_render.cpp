@@ -1,0 +1,167 @@
+// Render tests of the CPU pipeline: analytic scenes with known pixels, every shipped scene
+// renders finite pixels, every thesis optimisation leaves every pixel unchanged, and the thread
+// count changes nothing.
+#include <gtest/gtest.h>
+
+#include "frame/frame_renderer.h"
+#include "frame/views.h"
+#include "test_util.h"
+
+namespace paprsek {
+namespace {
+
+std::vector<std::string> shippedScenes() {
+    std::vector<std::string> out;
+    for (const char* n : {"default", "scene1", "scene2", "scene3", "csg", "glass"})
+        out.push_back(test::sourcePath(std::string("assets/scenes/") + n + ".json"));
+    for (const char* n : {"spheres1000", "spheres10000", "spheres100000"})
+        out.push_back(std::string(PAPRSEK_BUILD_DIR) + "/scenes/" + n + ".json");
+    return out;
+}
+
+std::string baseName(const std::string& path) {
+    return std::filesystem::path(path).stem().string();
+}
+
+// Scenes are loaded once per test binary: the 100,000-sphere file takes a second.
+std::shared_ptr<const Scene> cachedScene(const std::string& path) {
+    static std::map<std::string, std::shared_ptr<const Scene>> cache;
+    auto it = cache.find(path);
+    if (it != cache.end()) return it->second;
+    return cache[path] = loadScene(path);
+}
+
+FrameBuffers renderWith(const std::shared_ptr<const Scene>& scene, FrameOptions opt) {
+    opt.width = scene->cameraDesc.width;
+    opt.height = scene->cameraDesc.height;
+    FrameRenderer r(scene, opt);
+    return r.render();
+}
+
+TEST(AnalyticRender, SphereCoversExactlyThePixelsWhoseRaysPassWithinItsRadius) {
+    auto scene = test::sceneFromText(R"({
+      "camera": {"position": [0, 0, -10], "look_at": [0, 0, 0], "fov": 20, "resolution": [120, 90]},
+      "background": [0.25, 0.5, 0.75],
+      "lights": [{"position": [0, 0, -10]}],
+      "objects": [{"type": "sphere", "center": [0.3, -0.2, 0], "radius": 1.2}]})");
+    FrameBuffers b = renderWith(scene, FrameOptions{});
+    Camera cam = scene->camera();
+    int inside = 0;
+    for (int y = 0; y < 90; ++y)
+        for (int x = 0; x < 120; ++x) {
+            // In double precision: distance of the centre from the pixel's ray.
+            glm::dvec3 d = glm::normalize(glm::dvec3(cam.rayDirection(float(x) + 0.5f, float(y) + 0.5f)));
+            glm::dvec3 oc = glm::dvec3(0.3, -0.2, 0) - glm::dvec3(cam.position);
+            double dist = glm::length(oc - glm::dot(oc, d) * d);
+            if (std::abs(dist - 1.2) < 1e-4) continue;  // too close to call in float
+            size_t i = size_t(y) * 120 + size_t(x);
+            if (dist < 1.2) {
+                ++inside;
+                EXPECT_EQ(b.ids[i], objectIdFromIndex(0)) << x << "," << y;
+            } else {
+                EXPECT_EQ(b.ids[i], kNoObject) << x << "," << y;
+                EXPECT_EQ(b.color.pixels()[i], Rgb(0.25f, 0.5f, 0.75f));
+            }
+        }
+    EXPECT_GT(inside, 1000);
+}
+
+TEST(AnalyticRender, HeadOnLightGivesAmbientPlusDiffuseAtTheCentre) {
+    // Light at the camera: the centre pixel sees n . l = 1, so colour = ambient + diffuse.
+    auto scene = test::sceneFromText(R"({
+      "camera": {"position": [0, 0, -10], "look_at": [0, 0, 0], "fov": 20, "resolution": [41, 41]},
+      "ambient": 0.1,
+      "lights": [{"position": [0, 0, -10], "intensity": 0.5}],
+      "materials": {"m": {"diffuse": [0.8, 0.4, 0.2]}},
+      "objects": [{"type": "sphere", "center": [0, 0, 0], "radius": 2, "material": "m"}]})");
+    FrameBuffers b = renderWith(scene, FrameOptions{});
+    Rgb c = b.color.at(20, 20);
+    EXPECT_NEAR(c.r, 0.1f * 0.8f + 0.5f * 0.8f, 1e-5f);
+    EXPECT_NEAR(c.g, 0.1f * 0.4f + 0.5f * 0.4f, 1e-5f);
+    EXPECT_NEAR(c.b, 0.1f * 0.2f + 0.5f * 0.2f, 1e-5f);
+    EXPECT_NEAR(b.depth[20 * 41 + 20], 8.0f, 1e-5f);
+}
+
+class ShippedScene : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(ShippedScene, RendersOnlyFinitePixelsAndSeesItsObjects) {
+    auto scene = cachedScene(GetParam());
+    FrameBuffers b = renderWith(scene, FrameOptions{});
+    for (const Rgb& c : b.color.pixels()) ASSERT_TRUE(finiteRgb(c));
+    size_t covered = 0;
+    for (ObjectId id : b.ids) covered += id != kNoObject;
+    EXPECT_GT(covered, b.ids.size() / 4);
+}
+
+TEST_P(ShippedScene, EveryOptimisationOffLeavesEveryPixelUnchanged) {
+    auto scene = cachedScene(GetParam());
+    FrameOptions base;
+    FrameBuffers reference = renderWith(scene, base);
+    struct Switch {
+        const char* name;
+        void (*apply)(TraceOptions&);
+    };
+    std::vector<Switch> switches = {
+        {"precompute", [](TraceOptions& t) { t.precompute = false; }},
+        {"camera-space", [](TraceOptions& t) { t.cameraSpace = false; }},
+        {"any-hit", [](TraceOptions& t) { t.anyHitShadows = false; }},
+        {"shadow-cache", [](TraceOptions& t) { t.shadowCache = false; }},
+        {"all", [](TraceOptions& t) {
+             t.precompute = t.cameraSpace = t.anyHitShadows = t.shadowCache = false;
+         }},
+    };
+    if (scene->objects.size() <= 2000)  // brute force over 10,000+ objects takes minutes
+        switches.push_back({"bvh", [](TraceOptions& t) { t.useBvh = false; }});
+    for (const Switch& s : switches) {
+        FrameOptions opt = base;
+        s.apply(opt.trace);
+        FrameBuffers b = renderWith(scene, opt);
+        size_t differing = 0;
+        for (size_t i = 0; i < b.color.pixels().size(); ++i)
+            differing += !(b.color.pixels()[i] == reference.color.pixels()[i]) ||
+                         b.ids[i] != reference.ids[i];
+        EXPECT_EQ(differing, 0u) << "--no-" << s.name;
+    }
+}
+
+TEST_P(ShippedScene, OneTwoAndThreeThreadsGiveTheSameBytes) {
+    auto scene = cachedScene(GetParam());
+    std::vector<std::uint8_t> first;
+    for (unsigned threads : {1u, 2u, 3u}) {
+        FrameOptions opt;
+        opt.threads = threads;
+        Rgba8Image img = toRgba8(renderWith(scene, opt).color);
+        if (first.empty())
+            first = img.bytes;
+        else
+            EXPECT_EQ(img.bytes, first) << threads << " threads";
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(All, ShippedScene, ::testing::ValuesIn(shippedScenes()),
+                         [](const auto& info) { return baseName(info.param); });
+
+TEST(Views, EachDebugViewIsFiniteAndDistinct) {
+    auto scene = cachedScene(test::sourcePath("assets/scenes/default.json"));
+    FrameBuffers b = renderWith(scene, FrameOptions{});
+    std::vector<std::vector<std::uint8_t>> seen;
+    for (View v : {View::Shaded, View::Id, View::Normal, View::Depth, View::Cost}) {
+        Rgba8Image img = toRgba8(makeViewImage(b, v));
+        for (size_t i = 0; i < img.bytes.size(); i += 4)
+            ASSERT_FALSE(img.bytes[i] == 255 && img.bytes[i + 1] == 0 && img.bytes[i + 2] == 255 &&
+                         v != View::Id)
+                << "magenta marks a non-finite pixel";
+        for (const auto& other : seen) EXPECT_NE(img.bytes, other);
+        seen.push_back(img.bytes);
+    }
+    // The raw ID image holds the IDs bit for bit.
+    Rgba8Image raw = rawIdImage(b);
+    for (size_t i = 0; i < b.ids.size(); ++i) {
+        ObjectId id = ObjectId(raw.bytes[4 * i]) | ObjectId(raw.bytes[4 * i + 1]) << 8 |
+                      ObjectId(raw.bytes[4 * i + 2]) << 16 | ObjectId(raw.bytes[4 * i + 3]) << 24;
+        ASSERT_EQ(id, b.ids[i]);
+    }
+}
+
+}  // namespace
+}  // namespace paprsek

@@ -1,0 +1,182 @@
+// The scene loader: a good file loads as written; every bad input names file:line:column and
+// what is wrong.
+#include <gtest/gtest.h>
+
+#include "geometry/mesh.h"
+#include "test_util.h"
+
+namespace paprsek {
+namespace {
+
+TEST(SceneLoader, ReadsEveryPartOfAScene) {
+    SceneDesc d = parseSceneDesc(R"({
+      "camera": {"position": [1, 2, 3], "look_at": [0, 1, 0], "up": [0, 1, 0], "fov": 60,
+                 "resolution": [320, 200]},
+      "background": [0.1, 0.2, 0.3], "ambient": 0.5, "max_depth": 7,
+      "lights": [{"position": [0, 9, 0], "color": [1, 0, 0], "intensity": 2}],
+      "textures": {"c": {"type": "checker", "scale": 3}, "img": {"type": "image", "file": "x.png", "wrap": "clamp"}},
+      "materials": {"m": {"diffuse": [0.1, 0.2, 0.3], "specular": 1, "shininess": 5,
+                          "reflect": 0.25, "transparency": 0.5, "ior": 1.33, "texture": "c"}},
+      "objects": [
+        {"type": "sphere", "center": [0, 1, 0], "radius": 2, "material": "m",
+         "transform": {"translate": [1, 0, 0], "rotate": [0, 90, 0], "scale": 2}},
+        {"type": "plane", "point": [0, -1, 0], "normal": [0, 2, 0], "uv_scale": 4},
+        {"type": "box", "min": [0, 0, 0], "max": [1, 2, 3]},
+        {"type": "mesh", "vertices": [[0,0,0],[1,0,0],[0,1,0]], "triangles": [[0,1,2]], "uvs": [[0,0],[1,0],[0,1]]},
+        {"type": "csg", "op": "difference", "children": [{"type": "sphere"}, {"type": "box", "size": [1, 1, 1]}]}
+      ]})",
+                                 "s.json", "/base");
+    EXPECT_EQ(d.camera.width, 320);
+    EXPECT_EQ(d.camera.height, 200);
+    EXPECT_FLOAT_EQ(d.camera.fovY, 60.0f);
+    EXPECT_EQ(d.background, Rgb(0.1f, 0.2f, 0.3f));
+    EXPECT_EQ(d.ambient, Rgb(0.5f));
+    EXPECT_EQ(d.maxDepth, 7);
+    ASSERT_EQ(d.lights.size(), 1u);
+    EXPECT_FLOAT_EQ(d.lights[0].intensity, 2.0f);
+    ASSERT_EQ(d.textures.size(), 2u);
+    EXPECT_EQ(d.textures[1].path, "/base/x.png");
+    EXPECT_TRUE(d.textures[1].clamp);
+    ASSERT_EQ(d.materials.size(), 1u);
+    EXPECT_EQ(d.materials[0].texture, "c");
+    EXPECT_FLOAT_EQ(d.materials[0].ior, 1.33f);
+    ASSERT_EQ(d.objects.size(), 5u);
+    EXPECT_EQ(d.objects[0].transform.scale, Vec3(2.0f));
+    EXPECT_FLOAT_EQ(d.objects[1].offset, -1.0f);
+    EXPECT_EQ(d.objects[1].normal, Vec3(0, 1, 0));
+    EXPECT_EQ(d.objects[2].hi, Vec3(1, 2, 3));
+    EXPECT_EQ(d.objects[3].indices.size(), 3u);
+    EXPECT_EQ(d.objects[4].children.size(), 2u);
+    EXPECT_EQ(d.objects[4].op, CsgOp::Difference);
+}
+
+TEST(SceneLoader, PivotedTransformRotatesAboutTheObjectsCentre) {
+    // A sphere at (5, 0, 0) rotated 90 degrees about y stays where it is.
+    auto scene = test::sceneFromText(R"({"objects": [
+        {"type": "sphere", "center": [5, 0, 0], "radius": 1, "transform": {"rotate": [0, 90, 0]}}]})");
+    Aabb b = scene->objects[0].prim.bounds;
+    EXPECT_NEAR(b.center().x, 5.0f, 1e-5f);
+    EXPECT_NEAR(b.center().z, 0.0f, 1e-5f);
+    // With the pivot at the origin it swings round to z = -5.
+    auto swung = test::sceneFromText(R"({"objects": [
+        {"type": "sphere", "center": [5, 0, 0], "radius": 1,
+         "transform": {"rotate": [0, 90, 0], "pivot": [0, 0, 0]}}]})");
+    EXPECT_NEAR(swung->objects[0].prim.bounds.center().z, -5.0f, 1e-5f);
+}
+
+struct BadCase {
+    const char* name;
+    const char* json;
+    const char* where;  // line:column
+    const char* what;   // a part of the message
+};
+
+class SceneErrors : public ::testing::TestWithParam<BadCase> {};
+
+TEST_P(SceneErrors, NameLineColumnAndTheProblem) {
+    const BadCase& c = GetParam();
+    try {
+        buildScene(parseSceneDesc(c.json, "bad.json", test::sourcePath("assets/scenes")));
+        FAIL() << "no error";
+    } catch (const SceneError& e) {
+        EXPECT_EQ(e.loc().str(), std::string("bad.json:") + c.where) << e.what();
+        EXPECT_NE(std::string(e.what()).find(c.what), std::string::npos) << e.what();
+        EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos) << "one line";
+    }
+}
+
+const BadCase kBadCases[] = {
+    {"malformed", "{\n  \"objects\": [\n    {\"type\": \"sphere\",}\n  ]\n}", "3:23", "malformed JSON"},
+    {"unknown_key", "{\"objects\": [\n  {\"type\": \"sphere\", \"radiuss\": 1}]}", "2:22",
+     "unknown key \"radiuss\" in object (did you mean \"radius\"?)"},
+    {"unknown_top_key", "{\"objects\": [],\n \"lihgts\": []}", "2:2", "did you mean \"lights\""},
+    {"wrong_type", "{\"objects\": [{\"type\": \"sphere\", \"radius\": \"big\"}]}", "1:43",
+     "\"radius\" must be a number, not a string"},
+    {"wrong_vector", "{\"objects\": [{\"type\": \"sphere\", \"center\": [1, 2]}]}", "1:43",
+     "\"center\" must be an array of 3 numbers"},
+    {"missing_objects", "{\"lights\": []}", "1:1", "the scene needs \"objects\""},
+    {"missing_type", "{\"objects\": [{\"radius\": 1}]}", "1:14", "object needs \"type\""},
+    {"missing_light_position", "{\"lights\": [{\"color\": 1}], \"objects\": []}", "1:13",
+     "light needs \"position\""},
+    {"non_finite", "{\"objects\": [{\"type\": \"sphere\", \"radius\": 1e400}]}", "1:43",
+     "not finite"},
+    {"zero_radius", "{\"objects\": [{\"type\": \"sphere\", \"radius\": 0}]}", "1:43",
+     "\"radius\" must be > 0, got 0"},
+    {"negative_radius", "{\"objects\": [{\"type\": \"sphere\", \"radius\": -2}]}", "1:43",
+     "\"radius\" must be > 0, got -2"},
+    {"zero_box", "{\"objects\": [{\"type\": \"box\", \"size\": [1, 0, 1]}]}", "1:38",
+     "\"size\" must be > 0"},
+    {"inverted_box", "{\"objects\": [{\"type\": \"box\", \"min\": [0, 0, 0], \"max\": [1, -1, 1]}]}",
+     "1:55", "must exceed"},
+    {"unknown_type", "{\"objects\": [{\"type\": \"sphre\"}]}", "1:23",
+     "unknown object type \"sphre\" (did you mean \"sphere\"?)"},
+    {"unknown_material",
+     "{\"materials\": {\"red\": {}},\n \"objects\": [{\"type\": \"sphere\", \"material\": \"rde\"}]}",
+     "2:45", "unknown material \"rde\" (did you mean \"red\"?)"},
+    {"unknown_texture", "{\"materials\": {\"m\": {\"texture\": \"wood\"}}, \"objects\": []}", "1:33",
+     "unknown texture \"wood\""},
+    {"missing_texture_file",
+     "{\"textures\": {\"t\": {\"type\": \"image\", \"file\": \"nowhere.png\"}}, \"objects\": []}",
+     "1:46", "cannot read texture"},
+    {"unreadable_texture_file",
+     "{\"textures\": {\"t\": {\"type\": \"image\", \"file\": \"scene1.json\"}}, \"objects\": []}",
+     "1:46", "cannot read texture"},
+    {"missing_obj_file", "{\"objects\": [{\"type\": \"mesh\", \"file\": \"nothing.obj\"}]}", "1:39",
+     "cannot read OBJ file"},
+    {"plane_in_csg",
+     "{\"objects\": [{\"type\": \"csg\", \"op\": \"union\", \"children\": [{\"type\": \"sphere\"}, "
+     "{\"type\": \"plane\"}]}]}",
+     "1:78", "unbounded"},
+    {"bad_csg_op", "{\"objects\": [{\"type\": \"csg\", \"op\": \"unoin\", \"children\": []}]}", "1:36",
+     "did you mean \"union\""},
+    {"degenerate_triangle",
+     "{\"objects\": [{\"type\": \"mesh\", \"vertices\": [[0,0,0],[1,0,0],[0,1,0]], \"triangles\": "
+     "[[0,1,1]]}]}",
+     "1:84", "degenerate triangle"},
+    {"index_out_of_range",
+     "{\"objects\": [{\"type\": \"mesh\", \"vertices\": [[0,0,0],[1,0,0],[0,1,0]], \"triangles\": "
+     "[[0,1,3]]}]}",
+     "1:89", "vertex index must be a whole number from 0 to 2"},
+    {"bad_resolution", "{\"camera\": {\"resolution\": [640, 0]}, \"objects\": []}", "1:33",
+     "height must be a whole number from 1"},
+    {"camera_up_parallel",
+     "{\"camera\": {\"position\": [0, 5, 0], \"look_at\": [0, 0, 0], \"up\": [0, 1, 0]}, "
+     "\"objects\": []}",
+     "1:12", "parallel"},
+    {"duplicate_key", "{\"objects\": [], \"objects\": []}", "1:17", "duplicate key"},
+    {"ior_too_low", "{\"materials\": {\"g\": {\"ior\": 0.5}}, \"objects\": []}", "1:29",
+     "\"ior\" must be between 1 and 10"},
+};
+
+INSTANTIATE_TEST_SUITE_P(Bad, SceneErrors, ::testing::ValuesIn(kBadCases),
+                         [](const auto& info) { return std::string(info.param.name); });
+
+TEST(SceneLoader, UnreadableFileIsAnErrorNotACrash) {
+    EXPECT_THROW(loadSceneDesc("/nonexistent/scene.json"), Error);
+    EXPECT_THROW(loadSceneDesc(test::sourcePath("assets")), Error);
+}
+
+TEST(SceneLoader, EveryShippedSceneLoads) {
+    for (const char* name : {"default", "scene1", "scene2", "scene3", "csg", "glass"}) {
+        auto scene = loadScene(test::sourcePath(std::string("assets/scenes/") + name + ".json"));
+        EXPECT_FALSE(scene->objects.empty()) << name;
+        EXPECT_FALSE(scene->lights.empty()) << name;
+    }
+}
+
+TEST(SceneLoader, ObjMeshLoadsWithItsTextureCoordinates) {
+    auto scene = loadScene(test::sourcePath("assets/scenes/scene3.json"));
+    const SceneObject* pyramid = nullptr;
+    for (const SceneObject& o : scene->objects)
+        if (o.name == "pyramid") pyramid = &o;
+    ASSERT_NE(pyramid, nullptr);
+    const Mesh* m = std::get_if<Mesh>(&pyramid->prim.shape);
+    ASSERT_NE(m, nullptr);
+    EXPECT_EQ(m->data->triangleCount(), 6u);
+    EXPECT_EQ(m->data->uvs.size(), m->data->positions.size());
+    // Scaled by 0.9 about the origin of its file: the apex stands 1.35 high.
+    EXPECT_NEAR(m->data->bounds.hi.y, 1.35f, 1e-5f);
+}
+
+}  // namespace
+}  // namespace paprsek

@@ -1,0 +1,79 @@
+// Textures: checker parity, bilinear filtering with repeat and clamp, the noise's range.
+#include <gtest/gtest.h>
+
+#include "scene/texture.h"
+
+namespace paprsek {
+namespace {
+
+Texture twoByTwo(bool clamp) {
+    Image img(2, 2);
+    img.at(0, 0) = Rgb(0.0f);
+    img.at(1, 0) = Rgb(1.0f);
+    img.at(0, 1) = Rgb(1.0f);
+    img.at(1, 1) = Rgb(0.0f);
+    return Texture::bitmap(img, clamp);
+}
+
+TEST(Texture, BilinearHitsTexelCentresExactlyAndBlendsBetween) {
+    Texture t = twoByTwo(false);
+    EXPECT_FLOAT_EQ(t.eval({0.25f, 0.25f}, {}).r, 0.0f);   // centre of texel (0, 0)
+    EXPECT_FLOAT_EQ(t.eval({0.75f, 0.25f}, {}).r, 1.0f);   // centre of texel (1, 0)
+    EXPECT_FLOAT_EQ(t.eval({0.5f, 0.25f}, {}).r, 0.5f);    // halfway
+    EXPECT_FLOAT_EQ(t.eval({0.5f, 0.5f}, {}).r, 0.5f);
+}
+
+TEST(Texture, RepeatWrapsAndClampHoldsTheEdge) {
+    Texture repeat = twoByTwo(false), clamp = twoByTwo(true);
+    EXPECT_FLOAT_EQ(repeat.eval({1.25f, 0.25f}, {}).r, 0.0f);
+    EXPECT_FLOAT_EQ(repeat.eval({-0.25f, 0.25f}, {}).r, 1.0f);
+    // At u = 0 the repeat blends texel 0 with its wrapped neighbour; clamp keeps texel 0.
+    EXPECT_FLOAT_EQ(repeat.eval({0.0f, 0.25f}, {}).r, 0.5f);
+    EXPECT_FLOAT_EQ(clamp.eval({0.0f, 0.25f}, {}).r, 0.0f);
+    EXPECT_FLOAT_EQ(clamp.eval({5.0f, 0.25f}, {}).r, 1.0f);
+}
+
+TEST(Texture, CheckerAlternatesPerSquare) {
+    TextureDesc d;
+    d.kind = TextureKind::Checker;
+    d.colorA = Rgb(1.0f);
+    d.colorB = Rgb(0.0f);
+    d.scale = 2.0f;
+    Texture t = Texture::procedural(d);
+    EXPECT_EQ(t.eval({0.1f, 0.1f}, {}), Rgb(1.0f));
+    EXPECT_EQ(t.eval({0.6f, 0.1f}, {}), Rgb(0.0f));
+    EXPECT_EQ(t.eval({0.6f, 0.6f}, {}), Rgb(1.0f));
+    EXPECT_EQ(t.eval({-0.1f, 0.1f}, {}), Rgb(0.0f));  // negative coordinates keep the pattern
+}
+
+TEST(Texture, MarbleAndWoodStayBetweenTheirColours) {
+    for (TextureKind kind : {TextureKind::Marble, TextureKind::Wood}) {
+        TextureDesc d;
+        d.kind = kind;
+        d.colorA = Rgb(0.2f, 0.4f, 0.6f);
+        d.colorB = Rgb(0.8f, 0.6f, 0.4f);
+        Texture t = Texture::procedural(d);
+        float lo = 1, hi = 0;
+        for (int i = 0; i < 1000; ++i) {
+            Rgb c = t.eval({}, Vec3(float(i) * 0.037f, float(i % 17) * 0.11f, float(i % 5) * 0.3f));
+            EXPECT_GE(c.r, 0.2f - 1e-5f);
+            EXPECT_LE(c.r, 0.8f + 1e-5f);
+            lo = std::min(lo, c.r);
+            hi = std::max(hi, c.r);
+        }
+        EXPECT_GT(hi - lo, 0.3f) << "the pattern varies";
+    }
+}
+
+TEST(Noise, IsBoundedAndZeroAtLatticePoints) {
+    for (int i = 0; i < 5000; ++i) {
+        Vec3 p(float(i) * 0.173f, float(i) * 0.071f, float(i) * 0.029f);
+        float n = gradientNoise(p);
+        EXPECT_GE(n, -1.5f);
+        EXPECT_LE(n, 1.5f);
+    }
+    EXPECT_FLOAT_EQ(gradientNoise(Vec3(3, 4, 5)), 0.0f);
+}
+
+}  // namespace
+}  // namespace paprsek
