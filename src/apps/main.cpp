@@ -8,6 +8,10 @@
 int main(int argc, char** argv) {
     CLI::App app{"paprsek: a real-time hybrid ray tracer", "paprsek"};
     app.require_subcommand(1);
+    // Usage errors are one line too, like every other error.
+    app.failure_message([](const CLI::App*, const CLI::Error& e) {
+        return "paprsek: " + std::string(e.what()) + " (see --help)\n";
+    });
     app.set_version_flag("--version", "paprsek 0.1.0");
     std::vector<std::pair<CLI::App*, paprsek::Command>> commands;
     auto add = [&](paprsek::Command (*make)(CLI::App&)) {

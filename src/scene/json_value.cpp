@@ -108,6 +108,9 @@ public:
         std::string what = ex.what();
         auto colon = what.find(": ");
         if (colon != std::string::npos) what = what.substr(colon + 2);
+        auto bracket = what.find("] ");  // messages without a location keep their tag
+        if (what.rfind("[json.exception", 0) == 0 && bracket != std::string::npos)
+            what = what.substr(bracket + 2);
         // The offending token: a number or literal was read one past its end, a string through
         // its closing quote, anything else is the character last read.
         size_t offset = current();
