@@ -51,8 +51,9 @@ struct PixelSample {
 class Tracer {
 public:
     // Per-thread mutable state: counters and the shadow cache. Reset the cache at the start of
-    // each tile so that results never depend on which thread traced what.
-    struct State {
+    // each tile so that results never depend on which thread traced what. Cache-line aligned:
+    // the counters change on every ray, and two threads' states must not share a line.
+    struct alignas(64) State {
         RayStats stats;
         TestCounter counter;
         std::vector<std::uint32_t> shadowCache;  // per light: last occluder's object index + 1
