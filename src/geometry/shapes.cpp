@@ -73,6 +73,8 @@ bool intersectMesh(const Primitive& prim, const MeshData& m, const Ray& ray, con
     return found;
 }
 
+}  // namespace
+
 bool occludedMesh(const MeshData& m, const Ray& ray, const Interval& iv, TestCounter& counter) {
     Interval range = iv;
     bool found = false;
@@ -86,6 +88,8 @@ bool occludedMesh(const MeshData& m, const Ray& ray, const Interval& iv, TestCou
     });
     return found;
 }
+
+namespace {
 
 // Spans of a closed mesh: crossings sorted along the line; entering where the ray runs against
 // the outward normal.
@@ -169,12 +173,6 @@ bool intersect(const Primitive& prim, const Ray& ray, const Interval& iv, Hit& h
         default:
             return intersectCsg(*std::get_if<Csg>(&prim.shape), ray, iv, hit, counter);
     }
-}
-
-bool occluded(const Primitive& prim, const Ray& ray, const Interval& iv, TestCounter& counter) {
-    if (const Mesh* m = std::get_if<Mesh>(&prim.shape)) return occludedMesh(*m->data, ray, iv, counter);
-    Hit ignored;
-    return intersect(prim, ray, iv, ignored, counter);
 }
 
 bool spans(const Primitive& prim, const Ray& ray, SpanList& out, TestCounter& counter) {

@@ -154,8 +154,16 @@ inline bool intersectPlaneWorld(const Plane& pl, float numerator, const Vec3& di
 // Closest hit within iv; on success shrinks nothing itself but fills hit and returns true.
 bool intersect(const Primitive& prim, const Ray& ray, const Interval& iv, Hit& hit,
                TestCounter& counter);
-// Any hit within iv.
-bool occluded(const Primitive& prim, const Ray& ray, const Interval& iv, TestCounter& counter);
+// Any hit of a mesh within iv (stops at the first triangle found).
+bool occludedMesh(const MeshData& mesh, const Ray& ray, const Interval& iv, TestCounter& counter);
+// Any hit within iv. Inline: shadow rays make most of the tests, and one more call per test
+// cost 10% of scene2's frame (docs/performance.md).
+inline bool occluded(const Primitive& prim, const Ray& ray, const Interval& iv,
+                     TestCounter& counter) {
+    if (const Mesh* m = std::get_if<Mesh>(&prim.shape)) return occludedMesh(*m->data, ray, iv, counter);
+    Hit ignored;
+    return intersect(prim, ray, iv, ignored, counter);
+}
 // All intervals of the whole line o + t d (t from -inf to +inf) inside the solid, sorted.
 // Only bounded solids have spans. Returns false if the list overflowed.
 bool spans(const Primitive& prim, const Ray& ray, SpanList& out, TestCounter& counter);
