@@ -14,7 +14,8 @@ struct Rays {
     explicit Rays(int n) {
         Rng rng(5);
         for (int i = 0; i < n; ++i)
-            dirs.push_back(glm::normalize(Vec3(rng.uniform(-0.3f, 0.3f), rng.uniform(-0.3f, 0.3f), 1.0f)));
+            dirs.push_back(
+                glm::normalize(Vec3(rng.uniform(-0.3f, 0.3f), rng.uniform(-0.3f, 0.3f), 1.0f)));
     }
 };
 
@@ -25,7 +26,8 @@ void SphereThesisForm(benchmark::State& state) {
     size_t i = 0;
     for (auto _ : state) {
         float t;
-        benchmark::DoNotOptimize(intersectSpherePrimary(oc, c, rays.dirs[i++ & 4095], Interval{}, t));
+        benchmark::DoNotOptimize(
+            intersectSpherePrimary(oc, c, rays.dirs[i++ & 4095], Interval{}, t));
     }
     state.SetItemsProcessed(state.iterations());
 }
@@ -52,9 +54,9 @@ struct SphereField {
         std::vector<Aabb> boxes;
         for (int i = 0; i < n; ++i) {
             Primitive p;
-            p.shape = Sphere{Vec3(rng.uniform(-side, side), rng.uniform(-side, side),
-                                  rng.uniform(0, 2 * side)),
-                             rng.uniform(0.15f, 0.4f)};
+            p.shape = Sphere{
+                Vec3(rng.uniform(-side, side), rng.uniform(-side, side), rng.uniform(0, 2 * side)),
+                rng.uniform(0.15f, 0.4f)};
             p.bounds = shapeBounds(p.shape, p.worldFromObject);
             boxes.push_back(p.bounds);
             prims.push_back(p);

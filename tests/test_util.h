@@ -22,8 +22,8 @@ inline std::shared_ptr<const Scene> sceneFromText(const std::string& json) {
 
 // A fresh, empty folder for one test.
 inline std::filesystem::path tempDir(const std::string& name) {
-    auto dir = std::filesystem::temp_directory_path() / ("paprsek-test-" + name + "-" +
-                                                         std::to_string(::getpid()));
+    auto dir = std::filesystem::temp_directory_path() /
+               ("paprsek-test-" + name + "-" + std::to_string(::getpid()));
     std::filesystem::remove_all(dir);
     std::filesystem::create_directories(dir);
     return dir;

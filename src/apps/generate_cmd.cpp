@@ -16,10 +16,14 @@ namespace paprsek {
 
 namespace {
 
-nlohmann::json vec(float x, float y, float z) { return nlohmann::json::array({x, y, z}); }
+nlohmann::json vec(float x, float y, float z) {
+    return nlohmann::json::array({x, y, z});
+}
 
 // Rounds to 4 decimals so the files stay short and diff well.
-float r4(float v) { return std::round(v * 10000.0f) / 10000.0f; }
+float r4(float v) {
+    return std::round(v * 10000.0f) / 10000.0f;
+}
 
 int generateSpheres(int count, std::uint64_t seed, const std::string& out) {
     Rng rng(seed);
@@ -35,10 +39,11 @@ int generateSpheres(int count, std::uint64_t seed, const std::string& out) {
     scene["background"] = vec(0.05f, 0.06f, 0.1f);
     scene["ambient"] = vec(0.15f, 0.15f, 0.15f);
     scene["lights"] = nlohmann::json::array(
-        {{{"position", vec(r4(0.6f * side), r4(2.0f * side), r4(-1.0f * side))}, {"intensity", 1.0f}}});
+        {{{"position", vec(r4(0.6f * side), r4(2.0f * side), r4(-1.0f * side))},
+          {"intensity", 1.0f}}});
     nlohmann::json materials = nlohmann::json::object();
-    const float palette[8][3] = {{0.9f, 0.2f, 0.2f}, {0.2f, 0.8f, 0.3f}, {0.2f, 0.4f, 0.9f},
-                                 {0.9f, 0.8f, 0.2f}, {0.8f, 0.3f, 0.8f}, {0.2f, 0.8f, 0.8f},
+    const float palette[8][3] = {{0.9f, 0.2f, 0.2f}, {0.2f, 0.8f, 0.3f},   {0.2f, 0.4f, 0.9f},
+                                 {0.9f, 0.8f, 0.2f}, {0.8f, 0.3f, 0.8f},   {0.2f, 0.8f, 0.8f},
                                  {0.9f, 0.5f, 0.1f}, {0.85f, 0.85f, 0.85f}};
     for (int i = 0; i < 8; ++i)
         materials["m" + std::to_string(i)] = {
@@ -48,15 +53,17 @@ int generateSpheres(int count, std::uint64_t seed, const std::string& out) {
     materials["ground"] = {{"diffuse", 0.6f}};
     scene["materials"] = materials;
     nlohmann::json objects = nlohmann::json::array();
-    objects.push_back({{"type", "plane"}, {"normal", vec(0, 1, 0)}, {"offset", 0}, {"material", "ground"}});
+    objects.push_back(
+        {{"type", "plane"}, {"normal", vec(0, 1, 0)}, {"offset", 0}, {"material", "ground"}});
     float half = 0.5f * side;
     for (int i = 0; i < count; ++i) {
         float radius = r4(rng.uniform(0.15f, 0.4f));
-        objects.push_back({{"type", "sphere"},
-                           {"center", vec(r4(rng.uniform(-half, half)), r4(rng.uniform(radius, 0.5f * side)),
-                                          r4(rng.uniform(-half, half)))},
-                           {"radius", radius},
-                           {"material", "m" + std::to_string(rng.next() % 8)}});
+        objects.push_back(
+            {{"type", "sphere"},
+             {"center", vec(r4(rng.uniform(-half, half)), r4(rng.uniform(radius, 0.5f * side)),
+                            r4(rng.uniform(-half, half)))},
+             {"radius", radius},
+             {"material", "m" + std::to_string(rng.next() % 8)}});
     }
     scene["objects"] = objects;
     std::string text = scene.dump(1) + "\n";
@@ -82,7 +89,8 @@ Image bricks(int w, int h) {
             bool mortar = fu < 0.04f || fu > 0.96f || fv < 0.07f || fv > 0.93f;
             float n = 0.85f + 0.15f * gradientNoise(Vec3(float(x) * 0.15f, float(y) * 0.15f, 0.5f));
             Rgb c = mortar ? Rgb(0.78f, 0.76f, 0.72f) * n
-                           : Rgb(0.62f, 0.22f, 0.14f) * tint[size_t(row * (cols + 1) + col % (cols + 1))] * n;
+                           : Rgb(0.62f, 0.22f, 0.14f) *
+                                 tint[size_t(row * (cols + 1) + col % (cols + 1))] * n;
             img.at(x, y) = glm::clamp(c, Rgb(0.0f), Rgb(1.0f));
         }
     return img;
@@ -95,7 +103,8 @@ Image planet(int w, int h) {
             // Sample noise on the sphere so the texture wraps without a seam.
             float phi = 2.0f * kPi * (float(x) + 0.5f) / float(w);
             float theta = kPi * (float(y) + 0.5f) / float(h);
-            Vec3 p(std::sin(theta) * std::cos(phi), std::cos(theta), std::sin(theta) * std::sin(phi));
+            Vec3 p(std::sin(theta) * std::cos(phi), std::cos(theta),
+                   std::sin(theta) * std::sin(phi));
             float land = gradientNoise(p * 2.5f) + 0.5f * gradientNoise(p * 5.0f) +
                          0.25f * gradientNoise(p * 10.0f);
             float lat = std::abs(std::cos(theta));
@@ -103,9 +112,11 @@ Image planet(int w, int h) {
             if (lat > 0.88f)
                 c = Rgb(0.95f, 0.97f, 1.0f);
             else if (land > 0.08f)
-                c = glm::mix(Rgb(0.2f, 0.55f, 0.2f), Rgb(0.6f, 0.5f, 0.3f), std::clamp(land * 2.0f, 0.0f, 1.0f));
+                c = glm::mix(Rgb(0.2f, 0.55f, 0.2f), Rgb(0.6f, 0.5f, 0.3f),
+                             std::clamp(land * 2.0f, 0.0f, 1.0f));
             else
-                c = glm::mix(Rgb(0.05f, 0.2f, 0.55f), Rgb(0.1f, 0.35f, 0.7f), std::clamp(land + 0.6f, 0.0f, 1.0f));
+                c = glm::mix(Rgb(0.05f, 0.2f, 0.55f), Rgb(0.1f, 0.35f, 0.7f),
+                             std::clamp(land + 0.6f, 0.0f, 1.0f));
             img.at(x, y) = c;
         }
     return img;
@@ -156,7 +167,8 @@ Command addGenerateCommand(CLI::App& app) {
         ->check(CLI::Range(1, 10000000));
     spheres->add_option("--seed", args->seed, "Random seed")->capture_default_str();
     spheres->add_option("-o,--output", args->out, "Scene file to write")->required();
-    CLI::App* textures = cmd->add_subcommand("textures", "The bitmap textures of the shipped scenes");
+    CLI::App* textures =
+        cmd->add_subcommand("textures", "The bitmap textures of the shipped scenes");
     textures->add_option("-o,--output", args->dir, "Folder to write into")->capture_default_str();
     return [args, spheres] {
         if (spheres->parsed()) return generateSpheres(args->count, args->seed, args->out);

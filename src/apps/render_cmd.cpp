@@ -105,7 +105,8 @@ int run(const RenderArgs& args) {
 Command addRenderCommand(CLI::App& app) {
     auto args = std::make_shared<RenderArgs>();
     CLI::App* cmd = app.add_subcommand("render", "Render a scene headless to a PNG file");
-    cmd->add_option("scene", args->scene, "Scene file (JSON); the built-in default scene if omitted");
+    cmd->add_option("scene", args->scene,
+                    "Scene file (JSON); the built-in default scene if omitted");
     cmd->add_option("-o,--output", args->output, "Output PNG (folders are created)")
         ->capture_default_str();
     cmd->add_option("--size", args->size, "Image size WIDTHxHEIGHT (default: the scene's)");

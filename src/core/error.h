@@ -8,7 +8,7 @@
 namespace paprsek {
 
 class Error : public std::runtime_error {
-public:
+  public:
     using std::runtime_error::runtime_error;
 };
 
@@ -25,13 +25,13 @@ struct SourceLoc {
 
 // An error in a scene file: "file:line:column: scene: message".
 class SceneError : public Error {
-public:
+  public:
     SceneError(const SourceLoc& loc, const std::string& message)
         : Error(loc.str() + ": scene: " + message), loc_(loc), message_(message) {}
     const SourceLoc& loc() const { return loc_; }
     const std::string& message() const { return message_; }
 
-private:
+  private:
     SourceLoc loc_;
     std::string message_;
 };

@@ -3,10 +3,10 @@
 #include <stb_image.h>
 #include <stb_image_write.h>
 
+#include <unistd.h>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
-#include <unistd.h>
 #include <filesystem>
 #include <fstream>
 

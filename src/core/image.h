@@ -11,7 +11,7 @@
 namespace paprsek {
 
 class Image {
-public:
+  public:
     Image() = default;
     Image(int width, int height, Rgb fill = Rgb(0.0f))
         : width_(width), height_(height), pixels_(size_t(width) * size_t(height), fill) {}
@@ -23,7 +23,7 @@ public:
     std::vector<Rgb>& pixels() { return pixels_; }
     const std::vector<Rgb>& pixels() const { return pixels_; }
 
-private:
+  private:
     int width_ = 0;
     int height_ = 0;
     std::vector<Rgb> pixels_;

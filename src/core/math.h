@@ -72,8 +72,9 @@ inline float maxAbs(const Vec3& v) {
 // gamma(3)), so a grazing ray that hits a primitive is never culled by the box around it. The
 // optimised paths test primitives in other orders than the BVH, and only a conservative box
 // test lets every one of them see the same hits.
-constexpr float kBoxExitWiden = 1.0f + 2.0f * 3.0f * 0.5f * std::numeric_limits<float>::epsilon() /
-                                           (1.0f - 3.0f * 0.5f * std::numeric_limits<float>::epsilon());
+constexpr float kBoxExitWiden =
+    1.0f + 2.0f * 3.0f * 0.5f * std::numeric_limits<float>::epsilon() /
+               (1.0f - 3.0f * 0.5f * std::numeric_limits<float>::epsilon());
 inline bool hitsBox(const Aabb& b, const Vec3& origin, const Vec3& invDir, Interval iv,
                     float& tEnter) {
     Vec3 t0 = (b.lo - origin) * invDir;
@@ -98,6 +99,8 @@ inline Vec3 offsetRayOrigin(const Vec3& p, const Vec3& geometricNormal, const Ve
                                                   : p - eps * geometricNormal;
 }
 
-inline Vec3 reflect(const Vec3& d, const Vec3& n) { return d - 2.0f * glm::dot(d, n) * n; }
+inline Vec3 reflect(const Vec3& d, const Vec3& n) {
+    return d - 2.0f * glm::dot(d, n) * n;
+}
 
 }  // namespace paprsek

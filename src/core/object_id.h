@@ -13,7 +13,11 @@ namespace paprsek {
 using ObjectId = std::uint32_t;
 constexpr ObjectId kNoObject = 0;
 
-constexpr ObjectId objectIdFromIndex(std::uint32_t index) { return index + 1; }
-constexpr std::uint32_t indexFromObjectId(ObjectId id) { return id - 1; }
+constexpr ObjectId objectIdFromIndex(std::uint32_t index) {
+    return index + 1;
+}
+constexpr std::uint32_t indexFromObjectId(ObjectId id) {
+    return id - 1;
+}
 
 }  // namespace paprsek

@@ -7,14 +7,14 @@
 namespace paprsek {
 
 class Rng {
-public:
+  public:
     explicit Rng(std::uint64_t seed) : state_(seed) {}
     std::uint64_t next();
     // Uniform in [0, 1).
     float uniform() { return float(next() >> 40) * (1.0f / 16777216.0f); }
     float uniform(float lo, float hi) { return lo + (hi - lo) * uniform(); }
 
-private:
+  private:
     std::uint64_t state_;
 };
 

@@ -3,9 +3,9 @@
 // its own output: results do not depend on the thread count.
 #pragma once
 
+#include <algorithm>
 #include <atomic>
 #include <condition_variable>
-#include <algorithm>
 #include <cstddef>
 #include <exception>
 #include <functional>
@@ -16,7 +16,7 @@
 namespace paprsek {
 
 class ThreadPool {
-public:
+  public:
     // threads == 0 picks std::thread::hardware_concurrency().
     explicit ThreadPool(unsigned threads = 0);
     ~ThreadPool();
@@ -28,7 +28,7 @@ public:
     // Returns when all tasks are done; rethrows the first exception a task threw.
     void run(std::size_t count, const std::function<void(std::size_t, unsigned)>& fn);
 
-private:
+  private:
     void workerLoop(unsigned worker);
     void drain(unsigned worker);
 

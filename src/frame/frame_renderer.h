@@ -38,7 +38,7 @@ struct FrameStats {
 };
 
 class FrameRenderer {
-public:
+  public:
     FrameRenderer(std::shared_ptr<const Scene> scene, const FrameOptions& options);
 
     // Renders with the scene's camera (or the last one set).
@@ -49,7 +49,7 @@ public:
     const Tracer& tracer() const { return tracer_; }
     unsigned threads() const { return pool_.size(); }
 
-private:
+  private:
     void traceTile(std::size_t tile, Tracer::State& st);
 
     std::shared_ptr<const Scene> scene_;

@@ -87,7 +87,8 @@ Rgba8Image rawIdImage(const FrameBuffers& b) {
     Rgba8Image out{b.color.width(), b.color.height(), {}};
     out.bytes.resize(b.ids.size() * 4);
     for (size_t i = 0; i < b.ids.size(); ++i)
-        for (int k = 0; k < 4; ++k) out.bytes[4 * i + size_t(k)] = std::uint8_t(b.ids[i] >> (8 * k));
+        for (int k = 0; k < 4; ++k)
+            out.bytes[4 * i + size_t(k)] = std::uint8_t(b.ids[i] >> (8 * k));
     return out;
 }
 

@@ -83,15 +83,15 @@ std::uint32_t Bvh::buildNode(const std::vector<Aabb>& boxes, const std::vector<V
         }
     }
     float leafCost = kIntersectCost * float(n);
-    float splitCost = bestAxis < 0 ? kInfinity
-                                   : kTraversalCost + kIntersectCost * bestCost / bounds.area();
+    float splitCost =
+        bestAxis < 0 ? kInfinity : kTraversalCost + kIntersectCost * bestCost / bounds.area();
     if (n <= std::uint32_t(kMaxLeafSize) && leafCost <= splitCost) return makeLeaf();
 
     std::uint32_t mid;
     if (bestAxis >= 0) {
         float scale = float(kBins) / extent[bestAxis];
-        auto* split = std::partition(
-            indices_.data() + begin, indices_.data() + end, [&](std::uint32_t p) {
+        auto* split =
+            std::partition(indices_.data() + begin, indices_.data() + end, [&](std::uint32_t p) {
                 int b = std::min(kBins - 1,
                                  int((centers[p][bestAxis] - centerBounds.lo[bestAxis]) * scale));
                 return b <= bestSplit;

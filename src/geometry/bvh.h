@@ -21,7 +21,7 @@ struct BvhNode {
 };
 
 class Bvh {
-public:
+  public:
     static constexpr int kMaxLeafSize = 4;
     static constexpr int kMaxDepth = 64;
 
@@ -38,7 +38,7 @@ public:
     template <class LeafFn>
     void traverse(const Ray& ray, Interval& iv, LeafFn&& leaf) const;
 
-private:
+  private:
     std::uint32_t buildNode(const std::vector<Aabb>& boxes, const std::vector<Vec3>& centers,
                             std::uint32_t begin, std::uint32_t end, int depth);
 

@@ -22,8 +22,10 @@ bool combineSpans(CsgOp op, const SpanList& a, const SpanList& b, SpanList& out)
     bool inA = false, inB = false, in = false, ok = true;
     Span current;
     while (ia < na || ib < nb) {
-        const Hit* ha = ia < na ? (ia % 2 ? &a.items[ia / 2].exit : &a.items[ia / 2].enter) : nullptr;
-        const Hit* hb = ib < nb ? (ib % 2 ? &b.items[ib / 2].exit : &b.items[ib / 2].enter) : nullptr;
+        const Hit* ha =
+            ia < na ? (ia % 2 ? &a.items[ia / 2].exit : &a.items[ia / 2].enter) : nullptr;
+        const Hit* hb =
+            ib < nb ? (ib % 2 ? &b.items[ib / 2].exit : &b.items[ib / 2].enter) : nullptr;
         bool fromA = hb == nullptr || (ha != nullptr && ha->t <= hb->t);
         Hit event = fromA ? *ha : *hb;
         if (fromA) {

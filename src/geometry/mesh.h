@@ -12,8 +12,8 @@ namespace paprsek {
 
 struct MeshData {
     std::vector<Vec3> positions;
-    std::vector<Vec3> normals;  // per vertex; empty: flat shading
-    std::vector<Vec2> uvs;      // per vertex; empty: planar coordinates from the bounds
+    std::vector<Vec3> normals;           // per vertex; empty: flat shading
+    std::vector<Vec2> uvs;               // per vertex; empty: planar coordinates from the bounds
     std::vector<std::uint32_t> indices;  // three per triangle
     Aabb bounds;
     Bvh bvh;

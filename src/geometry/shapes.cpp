@@ -62,8 +62,8 @@ bool intersectMesh(const Primitive& prim, const MeshData& m, const Ray& ray, con
         ++counter.tests;
         float t, b1, b2;
         const std::uint32_t* ix = &m.indices[3 * size_t(tri)];
-        if (intersectTriangle(m.positions[ix[0]], m.positions[ix[1]], m.positions[ix[2]], ray, r,
-                              t, b1, b2)) {
+        if (intersectTriangle(m.positions[ix[0]], m.positions[ix[1]], m.positions[ix[2]], ray, r, t,
+                              b1, b2)) {
             r.tMax = t;
             hit = Hit{t, &prim, tri, b1, b2, false};
             found = true;
@@ -104,8 +104,8 @@ bool meshSpans(const Primitive& prim, const MeshData& m, const Ray& ray, SpanLis
         ++counter.tests;
         float t, b1, b2;
         const std::uint32_t* ix = &m.indices[3 * size_t(tri)];
-        if (intersectTriangle(m.positions[ix[0]], m.positions[ix[1]], m.positions[ix[2]], ray, r,
-                              t, b1, b2)) {
+        if (intersectTriangle(m.positions[ix[0]], m.positions[ix[1]], m.positions[ix[2]], ray, r, t,
+                              b1, b2)) {
             if (n == kMaxCrossings)
                 overflow = true;
             else
@@ -182,14 +182,16 @@ bool spans(const Primitive& prim, const Ray& ray, SpanList& out, TestCounter& co
             float t0, t1;
             bool unit = prim.worldFromObject.isIdentity();
             if (sphereRoots(*std::get_if<Sphere>(&prim.shape), toObject(prim, ray), unit, t0, t1))
-                return out.push(Span{Hit{t0, &prim, 0, 0, 0, false}, Hit{t1, &prim, 0, 0, 0, false}});
+                return out.push(
+                    Span{Hit{t0, &prim, 0, 0, 0, false}, Hit{t1, &prim, 0, 0, 0, false}});
             return true;
         }
         case 2: {
             ++counter.tests;
             float t0, t1;
             if (boxSlabs(*std::get_if<Box>(&prim.shape), toObject(prim, ray), t0, t1))
-                return out.push(Span{Hit{t0, &prim, 0, 0, 0, false}, Hit{t1, &prim, 0, 0, 0, false}});
+                return out.push(
+                    Span{Hit{t0, &prim, 0, 0, 0, false}, Hit{t1, &prim, 0, 0, 0, false}});
             return true;
         }
         case 3:
@@ -248,8 +250,8 @@ SurfacePoint surfaceAt(const Ray& ray, const Hit& hit) {
                                            m.positions[ix[2]] - m.positions[ix[0]]));
             n = ng;
             if (!m.normals.empty()) {
-                Vec3 sn = b0 * m.normals[ix[0]] + hit.b1 * m.normals[ix[1]] +
-                          hit.b2 * m.normals[ix[2]];
+                Vec3 sn =
+                    b0 * m.normals[ix[0]] + hit.b1 * m.normals[ix[1]] + hit.b2 * m.normals[ix[2]];
                 float len = glm::length(sn);
                 if (len > 0.0f) n = sn / len;
             }

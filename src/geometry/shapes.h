@@ -72,9 +72,9 @@ struct Hit {
 
 // What shading needs of a hit, computed once per shaded point.
 struct SurfacePoint {
-    Vec3 p{0.0f};        // world
-    Vec3 n{0.0f, 1.0f, 0.0f};  // unit shading normal, world, outward of the solid
-    Vec3 ng{0.0f, 1.0f, 0.0f}; // unit geometric normal, world, outward of the solid
+    Vec3 p{0.0f};               // world
+    Vec3 n{0.0f, 1.0f, 0.0f};   // unit shading normal, world, outward of the solid
+    Vec3 ng{0.0f, 1.0f, 0.0f};  // unit geometric normal, world, outward of the solid
     Vec2 uv{0.0f};
     Vec3 objectPoint{0.0f};  // for solid procedural textures
     std::uint32_t material = 0;
@@ -160,7 +160,8 @@ bool occludedMesh(const MeshData& mesh, const Ray& ray, const Interval& iv, Test
 // cost 10% of scene2's frame (docs/performance.md).
 inline bool occluded(const Primitive& prim, const Ray& ray, const Interval& iv,
                      TestCounter& counter) {
-    if (const Mesh* m = std::get_if<Mesh>(&prim.shape)) return occludedMesh(*m->data, ray, iv, counter);
+    if (const Mesh* m = std::get_if<Mesh>(&prim.shape))
+        return occludedMesh(*m->data, ray, iv, counter);
     Hit ignored;
     return intersect(prim, ray, iv, ignored, counter);
 }

@@ -7,7 +7,7 @@
 namespace paprsek {
 
 class Transform {
-public:
+  public:
     Transform() = default;
     Transform(const Mat3& linear, const Vec3& offset);
 
@@ -28,14 +28,12 @@ public:
     Vec3 pointToObject(const Vec3& p) const { return inverse_ * (p - offset_); }
     Vec3 vectorToObject(const Vec3& v) const { return inverse_ * v; }
     // Normals transform by the inverse transpose; the result is unit length.
-    Vec3 normalToWorld(const Vec3& n) const {
-        return glm::normalize(glm::transpose(inverse_) * n);
-    }
+    Vec3 normalToWorld(const Vec3& n) const { return glm::normalize(glm::transpose(inverse_) * n); }
     // True for translation plus uniform positive scale (spheres stay spheres, boxes stay boxes).
     bool isTranslateUniformScale(float* scale) const;
     Aabb boundsToWorld(const Aabb& b) const;
 
-private:
+  private:
     Mat3 linear_{1.0f};
     Vec3 offset_{0.0f};
     Mat3 inverse_{1.0f};

@@ -13,7 +13,7 @@ namespace paprsek {
 namespace {
 
 class EglContext : public GlContext {
-public:
+  public:
     EglContext(EGLDisplay display, EGLContext context, std::string platform)
         : display_(display), context_(context), platform_(std::move(platform)) {}
     ~EglContext() override {
@@ -27,7 +27,7 @@ public:
     }
     std::string name() const override { return "egl (" + platform_ + ")"; }
 
-private:
+  private:
     EGLDisplay display_;
     EGLContext context_;
     std::string platform_;
@@ -79,8 +79,12 @@ std::unique_ptr<GlContext> tryDisplay(EGLDisplay dpy, const std::string& platfor
         eglTerminate(dpy);
         return nullptr;
     }
-    const EGLint attribs[] = {EGL_CONTEXT_MAJOR_VERSION, 4, EGL_CONTEXT_MINOR_VERSION, 5,
-                              EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
+    const EGLint attribs[] = {EGL_CONTEXT_MAJOR_VERSION,
+                              4,
+                              EGL_CONTEXT_MINOR_VERSION,
+                              5,
+                              EGL_CONTEXT_OPENGL_PROFILE_MASK,
+                              EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
                               EGL_NONE};
     EGLContext ctx = eglCreateContext(dpy, EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, attribs);
     if (ctx == EGL_NO_CONTEXT) {

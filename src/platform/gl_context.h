@@ -12,7 +12,7 @@ namespace paprsek {
 enum class GlBackend { Auto, Egl, OsMesa };
 
 class GlContext {
-public:
+  public:
     virtual ~GlContext() = default;
     virtual void makeCurrent() = 0;
     // Which backend and platform this is, e.g. "egl (device)" or "osmesa".

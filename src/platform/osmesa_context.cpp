@@ -14,7 +14,7 @@ namespace paprsek {
 namespace {
 
 class OsMesaContext : public GlContext {
-public:
+  public:
     explicit OsMesaContext(OSMesaContext ctx) : ctx_(ctx), buffer_(4 * kSize * kSize) {}
     ~OsMesaContext() override { OSMesaDestroyContext(ctx_); }
     void makeCurrent() override {
@@ -23,7 +23,7 @@ public:
     }
     std::string name() const override { return "osmesa"; }
 
-private:
+  private:
     static constexpr int kSize = 16;
     OSMesaContext ctx_;
     std::vector<unsigned char> buffer_;
@@ -32,9 +32,17 @@ private:
 }  // namespace
 
 std::unique_ptr<GlContext> createOsMesaContext() {
-    const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24,
-                           OSMESA_PROFILE, OSMESA_CORE_PROFILE, OSMESA_CONTEXT_MAJOR_VERSION, 4,
-                           OSMESA_CONTEXT_MINOR_VERSION, 5, 0};
+    const int attribs[] = {OSMESA_FORMAT,
+                           OSMESA_RGBA,
+                           OSMESA_DEPTH_BITS,
+                           24,
+                           OSMESA_PROFILE,
+                           OSMESA_CORE_PROFILE,
+                           OSMESA_CONTEXT_MAJOR_VERSION,
+                           4,
+                           OSMESA_CONTEXT_MINOR_VERSION,
+                           5,
+                           0};
     OSMesaContext ctx = OSMesaCreateContextAttribs(attribs, nullptr);
     if (!ctx) throw Error("OSMesa: no OpenGL 4.5 core context");
     auto context = std::make_unique<OsMesaContext>(ctx);

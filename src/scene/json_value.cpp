@@ -64,7 +64,7 @@ struct TrackingIterator {
 };
 
 class LocatingSax : public nlohmann::json_sax<nlohmann::json> {
-public:
+  public:
     LocatingSax(const std::string& text, const std::string& file, const char** last)
         : text_(text), file_(file), last_(last) {
         lineStarts_.push_back(0);
@@ -128,7 +128,7 @@ public:
         throw SceneError(locAt(std::min(offset, text_.size())), "malformed JSON: " + what);
     }
 
-private:
+  private:
     bool number(double v, bool isInteger) {
         JsonValue j;
         j.kind = JsonValue::Kind::Number;

@@ -24,7 +24,7 @@ Camera Camera::fromDesc(const CameraDesc& d, int width, int height) {
 namespace {
 
 class Builder {
-public:
+  public:
     explicit Builder(const SceneDesc& desc) : desc_(desc) {}
 
     Scene build() {
@@ -34,7 +34,8 @@ public:
         s.background = desc_.background;
         s.ambient = desc_.ambient;
         s.maxDepth = desc_.maxDepth;
-        for (const LightDesc& l : desc_.lights) s.lights.push_back({l.position, l.color * l.intensity});
+        for (const LightDesc& l : desc_.lights)
+            s.lights.push_back({l.position, l.color * l.intensity});
         for (const TextureDesc& t : desc_.textures) s.textures.push_back(loadTexture(t));
         s.materials.push_back(Material{});
         for (const MaterialDesc& m : desc_.materials) {
@@ -75,7 +76,7 @@ public:
         return s;
     }
 
-private:
+  private:
     Texture loadTexture(const TextureDesc& t) {
         if (t.kind != TextureKind::Image) return Texture::procedural(t);
         try {
@@ -152,7 +153,8 @@ private:
                     folded.shape = node;
                     folded.material = p.material;
                     folded.bounds = shapeBounds(folded.shape, Transform());
-                    node = Csg{d.op, std::make_shared<const Primitive>(std::move(folded)), child(i)};
+                    node =
+                        Csg{d.op, std::make_shared<const Primitive>(std::move(folded)), child(i)};
                 }
                 p.shape = node;
                 break;
@@ -232,7 +234,9 @@ private:
 
 }  // namespace
 
-Scene buildScene(const SceneDesc& desc) { return Builder(desc).build(); }
+Scene buildScene(const SceneDesc& desc) {
+    return Builder(desc).build();
+}
 
 std::shared_ptr<const Scene> loadScene(const std::string& path) {
     return std::make_shared<const Scene>(buildScene(loadSceneDesc(path)));

@@ -45,15 +45,17 @@ struct Scene {
     int maxDepth = 5;
     std::vector<Light> lights;
     std::vector<Texture> textures;
-    std::vector<Material> materials;  // [0] is the default material
-    std::vector<SceneObject> objects;  // objects[i].id == objectIdFromIndex(i)
+    std::vector<Material> materials;     // [0] is the default material
+    std::vector<SceneObject> objects;    // objects[i].id == objectIdFromIndex(i)
     std::vector<std::uint32_t> bounded;  // object indices under the BVH
     std::vector<std::uint32_t> planes;   // unbounded object indices, tested beside it
     Bvh bvh;                             // over bounded: leaf index k means objects[bounded[k]]
     Aabb bounds;                         // of the bounded objects
     float scale = 1.0f;                  // size of the scene, for ray offsets
 
-    Camera camera(int width, int height) const { return Camera::fromDesc(cameraDesc, width, height); }
+    Camera camera(int width, int height) const {
+        return Camera::fromDesc(cameraDesc, width, height);
+    }
     Camera camera() const { return camera(cameraDesc.width, cameraDesc.height); }
     const SceneObject& object(ObjectId id) const { return objects[indexFromObjectId(id)]; }
 };

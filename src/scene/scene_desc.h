@@ -35,7 +35,7 @@ enum class TextureKind { Image, Checker, Marble, Wood };
 struct TextureDesc {
     std::string name;
     TextureKind kind = TextureKind::Checker;
-    std::string path;  // image: resolved against the scene file's folder
+    std::string path;    // image: resolved against the scene file's folder
     bool clamp = false;  // image: clamp instead of repeat
     Rgb colorA{1.0f}, colorB{0.0f};
     float scale = 1.0f;  // checker: squares per uv unit; marble, wood: pattern frequency

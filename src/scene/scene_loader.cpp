@@ -91,7 +91,7 @@ std::string readString(const JsonValue& v, const std::string& what) {
 // Reads the members of one JSON object, remembering which keys were asked for; finish() then
 // rejects every other key, suggesting the nearest known one.
 class Fields {
-public:
+  public:
     Fields(const JsonValue& v, const std::string& what) : v_(v), what_(what) {
         expectKind(v, Kind::Object, what);
     }
@@ -140,8 +140,8 @@ public:
     void finish() const {
         for (const JsonMember& m : v_.members) {
             if (std::find(known_.begin(), known_.end(), m.key) != known_.end()) continue;
-            throw SceneError(m.keyLoc, "unknown key \"" + m.key + "\" in " + what_ +
-                                           suggestion(m.key, known_));
+            throw SceneError(
+                m.keyLoc, "unknown key \"" + m.key + "\" in " + what_ + suggestion(m.key, known_));
         }
     }
     const JsonValue& value() const { return v_; }
@@ -152,7 +152,7 @@ public:
         return s.str();
     }
 
-private:
+  private:
     const JsonValue& v_;
     std::string what_;
     std::vector<std::string> known_;
@@ -271,8 +271,8 @@ TransformDesc readTransform(const JsonValue& v) {
         t.pivotGiven = true;
     }
     if (const JsonValue* s = f.get("scale")) {
-        t.scale = s->kind == Kind::Number ? Vec3(readNumber(*s, "\"scale\""))
-                                          : readVec3(*s, "\"scale\"");
+        t.scale =
+            s->kind == Kind::Number ? Vec3(readNumber(*s, "\"scale\"")) : readVec3(*s, "\"scale\"");
         if (t.scale.x == 0.0f || t.scale.y == 0.0f || t.scale.z == 0.0f)
             fail(*s, "\"scale\" must not be 0");
     }
@@ -357,7 +357,8 @@ ObjectDesc readObject(const JsonValue& v, const std::string& baseDir, int depth)
             Vec3 c = f.vec3("center", Vec3(0.0f));
             o.lo = c - 0.5f * s;
             o.hi = c + 0.5f * s;
-            if (const JsonValue* bad = f.get("min")) fail(*bad, "give \"size\" or \"min\"/\"max\", not both");
+            if (const JsonValue* bad = f.get("min"))
+                fail(*bad, "give \"size\" or \"min\"/\"max\", not both");
         } else {
             o.lo = f.vec3("min", o.lo);
             const JsonValue* hi = f.get("max");
@@ -409,8 +410,7 @@ ObjectDesc readObject(const JsonValue& v, const std::string& baseDir, int depth)
 
 void checkMaterialNames(const ObjectDesc& o, const std::vector<MaterialDesc>& materials,
                         std::vector<std::string>& names) {
-    if (!o.material.empty() &&
-        std::find(names.begin(), names.end(), o.material) == names.end())
+    if (!o.material.empty() && std::find(names.begin(), names.end(), o.material) == names.end())
         throw SceneError(o.materialLoc,
                          "unknown material \"" + o.material + "\"" + suggestion(o.material, names));
     for (const ObjectDesc& c : o.children) checkMaterialNames(c, materials, names);
@@ -440,7 +440,8 @@ SceneDesc parseSceneDesc(const std::string& text, const std::string& file,
     }
     if (const JsonValue* m = f.get("materials")) {
         expectKind(*m, Kind::Object, "\"materials\"");
-        for (const JsonMember& mm : m->members) s.materials.push_back(readMaterial(mm.key, mm.value));
+        for (const JsonMember& mm : m->members)
+            s.materials.push_back(readMaterial(mm.key, mm.value));
     }
     const JsonValue& objects = f.require("objects");
     expectKind(objects, Kind::Array, "\"objects\"");

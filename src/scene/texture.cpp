@@ -13,14 +13,17 @@ const std::array<std::uint8_t, 512>& permutation() {
         std::array<std::uint8_t, 512> t{};
         for (int i = 0; i < 256; ++i) t[size_t(i)] = std::uint8_t(i);
         Rng rng(0x7061707273656bull);
-        for (int i = 255; i > 0; --i) std::swap(t[size_t(i)], t[size_t(rng.next() % std::uint64_t(i + 1))]);
+        for (int i = 255; i > 0; --i)
+            std::swap(t[size_t(i)], t[size_t(rng.next() % std::uint64_t(i + 1))]);
         for (int i = 0; i < 256; ++i) t[size_t(256 + i)] = t[size_t(i)];
         return t;
     }();
     return table;
 }
 
-float fade(float t) { return t * t * t * (t * (t * 6.0f - 15.0f) + 10.0f); }
+float fade(float t) {
+    return t * t * t * (t * (t * 6.0f - 15.0f) + 10.0f);
+}
 
 float grad(int hash, float x, float y, float z) {
     int h = hash & 15;
@@ -47,12 +50,14 @@ float gradientNoise(const Vec3& p) {
     int B = perm[size_t(X + 1)] + Y, BA = perm[size_t(B)] + Z, BB = perm[size_t(B + 1)] + Z;
     auto lerp = [](float t, float a, float b) { return a + t * (b - a); };
     return lerp(w,
-                lerp(v, lerp(u, grad(perm[size_t(AA)], d.x, d.y, d.z),
-                             grad(perm[size_t(BA)], d.x - 1, d.y, d.z)),
+                lerp(v,
+                     lerp(u, grad(perm[size_t(AA)], d.x, d.y, d.z),
+                          grad(perm[size_t(BA)], d.x - 1, d.y, d.z)),
                      lerp(u, grad(perm[size_t(AB)], d.x, d.y - 1, d.z),
                           grad(perm[size_t(BB)], d.x - 1, d.y - 1, d.z))),
-                lerp(v, lerp(u, grad(perm[size_t(AA + 1)], d.x, d.y, d.z - 1),
-                             grad(perm[size_t(BA + 1)], d.x - 1, d.y, d.z - 1)),
+                lerp(v,
+                     lerp(u, grad(perm[size_t(AA + 1)], d.x, d.y, d.z - 1),
+                          grad(perm[size_t(BA + 1)], d.x - 1, d.y, d.z - 1)),
                      lerp(u, grad(perm[size_t(AB + 1)], d.x, d.y - 1, d.z - 1),
                           grad(perm[size_t(BB + 1)], d.x - 1, d.y - 1, d.z - 1))));
 }
@@ -104,7 +109,8 @@ Rgb Texture::eval(const Vec2& uv, const Vec3& p) const {
             if (!std::isfinite(uv.x) || !std::isfinite(uv.y)) return image_.at(0, 0);
             return bilinear(uv);
         case TextureKind::Checker: {
-            long long i = (long long)std::floor(uv.x * scale_) + (long long)std::floor(uv.y * scale_);
+            long long i =
+                (long long)std::floor(uv.x * scale_) + (long long)std::floor(uv.y * scale_);
             return (i & 1) ? b_ : a_;
         }
         case TextureKind::Marble: {

@@ -8,7 +8,7 @@
 namespace paprsek {
 
 class Texture {
-public:
+  public:
     static Texture bitmap(Image image, bool clamp);
     static Texture procedural(const TextureDesc& desc);
 
@@ -16,7 +16,7 @@ public:
     TextureKind kind() const { return kind_; }
     const Image& image() const { return image_; }
 
-private:
+  private:
     Rgb bilinear(const Vec2& uv) const;
 
     TextureKind kind_ = TextureKind::Checker;

@@ -34,8 +34,8 @@ void Tracer::setCamera(const Camera& camera) {
             Vec3 oc = camera.position - s->center;
             primaryConstants_[i] = glm::vec4(oc, sphereConstant(oc, s->radius));
         } else if (const Plane* pl = std::get_if<Plane>(&p.shape)) {
-            primaryConstants_[i] = glm::vec4(0.0f, 0.0f, 0.0f,
-                                             pl->offset - glm::dot(pl->normal, camera.position));
+            primaryConstants_[i] =
+                glm::vec4(0.0f, 0.0f, 0.0f, pl->offset - glm::dot(pl->normal, camera.position));
         }
     }
 }

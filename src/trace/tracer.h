@@ -15,12 +15,12 @@
 namespace paprsek {
 
 struct TraceOptions {
-    int maxDepth = -1;         // reflection/refraction depth; -1: the scene's
-    bool precompute = true;    // 3.1.1: per-frame constant C = |o-c|^2 - r^2 of primary rays
-    bool cameraSpace = true;   // 3.1.2.1: primary rays relative to the camera origin
-    bool anyHitShadows = true; // 3.1.2.2: shadow rays stop at the first occluder
-    bool shadowCache = true;   // 3.1.5.1: each light tests its last occluder first
-    bool useBvh = true;        // off: test every object (for tests and measurements)
+    int maxDepth = -1;          // reflection/refraction depth; -1: the scene's
+    bool precompute = true;     // 3.1.1: per-frame constant C = |o-c|^2 - r^2 of primary rays
+    bool cameraSpace = true;    // 3.1.2.1: primary rays relative to the camera origin
+    bool anyHitShadows = true;  // 3.1.2.2: shadow rays stop at the first occluder
+    bool shadowCache = true;    // 3.1.5.1: each light tests its last occluder first
+    bool useBvh = true;         // off: test every object (for tests and measurements)
 };
 
 enum class RayKind : std::uint8_t { Primary, Shadow, Reflection, Refraction };
@@ -49,7 +49,7 @@ struct PixelSample {
 };
 
 class Tracer {
-public:
+  public:
     // Per-thread mutable state: counters and the shadow cache. Reset the cache at the start of
     // each tile so that results never depend on which thread traced what. Cache-line aligned:
     // the counters change on every ray, and two threads' states must not share a line.
@@ -88,7 +88,7 @@ public:
     Rgb shade(const Ray& ray, const Hit& hit, int depth, State& st) const;
     Rgb shadeSurface(const Ray& ray, const SurfacePoint& sp, int depth, State& st) const;
 
-private:
+  private:
     const Scene& scene_;
     TraceOptions options_;
     int maxDepth_;

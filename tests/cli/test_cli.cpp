@@ -38,8 +38,10 @@ int lineCount(const std::string& s) {
 }
 
 class Cli : public ::testing::Test {
-protected:
-    void SetUp() override { dir_ = test::tempDir(::testing::UnitTest::GetInstance()->current_test_info()->name()); }
+  protected:
+    void SetUp() override {
+        dir_ = test::tempDir(::testing::UnitTest::GetInstance()->current_test_info()->name());
+    }
     void TearDown() override { std::filesystem::remove_all(dir_); }
     std::string path(const std::string& name) const { return (dir_ / name).string(); }
     std::string write(const std::string& name, const std::string& text) const {
@@ -68,8 +70,9 @@ TEST_F(Cli, RendersTheBuiltInSceneWithNoArgumentsAndPrintsOneSummaryLine) {
 
 TEST_F(Cli, WritesIntoAMissingFolderWithTheRequestedSizeAndView) {
     std::string out = path("a/b/c.png");
-    Result r = run("render " + test::sourcePath("assets/scenes/csg.json") +
-                " --size 160x120 --threads 1 --view normal --ids " + path("ids.png") + " -o " + out);
+    Result r =
+        run("render " + test::sourcePath("assets/scenes/csg.json") +
+            " --size 160x120 --threads 1 --view normal --ids " + path("ids.png") + " -o " + out);
     ASSERT_EQ(r.exitCode, 0) << r.output;
     ASSERT_TRUE(std::filesystem::exists(out));
     EXPECT_TRUE(std::filesystem::exists(path("ids.png")));
@@ -80,15 +83,15 @@ TEST_F(Cli, CompareAgainstItselfPassesAndAgainstAnotherViewFails) {
     std::string scene = test::sourcePath("assets/scenes/scene1.json");
     ASSERT_EQ(run("render " + scene + " --size 80x60 -q -o " + path("ref.png")).exitCode, 0);
     Result same = run("render " + scene + " --size 80x60 --no-shadow-cache -o " + path("x.png") +
-                   " --compare " + path("ref.png"));
+                      " --compare " + path("ref.png"));
     EXPECT_EQ(same.exitCode, 0) << same.output;
     EXPECT_NE(same.output.find("compare: pass"), std::string::npos) << same.output;
     Result other = run("render " + scene + " --size 80x60 --view id -o " + path("y.png") +
-                    " --compare " + path("ref.png") + " --threshold 0.5");
+                       " --compare " + path("ref.png") + " --threshold 0.5");
     EXPECT_EQ(other.exitCode, 3) << other.output;
     EXPECT_NE(other.output.find("compare: FAIL"), std::string::npos) << other.output;
     Result sized = run("render " + scene + " --size 40x30 -o " + path("z.png") + " --compare " +
-                    path("ref.png"));
+                       path("ref.png"));
     EXPECT_EQ(sized.exitCode, 1) << sized.output;
     EXPECT_NE(sized.output.find("sizes differ"), std::string::npos) << sized.output;
 }
@@ -117,7 +120,8 @@ TEST_P(CliErrors, OneLineNonZeroExitAndNoOutputFile) {
 }
 
 const BadInput kBadInputs[] = {
-    {"malformed_json", "{\"objects\": [\n  {\"type\": \"sphere\"\n  ]}", "", "bad.json:3:3: scene: malformed JSON"},
+    {"malformed_json", "{\"objects\": [\n  {\"type\": \"sphere\"\n  ]}", "",
+     "bad.json:3:3: scene: malformed JSON"},
     {"unknown_key", "{\"objects\": [],\n  \"backgrund\": 1}", "",
      "bad.json:2:3: scene: unknown key \"backgrund\" in the scene (did you mean \"background\"?)"},
     {"wrong_type", "{\"objects\": [{\"type\": \"sphere\", \"radius\": true}]}", "",
@@ -169,7 +173,8 @@ TEST_F(Cli, GeneratedSphereScenesAreDeterministicAndRender) {
     ASSERT_EQ(run("generate spheres --count 50 --seed 9 -o " + path("a.json")).exitCode, 0);
     ASSERT_EQ(run("generate spheres --count 50 --seed 9 -o " + path("b.json")).exitCode, 0);
     std::ifstream a(path("a.json")), b(path("b.json"));
-    std::string ta((std::istreambuf_iterator<char>(a)), {}), tb((std::istreambuf_iterator<char>(b)), {});
+    std::string ta((std::istreambuf_iterator<char>(a)), {}),
+        tb((std::istreambuf_iterator<char>(b)), {});
     EXPECT_EQ(ta, tb);
     auto scene = loadScene(path("a.json"));
     EXPECT_EQ(scene->objects.size(), 51u);  // 50 spheres and the ground

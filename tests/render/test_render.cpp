@@ -50,7 +50,8 @@ TEST(AnalyticRender, SphereCoversExactlyThePixelsWhoseRaysPassWithinItsRadius) {
     for (int y = 0; y < 90; ++y)
         for (int x = 0; x < 120; ++x) {
             // In double precision: distance of the centre from the pixel's ray.
-            glm::dvec3 d = glm::normalize(glm::dvec3(cam.rayDirection(float(x) + 0.5f, float(y) + 0.5f)));
+            glm::dvec3 d =
+                glm::normalize(glm::dvec3(cam.rayDirection(float(x) + 0.5f, float(y) + 0.5f)));
             glm::dvec3 oc = glm::dvec3(0.3, -0.2, 0) - glm::dvec3(cam.position);
             double dist = glm::length(oc - glm::dot(oc, d) * d);
             if (std::abs(dist - 1.2) < 1e-4) continue;  // too close to call in float
@@ -106,7 +107,8 @@ TEST_P(ShippedScene, EveryOptimisationOffLeavesEveryPixelUnchanged) {
         {"camera-space", [](TraceOptions& t) { t.cameraSpace = false; }},
         {"any-hit", [](TraceOptions& t) { t.anyHitShadows = false; }},
         {"shadow-cache", [](TraceOptions& t) { t.shadowCache = false; }},
-        {"all", [](TraceOptions& t) {
+        {"all",
+         [](TraceOptions& t) {
              t.precompute = t.cameraSpace = t.anyHitShadows = t.shadowCache = false;
          }},
     };

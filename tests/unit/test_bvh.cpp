@@ -43,8 +43,9 @@ TEST_P(BvhVsBruteForce, SameClosestHitAndSameOcclusion) {
             Vec3 o(rng.uniform(-2 * spread, 2 * spread), rng.uniform(-2 * spread, 2 * spread),
                    rng.uniform(-2 * spread, 2 * spread));
             // Aim near a random primitive so that most rays hit something.
-            Vec3 target = prims[rng.next() % prims.size()].bounds.center() +
-                          Vec3(rng.uniform(-.3f, .3f), rng.uniform(-.3f, .3f), rng.uniform(-.3f, .3f));
+            Vec3 target =
+                prims[rng.next() % prims.size()].bounds.center() +
+                Vec3(rng.uniform(-.3f, .3f), rng.uniform(-.3f, .3f), rng.uniform(-.3f, .3f));
             Vec3 d = glm::normalize(target - o);
             Ray r{o, d};
             TestCounter c;

@@ -64,7 +64,8 @@ TEST(Image, TruncatedAndCorruptFilesAreErrors) {
     writePng(good, toRgba8(Image(16, 16, Rgb(0.5f))));
     std::ifstream in(good, std::ios::binary);
     std::string bytes((std::istreambuf_iterator<char>(in)), {});
-    std::ofstream((dir / "cut.png").string(), std::ios::binary) << bytes.substr(0, bytes.size() / 2);
+    std::ofstream((dir / "cut.png").string(), std::ios::binary)
+        << bytes.substr(0, bytes.size() / 2);
     std::ofstream((dir / "junk.png").string(), std::ios::binary) << "not an image at all";
     EXPECT_THROW(readImage8((dir / "cut.png").string()), Error);
     EXPECT_THROW(readImage8((dir / "junk.png").string()), Error);

@@ -7,7 +7,8 @@ namespace paprsek {
 namespace {
 
 TEST(Json, ValuesAndKeysCarryTheirLocation) {
-    std::string text = "{\n  \"a\": 12.5,\n  \"bb\": [true, \"x\\\"y\", null],\n  \"c\": {\"d\": -3}\n}";
+    std::string text =
+        "{\n  \"a\": 12.5,\n  \"bb\": [true, \"x\\\"y\", null],\n  \"c\": {\"d\": -3}\n}";
     JsonValue v = parseJson(text, "f.json");
     ASSERT_EQ(v.kind, JsonValue::Kind::Object);
     EXPECT_EQ(v.loc.str(), "f.json:1:1");

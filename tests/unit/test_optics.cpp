@@ -58,8 +58,8 @@ TEST(Phong, CentrePixelMatchesHandComputedTerms) {
     Vec3 r = 2.0f * glm::dot(n, l) * n - l;
     float spec = std::pow(glm::dot(r, v), 10.0f);
     Rgb light = Rgb(1, 0.5f, 0.25f) * 2.0f;
-    Rgb expected = Rgb(0.1f, 0.2f, 0.3f) + Rgb(0.5f, 0.6f, 0.7f) * light * nDotL +
-                   Rgb(0.3f) * light * spec;
+    Rgb expected =
+        Rgb(0.1f, 0.2f, 0.3f) + Rgb(0.5f, 0.6f, 0.7f) * light * nDotL + Rgb(0.3f) * light * spec;
     EXPECT_NEAR(s.color.r, expected.r, 1e-5f);
     EXPECT_NEAR(s.color.g, expected.g, 1e-5f);
     EXPECT_NEAR(s.color.b, expected.b, 1e-5f);

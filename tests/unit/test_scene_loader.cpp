@@ -86,7 +86,8 @@ TEST_P(SceneErrors, NameLineColumnAndTheProblem) {
 }
 
 const BadCase kBadCases[] = {
-    {"malformed", "{\n  \"objects\": [\n    {\"type\": \"sphere\",}\n  ]\n}", "3:23", "malformed JSON"},
+    {"malformed", "{\n  \"objects\": [\n    {\"type\": \"sphere\",}\n  ]\n}", "3:23",
+     "malformed JSON"},
     {"unknown_key", "{\"objects\": [\n  {\"type\": \"sphere\", \"radiuss\": 1}]}", "2:22",
      "unknown key \"radiuss\" in object (did you mean \"radius\"?)"},
     {"unknown_top_key", "{\"objects\": [],\n \"lihgts\": []}", "2:2", "did you mean \"lights\""},
@@ -106,15 +107,17 @@ const BadCase kBadCases[] = {
      "\"radius\" must be > 0, got -2"},
     {"zero_box", "{\"objects\": [{\"type\": \"box\", \"size\": [1, 0, 1]}]}", "1:38",
      "\"size\" must be > 0"},
-    {"inverted_box", "{\"objects\": [{\"type\": \"box\", \"min\": [0, 0, 0], \"max\": [1, -1, 1]}]}",
-     "1:55", "must exceed"},
+    {"inverted_box",
+     "{\"objects\": [{\"type\": \"box\", \"min\": [0, 0, 0], \"max\": [1, -1, 1]}]}", "1:55",
+     "must exceed"},
     {"unknown_type", "{\"objects\": [{\"type\": \"sphre\"}]}", "1:23",
      "unknown object type \"sphre\" (did you mean \"sphere\"?)"},
     {"unknown_material",
-     "{\"materials\": {\"red\": {}},\n \"objects\": [{\"type\": \"sphere\", \"material\": \"rde\"}]}",
+     "{\"materials\": {\"red\": {}},\n \"objects\": [{\"type\": \"sphere\", \"material\": "
+     "\"rde\"}]}",
      "2:45", "unknown material \"rde\" (did you mean \"red\"?)"},
-    {"unknown_texture", "{\"materials\": {\"m\": {\"texture\": \"wood\"}}, \"objects\": []}", "1:33",
-     "unknown texture \"wood\""},
+    {"unknown_texture", "{\"materials\": {\"m\": {\"texture\": \"wood\"}}, \"objects\": []}",
+     "1:33", "unknown texture \"wood\""},
     {"missing_texture_file",
      "{\"textures\": {\"t\": {\"type\": \"image\", \"file\": \"nowhere.png\"}}, \"objects\": []}",
      "1:46", "cannot read texture"},
@@ -127,8 +130,8 @@ const BadCase kBadCases[] = {
      "{\"objects\": [{\"type\": \"csg\", \"op\": \"union\", \"children\": [{\"type\": \"sphere\"}, "
      "{\"type\": \"plane\"}]}]}",
      "1:78", "unbounded"},
-    {"bad_csg_op", "{\"objects\": [{\"type\": \"csg\", \"op\": \"unoin\", \"children\": []}]}", "1:36",
-     "did you mean \"union\""},
+    {"bad_csg_op", "{\"objects\": [{\"type\": \"csg\", \"op\": \"unoin\", \"children\": []}]}",
+     "1:36", "did you mean \"union\""},
     {"degenerate_triangle",
      "{\"objects\": [{\"type\": \"mesh\", \"vertices\": [[0,0,0],[1,0,0],[0,1,0]], \"triangles\": "
      "[[0,1,1]]}]}",

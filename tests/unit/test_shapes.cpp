@@ -134,8 +134,8 @@ TEST(Box, EachFaceHasItsNormalAndUv) {
 
 TEST(Box, RotatedBoxHitsAtTheDiagonal) {
     // A unit cube rotated 45 degrees about y: along x its half-width is sqrt(2)/2.
-    Primitive p = make(Box{{-0.5f, -0.5f, -0.5f}, {0.5f, 0.5f, 0.5f}},
-                       Transform::rotateXyz({0, 45, 0}));
+    Primitive p =
+        make(Box{{-0.5f, -0.5f, -0.5f}, {0.5f, 0.5f, 0.5f}}, Transform::rotateXyz({0, 45, 0}));
     Ray r{{-3, 0, 0}, {1, 0, 0}};
     Hit h;
     TestCounter c;
@@ -181,16 +181,17 @@ TEST(RayOffset, NoSelfHitAtGrazingAnglesAcrossScales) {
         Primitive shapes[] = {
             make(Sphere{Vec3(0.3f, -0.2f, 0.1f) * scale, 0.7f * scale}),
             make(Box{Vec3(-0.5f) * scale, Vec3(0.6f, 0.4f, 0.5f) * scale}),
-            make(Sphere{Vec3(0.0f), 0.5f * scale}, Transform::rotateXyz({10, 20, 30}) *
-                                                       Transform::scale({1.0f, 2.0f, 0.5f})),
+            make(Sphere{Vec3(0.0f), 0.5f * scale},
+                 Transform::rotateXyz({10, 20, 30}) * Transform::scale({1.0f, 2.0f, 0.5f})),
         };
         for (const Primitive& p : shapes) {
             int selfHits = 0, hits = 0;
             for (int i = 0; i < 2000; ++i) {
                 Vec3 o = Vec3(rng.uniform(-3, 3), rng.uniform(-3, 3), rng.uniform(-3, 3)) * scale;
-                Vec3 d = glm::normalize(p.bounds.center() - o +
-                                        Vec3(rng.uniform(-.5f, .5f), rng.uniform(-.5f, .5f),
-                                             rng.uniform(-.5f, .5f)) * scale);
+                Vec3 d = glm::normalize(
+                    p.bounds.center() - o +
+                    Vec3(rng.uniform(-.5f, .5f), rng.uniform(-.5f, .5f), rng.uniform(-.5f, .5f)) *
+                        scale);
                 Ray r{o, d};
                 Hit h;
                 TestCounter c;

@@ -17,9 +17,9 @@ Texture twoByTwo(bool clamp) {
 
 TEST(Texture, BilinearHitsTexelCentresExactlyAndBlendsBetween) {
     Texture t = twoByTwo(false);
-    EXPECT_FLOAT_EQ(t.eval({0.25f, 0.25f}, {}).r, 0.0f);   // centre of texel (0, 0)
-    EXPECT_FLOAT_EQ(t.eval({0.75f, 0.25f}, {}).r, 1.0f);   // centre of texel (1, 0)
-    EXPECT_FLOAT_EQ(t.eval({0.5f, 0.25f}, {}).r, 0.5f);    // halfway
+    EXPECT_FLOAT_EQ(t.eval({0.25f, 0.25f}, {}).r, 0.0f);  // centre of texel (0, 0)
+    EXPECT_FLOAT_EQ(t.eval({0.75f, 0.25f}, {}).r, 1.0f);  // centre of texel (1, 0)
+    EXPECT_FLOAT_EQ(t.eval({0.5f, 0.25f}, {}).r, 0.5f);   // halfway
     EXPECT_FLOAT_EQ(t.eval({0.5f, 0.5f}, {}).r, 0.5f);
 }
 
