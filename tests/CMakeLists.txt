@@ -32,3 +32,9 @@ paprsek_test(cli_tests
     cli/test_cli.cpp
 )
 add_dependencies(cli_tests paprsek)
+
+# Formatting is part of the suite: every source matches .clang-format.
+find_program(PAPRSEK_CLANG_FORMAT clang-format)
+if(PAPRSEK_CLANG_FORMAT)
+    add_test(NAME format COMMAND ${PROJECT_SOURCE_DIR}/scripts/format.sh --check)
+endif()
