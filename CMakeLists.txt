@@ -52,7 +52,11 @@ add_library(paprsek_core STATIC
     src/scene/texture.cpp
     src/scene/scene.cpp
     src/trace/tracer.cpp
+    src/geometry/tessellate.cpp
     src/frame/frame_renderer.cpp
+    src/frame/proxy_plan.cpp
+    src/frame/neighbours.cpp
+    src/frame/cpu_id_source.cpp
     src/frame/views.cpp
 )
 target_include_directories(paprsek_core PUBLIC src)
@@ -60,12 +64,18 @@ target_link_libraries(paprsek_core
     PUBLIC glm::glm Threads::Threads
     PRIVATE paprsek_warnings nlohmann_json::nlohmann_json tinyobjloader::tinyobjloader PkgConfig::STB)
 
+paprsek_embed(paprsek_embedded_shaders ${CMAKE_CURRENT_BINARY_DIR}/embedded_shaders.cpp
+    id_vert shaders/id.vert id_frag shaders/id.frag)
+
 # ---- paprsek_gl: the GL side (glad generated at build time) ----------------------------------
 add_library(paprsek_gl STATIC
     ${PAPRSEK_GLAD_SOURCES}
     src/platform/gl_context.cpp
     src/platform/egl_context.cpp
     src/platform/osmesa_context.cpp
+    src/gl/shader.cpp
+    src/gl/gl_id_source.cpp
+    ${CMAKE_CURRENT_BINARY_DIR}/embedded_shaders.cpp
 )
 target_include_directories(paprsek_gl PUBLIC src ${PAPRSEK_GLAD_INCLUDE})
 target_link_libraries(paprsek_gl PUBLIC paprsek_core OpenGL::EGL PkgConfig::OSMESA ${CMAKE_DL_LIBS}

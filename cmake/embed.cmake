@@ -14,9 +14,11 @@ function(paprsek_embed target out_cpp)
         list(APPEND files ${CMAKE_CURRENT_SOURCE_DIR}/${file})
         list(APPEND pairs "${name}=${CMAKE_CURRENT_SOURCE_DIR}/${file}")
     endforeach()
+    # '|' separates the pairs: a ';' would split the command line.
+    string(REPLACE ";" "|" pairs "${pairs}")
     add_custom_command(OUTPUT ${out_cpp}
         COMMAND ${CMAKE_COMMAND} -DOUT=${out_cpp} "-DPAIRS=${pairs}"
                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_files.cmake
         DEPENDS ${files} ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_files.cmake
-        COMMENT "Embedding ${target}")
+        COMMENT "Embedding ${target}" VERBATIM)
 endfunction()

@@ -7,7 +7,10 @@
 #include "apps/commands.h"
 #include "core/error.h"
 #include "core/image_compare.h"
+#include "frame/cpu_id_source.h"
 #include "frame/views.h"
+#include "gl/gl_id_source.h"
+#include "platform/gl_context.h"
 #include "scene/scene_loader.h"
 
 namespace paprsek::embedded {
@@ -28,6 +31,13 @@ struct RenderArgs {
     std::string idsOutput;
     bool noPrecompute = false, noCameraSpace = false, noAnyHit = false, noShadowCache = false;
     bool noBvh = false;
+    std::string primary = "id-exact";
+    std::string gl = "auto";
+    std::string tess = "3";
+    float tessError = 0.0f;
+    std::string proxy = "inscribed";
+    std::string shaderDir;
+    bool check = false;
     std::string compare;
     double threshold = 0.0;
     bool quiet = false;
@@ -49,6 +59,31 @@ void parseSize(const std::string& s, int& w, int& h) {
     h = b;
 }
 
+// The ID pass of one frame: a headless GL context, or the CPU ID source where none can be made
+// and the backend was not forced.
+struct IdPass {
+    std::unique_ptr<GlContext> context;
+    std::unique_ptr<IdSource> source;
+    std::string name;
+};
+
+IdPass makeIdPass(const RenderArgs& args, ThreadPool& pool) {
+    IdPass pass;
+    GlBackend backend = parseGlBackend(args.gl);
+    try {
+        pass.context = createHeadlessContext(backend);
+        pass.source = std::make_unique<GlIdSource>(args.shaderDir);
+        pass.name = pass.context->name();
+    } catch (const Error& e) {
+        if (backend != GlBackend::Auto) throw;
+        std::fprintf(stderr, "paprsek: %s; using the CPU ID source\n", e.what());
+        pass.context.reset();
+        pass.source = std::make_unique<CpuIdSource>(pool);
+        pass.name = "cpu";
+    }
+    return pass;
+}
+
 int run(const RenderArgs& args) {
     SceneDesc desc = args.scene.empty()
                          ? parseSceneDesc(std::string(embedded::default_scene), "<built-in>", "")
@@ -66,10 +101,27 @@ int run(const RenderArgs& args) {
     opt.trace.anyHitShadows = !args.noAnyHit;
     opt.trace.shadowCache = !args.noShadowCache;
     opt.trace.useBvh = !args.noBvh;
+    opt.primary = parsePrimaryMode(args.primary);
+    if (args.proxy != "inscribed" && args.proxy != "circumscribed")
+        throw Error("render: --proxy must be inscribed or circumscribed");
+    opt.fit = args.proxy == "inscribed" ? ProxyFit::Inscribed : ProxyFit::Circumscribed;
+    TessOptions tess;
+    tess.sphere = parseSphereTessellation(args.tess);
+    tess.errorPx = args.tessError;
+    tess.fit = opt.fit;
     View view = parseView(args.view);
 
     FrameRenderer renderer(scene, opt);
-    const FrameBuffers& frame = renderer.render();
+    Camera camera = scene->camera(opt.width, opt.height);
+    IdPass pass;
+    IdBuffer ids;
+    ProxyPlan plan;
+    if (opt.primary != PrimaryMode::Trace || args.check) {
+        pass = makeIdPass(args, renderer.pool());
+        planProxies(*scene, camera, tess, plan);
+        pass.source->render(*scene, camera, plan, ids);
+    }
+    const FrameBuffers& frame = renderer.render(&ids, &plan);
     const FrameStats& st = renderer.stats();
 
     Rgba8Image out = toRgba8(makeViewImage(frame, view));
@@ -77,15 +129,47 @@ int run(const RenderArgs& args) {
     writePng(args.output, out);
     if (!args.idsOutput.empty()) writePng(args.idsOutput, rawIdImage(frame));
 
+    double idMs = pass.source ? pass.source->stats().renderMs + pass.source->stats().readbackMs : 0.0;
+    double totalMs = st.traceMs + idMs;
     double mrays = st.traceMs > 0 ? double(st.rays.total()) / (st.traceMs * 1000.0) : 0.0;
-    if (!args.quiet)
+    if (!args.quiet) {
+        std::string primary = primaryModeName(opt.primary);
+        if (opt.primary != PrimaryMode::Trace) {
+            const IdPassStats& ip = pass.source->stats();
+            char buf[256];
+            std::snprintf(buf, sizeof buf,
+                          " via %s (id pass %.1f ms, readback %.2f ms, %zu triangles; %llu "
+                          "trusted, %llu fallen back, %llu re-traced)",
+                          pass.name.c_str(), ip.renderMs, ip.readbackMs, plan.triangles,
+                          (unsigned long long)st.primary.trusted,
+                          (unsigned long long)st.primary.fallback,
+                          (unsigned long long)st.primary.retraced);
+            primary += buf;
+        }
         std::printf(
-            "render: %dx%d, %u threads, %.1f ms, rays: %llu primary, %llu shadow, %llu "
-            "reflection, %llu refraction, %.2f Mrays/s, %llu tests -> %s\n",
-            st.width, st.height, st.threads, st.traceMs, (unsigned long long)st.rays.primary,
-            (unsigned long long)st.rays.shadow, (unsigned long long)st.rays.reflection,
-            (unsigned long long)st.rays.refraction, mrays, (unsigned long long)st.rays.tests,
-            args.output.c_str());
+            "render: %dx%d, %u threads, %.1f ms (trace %.1f ms), primary %s, rays: %llu primary, "
+            "%llu shadow, %llu reflection, %llu refraction, %.2f Mrays/s, %llu tests -> %s\n",
+            st.width, st.height, st.threads, totalMs, st.traceMs, primary.c_str(),
+            (unsigned long long)st.rays.primary, (unsigned long long)st.rays.shadow,
+            (unsigned long long)st.rays.reflection, (unsigned long long)st.rays.refraction, mrays,
+            (unsigned long long)st.rays.tests, args.output.c_str());
+    }
+
+    if (args.check) {
+        // Exact first-hit IDs and the reference image, against the buffer and this render.
+        IdBuffer exact;
+        CpuIdSource cpu(renderer.pool());
+        cpu.render(*scene, camera, plan, exact);
+        std::size_t wrongIds = 0;
+        for (size_t i = 0; i < exact.ids.size(); ++i) wrongIds += exact.ids[i] != ids.ids[i];
+        FrameOptions refOpt = opt;
+        refOpt.primary = PrimaryMode::Trace;
+        FrameRenderer reference(scene, refOpt);
+        ImageDiff d = compareImages(toRgba8(makeViewImage(reference.render(), view)), out);
+        std::printf("check: %zu pixels with a wrong buffered ID, %zu pixels differ from the "
+                    "reference (max %d, PSNR %.2f dB)\n",
+                    wrongIds, d.differingPixels, d.maxAbs, d.psnr);
+    }
 
     if (!args.compare.empty()) {
         ImageDiff d = compareImages(out, readImage8(args.compare));
@@ -126,6 +210,23 @@ Command addRenderCommand(CLI::App& app) {
     cmd->add_flag("--no-shadow-cache", args->noShadowCache,
                   "Do not test each light's last occluder first (3.1.5.1)");
     cmd->add_flag("--no-bvh", args->noBvh, "Test every object for every ray (no BVH)");
+    cmd->add_option("--primary", args->primary,
+                    "Primary rays: trace, id-raw, id-fallback or id-exact (equals trace)")
+        ->capture_default_str();
+    cmd->add_option("--gl", args->gl, "ID pass backend: auto (EGL, then OSMesa, then CPU), egl, osmesa")
+        ->capture_default_str();
+    cmd->add_option("--tess", args->tess,
+                    "Sphere proxies: icosphere level N (0: 20 triangles, 5: 20,480) or uv:SxT")
+        ->capture_default_str();
+    cmd->add_option("--tess-error", args->tessError,
+                    "Per object, the coarsest icosphere whose silhouette error is within PX pixels")
+        ->check(CLI::PositiveNumber);
+    cmd->add_option("--proxy", args->proxy, "Proxies inscribed (vertices on the surface) or circumscribed")
+        ->capture_default_str();
+    cmd->add_option("--shader-dir", args->shaderDir,
+                    "Read the GLSL from this folder instead of the embedded copies (development)");
+    cmd->add_flag("--check", args->check,
+                  "Also count the pixels with a wrong buffered ID and those that differ from the reference");
     cmd->add_option("--compare", args->compare, "Reference PNG to compare the result with");
     cmd->add_option("--threshold", args->threshold,
                     "Largest mean absolute channel difference (0-255) that passes --compare")

@@ -2,15 +2,40 @@
 
 #include <chrono>
 
+#include "core/error.h"
+
 namespace paprsek {
+
+PrimaryMode parsePrimaryMode(const std::string& name) {
+    if (name == "trace") return PrimaryMode::Trace;
+    if (name == "id-raw") return PrimaryMode::IdRaw;
+    if (name == "id-fallback") return PrimaryMode::IdFallback;
+    if (name == "id-exact") return PrimaryMode::IdExact;
+    throw Error("render: unknown primary mode \"" + name +
+                "\" (trace, id-raw, id-fallback, id-exact)");
+}
+
+const char* primaryModeName(PrimaryMode mode) {
+    switch (mode) {
+        case PrimaryMode::Trace:
+            return "trace";
+        case PrimaryMode::IdRaw:
+            return "id-raw";
+        case PrimaryMode::IdFallback:
+            return "id-fallback";
+        default:
+            return "id-exact";
+    }
+}
 
 FrameRenderer::FrameRenderer(std::shared_ptr<const Scene> scene, const FrameOptions& options)
     : scene_(std::move(scene)),
       options_(options),
       tracer_(*scene_, options.trace),
-      pool_(options.threads) {
+      pool_(options.threads),
+      workers_(pool_.size()) {
     tracer_.setCamera(scene_->camera(options.width, options.height));
-    for (unsigned i = 0; i < pool_.size(); ++i) states_.push_back(tracer_.makeState());
+    for (Worker& w : workers_) w.state = tracer_.makeState();
     size_t n = size_t(options.width) * size_t(options.height);
     buffers_.color = Image(options.width, options.height);
     buffers_.ids.assign(n, kNoObject);
@@ -19,15 +44,62 @@ FrameRenderer::FrameRenderer(std::shared_ptr<const Scene> scene, const FrameOpti
     buffers_.cost.assign(n, 0u);
 }
 
-void FrameRenderer::traceTile(std::size_t tile, Tracer::State& st) {
+PixelSample FrameRenderer::hybridPixel(int x, int y, Worker& w) const {
+    Tracer::State& st = w.state;
+    const size_t i = size_t(y) * size_t(options_.width) + size_t(x);
+    const ObjectId id = ids_->ids[i];
+    const bool exact = options_.primary == PrimaryMode::IdExact;
+    if (exact && band_[i]) {
+        ++w.primary.retraced;
+        return tracer_.tracePixel(x, y, st);
+    }
+    if (id == kNoObject) {
+        ++w.primary.trusted;
+        ++st.stats.primary;
+        return tracer_.background();
+    }
+    const std::uint32_t object = indexFromObjectId(id);
+    std::uint64_t before = st.counter.tests;
+    Ray ray = tracer_.camera().primaryRay(x, y);
+    Hit hit;
+    if (!tracer_.intersectPrimary(object, ray, Interval{}, hit, st.counter)) {
+        if (options_.primary == PrimaryMode::IdRaw) {
+            ++w.primary.trusted;
+            ++st.stats.primary;
+            PixelSample s = tracer_.background();
+            s.tests = std::uint32_t(st.counter.tests - before);
+            return s;
+        }
+        ++w.primary.fallback;
+        return tracer_.tracePixel(x, y, st);
+    }
+    if (exact) {
+        // Anything at or before the hit makes the reference's choice uncertain: trace fully.
+        Interval nearer{0.0f, std::nextafter(hit.t, kInfinity)};
+        Hit other;
+        for (const std::uint32_t* n = neighbours_.begin(object); n != neighbours_.end(object); ++n)
+            if (tracer_.intersectPrimary(*n, ray, nearer, other, st.counter)) {
+                ++w.primary.retraced;
+                return tracer_.tracePixel(x, y, st);
+            }
+    }
+    ++w.primary.trusted;
+    ++st.stats.primary;
+    PixelSample s = tracer_.shadePrimary(ray, hit, object, st);
+    s.tests = std::uint32_t(st.counter.tests - before);
+    return s;
+}
+
+void FrameRenderer::traceTile(std::size_t tile, Worker& w) {
     const int ts = options_.tileSize;
     const int tilesX = (options_.width + ts - 1) / ts;
     const int x0 = int(tile % size_t(tilesX)) * ts, y0 = int(tile / size_t(tilesX)) * ts;
     const int x1 = std::min(x0 + ts, options_.width), y1 = std::min(y0 + ts, options_.height);
-    st.beginTile();
+    const bool hybrid = options_.primary != PrimaryMode::Trace;
+    w.state.beginTile();
     for (int y = y0; y < y1; ++y)
         for (int x = x0; x < x1; ++x) {
-            PixelSample s = tracer_.tracePixel(x, y, st);
+            PixelSample s = hybrid ? hybridPixel(x, y, w) : tracer_.tracePixel(x, y, w.state);
             size_t i = size_t(y) * size_t(options_.width) + size_t(x);
             buffers_.color.pixels()[i] = s.color;
             buffers_.ids[i] = s.id;
@@ -37,16 +109,79 @@ void FrameRenderer::traceTile(std::size_t tile, Tracer::State& st) {
         }
 }
 
-const FrameBuffers& FrameRenderer::render() {
+// Marks every pixel within r of an ID edge, where r covers the proxies' silhouette error and a
+// pixel of rasterization tolerance, and the rectangles of objects too small to trust.
+void FrameRenderer::buildBand(const ProxyPlan& plan) {
+    const int w = options_.width, h = options_.height;
+    const std::vector<ObjectId>& id = ids_->ids;
+    band_.assign(size_t(w) * size_t(h), 0);
+    scratch_.assign(size_t(w) * size_t(h), 0);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            size_t i = size_t(y) * size_t(w) + size_t(x);
+            if ((x + 1 < w && id[i] != id[i + 1]) || (y + 1 < h && id[i] != id[i + size_t(w)])) {
+                scratch_[i] = 1;
+                if (x + 1 < w && id[i] != id[i + 1]) scratch_[i + 1] = 1;
+                if (y + 1 < h && id[i] != id[i + size_t(w)]) scratch_[i + size_t(w)] = 1;
+            }
+        }
+    const int r = int(std::ceil(std::min(plan.maxErrorPx, float(w + h)))) + 1;
+    // Separable square dilation by r: rows into band_, then columns back into scratch_.
+    for (int y = 0; y < h; ++y) {
+        const std::uint8_t* src = &scratch_[size_t(y) * size_t(w)];
+        std::uint8_t* dst = &band_[size_t(y) * size_t(w)];
+        int last = -1 - 2 * r;  // the last marked column seen so far
+        for (int x = 0; x < std::min(w, r); ++x)
+            if (src[x]) last = x;
+        for (int x = 0; x < w; ++x) {
+            if (x + r < w && src[x + r]) last = x + r;
+            dst[x] = std::uint8_t(last >= x - r);
+        }
+    }
+    for (int x = 0; x < w; ++x) {
+        int last = -1 - 2 * r;
+        for (int y = 0; y < std::min(h, r); ++y)
+            if (band_[size_t(y) * size_t(w) + size_t(x)]) last = y;
+        for (int y = 0; y < h; ++y) {
+            if (y + r < h && band_[size_t(y + r) * size_t(w) + size_t(x)]) last = y + r;
+            scratch_[size_t(y) * size_t(w) + size_t(x)] = std::uint8_t(last >= y - r);
+        }
+    }
+    band_.swap(scratch_);
+    for (const PixelRect& rect : plan.smallObjects)
+        for (int y = rect.y0; y < rect.y1; ++y)
+            std::fill(&band_[size_t(y) * size_t(w) + size_t(rect.x0)],
+                      &band_[size_t(y) * size_t(w) + size_t(rect.x1)], std::uint8_t(1));
+}
+
+const FrameBuffers& FrameRenderer::render(const IdBuffer* ids, const ProxyPlan* plan) {
     auto start = std::chrono::steady_clock::now();
-    for (Tracer::State& st : states_) st.stats = RayStats{}, st.counter = TestCounter{};
+    if (options_.primary != PrimaryMode::Trace) {
+        if (!ids || ids->width != options_.width || ids->height != options_.height)
+            throw Error("render: the primary mode needs an ID buffer of the frame's size");
+        ids_ = ids;
+        if (options_.primary == PrimaryMode::IdExact) {
+            if (!plan) throw Error("render: id-exact needs the ID pass's proxy plan");
+            // Rebuilt only when the camera needs a wider depth tolerance than the lists have.
+            float margin = depthMargin(*scene_, tracer_.camera());
+            if (neighbours_.offsets.empty() || margin > neighbours_.margin)
+                neighbours_ = buildNeighbours(*scene_, options_.fit, 2.0f * margin);
+            buildBand(*plan);
+        }
+    }
+    for (Worker& w : workers_) {
+        w.state.stats = RayStats{};
+        w.state.counter = TestCounter{};
+        w.primary = PrimaryStats{};
+    }
     const int ts = options_.tileSize;
     size_t tiles = size_t((options_.width + ts - 1) / ts) * size_t((options_.height + ts - 1) / ts);
-    pool_.run(tiles, [&](std::size_t tile, unsigned worker) { traceTile(tile, states_[worker]); });
-    stats_ = FrameStats{options_.width, options_.height, pool_.size(), 0.0, RayStats{}};
-    for (Tracer::State& st : states_) {
-        st.stats.tests = st.counter.tests;
-        stats_.rays += st.stats;
+    pool_.run(tiles, [&](std::size_t tile, unsigned worker) { traceTile(tile, workers_[worker]); });
+    stats_ = FrameStats{options_.width, options_.height, pool_.size(), 0.0, RayStats{}, PrimaryStats{}};
+    for (Worker& w : workers_) {
+        w.state.stats.tests = w.state.counter.tests;
+        stats_.rays += w.state.stats;
+        stats_.primary += w.primary;
     }
     stats_.traceMs =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

@@ -1,16 +1,30 @@
 // FrameRenderer: one frame of the CPU pipeline. The image is cut into tiles that a thread pool
 // traces; every pixel is independent and each tile starts with a fresh shadow cache, so the
 // output is the same at any thread count.
+//
+// Primary rays come from one of four modes (thesis sections 3.1.4 and 3.2.2.2):
+//   trace        the reference: every primary ray through the BVH;
+//   id-raw       trust the ID buffer: intersect only the buffered object, a miss is background;
+//   id-fallback  as id-raw, but a miss is traced fully;
+//   id-exact     as id-fallback, and every pixel where the buffered ID can be wrong is traced
+//                fully too, so that the image equals the reference (docs/architecture.md).
 #pragma once
 
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "core/image.h"
 #include "core/thread_pool.h"
+#include "frame/id_buffer.h"
+#include "frame/neighbours.h"
 #include "trace/tracer.h"
 
 namespace paprsek {
+
+enum class PrimaryMode : std::uint8_t { Trace, IdRaw, IdFallback, IdExact };
+PrimaryMode parsePrimaryMode(const std::string& name);
+const char* primaryModeName(PrimaryMode mode);
 
 struct FrameOptions {
     int width = 640;
@@ -18,6 +32,8 @@ struct FrameOptions {
     unsigned threads = 0;  // 0: all cores
     int tileSize = 16;
     TraceOptions trace;
+    PrimaryMode primary = PrimaryMode::Trace;
+    ProxyFit fit = ProxyFit::Inscribed;  // of the ID pass's proxies (for id-exact's neighbours)
 };
 
 // Everything a frame produces: the colour image and the per-pixel data of the debug views.
@@ -30,35 +46,65 @@ struct FrameBuffers {
     std::vector<std::uint32_t> cost;
 };
 
+// How the primary rays of the hybrid modes were resolved.
+struct PrimaryStats {
+    std::uint64_t trusted = 0;   // the buffered ID (or background) was used as it was
+    std::uint64_t fallback = 0;  // the buffered object was missed: traced fully
+    std::uint64_t retraced = 0;  // id-exact: near an ID edge, in a small object's rectangle, or
+                                 // a neighbour was nearer: traced fully
+    std::uint64_t total() const { return trusted + fallback + retraced; }
+    PrimaryStats& operator+=(const PrimaryStats& o) {
+        trusted += o.trusted;
+        fallback += o.fallback;
+        retraced += o.retraced;
+        return *this;
+    }
+};
+
 struct FrameStats {
     int width = 0, height = 0;
     unsigned threads = 0;
     double traceMs = 0.0;
     RayStats rays;
+    PrimaryStats primary;
 };
 
 class FrameRenderer {
-  public:
+public:
     FrameRenderer(std::shared_ptr<const Scene> scene, const FrameOptions& options);
 
-    // Renders with the scene's camera (or the last one set).
-    const FrameBuffers& render();
+    // Renders with the scene's camera (or the last one set). The ID modes need the ID buffer
+    // and the plan it was drawn from (for the re-trace band); trace needs neither.
+    const FrameBuffers& render(const IdBuffer* ids = nullptr, const ProxyPlan* plan = nullptr);
     void setCamera(const Camera& camera) { tracer_.setCamera(camera); }
     const FrameBuffers& buffers() const { return buffers_; }
     const FrameStats& stats() const { return stats_; }
     const Tracer& tracer() const { return tracer_; }
+    const FrameOptions& options() const { return options_; }
     unsigned threads() const { return pool_.size(); }
+    ThreadPool& pool() { return pool_; }
+    // id-exact's band of the last frame (1: traced fully whatever the ID says).
+    const std::vector<std::uint8_t>& band() const { return band_; }
 
-  private:
-    void traceTile(std::size_t tile, Tracer::State& st);
+private:
+    struct alignas(64) Worker {
+        Tracer::State state;
+        PrimaryStats primary;
+    };
+    void traceTile(std::size_t tile, Worker& w);
+    PixelSample hybridPixel(int x, int y, Worker& w) const;
+    void buildBand(const ProxyPlan& plan);
 
     std::shared_ptr<const Scene> scene_;
     FrameOptions options_;
     Tracer tracer_;
     ThreadPool pool_;
-    std::vector<Tracer::State> states_;  // one per worker, allocated once
+    std::vector<Worker> workers_;  // one per thread, allocated once
     FrameBuffers buffers_;
     FrameStats stats_;
+    const IdBuffer* ids_ = nullptr;
+    std::vector<std::uint8_t> band_, scratch_;
+    NeighbourLists neighbours_;
 };
 
 }  // namespace paprsek

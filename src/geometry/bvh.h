@@ -38,6 +38,10 @@ class Bvh {
     template <class LeafFn>
     void traverse(const Ray& ray, Interval& iv, LeafFn&& leaf) const;
 
+    // Calls visit(index) for every primitive whose box overlaps `box`.
+    template <class Visit>
+    void overlapping(const Aabb& box, Visit&& visit) const;
+
   private:
     std::uint32_t buildNode(const std::vector<Aabb>& boxes, const std::vector<Vec3>& centers,
                             std::uint32_t begin, std::uint32_t end, int depth);
@@ -68,6 +72,31 @@ void Bvh::traverse(const Ray& ray, Interval& iv, LeafFn&& leaf) const {
                 if (negative[n.axis]) std::swap(nearChild, farChild);
                 stack[top++] = farChild;
                 node = nearChild;
+                continue;
+            }
+        }
+        if (top == 0) return;
+        node = stack[--top];
+    }
+}
+
+template <class Visit>
+void Bvh::overlapping(const Aabb& box, Visit&& visit) const {
+    if (nodes_.empty()) return;
+    std::uint32_t stack[kMaxDepth + 1];
+    int top = 0;
+    std::uint32_t node = 0;
+    for (;;) {
+        const BvhNode& n = nodes_[node];
+        bool overlaps = n.bounds.lo.x <= box.hi.x && n.bounds.hi.x >= box.lo.x &&
+                        n.bounds.lo.y <= box.hi.y && n.bounds.hi.y >= box.lo.y &&
+                        n.bounds.lo.z <= box.hi.z && n.bounds.hi.z >= box.lo.z;
+        if (overlaps) {
+            if (n.count > 0) {
+                for (std::uint32_t i = 0; i < n.count; ++i) visit(indices_[n.first + i]);
+            } else {
+                stack[top++] = n.first;
+                node = node + 1;
                 continue;
             }
         }

@@ -246,22 +246,26 @@ Rgb Tracer::trace(const Ray& ray, int depth, RayKind kind, State& st) const {
     return shade(ray, hit, depth, st);
 }
 
-PixelSample Tracer::tracePixel(int x, int y, State& st) const {
+PixelSample Tracer::shadePrimary(const Ray& ray, const Hit& hit, std::uint32_t object,
+                                 State& st) const {
     PixelSample out;
+    out.id = scene_.objects[object].id;
+    out.depth = hit.t;
+    SurfacePoint sp = surfaceAt(ray, hit);
+    out.normal = sp.n;
+    out.color = shadeSurface(ray, sp, 0, st);
+    return out;
+}
+
+PixelSample Tracer::tracePixel(int x, int y, State& st) const {
     std::uint64_t before = st.counter.tests;
     Ray ray = camera_.primaryRay(x, y);
     ++st.stats.primary;
     Hit hit;
     std::uint32_t object = 0;
-    if (closestHitPrimary(ray, hit, object, st.counter)) {
-        out.id = scene_.objects[object].id;
-        out.depth = hit.t;
-        SurfacePoint sp = surfaceAt(ray, hit);
-        out.normal = sp.n;
-        out.color = shadeSurface(ray, sp, 0, st);
-    } else {
-        out.color = scene_.background;
-    }
+    PixelSample out = closestHitPrimary(ray, hit, object, st.counter)
+                          ? shadePrimary(ray, hit, object, st)
+                          : background();
     out.tests = std::uint32_t(st.counter.tests - before);
     return out;
 }

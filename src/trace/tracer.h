@@ -70,6 +70,13 @@ class Tracer {
     State makeState() const;
 
     PixelSample tracePixel(int x, int y, State& st) const;
+    // The pixel of a primary ray whose closest hit (on `object`) is already known.
+    PixelSample shadePrimary(const Ray& ray, const Hit& hit, std::uint32_t object, State& st) const;
+    PixelSample background() const {
+        PixelSample s;
+        s.color = scene_.background;
+        return s;
+    }
     // Colour seen along a ray (kind is counted; depth 0 is the primary level).
     Rgb trace(const Ray& ray, int depth, RayKind kind, State& st) const;
 

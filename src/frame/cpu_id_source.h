@@ -1,0 +1,21 @@
+// The CPU ID source: casts every primary ray through the BVH and keeps the first hit's object.
+// It stands in for the GL pass where no GL context can be made, and makes exact IDs for --check.
+#pragma once
+
+#include "core/thread_pool.h"
+#include "frame/id_buffer.h"
+
+namespace paprsek {
+
+class CpuIdSource : public IdSource {
+public:
+    explicit CpuIdSource(ThreadPool& pool) : pool_(pool) {}
+    void render(const Scene& scene, const Camera& camera, const ProxyPlan& plan,
+                IdBuffer& out) override;
+    std::string name() const override { return "cpu"; }
+
+private:
+    ThreadPool& pool_;
+};
+
+}  // namespace paprsek

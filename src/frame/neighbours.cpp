@@ -1,0 +1,97 @@
+#include "frame/neighbours.h"
+
+namespace paprsek {
+
+namespace {
+constexpr float kDepthRelative = 1.0e-5f;
+
+Aabb widen(Aabb b, float m) {
+    b.lo -= Vec3(m);
+    b.hi += Vec3(m);
+    return b;
+}
+
+bool overlap(const Aabb& a, const Aabb& b) {
+    return a.lo.x <= b.hi.x && a.hi.x >= b.lo.x && a.lo.y <= b.hi.y && a.hi.y >= b.lo.y &&
+           a.lo.z <= b.hi.z && a.hi.z >= b.lo.z;
+}
+
+// Does the plane pass through the box (within m)?
+bool straddles(const Plane& p, const Aabb& b, float m) {
+    float lo = kInfinity, hi = -kInfinity;
+    for (int i = 0; i < 8; ++i) {
+        Vec3 c((i & 1) ? b.hi.x : b.lo.x, (i & 2) ? b.hi.y : b.lo.y, (i & 4) ? b.hi.z : b.lo.z);
+        float d = glm::dot(p.normal, c) - p.offset;
+        lo = std::min(lo, d);
+        hi = std::max(hi, d);
+    }
+    return lo <= m && hi >= -m;
+}
+}  // namespace
+
+Aabb neighbourBox(const Primitive& prim, ProxyFit fit) {
+    if (const Csg* c = std::get_if<Csg>(&prim.shape)) {
+        Aabb b = prim.bounds;
+        b.extend(neighbourBox(*c->a, fit));
+        b.extend(neighbourBox(*c->b, fit));
+        return b;
+    }
+    Aabb b = prim.bounds;
+    if (fit == ProxyFit::Circumscribed && std::holds_alternative<Sphere>(prim.shape)) {
+        // The coarsest circumscribed icosphere reaches 1/0.7947 - 1 = 0.259 radii beyond.
+        float r = 0.5f * maxAbs(b.extent());
+        b = widen(b, 0.26f * r);
+    }
+    return b;
+}
+
+float depthMargin(const Scene& scene, const Camera& camera) {
+    float far = 0.0f;
+    if (!scene.bounds.empty())
+        for (int i = 0; i < 8; ++i) {
+            const Aabb& b = scene.bounds;
+            Vec3 c((i & 1) ? b.hi.x : b.lo.x, (i & 2) ? b.hi.y : b.lo.y, (i & 4) ? b.hi.z : b.lo.z);
+            far = std::max(far, glm::length(c - camera.position));
+        }
+    return kDepthRelative * (far + scene.scale);
+}
+
+NeighbourLists buildNeighbours(const Scene& scene, ProxyFit fit, float margin) {
+    const size_t n = scene.objects.size();
+    std::vector<Aabb> boxes(n);
+    for (std::uint32_t i : scene.bounded) boxes[i] = widen(neighbourBox(scene.objects[i].prim, fit), margin);
+    std::vector<std::vector<std::uint32_t>> lists(n);
+    for (std::uint32_t i : scene.bounded)
+        scene.bvh.overlapping(boxes[i], [&](std::uint32_t k) {
+            std::uint32_t j = scene.bounded[k];
+            if (j != i && overlap(boxes[i], boxes[j])) lists[i].push_back(j);
+        });
+    for (std::uint32_t p : scene.planes) {
+        const Plane& pl = *std::get_if<Plane>(&scene.objects[p].prim.shape);
+        for (std::uint32_t i : scene.bounded)
+            if (straddles(pl, boxes[i], margin)) {
+                lists[p].push_back(i);
+                lists[i].push_back(p);
+            }
+        for (std::uint32_t q : scene.planes) {
+            if (q == p) continue;
+            const Plane& other = *std::get_if<Plane>(&scene.objects[q].prim.shape);
+            bool parallel = glm::length(glm::cross(pl.normal, other.normal)) < 1e-6f;
+            if (!parallel || std::abs(glm::dot(pl.normal, other.normal) * other.offset - pl.offset) <= margin)
+                lists[p].push_back(q);
+        }
+    }
+    NeighbourLists out;
+    out.margin = margin;
+    out.offsets.reserve(n + 1);
+    out.offsets.push_back(0);
+    for (auto& l : lists) {
+        std::sort(l.begin(), l.end());
+        l.erase(std::unique(l.begin(), l.end()), l.end());
+        out.items.insert(out.items.end(), l.begin(), l.end());
+        out.offsets.push_back(std::uint32_t(out.items.size()));
+    }
+    return out;
+}
+
+}  // namespace paprsek

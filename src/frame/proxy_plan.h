@@ -1,0 +1,50 @@
+// Which proxy each object gets in the ID pass, and how far each proxy's silhouette can lie from
+// the true one on screen. The GL pass draws the plan; the hybrid tracer derives from the same
+// plan where a buffered ID can be wrong. No GL here.
+#pragma once
+
+#include <vector>
+
+#include "geometry/mesh.h"
+#include "geometry/tessellate.h"
+#include "scene/scene.h"
+
+namespace paprsek {
+
+// Inscribed proxies have their vertices on the surface (the thesis's choice) and lie inside the
+// object; circumscribed ones contain it.
+enum class ProxyFit : std::uint8_t { Inscribed, Circumscribed };
+
+struct TessOptions {
+    SphereTessellation sphere;  // the global level
+    float errorPx = 0.0f;       // > 0: per object, the coarsest icosphere within this error
+    ProxyFit fit = ProxyFit::Inscribed;
+};
+
+struct ProxyPart {
+    enum class Kind : std::uint8_t { Sphere, Cube, Plane, Mesh };
+    Kind kind = Kind::Sphere;
+    SphereTessellation tess;          // spheres
+    const MeshData* mesh = nullptr;   // meshes (world space)
+    Mat4 worldFromProxy{1.0f};
+    ObjectId id = kNoObject;
+};
+
+// A screen rectangle [x0, x1) x [y0, y1) in pixels.
+struct PixelRect {
+    int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+};
+
+struct ProxyPlan {
+    std::vector<ProxyPart> parts;
+    std::vector<float> errorPx;  // per object: how far its proxy's silhouette may fall short
+    float maxErrorPx = 0.0f;     // over all objects: the re-trace band's width
+    std::vector<PixelRect> smallObjects;  // screen rectangles of objects too small to trust
+    std::size_t triangles = 0;
+    float nearPlane = 1e-3f;  // of the GL projection; nothing is nearer (else all is re-traced)
+};
+
+void planProxies(const Scene& scene, const Camera& camera, const TessOptions& options,
+                 ProxyPlan& plan);
+
+}  // namespace paprsek

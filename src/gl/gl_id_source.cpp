@@ -1,0 +1,203 @@
+#include "gl/gl_id_source.h"
+
+#include <glad/gl.h>
+
+#include <chrono>
+
+#include "core/error.h"
+#include "gl/shader.h"
+
+namespace paprsek {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double msSince(Clock::time_point t) {
+    return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
+}
+
+// Reversed-Z perspective with the far plane at infinity: depth = near / distance, 1 at the near
+// plane, falling towards 0; with a float depth buffer this keeps a relative precision of about
+// 2^-23 at every distance.
+Mat4 clipFromWorld(const Camera& cam, float nearPlane) {
+    Mat4 view(1.0f);
+    for (int c = 0; c < 3; ++c) {
+        view[c][0] = cam.right[c];
+        view[c][1] = cam.up[c];
+        view[c][2] = -cam.forward[c];
+    }
+    view[3][0] = -glm::dot(cam.right, cam.position);
+    view[3][1] = -glm::dot(cam.up, cam.position);
+    view[3][2] = glm::dot(cam.forward, cam.position);
+    Mat4 proj(0.0f);
+    float f = 1.0f / cam.tanHalfFovY;
+    proj[0][0] = f * float(cam.height) / float(cam.width);
+    proj[1][1] = f;
+    proj[2][3] = -1.0f;
+    proj[3][2] = nearPlane;
+    return proj * view;
+}
+
+}  // namespace
+
+GlIdSource::GlIdSource(const std::string& shaderDir) {
+    program_ = compileProgram("id.vert", "id.frag", shaderDir);
+    clipFromWorldLoc_ = glGetUniformLocation(program_, "clipFromWorld");
+    glGenFramebuffers(1, &fbo_);
+}
+
+GlIdSource::~GlIdSource() {
+    for (auto& [key, g] : groups_) {
+        glDeleteVertexArrays(1, &g.vao);
+        GLuint buffers[3] = {g.vertices, g.indices, g.instances};
+        glDeleteBuffers(3, buffers);
+    }
+    if (colour_) glDeleteTextures(1, &colour_);
+    if (depth_) glDeleteRenderbuffers(1, &depth_);
+    glDeleteFramebuffers(1, &fbo_);
+    glDeleteProgram(program_);
+}
+
+void GlIdSource::resize(int width, int height) {
+    if (width == width_ && height == height_) return;
+    if (colour_) glDeleteTextures(1, &colour_);
+    if (depth_) glDeleteRenderbuffers(1, &depth_);
+    glGenTextures(1, &colour_);
+    glBindTexture(GL_TEXTURE_2D, colour_);
+    glTexStorage2D(GL_TEXTURE_2D, 1, GL_R32UI, width, height);
+    glGenRenderbuffers(1, &depth_);
+    glBindRenderbuffer(GL_RENDERBUFFER, depth_);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT32F, width, height);
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, colour_, 0);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_);
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+        throw Error("GL: the ID framebuffer (R32UI + DEPTH32F) is incomplete");
+    width_ = width;
+    height_ = height;
+    readback_.assign(size_t(width) * size_t(height), 0u);
+}
+
+GlIdSource::Group& GlIdSource::group(const ProxyPart& part) {
+    std::uint64_t code = std::uint64_t(part.kind) << 56;
+    if (part.kind == ProxyPart::Kind::Sphere)
+        code |= std::uint64_t(part.tess.kind) << 48 |
+                (part.tess.kind == SphereTessellation::Kind::Icosphere
+                     ? std::uint64_t(part.tess.level)
+                     : std::uint64_t(part.tess.slices) << 16 | std::uint64_t(part.tess.stacks));
+    Key key{code, part.kind == ProxyPart::Kind::Mesh ? static_cast<const void*>(part.mesh) : nullptr};
+    auto it = groups_.find(key);
+    if (it != groups_.end()) return it->second;
+
+    ProxyMesh mesh;
+    switch (part.kind) {
+        case ProxyPart::Kind::Sphere:
+            mesh = sphereProxy(part.tess);
+            break;
+        case ProxyPart::Kind::Cube:
+            mesh = unitCube();
+            break;
+        case ProxyPart::Kind::Plane:
+            mesh = planeFan();
+            break;
+        case ProxyPart::Kind::Mesh:
+            mesh.positions = part.mesh->positions;
+            mesh.indices = part.mesh->indices;
+            break;
+    }
+    Group g;
+    g.indexCount = int(mesh.indices.size());
+    glGenVertexArrays(1, &g.vao);
+    glBindVertexArray(g.vao);
+    GLuint buffers[3];
+    glGenBuffers(3, buffers);
+    g.vertices = buffers[0];
+    g.indices = buffers[1];
+    g.instances = buffers[2];
+    glBindBuffer(GL_ARRAY_BUFFER, g.vertices);
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(mesh.positions.size() * sizeof(Vec3)),
+                 mesh.positions.data(), GL_STATIC_DRAW);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(Vec3), nullptr);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.indices);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(mesh.indices.size() * sizeof(std::uint32_t)),
+                 mesh.indices.data(), GL_STATIC_DRAW);
+    glBindBuffer(GL_ARRAY_BUFFER, g.instances);
+    for (int c = 0; c < 4; ++c) {
+        glEnableVertexAttribArray(GLuint(1 + c));
+        glVertexAttribPointer(GLuint(1 + c), 4, GL_FLOAT, GL_FALSE, sizeof(Instance),
+                              reinterpret_cast<const void*>(sizeof(float) * 4 * size_t(c)));
+        glVertexAttribDivisor(GLuint(1 + c), 1);
+    }
+    // IDs are integers all the way: glVertexAttribIPointer, a flat varying, an R32UI target.
+    glEnableVertexAttribArray(5);
+    glVertexAttribIPointer(5, 1, GL_UNSIGNED_INT, sizeof(Instance),
+                           reinterpret_cast<const void*>(offsetof(Instance, id)));
+    glVertexAttribDivisor(5, 1);
+    glBindVertexArray(0);
+    return groups_.emplace(key, std::move(g)).first->second;
+}
+
+void GlIdSource::render(const Scene&, const Camera& camera, const ProxyPlan& plan,
+                        IdBuffer& out) {
+    auto start = Clock::now();
+    resize(camera.width, camera.height);
+    for (auto& [key, g] : groups_) g.batch.clear();
+    for (const ProxyPart& part : plan.parts) {
+        Instance inst;
+        const float* m = &part.worldFromProxy[0][0];
+        std::copy(m, m + 16, inst.worldFromProxy);
+        inst.id = part.id;
+        group(part).batch.push_back(inst);
+    }
+
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+    glViewport(0, 0, camera.width, camera.height);
+    glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_GREATER);
+    glDepthMask(GL_TRUE);
+    glDisable(GL_CULL_FACE);
+    glDisable(GL_BLEND);
+    const GLuint clearId[4] = {kNoObject, 0, 0, 0};
+    glClearBufferuiv(GL_COLOR, 0, clearId);
+    const GLfloat clearDepth = 0.0f;
+    glClearBufferfv(GL_DEPTH, 0, &clearDepth);
+    glUseProgram(program_);
+    Mat4 clip = clipFromWorld(camera, plan.nearPlane);
+    glUniformMatrix4fv(clipFromWorldLoc_, 1, GL_FALSE, &clip[0][0]);
+    for (auto& [key, g] : groups_) {
+        if (g.batch.empty()) continue;
+        glBindBuffer(GL_ARRAY_BUFFER, g.instances);
+        if (g.batch.size() > g.instanceCapacity) {
+            g.instanceCapacity = g.batch.size();
+            glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(g.instanceCapacity * sizeof(Instance)),
+                         nullptr, GL_STREAM_DRAW);
+        }
+        glBufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(g.batch.size() * sizeof(Instance)),
+                        g.batch.data());
+        glBindVertexArray(g.vao);
+        glDrawElementsInstanced(GL_TRIANGLES, g.indexCount, GL_UNSIGNED_INT, nullptr,
+                                GLsizei(g.batch.size()));
+    }
+    glBindVertexArray(0);
+    glFinish();
+    stats_.renderMs = msSince(start);
+    stats_.triangles = plan.triangles;
+
+    auto readStart = Clock::now();
+    glReadBuffer(GL_COLOR_ATTACHMENT0);
+    glPixelStorei(GL_PACK_ALIGNMENT, 4);
+    glReadPixels(0, 0, camera.width, camera.height, GL_RED_INTEGER, GL_UNSIGNED_INT,
+                 readback_.data());
+    if (GLenum e = glGetError(); e != GL_NO_ERROR)
+        throw Error("GL: the ID pass failed (error 0x" + std::to_string(e) + ")");
+    // GL's row 0 is the bottom row; the ID buffer's is the top. Flipped here, once.
+    out.resize(camera.width, camera.height);
+    const size_t w = size_t(camera.width);
+    for (int y = 0; y < camera.height; ++y)
+        std::copy_n(&readback_[size_t(camera.height - 1 - y) * w], w, &out.ids[size_t(y) * w]);
+    stats_.readbackMs = msSince(readStart);
+}
+
+}  // namespace paprsek

@@ -1,0 +1,90 @@
+#include "gl/shader.h"
+
+#include <glad/gl.h>
+
+#include <fstream>
+#include <sstream>
+#include <string_view>
+
+#include "core/error.h"
+
+namespace paprsek::embedded {
+extern const std::string_view id_vert;
+extern const std::string_view id_frag;
+}  // namespace paprsek::embedded
+
+namespace paprsek {
+
+std::string shaderSource(const std::string& name, const std::string& overrideDir) {
+    if (!overrideDir.empty()) {
+        std::string path = overrideDir + "/" + name;
+        std::ifstream in(path, std::ios::binary);
+        if (!in) throw Error("GL: cannot read shader " + path);
+        std::ostringstream s;
+        s << in.rdbuf();
+        return s.str();
+    }
+    if (name == "id.vert") return std::string(embedded::id_vert);
+    if (name == "id.frag") return std::string(embedded::id_frag);
+    throw Error("GL: no embedded shader " + name);
+}
+
+namespace {
+
+std::string oneLine(std::string log) {
+    for (char& c : log)
+        if (c == '\n' || c == '\r') c = ' ';
+    while (!log.empty() && log.back() == ' ') log.pop_back();
+    return log;
+}
+
+GLuint compile(GLenum type, const std::string& name, const std::string& source) {
+    GLuint s = glCreateShader(type);
+    const char* text = source.c_str();
+    glShaderSource(s, 1, &text, nullptr);
+    glCompileShader(s);
+    GLint ok = 0;
+    glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
+    if (!ok) {
+        GLint len = 0;
+        glGetShaderiv(s, GL_INFO_LOG_LENGTH, &len);
+        std::string log(size_t(std::max(len, 1)), '\0');
+        glGetShaderInfoLog(s, len, nullptr, log.data());
+        glDeleteShader(s);
+        throw Error("GL: shader " + name + ": " + oneLine(log.c_str()));
+    }
+    return s;
+}
+
+}  // namespace
+
+unsigned compileProgram(const std::string& vertexName, const std::string& fragmentName,
+                        const std::string& overrideDir) {
+    GLuint vs = compile(GL_VERTEX_SHADER, vertexName, shaderSource(vertexName, overrideDir));
+    GLuint fs;
+    try {
+        fs = compile(GL_FRAGMENT_SHADER, fragmentName, shaderSource(fragmentName, overrideDir));
+    } catch (...) {
+        glDeleteShader(vs);
+        throw;
+    }
+    GLuint p = glCreateProgram();
+    glAttachShader(p, vs);
+    glAttachShader(p, fs);
+    glLinkProgram(p);
+    glDeleteShader(vs);
+    glDeleteShader(fs);
+    GLint ok = 0;
+    glGetProgramiv(p, GL_LINK_STATUS, &ok);
+    if (!ok) {
+        GLint len = 0;
+        glGetProgramiv(p, GL_INFO_LOG_LENGTH, &len);
+        std::string log(size_t(std::max(len, 1)), '\0');
+        glGetProgramInfoLog(p, len, nullptr, log.data());
+        glDeleteProgram(p);
+        throw Error("GL: program " + vertexName + " + " + fragmentName + ": " + oneLine(log.c_str()));
+    }
+    return p;
+}
+
+}  // namespace paprsek
