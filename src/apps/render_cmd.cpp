@@ -129,7 +129,8 @@ int run(const RenderArgs& args) {
     writePng(args.output, out);
     if (!args.idsOutput.empty()) writePng(args.idsOutput, rawIdImage(frame));
 
-    double idMs = pass.source ? pass.source->stats().renderMs + pass.source->stats().readbackMs : 0.0;
+    double idMs =
+        pass.source ? pass.source->stats().renderMs + pass.source->stats().readbackMs : 0.0;
     double totalMs = st.traceMs + idMs;
     double mrays = st.traceMs > 0 ? double(st.rays.total()) / (st.traceMs * 1000.0) : 0.0;
     if (!args.quiet) {
@@ -166,9 +167,10 @@ int run(const RenderArgs& args) {
         refOpt.primary = PrimaryMode::Trace;
         FrameRenderer reference(scene, refOpt);
         ImageDiff d = compareImages(toRgba8(makeViewImage(reference.render(), view)), out);
-        std::printf("check: %zu pixels with a wrong buffered ID, %zu pixels differ from the "
-                    "reference (max %d, PSNR %.2f dB)\n",
-                    wrongIds, d.differingPixels, d.maxAbs, d.psnr);
+        std::printf(
+            "check: %zu pixels with a wrong buffered ID, %zu pixels differ from the "
+            "reference (max %d, PSNR %.2f dB)\n",
+            wrongIds, d.differingPixels, d.maxAbs, d.psnr);
     }
 
     if (!args.compare.empty()) {
@@ -213,7 +215,8 @@ Command addRenderCommand(CLI::App& app) {
     cmd->add_option("--primary", args->primary,
                     "Primary rays: trace, id-raw, id-fallback or id-exact (equals trace)")
         ->capture_default_str();
-    cmd->add_option("--gl", args->gl, "ID pass backend: auto (EGL, then OSMesa, then CPU), egl, osmesa")
+    cmd->add_option("--gl", args->gl,
+                    "ID pass backend: auto (EGL, then OSMesa, then CPU), egl, osmesa")
         ->capture_default_str();
     cmd->add_option("--tess", args->tess,
                     "Sphere proxies: icosphere level N (0: 20 triangles, 5: 20,480) or uv:SxT")
@@ -221,12 +224,14 @@ Command addRenderCommand(CLI::App& app) {
     cmd->add_option("--tess-error", args->tessError,
                     "Per object, the coarsest icosphere whose silhouette error is within PX pixels")
         ->check(CLI::PositiveNumber);
-    cmd->add_option("--proxy", args->proxy, "Proxies inscribed (vertices on the surface) or circumscribed")
+    cmd->add_option("--proxy", args->proxy,
+                    "Proxies inscribed (vertices on the surface) or circumscribed")
         ->capture_default_str();
     cmd->add_option("--shader-dir", args->shaderDir,
                     "Read the GLSL from this folder instead of the embedded copies (development)");
-    cmd->add_flag("--check", args->check,
-                  "Also count the pixels with a wrong buffered ID and those that differ from the reference");
+    cmd->add_flag(
+        "--check", args->check,
+        "Also count the pixels with a wrong buffered ID and those that differ from the reference");
     cmd->add_option("--compare", args->compare, "Reference PNG to compare the result with");
     cmd->add_option("--threshold", args->threshold,
                     "Largest mean absolute channel difference (0-255) that passes --compare")

@@ -8,13 +8,13 @@
 namespace paprsek {
 
 class CpuIdSource : public IdSource {
-public:
+  public:
     explicit CpuIdSource(ThreadPool& pool) : pool_(pool) {}
     void render(const Scene& scene, const Camera& camera, const ProxyPlan& plan,
                 IdBuffer& out) override;
     std::string name() const override { return "cpu"; }
 
-private:
+  private:
     ThreadPool& pool_;
 };
 

@@ -177,7 +177,8 @@ const FrameBuffers& FrameRenderer::render(const IdBuffer* ids, const ProxyPlan* 
     const int ts = options_.tileSize;
     size_t tiles = size_t((options_.width + ts - 1) / ts) * size_t((options_.height + ts - 1) / ts);
     pool_.run(tiles, [&](std::size_t tile, unsigned worker) { traceTile(tile, workers_[worker]); });
-    stats_ = FrameStats{options_.width, options_.height, pool_.size(), 0.0, RayStats{}, PrimaryStats{}};
+    stats_ =
+        FrameStats{options_.width, options_.height, pool_.size(), 0.0, RayStats{}, PrimaryStats{}};
     for (Worker& w : workers_) {
         w.state.stats.tests = w.state.counter.tests;
         stats_.rays += w.state.stats;

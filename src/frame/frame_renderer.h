@@ -70,7 +70,7 @@ struct FrameStats {
 };
 
 class FrameRenderer {
-public:
+  public:
     FrameRenderer(std::shared_ptr<const Scene> scene, const FrameOptions& options);
 
     // Renders with the scene's camera (or the last one set). The ID modes need the ID buffer
@@ -86,7 +86,7 @@ public:
     // id-exact's band of the last frame (1: traced fully whatever the ID says).
     const std::vector<std::uint8_t>& band() const { return band_; }
 
-private:
+  private:
     struct alignas(64) Worker {
         Tracer::State state;
         PrimaryStats primary;

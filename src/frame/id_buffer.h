@@ -30,14 +30,14 @@ struct IdPassStats {
 
 // Fills an ID buffer for a camera. One virtual call per frame; nothing per pixel.
 class IdSource {
-public:
+  public:
     virtual ~IdSource() = default;
     virtual void render(const Scene& scene, const Camera& camera, const ProxyPlan& plan,
                         IdBuffer& out) = 0;
     virtual std::string name() const = 0;
     const IdPassStats& stats() const { return stats_; }
 
-protected:
+  protected:
     IdPassStats stats_;
 };
 

@@ -59,7 +59,8 @@ float depthMargin(const Scene& scene, const Camera& camera) {
 NeighbourLists buildNeighbours(const Scene& scene, ProxyFit fit, float margin) {
     const size_t n = scene.objects.size();
     std::vector<Aabb> boxes(n);
-    for (std::uint32_t i : scene.bounded) boxes[i] = widen(neighbourBox(scene.objects[i].prim, fit), margin);
+    for (std::uint32_t i : scene.bounded)
+        boxes[i] = widen(neighbourBox(scene.objects[i].prim, fit), margin);
     std::vector<std::vector<std::uint32_t>> lists(n);
     for (std::uint32_t i : scene.bounded)
         scene.bvh.overlapping(boxes[i], [&](std::uint32_t k) {
@@ -77,7 +78,8 @@ NeighbourLists buildNeighbours(const Scene& scene, ProxyFit fit, float margin) {
             if (q == p) continue;
             const Plane& other = *std::get_if<Plane>(&scene.objects[q].prim.shape);
             bool parallel = glm::length(glm::cross(pl.normal, other.normal)) < 1e-6f;
-            if (!parallel || std::abs(glm::dot(pl.normal, other.normal) * other.offset - pl.offset) <= margin)
+            if (!parallel ||
+                std::abs(glm::dot(pl.normal, other.normal) * other.offset - pl.offset) <= margin)
                 lists[p].push_back(q);
         }
     }

@@ -15,8 +15,12 @@ struct NeighbourLists {
     std::vector<std::uint32_t> offsets;  // objects + 1 entries
     std::vector<std::uint32_t> items;    // object indices
     float margin = 0.0f;                 // the depth tolerance they were built with
-    const std::uint32_t* begin(std::uint32_t object) const { return items.data() + offsets[object]; }
-    const std::uint32_t* end(std::uint32_t object) const { return items.data() + offsets[object + 1]; }
+    const std::uint32_t* begin(std::uint32_t object) const {
+        return items.data() + offsets[object];
+    }
+    const std::uint32_t* end(std::uint32_t object) const {
+        return items.data() + offsets[object + 1];
+    }
 };
 
 // The box that holds an object and every proxy the plan may draw for it.

@@ -32,9 +32,12 @@ std::size_t planeFanTriangles() {
 }
 
 class Planner {
-public:
+  public:
     Planner(const Scene& scene, const Camera& camera, const TessOptions& options, ProxyPlan& plan)
-        : scene_(scene), camera_(camera), options_(options), plan_(plan),
+        : scene_(scene),
+          camera_(camera),
+          options_(options),
+          plan_(plan),
           focal_(0.5f * float(camera.height) / camera.tanHalfFovY) {}
 
     float add(const Primitive& p, ObjectId id) {
@@ -43,7 +46,8 @@ public:
                 return addSphere(p, *std::get_if<Sphere>(&p.shape), id);
             case 1: {
                 const Plane& pl = *std::get_if<Plane>(&p.shape);
-                Vec3 centre = camera_.position - (glm::dot(pl.normal, camera_.position) - pl.offset) * pl.normal;
+                Vec3 centre = camera_.position -
+                              (glm::dot(pl.normal, camera_.position) - pl.offset) * pl.normal;
                 // The fan's unit is the scene's size; its rings reach 2^40 of them.
                 float s = std::max(scene_.scale, glm::length(camera_.position - centre));
                 Mat4 m(1.0f);
@@ -57,7 +61,8 @@ public:
             case 2: {
                 const Box& b = *std::get_if<Box>(&p.shape);
                 push(ProxyPart::Kind::Cube,
-                     toMat4(p.worldFromObject) * translateScale(0.5f * (b.lo + b.hi), b.hi - b.lo), id, 12);
+                     toMat4(p.worldFromObject) * translateScale(0.5f * (b.lo + b.hi), b.hi - b.lo),
+                     id, 12);
                 return 0.0f;
             }
             case 3: {
@@ -81,7 +86,7 @@ public:
         }
     }
 
-private:
+  private:
     float errorPx(const SphereTessellation& t, float radius, float distance) const {
         float d = proxyInradius(t);
         float gap = options_.fit == ProxyFit::Inscribed ? 1.0f - d : 1.0f / d - 1.0f;
@@ -101,7 +106,8 @@ private:
         }
         float err = errorPx(t, radius, distance);
         Mat4 m = toMat4(p.worldFromObject) * translateScale(s.center, Vec3(s.radius));
-        if (options_.fit == ProxyFit::Circumscribed) m = m * translateScale(Vec3(0.0f), Vec3(1.0f / proxyInradius(t)));
+        if (options_.fit == ProxyFit::Circumscribed)
+            m = m * translateScale(Vec3(0.0f), Vec3(1.0f / proxyInradius(t)));
         ProxyPart part;
         part.kind = ProxyPart::Kind::Sphere;
         part.tess = t;
@@ -139,7 +145,8 @@ bool projectBox(const Camera& cam, const Aabb& b, PixelRect& r) {
         Vec3 v = c - cam.position;
         float z = glm::dot(v, cam.forward);
         if (!(z > 0.0f)) return false;
-        float px = (glm::dot(v, cam.right) / z / (cam.tanHalfFovY * aspect) + 1.0f) * 0.5f * float(cam.width);
+        float px = (glm::dot(v, cam.right) / z / (cam.tanHalfFovY * aspect) + 1.0f) * 0.5f *
+                   float(cam.width);
         float py = (1.0f - glm::dot(v, cam.up) / z / cam.tanHalfFovY) * 0.5f * float(cam.height);
         x0 = std::min(x0, px), x1 = std::max(x1, px), y0 = std::min(y0, py), y1 = std::max(y1, py);
     }
@@ -185,7 +192,8 @@ void planProxies(const Scene& scene, const Camera& camera, const TessOptions& op
         if (!projectBox(camera, scene.objects[i].prim.bounds, r)) continue;
         if (r.x1 - r.x0 >= 2 * margin + 2 && r.y1 - r.y0 >= 2 * margin + 2) continue;
         r = PixelRect{std::max(0, r.x0 - margin), std::max(0, r.y0 - margin),
-                      std::min(camera.width, r.x1 + margin), std::min(camera.height, r.y1 + margin)};
+                      std::min(camera.width, r.x1 + margin),
+                      std::min(camera.height, r.y1 + margin)};
         if (r.x0 < r.x1 && r.y0 < r.y1) plan.smallObjects.push_back(r);
     }
 }

@@ -24,8 +24,8 @@ struct TessOptions {
 struct ProxyPart {
     enum class Kind : std::uint8_t { Sphere, Cube, Plane, Mesh };
     Kind kind = Kind::Sphere;
-    SphereTessellation tess;          // spheres
-    const MeshData* mesh = nullptr;   // meshes (world space)
+    SphereTessellation tess;         // spheres
+    const MeshData* mesh = nullptr;  // meshes (world space)
     Mat4 worldFromProxy{1.0f};
     ObjectId id = kNoObject;
 };

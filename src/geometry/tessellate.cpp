@@ -25,7 +25,8 @@ SphereTessellation parseSphereTessellation(const std::string& text) {
     if (text.rfind("uv:", 0) == 0) {
         if (std::sscanf(text.c_str() + 3, "%d%c%d%c", &a, &x, &b, &extra) != 3 || x != 'x' ||
             a < 3 || b < 2 || a > 1024 || b > 1024)
-            throw Error("tess: \"" + text + "\" must be uv:SLICESxSTACKS (slices >= 3, stacks >= 2)");
+            throw Error("tess: \"" + text +
+                        "\" must be uv:SLICESxSTACKS (slices >= 3, stacks >= 2)");
         t.kind = SphereTessellation::Kind::UvSphere;
         t.slices = a;
         t.stacks = b;
@@ -40,11 +41,11 @@ SphereTessellation parseSphereTessellation(const std::string& text) {
 ProxyMesh icosphere(int level) {
     const float g = (1.0f + std::sqrt(5.0f)) / 2.0f;
     ProxyMesh m;
-    m.positions = {{-1, g, 0}, {1, g, 0},  {-1, -g, 0}, {1, -g, 0}, {0, -1, g},  {0, 1, g},
+    m.positions = {{-1, g, 0},  {1, g, 0},  {-1, -g, 0}, {1, -g, 0}, {0, -1, g},  {0, 1, g},
                    {0, -1, -g}, {0, 1, -g}, {g, 0, -1},  {g, 0, 1},  {-g, 0, -1}, {-g, 0, 1}};
     for (Vec3& p : m.positions) p = glm::normalize(p);
     // Counter-clockwise seen from outside.
-    m.indices = {0, 11, 5, 0, 5,  1,  0, 1, 7, 0, 7,  10, 0, 10, 11, 1, 5, 9, 5, 11,
+    m.indices = {0, 11, 5,  0, 5,  1, 0, 1, 7, 0, 7,  10, 0, 10, 11, 1, 5, 9, 5, 11,
                  4, 11, 10, 2, 10, 7, 6, 7, 1, 8, 3,  9,  4, 3,  4,  2, 3, 2, 6, 3,
                  6, 8,  3,  8, 9,  4, 9, 5, 2, 4, 11, 6,  2, 10, 8,  6, 7, 9, 8, 1};
     for (int l = 0; l < level; ++l) {
@@ -78,17 +79,19 @@ ProxyMesh uvSphere(int slices, int stacks) {
         float theta = kPi * float(i) / float(stacks);
         for (int j = 0; j < slices; ++j) {
             float phi = 2.0f * kPi * float(j) / float(slices);
-            m.positions.push_back(
-                {std::sin(theta) * std::cos(phi), std::cos(theta), std::sin(theta) * std::sin(phi)});
+            m.positions.push_back({std::sin(theta) * std::cos(phi), std::cos(theta),
+                                   std::sin(theta) * std::sin(phi)});
         }
     }
     m.positions.push_back({0, -1, 0});
     auto ring = [&](int i, int j) { return std::uint32_t(1 + (i - 1) * slices + (j % slices)); };
     std::uint32_t south = std::uint32_t(m.positions.size() - 1);
-    for (int j = 0; j < slices; ++j) m.indices.insert(m.indices.end(), {0, ring(1, j + 1), ring(1, j)});
+    for (int j = 0; j < slices; ++j)
+        m.indices.insert(m.indices.end(), {0, ring(1, j + 1), ring(1, j)});
     for (int i = 1; i + 1 < stacks; ++i)
         for (int j = 0; j < slices; ++j) {
-            std::uint32_t a = ring(i, j), b = ring(i, j + 1), c = ring(i + 1, j), d = ring(i + 1, j + 1);
+            std::uint32_t a = ring(i, j), b = ring(i, j + 1), c = ring(i + 1, j),
+                          d = ring(i + 1, j + 1);
             m.indices.insert(m.indices.end(), {a, b, d, a, d, c});
         }
     for (int j = 0; j < slices; ++j)
@@ -104,7 +107,8 @@ ProxyMesh sphereProxy(const SphereTessellation& t) {
 ProxyMesh unitCube() {
     ProxyMesh m;
     for (int i = 0; i < 8; ++i)
-        m.positions.push_back({(i & 1) ? 0.5f : -0.5f, (i & 2) ? 0.5f : -0.5f, (i & 4) ? 0.5f : -0.5f});
+        m.positions.push_back(
+            {(i & 1) ? 0.5f : -0.5f, (i & 2) ? 0.5f : -0.5f, (i & 4) ? 0.5f : -0.5f});
     m.indices = {0, 2, 1, 1, 2, 3, 4, 5, 6, 5, 7, 6, 0, 1, 4, 1, 5, 4,
                  2, 6, 3, 3, 6, 7, 0, 4, 2, 2, 4, 6, 1, 3, 5, 3, 7, 5};
     return m;
@@ -121,11 +125,15 @@ ProxyMesh planeFan() {
             m.positions.push_back({r * std::cos(phi), 0.0f, r * std::sin(phi)});
         }
     }
-    auto at = [&](int ring, int j) { return std::uint32_t(1 + ring * kSegments + (j % kSegments)); };
-    for (int j = 0; j < kSegments; ++j) m.indices.insert(m.indices.end(), {0, at(0, j + 1), at(0, j)});
+    auto at = [&](int ring, int j) {
+        return std::uint32_t(1 + ring * kSegments + (j % kSegments));
+    };
+    for (int j = 0; j < kSegments; ++j)
+        m.indices.insert(m.indices.end(), {0, at(0, j + 1), at(0, j)});
     for (int ring = 0; ring < kLast - kFirst; ++ring)
         for (int j = 0; j < kSegments; ++j) {
-            std::uint32_t a = at(ring, j), b = at(ring, j + 1), c = at(ring + 1, j), d = at(ring + 1, j + 1);
+            std::uint32_t a = at(ring, j), b = at(ring, j + 1), c = at(ring + 1, j),
+                          d = at(ring + 1, j + 1);
             m.indices.insert(m.indices.end(), {a, b, d, a, d, c});
         }
     return m;

@@ -22,8 +22,8 @@ struct ProxyMesh {
 struct SphereTessellation {
     enum class Kind : std::uint8_t { Icosphere, UvSphere };
     Kind kind = Kind::Icosphere;
-    int level = 3;                 // icosphere: 20 * 4^level triangles, level 0..7
-    int slices = 16, stacks = 8;   // UV sphere: 2 * slices * (stacks - 1) triangles
+    int level = 3;                // icosphere: 20 * 4^level triangles, level 0..7
+    int slices = 16, stacks = 8;  // UV sphere: 2 * slices * (stacks - 1) triangles
     bool operator==(const SphereTessellation&) const = default;
     std::size_t triangles() const;
     std::string name() const;  // "ico3", "uv:40x21"

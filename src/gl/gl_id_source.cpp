@@ -85,7 +85,8 @@ GlIdSource::Group& GlIdSource::group(const ProxyPart& part) {
                 (part.tess.kind == SphereTessellation::Kind::Icosphere
                      ? std::uint64_t(part.tess.level)
                      : std::uint64_t(part.tess.slices) << 16 | std::uint64_t(part.tess.stacks));
-    Key key{code, part.kind == ProxyPart::Kind::Mesh ? static_cast<const void*>(part.mesh) : nullptr};
+    Key key{code,
+            part.kind == ProxyPart::Kind::Mesh ? static_cast<const void*>(part.mesh) : nullptr};
     auto it = groups_.find(key);
     if (it != groups_.end()) return it->second;
 
@@ -138,8 +139,7 @@ GlIdSource::Group& GlIdSource::group(const ProxyPart& part) {
     return groups_.emplace(key, std::move(g)).first->second;
 }
 
-void GlIdSource::render(const Scene&, const Camera& camera, const ProxyPlan& plan,
-                        IdBuffer& out) {
+void GlIdSource::render(const Scene&, const Camera& camera, const ProxyPlan& plan, IdBuffer& out) {
     auto start = Clock::now();
     resize(camera.width, camera.height);
     for (auto& [key, g] : groups_) g.batch.clear();

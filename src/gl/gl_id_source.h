@@ -14,7 +14,7 @@
 namespace paprsek {
 
 class GlIdSource : public IdSource {
-public:
+  public:
     explicit GlIdSource(const std::string& shaderDir = "");
     ~GlIdSource() override;
     GlIdSource(const GlIdSource&) = delete;
@@ -24,7 +24,7 @@ public:
                 IdBuffer& out) override;
     std::string name() const override { return "gl"; }
 
-private:
+  private:
     struct Instance {
         float worldFromProxy[16];
         std::uint32_t id;

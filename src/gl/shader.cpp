@@ -82,7 +82,8 @@ unsigned compileProgram(const std::string& vertexName, const std::string& fragme
         std::string log(size_t(std::max(len, 1)), '\0');
         glGetProgramInfoLog(p, len, nullptr, log.data());
         glDeleteProgram(p);
-        throw Error("GL: program " + vertexName + " + " + fragmentName + ": " + oneLine(log.c_str()));
+        throw Error("GL: program " + vertexName + " + " + fragmentName + ": " +
+                    oneLine(log.c_str()));
     }
     return p;
 }
