@@ -11,7 +11,9 @@ function(paprsek_test name)
         PAPRSEK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
         PAPRSEK_BUILD_DIR="${PROJECT_BINARY_DIR}"
         PAPRSEK_EXE="$<TARGET_FILE:paprsek>")
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+    # A GTEST_SKIP (a GL test where no context can be made) is a CTest skip, not a pass.
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+        PROPERTIES TIMEOUT 600 SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
 endfunction()
 
 paprsek_test(unit_tests
@@ -28,6 +30,12 @@ paprsek_test(render_tests
     render/test_render.cpp
 )
 add_dependencies(render_tests paprsek_scenes)
+paprsek_test(gl_tests
+    gl/test_gl.cpp
+)
+target_link_libraries(gl_tests PRIVATE paprsek_gl)
+add_dependencies(gl_tests paprsek_scenes)
+
 paprsek_test(cli_tests
     cli/test_cli.cpp
 )

@@ -33,8 +33,8 @@ struct RenderArgs {
     bool noBvh = false;
     std::string primary = "id-exact";
     std::string gl = "auto";
-    std::string tess = "3";
-    float tessError = 0.0f;
+    std::string tess;  // empty: per-object levels from tessError
+    float tessError = 1.0f;
     std::string proxy = "inscribed";
     std::string shaderDir;
     bool check = false;
@@ -72,15 +72,16 @@ IdPass makeIdPass(const RenderArgs& args, ThreadPool& pool) {
     GlBackend backend = parseGlBackend(args.gl);
     try {
         pass.context = createHeadlessContext(backend);
-        pass.source = std::make_unique<GlIdSource>(args.shaderDir);
-        pass.name = pass.context->name();
     } catch (const Error& e) {
         if (backend != GlBackend::Auto) throw;
         std::fprintf(stderr, "paprsek: %s; using the CPU ID source\n", e.what());
-        pass.context.reset();
         pass.source = std::make_unique<CpuIdSource>(pool);
         pass.name = "cpu";
+        return pass;
     }
+    // With a context, a shader or GL failure is an error, not a reason to fall back.
+    pass.source = std::make_unique<GlIdSource>(args.shaderDir);
+    pass.name = pass.context->name();
     return pass;
 }
 
@@ -106,8 +107,12 @@ int run(const RenderArgs& args) {
         throw Error("render: --proxy must be inscribed or circumscribed");
     opt.fit = args.proxy == "inscribed" ? ProxyFit::Inscribed : ProxyFit::Circumscribed;
     TessOptions tess;
-    tess.sphere = parseSphereTessellation(args.tess);
-    tess.errorPx = args.tessError;
+    if (!args.tess.empty()) {
+        tess.sphere = parseSphereTessellation(args.tess);
+        tess.errorPx = 0.0f;
+    } else {
+        tess.errorPx = args.tessError;
+    }
     tess.fit = opt.fit;
     View view = parseView(args.view);
 
@@ -218,12 +223,15 @@ Command addRenderCommand(CLI::App& app) {
     cmd->add_option("--gl", args->gl,
                     "ID pass backend: auto (EGL, then OSMesa, then CPU), egl, osmesa")
         ->capture_default_str();
-    cmd->add_option("--tess", args->tess,
-                    "Sphere proxies: icosphere level N (0: 20 triangles, 5: 20,480) or uv:SxT")
-        ->capture_default_str();
+    auto* tessOpt = cmd->add_option("--tess", args->tess,
+                                    "One level for all sphere proxies: icosphere level N (0: 20 "
+                                    "triangles, 5: 20,480) or uv:SxT");
     cmd->add_option("--tess-error", args->tessError,
-                    "Per object, the coarsest icosphere whose silhouette error is within PX pixels")
-        ->check(CLI::PositiveNumber);
+                    "Per object, the coarsest icosphere whose silhouette error is within PX pixels "
+                    "(the default, unless --tess is given)")
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber)
+        ->excludes(tessOpt);
     cmd->add_option("--proxy", args->proxy,
                     "Proxies inscribed (vertices on the surface) or circumscribed")
         ->capture_default_str();

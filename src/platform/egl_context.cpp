@@ -108,7 +108,8 @@ std::unique_ptr<GlContext> tryDisplay(EGLDisplay dpy, const std::string& platfor
 
 std::unique_ptr<GlContext> createEglContext() {
     if (!gladLoaderLoadEGL(EGL_NO_DISPLAY)) throw Error("EGL: libEGL not found");
-    std::string why = "no platform";
+    std::string why =
+        "neither EGL_EXT_platform_device nor EGL_MESA_platform_surfaceless is available";
     if (GLAD_EGL_EXT_platform_device && GLAD_EGL_EXT_device_enumeration) {
         EGLDeviceEXT devices[16];
         EGLint count = 0;

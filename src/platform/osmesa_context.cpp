@@ -4,6 +4,10 @@
 
 #include <GL/osmesa.h>
 
+#include <algorithm>
+#include <cstdlib>
+#include <cstring>
+#include <iterator>
 #include <vector>
 
 #include "core/error.h"
@@ -32,6 +36,16 @@ class OsMesaContext : public GlContext {
 }  // namespace
 
 std::unique_ptr<GlContext> createOsMesaContext() {
+    // Mesa 22's OSMesa crashes inside OSMesaCreateContextAttribs when GALLIUM_DRIVER names a
+    // driver it does not have; refuse such a setting with a message instead.
+    if (const char* driver = std::getenv("GALLIUM_DRIVER"); driver && *driver) {
+        static const char* const known[] = {"llvmpipe", "softpipe", "swr",
+                                            "zink",     "virpipe",  "d3d12"};
+        if (std::none_of(std::begin(known), std::end(known),
+                         [&](const char* k) { return std::strcmp(k, driver) == 0; }))
+            throw Error(std::string("OSMesa: GALLIUM_DRIVER=") + driver +
+                        " is not a software driver");
+    }
     const int attribs[] = {OSMESA_FORMAT,
                            OSMESA_RGBA,
                            OSMESA_DEPTH_BITS,

@@ -18,8 +18,9 @@ struct Result {
     std::string output;  // stdout and stderr together
 };
 
-Result run(const std::string& args) {
-    std::string cmd = std::string(PAPRSEK_EXE) + " " + args + " 2>&1";
+// Runs paprsek with `args`; `env` ("NAME=value ...") is set for that run only.
+Result run(const std::string& args, const std::string& env = "") {
+    std::string cmd = env + " " + std::string(PAPRSEK_EXE) + " " + args + " 2>&1";
     Result r;
     FILE* p = popen(cmd.c_str(), "r");
     if (!p) return r;
@@ -147,6 +148,12 @@ const BadInput kBadInputs[] = {
     {"bad_size", "", "--size 640by480", "--size must be WIDTHxHEIGHT"},
     {"huge_size", "", "--size 100000x100000", "too large"},
     {"bad_view", "", "--view bogus", "unknown view \"bogus\""},
+    {"bad_primary", "", "--primary fast", "unknown primary mode \"fast\""},
+    {"bad_gl", "", "--gl vulkan", "unknown backend \"vulkan\""},
+    {"bad_tess_level", "", "--tess 9", "icosphere level 0..7"},
+    {"bad_uv_tess", "", "--tess uv:2x1", "uv:SLICESxSTACKS"},
+    {"bad_proxy", "", "--proxy outside", "--proxy must be inscribed or circumscribed"},
+    {"missing_shader_dir", "", "--shader-dir /nonexistent", "GL: cannot read shader"},
     {"unknown_option", "", "--frobnicate", "frobnicate"},
 };
 
@@ -159,6 +166,60 @@ TEST_F(Cli, UnwritableOutputIsOneLineAndNonZero) {
     EXPECT_EQ(r.exitCode, 1) << r.output;
     EXPECT_EQ(lineCount(r.output), 1) << r.output;
     EXPECT_NE(r.output.find("output: cannot write"), std::string::npos) << r.output;
+}
+
+// glvnd finds no EGL vendor with this, and OSMesa's softpipe has no GL 4.5 core profile.
+const char* kNoEgl = "__EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent";
+const char* kNoOsMesa = "GALLIUM_DRIVER=softpipe";
+
+TEST_F(Cli, RendersThroughTheGlIdPassByDefaultAndIdExactEqualsTheReference) {
+    Result r = run("render " + test::sourcePath("assets/scenes/scene1.json") +
+                   " --size 160x120 --check -o " + path("a.png"));
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_NE(r.output.find("primary id-exact via egl"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("check: "), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find(", 0 pixels differ from the reference"), std::string::npos) << r.output;
+    Result raw = run("render " + test::sourcePath("assets/scenes/scene1.json") +
+                     " --size 160x120 --check --primary id-raw --tess 0 -o " + path("b.png"));
+    ASSERT_EQ(raw.exitCode, 0) << raw.output;
+    EXPECT_EQ(raw.output.find(", 0 pixels differ from the reference"), std::string::npos)
+        << raw.output;
+}
+
+TEST_F(Cli, ForcedBackendThatIsMissingIsAnError) {
+    Result egl = run("render --size 32x24 --gl egl -o " + path("e.png"), kNoEgl);
+    EXPECT_EQ(egl.exitCode, 1) << egl.output;
+    EXPECT_EQ(lineCount(egl.output), 1) << egl.output;
+    EXPECT_NE(egl.output.find("paprsek: EGL: "), std::string::npos) << egl.output;
+    EXPECT_FALSE(std::filesystem::exists(path("e.png")));
+    Result osmesa = run("render --size 32x24 --gl osmesa -o " + path("o.png"), kNoOsMesa);
+    EXPECT_EQ(osmesa.exitCode, 1) << osmesa.output;
+    EXPECT_NE(osmesa.output.find("paprsek: OSMesa: "), std::string::npos) << osmesa.output;
+    Result bogus =
+        run("render --size 32x24 --gl osmesa -o " + path("g.png"), "GALLIUM_DRIVER=bogus");
+    EXPECT_EQ(bogus.exitCode, 1) << bogus.output;
+    EXPECT_NE(bogus.output.find("not a software driver"), std::string::npos) << bogus.output;
+}
+
+TEST_F(Cli, AutoFallsBackToOsMesaThenToTheCpuIdSource) {
+    Result osmesa = run("render --size 32x24 -o " + path("a.png"), kNoEgl);
+    ASSERT_EQ(osmesa.exitCode, 0) << osmesa.output;
+    EXPECT_NE(osmesa.output.find("via osmesa"), std::string::npos) << osmesa.output;
+    Result cpu =
+        run("render --size 32x24 -o " + path("b.png"), std::string(kNoEgl) + " " + kNoOsMesa);
+    ASSERT_EQ(cpu.exitCode, 0) << cpu.output;
+    EXPECT_EQ(lineCount(cpu.output), 2) << cpu.output;  // the reason, then the summary
+    EXPECT_NE(cpu.output.find("using the CPU ID source"), std::string::npos) << cpu.output;
+    EXPECT_NE(cpu.output.find("via cpu"), std::string::npos) << cpu.output;
+    EXPECT_TRUE(std::filesystem::exists(path("b.png")));
+}
+
+TEST_F(Cli, InfoListsEveryBackend) {
+    Result r = run("info");
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    for (const char* b : {"egl", "osmesa", "glfw"})
+        EXPECT_NE(r.output.find(b), std::string::npos) << b;
+    EXPECT_NE(r.output.find("works"), std::string::npos) << r.output;
 }
 
 TEST_F(Cli, EverySubcommandHasHelp) {

@@ -1,0 +1,274 @@
+// The GL ID pass on a real GL (llvmpipe here and in CI; a GPU through EGL where there is one):
+// the buffer against the exact first-hit IDs, EGL against OSMesa, and id-exact against the
+// reference on every shipped scene, every tessellation level and random scenes. Skips only where
+// no context can be created, and says so.
+#include <gtest/gtest.h>
+
+#include <map>
+
+#include "core/rng.h"
+#include "frame/cpu_id_source.h"
+#include "frame/frame_renderer.h"
+#include "gl/gl_id_source.h"
+#include "platform/gl_context.h"
+#include "test_util.h"
+
+namespace paprsek {
+namespace {
+
+std::unique_ptr<GlContext> contextOrSkip(GlBackend backend) {
+    try {
+        return createHeadlessContext(backend);
+    } catch (const Error& e) {
+        return nullptr;
+    }
+}
+
+#define REQUIRE_GL(ctx, backend)                                                 \
+    auto ctx = contextOrSkip(backend);                                           \
+    if (!ctx) GTEST_SKIP() << "no GL context can be created here for this backend"
+
+std::shared_ptr<const Scene> cachedScene(const std::string& path) {
+    static std::map<std::string, std::shared_ptr<const Scene>> cache;
+    auto it = cache.find(path);
+    if (it != cache.end()) return it->second;
+    return cache[path] = loadScene(path);
+}
+
+std::string shipped(const std::string& name) {
+    if (name.rfind("spheres", 0) == 0) return std::string(PAPRSEK_BUILD_DIR) + "/scenes/" + name + ".json";
+    return test::sourcePath("assets/scenes/" + name + ".json");
+}
+
+struct Pass {
+    IdBuffer ids;
+    ProxyPlan plan;
+};
+
+Pass glPass(const Scene& scene, const Camera& cam, const TessOptions& tess) {
+    Pass p;
+    planProxies(scene, cam, tess, p.plan);
+    GlIdSource source;
+    source.render(scene, cam, p.plan, p.ids);
+    return p;
+}
+
+IdBuffer exactIds(const Scene& scene, const Camera& cam) {
+    ThreadPool pool(2);
+    CpuIdSource cpu(pool);
+    IdBuffer ids;
+    ProxyPlan unused;
+    cpu.render(scene, cam, unused, ids);
+    return ids;
+}
+
+TessOptions ico(int level, ProxyFit fit = ProxyFit::Inscribed) {
+    TessOptions t;
+    t.sphere.level = level;
+    t.fit = fit;
+    return t;
+}
+
+// Pixels whose buffered ID differs from the exact first hit, and those of them that lie outside
+// the band that id-exact re-traces.
+struct Mismatch {
+    size_t total = 0, outsideBand = 0;
+};
+
+Mismatch mismatches(const std::shared_ptr<const Scene>& scene, const TessOptions& tess) {
+    Camera cam = scene->camera();
+    Pass p = glPass(*scene, cam, tess);
+    IdBuffer exact = exactIds(*scene, cam);
+    FrameOptions opt;
+    opt.primary = PrimaryMode::IdExact;
+    opt.fit = tess.fit;
+    FrameRenderer r(scene, opt);
+    r.render(&p.ids, &p.plan);
+    Mismatch m;
+    for (size_t i = 0; i < exact.ids.size(); ++i)
+        if (exact.ids[i] != p.ids.ids[i]) {
+            ++m.total;
+            m.outsideBand += r.band()[i] == 0;
+        }
+    return m;
+}
+
+TEST(GlIdPass, BufferEqualsExactIdsOutsideTheSilhouetteBandAndImprovesWithLevel) {
+    REQUIRE_GL(ctx, GlBackend::Auto);
+    // Scenes without CSG cuts: there a proxy covers the hole by design.
+    for (const char* name : {"scene1", "scene2", "scene3", "glass", "spheres1000"}) {
+        auto scene = cachedScene(shipped(name));
+        size_t previous = SIZE_MAX;
+        for (int level = 0; level <= 5; ++level) {
+            Mismatch m = mismatches(scene, ico(level));
+            EXPECT_EQ(m.outsideBand, 0u) << name << " level " << level;
+            if (level <= 3) EXPECT_LE(m.total, previous) << name << " level " << level;
+            previous = m.total;
+        }
+    }
+    // On the 120 spheres of scene1 the coarsest level is far worse than the finest.
+    auto scene1 = cachedScene(shipped("scene1"));
+    EXPECT_GT(mismatches(scene1, ico(0)).total, 10 * mismatches(scene1, ico(5)).total + 1);
+}
+
+TEST(GlIdPass, EglAndOsMesaGiveIdenticalBuffers) {
+    for (const char* name : {"default", "scene1", "csg"}) {
+        auto scene = cachedScene(shipped(name));
+        Camera cam = scene->camera();
+        IdBuffer egl, osmesa;
+        {
+            REQUIRE_GL(ctx, GlBackend::Egl);
+            egl = glPass(*scene, cam, ico(2)).ids;
+        }
+        {
+            REQUIRE_GL(ctx, GlBackend::OsMesa);
+            osmesa = glPass(*scene, cam, ico(2)).ids;
+        }
+        EXPECT_EQ(egl.ids, osmesa.ids) << name;
+    }
+}
+
+TEST(GlIdPass, RowsComeBackTopFirst) {
+    REQUIRE_GL(ctx, GlBackend::Auto);
+    // One sphere in the upper half of the view: its IDs must be in the upper rows.
+    auto scene = test::sceneFromText(R"({
+      "camera": {"position": [0, 0, -10], "look_at": [0, 0, 0], "fov": 40, "resolution": [64, 48]},
+      "objects": [{"type": "sphere", "center": [0, 2, 0], "radius": 1}]})");
+    Pass p = glPass(*scene, scene->camera(), ico(3));
+    size_t top = 0, bottom = 0;
+    for (int y = 0; y < 48; ++y)
+        for (int x = 0; x < 64; ++x)
+            (y < 24 ? top : bottom) += p.ids.at(x, y) != kNoObject;
+    EXPECT_GT(top, 50u);
+    EXPECT_EQ(bottom, 0u);
+}
+
+// id-exact against the reference, on every shipped scene and tessellation.
+class IdExactShipped : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(IdExactShipped, EqualsTheReferenceAtEveryTessellation) {
+    REQUIRE_GL(ctx, GlBackend::Auto);
+    auto scene = cachedScene(shipped(GetParam()));
+    FrameOptions refOpt;
+    FrameRenderer reference(scene, refOpt);
+    const std::vector<Rgb> ref = reference.render().color.pixels();
+    // Every level up to 20,480 triangles per sphere; the two largest scenes stop at 320, since
+    // 100,000 spheres of 20,480 triangles are 2 billion triangles, minutes per frame on llvmpipe.
+    const bool large = scene->objects.size() > 5000;
+    std::vector<TessOptions> levels;
+    for (int l = 0; l <= (large ? 2 : 5); ++l) levels.push_back(ico(l));
+    for (const char* uv : {"uv:8x6", "uv:30x22"}) {  // the thesis's 80 and 1260 triangles
+        TessOptions t;
+        t.sphere = parseSphereTessellation(uv);
+        levels.push_back(t);
+    }
+    levels.push_back(ico(0, ProxyFit::Circumscribed));
+    levels.push_back(ico(3, ProxyFit::Circumscribed));
+    TessOptions automatic;
+    automatic.errorPx = 1.0f;
+    levels.push_back(automatic);
+    for (const TessOptions& t : levels) {
+        Camera cam = scene->camera();
+        Pass p = glPass(*scene, cam, t);
+        FrameOptions opt;
+        opt.primary = PrimaryMode::IdExact;
+        opt.fit = t.fit;
+        FrameRenderer r(scene, opt);
+        const std::vector<Rgb>& img = r.render(&p.ids, &p.plan).color.pixels();
+        size_t differing = 0;
+        for (size_t i = 0; i < img.size(); ++i) differing += !(img[i] == ref[i]);
+        EXPECT_EQ(differing, 0u) << t.sphere.name()
+                                 << (t.fit == ProxyFit::Circumscribed ? " circumscribed" : "")
+                                 << (t.errorPx > 0 ? " auto" : "");
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(All, IdExactShipped,
+                         ::testing::Values("default", "scene1", "scene2", "scene3", "csg", "glass",
+                                           "spheres1000", "spheres10000", "spheres100000"));
+
+// Random scenes: overlapping and touching spheres, boxes and planes, random cameras.
+std::string randomScene(Rng& rng) {
+    auto num = [&](float lo, float hi) { return std::to_string(rng.uniform(lo, hi)); };
+    auto vec = [&](float lo, float hi) {
+        return "[" + num(lo, hi) + ", " + num(lo, hi) + ", " + num(lo, hi) + "]";
+    };
+    std::string objects = "{\"type\": \"plane\", \"normal\": [0, 1, 0], \"offset\": 0}";
+    int n = 3 + int(rng.next() % 12);
+    std::vector<std::string> placed;
+    for (int i = 0; i < n; ++i) {
+        std::string o;
+        switch (rng.next() % 4) {
+            case 0:
+            case 1: {
+                float r = rng.uniform(0.2f, 1.2f);
+                // Half of them rest exactly on the ground: touching.
+                std::string y = rng.next() % 2 ? std::to_string(r) : num(-0.5f, 2.5f);
+                o = "{\"type\": \"sphere\", \"center\": [" + num(-3, 3) + ", " + y + ", " +
+                    num(-3, 3) + "], \"radius\": " + std::to_string(r) + "}";
+                break;
+            }
+            case 2:
+                o = "{\"type\": \"box\", \"center\": " + vec(-2.5f, 2.5f) + ", \"size\": " +
+                    vec(0.3f, 2.0f) + ", \"transform\": {\"rotate\": " + vec(-40, 40) + "}}";
+                break;
+            default:
+                o = "{\"type\": \"sphere\", \"center\": " + vec(-2, 2) + ", \"radius\": " +
+                    num(0.3f, 1.0f) + ", \"transform\": {\"scale\": " + vec(0.5f, 1.6f) +
+                    ", \"rotate\": " + vec(-60, 60) + "}}";
+        }
+        objects += ",\n" + o;
+    }
+    if (rng.next() % 3 == 0) objects += ",\n{\"type\": \"plane\", \"normal\": [0.2, 0, -1], \"offset\": -4}";
+    float az = rng.uniform(0, 2 * kPi), dist = rng.uniform(5, 12);
+    std::string cam = "[" + std::to_string(dist * std::cos(az)) + ", " + num(0.5f, 6) + ", " +
+                      std::to_string(dist * std::sin(az)) + "]";
+    return "{\"camera\": {\"position\": " + cam + ", \"look_at\": " + vec(-1, 1) +
+           ", \"fov\": " + num(30, 70) + ", \"resolution\": [96, 72]},\n" +
+           "\"lights\": [{\"position\": [3, 8, -4]}, {\"position\": [-5, 5, 2], \"intensity\": 0.5}],\n" +
+           "\"materials\": {\"m\": {\"reflect\": 0.3, \"specular\": 0.5}},\n" +
+           "\"objects\": [" + objects + "]}";
+}
+
+TEST(IdExactProperty, RandomScenesAndCamerasDifferFromTheReferenceInNoPixel) {
+    REQUIRE_GL(ctx, GlBackend::Auto);
+    Rng rng(20261212);
+    size_t rawDiffering = 0, fallbackDiffering = 0, trusted = 0, pixels = 0;
+    for (int s = 0; s < 200; ++s) {
+        std::string json = randomScene(rng);
+        auto scene = test::sceneFromText(json);
+        Camera cam = scene->camera();
+        TessOptions t = ico(int(rng.next() % 4), rng.next() % 4 ? ProxyFit::Inscribed : ProxyFit::Circumscribed);
+        Pass p = glPass(*scene, cam, t);
+        FrameOptions opt;
+        opt.width = cam.width;
+        opt.height = cam.height;
+        FrameRenderer reference(scene, opt);
+        const std::vector<Rgb> ref = reference.render().color.pixels();
+        for (PrimaryMode mode : {PrimaryMode::IdExact, PrimaryMode::IdFallback, PrimaryMode::IdRaw}) {
+            opt.primary = mode;
+            opt.fit = t.fit;
+            FrameRenderer r(scene, opt);
+            const std::vector<Rgb>& img = r.render(&p.ids, &p.plan).color.pixels();
+            size_t differing = 0;
+            for (size_t i = 0; i < img.size(); ++i) differing += !(img[i] == ref[i]);
+            if (mode == PrimaryMode::IdExact) {
+                ASSERT_EQ(differing, 0u) << "scene " << s << " " << t.sphere.name() << "\n" << json;
+                trusted += r.stats().primary.trusted;
+                pixels += img.size();
+            } else
+                (mode == PrimaryMode::IdRaw ? rawDiffering : fallbackDiffering) += differing;
+        }
+    }
+    // The thesis's modes do differ, or the property above would prove nothing.
+    EXPECT_GT(rawDiffering, 0u);
+    EXPECT_GT(fallbackDiffering, 0u);
+    // ... and id-exact must owe its exactness to the ID buffer, not to re-tracing everything.
+    EXPECT_GT(trusted, pixels / 2);
+    std::printf("random scenes: id-raw differs in %zu pixels, id-fallback in %zu, id-exact in 0 "
+                "(%zu of %zu pixels trusted)\n",
+                rawDiffering, fallbackDiffering, trusted, pixels);
+}
+
+}  // namespace
+}  // namespace paprsek
