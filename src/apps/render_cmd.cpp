@@ -1,5 +1,6 @@
 // `paprsek render`: renders a scene headless and writes a PNG; optionally compares it with a
 // reference image, so any render can become a test.
+#include <algorithm>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -38,6 +39,7 @@ struct RenderArgs {
     std::string proxy = "inscribed";
     std::string shaderDir;
     bool check = false;
+    int frames = 1;
     std::string compare;
     double threshold = 0.0;
     bool quiet = false;
@@ -121,13 +123,29 @@ int run(const RenderArgs& args) {
     IdPass pass;
     IdBuffer ids;
     ProxyPlan plan;
-    if (opt.primary != PrimaryMode::Trace || args.check) {
-        pass = makeIdPass(args, renderer.pool());
-        planProxies(*scene, camera, tess, plan);
-        pass.source->render(*scene, camera, plan, ids);
+    if (opt.primary != PrimaryMode::Trace || args.check) pass = makeIdPass(args, renderer.pool());
+    // Several frames give steady-state times (the first one also compiles shaders and uploads
+    // meshes); the summary reports the median frame.
+    std::vector<double> idTimes, readTimes, traceTimes;
+    for (int f = 0; f < args.frames; ++f) {
+        if (pass.source) {
+            planProxies(*scene, camera, tess, plan);
+            pass.source->render(*scene, camera, plan, ids);
+            idTimes.push_back(pass.source->stats().renderMs);
+            readTimes.push_back(pass.source->stats().readbackMs);
+        }
+        renderer.render(&ids, &plan);
+        traceTimes.push_back(renderer.stats().traceMs);
     }
-    const FrameBuffers& frame = renderer.render(&ids, &plan);
-    const FrameStats& st = renderer.stats();
+    auto median = [](std::vector<double> v) {
+        if (v.empty()) return 0.0;
+        std::sort(v.begin(), v.end());
+        return v[v.size() / 2];
+    };
+    const FrameBuffers& frame = renderer.buffers();
+    FrameStats st = renderer.stats();
+    st.traceMs = median(traceTimes);
+    const double idPassMs = median(idTimes), readbackMs = median(readTimes);
 
     Rgba8Image out = toRgba8(makeViewImage(frame, view));
     // Written before any comparison, so that a failing comparison leaves the image to look at.
@@ -141,24 +159,26 @@ int run(const RenderArgs& args) {
     if (!args.quiet) {
         std::string primary = primaryModeName(opt.primary);
         if (opt.primary != PrimaryMode::Trace) {
-            const IdPassStats& ip = pass.source->stats();
             char buf[256];
             std::snprintf(buf, sizeof buf,
                           " via %s (id pass %.1f ms, readback %.2f ms, %zu triangles; %llu "
                           "trusted, %llu fallen back, %llu re-traced)",
-                          pass.name.c_str(), ip.renderMs, ip.readbackMs, plan.triangles,
+                          pass.name.c_str(), idPassMs, readbackMs, plan.triangles,
                           (unsigned long long)st.primary.trusted,
                           (unsigned long long)st.primary.fallback,
                           (unsigned long long)st.primary.retraced);
             primary += buf;
         }
         std::printf(
-            "render: %dx%d, %u threads, %.1f ms (trace %.1f ms), primary %s, rays: %llu primary, "
+            "render: %dx%d, %u threads, %s%.1f ms (trace %.1f ms), primary %s, rays: %llu primary, "
             "%llu shadow, %llu reflection, %llu refraction, %.2f Mrays/s, %llu tests -> %s\n",
-            st.width, st.height, st.threads, totalMs, st.traceMs, primary.c_str(),
-            (unsigned long long)st.rays.primary, (unsigned long long)st.rays.shadow,
-            (unsigned long long)st.rays.reflection, (unsigned long long)st.rays.refraction, mrays,
-            (unsigned long long)st.rays.tests, args.output.c_str());
+            st.width, st.height, st.threads,
+            args.frames > 1 ? ("median of " + std::to_string(args.frames) + " frames ").c_str()
+                            : "",
+            totalMs, st.traceMs, primary.c_str(), (unsigned long long)st.rays.primary,
+            (unsigned long long)st.rays.shadow, (unsigned long long)st.rays.reflection,
+            (unsigned long long)st.rays.refraction, mrays, (unsigned long long)st.rays.tests,
+            args.output.c_str());
     }
 
     if (args.check) {
@@ -245,6 +265,9 @@ Command addRenderCommand(CLI::App& app) {
                     "Largest mean absolute channel difference (0-255) that passes --compare")
         ->capture_default_str()
         ->check(CLI::NonNegativeNumber);
+    cmd->add_option("--frames", args->frames, "Render this many frames and report the median")
+        ->capture_default_str()
+        ->check(CLI::Range(1, 100000));
     cmd->add_flag("-q,--quiet", args->quiet, "Print nothing on success");
     return [args] { return run(*args); };
 }

@@ -77,11 +77,30 @@ PixelSample FrameRenderer::hybridPixel(int x, int y, Worker& w) const {
         // Anything at or before the hit makes the reference's choice uncertain: trace fully.
         Interval nearer{0.0f, std::nextafter(hit.t, kInfinity)};
         Hit other;
-        for (const std::uint32_t* n = neighbours_.begin(object); n != neighbours_.end(object); ++n)
-            if (tracer_.intersectPrimary(*n, ray, nearer, other, st.counter)) {
-                ++w.primary.retraced;
-                return tracer_.tracePixel(x, y, st);
+        bool doubt = false;
+        for (const std::uint32_t* n = neighbours_.begin(object);
+             n != neighbours_.end(object) && !doubt; ++n)
+            doubt = tracer_.intersectPrimary(*n, ray, nearer, other, st.counter);
+        if (!doubt && options_.fit == ProxyFit::Inscribed) {
+            // The objects whose boxes hold the hit point (docs/architecture.md, case i).
+            const Vec3 p = ray.at(hit.t);
+            const float m = neighbours_.margin;
+            scene_->bvh.overlapping(Aabb{p - Vec3(m), p + Vec3(m)}, [&](std::uint32_t k) {
+                std::uint32_t b = scene_->bounded[k];
+                if (!doubt && b != object)
+                    doubt = tracer_.intersectPrimary(b, ray, nearer, other, st.counter);
+            });
+            for (std::uint32_t pl : scene_->planes) {
+                if (doubt) break;
+                const Plane& plane = *std::get_if<Plane>(&scene_->objects[pl].prim.shape);
+                if (pl != object && std::abs(glm::dot(plane.normal, p) - plane.offset) <= m)
+                    doubt = tracer_.intersectPrimary(pl, ray, nearer, other, st.counter);
             }
+        }
+        if (doubt) {
+            ++w.primary.retraced;
+            return tracer_.tracePixel(x, y, st);
+        }
     }
     ++w.primary.trusted;
     ++st.stats.primary;

@@ -27,7 +27,73 @@ bool straddles(const Plane& p, const Aabb& b, float m) {
     }
     return lo <= m && hi >= -m;
 }
+// A world-space sphere, axis-aligned box or plane, for the convex-pair tests.
+struct Convex {
+    enum Kind { None, Sphere, Box, Plane } kind = None;
+    Vec3 c{0.0f};
+    float r = 0.0f;
+    Aabb box;
+    paprsek::Plane plane;
+};
+
+Convex convex(const Primitive& p) {
+    Convex c;
+    if (!p.worldFromObject.isIdentity()) return c;
+    if (const paprsek::Sphere* s = std::get_if<paprsek::Sphere>(&p.shape)) {
+        c.kind = Convex::Sphere;
+        c.c = s->center;
+        c.r = s->radius;
+    } else if (const paprsek::Box* b = std::get_if<paprsek::Box>(&p.shape)) {
+        c.kind = Convex::Box;
+        c.box = Aabb{b->lo, b->hi};
+    } else if (const paprsek::Plane* pl = std::get_if<paprsek::Plane>(&p.shape)) {
+        c.kind = Convex::Plane;
+        c.plane = *pl;
+    }
+    return c;
+}
+
+float boxDistance(const Aabb& b, const Vec3& p) {
+    return glm::length(p - glm::clamp(p, b.lo, b.hi));
+}
+
+// Interiors disjoint (touching allowed)?
+bool disjoint(const Convex& a, const Convex& b) {
+    if (a.kind == Convex::None || b.kind == Convex::None) return false;
+    if (a.kind > b.kind) return disjoint(b, a);
+    switch (a.kind * 4 + b.kind) {
+        case Convex::Sphere * 4 + Convex::Sphere:
+            return glm::length(a.c - b.c) >= a.r + b.r;
+        case Convex::Sphere * 4 + Convex::Box:
+            return boxDistance(b.box, a.c) >= a.r;
+        case Convex::Sphere * 4 + Convex::Plane:
+            return std::abs(glm::dot(b.plane.normal, a.c) - b.plane.offset) >= a.r;
+        case Convex::Box * 4 + Convex::Box:
+            return a.box.hi.x <= b.box.lo.x || b.box.hi.x <= a.box.lo.x ||
+                   a.box.hi.y <= b.box.lo.y || b.box.hi.y <= a.box.lo.y ||
+                   a.box.hi.z <= b.box.lo.z || b.box.hi.z <= a.box.lo.z;
+        case Convex::Box * 4 + Convex::Plane: {
+            float lo = kInfinity, hi = -kInfinity;
+            for (int i = 0; i < 8; ++i) {
+                const Aabb& x = a.box;
+                Vec3 c((i & 1) ? x.hi.x : x.lo.x, (i & 2) ? x.hi.y : x.lo.y,
+                       (i & 4) ? x.hi.z : x.lo.z);
+                float d = glm::dot(b.plane.normal, c) - b.plane.offset;
+                lo = std::min(lo, d);
+                hi = std::max(hi, d);
+            }
+            return lo >= 0.0f || hi <= 0.0f;
+        }
+        default:
+            return false;  // two planes: they cross unless parallel, handled by the caller
+    }
+}
+
 }  // namespace
+
+bool interiorsMayOverlap(const Primitive& a, const Primitive& b) {
+    return !disjoint(convex(a), convex(b));
+}
 
 Aabb neighbourBox(const Primitive& prim, ProxyFit fit) {
     if (const Csg* c = std::get_if<Csg>(&prim.shape)) {
@@ -62,15 +128,19 @@ NeighbourLists buildNeighbours(const Scene& scene, ProxyFit fit, float margin) {
     for (std::uint32_t i : scene.bounded)
         boxes[i] = widen(neighbourBox(scene.objects[i].prim, fit), margin);
     std::vector<std::vector<std::uint32_t>> lists(n);
+    auto listed = [&](std::uint32_t a, std::uint32_t b) {
+        return fit == ProxyFit::Circumscribed ||
+               interiorsMayOverlap(scene.objects[a].prim, scene.objects[b].prim);
+    };
     for (std::uint32_t i : scene.bounded)
         scene.bvh.overlapping(boxes[i], [&](std::uint32_t k) {
             std::uint32_t j = scene.bounded[k];
-            if (j != i && overlap(boxes[i], boxes[j])) lists[i].push_back(j);
+            if (j != i && overlap(boxes[i], boxes[j]) && listed(i, j)) lists[i].push_back(j);
         });
     for (std::uint32_t p : scene.planes) {
         const Plane& pl = *std::get_if<Plane>(&scene.objects[p].prim.shape);
         for (std::uint32_t i : scene.bounded)
-            if (straddles(pl, boxes[i], margin)) {
+            if (straddles(pl, boxes[i], margin) && listed(p, i)) {
                 lists[p].push_back(i);
                 lists[i].push_back(p);
             }

@@ -1,7 +1,9 @@
-// Neighbour lists for id-exact: for each object, the objects that can be nearer than it at a
-// pixel whose buffered ID names it, although the ID pass drew it in front. docs/architecture.md
-// gives the argument: away from ID edges, the buffered object can be wrong only where another
-// object's box overlaps its own (the proxies lie inside the boxes), within the depth precision.
+// Neighbour lists for id-exact: for each object A, the objects B that can be nearer than A at a
+// pixel whose buffered ID names A, away from ID edges, although the exact hit on A lies outside
+// B's box. docs/architecture.md gives the argument. With inscribed proxies these are the objects
+// whose interiors may overlap A's (two convex solids that only touch cannot hide each other
+// there); the B whose box holds A's hit point are found per pixel instead. Circumscribed proxies
+// reach beyond the boxes, and there every B whose widened box overlaps A's is listed.
 #pragma once
 
 #include <cstdint>
@@ -26,6 +28,9 @@ struct NeighbourLists {
 // The box that holds an object and every proxy the plan may draw for it.
 Aabb neighbourBox(const Primitive& prim, ProxyFit fit);
 // Builds the lists with boxes widened by `margin` (world units).
+// Whether two objects' interiors can overlap: false only where that is proven for convex shapes
+// (spheres, axis-aligned boxes, planes); true for everything else whose boxes overlap.
+bool interiorsMayOverlap(const Primitive& a, const Primitive& b);
 NeighbourLists buildNeighbours(const Scene& scene, ProxyFit fit, float margin);
 // The depth tolerance for a camera: a relative 1e-5 of the farthest distance at which objects
 // are drawn, plus 1e-5 of the scene's size.

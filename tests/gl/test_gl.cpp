@@ -24,8 +24,8 @@ std::unique_ptr<GlContext> contextOrSkip(GlBackend backend) {
     }
 }
 
-#define REQUIRE_GL(ctx, backend)                                                 \
-    auto ctx = contextOrSkip(backend);                                           \
+#define REQUIRE_GL(ctx, backend)       \
+    auto ctx = contextOrSkip(backend); \
     if (!ctx) GTEST_SKIP() << "no GL context can be created here for this backend"
 
 std::shared_ptr<const Scene> cachedScene(const std::string& path) {
@@ -36,7 +36,8 @@ std::shared_ptr<const Scene> cachedScene(const std::string& path) {
 }
 
 std::string shipped(const std::string& name) {
-    if (name.rfind("spheres", 0) == 0) return std::string(PAPRSEK_BUILD_DIR) + "/scenes/" + name + ".json";
+    if (name.rfind("spheres", 0) == 0)
+        return std::string(PAPRSEK_BUILD_DIR) + "/scenes/" + name + ".json";
     return test::sourcePath("assets/scenes/" + name + ".json");
 }
 
@@ -137,8 +138,7 @@ TEST(GlIdPass, RowsComeBackTopFirst) {
     Pass p = glPass(*scene, scene->camera(), ico(3));
     size_t top = 0, bottom = 0;
     for (int y = 0; y < 48; ++y)
-        for (int x = 0; x < 64; ++x)
-            (y < 24 ? top : bottom) += p.ids.at(x, y) != kNoObject;
+        for (int x = 0; x < 64; ++x) (y < 24 ? top : bottom) += p.ids.at(x, y) != kNoObject;
     EXPECT_GT(top, 50u);
     EXPECT_EQ(bottom, 0u);
 }
@@ -209,25 +209,29 @@ std::string randomScene(Rng& rng) {
                 break;
             }
             case 2:
-                o = "{\"type\": \"box\", \"center\": " + vec(-2.5f, 2.5f) + ", \"size\": " +
-                    vec(0.3f, 2.0f) + ", \"transform\": {\"rotate\": " + vec(-40, 40) + "}}";
+                o = "{\"type\": \"box\", \"center\": " + vec(-2.5f, 2.5f) +
+                    ", \"size\": " + vec(0.3f, 2.0f) +
+                    ", \"transform\": {\"rotate\": " + vec(-40, 40) + "}}";
                 break;
             default:
-                o = "{\"type\": \"sphere\", \"center\": " + vec(-2, 2) + ", \"radius\": " +
-                    num(0.3f, 1.0f) + ", \"transform\": {\"scale\": " + vec(0.5f, 1.6f) +
+                o = "{\"type\": \"sphere\", \"center\": " + vec(-2, 2) +
+                    ", \"radius\": " + num(0.3f, 1.0f) +
+                    ", \"transform\": {\"scale\": " + vec(0.5f, 1.6f) +
                     ", \"rotate\": " + vec(-60, 60) + "}}";
         }
         objects += ",\n" + o;
     }
-    if (rng.next() % 3 == 0) objects += ",\n{\"type\": \"plane\", \"normal\": [0.2, 0, -1], \"offset\": -4}";
+    if (rng.next() % 3 == 0)
+        objects += ",\n{\"type\": \"plane\", \"normal\": [0.2, 0, -1], \"offset\": -4}";
     float az = rng.uniform(0, 2 * kPi), dist = rng.uniform(5, 12);
     std::string cam = "[" + std::to_string(dist * std::cos(az)) + ", " + num(0.5f, 6) + ", " +
                       std::to_string(dist * std::sin(az)) + "]";
     return "{\"camera\": {\"position\": " + cam + ", \"look_at\": " + vec(-1, 1) +
            ", \"fov\": " + num(30, 70) + ", \"resolution\": [96, 72]},\n" +
-           "\"lights\": [{\"position\": [3, 8, -4]}, {\"position\": [-5, 5, 2], \"intensity\": 0.5}],\n" +
-           "\"materials\": {\"m\": {\"reflect\": 0.3, \"specular\": 0.5}},\n" +
-           "\"objects\": [" + objects + "]}";
+           "\"lights\": [{\"position\": [3, 8, -4]}, {\"position\": [-5, 5, 2], \"intensity\": "
+           "0.5}],\n" +
+           "\"materials\": {\"m\": {\"reflect\": 0.3, \"specular\": 0.5}},\n" + "\"objects\": [" +
+           objects + "]}";
 }
 
 TEST(IdExactProperty, RandomScenesAndCamerasDifferFromTheReferenceInNoPixel) {
@@ -238,14 +242,16 @@ TEST(IdExactProperty, RandomScenesAndCamerasDifferFromTheReferenceInNoPixel) {
         std::string json = randomScene(rng);
         auto scene = test::sceneFromText(json);
         Camera cam = scene->camera();
-        TessOptions t = ico(int(rng.next() % 4), rng.next() % 4 ? ProxyFit::Inscribed : ProxyFit::Circumscribed);
+        TessOptions t = ico(int(rng.next() % 4),
+                            rng.next() % 4 ? ProxyFit::Inscribed : ProxyFit::Circumscribed);
         Pass p = glPass(*scene, cam, t);
         FrameOptions opt;
         opt.width = cam.width;
         opt.height = cam.height;
         FrameRenderer reference(scene, opt);
         const std::vector<Rgb> ref = reference.render().color.pixels();
-        for (PrimaryMode mode : {PrimaryMode::IdExact, PrimaryMode::IdFallback, PrimaryMode::IdRaw}) {
+        for (PrimaryMode mode :
+             {PrimaryMode::IdExact, PrimaryMode::IdFallback, PrimaryMode::IdRaw}) {
             opt.primary = mode;
             opt.fit = t.fit;
             FrameRenderer r(scene, opt);
@@ -265,9 +271,10 @@ TEST(IdExactProperty, RandomScenesAndCamerasDifferFromTheReferenceInNoPixel) {
     EXPECT_GT(fallbackDiffering, 0u);
     // ... and id-exact must owe its exactness to the ID buffer, not to re-tracing everything.
     EXPECT_GT(trusted, pixels / 2);
-    std::printf("random scenes: id-raw differs in %zu pixels, id-fallback in %zu, id-exact in 0 "
-                "(%zu of %zu pixels trusted)\n",
-                rawDiffering, fallbackDiffering, trusted, pixels);
+    std::printf(
+        "random scenes: id-raw differs in %zu pixels, id-fallback in %zu, id-exact in 0 "
+        "(%zu of %zu pixels trusted)\n",
+        rawDiffering, fallbackDiffering, trusted, pixels);
 }
 
 }  // namespace
