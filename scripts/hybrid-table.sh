@@ -17,9 +17,9 @@ for scene in assets/scenes/{scene1,scene2,scene3,csg,glass,default}.json build/s
         for ((i = 0; i < runs; i++)); do
             lines+=("$(build/paprsek render "$scene" --primary "$mode" "$@" -o /tmp/paprsek-hybrid.png | head -1)")
         done
-        median=$(printf '%s\n' "${lines[@]}" | sed -E 's/.*threads, ([0-9.]+) ms.*/\1 &/' | sort -n |
+        median=$(printf '%s\n' "${lines[@]}" | sed -E 's/.*threads, (median of [0-9]+ frames )?([0-9.]+) ms.*/\2 &/' | sort -n |
                  sed -n "$(((runs + 1) / 2))p" | cut -d' ' -f2-)
-        total=$(sed -E 's/.*threads, ([0-9.]+) ms.*/\1/' <<<"$median")
+        total=$(sed -E 's/.*threads, (median of [0-9]+ frames )?([0-9.]+) ms.*/\2/' <<<"$median")
         cpu=$(sed -E 's/.*\(trace ([0-9.]+) ms\).*/\1/' <<<"$median")
         idms="-" tris="-" split="-"
         if [ "$mode" != trace ]; then

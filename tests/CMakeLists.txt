@@ -25,6 +25,7 @@ paprsek_test(unit_tests
     unit/test_scene_loader.cpp
     unit/test_texture.cpp
     unit/test_image.cpp
+    unit/test_tessellate.cpp
 )
 paprsek_test(render_tests
     render/test_render.cpp
