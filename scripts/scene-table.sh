@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Renders every shipped scene at 640x480 with `paprsek render`, RUNS times each (default 5), and
+# Renders every shipped scene at 640x480 with the reference tracer (`paprsek render --primary
+# trace`), RUNS times each (default 5), and
 # prints a Markdown table of the median render time and Mrays/s with the rays by kind of the
 # median run; writes each image to docs/images/. Usage: scripts/scene-table.sh [RUNS]
 set -euo pipefail
@@ -13,7 +14,7 @@ for scene in assets/scenes/{scene1,scene2,scene3,csg,glass,default}.json build/s
     name=$(basename "$scene" .json)
     lines=()
     for ((i = 0; i < runs; i++)); do
-        lines+=("$("$bin" render "$scene" -o "docs/images/$name.png")")
+        lines+=("$("$bin" render "$scene" --primary trace -o "docs/images/$name.png")")
     done
     median=$(printf '%s\n' "${lines[@]}" | sed -E 's/.*threads, ([0-9.]+) ms.*/\1 &/' | sort -n |
              sed -n "$(((runs + 1) / 2))p" | cut -d' ' -f2-)
