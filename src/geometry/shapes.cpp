@@ -54,6 +54,14 @@ bool pickRoot(float t0, float t1, const Interval& iv, float& t) {
     return false;
 }
 
+// Triangle `tri` of a mesh against a ray.
+bool hitTriangle(const MeshData& m, std::uint32_t tri, const Ray& ray, const Interval& iv, float& t,
+                 float& b1, float& b2) {
+    const std::uint32_t* ix = &m.indices[3 * size_t(tri)];
+    return intersectTriangle(m.positions[ix[0]], m.positions[ix[1]], m.positions[ix[2]], ray, iv, t,
+                             b1, b2);
+}
+
 bool intersectMesh(const Primitive& prim, const MeshData& m, const Ray& ray, const Interval& iv,
                    Hit& hit, TestCounter& counter) {
     Interval range = iv;
@@ -61,9 +69,7 @@ bool intersectMesh(const Primitive& prim, const MeshData& m, const Ray& ray, con
     m.bvh.traverse(ray, range, [&](std::uint32_t tri, Interval& r) {
         ++counter.tests;
         float t, b1, b2;
-        const std::uint32_t* ix = &m.indices[3 * size_t(tri)];
-        if (intersectTriangle(m.positions[ix[0]], m.positions[ix[1]], m.positions[ix[2]], ray, r, t,
-                              b1, b2)) {
+        if (hitTriangle(m, tri, ray, r, t, b1, b2)) {
             r.tMax = t;
             hit = Hit{t, &prim, tri, b1, b2, false};
             found = true;
@@ -81,9 +87,7 @@ bool occludedMesh(const MeshData& m, const Ray& ray, const Interval& iv, TestCou
     m.bvh.traverse(ray, range, [&](std::uint32_t tri, Interval& r) {
         ++counter.tests;
         float t, b1, b2;
-        const std::uint32_t* ix = &m.indices[3 * size_t(tri)];
-        found = intersectTriangle(m.positions[ix[0]], m.positions[ix[1]], m.positions[ix[2]], ray,
-                                  r, t, b1, b2);
+        found = hitTriangle(m, tri, ray, r, t, b1, b2);
         return found;
     });
     return found;
@@ -103,9 +107,7 @@ bool meshSpans(const Primitive& prim, const MeshData& m, const Ray& ray, SpanLis
     m.bvh.traverse(ray, all, [&](std::uint32_t tri, Interval& r) {
         ++counter.tests;
         float t, b1, b2;
-        const std::uint32_t* ix = &m.indices[3 * size_t(tri)];
-        if (intersectTriangle(m.positions[ix[0]], m.positions[ix[1]], m.positions[ix[2]], ray, r, t,
-                              b1, b2)) {
+        if (hitTriangle(m, tri, ray, r, t, b1, b2)) {
             if (n == kMaxCrossings)
                 overflow = true;
             else

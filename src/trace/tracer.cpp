@@ -46,11 +46,14 @@ Tracer::State Tracer::makeState() const {
     return st;
 }
 
-bool Tracer::closestHit(const Ray& ray, Interval iv, Hit& hit, std::uint32_t& object,
-                        TestCounter& counter) const {
+// Planes first, then the BVH (or every bounded object): the one closest-hit loop, with the
+// per-object test (the general one or the primary-ray form) as a parameter.
+template <class TestObject>
+bool Tracer::closestOver(const Ray& ray, Interval iv, Hit& hit, std::uint32_t& object,
+                         TestObject&& testObject) const {
     bool found = false;
     auto test = [&](std::uint32_t obj, Interval& r) {
-        if (intersect(scene_.objects[obj].prim, ray, r, hit, counter)) {
+        if (testObject(obj, r)) {
             r.tMax = hit.t;
             object = obj;
             found = true;
@@ -66,6 +69,13 @@ bool Tracer::closestHit(const Ray& ray, Interval iv, Hit& hit, std::uint32_t& ob
         for (std::uint32_t b : scene_.bounded) test(b, iv);
     }
     return found;
+}
+
+bool Tracer::closestHit(const Ray& ray, Interval iv, Hit& hit, std::uint32_t& object,
+                        TestCounter& counter) const {
+    return closestOver(ray, iv, hit, object, [&](std::uint32_t obj, const Interval& r) {
+        return intersect(scene_.objects[obj].prim, ray, r, hit, counter);
+    });
 }
 
 bool Tracer::intersectPrimary(std::uint32_t object, const Ray& ray, const Interval& iv, Hit& hit,
@@ -98,25 +108,9 @@ bool Tracer::intersectPrimary(std::uint32_t object, const Ray& ray, const Interv
 
 bool Tracer::closestHitPrimary(const Ray& ray, Hit& hit, std::uint32_t& object,
                                TestCounter& counter) const {
-    Interval iv;
-    bool found = false;
-    auto test = [&](std::uint32_t obj, Interval& r) {
-        if (intersectPrimary(obj, ray, r, hit, counter)) {
-            r.tMax = hit.t;
-            object = obj;
-            found = true;
-        }
-    };
-    for (std::uint32_t p : scene_.planes) test(p, iv);
-    if (options_.useBvh) {
-        scene_.bvh.traverse(ray, iv, [&](std::uint32_t k, Interval& r) {
-            test(scene_.bounded[k], r);
-            return false;
-        });
-    } else {
-        for (std::uint32_t b : scene_.bounded) test(b, iv);
-    }
-    return found;
+    return closestOver(ray, Interval{}, hit, object, [&](std::uint32_t obj, const Interval& r) {
+        return intersectPrimary(obj, ray, r, hit, counter);
+    });
 }
 
 bool Tracer::occluded(const Ray& ray, float maxT, int light, State& st) const {

@@ -96,6 +96,10 @@ class Tracer {
     Rgb shadeSurface(const Ray& ray, const SurfacePoint& sp, int depth, State& st) const;
 
   private:
+    template <class TestObject>
+    bool closestOver(const Ray& ray, Interval iv, Hit& hit, std::uint32_t& object,
+                     TestObject&& testObject) const;
+
     const Scene& scene_;
     TraceOptions options_;
     int maxDepth_;
