@@ -73,12 +73,13 @@ add_library(paprsek_gl STATIC
     src/platform/gl_context.cpp
     src/platform/egl_context.cpp
     src/platform/osmesa_context.cpp
+    src/platform/glfw_context.cpp
     src/gl/shader.cpp
     src/gl/gl_id_source.cpp
     ${CMAKE_CURRENT_BINARY_DIR}/embedded_shaders.cpp
 )
 target_include_directories(paprsek_gl PUBLIC src ${PAPRSEK_GLAD_INCLUDE})
-target_link_libraries(paprsek_gl PUBLIC paprsek_core OpenGL::EGL PkgConfig::OSMESA ${CMAKE_DL_LIBS}
+target_link_libraries(paprsek_gl PUBLIC paprsek_core OpenGL::EGL PkgConfig::OSMESA glfw ${CMAKE_DL_LIBS}
                       PRIVATE paprsek_warnings)
 # glad's generated C is not ours to lint.
 set_source_files_properties(${PAPRSEK_GLAD_SOURCES} PROPERTIES COMPILE_OPTIONS "-w")

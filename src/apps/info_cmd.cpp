@@ -1,8 +1,7 @@
 // `paprsek info`: the machine and every GL backend, whether it works here and what it reports.
-#include <GLFW/glfw3.h>
-
 #include <cstdio>
 #include <cstdlib>
+#include <functional>
 #include <thread>
 
 #include "apps/commands.h"
@@ -13,7 +12,7 @@ namespace paprsek {
 
 namespace {
 
-void probe(const char* name, std::unique_ptr<GlContext> (*create)()) {
+void probe(const char* name, const std::function<std::unique_ptr<GlContext>()>& create) {
     try {
         std::unique_ptr<GlContext> ctx = create();
         GlInfo info = currentGlInfo();
@@ -30,12 +29,7 @@ int run() {
     std::printf("GL backends:\n");
     probe("egl", createEglContext);
     probe("osmesa", createOsMesaContext);
-    const char* display = std::getenv("DISPLAY");
-    if (display && *display)
-        std::printf("  %-8s DISPLAY=%s (GLFW %s)\n", "glfw", display, glfwGetVersionString());
-    else
-        std::printf("  %-8s unavailable: no DISPLAY (GLFW %s needs a window system)\n", "glfw",
-                    glfwGetVersionString());
+    probe("glfw", [] { return createGlfwContext(64, 64, false); });
     return kExitOk;
 }
 

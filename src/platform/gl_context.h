@@ -1,6 +1,6 @@
 // GL contexts behind one small interface: headless EGL (a device, then Mesa's surfaceless
-// platform), OSMesa, and (for the viewer) a GLFW window. Code that renders assumes a current
-// context and never creates one; only apps/ chooses a backend.
+// platform), OSMesa, and a GLFW window (the viewer's; it needs a display). Code that renders
+// assumes a current context and never creates one; only apps/ chooses a backend.
 #pragma once
 
 #include <memory>
@@ -23,6 +23,8 @@ class GlContext {
 // backend's prefix ("EGL: ...", "OSMesa: ...") when it cannot.
 std::unique_ptr<GlContext> createEglContext();
 std::unique_ptr<GlContext> createOsMesaContext();
+// A GLFW window of that size with a GL 4.5 core context, current and loaded; needs a DISPLAY.
+std::unique_ptr<GlContext> createGlfwContext(int width, int height, bool visible);
 // Auto tries EGL, then OSMesa; the error of the last failure names both reasons.
 std::unique_ptr<GlContext> createHeadlessContext(GlBackend backend);
 GlBackend parseGlBackend(const std::string& name);

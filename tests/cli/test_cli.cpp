@@ -222,6 +222,17 @@ TEST_F(Cli, InfoListsEveryBackend) {
     EXPECT_NE(r.output.find("works"), std::string::npos) << r.output;
 }
 
+TEST_F(Cli, GlfwWindowContextWorksUnderXvfbAndSaysWhyWithoutADisplay) {
+    Result none = run("info", "env -u DISPLAY");
+    ASSERT_EQ(none.exitCode, 0) << none.output;
+    EXPECT_NE(none.output.find("glfw     unavailable: GLFW: no DISPLAY"), std::string::npos)
+        << none.output;
+    // Set up by scripts/setup.sh (xvfb, xauth).
+    Result r = run("info", "xvfb-run -a -s '-screen 0 640x480x24'");
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_NE(r.output.find("glfw     works"), std::string::npos) << r.output;
+}
+
 TEST_F(Cli, EverySubcommandHasHelp) {
     for (const char* sub : {"render", "info", "generate", "generate spheres"}) {
         Result r = run(std::string(sub) + " --help");

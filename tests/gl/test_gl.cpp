@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <map>
+#include <sstream>
 
 #include "core/rng.h"
 #include "frame/cpu_id_source.h"
@@ -103,7 +104,9 @@ TEST(GlIdPass, BufferEqualsExactIdsOutsideTheSilhouetteBandAndImprovesWithLevel)
         for (int level = 0; level <= 5; ++level) {
             Mismatch m = mismatches(scene, ico(level));
             EXPECT_EQ(m.outsideBand, 0u) << name << " level " << level;
-            if (level <= 3) EXPECT_LE(m.total, previous) << name << " level " << level;
+            if (level <= 3) {
+                EXPECT_LE(m.total, previous) << name << " level " << level;
+            }
             previous = m.total;
         }
     }
@@ -189,49 +192,51 @@ INSTANTIATE_TEST_SUITE_P(All, IdExactShipped,
 
 // Random scenes: overlapping and touching spheres, boxes and planes, random cameras.
 std::string randomScene(Rng& rng) {
-    auto num = [&](float lo, float hi) { return std::to_string(rng.uniform(lo, hi)); };
+    // Built with a stream: GCC 12 warns falsely (-Wrestrict) on chains of std::string +.
+    std::ostringstream o;
     auto vec = [&](float lo, float hi) {
-        return "[" + num(lo, hi) + ", " + num(lo, hi) + ", " + num(lo, hi) + "]";
+        std::ostringstream v;
+        v << "[" << rng.uniform(lo, hi) << ", " << rng.uniform(lo, hi) << ", "
+          << rng.uniform(lo, hi) << "]";
+        return v.str();
     };
-    std::string objects = "{\"type\": \"plane\", \"normal\": [0, 1, 0], \"offset\": 0}";
+    o << "{\"objects\": [{\"type\": \"plane\", \"normal\": [0, 1, 0], \"offset\": 0}";
     int n = 3 + int(rng.next() % 12);
-    std::vector<std::string> placed;
     for (int i = 0; i < n; ++i) {
-        std::string o;
+        o << ",\n";
         switch (rng.next() % 4) {
             case 0:
             case 1: {
                 float r = rng.uniform(0.2f, 1.2f);
                 // Half of them rest exactly on the ground: touching.
-                std::string y = rng.next() % 2 ? std::to_string(r) : num(-0.5f, 2.5f);
-                o = "{\"type\": \"sphere\", \"center\": [" + num(-3, 3) + ", " + y + ", " +
-                    num(-3, 3) + "], \"radius\": " + std::to_string(r) + "}";
+                float y = rng.next() % 2 ? r : rng.uniform(-0.5f, 2.5f);
+                o << "{\"type\": \"sphere\", \"center\": [" << rng.uniform(-3, 3) << ", " << y
+                  << ", " << rng.uniform(-3, 3) << "], \"radius\": " << r
+                  << ", \"material\": \"m\"}";
                 break;
             }
             case 2:
-                o = "{\"type\": \"box\", \"center\": " + vec(-2.5f, 2.5f) +
-                    ", \"size\": " + vec(0.3f, 2.0f) +
-                    ", \"transform\": {\"rotate\": " + vec(-40, 40) + "}}";
+                o << "{\"type\": \"box\", \"center\": " << vec(-2.5f, 2.5f)
+                  << ", \"size\": " << vec(0.3f, 2.0f)
+                  << ", \"transform\": {\"rotate\": " << vec(-40, 40) << "}}";
                 break;
             default:
-                o = "{\"type\": \"sphere\", \"center\": " + vec(-2, 2) +
-                    ", \"radius\": " + num(0.3f, 1.0f) +
-                    ", \"transform\": {\"scale\": " + vec(0.5f, 1.6f) +
-                    ", \"rotate\": " + vec(-60, 60) + "}}";
+                o << "{\"type\": \"sphere\", \"center\": " << vec(-2, 2)
+                  << ", \"radius\": " << rng.uniform(0.3f, 1.0f)
+                  << ", \"transform\": {\"scale\": " << vec(0.5f, 1.6f)
+                  << ", \"rotate\": " << vec(-60, 60) << "}}";
         }
-        objects += ",\n" + o;
     }
     if (rng.next() % 3 == 0)
-        objects += ",\n{\"type\": \"plane\", \"normal\": [0.2, 0, -1], \"offset\": -4}";
+        o << ",\n{\"type\": \"plane\", \"normal\": [0.2, 0, -1], \"offset\": -4}";
     float az = rng.uniform(0, 2 * kPi), dist = rng.uniform(5, 12);
-    std::string cam = "[" + std::to_string(dist * std::cos(az)) + ", " + num(0.5f, 6) + ", " +
-                      std::to_string(dist * std::sin(az)) + "]";
-    return "{\"camera\": {\"position\": " + cam + ", \"look_at\": " + vec(-1, 1) +
-           ", \"fov\": " + num(30, 70) + ", \"resolution\": [96, 72]},\n" +
-           "\"lights\": [{\"position\": [3, 8, -4]}, {\"position\": [-5, 5, 2], \"intensity\": "
-           "0.5}],\n" +
-           "\"materials\": {\"m\": {\"reflect\": 0.3, \"specular\": 0.5}},\n" + "\"objects\": [" +
-           objects + "]}";
+    o << "],\n\"camera\": {\"position\": [" << dist * std::cos(az) << ", " << rng.uniform(0.5f, 6)
+      << ", " << dist * std::sin(az) << "], \"look_at\": " << vec(-1, 1)
+      << ", \"fov\": " << rng.uniform(30, 70) << ", \"resolution\": [96, 72]},\n"
+      << "\"lights\": [{\"position\": [3, 8, -4]}, {\"position\": [-5, 5, 2], \"intensity\": "
+         "0.5}],\n"
+      << "\"materials\": {\"m\": {\"reflect\": 0.3, \"specular\": 0.5}}}";
+    return o.str();
 }
 
 TEST(IdExactProperty, RandomScenesAndCamerasDifferFromTheReferenceInNoPixel) {
