@@ -21,7 +21,7 @@ std::string glfwError() {
 }
 
 class GlfwContext : public GlContext {
-public:
+  public:
     explicit GlfwContext(GLFWwindow* window) : window_(window) {}
     ~GlfwContext() override {
         glfwDestroyWindow(window_);
@@ -30,7 +30,7 @@ public:
     void makeCurrent() override { glfwMakeContextCurrent(window_); }
     std::string name() const override { return "glfw"; }
 
-private:
+  private:
     GLFWwindow* window_;
 };
 

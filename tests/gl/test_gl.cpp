@@ -95,8 +95,10 @@ Mismatch mismatches(const std::shared_ptr<const Scene>& scene, const TessOptions
     return m;
 }
 
-TEST(GlIdPass, BufferEqualsExactIdsOutsideTheSilhouetteBandAndImprovesWithLevel) {
-    REQUIRE_GL(ctx, GlBackend::Auto);
+class GlBackends : public ::testing::TestWithParam<GlBackend> {};
+
+TEST_P(GlBackends, BufferEqualsExactIdsOutsideTheSilhouetteBandAndImprovesWithLevel) {
+    REQUIRE_GL(ctx, GetParam());
     // Scenes without CSG cuts: there a proxy covers the hole by design.
     for (const char* name : {"scene1", "scene2", "scene3", "glass", "spheres1000"}) {
         auto scene = cachedScene(shipped(name));
@@ -114,6 +116,12 @@ TEST(GlIdPass, BufferEqualsExactIdsOutsideTheSilhouetteBandAndImprovesWithLevel)
     auto scene1 = cachedScene(shipped("scene1"));
     EXPECT_GT(mismatches(scene1, ico(0)).total, 10 * mismatches(scene1, ico(5)).total + 1);
 }
+
+INSTANTIATE_TEST_SUITE_P(EglAndOsMesa, GlBackends,
+                         ::testing::Values(GlBackend::Egl, GlBackend::OsMesa),
+                         [](const auto& info) {
+                             return std::string(info.param == GlBackend::Egl ? "egl" : "osmesa");
+                         });
 
 TEST(GlIdPass, EglAndOsMesaGiveIdenticalBuffers) {
     for (const char* name : {"default", "scene1", "csg"}) {
