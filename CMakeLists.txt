@@ -14,12 +14,18 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 option(PAPRSEK_WERROR "Treat compiler warnings as errors" OFF)
 option(PAPRSEK_BUILD_TESTS "Build the test suite" ON)
 option(PAPRSEK_BUILD_BENCH "Build the Google Benchmark microbenchmarks" ON)
+set(PAPRSEK_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined or thread")
 
 # All warnings in one INTERFACE target. -ffp-contract=off keeps every optimised code path
 # bit-identical to the reference (no FMA contraction that one path gets and another does not).
 add_library(paprsek_warnings INTERFACE)
 target_compile_options(paprsek_warnings INTERFACE -Wall -Wextra -Wpedantic -ffp-contract=off
                        $<$<BOOL:${PAPRSEK_WERROR}>:-Werror>)
+if(PAPRSEK_SANITIZE)
+    target_compile_options(paprsek_warnings INTERFACE -fsanitize=${PAPRSEK_SANITIZE}
+                           -fno-omit-frame-pointer -fno-sanitize-recover=all)
+    target_link_options(paprsek_warnings INTERFACE -fsanitize=${PAPRSEK_SANITIZE})
+endif()
 
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
