@@ -2,6 +2,7 @@
 // exits non-zero. Each message starts with its subsystem ("scene: ", "png: ", "EGL: ", ...).
 #pragma once
 
+#include <memory>
 #include <stdexcept>
 #include <string>
 
@@ -12,14 +13,21 @@ class Error : public std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
-// A location inside a text file, 1-based; line 0 means "the file as a whole".
+// A location inside a text file, 1-based; line 0 means "the file as a whole". The file name is
+// shared: a parsed scene holds a location for every value, and they all name one file.
 struct SourceLoc {
-    std::string file;
+    std::shared_ptr<const std::string> file;
     int line = 0;
     int column = 0;
+    SourceLoc() = default;
+    SourceLoc(std::shared_ptr<const std::string> f, int l, int c)
+        : file(std::move(f)), line(l), column(c) {}
+    SourceLoc(const std::string& f, int l, int c)
+        : file(std::make_shared<const std::string>(f)), line(l), column(c) {}
     std::string str() const {
-        if (line <= 0) return file;
-        return file + ":" + std::to_string(line) + ":" + std::to_string(column);
+        std::string name = file ? *file : std::string();
+        if (line <= 0) return name;
+        return name + ":" + std::to_string(line) + ":" + std::to_string(column);
     }
 };
 

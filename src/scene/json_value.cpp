@@ -66,7 +66,7 @@ struct TrackingIterator {
 class LocatingSax : public nlohmann::json_sax<nlohmann::json> {
   public:
     LocatingSax(const std::string& text, const std::string& file, const char** last)
-        : text_(text), file_(file), last_(last) {
+        : text_(text), file_(std::make_shared<const std::string>(file)), last_(last) {
         lineStarts_.push_back(0);
         for (size_t i = 0; i < text.size(); ++i)
             if (text[i] == '\n') lineStarts_.push_back(i + 1);
@@ -87,14 +87,14 @@ class LocatingSax : public nlohmann::json_sax<nlohmann::json> {
     bool string(string_t& v) override {
         JsonValue j;
         j.kind = JsonValue::Kind::String;
-        j.string = v;
+        j.string = std::move(v);
         j.loc = locAt(stringStart());
         return add(std::move(j));
     }
     bool binary(binary_t&) override { return false; }
     bool start_object(std::size_t) override { return open(JsonValue::Kind::Object); }
     bool key(string_t& k) override {
-        pendingKey_ = k;
+        pendingKey_ = std::move(k);
         pendingKeyLoc_ = locAt(stringStart());
         return true;
     }
@@ -146,13 +146,13 @@ class LocatingSax : public nlohmann::json_sax<nlohmann::json> {
         JsonValue j;
         j.kind = kind;
         j.loc = locAt(current());
-        stack_.push_back({std::move(j), pendingKey_, pendingKeyLoc_});
+        stack_.push_back({std::move(j), std::move(pendingKey_), pendingKeyLoc_});
         return true;
     }
     bool close() {
         Frame f = std::move(stack_.back());
         stack_.pop_back();
-        pendingKey_ = f.key;
+        pendingKey_ = std::move(f.key);
         pendingKeyLoc_ = f.keyLoc;
         return add(std::move(f.value));
     }
@@ -168,7 +168,7 @@ class LocatingSax : public nlohmann::json_sax<nlohmann::json> {
             for (const JsonMember& m : parent.members)
                 if (m.key == pendingKey_)
                     throw SceneError(pendingKeyLoc_, "duplicate key \"" + pendingKey_ + "\"");
-            parent.members.push_back({pendingKey_, pendingKeyLoc_, std::move(j)});
+            parent.members.push_back({std::move(pendingKey_), pendingKeyLoc_, std::move(j)});
         }
         return true;
     }
@@ -210,7 +210,7 @@ class LocatingSax : public nlohmann::json_sax<nlohmann::json> {
         SourceLoc keyLoc;
     };
     const std::string& text_;
-    std::string file_;
+    std::shared_ptr<const std::string> file_;
     const char** last_;
     std::vector<size_t> lineStarts_;
     std::vector<Frame> stack_;
