@@ -26,6 +26,9 @@ class EglContext : public GlContext {
             throw Error("EGL: eglMakeCurrent failed");
     }
     std::string name() const override { return "egl (" + platform_ + ")"; }
+    void* procAddress(const char* name) const override {
+        return reinterpret_cast<void*>(eglGetProcAddress(name));
+    }
 
   private:
     EGLDisplay display_;

@@ -15,6 +15,14 @@ class GlContext {
   public:
     virtual ~GlContext() = default;
     virtual void makeCurrent() = 0;
+    // A GL function of this context (what glad loads from).
+    virtual void* procAddress(const char* name) const = 0;
+    // The default framebuffer's size in pixels: a window's; 0 x 0 for headless contexts, which
+    // draw into framebuffer objects.
+    virtual void size(int& width, int& height) const {
+        width = 0;
+        height = 0;
+    }
     // Which backend and platform this is, e.g. "egl (device)" or "osmesa".
     virtual std::string name() const = 0;
 };

@@ -29,6 +29,12 @@ class GlfwContext : public GlContext {
     }
     void makeCurrent() override { glfwMakeContextCurrent(window_); }
     std::string name() const override { return "glfw"; }
+    void* procAddress(const char* name) const override {
+        return reinterpret_cast<void*>(glfwGetProcAddress(name));
+    }
+    void size(int& width, int& height) const override {
+        glfwGetFramebufferSize(window_, &width, &height);
+    }
 
   private:
     GLFWwindow* window_;

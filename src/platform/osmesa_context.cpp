@@ -26,6 +26,9 @@ class OsMesaContext : public GlContext {
             throw Error("OSMesa: OSMesaMakeCurrent failed");
     }
     std::string name() const override { return "osmesa"; }
+    void* procAddress(const char* name) const override {
+        return reinterpret_cast<void*>(OSMesaGetProcAddress(name));
+    }
 
   private:
     static constexpr int kSize = 16;

@@ -123,6 +123,19 @@ INSTANTIATE_TEST_SUITE_P(EglAndOsMesa, GlBackends,
                              return std::string(info.param == GlBackend::Egl ? "egl" : "osmesa");
                          });
 
+TEST(GlContexts, HeadlessContextsLoadGlAndHaveNoDefaultFramebuffer) {
+    for (GlBackend backend : {GlBackend::Egl, GlBackend::OsMesa}) {
+        REQUIRE_GL(ctx, backend);
+        EXPECT_NE(ctx->procAddress("glReadPixels"), nullptr) << ctx->name();
+        int w = -1, h = -1;
+        ctx->size(w, h);
+        EXPECT_EQ(w, 0);
+        EXPECT_EQ(h, 0);
+        GlInfo info = currentGlInfo();
+        EXPECT_NE(info.version.find("4.5"), std::string::npos) << info.version;
+    }
+}
+
 TEST(GlIdPass, EglAndOsMesaGiveIdenticalBuffers) {
     for (const char* name : {"default", "scene1", "csg"}) {
         auto scene = cachedScene(shipped(name));
