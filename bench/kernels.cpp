@@ -65,19 +65,26 @@ struct SphereField {
     }
 };
 
-void BvhClosestHit(benchmark::State& state) {
-    SphereField field(int(state.range(0)));
-    Rays rays(4096);
-    Vec3 origin(0.0f, 0.0f, -2.0f * std::cbrt(float(state.range(0))));
+// Rays from in front of a field of n spheres, into it.
+struct BvhBench {
+    SphereField field;
+    Rays rays{4096};
+    Vec3 origin;
     TestCounter counter;
+    explicit BvhBench(int n) : field(n), origin(0.0f, 0.0f, -2.0f * std::cbrt(float(n))) {}
+    Ray ray(size_t i) const { return Ray{origin, rays.dirs[i & 4095]}; }
+};
+
+void BvhClosestHit(benchmark::State& state) {
+    BvhBench b(int(state.range(0)));
     size_t i = 0;
     for (auto _ : state) {
-        Ray r{origin, rays.dirs[i++ & 4095]};
+        Ray r = b.ray(i++);
         Interval iv;
         Hit best;
-        field.bvh.traverse(r, iv, [&](std::uint32_t k, Interval& range) {
+        b.field.bvh.traverse(r, iv, [&](std::uint32_t k, Interval& range) {
             Hit h;
-            if (intersect(field.prims[k], r, range, h, counter)) range.tMax = h.t, best = h;
+            if (intersect(b.field.prims[k], r, range, h, b.counter)) range.tMax = h.t, best = h;
             return false;
         });
         benchmark::DoNotOptimize(best.t);
@@ -87,17 +94,14 @@ void BvhClosestHit(benchmark::State& state) {
 BENCHMARK(BvhClosestHit)->Arg(1000)->Arg(10000)->Arg(100000);
 
 void BvhAnyHit(benchmark::State& state) {
-    SphereField field(int(state.range(0)));
-    Rays rays(4096);
-    Vec3 origin(0.0f, 0.0f, -2.0f * std::cbrt(float(state.range(0))));
-    TestCounter counter;
+    BvhBench b(int(state.range(0)));
     size_t i = 0;
     for (auto _ : state) {
-        Ray r{origin, rays.dirs[i++ & 4095]};
+        Ray r = b.ray(i++);
         Interval iv{0.0f, 1e4f};
         bool any = false;
-        field.bvh.traverse(r, iv, [&](std::uint32_t k, Interval& range) {
-            any = occluded(field.prims[k], r, range, counter);
+        b.field.bvh.traverse(r, iv, [&](std::uint32_t k, Interval& range) {
+            any = occluded(b.field.prims[k], r, range, b.counter);
             return any;
         });
         benchmark::DoNotOptimize(any);

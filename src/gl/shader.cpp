@@ -38,6 +38,17 @@ std::string oneLine(std::string log) {
     return log;
 }
 
+// The info log of a shader or program, on one line (glGetShaderiv + glGetShaderInfoLog, or the
+// program pair).
+template <class GetIv, class GetLog>
+std::string infoLog(GLuint object, GetIv getIv, GetLog getLog) {
+    GLint len = 0;
+    getIv(object, GL_INFO_LOG_LENGTH, &len);
+    std::string log(size_t(std::max(len, 1)), '\0');
+    getLog(object, len, nullptr, log.data());
+    return oneLine(log.c_str());
+}
+
 GLuint compile(GLenum type, const std::string& name, const std::string& source) {
     GLuint s = glCreateShader(type);
     const char* text = source.c_str();
@@ -46,12 +57,9 @@ GLuint compile(GLenum type, const std::string& name, const std::string& source) 
     GLint ok = 0;
     glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
     if (!ok) {
-        GLint len = 0;
-        glGetShaderiv(s, GL_INFO_LOG_LENGTH, &len);
-        std::string log(size_t(std::max(len, 1)), '\0');
-        glGetShaderInfoLog(s, len, nullptr, log.data());
+        std::string log = infoLog(s, glGetShaderiv, glGetShaderInfoLog);
         glDeleteShader(s);
-        throw Error("GL: shader " + name + ": " + oneLine(log.c_str()));
+        throw Error("GL: shader " + name + ": " + log);
     }
     return s;
 }
@@ -77,13 +85,9 @@ unsigned compileProgram(const std::string& vertexName, const std::string& fragme
     GLint ok = 0;
     glGetProgramiv(p, GL_LINK_STATUS, &ok);
     if (!ok) {
-        GLint len = 0;
-        glGetProgramiv(p, GL_INFO_LOG_LENGTH, &len);
-        std::string log(size_t(std::max(len, 1)), '\0');
-        glGetProgramInfoLog(p, len, nullptr, log.data());
+        std::string log = infoLog(p, glGetProgramiv, glGetProgramInfoLog);
         glDeleteProgram(p);
-        throw Error("GL: program " + vertexName + " + " + fragmentName + ": " +
-                    oneLine(log.c_str()));
+        throw Error("GL: program " + vertexName + " + " + fragmentName + ": " + log);
     }
     return p;
 }
