@@ -2,6 +2,7 @@
 #pragma once
 
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <string>
 
@@ -18,6 +19,14 @@ inline std::string sourcePath(const std::string& rel) {
 inline std::shared_ptr<const Scene> sceneFromText(const std::string& json) {
     return std::make_shared<const Scene>(
         buildScene(parseSceneDesc(json, "test.json", sourcePath("assets/scenes"))));
+}
+
+// A scene file, loaded once per test binary (the 100,000-sphere file takes a second).
+inline std::shared_ptr<const Scene> cachedScene(const std::string& path) {
+    static std::map<std::string, std::shared_ptr<const Scene>> cache;
+    auto it = cache.find(path);
+    if (it != cache.end()) return it->second;
+    return cache[path] = loadScene(path);
 }
 
 // A fresh, empty folder for one test.

@@ -57,10 +57,6 @@ struct Aabb {
         Vec3 e = extent();
         return 2.0f * (e.x * e.y + e.y * e.z + e.z * e.x);
     }
-    bool finite() const {
-        return std::isfinite(lo.x) && std::isfinite(lo.y) && std::isfinite(lo.z) &&
-               std::isfinite(hi.x) && std::isfinite(hi.y) && std::isfinite(hi.z);
-    }
 };
 
 inline float maxAbs(const Vec3& v) {
@@ -75,15 +71,13 @@ inline float maxAbs(const Vec3& v) {
 constexpr float kBoxExitWiden =
     1.0f + 2.0f * 3.0f * 0.5f * std::numeric_limits<float>::epsilon() /
                (1.0f - 3.0f * 0.5f * std::numeric_limits<float>::epsilon());
-inline bool hitsBox(const Aabb& b, const Vec3& origin, const Vec3& invDir, Interval iv,
-                    float& tEnter) {
+inline bool hitsBox(const Aabb& b, const Vec3& origin, const Vec3& invDir, Interval iv) {
     Vec3 t0 = (b.lo - origin) * invDir;
     Vec3 t1 = (b.hi - origin) * invDir;
     Vec3 tNear = glm::min(t0, t1);
     Vec3 tFar = glm::max(t0, t1) * kBoxExitWiden;
     float enter = std::max({tNear.x, tNear.y, tNear.z, iv.tMin});
     float exit = std::min({tFar.x, tFar.y, tFar.z, iv.tMax});
-    tEnter = enter;
     return enter <= exit;
 }
 

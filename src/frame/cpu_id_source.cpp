@@ -2,15 +2,17 @@
 
 #include <chrono>
 
-#include "trace/tracer.h"
-
 namespace paprsek {
 
 void CpuIdSource::render(const Scene& scene, const Camera& camera, const ProxyPlan&,
                          IdBuffer& out) {
     auto start = std::chrono::steady_clock::now();
     out.resize(camera.width, camera.height);
-    Tracer tracer(scene, TraceOptions{});
+    if (!tracer_ || tracerScene_ != &scene) {
+        tracer_ = std::make_unique<Tracer>(scene, TraceOptions{});
+        tracerScene_ = &scene;
+    }
+    Tracer& tracer = *tracer_;
     tracer.setCamera(camera);
     pool_.run(size_t(camera.height), [&](std::size_t row, unsigned) {
         TestCounter counter;

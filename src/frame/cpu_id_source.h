@@ -2,8 +2,11 @@
 // It stands in for the GL pass where no GL context can be made, and makes exact IDs for --check.
 #pragma once
 
+#include <memory>
 #include "core/thread_pool.h"
+
 #include "frame/id_buffer.h"
+#include "trace/tracer.h"
 
 namespace paprsek {
 
@@ -16,6 +19,9 @@ class CpuIdSource : public IdSource {
 
   private:
     ThreadPool& pool_;
+    // Kept between frames: building a tracer allocates its per-object constants.
+    std::unique_ptr<Tracer> tracer_;
+    const Scene* tracerScene_ = nullptr;
 };
 
 }  // namespace paprsek

@@ -61,8 +61,7 @@ void Bvh::traverse(const Ray& ray, Interval& iv, LeafFn&& leaf) const {
     std::uint32_t node = 0;
     for (;;) {
         const BvhNode& n = nodes_[node];
-        float tEnter;
-        if (hitsBox(n.bounds, ray.origin, invDir, iv, tEnter)) {
+        if (hitsBox(n.bounds, ray.origin, invDir, iv)) {
             if (n.count > 0) {
                 for (std::uint32_t i = 0; i < n.count; ++i)
                     if (leaf(indices_[n.first + i], iv)) return;

@@ -57,7 +57,6 @@ struct Scene {
         return Camera::fromDesc(cameraDesc, width, height);
     }
     Camera camera() const { return camera(cameraDesc.width, cameraDesc.height); }
-    const SceneObject& object(ObjectId id) const { return objects[indexFromObjectId(id)]; }
 };
 
 // Throws SceneError (with the file location) when a texture or OBJ file cannot be read.

@@ -29,13 +29,6 @@ std::unique_ptr<GlContext> contextOrSkip(GlBackend backend) {
     auto ctx = contextOrSkip(backend); \
     if (!ctx) GTEST_SKIP() << "no GL context can be created here for this backend"
 
-std::shared_ptr<const Scene> cachedScene(const std::string& path) {
-    static std::map<std::string, std::shared_ptr<const Scene>> cache;
-    auto it = cache.find(path);
-    if (it != cache.end()) return it->second;
-    return cache[path] = loadScene(path);
-}
-
 std::string shipped(const std::string& name) {
     if (name.rfind("spheres", 0) == 0)
         return std::string(PAPRSEK_BUILD_DIR) + "/scenes/" + name + ".json";
@@ -101,7 +94,7 @@ TEST_P(GlBackends, BufferEqualsExactIdsOutsideTheSilhouetteBandAndImprovesWithLe
     REQUIRE_GL(ctx, GetParam());
     // Scenes without CSG cuts: there a proxy covers the hole by design.
     for (const char* name : {"scene1", "scene2", "scene3", "glass", "spheres1000"}) {
-        auto scene = cachedScene(shipped(name));
+        auto scene = test::cachedScene(shipped(name));
         size_t previous = SIZE_MAX;
         for (int level = 0; level <= 5; ++level) {
             Mismatch m = mismatches(scene, ico(level));
@@ -113,7 +106,7 @@ TEST_P(GlBackends, BufferEqualsExactIdsOutsideTheSilhouetteBandAndImprovesWithLe
         }
     }
     // On the 120 spheres of scene1 the coarsest level is far worse than the finest.
-    auto scene1 = cachedScene(shipped("scene1"));
+    auto scene1 = test::cachedScene(shipped("scene1"));
     EXPECT_GT(mismatches(scene1, ico(0)).total, 10 * mismatches(scene1, ico(5)).total + 1);
 }
 
@@ -138,7 +131,7 @@ TEST(GlContexts, HeadlessContextsLoadGlAndHaveNoDefaultFramebuffer) {
 
 TEST(GlIdPass, EglAndOsMesaGiveIdenticalBuffers) {
     for (const char* name : {"default", "scene1", "csg"}) {
-        auto scene = cachedScene(shipped(name));
+        auto scene = test::cachedScene(shipped(name));
         Camera cam = scene->camera();
         IdBuffer egl, osmesa;
         {
@@ -172,7 +165,7 @@ class IdExactShipped : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(IdExactShipped, EqualsTheReferenceAtEveryTessellation) {
     REQUIRE_GL(ctx, GlBackend::Auto);
-    auto scene = cachedScene(shipped(GetParam()));
+    auto scene = test::cachedScene(shipped(GetParam()));
     FrameOptions refOpt;
     FrameRenderer reference(scene, refOpt);
     const std::vector<Rgb> ref = reference.render().color.pixels();

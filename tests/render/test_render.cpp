@@ -23,14 +23,6 @@ std::string baseName(const std::string& path) {
     return std::filesystem::path(path).stem().string();
 }
 
-// Scenes are loaded once per test binary: the 100,000-sphere file takes a second.
-std::shared_ptr<const Scene> cachedScene(const std::string& path) {
-    static std::map<std::string, std::shared_ptr<const Scene>> cache;
-    auto it = cache.find(path);
-    if (it != cache.end()) return it->second;
-    return cache[path] = loadScene(path);
-}
-
 FrameBuffers renderWith(const std::shared_ptr<const Scene>& scene, FrameOptions opt) {
     opt.width = scene->cameraDesc.width;
     opt.height = scene->cameraDesc.height;
@@ -86,7 +78,7 @@ TEST(AnalyticRender, HeadOnLightGivesAmbientPlusDiffuseAtTheCentre) {
 class ShippedScene : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(ShippedScene, RendersOnlyFinitePixelsAndSeesItsObjects) {
-    auto scene = cachedScene(GetParam());
+    auto scene = test::cachedScene(GetParam());
     FrameBuffers b = renderWith(scene, FrameOptions{});
     for (const Rgb& c : b.color.pixels()) ASSERT_TRUE(finiteRgb(c));
     size_t covered = 0;
@@ -95,7 +87,7 @@ TEST_P(ShippedScene, RendersOnlyFinitePixelsAndSeesItsObjects) {
 }
 
 TEST_P(ShippedScene, EveryOptimisationOffLeavesEveryPixelUnchanged) {
-    auto scene = cachedScene(GetParam());
+    auto scene = test::cachedScene(GetParam());
     FrameOptions base;
     FrameBuffers reference = renderWith(scene, base);
     struct Switch {
@@ -127,7 +119,7 @@ TEST_P(ShippedScene, EveryOptimisationOffLeavesEveryPixelUnchanged) {
 }
 
 TEST_P(ShippedScene, OneTwoAndThreeThreadsGiveTheSameBytes) {
-    auto scene = cachedScene(GetParam());
+    auto scene = test::cachedScene(GetParam());
     std::vector<std::uint8_t> first;
     for (unsigned threads : {1u, 2u, 3u}) {
         FrameOptions opt;
@@ -144,7 +136,7 @@ INSTANTIATE_TEST_SUITE_P(All, ShippedScene, ::testing::ValuesIn(shippedScenes())
                          [](const auto& info) { return baseName(info.param); });
 
 TEST(Views, EachDebugViewIsFiniteAndDistinct) {
-    auto scene = cachedScene(test::sourcePath("assets/scenes/default.json"));
+    auto scene = test::cachedScene(test::sourcePath("assets/scenes/default.json"));
     FrameBuffers b = renderWith(scene, FrameOptions{});
     std::vector<std::vector<std::uint8_t>> seen;
     for (View v : {View::Shaded, View::Id, View::Normal, View::Depth, View::Cost}) {
