@@ -60,6 +60,8 @@ add_library(paprsek_core STATIC
     src/trace/tracer.cpp
     src/geometry/tessellate.cpp
     src/frame/frame_renderer.cpp
+    src/frame/frame_grid.cpp
+    src/frame/adaptive_grid.cpp
     src/frame/proxy_plan.cpp
     src/frame/neighbours.cpp
     src/frame/cpu_id_source.cpp
@@ -71,7 +73,9 @@ target_link_libraries(paprsek_core
     PRIVATE paprsek_warnings nlohmann_json::nlohmann_json tinyobjloader::tinyobjloader PkgConfig::STB)
 
 paprsek_embed(paprsek_embedded_shaders ${CMAKE_CURRENT_BINARY_DIR}/embedded_shaders.cpp
-    id_vert shaders/id.vert id_frag shaders/id.frag)
+    id_vert shaders/id.vert id_frag shaders/id.frag
+    blit_vert shaders/blit.vert blit_frag shaders/blit.frag
+    grid_vert shaders/grid.vert grid_frag shaders/grid.frag)
 
 # ---- paprsek_gl: the GL side (glad generated at build time) ----------------------------------
 add_library(paprsek_gl STATIC
@@ -82,6 +86,7 @@ add_library(paprsek_gl STATIC
     src/platform/glfw_context.cpp
     src/gl/shader.cpp
     src/gl/gl_id_source.cpp
+    src/gl/presenter.cpp
     ${CMAKE_CURRENT_BINARY_DIR}/embedded_shaders.cpp
 )
 target_include_directories(paprsek_gl PUBLIC src ${PAPRSEK_GLAD_INCLUDE})

@@ -26,9 +26,11 @@ paprsek_test(unit_tests
     unit/test_texture.cpp
     unit/test_image.cpp
     unit/test_tessellate.cpp
+    unit/test_adaptive_grid.cpp
 )
 paprsek_test(render_tests
     render/test_render.cpp
+    render/test_grid.cpp
 )
 add_dependencies(render_tests paprsek_scenes)
 paprsek_test(gl_tests

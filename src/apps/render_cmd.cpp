@@ -2,7 +2,9 @@
 // reference image, so any render can become a test.
 #include <algorithm>
 #include <cstdio>
+#include <iomanip>
 #include <memory>
+#include <sstream>
 #include <string>
 
 #include "apps/commands.h"
@@ -11,6 +13,7 @@
 #include "frame/cpu_id_source.h"
 #include "frame/views.h"
 #include "gl/gl_id_source.h"
+#include "gl/presenter.h"
 #include "platform/gl_context.h"
 #include "scene/scene_loader.h"
 
@@ -43,6 +46,11 @@ struct RenderArgs {
     std::string compare;
     double threshold = 0.0;
     bool quiet = false;
+    std::string subsample;
+    int minSquare = 1;
+    std::string gridTest = "ids";
+    std::string fill = "auto";
+    int pixelSize = 1;
 };
 
 constexpr long long kMaxPixels = 1LL << 26;  // 64 Mpixels: ~2.4 GB of frame buffers
@@ -61,30 +69,35 @@ void parseSize(const std::string& s, int& w, int& h) {
     h = b;
 }
 
-// The ID pass of one frame: a headless GL context, or the CPU ID source where none can be made
-// and the backend was not forced.
-struct IdPass {
-    std::unique_ptr<GlContext> context;
-    std::unique_ptr<IdSource> source;
-    std::string name;
-};
-
-IdPass makeIdPass(const RenderArgs& args, ThreadPool& pool) {
-    IdPass pass;
+// A headless GL context, or none where none can be made and GL was not required (the caller
+// falls back: the CPU ID source, the CPU fill).
+std::unique_ptr<GlContext> makeContext(const RenderArgs& args, bool required) {
     GlBackend backend = parseGlBackend(args.gl);
     try {
-        pass.context = createHeadlessContext(backend);
+        return createHeadlessContext(backend);
     } catch (const Error& e) {
         if (backend != GlBackend::Auto) throw;
-        std::fprintf(stderr, "paprsek: %s; using the CPU ID source\n", e.what());
-        pass.source = std::make_unique<CpuIdSource>(pool);
-        pass.name = "cpu";
-        return pass;
+        if (required) throw Error(std::string(e.what()) + " (--fill gl needs an OpenGL context)");
+        std::fprintf(stderr, "paprsek: %s; using the CPU ID source and fill\n", e.what());
+        return nullptr;
     }
-    // With a context, a shader or GL failure is an error, not a reason to fall back.
-    pass.source = std::make_unique<GlIdSource>(args.shaderDir);
-    pass.name = pass.context->name();
-    return pass;
+}
+
+std::string gridSummary(const FrameOptions& opt, const GridStats& g, bool idsTested,
+                        double presentMs) {
+    const GridOptions& grid = opt.grid;
+    std::ostringstream s;
+    s << ", grid " << grid.square << " px";
+    if (opt.width % grid.square == 0 && opt.height % grid.square == 0)
+        s << " (" << opt.width / grid.square << "x" << opt.height / grid.square << ")";
+    s << " min " << grid.minSquare << ", test " << (idsTested ? "ids" : "corners") << ", fill "
+      << gridFillName(grid.fill) << ": " << g.samples << " corner rays, squares";
+    const double pixels = double(opt.width) * double(opt.height);
+    for (int k = 0; k < kSquareFills; ++k)
+        s << (k ? " / " : " ") << g.squares[k] << " " << squareFillName(SquareFill(k)) << " ("
+          << std::fixed << std::setprecision(1) << 100.0 * double(g.pixels[k]) / pixels << "%)";
+    if (grid.fill == GridFill::Gl) s << ", present " << std::setprecision(1) << presentMs << " ms";
+    return s.str();
 }
 
 int run(const RenderArgs& args) {
@@ -118,24 +131,72 @@ int run(const RenderArgs& args) {
     tess.fit = opt.fit;
     View view = parseView(args.view);
 
+    const bool grid = !args.subsample.empty();
+    if (grid) {
+        opt.grid.square = parseGridSquare(args.subsample, opt.width, opt.height);
+        checkMinSquare(args.minSquare, opt.grid.square);
+        opt.grid.minSquare = args.minSquare;
+        if (args.gridTest != "ids" && args.gridTest != "corners")
+            throw Error("render: --grid-test must be ids or corners");
+        opt.grid.idTest = args.gridTest == "ids";
+        if (args.pixelSize != 1)
+            throw Error("render: --pixel-size and --subsample cannot be combined");
+    }
+    if (args.fill != "auto") opt.grid.fill = parseGridFill(args.fill);
+    if (args.pixelSize != 1 && args.pixelSize != 2 && args.pixelSize != 4 && args.pixelSize != 8 &&
+        args.pixelSize != 16)
+        throw Error("render: --pixel-size must be 1, 2, 4, 8 or 16");
+    opt.pixelSize = args.pixelSize;
+
+    // What needs GL: the ID pass (hybrid primaries, the grid's ID test, --check) and the gl
+    // fill, which is also the default fill where a context can be made.
+    const bool needIds =
+        opt.primary != PrimaryMode::Trace || args.check || (grid && opt.grid.idTest);
+    const bool wantGlFill = grid && (args.fill == "auto" || args.fill == "gl");
+    std::unique_ptr<GlContext> context;
+    if (needIds || wantGlFill) context = makeContext(args, args.fill == "gl" && grid);
+    if (args.fill == "auto") opt.grid.fill = context ? GridFill::Gl : GridFill::Cpu;
+    const bool glFill = grid && opt.grid.fill == GridFill::Gl;
+
     FrameRenderer renderer(scene, opt);
     Camera camera = scene->camera(opt.width, opt.height);
-    IdPass pass;
+    std::unique_ptr<IdSource> source;
+    std::string sourceName;
+    if (needIds) {
+        // With a context, a shader or GL failure is an error, not a reason to fall back.
+        if (context) {
+            source = std::make_unique<GlIdSource>(args.shaderDir);
+            sourceName = context->name();
+        } else {
+            source = std::make_unique<CpuIdSource>(renderer.pool());
+            sourceName = "cpu";
+        }
+    }
+    std::unique_ptr<GlPresenter> presenter;
+    if (glFill) {
+        presenter = std::make_unique<GlPresenter>(args.shaderDir);
+        presenter->setScene(*scene);
+    }
     IdBuffer ids;
     ProxyPlan plan;
-    if (opt.primary != PrimaryMode::Trace || args.check) pass = makeIdPass(args, renderer.pool());
+    Image composed;
     // Several frames give steady-state times (the first one also compiles shaders and uploads
     // meshes); the summary reports the median frame.
-    std::vector<double> idTimes, readTimes, traceTimes;
+    std::vector<double> idTimes, readTimes, traceTimes, presentTimes;
     for (int f = 0; f < args.frames; ++f) {
-        if (pass.source) {
+        if (source) {
             planProxies(*scene, camera, tess, plan);
-            pass.source->render(*scene, camera, plan, ids);
-            idTimes.push_back(pass.source->stats().renderMs);
-            readTimes.push_back(pass.source->stats().readbackMs);
+            source->render(*scene, camera, plan, ids);
+            idTimes.push_back(source->stats().renderMs);
+            readTimes.push_back(source->stats().readbackMs);
         }
-        renderer.render(&ids, &plan);
+        renderer.render(source ? &ids : nullptr, &plan);
         traceTimes.push_back(renderer.stats().traceMs);
+        if (presenter) {
+            presenter->compose(renderer.buffers().color, renderer.gridMesh(), composed);
+            const PresentStats& ps = presenter->stats();
+            presentTimes.push_back(ps.uploadMs + ps.drawMs + ps.readbackMs);
+        }
     }
     auto median = [](std::vector<double> v) {
         if (v.empty()) return 0.0;
@@ -146,15 +207,14 @@ int run(const RenderArgs& args) {
     FrameStats st = renderer.stats();
     st.traceMs = median(traceTimes);
     const double idPassMs = median(idTimes), readbackMs = median(readTimes);
+    const double presentMs = median(presentTimes);
 
-    Rgba8Image out = toRgba8(makeViewImage(frame, view));
+    Rgba8Image out = toRgba8(makeViewImage(frame, view, glFill ? &composed : nullptr));
     // Written before any comparison, so that a failing comparison leaves the image to look at.
     writePng(args.output, out);
     if (!args.idsOutput.empty()) writePng(args.idsOutput, rawIdImage(frame));
 
-    double idMs =
-        pass.source ? pass.source->stats().renderMs + pass.source->stats().readbackMs : 0.0;
-    double totalMs = st.traceMs + idMs;
+    double totalMs = st.traceMs + idPassMs + readbackMs + presentMs;
     double mrays = st.traceMs > 0 ? double(st.rays.total()) / (st.traceMs * 1000.0) : 0.0;
     if (!args.quiet) {
         std::string primary = primaryModeName(opt.primary);
@@ -163,12 +223,15 @@ int run(const RenderArgs& args) {
             std::snprintf(buf, sizeof buf,
                           " via %s (id pass %.1f ms, readback %.2f ms, %zu triangles; %llu "
                           "trusted, %llu fallen back, %llu re-traced)",
-                          pass.name.c_str(), idPassMs, readbackMs, plan.triangles,
+                          sourceName.c_str(), idPassMs, readbackMs, plan.triangles,
                           (unsigned long long)st.primary.trusted,
                           (unsigned long long)st.primary.fallback,
                           (unsigned long long)st.primary.retraced);
             primary += buf;
         }
+        if (grid)
+            primary += gridSummary(opt, st.grid, source != nullptr && opt.grid.idTest, presentMs);
+        if (opt.pixelSize > 1) primary += ", pixel size " + std::to_string(opt.pixelSize);
         std::printf(
             "render: %dx%d, %u threads, %s%.1f ms (trace %.1f ms), primary %s, rays: %llu primary, "
             "%llu shadow, %llu reflection, %llu refraction, %.2f Mrays/s, %llu tests -> %s\n",
@@ -186,16 +249,21 @@ int run(const RenderArgs& args) {
         IdBuffer exact;
         CpuIdSource cpu(renderer.pool());
         cpu.render(*scene, camera, plan, exact);
-        std::size_t wrongIds = 0;
-        for (size_t i = 0; i < exact.ids.size(); ++i) wrongIds += exact.ids[i] != ids.ids[i];
+        std::size_t wrongBuffered = 0, wrongImage = 0;
+        for (size_t i = 0; i < exact.ids.size(); ++i) {
+            wrongBuffered += exact.ids[i] != ids.ids[i];
+            wrongImage += exact.ids[i] != frame.ids[i];
+        }
         FrameOptions refOpt = opt;
         refOpt.primary = PrimaryMode::Trace;
+        refOpt.grid = GridOptions{};
+        refOpt.pixelSize = 1;
         FrameRenderer reference(scene, refOpt);
         ImageDiff d = compareImages(toRgba8(makeViewImage(reference.render(), view)), out);
         std::printf(
-            "check: %zu pixels with a wrong buffered ID, %zu pixels differ from the "
-            "reference (max %d, PSNR %.2f dB)\n",
-            wrongIds, d.differingPixels, d.maxAbs, d.psnr);
+            "check: %zu pixels with a wrong buffered ID, %zu with a wrong object in the image; "
+            "%zu pixels differ from the reference (mean %.4f, max %d, PSNR %.2f dB)\n",
+            wrongBuffered, wrongImage, d.differingPixels, d.meanAbs, d.maxAbs, d.psnr);
     }
 
     if (!args.compare.empty()) {
@@ -268,6 +336,23 @@ Command addRenderCommand(CLI::App& app) {
     cmd->add_option("--frames", args->frames, "Render this many frames and report the median")
         ->capture_default_str()
         ->check(CLI::Range(1, 100000));
+    cmd->add_option("--subsample", args->subsample,
+                    "Adaptive subsampling on a grid of COLUMNSxROWS squares (e.g. 80x60) or of "
+                    "N-pixel squares (thesis 3.2.1)");
+    cmd->add_option("--min-square", args->minSquare,
+                    "Smallest square of the grid's subdivision, in pixels (1, 2, 4, ...)")
+        ->capture_default_str();
+    cmd->add_option("--grid-test", args->gridTest,
+                    "A square is uniform when its corner keys agree (corners) and also every "
+                    "ID-buffer pixel inside names the same object (ids)")
+        ->capture_default_str();
+    cmd->add_option("--fill", args->fill,
+                    "Uniform squares: exact (traced against their one object), cpu or gl "
+                    "(interpolated; auto: gl where a context can be made)")
+        ->capture_default_str();
+    cmd->add_option("--pixel-size", args->pixelSize,
+                    "One ray per NxN block of pixels (thesis table 4.2)")
+        ->capture_default_str();
     cmd->add_flag("-q,--quiet", args->quiet, "Print nothing on success");
     return [args] { return run(*args); };
 }

@@ -34,6 +34,9 @@ FrameRenderer::FrameRenderer(std::shared_ptr<const Scene> scene, const FrameOpti
       tracer_(*scene_, options.trace),
       pool_(options.threads),
       workers_(pool_.size()) {
+    if (options.pixelSize < 1 || options.tileSize % options.pixelSize != 0)
+        throw Error("render: the pixel size must divide the tile size (" +
+                    std::to_string(options.tileSize) + ")");
     tracer_.setCamera(scene_->camera(options.width, options.height));
     for (Worker& w : workers_) w.state = tracer_.makeState();
     size_t n = size_t(options.width) * size_t(options.height);
@@ -42,20 +45,31 @@ FrameRenderer::FrameRenderer(std::shared_ptr<const Scene> scene, const FrameOpti
     buffers_.normals.assign(n, Vec3(0.0f));
     buffers_.depth.assign(n, kInfinity);
     buffers_.cost.assign(n, 0u);
+    setGrid(options.grid);
 }
 
-PixelSample FrameRenderer::hybridPixel(int x, int y, Worker& w) const {
+PixelSample FrameRenderer::primaryPixel(int x, int y, Worker& w, std::uint64_t lights,
+                                        ShadeSplit* split) const {
+    return options_.primary == PrimaryMode::Trace ? tracer_.tracePixel(x, y, w.state, lights, split)
+                                                  : hybridPixel(x, y, w, lights, split);
+}
+
+// `lights` restricts only a trusted hit's shading (the grid's exact fill); whatever is traced
+// fully is traced with every light.
+PixelSample FrameRenderer::hybridPixel(int x, int y, Worker& w, std::uint64_t lights,
+                                       ShadeSplit* split) const {
     Tracer::State& st = w.state;
     const size_t i = size_t(y) * size_t(options_.width) + size_t(x);
     const ObjectId id = ids_->ids[i];
     const bool exact = options_.primary == PrimaryMode::IdExact;
     if (exact && band_[i]) {
         ++w.primary.retraced;
-        return tracer_.tracePixel(x, y, st);
+        return tracer_.tracePixel(x, y, st, kAllLights, split);
     }
     if (id == kNoObject) {
         ++w.primary.trusted;
         ++st.stats.primary;
+        if (split) tracer_.splitBackground(*split);
         return tracer_.background();
     }
     const std::uint32_t object = indexFromObjectId(id);
@@ -67,11 +81,12 @@ PixelSample FrameRenderer::hybridPixel(int x, int y, Worker& w) const {
             ++w.primary.trusted;
             ++st.stats.primary;
             PixelSample s = tracer_.background();
+            if (split) tracer_.splitBackground(*split);
             s.tests = std::uint32_t(st.counter.tests - before);
             return s;
         }
         ++w.primary.fallback;
-        return tracer_.tracePixel(x, y, st);
+        return tracer_.tracePixel(x, y, st, kAllLights, split);
     }
     if (exact) {
         // Anything at or before the hit makes the reference's choice uncertain: trace fully.
@@ -99,12 +114,12 @@ PixelSample FrameRenderer::hybridPixel(int x, int y, Worker& w) const {
         }
         if (doubt) {
             ++w.primary.retraced;
-            return tracer_.tracePixel(x, y, st);
+            return tracer_.tracePixel(x, y, st, kAllLights, split);
         }
     }
     ++w.primary.trusted;
     ++st.stats.primary;
-    PixelSample s = tracer_.shadePrimary(ray, hit, object, st);
+    PixelSample s = tracer_.shadePrimary(ray, hit, object, st, lights, split);
     s.tests = std::uint32_t(st.counter.tests - before);
     return s;
 }
@@ -114,18 +129,23 @@ void FrameRenderer::traceTile(std::size_t tile, Worker& w) {
     const int tilesX = (options_.width + ts - 1) / ts;
     const int x0 = int(tile % size_t(tilesX)) * ts, y0 = int(tile / size_t(tilesX)) * ts;
     const int x1 = std::min(x0 + ts, options_.width), y1 = std::min(y0 + ts, options_.height);
-    const bool hybrid = options_.primary != PrimaryMode::Trace;
+    const int ps = options_.pixelSize;  // divides the tile size
     w.state.beginTile();
-    for (int y = y0; y < y1; ++y)
-        for (int x = x0; x < x1; ++x) {
-            PixelSample s = hybrid ? hybridPixel(x, y, w) : tracer_.tracePixel(x, y, w.state);
-            size_t i = size_t(y) * size_t(options_.width) + size_t(x);
-            buffers_.color.pixels()[i] = s.color;
-            buffers_.ids[i] = s.id;
-            buffers_.normals[i] = s.normal;
-            buffers_.depth[i] = s.depth;
-            buffers_.cost[i] = s.tests;
+    for (int y = y0; y < y1; y += ps)
+        for (int x = x0; x < x1; x += ps) {
+            PixelSample s = primaryPixel(x, y, w, kAllLights, nullptr);
+            for (int by = y; by < std::min(y + ps, y1); ++by)
+                for (int bx = x; bx < std::min(x + ps, x1); ++bx) store(bx, by, s);
         }
+}
+
+void FrameRenderer::store(int x, int y, const PixelSample& s) {
+    size_t i = size_t(y) * size_t(options_.width) + size_t(x);
+    buffers_.color.pixels()[i] = s.color;
+    buffers_.ids[i] = s.id;
+    buffers_.normals[i] = s.normal;
+    buffers_.depth[i] = s.depth;
+    buffers_.cost[i] = s.tests;
 }
 
 // Marks every pixel within r of an ID edge, where r covers the proxies' silhouette error and a
@@ -175,10 +195,12 @@ void FrameRenderer::buildBand(const ProxyPlan& plan) {
 
 const FrameBuffers& FrameRenderer::render(const IdBuffer* ids, const ProxyPlan* plan) {
     auto start = std::chrono::steady_clock::now();
+    // In trace mode an ID buffer serves only the grid's uniformity test.
+    if (ids && (ids->width != options_.width || ids->height != options_.height))
+        throw Error("render: the ID buffer does not have the frame's size");
+    ids_ = ids;
     if (options_.primary != PrimaryMode::Trace) {
-        if (!ids || ids->width != options_.width || ids->height != options_.height)
-            throw Error("render: the primary mode needs an ID buffer of the frame's size");
-        ids_ = ids;
+        if (!ids) throw Error("render: the primary mode needs an ID buffer");
         if (options_.primary == PrimaryMode::IdExact) {
             if (!plan) throw Error("render: id-exact needs the ID pass's proxy plan");
             // Rebuilt only when the camera needs a wider depth tolerance than the lists have.
@@ -192,16 +214,24 @@ const FrameBuffers& FrameRenderer::render(const IdBuffer* ids, const ProxyPlan* 
         w.state.stats = RayStats{};
         w.state.counter = TestCounter{};
         w.primary = PrimaryStats{};
+        w.grid = GridStats{};
     }
-    const int ts = options_.tileSize;
-    size_t tiles = size_t((options_.width + ts - 1) / ts) * size_t((options_.height + ts - 1) / ts);
-    pool_.run(tiles, [&](std::size_t tile, unsigned worker) { traceTile(tile, workers_[worker]); });
-    stats_ =
-        FrameStats{options_.width, options_.height, pool_.size(), 0.0, RayStats{}, PrimaryStats{}};
+    if (options_.grid.enabled()) {
+        renderGrid();
+    } else {
+        const int ts = options_.tileSize;
+        size_t tiles =
+            size_t((options_.width + ts - 1) / ts) * size_t((options_.height + ts - 1) / ts);
+        pool_.run(tiles,
+                  [&](std::size_t tile, unsigned worker) { traceTile(tile, workers_[worker]); });
+    }
+    stats_ = FrameStats{options_.width, options_.height, pool_.size(), 0.0,
+                        RayStats{},     PrimaryStats{},  GridStats{}};
     for (Worker& w : workers_) {
         w.state.stats.tests = w.state.counter.tests;
         stats_.rays += w.state.stats;
         stats_.primary += w.primary;
+        stats_.grid += w.grid;
     }
     stats_.traceMs =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

@@ -14,8 +14,11 @@
 #include <string>
 #include <vector>
 
+#include <atomic>
+
 #include "core/image.h"
 #include "core/thread_pool.h"
+#include "frame/adaptive_grid.h"
 #include "frame/id_buffer.h"
 #include "frame/neighbours.h"
 #include "trace/tracer.h"
@@ -34,7 +37,13 @@ struct FrameOptions {
     TraceOptions trace;
     PrimaryMode primary = PrimaryMode::Trace;
     ProxyFit fit = ProxyFit::Inscribed;  // of the ID pass's proxies (for id-exact's neighbours)
+    GridOptions grid;                    // adaptive subsampling (off unless grid.square > 0)
+    int pixelSize = 1;  // one ray per NxN block, copied to the block (thesis table 4.2)
 };
+
+// Per pixel of a subsampled frame: 1 + the SquareFill of its square, with kGridBorder set on
+// the top row and left column of squares of 4 pixels or more (the grid view draws them).
+constexpr std::uint8_t kGridBorder = 0x80;
 
 // Everything a frame produces: the colour image and the per-pixel data of the debug views.
 // Row 0 is the top row.
@@ -44,6 +53,7 @@ struct FrameBuffers {
     std::vector<Vec3> normals;
     std::vector<float> depth;
     std::vector<std::uint32_t> cost;
+    std::vector<std::uint8_t> fill;  // subsampled frames only
 };
 
 // How the primary rays of the hybrid modes were resolved.
@@ -67,6 +77,7 @@ struct FrameStats {
     double traceMs = 0.0;
     RayStats rays;
     PrimaryStats primary;
+    GridStats grid;
 };
 
 class FrameRenderer {
@@ -85,15 +96,40 @@ class FrameRenderer {
     ThreadPool& pool() { return pool_; }
     // id-exact's band of the last frame (1: traced fully whatever the ID says).
     const std::vector<std::uint8_t>& band() const { return band_; }
+    // Adaptive subsampling: changes the grid between frames.
+    void setGrid(const GridOptions& grid);
+    // The leaf squares of the last subsampled frame (by rows of top-level squares, each in
+    // subdivision order), and (with the gl fill) the interpolated ones as a mesh for the presenter.
+    const std::vector<GridSquare>& gridSquares() const { return squares_; }
+    const GridMesh& gridMesh() const { return mesh_; }
+    // A corner sample of the last subsampled frame (x, y on the lattice, unclamped).
+    const GridSample& gridSample(int x, int y) const { return lattice_[latticeIndex(x, y)]; }
 
   private:
     struct alignas(64) Worker {
         Tracer::State state;
         PrimaryStats primary;
+        GridStats grid;
     };
     void traceTile(std::size_t tile, Worker& w);
-    PixelSample hybridPixel(int x, int y, Worker& w) const;
+    PixelSample hybridPixel(int x, int y, Worker& w, std::uint64_t lights = kAllLights,
+                            ShadeSplit* split = nullptr) const;
+    PixelSample primaryPixel(int x, int y, Worker& w, std::uint64_t lights,
+                             ShadeSplit* split) const;
     void buildBand(const ProxyPlan& plan);
+    void store(int x, int y, const PixelSample& s);
+    // The adaptive grid (frame_grid.cpp).
+    void renderGrid();
+    void gridRow(std::size_t row, Worker& w);
+    std::size_t latticeIndex(int x, int y) const {
+        return size_t(y / options_.grid.minSquare) * latticeStride_ +
+               size_t(x / options_.grid.minSquare);
+    }
+    const GridSample& corner(int x, int y, Worker& w);
+    bool uniformSquare(const GridSquare& sq, const GridSample* const c[4]) const;
+    void fillSquare(const GridSquare& sq, const GridSample* const c[4], Worker& w);
+    PixelSample exactFillPixel(int x, int y, const GridSample& key, Worker& w) const;
+    void buildMesh();
 
     std::shared_ptr<const Scene> scene_;
     FrameOptions options_;
@@ -105,6 +141,15 @@ class FrameRenderer {
     const IdBuffer* ids_ = nullptr;
     std::vector<std::uint8_t> band_, scratch_;
     NeighbourLists neighbours_;
+    // The grid's corner samples on the lattice of minimum-size squares; each is traced once per
+    // frame by whichever thread needs it first (state: 2*frame+1 being traced, 2*frame+2 ready).
+    std::vector<GridSample> lattice_;
+    std::unique_ptr<std::atomic<std::uint32_t>[]> latticeState_;
+    std::size_t latticeStride_ = 0, latticeRows_ = 0;
+    std::uint32_t latticeFrame_ = 0;
+    std::vector<std::vector<GridSquare>> rowSquares_;  // per row of top-level squares
+    std::vector<GridSquare> squares_;
+    GridMesh mesh_;
 };
 
 }  // namespace paprsek

@@ -10,7 +10,8 @@ View parseView(const std::string& name) {
     if (name == "normal") return View::Normal;
     if (name == "depth") return View::Depth;
     if (name == "cost") return View::Cost;
-    throw Error("view: unknown view \"" + name + "\" (shaded, id, normal, depth, cost)");
+    if (name == "grid") return View::Grid;
+    throw Error("view: unknown view \"" + name + "\" (shaded, id, normal, depth, cost, grid)");
 }
 
 Rgb idColor(ObjectId id) {
@@ -50,12 +51,31 @@ Rgb heat(float x) {
 }
 }  // namespace
 
-Image makeViewImage(const FrameBuffers& b, View view) {
-    Image out(b.color.width(), b.color.height());
+Image makeViewImage(const FrameBuffers& b, View view, const Image* shaded) {
+    const Image& color = shaded ? *shaded : b.color;
+    Image out(color.width(), color.height());
     std::vector<Rgb>& px = out.pixels();
     switch (view) {
         case View::Shaded:
-            return b.color;
+            return color;
+        case View::Grid: {
+            // Each square tinted by its fill (exact green, interpolated blue, traced red) and
+            // outlined; without a grid, the shaded image.
+            if (b.fill.size() != px.size()) return color;
+            const Rgb tint[3] = {Rgb(0.2f, 1.0f, 0.2f), Rgb(0.3f, 0.5f, 1.0f),
+                                 Rgb(1.0f, 0.25f, 0.2f)};
+            for (size_t i = 0; i < px.size(); ++i) {
+                const std::uint8_t f = b.fill[i];
+                if (f == 0) {
+                    px[i] = color.pixels()[i];
+                } else if (f & kGridBorder) {
+                    px[i] = Rgb(1.0f, 1.0f, 0.0f);
+                } else {
+                    px[i] = glm::mix(color.pixels()[i], tint[(f & 0x7f) - 1], 0.35f);
+                }
+            }
+            break;
+        }
         case View::Id:
             for (size_t i = 0; i < px.size(); ++i) px[i] = idColor(b.ids[i]);
             break;

@@ -9,11 +9,12 @@
 
 namespace paprsek {
 
-enum class View { Shaded, Id, Normal, Depth, Cost };
+enum class View { Shaded, Id, Normal, Depth, Cost, Grid };
 
-// Parses "shaded", "id", "normal", "depth", "cost"; throws Error otherwise.
+// Parses "shaded", "id", "normal", "depth", "cost", "grid"; throws Error otherwise.
 View parseView(const std::string& name);
-Image makeViewImage(const FrameBuffers& buffers, View view);
+// `shaded` replaces the buffers' colour image (the GL-composed frame of the gl fill).
+Image makeViewImage(const FrameBuffers& buffers, View view, const Image* shaded = nullptr);
 // A stable, well-spread colour per ID; the background is black.
 Rgb idColor(ObjectId id);
 // Raw IDs as an RGBA PNG: each pixel holds the 32-bit ID, least significant byte in red.

@@ -11,6 +11,10 @@
 namespace paprsek::embedded {
 extern const std::string_view id_vert;
 extern const std::string_view id_frag;
+extern const std::string_view blit_vert;
+extern const std::string_view blit_frag;
+extern const std::string_view grid_vert;
+extern const std::string_view grid_frag;
 }  // namespace paprsek::embedded
 
 namespace paprsek {
@@ -26,6 +30,10 @@ std::string shaderSource(const std::string& name, const std::string& overrideDir
     }
     if (name == "id.vert") return std::string(embedded::id_vert);
     if (name == "id.frag") return std::string(embedded::id_frag);
+    if (name == "blit.vert") return std::string(embedded::blit_vert);
+    if (name == "blit.frag") return std::string(embedded::blit_frag);
+    if (name == "grid.vert") return std::string(embedded::grid_vert);
+    if (name == "grid.frag") return std::string(embedded::grid_frag);
     throw Error("GL: no embedded shader " + name);
 }
 

@@ -15,6 +15,11 @@ class Texture {
     Rgb eval(const Vec2& uv, const Vec3& objectPoint) const;
     TextureKind kind() const { return kind_; }
     const Image& image() const { return image_; }
+    bool clamp() const { return clamp_; }
+    // The two colours and the scale of the procedural kinds (a checker square is 1/scale wide).
+    Rgb colorA() const { return a_; }
+    Rgb colorB() const { return b_; }
+    float scale() const { return scale_; }
 
   private:
     Rgb bilinear(const Vec2& uv) const;

@@ -159,11 +159,28 @@ bool Tracer::occluded(const Ray& ray, float maxT, int light, State& st) const {
     return found;
 }
 
+namespace {
+// Mixes one value into the secondary key (SplitMix64's finaliser over a running sum).
+std::uint64_t mixKey(std::uint64_t key, std::uint64_t value) {
+    std::uint64_t z = key + 0x9e3779b97f4a7c15ull + value;
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+    return z ^ (z >> 31);
+}
+}  // namespace
+
+bool Tracer::uvTexture(int texture) const {
+    if (texture < 0) return false;
+    TextureKind k = scene_.textures[size_t(texture)].kind();
+    return k == TextureKind::Image || k == TextureKind::Checker;
+}
+
 Rgb Tracer::shade(const Ray& ray, const Hit& hit, int depth, State& st) const {
     return shadeSurface(ray, surfaceAt(ray, hit), depth, st);
 }
 
-Rgb Tracer::shadeSurface(const Ray& ray, const SurfacePoint& sp, int depth, State& st) const {
+Rgb Tracer::shadeSurface(const Ray& ray, const SurfacePoint& sp, int depth, State& st,
+                         std::uint64_t lights, ShadeSplit* split, std::uint64_t* key) const {
     const Material& mat = scene_.materials[sp.material];
     Rgb tex(1.0f);
     if (mat.texture >= 0) tex = scene_.textures[size_t(mat.texture)].eval(sp.uv, sp.objectPoint);
@@ -175,7 +192,11 @@ Rgb Tracer::shadeSurface(const Ray& ray, const SurfacePoint& sp, int depth, Stat
     Vec3 toEye = -ray.dir;
 
     Rgb color = scene_.ambient * mat.ambient * tex;
+    Rgb mod(0.0f), spec(0.0f);  // the split's terms, summed only when one is asked for
+    if (split) mod = scene_.ambient * mat.ambient;
+    std::uint64_t lit = 0;
     for (size_t i = 0; i < scene_.lights.size(); ++i) {
+        if (!(lights & lightBit(i))) continue;
         const Light& light = scene_.lights[i];
         Vec3 toLight = light.position - sp.p;
         float dist = glm::length(toLight);
@@ -186,18 +207,47 @@ Rgb Tracer::shadeSurface(const Ray& ray, const SurfacePoint& sp, int depth, Stat
         Ray shadow{offsetRayOrigin(sp.p, ng, l, scene_.scale), l};
         ++st.stats.shadow;
         if (occluded(shadow, glm::length(light.position - shadow.origin), int(i), st)) continue;
+        lit |= lightBit(i);
         color += mat.diffuse * tex * light.color * nDotL;
+        if (split) mod += mat.diffuse * light.color * nDotL;
         if (mat.specular != Rgb(0.0f)) {
             float rDotV = glm::dot(reflect(-l, n), toEye);
-            if (rDotV > 0.0f) color += mat.specular * light.color * std::pow(rDotV, mat.shininess);
+            if (rDotV > 0.0f) {
+                Rgb s = mat.specular * light.color * std::pow(rDotV, mat.shininess);
+                color += s;
+                if (split) spec += s;
+            }
         }
+    }
+    if (key) *key = mixKey(*key, lit);
+    if (split) {
+        const bool uv = uvTexture(mat.texture);
+        split->lights = lit;
+        split->material = sp.material;
+        split->texture = uv ? mat.texture : -1;
+        split->mod = uv ? mod : mod * tex;
+        split->add = spec;
+        split->uv = sp.uv;
     }
     if (depth >= maxDepth_) return color;
 
     Vec3 mirror = glm::normalize(reflect(ray.dir, n));
     if (mat.reflectivity > 0.0f) {
         Ray r{offsetRayOrigin(sp.p, ng, mirror, scene_.scale), mirror};
-        color += mat.reflectivity * trace(r, depth + 1, RayKind::Reflection, st);
+        if (split && depth == 0) {
+            // The first reflection keeps its own texture: the grid's second texture unit.
+            ShadeSplit seen;
+            color +=
+                mat.reflectivity * traceSplit(r, depth + 1, RayKind::Reflection, st, &seen, key);
+            split->reflMod = mat.reflectivity * seen.mod;
+            split->reflUv = seen.uv;
+            split->reflTexture = seen.texture;
+            split->add += mat.reflectivity * seen.add;
+        } else {
+            Rgb c = traceSplit(r, depth + 1, RayKind::Reflection, st, nullptr, key);
+            color += mat.reflectivity * c;
+            if (split) split->add += mat.reflectivity * c;
+        }
     }
     if (mat.transparency > 0.0f) {
         float n1 = outside ? 1.0f : mat.ior, n2 = outside ? mat.ior : 1.0f;
@@ -210,16 +260,23 @@ Rgb Tracer::shadeSurface(const Ray& ray, const SurfacePoint& sp, int depth, Stat
             float cosT = -glm::dot(refracted, n);
             fresnel = schlick(n1 <= n2 ? cosI : cosT, n1, n2);
             Ray t{offsetRayOrigin(sp.p, ng, refracted, scene_.scale), refracted};
-            through = trace(t, depth + 1, RayKind::Refraction, st);
+            through = traceSplit(t, depth + 1, RayKind::Refraction, st, nullptr, key);
         }
         Ray r{offsetRayOrigin(sp.p, ng, mirror, scene_.scale), mirror};
-        Rgb reflected = trace(r, depth + 1, RayKind::Reflection, st);
-        color += mat.transparency * ((1.0f - fresnel) * through + fresnel * reflected);
+        Rgb reflected = traceSplit(r, depth + 1, RayKind::Reflection, st, nullptr, key);
+        Rgb c = mat.transparency * ((1.0f - fresnel) * through + fresnel * reflected);
+        color += c;
+        if (split) split->add += c;
     }
     return color;
 }
 
 Rgb Tracer::trace(const Ray& ray, int depth, RayKind kind, State& st) const {
+    return traceSplit(ray, depth, kind, st, nullptr, nullptr);
+}
+
+Rgb Tracer::traceSplit(const Ray& ray, int depth, RayKind kind, State& st, ShadeSplit* split,
+                       std::uint64_t* key) const {
     switch (kind) {
         case RayKind::Primary:
             ++st.stats.primary;
@@ -236,30 +293,47 @@ Rgb Tracer::trace(const Ray& ray, int depth, RayKind kind, State& st) const {
     }
     Hit hit;
     std::uint32_t object = 0;
-    if (!closestHit(ray, Interval{}, hit, object, st.counter)) return scene_.background;
-    return shade(ray, hit, depth, st);
+    if (!closestHit(ray, Interval{}, hit, object, st.counter)) {
+        if (key) *key = mixKey(*key, kNoObject);
+        if (split) split->add = scene_.background;
+        return scene_.background;
+    }
+    if (key) *key = mixKey(*key, scene_.objects[object].id);
+    return shadeSurface(ray, surfaceAt(ray, hit), depth, st, kAllLights, split, key);
 }
 
-PixelSample Tracer::shadePrimary(const Ray& ray, const Hit& hit, std::uint32_t object,
-                                 State& st) const {
+PixelSample Tracer::shadePrimary(const Ray& ray, const Hit& hit, std::uint32_t object, State& st,
+                                 std::uint64_t lights, ShadeSplit* split) const {
     PixelSample out;
     out.id = scene_.objects[object].id;
     out.depth = hit.t;
     SurfacePoint sp = surfaceAt(ray, hit);
     out.normal = sp.n;
-    out.color = shadeSurface(ray, sp, 0, st);
+    std::uint64_t key = 0;
+    out.color = shadeSurface(ray, sp, 0, st, lights, split, split ? &key : nullptr);
+    if (split) split->secondary = key;
     return out;
 }
 
-PixelSample Tracer::tracePixel(int x, int y, State& st) const {
+void Tracer::splitBackground(ShadeSplit& split) const {
+    split = ShadeSplit{};
+    split.add = scene_.background;
+}
+
+PixelSample Tracer::tracePixel(int x, int y, State& st, std::uint64_t lights,
+                               ShadeSplit* split) const {
     std::uint64_t before = st.counter.tests;
     Ray ray = camera_.primaryRay(x, y);
     ++st.stats.primary;
     Hit hit;
     std::uint32_t object = 0;
-    PixelSample out = closestHitPrimary(ray, hit, object, st.counter)
-                          ? shadePrimary(ray, hit, object, st)
-                          : background();
+    PixelSample out;
+    if (closestHitPrimary(ray, hit, object, st.counter)) {
+        out = shadePrimary(ray, hit, object, st, lights, split);
+    } else {
+        out = background();
+        if (split) splitBackground(*split);
+    }
     out.tests = std::uint32_t(st.counter.tests - before);
     return out;
 }

@@ -39,6 +39,27 @@ struct RayStats {
     }
 };
 
+// All lights: the light mask of an unrestricted shading.
+constexpr std::uint64_t kAllLights = ~std::uint64_t(0);
+constexpr std::uint64_t lightBit(std::size_t light) {
+    return std::uint64_t(1) << (light & 63u);
+}
+
+// A shaded primary hit, split into what the adaptive grid compares and what it interpolates
+// (thesis 3.2.1 and 3.2.2.1). The colour is
+//     texel(texture, uv) * mod + texel(reflTexture, reflUv) * reflMod + add,
+// where a texture of -1 reads as white (solid textures are folded into mod), reflMod carries the
+// first reflection's texture-modulated light and add everything else (specular, deeper
+// reflections, refraction, background seen in a mirror).
+struct ShadeSplit {
+    std::uint64_t lights = 0;     // bit (i mod 64): light i lit the point (the combined light key)
+    std::uint64_t secondary = 0;  // hash of the objects secondary rays met and of their lights
+    Rgb mod{0.0f}, add{0.0f}, reflMod{0.0f};
+    Vec2 uv{0.0f}, reflUv{0.0f};
+    std::int32_t texture = -1, reflTexture = -1;  // uv textures (bitmap or checker), or -1
+    std::uint32_t material = 0;
+};
+
 // What one primary ray found: the pixel's colour and the data of the debug views.
 struct PixelSample {
     Rgb color{0.0f};
@@ -69,9 +90,16 @@ class Tracer {
     const TraceOptions& options() const { return options_; }
     State makeState() const;
 
-    PixelSample tracePixel(int x, int y, State& st) const;
+    // `lights` restricts the primary hit's shadow rays to the lights whose bits are set (the
+    // others are taken as blocked: the adaptive grid's exact fill); `split`, if given, receives
+    // the grid's decomposition of the pixel.
+    PixelSample tracePixel(int x, int y, State& st, std::uint64_t lights = kAllLights,
+                           ShadeSplit* split = nullptr) const;
     // The pixel of a primary ray whose closest hit (on `object`) is already known.
-    PixelSample shadePrimary(const Ray& ray, const Hit& hit, std::uint32_t object, State& st) const;
+    PixelSample shadePrimary(const Ray& ray, const Hit& hit, std::uint32_t object, State& st,
+                             std::uint64_t lights = kAllLights, ShadeSplit* split = nullptr) const;
+    // The split of a primary ray that met nothing.
+    void splitBackground(ShadeSplit& split) const;
     PixelSample background() const {
         PixelSample s;
         s.color = scene_.background;
@@ -93,9 +121,22 @@ class Tracer {
     bool occluded(const Ray& ray, float maxT, int light, State& st) const;
     // Whitted shading at a primary or secondary hit.
     Rgb shade(const Ray& ray, const Hit& hit, int depth, State& st) const;
-    Rgb shadeSurface(const Ray& ray, const SurfacePoint& sp, int depth, State& st) const;
+    Rgb shadeSurface(const Ray& ray, const SurfacePoint& sp, int depth, State& st) const {
+        return shadeSurface(ray, sp, depth, st, kAllLights, nullptr, nullptr);
+    }
+    // Does the grid interpolate this texture through uv (bitmaps and checkers), or is it folded
+    // into the corner colours (solid textures)?
+    bool uvTexture(int texture) const;
 
   private:
+    // The shading with the grid's controls: only lights in `lights`; `split` receives this
+    // surface's decomposition (the first reflection is split too when depth is 0); `key`
+    // accumulates the secondary key.
+    Rgb shadeSurface(const Ray& ray, const SurfacePoint& sp, int depth, State& st,
+                     std::uint64_t lights, ShadeSplit* split, std::uint64_t* key) const;
+    Rgb traceSplit(const Ray& ray, int depth, RayKind kind, State& st, ShadeSplit* split,
+                   std::uint64_t* key) const;
+
     template <class TestObject>
     bool closestOver(const Ray& ray, Interval iv, Hit& hit, std::uint32_t& object,
                      TestObject&& testObject) const;

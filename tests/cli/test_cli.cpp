@@ -178,11 +178,11 @@ TEST_F(Cli, RendersThroughTheGlIdPassByDefaultAndIdExactEqualsTheReference) {
     ASSERT_EQ(r.exitCode, 0) << r.output;
     EXPECT_NE(r.output.find("primary id-exact via egl"), std::string::npos) << r.output;
     EXPECT_NE(r.output.find("check: "), std::string::npos) << r.output;
-    EXPECT_NE(r.output.find(", 0 pixels differ from the reference"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("; 0 pixels differ from the reference"), std::string::npos) << r.output;
     Result raw = run("render " + test::sourcePath("assets/scenes/scene1.json") +
                      " --size 160x120 --check --primary id-raw --tess 0 -o " + path("b.png"));
     ASSERT_EQ(raw.exitCode, 0) << raw.output;
-    EXPECT_EQ(raw.output.find(", 0 pixels differ from the reference"), std::string::npos)
+    EXPECT_EQ(raw.output.find("; 0 pixels differ from the reference"), std::string::npos)
         << raw.output;
 }
 

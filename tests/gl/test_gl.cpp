@@ -7,10 +7,12 @@
 #include <map>
 #include <sstream>
 
+#include "core/image_compare.h"
 #include "core/rng.h"
 #include "frame/cpu_id_source.h"
 #include "frame/frame_renderer.h"
 #include "gl/gl_id_source.h"
+#include "gl/presenter.h"
 #include "platform/gl_context.h"
 #include "test_util.h"
 
@@ -294,6 +296,184 @@ TEST(IdExactProperty, RandomScenesAndCamerasDifferFromTheReferenceInNoPixel) {
         "random scenes: id-raw differs in %zu pixels, id-fallback in %zu, id-exact in 0 "
         "(%zu of %zu pixels trusted)\n",
         rawDiffering, fallbackDiffering, trusted, pixels);
+}
+
+// The adaptive grid's GL presentation: the composed frame matches the CPU interpolation, a
+// textured square shows its texture, and the exact fill over the GL ID pass loses nothing but
+// what the light keys explain.
+FrameOptions gridOptions(const Scene& scene, int square, int minSquare, GridFill fill) {
+    FrameOptions opt;
+    opt.width = scene.cameraDesc.width;
+    opt.height = scene.cameraDesc.height;
+    opt.grid.square = square;
+    opt.grid.minSquare = minSquare;
+    opt.grid.fill = fill;
+    return opt;
+}
+
+// One frame subsampled over the GL ID pass (id-exact), filled on the CPU or composed by GL.
+Image subsampled(const std::shared_ptr<const Scene>& scene, const Pass& p, int square,
+                 int minSquare, GridFill fill, GridStats* stats = nullptr) {
+    FrameOptions opt = gridOptions(*scene, square, minSquare, fill);
+    opt.primary = PrimaryMode::IdExact;
+    FrameRenderer r(scene, opt);
+    const FrameBuffers& b = r.render(&p.ids, &p.plan);
+    if (stats) *stats = r.stats().grid;
+    if (fill != GridFill::Gl) return b.color;
+    GlPresenter presenter;
+    presenter.setScene(*scene);
+    Image out;
+    presenter.compose(b.color, r.gridMesh(), out);
+    EXPECT_GT(presenter.stats().quads, 0u);
+    return out;
+}
+
+class GridGlShipped : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(GridGlShipped, ComposedFrameMatchesTheCpuInterpolation) {
+    REQUIRE_GL(ctx, GlBackend::Auto);
+    auto scene = test::cachedScene(shipped(GetParam()));
+    Pass p = glPass(*scene, scene->camera(), TessOptions{});
+    for (auto [square, minSquare] : {std::pair{8, 1}, std::pair{32, 2}}) {
+        ImageDiff d =
+            compareImages(toRgba8(subsampled(scene, p, square, minSquare, GridFill::Gl)),
+                          toRgba8(subsampled(scene, p, square, minSquare, GridFill::Cpu)));
+        // Both evaluate the same planes; GL interpolates and filters in its own float order,
+        // so a few pixels round to the next 8-bit step (checker edges can flip a texel).
+        std::printf("[ measured ] %s grid %d px min %d: gl vs cpu %zu pixels differ, max %d\n",
+                    GetParam().c_str(), square, minSquare, d.differingPixels, d.maxAbs);
+        EXPECT_LT(double(d.differingPixels), 0.01 * double(d.pixels)) << GetParam();
+        EXPECT_LT(d.meanAbs, 0.05) << GetParam();
+    }
+}
+
+TEST_P(GridGlShipped, ExactFillOverTheGlIdPassDiffersOnlyWhereLightKeysDiffer) {
+    REQUIRE_GL(ctx, GlBackend::Auto);
+    auto scene = test::cachedScene(shipped(GetParam()));
+    FrameOptions refOpt;
+    FrameRenderer reference(scene, refOpt);
+    const FrameBuffers& ref = reference.render();
+    Pass p = glPass(*scene, scene->camera(), TessOptions{});
+    FrameOptions opt = gridOptions(*scene, 16, 1, GridFill::Exact);
+    opt.primary = PrimaryMode::IdExact;
+    FrameRenderer r(scene, opt);
+    const FrameBuffers& b = r.render(&p.ids, &p.plan);
+    const int w = opt.width;
+    std::vector<std::uint64_t> squareLights(ref.ids.size(), 0);
+    std::vector<SquareFill> squareFill(ref.ids.size(), SquareFill::Traced);
+    for (const GridSquare& sq : r.gridSquares())
+        for (int y = sq.y; y < std::min(sq.y + sq.size, opt.height); ++y)
+            for (int x = sq.x; x < std::min(sq.x + sq.size, w); ++x) {
+                squareLights[size_t(y) * size_t(w) + size_t(x)] =
+                    r.gridSample(sq.x, sq.y).split.lights;
+                squareFill[size_t(y) * size_t(w) + size_t(x)] = sq.fill;
+            }
+    Tracer::State st = reference.tracer().makeState();
+    size_t differing = 0, unexplained = 0;
+    for (size_t i = 0; i < ref.ids.size(); ++i) {
+        ASSERT_EQ(b.ids[i], ref.ids[i]) << GetParam() << " pixel " << i;
+        if (b.color.pixels()[i] == ref.color.pixels()[i]) continue;
+        ++differing;
+        ShadeSplit own;
+        reference.tracer().tracePixel(int(i % size_t(w)), int(i / size_t(w)), st, kAllLights, &own);
+        if (squareFill[i] != SquareFill::Exact || own.lights == squareLights[i]) ++unexplained;
+    }
+    EXPECT_EQ(unexplained, 0u) << GetParam();
+    EXPECT_LT(double(differing), 0.02 * double(ref.ids.size())) << GetParam();
+}
+
+INSTANTIATE_TEST_SUITE_P(All, GridGlShipped,
+                         ::testing::Values("default", "scene1", "scene2", "scene3", "csg",
+                                           "glass"));
+
+TEST(GridGl, TexturedSquaresShowTheTextureNotOnlyTheirCornerColours) {
+    REQUIRE_GL(ctx, GlBackend::Auto);
+    // A bitmap-textured wall, seen square on, lit evenly: 32-pixel squares, one texture
+    // repeat per 64 pixels.
+    auto scene = test::sceneFromText(R"({
+      "camera": {"position": [0, 0, -10], "look_at": [0, 0, 0], "fov": 40, "resolution": [192, 128]},
+      "lights": [{"position": [0, 0, -1000]}],
+      "textures": {"bricks": {"type": "image", "file": "../textures/bricks.png"}},
+      "materials": {"wall": {"texture": "bricks"}},
+      "objects": [{"type": "plane", "normal": [0, 0, -1], "offset": -1, "uv_scale": 2.6,
+                   "material": "wall"}]})");
+    FrameRenderer reference(scene, gridOptions(*scene, 0, 1, GridFill::Exact));
+    const Image ref = reference.render().color;
+    Pass p = glPass(*scene, scene->camera(), TessOptions{});
+    GridStats stats;
+    const Image gl = subsampled(scene, p, 32, 32, GridFill::Gl, &stats);
+    EXPECT_GT(stats.pixels[int(SquareFill::Interpolated)], 192u * 128u * 9 / 10);
+
+    // What Gouraud shading of the corner colours alone would show.
+    FrameOptions cornerOpt = gridOptions(*scene, 32, 32, GridFill::Exact);
+    FrameRenderer corners(scene, cornerOpt);
+    corners.render(&p.ids, &p.plan);
+    Image flat(ref.width(), ref.height());
+    for (const GridSquare& sq : corners.gridSquares()) {
+        const GridSample* c[4] = {&corners.gridSample(sq.x, sq.y),
+                                  &corners.gridSample(sq.x + sq.size, sq.y),
+                                  &corners.gridSample(sq.x, sq.y + sq.size),
+                                  &corners.gridSample(sq.x + sq.size, sq.y + sq.size)};
+        GridSample colour[4];
+        for (int k = 0; k < 4; ++k) {
+            colour[k].split.mod = Rgb(0.0f);
+            colour[k].split.add = c[k]->pixel.color;
+        }
+        const GridSample* cc[4] = {&colour[0], &colour[1], &colour[2], &colour[3]};
+        SquareRamp ramp(sq, cc, ref.width(), ref.height());
+        for (int y = ramp.ys; y < ramp.ye; ++y)
+            for (int x = ramp.xs; x < ramp.xe; ++x) {
+                GridTerms t = ramp.at(x, y);
+                flat.at(x, y) = Rgb(t[3], t[4], t[5]);
+            }
+    }
+    ImageDiff textured = compareImages(toRgba8(gl), toRgba8(ref));
+    ImageDiff gouraud = compareImages(toRgba8(flat), toRgba8(ref));
+    std::printf("[ measured ] textured quads PSNR %.2f dB, corner colours only %.2f dB\n",
+                textured.psnr, gouraud.psnr);
+    EXPECT_GT(textured.psnr, 35.0);
+    EXPECT_GT(textured.psnr, gouraud.psnr + 10.0);
+}
+
+TEST(GridGl, ReflectedTextureComesFromTheSecondUnit) {
+    REQUIRE_GL(ctx, GlBackend::Auto);
+    // A mirror-like floor reflecting a textured wall: the floor's squares read the wall's
+    // texture at the reflected uv.
+    auto scene = test::sceneFromText(R"({
+      "camera": {"position": [0, 1, -10], "look_at": [0, -1, 0], "fov": 40, "resolution": [160, 120]},
+      "lights": [{"position": [0, 3, -20]}],
+      "textures": {"bricks": {"type": "image", "file": "../textures/bricks.png"}},
+      "materials": {"wall": {"texture": "bricks"},
+                    "mirror": {"diffuse": 0.1, "reflect": 0.8}},
+      "max_depth": 1,
+      "objects": [{"type": "plane", "normal": [0, 0, -1], "offset": -2, "uv_scale": 3,
+                   "material": "wall"},
+                  {"type": "plane", "normal": [0, 1, 0], "offset": -2, "material": "mirror"}]})");
+    FrameRenderer reference(scene, gridOptions(*scene, 0, 1, GridFill::Exact));
+    const Image ref = reference.render().color;
+    Pass p = glPass(*scene, scene->camera(), TessOptions{});
+    FrameOptions opt = gridOptions(*scene, 16, 2, GridFill::Gl);
+    opt.primary = PrimaryMode::IdExact;
+    FrameRenderer r(scene, opt);
+    r.render(&p.ids, &p.plan);
+    size_t reflecting = 0;
+    for (const GridBatch& b : r.gridMesh().batches)
+        if (b.reflTexture >= 0) reflecting += b.count / 6;
+    EXPECT_GT(reflecting, 10u) << "squares that read the reflected wall's texture";
+    GlPresenter presenter;
+    presenter.setScene(*scene);
+    Image gl, withoutUnit1;
+    presenter.compose(r.buffers().color, r.gridMesh(), gl);
+    // The same quads with the second unit reading white instead of the wall.
+    GridMesh single = r.gridMesh();
+    for (GridBatch& b : single.batches) b.reflTexture = -1;
+    presenter.compose(r.buffers().color, single, withoutUnit1);
+    const double both = compareImages(toRgba8(gl), toRgba8(ref)).psnr;
+    const double one = compareImages(toRgba8(withoutUnit1), toRgba8(ref)).psnr;
+    std::printf("[ measured ] mirror floor PSNR %.2f dB with the reflected texture, %.2f without\n",
+                both, one);
+    EXPECT_GT(both, 28.0);
+    EXPECT_GT(both, one + 6.0);
 }
 
 }  // namespace

@@ -1,0 +1,153 @@
+#include "frame/adaptive_grid.h"
+
+#include <cstdio>
+#include <sstream>
+
+#include "core/error.h"
+
+namespace paprsek {
+
+GridFill parseGridFill(const std::string& name) {
+    if (name == "exact") return GridFill::Exact;
+    if (name == "cpu") return GridFill::Cpu;
+    if (name == "gl") return GridFill::Gl;
+    throw Error("render: unknown fill \"" + name + "\" (exact, cpu, gl)");
+}
+
+const char* gridFillName(GridFill fill) {
+    switch (fill) {
+        case GridFill::Exact:
+            return "exact";
+        case GridFill::Cpu:
+            return "cpu";
+        default:
+            return "gl";
+    }
+}
+
+const char* squareFillName(SquareFill fill) {
+    switch (fill) {
+        case SquareFill::Exact:
+            return "exact";
+        case SquareFill::Interpolated:
+            return "interpolated";
+        default:
+            return "traced";
+    }
+}
+
+namespace {
+bool powerOfTwo(int v) { return v > 0 && (v & (v - 1)) == 0; }
+}  // namespace
+
+int parseGridSquare(const std::string& spec, int width, int height) {
+    int a = 0, b = 0;
+    char x = 0, extra = 0;
+    int n = std::sscanf(spec.c_str(), "%d%c%d%c", &a, &x, &b, &extra);
+    int size = 0;
+    if (n == 1 && a > 0) {
+        size = a;
+    } else if (n == 3 && (x == 'x' || x == 'X') && a > 0 && b > 0) {
+        if (width % a != 0 || height % b != 0 || width / a != height / b) {
+            std::ostringstream msg;
+            msg << "render: --subsample " << spec << " does not cut " << width << "x" << height
+                << " into square cells (" << double(width) / a << " x " << double(height) / b
+                << " px); give the cell size in pixels instead, e.g. --subsample 8";
+            throw Error(msg.str());
+        }
+        size = width / a;
+    } else {
+        throw Error("render: --subsample must be COLUMNSxROWS (e.g. 80x60) or a cell size in "
+                    "pixels (e.g. 8), got \"" +
+                    spec + "\"");
+    }
+    if (!powerOfTwo(size) || size > 1024) {
+        std::ostringstream msg;
+        msg << "render: --subsample " << spec << " gives " << size
+            << " px squares; the square size must be a power of two from 1 to 1024";
+        throw Error(msg.str());
+    }
+    return size;
+}
+
+void checkMinSquare(int minSquare, int square) {
+    if (!powerOfTwo(minSquare) || minSquare > square) {
+        std::ostringstream msg;
+        msg << "render: --min-square " << minSquare << " must be a power of two no larger than "
+            << "the grid's " << square << " px squares";
+        throw Error(msg.str());
+    }
+}
+
+GridTerms termsOf(const ShadeSplit& s) {
+    return GridTerms{s.mod.r,     s.mod.g,     s.mod.b,  s.add.r,   s.add.g,
+                     s.add.b,     s.reflMod.r, s.reflMod.g, s.reflMod.b, s.uv.x,
+                     s.uv.y,      s.reflUv.x,  s.reflUv.y};
+}
+
+SquareRamp::SquareRamp(const GridSquare& sq, const GridSample* const c[4], int width, int height)
+    : xs(sq.x),
+      ys(sq.y),
+      xe(std::min(sq.x + sq.size, width)),
+      ye(std::min(sq.y + sq.size, height)),
+      x0_(sq.x),
+      y0_(sq.y) {
+    const int x1 = std::min(sq.x + sq.size, width - 1), y1 = std::min(sq.y + sq.size, height - 1);
+    const float ix = x1 > x0_ ? 1.0f / float(x1 - x0_) : 0.0f;
+    const float iy = y1 > y0_ ? 1.0f / float(y1 - y0_) : 0.0f;
+    const GridTerms a = termsOf(c[0]->split), b = termsOf(c[1]->split),
+                    cc = termsOf(c[2]->split), d = termsOf(c[3]->split);
+    for (int k = 0; k < kGridTerms; ++k) {
+        upper_.base[k] = a[k];
+        upper_.dx[k] = (b[k] - a[k]) * ix;
+        upper_.dy[k] = (d[k] - b[k]) * iy;
+        lower_.base[k] = a[k];
+        lower_.dx[k] = (d[k] - cc[k]) * ix;
+        lower_.dy[k] = (cc[k] - a[k]) * iy;
+    }
+}
+
+GridTerms SquareRamp::eval(const Linear& l, float px, float py) const {
+    const float u = px - float(x0_), v = py - float(y0_);
+    GridTerms t;
+    for (int k = 0; k < kGridTerms; ++k) t[k] = l.base[k] + u * l.dx[k] + v * l.dy[k];
+    return t;
+}
+
+bool SquareRamp::upper(int px, int py) const {
+    // Is the pixel centre on or above the diagonal from (xs, ys) to (xe, ye)? In integers.
+    return (2LL * (px - xs) + 1) * (ye - ys) >= (2LL * (py - ys) + 1) * (xe - xs);
+}
+
+GridTerms SquareRamp::at(int px, int py) const {
+    return eval(upper(px, py) ? upper_ : lower_, float(px), float(py));
+}
+
+GridTerms SquareRamp::atWindow(float wx, float wy, bool up) const {
+    return eval(up ? upper_ : lower_, wx - 0.5f, wy - 0.5f);
+}
+
+Rgb gridColor(const Scene& scene, const GridTerms& t, int texture, int reflTexture) {
+    Rgb tex(1.0f), reflTex(1.0f);
+    if (texture >= 0) tex = scene.textures[size_t(texture)].eval(Vec2(t[9], t[10]), Vec3(0.0f));
+    if (reflTexture >= 0)
+        reflTex = scene.textures[size_t(reflTexture)].eval(Vec2(t[11], t[12]), Vec3(0.0f));
+    return tex * Rgb(t[0], t[1], t[2]) + reflTex * Rgb(t[6], t[7], t[8]) + Rgb(t[3], t[4], t[5]);
+}
+
+void appendQuad(const SquareRamp& r, std::vector<GridVertex>& out) {
+    const float x0 = float(r.xs), y0 = float(r.ys), x1 = float(r.xe), y1 = float(r.ye);
+    auto vertex = [&](float x, float y, bool upper) {
+        out.push_back(GridVertex{x, y, r.atWindow(x, y, upper)});
+    };
+    // Upper right: top left, top right, bottom right. Lower left: top left, bottom right,
+    // bottom left.
+    vertex(x0, y0, true);
+    vertex(x1, y0, true);
+    vertex(x1, y1, true);
+    vertex(x0, y0, false);
+    vertex(x1, y1, false);
+    vertex(x0, y1, false);
+}
+
+}  // namespace paprsek

@@ -1,0 +1,236 @@
+// The adaptive grid's logic on synthetic key fields (no tracer): which squares split, how many
+// corner rays are cast, and the interpolation shared by the CPU fill and the GL quads.
+#include <gtest/gtest.h>
+
+#include <map>
+
+#include "core/error.h"
+#include "frame/adaptive_grid.h"
+
+namespace paprsek {
+namespace {
+
+// A synthetic image: per pixel an object ID and a light key. Corner samples are read from it
+// and counted once per distinct pixel, as the renderer's lattice does.
+struct Field {
+    int w, h;
+    std::vector<ObjectId> id;
+    std::vector<std::uint64_t> lights;
+    std::map<std::pair<int, int>, GridSample> samples;
+
+    Field(int w_, int h_) : w(w_), h(h_), id(size_t(w_ * h_), kNoObject), lights(size_t(w_ * h_), 1) {}
+    size_t at(int x, int y) const { return size_t(y) * size_t(w) + size_t(x); }
+    const GridSample& corner(int x, int y) {
+        x = std::min(x, w - 1);
+        y = std::min(y, h - 1);
+        auto [it, added] = samples.try_emplace({x, y});
+        if (added) {
+            it->second.pixel.id = id[at(x, y)];
+            it->second.split.lights = lights[at(x, y)];
+        }
+        return it->second;
+    }
+};
+
+struct Leaf {
+    GridSquare sq;
+    bool uniform;
+};
+
+struct GridRun {
+    std::vector<Leaf> leaves;
+    int splits = 0;
+    const Leaf* leafAt(int x, int y) const {
+        for (const Leaf& l : leaves)
+            if (x >= l.sq.x && x < l.sq.x + l.sq.size && y >= l.sq.y && y < l.sq.y + l.sq.size)
+                return &l;
+        return nullptr;
+    }
+};
+
+// The renderer's uniformity test: equal corner keys and, with idTest, every pixel inside
+// naming the corners' object.
+GridRun runGrid(Field& f, int square, int minSquare, bool idTest) {
+    GridRun run;
+    for (int y = 0; y < f.h; y += square)
+        for (int x = 0; x < f.w; x += square)
+            subdivideSquare(
+                x, y, square, minSquare, f.w, f.h,
+                [&](int cx, int cy) -> const GridSample& { return f.corner(cx, cy); },
+                [&](const GridSquare& sq, const GridSample* const c[4]) {
+                    for (int k = 1; k < 4; ++k)
+                        if (!sameKey(*c[0], *c[k])) return false;
+                    if (idTest)
+                        for (int py = sq.y; py < std::min(sq.y + sq.size, f.h); ++py)
+                            for (int px = sq.x; px < std::min(sq.x + sq.size, f.w); ++px)
+                                if (f.id[f.at(px, py)] != c[0]->pixel.id) return false;
+                    return true;
+                },
+                [&](const GridSquare& sq, bool uniform, const GridSample* const*) {
+                    run.leaves.push_back({sq, uniform});
+                },
+                [&](const GridSquare&) { ++run.splits; });
+    return run;
+}
+
+int pixelsCovered(const GridRun& r, int w, int h) {
+    int n = 0;
+    for (const Leaf& l : r.leaves)
+        n += (std::min(l.sq.x + l.sq.size, w) - l.sq.x) * (std::min(l.sq.y + l.sq.size, h) - l.sq.y);
+    return n;
+}
+
+TEST(AdaptiveGrid, UniformImageCastsOnlyTheTopLevelCorners) {
+    Field f(64, 48);
+    GridRun r = runGrid(f, 16, 1, true);
+    EXPECT_EQ(r.leaves.size(), 12u);
+    EXPECT_EQ(r.splits, 0);
+    for (const Leaf& l : r.leaves) EXPECT_TRUE(l.uniform);
+    // Corners at x = 0, 16, 32, 48 and the last column 63; y = 0, 16, 32 and 47.
+    EXPECT_EQ(f.samples.size(), 5u * 4u);
+    EXPECT_EQ(pixelsCovered(r, 64, 48), 64 * 48);
+}
+
+TEST(AdaptiveGrid, OnePixelObjectIsMissedByTheCornersAndFoundByTheIdBuffer) {
+    Field f(64, 48);
+    f.id[f.at(5, 6)] = 7;
+    GridRun corners = runGrid(f, 16, 1, false);
+    EXPECT_EQ(corners.splits, 0);  // the thesis's own finding with coarse grids
+    EXPECT_TRUE(corners.leafAt(5, 6)->uniform);
+    EXPECT_EQ(f.samples.size(), 20u);
+
+    Field g(64, 48);
+    g.id[g.at(5, 6)] = 7;
+    GridRun ids = runGrid(g, 16, 1, true);
+    // Squares (0,0,16), (0,0,8), (4,4,4) and (4,6,2) split; each split adds its edge midpoints
+    // and centre: 5 corner rays.
+    EXPECT_EQ(ids.splits, 4);
+    EXPECT_EQ(g.samples.size(), 20u + 4u * 5u);
+    EXPECT_EQ(ids.leaves.size(), 11u + 3u + 3u + 3u + 4u);
+    const Leaf* l = ids.leafAt(5, 6);
+    EXPECT_EQ(l->sq.size, 1);
+    EXPECT_FALSE(l->uniform);
+    // The only other traced square is the one whose corner is the object's pixel.
+    int traced = 0;
+    for (const Leaf& leaf : ids.leaves) traced += !leaf.uniform;
+    EXPECT_EQ(traced, 2);
+    EXPECT_FALSE(ids.leafAt(4, 6)->uniform);
+    EXPECT_EQ(pixelsCovered(ids, 64, 48), 64 * 48);
+}
+
+TEST(AdaptiveGrid, EdgeThroughSquaresSplitsThemDownToTheMinimumAlongTheEdgeOnly) {
+    Field f(64, 48);
+    for (int y = 0; y < 48; ++y)
+        for (int x = 21; x < 64; ++x) f.id[f.at(x, y)] = 3;
+    GridRun r = runGrid(f, 16, 4, true);
+    EXPECT_EQ(pixelsCovered(r, 64, 48), 64 * 48);
+    for (const Leaf& l : r.leaves) {
+        if (l.uniform) {
+            // A uniform square holds one object.
+            for (int y = l.sq.y; y < l.sq.y + l.sq.size; ++y)
+                for (int x = l.sq.x; x < l.sq.x + l.sq.size; ++x)
+                    EXPECT_EQ(f.id[f.at(x, y)], f.id[f.at(l.sq.x, l.sq.y)]);
+        } else {
+            // Traced squares are the minimum-size ones that hold the edge: x in [20, 24).
+            EXPECT_EQ(l.sq.size, 4);
+            EXPECT_EQ(l.sq.x, 20) << l.sq.x << "," << l.sq.y;
+        }
+    }
+    int traced = 0;
+    for (const Leaf& l : r.leaves) traced += !l.uniform;
+    EXPECT_EQ(traced, 12);  // one 4-pixel column of squares (x = 20), 12 rows
+    EXPECT_LT(f.samples.size(), size_t(64 * 48) / 8);
+}
+
+TEST(AdaptiveGrid, ShadowBoundarySplitsByTheLightKey) {
+    Field f(64, 48);
+    for (int y = 0; y < 48; ++y)
+        for (int x = 0; x < 64; ++x) f.lights[f.at(x, y)] = x + y < 40 ? 3u : 1u;
+    GridRun r = runGrid(f, 16, 2, true);
+    EXPECT_GT(r.splits, 0);
+    for (const Leaf& l : r.leaves) {
+        if (!l.uniform) {
+            EXPECT_EQ(l.sq.size, 2);
+            // Traced squares lie on the boundary: their corners see both keys.
+            const int x1 = std::min(l.sq.x + 2, 63), y1 = std::min(l.sq.y + 2, 47);
+            EXPECT_TRUE(l.sq.x + l.sq.y < 40 && x1 + y1 >= 40) << l.sq.x << "," << l.sq.y;
+        }
+    }
+    // Far from the diagonal, the 16-pixel squares stay whole.
+    EXPECT_EQ(r.leafAt(60, 44)->sq.size, 16);
+}
+
+GridSample linearSample(int x, int y) {
+    GridSample s;
+    // Each term its own linear function of the pixel.
+    s.split.mod = Rgb(0.1f + 0.01f * x, 0.2f - 0.005f * y, 0.3f + 0.002f * (x + y));
+    s.split.add = Rgb(0.01f * y, 0.5f, 0.003f * x);
+    s.split.reflMod = Rgb(0.25f, 0.001f * x * 2.0f, 0.0f);
+    s.split.uv = Vec2(0.02f * x, 0.5f + 0.01f * y);
+    s.split.reflUv = Vec2(-0.01f * y, 0.03f * x);
+    return s;
+}
+
+TEST(SquareRamp, ReproducesLinearTermsInsideAndAtTheQuadVertices) {
+    const int w = 40, h = 30;
+    // An interior square and one clipped by the image's last column and row.
+    for (GridSquare sq : {GridSquare{8, 8, 8, SquareFill::Interpolated},
+                          GridSquare{32, 24, 8, SquareFill::Interpolated}}) {
+        GridSample c[4] = {
+            linearSample(sq.x, sq.y), linearSample(std::min(sq.x + sq.size, w - 1), sq.y),
+            linearSample(sq.x, std::min(sq.y + sq.size, h - 1)),
+            linearSample(std::min(sq.x + sq.size, w - 1), std::min(sq.y + sq.size, h - 1))};
+        const GridSample* cp[4] = {&c[0], &c[1], &c[2], &c[3]};
+        SquareRamp ramp(sq, cp, w, h);
+        for (int y = ramp.ys; y < ramp.ye; ++y)
+            for (int x = ramp.xs; x < ramp.xe; ++x) {
+                GridTerms want = termsOf(linearSample(x, y).split), got = ramp.at(x, y);
+                for (int k = 0; k < kGridTerms; ++k) EXPECT_NEAR(got[k], want[k], 1e-5f);
+            }
+        std::vector<GridVertex> quad;
+        appendQuad(ramp, quad);
+        ASSERT_EQ(quad.size(), 6u);
+        for (const GridVertex& v : quad) {
+            // A linear function extended to the pixel edges (centres are at +0.5).
+            GridTerms want = termsOf(linearSample(0, 0).split);
+            GridTerms dx = termsOf(linearSample(1, 0).split), dy = termsOf(linearSample(0, 1).split);
+            for (int k = 0; k < kGridTerms; ++k) {
+                float f = want[k] + (v.x - 0.5f) * (dx[k] - want[k]) + (v.y - 0.5f) * (dy[k] - want[k]);
+                EXPECT_NEAR(v.terms[k], f, 1e-4f);
+            }
+        }
+    }
+}
+
+TEST(SquareRamp, SplitsAlongTheDiagonalFromTopLeftToBottomRight) {
+    GridSample c[4];
+    c[1].split.mod = Rgb(1.0f);  // only the top-right corner is lit
+    const GridSample* cp[4] = {&c[0], &c[1], &c[2], &c[3]};
+    SquareRamp ramp(GridSquare{0, 0, 4, SquareFill::Interpolated}, cp, 100, 100);
+    // Below the diagonal the plane through A, C, D is zero; above it rises towards B.
+    EXPECT_EQ(ramp.at(0, 3)[0], 0.0f);
+    EXPECT_EQ(ramp.at(1, 2)[0], 0.0f);
+    EXPECT_NEAR(ramp.at(3, 0)[0], 0.75f, 1e-6f);
+    EXPECT_EQ(ramp.at(2, 2)[0], 0.0f);  // on the diagonal both planes agree
+}
+
+TEST(GridOptions, SquareSpecsAndTheirErrors) {
+    EXPECT_EQ(parseGridSquare("80x60", 640, 480), 8);
+    EXPECT_EQ(parseGridSquare("20x15", 640, 480), 32);
+    EXPECT_EQ(parseGridSquare("320x240", 640, 480), 2);
+    EXPECT_EQ(parseGridSquare("16", 100, 70), 16);
+    EXPECT_THROW(parseGridSquare("30x20", 640, 480), Error);  // not square cells
+    EXPECT_THROW(parseGridSquare("64x48", 640, 480), Error);  // 10 px: not a power of two
+    EXPECT_THROW(parseGridSquare("6", 640, 480), Error);
+    EXPECT_THROW(parseGridSquare("0", 640, 480), Error);
+    EXPECT_THROW(parseGridSquare("8x", 640, 480), Error);
+    EXPECT_THROW(parseGridSquare("big", 640, 480), Error);
+    EXPECT_NO_THROW(checkMinSquare(4, 8));
+    EXPECT_THROW(checkMinSquare(3, 8), Error);
+    EXPECT_THROW(checkMinSquare(16, 8), Error);
+    EXPECT_EQ(parseGridFill("gl"), GridFill::Gl);
+    EXPECT_THROW(parseGridFill("fast"), Error);
+}
+
+}  // namespace
+}  // namespace paprsek
