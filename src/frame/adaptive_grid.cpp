@@ -37,7 +37,9 @@ const char* squareFillName(SquareFill fill) {
 }
 
 namespace {
-bool powerOfTwo(int v) { return v > 0 && (v & (v - 1)) == 0; }
+bool powerOfTwo(int v) {
+    return v > 0 && (v & (v - 1)) == 0;
+}
 }  // namespace
 
 int parseGridSquare(const std::string& spec, int width, int height) {
@@ -57,9 +59,10 @@ int parseGridSquare(const std::string& spec, int width, int height) {
         }
         size = width / a;
     } else {
-        throw Error("render: --subsample must be COLUMNSxROWS (e.g. 80x60) or a cell size in "
-                    "pixels (e.g. 8), got \"" +
-                    spec + "\"");
+        throw Error(
+            "render: --subsample must be COLUMNSxROWS (e.g. 80x60) or a cell size in "
+            "pixels (e.g. 8), got \"" +
+            spec + "\"");
     }
     if (!powerOfTwo(size) || size > 1024) {
         std::ostringstream msg;
@@ -80,9 +83,8 @@ void checkMinSquare(int minSquare, int square) {
 }
 
 GridTerms termsOf(const ShadeSplit& s) {
-    return GridTerms{s.mod.r,     s.mod.g,     s.mod.b,  s.add.r,   s.add.g,
-                     s.add.b,     s.reflMod.r, s.reflMod.g, s.reflMod.b, s.uv.x,
-                     s.uv.y,      s.reflUv.x,  s.reflUv.y};
+    return GridTerms{s.mod.r,     s.mod.g,     s.mod.b, s.add.r, s.add.g,    s.add.b,   s.reflMod.r,
+                     s.reflMod.g, s.reflMod.b, s.uv.x,  s.uv.y,  s.reflUv.x, s.reflUv.y};
 }
 
 SquareRamp::SquareRamp(const GridSquare& sq, const GridSample* const c[4], int width, int height)
@@ -95,8 +97,8 @@ SquareRamp::SquareRamp(const GridSquare& sq, const GridSample* const c[4], int w
     const int x1 = std::min(sq.x + sq.size, width - 1), y1 = std::min(sq.y + sq.size, height - 1);
     const float ix = x1 > x0_ ? 1.0f / float(x1 - x0_) : 0.0f;
     const float iy = y1 > y0_ ? 1.0f / float(y1 - y0_) : 0.0f;
-    const GridTerms a = termsOf(c[0]->split), b = termsOf(c[1]->split),
-                    cc = termsOf(c[2]->split), d = termsOf(c[3]->split);
+    const GridTerms a = termsOf(c[0]->split), b = termsOf(c[1]->split), cc = termsOf(c[2]->split),
+                    d = termsOf(c[3]->split);
     for (int k = 0; k < kGridTerms; ++k) {
         upper_.base[k] = a[k];
         upper_.dx[k] = (b[k] - a[k]) * ix;

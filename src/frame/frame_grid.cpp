@@ -1,8 +1,9 @@
 // FrameRenderer's adaptive grid (frame/adaptive_grid.h has the logic it drives).
 //
-// One task per row of top-level squares (rows keep the threads' lattice writes apart). Corner samples live on a lattice shared by all squares: a
-// corner is traced once per frame by the first thread that needs it, and a sample is a pure
-// function of its pixel, so the image does not depend on which thread traced what.
+// One task per row of top-level squares (rows keep the threads' lattice writes apart). Corner
+// samples live on a lattice shared by all squares: a corner is traced once per frame by the first
+// thread that needs it, and a sample is a pure function of its pixel, so the image does not depend
+// on which thread traced what.
 #include <thread>
 
 #include "core/error.h"
@@ -60,12 +61,14 @@ void FrameRenderer::gridRow(std::size_t row, Worker& w) {
         subdivideSquare(
             x, y, s, options_.grid.minSquare, options_.width, options_.height,
             [&](int cx, int cy) -> const GridSample& { return corner(cx, cy, w); },
-            [&](const GridSquare& sq, const GridSample* const c[4]) { return uniformSquare(sq, c); },
+            [&](const GridSquare& sq, const GridSample* const c[4]) {
+                return uniformSquare(sq, c);
+            },
             [&](const GridSquare& sq, bool uniform, const GridSample* const c[4]) {
                 GridSquare leaf = sq;
-                leaf.fill = !uniform                                 ? SquareFill::Traced
+                leaf.fill = !uniform                                ? SquareFill::Traced
                             : options_.grid.fill == GridFill::Exact ? SquareFill::Exact
-                                                                     : SquareFill::Interpolated;
+                                                                    : SquareFill::Interpolated;
                 leaves.push_back(leaf);
                 fillSquare(leaf, c, w);
             },
@@ -102,8 +105,8 @@ bool FrameRenderer::uniformSquare(const GridSquare& sq, const GridSample* const 
         // keys agree across it) and texture coordinates without a seam. A plane's uv is
         // linear across any square; other shapes' charts wrap or change (a sphere's u goes
         // from 1 to 0), seen as a jump of more than half the texture.
-        const bool plane =
-            std::holds_alternative<Plane>(scene_->objects[indexFromObjectId(a.pixel.id)].prim.shape);
+        const bool plane = std::holds_alternative<Plane>(
+            scene_->objects[indexFromObjectId(a.pixel.id)].prim.shape);
         for (int k = 1; k < 4; ++k) {
             const ShadeSplit& b = c[k]->split;
             if (b.material != a.split.material || b.texture != a.split.texture ||
@@ -176,8 +179,8 @@ void FrameRenderer::fillSquare(const GridSquare& sq, const GridSample* const c[4
     if (sq.fill == SquareFill::Interpolated && sq.size == 1) {
         // A one-pixel square is its own top-left corner: the interpolation is the sample.
         PixelSample s = c[0]->pixel;
-        s.color = gridColor(*scene_, termsOf(c[0]->split), c[0]->split.texture,
-                            c[0]->split.reflTexture);
+        s.color =
+            gridColor(*scene_, termsOf(c[0]->split), c[0]->split.texture, c[0]->split.reflTexture);
         s.tests = 0;
         store(sq.x, sq.y, s);
         return;
@@ -191,9 +194,9 @@ void FrameRenderer::fillSquare(const GridSquare& sq, const GridSample* const c[4
                 PixelSample s = a.pixel;
                 s.tests = 0;
                 // The gl fill leaves the colour to the presenter.
-                s.color = cpu ? gridColor(*scene_, ramp.at(x, y), a.split.texture,
-                                          a.split.reflTexture)
-                              : Rgb(0.0f);
+                s.color =
+                    cpu ? gridColor(*scene_, ramp.at(x, y), a.split.texture, a.split.reflTexture)
+                        : Rgb(0.0f);
                 store(x, y, s);
             }
         return;

@@ -179,8 +179,11 @@ Rgb Tracer::shade(const Ray& ray, const Hit& hit, int depth, State& st) const {
     return shadeSurface(ray, surfaceAt(ray, hit), depth, st);
 }
 
+template <bool kProbe>
 Rgb Tracer::shadeSurface(const Ray& ray, const SurfacePoint& sp, int depth, State& st,
-                         std::uint64_t lights, ShadeSplit* split, std::uint64_t* key) const {
+                         std::uint64_t lights, ShadeSplit* splitArg, std::uint64_t* keyArg) const {
+    ShadeSplit* const split = kProbe ? splitArg : nullptr;
+    std::uint64_t* const key = kProbe ? keyArg : nullptr;
     const Material& mat = scene_.materials[sp.material];
     Rgb tex(1.0f);
     if (mat.texture >= 0) tex = scene_.textures[size_t(mat.texture)].eval(sp.uv, sp.objectPoint);
@@ -237,14 +240,14 @@ Rgb Tracer::shadeSurface(const Ray& ray, const SurfacePoint& sp, int depth, Stat
         if (split && depth == 0) {
             // The first reflection keeps its own texture: the grid's second texture unit.
             ShadeSplit seen;
-            color +=
-                mat.reflectivity * traceSplit(r, depth + 1, RayKind::Reflection, st, &seen, key);
+            color += mat.reflectivity *
+                     traceSplit<kProbe>(r, depth + 1, RayKind::Reflection, st, &seen, key);
             split->reflMod = mat.reflectivity * seen.mod;
             split->reflUv = seen.uv;
             split->reflTexture = seen.texture;
             split->add += mat.reflectivity * seen.add;
         } else {
-            Rgb c = traceSplit(r, depth + 1, RayKind::Reflection, st, nullptr, key);
+            Rgb c = traceSplit<kProbe>(r, depth + 1, RayKind::Reflection, st, nullptr, key);
             color += mat.reflectivity * c;
             if (split) split->add += mat.reflectivity * c;
         }
@@ -260,10 +263,10 @@ Rgb Tracer::shadeSurface(const Ray& ray, const SurfacePoint& sp, int depth, Stat
             float cosT = -glm::dot(refracted, n);
             fresnel = schlick(n1 <= n2 ? cosI : cosT, n1, n2);
             Ray t{offsetRayOrigin(sp.p, ng, refracted, scene_.scale), refracted};
-            through = traceSplit(t, depth + 1, RayKind::Refraction, st, nullptr, key);
+            through = traceSplit<kProbe>(t, depth + 1, RayKind::Refraction, st, nullptr, key);
         }
         Ray r{offsetRayOrigin(sp.p, ng, mirror, scene_.scale), mirror};
-        Rgb reflected = traceSplit(r, depth + 1, RayKind::Reflection, st, nullptr, key);
+        Rgb reflected = traceSplit<kProbe>(r, depth + 1, RayKind::Reflection, st, nullptr, key);
         Rgb c = mat.transparency * ((1.0f - fresnel) * through + fresnel * reflected);
         color += c;
         if (split) split->add += c;
@@ -271,12 +274,19 @@ Rgb Tracer::shadeSurface(const Ray& ray, const SurfacePoint& sp, int depth, Stat
     return color;
 }
 
-Rgb Tracer::trace(const Ray& ray, int depth, RayKind kind, State& st) const {
-    return traceSplit(ray, depth, kind, st, nullptr, nullptr);
+Rgb Tracer::shadeSurface(const Ray& ray, const SurfacePoint& sp, int depth, State& st) const {
+    return shadeSurface<false>(ray, sp, depth, st, kAllLights, nullptr, nullptr);
 }
 
-Rgb Tracer::traceSplit(const Ray& ray, int depth, RayKind kind, State& st, ShadeSplit* split,
-                       std::uint64_t* key) const {
+Rgb Tracer::trace(const Ray& ray, int depth, RayKind kind, State& st) const {
+    return traceSplit<false>(ray, depth, kind, st, nullptr, nullptr);
+}
+
+template <bool kProbe>
+Rgb Tracer::traceSplit(const Ray& ray, int depth, RayKind kind, State& st, ShadeSplit* splitArg,
+                       std::uint64_t* keyArg) const {
+    ShadeSplit* const split = kProbe ? splitArg : nullptr;
+    std::uint64_t* const key = kProbe ? keyArg : nullptr;
     switch (kind) {
         case RayKind::Primary:
             ++st.stats.primary;
@@ -299,7 +309,7 @@ Rgb Tracer::traceSplit(const Ray& ray, int depth, RayKind kind, State& st, Shade
         return scene_.background;
     }
     if (key) *key = mixKey(*key, scene_.objects[object].id);
-    return shadeSurface(ray, surfaceAt(ray, hit), depth, st, kAllLights, split, key);
+    return shadeSurface<kProbe>(ray, surfaceAt(ray, hit), depth, st, kAllLights, split, key);
 }
 
 PixelSample Tracer::shadePrimary(const Ray& ray, const Hit& hit, std::uint32_t object, State& st,
@@ -310,7 +320,8 @@ PixelSample Tracer::shadePrimary(const Ray& ray, const Hit& hit, std::uint32_t o
     SurfacePoint sp = surfaceAt(ray, hit);
     out.normal = sp.n;
     std::uint64_t key = 0;
-    out.color = shadeSurface(ray, sp, 0, st, lights, split, split ? &key : nullptr);
+    out.color = split ? shadeSurface<true>(ray, sp, 0, st, lights, split, &key)
+                      : shadeSurface<false>(ray, sp, 0, st, lights, nullptr, nullptr);
     if (split) split->secondary = key;
     return out;
 }

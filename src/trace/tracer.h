@@ -121,9 +121,7 @@ class Tracer {
     bool occluded(const Ray& ray, float maxT, int light, State& st) const;
     // Whitted shading at a primary or secondary hit.
     Rgb shade(const Ray& ray, const Hit& hit, int depth, State& st) const;
-    Rgb shadeSurface(const Ray& ray, const SurfacePoint& sp, int depth, State& st) const {
-        return shadeSurface(ray, sp, depth, st, kAllLights, nullptr, nullptr);
-    }
+    Rgb shadeSurface(const Ray& ray, const SurfacePoint& sp, int depth, State& st) const;
     // Does the grid interpolate this texture through uv (bitmaps and checkers), or is it folded
     // into the corner colours (solid textures)?
     bool uvTexture(int texture) const;
@@ -131,9 +129,12 @@ class Tracer {
   private:
     // The shading with the grid's controls: only lights in `lights`; `split` receives this
     // surface's decomposition (the first reflection is split too when depth is 0); `key`
-    // accumulates the secondary key.
+    // accumulates the secondary key. kProbe false compiles split and key away (the reference
+    // path pays nothing for them).
+    template <bool kProbe>
     Rgb shadeSurface(const Ray& ray, const SurfacePoint& sp, int depth, State& st,
                      std::uint64_t lights, ShadeSplit* split, std::uint64_t* key) const;
+    template <bool kProbe>
     Rgb traceSplit(const Ray& ray, int depth, RayKind kind, State& st, ShadeSplit* split,
                    std::uint64_t* key) const;
 

@@ -128,15 +128,15 @@ TEST_P(GridShipped, OneTwoAndThreeThreadsGiveTheSameBytes) {
             if (threads == 1)
                 first = img;
             else
-                EXPECT_EQ(img.bytes, first.bytes) << GetParam() << " " << gridFillName(fill)
-                                                  << " at " << threads << " threads";
+                EXPECT_EQ(img.bytes, first.bytes)
+                    << GetParam() << " " << gridFillName(fill) << " at " << threads << " threads";
         }
     }
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, GridShipped,
-                         ::testing::Values("default", "scene1", "scene2", "scene3", "csg",
-                                           "glass", "spheres1000", "spheres10000"),
+                         ::testing::Values("default", "scene1", "scene2", "scene3", "csg", "glass",
+                                           "spheres1000", "spheres10000"),
                          [](const auto& info) { return info.param; });
 
 // A small sphere that falls between the corners of 32-pixel squares.

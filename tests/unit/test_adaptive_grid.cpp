@@ -18,7 +18,8 @@ struct Field {
     std::vector<std::uint64_t> lights;
     std::map<std::pair<int, int>, GridSample> samples;
 
-    Field(int w_, int h_) : w(w_), h(h_), id(size_t(w_ * h_), kNoObject), lights(size_t(w_ * h_), 1) {}
+    Field(int w_, int h_)
+        : w(w_), h(h_), id(size_t(w_ * h_), kNoObject), lights(size_t(w_ * h_), 1) {}
     size_t at(int x, int y) const { return size_t(y) * size_t(w) + size_t(x); }
     const GridSample& corner(int x, int y) {
         x = std::min(x, w - 1);
@@ -76,7 +77,8 @@ GridRun runGrid(Field& f, int square, int minSquare, bool idTest) {
 int pixelsCovered(const GridRun& r, int w, int h) {
     int n = 0;
     for (const Leaf& l : r.leaves)
-        n += (std::min(l.sq.x + l.sq.size, w) - l.sq.x) * (std::min(l.sq.y + l.sq.size, h) - l.sq.y);
+        n +=
+            (std::min(l.sq.x + l.sq.size, w) - l.sq.x) * (std::min(l.sq.y + l.sq.size, h) - l.sq.y);
     return n;
 }
 
@@ -193,9 +195,11 @@ TEST(SquareRamp, ReproducesLinearTermsInsideAndAtTheQuadVertices) {
         for (const GridVertex& v : quad) {
             // A linear function extended to the pixel edges (centres are at +0.5).
             GridTerms want = termsOf(linearSample(0, 0).split);
-            GridTerms dx = termsOf(linearSample(1, 0).split), dy = termsOf(linearSample(0, 1).split);
+            GridTerms dx = termsOf(linearSample(1, 0).split),
+                      dy = termsOf(linearSample(0, 1).split);
             for (int k = 0; k < kGridTerms; ++k) {
-                float f = want[k] + (v.x - 0.5f) * (dx[k] - want[k]) + (v.y - 0.5f) * (dy[k] - want[k]);
+                float f =
+                    want[k] + (v.x - 0.5f) * (dx[k] - want[k]) + (v.y - 0.5f) * (dy[k] - want[k]);
                 EXPECT_NEAR(v.terms[k], f, 1e-4f);
             }
         }
