@@ -29,7 +29,7 @@ for scene in assets/scenes/{scene1,scene2,scene3,csg,glass,default}.json build/s
         fi
         check=$(build/paprsek render "$scene" --primary "$mode" "$@" --check -o /tmp/paprsek-hybrid.png | tail -1)
         wrong=$(sed -E 's/check: ([0-9]+) pixels with.*/\1/' <<<"$check")
-        differ=$(sed -E 's/.*, ([0-9]+) pixels differ.*/\1/' <<<"$check")
+        differ=$(sed -E 's/.*[;,] ([0-9]+) pixels differ.*/\1/' <<<"$check")
         [ "$mode" = trace ] && wrong="-"
         echo "| $name | $mode | $idms | $cpu | $total | $tris | $wrong | $differ | $split |"
     done

@@ -10,13 +10,16 @@ uniform float reflUvScale;
 noperspective in vec3 vLightMod;
 noperspective in vec3 vLightAdd;
 noperspective in vec3 vReflMod;
-noperspective in vec2 vUv;
-noperspective in vec2 vReflUv;
+noperspective in vec3 vUvq;
+noperspective in vec3 vReflUvq;
 
 out vec4 colour;
 
 void main() {
-    vec3 surface = texture(surfaceTexture, vUv * uvScale).rgb;
-    vec3 reflected = texture(reflectedTexture, vReflUv * reflUvScale).rgb;
+    // Where q is 0 (no texture) the unit reads the white texture anywhere.
+    vec2 uv = vUvq.z > 0.0 ? vUvq.xy / vUvq.z : vec2(0.0);
+    vec2 reflUv = vReflUvq.z > 0.0 ? vReflUvq.xy / vReflUvq.z : vec2(0.0);
+    vec3 surface = texture(surfaceTexture, uv * uvScale).rgb;
+    vec3 reflected = texture(reflectedTexture, reflUv * reflUvScale).rgb;
     colour = vec4(surface * vLightMod + reflected * vReflMod + vLightAdd, 1.0);
 }

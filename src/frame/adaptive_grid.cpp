@@ -83,8 +83,21 @@ void checkMinSquare(int minSquare, int square) {
 }
 
 GridTerms termsOf(const ShadeSplit& s) {
-    return GridTerms{s.mod.r,     s.mod.g,     s.mod.b, s.add.r, s.add.g,    s.add.b,   s.reflMod.r,
-                     s.reflMod.g, s.reflMod.b, s.uv.x,  s.uv.y,  s.reflUv.x, s.reflUv.y};
+    return GridTerms{s.mod.r,
+                     s.mod.g,
+                     s.mod.b,
+                     s.add.r,
+                     s.add.g,
+                     s.add.b,
+                     s.reflMod.r,
+                     s.reflMod.g,
+                     s.reflMod.b,
+                     s.uv.x * s.q,
+                     s.uv.y * s.q,
+                     s.q,
+                     s.reflUv.x * s.reflQ,
+                     s.reflUv.y * s.reflQ,
+                     s.reflQ};
 }
 
 SquareRamp::SquareRamp(const GridSquare& sq, const GridSample* const c[4], int width, int height)
@@ -131,9 +144,10 @@ GridTerms SquareRamp::atWindow(float wx, float wy, bool up) const {
 
 Rgb gridColor(const Scene& scene, const GridTerms& t, int texture, int reflTexture) {
     Rgb tex(1.0f), reflTex(1.0f);
-    if (texture >= 0) tex = scene.textures[size_t(texture)].eval(Vec2(t[9], t[10]), Vec3(0.0f));
-    if (reflTexture >= 0)
-        reflTex = scene.textures[size_t(reflTexture)].eval(Vec2(t[11], t[12]), Vec3(0.0f));
+    if (texture >= 0 && t[11] > 0.0f)
+        tex = scene.textures[size_t(texture)].eval(Vec2(t[9], t[10]) / t[11], Vec3(0.0f));
+    if (reflTexture >= 0 && t[14] > 0.0f)
+        reflTex = scene.textures[size_t(reflTexture)].eval(Vec2(t[12], t[13]) / t[14], Vec3(0.0f));
     return tex * Rgb(t[0], t[1], t[2]) + reflTex * Rgb(t[6], t[7], t[8]) + Rgb(t[3], t[4], t[5]);
 }
 

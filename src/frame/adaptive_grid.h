@@ -106,8 +106,9 @@ void subdivideSquare(int x, int y, int size, int minSize, int w, int h, Corner&&
     subdivideSquare(x + half, y + half, half, minSize, w, h, corner, uniform, leaf, split);
 }
 
-// The interpolated terms of a pixel: mod, add, reflMod (3 each), uv, reflUv (2 each).
-constexpr int kGridTerms = 13;
+// The interpolated terms of a pixel: mod, add, reflMod (3 each), then u*q, v*q, q and the same
+// for the reflection (perspective-correct texture coordinates: uv = (u*q, v*q) / q).
+constexpr int kGridTerms = 15;
 using GridTerms = std::array<float, kGridTerms>;
 GridTerms termsOf(const ShadeSplit& split);
 
@@ -136,7 +137,8 @@ class SquareRamp {
     Linear upper_, lower_;
 };
 
-// The interpolated colour: texel(texture, uv) * mod + texel(reflTexture, reflUv) * reflMod + add.
+// The interpolated colour: texel(texture, uv) * mod + texel(reflTexture, reflUv) * reflMod + add,
+// with uv and reflUv divided out of their q terms.
 Rgb gridColor(const Scene& scene, const GridTerms& t, int texture, int reflTexture);
 
 // Squares for GL: two triangles each, vertices in window pixels (y down) with their terms,

@@ -56,8 +56,8 @@ GlPresenter::GlPresenter(const std::string& shaderDir) {
     glEnableVertexAttribArray(0);
     glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, stride,
                           reinterpret_cast<const void*>(offsetof(GridVertex, x)));
-    // The terms: mod, add, reflMod (3 floats each), uv, reflUv (2 each).
-    const int sizes[5] = {3, 3, 3, 2, 2};
+    // The terms: mod, add, reflMod, uvq, reflUvq (3 floats each).
+    const int sizes[5] = {3, 3, 3, 3, 3};
     std::size_t offset = offsetof(GridVertex, terms);
     for (int a = 0; a < 5; ++a) {
         glEnableVertexAttribArray(GLuint(a + 1));

@@ -244,6 +244,7 @@ Rgb Tracer::shadeSurface(const Ray& ray, const SurfacePoint& sp, int depth, Stat
                      traceSplit<kProbe>(r, depth + 1, RayKind::Reflection, st, &seen, key);
             split->reflMod = mat.reflectivity * seen.mod;
             split->reflUv = seen.uv;
+            split->reflQ = seen.hitDist;  // shadePrimary turns the distance into reflQ
             split->reflTexture = seen.texture;
             split->add += mat.reflectivity * seen.add;
         } else {
@@ -309,7 +310,9 @@ Rgb Tracer::traceSplit(const Ray& ray, int depth, RayKind kind, State& st, Shade
         return scene_.background;
     }
     if (key) *key = mixKey(*key, scene_.objects[object].id);
-    return shadeSurface<kProbe>(ray, surfaceAt(ray, hit), depth, st, kAllLights, split, key);
+    Rgb c = shadeSurface<kProbe>(ray, surfaceAt(ray, hit), depth, st, kAllLights, split, key);
+    if (split) split->hitDist = hit.t;
+    return c;
 }
 
 PixelSample Tracer::shadePrimary(const Ray& ray, const Hit& hit, std::uint32_t object, State& st,
@@ -322,7 +325,14 @@ PixelSample Tracer::shadePrimary(const Ray& ray, const Hit& hit, std::uint32_t o
     std::uint64_t key = 0;
     out.color = split ? shadeSurface<true>(ray, sp, 0, st, lights, split, &key)
                       : shadeSurface<false>(ray, sp, 0, st, lights, nullptr, nullptr);
-    if (split) split->secondary = key;
+    if (split) {
+        split->secondary = key;
+        // A mirror's image lies as far behind it as the reflected ray travelled.
+        const float axial = glm::dot(ray.dir, camera_.forward) / glm::length(ray.dir);
+        split->hitDist = hit.t;
+        split->q = 1.0f / (hit.t * axial);
+        split->reflQ = split->reflTexture >= 0 ? 1.0f / ((hit.t + split->reflQ) * axial) : 0.0f;
+    }
     return out;
 }
 

@@ -56,6 +56,10 @@ struct ShadeSplit {
     std::uint64_t secondary = 0;  // hash of the objects secondary rays met and of their lights
     Rgb mod{0.0f}, add{0.0f}, reflMod{0.0f};
     Vec2 uv{0.0f}, reflUv{0.0f};
+    // Reciprocal view depths (along the camera's axis) of the surface and of the reflected
+    // surface's mirror image: interpolating uv * q and q, then dividing, is exact for planes.
+    float q = 0.0f, reflQ = 0.0f;
+    float hitDist = 0.0f;                         // along the ray that met this surface
     std::int32_t texture = -1, reflTexture = -1;  // uv textures (bitmap or checker), or -1
     std::uint32_t material = 0;
 };

@@ -155,6 +155,15 @@ const BadInput kBadInputs[] = {
     {"bad_proxy", "", "--proxy outside", "--proxy must be inscribed or circumscribed"},
     {"missing_shader_dir", "", "--shader-dir /nonexistent", "GL: cannot read shader"},
     {"unknown_option", "", "--frobnicate", "frobnicate"},
+    {"bad_grid", "", "--subsample 30x20", "does not cut 640x480 into square cells"},
+    {"grid_not_power_of_two", "", "--subsample 12", "must be a power of two"},
+    {"bad_grid_spec", "", "--subsample fine", "--subsample must be COLUMNSxROWS"},
+    {"bad_min_square", "", "--subsample 80x60 --min-square 3", "--min-square 3 must be a power"},
+    {"min_square_too_large", "", "--subsample 80x60 --min-square 16", "no larger than"},
+    {"bad_fill", "", "--subsample 80x60 --fill fast", "unknown fill \"fast\""},
+    {"bad_grid_test", "", "--subsample 80x60 --grid-test edges", "--grid-test must be ids"},
+    {"bad_pixel_size", "", "--pixel-size 3", "--pixel-size must be 1, 2, 4, 8 or 16"},
+    {"pixel_size_and_grid", "", "--pixel-size 2 --subsample 80x60", "cannot be combined"},
 };
 
 INSTANTIATE_TEST_SUITE_P(Bad, CliErrors, ::testing::ValuesIn(kBadInputs),
@@ -212,6 +221,50 @@ TEST_F(Cli, AutoFallsBackToOsMesaThenToTheCpuIdSource) {
     EXPECT_NE(cpu.output.find("using the CPU ID source"), std::string::npos) << cpu.output;
     EXPECT_NE(cpu.output.find("via cpu"), std::string::npos) << cpu.output;
     EXPECT_TRUE(std::filesystem::exists(path("b.png")));
+}
+
+TEST_F(Cli, SubsamplesWithEachFillAndDrawsTheGridView) {
+    const std::string scene = test::sourcePath("assets/scenes/scene1.json");
+    Result gl =
+        run("render " + scene + " --size 160x120 --subsample 20x15 --check -o " + path("gl.png"));
+    ASSERT_EQ(gl.exitCode, 0) << gl.output;
+    EXPECT_NE(gl.output.find("grid 8 px (20x15) min 1, test ids, fill gl"), std::string::npos)
+        << gl.output;
+    EXPECT_NE(gl.output.find("present "), std::string::npos) << gl.output;
+    EXPECT_NE(gl.output.find("0 with a wrong object in the image"), std::string::npos) << gl.output;
+    Result exact = run("render " + scene +
+                       " --size 160x120 --subsample 8 --min-square 2 --fill exact --check -o " +
+                       path("exact.png"));
+    ASSERT_EQ(exact.exitCode, 0) << exact.output;
+    EXPECT_NE(exact.output.find("fill exact"), std::string::npos) << exact.output;
+    Result cpu =
+        run("render " + scene + " --size 160x120 --subsample 20x15 --fill cpu --view grid -o " +
+            path("grid.png") + " --compare " + path("gl.png") + " --threshold 1000");
+    ASSERT_EQ(cpu.exitCode, 0) << cpu.output;
+    EXPECT_NE(cpu.output.find("fill cpu"), std::string::npos) << cpu.output;
+    // The grid view is not the image.
+    EXPECT_EQ(cpu.output.find(" 0 of 19200 pixels differ"), std::string::npos) << cpu.output;
+    Result trace = run("render " + scene +
+                       " --size 160x120 --primary trace --subsample 20x15 --grid-test corners "
+                       "--fill cpu -o " +
+                       path("t.png"));
+    ASSERT_EQ(trace.exitCode, 0) << trace.output;
+    EXPECT_NE(trace.output.find("test corners"), std::string::npos) << trace.output;
+    Result blocks = run("render " + scene + " --size 160x120 --pixel-size 4 -o " + path("p.png"));
+    ASSERT_EQ(blocks.exitCode, 0) << blocks.output;
+    EXPECT_NE(blocks.output.find("pixel size 4"), std::string::npos) << blocks.output;
+}
+
+TEST_F(Cli, GlFillWithoutAContextIsAnErrorAndAutoFillFallsBackToTheCpu) {
+    const std::string none = std::string(kNoEgl) + " " + kNoOsMesa;
+    Result gl = run("render --size 64x48 --subsample 8 --fill gl -o " + path("a.png"), none);
+    EXPECT_EQ(gl.exitCode, 1) << gl.output;
+    EXPECT_EQ(lineCount(gl.output), 1) << gl.output;
+    EXPECT_NE(gl.output.find("--fill gl needs an OpenGL context"), std::string::npos) << gl.output;
+    EXPECT_FALSE(std::filesystem::exists(path("a.png")));
+    Result autoFill = run("render --size 64x48 --subsample 8 -o " + path("b.png"), none);
+    ASSERT_EQ(autoFill.exitCode, 0) << autoFill.output;
+    EXPECT_NE(autoFill.output.find("fill cpu"), std::string::npos) << autoFill.output;
 }
 
 TEST_F(Cli, InfoListsEveryBackend) {

@@ -435,6 +435,29 @@ TEST(GridGl, TexturedSquaresShowTheTextureNotOnlyTheirCornerColours) {
     EXPECT_GT(textured.psnr, gouraud.psnr + 10.0);
 }
 
+TEST(GridGl, TextureCoordinatesArePerspectiveCorrectOnARecedingFloor) {
+    REQUIRE_GL(ctx, GlBackend::Auto);
+    // A textured floor seen at a grazing angle: affine uv across 16-pixel squares would bend
+    // the tiles; uv*q and q interpolated, then divided, are exact for a plane.
+    auto scene = test::sceneFromText(R"({
+      "camera": {"position": [0, 1.5, -10], "look_at": [0, 0, 0], "fov": 40, "resolution": [192, 128]},
+      "background": [0.5, 0.6, 0.8],
+      "lights": [{"position": [0, 1000, 0]}],
+      "textures": {"tiles": {"type": "image", "file": "../textures/tiles.png"}},
+      "materials": {"floor": {"texture": "tiles"}},
+      "objects": [{"type": "plane", "normal": [0, 1, 0], "offset": 0, "uv_scale": 2,
+                   "material": "floor"}]})");
+    FrameRenderer reference(scene, gridOptions(*scene, 0, 1, GridFill::Exact));
+    const Image ref = reference.render().color;
+    Pass p = glPass(*scene, scene->camera(), TessOptions{});
+    GridStats stats;
+    const Image gl = subsampled(scene, p, 16, 16, GridFill::Gl, &stats);
+    EXPECT_GT(stats.pixels[int(SquareFill::Interpolated)], 192u * 128u / 2);
+    const double psnr = compareImages(toRgba8(gl), toRgba8(ref)).psnr;
+    std::printf("[ measured ] receding floor, 16-pixel squares: PSNR %.2f dB\n", psnr);
+    EXPECT_GT(psnr, 40.0);
+}
+
 TEST(GridGl, ReflectedTextureComesFromTheSecondUnit) {
     REQUIRE_GL(ctx, GlBackend::Auto);
     // A mirror-like floor reflecting a textured wall: the floor's squares read the wall's
@@ -472,8 +495,8 @@ TEST(GridGl, ReflectedTextureComesFromTheSecondUnit) {
     const double one = compareImages(toRgba8(withoutUnit1), toRgba8(ref)).psnr;
     std::printf("[ measured ] mirror floor PSNR %.2f dB with the reflected texture, %.2f without\n",
                 both, one);
-    EXPECT_GT(both, 28.0);
-    EXPECT_GT(both, one + 6.0);
+    EXPECT_GT(both, 40.0);
+    EXPECT_GT(both, one + 20.0);
 }
 
 }  // namespace

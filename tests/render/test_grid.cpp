@@ -108,9 +108,11 @@ TEST_P(GridShipped, SplitOfEveryPixelReconstructsItsColour) {
             PixelSample s = tracer.tracePixel(x, y, st, kAllLights, &split);
             PixelSample plain = tracer.tracePixel(x, y, st);
             ASSERT_EQ(s.color, plain.color) << "the split changes nothing it shades";
+            // uv comes back as (u*q)/q: on a far plane (u in the hundreds) float rounding moves
+            // the texel lookup by a hundredth of a texel, well under an 8-bit step.
             Rgb c = gridColor(*scene, termsOf(split), split.texture, split.reflTexture);
             for (int k = 0; k < 3; ++k)
-                ASSERT_NEAR(c[k], s.color[k], 1e-4f * (1.0f + std::abs(s.color[k])))
+                ASSERT_NEAR(c[k], s.color[k], 1e-3f * (1.0f + std::abs(s.color[k])))
                     << GetParam() << " " << x << "," << y;
         }
 }

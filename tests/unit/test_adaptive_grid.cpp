@@ -170,6 +170,8 @@ GridSample linearSample(int x, int y) {
     s.split.reflMod = Rgb(0.25f, 0.001f * x * 2.0f, 0.0f);
     s.split.uv = Vec2(0.02f * x, 0.5f + 0.01f * y);
     s.split.reflUv = Vec2(-0.01f * y, 0.03f * x);
+    s.split.q = 1.0f;  // constant: u*q stays linear
+    s.split.reflQ = 1.0f;
     return s;
 }
 
