@@ -10,6 +10,11 @@ frames=${1:-5}
 shift || true
 out=/tmp/paprsek-grid-table.png
 
+# The thesis's scenes; scene 2 also at reflection depth 1, which the thesis held to for real time
+# (3.2.1.3). "NAME|FLAGS".
+variants=("scene1|" "scene2|" "scene2|--depth 1")
+label() { local f=${1#*|}; echo "${1%%|*}${f:+ (${f#--})}"; }
+
 # row LABEL SCENE FLAGS...: prints "| LABEL | fps | id ms | cpu ms | present ms | rays | tests |
 # PSNR | max | wrong |"
 row() {
@@ -43,11 +48,12 @@ header() {
 echo "### Table 4.1: adaptive subsampling, OpenGL against software fill"
 echo
 header "scene, grid, min square, fill"
-for scene in scene1 scene2; do
+for v in "${variants[@]}"; do
+    scene=${v%%|*} extra=${v#*|}
     for grid in 20x15 80x60; do
         for min in 1 2 4; do
             for fill in gl cpu; do
-                row "$scene $grid min $min $fill" "assets/scenes/$scene.json" --subsample "$grid" --min-square "$min" --fill "$fill" "$@"
+                row "$(label "$v") $grid min $min $fill" "assets/scenes/$scene.json" $extra --subsample "$grid" --min-square "$min" --fill "$fill" "$@"
             done
         done
     done
@@ -56,19 +62,21 @@ echo
 echo "### Table 4.2: no subsampling, one ray per pixel block"
 echo
 header "scene, pixel size"
-for scene in scene1 scene2; do
+for v in "${variants[@]}"; do
+    scene=${v%%|*} extra=${v#*|}
     for px in 1 2 4; do
-        row "$scene ${px}x$px" "assets/scenes/$scene.json" --pixel-size "$px" "$@"
+        row "$(label "$v") ${px}x$px" "assets/scenes/$scene.json" $extra --pixel-size "$px" "$@"
     done
 done
 echo
 echo "### Table 4.3: grid size (min square 1, cpu fill), with the ID-buffer test and with corners only"
 echo
 header "scene, grid, test"
-for scene in scene1 scene2; do
+for v in "${variants[@]}"; do
+    scene=${v%%|*} extra=${v#*|}
     for grid in 20x15 40x30 80x60 160x120 320x240; do
         for test in ids corners; do
-            row "$scene $grid $test" "assets/scenes/$scene.json" --subsample "$grid" --min-square 1 --fill cpu --grid-test "$test" "$@"
+            row "$(label "$v") $grid $test" "assets/scenes/$scene.json" $extra --subsample "$grid" --min-square 1 --fill cpu --grid-test "$test" "$@"
         done
     done
 done
