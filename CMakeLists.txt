@@ -57,6 +57,8 @@ add_library(paprsek_core STATIC
     src/scene/scene_loader.cpp
     src/scene/texture.cpp
     src/scene/scene.cpp
+    src/scene/animation.cpp
+    src/scene/scene_watch.cpp
     src/trace/tracer.cpp
     src/geometry/tessellate.cpp
     src/frame/frame_renderer.cpp
@@ -75,7 +77,8 @@ target_link_libraries(paprsek_core
 paprsek_embed(paprsek_embedded_shaders ${CMAKE_CURRENT_BINARY_DIR}/embedded_shaders.cpp
     id_vert shaders/id.vert id_frag shaders/id.frag
     blit_vert shaders/blit.vert blit_frag shaders/blit.frag
-    grid_vert shaders/grid.vert grid_frag shaders/grid.frag)
+    grid_vert shaders/grid.vert grid_frag shaders/grid.frag
+    overlay_vert shaders/overlay.vert overlay_frag shaders/overlay.frag)
 
 # ---- paprsek_gl: the GL side (glad generated at build time) ----------------------------------
 add_library(paprsek_gl STATIC
@@ -87,11 +90,12 @@ add_library(paprsek_gl STATIC
     src/gl/shader.cpp
     src/gl/gl_id_source.cpp
     src/gl/presenter.cpp
+    src/gl/overlay.cpp
     ${CMAKE_CURRENT_BINARY_DIR}/embedded_shaders.cpp
 )
 target_include_directories(paprsek_gl PUBLIC src ${PAPRSEK_GLAD_INCLUDE})
 target_link_libraries(paprsek_gl PUBLIC paprsek_core OpenGL::EGL PkgConfig::OSMESA glfw ${CMAKE_DL_LIBS}
-                      PRIVATE paprsek_warnings)
+                      PRIVATE paprsek_warnings PkgConfig::STB)
 # glad's generated C is not ours to lint.
 set_source_files_properties(${PAPRSEK_GLAD_SOURCES} PROPERTIES COMPILE_OPTIONS "-w")
 
@@ -103,10 +107,13 @@ add_executable(paprsek
     src/apps/render_cmd.cpp
     src/apps/info_cmd.cpp
     src/apps/generate_cmd.cpp
+    src/apps/view_cmd.cpp
     ${CMAKE_CURRENT_BINARY_DIR}/embedded_assets.cpp
 )
 target_link_libraries(paprsek PRIVATE paprsek_core paprsek_gl paprsek_warnings CLI11::CLI11
                       nlohmann_json::nlohmann_json glfw)
+# The viewer finds the thesis's scenes (keys 1, 2, 3) here unless PAPRSEK_ASSETS says otherwise.
+target_compile_definitions(paprsek PRIVATE PAPRSEK_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
 
 # The scaling family (1,000 / 10,000 / 100,000 spheres) is generated, not committed.
 set(PAPRSEK_GENERATED_SCENES "")

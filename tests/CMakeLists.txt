@@ -27,6 +27,7 @@ paprsek_test(unit_tests
     unit/test_image.cpp
     unit/test_tessellate.cpp
     unit/test_adaptive_grid.cpp
+    unit/test_scene_watch.cpp
 )
 paprsek_test(render_tests
     render/test_render.cpp

@@ -13,6 +13,7 @@ using Command = std::function<int()>;
 Command addRenderCommand(CLI::App& app);
 Command addInfoCommand(CLI::App& app);
 Command addGenerateCommand(CLI::App& app);
+Command addViewCommand(CLI::App& app);
 
 // Exit codes shared by all subcommands.
 constexpr int kExitOk = 0;

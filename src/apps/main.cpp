@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
     add(paprsek::addRenderCommand);
     add(paprsek::addInfoCommand);
     add(paprsek::addGenerateCommand);
+    add(paprsek::addViewCommand);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

@@ -88,6 +88,12 @@ class FrameRenderer {
     // and the plan it was drawn from (for the re-trace band); trace needs neither.
     const FrameBuffers& render(const IdBuffer* ids = nullptr, const ProxyPlan* plan = nullptr);
     void setCamera(const Camera& camera) { tracer_.setCamera(camera); }
+    // The scene's objects moved (animation): per-frame constants and id-exact's neighbour lists
+    // are rebuilt before the next frame.
+    void sceneChanged() {
+        tracer_.setCamera(tracer_.camera());
+        neighbours_ = NeighbourLists{};
+    }
     const FrameBuffers& buffers() const { return buffers_; }
     const FrameStats& stats() const { return stats_; }
     const Tracer& tracer() const { return tracer_; }

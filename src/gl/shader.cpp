@@ -15,6 +15,8 @@ extern const std::string_view blit_vert;
 extern const std::string_view blit_frag;
 extern const std::string_view grid_vert;
 extern const std::string_view grid_frag;
+extern const std::string_view overlay_vert;
+extern const std::string_view overlay_frag;
 }  // namespace paprsek::embedded
 
 namespace paprsek {
@@ -34,6 +36,8 @@ std::string shaderSource(const std::string& name, const std::string& overrideDir
     if (name == "blit.frag") return std::string(embedded::blit_frag);
     if (name == "grid.vert") return std::string(embedded::grid_vert);
     if (name == "grid.frag") return std::string(embedded::grid_frag);
+    if (name == "overlay.vert") return std::string(embedded::overlay_vert);
+    if (name == "overlay.frag") return std::string(embedded::overlay_frag);
     throw Error("GL: no embedded shader " + name);
 }
 

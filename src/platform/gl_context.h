@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+struct GLFWwindow;  // GLFW's own, declared at global scope
+
 namespace paprsek {
 
 enum class GlBackend { Auto, Egl, OsMesa };
@@ -27,12 +29,21 @@ class GlContext {
     virtual std::string name() const = 0;
 };
 
+// The viewer's window: a GlContext with its GLFW handle (for input) and buffer swaps.
+class GlfwWindow : public GlContext {
+  public:
+    virtual GLFWwindow* handle() const = 0;
+    virtual void swapBuffers() = 0;
+};
+
 // Creates a headless GL 4.5 core context, makes it current and loads GL. Throws Error with the
 // backend's prefix ("EGL: ...", "OSMesa: ...") when it cannot.
 std::unique_ptr<GlContext> createEglContext();
 std::unique_ptr<GlContext> createOsMesaContext();
 // A GLFW window of that size with a GL 4.5 core context, current and loaded; needs a DISPLAY.
 std::unique_ptr<GlContext> createGlfwContext(int width, int height, bool visible);
+// The same as a window for the viewer; fullscreen takes the primary monitor at its mode.
+std::unique_ptr<GlfwWindow> createGlfwWindow(int width, int height, bool visible, bool fullscreen);
 // Auto tries EGL, then OSMesa; the error of the last failure names both reasons.
 std::unique_ptr<GlContext> createHeadlessContext(GlBackend backend);
 GlBackend parseGlBackend(const std::string& name);

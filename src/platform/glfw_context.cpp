@@ -20,7 +20,7 @@ std::string glfwError() {
     return text ? text : "unknown error";
 }
 
-class GlfwContext : public GlContext {
+class GlfwContext : public GlfwWindow {
   public:
     explicit GlfwContext(GLFWwindow* window) : window_(window) {}
     ~GlfwContext() override {
@@ -35,6 +35,8 @@ class GlfwContext : public GlContext {
     void size(int& width, int& height) const override {
         glfwGetFramebufferSize(window_, &width, &height);
     }
+    GLFWwindow* handle() const override { return window_; }
+    void swapBuffers() override { glfwSwapBuffers(window_); }
 
   private:
     GLFWwindow* window_;
@@ -43,6 +45,10 @@ class GlfwContext : public GlContext {
 }  // namespace
 
 std::unique_ptr<GlContext> createGlfwContext(int width, int height, bool visible) {
+    return createGlfwWindow(width, height, visible, false);
+}
+
+std::unique_ptr<GlfwWindow> createGlfwWindow(int width, int height, bool visible, bool fullscreen) {
     const char* display = std::getenv("DISPLAY");
     if (!display || !*display) throw Error("GLFW: no DISPLAY (a window needs X11 or Xvfb)");
     if (!glfwInit()) throw Error("GLFW: " + glfwError());
@@ -51,7 +57,13 @@ std::unique_ptr<GlContext> createGlfwContext(int width, int height, bool visible
     glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
     glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
     glfwWindowHint(GLFW_VISIBLE, visible ? GLFW_TRUE : GLFW_FALSE);
-    GLFWwindow* window = glfwCreateWindow(width, height, "paprsek", nullptr, nullptr);
+    GLFWmonitor* monitor = fullscreen ? glfwGetPrimaryMonitor() : nullptr;
+    if (monitor) {
+        const GLFWvidmode* mode = glfwGetVideoMode(monitor);
+        width = mode->width;
+        height = mode->height;
+    }
+    GLFWwindow* window = glfwCreateWindow(width, height, "paprsek", monitor, nullptr);
     if (!window) {
         std::string why = glfwError();
         glfwTerminate();

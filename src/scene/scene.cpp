@@ -51,28 +51,14 @@ class Builder {
                 if (desc_.textures[i].name == m.texture) mat.texture = int(i);
             s.materials.push_back(mat);
         }
-        std::vector<Aabb> boxes;
         for (size_t i = 0; i < desc_.objects.size(); ++i) {
             SceneObject o;
             o.prim = makePrimitive(desc_.objects[i], Transform(), 0);
             o.id = objectIdFromIndex(std::uint32_t(i));
             o.name = desc_.objects[i].name;
-            if (o.prim.bounded()) {
-                // An empty solid (e.g. a CSG intersection of disjoint parts) is never tested.
-                if (!o.prim.bounds.empty()) {
-                    s.bounded.push_back(std::uint32_t(i));
-                    boxes.push_back(o.prim.bounds);
-                    s.bounds.extend(o.prim.bounds);
-                }
-            } else {
-                s.planes.push_back(std::uint32_t(i));
-            }
             s.objects.push_back(std::move(o));
         }
-        s.bvh = Bvh(boxes);
-        s.scale = s.bounds.empty() ? std::max(1.0f, glm::length(desc_.camera.position))
-                                   : std::max(maxAbs(s.bounds.lo), maxAbs(s.bounds.hi));
-        s.scale = std::max(s.scale, 1e-6f);
+        buildAcceleration(s);
         return s;
     }
 
@@ -233,6 +219,30 @@ class Builder {
 };
 
 }  // namespace
+
+void buildAcceleration(Scene& s) {
+    s.bounded.clear();
+    s.planes.clear();
+    s.bounds = Aabb{};
+    std::vector<Aabb> boxes;
+    for (size_t i = 0; i < s.objects.size(); ++i) {
+        const Primitive& p = s.objects[i].prim;
+        if (p.bounded()) {
+            // An empty solid (e.g. a CSG intersection of disjoint parts) is never tested.
+            if (!p.bounds.empty()) {
+                s.bounded.push_back(std::uint32_t(i));
+                boxes.push_back(p.bounds);
+                s.bounds.extend(p.bounds);
+            }
+        } else {
+            s.planes.push_back(std::uint32_t(i));
+        }
+    }
+    s.bvh = Bvh(boxes);
+    s.scale = s.bounds.empty() ? std::max(1.0f, glm::length(s.cameraDesc.position))
+                               : std::max(maxAbs(s.bounds.lo), maxAbs(s.bounds.hi));
+    s.scale = std::max(s.scale, 1e-6f);
+}
 
 Scene buildScene(const SceneDesc& desc) {
     return Builder(desc).build();

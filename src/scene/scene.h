@@ -61,6 +61,9 @@ struct Scene {
 
 // Throws SceneError (with the file location) when a texture or OBJ file cannot be read.
 Scene buildScene(const SceneDesc& desc);
+// (Re)builds what depends on the objects' places: the bounded and plane lists, the BVH, the
+// bounds and the scale. Call after moving objects.
+void buildAcceleration(Scene& scene);
 std::shared_ptr<const Scene> loadScene(const std::string& path);
 
 }  // namespace paprsek

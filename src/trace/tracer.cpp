@@ -185,8 +185,9 @@ Rgb Tracer::shadeSurface(const Ray& ray, const SurfacePoint& sp, int depth, Stat
     ShadeSplit* const split = kProbe ? splitArg : nullptr;
     std::uint64_t* const key = kProbe ? keyArg : nullptr;
     const Material& mat = scene_.materials[sp.material];
+    const int texture = options_.textures ? mat.texture : -1;
     Rgb tex(1.0f);
-    if (mat.texture >= 0) tex = scene_.textures[size_t(mat.texture)].eval(sp.uv, sp.objectPoint);
+    if (texture >= 0) tex = scene_.textures[size_t(texture)].eval(sp.uv, sp.objectPoint);
 
     // Shade the side the ray sees.
     bool outside = glm::dot(ray.dir, sp.ng) < 0.0f;
@@ -224,10 +225,10 @@ Rgb Tracer::shadeSurface(const Ray& ray, const SurfacePoint& sp, int depth, Stat
     }
     if (key) *key = mixKey(*key, lit);
     if (split) {
-        const bool uv = uvTexture(mat.texture);
+        const bool uv = uvTexture(texture);
         split->lights = lit;
         split->material = sp.material;
-        split->texture = uv ? mat.texture : -1;
+        split->texture = uv ? texture : -1;
         split->mod = uv ? mod : mod * tex;
         split->add = spec;
         split->uv = sp.uv;

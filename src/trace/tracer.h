@@ -21,6 +21,7 @@ struct TraceOptions {
     bool anyHitShadows = true;  // 3.1.2.2: shadow rays stop at the first occluder
     bool shadowCache = true;    // 3.1.5.1: each light tests its last occluder first
     bool useBvh = true;         // off: test every object (for tests and measurements)
+    bool textures = true;       // off: materials shade with their plain colours (the viewer's T)
 };
 
 enum class RayKind : std::uint8_t { Primary, Shadow, Reflection, Refraction };

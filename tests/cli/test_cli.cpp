@@ -5,8 +5,13 @@
 #include <sys/wait.h>
 
 #include <array>
+#include <chrono>
 #include <cstdio>
 #include <fstream>
+#include <set>
+
+#include "core/image.h"
+#include "core/image_compare.h"
 
 #include "test_util.h"
 
@@ -286,8 +291,103 @@ TEST_F(Cli, GlfwWindowContextWorksUnderXvfbAndSaysWhyWithoutADisplay) {
     EXPECT_NE(r.output.find("glfw     works"), std::string::npos) << r.output;
 }
 
+// The viewer under Xvfb (set up by scripts/setup.sh): scripted keys, one per frame.
+const char* kXvfb = "xvfb-run -a -s '-screen 0 1024x768x24'";
+
+// Pixels of a screenshot matching a colour within tol per channel, in a rectangle.
+int countColour(const Rgba8Image& img, int r, int g, int b, int tol, int x0 = 0, int y0 = 0,
+                int x1 = 1 << 20, int y1 = 1 << 20) {
+    int n = 0;
+    for (int y = y0; y < std::min(y1, img.height); ++y)
+        for (int x = x0; x < std::min(x1, img.width); ++x) {
+            const std::uint8_t* p = &img.bytes[(size_t(y) * size_t(img.width) + size_t(x)) * 4];
+            n +=
+                std::abs(p[0] - r) <= tol && std::abs(p[1] - g) <= tol && std::abs(p[2] - b) <= tol;
+        }
+    return n;
+}
+
+TEST_F(Cli, ViewShowsTheSceneAndItsOnScreenDisplay) {
+    Result r = run("view --size 480x360 --frames 3 --screenshot " + path("a.png"), kXvfb);
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    Rgba8Image img = readImage8(path("a.png"));
+    ASSERT_EQ(img.width, 480);
+    // Not blank: the scene's many colours below the text panel.
+    std::set<std::uint32_t> colours;
+    for (int y = 200; y < 360; ++y)
+        for (int x = 0; x < 480; ++x) {
+            const std::uint8_t* p = &img.bytes[(size_t(y) * 480 + size_t(x)) * 4];
+            colours.insert(std::uint32_t(p[0]) << 16 | std::uint32_t(p[1]) << 8 | p[2]);
+        }
+    EXPECT_GT(colours.size(), 500u);
+    // The text's colour (1, 1, 0.25): lines on the left, the fps at the top right.
+    EXPECT_GT(countColour(img, 255, 255, 64, 2, 0, 0, 300, 140), 500);
+    EXPECT_GT(countColour(img, 255, 255, 64, 2, 380, 0, 480, 20), 30);
+}
+
+TEST_F(Cli, ViewKeysSwitchScenesDrawTheGridAndEscQuits) {
+    ASSERT_EQ(run("view --size 320x240 --frames 2 --screenshot " + path("one.png"), kXvfb).exitCode,
+              0);
+    Result two =
+        run("view --size 320x240 --frames 3 --script 2 --screenshot " + path("two.png"), kXvfb);
+    ASSERT_EQ(two.exitCode, 0) << two.output;
+    Rgba8Image a = readImage8(path("one.png")), b = readImage8(path("two.png"));
+    EXPECT_GT(compareImages(a, b).meanAbs, 20.0) << "key 2 switches to scene 2";
+
+    Result grid =
+        run("view --size 320x240 --frames 3 --script g --screenshot " + path("g.png"), kXvfb);
+    ASSERT_EQ(grid.exitCode, 0) << grid.output;
+    // Grid lines: cyan at 80% over the frame.
+    const int before = countColour(a, 0, 230, 230, 30),
+              after = countColour(readImage8(path("g.png")), 0, 230, 230, 30);
+    EXPECT_GT(after, before + 2000) << before << " -> " << after;
+
+    auto start = std::chrono::steady_clock::now();
+    Result esc = run("view --size 160x120 --frames 100000 --script \"h esc\"", kXvfb);
+    EXPECT_EQ(esc.exitCode, 0) << esc.output;
+    EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(60));
+    Result bad = run("view --size 160x120 --frames 2 --script \"ctrl\"", kXvfb);
+    EXPECT_EQ(bad.exitCode, 1) << bad.output;
+    EXPECT_NE(bad.output.find("unknown key \"ctrl\""), std::string::npos) << bad.output;
+}
+
+TEST_F(Cli, ViewKeepsTheLastGoodSceneAndShowsTheError) {
+    // Key 1 opens the built-in scene 1, here a broken copy; the scene on screen stays.
+    std::filesystem::create_directories(dir_ / "assets/scenes");
+    write("assets/scenes/scene1.json", "{\"objects\": [}");
+    const std::string good = test::sourcePath("assets/scenes/scene3.json");
+    const std::string env =
+        std::string("PAPRSEK_ASSETS=") + (dir_ / "assets").string() + " " + kXvfb;
+    Result r =
+        run("view " + good + " --size 480x360 --frames 3 --script 1 --screenshot " + path("e.png"),
+            env);
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_NE(r.output.find("scene1.json:1:14: scene: malformed JSON"), std::string::npos)
+        << r.output;
+    EXPECT_NE(r.output.find("keeping the last good scene"), std::string::npos) << r.output;
+    ASSERT_EQ(
+        run("view " + good + " --size 480x360 --frames 3 --screenshot " + path("ok.png"), kXvfb)
+            .exitCode,
+        0);
+    Rgba8Image e = readImage8(path("e.png")), ok = readImage8(path("ok.png"));
+    // The error in red on screen; below the display, the same scene 3.
+    EXPECT_GT(countColour(e, 255, 77, 77, 3, 0, 0, 480, 200), 100);
+    EXPECT_EQ(countColour(ok, 255, 77, 77, 3, 0, 0, 480, 200), 0);
+    size_t same = 0, total = 0;
+    for (size_t i = size_t(240) * 480 * 4; i < e.bytes.size(); ++i, ++total)
+        same += e.bytes[i] == ok.bytes[i];
+    EXPECT_GT(double(same), 0.99 * double(total));
+}
+
+TEST_F(Cli, ViewWithoutADisplaySaysSoInOneLine) {
+    Result r = run("view --frames 1", "env -u DISPLAY");
+    EXPECT_EQ(r.exitCode, 1) << r.output;
+    EXPECT_EQ(lineCount(r.output), 1) << r.output;
+    EXPECT_NE(r.output.find("GLFW: no DISPLAY"), std::string::npos) << r.output;
+}
+
 TEST_F(Cli, EverySubcommandHasHelp) {
-    for (const char* sub : {"render", "info", "generate", "generate spheres"}) {
+    for (const char* sub : {"render", "info", "generate", "generate spheres", "view"}) {
         Result r = run(std::string(sub) + " --help");
         EXPECT_EQ(r.exitCode, 0) << sub;
         EXPECT_NE(r.output.find("Usage"), std::string::npos) << sub << r.output;

@@ -1,0 +1,554 @@
+// `paprsek view`: the windowed demo (the thesis's appendix A). The same renderer as `render`:
+// the GL ID pass, FrameRenderer (primary modes, adaptive grid) and the presenter, drawn into a
+// GLFW window with an on-screen display. Scriptable for tests: --script names one key per frame,
+// --frames stops, --screenshot saves the last frame.
+#include <glad/gl.h>
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <deque>
+#include <filesystem>
+#include <iomanip>
+#include <map>
+#include <memory>
+#include <sstream>
+
+#include "apps/commands.h"
+#include "core/error.h"
+#include "frame/views.h"
+#include "gl/gl_id_source.h"
+#include "gl/overlay.h"
+#include "gl/presenter.h"
+#include "platform/gl_context.h"
+#include "scene/animation.h"
+#include "scene/scene_loader.h"
+#include "scene/scene_watch.h"
+
+namespace paprsek {
+
+namespace {
+
+struct ViewArgs {
+    std::string scene;
+    std::string size = "640x480";
+    bool fullscreen = false;
+    std::string script;
+    int frames = 0;  // 0: until Esc or the window closes
+    std::string screenshot;
+    unsigned threads = 0;
+    std::string shaderDir;
+};
+
+// The thesis's scenes ship in assets/; PAPRSEK_ASSETS overrides where they are found.
+std::string builtInScene(int n) {
+    const char* env = std::getenv("PAPRSEK_ASSETS");
+    const std::string dir = env && *env ? env : PAPRSEK_ASSET_DIR;
+    return dir + "/scenes/scene" + std::to_string(n) + ".json";
+}
+
+const char* kGridSizes[] = {"20x15", "40x30", "80x60", "160x120"};
+const int kMinSquares[] = {1, 2, 4};
+const PrimaryMode kPrimaryModes[] = {PrimaryMode::Trace, PrimaryMode::IdRaw,
+                                     PrimaryMode::IdExact};
+const View kViews[] = {View::Shaded, View::Id, View::Normal, View::Depth, View::Cost};
+const char* kViewNames[] = {"shaded", "id", "normal", "depth", "cost"};
+const GridFill kFills[] = {GridFill::Gl, GridFill::Cpu, GridFill::Exact};
+
+const char* kHelp[] = {
+    "Esc        quit",
+    "H          this help",
+    "1 2 3      thesis scenes 1, 2, 3",
+    "T          textures on/off",
+    "M          grid size (20x15, 40x30, 80x60, 160x120)",
+    "G          show the grid",
+    "U          subsampling on/off",
+    "N          minimum square (1, 2, 4)",
+    "F          fill of uniform squares (gl, cpu, exact)",
+    "I          primary rays (trace, id-raw, id-exact)",
+    "+ -        tessellation (auto, levels 0-5)",
+    "V          view (shaded, id, normal, depth, cost)",
+    "Space      animation on/off",
+    "mouse drag orbit, wheel: closer/farther",
+    "W A S D    fly; Q E down/up",
+    "R          reset the camera",
+    "C          print the camera as scene JSON",
+    "P          screenshot (paprsek-N.png)",
+};
+
+int keyFromToken(const std::string& t) {
+    if (t == "esc") return GLFW_KEY_ESCAPE;
+    if (t == "space") return GLFW_KEY_SPACE;
+    if (t == "plus" || t == "+") return GLFW_KEY_EQUAL;
+    if (t == "minus" || t == "-") return GLFW_KEY_MINUS;
+    if (t.size() == 1 && std::isalpha(static_cast<unsigned char>(t[0])))
+        return GLFW_KEY_A + (std::tolower(static_cast<unsigned char>(t[0])) - 'a');
+    if (t.size() == 1 && std::isdigit(static_cast<unsigned char>(t[0])))
+        return GLFW_KEY_0 + (t[0] - '0');
+    throw Error("view: unknown key \"" + t + "\" in --script (letters, digits, esc, space, +, -)");
+}
+
+// v turned by angle about the unit axis k (Rodrigues).
+Vec3 turn(const Vec3& v, const Vec3& k, float angle) {
+    const float c = std::cos(angle), s = std::sin(angle);
+    return v * c + glm::cross(k, v) * s + k * glm::dot(k, v) * (1.0f - c);
+}
+
+std::string fixed(double v, int digits) {
+    std::ostringstream s;
+    s << std::fixed << std::setprecision(digits) << v;
+    return s.str();
+}
+
+class Viewer {
+  public:
+    explicit Viewer(const ViewArgs& args) : args_(args) {
+        std::istringstream script(args.script);
+        for (std::string t; script >> t;) script_.push_back(keyFromToken(t));
+    }
+    int run();
+
+  private:
+    void openScene(const std::string& path);
+    void setScene(std::shared_ptr<Scene> scene);
+    void resetCamera() { camera_ = base_->cameraDesc; }
+    void rebuildRenderer();
+    void checkReload();
+    void key(int k);
+    void move(double dt);
+    void frame(double dt);
+    void drawOsd();
+    void screenshot(const std::string& path);
+    static void onKey(GLFWwindow* w, int key, int, int action, int) {
+        if (action == GLFW_PRESS) static_cast<Viewer*>(glfwGetWindowUserPointer(w))->keys_.push_back(key);
+    }
+    static void onScroll(GLFWwindow* w, double, double dy) {
+        static_cast<Viewer*>(glfwGetWindowUserPointer(w))->scroll_ += dy;
+    }
+
+    ViewArgs args_;
+    std::unique_ptr<GlfwWindow> window_;
+    std::unique_ptr<GlIdSource> idSource_;
+    std::unique_ptr<GlPresenter> presenter_;
+    std::unique_ptr<Overlay> overlay_;
+    std::string glRenderer_;
+
+    std::string path_, error_;
+    std::unique_ptr<SceneFileWatcher> watcher_;
+    std::shared_ptr<const Scene> base_;
+    std::shared_ptr<Scene> scene_;  // the base, or its animated copy
+    std::unique_ptr<SceneAnimation> animation_;
+    CameraDesc camera_;
+    std::unique_ptr<FrameRenderer> renderer_;
+    int width_ = 0, height_ = 0;
+    IdBuffer ids_;
+    ProxyPlan plan_;
+    GridMesh noMesh_;
+
+    // What the keys set.
+    int primary_ = 2, grid_ = 2, minSquare_ = 0, fill_ = 0, view_ = 0, tess_ = -1;
+    bool subsample_ = true, showGrid_ = false, textures_ = true, animate_ = false, help_ = false;
+    double time_ = 0.0;
+    bool quit_ = false;
+    int shots_ = 0;
+
+    std::deque<int> keys_, script_;
+    int heldThisFrame_ = -1;  // a scripted movement key counts as held for its frame
+    double scroll_ = 0.0, lastX_ = 0.0, lastY_ = 0.0;
+    bool dragging_ = false;
+
+    // Timings of the last frame and the fps over the last second.
+    double idMs_ = 0.0, traceMs_ = 0.0, presentMs_ = 0.0, fps_ = 0.0;
+    std::deque<double> frameTimes_;
+    FrameStats stats_;
+};
+
+void Viewer::openScene(const std::string& path) {
+    auto scene = std::make_shared<Scene>(buildScene(loadSceneDesc(path)));
+    watcher_ = std::make_unique<SceneFileWatcher>(path);
+    path_ = path;
+    setScene(scene);
+    resetCamera();
+}
+
+void Viewer::setScene(std::shared_ptr<Scene> scene) {
+    base_ = std::make_shared<const Scene>(*scene);
+    scene_ = std::move(scene);
+    animation_ = std::make_unique<SceneAnimation>(*base_);
+    error_.clear();
+    // GL objects are keyed by the scene's meshes: start them afresh.
+    idSource_ = std::make_unique<GlIdSource>(args_.shaderDir);
+    presenter_->setScene(*scene_);
+    renderer_.reset();
+}
+
+void Viewer::rebuildRenderer() {
+    FrameOptions opt;
+    opt.width = width_;
+    opt.height = height_;
+    opt.threads = args_.threads;
+    opt.primary = kPrimaryModes[primary_];
+    opt.trace.textures = textures_;
+    renderer_ = std::make_unique<FrameRenderer>(scene_, opt);
+}
+
+// A changed scene file is loaded again; a bad one leaves the last good scene on screen with
+// its error.
+void Viewer::checkReload() {
+    if (auto scene = watcher_->poll()) {
+        setScene(std::move(scene));  // the camera stays where the user put it
+        std::fprintf(stderr, "view: reloaded %s\n", path_.c_str());
+    } else if (!watcher_->error().empty() && watcher_->error() != error_) {
+        error_ = watcher_->error();
+        std::fprintf(stderr, "paprsek: %s (keeping the last good scene)\n", error_.c_str());
+    }
+}
+
+void Viewer::key(int k) {
+    switch (k) {
+        case GLFW_KEY_ESCAPE:
+            quit_ = true;
+            break;
+        case GLFW_KEY_H:
+            help_ = !help_;
+            break;
+        case GLFW_KEY_1:
+        case GLFW_KEY_2:
+        case GLFW_KEY_3:
+            try {
+                openScene(builtInScene(k - GLFW_KEY_0));
+            } catch (const Error& e) {
+                error_ = e.what();
+                std::fprintf(stderr, "paprsek: %s (keeping the last good scene)\n", e.what());
+            }
+            break;
+        case GLFW_KEY_T:
+            textures_ = !textures_;
+            renderer_.reset();
+            break;
+        case GLFW_KEY_M:
+            grid_ = (grid_ + 1) % 4;
+            break;
+        case GLFW_KEY_G:
+            showGrid_ = !showGrid_;
+            break;
+        case GLFW_KEY_U:
+            subsample_ = !subsample_;
+            break;
+        case GLFW_KEY_N:
+            minSquare_ = (minSquare_ + 1) % 3;
+            break;
+        case GLFW_KEY_F:
+            fill_ = (fill_ + 1) % 3;
+            break;
+        case GLFW_KEY_I:
+            primary_ = (primary_ + 1) % 3;
+            renderer_.reset();
+            break;
+        case GLFW_KEY_EQUAL:
+        case GLFW_KEY_KP_ADD:
+            tess_ = std::min(tess_ + 1, 5);
+            break;
+        case GLFW_KEY_MINUS:
+        case GLFW_KEY_KP_SUBTRACT:
+            tess_ = std::max(tess_ - 1, -1);
+            break;
+        case GLFW_KEY_V:
+            view_ = (view_ + 1) % 5;
+            break;
+        case GLFW_KEY_SPACE:
+            animate_ = !animate_;
+            if (!animate_) {  // back to the resting scene
+                *scene_ = *base_;
+                if (renderer_) renderer_->sceneChanged();
+            }
+            break;
+        case GLFW_KEY_R:
+            resetCamera();
+            break;
+        case GLFW_KEY_C: {
+            const CameraDesc& c = camera_;
+            std::printf(
+                "\"camera\": {\"position\": [%g, %g, %g], \"look_at\": [%g, %g, %g], \"up\": [%g, "
+                "%g, %g], \"fov\": %g}\n",
+                c.position.x, c.position.y, c.position.z, c.lookAt.x, c.lookAt.y, c.lookAt.z,
+                c.up.x, c.up.y, c.up.z, c.fovY);
+            std::fflush(stdout);
+            break;
+        }
+        case GLFW_KEY_P: {
+            std::string name = "paprsek-" + std::to_string(++shots_) + ".png";
+            screenshot(name);
+            std::printf("view: screenshot %s\n", name.c_str());
+            std::fflush(stdout);
+            break;
+        }
+        default:
+            break;
+    }
+}
+
+// Orbit with the mouse, fly with WASD/QE, dolly with the wheel.
+void Viewer::move(double dt) {
+    GLFWwindow* w = window_->handle();
+    Vec3 offset = camera_.position - camera_.lookAt;
+    const float dist = glm::length(offset);
+    const Vec3 up = glm::normalize(camera_.up);
+    double x = 0.0, y = 0.0;
+    glfwGetCursorPos(w, &x, &y);
+    const bool down = glfwGetMouseButton(w, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
+    if (down && dragging_) {
+        const float yaw = float(x - lastX_) * -0.005f, pitch = float(y - lastY_) * -0.005f;
+        offset = turn(offset, up, yaw);
+        const Vec3 right = glm::normalize(glm::cross(offset, up));
+        Vec3 tilted = turn(offset, right, pitch);
+        if (std::abs(glm::dot(glm::normalize(tilted), up)) < 0.98f) offset = tilted;
+    }
+    dragging_ = down;
+    lastX_ = x;
+    lastY_ = y;
+    if (scroll_ != 0.0) offset *= float(std::pow(0.9, scroll_));
+    scroll_ = 0.0;
+    camera_.position = camera_.lookAt + offset;
+
+    auto held = [&](int k) { return glfwGetKey(w, k) == GLFW_PRESS || heldThisFrame_ == k; };
+    const Vec3 forward = -glm::normalize(offset), right = glm::normalize(glm::cross(forward, up));
+    Vec3 step(0.0f);
+    if (held(GLFW_KEY_W)) step += forward;
+    if (held(GLFW_KEY_S)) step -= forward;
+    if (held(GLFW_KEY_D)) step -= right;  // right-handed: cross(forward, up) points left
+    if (held(GLFW_KEY_A)) step += right;
+    if (held(GLFW_KEY_E)) step += up;
+    if (held(GLFW_KEY_Q)) step -= up;
+    const Vec3 delta = step * (0.6f * dist * float(dt));
+    camera_.position += delta;
+    camera_.lookAt += delta;
+}
+
+void Viewer::frame(double dt) {
+    int w = 0, h = 0;
+    window_->size(w, h);
+    if (w <= 0 || h <= 0) return;  // minimised
+    if (w != width_ || h != height_ || !renderer_) {
+        width_ = w;
+        height_ = h;
+        rebuildRenderer();
+    }
+    if (animate_) {
+        time_ += dt;
+        animation_->apply(time_, *scene_);
+        renderer_->sceneChanged();
+    }
+    const Camera cam = Camera::fromDesc(camera_, w, h);
+    renderer_->setCamera(cam);
+    GridOptions grid;
+    if (subsample_) {
+        grid.square = parseGridSquare(kGridSizes[grid_], 640, 480);
+        grid.minSquare = std::min(kMinSquares[minSquare_], grid.square);
+        grid.fill = kFills[fill_];
+    }
+    if (grid.square != renderer_->options().grid.square ||
+        grid.minSquare != renderer_->options().grid.minSquare ||
+        grid.fill != renderer_->options().grid.fill)
+        renderer_->setGrid(grid);
+
+    TessOptions tess;  // auto: per object within a pixel, as `render`'s default
+    tess.errorPx = tess_ < 0 ? 1.0f : 0.0f;
+    if (tess_ >= 0) tess.sphere.level = tess_;
+    planProxies(*scene_, cam, tess, plan_);
+    idSource_->render(*scene_, cam, plan_, ids_);
+    idMs_ = idSource_->stats().renderMs + idSource_->stats().readbackMs;
+    const FrameBuffers& b = renderer_->render(&ids_, &plan_);
+    stats_ = renderer_->stats();
+    traceMs_ = stats_.traceMs;
+
+    auto start = std::chrono::steady_clock::now();
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    const View view = kViews[view_];
+    if (view == View::Shaded) {
+        presenter_->draw(b.color, grid.enabled() && grid.fill == GridFill::Gl ? renderer_->gridMesh()
+                                                                               : noMesh_);
+    } else {
+        presenter_->draw(makeViewImage(b, view), noMesh_);
+    }
+    overlay_->clear();
+    if (showGrid_ && grid.enabled())
+        for (const GridSquare& sq : renderer_->gridSquares()) {
+            if (sq.size < 4) continue;
+            const Rgb c(0.0f, 1.0f, 1.0f);
+            overlay_->rect(float(sq.x), float(sq.y), float(sq.size), 1.0f, c, 0.8f);
+            overlay_->rect(float(sq.x), float(sq.y), 1.0f, float(sq.size), c, 0.8f);
+        }
+    drawOsd();
+    overlay_->draw(w, h);
+    glFinish();
+    presentMs_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() -
+                                                           start)
+                     .count();
+}
+
+void Viewer::drawOsd() {
+    const float s = width_ >= 1000 ? 2.0f : width_ >= 600 ? 1.5f : 1.0f;
+    const float lh = overlay_->lineHeight(s), pad = 6.0f;
+    const Rgb text(1.0f, 1.0f, 0.25f), dim(0.0f);
+
+    std::vector<std::string> lines;
+    const GridOptions& g = renderer_->options().grid;
+    lines.push_back(std::filesystem::path(path_).filename().string() + ": " +
+                    std::to_string(scene_->objects.size()) + " objects, " +
+                    std::to_string(scene_->lights.size()) + " lights");
+    if (g.enabled())
+        lines.push_back(std::string("grid ") + kGridSizes[grid_] + " (" + std::to_string(g.square) +
+                        " px), subdivision to " + std::to_string(g.minSquare) + " px, fill " +
+                        gridFillName(g.fill));
+    else
+        lines.push_back("subsampling off");
+    lines.push_back("frame " + fixed(idMs_ + traceMs_ + presentMs_, 1) + " ms: id pass " +
+                    fixed(idMs_, 1) + ", trace " + fixed(traceMs_, 1) + ", present " +
+                    fixed(presentMs_, 1));
+    const double mrays = traceMs_ > 0 ? double(stats_.rays.total()) / (traceMs_ * 1000.0) : 0.0;
+    lines.push_back(fixed(mrays, 2) + " Mrays/s, " + std::to_string(stats_.rays.total()) +
+                    " rays, " + std::to_string(stats_.rays.tests) + " tests");
+    lines.push_back(std::string("primary ") + primaryModeName(kPrimaryModes[primary_]) +
+                    ", tessellation " +
+                    (tess_ < 0 ? std::string("auto (1 px)") : "level " + std::to_string(tess_)) +
+                    ", " + std::to_string(plan_.triangles) + " triangles");
+    lines.push_back(std::string("view ") + kViewNames[view_] + ", textures " +
+                    (textures_ ? "on" : "off") + ", animation " + (animate_ ? "on" : "off"));
+    lines.push_back("GL: " + glRenderer_);
+    lines.push_back("H: help");
+    if (help_)
+        for (const char* l : kHelp) lines.push_back(std::string("  ") + l);
+    float wmax = 0.0f;
+    for (const std::string& l : lines) wmax = std::max(wmax, overlay_->textWidth(l, s));
+    const float panelH = float(lines.size()) * lh + 2 * pad + (error_.empty() ? 0.0f : lh);
+    overlay_->rect(0.0f, 0.0f, wmax + 2 * pad, panelH, dim, 0.55f);
+    float y = pad;
+    for (const std::string& l : lines) {
+        overlay_->text(pad, y, l, text, s);
+        y += lh;
+    }
+    if (!error_.empty()) {
+        const float ew = overlay_->textWidth(error_, s);
+        overlay_->rect(0.0f, y - 2.0f, ew + 2 * pad, lh + 2.0f, dim, 0.8f);
+        overlay_->text(pad, y, error_, Rgb(1.0f, 0.3f, 0.3f), s);
+    }
+    // Top right, over everything: the average fps.
+    const std::string fps = fixed(fps_, 1) + " fps";
+    const float fw = overlay_->textWidth(fps, s);
+    overlay_->rect(float(width_) - fw - 2 * pad, 0.0f, fw + 2 * pad, lh + pad, dim, 0.8f);
+    overlay_->text(float(width_) - fw - pad, pad, fps, text, s);
+}
+
+void Viewer::screenshot(const std::string& path) {
+    int w = 0, h = 0;
+    window_->size(w, h);
+    std::vector<std::uint8_t> rows(size_t(w) * size_t(h) * 4);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glReadBuffer(GL_BACK);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, rows.data());
+    Rgba8Image img{w, h, std::vector<std::uint8_t>(rows.size())};
+    const size_t stride = size_t(w) * 4;
+    for (int y = 0; y < h; ++y)  // GL's row 0 is the bottom one
+        std::copy_n(&rows[size_t(h - 1 - y) * stride], stride, &img.bytes[size_t(y) * stride]);
+    for (size_t i = 3; i < img.bytes.size(); i += 4) img.bytes[i] = 255;
+    writePng(path, img);
+}
+
+int Viewer::run() {
+    int w = 640, h = 480;
+    char x = 0;
+    if (std::sscanf(args_.size.c_str(), "%d%c%d", &w, &x, &h) != 3 || x != 'x' || w < 64 ||
+        h < 48 || w > 8192 || h > 8192)
+        throw Error("view: --size must be WIDTHxHEIGHT between 64x48 and 8192x8192 (got \"" +
+                    args_.size + "\")");
+    const std::string first = args_.scene.empty() ? builtInScene(1) : args_.scene;
+    // The scene is read before the window opens: a bad one is a plain one-line error.
+    loadSceneDesc(first);
+    window_ = createGlfwWindow(w, h, true, args_.fullscreen);
+    glfwSetWindowUserPointer(window_->handle(), this);
+    glfwSetKeyCallback(window_->handle(), onKey);
+    glfwSetScrollCallback(window_->handle(), onScroll);
+    glfwSwapInterval(0);
+    glRenderer_ = currentGlInfo().renderer;
+    presenter_ = std::make_unique<GlPresenter>(args_.shaderDir);
+    overlay_ = std::make_unique<Overlay>(args_.shaderDir);
+    openScene(first);
+
+    auto last = std::chrono::steady_clock::now();
+    auto lastReload = last;
+    for (int n = 0; !quit_ && !glfwWindowShouldClose(window_->handle()); ++n) {
+        glfwPollEvents();
+        heldThisFrame_ = -1;
+        if (!script_.empty()) {
+            // One scripted key per frame: pressed, and held for this frame's movement.
+            heldThisFrame_ = script_.front();
+            keys_.push_back(script_.front());
+            script_.pop_front();
+        }
+        while (!keys_.empty() && !quit_) {
+            key(keys_.front());
+            keys_.pop_front();
+        }
+        if (quit_) break;
+        auto now = std::chrono::steady_clock::now();
+        // Scripted runs advance by a fixed step, so that they do the same on any machine.
+        const double dt = args_.script.empty() && args_.frames == 0
+                              ? std::chrono::duration<double>(now - last).count()
+                              : 1.0 / 30.0;
+        last = now;
+        if (now - lastReload > std::chrono::milliseconds(500)) {
+            checkReload();
+            lastReload = now;
+        }
+        move(dt);
+        frame(dt);
+        frameTimes_.push_back(std::chrono::duration<double>(now.time_since_epoch()).count());
+        while (frameTimes_.size() > 2 && frameTimes_.back() - frameTimes_.front() > 1.0)
+            frameTimes_.pop_front();
+        if (frameTimes_.size() > 1)
+            fps_ = double(frameTimes_.size() - 1) / (frameTimes_.back() - frameTimes_.front());
+        const bool last_frame = args_.frames > 0 && n + 1 >= args_.frames;
+        if (last_frame && !args_.screenshot.empty()) screenshot(args_.screenshot);
+        window_->swapBuffers();
+        if (last_frame) break;
+    }
+    if (args_.frames == 0 && !args_.screenshot.empty()) screenshot(args_.screenshot);
+    // GL objects go before the window's context.
+    renderer_.reset();
+    idSource_.reset();
+    presenter_.reset();
+    overlay_.reset();
+    window_.reset();
+    return kExitOk;
+}
+
+}  // namespace
+
+Command addViewCommand(CLI::App& app) {
+    auto args = std::make_shared<ViewArgs>();
+    CLI::App* cmd = app.add_subcommand("view", "The windowed demo (needs a display: X11 or Xvfb)");
+    cmd->add_option("scene", args->scene, "Scene file (JSON); thesis scene 1 if omitted");
+    cmd->add_option("--size", args->size, "Window size WIDTHxHEIGHT")->capture_default_str();
+    cmd->add_flag("--fullscreen", args->fullscreen, "Full screen on the primary monitor");
+    cmd->add_option("--script", args->script,
+                    "Keys to press, one per frame, e.g. \"2 g m p\" (letters, digits, esc, space, "
+                    "+, -)");
+    cmd->add_option("--frames", args->frames, "Stop after this many frames (0: run until Esc)")
+        ->capture_default_str()
+        ->check(CLI::Range(0, 10000000));
+    cmd->add_option("--screenshot", args->screenshot, "Save the last frame as a PNG");
+    cmd->add_option("--threads", args->threads, "Threads (0: all cores)")->capture_default_str();
+    cmd->add_option("--shader-dir", args->shaderDir,
+                    "Read the GLSL from this folder instead of the embedded copies (development)");
+    return [args] {
+        Viewer viewer(*args);
+        return viewer.run();
+    };
+}
+
+}  // namespace paprsek
