@@ -108,6 +108,8 @@ add_executable(paprsek
     src/apps/info_cmd.cpp
     src/apps/generate_cmd.cpp
     src/apps/view_cmd.cpp
+    src/apps/app_util.cpp
+    src/apps/sweep_cmd.cpp
     ${CMAKE_CURRENT_BINARY_DIR}/embedded_assets.cpp
 )
 target_link_libraries(paprsek PRIVATE paprsek_core paprsek_gl paprsek_warnings CLI11::CLI11

@@ -44,6 +44,7 @@ paprsek_test(cli_tests
     cli/test_cli.cpp
 )
 add_dependencies(cli_tests paprsek)
+target_link_libraries(cli_tests PRIVATE nlohmann_json::nlohmann_json)
 
 # Formatting is part of the suite: every source matches .clang-format.
 find_program(PAPRSEK_CLANG_FORMAT clang-format)

@@ -14,6 +14,7 @@ Command addRenderCommand(CLI::App& app);
 Command addInfoCommand(CLI::App& app);
 Command addGenerateCommand(CLI::App& app);
 Command addViewCommand(CLI::App& app);
+Command addSweepCommand(CLI::App& app);
 
 // Exit codes shared by all subcommands.
 constexpr int kExitOk = 0;

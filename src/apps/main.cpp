@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
     add(paprsek::addInfoCommand);
     add(paprsek::addGenerateCommand);
     add(paprsek::addViewCommand);
+    add(paprsek::addSweepCommand);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

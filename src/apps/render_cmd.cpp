@@ -7,6 +7,7 @@
 #include <sstream>
 #include <string>
 
+#include "apps/app_util.h"
 #include "apps/commands.h"
 #include "core/error.h"
 #include "core/image_compare.h"
@@ -53,36 +54,6 @@ struct RenderArgs {
     int pixelSize = 1;
 };
 
-constexpr long long kMaxPixels = 1LL << 26;  // 64 Mpixels: ~2.4 GB of frame buffers
-
-void parseSize(const std::string& s, int& w, int& h) {
-    int a = 0, b = 0;
-    char x = 0, extra = 0;
-    if (std::sscanf(s.c_str(), "%d%c%d%c", &a, &x, &b, &extra) != 3 || (x != 'x' && x != 'X') ||
-        a <= 0 || b <= 0)
-        throw Error("render: --size must be WIDTHxHEIGHT, e.g. 640x480 (got \"" + s + "\")");
-    if ((long long)a * b > kMaxPixels || a > 65536 || b > 65536)
-        throw Error("render: --size " + s + " is too large: it would need " +
-                    std::to_string((long long)a * b * 36 / (1 << 20)) +
-                    " MiB of frame buffers (at most 64 Mpixels)");
-    w = a;
-    h = b;
-}
-
-// A headless GL context, or none where none can be made and GL was not required (the caller
-// falls back: the CPU ID source, the CPU fill).
-std::unique_ptr<GlContext> makeContext(const RenderArgs& args, bool required) {
-    GlBackend backend = parseGlBackend(args.gl);
-    try {
-        return createHeadlessContext(backend);
-    } catch (const Error& e) {
-        if (backend != GlBackend::Auto) throw;
-        if (required) throw Error(std::string(e.what()) + " (--fill gl needs an OpenGL context)");
-        std::fprintf(stderr, "paprsek: %s; using the CPU ID source and fill\n", e.what());
-        return nullptr;
-    }
-}
-
 std::string gridSummary(const FrameOptions& opt, const GridStats& g, bool idsTested,
                         double presentMs) {
     const GridOptions& grid = opt.grid;
@@ -109,7 +80,7 @@ int run(const RenderArgs& args) {
     FrameOptions opt;
     opt.width = scene->cameraDesc.width;
     opt.height = scene->cameraDesc.height;
-    if (!args.size.empty()) parseSize(args.size, opt.width, opt.height);
+    if (!args.size.empty()) parseSize("render", args.size, opt.width, opt.height);
     opt.threads = args.threads;
     opt.trace.maxDepth = args.depth;
     opt.trace.precompute = !args.noPrecompute;
@@ -154,7 +125,9 @@ int run(const RenderArgs& args) {
         opt.primary != PrimaryMode::Trace || args.check || (grid && opt.grid.idTest);
     const bool wantGlFill = grid && (args.fill == "auto" || args.fill == "gl");
     std::unique_ptr<GlContext> context;
-    if (needIds || wantGlFill) context = makeContext(args, args.fill == "gl" && grid);
+    if (needIds || wantGlFill)
+        context = makeHeadlessContext(
+            args.gl, args.fill == "gl" && grid ? "--fill gl needs an OpenGL context" : "");
     if (args.fill == "auto") opt.grid.fill = context ? GridFill::Gl : GridFill::Cpu;
     const bool glFill = grid && opt.grid.fill == GridFill::Gl;
 
@@ -198,11 +171,6 @@ int run(const RenderArgs& args) {
             presentTimes.push_back(ps.uploadMs + ps.drawMs + ps.readbackMs);
         }
     }
-    auto median = [](std::vector<double> v) {
-        if (v.empty()) return 0.0;
-        std::sort(v.begin(), v.end());
-        return v[v.size() / 2];
-    };
     const FrameBuffers& frame = renderer.buffers();
     FrameStats st = renderer.stats();
     st.traceMs = median(traceTimes);

@@ -52,8 +52,7 @@ std::string builtInScene(int n) {
 
 const char* kGridSizes[] = {"20x15", "40x30", "80x60", "160x120"};
 const int kMinSquares[] = {1, 2, 4};
-const PrimaryMode kPrimaryModes[] = {PrimaryMode::Trace, PrimaryMode::IdRaw,
-                                     PrimaryMode::IdExact};
+const PrimaryMode kPrimaryModes[] = {PrimaryMode::Trace, PrimaryMode::IdRaw, PrimaryMode::IdExact};
 const View kViews[] = {View::Shaded, View::Id, View::Normal, View::Depth, View::Cost};
 const char* kViewNames[] = {"shaded", "id", "normal", "depth", "cost"};
 const GridFill kFills[] = {GridFill::Gl, GridFill::Cpu, GridFill::Exact};
@@ -123,7 +122,8 @@ class Viewer {
     void drawOsd();
     void screenshot(const std::string& path);
     static void onKey(GLFWwindow* w, int key, int, int action, int) {
-        if (action == GLFW_PRESS) static_cast<Viewer*>(glfwGetWindowUserPointer(w))->keys_.push_back(key);
+        if (action == GLFW_PRESS)
+            static_cast<Viewer*>(glfwGetWindowUserPointer(w))->keys_.push_back(key);
     }
     static void onScroll(GLFWwindow* w, double, double dy) {
         static_cast<Viewer*>(glfwGetWindowUserPointer(w))->scroll_ += dy;
@@ -369,8 +369,8 @@ void Viewer::frame(double dt) {
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     const View view = kViews[view_];
     if (view == View::Shaded) {
-        presenter_->draw(b.color, grid.enabled() && grid.fill == GridFill::Gl ? renderer_->gridMesh()
-                                                                               : noMesh_);
+        presenter_->draw(
+            b.color, grid.enabled() && grid.fill == GridFill::Gl ? renderer_->gridMesh() : noMesh_);
     } else {
         presenter_->draw(makeViewImage(b, view), noMesh_);
     }
@@ -385,9 +385,8 @@ void Viewer::frame(double dt) {
     drawOsd();
     overlay_->draw(w, h);
     glFinish();
-    presentMs_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() -
-                                                           start)
-                     .count();
+    presentMs_ =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
 void Viewer::drawOsd() {

@@ -8,7 +8,10 @@
 #include <chrono>
 #include <cstdio>
 #include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
 #include <set>
+#include <sstream>
 
 #include "core/image.h"
 #include "core/image_compare.h"
@@ -386,8 +389,74 @@ TEST_F(Cli, ViewWithoutADisplaySaysSoInOneLine) {
     EXPECT_NE(r.output.find("GLFW: no DISPLAY"), std::string::npos) << r.output;
 }
 
+std::vector<std::string> lines(const std::string& path) {
+    std::ifstream in(path);
+    std::vector<std::string> out;
+    for (std::string l; std::getline(in, l);) out.push_back(l);
+    return out;
+}
+
+TEST_F(Cli, SweepWritesCsvJsonPlotAndImagesAndResumes) {
+    const std::string scene = test::sourcePath("assets/scenes/scene1.json");
+    const std::string args = "sweep " + scene +
+                             " --size 96x72 --frames 1 --levels 20,5120,1px --modes "
+                             "id-raw,id-exact,trace -o " +
+                             path("sw");
+    Result r = run(args);
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    std::vector<std::string> csv = lines(path("sw/sweep.csv"));
+    ASSERT_EQ(csv.size(), 1u + 1u + 3u * 2u) << r.output;
+    EXPECT_EQ(csv[0].rfind("level,mode,triangles,id_ms", 0), 0u);
+    EXPECT_EQ(csv[1].rfind("reference,trace,", 0), 0u);
+    auto field = [](const std::string& line, int k) {
+        std::stringstream s(line);
+        std::string f;
+        for (int i = 0; i <= k; ++i) std::getline(s, f, ',');
+        return f;
+    };
+    std::map<std::string, long> wrong;
+    for (size_t i = 2; i < csv.size(); ++i) {
+        EXPECT_EQ(std::count(csv[i].begin(), csv[i].end(), ','), 11) << csv[i];
+        if (field(csv[i], 1) == "id-raw") wrong[field(csv[i], 0)] = std::stol(field(csv[i], 7));
+        if (field(csv[i], 1) == "id-exact") {
+            EXPECT_EQ(field(csv[i], 10), "inf") << csv[i];
+        }
+    }
+    EXPECT_LT(wrong["5120"], wrong["20"]) << "finer proxies, fewer wrong IDs";
+    auto json = nlohmann::json::parse(std::ifstream(path("sw/sweep.json")));
+    EXPECT_EQ(json["rows"].size(), 7u);
+    EXPECT_EQ(json["width"], 96);
+    EXPECT_TRUE(json["rows"][0]["psnr_db"].is_null()) << "the reference is identical to itself";
+    EXPECT_TRUE(json["rows"][1]["total_ms"].is_number());
+    EXPECT_TRUE(std::filesystem::exists(path("sw/sweep.png")));
+    EXPECT_TRUE(std::filesystem::exists(path("sw/wrong-ids-20.png")));
+    EXPECT_TRUE(std::filesystem::exists(path("sw/wrong-ids-1px.png")));
+
+    // An interrupted sweep: the last row is lost (and a half-written line left); --resume
+    // measures only what is missing.
+    {
+        std::ofstream out(path("sw/sweep.csv"), std::ios::trunc);
+        for (size_t i = 0; i + 1 < csv.size(); ++i) out << csv[i] << "\n";
+        out << "1px,id-ex";
+    }
+    Result resumed = run(args + " --resume");
+    ASSERT_EQ(resumed.exitCode, 0) << resumed.output;
+    EXPECT_EQ(std::count(resumed.output.begin(), resumed.output.end(), '\n'), 2)
+        << "one measured row and the summary:\n"
+        << resumed.output;
+    std::vector<std::string> again = lines(path("sw/sweep.csv"));
+    ASSERT_EQ(again.size(), csv.size());
+    for (size_t i = 0; i + 1 < csv.size(); ++i) EXPECT_EQ(again[i], csv[i]);
+    EXPECT_EQ(again.back().rfind("1px,id-exact,", 0), 0u);
+
+    Result bad = run("sweep --levels 21 -o " + path("bad"));
+    EXPECT_EQ(bad.exitCode, 1);
+    EXPECT_NE(bad.output.find("level \"21\" must be icosphere triangles"), std::string::npos)
+        << bad.output;
+}
+
 TEST_F(Cli, EverySubcommandHasHelp) {
-    for (const char* sub : {"render", "info", "generate", "generate spheres", "view"}) {
+    for (const char* sub : {"render", "info", "generate", "generate spheres", "view", "sweep"}) {
         Result r = run(std::string(sub) + " --help");
         EXPECT_EQ(r.exitCode, 0) << sub;
         EXPECT_NE(r.output.find("Usage"), std::string::npos) << sub << r.output;

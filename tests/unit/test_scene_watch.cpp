@@ -57,9 +57,8 @@ TEST(SceneAnimation, MovesWorldSpheresAlongClosedPathsAndKeepsTheBvhRight) {
         EXPECT_GE(now.center.y, rest.center.y - 1e-6f) << "spheres hop above their rest";
         // The BVH finds the moved sphere where it now is.
         bool found = false;
-        s.bvh.overlapping(Aabb{now.center, now.center}, [&](std::uint32_t k) {
-            found = found || s.bounded[k] == i;
-        });
+        s.bvh.overlapping(Aabb{now.center, now.center},
+                          [&](std::uint32_t k) { found = found || s.bounded[k] == i; });
         EXPECT_TRUE(found);
     }
     EXPECT_EQ(s.objects[3].prim.bounds.lo, base->objects[3].prim.bounds.lo) << "boxes stay";

@@ -1,0 +1,431 @@
+// `paprsek sweep`: accuracy against speed as the ID pass's tessellation changes (the thesis's
+// figure 3.9: a sphere of 80 triangles against one of 1260, measured). For each level and primary
+// mode it renders N frames and writes a row as soon as it is measured, so an interrupted sweep
+// keeps what it measured and --resume continues it.
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "apps/app_util.h"
+#include "apps/commands.h"
+#include "core/error.h"
+#include "core/image_compare.h"
+#include "frame/cpu_id_source.h"
+#include "frame/frame_renderer.h"
+#include "gl/gl_id_source.h"
+#include "scene/scene_loader.h"
+
+namespace paprsek::embedded {
+extern const std::string_view default_scene;
+}
+
+namespace paprsek {
+
+namespace {
+
+struct SweepArgs {
+    std::string scene;
+    std::string levels = "20,80,320,1280,5120,uv:8x6,uv:30x22,4px,2px,1px,0.5px,0.25px";
+    std::string modes = "id-raw,id-fallback,id-exact,trace";
+    std::string size;
+    int frames = 3;
+    std::string output;
+    bool resume = false;
+    std::string gl = "auto";
+};
+
+struct Level {
+    std::string name;  // as given: "80", "uv:8x6", "1px"
+    TessOptions tess;
+};
+
+// "80" (triangles of an icosphere: 20 * 4^n), "uv:SxT" or "0.5px" (per-object levels within
+// that silhouette error).
+Level parseLevel(const std::string& s) {
+    Level l{s, TessOptions{}};
+    if (s.size() > 2 && s.compare(s.size() - 2, 2, "px") == 0) {
+        char* end = nullptr;
+        const float px = std::strtof(s.c_str(), &end);
+        if (end != s.c_str() + s.size() - 2 || !(px > 0.0f) || !std::isfinite(px))
+            throw Error("sweep: level \"" + s + "\" must be a positive pixel error, e.g. 0.5px");
+        l.tess.errorPx = px;
+        return l;
+    }
+    if (s.rfind("uv:", 0) == 0) {
+        l.tess.sphere = parseSphereTessellation(s);
+        return l;
+    }
+    char* end = nullptr;
+    const long tris = std::strtol(s.c_str(), &end, 10);
+    for (int level = 0; level <= 7; ++level)
+        if (end == s.c_str() + s.size() && tris == 20L << (2 * level)) {
+            l.tess.sphere.level = level;
+            return l;
+        }
+    throw Error("sweep: level \"" + s +
+                "\" must be icosphere triangles (20, 80, 320, ... 327680), uv:SxT or a pixel "
+                "error such as 1px");
+}
+
+std::vector<std::string> splitList(const std::string& s) {
+    std::vector<std::string> out;
+    std::stringstream in(s);
+    for (std::string item; std::getline(in, item, ',');)
+        if (!item.empty()) out.push_back(item);
+    return out;
+}
+
+struct Row {
+    std::string level, mode;
+    std::size_t triangles = 0;
+    double idMs = 0, readbackMs = 0, cpuMs = 0, totalMs = 0;
+    std::size_t wrongIds = 0, fallback = 0, retraced = 0;
+    double psnr = 0;  // infinite when identical
+    int maxError = 0;
+};
+
+const char* kCsvHeader =
+    "level,mode,triangles,id_ms,readback_ms,cpu_ms,total_ms,wrong_id_pixels,fallback_pixels,"
+    "retraced_pixels,psnr_db,max_error";
+
+std::string csvLine(const Row& r) {
+    std::ostringstream s;
+    s << r.level << "," << r.mode << "," << r.triangles << "," << std::fixed << std::setprecision(3)
+      << r.idMs << "," << r.readbackMs << "," << r.cpuMs << "," << r.totalMs << "," << r.wrongIds
+      << "," << r.fallback << "," << r.retraced << ",";
+    if (std::isinf(r.psnr))
+        s << "inf";
+    else
+        s << std::setprecision(2) << r.psnr;
+    s << "," << r.maxError;
+    return s.str();
+}
+
+// The rows of an earlier run of the same sweep (for --resume); throws if the file is not one.
+std::vector<Row> readCsv(const std::string& path) {
+    std::ifstream in(path);
+    std::string line;
+    if (!std::getline(in, line) || line != kCsvHeader)
+        throw Error("sweep: " + path + " is not a sweep CSV (cannot --resume from it)");
+    std::vector<Row> rows;
+    while (std::getline(in, line)) {
+        std::vector<std::string> f;
+        std::stringstream ls(line);
+        for (std::string item; std::getline(ls, item, ',');) f.push_back(item);
+        if (f.size() != 12) continue;  // a line cut short by an interruption
+        Row r;
+        r.level = f[0];
+        r.mode = f[1];
+        r.triangles = std::stoull(f[2]);
+        r.idMs = std::stod(f[3]);
+        r.readbackMs = std::stod(f[4]);
+        r.cpuMs = std::stod(f[5]);
+        r.totalMs = std::stod(f[6]);
+        r.wrongIds = std::stoull(f[7]);
+        r.fallback = std::stoull(f[8]);
+        r.retraced = std::stoull(f[9]);
+        r.psnr = f[10] == "inf" ? INFINITY : std::stod(f[10]);
+        r.maxError = std::stoi(f[11]);
+        rows.push_back(r);
+    }
+    return rows;
+}
+
+std::string jsonNumber(double v) {
+    if (!std::isfinite(v)) return "null";
+    std::ostringstream s;
+    s << std::setprecision(6) << v;
+    return s.str();
+}
+
+void writeJson(const std::string& path, const std::string& scene, int w, int h, int frames,
+               const std::vector<Row>& rows) {
+    std::ostringstream o;
+    o << "{\n  \"scene\": \"" << scene << "\",\n  \"width\": " << w << ",\n  \"height\": " << h
+      << ",\n  \"frames\": " << frames << ",\n  \"psnr_null_means\": \"identical to the reference\""
+      << ",\n  \"rows\": [\n";
+    for (size_t i = 0; i < rows.size(); ++i) {
+        const Row& r = rows[i];
+        o << "    {\"level\": \"" << r.level << "\", \"mode\": \"" << r.mode
+          << "\", \"triangles\": " << r.triangles << ", \"id_ms\": " << jsonNumber(r.idMs)
+          << ", \"readback_ms\": " << jsonNumber(r.readbackMs)
+          << ", \"cpu_ms\": " << jsonNumber(r.cpuMs) << ", \"total_ms\": " << jsonNumber(r.totalMs)
+          << ", \"wrong_id_pixels\": " << r.wrongIds << ", \"fallback_pixels\": " << r.fallback
+          << ", \"retraced_pixels\": " << r.retraced << ", \"psnr_db\": " << jsonNumber(r.psnr)
+          << ", \"max_error\": " << r.maxError << "}" << (i + 1 < rows.size() ? "," : "") << "\n";
+    }
+    o << "  ]\n}\n";
+    writeFileAtomic(path, o.str());
+}
+
+// The plot through gnuplot (scripts/setup.sh installs gnuplot-nox): frame time against wrong-ID
+// pixels and against PSNR, one line per mode through its levels, the reference marked.
+bool plot(const std::filesystem::path& dir, const std::vector<Row>& rows) {
+    std::map<std::string, std::vector<const Row*>> byMode;
+    const Row* reference = nullptr;
+    for (const Row& r : rows) {
+        if (r.mode == "trace")
+            reference = &r;
+        else
+            byMode[r.mode].push_back(&r);
+    }
+    std::ostringstream gp;
+    gp << "set terminal pngcairo size 1000,760 font 'Sans,10'\n"
+       << "set output '" << (dir / "sweep.png").string() << "'\n"
+       << "set multiplot layout 2,1 title 'paprsek sweep: accuracy against frame time'\n"
+       << "set grid\nset key outside right\nset xlabel 'frame time (ms)'\n";
+    auto series = [&](bool psnr) {
+        std::ostringstream p;
+        p << "plot ";
+        bool first = true;
+        for (const auto& [mode, list] : byMode) {
+            p << (first ? "" : ", ") << "'-' using 1:2 with linespoints title '" << mode
+              << "', '-' using 1:2:3 with labels offset 0,0.8 font ',7' notitle";
+            first = false;
+        }
+        if (reference)
+            p << (first ? "" : ", ") << "'-' using 1:2 with points pt 7 ps 2 title 'trace "
+              << "(reference)'";
+        p << "\n";
+        for (const auto& [mode, list] : byMode) {
+            for (int pass = 0; pass < 2; ++pass) {
+                for (const Row* r : list) {
+                    // Identical images have infinite PSNR: drawn at 100 dB.
+                    const double y = psnr ? (std::isinf(r->psnr) ? 100.0 : r->psnr)
+                                          : double(std::max<std::size_t>(r->wrongIds, 1));
+                    p << r->totalMs << " " << y;
+                    if (pass == 1) p << " " << r->level;
+                    p << "\n";
+                }
+                p << "e\n";
+            }
+        }
+        if (reference)
+            p << reference->totalMs << " " << (psnr ? 100.0 : 1.0) << "\ne\n";
+        return p.str();
+    };
+    gp << "set ylabel 'pixels with a wrong buffered ID'\nset logscale y\n" << series(false);
+    gp << "unset logscale y\nset ylabel 'PSNR against the reference (dB; identical = 100)'\n"
+       << series(true) << "unset multiplot\n";
+    const std::filesystem::path script = dir / "sweep.gp";
+    writeFileAtomic(script.string(), gp.str());
+    const std::string cmd = "gnuplot '" + script.string() + "' 2>&1";
+    FILE* p = popen(cmd.c_str(), "r");
+    if (!p) return false;
+    char buf[512];
+    std::string out;
+    while (std::fgets(buf, sizeof buf, p)) out += buf;
+    const int rc = pclose(p);
+    if (rc != 0) {
+        std::fprintf(stderr, "sweep: gnuplot failed (%s); no sweep.png\n",
+                     out.empty() ? "is gnuplot-nox installed? scripts/setup.sh installs it"
+                                 : out.substr(0, out.find('\n')).c_str());
+        return false;
+    }
+    return true;
+}
+
+// The render with every pixel whose buffered ID is wrong in magenta.
+void writeWrongIdImage(const std::string& path, const Image& render, const IdBuffer& ids,
+                       const IdBuffer& exact) {
+    Rgba8Image img = toRgba8(render);
+    for (size_t i = 0; i < exact.ids.size(); ++i)
+        if (ids.ids[i] != exact.ids[i]) {
+            img.bytes[4 * i] = 255;
+            img.bytes[4 * i + 1] = 0;
+            img.bytes[4 * i + 2] = 255;
+        }
+    writePng(path, img);
+}
+
+std::string fileSafe(std::string s) {
+    for (char& c : s)
+        if (!std::isalnum(static_cast<unsigned char>(c)) && c != '.' && c != '-') c = '_';
+    return s;
+}
+
+class Progress {
+  public:
+    explicit Progress(std::size_t steps) : steps_(steps), tty_(isatty(2)) {}
+    void show(std::size_t step, const std::string& what, int frame, int frames) {
+        const double s = std::chrono::duration<double>(Clock::now() - start_).count();
+        if (!tty_) return;
+        const int width = 30, done = int(double(width) * double(step) / double(steps_));
+        std::fprintf(stderr, "\r[%s%s] %zu/%zu %s, frame %d/%d, %.1f s   ",
+                     std::string(size_t(done), '#').c_str(),
+                     std::string(size_t(width - done), '.').c_str(), step + 1, steps_, what.c_str(),
+                     frame, frames, s);
+        std::fflush(stderr);
+    }
+    void finished(const Row& r) {
+        const double s = std::chrono::duration<double>(Clock::now() - start_).count();
+        char psnr[32];
+        std::snprintf(psnr, sizeof psnr, "%.2f dB", r.psnr);
+        std::fprintf(stderr, "%ssweep: %s %s: %.1f ms, %zu wrong IDs, PSNR %s (%.1f s)\n",
+                     tty_ ? "\r" : "", r.level.c_str(), r.mode.c_str(), r.totalMs, r.wrongIds,
+                     std::isinf(r.psnr) ? "inf" : psnr, s);
+    }
+
+  private:
+    using Clock = std::chrono::steady_clock;
+    std::size_t steps_;
+    bool tty_;
+    Clock::time_point start_ = Clock::now();
+};
+
+int run(const SweepArgs& args) {
+    if (args.output.empty()) throw Error("sweep: -o DIR is required");
+    SceneDesc desc = args.scene.empty()
+                         ? parseSceneDesc(std::string(embedded::default_scene), "<built-in>", "")
+                         : loadSceneDesc(args.scene);
+    auto scene = std::make_shared<const Scene>(buildScene(desc));
+    int w = scene->cameraDesc.width, h = scene->cameraDesc.height;
+    if (!args.size.empty()) parseSize("sweep", args.size, w, h);
+    std::vector<Level> levels;
+    for (const std::string& s : splitList(args.levels)) levels.push_back(parseLevel(s));
+    std::vector<PrimaryMode> modes;
+    for (const std::string& s : splitList(args.modes)) modes.push_back(parsePrimaryMode(s));
+    if (levels.empty() || modes.empty()) throw Error("sweep: no levels or no modes to measure");
+
+    const std::filesystem::path dir(args.output);
+    std::filesystem::create_directories(dir);
+    const std::string csv = (dir / "sweep.csv").string();
+    std::vector<Row> rows;
+    std::set<std::pair<std::string, std::string>> done;
+    if (args.resume && std::filesystem::exists(csv)) {
+        rows = readCsv(csv);
+        for (const Row& r : rows) done.insert({r.level, r.mode});
+    }
+    // The CSV is rewritten from what is kept, then grows a row at a time.
+    {
+        std::ofstream out(csv, std::ios::trunc);
+        if (!out) throw Error("sweep: cannot write " + csv);
+        out << kCsvHeader << "\n";
+        for (const Row& r : rows) out << csvLine(r) << "\n";
+    }
+    std::ofstream out(csv, std::ios::app);
+
+    auto context = makeHeadlessContext(args.gl, "the sweep measures the GL ID pass");
+    GlIdSource source;
+    const Camera camera = scene->camera(w, h);
+    FrameOptions opt;
+    opt.width = w;
+    opt.height = h;
+    // The reference image and the exact first-hit IDs.
+    FrameRenderer reference(scene, opt);
+    const Rgba8Image ref = toRgba8(reference.render().color);
+    IdBuffer exact;
+    {
+        CpuIdSource cpu(reference.pool());
+        ProxyPlan unused;
+        cpu.render(*scene, camera, unused, exact);
+    }
+
+    const bool traceWanted = std::find(modes.begin(), modes.end(), PrimaryMode::Trace) != modes.end();
+    const std::size_t steps = levels.size() * size_t(std::count_if(modes.begin(), modes.end(), [](PrimaryMode m) {
+                                  return m != PrimaryMode::Trace;
+                              })) + (traceWanted ? 1 : 0);
+    Progress progress(steps);
+    std::size_t step = 0;
+    auto measure = [&](const Level* level, PrimaryMode mode) {
+        Row r;
+        r.level = level ? level->name : "reference";
+        r.mode = primaryModeName(mode);
+        if (done.count({r.level, r.mode})) {
+            ++step;
+            return;
+        }
+        FrameOptions o = opt;
+        o.primary = mode;
+        if (level) o.fit = level->tess.fit;
+        FrameRenderer renderer(scene, o);
+        IdBuffer ids;
+        ProxyPlan plan;
+        std::vector<double> idMs, readMs, cpuMs, totalMs;
+        // Frame 0 warms up (shader compilation, mesh uploads) and is not counted.
+        for (int f = 0; f <= args.frames; ++f) {
+            progress.show(step, r.level + " " + r.mode, f, args.frames);
+            double id = 0, read = 0;
+            if (level) {
+                planProxies(*scene, camera, level->tess, plan);
+                source.render(*scene, camera, plan, ids);
+                id = source.stats().renderMs;
+                read = source.stats().readbackMs;
+            }
+            renderer.render(level ? &ids : nullptr, &plan);
+            if (f == 0) continue;
+            idMs.push_back(id);
+            readMs.push_back(read);
+            cpuMs.push_back(renderer.stats().traceMs);
+            totalMs.push_back(id + read + renderer.stats().traceMs);
+        }
+        r.triangles = plan.triangles;
+        r.idMs = median(idMs);
+        r.readbackMs = median(readMs);
+        r.cpuMs = median(cpuMs);
+        r.totalMs = median(totalMs);
+        if (level)
+            for (size_t i = 0; i < exact.ids.size(); ++i) r.wrongIds += ids.ids[i] != exact.ids[i];
+        r.fallback = renderer.stats().primary.fallback;
+        r.retraced = renderer.stats().primary.retraced;
+        const Image& color = renderer.buffers().color;
+        const ImageDiff d = compareImages(toRgba8(color), ref);
+        r.psnr = d.psnr;
+        r.maxError = d.maxAbs;
+        if (level && mode == PrimaryMode::IdRaw)
+            writeWrongIdImage((dir / ("wrong-ids-" + fileSafe(level->name) + ".png")).string(),
+                              color, ids, exact);
+        out << csvLine(r) << "\n";
+        out.flush();
+        rows.push_back(r);
+        progress.finished(r);
+        ++step;
+    };
+    if (traceWanted) measure(nullptr, PrimaryMode::Trace);
+    for (const Level& l : levels)
+        for (PrimaryMode m : modes)
+            if (m != PrimaryMode::Trace) measure(&l, m);
+
+    writeJson((dir / "sweep.json").string(), args.scene.empty() ? "<built-in>" : args.scene, w, h,
+              args.frames, rows);
+    const bool plotted = plot(dir, rows);
+    std::printf("sweep: %zu levels x %zu modes at %dx%d, %d frames each -> %s/sweep.csv, sweep.json%s\n",
+                levels.size(), modes.size(), w, h, args.frames, dir.string().c_str(),
+                plotted ? ", sweep.png" : "");
+    return kExitOk;
+}
+
+}  // namespace
+
+Command addSweepCommand(CLI::App& app) {
+    auto args = std::make_shared<SweepArgs>();
+    CLI::App* cmd = app.add_subcommand(
+        "sweep", "Accuracy against speed over tessellation levels and primary modes");
+    cmd->add_option("scene", args->scene, "Scene file (JSON); the built-in default scene if omitted");
+    cmd->add_option("--levels", args->levels,
+                    "Comma-separated: icosphere triangles (20, 80, ...), uv:SxT, or per-object "
+                    "levels within a pixel error (1px)")
+        ->capture_default_str();
+    cmd->add_option("--modes", args->modes, "Comma-separated primary modes")->capture_default_str();
+    cmd->add_option("--size", args->size, "Image size WIDTHxHEIGHT (default: the scene's)");
+    cmd->add_option("--frames", args->frames, "Frames per level and mode (the median is kept)")
+        ->capture_default_str()
+        ->check(CLI::Range(1, 10000));
+    cmd->add_option("-o,--output", args->output, "Folder for sweep.csv, sweep.json, sweep.png and "
+                                                 "the wrong-ID images")
+        ->required();
+    cmd->add_flag("--resume", args->resume, "Keep the rows of an earlier sweep.csv and measure "
+                                            "only the missing ones");
+    cmd->add_option("--gl", args->gl, "ID pass backend: auto, egl, osmesa")->capture_default_str();
+    return [args] { return run(*args); };
+}
+
+}  // namespace paprsek
