@@ -99,6 +99,17 @@ target_link_libraries(paprsek_gl PUBLIC paprsek_core OpenGL::EGL PkgConfig::OSME
 # glad's generated C is not ours to lint.
 set_source_files_properties(${PAPRSEK_GLAD_SOURCES} PROPERTIES COMPILE_OPTIONS "-w")
 
+# ---- the Embree peer (optional): `paprsek bench` compares against it when it is there ----------
+find_package(embree 3.13 QUIET)
+if(embree_FOUND)
+    add_library(paprsek_embree STATIC src/peer/embree_queries.cpp)
+    target_link_libraries(paprsek_embree PUBLIC paprsek_core PRIVATE embree paprsek_warnings)
+    target_compile_definitions(paprsek_embree PUBLIC PAPRSEK_HAVE_EMBREE=1)
+    message(STATUS "paprsek: Embree ${embree_VERSION} found, bench has its peer")
+else()
+    message(STATUS "paprsek: Embree not found, bench runs without its peer")
+endif()
+
 # ---- the paprsek executable --------------------------------------------------------------------
 paprsek_embed(paprsek_embedded_assets ${CMAKE_CURRENT_BINARY_DIR}/embedded_assets.cpp
     default_scene assets/scenes/default.json)
@@ -110,10 +121,14 @@ add_executable(paprsek
     src/apps/view_cmd.cpp
     src/apps/app_util.cpp
     src/apps/sweep_cmd.cpp
+    src/apps/bench_cmd.cpp
     ${CMAKE_CURRENT_BINARY_DIR}/embedded_assets.cpp
 )
 target_link_libraries(paprsek PRIVATE paprsek_core paprsek_gl paprsek_warnings CLI11::CLI11
                       nlohmann_json::nlohmann_json glfw)
+if(TARGET paprsek_embree)
+    target_link_libraries(paprsek PRIVATE paprsek_embree embree)
+endif()
 # The viewer finds the thesis's scenes (keys 1, 2, 3) here unless PAPRSEK_ASSETS says otherwise.
 target_compile_definitions(paprsek PRIVATE PAPRSEK_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
 

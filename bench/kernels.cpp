@@ -27,7 +27,7 @@ void SphereThesisForm(benchmark::State& state) {
     for (auto _ : state) {
         float t;
         benchmark::DoNotOptimize(
-            intersectSpherePrimary(oc, c, rays.dirs[i++ & 4095], Interval{}, t));
+            intersectSpherePrimary(oc, c, 1.0f, rays.dirs[i++ & 4095], Interval{}, t));
     }
     state.SetItemsProcessed(state.iterations());
 }

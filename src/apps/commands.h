@@ -15,6 +15,7 @@ Command addInfoCommand(CLI::App& app);
 Command addGenerateCommand(CLI::App& app);
 Command addViewCommand(CLI::App& app);
 Command addSweepCommand(CLI::App& app);
+Command addBenchCommand(CLI::App& app);
 
 // Exit codes shared by all subcommands.
 constexpr int kExitOk = 0;

@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
     add(paprsek::addGenerateCommand);
     add(paprsek::addViewCommand);
     add(paprsek::addSweepCommand);
+    add(paprsek::addBenchCommand);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

@@ -17,6 +17,9 @@
 #include "gl/presenter.h"
 #include "platform/gl_context.h"
 #include "scene/scene_loader.h"
+#ifdef PAPRSEK_HAVE_EMBREE
+#include "peer/embree_queries.h"
+#endif
 
 namespace paprsek::embedded {
 extern const std::string_view default_scene;
@@ -52,6 +55,7 @@ struct RenderArgs {
     std::string gridTest = "ids";
     std::string fill = "auto";
     int pixelSize = 1;
+    bool embree = false;
 };
 
 std::string gridSummary(const FrameOptions& opt, const GridStats& g, bool idsTested,
@@ -133,6 +137,15 @@ int run(const RenderArgs& args) {
 
     FrameRenderer renderer(scene, opt);
     Camera camera = scene->camera(opt.width, opt.height);
+#ifdef PAPRSEK_HAVE_EMBREE
+    std::unique_ptr<EmbreeQueries> embree;
+    if (args.embree) {
+        embree = std::make_unique<EmbreeQueries>(*scene);
+        renderer.setQueries(embree.get());
+    }
+#else
+    if (args.embree) throw Error("render: --embree: this build has no Embree (libembree-dev)");
+#endif
     std::unique_ptr<IdSource> source;
     std::string sourceName;
     if (needIds) {
@@ -321,6 +334,8 @@ Command addRenderCommand(CLI::App& app) {
     cmd->add_option("--pixel-size", args->pixelSize,
                     "One ray per NxN block of pixels (thesis table 4.2)")
         ->capture_default_str();
+    cmd->add_flag("--embree", args->embree,
+                  "Trace closest hits and shadow rays with Embree (the peer), same shading");
     cmd->add_flag("-q,--quiet", args->quiet, "Print nothing on success");
     return [args] { return run(*args); };
 }

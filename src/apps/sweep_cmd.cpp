@@ -208,8 +208,7 @@ bool plot(const std::filesystem::path& dir, const std::vector<Row>& rows) {
                 p << "e\n";
             }
         }
-        if (reference)
-            p << reference->totalMs << " " << (psnr ? 100.0 : 1.0) << "\ne\n";
+        if (reference) p << reference->totalMs << " " << (psnr ? 100.0 : 1.0) << "\ne\n";
         return p.str();
     };
     gp << "set ylabel 'pixels with a wrong buffered ID'\nset logscale y\n" << series(false);
@@ -329,10 +328,13 @@ int run(const SweepArgs& args) {
         cpu.render(*scene, camera, unused, exact);
     }
 
-    const bool traceWanted = std::find(modes.begin(), modes.end(), PrimaryMode::Trace) != modes.end();
-    const std::size_t steps = levels.size() * size_t(std::count_if(modes.begin(), modes.end(), [](PrimaryMode m) {
-                                  return m != PrimaryMode::Trace;
-                              })) + (traceWanted ? 1 : 0);
+    const bool traceWanted =
+        std::find(modes.begin(), modes.end(), PrimaryMode::Trace) != modes.end();
+    const std::size_t steps =
+        levels.size() *
+            size_t(std::count_if(modes.begin(), modes.end(),
+                                 [](PrimaryMode m) { return m != PrimaryMode::Trace; })) +
+        (traceWanted ? 1 : 0);
     Progress progress(steps);
     std::size_t step = 0;
     auto measure = [&](const Level* level, PrimaryMode mode) {
@@ -397,9 +399,10 @@ int run(const SweepArgs& args) {
     writeJson((dir / "sweep.json").string(), args.scene.empty() ? "<built-in>" : args.scene, w, h,
               args.frames, rows);
     const bool plotted = plot(dir, rows);
-    std::printf("sweep: %zu levels x %zu modes at %dx%d, %d frames each -> %s/sweep.csv, sweep.json%s\n",
-                levels.size(), modes.size(), w, h, args.frames, dir.string().c_str(),
-                plotted ? ", sweep.png" : "");
+    std::printf(
+        "sweep: %zu levels x %zu modes at %dx%d, %d frames each -> %s/sweep.csv, sweep.json%s\n",
+        levels.size(), modes.size(), w, h, args.frames, dir.string().c_str(),
+        plotted ? ", sweep.png" : "");
     return kExitOk;
 }
 
@@ -409,7 +412,8 @@ Command addSweepCommand(CLI::App& app) {
     auto args = std::make_shared<SweepArgs>();
     CLI::App* cmd = app.add_subcommand(
         "sweep", "Accuracy against speed over tessellation levels and primary modes");
-    cmd->add_option("scene", args->scene, "Scene file (JSON); the built-in default scene if omitted");
+    cmd->add_option("scene", args->scene,
+                    "Scene file (JSON); the built-in default scene if omitted");
     cmd->add_option("--levels", args->levels,
                     "Comma-separated: icosphere triangles (20, 80, ...), uv:SxT, or per-object "
                     "levels within a pixel error (1px)")
@@ -419,11 +423,13 @@ Command addSweepCommand(CLI::App& app) {
     cmd->add_option("--frames", args->frames, "Frames per level and mode (the median is kept)")
         ->capture_default_str()
         ->check(CLI::Range(1, 10000));
-    cmd->add_option("-o,--output", args->output, "Folder for sweep.csv, sweep.json, sweep.png and "
-                                                 "the wrong-ID images")
+    cmd->add_option("-o,--output", args->output,
+                    "Folder for sweep.csv, sweep.json, sweep.png and "
+                    "the wrong-ID images")
         ->required();
-    cmd->add_flag("--resume", args->resume, "Keep the rows of an earlier sweep.csv and measure "
-                                            "only the missing ones");
+    cmd->add_flag("--resume", args->resume,
+                  "Keep the rows of an earlier sweep.csv and measure "
+                  "only the missing ones");
     cmd->add_option("--gl", args->gl, "ID pass backend: auto, egl, osmesa")->capture_default_str();
     return [args] { return run(*args); };
 }

@@ -88,6 +88,8 @@ class FrameRenderer {
     // and the plan it was drawn from (for the re-trace band); trace needs neither.
     const FrameBuffers& render(const IdBuffer* ids = nullptr, const ProxyPlan* plan = nullptr);
     void setCamera(const Camera& camera) { tracer_.setCamera(camera); }
+    // Scene queries by another engine (the bench's Embree peer); nullptr: paprsek's own.
+    void setQueries(const RayQueries* queries) { tracer_.setQueries(queries); }
     // The scene's objects moved (animation): per-frame constants and id-exact's neighbour lists
     // are rebuilt before the next frame.
     void sceneChanged() {

@@ -103,16 +103,21 @@ struct SpanList {
 // Ray-sphere for a unit direction in the thesis's form (section 3.1.2.3): oc = origin - centre
 // and c = |oc|^2 - r^2 are given, so that a primary ray's c, which depends only on the camera,
 // can be computed once per frame. Primary rays use it with and without the precomputation,
-// so both agree to the last bit. b^2 - c cancels badly when |oc| >> r; primary rays start at
-// the camera, where that costs little, while secondary rays use intersectSphereRobust.
-inline bool intersectSpherePrimary(const Vec3& oc, float c, const Vec3& dir, const Interval& iv,
-                                   float& tHit) {
+// so both agree to the last bit. b^2 - c cancels badly when |oc| >> r (a sphere of radius 0.3
+// at 36 units: hits 7e-4 off the surface, shadow acne), so a hit is refined by one Newton step
+// on |oc + t d|^2 = r^2 taken at the hit, where the residual is small and exact enough; the
+// hit-or-miss decision stays the thesis's. Secondary rays use sphereRootsUnit.
+inline bool intersectSpherePrimary(const Vec3& oc, float c, float radius, const Vec3& dir,
+                                   const Interval& iv, float& tHit) {
     float b = glm::dot(oc, dir);
     float disc = b * b - c;
     if (disc < 0.0f) return false;
     float s = std::sqrt(disc);
     float t = -b - s;
     if (!(t > iv.tMin)) t = -b + s;
+    const Vec3 q = oc + t * dir;  // about on the sphere
+    const float slope = 2.0f * glm::dot(q, dir);
+    if (std::abs(slope) > 1e-3f * radius) t -= (glm::dot(q, q) - radius * radius) / slope;
     if (!(t > iv.tMin && t < iv.tMax)) return false;
     tHit = t;
     return true;

@@ -73,6 +73,7 @@ bool Tracer::closestOver(const Ray& ray, Interval iv, Hit& hit, std::uint32_t& o
 
 bool Tracer::closestHit(const Ray& ray, Interval iv, Hit& hit, std::uint32_t& object,
                         TestCounter& counter) const {
+    if (queries_) return queries_->closestHit(ray, iv, hit, object, counter);
     return closestOver(ray, iv, hit, object, [&](std::uint32_t obj, const Interval& r) {
         return intersect(scene_.objects[obj].prim, ray, r, hit, counter);
     });
@@ -89,7 +90,7 @@ bool Tracer::intersectPrimary(std::uint32_t object, const Ray& ray, const Interv
             Vec3 oc = options_.cameraSpace ? Vec3(k) : ray.origin - s->center;
             float c = options_.precompute ? k.w : sphereConstant(oc, s->radius);
             float t;
-            if (!intersectSpherePrimary(oc, c, ray.dir, iv, t)) return false;
+            if (!intersectSpherePrimary(oc, c, s->radius, ray.dir, iv, t)) return false;
             hit = Hit{t, &p, 0, 0.0f, 0.0f, false};
             return true;
         }
@@ -108,6 +109,7 @@ bool Tracer::intersectPrimary(std::uint32_t object, const Ray& ray, const Interv
 
 bool Tracer::closestHitPrimary(const Ray& ray, Hit& hit, std::uint32_t& object,
                                TestCounter& counter) const {
+    if (queries_) return queries_->closestHit(ray, Interval{}, hit, object, counter);
     return closestOver(ray, Interval{}, hit, object, [&](std::uint32_t obj, const Interval& r) {
         return intersectPrimary(obj, ray, r, hit, counter);
     });
@@ -115,6 +117,7 @@ bool Tracer::closestHitPrimary(const Ray& ray, Hit& hit, std::uint32_t& object,
 
 bool Tracer::occluded(const Ray& ray, float maxT, int light, State& st) const {
     Interval iv{0.0f, maxT};
+    if (queries_) return queries_->occluded(ray, iv, st.counter);
     if (!options_.anyHitShadows) {
         Hit h;
         std::uint32_t obj;

@@ -74,6 +74,17 @@ struct PixelSample {
     std::uint32_t tests = 0;
 };
 
+// Another engine's scene queries (the Embree peer of `paprsek bench`): with one set, closest hits
+// and shadow rays go through it while the shading stays the tracer's. One indirect call per ray
+// there; the tracer's own path pays one null test.
+class RayQueries {
+  public:
+    virtual ~RayQueries() = default;
+    virtual bool closestHit(const Ray& ray, const Interval& iv, Hit& hit, std::uint32_t& object,
+                            TestCounter& counter) const = 0;
+    virtual bool occluded(const Ray& ray, const Interval& iv, TestCounter& counter) const = 0;
+};
+
 class Tracer {
   public:
     // Per-thread mutable state: counters and the shadow cache. Reset the cache at the start of
@@ -94,6 +105,7 @@ class Tracer {
     const Scene& scene() const { return scene_; }
     const TraceOptions& options() const { return options_; }
     State makeState() const;
+    void setQueries(const RayQueries* queries) { queries_ = queries; }
 
     // `lights` restricts the primary hit's shadow rays to the lights whose bits are set (the
     // others are taken as blocked: the adaptive grid's exact fill); `split`, if given, receives
@@ -151,6 +163,7 @@ class Tracer {
     TraceOptions options_;
     int maxDepth_;
     Camera camera_;
+    const RayQueries* queries_ = nullptr;
     // Per object: xyz = o - c of a world-space sphere for the camera origin, w = C; for planes
     // w = offset - dot(n, o).
     std::vector<glm::vec4> primaryConstants_;

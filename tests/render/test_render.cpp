@@ -77,6 +77,31 @@ TEST(AnalyticRender, HeadOnLightGivesAmbientPlusDiffuseAtTheCentre) {
 
 class ShippedScene : public ::testing::TestWithParam<std::string> {};
 
+// The thesis's primary-ray form cancels badly for a small sphere far away; its hits are refined
+// onto the surface, or the shadow rays leaving them start inside and shadow their own sphere.
+TEST(AnalyticRender, SmallFarSphereFacingTheLightIsLitEverywhere) {
+    auto scene = test::sceneFromText(R"({
+      "camera": {"position": [0, 0, -40], "look_at": [0, 0, 0], "fov": 1.2, "resolution": [96, 96]},
+      "ambient": 0.1,
+      "lights": [{"position": [0, 0, -40]}],
+      "materials": {"m": {"diffuse": 0.8, "ambient": 1}},
+      "objects": [{"type": "sphere", "center": [0.05, -0.03, 0], "radius": 0.3, "material": "m"}]})");
+    FrameOptions opt;
+    opt.width = opt.height = 96;
+    FrameRenderer r(scene, opt);
+    const FrameBuffers& b = r.render();
+    int onSphere = 0, shadowed = 0;
+    for (size_t i = 0; i < b.ids.size(); ++i) {
+        if (b.ids[i] == kNoObject) continue;
+        ++onSphere;
+        // Lit: ambient 0.1 plus diffuse 0.8 * cos; only the silhouette's last pixels get dark.
+        if (glm::dot(b.normals[i], Vec3(0, 0, -1)) > 0.2f && b.color.pixels()[i].r < 0.12f)
+            ++shadowed;
+    }
+    EXPECT_GT(onSphere, 3000);
+    EXPECT_EQ(shadowed, 0);
+}
+
 TEST_P(ShippedScene, RendersOnlyFinitePixelsAndSeesItsObjects) {
     auto scene = test::cachedScene(GetParam());
     FrameBuffers b = renderWith(scene, FrameOptions{});
