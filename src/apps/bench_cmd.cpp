@@ -5,8 +5,8 @@
 // be reproduced with `paprsek render`.
 #include <chrono>
 #include <cmath>
-#include <filesystem>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <sstream>
@@ -111,8 +111,8 @@ struct Config {
     std::string name;
     PrimaryMode primary = PrimaryMode::Trace;
     bool precompute = true, cameraSpace = true, shadowCache = true;
-    std::string grid;        // "80x60" or empty
-    bool embree = false;     // Embree's queries in the reference tracer
+    std::string grid;                           // "80x60" or empty
+    bool embree = false;                        // Embree's queries in the reference tracer
     bool primaryOnly = false, packets = false;  // primary rays only: own BVH, or Embree x16
 };
 
@@ -222,8 +222,7 @@ Record Bench::run(const std::string& sceneName, const std::shared_ptr<const Scen
             }
             if (timed) rays += renderer.stats().rays;
         }
-        const double totalMs =
-            std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+        const double totalMs = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
         if (timed) {
             total.push_back(totalMs);
             id.push_back(idMs);
@@ -314,10 +313,12 @@ int run(const BenchArgs& args) {
                 m.threads, m.simd.c_str(), m.lanes, m.gl.c_str(), m.embree.c_str());
     std::printf("%dx%d, %d warm-up frames, then at least %.2f s and 3 frames per row (medians)\n",
                 w, h, args.warmup, args.seconds);
-    std::printf("| scene | config | lights | fps | total ms | id ms | trace ms | present ms | "
-                "Mrays/s prim | shadow | refl | refr | all | PSNR dB |\n");
-    std::printf("| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: "
-                "| ---: | ---: |\n");
+    std::printf(
+        "| scene | config | lights | fps | total ms | id ms | trace ms | present ms | "
+        "Mrays/s prim | shadow | refl | refr | all | PSNR dB |\n");
+    std::printf(
+        "| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: "
+        "| ---: | ---: |\n");
     std::fflush(stdout);
 
     Bench bench(args, w, h, context.get());
@@ -347,15 +348,19 @@ int run(const BenchArgs& args) {
         std::vector<Config> configs;
         configs.push_back(named("trace"));
         if (context) {
-            for (PrimaryMode p : {PrimaryMode::IdRaw, PrimaryMode::IdFallback, PrimaryMode::IdExact}) {
+            for (PrimaryMode p :
+                 {PrimaryMode::IdRaw, PrimaryMode::IdFallback, PrimaryMode::IdExact}) {
                 Config c = named(primaryModeName(p));
                 c.primary = p;
                 configs.push_back(c);
             }
-            for (const char* g : {"20x15", "80x60"}) {
-                Config c = named(std::string("subsample ") + g);
+            // The thesis's grids of a 640x480 image: 32- and 8-pixel squares, named as the
+            // render flag that gives them at this size.
+            for (auto [grid, px] : {std::pair{"20x15", "32"}, std::pair{"80x60", "8"}}) {
+                const bool thesisSize = w == 640 && h == 480;
+                Config c = named(std::string("subsample ") + (thesisSize ? grid : px));
                 c.primary = PrimaryMode::IdExact;
-                c.grid = g;
+                c.grid = px;
                 configs.push_back(c);
             }
         }
@@ -409,9 +414,8 @@ int run(const BenchArgs& args) {
               << ", \"shadow\": " << jsonNum(r.mraysShadow)
               << ", \"reflection\": " << jsonNum(r.mraysReflection)
               << ", \"refraction\": " << jsonNum(r.mraysRefraction)
-              << ", \"total\": " << jsonNum(r.mraysTotal)
-              << "}, \"psnr_db\": " << jsonNum(r.psnr) << "}" << (i + 1 < records.size() ? "," : "")
-              << "\n";
+              << ", \"total\": " << jsonNum(r.mraysTotal) << "}, \"psnr_db\": " << jsonNum(r.psnr)
+              << "}" << (i + 1 < records.size() ? "," : "") << "\n";
         }
         o << "  ]\n}\n";
         writeFileAtomic(args.json, o.str());

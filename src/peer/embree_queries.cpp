@@ -32,15 +32,18 @@ EmbreeQueries::EmbreeQueries(const Scene& scene) : scene_(scene) {
         const Primitive& p = scene.objects[i].prim;
         if (std::holds_alternative<Sphere>(p.shape) && p.worldFromObject.isIdentity()) {
             spheres.push_back(i);
-        } else if (const Mesh* m = std::get_if<Mesh>(&p.shape); m && p.worldFromObject.isIdentity()) {
+        } else if (const Mesh* m = std::get_if<Mesh>(&p.shape);
+                   m && p.worldFromObject.isIdentity()) {
             const MeshData& d = *m->data;
             RTCGeometry g = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
-            auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(
-                g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), d.positions.size()));
+            auto* v = static_cast<float*>(
+                rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                        3 * sizeof(float), d.positions.size()));
             for (size_t k = 0; k < d.positions.size(); ++k)
                 for (int c = 0; c < 3; ++c) v[3 * k + size_t(c)] = d.positions[k][c];
-            auto* ix = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
-                g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), d.triangleCount()));
+            auto* ix = static_cast<unsigned*>(
+                rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                        3 * sizeof(unsigned), d.triangleCount()));
             std::copy(d.indices.begin(), d.indices.end(), ix);
             rtcCommitGeometry(g);
             const unsigned id = rtcAttachGeometry(rtc_, g);
@@ -68,7 +71,8 @@ EmbreeQueries::EmbreeQueries(const Scene& scene) : scene_(scene) {
         sphereObject_ = std::move(spheres);
     }
     rtcCommitScene(rtc_);
-    if (rtcGetDeviceError(device_) != RTC_ERROR_NONE) throw Error("embree: building the scene failed");
+    if (rtcGetDeviceError(device_) != RTC_ERROR_NONE)
+        throw Error("embree: building the scene failed");
 }
 
 EmbreeQueries::~EmbreeQueries() {
@@ -76,8 +80,8 @@ EmbreeQueries::~EmbreeQueries() {
     rtcReleaseDevice(device_);
 }
 
-bool EmbreeQueries::closestHit(const Ray& ray, const Interval& iv, Hit& hit,
-                               std::uint32_t& object, TestCounter& counter) const {
+bool EmbreeQueries::closestHit(const Ray& ray, const Interval& iv, Hit& hit, std::uint32_t& object,
+                               TestCounter& counter) const {
     flushDenormals();
     RTCIntersectContext ctx;
     rtcInitIntersectContext(&ctx);
@@ -186,8 +190,9 @@ void EmbreeQueries::primaryPackets(const Camera& camera, int width, int height, 
         for (int k = 0; k < 16; ++k) {
             const int x = x0 + k % 4, y = y0 + k / 4;
             if (!valid[k] || rh.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID) continue;
-            const std::uint32_t o = rh.hit.geomID[k] == sphereGeom_ ? sphereObject_[rh.hit.primID[k]]
-                                                                     : meshObject_[rh.hit.geomID[k]];
+            const std::uint32_t o = rh.hit.geomID[k] == sphereGeom_
+                                        ? sphereObject_[rh.hit.primID[k]]
+                                        : meshObject_[rh.hit.geomID[k]];
             objects[size_t(y) * size_t(width) + size_t(x)] = o + 1;
         }
     });

@@ -455,8 +455,48 @@ TEST_F(Cli, SweepWritesCsvJsonPlotAndImagesAndResumes) {
         << bad.output;
 }
 
+TEST_F(Cli, BenchPrintsTheMachineAndWritesOneRecordPerSceneAndConfiguration) {
+    const std::string scene = test::sourcePath("assets/scenes/scene3.json");
+    Result r = run("bench " + scene + " --size 64x48 --seconds 0 --warmup 0 --lights 1,2 --json " +
+                   path("b.json"));
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_EQ(r.output.rfind("machine: ", 0), 0u) << r.output;
+    auto json = nlohmann::json::parse(std::ifstream(path("b.json")));
+    const auto& m = json["machine"];
+    EXPECT_GE(m["threads"].get<int>(), 1);
+    EXPECT_TRUE(m["simd_lanes"] == 4 || m["simd_lanes"] == 8 || m["simd_lanes"] == 16);
+    EXPECT_FALSE(m["cpu"].get<std::string>().empty());
+    std::map<std::string, nlohmann::json> byConfig;
+    for (const auto& rec : json["records"]) {
+        EXPECT_EQ(rec["scene"], "scene3");
+        EXPECT_GE(rec["frames"].get<int>(), 3);
+        EXPECT_GT(rec["fps"].get<double>(), 0.0);
+        EXPECT_TRUE(rec["ms"]["total"].is_number());
+        EXPECT_TRUE(rec["mrays"]["primary"].is_number());
+        byConfig[rec["config"].get<std::string>() + " " +
+                 std::to_string(rec["lights"].get<int>())] = rec;
+    }
+    for (const char* c : {"trace 2", "id-raw 2", "id-exact 2", "subsample 32 2", "subsample 8 2",
+                          "primary rays 2", "trace --no-precompute 1", "trace --no-camera-space 2",
+                          "trace --no-shadow-cache 1", "trace --no-shadow-cache 2"})
+        EXPECT_EQ(byConfig.count(c), 1u) << c << "\n" << r.output;
+    // Exact configurations give the reference image.
+    EXPECT_TRUE(byConfig["id-exact 2"]["psnr_db"].is_null()) << byConfig["id-exact 2"];
+    EXPECT_TRUE(byConfig["trace --no-shadow-cache 1"]["psnr_db"].is_null());
+    if (m["embree"] != "missing") {
+        ASSERT_EQ(byConfig.count("embree 2"), 1u);
+        const auto& psnr = byConfig["embree 2"]["psnr_db"];  // null: identical
+        EXPECT_TRUE(psnr.is_null() || psnr.get<double>() > 35.0) << "the same image: " << psnr;
+        EXPECT_EQ(byConfig.count("embree primary rays x16 2"), 1u);
+    }
+    Result bad = run("bench " + scene + " --lights 0");
+    EXPECT_EQ(bad.exitCode, 1);
+    EXPECT_NE(bad.output.find("--lights must list light counts"), std::string::npos) << bad.output;
+}
+
 TEST_F(Cli, EverySubcommandHasHelp) {
-    for (const char* sub : {"render", "info", "generate", "generate spheres", "view", "sweep"}) {
+    for (const char* sub :
+         {"render", "info", "generate", "generate spheres", "view", "sweep", "bench"}) {
         Result r = run(std::string(sub) + " --help");
         EXPECT_EQ(r.exitCode, 0) << sub;
         EXPECT_NE(r.output.find("Usage"), std::string::npos) << sub << r.output;
