@@ -1,11 +1,40 @@
 #include "apps/app_util.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <iomanip>
+#include <sstream>
 
 #include "core/error.h"
+#include "scene/scene_loader.h"
+
+namespace paprsek::embedded {
+extern const std::string_view default_scene;
+}
 
 namespace paprsek {
+
+SceneDesc loadSceneOrDefault(const std::string& path) {
+    return path.empty() ? parseSceneDesc(std::string(embedded::default_scene), "<built-in>", "")
+                        : loadSceneDesc(path);
+}
+
+std::string jsonNumber(double v) {
+    if (!std::isfinite(v)) return "null";
+    std::ostringstream s;
+    s << std::setprecision(6) << v;
+    return s.str();
+}
+
+std::string jsonString(const std::string& s) {
+    std::string out = "\"";
+    for (char c : s) {
+        if (c == '"' || c == '\\') out += '\\';
+        out += c;
+    }
+    return out + "\"";
+}
 
 namespace {
 constexpr long long kMaxPixels = 1LL << 26;  // 64 Mpixels: ~2.4 GB of frame buffers

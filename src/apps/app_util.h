@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "platform/gl_context.h"
+#include "scene/scene_desc.h"
 
 namespace paprsek {
 
@@ -20,5 +21,12 @@ std::unique_ptr<GlContext> makeHeadlessContext(const std::string& backend,
                                                const std::string& required = "");
 
 double median(std::vector<double> v);
+
+// The scene file at `path`, or the built-in default scene when path is empty.
+SceneDesc loadSceneOrDefault(const std::string& path);
+
+// JSON text: a number (null where it is not finite) and a quoted string.
+std::string jsonNumber(double v);
+std::string jsonString(const std::string& s);
 
 }  // namespace paprsek

@@ -267,22 +267,6 @@ std::string num(double v, int digits) {
     return s.str();
 }
 
-std::string jsonNum(double v) {
-    if (!std::isfinite(v)) return "null";
-    std::ostringstream s;
-    s << std::setprecision(6) << v;
-    return s.str();
-}
-
-std::string jsonString(const std::string& s) {
-    std::string out = "\"";
-    for (char c : s) {
-        if (c == '"' || c == '\\') out += '\\';
-        out += c;
-    }
-    return out + "\"";
-}
-
 int run(const BenchArgs& args) {
     int w = 0, h = 0;
     parseSize("bench", args.size, w, h);
@@ -407,15 +391,17 @@ int run(const BenchArgs& args) {
             if (paren != std::string::npos) config.resize(paren);
             o << "    {\"scene\": " << jsonString(r.scene) << ", \"config\": " << jsonString(config)
               << ", \"lights\": " << r.lights << ", \"frames\": " << r.frames
-              << ", \"fps\": " << jsonNum(r.fps) << ", \"ms\": {\"total\": " << jsonNum(r.totalMs)
-              << ", \"id_pass\": " << jsonNum(r.idMs) << ", \"trace\": " << jsonNum(r.traceMs)
-              << ", \"present\": " << jsonNum(r.presentMs)
-              << "}, \"mrays\": {\"primary\": " << jsonNum(r.mraysPrimary)
-              << ", \"shadow\": " << jsonNum(r.mraysShadow)
-              << ", \"reflection\": " << jsonNum(r.mraysReflection)
-              << ", \"refraction\": " << jsonNum(r.mraysRefraction)
-              << ", \"total\": " << jsonNum(r.mraysTotal) << "}, \"psnr_db\": " << jsonNum(r.psnr)
-              << "}" << (i + 1 < records.size() ? "," : "") << "\n";
+              << ", \"fps\": " << jsonNumber(r.fps)
+              << ", \"ms\": {\"total\": " << jsonNumber(r.totalMs)
+              << ", \"id_pass\": " << jsonNumber(r.idMs) << ", \"trace\": " << jsonNumber(r.traceMs)
+              << ", \"present\": " << jsonNumber(r.presentMs)
+              << "}, \"mrays\": {\"primary\": " << jsonNumber(r.mraysPrimary)
+              << ", \"shadow\": " << jsonNumber(r.mraysShadow)
+              << ", \"reflection\": " << jsonNumber(r.mraysReflection)
+              << ", \"refraction\": " << jsonNumber(r.mraysRefraction)
+              << ", \"total\": " << jsonNumber(r.mraysTotal)
+              << "}, \"psnr_db\": " << jsonNumber(r.psnr) << "}"
+              << (i + 1 < records.size() ? "," : "") << "\n";
         }
         o << "  ]\n}\n";
         writeFileAtomic(args.json, o.str());

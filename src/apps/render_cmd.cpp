@@ -21,10 +21,6 @@
 #include "peer/embree_queries.h"
 #endif
 
-namespace paprsek::embedded {
-extern const std::string_view default_scene;
-}
-
 namespace paprsek {
 
 namespace {
@@ -76,9 +72,7 @@ std::string gridSummary(const FrameOptions& opt, const GridStats& g, bool idsTes
 }
 
 int run(const RenderArgs& args) {
-    SceneDesc desc = args.scene.empty()
-                         ? parseSceneDesc(std::string(embedded::default_scene), "<built-in>", "")
-                         : loadSceneDesc(args.scene);
+    SceneDesc desc = loadSceneOrDefault(args.scene);
     auto scene = std::make_shared<const Scene>(buildScene(desc));
 
     FrameOptions opt;

@@ -23,10 +23,6 @@
 #include "gl/gl_id_source.h"
 #include "scene/scene_loader.h"
 
-namespace paprsek::embedded {
-extern const std::string_view default_scene;
-}
-
 namespace paprsek {
 
 namespace {
@@ -137,13 +133,6 @@ std::vector<Row> readCsv(const std::string& path) {
         rows.push_back(r);
     }
     return rows;
-}
-
-std::string jsonNumber(double v) {
-    if (!std::isfinite(v)) return "null";
-    std::ostringstream s;
-    s << std::setprecision(6) << v;
-    return s.str();
 }
 
 void writeJson(const std::string& path, const std::string& scene, int w, int h, int frames,
@@ -282,9 +271,7 @@ class Progress {
 
 int run(const SweepArgs& args) {
     if (args.output.empty()) throw Error("sweep: -o DIR is required");
-    SceneDesc desc = args.scene.empty()
-                         ? parseSceneDesc(std::string(embedded::default_scene), "<built-in>", "")
-                         : loadSceneDesc(args.scene);
+    SceneDesc desc = loadSceneOrDefault(args.scene);
     auto scene = std::make_shared<const Scene>(buildScene(desc));
     int w = scene->cameraDesc.width, h = scene->cameraDesc.height;
     if (!args.size.empty()) parseSize("sweep", args.size, w, h);

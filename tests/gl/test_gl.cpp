@@ -11,6 +11,7 @@
 #include "core/rng.h"
 #include "frame/cpu_id_source.h"
 #include "frame/frame_renderer.h"
+#include "frame_test_util.h"
 #include "gl/gl_id_source.h"
 #include "gl/presenter.h"
 #include "platform/gl_context.h"
@@ -50,15 +51,6 @@ Pass glPass(const Scene& scene, const Camera& cam, const TessOptions& tess) {
     return p;
 }
 
-IdBuffer exactIds(const Scene& scene, const Camera& cam) {
-    ThreadPool pool(2);
-    CpuIdSource cpu(pool);
-    IdBuffer ids;
-    ProxyPlan unused;
-    cpu.render(scene, cam, unused, ids);
-    return ids;
-}
-
 TessOptions ico(int level, ProxyFit fit = ProxyFit::Inscribed) {
     TessOptions t;
     t.sphere.level = level;
@@ -75,7 +67,7 @@ struct Mismatch {
 Mismatch mismatches(const std::shared_ptr<const Scene>& scene, const TessOptions& tess) {
     Camera cam = scene->camera();
     Pass p = glPass(*scene, cam, tess);
-    IdBuffer exact = exactIds(*scene, cam);
+    IdBuffer exact = test::exactIds(*scene, cam);
     FrameOptions opt;
     opt.primary = PrimaryMode::IdExact;
     opt.fit = tess.fit;
@@ -301,20 +293,10 @@ TEST(IdExactProperty, RandomScenesAndCamerasDifferFromTheReferenceInNoPixel) {
 // The adaptive grid's GL presentation: the composed frame matches the CPU interpolation, a
 // textured square shows its texture, and the exact fill over the GL ID pass loses nothing but
 // what the light keys explain.
-FrameOptions gridOptions(const Scene& scene, int square, int minSquare, GridFill fill) {
-    FrameOptions opt;
-    opt.width = scene.cameraDesc.width;
-    opt.height = scene.cameraDesc.height;
-    opt.grid.square = square;
-    opt.grid.minSquare = minSquare;
-    opt.grid.fill = fill;
-    return opt;
-}
-
 // One frame subsampled over the GL ID pass (id-exact), filled on the CPU or composed by GL.
 Image subsampled(const std::shared_ptr<const Scene>& scene, const Pass& p, int square,
                  int minSquare, GridFill fill, GridStats* stats = nullptr) {
-    FrameOptions opt = gridOptions(*scene, square, minSquare, fill);
+    FrameOptions opt = test::gridOptions(*scene, square, minSquare, fill);
     opt.primary = PrimaryMode::IdExact;
     FrameRenderer r(scene, opt);
     const FrameBuffers& b = r.render(&p.ids, &p.plan);
@@ -354,7 +336,7 @@ TEST_P(GridGlShipped, ExactFillOverTheGlIdPassDiffersOnlyWhereLightKeysDiffer) {
     FrameRenderer reference(scene, refOpt);
     const FrameBuffers& ref = reference.render();
     Pass p = glPass(*scene, scene->camera(), TessOptions{});
-    FrameOptions opt = gridOptions(*scene, 16, 1, GridFill::Exact);
+    FrameOptions opt = test::gridOptions(*scene, 16, 1, GridFill::Exact);
     opt.primary = PrimaryMode::IdExact;
     FrameRenderer r(scene, opt);
     const FrameBuffers& b = r.render(&p.ids, &p.plan);
@@ -397,7 +379,7 @@ TEST(GridGl, TexturedSquaresShowTheTextureNotOnlyTheirCornerColours) {
       "materials": {"wall": {"texture": "bricks"}},
       "objects": [{"type": "plane", "normal": [0, 0, -1], "offset": -1, "uv_scale": 2.6,
                    "material": "wall"}]})");
-    FrameRenderer reference(scene, gridOptions(*scene, 0, 1, GridFill::Exact));
+    FrameRenderer reference(scene, test::gridOptions(*scene, 0, 1, GridFill::Exact));
     const Image ref = reference.render().color;
     Pass p = glPass(*scene, scene->camera(), TessOptions{});
     GridStats stats;
@@ -405,7 +387,7 @@ TEST(GridGl, TexturedSquaresShowTheTextureNotOnlyTheirCornerColours) {
     EXPECT_GT(stats.pixels[int(SquareFill::Interpolated)], 192u * 128u * 9 / 10);
 
     // What Gouraud shading of the corner colours alone would show.
-    FrameOptions cornerOpt = gridOptions(*scene, 32, 32, GridFill::Exact);
+    FrameOptions cornerOpt = test::gridOptions(*scene, 32, 32, GridFill::Exact);
     FrameRenderer corners(scene, cornerOpt);
     corners.render(&p.ids, &p.plan);
     Image flat(ref.width(), ref.height());
@@ -447,7 +429,7 @@ TEST(GridGl, TextureCoordinatesArePerspectiveCorrectOnARecedingFloor) {
       "materials": {"floor": {"texture": "tiles"}},
       "objects": [{"type": "plane", "normal": [0, 1, 0], "offset": 0, "uv_scale": 2,
                    "material": "floor"}]})");
-    FrameRenderer reference(scene, gridOptions(*scene, 0, 1, GridFill::Exact));
+    FrameRenderer reference(scene, test::gridOptions(*scene, 0, 1, GridFill::Exact));
     const Image ref = reference.render().color;
     Pass p = glPass(*scene, scene->camera(), TessOptions{});
     GridStats stats;
@@ -472,10 +454,10 @@ TEST(GridGl, ReflectedTextureComesFromTheSecondUnit) {
       "objects": [{"type": "plane", "normal": [0, 0, -1], "offset": -2, "uv_scale": 3,
                    "material": "wall"},
                   {"type": "plane", "normal": [0, 1, 0], "offset": -2, "material": "mirror"}]})");
-    FrameRenderer reference(scene, gridOptions(*scene, 0, 1, GridFill::Exact));
+    FrameRenderer reference(scene, test::gridOptions(*scene, 0, 1, GridFill::Exact));
     const Image ref = reference.render().color;
     Pass p = glPass(*scene, scene->camera(), TessOptions{});
-    FrameOptions opt = gridOptions(*scene, 16, 2, GridFill::Gl);
+    FrameOptions opt = test::gridOptions(*scene, 16, 2, GridFill::Gl);
     opt.primary = PrimaryMode::IdExact;
     FrameRenderer r(scene, opt);
     r.render(&p.ids, &p.plan);

@@ -7,6 +7,7 @@
 #include "core/image_compare.h"
 #include "frame/cpu_id_source.h"
 #include "frame/frame_renderer.h"
+#include "frame_test_util.h"
 #include "test_util.h"
 
 namespace paprsek {
@@ -16,27 +17,6 @@ std::string shipped(const std::string& name) {
     if (name.rfind("spheres", 0) == 0)
         return std::string(PAPRSEK_BUILD_DIR) + "/scenes/" + name + ".json";
     return test::sourcePath("assets/scenes/" + name + ".json");
-}
-
-IdBuffer exactIds(const Scene& scene, const Camera& cam) {
-    ThreadPool pool(2);
-    CpuIdSource cpu(pool);
-    IdBuffer ids;
-    ProxyPlan unused;
-    cpu.render(scene, cam, unused, ids);
-    return ids;
-}
-
-FrameOptions gridOptions(const Scene& scene, int square, int minSquare, GridFill fill,
-                         bool idTest = true) {
-    FrameOptions opt;
-    opt.width = scene.cameraDesc.width;
-    opt.height = scene.cameraDesc.height;
-    opt.grid.square = square;
-    opt.grid.minSquare = minSquare;
-    opt.grid.fill = fill;
-    opt.grid.idTest = idTest;
-    return opt;
 }
 
 FrameBuffers reference(const std::shared_ptr<const Scene>& scene) {
@@ -68,9 +48,9 @@ TEST_P(GridShipped, ExactFillDiffersOnlyWherePixelsLightKeyDiffersFromItsSquares
     auto scene = test::cachedScene(shipped(GetParam()));
     const FrameBuffers ref = reference(scene);
     const Camera cam = scene->camera();
-    const IdBuffer ids = exactIds(*scene, cam);
+    const IdBuffer ids = test::exactIds(*scene, cam);
     for (auto [square, minSquare] : {std::pair{8, 1}, std::pair{32, 4}}) {
-        FrameRenderer r(scene, gridOptions(*scene, square, minSquare, GridFill::Exact));
+        FrameRenderer r(scene, test::gridOptions(*scene, square, minSquare, GridFill::Exact));
         const FrameBuffers& b = r.render(&ids, nullptr);
         const auto squareOf = squareOfPixel(r);
         Tracer::State st = r.tracer().makeState();
@@ -119,11 +99,11 @@ TEST_P(GridShipped, SplitOfEveryPixelReconstructsItsColour) {
 
 TEST_P(GridShipped, OneTwoAndThreeThreadsGiveTheSameBytes) {
     auto scene = test::cachedScene(shipped(GetParam()));
-    const IdBuffer ids = exactIds(*scene, scene->camera());
+    const IdBuffer ids = test::exactIds(*scene, scene->camera());
     for (GridFill fill : {GridFill::Exact, GridFill::Cpu}) {
         Rgba8Image first;
         for (unsigned threads : {1u, 2u, 3u}) {
-            FrameOptions opt = gridOptions(*scene, 16, 2, fill);
+            FrameOptions opt = test::gridOptions(*scene, 16, 2, fill);
             opt.threads = threads;
             FrameRenderer r(scene, opt);
             Rgba8Image img = toRgba8(r.render(&ids, nullptr).color);
@@ -155,14 +135,14 @@ TEST(GridThesis, CornersOnlyMissASmallObjectAndTheIdTestFindsIt) {
     const ObjectId sphere = objectIdFromIndex(1);
     const size_t spherePixels = size_t(std::count(ref.ids.begin(), ref.ids.end(), sphere));
     ASSERT_GT(spherePixels, 4u);
-    FrameOptions opt = gridOptions(*scene, 32, 1, GridFill::Exact, false);
+    FrameOptions opt = test::gridOptions(*scene, 32, 1, GridFill::Exact, false);
     opt.primary = PrimaryMode::Trace;
     {
         FrameRenderer corners(scene, opt);
         const FrameBuffers& b = corners.render();
         EXPECT_EQ(std::count(b.ids.begin(), b.ids.end(), sphere), 0) << "the corners saw it";
     }
-    const IdBuffer ids = exactIds(*scene, scene->camera());
+    const IdBuffer ids = test::exactIds(*scene, scene->camera());
     opt.grid.idTest = true;
     FrameRenderer withIds(scene, opt);
     const FrameBuffers& b = withIds.render(&ids, nullptr);
@@ -176,7 +156,7 @@ TEST(GridInterpolation, SmoothDiffuseSurfaceIsCloseToTheReferenceWithFewRays) {
       "lights": [{"position": [3, 30, -4]}],
       "materials": {"matte": {"diffuse": [0.7, 0.6, 0.5]}},
       "objects": [{"type": "plane", "normal": [0, 1, 0], "offset": 0, "material": "matte"}]})");
-    FrameRenderer r(scene, gridOptions(*scene, 16, 1, GridFill::Cpu, false));
+    FrameRenderer r(scene, test::gridOptions(*scene, 16, 1, GridFill::Cpu, false));
     const FrameBuffers& b = r.render();
     ImageDiff d = compareImages(toRgba8(b.color), toRgba8(reference(scene).color));
     EXPECT_GT(d.psnr, 45.0);

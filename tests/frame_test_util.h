@@ -1,0 +1,32 @@
+// Helpers of the render and GL tests: exact first-hit IDs and grid options for a scene.
+#pragma once
+
+#include "frame/cpu_id_source.h"
+#include "frame/frame_renderer.h"
+
+namespace paprsek::test {
+
+// The exact first-hit object of every pixel (the CPU ID source).
+inline IdBuffer exactIds(const Scene& scene, const Camera& cam) {
+    ThreadPool pool(2);
+    CpuIdSource cpu(pool);
+    IdBuffer ids;
+    ProxyPlan unused;
+    cpu.render(scene, cam, unused, ids);
+    return ids;
+}
+
+// Frame options at the scene's size with an adaptive grid (square 0: none).
+inline FrameOptions gridOptions(const Scene& scene, int square, int minSquare, GridFill fill,
+                                bool idTest = true) {
+    FrameOptions opt;
+    opt.width = scene.cameraDesc.width;
+    opt.height = scene.cameraDesc.height;
+    opt.grid.square = square;
+    opt.grid.minSquare = minSquare;
+    opt.grid.fill = fill;
+    opt.grid.idTest = idTest;
+    return opt;
+}
+
+}  // namespace paprsek::test
