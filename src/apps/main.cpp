@@ -1,4 +1,6 @@
 // paprsek: a real-time hybrid ray tracer. One executable, one subcommand per use.
+#include <malloc.h>
+
 #include <cstdio>
 #include <exception>
 
@@ -6,6 +8,12 @@
 #include "core/error.h"
 
 int main(int argc, char** argv) {
+    // Mesa's llvmpipe allocates its binning memory afresh every frame. With glibc's default,
+    // blocks over 128 KiB are fresh mmap()ed pages each time, and the page faults cost more than
+    // the drawing: the ID pass of 1,000 spheres took 46 ms instead of 10 (docs/performance.md).
+    // Blocks up to 64 MiB come from the heap instead, which keeps up to 256 MiB of free memory.
+    mallopt(M_MMAP_THRESHOLD, 64 << 20);
+    mallopt(M_TRIM_THRESHOLD, 256 << 20);
     CLI::App app{"paprsek: a real-time hybrid ray tracer", "paprsek"};
     app.require_subcommand(1);
     // Usage errors are one line too, like every other error.
