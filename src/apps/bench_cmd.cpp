@@ -10,6 +10,7 @@
 #include <fstream>
 #include <iomanip>
 #include <sstream>
+#include <thread>
 
 #include "apps/app_util.h"
 #include "apps/commands.h"
@@ -291,8 +292,8 @@ int run(const BenchArgs& args) {
     for (const std::string& s : scenes) loaded.push_back(loadScene(s));
 
     auto context = makeHeadlessContext(args.gl);
-    ThreadPool probe;
-    const Machine m = probeMachine(probe.size(), context.get());
+    const Machine m =
+        probeMachine(std::max(1u, std::thread::hardware_concurrency()), context.get());
     std::printf("machine: %s, %u threads, %s (%d float lanes), GL: %s, peer: %s\n", m.cpu.c_str(),
                 m.threads, m.simd.c_str(), m.lanes, m.gl.c_str(), m.embree.c_str());
     std::printf("%dx%d, %d warm-up frames, then at least %.2f s and 3 frames per row (medians)\n",

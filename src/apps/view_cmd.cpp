@@ -17,6 +17,7 @@
 #include <memory>
 #include <sstream>
 
+#include "apps/app_util.h"
 #include "apps/commands.h"
 #include "core/error.h"
 #include "frame/views.h"
@@ -111,7 +112,10 @@ class Viewer {
     int run();
 
   private:
-    void openScene(const std::string& path);
+    void openScene(const std::string& path) {
+        openScene(path, std::make_shared<Scene>(buildScene(loadSceneDesc(path))));
+    }
+    void openScene(const std::string& path, std::shared_ptr<Scene> scene);
     void setScene(std::shared_ptr<Scene> scene);
     void resetCamera() { camera_ = base_->cameraDesc; }
     void rebuildRenderer();
@@ -166,8 +170,7 @@ class Viewer {
     FrameStats stats_;
 };
 
-void Viewer::openScene(const std::string& path) {
-    auto scene = std::make_shared<Scene>(buildScene(loadSceneDesc(path)));
+void Viewer::openScene(const std::string& path, std::shared_ptr<Scene> scene) {
     watcher_ = std::make_unique<SceneFileWatcher>(path);
     path_ = path;
     setScene(scene);
@@ -459,15 +462,14 @@ void Viewer::screenshot(const std::string& path) {
 }
 
 int Viewer::run() {
-    int w = 640, h = 480;
-    char x = 0;
-    if (std::sscanf(args_.size.c_str(), "%d%c%d", &w, &x, &h) != 3 || x != 'x' || w < 64 ||
-        h < 48 || w > 8192 || h > 8192)
-        throw Error("view: --size must be WIDTHxHEIGHT between 64x48 and 8192x8192 (got \"" +
-                    args_.size + "\")");
+    int w = 0, h = 0;
+    parseSize("view", args_.size, w, h);
+    if (w < 64 || h < 48 || w > 8192 || h > 8192)
+        throw Error("view: --size must be between 64x48 and 8192x8192 (got \"" + args_.size +
+                    "\")");
     const std::string first = args_.scene.empty() ? builtInScene(1) : args_.scene;
     // The scene is read before the window opens: a bad one is a plain one-line error.
-    loadSceneDesc(first);
+    auto firstScene = std::make_shared<Scene>(buildScene(loadSceneDesc(first)));
     window_ = createGlfwWindow(w, h, true, args_.fullscreen);
     glfwSetWindowUserPointer(window_->handle(), this);
     glfwSetKeyCallback(window_->handle(), onKey);
@@ -476,7 +478,7 @@ int Viewer::run() {
     glRenderer_ = currentGlInfo().renderer;
     presenter_ = std::make_unique<GlPresenter>(args_.shaderDir);
     overlay_ = std::make_unique<Overlay>(args_.shaderDir);
-    openScene(first);
+    openScene(first, std::move(firstScene));
 
     auto last = std::chrono::steady_clock::now();
     auto lastReload = last;

@@ -145,22 +145,9 @@ PixelSample FrameRenderer::exactFillPixel(int x, int y, const GridSample& key, W
         const bool same = ids_->at(x, y) == key.pixel.id;
         return hybridPixel(x, y, w, same ? key.split.lights : kAllLights, nullptr);
     }
-    // Without an ID buffer: the thesis's fill, only the square's object is intersected.
-    Tracer::State& st = w.state;
-    if (key.pixel.id == kNoObject) {
-        ++st.stats.primary;
-        return tracer_.background();
-    }
-    const std::uint32_t object = indexFromObjectId(key.pixel.id);
-    const std::uint64_t before = st.counter.tests;
-    Ray ray = tracer_.camera().primaryRay(x, y);
-    Hit hit;
-    if (!tracer_.intersectPrimary(object, ray, Interval{}, hit, st.counter))
-        return tracer_.tracePixel(x, y, st);  // off the object: traced fully
-    ++st.stats.primary;
-    PixelSample s = tracer_.shadePrimary(ray, hit, object, st, key.split.lights, nullptr);
-    s.tests = std::uint32_t(st.counter.tests - before);
-    return s;
+    // Without an ID buffer: the thesis's fill, only the square's object is intersected, and a
+    // ray off it is traced fully (id-fallback with the square's object for the buffer's).
+    return pixelOn(x, y, key.pixel.id, PrimaryMode::IdFallback, w, key.split.lights, nullptr);
 }
 
 void FrameRenderer::fillSquare(const GridSquare& sq, const GridSample* const c[4], Worker& w) {
@@ -226,16 +213,20 @@ void FrameRenderer::fillSquare(const GridSquare& sq, const GridSample* const c[4
 }
 
 void FrameRenderer::buildMesh() {
-    // Grouped by the textures they read, so that each pair of textures is bound once.
-    std::vector<const GridSquare*> quads;
+    // Grouped by the textures they read, so that each pair of textures is bound once; within a
+    // group in row order (a fixed order, and std::sort needs no buffer, unlike stable_sort).
+    std::vector<const GridSquare*>& quads = meshOrder_;
+    quads.clear();
     for (const GridSquare& sq : squares_)
         if (sq.fill == SquareFill::Interpolated && sq.size > 1) quads.push_back(&sq);
     auto textures = [&](const GridSquare* sq) {
         const ShadeSplit& s = lattice_[latticeIndex(sq->x, sq->y)].split;
         return std::make_pair(s.texture, s.reflTexture);
     };
-    std::stable_sort(quads.begin(), quads.end(), [&](const GridSquare* a, const GridSquare* b) {
-        return textures(a) < textures(b);
+    std::sort(quads.begin(), quads.end(), [&](const GridSquare* a, const GridSquare* b) {
+        const auto ta = textures(a), tb = textures(b);
+        if (ta != tb) return ta < tb;
+        return a->y != b->y ? a->y < b->y : a->x < b->x;
     });
     mesh_.vertices.reserve(quads.size() * 6);
     for (const GridSquare* sq : quads) {

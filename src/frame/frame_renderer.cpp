@@ -54,15 +54,20 @@ PixelSample FrameRenderer::primaryPixel(int x, int y, Worker& w, std::uint64_t l
                                                   : hybridPixel(x, y, w, lights, split);
 }
 
-// `lights` restricts only a trusted hit's shading (the grid's exact fill); whatever is traced
-// fully is traced with every light.
 PixelSample FrameRenderer::hybridPixel(int x, int y, Worker& w, std::uint64_t lights,
                                        ShadeSplit* split) const {
+    return pixelOn(x, y, ids_->ids[size_t(y) * size_t(options_.width) + size_t(x)],
+                   options_.primary, w, lights, split);
+}
+
+// The primary pixel through the object `id` names (the ID buffer's, or a uniform square's), as
+// `mode` resolves it. `lights` restricts only a trusted hit's shading (the grid's exact fill);
+// whatever is traced fully is traced with every light.
+PixelSample FrameRenderer::pixelOn(int x, int y, ObjectId id, PrimaryMode mode, Worker& w,
+                                   std::uint64_t lights, ShadeSplit* split) const {
     Tracer::State& st = w.state;
-    const size_t i = size_t(y) * size_t(options_.width) + size_t(x);
-    const ObjectId id = ids_->ids[i];
-    const bool exact = options_.primary == PrimaryMode::IdExact;
-    if (exact && band_[i]) {
+    const bool exact = mode == PrimaryMode::IdExact;
+    if (exact && band_[size_t(y) * size_t(options_.width) + size_t(x)]) {
         ++w.primary.retraced;
         return tracer_.tracePixel(x, y, st, kAllLights, split);
     }
@@ -77,7 +82,7 @@ PixelSample FrameRenderer::hybridPixel(int x, int y, Worker& w, std::uint64_t li
     Ray ray = tracer_.camera().primaryRay(x, y);
     Hit hit;
     if (!tracer_.intersectPrimary(object, ray, Interval{}, hit, st.counter)) {
-        if (options_.primary == PrimaryMode::IdRaw) {
+        if (mode == PrimaryMode::IdRaw) {
             ++w.primary.trusted;
             ++st.stats.primary;
             PixelSample s = tracer_.background();

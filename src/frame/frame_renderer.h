@@ -122,6 +122,8 @@ class FrameRenderer {
     void traceTile(std::size_t tile, Worker& w);
     PixelSample hybridPixel(int x, int y, Worker& w, std::uint64_t lights = kAllLights,
                             ShadeSplit* split = nullptr) const;
+    PixelSample pixelOn(int x, int y, ObjectId id, PrimaryMode mode, Worker& w,
+                        std::uint64_t lights, ShadeSplit* split) const;
     PixelSample primaryPixel(int x, int y, Worker& w, std::uint64_t lights,
                              ShadeSplit* split) const;
     void buildBand(const ProxyPlan& plan);
@@ -157,6 +159,7 @@ class FrameRenderer {
     std::uint32_t latticeFrame_ = 0;
     std::vector<std::vector<GridSquare>> rowSquares_;  // per row of top-level squares
     std::vector<GridSquare> squares_;
+    std::vector<const GridSquare*> meshOrder_;  // buildMesh's scratch, kept between frames
     GridMesh mesh_;
 };
 

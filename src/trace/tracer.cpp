@@ -248,7 +248,7 @@ Rgb Tracer::shadeSurface(const Ray& ray, const SurfacePoint& sp, int depth, Stat
                      traceSplit<kProbe>(r, depth + 1, RayKind::Reflection, st, &seen, key);
             split->reflMod = mat.reflectivity * seen.mod;
             split->reflUv = seen.uv;
-            split->reflQ = seen.hitDist;  // shadePrimary turns the distance into reflQ
+            split->reflDist = seen.hitDist;
             split->reflTexture = seen.texture;
             split->add += mat.reflectivity * seen.add;
         } else {
@@ -335,7 +335,7 @@ PixelSample Tracer::shadePrimary(const Ray& ray, const Hit& hit, std::uint32_t o
         const float axial = glm::dot(ray.dir, camera_.forward) / glm::length(ray.dir);
         split->hitDist = hit.t;
         split->q = 1.0f / (hit.t * axial);
-        split->reflQ = split->reflTexture >= 0 ? 1.0f / ((hit.t + split->reflQ) * axial) : 0.0f;
+        split->reflQ = split->reflTexture >= 0 ? 1.0f / ((hit.t + split->reflDist) * axial) : 0.0f;
     }
     return out;
 }

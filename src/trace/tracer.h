@@ -60,7 +60,8 @@ struct ShadeSplit {
     // Reciprocal view depths (along the camera's axis) of the surface and of the reflected
     // surface's mirror image: interpolating uv * q and q, then dividing, is exact for planes.
     float q = 0.0f, reflQ = 0.0f;
-    float hitDist = 0.0f;                         // along the ray that met this surface
+    float hitDist = 0.0f;   // along the ray that met this surface
+    float reflDist = 0.0f;  // along the first reflection, to the surface it met
     std::int32_t texture = -1, reflTexture = -1;  // uv textures (bitmap or checker), or -1
     std::uint32_t material = 0;
 };
