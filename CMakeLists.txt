@@ -14,6 +14,7 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 option(PAPRSEK_WERROR "Treat compiler warnings as errors" OFF)
 option(PAPRSEK_BUILD_TESTS "Build the test suite" ON)
 option(PAPRSEK_BUILD_BENCH "Build the Google Benchmark microbenchmarks" ON)
+option(PAPRSEK_FUZZ "Build the libFuzzer targets (clang only; tests/fuzz)" OFF)
 set(PAPRSEK_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined or thread")
 
 # All warnings in one INTERFACE target. -ffp-contract=off keeps every optimised code path
@@ -25,6 +26,14 @@ if(PAPRSEK_SANITIZE)
     target_compile_options(paprsek_warnings INTERFACE -fsanitize=${PAPRSEK_SANITIZE}
                            -fno-omit-frame-pointer -fno-sanitize-recover=all)
     target_link_options(paprsek_warnings INTERFACE -fsanitize=${PAPRSEK_SANITIZE})
+    target_compile_definitions(paprsek_warnings INTERFACE PAPRSEK_SANITIZED=1)
+endif()
+if(PAPRSEK_FUZZ)
+    if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+        message(FATAL_ERROR "PAPRSEK_FUZZ needs clang (libFuzzer): CC=clang CXX=clang++")
+    endif()
+    # Coverage for the fuzzer in everything; only the fuzz targets link libFuzzer's main.
+    target_compile_options(paprsek_warnings INTERFACE -fsanitize=fuzzer-no-link)
 endif()
 
 find_package(Threads REQUIRED)
@@ -91,6 +100,7 @@ add_library(paprsek_gl STATIC
     src/gl/gl_id_source.cpp
     src/gl/presenter.cpp
     src/gl/overlay.cpp
+    src/gl/gl_objects.cpp
     ${CMAKE_CURRENT_BINARY_DIR}/embedded_shaders.cpp
 )
 target_include_directories(paprsek_gl PUBLIC src ${PAPRSEK_GLAD_INCLUDE})

@@ -1,12 +1,15 @@
 #include "apps/app_util.h"
 
 #include <algorithm>
+#include <cctype>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <iomanip>
 #include <sstream>
 
 #include "core/error.h"
+#include "core/image.h"
 #include "scene/scene_loader.h"
 
 namespace paprsek::embedded {
@@ -36,22 +39,24 @@ std::string jsonString(const std::string& s) {
     return out + "\"";
 }
 
-namespace {
-constexpr long long kMaxPixels = 1LL << 26;  // 64 Mpixels: ~2.4 GB of frame buffers
-}
-
 void parseSize(const std::string& command, const std::string& s, int& w, int& h) {
-    int a = 0, b = 0;
-    char x = 0, extra = 0;
-    if (std::sscanf(s.c_str(), "%d%c%d%c", &a, &x, &b, &extra) != 3 || (x != 'x' && x != 'X') ||
-        a <= 0 || b <= 0)
+    // WIDTHxHEIGHT, digits only: no sign, no spaces, no overflow (from_chars reports it).
+    long long a = 0, b = 0;
+    const char* end = s.data() + s.size();
+    auto [p, e1] = std::from_chars(s.data(), end, a);
+    bool ok = e1 == std::errc() && p != s.data() && p < end && (*p == 'x' || *p == 'X');
+    if (ok) {
+        const char* q = p + 1;
+        auto [r, e2] = std::from_chars(q, end, b);
+        ok = e2 == std::errc() && r == end && r != q && std::isdigit((unsigned char)*q) &&
+             std::isdigit((unsigned char)s[0]);
+    }
+    if (!ok || a <= 0 || b <= 0)
         throw Error(command + ": --size must be WIDTHxHEIGHT, e.g. 640x480 (got \"" + s + "\")");
-    if ((long long)a * b > kMaxPixels || a > 65536 || b > 65536)
-        throw Error(command + ": --size " + s + " is too large: it would need " +
-                    std::to_string((long long)a * b * 36 / (1 << 20)) +
-                    " MiB of frame buffers (at most 64 Mpixels)");
-    w = a;
-    h = b;
+    if (std::string why = frameSizeProblem(a, b); !why.empty())
+        throw Error(command + ": --size " + why);
+    w = int(a);
+    h = int(b);
 }
 
 std::unique_ptr<GlContext> makeHeadlessContext(const std::string& name,

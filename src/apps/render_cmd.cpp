@@ -73,7 +73,7 @@ std::string gridSummary(const FrameOptions& opt, const GridStats& g, bool idsTes
 
 int run(const RenderArgs& args) {
     SceneDesc desc = loadSceneOrDefault(args.scene);
-    auto scene = std::make_shared<const Scene>(buildScene(desc));
+    auto scene = std::make_shared<const Scene>(buildRenderableScene(desc));
 
     FrameOptions opt;
     opt.width = scene->cameraDesc.width;

@@ -272,7 +272,7 @@ class Progress {
 int run(const SweepArgs& args) {
     if (args.output.empty()) throw Error("sweep: -o DIR is required");
     SceneDesc desc = loadSceneOrDefault(args.scene);
-    auto scene = std::make_shared<const Scene>(buildScene(desc));
+    auto scene = std::make_shared<const Scene>(buildRenderableScene(desc));
     int w = scene->cameraDesc.width, h = scene->cameraDesc.height;
     if (!args.size.empty()) parseSize("sweep", args.size, w, h);
     std::vector<Level> levels;

@@ -17,11 +17,14 @@
 #include <memory>
 #include <sstream>
 
+#include <unistd.h>
+
 #include "apps/app_util.h"
 #include "apps/commands.h"
 #include "core/error.h"
 #include "frame/views.h"
 #include "gl/gl_id_source.h"
+#include "gl/gl_objects.h"
 #include "gl/overlay.h"
 #include "gl/presenter.h"
 #include "platform/gl_context.h"
@@ -42,7 +45,21 @@ struct ViewArgs {
     std::string screenshot;
     unsigned threads = 0;
     std::string shaderDir;
+    int leakCheck = 0;  // > 0: compare GL objects and memory at this frame and at the last
 };
+
+// A --script token that resizes the window instead of pressing a key.
+constexpr int kScriptResize = -100;
+
+// Resident memory of this process in MiB.
+double residentMiB() {
+    long pages = 0, resident = 0;
+    if (FILE* f = std::fopen("/proc/self/statm", "r")) {
+        if (std::fscanf(f, "%ld %ld", &pages, &resident) != 2) resident = 0;
+        std::fclose(f);
+    }
+    return double(resident) * double(::sysconf(_SC_PAGESIZE)) / (1024.0 * 1024.0);
+}
 
 // The thesis's scenes ship in assets/; PAPRSEK_ASSETS overrides where they are found.
 std::string builtInScene(int n) {
@@ -80,6 +97,7 @@ const char* kHelp[] = {
 };
 
 int keyFromToken(const std::string& t) {
+    if (t == "resize") return kScriptResize;
     if (t == "esc") return GLFW_KEY_ESCAPE;
     if (t == "space") return GLFW_KEY_SPACE;
     if (t == "plus" || t == "+") return GLFW_KEY_EQUAL;
@@ -88,7 +106,8 @@ int keyFromToken(const std::string& t) {
         return GLFW_KEY_A + (std::tolower(static_cast<unsigned char>(t[0])) - 'a');
     if (t.size() == 1 && std::isdigit(static_cast<unsigned char>(t[0])))
         return GLFW_KEY_0 + (t[0] - '0');
-    throw Error("view: unknown key \"" + t + "\" in --script (letters, digits, esc, space, +, -)");
+    throw Error("view: unknown key \"" + t +
+                "\" in --script (letters, digits, esc, space, +, -, resize)");
 }
 
 // v turned by angle about the unit axis k (Rodrigues).
@@ -113,7 +132,7 @@ class Viewer {
 
   private:
     void openScene(const std::string& path) {
-        openScene(path, std::make_shared<Scene>(buildScene(loadSceneDesc(path))));
+        openScene(path, std::make_shared<Scene>(buildRenderableScene(loadSceneDesc(path))));
     }
     void openScene(const std::string& path, std::shared_ptr<Scene> scene);
     void setScene(std::shared_ptr<Scene> scene);
@@ -125,6 +144,7 @@ class Viewer {
     void frame(double dt);
     void drawOsd();
     void screenshot(const std::string& path);
+    void leakSample(GlObjectCount& gl, double& mem) const;
     static void onKey(GLFWwindow* w, int key, int, int action, int) {
         if (action == GLFW_PRESS)
             static_cast<Viewer*>(glfwGetWindowUserPointer(w))->keys_.push_back(key);
@@ -158,6 +178,9 @@ class Viewer {
     double time_ = 0.0;
     bool quit_ = false;
     int shots_ = 0;
+    int resizes_ = 0, baseWidth_ = 0, baseHeight_ = 0;
+    GlObjectCount glAtCheck_;
+    double memAtCheck_ = 0.0;
 
     std::deque<int> keys_, script_;
     int heldThisFrame_ = -1;  // a scripted movement key counts as held for its frame
@@ -212,6 +235,14 @@ void Viewer::checkReload() {
 
 void Viewer::key(int k) {
     switch (k) {
+        case kScriptResize: {
+            // Through three sizes and back: wider, taller, the size it opened with.
+            static const int kNum[3][2] = {{3, 2}, {2, 3}, {1, 1}};
+            const int* f = kNum[resizes_++ % 3];
+            const int d = f[0] == f[1] ? 1 : 2;
+            glfwSetWindowSize(window_->handle(), baseWidth_ * f[0] / d, baseHeight_ * f[1] / d);
+            break;
+        }
         case GLFW_KEY_ESCAPE:
             quit_ = true;
             break;
@@ -329,6 +360,11 @@ void Viewer::move(double dt) {
     const Vec3 delta = step * (0.6f * dist * float(dt));
     camera_.position += delta;
     camera_.lookAt += delta;
+}
+
+void Viewer::leakSample(GlObjectCount& gl, double& mem) const {
+    gl = liveGlObjects();
+    mem = residentMiB();
 }
 
 void Viewer::frame(double dt) {
@@ -469,8 +505,10 @@ int Viewer::run() {
                     "\")");
     const std::string first = args_.scene.empty() ? builtInScene(1) : args_.scene;
     // The scene is read before the window opens: a bad one is a plain one-line error.
-    auto firstScene = std::make_shared<Scene>(buildScene(loadSceneDesc(first)));
+    auto firstScene = std::make_shared<Scene>(buildRenderableScene(loadSceneDesc(first)));
     window_ = createGlfwWindow(w, h, true, args_.fullscreen);
+    baseWidth_ = w;
+    baseHeight_ = h;
     glfwSetWindowUserPointer(window_->handle(), this);
     glfwSetKeyCallback(window_->handle(), onKey);
     glfwSetScrollCallback(window_->handle(), onScroll);
@@ -514,18 +552,32 @@ int Viewer::run() {
         if (frameTimes_.size() > 1)
             fps_ = double(frameTimes_.size() - 1) / (frameTimes_.back() - frameTimes_.front());
         const bool last_frame = args_.frames > 0 && n + 1 >= args_.frames;
+        if (args_.leakCheck > 0 && n + 1 == args_.leakCheck) leakSample(glAtCheck_, memAtCheck_);
         if (last_frame && !args_.screenshot.empty()) screenshot(args_.screenshot);
         window_->swapBuffers();
         if (last_frame) break;
     }
     if (args_.frames == 0 && !args_.screenshot.empty()) screenshot(args_.screenshot);
+    int rc = kExitOk;
+    if (args_.leakCheck > 0) {
+        GlObjectCount gl;
+        double mem = 0.0;
+        leakSample(gl, mem);
+        std::printf(
+            "view: leak check: frame %d to the last: %d -> %d GL objects (%d textures, %d "
+            "buffers, %d vertex arrays, %d framebuffers, %d renderbuffers, %d programs), "
+            "resident %.1f -> %.1f MiB\n",
+            args_.leakCheck, glAtCheck_.total(), gl.total(), gl.textures, gl.buffers,
+            gl.vertexArrays, gl.framebuffers, gl.renderbuffers, gl.programs, memAtCheck_, mem);
+        if (gl.total() > glAtCheck_.total()) rc = kExitCompareFailed;
+    }
     // GL objects go before the window's context.
     renderer_.reset();
     idSource_.reset();
     presenter_.reset();
     overlay_.reset();
     window_.reset();
-    return kExitOk;
+    return rc;
 }
 
 }  // namespace
@@ -536,14 +588,19 @@ Command addViewCommand(CLI::App& app) {
     cmd->add_option("scene", args->scene, "Scene file (JSON); thesis scene 1 if omitted");
     cmd->add_option("--size", args->size, "Window size WIDTHxHEIGHT")->capture_default_str();
     cmd->add_flag("--fullscreen", args->fullscreen, "Full screen on the primary monitor");
-    cmd->add_option("--script", args->script,
-                    "Keys to press, one per frame, e.g. \"2 g m p\" (letters, digits, esc, space, "
-                    "+, -)");
+    cmd->add_option(
+        "--script", args->script,
+        "Keys to press, one per frame, e.g. \"2 g m p\" (letters, digits, esc, space, resize, "
+        "+, -)");
     cmd->add_option("--frames", args->frames, "Stop after this many frames (0: run until Esc)")
         ->capture_default_str()
         ->check(CLI::Range(0, 10000000));
     cmd->add_option("--screenshot", args->screenshot, "Save the last frame as a PNG");
     cmd->add_option("--threads", args->threads, "Threads (0: all cores)")->capture_default_str();
+    cmd->add_option("--leak-check", args->leakCheck,
+                    "Count GL objects and resident memory at this frame and at the last; exit 3 "
+                    "if GL objects grew (with --frames and a --script that ends where it began)")
+        ->check(CLI::Range(0, 10000000));
     cmd->add_option("--shader-dir", args->shaderDir,
                     "Read the GLSL from this folder instead of the embedded copies (development)");
     return [args] {

@@ -4,6 +4,7 @@
 #include <stb_image_write.h>
 
 #include <unistd.h>
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -38,6 +39,15 @@ Rgba8Image toRgba8(const Image& image) {
         dst += 4;
     }
     return out;
+}
+
+std::string frameSizeProblem(long long width, long long height) {
+    const std::string size = std::to_string(width) + "x" + std::to_string(height);
+    if (width > 65536 || height > 65536)
+        return size + " is too large: at most 65536 pixels on a side";
+    if (width * height <= kMaxFramePixels) return "";
+    return size + " is too large: it would need " + std::to_string(width * height * 36 >> 20) +
+           " MiB of frame buffers (at most 64 Mpixels)";
 }
 
 void writeFileAtomic(const std::string& path, const std::string& bytes) {
@@ -82,21 +92,70 @@ void writePng(const std::string& path, const Rgba8Image& image) {
     writeFileAtomic(path, encoded);
 }
 
+namespace {
+
+// The size a PNG file's header claims, read directly: stb_image refuses claims beyond 2^30 bytes
+// as "unknown image type", which would hide why.
+bool pngClaimedSize(const std::string& path, long long& w, long long& h) {
+    std::ifstream f(path, std::ios::binary);
+    unsigned char b[24] = {};
+    if (!f.read(reinterpret_cast<char*>(b), sizeof b)) return false;
+    static const unsigned char sig[] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+    if (std::memcmp(b, sig, sizeof sig) != 0 || std::memcmp(b + 12, "IHDR", 4) != 0) return false;
+    auto be32 = [&](int i) {
+        return (long long)b[i] << 24 | (long long)b[i + 1] << 16 | (long long)b[i + 2] << 8 |
+               (long long)b[i + 3];
+    };
+    w = be32(16);
+    h = be32(20);
+    return true;
+}
+
+// stb_image's terse failure reasons, said for a user.
+std::string failureText(const char* why, const char* fallback) {
+    const std::string r = why ? why : fallback;
+    if (r == "outofdata") return "truncated (the file ends early)";
+    if (r == "can't fopen") return std::string("cannot open: ") + std::strerror(errno);
+    if (r == "unknown image type")
+        return "not an image (PNG, JPEG, BMP, TGA, GIF, PSD, HDR or PNM)";
+    return r;
+}
+
+}  // namespace
+
 Rgba8Image readImage8(const std::string& path) {
-    int w = 0, h = 0, n = 0;
-    if (!stbi_info(path.c_str(), &w, &h, &n)) {
-        const char* why = stbi_failure_reason();
-        throw Error("image: " + path + ": " + (why ? why : "cannot read"));
-    }
     // Refused before decoding: a tiny file can claim a huge size.
     constexpr long long kMaxPixels = 1LL << 26;
-    if ((long long)w * (long long)h > kMaxPixels)
+    auto tooLarge = [&](long long w, long long h) {
+        return Error("image: " + path + ": " + std::to_string(w) + "x" + std::to_string(h) +
+                     " is too large (at most 64 Mpixels)");
+    };
+    long long cw = 0, ch = 0;
+    if (pngClaimedSize(path, cw, ch) && cw > kMaxPixels / std::max(ch, 1LL)) throw tooLarge(cw, ch);
+    int w = 0, h = 0, n = 0;
+    if (!stbi_info(path.c_str(), &w, &h, &n)) {
+        throw Error("image: " + path + ": " + failureText(stbi_failure_reason(), "cannot read"));
+    }
+    if ((long long)w * (long long)h > kMaxPixels) throw tooLarge(w, h);
+    if (w <= 0 || h <= 0)
         throw Error("image: " + path + ": " + std::to_string(w) + "x" + std::to_string(h) +
-                    " is too large (at most 64 Mpixels)");
+                    " has no pixels");
+    // No format paprsek reads packs more than 4096 bytes of pixels into one byte of file (LZW,
+    // deflate and JPEG stay far below): a larger claim is a truncated or forged header, which
+    // stb_image would otherwise fill with zeros at the full claimed size.
+    std::error_code ec;
+    const auto fileBytes = (long long)std::filesystem::file_size(path, ec);
+    if (!ec && (long long)w * h * std::max(n, 1) > 4096LL * fileBytes + 4096)
+        throw Error("image: " + path + ": claims " + std::to_string(w) + "x" + std::to_string(h) +
+                    " pixels, more than its " + std::to_string(fileBytes) +
+                    " bytes can hold (truncated?)");
     unsigned char* data = stbi_load(path.c_str(), &w, &h, &n, 4);
     if (!data) {
-        const char* why = stbi_failure_reason();
-        throw Error("image: " + path + ": " + (why ? why : "cannot decode"));
+        throw Error("image: " + path + ": " + failureText(stbi_failure_reason(), "cannot decode"));
+    }
+    if (w <= 0 || h <= 0) {  // the decoder may disagree with the header it was asked about
+        stbi_image_free(data);
+        throw Error("image: " + path + ": it has no pixels");
     }
     Rgba8Image out{w, h, std::vector<std::uint8_t>(data, data + size_t(w) * size_t(h) * 4)};
     stbi_image_free(data);

@@ -47,6 +47,12 @@ Rgba8Image readImage8(const std::string& path);
 // Reads an image as linear floats in [0, 1] (for textures).
 Image readImageFloat(const std::string& path);
 
+// The largest frame paprsek renders: 64 Mpixels, about 2.3 GiB of frame buffers (36 bytes a
+// pixel: colour, IDs, depth, readback and PNG). Larger sizes are refused before anything is
+// allocated. Returns "" for a size that fits, else what it would need, for the error message.
+constexpr long long kMaxFramePixels = 1LL << 26;
+std::string frameSizeProblem(long long width, long long height);
+
 // Writes bytes to path through a temporary file in the same folder and a rename.
 void writeFileAtomic(const std::string& path, const std::string& bytes);
 

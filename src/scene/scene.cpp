@@ -2,6 +2,7 @@
 
 #include <tiny_obj_loader.h>
 
+#include <cstdio>
 #include <filesystem>
 
 #include "geometry/mesh.h"
@@ -213,6 +214,37 @@ class Builder {
         for (const Vec3& p : m.positions)
             if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
                 fail("a vertex is not finite");
+        // Normals that cannot be normalised: the mesh is shaded with its face normals instead.
+        for (const Vec3& n : m.normals)
+            if (!(glm::length(n) > 0.0f) || !std::isfinite(glm::length(n))) {
+                m.normals.clear();
+                break;
+            }
+        dropDegenerate(m);
+        if (m.indices.empty()) fail("every triangle is degenerate (zero area)");
+    }
+
+    // OBJ exporters leave slivers of zero area: they can never be hit, so they are dropped (each
+    // corner has a vertex of its own, so whole corner triples go).
+    static void dropDegenerate(MeshData& m) {
+        size_t kept = 0;
+        const size_t n = m.indices.size() / 3;
+        for (size_t t = 0; t < n; ++t) {
+            const Vec3& a = m.positions[3 * t];
+            const Vec3 c = glm::cross(m.positions[3 * t + 1] - a, m.positions[3 * t + 2] - a);
+            if (!(glm::length(c) > 0.0f)) continue;
+            for (size_t k = 0; k < 3; ++k) {
+                m.positions[3 * kept + k] = m.positions[3 * t + k];
+                if (!m.normals.empty()) m.normals[3 * kept + k] = m.normals[3 * t + k];
+                if (!m.uvs.empty()) m.uvs[3 * kept + k] = m.uvs[3 * t + k];
+            }
+            ++kept;
+        }
+        m.positions.resize(3 * kept);
+        if (!m.normals.empty()) m.normals.resize(3 * kept);
+        if (!m.uvs.empty()) m.uvs.resize(3 * kept);
+        m.indices.resize(3 * kept);
+        for (size_t i = 0; i < m.indices.size(); ++i) m.indices[i] = std::uint32_t(i);
     }
 
     const SceneDesc& desc_;
@@ -248,8 +280,71 @@ Scene buildScene(const SceneDesc& desc) {
     return Builder(desc).build();
 }
 
+namespace {
+
+std::string pointText(const Vec3& p) {
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "(%g, %g, %g)", double(p.x), double(p.y), double(p.z));
+    return buf;
+}
+
+const char* typeName(ObjectType t) {
+    switch (t) {
+        case ObjectType::Sphere:
+            return "sphere";
+        case ObjectType::Plane:
+            return "plane";
+        case ObjectType::Box:
+            return "box";
+        case ObjectType::Mesh:
+            return "mesh";
+        case ObjectType::Csg:
+            return "CSG object";
+    }
+    return "object";
+}
+
+}  // namespace
+
+void checkRenderable(const SceneDesc& desc, const Scene& scene) {
+    if (desc.objects.empty()) throw SceneError(desc.objectsLoc, "the scene has no objects");
+    if (desc.lights.empty())
+        throw SceneError(desc.lightsLoc,
+                         "the scene has no lights (ambient light alone shows no shape); add one "
+                         "to \"lights\"");
+    const Vec3 eye = desc.camera.position;
+    const SourceLoc& where = desc.camera.loc.line > 0 ? desc.camera.loc : desc.loc;
+    // Inside a solid: the eye lies strictly within one of the spans of a line through it.
+    const Ray line{eye, glm::normalize(desc.camera.lookAt - eye)};
+    const float margin = 1e-5f * scene.scale;
+    for (size_t i = 0; i < scene.objects.size(); ++i) {
+        const Primitive& p = scene.objects[i].prim;
+        if (!p.bounded() || std::holds_alternative<Mesh>(p.shape) || p.bounds.empty()) continue;
+        if (glm::any(glm::lessThan(eye, p.bounds.lo)) ||
+            glm::any(glm::greaterThan(eye, p.bounds.hi)))
+            continue;
+        SpanList list;
+        TestCounter counter;
+        spans(p, line, list, counter);
+        for (int k = 0; k < list.count; ++k)
+            if (list.items[k].enter.t < -margin && list.items[k].exit.t > margin) {
+                const ObjectDesc& o = desc.objects[i];
+                throw SceneError(where, "the camera at " + pointText(eye) + " is inside the " +
+                                            typeName(o.type) +
+                                            (o.name.empty() ? "" : " \"" + o.name + "\"") + " at " +
+                                            o.loc.str() + "; move it outside");
+            }
+    }
+}
+
+Scene buildRenderableScene(const SceneDesc& desc) {
+    Scene s = buildScene(desc);
+    checkRenderable(desc, s);
+    return s;
+}
+
 std::shared_ptr<const Scene> loadScene(const std::string& path) {
-    return std::make_shared<const Scene>(buildScene(loadSceneDesc(path)));
+    return std::make_shared<const Scene>(buildRenderableScene(loadSceneDesc(path)));
 }
 
 }  // namespace paprsek

@@ -64,6 +64,13 @@ Scene buildScene(const SceneDesc& desc);
 // (Re)builds what depends on the objects' places: the bounded and plane lists, the BVH, the
 // bounds and the scale. Call after moving objects.
 void buildAcceleration(Scene& scene);
+// Refuses a scene that would render nothing meaningful (SceneError at the place to fix): no
+// objects, no lights, or the camera inside a solid object (sphere, box or CSG; open meshes have no
+// inside).
+void checkRenderable(const SceneDesc& desc, const Scene& scene);
+// buildScene, then checkRenderable: what the commands render.
+Scene buildRenderableScene(const SceneDesc& desc);
+// Loads, builds and checks a scene file.
 std::shared_ptr<const Scene> loadScene(const std::string& path);
 
 }  // namespace paprsek

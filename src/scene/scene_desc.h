@@ -112,6 +112,9 @@ struct SceneDesc {
     std::vector<TextureDesc> textures;
     std::vector<MaterialDesc> materials;
     std::vector<ObjectDesc> objects;
+    SourceLoc loc;         // the scene as a whole (its opening brace)
+    SourceLoc lightsLoc;   // the "lights" array, or the scene's loc where there is none
+    SourceLoc objectsLoc;  // the "objects" array
 };
 
 }  // namespace paprsek

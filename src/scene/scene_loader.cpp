@@ -8,6 +8,7 @@
 #include <initializer_list>
 #include <sstream>
 
+#include "core/image.h"
 #include "scene/json_value.h"
 
 namespace paprsek {
@@ -181,6 +182,8 @@ CameraDesc readCamera(const JsonValue& v) {
             fail(*r, "\"resolution\" must be [width, height]");
         c.width = readInt(r->items[0], "width", 1, 16384);
         c.height = readInt(r->items[1], "height", 1, 16384);
+        if (std::string why = frameSizeProblem(c.width, c.height); !why.empty())
+            fail(*r, "\"resolution\" " + why);
     }
     f.finish();
     if (glm::length(c.lookAt - c.position) == 0.0f)
@@ -300,6 +303,10 @@ void readInlineMesh(Fields& f, ObjectDesc& o) {
             ix[k] = std::uint32_t(readInt(t.items[size_t(k)], "vertex index", 0, n - 1));
         if (ix[0] == ix[1] || ix[1] == ix[2] || ix[0] == ix[2])
             fail(t, "degenerate triangle (a vertex index repeats)");
+        const Vec3 e1 = o.vertices[ix[1]] - o.vertices[ix[0]];
+        const Vec3 e2 = o.vertices[ix[2]] - o.vertices[ix[0]];
+        if (glm::length(glm::cross(e1, e2)) == 0.0f)
+            fail(t, "degenerate triangle (its vertices are collinear: zero area)");
         o.indices.insert(o.indices.end(), ix, ix + 3);
     }
     if (o.indices.empty()) fail(tris, "a mesh needs at least one triangle");
@@ -307,6 +314,8 @@ void readInlineMesh(Fields& f, ObjectDesc& o) {
         o.normals = readVec3List(*nv, "\"normals\"");
         if (o.normals.size() != o.vertices.size())
             fail(*nv, "\"normals\" must have one entry per vertex");
+        for (size_t i = 0; i < o.normals.size(); ++i)
+            if (glm::length(o.normals[i]) == 0.0f) fail(nv->items[i], "a normal must not be zero");
     }
     if (const JsonValue* uv = f.get("uvs")) {
         expectKind(*uv, Kind::Array, "\"uvs\"");
@@ -424,6 +433,8 @@ SceneDesc parseSceneDesc(const std::string& text, const std::string& file,
     Fields f(root, "the scene");
     SceneDesc s;
     s.file = file;
+    s.loc = root.loc;
+    s.lightsLoc = root.loc;
     if (const JsonValue* c = f.get("camera")) s.camera = readCamera(*c);
     s.background = f.color("background", s.background);
     s.ambient = f.color("ambient", s.ambient);
@@ -431,6 +442,7 @@ SceneDesc parseSceneDesc(const std::string& text, const std::string& file,
     f.allow({"description"});
     if (const JsonValue* l = f.get("lights")) {
         expectKind(*l, Kind::Array, "\"lights\"");
+        s.lightsLoc = l->loc;
         for (const JsonValue& item : l->items) s.lights.push_back(readLight(item));
     }
     if (const JsonValue* t = f.get("textures")) {
@@ -445,6 +457,7 @@ SceneDesc parseSceneDesc(const std::string& text, const std::string& file,
     }
     const JsonValue& objects = f.require("objects");
     expectKind(objects, Kind::Array, "\"objects\"");
+    s.objectsLoc = objects.loc;
     for (const JsonValue& o : objects.items) s.objects.push_back(readObject(o, baseDir, 0));
     f.finish();
 

@@ -20,7 +20,7 @@ std::shared_ptr<Scene> SceneFileWatcher::poll() {
     if (now == seen_) return nullptr;
     seen_ = now;
     try {
-        auto scene = std::make_shared<Scene>(buildScene(loadSceneDesc(path_)));
+        auto scene = std::make_shared<Scene>(buildRenderableScene(loadSceneDesc(path_)));
         error_.clear();
         return scene;
     } catch (const Error& e) {

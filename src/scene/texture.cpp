@@ -32,7 +32,22 @@ float grad(int hash, float x, float y, float z) {
     return ((h & 1) ? -u : u) + ((h & 2) ? -v : v);
 }
 
+// The lattice cell of a noise coordinate, mod 256; 0 for NaN or infinity (an int conversion of
+// a float beyond int's range is undefined, and a far-off object point can reach it).
+int lattice(float f) {
+    float m = std::fmod(f, 256.0f);  // exact
+    if (m < 0.0f) m += 256.0f;
+    return m >= 0.0f && m < 256.0f ? int(m) & 255 : 0;
+}
+
+// 0 or 1: the parity of floor(v), for any float (0 for NaN or infinity).
+int parity(float v) {
+    float m = std::fmod(std::abs(std::floor(v)), 2.0f);
+    return m == 1.0f ? 1 : 0;
+}
+
 float wrapCoord(float x, int size, bool clamp) {
+    if (!std::isfinite(x)) return 0.0f;  // uv * size overflowed
     if (clamp) return std::clamp(x, 0.0f, float(size - 1));
     float m = std::fmod(x, float(size));
     return m < 0.0f ? m + float(size) : m;
@@ -43,7 +58,7 @@ float wrapCoord(float x, int size, bool clamp) {
 float gradientNoise(const Vec3& p) {
     const auto& perm = permutation();
     Vec3 f = glm::floor(p);
-    int X = int(f.x) & 255, Y = int(f.y) & 255, Z = int(f.z) & 255;
+    int X = lattice(f.x), Y = lattice(f.y), Z = lattice(f.z);
     Vec3 d = p - f;
     float u = fade(d.x), v = fade(d.y), w = fade(d.z);
     int A = perm[size_t(X)] + Y, AA = perm[size_t(A)] + Z, AB = perm[size_t(A + 1)] + Z;
@@ -109,9 +124,7 @@ Rgb Texture::eval(const Vec2& uv, const Vec3& p) const {
             if (!std::isfinite(uv.x) || !std::isfinite(uv.y)) return image_.at(0, 0);
             return bilinear(uv);
         case TextureKind::Checker: {
-            long long i =
-                (long long)std::floor(uv.x * scale_) + (long long)std::floor(uv.y * scale_);
-            return (i & 1) ? b_ : a_;
+            return ((parity(uv.x * scale_) + parity(uv.y * scale_)) & 1) ? b_ : a_;
         }
         case TextureKind::Marble: {
             Vec3 q = p * scale_;

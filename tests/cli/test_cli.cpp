@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cstdio>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -114,8 +115,26 @@ struct BadInput {
 
 class CliErrors : public Cli, public ::testing::WithParamInterface<BadInput> {};
 
+// Files the bad scenes name: an OBJ whose every face has zero area, a PNG cut in half, bytes
+// that are no image, and a valid PNG header that claims 100000 x 100000 pixels.
+void writeBadFiles(const std::function<void(const std::string&, const std::string&)>& write) {
+    write("flat.obj", "v 0 0 0\nv 1 1 1\nv 2 2 2\nv 3 3 3\nf 1 2 3\nf 2 3 4\n");
+    std::ifstream in(test::sourcePath("assets/textures/bricks.png"), std::ios::binary);
+    std::string png((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    write("half.png", png.substr(0, png.size() / 2));
+    std::string noise;
+    for (int i = 0; i < 4096; ++i) noise += char((i * 7919 + 13) & 0xff);
+    write("noise.png", noise);
+    const unsigned char huge[] = {0x89, 'P',  'N', 'G', '\r', '\n', 0x1a, '\n', 0,    0, 0,
+                                  13,   'I',  'H', 'D', 'R',  0,    1,    0x86, 0xa0, 0, 1,
+                                  0x86, 0xa0, 8,   2,   0,    0,    0,    0,    0,    0, 0};
+    write("huge.png", std::string(reinterpret_cast<const char*>(huge), sizeof huge));
+    write("forged.ppm", std::string("P6\n200 260227\n255\n\0\0", 20));
+}
+
 TEST_P(CliErrors, OneLineNonZeroExitAndNoOutputFile) {
     const BadInput& c = GetParam();
+    writeBadFiles([&](const std::string& n, const std::string& t) { write(n, t); });
     std::string args = c.args;
     if (*c.scene) args = write("bad.json", c.scene) + " " + args;
     std::string out = path("out.png");
@@ -152,6 +171,46 @@ const BadInput kBadInputs[] = {
      "bad.json:1:46: scene: cannot read texture"},
     {"missing_obj", "{\"objects\": [{\"type\": \"mesh\", \"file\": \"gone.obj\"}]}", "",
      "bad.json:1:39: scene: cannot read OBJ file"},
+    {"nan_literal", "{\"objects\": [{\"type\": \"sphere\", \"radius\": NaN}]}", "",
+     "bad.json:1:43: scene: malformed JSON"},
+    {"huge_resolution", "{\"camera\": {\"resolution\": [16384, 16384]}, \"objects\": []}", "",
+     "bad.json:1:27: scene: \"resolution\" 16384x16384 is too large: it would need 9216 MiB"},
+    {"no_objects", "{\"lights\": [{\"position\": [0, 5, 0]}],\n \"objects\": []}", "",
+     "bad.json:2:13: scene: the scene has no objects"},
+    {"no_lights", "{\"objects\": [{\"type\": \"sphere\"}]}", "",
+     "bad.json:1:1: scene: the scene has no lights"},
+    {"empty_lights", "{\"lights\": [],\n \"objects\": [{\"type\": \"sphere\"}]}", "",
+     "bad.json:1:12: scene: the scene has no lights"},
+    {"camera_inside",
+     "{\"camera\": {\"position\": [0, 0, 0.5], \"look_at\": [0, 0, -5]},\n"
+     " \"lights\": [{\"position\": [0, 5, 0]}],\n"
+     " \"objects\": [{\"type\": \"box\"}, {\"type\": \"sphere\", \"name\": \"ball\", \"radius\": "
+     "2}]}",
+     "", "bad.json:1:12: scene: the camera at (0, 0, 0.5) is inside the sphere \"ball\" at "},
+    {"collinear_triangle",
+     "{\"objects\": [{\"type\": \"mesh\", \"vertices\": [[0,0,0], [1,1,1], [2,2,2]],\n"
+     "  \"triangles\": [[0, 1, 2]]}]}",
+     "", "bad.json:2:17: scene: degenerate triangle (its vertices are collinear: zero area)"},
+    {"zero_normal",
+     "{\"objects\": [{\"type\": \"mesh\", \"vertices\": [[0,0,0], [1,0,0], [0,1,0]],\n"
+     "  \"triangles\": [[0, 1, 2]], \"normals\": [[0,0,1], [0,0,0], [0,0,1]]}]}",
+     "", "bad.json:2:50: scene: a normal must not be zero"},
+    {"degenerate_obj", "{\"objects\": [{\"type\": \"mesh\", \"file\": \"flat.obj\"}]}", "",
+     "bad.json:1:39: scene: cannot read OBJ file"},
+    {"truncated_texture",
+     "{\"textures\": {\"t\": {\"type\": \"image\", \"file\": \"half.png\"}}, \"objects\": []}", "",
+     "half.png: truncated (the file ends early)"},
+    {"corrupt_texture",
+     "{\"textures\": {\"t\": {\"type\": \"image\", \"file\": \"noise.png\"}}, \"objects\": []}", "",
+     "noise.png: not an image"},
+    {"enormous_texture",
+     "{\"textures\": {\"t\": {\"type\": \"image\", \"file\": \"huge.png\"}}, \"objects\": []}", "",
+     "100000x100000 is too large"},
+    {"forged_texture",
+     "{\"textures\": {\"t\": {\"type\": \"image\", \"file\": \"forged.ppm\"}}, \"objects\": []}",
+     "", "forged.ppm: claims 200x260227 pixels, more than its 20 bytes can hold (truncated?)"},
+    {"binary_scene", "\x89PNG\r\n\x1a\n\x01\x02", "", "bad.json:1:1: scene: malformed JSON"},
+    {"folder_scene", "", "/", "scene: / is a folder, not a scene file"},
     {"missing_scene", "", "/nonexistent/scene.json", "scene: cannot read /nonexistent/scene.json"},
     {"bad_size", "", "--size 640by480", "--size must be WIDTHxHEIGHT"},
     {"huge_size", "", "--size 100000x100000", "too large"},
@@ -382,6 +441,35 @@ TEST_F(Cli, ViewKeepsTheLastGoodSceneAndShowsTheError) {
     EXPECT_GT(double(same), 0.99 * double(total));
 }
 
+// Thousands of frames that reload the thesis scenes, resize the window and switch every mode
+// and view, in a cycle that ends where it began: GL objects and resident memory after the 4th
+// cycle equal those at the end. (The sanitizer build checks heap leaks at exit as well.)
+TEST_F(Cli, LongViewSessionLeaksNoGlObjectsAndNoMemory) {
+    std::string script;
+    const char* cycle =
+        " 2 g resize u m 3 resize v v v v v i 1 resize t t space space f f f m m m g"
+        " u i i + - 2 3 1 n n n";  // 37 frames
+    for (int i = 0; i < 40; ++i) script += cycle;
+    Result r =
+        run("view --size 128x96 --frames 1500 --leak-check 148 --script '" + script + "'", kXvfb);
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    int glAt = -1, glEnd = -1;
+    double memAt = 0, memEnd = 0;
+    const size_t at = r.output.find("view: leak check: frame 148 to the last: ");
+    ASSERT_NE(at, std::string::npos) << r.output;
+    ASSERT_EQ(std::sscanf(r.output.c_str() + at,
+                          "view: leak check: frame 148 to the last: %d -> %d", &glAt, &glEnd),
+              2);
+    const size_t res = r.output.find("resident ", at);
+    ASSERT_NE(res, std::string::npos);
+    ASSERT_EQ(std::sscanf(r.output.c_str() + res, "resident %lf -> %lf", &memAt, &memEnd), 2);
+    EXPECT_GT(glAt, 10) << "the presenter, ID pass and overlay hold GL objects";
+    EXPECT_EQ(glEnd, glAt) << r.output;
+#ifndef PAPRSEK_SANITIZED  // ASan's quarantine keeps freed memory resident on purpose
+    EXPECT_LT(memEnd - memAt, 4.0) << r.output;
+#endif
+}
+
 TEST_F(Cli, ViewWithoutADisplaySaysSoInOneLine) {
     Result r = run("view --frames 1", "env -u DISPLAY");
     EXPECT_EQ(r.exitCode, 1) << r.output;
@@ -513,6 +601,36 @@ TEST_F(Cli, GeneratedSphereScenesAreDeterministicAndRender) {
     auto scene = loadScene(path("a.json"));
     EXPECT_EQ(scene->objects.size(), 51u);  // 50 spheres and the ground
     EXPECT_EQ(run("render " + path("a.json") + " --size 64x48 -q -o " + path("a.png")).exitCode, 0);
+}
+
+std::string fileBytes(const std::string& p) {
+    std::ifstream in(p, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+// The same PNG bytes across runs, thread counts and ID-pass backends, in the modes whose
+// output depends on the ID buffer (id-raw shows the tessellation; the grid's GL fill draws).
+TEST_F(Cli, SamePngBytesAcrossRunsThreadCountsAndEglAgainstOsMesa) {
+    const std::string scene = test::sourcePath("assets/scenes/scene3.json");
+    for (const std::string mode :
+         {"--primary id-exact", "--primary id-raw --tess 1", "--subsample 20x15 --fill gl"}) {
+        SCOPED_TRACE(mode);
+        std::string first;
+        int k = 0;
+        for (const char* gl : {"egl", "osmesa"})
+            for (const char* threads : {"1", "2", "3", "2"}) {
+                std::string name = std::to_string(k++);  // (GCC 12 -Wrestrict: not "d" + ...)
+                name += ".png";
+                const std::string out = path(name);
+                Result r = run("render " + scene + " --size 160x120 -q " + mode + " --gl " + gl +
+                               " --threads " + threads + " -o " + out);
+                ASSERT_EQ(r.exitCode, 0) << r.output;
+                const std::string bytes = fileBytes(out);
+                ASSERT_GT(bytes.size(), 1000u);
+                if (first.empty()) first = bytes;
+                EXPECT_TRUE(bytes == first) << gl << " with " << threads << " threads differs";
+            }
+    }
 }
 
 }  // namespace

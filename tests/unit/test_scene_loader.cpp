@@ -2,6 +2,8 @@
 // what is wrong.
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 #include "geometry/mesh.h"
 #include "test_util.h"
 
@@ -165,6 +167,20 @@ TEST(SceneLoader, EveryShippedSceneLoads) {
         EXPECT_FALSE(scene->objects.empty()) << name;
         EXPECT_FALSE(scene->lights.empty()) << name;
     }
+}
+
+TEST(SceneLoader, ObjSliversAreDroppedAndUnusableNormalsGiveWayToFaceNormals) {
+    auto dir = test::tempDir("slivers");
+    std::ofstream(dir / "m.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 2 0 0\n"
+                                    "vn 0 0 1\nvn 0 0 0\n"
+                                    "f 1//1 2//1 3//2\nf 1//1 2//1 4//1\n";
+    SceneDesc d = parseSceneDesc(R"({"objects": [{"type": "mesh", "file": "m.obj"}]})", "s.json",
+                                 dir.string());
+    Scene s = buildScene(d);
+    const MeshData& m = *std::get<Mesh>(s.objects[0].prim.shape).data;
+    EXPECT_EQ(m.triangleCount(), 1u) << "the collinear face 1 2 4 is gone";
+    EXPECT_TRUE(m.normals.empty()) << "a zero normal: face normals instead";
+    std::filesystem::remove_all(dir);
 }
 
 TEST(SceneLoader, ObjMeshLoadsWithItsTextureCoordinates) {

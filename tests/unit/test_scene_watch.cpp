@@ -18,7 +18,7 @@ void writeFile(const std::filesystem::path& p, const std::string& text) {
 TEST(SceneFileWatcher, ReloadsOnChangeAndReportsABadEditInOneLine) {
     auto dir = test::tempDir("watch");
     auto file = dir / "s.json";
-    writeFile(file, R"({"objects": [{"type": "sphere"}]})");
+    writeFile(file, R"({"lights": [{"position": [0, 5, 5]}], "objects": [{"type": "sphere"}]})");
     SceneFileWatcher w(file.string());
     EXPECT_EQ(w.poll(), nullptr) << "nothing changed yet";
 
@@ -28,7 +28,8 @@ TEST(SceneFileWatcher, ReloadsOnChangeAndReportsABadEditInOneLine) {
         << w.error();
     EXPECT_EQ(w.poll(), nullptr) << "the same bad file is not read again";
 
-    writeFile(file, R"({"objects": [{"type": "sphere"}, {"type": "box"}]})");
+    writeFile(file, R"({"lights": [{"position": [0, 5, 5]}],
+                       "objects": [{"type": "sphere"}, {"type": "box"}]})");
     auto scene = w.poll();
     ASSERT_NE(scene, nullptr);
     EXPECT_EQ(scene->objects.size(), 2u);
