@@ -6,6 +6,13 @@
 
 namespace paprsek::test {
 
+// No NaN or infinity in a rendered image: the number of non-finite pixels (0 expected).
+inline size_t nonFinitePixels(const Image& image) {
+    size_t n = 0;
+    for (const Rgb& c : image.pixels()) n += !finiteRgb(c);
+    return n;
+}
+
 // The exact first-hit object of every pixel (the CPU ID source).
 inline IdBuffer exactIds(const Scene& scene, const Camera& cam) {
     ThreadPool pool(2);

@@ -239,20 +239,30 @@ Rgb Tracer::shadeSurface(const Ray& ray, const SurfacePoint& sp, int depth, Stat
     if (depth >= maxDepth_) return color;
 
     Vec3 mirror = glm::normalize(reflect(ray.dir, n));
+    const float weight = st.weight;
+    const float minWeight = options_.minWeight;
+    // Traces a secondary ray at its weight in the pixel; 0 where the weight is too small.
+    auto secondary = [&](const Ray& r, RayKind kind, float w, ShadeSplit* sub) {
+        if (w < minWeight) return Rgb(0.0f);
+        st.weight = w;
+        Rgb c = traceSplit<kProbe>(r, depth + 1, kind, st, sub, key);
+        st.weight = weight;
+        return c;
+    };
     if (mat.reflectivity > 0.0f) {
         Ray r{offsetRayOrigin(sp.p, ng, mirror, scene_.scale), mirror};
         if (split && depth == 0) {
             // The first reflection keeps its own texture: the grid's second texture unit.
             ShadeSplit seen;
             color += mat.reflectivity *
-                     traceSplit<kProbe>(r, depth + 1, RayKind::Reflection, st, &seen, key);
+                     secondary(r, RayKind::Reflection, weight * mat.reflectivity, &seen);
             split->reflMod = mat.reflectivity * seen.mod;
             split->reflUv = seen.uv;
             split->reflDist = seen.hitDist;
             split->reflTexture = seen.texture;
             split->add += mat.reflectivity * seen.add;
         } else {
-            Rgb c = traceSplit<kProbe>(r, depth + 1, RayKind::Reflection, st, nullptr, key);
+            Rgb c = secondary(r, RayKind::Reflection, weight * mat.reflectivity, nullptr);
             color += mat.reflectivity * c;
             if (split) split->add += mat.reflectivity * c;
         }
@@ -268,10 +278,12 @@ Rgb Tracer::shadeSurface(const Ray& ray, const SurfacePoint& sp, int depth, Stat
             float cosT = -glm::dot(refracted, n);
             fresnel = schlick(n1 <= n2 ? cosI : cosT, n1, n2);
             Ray t{offsetRayOrigin(sp.p, ng, refracted, scene_.scale), refracted};
-            through = traceSplit<kProbe>(t, depth + 1, RayKind::Refraction, st, nullptr, key);
+            through = secondary(t, RayKind::Refraction,
+                                weight * mat.transparency * (1.0f - fresnel), nullptr);
         }
         Ray r{offsetRayOrigin(sp.p, ng, mirror, scene_.scale), mirror};
-        Rgb reflected = traceSplit<kProbe>(r, depth + 1, RayKind::Reflection, st, nullptr, key);
+        Rgb reflected =
+            secondary(r, RayKind::Reflection, weight * mat.transparency * fresnel, nullptr);
         Rgb c = mat.transparency * ((1.0f - fresnel) * through + fresnel * reflected);
         color += c;
         if (split) split->add += c;

@@ -22,6 +22,11 @@ struct TraceOptions {
     bool shadowCache = true;    // 3.1.5.1: each light tests its last occluder first
     bool useBvh = true;         // off: test every object (for tests and measurements)
     bool textures = true;       // off: materials shade with their plain colours (the viewer's T)
+    // Adaptive depth control (Hall and Greenberg 1983): a reflected or refracted ray whose
+    // weight in the pixel (the product of the reflectivities and transmittances on its way) is
+    // below this is not traced. Bounds the ray tree of mirror and glass scenes at any depth (a
+    // tree of 2^depth rays otherwise); 0 traces the whole tree.
+    float minWeight = 1.0f / 1024.0f;
 };
 
 enum class RayKind : std::uint8_t { Primary, Shadow, Reflection, Refraction };
@@ -95,6 +100,7 @@ class Tracer {
         RayStats stats;
         TestCounter counter;
         std::vector<std::uint32_t> shadowCache;  // per light: last occluder's object index + 1
+        float weight = 1.0f;                     // of the ray being shaded in its pixel
         void beginTile() { std::fill(shadowCache.begin(), shadowCache.end(), 0u); }
     };
 

@@ -24,7 +24,9 @@ FrameBuffers reference(const std::shared_ptr<const Scene>& scene) {
     opt.width = scene->cameraDesc.width;
     opt.height = scene->cameraDesc.height;
     FrameRenderer r(scene, opt);
-    return r.render();
+    FrameBuffers b = r.render();
+    EXPECT_EQ(test::nonFinitePixels(b.color), 0u);
+    return b;
 }
 
 // Per pixel, the leaf square that filled it.

@@ -5,6 +5,7 @@
 
 #include "frame/frame_renderer.h"
 #include "frame/views.h"
+#include "frame_test_util.h"
 #include "test_util.h"
 
 namespace paprsek {
@@ -27,7 +28,67 @@ FrameBuffers renderWith(const std::shared_ptr<const Scene>& scene, FrameOptions 
     opt.width = scene->cameraDesc.width;
     opt.height = scene->cameraDesc.height;
     FrameRenderer r(scene, opt);
-    return r.render();
+    FrameBuffers b = r.render();
+    EXPECT_EQ(test::nonFinitePixels(b.color), 0u) << "every render test asserts finite pixels";
+    return b;
+}
+
+// A sphere, a box, a triangle and a mirror floor at scale `s` (every coordinate times s), lit
+// by a low light that grazes the floor and the sphere's terminator.
+std::string scaledScene(double s) {
+    auto v = [&](double x, double y, double z) {
+        char buf[128];
+        std::snprintf(buf, sizeof buf, "[%.9g, %.9g, %.9g]", x * s, y * s, z * s);
+        return std::string(buf);
+    };
+    char r[64];
+    std::snprintf(r, sizeof r, "%.9g", s);
+    return R"({"camera": {"position": )" + v(0, 1.2, 6) + R"(, "look_at": )" + v(0, 0.6, 0) +
+           R"(, "fov": 40, "resolution": [200, 150]},
+      "lights": [{"position": )" +
+           v(6, 0.4, 3) + R"(}],
+      "materials": {"floor": {"reflect": 0.3, "specular": 0.5, "shininess": 20}},
+      "objects": [
+        {"type": "plane", "normal": [0, 1, 0], "offset": 0, "material": "floor"},
+        {"type": "sphere", "center": )" +
+           v(0, 1, 0) + R"(, "radius": )" + r + R"(},
+        {"type": "box", "min": )" +
+           v(-2.6, 0, -1.5) + R"(, "max": )" + v(-1.6, 0.9, -0.5) + R"(},
+        {"type": "mesh", "vertices": [)" +
+           v(1.5, 0, -1) + ", " + v(2.5, 0, -1) + ", " + v(2, 1.2, -1.2) +
+           R"(], "triangles": [[0, 1, 2]]}]})";
+}
+
+TEST(Robustness, NoAcneOrSelfShadowingAtScalesFromAThousandthToAHundredThousand) {
+    const auto unit = test::sceneFromText(scaledScene(1.0));
+    const Rgba8Image reference = toRgba8(renderWith(unit, FrameOptions{}).color);
+    for (double s : {1e-3, 1e-1, 1.0, 1e3, 1e5}) {
+        SCOPED_TRACE("scale " + std::to_string(s));
+        auto scene = test::sceneFromText(scaledScene(s));
+        FrameBuffers b = renderWith(scene, FrameOptions{});
+        // Every sphere pixel that faces the light (n.l > 0.02) is lit: its colour exceeds the
+        // ambient term (0.1 x 0.8), and nothing else stands between it and the light.
+        const Sphere& ball = std::get<Sphere>(scene->objects[1].prim.shape);
+        const Vec3 light = scene->lights[0].position;
+        int facing = 0, dark = 0;
+        for (size_t i = 0; i < b.ids.size(); ++i) {
+            if (b.ids[i] != objectIdFromIndex(1)) continue;
+            const Vec3 n = b.normals[i];
+            const Vec3 p = ball.center + ball.radius * n;
+            if (glm::dot(n, glm::normalize(light - p)) <= 0.02f) continue;
+            ++facing;
+            dark += b.color.pixels()[i].r < 0.085f;
+        }
+        EXPECT_GT(facing, 2000);
+        EXPECT_EQ(dark, 0) << "shadow acne on the sphere";
+        // The whole picture (grazing floor, its reflections, box and triangle) is the unit
+        // scene's up to rounding: acne or a self-hit would change whole runs of pixels.
+        const Rgba8Image img = toRgba8(b.color);
+        int off = 0;
+        for (size_t i = 0; i < img.bytes.size(); ++i)
+            off += std::abs(int(img.bytes[i]) - int(reference.bytes[i])) > 2;
+        EXPECT_LT(off, 60) << "of " << img.bytes.size() << " channel values";
+    }
 }
 
 TEST(AnalyticRender, SphereCoversExactlyThePixelsWhoseRaysPassWithinItsRadius) {
