@@ -46,6 +46,8 @@ paprsek_test(cli_tests
 add_dependencies(cli_tests paprsek)
 target_link_libraries(cli_tests PRIVATE nlohmann_json::nlohmann_json)
 
+add_subdirectory(fuzz)
+
 # Formatting is part of the suite: every source matches .clang-format.
 find_program(PAPRSEK_CLANG_FORMAT clang-format)
 if(PAPRSEK_CLANG_FORMAT)

@@ -187,12 +187,13 @@ class Builder {
         bool normals = true, uvs = true;
         for (const auto& shape : reader.GetShapes())
             for (const auto& ix : shape.mesh.indices) {
-                if (ix.vertex_index < 0 || size_t(3 * ix.vertex_index + 2) >= a.vertices.size())
+                // In size_t: an index near INT_MAX must not overflow on its way to the check.
+                if (ix.vertex_index < 0 || 3 * size_t(ix.vertex_index) + 2 >= a.vertices.size())
                     fail("vertex index out of range");
                 normals = normals && ix.normal_index >= 0 &&
-                          size_t(3 * ix.normal_index + 2) < a.normals.size();
+                          3 * size_t(ix.normal_index) + 2 < a.normals.size();
                 uvs = uvs && ix.texcoord_index >= 0 &&
-                      size_t(2 * ix.texcoord_index + 1) < a.texcoords.size();
+                      2 * size_t(ix.texcoord_index) + 1 < a.texcoords.size();
             }
         for (const auto& shape : reader.GetShapes())
             for (const auto& ix : shape.mesh.indices) {

@@ -1,0 +1,78 @@
+#!/usr/bin/env bash
+# Sanitizer and fuzzing builds of paprsek, each in its own tree (docs/testing.md):
+#   scripts/sanitize.sh address   the whole test suite under AddressSanitizer + UBSan (build-asan)
+#   scripts/sanitize.sh thread    the threaded tracer's tests under ThreadSanitizer (build-tsan)
+#   scripts/sanitize.sh fuzz      each libFuzzer target for PAPRSEK_FUZZ_RUNS executions, clang
+#                                 with ASan + UBSan (build-fuzz)
+# Run scripts/setup.sh first (packages). Any sanitizer report fails the run.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+mode=${1:-}
+jobs=$(nproc)
+werror=OFF
+[ -n "${CI:-}" ] && werror=ON
+root=$(pwd)
+
+need() {  # Debian packages this mode needs beyond scripts/setup.sh's
+    local missing=()
+    for p in "$@"; do
+        dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+    done
+    if [ ${#missing[@]} -gt 0 ]; then
+        echo "sanitize: installing ${missing[*]}"
+        if [ "$(id -u)" -ne 0 ]; then sudo=sudo; else sudo=; fi
+        $sudo apt-get update -qq
+        DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends \
+            "${missing[@]}" >/dev/null
+    fi
+}
+
+configure() {  # DIR, then extra cmake arguments
+    local dir=$1
+    shift
+    if [ ! -f "$dir/build.ninja" ]; then
+        cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPAPRSEK_WERROR="$werror" \
+            -DPAPRSEK_BUILD_BENCH=OFF "$@" >/dev/null
+    else
+        cmake -S . -B "$dir" -DPAPRSEK_WERROR="$werror" "$@" >/dev/null
+    fi
+}
+
+case "$mode" in
+address)
+    configure build-asan -DPAPRSEK_SANITIZE=address,undefined
+    cmake --build build-asan --parallel "$jobs"
+    cc -shared -fPIC -O2 -o build-asan/keep_loaded.so tests/sanitize/keep_loaded.c
+    # Formatting is checked by the ordinary build; everything else runs sanitized.
+    env ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:verify_asan_link_order=0:detect_stack_use_after_return=0" \
+        LSAN_OPTIONS="suppressions=$root/tests/sanitize/lsan.supp:print_suppressions=0" \
+        UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" \
+        LD_PRELOAD="$root/build-asan/keep_loaded.so" \
+        ctest --test-dir build-asan --output-on-failure -j"$jobs" -E '^format$'
+    ;;
+thread)
+    configure build-tsan -DPAPRSEK_SANITIZE=thread
+    cmake --build build-tsan --parallel "$jobs" --target unit_tests render_tests
+    # The thread pool, the tile queue, the grid's shared corner lattice and per-thread counters:
+    # every unit test, and the render tests that run the frame on several threads.
+    export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1"
+    # Without ASLR TSan's shadow memory always fits (some kernels randomise past its layout).
+    norand=(setarch "$(uname -m)" -R)
+    "${norand[@]}" build-tsan/tests/unit_tests
+    "${norand[@]}" build-tsan/tests/render_tests \
+        --gtest_filter='*Thread*:AnalyticRender.*:Robustness.*:GridThesis.*:GridInterpolation.*:PixelSize.*:*/ShippedScene.*/scene1:*/ShippedScene.*/csg:*/GridShipped.*/scene1:*/GridShipped.*/glass'
+    ;;
+fuzz)
+    need clang libclang-rt-14-dev
+    configure build-fuzz -DPAPRSEK_FUZZ=ON -DPAPRSEK_SANITIZE=address,undefined \
+        -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
+        -DPAPRSEK_FUZZ_RUNS="${PAPRSEK_FUZZ_RUNS:-20000}"
+    cmake --build build-fuzz --parallel "$jobs" --target fuzz_scene fuzz_obj fuzz_texture
+    ASAN_OPTIONS="detect_leaks=1" UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" \
+        ctest --test-dir build-fuzz --output-on-failure -R '^fuzz_(scene|obj|texture)$'
+    ;;
+*)
+    echo "usage: scripts/sanitize.sh address|thread|fuzz" >&2
+    exit 2
+    ;;
+esac

@@ -1,0 +1,32 @@
+// Fuzz target: OBJ files, through the scene path a user takes ("type": "mesh", "file": ...):
+// tinyobjloader, paprsek's checks, the mesh BVH, then a small traced frame of finite pixels.
+#include "core/error.h"
+#include "frame/frame_renderer.h"
+#include "fuzz_target.h"
+#include "scene/scene.h"
+#include "scene/scene_loader.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+    using namespace paprsek;
+    if (size > 1 << 16) return 0;
+    const std::string obj = fuzz::writeScratch("mesh.obj", data, size);
+    const std::string text = R"({"camera": {"position": [0, 1, 6], "look_at": [0, 0, 0]},
+        "lights": [{"position": [2, 5, 5]}],
+        "objects": [{"type": "mesh", "file": ")" +
+                             obj + R"("}]})";
+    std::shared_ptr<const Scene> scene;
+    try {
+        scene = std::make_shared<const Scene>(
+            buildRenderableScene(parseSceneDesc(text, "fuzz.json", "")));
+    } catch (const Error&) {
+        return 0;
+    }
+    FrameOptions opt;
+    opt.width = 12;
+    opt.height = 9;
+    opt.threads = 1;
+    FrameRenderer renderer(scene, opt);
+    for (const Rgb& c : renderer.render().color.pixels())
+        if (!finiteRgb(c)) fuzz::fail("a pixel is not finite");
+    return 0;
+}

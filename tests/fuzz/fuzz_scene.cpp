@@ -1,0 +1,30 @@
+// Fuzz target: scene text. Parses it as a scene file next to the shipped scenes (so that their
+// textures and meshes resolve), builds and checks it as `render` does, then traces it small and
+// requires every pixel to be finite.
+#include "core/error.h"
+#include "frame/frame_renderer.h"
+#include "fuzz_target.h"
+#include "scene/scene.h"
+#include "scene/scene_loader.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+    using namespace paprsek;
+    if (size > 1 << 16) return 0;  // the loader is linear; long inputs only slow the search
+    const std::string text(reinterpret_cast<const char*>(data), size);
+    std::shared_ptr<const Scene> scene;
+    try {
+        SceneDesc desc = parseSceneDesc(text, "fuzz.json", PAPRSEK_SOURCE_DIR "/assets/scenes");
+        scene = std::make_shared<const Scene>(buildRenderableScene(desc));
+    } catch (const Error&) {
+        return 0;  // refused with a message: what a user sees
+    }
+    FrameOptions opt;
+    opt.width = 12;
+    opt.height = 9;
+    opt.threads = 1;
+    FrameRenderer renderer(scene, opt);
+    const FrameBuffers b = renderer.render();
+    for (const Rgb& c : b.color.pixels())
+        if (!finiteRgb(c)) fuzz::fail("a pixel is not finite");
+    return 0;
+}

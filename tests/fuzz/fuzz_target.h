@@ -1,0 +1,27 @@
+// What every paprsek fuzz target shares: the libFuzzer entry point they define, and the rule
+// they check. An input may be rejected with paprsek::Error (that is the one clear line a user
+// sees); anything else — a crash, a sanitizer report, another exception, a non-finite pixel —
+// is a bug. Under clang with PAPRSEK_FUZZ the targets link libFuzzer; otherwise replay_main.cpp
+// runs them over the seed corpus and the kept regressions as ordinary tests.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size);
+
+namespace paprsek::fuzz {
+
+// Stops the run where a property fails: abort() is what libFuzzer and the replay both report.
+[[noreturn]] inline void fail(const std::string& what) {
+    std::fprintf(stderr, "fuzz: %s\n", what.c_str());
+    std::abort();
+}
+
+// A file of this process's own holding `bytes` (the OBJ and texture paths read files).
+std::string writeScratch(const char* name, const std::uint8_t* data, std::size_t size);
+
+}  // namespace paprsek::fuzz
