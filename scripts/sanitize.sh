@@ -13,19 +13,7 @@ werror=OFF
 [ -n "${CI:-}" ] && werror=ON
 root=$(pwd)
 
-need() {  # Debian packages this mode needs beyond scripts/setup.sh's
-    local missing=()
-    for p in "$@"; do
-        dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-    done
-    if [ ${#missing[@]} -gt 0 ]; then
-        echo "sanitize: installing ${missing[*]}"
-        if [ "$(id -u)" -ne 0 ]; then sudo=sudo; else sudo=; fi
-        $sudo apt-get update -qq
-        DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends \
-            "${missing[@]}" >/dev/null
-    fi
-}
+source scripts/packages.sh
 
 configure() {  # DIR, then extra cmake arguments
     local dir=$1
@@ -63,7 +51,7 @@ thread)
         --gtest_filter='*Thread*:AnalyticRender.*:Robustness.*:GridThesis.*:GridInterpolation.*:PixelSize.*:*/ShippedScene.*/scene1:*/ShippedScene.*/csg:*/GridShipped.*/scene1:*/GridShipped.*/glass'
     ;;
 fuzz)
-    need clang libclang-rt-14-dev
+    ensure_packages clang libclang-rt-14-dev
     configure build-fuzz -DPAPRSEK_FUZZ=ON -DPAPRSEK_SANITIZE=address,undefined \
         -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
         -DPAPRSEK_FUZZ_RUNS="${PAPRSEK_FUZZ_RUNS:-20000}"

@@ -11,17 +11,8 @@ packages=(
     libstb-dev nlohmann-json3-dev libcli11-dev libtinyobjloader-dev
     libgtest-dev libbenchmark-dev python3-glad clang-format xvfb xauth gnuplot-nox libembree-dev
 )
-missing=()
-for p in "${packages[@]}"; do
-    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-done
-if [ ${#missing[@]} -gt 0 ]; then
-    echo "setup: installing ${missing[*]}"
-    if [ "$(id -u)" -ne 0 ]; then sudo=sudo; else sudo=; fi
-    $sudo apt-get update -qq
-    DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends \
-        "${missing[@]}" >/dev/null
-fi
+source scripts/packages.sh
+ensure_packages "${packages[@]}"
 
 werror=OFF
 [ -n "${CI:-}" ] && werror=ON

@@ -31,6 +31,7 @@ struct RenderArgs {
     std::string size;
     unsigned threads = 0;
     int depth = -1;
+    float minWeight = TraceOptions{}.minWeight;
     std::string view = "shaded";
     std::string idsOutput;
     bool noPrecompute = false, noCameraSpace = false, noAnyHit = false, noShadowCache = false;
@@ -81,6 +82,7 @@ int run(const RenderArgs& args) {
     if (!args.size.empty()) parseSize("render", args.size, opt.width, opt.height);
     opt.threads = args.threads;
     opt.trace.maxDepth = args.depth;
+    opt.trace.minWeight = args.minWeight;
     opt.trace.precompute = !args.noPrecompute;
     opt.trace.cameraSpace = !args.noCameraSpace;
     opt.trace.anyHitShadows = !args.noAnyHit;
@@ -267,6 +269,11 @@ Command addRenderCommand(CLI::App& app) {
     cmd->add_option("--threads", args->threads, "Threads (0: all cores)")->capture_default_str();
     cmd->add_option("--depth", args->depth, "Reflection/refraction depth (default: the scene's)")
         ->check(CLI::Range(0, 64));
+    cmd->add_option("--min-weight", args->minWeight,
+                    "Skip reflected and refracted rays weighing less than this in their pixel "
+                    "(0: the whole ray tree)")
+        ->capture_default_str()
+        ->check(CLI::Range(0.0f, 1.0f));
     cmd->add_option("--view", args->view, "shaded, id, normal, depth or cost")
         ->capture_default_str();
     cmd->add_option("--ids", args->idsOutput,

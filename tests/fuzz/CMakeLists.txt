@@ -1,4 +1,4 @@
-# Fuzz targets (tests/fuzz/README.md). Each target is one LLVMFuzzerTestOneInput over the
+# Fuzz targets (docs/testing.md). Each target is one LLVMFuzzerTestOneInput over the
 # loader paprsek exposes to users' files: scene text, OBJ files, texture files.
 #   - Every build: <target>_replay runs the target over its seed corpus and kept regressions as
 #     an ordinary test (GCC has no libFuzzer; this keeps every found input fixed).

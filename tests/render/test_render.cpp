@@ -59,6 +59,47 @@ std::string scaledScene(double s) {
            R"(], "triangles": [[0, 1, 2]]}]})";
 }
 
+// A closed box of mirrors with glass spheres inside: no ray escapes, and every glass hit spawns
+// a refracted and a reflected ray, so the full ray tree grows geometrically with the depth.
+// Adaptive depth control bounds it.
+TEST(Robustness, GlassInAMirrorBoxFinishesAtDepth64) {
+    auto scene = [](int depth) {
+        return test::sceneFromText(R"({
+          "camera": {"position": [0, 0.5, 2.5], "look_at": [0, 0, -1], "resolution": [32, 24]},
+          "max_depth": )" + std::to_string(depth) +
+                                   R"(,
+          "lights": [{"position": [0, 4, 0]}],
+          "materials": {"mirror": {"reflect": 0.97, "diffuse": 0.02},
+                        "glass": {"transparency": 0.97, "ior": 1.5, "diffuse": 0.02}},
+          "objects": [
+            {"type": "plane", "normal": [0, 0, 1], "offset": -3, "material": "mirror"},
+            {"type": "plane", "normal": [0, 0, -1], "offset": -3, "material": "mirror"},
+            {"type": "plane", "normal": [1, 0, 0], "offset": -3, "material": "mirror"},
+            {"type": "plane", "normal": [-1, 0, 0], "offset": -3, "material": "mirror"},
+            {"type": "plane", "normal": [0, 1, 0], "offset": -3, "material": "mirror"},
+            {"type": "plane", "normal": [0, -1, 0], "offset": -3, "material": "mirror"},
+            {"type": "sphere", "center": [-1, 0, -1], "radius": 0.9, "material": "glass"},
+            {"type": "sphere", "center": [1, 0.5, -1.5], "radius": 0.9, "material": "glass"},
+            {"type": "sphere", "center": [0, -1, 0.5], "radius": 0.9, "material": "glass"}]})");
+    };
+    auto secondary = [](const std::shared_ptr<const Scene>& s, float minWeight) {
+        FrameOptions opt;
+        opt.width = 32;
+        opt.height = 24;
+        opt.trace.minWeight = minWeight;
+        FrameRenderer r(s, opt);
+        FrameBuffers b = r.render();
+        EXPECT_EQ(test::nonFinitePixels(b.color), 0u);
+        return double(r.stats().rays.reflection + r.stats().rays.refraction) / (32.0 * 24.0);
+    };
+    const double full8 = secondary(scene(8), 0.0f), full12 = secondary(scene(12), 0.0f);
+    // 49 -> 170 rays a pixel: x1.37 a level, so ~10^9 at depth 64 without the bound.
+    EXPECT_GT(full12, 2.5 * full8) << "the whole tree grows geometrically with depth";
+    const double pruned64 = secondary(scene(64), TraceOptions{}.minWeight);
+    EXPECT_LT(pruned64, 1500.0) << "secondary rays per pixel at depth 64 (1,025 measured)";
+    EXPECT_LT(secondary(scene(12), TraceOptions{}.minWeight), full12);
+}
+
 TEST(Robustness, NoAcneOrSelfShadowingAtScalesFromAThousandthToAHundredThousand) {
     const auto unit = test::sceneFromText(scaledScene(1.0));
     const Rgba8Image reference = toRgba8(renderWith(unit, FrameOptions{}).color);
