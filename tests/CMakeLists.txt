@@ -34,6 +34,11 @@ paprsek_test(render_tests
     render/test_grid.cpp
 )
 add_dependencies(render_tests paprsek_scenes)
+# Its own binary: it replaces the global operator new to count allocations.
+paprsek_test(alloc_tests
+    render/test_alloc.cpp
+)
+
 paprsek_test(gl_tests
     gl/test_gl.cpp
 )
