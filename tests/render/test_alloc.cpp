@@ -53,8 +53,8 @@ TEST_P(SteadyFrame, AllocatesNothing) {
     const Mode& m = GetParam();
     for (const char* name : {"scene1", "scene2", "glass"}) {
         SCOPED_TRACE(name);
-        auto scene = test::cachedScene(test::sourcePath(std::string("assets/scenes/") + name +
-                                                        ".json"));
+        auto scene =
+            test::cachedScene(test::sourcePath(std::string("assets/scenes/") + name + ".json"));
         FrameOptions opt;
         opt.width = 320;
         opt.height = 240;
