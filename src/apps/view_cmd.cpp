@@ -144,7 +144,6 @@ class Viewer {
     void frame(double dt);
     void drawOsd();
     void screenshot(const std::string& path);
-    void leakSample(GlObjectCount& gl, double& mem) const;
     static void onKey(GLFWwindow* w, int key, int, int action, int) {
         if (action == GLFW_PRESS)
             static_cast<Viewer*>(glfwGetWindowUserPointer(w))->keys_.push_back(key);
@@ -236,11 +235,10 @@ void Viewer::checkReload() {
 void Viewer::key(int k) {
     switch (k) {
         case kScriptResize: {
-            // Through three sizes and back: wider, taller, the size it opened with.
-            static const int kNum[3][2] = {{3, 2}, {2, 3}, {1, 1}};
-            const int* f = kNum[resizes_++ % 3];
-            const int d = f[0] == f[1] ? 1 : 2;
-            glfwSetWindowSize(window_->handle(), baseWidth_ * f[0] / d, baseHeight_ * f[1] / d);
+            // In halves of the opening size: wider, taller, then back to where it began.
+            static const int kHalves[3][2] = {{3, 2}, {2, 3}, {2, 2}};
+            const int* f = kHalves[resizes_++ % 3];
+            glfwSetWindowSize(window_->handle(), baseWidth_ * f[0] / 2, baseHeight_ * f[1] / 2);
             break;
         }
         case GLFW_KEY_ESCAPE:
@@ -360,11 +358,6 @@ void Viewer::move(double dt) {
     const Vec3 delta = step * (0.6f * dist * float(dt));
     camera_.position += delta;
     camera_.lookAt += delta;
-}
-
-void Viewer::leakSample(GlObjectCount& gl, double& mem) const {
-    gl = liveGlObjects();
-    mem = residentMiB();
 }
 
 void Viewer::frame(double dt) {
@@ -552,7 +545,10 @@ int Viewer::run() {
         if (frameTimes_.size() > 1)
             fps_ = double(frameTimes_.size() - 1) / (frameTimes_.back() - frameTimes_.front());
         const bool last_frame = args_.frames > 0 && n + 1 >= args_.frames;
-        if (args_.leakCheck > 0 && n + 1 == args_.leakCheck) leakSample(glAtCheck_, memAtCheck_);
+        if (args_.leakCheck > 0 && n + 1 == args_.leakCheck) {
+            glAtCheck_ = liveGlObjects();
+            memAtCheck_ = residentMiB();
+        }
         if (last_frame && !args_.screenshot.empty()) screenshot(args_.screenshot);
         window_->swapBuffers();
         if (last_frame) break;
@@ -560,9 +556,8 @@ int Viewer::run() {
     if (args_.frames == 0 && !args_.screenshot.empty()) screenshot(args_.screenshot);
     int rc = kExitOk;
     if (args_.leakCheck > 0) {
-        GlObjectCount gl;
-        double mem = 0.0;
-        leakSample(gl, mem);
+        const GlObjectCount gl = liveGlObjects();
+        const double mem = residentMiB();
         std::printf(
             "view: leak check: frame %d to the last: %d -> %d GL objects (%d textures, %d "
             "buffers, %d vertex arrays, %d framebuffers, %d renderbuffers, %d programs), "

@@ -47,6 +47,11 @@ int lineCount(const std::string& s) {
     return n;
 }
 
+std::string fileBytes(const std::string& p) {
+    std::ifstream in(p, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
 class Cli : public ::testing::Test {
   protected:
     void SetUp() override {
@@ -119,8 +124,7 @@ class CliErrors : public Cli, public ::testing::WithParamInterface<BadInput> {};
 // that are no image, and a valid PNG header that claims 100000 x 100000 pixels.
 void writeBadFiles(const std::function<void(const std::string&, const std::string&)>& write) {
     write("flat.obj", "v 0 0 0\nv 1 1 1\nv 2 2 2\nv 3 3 3\nf 1 2 3\nf 2 3 4\n");
-    std::ifstream in(test::sourcePath("assets/textures/bricks.png"), std::ios::binary);
-    std::string png((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string png = fileBytes(test::sourcePath("assets/textures/bricks.png"));
     write("half.png", png.substr(0, png.size() / 2));
     std::string noise;
     for (int i = 0; i < 4096; ++i) noise += char((i * 7919 + 13) & 0xff);
@@ -594,18 +598,10 @@ TEST_F(Cli, EverySubcommandHasHelp) {
 TEST_F(Cli, GeneratedSphereScenesAreDeterministicAndRender) {
     ASSERT_EQ(run("generate spheres --count 50 --seed 9 -o " + path("a.json")).exitCode, 0);
     ASSERT_EQ(run("generate spheres --count 50 --seed 9 -o " + path("b.json")).exitCode, 0);
-    std::ifstream a(path("a.json")), b(path("b.json"));
-    std::string ta((std::istreambuf_iterator<char>(a)), {}),
-        tb((std::istreambuf_iterator<char>(b)), {});
-    EXPECT_EQ(ta, tb);
+    EXPECT_EQ(fileBytes(path("a.json")), fileBytes(path("b.json")));
     auto scene = loadScene(path("a.json"));
     EXPECT_EQ(scene->objects.size(), 51u);  // 50 spheres and the ground
     EXPECT_EQ(run("render " + path("a.json") + " --size 64x48 -q -o " + path("a.png")).exitCode, 0);
-}
-
-std::string fileBytes(const std::string& p) {
-    std::ifstream in(p, std::ios::binary);
-    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
 
 // The same PNG bytes across runs, thread counts and ID-pass backends, in the modes whose

@@ -1,7 +1,6 @@
 // Fuzz target: OBJ files, through the scene path a user takes ("type": "mesh", "file": ...):
 // tinyobjloader, paprsek's checks, the mesh BVH, then a small traced frame of finite pixels.
 #include "core/error.h"
-#include "frame/frame_renderer.h"
 #include "fuzz_target.h"
 #include "scene/scene.h"
 #include "scene/scene_loader.h"
@@ -21,12 +20,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     } catch (const Error&) {
         return 0;
     }
-    FrameOptions opt;
-    opt.width = 12;
-    opt.height = 9;
-    opt.threads = 1;
-    FrameRenderer renderer(scene, opt);
-    for (const Rgb& c : renderer.render().color.pixels())
-        if (!finiteRgb(c)) fuzz::fail("a pixel is not finite");
+    fuzz::traceSmallFrame(std::move(scene));
     return 0;
 }

@@ -2,7 +2,6 @@
 // textures and meshes resolve), builds and checks it as `render` does, then traces it small and
 // requires every pixel to be finite.
 #include "core/error.h"
-#include "frame/frame_renderer.h"
 #include "fuzz_target.h"
 #include "scene/scene.h"
 #include "scene/scene_loader.h"
@@ -18,13 +17,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     } catch (const Error&) {
         return 0;  // refused with a message: what a user sees
     }
-    FrameOptions opt;
-    opt.width = 12;
-    opt.height = 9;
-    opt.threads = 1;
-    FrameRenderer renderer(scene, opt);
-    const FrameBuffers b = renderer.render();
-    for (const Rgb& c : b.color.pixels())
-        if (!finiteRgb(c)) fuzz::fail("a pixel is not finite");
+    fuzz::traceSmallFrame(std::move(scene));
     return 0;
 }

@@ -9,9 +9,14 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <memory>
 #include <string>
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size);
+
+namespace paprsek {
+struct Scene;
+}
 
 namespace paprsek::fuzz {
 
@@ -23,5 +28,8 @@ namespace paprsek::fuzz {
 
 // A file of this process's own holding `bytes` (the OBJ and texture paths read files).
 std::string writeScratch(const char* name, const std::uint8_t* data, std::size_t size);
+
+// Traces a 12x9 frame of the scene on one thread; fails if a pixel is not finite.
+void traceSmallFrame(std::shared_ptr<const Scene> scene);
 
 }  // namespace paprsek::fuzz

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "frame/frame_renderer.h"
 #include "fuzz_target.h"
 
 namespace paprsek::fuzz {
@@ -19,6 +20,16 @@ std::string writeScratch(const char* name, const std::uint8_t* data, std::size_t
     out.write(reinterpret_cast<const char*>(data), std::streamsize(size));
     if (!out) fail("cannot write the scratch file " + p.string());
     return p.string();
+}
+
+void traceSmallFrame(std::shared_ptr<const Scene> scene) {
+    FrameOptions opt;
+    opt.width = 12;
+    opt.height = 9;
+    opt.threads = 1;
+    FrameRenderer renderer(std::move(scene), opt);
+    for (const Rgb& c : renderer.render().color.pixels())
+        if (!finiteRgb(c)) fail("a pixel is not finite");
 }
 
 }  // namespace paprsek::fuzz
