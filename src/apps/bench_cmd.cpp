@@ -3,6 +3,7 @@
 // reference, with the machine printed first. Configurations are named as on the render command
 // line ("trace --no-shadow-cache", "id-exact", "subsample 80x60", "embree"), so every row can
 // be reproduced with `paprsek render`.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -38,6 +39,7 @@ struct BenchArgs {
     std::string size = "640x480";
     std::string lights = "1,2,4,8";
     std::string gl = "auto";
+    std::vector<std::string> only;  // configurations to run (exact names); empty: all
 };
 
 struct Machine {
@@ -273,15 +275,35 @@ int run(const BenchArgs& args) {
     parseSize("bench", args.size, w, h);
     std::vector<std::size_t> lightCounts;
     {
-        std::stringstream in(args.lights);
+        std::stringstream in(args.lights == "none" ? std::string() : args.lights);
         for (std::string item; std::getline(in, item, ',');) {
             char* end = nullptr;
             const long n = std::strtol(item.c_str(), &end, 10);
             if (item.empty() || *end || n < 1 || n > 64)
-                throw Error("bench: --lights must list light counts from 1 to 64, e.g. 1,2,4,8");
+                throw Error(
+                    "bench: --lights must list light counts from 1 to 64, e.g. 1,2,4,8, or be "
+                    "none");
             lightCounts.push_back(std::size_t(n));
         }
     }
+    static const char* const kConfigs[] = {"trace",
+                                           "id-raw",
+                                           "id-fallback",
+                                           "id-exact",
+                                           "subsample 20x15",
+                                           "subsample 80x60",
+                                           "subsample 32",
+                                           "subsample 8",
+                                           "primary rays",
+                                           "embree",
+                                           "embree primary rays x16",
+                                           "trace --no-precompute",
+                                           "trace --no-camera-space",
+                                           "trace --no-shadow-cache"};
+    for (const std::string& o : args.only)
+        if (std::find(std::begin(kConfigs), std::end(kConfigs), o) == std::end(kConfigs))
+            throw Error("bench: --only: unknown configuration \"" + o +
+                        "\" (names as in the table, e.g. id-exact,primary rays)");
     std::vector<std::string> scenes = args.scenes;
     if (scenes.empty())
         for (int n = 1; n <= 3; ++n)
@@ -360,7 +382,12 @@ int run(const BenchArgs& args) {
         packets.primaryOnly = packets.packets = true;
         configs.push_back(packets);
 #endif
-        for (const Config& c : configs) emit(bench.run(name, base, c, ref));
+        auto wanted = [&](const std::string& config) {
+            return args.only.empty() ||
+                   std::find(args.only.begin(), args.only.end(), config) != args.only.end();
+        };
+        for (const Config& c : configs)
+            if (wanted(c.name)) emit(bench.run(name, base, c, ref));
         // Thesis graph 4.2: each optimisation off in turn, over the light counts.
         for (std::size_t n : lightCounts) {
             auto lit = withLights(*base, n);
@@ -373,6 +400,7 @@ int run(const BenchArgs& args) {
             Config noCache = named("trace --no-shadow-cache");
             noCache.shadowCache = false;
             for (const Config& c : {on, noPre, noCam, noCache}) {
+                if (!wanted(c.name)) continue;
                 Record r = bench.run(name, lit, c, litRef);
                 r.config += " (lights " + std::to_string(n) + ")";
                 emit(r);
@@ -429,6 +457,9 @@ Command addBenchCommand(CLI::App& app) {
                     "Light counts of the optimisation rows (thesis graph 4.2)")
         ->capture_default_str();
     cmd->add_option("--gl", args->gl, "GL backend: auto, egl, osmesa")->capture_default_str();
+    cmd->add_option("--only", args->only,
+                    "Run only these configurations (names as in the table, comma-separated)")
+        ->delimiter(',');
     return [args] { return run(*args); };
 }
 
