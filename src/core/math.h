@@ -3,7 +3,9 @@
 #pragma once
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 #include <glm/glm.hpp>
@@ -58,6 +60,12 @@ struct Aabb {
         return 2.0f * (e.x * e.y + e.y * e.z + e.z * e.x);
     }
 };
+
+// The next float above a positive finite x (std::nextafter(x, inf) without the library call
+// and its special cases, for the hot paths).
+inline float nextUp(float x) {
+    return std::bit_cast<float>(std::bit_cast<std::uint32_t>(x) + 1u);
+}
 
 inline float maxAbs(const Vec3& v) {
     return std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});

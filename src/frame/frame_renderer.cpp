@@ -95,7 +95,7 @@ PixelSample FrameRenderer::pixelOn(int x, int y, ObjectId id, PrimaryMode mode, 
     }
     if (exact) {
         // Anything at or before the hit makes the reference's choice uncertain: trace fully.
-        Interval nearer{0.0f, std::nextafter(hit.t, kInfinity)};
+        Interval nearer{0.0f, nextUp(hit.t)};  // hit.t is positive and finite
         Hit other;
         bool doubt = false;
         for (const std::uint32_t* n = neighbours_.begin(object);

@@ -205,7 +205,7 @@ bool spans(const Primitive& prim, const Ray& ray, SpanList& out, TestCounter& co
     }
 }
 
-SurfacePoint surfaceAt(const Ray& ray, const Hit& hit) {
+SurfacePoint surfaceAt(const Ray& ray, const Hit& hit, bool wantUv) {
     const Primitive& leaf = *hit.leaf;
     const Transform& xf = leaf.worldFromObject;
     SurfacePoint sp;
@@ -220,8 +220,9 @@ SurfacePoint surfaceAt(const Ray& ray, const Hit& hit) {
             n = (po - s.center) / s.radius;
             float len = glm::length(n);
             if (len > 0.0f) n /= len;
-            sp.uv = Vec2(0.5f + std::atan2(n.z, n.x) / (2.0f * kPi),
-                         std::acos(std::clamp(n.y, -1.0f, 1.0f)) / kPi);
+            if (wantUv)
+                sp.uv = Vec2(0.5f + std::atan2(n.z, n.x) / (2.0f * kPi),
+                             std::acos(std::clamp(n.y, -1.0f, 1.0f)) / kPi);
             break;
         }
         case 1: {

@@ -173,8 +173,9 @@ inline bool occluded(const Primitive& prim, const Ray& ray, const Interval& iv,
 // All intervals of the whole line o + t d (t from -inf to +inf) inside the solid, sorted.
 // Only bounded solids have spans. Returns false if the list overflowed.
 bool spans(const Primitive& prim, const Ray& ray, SpanList& out, TestCounter& counter);
-// The surface at a hit.
-SurfacePoint surfaceAt(const Ray& ray, const Hit& hit);
+// The surface at a hit. Without `wantUv` a sphere's texture coordinates (two inverse
+// trigonometric calls) are left at zero: the tracer asks for them only where a texture reads them.
+SurfacePoint surfaceAt(const Ray& ray, const Hit& hit, bool wantUv = true);
 
 // World bounds of a shape under a transform (planes: empty).
 Aabb shapeBounds(const Shape& shape, const Transform& worldFromObject);

@@ -49,6 +49,7 @@ int parity(float v) {
 float wrapCoord(float x, int size, bool clamp) {
     if (!std::isfinite(x)) return 0.0f;  // uv * size overflowed
     if (clamp) return std::clamp(x, 0.0f, float(size - 1));
+    if (x >= 0.0f && x < float(size)) return x;  // inside the image: fmod would return x
     float m = std::fmod(x, float(size));
     return m < 0.0f ? m + float(size) : m;
 }

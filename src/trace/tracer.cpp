@@ -22,6 +22,8 @@ Tracer::Tracer(const Scene& scene, const TraceOptions& options)
       options_(options),
       maxDepth_(options.maxDepth >= 0 ? options.maxDepth : scene.maxDepth),
       primaryConstants_(scene.objects.size(), glm::vec4(0.0f)) {
+    for (const Material& m : scene.materials)
+        uvMaterial_.push_back(options.textures && uvTexture(m.texture) ? 1 : 0);
     setCamera(scene.camera());
 }
 
@@ -179,7 +181,7 @@ bool Tracer::uvTexture(int texture) const {
 }
 
 Rgb Tracer::shade(const Ray& ray, const Hit& hit, int depth, State& st) const {
-    return shadeSurface(ray, surfaceAt(ray, hit), depth, st);
+    return shadeSurface(ray, surface(ray, hit), depth, st);
 }
 
 template <bool kProbe>
@@ -326,7 +328,7 @@ Rgb Tracer::traceSplit(const Ray& ray, int depth, RayKind kind, State& st, Shade
         return scene_.background;
     }
     if (key) *key = mixKey(*key, scene_.objects[object].id);
-    Rgb c = shadeSurface<kProbe>(ray, surfaceAt(ray, hit), depth, st, kAllLights, split, key);
+    Rgb c = shadeSurface<kProbe>(ray, surface(ray, hit, kProbe), depth, st, kAllLights, split, key);
     if (split) split->hitDist = hit.t;
     return c;
 }
@@ -336,7 +338,7 @@ PixelSample Tracer::shadePrimary(const Ray& ray, const Hit& hit, std::uint32_t o
     PixelSample out;
     out.id = scene_.objects[object].id;
     out.depth = hit.t;
-    SurfacePoint sp = surfaceAt(ray, hit);
+    SurfacePoint sp = surface(ray, hit, split != nullptr);
     out.normal = sp.n;
     std::uint64_t key = 0;
     out.color = split ? shadeSurface<true>(ray, sp, 0, st, lights, split, &key)

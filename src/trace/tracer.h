@@ -171,6 +171,12 @@ class Tracer {
     int maxDepth_;
     Camera camera_;
     const RayQueries* queries_ = nullptr;
+    // The surface at a hit, with texture coordinates only where the material reads them.
+    SurfacePoint surface(const Ray& ray, const Hit& hit, bool split = false) const {
+        return surfaceAt(ray, hit, split || uvMaterial_[hit.leaf->material]);
+    }
+
+    std::vector<std::uint8_t> uvMaterial_;  // per material: its texture is read through uv
     // Per object: xyz = o - c of a world-space sphere for the camera origin, w = C; for planes
     // w = offset - dot(n, o).
     std::vector<glm::vec4> primaryConstants_;
