@@ -21,6 +21,71 @@ Bvh::Bvh(const std::vector<Aabb>& boxes) {
     for (size_t i = 0; i < boxes.size(); ++i) centers[i] = boxes[i].center();
     nodes_.reserve(2 * boxes.size() / kMaxLeafSize + 1);
     buildNode(padded, centers, 0, std::uint32_t(boxes.size()), 1);
+    if (nodes_[0].count > 0) {
+        // A single leaf: one wide node holding it.
+        Bvh4Node root;
+        for (int a = 0; a < 3; ++a)
+            for (int c = 0; c < 4; ++c) root.lo[a][c] = root.hi[a][c] = 0.0f;
+        for (int a = 0; a < 3; ++a) {
+            root.lo[a][0] = nodes_[0].bounds.lo[a];
+            root.hi[a][0] = nodes_[0].bounds.hi[a];
+        }
+        root.child[0] = nodes_[0].first;
+        root.count[0] = nodes_[0].count;
+        for (int c = 1; c < 4; ++c) root.child[c] = root.count[c] = 0;
+        root.used = 1u;
+        wide_.push_back(root);
+    } else {
+        wide_.reserve(nodes_.size() / 2 + 1);
+        collapse(0);
+    }
+}
+
+// Collapses the binary subtree at inner node `node` into wide nodes (children of the binary
+// tree's largest inner nodes pulled up until four), returning the wide node's index.
+std::uint32_t Bvh::collapse(std::uint32_t node) {
+    std::uint32_t kids[4] = {node + 1, nodes_[node].first, 0, 0};
+    int n = 2;
+    while (n < 4) {
+        int best = -1;
+        float bestArea = -1.0f;
+        for (int i = 0; i < n; ++i) {
+            const BvhNode& b = nodes_[kids[i]];
+            if (b.count == 0 && b.bounds.area() > bestArea) {
+                bestArea = b.bounds.area();
+                best = i;
+            }
+        }
+        if (best < 0) break;
+        const std::uint32_t inner = kids[best];
+        kids[best] = inner + 1;
+        kids[n++] = nodes_[inner].first;
+    }
+    const std::uint32_t self = std::uint32_t(wide_.size());
+    wide_.emplace_back();
+    wide_[self].used = (1u << n) - 1u;
+    for (int c = 0; c < 4; ++c) {
+        Bvh4Node& w = wide_[self];
+        if (c >= n) {
+            for (int a = 0; a < 3; ++a) w.lo[a][c] = w.hi[a][c] = 0.0f;
+            w.child[c] = w.count[c] = 0;
+            continue;
+        }
+        const BvhNode& b = nodes_[kids[c]];
+        for (int a = 0; a < 3; ++a) {
+            w.lo[a][c] = b.bounds.lo[a];
+            w.hi[a][c] = b.bounds.hi[a];
+        }
+        if (b.count > 0) {
+            w.child[c] = b.first;
+            w.count[c] = b.count;
+        } else {
+            const std::uint32_t sub = collapse(kids[c]);  // may move wide_: index again
+            wide_[self].child[c] = sub;
+            wide_[self].count[c] = 0;
+        }
+    }
+    return self;
 }
 
 std::uint32_t Bvh::buildNode(const std::vector<Aabb>& boxes, const std::vector<Vec3>& centers,

@@ -9,6 +9,10 @@
 #include <cstdint>
 #include <vector>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include "core/math.h"
 
 namespace paprsek {
@@ -18,6 +22,18 @@ struct BvhNode {
     std::uint32_t first = 0;  // leaf: first index into Bvh::indices; inner: right child
     std::uint16_t count = 0;  // 0 for inner nodes (the left child is the next node)
     std::uint16_t axis = 0;   // split axis of an inner node
+};
+
+// The traversal form: the binary tree collapsed into nodes of up to four children whose boxes
+// are stored axis by axis, so that one ray tests all four with 4-wide SIMD (SSE2, on every
+// x86-64). A child is an inner node (count 0) or a leaf (first index into Bvh::indices, count);
+// `used` has a bit per child slot in use. 128 bytes, two cache lines.
+struct alignas(64) Bvh4Node {
+    float lo[3][4];
+    float hi[3][4];
+    std::uint32_t child[4];
+    std::uint16_t count[4];
+    std::uint32_t used;
 };
 
 class Bvh {
@@ -30,6 +46,7 @@ class Bvh {
 
     bool empty() const { return nodes_.empty(); }
     const std::vector<BvhNode>& nodes() const { return nodes_; }
+    const std::vector<Bvh4Node>& wideNodes() const { return wide_; }
     const std::vector<std::uint32_t>& indices() const { return indices_; }
     int depth() const { return depth_; }
 
@@ -45,37 +62,105 @@ class Bvh {
   private:
     std::uint32_t buildNode(const std::vector<Aabb>& boxes, const std::vector<Vec3>& centers,
                             std::uint32_t begin, std::uint32_t end, int depth);
+    std::uint32_t collapse(std::uint32_t node);
 
-    std::vector<BvhNode> nodes_;
+    std::vector<BvhNode> nodes_;  // the binary tree (box queries)
+    std::vector<Bvh4Node> wide_;  // the same tree, four children a node (ray traversal)
     std::vector<std::uint32_t> indices_;
     int depth_ = 0;
 };
 
+// One ray against a wide node's four boxes: the slab test of hitsBox (conservative exit), four
+// children at once. Returns the mask of children hit and their entry distances.
+struct WideRay {
+#if defined(__SSE2__)
+    __m128 origin[3], invDir[3];
+    WideRay(const Vec3& o, const Vec3& inv) {
+        for (int a = 0; a < 3; ++a) {
+            origin[a] = _mm_set1_ps(o[a]);
+            invDir[a] = _mm_set1_ps(inv[a]);
+        }
+    }
+#else
+    Vec3 origin, invDir;
+    WideRay(const Vec3& o, const Vec3& inv) : origin(o), invDir(inv) {}
+#endif
+};
+
+inline int hitsBoxes4(const Bvh4Node& n, const WideRay& r, const Interval& iv, float enter[4]) {
+#if defined(__SSE2__)
+    __m128 tNear = _mm_set1_ps(iv.tMin), tFar = _mm_set1_ps(iv.tMax);
+    const __m128 widen = _mm_set1_ps(kBoxExitWiden);
+    for (int a = 0; a < 3; ++a) {
+        const __m128 t0 = _mm_mul_ps(_mm_sub_ps(_mm_load_ps(n.lo[a]), r.origin[a]), r.invDir[a]);
+        const __m128 t1 = _mm_mul_ps(_mm_sub_ps(_mm_load_ps(n.hi[a]), r.origin[a]), r.invDir[a]);
+        // glm::min(t0, t1) is (t1 < t0 ? t1 : t0): minps(t1, t0) gives the same, NaN included.
+        const __m128 lo = _mm_min_ps(t1, t0), hi = _mm_mul_ps(_mm_max_ps(t1, t0), widen);
+        tNear = _mm_max_ps(lo, tNear);
+        tFar = _mm_min_ps(hi, tFar);
+    }
+    _mm_storeu_ps(enter, tNear);
+    return _mm_movemask_ps(_mm_cmple_ps(tNear, tFar)) & int(n.used);
+#else
+    int mask = 0;
+    for (int c = 0; c < 4; ++c) {
+        Aabb b{Vec3(n.lo[0][c], n.lo[1][c], n.lo[2][c]), Vec3(n.hi[0][c], n.hi[1][c], n.hi[2][c])};
+        if ((n.used >> c & 1u) && hitsBox(b, r.origin, r.invDir, iv)) mask |= 1 << c;
+        enter[c] = iv.tMin;
+    }
+    return mask;
+#endif
+}
+
 template <class LeafFn>
 void Bvh::traverse(const Ray& ray, Interval& iv, LeafFn&& leaf) const {
-    if (nodes_.empty()) return;
-    const Vec3 invDir = 1.0f / ray.dir;
-    const bool negative[3] = {ray.dir.x < 0.0f, ray.dir.y < 0.0f, ray.dir.z < 0.0f};
-    std::uint32_t stack[kMaxDepth + 1];
+    if (wide_.empty()) return;
+    const WideRay r(ray.origin, 1.0f / ray.dir);
+    // Children waiting, with the distance at which the ray enters their boxes: one entered
+    // beyond the closest hit found since is skipped.
+    struct Entry {
+        std::uint32_t child, count;
+        float enter;
+    };
+    Entry stack[3 * kMaxDepth + 4];
     int top = 0;
-    std::uint32_t node = 0;
+    Entry cur{0, 0, iv.tMin};
     for (;;) {
-        const BvhNode& n = nodes_[node];
-        if (hitsBox(n.bounds, ray.origin, invDir, iv)) {
-            if (n.count > 0) {
-                for (std::uint32_t i = 0; i < n.count; ++i)
-                    if (leaf(indices_[n.first + i], iv)) return;
-            } else {
-                // Nearer child first.
-                std::uint32_t nearChild = node + 1, farChild = n.first;
-                if (negative[n.axis]) std::swap(nearChild, farChild);
-                stack[top++] = farChild;
-                node = nearChild;
+        if (cur.count > 0) {
+            for (std::uint32_t i = 0; i < cur.count; ++i)
+                if (leaf(indices_[cur.child + i], iv)) return;
+        } else {
+            const Bvh4Node& n = wide_[cur.child];
+            float enter[4];
+            int mask = hitsBoxes4(n, r, iv, enter);
+            if (mask) {
+                int c = __builtin_ctz(unsigned(mask));
+                mask &= mask - 1;
+                if (!mask) {  // one child hit: straight into it
+                    cur = Entry{n.child[c], n.count[c], enter[c]};
+                    continue;
+                }
+                // Several: push them farthest first, take the nearest.
+                const int base = top;
+                stack[top++] = Entry{n.child[c], n.count[c], enter[c]};
+                for (; mask; mask &= mask - 1) {
+                    c = __builtin_ctz(unsigned(mask));
+                    const Entry x{n.child[c], n.count[c], enter[c]};
+                    int j = top++;
+                    while (j > base && stack[j - 1].enter < x.enter) {
+                        stack[j] = stack[j - 1];
+                        --j;
+                    }
+                    stack[j] = x;
+                }
+                cur = stack[--top];
                 continue;
             }
         }
-        if (top == 0) return;
-        node = stack[--top];
+        do {
+            if (top == 0) return;
+            cur = stack[--top];
+        } while (cur.enter > iv.tMax);
     }
 }
 
