@@ -85,6 +85,7 @@ target_link_libraries(paprsek_core
 
 paprsek_embed(paprsek_embedded_shaders ${CMAKE_CURRENT_BINARY_DIR}/embedded_shaders.cpp
     id_vert shaders/id.vert id_frag shaders/id.frag
+    impostor_vert shaders/impostor.vert impostor_frag shaders/impostor.frag
     blit_vert shaders/blit.vert blit_frag shaders/blit.frag
     grid_vert shaders/grid.vert grid_frag shaders/grid.frag
     overlay_vert shaders/overlay.vert overlay_frag shaders/overlay.frag)

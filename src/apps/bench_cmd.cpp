@@ -117,6 +117,7 @@ struct Config {
     std::string grid;                           // "80x60" or empty
     bool embree = false;                        // Embree's queries in the reference tracer
     bool primaryOnly = false, packets = false;  // primary rays only: own BVH, or Embree x16
+    bool meshSpheres = false;                   // the ID pass draws icospheres, not impostors
 };
 
 Config named(std::string name) {
@@ -175,8 +176,9 @@ Record Bench::run(const std::string& sceneName, const std::shared_ptr<const Scen
     ProxyPlan plan;
     Image composed;
     std::vector<std::uint32_t> hits;
-    TessOptions tess;
+    TessOptions tess;  // render's default: impostor spheres, other spheres within a pixel
     tess.errorPx = 1.0f;
+    tess.impostors = !c.meshSpheres;
 
     std::vector<double> total, id, trace, present;
     RayStats rays;
@@ -290,6 +292,7 @@ int run(const BenchArgs& args) {
                                            "id-raw",
                                            "id-fallback",
                                            "id-exact",
+                                           "id-exact --tess auto",
                                            "subsample 20x15",
                                            "subsample 80x60",
                                            "subsample 32",
@@ -361,6 +364,10 @@ int run(const BenchArgs& args) {
                 c.primary = p;
                 configs.push_back(c);
             }
+            Config meshes = named("id-exact --tess auto");
+            meshes.primary = PrimaryMode::IdExact;
+            meshes.meshSpheres = true;
+            configs.push_back(meshes);
             // The thesis's grids of a 640x480 image: 32- and 8-pixel squares, named as the
             // render flag that gives them at this size.
             for (auto [grid, px] : {std::pair{"20x15", "32"}, std::pair{"80x60", "8"}}) {

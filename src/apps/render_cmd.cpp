@@ -38,7 +38,7 @@ struct RenderArgs {
     bool noBvh = false;
     std::string primary = "id-exact";
     std::string gl = "auto";
-    std::string tess;  // empty: per-object levels from tessError
+    std::string tess = "impostor";  // or auto (per-object levels from tessError), N, uv:SxT
     float tessError = 1.0f;
     std::string proxy = "inscribed";
     std::string shaderDir;
@@ -93,11 +93,12 @@ int run(const RenderArgs& args) {
         throw Error("render: --proxy must be inscribed or circumscribed");
     opt.fit = args.proxy == "inscribed" ? ProxyFit::Inscribed : ProxyFit::Circumscribed;
     TessOptions tess;
-    if (!args.tess.empty()) {
+    if (args.tess == "impostor" || args.tess == "auto") {
+        tess.impostors = args.tess == "impostor";
+        tess.errorPx = args.tessError;  // auto, and spheres that cannot be impostors
+    } else {
         tess.sphere = parseSphereTessellation(args.tess);
         tess.errorPx = 0.0f;
-    } else {
-        tess.errorPx = args.tessError;
     }
     tess.fit = opt.fit;
     View view = parseView(args.view);
@@ -293,15 +294,16 @@ Command addRenderCommand(CLI::App& app) {
     cmd->add_option("--gl", args->gl,
                     "ID pass backend: auto (EGL, then OSMesa, then CPU), egl, osmesa")
         ->capture_default_str();
-    auto* tessOpt = cmd->add_option("--tess", args->tess,
-                                    "One level for all sphere proxies: icosphere level N (0: 20 "
-                                    "triangles, 5: 20,480) or uv:SxT");
+    cmd->add_option("--tess", args->tess,
+                    "Sphere proxies of the ID pass: impostor (a quad whose fragments intersect "
+                    "the true sphere), auto (per object, the coarsest icosphere within "
+                    "--tess-error), icosphere level N (0: 20 triangles, 5: 20,480) or uv:SxT")
+        ->capture_default_str();
     cmd->add_option("--tess-error", args->tessError,
-                    "Per object, the coarsest icosphere whose silhouette error is within PX pixels "
-                    "(the default, unless --tess is given)")
+                    "Silhouette error in pixels of auto's icospheres (and of spheres that "
+                    "cannot be impostors: transformed, or around the camera)")
         ->capture_default_str()
-        ->check(CLI::PositiveNumber)
-        ->excludes(tessOpt);
+        ->check(CLI::PositiveNumber);
     cmd->add_option("--proxy", args->proxy,
                     "Proxies inscribed (vertices on the surface) or circumscribed")
         ->capture_default_str();

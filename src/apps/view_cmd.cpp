@@ -387,8 +387,9 @@ void Viewer::frame(double dt) {
         grid.fill != renderer_->options().grid.fill)
         renderer_->setGrid(grid);
 
-    TessOptions tess;  // auto: per object within a pixel, as `render`'s default
+    TessOptions tess;  // auto: impostor spheres (others within a pixel), as `render`'s default
     tess.errorPx = tess_ < 0 ? 1.0f : 0.0f;
+    tess.impostors = tess_ < 0;
     if (tess_ >= 0) tess.sphere.level = tess_;
     planProxies(*scene_, cam, tess, plan_);
     idSource_->render(*scene_, cam, plan_, ids_);
@@ -443,10 +444,10 @@ void Viewer::drawOsd() {
     const double mrays = traceMs_ > 0 ? double(stats_.rays.total()) / (traceMs_ * 1000.0) : 0.0;
     lines.push_back(fixed(mrays, 2) + " Mrays/s, " + std::to_string(stats_.rays.total()) +
                     " rays, " + std::to_string(stats_.rays.tests) + " tests");
-    lines.push_back(std::string("primary ") + primaryModeName(kPrimaryModes[primary_]) +
-                    ", tessellation " +
-                    (tess_ < 0 ? std::string("auto (1 px)") : "level " + std::to_string(tess_)) +
-                    ", " + std::to_string(plan_.triangles) + " triangles");
+    lines.push_back(
+        std::string("primary ") + primaryModeName(kPrimaryModes[primary_]) + ", tessellation " +
+        (tess_ < 0 ? std::string("auto (impostor spheres)") : "level " + std::to_string(tess_)) +
+        ", " + std::to_string(plan_.triangles) + " triangles");
     lines.push_back(std::string("view ") + kViewNames[view_] + ", textures " +
                     (textures_ ? "on" : "off") + ", animation " + (animate_ ? "on" : "off"));
     lines.push_back("GL: " + glRenderer_);

@@ -98,6 +98,16 @@ class Planner {
         Vec3 centre = p.worldFromObject.pointToWorld(s.center);
         // The silhouette is at least this far away: a conservative distance for the error.
         float distance = glm::length(centre - camera_.position) - radius;
+        if (options_.impostors && p.worldFromObject.isIdentity() &&
+            distance > 0.02f * radius + 4.0f * plan_.nearPlane) {
+            // Exact silhouette: no error beyond the rasterizer's, which the band's extra pixel
+            // covers. Well clear of the camera, so that the quad is in front of the near plane.
+            Mat4 m(0.0f);
+            m[0][0] = s.radius;
+            m[3] = glm::vec4(s.center, 1.0f);
+            push(ProxyPart::Kind::Impostor, m, id, 2);
+            return 0.0f;
+        }
         SphereTessellation t = options_.sphere;
         if (options_.errorPx > 0.0f) {
             t = SphereTessellation{};
@@ -163,6 +173,9 @@ void planProxies(const Scene& scene, const Camera& camera, const TessOptions& op
     plan.errorPx.assign(scene.objects.size(), 0.0f);
     plan.maxErrorPx = 0.0f;
     plan.triangles = 0;
+    // The near plane: far below the scene's size. Whatever comes nearer would be clipped away
+    // and leave a wrong ID; then every pixel is traced.
+    plan.nearPlane = 1e-5f * scene.scale;
     Planner planner(scene, camera, options, plan);
     for (size_t i = 0; i < scene.objects.size(); ++i) {
         const SceneObject& o = scene.objects[i];
@@ -170,9 +183,6 @@ void planProxies(const Scene& scene, const Camera& camera, const TessOptions& op
         plan.errorPx[i] = planner.add(o.prim, o.id);
         plan.maxErrorPx = std::max(plan.maxErrorPx, plan.errorPx[i]);
     }
-    // The near plane: far below the scene's size. Whatever comes nearer would be clipped away
-    // and leave a wrong ID; then every pixel is traced.
-    plan.nearPlane = 1e-5f * scene.scale;
     auto tooNear = [&](const Aabb& b) {
         Vec3 q = glm::clamp(camera.position, b.lo, b.hi);
         return glm::length(q - camera.position) < 2.0f * plan.nearPlane;

@@ -19,14 +19,17 @@ struct TessOptions {
     SphereTessellation sphere;  // the global level
     float errorPx = 0.0f;       // > 0: per object, the coarsest icosphere within this error
     ProxyFit fit = ProxyFit::Inscribed;
+    // Spheres as impostors: a quad whose fragments intersect the true sphere and write its depth
+    // (no tessellation error; spheres under a transform, or around the camera, stay meshes).
+    bool impostors = false;
 };
 
 struct ProxyPart {
-    enum class Kind : std::uint8_t { Sphere, Cube, Plane, Mesh };
+    enum class Kind : std::uint8_t { Sphere, Cube, Plane, Mesh, Impostor };
     Kind kind = Kind::Sphere;
     SphereTessellation tess;         // spheres
     const MeshData* mesh = nullptr;  // meshes (world space)
-    Mat4 worldFromProxy{1.0f};
+    Mat4 worldFromProxy{1.0f};       // impostors: column 3 the centre, [0][0] the radius
     ObjectId id = kNoObject;
 };
 

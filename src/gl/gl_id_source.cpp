@@ -43,6 +43,11 @@ Mat4 clipFromWorld(const Camera& cam, float nearPlane) {
 GlIdSource::GlIdSource(const std::string& shaderDir) {
     program_ = compileProgram("id.vert", "id.frag", shaderDir);
     clipFromWorldLoc_ = glGetUniformLocation(program_, "clipFromWorld");
+    impostorProgram_ = compileProgram("impostor.vert", "impostor.frag", shaderDir);
+    impostorLoc_.clipFromWorld = glGetUniformLocation(impostorProgram_, "clipFromWorld");
+    impostorLoc_.eye = glGetUniformLocation(impostorProgram_, "eye");
+    impostorLoc_.forward = glGetUniformLocation(impostorProgram_, "forward");
+    impostorLoc_.nearPlane = glGetUniformLocation(impostorProgram_, "nearPlane");
     glGenFramebuffers(1, &fbo_);
 }
 
@@ -56,6 +61,7 @@ GlIdSource::~GlIdSource() {
     if (depth_) glDeleteRenderbuffers(1, &depth_);
     glDeleteFramebuffers(1, &fbo_);
     glDeleteProgram(program_);
+    glDeleteProgram(impostorProgram_);
 }
 
 void GlIdSource::resize(int width, int height) {
@@ -104,6 +110,10 @@ GlIdSource::Group& GlIdSource::group(const ProxyPart& part) {
         case ProxyPart::Kind::Mesh:
             mesh.positions = part.mesh->positions;
             mesh.indices = part.mesh->indices;
+            break;
+        case ProxyPart::Kind::Impostor:
+            mesh.positions = {{-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0}};
+            mesh.indices = {0, 1, 2, 0, 2, 3};
             break;
     }
     Group g;
@@ -163,11 +173,18 @@ void GlIdSource::render(const Scene&, const Camera& camera, const ProxyPlan& pla
     glClearBufferuiv(GL_COLOR, 0, clearId);
     const GLfloat clearDepth = 0.0f;
     glClearBufferfv(GL_DEPTH, 0, &clearDepth);
-    glUseProgram(program_);
     Mat4 clip = clipFromWorld(camera, plan.nearPlane);
+    glUseProgram(impostorProgram_);
+    glUniformMatrix4fv(impostorLoc_.clipFromWorld, 1, GL_FALSE, &clip[0][0]);
+    glUniform3fv(impostorLoc_.eye, 1, &camera.position[0]);
+    glUniform3fv(impostorLoc_.forward, 1, &camera.forward[0]);
+    glUniform1f(impostorLoc_.nearPlane, plan.nearPlane);
+    glUseProgram(program_);
     glUniformMatrix4fv(clipFromWorldLoc_, 1, GL_FALSE, &clip[0][0]);
+    const std::uint64_t impostorCode = std::uint64_t(ProxyPart::Kind::Impostor) << 56;
     for (auto& [key, g] : groups_) {
         if (g.batch.empty()) continue;
+        glUseProgram(key.first == impostorCode ? impostorProgram_ : program_);
         glBindBuffer(GL_ARRAY_BUFFER, g.instances);
         if (g.batch.size() > g.instanceCapacity) {
             g.instanceCapacity = g.batch.size();

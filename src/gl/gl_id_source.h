@@ -39,8 +39,11 @@ class GlIdSource : public IdSource {
     Group& group(const ProxyPart& part);
     void resize(int width, int height);
 
-    unsigned program_ = 0;
+    unsigned program_ = 0, impostorProgram_ = 0;
     int clipFromWorldLoc_ = -1;
+    struct {
+        int clipFromWorld = -1, eye = -1, eyeFrag = -1, forward = -1, nearPlane = -1;
+    } impostorLoc_;
     unsigned fbo_ = 0, colour_ = 0, depth_ = 0;
     int width_ = 0, height_ = 0;
     std::map<Key, Group> groups_;

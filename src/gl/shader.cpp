@@ -10,6 +10,8 @@
 
 namespace paprsek::embedded {
 extern const std::string_view id_vert;
+extern const std::string_view impostor_vert;
+extern const std::string_view impostor_frag;
 extern const std::string_view id_frag;
 extern const std::string_view blit_vert;
 extern const std::string_view blit_frag;
@@ -32,6 +34,8 @@ std::string shaderSource(const std::string& name, const std::string& overrideDir
     }
     if (name == "id.vert") return std::string(embedded::id_vert);
     if (name == "id.frag") return std::string(embedded::id_frag);
+    if (name == "impostor.vert") return std::string(embedded::impostor_vert);
+    if (name == "impostor.frag") return std::string(embedded::impostor_frag);
     if (name == "blit.vert") return std::string(embedded::blit_vert);
     if (name == "blit.frag") return std::string(embedded::blit_frag);
     if (name == "grid.vert") return std::string(embedded::grid_vert);

@@ -104,6 +104,35 @@ TEST_P(GlBackends, BufferEqualsExactIdsOutsideTheSilhouetteBandAndImprovesWithLe
     EXPECT_GT(mismatches(scene1, ico(0)).total, 10 * mismatches(scene1, ico(5)).total + 1);
 }
 
+TEST_P(GlBackends, ImpostorSpheresAreExactOutsideOnePixelOfIdEdges) {
+    REQUIRE_GL(ctx, GetParam());
+    TessOptions impostors;
+    impostors.errorPx = 1.0f;
+    impostors.impostors = true;
+    for (const char* name : {"scene1", "scene2", "scene3", "glass", "spheres1000"}) {
+        auto scene = test::cachedScene(shipped(name));
+        Camera cam = scene->camera();
+        Pass p = glPass(*scene, cam, impostors);
+        // Every untransformed sphere is an impostor: two triangles, no silhouette error.
+        size_t spheres = 0, transformed = 0;
+        for (const SceneObject& o : scene->objects)
+            if (std::holds_alternative<Sphere>(o.prim.shape))
+                ++(o.prim.worldFromObject.isIdentity() ? spheres : transformed);
+        size_t quads = 0;
+        for (const ProxyPart& part : p.plan.parts) quads += part.kind == ProxyPart::Kind::Impostor;
+        EXPECT_EQ(quads, spheres) << name;
+        if (transformed == 0) {
+            EXPECT_EQ(p.plan.maxErrorPx, 0.0f) << name;
+        }
+        Mismatch m = mismatches(scene, impostors);
+        EXPECT_EQ(m.outsideBand, 0u) << name;
+        // Fewer wrong IDs than the icospheres within a pixel that they replace.
+        TessOptions meshes = impostors;
+        meshes.impostors = false;
+        EXPECT_LT(m.total, mismatches(scene, meshes).total) << name;
+    }
+}
+
 INSTANTIATE_TEST_SUITE_P(EglAndOsMesa, GlBackends,
                          ::testing::Values(GlBackend::Egl, GlBackend::OsMesa),
                          [](const auto& info) {
@@ -178,6 +207,9 @@ TEST_P(IdExactShipped, EqualsTheReferenceAtEveryTessellation) {
     TessOptions automatic;
     automatic.errorPx = 1.0f;
     levels.push_back(automatic);
+    TessOptions impostors = automatic;  // render's default
+    impostors.impostors = true;
+    levels.push_back(impostors);
     for (const TessOptions& t : levels) {
         Camera cam = scene->camera();
         Pass p = glPass(*scene, cam, t);
@@ -190,7 +222,8 @@ TEST_P(IdExactShipped, EqualsTheReferenceAtEveryTessellation) {
         for (size_t i = 0; i < img.size(); ++i) differing += !(img[i] == ref[i]);
         EXPECT_EQ(differing, 0u) << t.sphere.name()
                                  << (t.fit == ProxyFit::Circumscribed ? " circumscribed" : "")
-                                 << (t.errorPx > 0 ? " auto" : "");
+                                 << (t.errorPx > 0 ? " auto" : "")
+                                 << (t.impostors ? " impostors" : "");
     }
 }
 
