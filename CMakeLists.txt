@@ -69,6 +69,7 @@ add_library(paprsek_core STATIC
     src/scene/animation.cpp
     src/scene/scene_watch.cpp
     src/trace/tracer.cpp
+    src/trace/primary_packet.cpp
     src/geometry/tessellate.cpp
     src/frame/frame_renderer.cpp
     src/frame/frame_grid.cpp

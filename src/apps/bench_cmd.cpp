@@ -17,6 +17,7 @@
 #include "apps/commands.h"
 #include "core/error.h"
 #include "core/image_compare.h"
+#include "frame/cpu_id_source.h"
 #include "frame/frame_renderer.h"
 #include "gl/gl_id_source.h"
 #include "gl/presenter.h"
@@ -198,17 +199,7 @@ Record Bench::run(const std::string& sceneName, const std::shared_ptr<const Scen
 #endif
             } else {
                 hits.assign(size_t(w_) * size_t(h_), 0u);
-                const Tracer& tracer = renderer.tracer();
-                renderer.pool().run(size_t(h_), [&](std::size_t y, unsigned) {
-                    TestCounter counter;
-                    for (int x = 0; x < w_; ++x) {
-                        Hit hit;
-                        std::uint32_t object = 0;
-                        if (tracer.closestHitPrimary(camera.primaryRay(x, int(y)), hit, object,
-                                                     counter))
-                            hits[y * size_t(w_) + size_t(x)] = object + 1;
-                    }
-                });
+                primaryHits(renderer.tracer(), renderer.pool(), hits);
             }
             traceMs = std::chrono::duration<double, std::milli>(Clock::now() - p0).count();
             if (timed) rays.primary += std::uint64_t(w_) * std::uint64_t(h_);

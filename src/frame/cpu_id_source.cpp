@@ -4,6 +4,24 @@
 
 namespace paprsek {
 
+void primaryHits(const Tracer& tracer, ThreadPool& pool, std::vector<std::uint32_t>& objects) {
+    const int w = tracer.camera().width, h = tracer.camera().height;
+    const int side = Tracer::kPacketSide;
+    objects.assign(size_t(w) * size_t(h), 0u);
+    pool.run(size_t((h + side - 1) / side), [&](std::size_t row, unsigned) {
+        TestCounter counter;
+        std::uint32_t packet[Tracer::kPacketSide * Tracer::kPacketSide];
+        const int y0 = int(row) * side;
+        for (int x0 = 0; x0 < w; x0 += side) {
+            tracer.closestHitsPrimaryPacket(x0, y0, packet, counter);
+            for (int k = 0; k < side * side; ++k) {
+                const int x = x0 + k % side, y = y0 + k / side;
+                if (x < w && y < h) objects[size_t(y) * size_t(w) + size_t(x)] = packet[k];
+            }
+        }
+    });
+}
+
 void CpuIdSource::render(const Scene& scene, const Camera& camera, const ProxyPlan&,
                          IdBuffer& out) {
     auto start = std::chrono::steady_clock::now();
@@ -14,18 +32,9 @@ void CpuIdSource::render(const Scene& scene, const Camera& camera, const ProxyPl
     }
     Tracer& tracer = *tracer_;
     tracer.setCamera(camera);
-    pool_.run(size_t(camera.height), [&](std::size_t row, unsigned) {
-        TestCounter counter;
-        int y = int(row);
-        for (int x = 0; x < camera.width; ++x) {
-            Hit hit;
-            std::uint32_t object = 0;
-            out.ids[size_t(y) * size_t(camera.width) + size_t(x)] =
-                tracer.closestHitPrimary(camera.primaryRay(x, y), hit, object, counter)
-                    ? scene.objects[object].id
-                    : kNoObject;
-        }
-    });
+    primaryHits(tracer, pool_, hits_);
+    for (size_t i = 0; i < hits_.size(); ++i)
+        out.ids[i] = hits_[i] ? scene.objects[hits_[i] - 1].id : kNoObject;
     stats_ = IdPassStats{};
     stats_.renderMs =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

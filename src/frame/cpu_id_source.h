@@ -3,12 +3,18 @@
 #pragma once
 
 #include <memory>
+#include <vector>
+
 #include "core/thread_pool.h"
 
 #include "frame/id_buffer.h"
 #include "trace/tracer.h"
 
 namespace paprsek {
+
+// The closest hit of every primary ray of the tracer's camera (object index + 1, 0 for a miss),
+// in packets of Tracer::kPacketSide^2 pixels, a row of packets per task.
+void primaryHits(const Tracer& tracer, ThreadPool& pool, std::vector<std::uint32_t>& objects);
 
 class CpuIdSource : public IdSource {
   public:
@@ -22,6 +28,7 @@ class CpuIdSource : public IdSource {
     // Kept between frames: building a tracer allocates its per-object constants.
     std::unique_ptr<Tracer> tracer_;
     const Scene* tracerScene_ = nullptr;
+    std::vector<std::uint32_t> hits_;
 };
 
 }  // namespace paprsek

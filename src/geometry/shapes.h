@@ -103,21 +103,31 @@ struct SpanList {
 // Ray-sphere for a unit direction in the thesis's form (section 3.1.2.3): oc = origin - centre
 // and c = |oc|^2 - r^2 are given, so that a primary ray's c, which depends only on the camera,
 // can be computed once per frame. Primary rays use it with and without the precomputation,
-// so both agree to the last bit. b^2 - c cancels badly when |oc| >> r (a sphere of radius 0.3
-// at 36 units: hits 7e-4 off the surface, shadow acne), so a hit is refined by one Newton step
-// on |oc + t d|^2 = r^2 taken at the hit, where the residual is small and exact enough; the
-// hit-or-miss decision stays the thesis's. Secondary rays use sphereRootsUnit.
+// so both agree to the last bit. b^2 - c < 0 rejects most misses at once (the thesis's test),
+// but b^2 - c cancels badly when |oc| >> r: at 87 units a ray passing 0.0044 outside a sphere of
+// radius 0.222 passed it, and its hit lay outside the sphere's box, so that whether the tracer
+// found it depended on the BVH's traversal order; the root itself was 7e-4 off the surface at
+// 36 units (shadow acne). So a ray that passes the thesis's test is decided, and its distance
+// taken, from its closest approach, r^2 - |oc - b d|^2 (as sphereRootsUnit), which keeps the
+// precision of r^2 at any distance; then one Newton step on |oc + t d|^2 = r^2 puts the hit on
+// the surface to the precision that shadow rays leaving it need (a sphere of radius 0.3 at 40
+// units shadows itself without it). A step longer than 1e-3 r means a grazing ray, where the
+// slope is too small to trust; it is not taken, so no hit moves out of its sphere's box.
+// Secondary rays use sphereRootsUnit.
 inline bool intersectSpherePrimary(const Vec3& oc, float c, float radius, const Vec3& dir,
                                    const Interval& iv, float& tHit) {
     float b = glm::dot(oc, dir);
     float disc = b * b - c;
     if (disc < 0.0f) return false;
-    float s = std::sqrt(disc);
+    const Vec3 f = oc - b * dir;
+    const float h = radius * radius - glm::dot(f, f);
+    if (h < 0.0f) return false;
+    float s = std::sqrt(h);
     float t = -b - s;
     if (!(t > iv.tMin)) t = -b + s;
     const Vec3 q = oc + t * dir;  // about on the sphere
-    const float slope = 2.0f * glm::dot(q, dir);
-    if (std::abs(slope) > 1e-3f * radius) t -= (glm::dot(q, q) - radius * radius) / slope;
+    const float step = (glm::dot(q, q) - radius * radius) / (2.0f * glm::dot(q, dir));
+    if (std::abs(step) <= 1e-3f * radius) t -= step;
     if (!(t > iv.tMin && t < iv.tMax)) return false;
     tHit = t;
     return true;

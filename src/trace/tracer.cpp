@@ -21,7 +21,8 @@ Tracer::Tracer(const Scene& scene, const TraceOptions& options)
     : scene_(scene),
       options_(options),
       maxDepth_(options.maxDepth >= 0 ? options.maxDepth : scene.maxDepth),
-      primaryConstants_(scene.objects.size(), glm::vec4(0.0f)) {
+      primaryConstants_(scene.objects.size(), glm::vec4(0.0f)),
+      primaryRadius_(scene.objects.size(), -1.0f) {
     for (const Material& m : scene.materials)
         uvMaterial_.push_back(options.textures && uvTexture(m.texture) ? 1 : 0);
     setCamera(scene.camera());
@@ -35,6 +36,7 @@ void Tracer::setCamera(const Camera& camera) {
         if (const Sphere* s = std::get_if<Sphere>(&p.shape)) {
             Vec3 oc = camera.position - s->center;
             primaryConstants_[i] = glm::vec4(oc, sphereConstant(oc, s->radius));
+            primaryRadius_[i] = s->radius;
         } else if (const Plane* pl = std::get_if<Plane>(&p.shape)) {
             primaryConstants_[i] =
                 glm::vec4(0.0f, 0.0f, 0.0f, pl->offset - glm::dot(pl->normal, camera.position));

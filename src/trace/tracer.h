@@ -138,6 +138,13 @@ class Tracer {
     // Closest hit of a primary ray (origin at the camera), using the per-frame constants.
     bool closestHitPrimary(const Ray& ray, Hit& hit, std::uint32_t& object,
                            TestCounter& counter) const;
+    // The closest hits of the primary rays of the tile of kPacketSide^2 pixels at (x0, y0),
+    // traced as one packet (trace/primary_packet.cpp); objects[k] (k = row * side + column)
+    // receives the object index + 1, or 0 for a miss or a pixel beyond the image. Each ray's
+    // hit is its single-ray closest hit (of objects at exactly one distance, either may win).
+    static constexpr int kPacketSide = 4;
+    void closestHitsPrimaryPacket(int x0, int y0, std::uint32_t objects[],
+                                  TestCounter& counter) const;
     // Primary-ray test against one object only (the hybrid mode's per-pixel test).
     bool intersectPrimary(std::uint32_t object, const Ray& ray, const Interval& iv, Hit& hit,
                           TestCounter& counter) const;
@@ -180,6 +187,7 @@ class Tracer {
     // Per object: xyz = o - c of a world-space sphere for the camera origin, w = C; for planes
     // w = offset - dot(n, o).
     std::vector<glm::vec4> primaryConstants_;
+    std::vector<float> primaryRadius_;  // per object: an untransformed sphere's radius, else -1
 };
 
 // Schlick's approximation of the Fresnel reflectance; cosTheta on the side of the lower index.

@@ -1,0 +1,237 @@
+// Primary rays as packets: a tile of up to 4x4 pixels shares one traversal of the 4-wide BVH,
+// culled by the tile's frustum and by the farthest closest hit found so far; at the leaves,
+// untransformed spheres are tested against four rays at once (the thesis's "4 rays x 1 object",
+// section 3.1.6). The sphere test is intersectSpherePrimary operation for operation, lane by
+// lane (no contraction: the project builds with -ffp-contract=off), so each ray's distance is
+// the single-ray one bit for bit.
+#include <cstring>
+
+#include "trace/tracer.h"
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
+namespace paprsek {
+
+namespace {
+
+constexpr int kLanes = Tracer::kPacketSide * Tracer::kPacketSide;
+
+// The four side planes of the pyramid from the eye through the tile's corner rays, normals
+// inwards (a degenerate tile of one row or column gives zero normals, which cull nothing).
+struct Frustum {
+    Vec3 n[4];
+};
+
+Frustum tileFrustum(const Vec3 corner[4]) {
+    Frustum f;
+    const Vec3 mid = corner[0] + corner[1] + corner[2] + corner[3];
+    for (int i = 0; i < 4; ++i) {
+        Vec3 n = glm::cross(corner[i], corner[(i + 1) % 4]);
+        if (glm::dot(n, mid) < 0.0f) n = -n;
+        f.n[i] = n;
+    }
+    return f;
+}
+
+}  // namespace
+
+void Tracer::closestHitsPrimaryPacket(int x0, int y0, std::uint32_t objects[],
+                                      TestCounter& counter) const {
+    const int side = kPacketSide;
+    const int nx = std::min(side, camera_.width - x0), ny = std::min(side, camera_.height - y0);
+    Ray rays[kLanes];
+    bool active[kLanes];
+    for (int k = 0; k < kLanes; ++k) {
+        const int cx = k % side, cy = k / side;
+        active[k] = cx < nx && cy < ny;
+        rays[k] = camera_.primaryRay(x0 + std::min(cx, nx - 1), y0 + std::min(cy, ny - 1));
+        objects[k] = 0;
+    }
+    if (queries_ || !options_.useBvh || !options_.precompute || !options_.cameraSpace) {
+        for (int k = 0; k < kLanes; ++k) {
+            Hit hit;
+            std::uint32_t object = 0;
+            if (active[k] && closestHitPrimary(rays[k], hit, object, counter))
+                objects[k] = object + 1;
+        }
+        return;
+    }
+    alignas(16) float dx[kLanes], dy[kLanes], dz[kLanes], tMax[kLanes];
+    for (int k = 0; k < kLanes; ++k) {
+        dx[k] = rays[k].dir.x;
+        dy[k] = rays[k].dir.y;
+        dz[k] = rays[k].dir.z;
+        tMax[k] = active[k] ? kInfinity : 0.0f;  // an inactive lane can hit nothing
+    }
+    for (std::uint32_t p : scene_.planes)
+        for (int k = 0; k < kLanes; ++k) {
+            Hit hit;
+            if (active[k] && intersectPrimary(p, rays[k], Interval{0.0f, tMax[k]}, hit, counter)) {
+                tMax[k] = hit.t;
+                objects[k] = p + 1;
+            }
+        }
+    const std::vector<Bvh4Node>& nodes = scene_.bvh.wideNodes();
+    if (nodes.empty()) return;
+    const std::vector<std::uint32_t>& indices = scene_.bvh.indices();
+
+    const Vec3 corner[4] = {rays[0].dir, rays[nx - 1].dir, rays[(ny - 1) * side + nx - 1].dir,
+                            rays[(ny - 1) * side].dir};
+    const Frustum fr = tileFrustum(corner);
+    const Vec3 eye = camera_.position;
+    auto farthestHit = [&] {
+        float m = 0.0f;
+        for (int k = 0; k < kLanes; ++k) m = std::max(m, tMax[k]);
+        return m;
+    };
+    float maxT = farthestHit();
+
+    // One leaf primitive against every ray of the packet.
+    auto testLeaf = [&](std::uint32_t object) {
+        const float radius = primaryRadius_[object];
+#if defined(__SSE2__)
+        if (radius >= 0.0f) {
+            const glm::vec4& kc = primaryConstants_[object];
+            const __m128 ocx = _mm_set1_ps(kc.x), ocy = _mm_set1_ps(kc.y), ocz = _mm_set1_ps(kc.z),
+                         c = _mm_set1_ps(kc.w);
+            const __m128 zero = _mm_setzero_ps(), two = _mm_set1_ps(2.0f);
+            const __m128 rr = _mm_set1_ps(radius * radius);
+            const __m128 limit = _mm_set1_ps(1e-3f * radius);
+            const __m128 absMask = _mm_castsi128_ps(_mm_set1_epi32(0x7fffffff));
+            for (int g = 0; g < kLanes; g += 4) {
+                const __m128 ddx = _mm_load_ps(dx + g), ddy = _mm_load_ps(dy + g),
+                             ddz = _mm_load_ps(dz + g), tm = _mm_load_ps(tMax + g);
+                // b = dot(oc, dir), as glm: (x + y) + z.
+                const __m128 b = _mm_add_ps(_mm_add_ps(_mm_mul_ps(ocx, ddx), _mm_mul_ps(ocy, ddy)),
+                                            _mm_mul_ps(ocz, ddz));
+                const __m128 disc = _mm_sub_ps(_mm_mul_ps(b, b), c);
+                const __m128 thesisHit = _mm_cmpge_ps(disc, zero);
+                const __m128 fx = _mm_sub_ps(ocx, _mm_mul_ps(b, ddx)),
+                             fy = _mm_sub_ps(ocy, _mm_mul_ps(b, ddy)),
+                             fz = _mm_sub_ps(ocz, _mm_mul_ps(b, ddz));
+                const __m128 ff = _mm_add_ps(_mm_add_ps(_mm_mul_ps(fx, fx), _mm_mul_ps(fy, fy)),
+                                             _mm_mul_ps(fz, fz));
+                const __m128 h = _mm_sub_ps(rr, ff);
+                const __m128 s = _mm_sqrt_ps(h);  // NaN where h < 0: those lanes miss below
+                const __m128 nb = _mm_xor_ps(b, _mm_set1_ps(-0.0f));  // -b, exactly
+                __m128 t = _mm_sub_ps(nb, s);
+                const __m128 far = _mm_add_ps(nb, s);
+                const __m128 nearOk = _mm_cmpgt_ps(t, zero);
+                t = _mm_or_ps(_mm_and_ps(nearOk, t), _mm_andnot_ps(nearOk, far));
+                const __m128 qx = _mm_add_ps(ocx, _mm_mul_ps(t, ddx)),
+                             qy = _mm_add_ps(ocy, _mm_mul_ps(t, ddy)),
+                             qz = _mm_add_ps(ocz, _mm_mul_ps(t, ddz));
+                const __m128 qq = _mm_add_ps(_mm_add_ps(_mm_mul_ps(qx, qx), _mm_mul_ps(qy, qy)),
+                                             _mm_mul_ps(qz, qz));
+                const __m128 qd = _mm_add_ps(_mm_add_ps(_mm_mul_ps(qx, ddx), _mm_mul_ps(qy, ddy)),
+                                             _mm_mul_ps(qz, ddz));
+                const __m128 step = _mm_div_ps(_mm_sub_ps(qq, rr), _mm_mul_ps(two, qd));
+                const __m128 refine = _mm_cmple_ps(_mm_and_ps(step, absMask), limit);
+                t = _mm_or_ps(_mm_and_ps(refine, _mm_sub_ps(t, step)), _mm_andnot_ps(refine, t));
+                const __m128 inRange =
+                    _mm_and_ps(_mm_and_ps(thesisHit, _mm_cmpge_ps(h, zero)),
+                               _mm_and_ps(_mm_cmpgt_ps(t, zero), _mm_cmplt_ps(t, tm)));
+                const int hits = _mm_movemask_ps(inRange);
+                if (hits) {
+                    alignas(16) float tv[4];
+                    _mm_store_ps(tv, t);
+                    for (int l = 0; l < 4; ++l)
+                        if (hits >> l & 1) {
+                            tMax[g + l] = tv[l];
+                            objects[g + l] = object + 1;
+                        }
+                }
+            }
+            counter.tests += std::uint64_t(nx * ny);
+            return;
+        }
+#endif
+        for (int k = 0; k < kLanes; ++k) {
+            Hit hit;
+            if (active[k] &&
+                intersectPrimary(object, rays[k], Interval{0.0f, tMax[k]}, hit, counter)) {
+                tMax[k] = hit.t;
+                objects[k] = object + 1;
+            }
+        }
+    };
+
+    // Children entered: which, and the squared distance from the eye to their box (no ray
+    // of the packet meets anything inside before that).
+    struct Entry {
+        std::uint32_t child, count;
+        float dist2;
+    };
+    Entry stack[3 * Bvh::kMaxDepth + 4];
+    int top = 0;
+    stack[top++] = Entry{0, 0, 0.0f};
+    while (top > 0) {
+        const Entry e = stack[--top];
+        if (e.dist2 > maxT * maxT) continue;
+        if (e.count > 0) {
+            for (std::uint32_t i = 0; i < e.count; ++i)
+                testLeaf(scene_.bounded[indices[e.child + i]]);
+            maxT = farthestHit();
+            continue;
+        }
+        const Bvh4Node& n = nodes[e.child];
+        alignas(16) float dist2[4];
+        int mask = int(n.used);
+#if defined(__SSE2__)
+        {
+            __m128 d2 = _mm_setzero_ps();
+            for (int a = 0; a < 3; ++a) {
+                const __m128 ea = _mm_set1_ps(eye[a]);
+                const __m128 below = _mm_sub_ps(_mm_load_ps(n.lo[a]), ea);
+                const __m128 above = _mm_sub_ps(ea, _mm_load_ps(n.hi[a]));
+                const __m128 gap = _mm_max_ps(_mm_max_ps(below, above), _mm_setzero_ps());
+                d2 = _mm_add_ps(d2, _mm_mul_ps(gap, gap));
+            }
+            _mm_store_ps(dist2, d2);
+            mask &= _mm_movemask_ps(_mm_cmple_ps(d2, _mm_set1_ps(maxT * maxT)));
+            const __m128 absMask = _mm_castsi128_ps(_mm_set1_epi32(0x7fffffff));
+            for (int i = 0; i < 4 && mask; ++i) {
+                // The box's corner farthest along the plane's normal; outside if even it is
+                // behind the plane (by more than the rounding of the sum).
+                __m128 v = _mm_setzero_ps(), size = _mm_setzero_ps();
+                for (int a = 0; a < 3; ++a) {
+                    const float na = fr.n[i][a];
+                    const __m128 sel = _mm_sub_ps(_mm_load_ps(na >= 0.0f ? n.hi[a] : n.lo[a]),
+                                                  _mm_set1_ps(eye[a]));
+                    const __m128 term = _mm_mul_ps(_mm_set1_ps(na), sel);
+                    v = _mm_add_ps(v, term);
+                    size = _mm_add_ps(size, _mm_and_ps(term, absMask));
+                }
+                const __m128 slack = _mm_mul_ps(size, _mm_set1_ps(-1e-5f));
+                mask &= _mm_movemask_ps(_mm_cmpge_ps(v, slack));
+            }
+        }
+#else
+        for (int c = 0; c < 4; ++c) {
+            float d2 = 0.0f;
+            for (int a = 0; a < 3; ++a) {
+                const float gap = std::max({n.lo[a][c] - eye[a], eye[a] - n.hi[a][c], 0.0f});
+                d2 += gap * gap;
+            }
+            dist2[c] = d2;
+            if (d2 > maxT * maxT) mask &= ~(1 << c);
+        }
+#endif
+        // Push the children left, farthest first.
+        const int base = top;
+        for (; mask; mask &= mask - 1) {
+            const int c = __builtin_ctz(unsigned(mask));
+            const Entry x{n.child[c], n.count[c], dist2[c]};
+            int j = top++;
+            while (j > base && stack[j - 1].dist2 < x.dist2) {
+                stack[j] = stack[j - 1];
+                --j;
+            }
+            stack[j] = x;
+        }
+    }
+}
+
+}  // namespace paprsek
