@@ -11,9 +11,10 @@ void primaryHits(const Tracer& tracer, ThreadPool& pool, std::vector<std::uint32
     pool.run(size_t((h + side - 1) / side), [&](std::size_t row, unsigned) {
         TestCounter counter;
         std::uint32_t packet[Tracer::kPacketSide * Tracer::kPacketSide];
+        float t[Tracer::kPacketSide * Tracer::kPacketSide];
         const int y0 = int(row) * side;
         for (int x0 = 0; x0 < w; x0 += side) {
-            tracer.closestHitsPrimaryPacket(x0, y0, packet, counter);
+            tracer.closestHitsPrimaryPacket(x0, y0, packet, t, counter);
             for (int k = 0; k < side * side; ++k) {
                 const int x = x0 + k % side, y = y0 + k / side;
                 if (x < w && y < h) objects[size_t(y) * size_t(w) + size_t(x)] = packet[k];

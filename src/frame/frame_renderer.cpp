@@ -136,11 +136,71 @@ void FrameRenderer::traceTile(std::size_t tile, Worker& w) {
     const int x1 = std::min(x0 + ts, options_.width), y1 = std::min(y0 + ts, options_.height);
     const int ps = options_.pixelSize;  // divides the tile size
     w.state.beginTile();
+    if (ps == 1 &&
+        (options_.primary == PrimaryMode::Trace || options_.primary == PrimaryMode::IdExact)) {
+        tracePackets(x0, y0, x1, y1, w);
+        return;
+    }
     for (int y = y0; y < y1; y += ps)
         for (int x = x0; x < x1; x += ps) {
             PixelSample s = primaryPixel(x, y, w, kAllLights, nullptr);
             for (int by = y; by < std::min(y + ps, y1); ++by)
                 for (int bx = x; bx < std::min(x + ps, x1); ++bx) store(bx, by, s);
+        }
+}
+
+// The pixels that trace their primary ray fully (all of them in trace mode, id-exact's band)
+// take it from a packet of Tracer::kPacketSide^2 rays, which finds each ray's closestHitPrimary
+// hit bit for bit; the rest go through pixelOn. Objects whose hit needs more than a distance
+// (meshes, CSG, transformed shapes) are traced again singly.
+void FrameRenderer::tracePackets(int x0, int y0, int x1, int y1, Worker& w) {
+    const int side = Tracer::kPacketSide;
+    const bool trace = options_.primary == PrimaryMode::Trace;
+    const size_t width = size_t(options_.width);
+    Tracer::State& st = w.state;
+    std::uint32_t objects[Tracer::kPacketSide * Tracer::kPacketSide];
+    float dist[Tracer::kPacketSide * Tracer::kPacketSide];
+    for (int by = y0; by < y1; by += side)
+        for (int bx = x0; bx < x1; bx += side) {
+            const int ex = std::min(bx + side, x1), ey = std::min(by + side, y1);
+            bool packet = trace;
+            for (int y = by; y < ey && !packet; ++y)
+                for (int x = bx; x < ex && !packet; ++x)
+                    packet = band_[size_t(y) * width + size_t(x)];
+            std::uint64_t tests = 0;
+            if (packet) {
+                const std::uint64_t before = st.counter.tests;
+                tracer_.closestHitsPrimaryPacket(bx, by, objects, dist, st.counter);
+                tests = (st.counter.tests - before) / std::uint64_t(side * side);
+            }
+            for (int y = by; y < ey; ++y)
+                for (int x = bx; x < ex; ++x) {
+                    if (!trace && !band_[size_t(y) * width + size_t(x)]) {
+                        store(x, y,
+                              pixelOn(x, y, ids_->ids[size_t(y) * width + size_t(x)],
+                                      options_.primary, w, kAllLights, nullptr));
+                        continue;
+                    }
+                    if (!trace) ++w.primary.retraced;
+                    const int k = (y - by) * side + (x - bx);
+                    PixelSample s;
+                    if (objects[k] == 0) {
+                        ++st.stats.primary;
+                        s = tracer_.background();
+                    } else if (const Primitive& p = scene_->objects[objects[k] - 1].prim;
+                               p.worldFromObject.isIdentity() &&
+                               (std::holds_alternative<Sphere>(p.shape) ||
+                                std::holds_alternative<Plane>(p.shape))) {
+                        ++st.stats.primary;
+                        const Hit hit{dist[k], &p, 0, 0.0f, 0.0f, false};
+                        s = tracer_.shadePrimary(tracer_.camera().primaryRay(x, y), hit,
+                                                 objects[k] - 1, st);
+                    } else {
+                        s = tracer_.tracePixel(x, y, st);
+                    }
+                    s.tests = std::uint32_t(tests);
+                    store(x, y, s);
+                }
         }
 }
 

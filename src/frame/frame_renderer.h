@@ -120,6 +120,7 @@ class FrameRenderer {
         GridStats grid;
     };
     void traceTile(std::size_t tile, Worker& w);
+    void tracePackets(int x0, int y0, int x1, int y1, Worker& w);
     PixelSample hybridPixel(int x, int y, Worker& w, std::uint64_t lights = kAllLights,
                             ShadeSplit* split = nullptr) const;
     PixelSample pixelOn(int x, int y, ObjectId id, PrimaryMode mode, Worker& w,

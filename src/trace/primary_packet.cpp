@@ -37,7 +37,7 @@ Frustum tileFrustum(const Vec3 corner[4]) {
 
 }  // namespace
 
-void Tracer::closestHitsPrimaryPacket(int x0, int y0, std::uint32_t objects[],
+void Tracer::closestHitsPrimaryPacket(int x0, int y0, std::uint32_t objects[], float t[],
                                       TestCounter& counter) const {
     const int side = kPacketSide;
     const int nx = std::min(side, camera_.width - x0), ny = std::min(side, camera_.height - y0);
@@ -48,16 +48,21 @@ void Tracer::closestHitsPrimaryPacket(int x0, int y0, std::uint32_t objects[],
         active[k] = cx < nx && cy < ny;
         rays[k] = camera_.primaryRay(x0 + std::min(cx, nx - 1), y0 + std::min(cy, ny - 1));
         objects[k] = 0;
+        t[k] = kInfinity;
     }
     if (queries_ || !options_.useBvh || !options_.precompute || !options_.cameraSpace) {
         for (int k = 0; k < kLanes; ++k) {
             Hit hit;
             std::uint32_t object = 0;
-            if (active[k] && closestHitPrimary(rays[k], hit, object, counter))
+            if (active[k] && closestHitPrimary(rays[k], hit, object, counter)) {
                 objects[k] = object + 1;
+                t[k] = hit.t;
+            }
         }
         return;
     }
+    // tMax: the interval's end, open to the closest hit itself, so that of objects hit at one
+    // distance the lowest index can win, as in closestOver.
     alignas(16) float dx[kLanes], dy[kLanes], dz[kLanes], tMax[kLanes];
     for (int k = 0; k < kLanes; ++k) {
         dx[k] = rays[k].dir.x;
@@ -65,13 +70,17 @@ void Tracer::closestHitsPrimaryPacket(int x0, int y0, std::uint32_t objects[],
         dz[k] = rays[k].dir.z;
         tMax[k] = active[k] ? kInfinity : 0.0f;  // an inactive lane can hit nothing
     }
+    auto take = [&](int k, std::uint32_t object, float tHit) {
+        if (objects[k] != 0 && !(tHit < t[k]) && object + 1 > objects[k]) return;
+        objects[k] = object + 1;
+        t[k] = tHit;
+        tMax[k] = nextUp(tHit);
+    };
     for (std::uint32_t p : scene_.planes)
         for (int k = 0; k < kLanes; ++k) {
             Hit hit;
-            if (active[k] && intersectPrimary(p, rays[k], Interval{0.0f, tMax[k]}, hit, counter)) {
-                tMax[k] = hit.t;
-                objects[k] = p + 1;
-            }
+            if (active[k] && intersectPrimary(p, rays[k], Interval{0.0f, tMax[k]}, hit, counter))
+                take(k, p, hit.t);
         }
     const std::vector<Bvh4Node>& nodes = scene_.bvh.wideNodes();
     if (nodes.empty()) return;
@@ -138,10 +147,7 @@ void Tracer::closestHitsPrimaryPacket(int x0, int y0, std::uint32_t objects[],
                     alignas(16) float tv[4];
                     _mm_store_ps(tv, t);
                     for (int l = 0; l < 4; ++l)
-                        if (hits >> l & 1) {
-                            tMax[g + l] = tv[l];
-                            objects[g + l] = object + 1;
-                        }
+                        if (hits >> l & 1) take(g + l, object, tv[l]);
                 }
             }
             counter.tests += std::uint64_t(nx * ny);
@@ -151,10 +157,8 @@ void Tracer::closestHitsPrimaryPacket(int x0, int y0, std::uint32_t objects[],
         for (int k = 0; k < kLanes; ++k) {
             Hit hit;
             if (active[k] &&
-                intersectPrimary(object, rays[k], Interval{0.0f, tMax[k]}, hit, counter)) {
-                tMax[k] = hit.t;
-                objects[k] = object + 1;
-            }
+                intersectPrimary(object, rays[k], Interval{0.0f, tMax[k]}, hit, counter))
+                take(k, object, hit.t);
         }
     };
 

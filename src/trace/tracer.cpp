@@ -51,14 +51,19 @@ Tracer::State Tracer::makeState() const {
 }
 
 // Planes first, then the BVH (or every bounded object): the one closest-hit loop, with the
-// per-object test (the general one or the primary-ray form) as a parameter.
+// per-object test (the general one or the primary-ray form) as a parameter. Of objects hit at
+// exactly one distance the lowest index wins, so that the result does not depend on the order
+// of the tests (the packets of primary_packet.cpp test in another order): after a hit the
+// interval stays open to that distance itself.
 template <class TestObject>
 bool Tracer::closestOver(const Ray& ray, Interval iv, Hit& hit, std::uint32_t& object,
                          TestObject&& testObject) const {
     bool found = false;
     auto test = [&](std::uint32_t obj, Interval& r) {
-        if (testObject(obj, r)) {
-            r.tMax = hit.t;
+        Hit h;
+        if (testObject(obj, r, h) && (!found || h.t < hit.t || obj < object)) {
+            hit = h;
+            r.tMax = nextUp(h.t);
             object = obj;
             found = true;
         }
@@ -78,8 +83,8 @@ bool Tracer::closestOver(const Ray& ray, Interval iv, Hit& hit, std::uint32_t& o
 bool Tracer::closestHit(const Ray& ray, Interval iv, Hit& hit, std::uint32_t& object,
                         TestCounter& counter) const {
     if (queries_) return queries_->closestHit(ray, iv, hit, object, counter);
-    return closestOver(ray, iv, hit, object, [&](std::uint32_t obj, const Interval& r) {
-        return intersect(scene_.objects[obj].prim, ray, r, hit, counter);
+    return closestOver(ray, iv, hit, object, [&](std::uint32_t obj, const Interval& r, Hit& h) {
+        return intersect(scene_.objects[obj].prim, ray, r, h, counter);
     });
 }
 
@@ -114,9 +119,10 @@ bool Tracer::intersectPrimary(std::uint32_t object, const Ray& ray, const Interv
 bool Tracer::closestHitPrimary(const Ray& ray, Hit& hit, std::uint32_t& object,
                                TestCounter& counter) const {
     if (queries_) return queries_->closestHit(ray, Interval{}, hit, object, counter);
-    return closestOver(ray, Interval{}, hit, object, [&](std::uint32_t obj, const Interval& r) {
-        return intersectPrimary(obj, ray, r, hit, counter);
-    });
+    return closestOver(ray, Interval{}, hit, object,
+                       [&](std::uint32_t obj, const Interval& r, Hit& h) {
+                           return intersectPrimary(obj, ray, r, h, counter);
+                       });
 }
 
 bool Tracer::occluded(const Ray& ray, float maxT, int light, State& st) const {

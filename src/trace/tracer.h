@@ -140,10 +140,11 @@ class Tracer {
                            TestCounter& counter) const;
     // The closest hits of the primary rays of the tile of kPacketSide^2 pixels at (x0, y0),
     // traced as one packet (trace/primary_packet.cpp); objects[k] (k = row * side + column)
-    // receives the object index + 1, or 0 for a miss or a pixel beyond the image. Each ray's
-    // hit is its single-ray closest hit (of objects at exactly one distance, either may win).
+    // receives the object index + 1, or 0 for a miss or a pixel beyond the image, t[k] the
+    // distance. Each ray's hit is closestHitPrimary's, bit for bit (ties included: the lowest
+    // index wins in both).
     static constexpr int kPacketSide = 4;
-    void closestHitsPrimaryPacket(int x0, int y0, std::uint32_t objects[],
+    void closestHitsPrimaryPacket(int x0, int y0, std::uint32_t objects[], float t[],
                                   TestCounter& counter) const;
     // Primary-ray test against one object only (the hybrid mode's per-pixel test).
     bool intersectPrimary(std::uint32_t object, const Ray& ray, const Interval& iv, Hit& hit,

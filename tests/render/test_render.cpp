@@ -259,7 +259,7 @@ TEST_P(ShippedScene, OneTwoAndThreeThreadsGiveTheSameBytes) {
     }
 }
 
-TEST_P(ShippedScene, PrimaryPacketsFindTheSingleRayHits) {
+TEST_P(ShippedScene, PrimaryPacketsFindTheSingleRayHitsBitForBit) {
     auto scene = test::cachedScene(GetParam());
     // 642x481: partial tiles on the right and bottom edges.
     for (auto [w, h] : {std::pair{642, 481}, std::pair{160, 120}}) {
@@ -270,9 +270,10 @@ TEST_P(ShippedScene, PrimaryPacketsFindTheSingleRayHits) {
         size_t differing = 0, hits = 0;
         const int side = Tracer::kPacketSide;
         std::uint32_t objects[Tracer::kPacketSide * Tracer::kPacketSide];
+        float t[Tracer::kPacketSide * Tracer::kPacketSide];
         for (int y0 = 0; y0 < h; y0 += side)
             for (int x0 = 0; x0 < w; x0 += side) {
-                tracer.closestHitsPrimaryPacket(x0, y0, objects, counter);
+                tracer.closestHitsPrimaryPacket(x0, y0, objects, t, counter);
                 for (int k = 0; k < side * side; ++k) {
                     const int x = x0 + k % side, y = y0 + k / side;
                     if (x >= w || y >= h) {
@@ -281,20 +282,16 @@ TEST_P(ShippedScene, PrimaryPacketsFindTheSingleRayHits) {
                     }
                     Hit hit;
                     std::uint32_t object = 0;
-                    const Ray ray = cam.primaryRay(x, y);
                     const std::uint32_t single =
-                        tracer.closestHitPrimary(ray, hit, object, counter) ? object + 1 : 0;
+                        tracer.closestHitPrimary(cam.primaryRay(x, y), hit, object, counter)
+                            ? object + 1
+                            : 0;
                     hits += single != 0;
-                    if (single == objects[k]) continue;
-                    // Either object may win a tie: then both are hit at that one distance.
-                    Hit other;
-                    const bool tie =
-                        single != 0 && objects[k] != 0 &&
-                        tracer.intersectPrimary(objects[k] - 1, ray, Interval{}, other, counter) &&
-                        other.t == hit.t;
-                    if (!tie && differing++ == 0)
-                        ADD_FAILURE() << "pixel " << x << "," << y << ": single ray object "
-                                      << single << ", packet " << objects[k];
+                    if (single == objects[k] && (single == 0 || hit.t == t[k])) continue;
+                    if (differing++ == 0)
+                        ADD_FAILURE()
+                            << "pixel " << x << "," << y << ": single ray object " << single
+                            << " at " << hit.t << ", packet " << objects[k] << " at " << t[k];
                 }
             }
         EXPECT_EQ(differing, 0u) << w << "x" << h;
