@@ -32,29 +32,45 @@ float grad(int hash, float x, float y, float z) {
     return ((h & 1) ? -u : u) + ((h & 2) ? -v : v);
 }
 
+}  // namespace
+
 // The lattice cell of a noise coordinate, mod 256; 0 for NaN or infinity (an int conversion of
-// a float beyond int's range is undefined, and a far-off object point can reach it).
+// a float beyond int's range is undefined, and a far-off object point can reach it). Within
+// int64's range the integer's low byte is that residue (two's complement); fmod, a loop in
+// libm, serves only the rest.
 int lattice(float f) {
-    float m = std::fmod(f, 256.0f);  // exact
+    if (std::abs(f) < 9.2e18f) return int(std::int64_t(f) & 255);  // f is a floor: an integer
+    float m = std::fmod(f, 256.0f);                                // exact
     if (m < 0.0f) m += 256.0f;
     return m >= 0.0f && m < 256.0f ? int(m) & 255 : 0;
 }
 
-// 0 or 1: the parity of floor(v), for any float (0 for NaN or infinity).
+// 0 or 1: the parity of floor(v), for any float (0 for NaN or infinity). Every float from 2^24
+// up is even.
 int parity(float v) {
-    float m = std::fmod(std::abs(std::floor(v)), 2.0f);
-    return m == 1.0f ? 1 : 0;
+    const float a = std::abs(std::floor(v));
+    return a < 16777216.0f ? int(a) & 1 : 0;
 }
 
+// A texel coordinate wrapped (or clamped) into [0, size): fmod's result, which is exact, computed
+// in double (x's 24 bits and a quotient below 2^40 leave the product and difference exact, and
+// the quotient's rounding cannot cross an integer), then as before.
 float wrapCoord(float x, int size, bool clamp) {
     if (!std::isfinite(x)) return 0.0f;  // uv * size overflowed
     if (clamp) return std::clamp(x, 0.0f, float(size - 1));
     if (x >= 0.0f && x < float(size)) return x;  // inside the image: fmod would return x
-    float m = std::fmod(x, float(size));
+    float m;
+    if (std::abs(x) < 1e12f) {
+        const double n = double(size);
+        const double r = double(x) - std::trunc(double(x) / n) * n;
+        m = std::copysign(float(r), x);  // fmod's sign is x's, a zero's too
+    } else {
+        m = std::fmod(x, float(size));
+    }
     return m < 0.0f ? m + float(size) : m;
 }
 
-}  // namespace
+namespace {}  // namespace
 
 float gradientNoise(const Vec3& p) {
     const auto& perm = permutation();

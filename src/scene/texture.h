@@ -7,6 +7,12 @@
 
 namespace paprsek {
 
+// Exposed for the tests, which check them against fmod: the noise lattice cell mod 256, the
+// parity of floor(v), and a texel coordinate wrapped into [0, size) (or clamped).
+int lattice(float f);
+int parity(float v);
+float wrapCoord(float x, int size, bool clamp);
+
 class Texture {
   public:
     static Texture bitmap(Image image, bool clamp);

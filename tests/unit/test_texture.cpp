@@ -1,6 +1,10 @@
 // Textures: checker parity, bilinear filtering with repeat and clamp, the noise's range.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstring>
+#include <vector>
+
 #include "scene/texture.h"
 
 namespace paprsek {
@@ -77,3 +81,65 @@ TEST(Noise, IsBoundedAndZeroAtLatticePoints) {
 
 }  // namespace
 }  // namespace paprsek
+
+namespace {
+// The fmod forms that lattice, parity and wrapCoord compute faster: the same results bit for bit.
+int latticeByFmod(float f) {
+    float m = std::fmod(f, 256.0f);
+    if (m < 0.0f) m += 256.0f;
+    return m >= 0.0f && m < 256.0f ? int(m) & 255 : 0;
+}
+int parityByFmod(float v) {
+    return std::fmod(std::abs(std::floor(v)), 2.0f) == 1.0f ? 1 : 0;
+}
+float wrapByFmod(float x, int size) {
+    if (!std::isfinite(x)) return 0.0f;
+    float m = std::fmod(x, float(size));
+    return m < 0.0f ? m + float(size) : m;
+}
+}  // namespace
+
+TEST(TextureMath, FastWrapParityAndLatticeEqualTheirFmodForms) {
+    std::vector<float> values = {0.0f,
+                                 -0.0f,
+                                 0.5f,
+                                 -0.5f,
+                                 1e-10f,
+                                 -1e-10f,
+                                 255.0f,
+                                 256.0f,
+                                 -256.0f,
+                                 -257.0f,
+                                 4095.5f,
+                                 4096.0f,
+                                 -4096.0f,
+                                 1e7f,
+                                 -1e7f,
+                                 3e9f,
+                                 -3e9f,
+                                 1e12f,
+                                 -1e12f,
+                                 1e20f,
+                                 -1e20f,
+                                 1e38f,
+                                 paprsek::kInfinity,
+                                 -paprsek::kInfinity,
+                                 std::nanf("")};
+    std::uint32_t state = 12345u;
+    for (int i = 0; i < 200000; ++i) {
+        state = state * 1664525u + 1013904223u;
+        // Floats of every exponent from 2^-30 to 2^60, both signs.
+        const float mant = float(state >> 8) / float(1u << 24);
+        const int e = int(state % 91u) - 30;
+        values.push_back(std::ldexp(1.0f + mant, e) * ((state & 1u) ? -1.0f : 1.0f));
+    }
+    for (float v : values) {
+        const float f = std::floor(v);
+        ASSERT_EQ(paprsek::lattice(f), latticeByFmod(f)) << f;
+        ASSERT_EQ(paprsek::parity(v), parityByFmod(v)) << v;
+        for (int size : {1, 3, 64, 256, 4096, 65536}) {
+            const float a = paprsek::wrapCoord(v, size, false), b = wrapByFmod(v, size);
+            ASSERT_TRUE(std::memcmp(&a, &b, sizeof a) == 0) << v << " mod " << size;
+        }
+    }
+}
