@@ -112,19 +112,38 @@ inline int hitsBoxes4(const Bvh4Node& n, const WideRay& r, const Interval& iv, f
 #endif
 }
 
+// A child of a wide node waiting on a traversal stack, with the distance at which the ray (or
+// packet) enters its box.
+struct WideEntry {
+    std::uint32_t child, count;
+    float enter;
+};
+
+// Pushes the children of `n` in `mask` onto the stack, farthest first, so that the nearest is
+// taken next.
+inline void pushNearestLast(const Bvh4Node& n, int mask, const float enter[4], WideEntry* stack,
+                            int& top) {
+    const int base = top;
+    for (; mask; mask &= mask - 1) {
+        const int c = __builtin_ctz(unsigned(mask));
+        const WideEntry x{n.child[c], n.count[c], enter[c]};
+        int j = top++;
+        while (j > base && stack[j - 1].enter < x.enter) {
+            stack[j] = stack[j - 1];
+            --j;
+        }
+        stack[j] = x;
+    }
+}
+
 template <class LeafFn>
 void Bvh::traverse(const Ray& ray, Interval& iv, LeafFn&& leaf) const {
     if (wide_.empty()) return;
     const WideRay r(ray.origin, 1.0f / ray.dir);
-    // Children waiting, with the distance at which the ray enters their boxes: one entered
-    // beyond the closest hit found since is skipped.
-    struct Entry {
-        std::uint32_t child, count;
-        float enter;
-    };
-    Entry stack[3 * kMaxDepth + 4];
+    // An entry entered beyond the closest hit found since it was pushed is skipped.
+    WideEntry stack[3 * kMaxDepth + 4];
     int top = 0;
-    Entry cur{0, 0, iv.tMin};
+    WideEntry cur{0, 0, iv.tMin};
     for (;;) {
         if (cur.count > 0) {
             for (std::uint32_t i = 0; i < cur.count; ++i)
@@ -132,28 +151,15 @@ void Bvh::traverse(const Ray& ray, Interval& iv, LeafFn&& leaf) const {
         } else {
             const Bvh4Node& n = wide_[cur.child];
             float enter[4];
-            int mask = hitsBoxes4(n, r, iv, enter);
+            const int mask = hitsBoxes4(n, r, iv, enter);
             if (mask) {
-                int c = __builtin_ctz(unsigned(mask));
-                mask &= mask - 1;
-                if (!mask) {  // one child hit: straight into it
-                    cur = Entry{n.child[c], n.count[c], enter[c]};
-                    continue;
+                if (!(mask & (mask - 1))) {  // one child hit: straight into it
+                    const int c = __builtin_ctz(unsigned(mask));
+                    cur = WideEntry{n.child[c], n.count[c], enter[c]};
+                } else {
+                    pushNearestLast(n, mask, enter, stack, top);
+                    cur = stack[--top];
                 }
-                // Several: push them farthest first, take the nearest.
-                const int base = top;
-                stack[top++] = Entry{n.child[c], n.count[c], enter[c]};
-                for (; mask; mask &= mask - 1) {
-                    c = __builtin_ctz(unsigned(mask));
-                    const Entry x{n.child[c], n.count[c], enter[c]};
-                    int j = top++;
-                    while (j > base && stack[j - 1].enter < x.enter) {
-                        stack[j] = stack[j - 1];
-                        --j;
-                    }
-                    stack[j] = x;
-                }
-                cur = stack[--top];
                 continue;
             }
         }

@@ -162,18 +162,14 @@ void Tracer::closestHitsPrimaryPacket(int x0, int y0, std::uint32_t objects[], f
         }
     };
 
-    // Children entered: which, and the squared distance from the eye to their box (no ray
-    // of the packet meets anything inside before that).
-    struct Entry {
-        std::uint32_t child, count;
-        float dist2;
-    };
-    Entry stack[3 * Bvh::kMaxDepth + 4];
+    // Children entered, keyed by the squared distance from the eye to their box (no ray of the
+    // packet meets anything inside before that).
+    WideEntry stack[3 * Bvh::kMaxDepth + 4];
     int top = 0;
-    stack[top++] = Entry{0, 0, 0.0f};
+    stack[top++] = WideEntry{0, 0, 0.0f};
     while (top > 0) {
-        const Entry e = stack[--top];
-        if (e.dist2 > maxT * maxT) continue;
+        const WideEntry e = stack[--top];
+        if (e.enter > maxT * maxT) continue;
         if (e.count > 0) {
             for (std::uint32_t i = 0; i < e.count; ++i)
                 testLeaf(scene_.bounded[indices[e.child + i]]);
@@ -223,18 +219,7 @@ void Tracer::closestHitsPrimaryPacket(int x0, int y0, std::uint32_t objects[], f
             if (d2 > maxT * maxT) mask &= ~(1 << c);
         }
 #endif
-        // Push the children left, farthest first.
-        const int base = top;
-        for (; mask; mask &= mask - 1) {
-            const int c = __builtin_ctz(unsigned(mask));
-            const Entry x{n.child[c], n.count[c], dist2[c]};
-            int j = top++;
-            while (j > base && stack[j - 1].dist2 < x.dist2) {
-                stack[j] = stack[j - 1];
-                --j;
-            }
-            stack[j] = x;
-        }
+        pushNearestLast(n, mask, dist2, stack, top);
     }
 }
 

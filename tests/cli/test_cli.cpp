@@ -586,6 +586,23 @@ TEST_F(Cli, BenchPrintsTheMachineAndWritesOneRecordPerSceneAndConfiguration) {
     EXPECT_NE(bad.output.find("--lights must list light counts"), std::string::npos) << bad.output;
 }
 
+TEST_F(Cli, BenchRunsOnlyTheConfigurationsAskedFor) {
+    const std::string scene = test::sourcePath("assets/scenes/scene3.json");
+    Result r = run("bench " + scene +
+                   " --size 64x48 --seconds 0 --warmup 0 --lights none --only \"id-exact,primary "
+                   "rays\" --json " +
+                   path("only.json"));
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    auto json = nlohmann::json::parse(std::ifstream(path("only.json")));
+    std::vector<std::string> configs;
+    for (const auto& rec : json["records"]) configs.push_back(rec["config"]);
+    EXPECT_EQ(configs, (std::vector<std::string>{"id-exact", "primary rays"})) << r.output;
+    Result bad = run("bench " + scene + " --only id-exakt");
+    EXPECT_EQ(bad.exitCode, 1);
+    EXPECT_NE(bad.output.find("--only: unknown configuration \"id-exakt\""), std::string::npos)
+        << bad.output;
+}
+
 TEST_F(Cli, EverySubcommandHasHelp) {
     for (const char* sub :
          {"render", "info", "generate", "generate spheres", "view", "sweep", "bench"}) {
