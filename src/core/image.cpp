@@ -111,6 +111,31 @@ bool pngClaimedSize(const std::string& path, long long& w, long long& h) {
     return true;
 }
 
+// The maximum sample value in a binary PNM header (P5, P6), or -1 if the file is not one. Debian's
+// stb_image (2.27) converts a 16-bit PNM (maxval above 255) as if it were 8-bit and then reads
+// twice the buffer it made (found by fuzz_texture: a heap overread), so paprsek refuses those.
+long pnmMaxValue(const std::string& path) {
+    std::ifstream f(path, std::ios::binary);
+    char magic[2] = {};
+    if (!f.read(magic, 2) || magic[0] != 'P' || (magic[1] != '5' && magic[1] != '6')) return -1;
+    long values[3] = {};
+    for (long& v : values) {
+        int c = f.get();
+        for (;;) {  // whitespace and comments, as stb_image skips them
+            if (c == '#') {
+                while (c != EOF && c != '\n' && c != '\r') c = f.get();
+            } else if (c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\v' || c == '\f') {
+                c = f.get();
+            } else {
+                break;
+            }
+        }
+        if (c < '0' || c > '9') return -1;  // stb_image rejects it itself
+        for (; c >= '0' && c <= '9'; c = f.get()) v = std::min(v * 10 + (c - '0'), 1L << 40);
+    }
+    return values[2];
+}
+
 // stb_image's terse failure reasons, said for a user.
 std::string failureText(const char* why, const char* fallback) {
     const std::string r = why ? why : fallback;
@@ -132,6 +157,9 @@ Rgba8Image readImage8(const std::string& path) {
     };
     long long cw = 0, ch = 0;
     if (pngClaimedSize(path, cw, ch) && cw > kMaxPixels / std::max(ch, 1LL)) throw tooLarge(cw, ch);
+    if (const long maxValue = pnmMaxValue(path); maxValue > 255)
+        throw Error("image: " + path + ": a 16-bit PNM (maximum value " + std::to_string(maxValue) +
+                    "); paprsek reads 8-bit PNM only");
     int w = 0, h = 0, n = 0;
     if (!stbi_info(path.c_str(), &w, &h, &n)) {
         throw Error("image: " + path + ": " + failureText(stbi_failure_reason(), "cannot read"));

@@ -134,6 +134,7 @@ void writeBadFiles(const std::function<void(const std::string&, const std::strin
                                   0x86, 0xa0, 8,   2,   0,    0,    0,    0,    0,    0, 0};
     write("huge.png", std::string(reinterpret_cast<const char*>(huge), sizeof huge));
     write("forged.ppm", std::string("P6\n200 260227\n255\n\0\0", 20));
+    write("deep.ppm", std::string("P6 # 16-bit\n2 2\n65535\n") + std::string(24, '\x7f'));
 }
 
 TEST_P(CliErrors, OneLineNonZeroExitAndNoOutputFile) {
@@ -213,6 +214,9 @@ const BadInput kBadInputs[] = {
     {"forged_texture",
      "{\"textures\": {\"t\": {\"type\": \"image\", \"file\": \"forged.ppm\"}}, \"objects\": []}",
      "", "forged.ppm: claims 200x260227 pixels, more than its 20 bytes can hold (truncated?)"},
+    {"sixteen_bit_pnm",
+     "{\"textures\": {\"t\": {\"type\": \"image\", \"file\": \"deep.ppm\"}}, \"objects\": []}", "",
+     "deep.ppm: a 16-bit PNM (maximum value 65535); paprsek reads 8-bit PNM only"},
     {"binary_scene", "\x89PNG\r\n\x1a\n\x01\x02", "", "bad.json:1:1: scene: malformed JSON"},
     {"folder_scene", "", "/", "scene: / is a folder, not a scene file"},
     {"missing_scene", "", "/nonexistent/scene.json", "scene: cannot read /nonexistent/scene.json"},
