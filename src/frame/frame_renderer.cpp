@@ -184,15 +184,12 @@ void FrameRenderer::tracePackets(int x0, int y0, int x1, int y1, Worker& w) {
                     if (!trace) ++w.primary.retraced;
                     const int k = (y - by) * side + (x - bx);
                     PixelSample s;
+                    Hit hit;
                     if (objects[k] == 0) {
                         ++st.stats.primary;
                         s = tracer_.background();
-                    } else if (const Primitive& p = scene_->objects[objects[k] - 1].prim;
-                               p.worldFromObject.isIdentity() &&
-                               (std::holds_alternative<Sphere>(p.shape) ||
-                                std::holds_alternative<Plane>(p.shape))) {
+                    } else if (tracer_.primaryHitAt(objects[k] - 1, dist[k], hit)) {
                         ++st.stats.primary;
-                        const Hit hit{dist[k], &p, 0, 0.0f, 0.0f, false};
                         s = tracer_.shadePrimary(tracer_.camera().primaryRay(x, y), hit,
                                                  objects[k] - 1, st);
                     } else {

@@ -42,7 +42,7 @@ class GlIdSource : public IdSource {
     unsigned program_ = 0, impostorProgram_ = 0;
     int clipFromWorldLoc_ = -1;
     struct {
-        int clipFromWorld = -1, eye = -1, eyeFrag = -1, forward = -1, nearPlane = -1;
+        int clipFromWorld = -1, eye = -1, forward = -1, nearPlane = -1;
     } impostorLoc_;
     unsigned fbo_ = 0, colour_ = 0, depth_ = 0;
     int width_ = 0, height_ = 0;

@@ -70,8 +70,6 @@ float wrapCoord(float x, int size, bool clamp) {
     return m < 0.0f ? m + float(size) : m;
 }
 
-namespace {}  // namespace
-
 float gradientNoise(const Vec3& p) {
     const auto& perm = permutation();
     Vec3 f = glm::floor(p);

@@ -116,6 +116,15 @@ bool Tracer::intersectPrimary(std::uint32_t object, const Ray& ray, const Interv
     return intersect(p, ray, iv, hit, counter);
 }
 
+bool Tracer::primaryHitAt(std::uint32_t object, float t, Hit& hit) const {
+    const Primitive& p = scene_.objects[object].prim;
+    if (!p.worldFromObject.isIdentity() ||
+        !(std::holds_alternative<Sphere>(p.shape) || std::holds_alternative<Plane>(p.shape)))
+        return false;
+    hit = Hit{t, &p, 0, 0.0f, 0.0f, false};
+    return true;
+}
+
 bool Tracer::closestHitPrimary(const Ray& ray, Hit& hit, std::uint32_t& object,
                                TestCounter& counter) const {
     if (queries_) return queries_->closestHit(ray, Interval{}, hit, object, counter);

@@ -146,6 +146,9 @@ class Tracer {
     static constexpr int kPacketSide = 4;
     void closestHitsPrimaryPacket(int x0, int y0, std::uint32_t objects[], float t[],
                                   TestCounter& counter) const;
+    // The hit of a primary ray on `object` at distance t, where a distance is all the hit holds
+    // (an untransformed sphere or plane, as intersectPrimary makes it); false for other objects.
+    bool primaryHitAt(std::uint32_t object, float t, Hit& hit) const;
     // Primary-ray test against one object only (the hybrid mode's per-pixel test).
     bool intersectPrimary(std::uint32_t object, const Ray& ray, const Interval& iv, Hit& hit,
                           TestCounter& counter) const;
