@@ -39,16 +39,27 @@ struct Convex {
 Convex convex(const Primitive& p) {
     Convex c;
     if (!p.worldFromObject.isIdentity()) return c;
-    if (const paprsek::Sphere* s = std::get_if<paprsek::Sphere>(&p.shape)) {
-        c.kind = Convex::Sphere;
-        c.c = s->center;
-        c.r = s->radius;
-    } else if (const paprsek::Box* b = std::get_if<paprsek::Box>(&p.shape)) {
-        c.kind = Convex::Box;
-        c.box = Aabb{b->lo, b->hi};
-    } else if (const paprsek::Plane* pl = std::get_if<paprsek::Plane>(&p.shape)) {
-        c.kind = Convex::Plane;
-        c.plane = *pl;
+    switch (shapeKind(p.shape)) {
+        case ShapeKind::Sphere: {
+            const paprsek::Sphere& s = shapeAs<paprsek::Sphere>(p.shape);
+            c.kind = Convex::Sphere;
+            c.c = s.center;
+            c.r = s.radius;
+            break;
+        }
+        case ShapeKind::Box: {
+            const paprsek::Box& b = shapeAs<paprsek::Box>(p.shape);
+            c.kind = Convex::Box;
+            c.box = Aabb{b.lo, b.hi};
+            break;
+        }
+        case ShapeKind::Plane:
+            c.kind = Convex::Plane;
+            c.plane = shapeAs<paprsek::Plane>(p.shape);
+            break;
+        case ShapeKind::Mesh:  // not convex in general
+        case ShapeKind::Csg:
+            break;
     }
     return c;
 }

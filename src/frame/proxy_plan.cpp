@@ -41,11 +41,11 @@ class Planner {
           focal_(0.5f * float(camera.height) / camera.tanHalfFovY) {}
 
     float add(const Primitive& p, ObjectId id) {
-        switch (p.shape.index()) {
-            case 0:
-                return addSphere(p, *std::get_if<Sphere>(&p.shape), id);
-            case 1: {
-                const Plane& pl = *std::get_if<Plane>(&p.shape);
+        switch (shapeKind(p.shape)) {
+            case ShapeKind::Sphere:
+                return addSphere(p, shapeAs<Sphere>(p.shape), id);
+            case ShapeKind::Plane: {
+                const Plane& pl = shapeAs<Plane>(p.shape);
                 Vec3 centre = camera_.position -
                               (glm::dot(pl.normal, camera_.position) - pl.offset) * pl.normal;
                 // The fan's unit is the scene's size; its rings reach 2^40 of them.
@@ -58,15 +58,15 @@ class Planner {
                 push(ProxyPart::Kind::Plane, m, id, planeFanTriangles());
                 return 0.0f;
             }
-            case 2: {
-                const Box& b = *std::get_if<Box>(&p.shape);
+            case ShapeKind::Box: {
+                const Box& b = shapeAs<Box>(p.shape);
                 push(ProxyPart::Kind::Cube,
                      toMat4(p.worldFromObject) * translateScale(0.5f * (b.lo + b.hi), b.hi - b.lo),
                      id, 12);
                 return 0.0f;
             }
-            case 3: {
-                const MeshData& m = *std::get_if<Mesh>(&p.shape)->data;
+            case ShapeKind::Mesh: {
+                const MeshData& m = *shapeAs<Mesh>(p.shape).data;
                 ProxyPart part;
                 part.kind = ProxyPart::Kind::Mesh;
                 part.mesh = &m;
@@ -75,15 +75,16 @@ class Planner {
                 plan_.triangles += m.triangleCount();
                 return 0.0f;
             }
-            default: {
+            case ShapeKind::Csg: {
                 // A union is covered by all its children; an intersection or difference lies
                 // inside its first child, whose proxy stands for it.
-                const Csg& c = *std::get_if<Csg>(&p.shape);
+                const Csg& c = shapeAs<Csg>(p.shape);
                 float e = add(*c.a, id);
                 if (c.op == CsgOp::Union) e = std::max(e, add(*c.b, id));
                 return e;
             }
         }
+        return 0.0f;
     }
 
   private:

@@ -9,9 +9,10 @@ bool inside(CsgOp op, bool inA, bool inB) {
             return inA || inB;
         case CsgOp::Intersection:
             return inA && inB;
-        default:
+        case CsgOp::Difference:
             return inA && !inB;
     }
+    return false;
 }
 }  // namespace
 
@@ -89,9 +90,10 @@ Aabb csgBounds(const Csg& csg) {
             if (r.lo.x > r.hi.x || r.lo.y > r.hi.y || r.lo.z > r.hi.z) return Aabb();
             return r;
         }
-        default:
+        case CsgOp::Difference:  // within its first child
             return a;
     }
+    return a;
 }
 
 }  // namespace paprsek

@@ -139,10 +139,10 @@ bool meshSpans(const Primitive& prim, const MeshData& m, const Ray& ray, SpanLis
 
 bool intersect(const Primitive& prim, const Ray& ray, const Interval& iv, Hit& hit,
                TestCounter& counter) {
-    switch (prim.shape.index()) {
-        case 0: {  // Sphere
+    switch (shapeKind(prim.shape)) {
+        case ShapeKind::Sphere: {
             ++counter.tests;
-            const Sphere& s = *std::get_if<Sphere>(&prim.shape);
+            const Sphere& s = shapeAs<Sphere>(prim.shape);
             float t, t0, t1;
             bool unit = prim.worldFromObject.isIdentity();
             if (!sphereRoots(s, toObject(prim, ray), unit, t0, t1) || !pickRoot(t0, t1, iv, t))
@@ -150,9 +150,9 @@ bool intersect(const Primitive& prim, const Ray& ray, const Interval& iv, Hit& h
             hit = Hit{t, &prim, 0, 0.0f, 0.0f, false};
             return true;
         }
-        case 1: {  // Plane
+        case ShapeKind::Plane: {
             ++counter.tests;
-            const Plane& pl = *std::get_if<Plane>(&prim.shape);
+            const Plane& pl = shapeAs<Plane>(prim.shape);
             Ray r = toObject(prim, ray);
             float t;
             if (!intersectPlaneWorld(pl, pl.offset - glm::dot(pl.normal, r.origin), r.dir, iv, t))
@@ -160,49 +160,50 @@ bool intersect(const Primitive& prim, const Ray& ray, const Interval& iv, Hit& h
             hit = Hit{t, &prim, 0, 0.0f, 0.0f, false};
             return true;
         }
-        case 2: {  // Box
+        case ShapeKind::Box: {
             ++counter.tests;
             float t0, t1, t;
-            if (!boxSlabs(*std::get_if<Box>(&prim.shape), toObject(prim, ray), t0, t1) ||
+            if (!boxSlabs(shapeAs<Box>(prim.shape), toObject(prim, ray), t0, t1) ||
                 !pickRoot(t0, t1, iv, t))
                 return false;
             hit = Hit{t, &prim, 0, 0.0f, 0.0f, false};
             return true;
         }
-        case 3:  // Mesh (world space)
-            return intersectMesh(prim, *std::get_if<Mesh>(&prim.shape)->data, ray, iv, hit,
-                                 counter);
-        default:
-            return intersectCsg(*std::get_if<Csg>(&prim.shape), ray, iv, hit, counter);
+        case ShapeKind::Mesh:  // world space
+            return intersectMesh(prim, *shapeAs<Mesh>(prim.shape).data, ray, iv, hit, counter);
+        case ShapeKind::Csg:
+            return intersectCsg(shapeAs<Csg>(prim.shape), ray, iv, hit, counter);
     }
+    return false;
 }
 
 bool spans(const Primitive& prim, const Ray& ray, SpanList& out, TestCounter& counter) {
-    switch (prim.shape.index()) {
-        case 0: {
+    switch (shapeKind(prim.shape)) {
+        case ShapeKind::Sphere: {
             ++counter.tests;
             float t0, t1;
             bool unit = prim.worldFromObject.isIdentity();
-            if (sphereRoots(*std::get_if<Sphere>(&prim.shape), toObject(prim, ray), unit, t0, t1))
+            if (sphereRoots(shapeAs<Sphere>(prim.shape), toObject(prim, ray), unit, t0, t1))
                 return out.push(
                     Span{Hit{t0, &prim, 0, 0, 0, false}, Hit{t1, &prim, 0, 0, 0, false}});
             return true;
         }
-        case 2: {
+        case ShapeKind::Box: {
             ++counter.tests;
             float t0, t1;
-            if (boxSlabs(*std::get_if<Box>(&prim.shape), toObject(prim, ray), t0, t1))
+            if (boxSlabs(shapeAs<Box>(prim.shape), toObject(prim, ray), t0, t1))
                 return out.push(
                     Span{Hit{t0, &prim, 0, 0, 0, false}, Hit{t1, &prim, 0, 0, 0, false}});
             return true;
         }
-        case 3:
-            return meshSpans(prim, *std::get_if<Mesh>(&prim.shape)->data, ray, out, counter);
-        case 4:
-            return csgSpans(*std::get_if<Csg>(&prim.shape), ray, out, counter);
-        default:
+        case ShapeKind::Mesh:
+            return meshSpans(prim, *shapeAs<Mesh>(prim.shape).data, ray, out, counter);
+        case ShapeKind::Csg:
+            return csgSpans(shapeAs<Csg>(prim.shape), ray, out, counter);
+        case ShapeKind::Plane:
             return true;  // planes are unbounded: the loader keeps them out of CSG
     }
+    return true;
 }
 
 SurfacePoint surfaceAt(const Ray& ray, const Hit& hit, bool wantUv) {
@@ -214,9 +215,9 @@ SurfacePoint surfaceAt(const Ray& ray, const Hit& hit, bool wantUv) {
     Vec3 po = xf.isIdentity() ? sp.p : xf.pointToObject(sp.p);
     sp.objectPoint = po;
     Vec3 n(0.0f, 1.0f, 0.0f), ng(0.0f);
-    switch (leaf.shape.index()) {
-        case 0: {
-            const Sphere& s = *std::get_if<Sphere>(&leaf.shape);
+    switch (shapeKind(leaf.shape)) {
+        case ShapeKind::Sphere: {
+            const Sphere& s = shapeAs<Sphere>(leaf.shape);
             n = (po - s.center) / s.radius;
             float len = glm::length(n);
             if (len > 0.0f) n /= len;
@@ -225,14 +226,14 @@ SurfacePoint surfaceAt(const Ray& ray, const Hit& hit, bool wantUv) {
                              std::acos(std::clamp(n.y, -1.0f, 1.0f)) / kPi);
             break;
         }
-        case 1: {
-            const Plane& pl = *std::get_if<Plane>(&leaf.shape);
+        case ShapeKind::Plane: {
+            const Plane& pl = shapeAs<Plane>(leaf.shape);
             n = pl.normal;
             sp.uv = Vec2(glm::dot(po, pl.uAxis), glm::dot(po, pl.vAxis)) / pl.uvScale;
             break;
         }
-        case 2: {
-            const Box& b = *std::get_if<Box>(&leaf.shape);
+        case ShapeKind::Box: {
+            const Box& b = shapeAs<Box>(leaf.shape);
             Vec3 c = 0.5f * (b.lo + b.hi), h = 0.5f * (b.hi - b.lo);
             Vec3 q = (po - c) / h;  // in [-1, 1]^3
             int axis = 0;
@@ -245,8 +246,8 @@ SurfacePoint surfaceAt(const Ray& ray, const Hit& hit, bool wantUv) {
             sp.uv = Vec2(0.5f + 0.5f * q[ua], 0.5f - 0.5f * q[va]);
             break;
         }
-        case 3: {
-            const MeshData& m = *std::get_if<Mesh>(&leaf.shape)->data;
+        case ShapeKind::Mesh: {
+            const MeshData& m = *shapeAs<Mesh>(leaf.shape).data;
             const std::uint32_t* ix = &m.indices[3 * size_t(hit.triangle)];
             float b0 = 1.0f - hit.b1 - hit.b2;
             ng = glm::normalize(glm::cross(m.positions[ix[1]] - m.positions[ix[0]],
@@ -267,7 +268,7 @@ SurfacePoint surfaceAt(const Ray& ray, const Hit& hit, bool wantUv) {
             }
             break;
         }
-        default:
+        case ShapeKind::Csg:  // hits name the leaf they met, never a CSG node
             break;
     }
     if (!xf.isIdentity()) {
@@ -285,22 +286,23 @@ SurfacePoint surfaceAt(const Ray& ray, const Hit& hit, bool wantUv) {
 }
 
 Aabb shapeBounds(const Shape& shape, const Transform& xf) {
-    switch (shape.index()) {
-        case 0: {
-            const Sphere& s = *std::get_if<Sphere>(&shape);
+    switch (shapeKind(shape)) {
+        case ShapeKind::Sphere: {
+            const Sphere& s = shapeAs<Sphere>(shape);
             return xf.boundsToWorld(Aabb{s.center - Vec3(s.radius), s.center + Vec3(s.radius)});
         }
-        case 2: {
-            const Box& b = *std::get_if<Box>(&shape);
+        case ShapeKind::Box: {
+            const Box& b = shapeAs<Box>(shape);
             return xf.boundsToWorld(Aabb{b.lo, b.hi});
         }
-        case 3:
-            return xf.boundsToWorld(std::get_if<Mesh>(&shape)->data->bounds);
-        case 4:
-            return csgBounds(*std::get_if<Csg>(&shape));
-        default:
+        case ShapeKind::Mesh:
+            return xf.boundsToWorld(shapeAs<Mesh>(shape).data->bounds);
+        case ShapeKind::Csg:
+            return csgBounds(shapeAs<Csg>(shape));
+        case ShapeKind::Plane:
             return Aabb();
     }
+    return Aabb();
 }
 
 }  // namespace paprsek

@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -49,7 +50,52 @@ struct Csg {
     std::shared_ptr<const Primitive> a, b;
 };
 
+// The one list of shape kinds, in the order of Shape's alternatives. Code that dispatches on a
+// shape switches over shapeKind() with a case per kind and no default: with -Werror=switch (on in
+// every build) a new kind fails to compile wherever it is not handled. The checklist for adding
+// a shape is in docs/architecture.md ("Adding a shape").
+enum class ShapeKind : std::uint8_t { Sphere, Plane, Box, Mesh, Csg };
 using Shape = std::variant<Sphere, Plane, Box, Mesh, Csg>;
+
+template <class T>
+struct ShapeKindOf;  // defined for every alternative of Shape, and for nothing else
+template <>
+struct ShapeKindOf<Sphere> {
+    static constexpr ShapeKind value = ShapeKind::Sphere;
+};
+template <>
+struct ShapeKindOf<Plane> {
+    static constexpr ShapeKind value = ShapeKind::Plane;
+};
+template <>
+struct ShapeKindOf<Box> {
+    static constexpr ShapeKind value = ShapeKind::Box;
+};
+template <>
+struct ShapeKindOf<Mesh> {
+    static constexpr ShapeKind value = ShapeKind::Mesh;
+};
+template <>
+struct ShapeKindOf<Csg> {
+    static constexpr ShapeKind value = ShapeKind::Csg;
+};
+// Every alternative has a kind, at its own index: an alternative added to Shape fails here until
+// ShapeKind and ShapeKindOf have it.
+template <std::size_t... I>
+constexpr bool shapeKindsMatch(std::index_sequence<I...>) {
+    return ((std::size_t(ShapeKindOf<std::variant_alternative_t<I, Shape>>::value) == I) && ...);
+}
+static_assert(shapeKindsMatch(std::make_index_sequence<std::variant_size_v<Shape>>{}),
+              "ShapeKind must list Shape's alternatives in order");
+
+inline ShapeKind shapeKind(const Shape& shape) {
+    return ShapeKind(shape.index());
+}
+// The alternative of a shape whose kind is known (checked in debug builds).
+template <class T>
+const T& shapeAs(const Shape& shape) {
+    return *std::get_if<T>(&shape);
+}
 
 // A shape placed in the world: its object-to-world transform and material. Transforms of CSG
 // nodes are folded into their leaves when the scene is built, so a Csg's own transform is identity.

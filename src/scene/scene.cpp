@@ -84,14 +84,14 @@ class Builder {
 
     Primitive makePrimitive(const ObjectDesc& d, const Transform& parent, std::uint32_t material) {
         Vec3 pivot(0.0f);
-        if (d.type == ObjectType::Sphere) pivot = d.center;
-        if (d.type == ObjectType::Box) pivot = 0.5f * (d.lo + d.hi);
+        if (d.type == ShapeKind::Sphere) pivot = d.center;
+        if (d.type == ShapeKind::Box) pivot = 0.5f * (d.lo + d.hi);
         Transform world = parent * d.transform.toTransform(pivot);
         Primitive p;
         p.material = materialIndex(d.material, material);
         float s = 1.0f;
         switch (d.type) {
-            case ObjectType::Sphere:
+            case ShapeKind::Sphere:
                 if (world.isTranslateUniformScale(&s)) {
                     // Exact: a translated, uniformly scaled sphere is a world-space sphere.
                     p.shape = Sphere{world.pointToWorld(d.center), d.radius * s};
@@ -100,7 +100,7 @@ class Builder {
                     p.worldFromObject = world;
                 }
                 break;
-            case ObjectType::Plane: {
+            case ShapeKind::Plane: {
                 Vec3 n = world.normalToWorld(d.normal);
                 Vec3 onPlane = world.pointToWorld(d.normal * d.offset);
                 Plane pl;
@@ -113,7 +113,7 @@ class Builder {
                 p.shape = pl;
                 break;
             }
-            case ObjectType::Box: {
+            case ShapeKind::Box: {
                 const Mat3& m = world.linear();
                 bool diagonal = m[0][1] == 0 && m[0][2] == 0 && m[1][0] == 0 && m[1][2] == 0 &&
                                 m[2][0] == 0 && m[2][1] == 0 && m[0][0] > 0 && m[1][1] > 0 &&
@@ -126,10 +126,10 @@ class Builder {
                 }
                 break;
             }
-            case ObjectType::Mesh:
+            case ShapeKind::Mesh:
                 p.shape = Mesh{makeMesh(d, world)};
                 break;
-            case ObjectType::Csg: {
+            case ShapeKind::Csg: {
                 auto child = [&](size_t i) {
                     return std::make_shared<const Primitive>(
                         makePrimitive(d.children[i], world, p.material));
@@ -289,17 +289,17 @@ std::string pointText(const Vec3& p) {
     return buf;
 }
 
-const char* typeName(ObjectType t) {
+const char* typeName(ShapeKind t) {
     switch (t) {
-        case ObjectType::Sphere:
+        case ShapeKind::Sphere:
             return "sphere";
-        case ObjectType::Plane:
+        case ShapeKind::Plane:
             return "plane";
-        case ObjectType::Box:
+        case ShapeKind::Box:
             return "box";
-        case ObjectType::Mesh:
+        case ShapeKind::Mesh:
             return "mesh";
-        case ObjectType::Csg:
+        case ShapeKind::Csg:
             return "CSG object";
     }
     return "object";

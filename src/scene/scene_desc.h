@@ -72,10 +72,8 @@ struct TransformDesc {
     }
 };
 
-enum class ObjectType { Sphere, Plane, Box, Mesh, Csg };
-
 struct ObjectDesc {
-    ObjectType type = ObjectType::Sphere;
+    ShapeKind type = ShapeKind::Sphere;
     std::string name;
     std::string material;  // empty: the parent's (CSG) or the default material
     SourceLoc materialLoc;

@@ -342,11 +342,11 @@ ObjectDesc readObject(const JsonValue& v, const std::string& baseDir, int depth)
     }
     if (const JsonValue* t = f.get("transform")) o.transform = readTransform(*t);
     if (type == "sphere") {
-        o.type = ObjectType::Sphere;
+        o.type = ShapeKind::Sphere;
         o.center = f.vec3("center", o.center);
         o.radius = f.positive("radius", o.radius);
     } else if (type == "plane") {
-        o.type = ObjectType::Plane;
+        o.type = ShapeKind::Plane;
         const JsonValue* nv = f.get("normal");
         o.normal = nv ? readVec3(*nv, "\"normal\"") : o.normal;
         if (glm::length(o.normal) == 0.0f) fail(*nv, "\"normal\" must not be zero");
@@ -358,7 +358,7 @@ ObjectDesc readObject(const JsonValue& v, const std::string& baseDir, int depth)
         }
         o.uvScale = f.positive("uv_scale", 1.0f);
     } else if (type == "box") {
-        o.type = ObjectType::Box;
+        o.type = ShapeKind::Box;
         const JsonValue* size = f.get("size");
         if (size) {
             Vec3 s = readVec3(*size, "\"size\"");
@@ -378,7 +378,7 @@ ObjectDesc readObject(const JsonValue& v, const std::string& baseDir, int depth)
             if (const JsonValue* c = v.find("center")) fail(*c, "\"center\" goes with \"size\"");
         }
     } else if (type == "mesh") {
-        o.type = ObjectType::Mesh;
+        o.type = ShapeKind::Mesh;
         if (const JsonValue* file = f.get("file")) {
             o.objPath = resolvePath(baseDir, readString(*file, "\"file\""));
             o.fileLoc = file->loc;
@@ -388,7 +388,7 @@ ObjectDesc readObject(const JsonValue& v, const std::string& baseDir, int depth)
             readInlineMesh(f, o);
         }
     } else if (type == "csg") {
-        o.type = ObjectType::Csg;
+        o.type = ShapeKind::Csg;
         const JsonValue& opV = f.require("op");
         std::string op = readString(opV, "\"op\"");
         if (op == "union")
@@ -405,7 +405,7 @@ ObjectDesc readObject(const JsonValue& v, const std::string& baseDir, int depth)
         if (kids.items.size() < 2) fail(kids, "a CSG node needs at least 2 children");
         for (const JsonValue& k : kids.items) {
             ObjectDesc child = readObject(k, baseDir, depth + 1);
-            if (child.type == ObjectType::Plane)
+            if (child.type == ShapeKind::Plane)
                 fail(k, "a plane is unbounded and cannot be a CSG child");
             o.children.push_back(std::move(child));
         }
