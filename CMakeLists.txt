@@ -20,8 +20,10 @@ set(PAPRSEK_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,und
 # All warnings in one INTERFACE target. -ffp-contract=off keeps every optimised code path
 # bit-identical to the reference (no FMA contraction that one path gets and another does not).
 add_library(paprsek_warnings INTERFACE)
-target_compile_options(paprsek_warnings INTERFACE -Wall -Wextra -Wpedantic -ffp-contract=off
-                       $<$<BOOL:${PAPRSEK_WERROR}>:-Werror>)
+# -Werror=switch in every build: a switch over ShapeKind (or any enum) that misses a case does
+# not compile, so a new shape kind is handled everywhere before it builds.
+target_compile_options(paprsek_warnings INTERFACE -Wall -Wextra -Wpedantic -Werror=switch
+                       -ffp-contract=off $<$<BOOL:${PAPRSEK_WERROR}>:-Werror>)
 if(PAPRSEK_SANITIZE)
     target_compile_options(paprsek_warnings INTERFACE -fsanitize=${PAPRSEK_SANITIZE}
                            -fno-omit-frame-pointer -fno-sanitize-recover=all)
@@ -73,6 +75,7 @@ add_library(paprsek_core STATIC
     src/geometry/tessellate.cpp
     src/frame/frame_renderer.cpp
     src/frame/frame_grid.cpp
+    src/frame/primary_resolver.cpp
     src/frame/adaptive_grid.cpp
     src/frame/proxy_plan.cpp
     src/frame/neighbours.cpp
@@ -122,6 +125,17 @@ else()
     message(STATUS "paprsek: Embree not found, bench runs without its peer")
 endif()
 
+# ---- paprsek_pipeline: one frame's sequence and the settings every rendering command shares ---
+add_library(paprsek_pipeline STATIC
+    src/pipeline/frame_settings.cpp
+    src/pipeline/frame_pipeline.cpp
+)
+target_link_libraries(paprsek_pipeline PUBLIC paprsek_core paprsek_gl CLI11::CLI11
+                      PRIVATE paprsek_warnings)
+if(TARGET paprsek_embree)
+    target_link_libraries(paprsek_pipeline PUBLIC paprsek_embree)
+endif()
+
 # ---- the paprsek executable --------------------------------------------------------------------
 paprsek_embed(paprsek_embedded_assets ${CMAKE_CURRENT_BINARY_DIR}/embedded_assets.cpp
     default_scene assets/scenes/default.json)
@@ -136,7 +150,7 @@ add_executable(paprsek
     src/apps/bench_cmd.cpp
     ${CMAKE_CURRENT_BINARY_DIR}/embedded_assets.cpp
 )
-target_link_libraries(paprsek PRIVATE paprsek_core paprsek_gl paprsek_warnings CLI11::CLI11
+target_link_libraries(paprsek PRIVATE paprsek_pipeline paprsek_warnings CLI11::CLI11
                       nlohmann_json::nlohmann_json glfw)
 if(TARGET paprsek_embree)
     target_link_libraries(paprsek PRIVATE paprsek_embree embree)

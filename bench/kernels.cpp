@@ -194,10 +194,10 @@ void IdPassAndReadback(benchmark::State& state) {
     planProxies(*scene, cam, tess, plan);
     GlIdSource source;
     IdBuffer ids;
-    source.render(*scene, cam, plan, ids);  // compiles, uploads
+    source.render(cam, plan, ids);  // compiles, uploads
     double readback = 0.0;
     for (auto _ : state) {
-        source.render(*scene, cam, plan, ids);
+        source.render(cam, plan, ids);
         readback += source.stats().readbackMs;
     }
     state.counters["readback_ms"] = readback / double(state.iterations());

@@ -49,7 +49,7 @@ paprsek_test(cli_tests
     cli/test_cli.cpp
 )
 add_dependencies(cli_tests paprsek)
-target_link_libraries(cli_tests PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(cli_tests PRIVATE nlohmann_json::nlohmann_json paprsek_pipeline)
 
 add_subdirectory(fuzz)
 

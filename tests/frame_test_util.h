@@ -16,10 +16,10 @@ inline size_t nonFinitePixels(const Image& image) {
 // The exact first-hit object of every pixel (the CPU ID source).
 inline IdBuffer exactIds(const Scene& scene, const Camera& cam) {
     ThreadPool pool(2);
-    CpuIdSource cpu(pool);
+    CpuIdSource cpu(scene, pool);
     IdBuffer ids;
     ProxyPlan unused;
-    cpu.render(scene, cam, unused, ids);
+    cpu.render(cam, unused, ids);
     return ids;
 }
 

@@ -18,17 +18,19 @@
 #include "core/error.h"
 #include "core/image_compare.h"
 #include "frame/cpu_id_source.h"
-#include "frame/frame_renderer.h"
-#include "gl/gl_id_source.h"
-#include "gl/presenter.h"
 #include "scene/scene_loader.h"
 #ifdef PAPRSEK_HAVE_EMBREE
 #include <embree3/rtcore.h>
 
 #include "peer/embree_queries.h"
 #endif
+#include "pipeline/frame_pipeline.h"
 
 namespace paprsek {
+
+#ifndef PAPRSEK_HAVE_EMBREE
+class EmbreeQueries;
+#endif
 
 namespace {
 
@@ -37,10 +39,11 @@ struct BenchArgs {
     int warmup = 2;
     double seconds = 1.0;
     std::string json;
-    std::string size = "640x480";
     std::string lights = "1,2,4,8";
-    std::string gl = "auto";
     std::vector<std::string> only;  // configurations to run (exact names); empty: all
+    std::string images;             // a folder for each row's image, or empty
+    FrameSettings frame;            // the base of every row; each row changes what its name says
+    BenchArgs() { frame.size = "640x480"; }
 };
 
 struct Machine {
@@ -110,15 +113,32 @@ struct Record {
     double psnr = 0;  // against the reference trace; infinite when identical
 };
 
-// One configuration: how to set up a frame.
+// One configuration: what it changes in the base setup of the command line.
 struct Config {
     std::string name;
     PrimaryMode primary = PrimaryMode::Trace;
     bool precompute = true, cameraSpace = true, shadowCache = true;
-    std::string grid;                           // "80x60" or empty
+    std::string grid;                           // "8" (square pixels) or empty
     bool embree = false;                        // Embree's queries in the reference tracer
     bool primaryOnly = false, packets = false;  // primary rays only: own BVH, or Embree x16
     bool meshSpheres = false;                   // the ID pass draws icospheres, not impostors
+
+    FrameSetup apply(FrameSetup s, float tessError) const {
+        FrameOptions& f = s.frame;
+        f.primary = primary;
+        f.trace.precompute = f.trace.precompute && precompute;
+        f.trace.cameraSpace = f.trace.cameraSpace && cameraSpace;
+        f.trace.shadowCache = f.trace.shadowCache && shadowCache;
+        f.grid.square = 0;
+        if (!grid.empty()) {
+            f.grid.square = parseGridSquare(grid, f.width, f.height);
+            f.grid.minSquare = std::min(f.grid.minSquare, f.grid.square);
+            f.pixelSize = 1;
+        }
+        s.embree = s.embree || embree;
+        if (meshSpheres) s.tess = parseTess("auto", tessError, f.fit);
+        return s;
+    }
 };
 
 Config named(std::string name) {
@@ -129,58 +149,55 @@ Config named(std::string name) {
 
 class Bench {
   public:
-    Bench(const BenchArgs& args, int w, int h, GlContext* context)
-        : args_(args), w_(w), h_(h), context_(context) {}
+    Bench(const BenchArgs& args, const FrameSetup& base, GlContext* context)
+        : args_(args), base_(base), context_(context) {}
 
+    // A row; `suffix` follows the configuration's name (the light count).
     Record run(const std::string& sceneName, const std::shared_ptr<const Scene>& scene,
-               const Config& c, const Rgba8Image& reference);
+               const Config& c, const Rgba8Image& reference, const std::string& suffix = "");
 
   private:
+    // Primary rays only: the kernel the thesis's SIMD section speeds up.
+    double primaryRays(FramePipeline& pipeline, const Config& c, const EmbreeQueries* embree,
+                       std::vector<std::uint32_t>& hits) const;
     const BenchArgs& args_;
-    int w_, h_;
+    const FrameSetup& base_;
     GlContext* context_;
 };
 
-Record Bench::run(const std::string& sceneName, const std::shared_ptr<const Scene>& scene,
-                  const Config& c, const Rgba8Image& reference) {
-    FrameOptions opt;
-    opt.width = w_;
-    opt.height = h_;
-    opt.primary = c.primary;
-    opt.trace.precompute = c.precompute;
-    opt.trace.cameraSpace = c.cameraSpace;
-    opt.trace.shadowCache = c.shadowCache;
-    if (!c.grid.empty()) {
-        opt.grid.square = parseGridSquare(c.grid, w_, h_);
-        opt.grid.fill = context_ ? GridFill::Gl : GridFill::Cpu;
+double Bench::primaryRays(FramePipeline& pipeline, const Config& c, const EmbreeQueries* embree,
+                          std::vector<std::uint32_t>& hits) const {
+    using Clock = std::chrono::steady_clock;
+    const int w = base_.frame.width, h = base_.frame.height;
+    const auto p0 = Clock::now();
+    if (c.packets) {
+#ifdef PAPRSEK_HAVE_EMBREE
+        embree->primaryPackets(pipeline.camera(), w, h, pipeline.renderer().pool(), hits);
+#else
+        (void)embree;
+#endif
+    } else {
+        hits.assign(size_t(w) * size_t(h), 0u);
+        primaryHits(pipeline.renderer().tracer(), pipeline.renderer().pool(), hits);
     }
-    FrameRenderer renderer(scene, opt);
-    const Camera camera = scene->camera(w_, h_);
-    renderer.setCamera(camera);
+    return std::chrono::duration<double, std::milli>(Clock::now() - p0).count();
+}
+
+Record Bench::run(const std::string& sceneName, const std::shared_ptr<const Scene>& scene,
+                  const Config& c, const Rgba8Image& reference, const std::string& suffix) {
+    const FrameSetup setup = c.apply(base_, args_.frame.tessError);
+    if (needsIdPass(setup) && !context_)
+        throw Error("bench: " + c.name + " needs an OpenGL context");
+    FramePipeline pipeline(scene, setup, context_ != nullptr, context_ ? context_->name() : "");
+    const int w = setup.frame.width, h = setup.frame.height;
 #ifdef PAPRSEK_HAVE_EMBREE
     std::unique_ptr<EmbreeQueries> embree;
-    if (c.embree || c.packets) embree = std::make_unique<EmbreeQueries>(*scene);
-    if (c.embree) renderer.setQueries(embree.get());
+    if (c.packets) embree = std::make_unique<EmbreeQueries>(*scene);
+    const EmbreeQueries* packets = embree.get();
+#else
+    const EmbreeQueries* packets = nullptr;
 #endif
-    const bool needIds = c.primary != PrimaryMode::Trace || !c.grid.empty();
-    std::unique_ptr<GlIdSource> source;
-    if (needIds) {
-        if (!context_) throw Error("bench: " + c.name + " needs an OpenGL context");
-        source = std::make_unique<GlIdSource>();
-    }
-    std::unique_ptr<GlPresenter> presenter;
-    if (!c.grid.empty() && opt.grid.fill == GridFill::Gl) {
-        presenter = std::make_unique<GlPresenter>();
-        presenter->setScene(*scene);
-    }
-    IdBuffer ids;
-    ProxyPlan plan;
-    Image composed;
     std::vector<std::uint32_t> hits;
-    TessOptions tess;  // render's default: impostor spheres, other spheres within a pixel
-    tess.errorPx = 1.0f;
-    tess.impostors = !c.meshSpheres;
-
     std::vector<double> total, id, trace, present;
     RayStats rays;
     double traceSum = 0.0;
@@ -189,42 +206,22 @@ Record Bench::run(const std::string& sceneName, const std::shared_ptr<const Scen
     for (int f = 0;; ++f) {
         const bool timed = f >= args_.warmup;
         const auto t0 = Clock::now();
-        double idMs = 0, presentMs = 0, traceMs = 0;
+        FrameTimes t;
         if (c.primaryOnly) {
-            // Primary rays only: the kernel the thesis's SIMD section speeds up.
-            const auto p0 = Clock::now();
-            if (c.packets) {
-#ifdef PAPRSEK_HAVE_EMBREE
-                embree->primaryPackets(camera, w_, h_, renderer.pool(), hits);
-#endif
-            } else {
-                hits.assign(size_t(w_) * size_t(h_), 0u);
-                primaryHits(renderer.tracer(), renderer.pool(), hits);
-            }
-            traceMs = std::chrono::duration<double, std::milli>(Clock::now() - p0).count();
-            if (timed) rays.primary += std::uint64_t(w_) * std::uint64_t(h_);
+            t.traceMs = primaryRays(pipeline, c, packets, hits);
+            if (timed) rays.primary += std::uint64_t(w) * std::uint64_t(h);
         } else {
-            if (source) {
-                planProxies(*scene, camera, tess, plan);
-                source->render(*scene, camera, plan, ids);
-                idMs = source->stats().renderMs + source->stats().readbackMs;
-            }
-            renderer.render(source ? &ids : nullptr, &plan);
-            traceMs = renderer.stats().traceMs;
-            if (presenter) {
-                presenter->compose(renderer.buffers().color, renderer.gridMesh(), composed);
-                const PresentStats& ps = presenter->stats();
-                presentMs = ps.uploadMs + ps.drawMs + ps.readbackMs;
-            }
-            if (timed) rays += renderer.stats().rays;
+            pipeline.render();
+            t = pipeline.times();
+            if (timed) rays += pipeline.stats().rays;
         }
         const double totalMs = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
         if (timed) {
             total.push_back(totalMs);
-            id.push_back(idMs);
-            trace.push_back(traceMs);
-            present.push_back(presentMs);
-            traceSum += traceMs;
+            id.push_back(t.idMs + t.readbackMs);
+            trace.push_back(t.traceMs);
+            present.push_back(t.presentMs);
+            traceSum += t.traceMs;
         }
         const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
         if (int(total.size()) >= 3 && elapsed >= args_.seconds) break;
@@ -232,7 +229,7 @@ Record Bench::run(const std::string& sceneName, const std::shared_ptr<const Scen
     }
     Record r;
     r.scene = sceneName;
-    r.config = c.name;
+    r.config = c.name + suffix;
     r.lights = scene->lights.size();
     r.frames = int(total.size());
     r.totalMs = median(total);
@@ -249,8 +246,13 @@ Record Bench::run(const std::string& sceneName, const std::shared_ptr<const Scen
     if (c.primaryOnly) {
         r.psnr = NAN;  // no image
     } else {
-        const Image& img = presenter ? composed : renderer.buffers().color;
-        r.psnr = compareImages(toRgba8(img), reference).psnr;
+        const Rgba8Image img = toRgba8(pipeline.image());
+        r.psnr = compareImages(img, reference).psnr;
+        if (!args_.images.empty())
+            writePng((std::filesystem::path(args_.images) /
+                      (fileSafe(sceneName + "-" + r.config) + ".png"))
+                         .string(),
+                     img);
     }
     return r;
 }
@@ -263,37 +265,174 @@ std::string num(double v, int digits) {
     return s.str();
 }
 
-int run(const BenchArgs& args) {
-    int w = 0, h = 0;
-    parseSize("bench", args.size, w, h);
-    std::vector<std::size_t> lightCounts;
-    {
-        std::stringstream in(args.lights == "none" ? std::string() : args.lights);
-        for (std::string item; std::getline(in, item, ',');) {
-            char* end = nullptr;
-            const long n = std::strtol(item.c_str(), &end, 10);
-            if (item.empty() || *end || n < 1 || n > 64)
-                throw Error(
-                    "bench: --lights must list light counts from 1 to 64, e.g. 1,2,4,8, or be "
-                    "none");
-            lightCounts.push_back(std::size_t(n));
+std::vector<std::size_t> parseLights(const std::string& lights) {
+    std::vector<std::size_t> counts;
+    std::stringstream in(lights == "none" ? std::string() : lights);
+    for (std::string item; std::getline(in, item, ',');) {
+        char* end = nullptr;
+        const long n = std::strtol(item.c_str(), &end, 10);
+        if (item.empty() || *end || n < 1 || n > 64)
+            throw Error(
+                "bench: --lights must list light counts from 1 to 64, e.g. 1,2,4,8, or be none");
+        counts.push_back(std::size_t(n));
+    }
+    return counts;
+}
+
+const char* const kConfigs[] = {"trace",
+                                "id-raw",
+                                "id-fallback",
+                                "id-exact",
+                                "id-exact --tess auto",
+                                "subsample 20x15",
+                                "subsample 80x60",
+                                "subsample 32",
+                                "subsample 8",
+                                "primary rays",
+                                "embree",
+                                "embree primary rays x16",
+                                "trace --no-precompute",
+                                "trace --no-camera-space",
+                                "trace --no-shadow-cache"};
+
+// The rows of a scene at its own lights, in table order.
+std::vector<Config> sceneConfigs(bool gl, int w, int h) {
+    std::vector<Config> configs;
+    configs.push_back(named("trace"));
+    if (gl) {
+        for (PrimaryMode p : {PrimaryMode::IdRaw, PrimaryMode::IdFallback, PrimaryMode::IdExact}) {
+            Config c = named(primaryModeName(p));
+            c.primary = p;
+            configs.push_back(c);
+        }
+        Config meshes = named("id-exact --tess auto");
+        meshes.primary = PrimaryMode::IdExact;
+        meshes.meshSpheres = true;
+        configs.push_back(meshes);
+        // The thesis's grids of a 640x480 image: 32- and 8-pixel squares, named as the render
+        // flag that gives them at this size.
+        for (auto [grid, px] : {std::pair{"20x15", "32"}, std::pair{"80x60", "8"}}) {
+            const bool thesisSize = w == 640 && h == 480;
+            Config c = named(std::string("subsample ") + (thesisSize ? grid : px));
+            c.primary = PrimaryMode::IdExact;
+            c.grid = px;
+            configs.push_back(c);
         }
     }
-    static const char* const kConfigs[] = {"trace",
-                                           "id-raw",
-                                           "id-fallback",
-                                           "id-exact",
-                                           "id-exact --tess auto",
-                                           "subsample 20x15",
-                                           "subsample 80x60",
-                                           "subsample 32",
-                                           "subsample 8",
-                                           "primary rays",
-                                           "embree",
-                                           "embree primary rays x16",
-                                           "trace --no-precompute",
-                                           "trace --no-camera-space",
-                                           "trace --no-shadow-cache"};
+    Config primary = named("primary rays");
+    primary.primaryOnly = true;
+    configs.push_back(primary);
+#ifdef PAPRSEK_HAVE_EMBREE
+    Config embree = named("embree");
+    embree.embree = true;
+    configs.push_back(embree);
+    Config packets = named("embree primary rays x16");
+    packets.primaryOnly = packets.packets = true;
+    configs.push_back(packets);
+#endif
+    return configs;
+}
+
+// Thesis graph 4.2: each optimisation off in turn.
+std::vector<Config> switchConfigs() {
+    Config on = named("trace");
+    Config noPre = named("trace --no-precompute");
+    noPre.precompute = false;
+    Config noCam = named("trace --no-camera-space");
+    noCam.cameraSpace = false;
+    Config noCache = named("trace --no-shadow-cache");
+    noCache.shadowCache = false;
+    return {on, noPre, noCam, noCache};
+}
+
+void printHeader(const Machine& m, const BenchArgs& args, int w, int h) {
+    std::printf("machine: %s, %u threads, %s (%d float lanes), GL: %s, peer: %s\n", m.cpu.c_str(),
+                m.threads, m.simd.c_str(), m.lanes, m.gl.c_str(), m.embree.c_str());
+    std::printf("%dx%d, %d warm-up frames, then at least %.2f s and 3 frames per row (medians)\n",
+                w, h, args.warmup, args.seconds);
+    std::printf(
+        "| scene | config | lights | fps | total ms | id ms | trace ms | present ms | "
+        "Mrays/s prim | shadow | refl | refr | all | PSNR dB |\n");
+    std::printf(
+        "| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: "
+        "| ---: | ---: |\n");
+    std::fflush(stdout);
+}
+
+void printRecord(const Record& r) {
+    std::printf("| %s | %s | %zu | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n",
+                r.scene.c_str(), r.config.c_str(), r.lights, num(r.fps, 1).c_str(),
+                num(r.totalMs, 2).c_str(), num(r.idMs, 2).c_str(), num(r.traceMs, 2).c_str(),
+                num(r.presentMs, 2).c_str(), num(r.mraysPrimary, 2).c_str(),
+                num(r.mraysShadow, 2).c_str(), num(r.mraysReflection, 2).c_str(),
+                num(r.mraysRefraction, 2).c_str(), num(r.mraysTotal, 2).c_str(),
+                num(r.psnr, 2).c_str());
+    std::fflush(stdout);
+}
+
+std::string recordJson(const Record& r) {
+    std::string config = r.config;
+    const auto paren = config.find(" (lights ");
+    if (paren != std::string::npos) config.resize(paren);
+    std::ostringstream o;
+    o << "{\"scene\": " << jsonString(r.scene) << ", \"config\": " << jsonString(config)
+      << ", \"lights\": " << r.lights << ", \"frames\": " << r.frames
+      << ", \"fps\": " << jsonNumber(r.fps) << ", \"ms\": {\"total\": " << jsonNumber(r.totalMs)
+      << ", \"id_pass\": " << jsonNumber(r.idMs) << ", \"trace\": " << jsonNumber(r.traceMs)
+      << ", \"present\": " << jsonNumber(r.presentMs)
+      << "}, \"mrays\": {\"primary\": " << jsonNumber(r.mraysPrimary)
+      << ", \"shadow\": " << jsonNumber(r.mraysShadow)
+      << ", \"reflection\": " << jsonNumber(r.mraysReflection)
+      << ", \"refraction\": " << jsonNumber(r.mraysRefraction)
+      << ", \"total\": " << jsonNumber(r.mraysTotal) << "}, \"psnr_db\": " << jsonNumber(r.psnr)
+      << "}";
+    return o.str();
+}
+
+void writeJson(const std::string& path, const Machine& m, int w, int h,
+               const std::vector<Record>& records) {
+    std::ostringstream o;
+    o << "{\n  \"machine\": {\"cpu\": " << jsonString(m.cpu) << ", \"threads\": " << m.threads
+      << ", \"simd\": " << jsonString(m.simd) << ", \"simd_lanes\": " << m.lanes
+      << ", \"gl_renderer\": " << jsonString(m.gl) << ", \"embree\": " << jsonString(m.embree)
+      << "},\n  \"width\": " << w << ",\n  \"height\": " << h << ",\n  \"records\": [\n";
+    for (size_t i = 0; i < records.size(); ++i)
+        o << "    " << recordJson(records[i]) << (i + 1 < records.size() ? "," : "") << "\n";
+    o << "  ]\n}\n";
+    writeFileAtomic(path, o.str());
+}
+
+// Every row of one scene: its own lights, then the switches over the light counts.
+void benchScene(Bench& bench, const BenchArgs& args, const FrameSetup& base,
+                const std::string& name, const std::shared_ptr<const Scene>& scene, bool gl,
+                const std::vector<std::size_t>& lightCounts, std::vector<Record>& records) {
+    auto referenceOf = [&](const std::shared_ptr<const Scene>& s) {
+        FrameRenderer r(s, referenceOptions(base.frame));
+        return toRgba8(r.render().color);
+    };
+    auto wanted = [&](const std::string& config) {
+        return args.only.empty() ||
+               std::find(args.only.begin(), args.only.end(), config) != args.only.end();
+    };
+    auto emit = [&](const Record& r) {
+        printRecord(r);
+        records.push_back(r);
+    };
+    const Rgba8Image ref = referenceOf(scene);
+    for (const Config& c : sceneConfigs(gl, base.frame.width, base.frame.height))
+        if (wanted(c.name)) emit(bench.run(name, scene, c, ref));
+    for (std::size_t n : lightCounts) {
+        auto lit = withLights(*scene, n);
+        const Rgba8Image litRef = referenceOf(lit);
+        for (const Config& c : switchConfigs())
+            if (wanted(c.name))
+                emit(bench.run(name, lit, c, litRef, " (lights " + std::to_string(n) + ")"));
+    }
+}
+
+int run(const BenchArgs& args) {
+    const FrameSetup base = resolve(args.frame, "bench", 640, 480);
+    const std::vector<std::size_t> lightCounts = parseLights(args.lights);
     for (const std::string& o : args.only)
         if (std::find(std::begin(kConfigs), std::end(kConfigs), o) == std::end(kConfigs))
             throw Error("bench: --only: unknown configuration \"" + o +
@@ -306,133 +445,18 @@ int run(const BenchArgs& args) {
     // Every scene is read before anything is measured: a bad one fails at once.
     std::vector<std::shared_ptr<const Scene>> loaded;
     for (const std::string& s : scenes) loaded.push_back(loadScene(s));
+    if (!args.images.empty()) std::filesystem::create_directories(args.images);
 
-    auto context = makeHeadlessContext(args.gl);
+    auto context = makeHeadlessContext(base.gl);
     const Machine m =
         probeMachine(std::max(1u, std::thread::hardware_concurrency()), context.get());
-    std::printf("machine: %s, %u threads, %s (%d float lanes), GL: %s, peer: %s\n", m.cpu.c_str(),
-                m.threads, m.simd.c_str(), m.lanes, m.gl.c_str(), m.embree.c_str());
-    std::printf("%dx%d, %d warm-up frames, then at least %.2f s and 3 frames per row (medians)\n",
-                w, h, args.warmup, args.seconds);
-    std::printf(
-        "| scene | config | lights | fps | total ms | id ms | trace ms | present ms | "
-        "Mrays/s prim | shadow | refl | refr | all | PSNR dB |\n");
-    std::printf(
-        "| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: "
-        "| ---: | ---: |\n");
-    std::fflush(stdout);
-
-    Bench bench(args, w, h, context.get());
+    printHeader(m, args, base.frame.width, base.frame.height);
+    Bench bench(args, base, context.get());
     std::vector<Record> records;
-    auto emit = [&](const Record& r) {
-        std::printf("| %s | %s | %zu | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n",
-                    r.scene.c_str(), r.config.c_str(), r.lights, num(r.fps, 1).c_str(),
-                    num(r.totalMs, 2).c_str(), num(r.idMs, 2).c_str(), num(r.traceMs, 2).c_str(),
-                    num(r.presentMs, 2).c_str(), num(r.mraysPrimary, 2).c_str(),
-                    num(r.mraysShadow, 2).c_str(), num(r.mraysReflection, 2).c_str(),
-                    num(r.mraysRefraction, 2).c_str(), num(r.mraysTotal, 2).c_str(),
-                    num(r.psnr, 2).c_str());
-        std::fflush(stdout);
-        records.push_back(r);
-    };
-    for (size_t si = 0; si < scenes.size(); ++si) {
-        const std::string name = std::filesystem::path(scenes[si]).stem().string();
-        const std::shared_ptr<const Scene>& base = loaded[si];
-        FrameOptions refOpt;
-        refOpt.width = w;
-        refOpt.height = h;
-        auto referenceOf = [&](const std::shared_ptr<const Scene>& s) {
-            FrameRenderer r(s, refOpt);
-            return toRgba8(r.render().color);
-        };
-        const Rgba8Image ref = referenceOf(base);
-        std::vector<Config> configs;
-        configs.push_back(named("trace"));
-        if (context) {
-            for (PrimaryMode p :
-                 {PrimaryMode::IdRaw, PrimaryMode::IdFallback, PrimaryMode::IdExact}) {
-                Config c = named(primaryModeName(p));
-                c.primary = p;
-                configs.push_back(c);
-            }
-            Config meshes = named("id-exact --tess auto");
-            meshes.primary = PrimaryMode::IdExact;
-            meshes.meshSpheres = true;
-            configs.push_back(meshes);
-            // The thesis's grids of a 640x480 image: 32- and 8-pixel squares, named as the
-            // render flag that gives them at this size.
-            for (auto [grid, px] : {std::pair{"20x15", "32"}, std::pair{"80x60", "8"}}) {
-                const bool thesisSize = w == 640 && h == 480;
-                Config c = named(std::string("subsample ") + (thesisSize ? grid : px));
-                c.primary = PrimaryMode::IdExact;
-                c.grid = px;
-                configs.push_back(c);
-            }
-        }
-        Config primary = named("primary rays");
-        primary.primaryOnly = true;
-        configs.push_back(primary);
-#ifdef PAPRSEK_HAVE_EMBREE
-        Config embree = named("embree");
-        embree.embree = true;
-        configs.push_back(embree);
-        Config packets = named("embree primary rays x16");
-        packets.primaryOnly = packets.packets = true;
-        configs.push_back(packets);
-#endif
-        auto wanted = [&](const std::string& config) {
-            return args.only.empty() ||
-                   std::find(args.only.begin(), args.only.end(), config) != args.only.end();
-        };
-        for (const Config& c : configs)
-            if (wanted(c.name)) emit(bench.run(name, base, c, ref));
-        // Thesis graph 4.2: each optimisation off in turn, over the light counts.
-        for (std::size_t n : lightCounts) {
-            auto lit = withLights(*base, n);
-            const Rgba8Image litRef = referenceOf(lit);
-            Config on = named("trace");
-            Config noPre = named("trace --no-precompute");
-            noPre.precompute = false;
-            Config noCam = named("trace --no-camera-space");
-            noCam.cameraSpace = false;
-            Config noCache = named("trace --no-shadow-cache");
-            noCache.shadowCache = false;
-            for (const Config& c : {on, noPre, noCam, noCache}) {
-                if (!wanted(c.name)) continue;
-                Record r = bench.run(name, lit, c, litRef);
-                r.config += " (lights " + std::to_string(n) + ")";
-                emit(r);
-            }
-        }
-    }
-    if (!args.json.empty()) {
-        std::ostringstream o;
-        o << "{\n  \"machine\": {\"cpu\": " << jsonString(m.cpu) << ", \"threads\": " << m.threads
-          << ", \"simd\": " << jsonString(m.simd) << ", \"simd_lanes\": " << m.lanes
-          << ", \"gl_renderer\": " << jsonString(m.gl) << ", \"embree\": " << jsonString(m.embree)
-          << "},\n  \"width\": " << w << ",\n  \"height\": " << h << ",\n  \"records\": [\n";
-        for (size_t i = 0; i < records.size(); ++i) {
-            const Record& r = records[i];
-            std::string config = r.config;
-            const auto paren = config.find(" (lights ");
-            if (paren != std::string::npos) config.resize(paren);
-            o << "    {\"scene\": " << jsonString(r.scene) << ", \"config\": " << jsonString(config)
-              << ", \"lights\": " << r.lights << ", \"frames\": " << r.frames
-              << ", \"fps\": " << jsonNumber(r.fps)
-              << ", \"ms\": {\"total\": " << jsonNumber(r.totalMs)
-              << ", \"id_pass\": " << jsonNumber(r.idMs) << ", \"trace\": " << jsonNumber(r.traceMs)
-              << ", \"present\": " << jsonNumber(r.presentMs)
-              << "}, \"mrays\": {\"primary\": " << jsonNumber(r.mraysPrimary)
-              << ", \"shadow\": " << jsonNumber(r.mraysShadow)
-              << ", \"reflection\": " << jsonNumber(r.mraysReflection)
-              << ", \"refraction\": " << jsonNumber(r.mraysRefraction)
-              << ", \"total\": " << jsonNumber(r.mraysTotal)
-              << "}, \"psnr_db\": " << jsonNumber(r.psnr) << "}"
-              << (i + 1 < records.size() ? "," : "") << "\n";
-        }
-        o << "  ]\n}\n";
-        writeFileAtomic(args.json, o.str());
-    }
+    for (size_t si = 0; si < scenes.size(); ++si)
+        benchScene(bench, args, base, std::filesystem::path(scenes[si]).stem().string(), loaded[si],
+                   context != nullptr, lightCounts, records);
+    if (!args.json.empty()) writeJson(args.json, m, base.frame.width, base.frame.height, records);
     return kExitOk;
 }
 
@@ -450,14 +474,15 @@ Command addBenchCommand(CLI::App& app) {
         ->capture_default_str()
         ->check(CLI::Range(0.0, 3600.0));
     cmd->add_option("--json", args->json, "Also write the machine and every row as JSON");
-    cmd->add_option("--size", args->size, "Image size WIDTHxHEIGHT")->capture_default_str();
     cmd->add_option("--lights", args->lights,
                     "Light counts of the optimisation rows (thesis graph 4.2)")
         ->capture_default_str();
-    cmd->add_option("--gl", args->gl, "GL backend: auto, egl, osmesa")->capture_default_str();
     cmd->add_option("--only", args->only,
                     "Run only these configurations (names as in the table, comma-separated)")
         ->delimiter(',');
+    cmd->add_option("--images", args->images,
+                    "Also write each row's image to this folder (SCENE-CONFIG.png)");
+    bindFrameSettings(*cmd, args->frame);
     return [args] { return run(*args); };
 }
 

@@ -19,8 +19,7 @@
 #include "core/error.h"
 #include "core/image_compare.h"
 #include "frame/cpu_id_source.h"
-#include "frame/frame_renderer.h"
-#include "gl/gl_id_source.h"
+#include "pipeline/frame_pipeline.h"
 #include "scene/scene_loader.h"
 
 namespace paprsek {
@@ -31,11 +30,11 @@ struct SweepArgs {
     std::string scene;
     std::string levels = "20,80,320,1280,5120,uv:8x6,uv:30x22,4px,2px,1px,0.5px,0.25px";
     std::string modes = "id-raw,id-fallback,id-exact,trace";
-    std::string size;
     int frames = 3;
     std::string output;
     bool resume = false;
-    std::string gl = "auto";
+    bool images = false;
+    FrameSettings frame;  // every row's; the levels and modes replace --tess and --primary
 };
 
 struct Level {
@@ -155,10 +154,44 @@ void writeJson(const std::string& path, const std::string& scene, int w, int h, 
     writeFileAtomic(path, o.str());
 }
 
+using RowsByMode = std::map<std::string, std::vector<const Row*>>;
+
+// One of the plot's panels: a line per mode through its levels (wrong-ID pixels, or PSNR), the
+// reference as a point.
+std::string plotSeries(const RowsByMode& byMode, const Row* reference, bool psnr) {
+    std::ostringstream p;
+    p << "plot ";
+    bool first = true;
+    for (const auto& [mode, list] : byMode) {
+        p << (first ? "" : ", ") << "'-' using 1:2 with linespoints title '" << mode
+          << "', '-' using 1:2:3 with labels offset 0,0.8 font ',7' notitle";
+        first = false;
+    }
+    if (reference)
+        p << (first ? "" : ", ") << "'-' using 1:2 with points pt 7 ps 2 title 'trace "
+          << "(reference)'";
+    p << "\n";
+    for (const auto& [mode, list] : byMode) {
+        for (int pass = 0; pass < 2; ++pass) {
+            for (const Row* r : list) {
+                // Identical images have infinite PSNR: drawn at 100 dB.
+                const double y = psnr ? (std::isinf(r->psnr) ? 100.0 : r->psnr)
+                                      : double(std::max<std::size_t>(r->wrongIds, 1));
+                p << r->totalMs << " " << y;
+                if (pass == 1) p << " " << r->level;
+                p << "\n";
+            }
+            p << "e\n";
+        }
+    }
+    if (reference) p << reference->totalMs << " " << (psnr ? 100.0 : 1.0) << "\ne\n";
+    return p.str();
+}
+
 // The plot through gnuplot (scripts/setup.sh installs gnuplot-nox): frame time against wrong-ID
 // pixels and against PSNR, one line per mode through its levels, the reference marked.
 bool plot(const std::filesystem::path& dir, const std::vector<Row>& rows) {
-    std::map<std::string, std::vector<const Row*>> byMode;
+    RowsByMode byMode;
     const Row* reference = nullptr;
     for (const Row& r : rows) {
         if (r.mode == "trace")
@@ -171,38 +204,10 @@ bool plot(const std::filesystem::path& dir, const std::vector<Row>& rows) {
        << "set output '" << (dir / "sweep.png").string() << "'\n"
        << "set multiplot layout 2,1 title 'paprsek sweep: accuracy against frame time'\n"
        << "set grid\nset key outside right\nset xlabel 'frame time (ms)'\n";
-    auto series = [&](bool psnr) {
-        std::ostringstream p;
-        p << "plot ";
-        bool first = true;
-        for (const auto& [mode, list] : byMode) {
-            p << (first ? "" : ", ") << "'-' using 1:2 with linespoints title '" << mode
-              << "', '-' using 1:2:3 with labels offset 0,0.8 font ',7' notitle";
-            first = false;
-        }
-        if (reference)
-            p << (first ? "" : ", ") << "'-' using 1:2 with points pt 7 ps 2 title 'trace "
-              << "(reference)'";
-        p << "\n";
-        for (const auto& [mode, list] : byMode) {
-            for (int pass = 0; pass < 2; ++pass) {
-                for (const Row* r : list) {
-                    // Identical images have infinite PSNR: drawn at 100 dB.
-                    const double y = psnr ? (std::isinf(r->psnr) ? 100.0 : r->psnr)
-                                          : double(std::max<std::size_t>(r->wrongIds, 1));
-                    p << r->totalMs << " " << y;
-                    if (pass == 1) p << " " << r->level;
-                    p << "\n";
-                }
-                p << "e\n";
-            }
-        }
-        if (reference) p << reference->totalMs << " " << (psnr ? 100.0 : 1.0) << "\ne\n";
-        return p.str();
-    };
-    gp << "set ylabel 'pixels with a wrong buffered ID'\nset logscale y\n" << series(false);
+    gp << "set ylabel 'pixels with a wrong buffered ID'\nset logscale y\n"
+       << plotSeries(byMode, reference, false);
     gp << "unset logscale y\nset ylabel 'PSNR against the reference (dB; identical = 100)'\n"
-       << series(true) << "unset multiplot\n";
+       << plotSeries(byMode, reference, true) << "unset multiplot\n";
     const std::filesystem::path script = dir / "sweep.gp";
     writeFileAtomic(script.string(), gp.str());
     const std::string cmd = "gnuplot '" + script.string() + "' 2>&1";
@@ -234,12 +239,6 @@ void writeWrongIdImage(const std::string& path, const Image& render, const IdBuf
     writePng(path, img);
 }
 
-std::string fileSafe(std::string s) {
-    for (char& c : s)
-        if (!std::isalnum(static_cast<unsigned char>(c)) && c != '.' && c != '-') c = '_';
-    return s;
-}
-
 class Progress {
   public:
     explicit Progress(std::size_t steps) : steps_(steps), tty_(isatty(2)) {}
@@ -269,127 +268,150 @@ class Progress {
     Clock::time_point start_ = Clock::now();
 };
 
+// The sweep's state: what is measured against, and where rows go.
+class Sweep {
+  public:
+    Sweep(const SweepArgs& args, std::shared_ptr<const Scene> scene, const FrameSetup& base,
+          GlContext& context, std::size_t steps);
+    // One row: `level` null is the reference trace. Rows already in `done` are skipped.
+    void measure(const Level* level, PrimaryMode mode);
+    void finish(std::size_t levels, std::size_t modes);
+
+  private:
+    void openCsv();
+    const SweepArgs& args_;
+    std::shared_ptr<const Scene> scene_;
+    FrameSetup base_;
+    GlContext& context_;
+    std::filesystem::path dir_;
+    std::vector<Row> rows_;
+    std::set<std::pair<std::string, std::string>> done_;
+    std::ofstream out_;
+    Rgba8Image ref_;
+    IdBuffer exact_;  // the exact first-hit IDs
+    Progress progress_;
+    std::size_t step_ = 0;
+};
+
+Sweep::Sweep(const SweepArgs& args, std::shared_ptr<const Scene> scene, const FrameSetup& base,
+             GlContext& context, std::size_t steps)
+    : args_(args),
+      scene_(std::move(scene)),
+      base_(base),
+      context_(context),
+      dir_(args.output),
+      progress_(steps) {
+    openCsv();
+    FrameRenderer reference(scene_, referenceOptions(base_.frame));
+    ref_ = toRgba8(reference.render().color);
+    CpuIdSource cpu(*scene_, reference.pool());
+    cpu.render(reference.tracer().camera(), ProxyPlan{}, exact_);
+}
+
+// The CSV is rewritten from what --resume keeps, then grows a row at a time.
+void Sweep::openCsv() {
+    std::filesystem::create_directories(dir_);
+    const std::string csv = (dir_ / "sweep.csv").string();
+    if (args_.resume && std::filesystem::exists(csv)) {
+        rows_ = readCsv(csv);
+        for (const Row& r : rows_) done_.insert({r.level, r.mode});
+    }
+    {
+        std::ofstream out(csv, std::ios::trunc);
+        if (!out) throw Error("sweep: cannot write " + csv);
+        out << kCsvHeader << "\n";
+        for (const Row& r : rows_) out << csvLine(r) << "\n";
+    }
+    out_.open(csv, std::ios::app);
+}
+
+void Sweep::measure(const Level* level, PrimaryMode mode) {
+    Row r;
+    r.level = level ? level->name : "reference";
+    r.mode = primaryModeName(mode);
+    if (done_.count({r.level, r.mode})) {
+        ++step_;
+        return;
+    }
+    FrameSetup setup = base_;
+    setup.frame.primary = mode;
+    if (level) {
+        setup.tess = level->tess;
+        setup.tess.fit = setup.frame.fit;
+    }
+    FramePipeline pipeline(scene_, setup, true, context_.name());
+    std::vector<double> idMs, readMs, cpuMs, totalMs;
+    // Frame 0 warms up (shader compilation, mesh uploads) and is not counted.
+    for (int f = 0; f <= args_.frames; ++f) {
+        progress_.show(step_, r.level + " " + r.mode, f, args_.frames);
+        pipeline.render();
+        if (f == 0) continue;
+        const FrameTimes& t = pipeline.times();
+        idMs.push_back(t.idMs);
+        readMs.push_back(t.readbackMs);
+        cpuMs.push_back(t.traceMs);
+        totalMs.push_back(t.idMs + t.readbackMs + t.traceMs);
+    }
+    r.triangles = pipeline.plan().triangles;
+    r.idMs = median(idMs);
+    r.readbackMs = median(readMs);
+    r.cpuMs = median(cpuMs);
+    r.totalMs = median(totalMs);
+    if (pipeline.hasIds())
+        for (size_t i = 0; i < exact_.ids.size(); ++i)
+            r.wrongIds += pipeline.ids().ids[i] != exact_.ids[i];
+    r.fallback = pipeline.stats().primary.fallback;
+    r.retraced = pipeline.stats().primary.retraced;
+    const Rgba8Image image = toRgba8(pipeline.image());
+    const ImageDiff d = compareImages(image, ref_);
+    r.psnr = d.psnr;
+    r.maxError = d.maxAbs;
+    const std::string tag = fileSafe(r.level) + "-" + r.mode;
+    if (level && mode == PrimaryMode::IdRaw)
+        writeWrongIdImage((dir_ / ("wrong-ids-" + fileSafe(level->name) + ".png")).string(),
+                          pipeline.image(), pipeline.ids(), exact_);
+    if (args_.images) writePng((dir_ / ("render-" + tag + ".png")).string(), image);
+    out_ << csvLine(r) << "\n";
+    out_.flush();
+    rows_.push_back(r);
+    progress_.finished(r);
+    ++step_;
+}
+
+void Sweep::finish(std::size_t levels, std::size_t modes) {
+    writeJson((dir_ / "sweep.json").string(), args_.scene.empty() ? "<built-in>" : args_.scene,
+              base_.frame.width, base_.frame.height, args_.frames, rows_);
+    const bool plotted = plot(dir_, rows_);
+    std::printf(
+        "sweep: %zu levels x %zu modes at %dx%d, %d frames each -> %s/sweep.csv, sweep.json%s\n",
+        levels, modes, base_.frame.width, base_.frame.height, args_.frames, dir_.string().c_str(),
+        plotted ? ", sweep.png" : "");
+}
+
 int run(const SweepArgs& args) {
     if (args.output.empty()) throw Error("sweep: -o DIR is required");
-    SceneDesc desc = loadSceneOrDefault(args.scene);
-    auto scene = std::make_shared<const Scene>(buildRenderableScene(desc));
-    int w = scene->cameraDesc.width, h = scene->cameraDesc.height;
-    if (!args.size.empty()) parseSize("sweep", args.size, w, h);
+    auto scene =
+        std::make_shared<const Scene>(buildRenderableScene(loadSceneOrDefault(args.scene)));
+    const FrameSetup base =
+        resolve(args.frame, "sweep", scene->cameraDesc.width, scene->cameraDesc.height);
     std::vector<Level> levels;
     for (const std::string& s : splitList(args.levels)) levels.push_back(parseLevel(s));
     std::vector<PrimaryMode> modes;
     for (const std::string& s : splitList(args.modes)) modes.push_back(parsePrimaryMode(s));
     if (levels.empty() || modes.empty()) throw Error("sweep: no levels or no modes to measure");
 
-    const std::filesystem::path dir(args.output);
-    std::filesystem::create_directories(dir);
-    const std::string csv = (dir / "sweep.csv").string();
-    std::vector<Row> rows;
-    std::set<std::pair<std::string, std::string>> done;
-    if (args.resume && std::filesystem::exists(csv)) {
-        rows = readCsv(csv);
-        for (const Row& r : rows) done.insert({r.level, r.mode});
-    }
-    // The CSV is rewritten from what is kept, then grows a row at a time.
-    {
-        std::ofstream out(csv, std::ios::trunc);
-        if (!out) throw Error("sweep: cannot write " + csv);
-        out << kCsvHeader << "\n";
-        for (const Row& r : rows) out << csvLine(r) << "\n";
-    }
-    std::ofstream out(csv, std::ios::app);
-
-    auto context = makeHeadlessContext(args.gl, "the sweep measures the GL ID pass");
-    GlIdSource source;
-    const Camera camera = scene->camera(w, h);
-    FrameOptions opt;
-    opt.width = w;
-    opt.height = h;
-    // The reference image and the exact first-hit IDs.
-    FrameRenderer reference(scene, opt);
-    const Rgba8Image ref = toRgba8(reference.render().color);
-    IdBuffer exact;
-    {
-        CpuIdSource cpu(reference.pool());
-        ProxyPlan unused;
-        cpu.render(*scene, camera, unused, exact);
-    }
-
+    auto context = makeHeadlessContext(base.gl, "the sweep measures the GL ID pass");
     const bool traceWanted =
         std::find(modes.begin(), modes.end(), PrimaryMode::Trace) != modes.end();
-    const std::size_t steps =
-        levels.size() *
-            size_t(std::count_if(modes.begin(), modes.end(),
-                                 [](PrimaryMode m) { return m != PrimaryMode::Trace; })) +
-        (traceWanted ? 1 : 0);
-    Progress progress(steps);
-    std::size_t step = 0;
-    auto measure = [&](const Level* level, PrimaryMode mode) {
-        Row r;
-        r.level = level ? level->name : "reference";
-        r.mode = primaryModeName(mode);
-        if (done.count({r.level, r.mode})) {
-            ++step;
-            return;
-        }
-        FrameOptions o = opt;
-        o.primary = mode;
-        if (level) o.fit = level->tess.fit;
-        FrameRenderer renderer(scene, o);
-        IdBuffer ids;
-        ProxyPlan plan;
-        std::vector<double> idMs, readMs, cpuMs, totalMs;
-        // Frame 0 warms up (shader compilation, mesh uploads) and is not counted.
-        for (int f = 0; f <= args.frames; ++f) {
-            progress.show(step, r.level + " " + r.mode, f, args.frames);
-            double id = 0, read = 0;
-            if (level) {
-                planProxies(*scene, camera, level->tess, plan);
-                source.render(*scene, camera, plan, ids);
-                id = source.stats().renderMs;
-                read = source.stats().readbackMs;
-            }
-            renderer.render(level ? &ids : nullptr, &plan);
-            if (f == 0) continue;
-            idMs.push_back(id);
-            readMs.push_back(read);
-            cpuMs.push_back(renderer.stats().traceMs);
-            totalMs.push_back(id + read + renderer.stats().traceMs);
-        }
-        r.triangles = plan.triangles;
-        r.idMs = median(idMs);
-        r.readbackMs = median(readMs);
-        r.cpuMs = median(cpuMs);
-        r.totalMs = median(totalMs);
-        if (level)
-            for (size_t i = 0; i < exact.ids.size(); ++i) r.wrongIds += ids.ids[i] != exact.ids[i];
-        r.fallback = renderer.stats().primary.fallback;
-        r.retraced = renderer.stats().primary.retraced;
-        const Image& color = renderer.buffers().color;
-        const ImageDiff d = compareImages(toRgba8(color), ref);
-        r.psnr = d.psnr;
-        r.maxError = d.maxAbs;
-        if (level && mode == PrimaryMode::IdRaw)
-            writeWrongIdImage((dir / ("wrong-ids-" + fileSafe(level->name) + ".png")).string(),
-                              color, ids, exact);
-        out << csvLine(r) << "\n";
-        out.flush();
-        rows.push_back(r);
-        progress.finished(r);
-        ++step;
-    };
-    if (traceWanted) measure(nullptr, PrimaryMode::Trace);
+    const auto idModes = std::count_if(modes.begin(), modes.end(),
+                                       [](PrimaryMode m) { return m != PrimaryMode::Trace; });
+    Sweep sweep(args, scene, base, *context,
+                levels.size() * std::size_t(idModes) + (traceWanted ? 1 : 0));
+    if (traceWanted) sweep.measure(nullptr, PrimaryMode::Trace);
     for (const Level& l : levels)
         for (PrimaryMode m : modes)
-            if (m != PrimaryMode::Trace) measure(&l, m);
-
-    writeJson((dir / "sweep.json").string(), args.scene.empty() ? "<built-in>" : args.scene, w, h,
-              args.frames, rows);
-    const bool plotted = plot(dir, rows);
-    std::printf(
-        "sweep: %zu levels x %zu modes at %dx%d, %d frames each -> %s/sweep.csv, sweep.json%s\n",
-        levels.size(), modes.size(), w, h, args.frames, dir.string().c_str(),
-        plotted ? ", sweep.png" : "");
+            if (m != PrimaryMode::Trace) sweep.measure(&l, m);
+    sweep.finish(levels.size(), modes.size());
     return kExitOk;
 }
 
@@ -406,7 +428,6 @@ Command addSweepCommand(CLI::App& app) {
                     "levels within a pixel error (1px)")
         ->capture_default_str();
     cmd->add_option("--modes", args->modes, "Comma-separated primary modes")->capture_default_str();
-    cmd->add_option("--size", args->size, "Image size WIDTHxHEIGHT (default: the scene's)");
     cmd->add_option("--frames", args->frames, "Frames per level and mode (the median is kept)")
         ->capture_default_str()
         ->check(CLI::Range(1, 10000));
@@ -417,7 +438,8 @@ Command addSweepCommand(CLI::App& app) {
     cmd->add_flag("--resume", args->resume,
                   "Keep the rows of an earlier sweep.csv and measure "
                   "only the missing ones");
-    cmd->add_option("--gl", args->gl, "ID pass backend: auto, egl, osmesa")->capture_default_str();
+    cmd->add_flag("--images", args->images, "Also write each row's render (render-LEVEL-MODE.png)");
+    bindFrameSettings(*cmd, args->frame);
     return [args] { return run(*args); };
 }
 

@@ -23,10 +23,10 @@
 #include "apps/commands.h"
 #include "core/error.h"
 #include "frame/views.h"
-#include "gl/gl_id_source.h"
 #include "gl/gl_objects.h"
 #include "gl/overlay.h"
 #include "gl/presenter.h"
+#include "pipeline/frame_pipeline.h"
 #include "platform/gl_context.h"
 #include "scene/animation.h"
 #include "scene/scene_loader.h"
@@ -38,14 +38,16 @@ namespace {
 
 struct ViewArgs {
     std::string scene;
-    std::string size = "640x480";
     bool fullscreen = false;
     std::string script;
     int frames = 0;  // 0: until Esc or the window closes
     std::string screenshot;
-    unsigned threads = 0;
-    std::string shaderDir;
-    int leakCheck = 0;  // > 0: compare GL objects and memory at this frame and at the last
+    int leakCheck = 0;    // > 0: compare GL objects and memory at this frame and at the last
+    FrameSettings frame;  // the first frame's; the keys change it from there
+    ViewArgs() {
+        frame.size = "640x480";  // the window's
+        frame.subsample = "8";   // 8-pixel squares (80x60 at 640x480)
+    }
 };
 
 // A --script token that resizes the window instead of pressing a key.
@@ -68,19 +70,29 @@ std::string builtInScene(int n) {
     return dir + "/scenes/scene" + std::to_string(n) + ".json";
 }
 
-const char* kGridSizes[] = {"20x15", "40x30", "80x60", "160x120"};
+// What the keys cycle through: the grid's squares in pixels (20x15 ... 160x120 at 640x480),
+// minimum squares, primary modes, views, fills.
+const int kGridSquares[] = {32, 16, 8, 4};
 const int kMinSquares[] = {1, 2, 4};
 const PrimaryMode kPrimaryModes[] = {PrimaryMode::Trace, PrimaryMode::IdRaw, PrimaryMode::IdExact};
 const View kViews[] = {View::Shaded, View::Id, View::Normal, View::Depth, View::Cost};
 const char* kViewNames[] = {"shaded", "id", "normal", "depth", "cost"};
 const GridFill kFills[] = {GridFill::Gl, GridFill::Cpu, GridFill::Exact};
 
+// The entry after `value` in a key's cycle (the first where value is not in it).
+template <class T, std::size_t N>
+T nextIn(const T (&cycle)[N], T value) {
+    for (std::size_t i = 0; i < N; ++i)
+        if (cycle[i] == value) return cycle[(i + 1) % N];
+    return cycle[0];
+}
+
 const char* kHelp[] = {
     "Esc        quit",
     "H          this help",
     "1 2 3      thesis scenes 1, 2, 3",
     "T          textures on/off",
-    "M          grid size (20x15, 40x30, 80x60, 160x120)",
+    "M          grid squares (32, 16, 8, 4 px)",
     "G          show the grid",
     "U          subsampling on/off",
     "N          minimum square (1, 2, 4)",
@@ -116,6 +128,17 @@ Vec3 turn(const Vec3& v, const Vec3& k, float angle) {
     return v * c + glm::cross(k, v) * s + k * glm::dot(k, v) * (1.0f - c);
 }
 
+// The + and - keys: impostor spheres below icosphere level 0, levels up to 5.
+void stepTessellation(TessOptions& tess, int step, float errorPx) {
+    const bool level = !tess.impostors && tess.errorPx == 0.0f &&
+                       tess.sphere.kind == SphereTessellation::Kind::Icosphere;
+    const int next = std::clamp((level ? tess.sphere.level : -1) + step, -1, 5);
+    tess.impostors = next < 0;
+    tess.errorPx = next < 0 ? errorPx : 0.0f;
+    tess.sphere = SphereTessellation{};
+    if (next >= 0) tess.sphere.level = next;
+}
+
 std::string fixed(double v, int digits) {
     std::ostringstream s;
     s << std::fixed << std::setprecision(digits) << v;
@@ -137,10 +160,14 @@ class Viewer {
     void openScene(const std::string& path, std::shared_ptr<Scene> scene);
     void setScene(std::shared_ptr<Scene> scene);
     void resetCamera() { camera_ = base_->cameraDesc; }
-    void rebuildRenderer();
+    // The frame's setup at the window's size, with what the keys set.
+    FrameSetup frameSetup(int width, int height) const;
     void checkReload();
     void key(int k);
+    void frameKey(int k);
+    int leakReport() const;
     void move(double dt);
+    void open();
     void frame(double dt);
     void drawOsd();
     void screenshot(const std::string& path);
@@ -154,8 +181,7 @@ class Viewer {
 
     ViewArgs args_;
     std::unique_ptr<GlfwWindow> window_;
-    std::unique_ptr<GlIdSource> idSource_;
-    std::unique_ptr<GlPresenter> presenter_;
+    std::unique_ptr<FramePipeline> pipeline_;
     std::unique_ptr<Overlay> overlay_;
     std::string glRenderer_;
 
@@ -165,15 +191,14 @@ class Viewer {
     std::shared_ptr<Scene> scene_;  // the base, or its animated copy
     std::unique_ptr<SceneAnimation> animation_;
     CameraDesc camera_;
-    std::unique_ptr<FrameRenderer> renderer_;
     int width_ = 0, height_ = 0;
-    IdBuffer ids_;
-    ProxyPlan plan_;
     GridMesh noMesh_;
 
-    // What the keys set.
-    int primary_ = 2, grid_ = 2, minSquare_ = 0, fill_ = 0, view_ = 0, tess_ = -1;
-    bool subsample_ = true, showGrid_ = false, textures_ = true, animate_ = false, help_ = false;
+    // What the keys set, from the command line's settings: the setup (primary mode, textures,
+    // tessellation, the grid's minimum square and fill), the grid's squares and whether it is on.
+    FrameSetup setup_;
+    int gridSquare_ = 8, view_ = 0;
+    bool subsample_ = true, showGrid_ = false, animate_ = false, help_ = false;
     double time_ = 0.0;
     bool quit_ = false;
     int shots_ = 0;
@@ -204,20 +229,20 @@ void Viewer::setScene(std::shared_ptr<Scene> scene) {
     scene_ = std::move(scene);
     animation_ = std::make_unique<SceneAnimation>(*base_);
     error_.clear();
-    // GL objects are keyed by the scene's meshes: start them afresh.
-    idSource_ = std::make_unique<GlIdSource>(args_.shaderDir);
-    presenter_->setScene(*scene_);
-    renderer_.reset();
+    // GL objects are keyed by the scene's meshes: they start afresh.
+    if (pipeline_) pipeline_->setScene(scene_);
 }
 
-void Viewer::rebuildRenderer() {
-    FrameOptions opt;
-    opt.width = width_;
-    opt.height = height_;
-    opt.threads = args_.threads;
-    opt.primary = kPrimaryModes[primary_];
-    opt.trace.textures = textures_;
-    renderer_ = std::make_unique<FrameRenderer>(scene_, opt);
+FrameSetup Viewer::frameSetup(int width, int height) const {
+    FrameSetup s = setup_;
+    s.frame.width = width;
+    s.frame.height = height;
+    s.frame.grid.square = subsample_ ? gridSquare_ : 0;
+    if (subsample_) {
+        s.frame.grid.minSquare = std::min(s.frame.grid.minSquare, gridSquare_);
+        s.frame.pixelSize = 1;
+    }
+    return s;
 }
 
 // A changed scene file is loaded again; a bad one leaves the last good scene on screen with
@@ -257,12 +282,20 @@ void Viewer::key(int k) {
                 std::fprintf(stderr, "paprsek: %s (keeping the last good scene)\n", e.what());
             }
             break;
+        default:
+            frameKey(k);
+            break;
+    }
+}
+
+// The keys that change the frame's setup.
+void Viewer::frameKey(int k) {
+    switch (k) {
         case GLFW_KEY_T:
-            textures_ = !textures_;
-            renderer_.reset();
+            setup_.frame.trace.textures = !setup_.frame.trace.textures;
             break;
         case GLFW_KEY_M:
-            grid_ = (grid_ + 1) % 4;
+            gridSquare_ = nextIn(kGridSquares, gridSquare_);
             break;
         case GLFW_KEY_G:
             showGrid_ = !showGrid_;
@@ -271,22 +304,22 @@ void Viewer::key(int k) {
             subsample_ = !subsample_;
             break;
         case GLFW_KEY_N:
-            minSquare_ = (minSquare_ + 1) % 3;
+            setup_.frame.grid.minSquare = nextIn(kMinSquares, setup_.frame.grid.minSquare);
             break;
         case GLFW_KEY_F:
-            fill_ = (fill_ + 1) % 3;
+            setup_.frame.grid.fill = nextIn(kFills, setup_.frame.grid.fill);
             break;
         case GLFW_KEY_I:
-            primary_ = (primary_ + 1) % 3;
-            renderer_.reset();
+            setup_.frame.primary = setup_.frame.primary == PrimaryMode::IdFallback
+                                       ? PrimaryMode::IdExact
+                                       : nextIn(kPrimaryModes, setup_.frame.primary);
             break;
         case GLFW_KEY_EQUAL:
         case GLFW_KEY_KP_ADD:
-            tess_ = std::min(tess_ + 1, 5);
-            break;
         case GLFW_KEY_MINUS:
         case GLFW_KEY_KP_SUBTRACT:
-            tess_ = std::max(tess_ - 1, -1);
+            stepTessellation(setup_.tess, k == GLFW_KEY_EQUAL || k == GLFW_KEY_KP_ADD ? 1 : -1,
+                             args_.frame.tessError);
             break;
         case GLFW_KEY_V:
             view_ = (view_ + 1) % 5;
@@ -295,7 +328,7 @@ void Viewer::key(int k) {
             animate_ = !animate_;
             if (!animate_) {  // back to the resting scene
                 *scene_ = *base_;
-                if (renderer_) renderer_->sceneChanged();
+                if (pipeline_) pipeline_->sceneChanged();
             }
             break;
         case GLFW_KEY_R:
@@ -364,52 +397,37 @@ void Viewer::frame(double dt) {
     int w = 0, h = 0;
     window_->size(w, h);
     if (w <= 0 || h <= 0) return;  // minimised
-    if (w != width_ || h != height_ || !renderer_) {
-        width_ = w;
-        height_ = h;
-        rebuildRenderer();
-    }
+    width_ = w;
+    height_ = h;
+    if (!pipeline_)
+        pipeline_ = std::make_unique<FramePipeline>(scene_, frameSetup(w, h), true, glRenderer_,
+                                                    Present::Window);
+    else
+        pipeline_->reconfigure(frameSetup(w, h));
     if (animate_) {
         time_ += dt;
         animation_->apply(time_, *scene_);
-        renderer_->sceneChanged();
+        pipeline_->sceneChanged();
     }
-    const Camera cam = Camera::fromDesc(camera_, w, h);
-    renderer_->setCamera(cam);
-    GridOptions grid;
-    if (subsample_) {
-        grid.square = parseGridSquare(kGridSizes[grid_], 640, 480);
-        grid.minSquare = std::min(kMinSquares[minSquare_], grid.square);
-        grid.fill = kFills[fill_];
-    }
-    if (grid.square != renderer_->options().grid.square ||
-        grid.minSquare != renderer_->options().grid.minSquare ||
-        grid.fill != renderer_->options().grid.fill)
-        renderer_->setGrid(grid);
-
-    TessOptions tess;  // auto: impostor spheres (others within a pixel), as `render`'s default
-    tess.errorPx = tess_ < 0 ? 1.0f : 0.0f;
-    tess.impostors = tess_ < 0;
-    if (tess_ >= 0) tess.sphere.level = tess_;
-    planProxies(*scene_, cam, tess, plan_);
-    idSource_->render(*scene_, cam, plan_, ids_);
-    idMs_ = idSource_->stats().renderMs + idSource_->stats().readbackMs;
-    const FrameBuffers& b = renderer_->render(&ids_, &plan_);
-    stats_ = renderer_->stats();
-    traceMs_ = stats_.traceMs;
+    pipeline_->setCamera(Camera::fromDesc(camera_, w, h));
+    pipeline_->render();
+    const FrameBuffers& b = pipeline_->buffers();
+    stats_ = pipeline_->stats();
+    idMs_ = pipeline_->times().idMs + pipeline_->times().readbackMs;
+    traceMs_ = pipeline_->times().traceMs;
+    const GridOptions& grid = pipeline_->setup().frame.grid;
 
     auto start = std::chrono::steady_clock::now();
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     const View view = kViews[view_];
-    if (view == View::Shaded) {
-        presenter_->draw(
-            b.color, grid.enabled() && grid.fill == GridFill::Gl ? renderer_->gridMesh() : noMesh_);
-    } else {
-        presenter_->draw(makeViewImage(b, view), noMesh_);
-    }
+    GlPresenter& presenter = *pipeline_->presenter();
+    if (view == View::Shaded)
+        presenter.draw(b.color, pipeline_->glFill() ? pipeline_->renderer().gridMesh() : noMesh_);
+    else
+        presenter.draw(makeViewImage(b, view), noMesh_);
     overlay_->clear();
     if (showGrid_ && grid.enabled())
-        for (const GridSquare& sq : renderer_->gridSquares()) {
+        for (const GridSquare& sq : pipeline_->renderer().gridSquares()) {
             if (sq.size < 4) continue;
             const Rgb c(0.0f, 1.0f, 1.0f);
             overlay_->rect(float(sq.x), float(sq.y), float(sq.size), 1.0f, c, 0.8f);
@@ -428,14 +446,13 @@ void Viewer::drawOsd() {
     const Rgb text(1.0f, 1.0f, 0.25f), dim(0.0f);
 
     std::vector<std::string> lines;
-    const GridOptions& g = renderer_->options().grid;
+    const GridOptions& g = pipeline_->setup().frame.grid;
     lines.push_back(std::filesystem::path(path_).filename().string() + ": " +
                     std::to_string(scene_->objects.size()) + " objects, " +
                     std::to_string(scene_->lights.size()) + " lights");
     if (g.enabled())
-        lines.push_back(std::string("grid ") + kGridSizes[grid_] + " (" + std::to_string(g.square) +
-                        " px), subdivision to " + std::to_string(g.minSquare) + " px, fill " +
-                        gridFillName(g.fill));
+        lines.push_back("grid " + std::to_string(g.square) + " px squares, subdivision to " +
+                        std::to_string(g.minSquare) + " px, fill " + gridFillName(g.fill));
     else
         lines.push_back("subsampling off");
     lines.push_back("frame " + fixed(idMs_ + traceMs_ + presentMs_, 1) + " ms: id pass " +
@@ -444,12 +461,12 @@ void Viewer::drawOsd() {
     const double mrays = traceMs_ > 0 ? double(stats_.rays.total()) / (traceMs_ * 1000.0) : 0.0;
     lines.push_back(fixed(mrays, 2) + " Mrays/s, " + std::to_string(stats_.rays.total()) +
                     " rays, " + std::to_string(stats_.rays.tests) + " tests");
-    lines.push_back(
-        std::string("primary ") + primaryModeName(kPrimaryModes[primary_]) + ", tessellation " +
-        (tess_ < 0 ? std::string("auto (impostor spheres)") : "level " + std::to_string(tess_)) +
-        ", " + std::to_string(plan_.triangles) + " triangles");
+    lines.push_back(std::string("primary ") + primaryModeName(pipeline_->setup().frame.primary) +
+                    ", tessellation " + tessName(pipeline_->setup().tess) + ", " +
+                    std::to_string(pipeline_->plan().triangles) + " triangles");
     lines.push_back(std::string("view ") + kViewNames[view_] + ", textures " +
-                    (textures_ ? "on" : "off") + ", animation " + (animate_ ? "on" : "off"));
+                    (setup_.frame.trace.textures ? "on" : "off") + ", animation " +
+                    (animate_ ? "on" : "off"));
     lines.push_back("GL: " + glRenderer_);
     lines.push_back("H: help");
     if (help_)
@@ -491,12 +508,32 @@ void Viewer::screenshot(const std::string& path) {
     writePng(path, img);
 }
 
-int Viewer::run() {
-    int w = 0, h = 0;
-    parseSize("view", args_.size, w, h);
+// --leak-check: GL objects and resident memory at the check's frame and now; 3 if GL objects grew.
+int Viewer::leakReport() const {
+    const GlObjectCount gl = liveGlObjects();
+    const double mem = residentMiB();
+    std::printf(
+        "view: leak check: frame %d to the last: %d -> %d GL objects (%d textures, %d "
+        "buffers, %d vertex arrays, %d framebuffers, %d renderbuffers, %d programs), "
+        "resident %.1f -> %.1f MiB\n",
+        args_.leakCheck, glAtCheck_.total(), gl.total(), gl.textures, gl.buffers, gl.vertexArrays,
+        gl.framebuffers, gl.renderbuffers, gl.programs, memAtCheck_, mem);
+    return gl.total() > glAtCheck_.total() ? kExitCompareFailed : kExitOk;
+}
+
+// The settings of the first frame, then the window, its callbacks, the overlay and the scene.
+void Viewer::open() {
+    setup_ = resolve(args_.frame, "view", 640, 480);
+    const int w = setup_.frame.width, h = setup_.frame.height;
     if (w < 64 || h < 48 || w > 8192 || h > 8192)
-        throw Error("view: --size must be between 64x48 and 8192x8192 (got \"" + args_.size +
+        throw Error("view: --size must be between 64x48 and 8192x8192 (got \"" + args_.frame.size +
                     "\")");
+    if (args_.frame.gl != "auto")
+        throw Error("view: --gl: the viewer draws through its window's context (GLFW)");
+    if (setup_.fillAuto) setup_.frame.grid.fill = GridFill::Gl;
+    setup_.fillAuto = false;
+    subsample_ = setup_.frame.grid.enabled();
+    if (subsample_) gridSquare_ = setup_.frame.grid.square;
     const std::string first = args_.scene.empty() ? builtInScene(1) : args_.scene;
     // The scene is read before the window opens: a bad one is a plain one-line error.
     auto firstScene = std::make_shared<Scene>(buildRenderableScene(loadSceneDesc(first)));
@@ -508,10 +545,12 @@ int Viewer::run() {
     glfwSetScrollCallback(window_->handle(), onScroll);
     glfwSwapInterval(0);
     glRenderer_ = currentGlInfo().renderer;
-    presenter_ = std::make_unique<GlPresenter>(args_.shaderDir);
-    overlay_ = std::make_unique<Overlay>(args_.shaderDir);
+    overlay_ = std::make_unique<Overlay>(setup_.shaderDir);
     openScene(first, std::move(firstScene));
+}
 
+int Viewer::run() {
+    open();
     auto last = std::chrono::steady_clock::now();
     auto lastReload = last;
     for (int n = 0; !quit_ && !glfwWindowShouldClose(window_->handle()); ++n) {
@@ -555,22 +594,9 @@ int Viewer::run() {
         if (last_frame) break;
     }
     if (args_.frames == 0 && !args_.screenshot.empty()) screenshot(args_.screenshot);
-    int rc = kExitOk;
-    if (args_.leakCheck > 0) {
-        const GlObjectCount gl = liveGlObjects();
-        const double mem = residentMiB();
-        std::printf(
-            "view: leak check: frame %d to the last: %d -> %d GL objects (%d textures, %d "
-            "buffers, %d vertex arrays, %d framebuffers, %d renderbuffers, %d programs), "
-            "resident %.1f -> %.1f MiB\n",
-            args_.leakCheck, glAtCheck_.total(), gl.total(), gl.textures, gl.buffers,
-            gl.vertexArrays, gl.framebuffers, gl.renderbuffers, gl.programs, memAtCheck_, mem);
-        if (gl.total() > glAtCheck_.total()) rc = kExitCompareFailed;
-    }
+    const int rc = args_.leakCheck > 0 ? leakReport() : kExitOk;
     // GL objects go before the window's context.
-    renderer_.reset();
-    idSource_.reset();
-    presenter_.reset();
+    pipeline_.reset();
     overlay_.reset();
     window_.reset();
     return rc;
@@ -582,7 +608,6 @@ Command addViewCommand(CLI::App& app) {
     auto args = std::make_shared<ViewArgs>();
     CLI::App* cmd = app.add_subcommand("view", "The windowed demo (needs a display: X11 or Xvfb)");
     cmd->add_option("scene", args->scene, "Scene file (JSON); thesis scene 1 if omitted");
-    cmd->add_option("--size", args->size, "Window size WIDTHxHEIGHT")->capture_default_str();
     cmd->add_flag("--fullscreen", args->fullscreen, "Full screen on the primary monitor");
     cmd->add_option(
         "--script", args->script,
@@ -592,13 +617,11 @@ Command addViewCommand(CLI::App& app) {
         ->capture_default_str()
         ->check(CLI::Range(0, 10000000));
     cmd->add_option("--screenshot", args->screenshot, "Save the last frame as a PNG");
-    cmd->add_option("--threads", args->threads, "Threads (0: all cores)")->capture_default_str();
     cmd->add_option("--leak-check", args->leakCheck,
                     "Count GL objects and resident memory at this frame and at the last; exit 3 "
                     "if GL objects grew (with --frames and a --script that ends where it began)")
         ->check(CLI::Range(0, 10000000));
-    cmd->add_option("--shader-dir", args->shaderDir,
-                    "Read the GLSL from this folder instead of the embedded copies (development)");
+    bindFrameSettings(*cmd, args->frame);
     return [args] {
         Viewer viewer(*args);
         return viewer.run();

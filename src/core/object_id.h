@@ -1,22 +1,29 @@
 // Object IDs: the handles that link the ID buffer, the GL pass and the scene.
 //
-// An ObjectId is a 32-bit value written to GL as-is (GL_R32UI). kNoObject (0) is the background.
-// Object i of Scene::objects() (0-based, in file order of the top-level "objects" array) has
-// ID i + 1, so IDs are stable for a given scene file. Children of a CSG node share the node's ID:
-// the ID names what the user placed in the scene, not its parts.
+// Two spaces, and only these conversions between them:
+//   ObjectIndex  0-based position in Scene::objects (file order of the top-level "objects"
+//                array): what the tracer, the BVH and per-object tables index with;
+//   ObjectId     index + 1, with kNoObject (0) for "nothing": what crosses a seam where nothing
+//                must be representable (the GL ID pass writes it as-is to GL_R32UI, the ID
+//                buffer, primary packets and the CPU ID source, the shadow cache, the frame's
+//                per-pixel IDs, the bench's Embree packets).
+// IDs are stable for a given scene file. Children of a CSG node share the node's ID: the ID names
+// what the user placed in the scene, not its parts.
 #pragma once
 
 #include <cstdint>
 
 namespace paprsek {
 
+using ObjectIndex = std::uint32_t;
 using ObjectId = std::uint32_t;
 constexpr ObjectId kNoObject = 0;
 
-constexpr ObjectId objectIdFromIndex(std::uint32_t index) {
+constexpr ObjectId objectIdFromIndex(ObjectIndex index) {
     return index + 1;
 }
-constexpr std::uint32_t indexFromObjectId(ObjectId id) {
+// Not for kNoObject.
+constexpr ObjectIndex indexFromObjectId(ObjectId id) {
     return id - 1;
 }
 

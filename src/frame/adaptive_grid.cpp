@@ -11,7 +11,7 @@ GridFill parseGridFill(const std::string& name) {
     if (name == "exact") return GridFill::Exact;
     if (name == "cpu") return GridFill::Cpu;
     if (name == "gl") return GridFill::Gl;
-    throw Error("render: unknown fill \"" + name + "\" (exact, cpu, gl)");
+    throw Error("unknown fill \"" + name + "\" (exact, cpu, gl)");
 }
 
 const char* gridFillName(GridFill fill) {
@@ -20,9 +20,10 @@ const char* gridFillName(GridFill fill) {
             return "exact";
         case GridFill::Cpu:
             return "cpu";
-        default:
+        case GridFill::Gl:
             return "gl";
     }
+    return "?";
 }
 
 const char* squareFillName(SquareFill fill) {
@@ -31,9 +32,10 @@ const char* squareFillName(SquareFill fill) {
             return "exact";
         case SquareFill::Interpolated:
             return "interpolated";
-        default:
+        case SquareFill::Traced:
             return "traced";
     }
+    return "?";
 }
 
 namespace {
@@ -52,7 +54,7 @@ int parseGridSquare(const std::string& spec, int width, int height) {
     } else if (n == 3 && (x == 'x' || x == 'X') && a > 0 && b > 0) {
         if (width % a != 0 || height % b != 0 || width / a != height / b) {
             std::ostringstream msg;
-            msg << "render: --subsample " << spec << " does not cut " << width << "x" << height
+            msg << "--subsample " << spec << " does not cut " << width << "x" << height
                 << " into square cells (" << double(width) / a << " x " << double(height) / b
                 << " px); give the cell size in pixels instead, e.g. --subsample 8";
             throw Error(msg.str());
@@ -60,13 +62,13 @@ int parseGridSquare(const std::string& spec, int width, int height) {
         size = width / a;
     } else {
         throw Error(
-            "render: --subsample must be COLUMNSxROWS (e.g. 80x60) or a cell size in "
+            "--subsample must be COLUMNSxROWS (e.g. 80x60) or a cell size in "
             "pixels (e.g. 8), got \"" +
             spec + "\"");
     }
     if (!powerOfTwo(size) || size > 1024) {
         std::ostringstream msg;
-        msg << "render: --subsample " << spec << " gives " << size
+        msg << "--subsample " << spec << " gives " << size
             << " px squares; the square size must be a power of two from 1 to 1024";
         throw Error(msg.str());
     }
@@ -76,7 +78,7 @@ int parseGridSquare(const std::string& spec, int width, int height) {
 void checkMinSquare(int minSquare, int square) {
     if (!powerOfTwo(minSquare) || minSquare > square) {
         std::ostringstream msg;
-        msg << "render: --min-square " << minSquare << " must be a power of two no larger than "
+        msg << "--min-square " << minSquare << " must be a power of two no larger than "
             << "the grid's " << square << " px squares";
         throw Error(msg.str());
     }

@@ -32,6 +32,7 @@ struct GridOptions {
     bool idTest = true;  // uniform also needs every ID-buffer pixel inside to name the object
     GridFill fill = GridFill::Exact;
     bool enabled() const { return square > 0; }
+    bool operator==(const GridOptions&) const = default;
 };
 
 // The top-level square size of a grid spec: "80x60" (squares across and down; both must give

@@ -1,16 +1,17 @@
 #include "frame/cpu_id_source.h"
 
+#include <algorithm>
 #include <chrono>
 
 namespace paprsek {
 
-void primaryHits(const Tracer& tracer, ThreadPool& pool, std::vector<std::uint32_t>& objects) {
+void primaryHits(const Tracer& tracer, ThreadPool& pool, std::vector<ObjectId>& objects) {
     const int w = tracer.camera().width, h = tracer.camera().height;
     const int side = Tracer::kPacketSide;
-    objects.assign(size_t(w) * size_t(h), 0u);
+    objects.assign(size_t(w) * size_t(h), kNoObject);
     pool.run(size_t((h + side - 1) / side), [&](std::size_t row, unsigned) {
         TestCounter counter;
-        std::uint32_t packet[Tracer::kPacketSide * Tracer::kPacketSide];
+        ObjectId packet[Tracer::kPacketSide * Tracer::kPacketSide];
         float t[Tracer::kPacketSide * Tracer::kPacketSide];
         const int y0 = int(row) * side;
         for (int x0 = 0; x0 < w; x0 += side) {
@@ -23,19 +24,14 @@ void primaryHits(const Tracer& tracer, ThreadPool& pool, std::vector<std::uint32
     });
 }
 
-void CpuIdSource::render(const Scene& scene, const Camera& camera, const ProxyPlan&,
-                         IdBuffer& out) {
+void CpuIdSource::render(const Camera& camera, const ProxyPlan&, IdBuffer& out) {
     auto start = std::chrono::steady_clock::now();
     out.resize(camera.width, camera.height);
-    if (!tracer_ || tracerScene_ != &scene) {
-        tracer_ = std::make_unique<Tracer>(scene, TraceOptions{});
-        tracerScene_ = &scene;
-    }
+    if (!tracer_) tracer_ = std::make_unique<Tracer>(scene_, TraceOptions{});
     Tracer& tracer = *tracer_;
     tracer.setCamera(camera);
     primaryHits(tracer, pool_, hits_);
-    for (size_t i = 0; i < hits_.size(); ++i)
-        out.ids[i] = hits_[i] ? scene.objects[hits_[i] - 1].id : kNoObject;
+    std::copy(hits_.begin(), hits_.end(), out.ids.begin());
     stats_ = IdPassStats{};
     stats_.renderMs =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

@@ -12,23 +12,23 @@
 
 namespace paprsek {
 
-// The closest hit of every primary ray of the tracer's camera (object index + 1, 0 for a miss),
-// in packets of Tracer::kPacketSide^2 pixels, a row of packets per task.
-void primaryHits(const Tracer& tracer, ThreadPool& pool, std::vector<std::uint32_t>& objects);
+// The closest hit of every primary ray of the tracer's camera (kNoObject for a miss), in packets
+// of Tracer::kPacketSide^2 pixels, a row of packets per task.
+void primaryHits(const Tracer& tracer, ThreadPool& pool, std::vector<ObjectId>& objects);
 
 class CpuIdSource : public IdSource {
   public:
-    explicit CpuIdSource(ThreadPool& pool) : pool_(pool) {}
-    void render(const Scene& scene, const Camera& camera, const ProxyPlan& plan,
-                IdBuffer& out) override;
+    // The plan is not needed: every primary ray is traced against the scene.
+    CpuIdSource(const Scene& scene, ThreadPool& pool) : scene_(scene), pool_(pool) {}
+    void render(const Camera& camera, const ProxyPlan& plan, IdBuffer& out) override;
     std::string name() const override { return "cpu"; }
 
   private:
+    const Scene& scene_;
     ThreadPool& pool_;
     // Kept between frames: building a tracer allocates its per-object constants.
     std::unique_ptr<Tracer> tracer_;
-    const Scene* tracerScene_ = nullptr;
-    std::vector<std::uint32_t> hits_;
+    std::vector<ObjectId> hits_;
 };
 
 }  // namespace paprsek

@@ -121,7 +121,7 @@ bool FrameRenderer::uniformSquare(const GridSquare& sq, const GridSample* const 
                 return false;
         }
     }
-    if (options_.grid.idTest && ids_) {
+    if (options_.grid.idTest && resolver_.ids()) {
         // Every buffered ID inside names the corners' object, and (id-exact) no pixel inside
         // is one whose buffered ID could be wrong.
         const int w = options_.width;
@@ -130,8 +130,8 @@ bool FrameRenderer::uniformSquare(const GridSquare& sq, const GridSample* const 
         for (int y = sq.y; y < ye; ++y) {
             const size_t row = size_t(y) * size_t(w);
             for (int x = sq.x; x < xe; ++x) {
-                if (ids_->ids[row + size_t(x)] != a.pixel.id) return false;
-                if (exact && band_[row + size_t(x)]) return false;
+                if (resolver_.ids()->ids[row + size_t(x)] != a.pixel.id) return false;
+                if (exact && resolver_.band()[row + size_t(x)]) return false;
             }
         }
     }
@@ -142,12 +142,13 @@ PixelSample FrameRenderer::exactFillPixel(int x, int y, const GridSample& key, W
     if (options_.primary != PrimaryMode::Trace) {
         // The primary mode resolves the pixel; the key's lights apply where it is the key's
         // object (with the ID-buffer test, everywhere).
-        const bool same = ids_->at(x, y) == key.pixel.id;
+        const bool same = resolver_.buffered(x, y) == key.pixel.id;
         return hybridPixel(x, y, w, same ? key.split.lights : kAllLights, nullptr);
     }
     // Without an ID buffer: the thesis's fill, only the square's object is intersected, and a
     // ray off it is traced fully (id-fallback with the square's object for the buffer's).
-    return pixelOn(x, y, key.pixel.id, PrimaryMode::IdFallback, w, key.split.lights, nullptr);
+    return resolver_.resolve(x, y, key.pixel.id, PrimaryMode::IdFallback, w.state, w.primary,
+                             key.split.lights);
 }
 
 void FrameRenderer::fillSquare(const GridSquare& sq, const GridSample* const c[4], Worker& w) {

@@ -1,13 +1,13 @@
 // FrameRenderer: one frame of the CPU pipeline. The image is cut into tiles that a thread pool
-// traces; every pixel is independent and each tile starts with a fresh shadow cache, so the
-// output is the same at any thread count.
+// traces; every pixel is independent, so the output is the same at any thread count (and each
+// tile starts with a fresh shadow cache, so that the test counts and the cost view are too).
 //
-// Primary rays come from one of four modes (thesis sections 3.1.4 and 3.2.2.2):
-//   trace        the reference: every primary ray through the BVH;
-//   id-raw       trust the ID buffer: intersect only the buffered object, a miss is background;
-//   id-fallback  as id-raw, but a miss is traced fully;
-//   id-exact     as id-fallback, and every pixel where the buffered ID can be wrong is traced
-//                fully too, so that the image equals the reference (docs/architecture.md).
+// Its rooms: this file and frame_renderer.cpp hold the tiles, primary packets and the frame's
+// buffers and statistics; primary_resolver.{h,cpp} the hybrid modes' per-pixel resolution from
+// the ID buffer and id-exact's proof; frame_grid.cpp the adaptive grid (adaptive_grid.h has its
+// pure logic). Shading is the tracer's (trace/tracer.h). Primary rays come from one of four
+// modes: trace (the reference: every primary ray through the BVH), id-raw, id-fallback and
+// id-exact (PrimaryResolver).
 #pragma once
 
 #include <memory>
@@ -20,14 +20,10 @@
 #include "core/thread_pool.h"
 #include "frame/adaptive_grid.h"
 #include "frame/id_buffer.h"
-#include "frame/neighbours.h"
+#include "frame/primary_resolver.h"
 #include "trace/tracer.h"
 
 namespace paprsek {
-
-enum class PrimaryMode : std::uint8_t { Trace, IdRaw, IdFallback, IdExact };
-PrimaryMode parsePrimaryMode(const std::string& name);
-const char* primaryModeName(PrimaryMode mode);
 
 struct FrameOptions {
     int width = 640;
@@ -39,7 +35,17 @@ struct FrameOptions {
     ProxyFit fit = ProxyFit::Inscribed;  // of the ID pass's proxies (for id-exact's neighbours)
     GridOptions grid;                    // adaptive subsampling (off unless grid.square > 0)
     int pixelSize = 1;  // one ray per NxN block, copied to the block (thesis table 4.2)
+    bool operator==(const FrameOptions&) const = default;
 };
+
+// The options of the reference trace of the same frame: every primary ray traced, no grid, one
+// ray per pixel (what --check, the sweep and the bench compare with).
+inline FrameOptions referenceOptions(FrameOptions options) {
+    options.primary = PrimaryMode::Trace;
+    options.grid = GridOptions{};
+    options.pixelSize = 1;
+    return options;
+}
 
 // Per pixel of a subsampled frame: 1 + the SquareFill of its square, with kGridBorder set on
 // the top row and left column of squares of 4 pixels or more (the grid view draws them).
@@ -54,21 +60,6 @@ struct FrameBuffers {
     std::vector<float> depth;
     std::vector<std::uint32_t> cost;
     std::vector<std::uint8_t> fill;  // subsampled frames only
-};
-
-// How the primary rays of the hybrid modes were resolved.
-struct PrimaryStats {
-    std::uint64_t trusted = 0;   // the buffered ID (or background) was used as it was
-    std::uint64_t fallback = 0;  // the buffered object was missed: traced fully
-    std::uint64_t retraced = 0;  // id-exact: near an ID edge, in a small object's rectangle, or
-                                 // a neighbour was nearer: traced fully
-    std::uint64_t total() const { return trusted + fallback + retraced; }
-    PrimaryStats& operator+=(const PrimaryStats& o) {
-        trusted += o.trusted;
-        fallback += o.fallback;
-        retraced += o.retraced;
-        return *this;
-    }
 };
 
 struct FrameStats {
@@ -94,7 +85,7 @@ class FrameRenderer {
     // are rebuilt before the next frame.
     void sceneChanged() {
         tracer_.setCamera(tracer_.camera());
-        neighbours_ = NeighbourLists{};
+        resolver_.sceneChanged();
     }
     const FrameBuffers& buffers() const { return buffers_; }
     const FrameStats& stats() const { return stats_; }
@@ -103,7 +94,7 @@ class FrameRenderer {
     unsigned threads() const { return pool_.size(); }
     ThreadPool& pool() { return pool_; }
     // id-exact's band of the last frame (1: traced fully whatever the ID says).
-    const std::vector<std::uint8_t>& band() const { return band_; }
+    const std::vector<std::uint8_t>& band() const { return resolver_.band(); }
     // Adaptive subsampling: changes the grid between frames.
     void setGrid(const GridOptions& grid);
     // The leaf squares of the last subsampled frame (by rows of top-level squares, each in
@@ -123,11 +114,8 @@ class FrameRenderer {
     void tracePackets(int x0, int y0, int x1, int y1, Worker& w);
     PixelSample hybridPixel(int x, int y, Worker& w, std::uint64_t lights = kAllLights,
                             ShadeSplit* split = nullptr) const;
-    PixelSample pixelOn(int x, int y, ObjectId id, PrimaryMode mode, Worker& w,
-                        std::uint64_t lights, ShadeSplit* split) const;
     PixelSample primaryPixel(int x, int y, Worker& w, std::uint64_t lights,
                              ShadeSplit* split) const;
-    void buildBand(const ProxyPlan& plan);
     void store(int x, int y, const PixelSample& s);
     // The adaptive grid (frame_grid.cpp).
     void renderGrid();
@@ -145,13 +133,11 @@ class FrameRenderer {
     std::shared_ptr<const Scene> scene_;
     FrameOptions options_;
     Tracer tracer_;
+    PrimaryResolver resolver_;
     ThreadPool pool_;
     std::vector<Worker> workers_;  // one per thread, allocated once
     FrameBuffers buffers_;
     FrameStats stats_;
-    const IdBuffer* ids_ = nullptr;
-    std::vector<std::uint8_t> band_, scratch_;
-    NeighbourLists neighbours_;
     // The grid's corner samples on the lattice of minimum-size squares; each is traced once per
     // frame by whichever thread needs it first (state: 2*frame+1 being traced, 2*frame+2 ready).
     std::vector<GridSample> lattice_;

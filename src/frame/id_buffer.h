@@ -32,8 +32,8 @@ struct IdPassStats {
 class IdSource {
   public:
     virtual ~IdSource() = default;
-    virtual void render(const Scene& scene, const Camera& camera, const ProxyPlan& plan,
-                        IdBuffer& out) = 0;
+    // The IDs the camera sees of what the plan draws (its source's scene).
+    virtual void render(const Camera& camera, const ProxyPlan& plan, IdBuffer& out) = 0;
     virtual std::string name() const = 0;
     const IdPassStats& stats() const { return stats_; }
 

@@ -149,7 +149,7 @@ GlIdSource::Group& GlIdSource::group(const ProxyPart& part) {
     return groups_.emplace(key, std::move(g)).first->second;
 }
 
-void GlIdSource::render(const Scene&, const Camera& camera, const ProxyPlan& plan, IdBuffer& out) {
+void GlIdSource::render(const Camera& camera, const ProxyPlan& plan, IdBuffer& out) {
     auto start = Clock::now();
     resize(camera.width, camera.height);
     for (auto& [key, g] : groups_) g.batch.clear();

@@ -20,8 +20,7 @@ class GlIdSource : public IdSource {
     GlIdSource(const GlIdSource&) = delete;
     GlIdSource& operator=(const GlIdSource&) = delete;
 
-    void render(const Scene& scene, const Camera& camera, const ProxyPlan& plan,
-                IdBuffer& out) override;
+    void render(const Camera& camera, const ProxyPlan& plan, IdBuffer& out) override;
     std::string name() const override { return "gl"; }
 
   private:

@@ -193,7 +193,7 @@ void EmbreeQueries::primaryPackets(const Camera& camera, int width, int height, 
             const std::uint32_t o = rh.hit.geomID[k] == sphereGeom_
                                         ? sphereObject_[rh.hit.primID[k]]
                                         : meshObject_[rh.hit.geomID[k]];
-            objects[size_t(y) * size_t(width) + size_t(x)] = o + 1;
+            objects[size_t(y) * size_t(width) + size_t(x)] = objectIdFromIndex(o);
         }
     });
 }

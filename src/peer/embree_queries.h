@@ -28,8 +28,8 @@ class EmbreeQueries : public RayQueries {
                     TestCounter& counter) const override;
     bool occluded(const Ray& ray, const Interval& iv, TestCounter& counter) const override;
 
-    // Primary rays only, in packets of 16 (4x4 pixels), Embree's fastest path: the object index +
-    // 1 per pixel (0: nothing), row 0 at the top. Objects beside Embree are not tested here.
+    // Primary rays only, in packets of 16 (4x4 pixels), Embree's fastest path: the ObjectId per
+    // pixel (kNoObject: nothing), row 0 at the top. Objects beside Embree are not tested here.
     void primaryPackets(const Camera& camera, int width, int height, ThreadPool& pool,
                         std::vector<std::uint32_t>& objects) const;
 

@@ -37,7 +37,7 @@ Frustum tileFrustum(const Vec3 corner[4]) {
 
 }  // namespace
 
-void Tracer::closestHitsPrimaryPacket(int x0, int y0, std::uint32_t objects[], float t[],
+void Tracer::closestHitsPrimaryPacket(int x0, int y0, ObjectId objects[], float t[],
                                       TestCounter& counter) const {
     const int side = kPacketSide;
     const int nx = std::min(side, camera_.width - x0), ny = std::min(side, camera_.height - y0);
@@ -47,7 +47,7 @@ void Tracer::closestHitsPrimaryPacket(int x0, int y0, std::uint32_t objects[], f
         const int cx = k % side, cy = k / side;
         active[k] = cx < nx && cy < ny;
         rays[k] = camera_.primaryRay(x0 + std::min(cx, nx - 1), y0 + std::min(cy, ny - 1));
-        objects[k] = 0;
+        objects[k] = kNoObject;
         t[k] = kInfinity;
     }
     if (queries_ || !options_.useBvh || !options_.precompute || !options_.cameraSpace) {
@@ -55,7 +55,7 @@ void Tracer::closestHitsPrimaryPacket(int x0, int y0, std::uint32_t objects[], f
             Hit hit;
             std::uint32_t object = 0;
             if (active[k] && closestHitPrimary(rays[k], hit, object, counter)) {
-                objects[k] = object + 1;
+                objects[k] = objectIdFromIndex(object);
                 t[k] = hit.t;
             }
         }
@@ -71,8 +71,9 @@ void Tracer::closestHitsPrimaryPacket(int x0, int y0, std::uint32_t objects[], f
         tMax[k] = active[k] ? kInfinity : 0.0f;  // an inactive lane can hit nothing
     }
     auto take = [&](int k, std::uint32_t object, float tHit) {
-        if (objects[k] != 0 && !(tHit < t[k]) && object + 1 > objects[k]) return;
-        objects[k] = object + 1;
+        const ObjectId id = objectIdFromIndex(object);
+        if (objects[k] != kNoObject && !(tHit < t[k]) && id > objects[k]) return;
+        objects[k] = id;
         t[k] = tHit;
         tMax[k] = nextUp(tHit);
     };

@@ -46,7 +46,7 @@ void Tracer::setCamera(const Camera& camera) {
 
 Tracer::State Tracer::makeState() const {
     State st;
-    st.shadowCache.assign(scene_.lights.size(), 0u);
+    st.shadowCache.assign(scene_.lights.size(), kNoObject);
     return st;
 }
 
@@ -142,17 +142,18 @@ bool Tracer::occluded(const Ray& ray, float maxT, int light, State& st) const {
         std::uint32_t obj;
         return closestHit(ray, iv, h, obj, st.counter);
     }
-    std::uint32_t cached = 0;
+    ObjectId cached = kNoObject;
     if (options_.shadowCache && light >= 0) {
         cached = st.shadowCache[size_t(light)];
-        if (cached != 0 && paprsek::occluded(scene_.objects[cached - 1].prim, ray, iv, st.counter))
+        if (cached != kNoObject &&
+            paprsek::occluded(scene_.objects[indexFromObjectId(cached)].prim, ray, iv, st.counter))
             return true;
     }
-    std::uint32_t blocker = 0;
-    auto test = [&](std::uint32_t obj) {
-        if (obj + 1 == cached) return false;
+    ObjectId blocker = kNoObject;
+    auto test = [&](ObjectIndex obj) {
+        if (objectIdFromIndex(obj) == cached) return false;
         if (paprsek::occluded(scene_.objects[obj].prim, ray, iv, st.counter)) {
-            blocker = obj + 1;
+            blocker = objectIdFromIndex(obj);
             return true;
         }
         return false;

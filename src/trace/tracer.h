@@ -27,6 +27,7 @@ struct TraceOptions {
     // below this is not traced. Bounds the ray tree of mirror and glass scenes at any depth (a
     // tree of 2^depth rays otherwise); 0 traces the whole tree.
     float minWeight = 1.0f / 1024.0f;
+    bool operator==(const TraceOptions&) const = default;
 };
 
 enum class RayKind : std::uint8_t { Primary, Shadow, Reflection, Refraction };
@@ -99,9 +100,9 @@ class Tracer {
     struct alignas(64) State {
         RayStats stats;
         TestCounter counter;
-        std::vector<std::uint32_t> shadowCache;  // per light: last occluder's object index + 1
-        float weight = 1.0f;                     // of the ray being shaded in its pixel
-        void beginTile() { std::fill(shadowCache.begin(), shadowCache.end(), 0u); }
+        std::vector<ObjectId> shadowCache;  // per light: the last occluder, or kNoObject
+        float weight = 1.0f;                // of the ray being shaded in its pixel
+        void beginTile() { std::fill(shadowCache.begin(), shadowCache.end(), kNoObject); }
     };
 
     Tracer(const Scene& scene, const TraceOptions& options);
@@ -140,11 +141,11 @@ class Tracer {
                            TestCounter& counter) const;
     // The closest hits of the primary rays of the tile of kPacketSide^2 pixels at (x0, y0),
     // traced as one packet (trace/primary_packet.cpp); objects[k] (k = row * side + column)
-    // receives the object index + 1, or 0 for a miss or a pixel beyond the image, t[k] the
+    // receives the ObjectId hit, or kNoObject for a miss or a pixel beyond the image, t[k] the
     // distance. Each ray's hit is closestHitPrimary's, bit for bit (ties included: the lowest
     // index wins in both).
     static constexpr int kPacketSide = 4;
-    void closestHitsPrimaryPacket(int x0, int y0, std::uint32_t objects[], float t[],
+    void closestHitsPrimaryPacket(int x0, int y0, ObjectId objects[], float t[],
                                   TestCounter& counter) const;
     // The hit of a primary ray on `object` at distance t, where a distance is all the hit holds
     // (an untransformed sphere or plane, as intersectPrimary makes it); false for other objects.

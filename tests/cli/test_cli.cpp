@@ -14,8 +14,12 @@
 #include <set>
 #include <sstream>
 
+#include <CLI/CLI.hpp>
+
+#include "core/error.h"
 #include "core/image.h"
 #include "core/image_compare.h"
+#include "pipeline/frame_settings.h"
 
 #include "test_util.h"
 
@@ -648,6 +652,113 @@ TEST_F(Cli, SamePngBytesAcrossRunsThreadCountsAndEglAgainstOsMesa) {
                 EXPECT_TRUE(bytes == first) << gl << " with " << threads << " threads differs";
             }
     }
+}
+
+// ---- One settings type, one frame pipeline -------------------------------------------------
+
+// Every option of FrameSettings, as bindFrameSettings adds it.
+std::vector<std::string> frameOptionNames() {
+    CLI::App app;
+    FrameSettings settings;
+    bindFrameSettings(app, settings);
+    std::vector<std::string> names;
+    for (const CLI::Option* o : app.get_options())
+        if (o->get_name() != "--help") names.push_back(o->get_name());
+    return names;
+}
+
+TEST(FrameSettings, ReachEveryRenderingSubcommand) {
+    const std::vector<std::string> names = frameOptionNames();
+    EXPECT_GE(names.size(), 20u);  // the whole set, not an empty binding
+    for (const char* sub : {"render", "view", "sweep", "bench"}) {
+        Result r = run(std::string(sub) + " --help");
+        ASSERT_EQ(r.exitCode, 0) << sub;
+        for (const std::string& name : names)
+            EXPECT_NE(r.output.find(name + " "), std::string::npos) << sub << " lacks " << name;
+    }
+}
+
+TEST(FrameSettings, ResolveChecksOnceAndNamesTheSubcommand) {
+    FrameSettings s;
+    FrameSetup setup = resolve(s, "render", 320, 240);
+    EXPECT_EQ(setup.frame.width, 320);
+    EXPECT_EQ(setup.frame.primary, PrimaryMode::IdExact);
+    EXPECT_FALSE(setup.frame.grid.enabled());
+    EXPECT_TRUE(setup.tess.impostors);
+    s.subsample = "80x60";
+    s.size = "640x480";
+    s.threads = 3;
+    s.noShadowCache = true;
+    setup = resolve(s, "render", 320, 240);
+    EXPECT_EQ(setup.frame.grid.square, 8);
+    EXPECT_EQ(setup.frame.threads, 3u);
+    EXPECT_FALSE(setup.frame.trace.shadowCache);
+    s.subsample = "off";
+    EXPECT_FALSE(resolve(s, "view", 320, 240).frame.grid.enabled());
+    s.proxy = "outside";
+    try {
+        resolve(s, "sweep", 320, 240);
+        ADD_FAILURE() << "a bad --proxy resolved";
+    } catch (const Error& e) {
+        EXPECT_EQ(std::string(e.what()), "sweep: --proxy must be inscribed or circumscribed");
+    }
+}
+
+TEST_F(Cli, FrameOptionErrorsSayTheSameWordsInEverySubcommand) {
+    const std::string scene = test::sourcePath("assets/scenes/scene1.json");
+    const std::map<std::string, std::string> commands = {
+        {"render", "render " + scene + " -o " + path("r.png")},
+        {"view", "view " + scene},
+        {"sweep", "sweep " + scene + " -o " + path("sweep")},
+        {"bench", "bench " + scene},
+    };
+    for (const auto& [sub, cmd] : commands)
+        for (const auto& [bad, words] :
+             {std::pair{"--proxy outside", "--proxy must be inscribed or circumscribed"},
+              std::pair{"--pixel-size 3", "--pixel-size must be 1, 2, 4, 8 or 16"},
+              std::pair{"--primary fast", "unknown primary mode \"fast\""}}) {
+            Result r = run(cmd + " " + bad);
+            EXPECT_EQ(r.exitCode, 1) << sub << " " << bad << ": " << r.output;
+            EXPECT_EQ(lineCount(r.output), 1) << r.output;
+            EXPECT_NE(r.output.find("paprsek: " + sub + ": " + words), std::string::npos)
+                << r.output;
+        }
+    EXPECT_FALSE(std::filesystem::exists(path("r.png")));
+}
+
+// The same settings give the same bytes through render, sweep and bench: one pipeline.
+TEST_F(Cli, RenderSweepAndBenchRenderTheSameBytes) {
+    const std::string scene = test::sourcePath("assets/scenes/scene3.json");
+    const std::string common = " --size 160x120 --threads 2 --depth 2 --no-shadow-cache";
+    for (const auto& [mode, level] : {std::pair{"id-raw", "80"}, std::pair{"id-exact", "80"}}) {
+        SCOPED_TRACE(mode);
+        const std::string m = mode;
+        Result r = run("render " + scene + common + " -q --primary " + m + " --tess 1 -o " +
+                       path("render-" + m + ".png"));
+        ASSERT_EQ(r.exitCode, 0) << r.output;
+        Result s = run("sweep " + scene + common + " --frames 1 --images --levels " + level +
+                       " --modes " + m + " -o " + path("sweep"));
+        ASSERT_EQ(s.exitCode, 0) << s.output;
+        Result b =
+            run("bench " + scene + common + " --tess 1 --warmup 0 --seconds 0 --lights none" +
+                " --only " + m + " --images " + path("bench"));
+        ASSERT_EQ(b.exitCode, 0) << b.output;
+        const std::string bytes = fileBytes(path("render-" + m + ".png"));
+        ASSERT_GT(bytes.size(), 1000u);
+        EXPECT_TRUE(fileBytes(path("sweep/render-" + std::string(level) + "-" + m + ".png")) ==
+                    bytes)
+            << "sweep differs from render";
+        EXPECT_TRUE(fileBytes(path("bench/scene3-" + m + ".png")) == bytes)
+            << "bench differs from render";
+    }
+    // The grid's GL fill too, through render and bench.
+    Result r = run("render " + scene + common + " -q --subsample 8 -o " + path("grid.png"));
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    Result b = run("bench " + scene + common +
+                   " --warmup 0 --seconds 0 --lights none --only \"subsample 8\" --images " +
+                   path("bench"));
+    ASSERT_EQ(b.exitCode, 0) << b.output;
+    EXPECT_TRUE(fileBytes(path("bench/scene3-subsample_8.png")) == fileBytes(path("grid.png")));
 }
 
 }  // namespace

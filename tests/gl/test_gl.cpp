@@ -47,7 +47,7 @@ Pass glPass(const Scene& scene, const Camera& cam, const TessOptions& tess) {
     Pass p;
     planProxies(scene, cam, tess, p.plan);
     GlIdSource source;
-    source.render(scene, cam, p.plan, p.ids);
+    source.render(cam, p.plan, p.ids);
     return p;
 }
 

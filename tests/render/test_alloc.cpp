@@ -65,11 +65,11 @@ TEST_P(SteadyFrame, AllocatesNothing) {
         opt.grid.fill = m.fill;
         const Camera cam = scene->camera(opt.width, opt.height);
         ThreadPool pool(2);
-        CpuIdSource cpu(pool);
+        CpuIdSource cpu(*scene, pool);
         IdBuffer ids;
         ProxyPlan plan;
         planProxies(*scene, cam, TessOptions{}, plan);
-        cpu.render(*scene, cam, plan, ids);
+        cpu.render(cam, plan, ids);
         const bool hybrid = m.primary != PrimaryMode::Trace;
         g_allocations = 0;
         g_counting = true;

@@ -1,0 +1,159 @@
+#include "frame/primary_resolver.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.h"
+
+namespace paprsek {
+
+PrimaryMode parsePrimaryMode(const std::string& name) {
+    if (name == "trace") return PrimaryMode::Trace;
+    if (name == "id-raw") return PrimaryMode::IdRaw;
+    if (name == "id-fallback") return PrimaryMode::IdFallback;
+    if (name == "id-exact") return PrimaryMode::IdExact;
+    throw Error("unknown primary mode \"" + name + "\" (trace, id-raw, id-fallback, id-exact)");
+}
+
+const char* primaryModeName(PrimaryMode mode) {
+    switch (mode) {
+        case PrimaryMode::Trace:
+            return "trace";
+        case PrimaryMode::IdRaw:
+            return "id-raw";
+        case PrimaryMode::IdFallback:
+            return "id-fallback";
+        case PrimaryMode::IdExact:
+            return "id-exact";
+    }
+    return "?";
+}
+
+void PrimaryResolver::beginFrame(const IdBuffer* ids, const ProxyPlan* plan, PrimaryMode mode) {
+    // In trace mode an ID buffer serves only the grid's uniformity test.
+    if (ids && (ids->width != width_ || ids->height != height_))
+        throw Error("frame: the ID buffer does not have the frame's size");
+    ids_ = ids;
+    if (mode == PrimaryMode::Trace) return;
+    if (!ids) throw Error("frame: the primary mode needs an ID buffer");
+    if (mode != PrimaryMode::IdExact) return;
+    if (!plan) throw Error("frame: id-exact needs the ID pass's proxy plan");
+    // Rebuilt only when the camera needs a wider depth tolerance than the lists have.
+    const float margin = depthMargin(scene_, tracer_.camera());
+    if (neighbours_.offsets.empty() || margin > neighbours_.margin)
+        neighbours_ = buildNeighbours(scene_, fit_, 2.0f * margin);
+    buildBand(*plan);
+}
+
+bool PrimaryResolver::doubt(std::uint32_t object, const Ray& ray, const Hit& hit,
+                            TestCounter& counter) const {
+    // Anything at or before the hit makes the reference's choice uncertain.
+    const Interval nearer{0.0f, nextUp(hit.t)};  // hit.t is positive and finite
+    Hit other;
+    for (const std::uint32_t* n = neighbours_.begin(object); n != neighbours_.end(object); ++n)
+        if (tracer_.intersectPrimary(*n, ray, nearer, other, counter)) return true;
+    if (fit_ != ProxyFit::Inscribed) return false;
+    // The objects whose boxes hold the hit point (docs/architecture.md, case i).
+    bool found = false;
+    const Vec3 p = ray.at(hit.t);
+    const float m = neighbours_.margin;
+    scene_.bvh.overlapping(Aabb{p - Vec3(m), p + Vec3(m)}, [&](std::uint32_t k) {
+        std::uint32_t b = scene_.bounded[k];
+        if (!found && b != object) found = tracer_.intersectPrimary(b, ray, nearer, other, counter);
+    });
+    for (std::uint32_t pl : scene_.planes) {
+        if (found) break;
+        const Plane& plane = shapeAs<Plane>(scene_.objects[pl].prim.shape);
+        if (pl != object && std::abs(glm::dot(plane.normal, p) - plane.offset) <= m)
+            found = tracer_.intersectPrimary(pl, ray, nearer, other, counter);
+    }
+    return found;
+}
+
+PixelSample PrimaryResolver::resolve(int x, int y, ObjectId id, PrimaryMode mode, Tracer::State& st,
+                                     PrimaryStats& stats, std::uint64_t lights,
+                                     ShadeSplit* split) const {
+    const bool exact = mode == PrimaryMode::IdExact;
+    if (exact && band_[index(x, y)]) {
+        ++stats.retraced;
+        return tracer_.tracePixel(x, y, st, kAllLights, split);
+    }
+    if (id == kNoObject) {
+        ++stats.trusted;
+        ++st.stats.primary;
+        if (split) tracer_.splitBackground(*split);
+        return tracer_.background();
+    }
+    const ObjectIndex object = indexFromObjectId(id);
+    const std::uint64_t before = st.counter.tests;
+    const Ray ray = tracer_.camera().primaryRay(x, y);
+    Hit hit;
+    if (!tracer_.intersectPrimary(object, ray, Interval{}, hit, st.counter)) {
+        if (mode == PrimaryMode::IdRaw) {
+            ++stats.trusted;
+            ++st.stats.primary;
+            PixelSample s = tracer_.background();
+            if (split) tracer_.splitBackground(*split);
+            s.tests = std::uint32_t(st.counter.tests - before);
+            return s;
+        }
+        ++stats.fallback;
+        return tracer_.tracePixel(x, y, st, kAllLights, split);
+    }
+    if (exact && doubt(object, ray, hit, st.counter)) {
+        ++stats.retraced;
+        return tracer_.tracePixel(x, y, st, kAllLights, split);
+    }
+    ++stats.trusted;
+    ++st.stats.primary;
+    PixelSample s = tracer_.shadePrimary(ray, hit, object, st, lights, split);
+    s.tests = std::uint32_t(st.counter.tests - before);
+    return s;
+}
+
+// Marks every pixel within r of an ID edge, where r covers the proxies' silhouette error and a
+// pixel of rasterization tolerance, and the rectangles of objects too small to trust.
+void PrimaryResolver::buildBand(const ProxyPlan& plan) {
+    const int w = width_, h = height_;
+    const std::vector<ObjectId>& id = ids_->ids;
+    band_.assign(size_t(w) * size_t(h), 0);
+    scratch_.assign(size_t(w) * size_t(h), 0);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            size_t i = size_t(y) * size_t(w) + size_t(x);
+            if ((x + 1 < w && id[i] != id[i + 1]) || (y + 1 < h && id[i] != id[i + size_t(w)])) {
+                scratch_[i] = 1;
+                if (x + 1 < w && id[i] != id[i + 1]) scratch_[i + 1] = 1;
+                if (y + 1 < h && id[i] != id[i + size_t(w)]) scratch_[i + size_t(w)] = 1;
+            }
+        }
+    const int r = int(std::ceil(std::min(plan.maxErrorPx, float(w + h)))) + 1;
+    // Separable square dilation by r: rows into band_, then columns back into scratch_.
+    for (int y = 0; y < h; ++y) {
+        const std::uint8_t* src = &scratch_[size_t(y) * size_t(w)];
+        std::uint8_t* dst = &band_[size_t(y) * size_t(w)];
+        int last = -1 - 2 * r;  // the last marked column seen so far
+        for (int x = 0; x < std::min(w, r); ++x)
+            if (src[x]) last = x;
+        for (int x = 0; x < w; ++x) {
+            if (x + r < w && src[x + r]) last = x + r;
+            dst[x] = std::uint8_t(last >= x - r);
+        }
+    }
+    for (int x = 0; x < w; ++x) {
+        int last = -1 - 2 * r;
+        for (int y = 0; y < std::min(h, r); ++y)
+            if (band_[size_t(y) * size_t(w) + size_t(x)]) last = y;
+        for (int y = 0; y < h; ++y) {
+            if (y + r < h && band_[size_t(y + r) * size_t(w) + size_t(x)]) last = y + r;
+            scratch_[size_t(y) * size_t(w) + size_t(x)] = std::uint8_t(last >= y - r);
+        }
+    }
+    band_.swap(scratch_);
+    for (const PixelRect& rect : plan.smallObjects)
+        for (int y = rect.y0; y < rect.y1; ++y)
+            std::fill(&band_[size_t(y) * size_t(w) + size_t(rect.x0)],
+                      &band_[size_t(y) * size_t(w) + size_t(rect.x1)], std::uint8_t(1));
+}
+
+}  // namespace paprsek

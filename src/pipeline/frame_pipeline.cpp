@@ -1,0 +1,153 @@
+#include "pipeline/frame_pipeline.h"
+
+#include <cstdio>
+
+#include "core/error.h"
+#include "frame/cpu_id_source.h"
+#include "gl/gl_id_source.h"
+#include "gl/presenter.h"
+#ifdef PAPRSEK_HAVE_EMBREE
+#include "peer/embree_queries.h"
+#endif
+
+namespace paprsek {
+
+bool needsIdPass(const FrameSetup& setup, bool check) {
+    const FrameOptions& f = setup.frame;
+    return f.primary != PrimaryMode::Trace || check || (f.grid.enabled() && f.grid.idTest);
+}
+
+std::unique_ptr<GlContext> makeHeadlessContext(const std::string& name,
+                                               const std::string& required) {
+    GlBackend backend = parseGlBackend(name);
+    try {
+        return createHeadlessContext(backend);
+    } catch (const Error& e) {
+        if (backend != GlBackend::Auto) throw;
+        if (!required.empty()) throw Error(std::string(e.what()) + " (" + required + ")");
+        std::fprintf(stderr, "paprsek: %s; using the CPU ID source and fill\n", e.what());
+        return nullptr;
+    }
+}
+
+std::unique_ptr<GlContext> openHeadlessContext(const FrameSetup& setup, bool check) {
+    const GridOptions& grid = setup.frame.grid;
+    const bool explicitGlFill = grid.enabled() && !setup.fillAuto && grid.fill == GridFill::Gl;
+    const bool wantGlFill = grid.enabled() && (setup.fillAuto || grid.fill == GridFill::Gl);
+    if (!needsIdPass(setup, check) && !wantGlFill) return nullptr;
+    return makeHeadlessContext(setup.gl, explicitGlFill ? "--fill gl needs an OpenGL context" : "");
+}
+
+FramePipeline::FramePipeline(std::shared_ptr<const Scene> scene, const FrameSetup& setup, bool gl,
+                             std::string glName, Present present, bool check)
+    : scene_(std::move(scene)),
+      setup_(setup),
+      gl_(gl),
+      glName_(std::move(glName)),
+      present_(present),
+      check_(check) {
+    if (setup_.fillAuto) setup_.frame.grid.fill = gl_ ? GridFill::Gl : GridFill::Cpu;
+    setup_.fillAuto = false;
+    camera_ = scene_->camera(setup_.frame.width, setup_.frame.height);
+    buildRenderer();
+    buildGl();
+}
+
+FramePipeline::~FramePipeline() = default;
+
+void FramePipeline::buildRenderer() {
+    if (!gl_) idSource_.reset();  // the CPU ID source runs on the renderer's pool
+    renderer_ = std::make_unique<FrameRenderer>(scene_, setup_.frame);
+    renderer_->setCamera(camera_);
+    if (setup_.embree) {
+#ifdef PAPRSEK_HAVE_EMBREE
+        if (!queries_) queries_ = std::make_unique<EmbreeQueries>(*scene_);
+        renderer_->setQueries(queries_.get());
+#else
+        throw Error("--embree: this build has no Embree (libembree-dev)");
+#endif
+    }
+}
+
+// The ID source and the presenter that the setup needs and that are not there yet.
+void FramePipeline::buildGl() {
+    const GridOptions& grid = setup_.frame.grid;
+    if (grid.enabled() && grid.fill == GridFill::Gl && !gl_)
+        throw Error("--fill gl needs an OpenGL context");
+    if (needsIdPass(setup_, check_) && !idSource_) {
+        // With a context, a shader or GL failure is an error, not a reason to fall back.
+        if (gl_) {
+            idSource_ = std::make_unique<GlIdSource>(setup_.shaderDir);
+            idSourceName_ = glName_.empty() ? "gl" : glName_;
+        } else {
+            idSource_ = std::make_unique<CpuIdSource>(*scene_, renderer_->pool());
+            idSourceName_ = "cpu";
+        }
+    }
+    const bool needPresenter =
+        present_ == Present::Window || (grid.enabled() && grid.fill == GridFill::Gl);
+    if (needPresenter && !presenter_) {
+        presenter_ = std::make_unique<GlPresenter>(setup_.shaderDir);
+        presenter_->setScene(*scene_);
+    }
+}
+
+void FramePipeline::setCamera(const Camera& camera) {
+    camera_ = camera;
+    renderer_->setCamera(camera);
+}
+
+bool FramePipeline::glFill() const {
+    const GridOptions& grid = setup_.frame.grid;
+    return grid.enabled() && grid.fill == GridFill::Gl;
+}
+
+void FramePipeline::render() {
+    times_ = FrameTimes{};
+    const bool idPass = needsIdPass(setup_, check_);
+    if (idPass) {
+        planProxies(*scene_, camera_, setup_.tess, plan_);
+        idSource_->render(camera_, plan_, ids_);
+        times_.idMs = idSource_->stats().renderMs;
+        times_.readbackMs = idSource_->stats().readbackMs;
+    }
+    renderer_->render(idPass ? &ids_ : nullptr, &plan_);
+    times_.traceMs = renderer_->stats().traceMs;
+    if (present_ == Present::Compose && glFill()) {
+        presenter_->compose(renderer_->buffers().color, renderer_->gridMesh(), composed_);
+        const PresentStats& ps = presenter_->stats();
+        times_.presentMs = ps.uploadMs + ps.drawMs + ps.readbackMs;
+    }
+}
+
+const Image& FramePipeline::image() const {
+    return present_ == Present::Compose && glFill() ? composed_ : renderer_->buffers().color;
+}
+
+void FramePipeline::reconfigure(const FrameSetup& setup) {
+    FrameSetup next = setup;
+    if (next.fillAuto) next.frame.grid.fill = gl_ ? GridFill::Gl : GridFill::Cpu;
+    next.fillAuto = false;
+    FrameOptions withOldGrid = next.frame;
+    withOldGrid.grid = setup_.frame.grid;
+    const bool rebuild = !(withOldGrid == setup_.frame) || next.embree != setup_.embree;
+    const bool gridChanged = !(next.frame.grid == setup_.frame.grid);
+    setup_ = next;
+    if (rebuild) {
+        buildRenderer();
+    } else if (gridChanged) {
+        renderer_->setGrid(setup_.frame.grid);
+    }
+    buildGl();
+}
+
+void FramePipeline::setScene(std::shared_ptr<const Scene> scene) {
+    scene_ = std::move(scene);
+    queries_.reset();
+    idSource_.reset();
+    if (presenter_) presenter_->setScene(*scene_);
+    buildRenderer();
+    buildGl();
+}
+
+}  // namespace paprsek

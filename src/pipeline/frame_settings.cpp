@@ -1,0 +1,197 @@
+#include "pipeline/frame_settings.h"
+
+#include <cctype>
+#include <charconv>
+
+#include <CLI/CLI.hpp>
+
+#include "core/error.h"
+#include "core/image.h"
+#include "pipeline/frame_pipeline.h"
+#include "platform/gl_context.h"
+
+namespace paprsek {
+
+void parseSize(const std::string& s, int& w, int& h) {
+    // WIDTHxHEIGHT, digits only: no sign, no spaces, no overflow (from_chars reports it).
+    long long a = 0, b = 0;
+    const char* end = s.data() + s.size();
+    auto [p, e1] = std::from_chars(s.data(), end, a);
+    bool ok = e1 == std::errc() && p != s.data() && p < end && (*p == 'x' || *p == 'X');
+    if (ok) {
+        const char* q = p + 1;
+        auto [r, e2] = std::from_chars(q, end, b);
+        ok = e2 == std::errc() && r == end && r != q && std::isdigit((unsigned char)*q) &&
+             std::isdigit((unsigned char)s[0]);
+    }
+    if (!ok || a <= 0 || b <= 0)
+        throw Error("--size must be WIDTHxHEIGHT, e.g. 640x480 (got \"" + s + "\")");
+    if (std::string why = frameSizeProblem(a, b); !why.empty()) throw Error("--size " + why);
+    w = int(a);
+    h = int(b);
+}
+
+namespace {
+
+// The tracer's options: size, threads, depth, the thesis's switches.
+void bindTraceSettings(CLI::App& cmd, FrameSettings& s, const std::string& group) {
+    auto opt = [&](const std::string& name, auto& value, const std::string& help) {
+        return cmd.add_option(name, value, help)->group(group);
+    };
+    auto flag = [&](const std::string& name, bool& value, const std::string& help) {
+        return cmd.add_flag(name, value, help)->group(group);
+    };
+    opt("--size", s.size, "Image size WIDTHxHEIGHT (default: the scene's)")->capture_default_str();
+    opt("--threads", s.threads, "Threads (0: all cores)")->capture_default_str();
+    opt("--depth", s.depth, "Reflection/refraction depth (default: the scene's)")
+        ->check(CLI::Range(0, 64));
+    opt("--min-weight", s.minWeight,
+        "Skip reflected and refracted rays weighing less than this in their pixel (0: the whole "
+        "ray tree)")
+        ->capture_default_str()
+        ->check(CLI::Range(0.0f, 1.0f));
+    flag("--no-precompute", s.noPrecompute,
+         "Do not precompute per-frame primary-ray constants (thesis 3.1.1)");
+    flag("--no-camera-space", s.noCameraSpace,
+         "Do not trace primary rays relative to the camera origin (3.1.2.1)");
+    flag("--no-any-hit", s.noAnyHit,
+         "Shadow rays search the closest hit instead of stopping at the first (3.1.2.2)");
+    flag("--no-shadow-cache", s.noShadowCache,
+         "Do not test each light's last occluder first (3.1.5.1)");
+    flag("--no-bvh", s.noBvh, "Test every object for every ray (no BVH)");
+    flag("--no-textures", s.noTextures, "Shade with the materials' plain colours");
+    flag("--embree", s.embree,
+         "Trace closest hits and shadow rays with Embree (the peer), same shading");
+}
+
+// The hybrid's options: primary modes, the ID pass, the adaptive grid.
+void bindHybridSettings(CLI::App& cmd, FrameSettings& s, const std::string& group) {
+    auto opt = [&](const std::string& name, auto& value, const std::string& help) {
+        return cmd.add_option(name, value, help)->group(group);
+    };
+    opt("--primary", s.primary,
+        "Primary rays: trace, id-raw, id-fallback or id-exact (equals trace)")
+        ->capture_default_str();
+    opt("--gl", s.gl, "GL backend of the ID pass: auto (EGL, then OSMesa, then CPU), egl, osmesa")
+        ->capture_default_str();
+    opt("--tess", s.tess,
+        "Sphere proxies of the ID pass: impostor (a quad whose fragments intersect the true "
+        "sphere), auto (per object, the coarsest icosphere within --tess-error), icosphere level "
+        "N (0: 20 triangles, 5: 20,480) or uv:SxT")
+        ->capture_default_str();
+    opt("--tess-error", s.tessError,
+        "Silhouette error in pixels of auto's icospheres (and of spheres that cannot be "
+        "impostors: transformed, or around the camera)")
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
+    opt("--proxy", s.proxy, "Proxies inscribed (vertices on the surface) or circumscribed")
+        ->capture_default_str();
+    opt("--subsample", s.subsample,
+        "Adaptive subsampling on a grid of COLUMNSxROWS squares (e.g. 80x60) or of N-pixel "
+        "squares (thesis 3.2.1); off: none")
+        ->capture_default_str();
+    opt("--min-square", s.minSquare,
+        "Smallest square of the grid's subdivision, in pixels (1, 2, 4, ...)")
+        ->capture_default_str();
+    opt("--grid-test", s.gridTest,
+        "A square is uniform when its corner keys agree (corners) and also every ID-buffer "
+        "pixel inside names the same object (ids)")
+        ->capture_default_str();
+    opt("--fill", s.fill,
+        "Uniform squares: exact (traced against their one object), cpu or gl (interpolated; "
+        "auto: gl where a context can be made)")
+        ->capture_default_str();
+    opt("--pixel-size", s.pixelSize, "One ray per NxN block of pixels (thesis table 4.2)")
+        ->capture_default_str();
+    opt("--shader-dir", s.shaderDir,
+        "Read the GLSL from this folder instead of the embedded copies (development)");
+}
+
+}  // namespace
+
+void bindFrameSettings(CLI::App& cmd, FrameSettings& s) {
+    const std::string group = "Frame options (render, view, sweep, bench)";
+    bindTraceSettings(cmd, s, group);
+    bindHybridSettings(cmd, s, group);
+}
+
+TessOptions parseTess(const std::string& text, float errorPx, ProxyFit fit) {
+    TessOptions tess;
+    if (text == "impostor" || text == "auto") {
+        tess.impostors = text == "impostor";
+        tess.errorPx = errorPx;  // auto, and spheres that cannot be impostors
+    } else {
+        tess.sphere = parseSphereTessellation(text);
+        tess.errorPx = 0.0f;
+    }
+    tess.fit = fit;
+    return tess;
+}
+
+std::string tessName(const TessOptions& tess) {
+    if (tess.impostors) return "impostor spheres";
+    if (tess.errorPx > 0.0f) return "auto (" + std::to_string(tess.errorPx) + " px)";
+    return tess.sphere.name();
+}
+
+namespace {
+
+FrameSetup resolveUnprefixed(const FrameSettings& s, int sceneWidth, int sceneHeight) {
+    FrameSetup setup;
+    FrameOptions& opt = setup.frame;
+    opt.width = sceneWidth;
+    opt.height = sceneHeight;
+    if (!s.size.empty()) parseSize(s.size, opt.width, opt.height);
+    opt.threads = s.threads;
+    opt.trace.maxDepth = s.depth;
+    opt.trace.minWeight = s.minWeight;
+    opt.trace.precompute = !s.noPrecompute;
+    opt.trace.cameraSpace = !s.noCameraSpace;
+    opt.trace.anyHitShadows = !s.noAnyHit;
+    opt.trace.shadowCache = !s.noShadowCache;
+    opt.trace.useBvh = !s.noBvh;
+    opt.trace.textures = !s.noTextures;
+    opt.primary = parsePrimaryMode(s.primary);
+    if (s.proxy != "inscribed" && s.proxy != "circumscribed")
+        throw Error("--proxy must be inscribed or circumscribed");
+    opt.fit = s.proxy == "inscribed" ? ProxyFit::Inscribed : ProxyFit::Circumscribed;
+    setup.tess = parseTess(s.tess, s.tessError, opt.fit);
+    parseGlBackend(s.gl);  // checked here; opened by whoever needs a context
+    setup.gl = s.gl;
+
+    if (s.pixelSize != 1 && s.pixelSize != 2 && s.pixelSize != 4 && s.pixelSize != 8 &&
+        s.pixelSize != 16)
+        throw Error("--pixel-size must be 1, 2, 4, 8 or 16");
+    // The grid's details are kept without a grid too: the bench's grid rows use them.
+    opt.grid.minSquare = s.minSquare;
+    if (s.gridTest != "ids" && s.gridTest != "corners")
+        throw Error("--grid-test must be ids or corners");
+    opt.grid.idTest = s.gridTest == "ids";
+    if (!s.subsample.empty() && s.subsample != "off") {
+        opt.grid.square = parseGridSquare(s.subsample, opt.width, opt.height);
+        checkMinSquare(s.minSquare, opt.grid.square);
+        if (s.pixelSize != 1) throw Error("--pixel-size and --subsample cannot be combined");
+    }
+    setup.fillAuto = s.fill == "auto";
+    if (!setup.fillAuto) opt.grid.fill = parseGridFill(s.fill);
+    opt.pixelSize = s.pixelSize;
+#ifndef PAPRSEK_HAVE_EMBREE
+    if (s.embree) throw Error("--embree: this build has no Embree (libembree-dev)");
+#endif
+    setup.embree = s.embree;
+    setup.shaderDir = s.shaderDir;
+    return setup;
+}
+
+}  // namespace
+
+FrameSetup resolve(const FrameSettings& s, const std::string& command, int sceneWidth,
+                   int sceneHeight) {
+    try {
+        return resolveUnprefixed(s, sceneWidth, sceneHeight);
+    } catch (const Error& e) {
+        throw Error(command + ": " + e.what());
+    }
+}
+
+}  // namespace paprsek

@@ -1,0 +1,69 @@
+// FrameSettings: everything that configures a frame, as the command line spells it, bound to a
+// subcommand in one place (bindFrameSettings) and validated in one place (resolve). Every
+// subcommand that renders (render, view, sweep, bench) binds the whole set, so an option added
+// here reaches all of them; each error names the subcommand and then says the same words
+// whichever subcommand took the option.
+#pragma once
+
+#include <string>
+
+#include "frame/frame_renderer.h"
+#include "frame/proxy_plan.h"
+
+namespace CLI {
+class App;
+}
+
+namespace paprsek {
+
+// The command-line form. A subcommand may change a default before binding (the viewer
+// subsamples unless told otherwise; the bench measures at 640x480).
+struct FrameSettings {
+    std::string size;  // WIDTHxHEIGHT; empty: the scene's
+    unsigned threads = 0;
+    int depth = -1;
+    float minWeight = TraceOptions{}.minWeight;
+    bool noPrecompute = false, noCameraSpace = false, noAnyHit = false, noShadowCache = false;
+    bool noBvh = false, noTextures = false;
+    std::string primary = "id-exact";
+    std::string gl = "auto";
+    std::string tess = "impostor";  // or auto (per-object levels from tessError), N, uv:SxT
+    float tessError = 1.0f;
+    std::string proxy = "inscribed";
+    std::string subsample;  // empty or "off": no subsampling
+    int minSquare = 1;
+    std::string gridTest = "ids";
+    std::string fill = "auto";
+    int pixelSize = 1;
+    bool embree = false;
+    std::string shaderDir;
+};
+
+// The resolved form: what the frame pipeline runs.
+struct FrameSetup {
+    FrameOptions frame;
+    TessOptions tess;
+    std::string gl = "auto";  // auto, egl, osmesa (GlBackend's names)
+    bool fillAuto = true;     // the grid's fill is gl where a context can be made, else cpu
+    bool embree = false;      // closest hits and shadow rays through the Embree peer
+    std::string shaderDir;
+};
+
+// Adds every frame option to `cmd`, writing into `settings` (which must outlive the parse).
+void bindFrameSettings(CLI::App& cmd, FrameSettings& settings);
+
+// Checks and resolves the settings for a scene whose own image size is sceneWidth x
+// sceneHeight. Throws Error("<command>: ...").
+FrameSetup resolve(const FrameSettings& settings, const std::string& command, int sceneWidth,
+                   int sceneHeight);
+
+// "640x480" into w and h. Refuses sizes whose frame buffers could not be allocated, saying how
+// much they would need. Throws Error("--size ...").
+void parseSize(const std::string& text, int& width, int& height);
+
+// The settings' tessellation option ("impostor", "auto", "N", "uv:SxT") as TessOptions.
+TessOptions parseTess(const std::string& tess, float errorPx, ProxyFit fit);
+// The tessellation as the summaries and the viewer's display name it.
+std::string tessName(const TessOptions& tess);
+
+}  // namespace paprsek
