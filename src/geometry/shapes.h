@@ -146,6 +146,13 @@ struct SpanList {
     }
 };
 
+// How far below zero the thesis's b^2 - c may fall from rounding alone, relative to
+// b^2 + |c|: b (a dot product) carries about 3 units of 2^-24 of |oc|, b^2 twice that plus one,
+// c (|oc|^2 - r^2) about 3, the difference one more; 2^-20 is twice their sum. Far spheres need
+// it: at |oc|^2 = 4e6 one float step is 0.25, the size of r^2 for r = 0.5, and an exact zero
+// threshold threw out a quarter of the true hits (docs/architecture.md, "How exact a hit is").
+constexpr float kSphereRejectSlack = 0x1p-20f;
+
 // Ray-sphere for a unit direction in the thesis's form (section 3.1.2.3): oc = origin - centre
 // and c = |oc|^2 - r^2 are given, so that a primary ray's c, which depends only on the camera,
 // can be computed once per frame. Primary rays use it with and without the precomputation,
@@ -164,7 +171,7 @@ inline bool intersectSpherePrimary(const Vec3& oc, float c, float radius, const 
                                    const Interval& iv, float& tHit) {
     float b = glm::dot(oc, dir);
     float disc = b * b - c;
-    if (disc < 0.0f) return false;
+    if (disc < -kSphereRejectSlack * (b * b + std::abs(c))) return false;
     const Vec3 f = oc - b * dir;
     const float h = radius * radius - glm::dot(f, f);
     if (h < 0.0f) return false;

@@ -18,17 +18,17 @@ double msSince(Clock::time_point t) {
 
 // Reversed-Z perspective with the far plane at infinity: depth = near / distance, 1 at the near
 // plane, falling towards 0; with a float depth buffer this keeps a relative precision of about
-// 2^-23 at every distance.
-Mat4 clipFromWorld(const Camera& cam, float nearPlane) {
+// 2^-23 at every distance. Of camera-relative points (world axes, origin at the eye): the ID
+// pass places every proxy relative to the eye on the CPU (the tracer's camera space, 3.1.2.1), so
+// that no GPU arithmetic subtracts two large coordinates (a scene 100 units from the origin
+// lost 1% of a 0.0007-unit sphere's radius to it).
+Mat4 clipFromEye(const Camera& cam, float nearPlane) {
     Mat4 view(1.0f);
     for (int c = 0; c < 3; ++c) {
         view[c][0] = cam.right[c];
         view[c][1] = cam.up[c];
         view[c][2] = -cam.forward[c];
     }
-    view[3][0] = -glm::dot(cam.right, cam.position);
-    view[3][1] = -glm::dot(cam.up, cam.position);
-    view[3][2] = glm::dot(cam.forward, cam.position);
     Mat4 proj(0.0f);
     float f = 1.0f / cam.tanHalfFovY;
     proj[0][0] = f * float(cam.height) / float(cam.width);
@@ -157,6 +157,7 @@ void GlIdSource::render(const Camera& camera, const ProxyPlan& plan, IdBuffer& o
         Instance inst;
         const float* m = &part.worldFromProxy[0][0];
         std::copy(m, m + 16, inst.worldFromProxy);
+        for (int a = 0; a < 3; ++a) inst.worldFromProxy[12 + a] -= camera.position[a];
         inst.id = part.id;
         group(part).batch.push_back(inst);
     }
@@ -173,10 +174,11 @@ void GlIdSource::render(const Camera& camera, const ProxyPlan& plan, IdBuffer& o
     glClearBufferuiv(GL_COLOR, 0, clearId);
     const GLfloat clearDepth = 0.0f;
     glClearBufferfv(GL_DEPTH, 0, &clearDepth);
-    Mat4 clip = clipFromWorld(camera, plan.nearPlane);
+    const Mat4 clip = clipFromEye(camera, plan.nearPlane);
+    const Vec3 eye(0.0f);  // camera-relative
     glUseProgram(impostorProgram_);
     glUniformMatrix4fv(impostorLoc_.clipFromWorld, 1, GL_FALSE, &clip[0][0]);
-    glUniform3fv(impostorLoc_.eye, 1, &camera.position[0]);
+    glUniform3fv(impostorLoc_.eye, 1, &eye[0]);
     glUniform3fv(impostorLoc_.forward, 1, &camera.forward[0]);
     glUniform1f(impostorLoc_.nearPlane, plan.nearPlane);
     glUseProgram(program_);

@@ -116,8 +116,12 @@ void Tracer::closestHitsPrimaryPacket(int x0, int y0, ObjectId objects[], float 
                 // b = dot(oc, dir), as glm: (x + y) + z.
                 const __m128 b = _mm_add_ps(_mm_add_ps(_mm_mul_ps(ocx, ddx), _mm_mul_ps(ocy, ddy)),
                                             _mm_mul_ps(ocz, ddz));
-                const __m128 disc = _mm_sub_ps(_mm_mul_ps(b, b), c);
-                const __m128 thesisHit = _mm_cmpge_ps(disc, zero);
+                const __m128 bb = _mm_mul_ps(b, b);
+                const __m128 disc = _mm_sub_ps(bb, c);
+                // As intersectSpherePrimary: not below -slack (b^2 + |c|).
+                const __m128 floor = _mm_mul_ps(_mm_set1_ps(-kSphereRejectSlack),
+                                                _mm_add_ps(bb, _mm_and_ps(c, absMask)));
+                const __m128 thesisHit = _mm_cmpge_ps(disc, floor);
                 const __m128 fx = _mm_sub_ps(ocx, _mm_mul_ps(b, ddx)),
                              fy = _mm_sub_ps(ocy, _mm_mul_ps(b, ddy)),
                              fz = _mm_sub_ps(ocz, _mm_mul_ps(b, ddz));

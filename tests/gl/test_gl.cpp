@@ -15,6 +15,7 @@
 #include "gl/gl_id_source.h"
 #include "gl/presenter.h"
 #include "platform/gl_context.h"
+#include "precision_oracle.h"
 #include "test_util.h"
 
 namespace paprsek {
@@ -130,6 +131,62 @@ TEST_P(GlBackends, ImpostorSpheresAreExactOutsideOnePixelOfIdEdges) {
         TessOptions meshes = impostors;
         meshes.impostors = false;
         EXPECT_LT(m.total, mismatches(scene, meshes).total) << name;
+    }
+}
+
+// The precision oracle's hard scenes (long lenses, tiny and far spheres, far from the origin)
+// through the GL ID pass: id-exact shows the oracle's object at every decidable pixel with
+// impostors and with icospheres, and so do id-raw and id-fallback with impostors away from ID
+// edges (the one-pixel rasterization band, where they trust the buffer by design).
+TEST_P(GlBackends, HardScenesShowTheOraclesObjectThroughTheIdPass) {
+    REQUIRE_GL(ctx, GetParam());
+    const int w = 160, h = 120;
+    TessOptions impostors;
+    impostors.errorPx = 1.0f;
+    impostors.impostors = true;
+    for (int k = 0; k < 8; ++k) {
+        auto scene =
+            test::sceneFromText(test::randomScene(0x9e3779b97f4a7c15ull * std::uint64_t(k + 1)));
+        const Camera cam = scene->camera(w, h);
+        for (const TessOptions& tess : {impostors, ico(1), ico(3)}) {
+            const Pass p = glPass(*scene, cam, tess);
+            for (PrimaryMode mode :
+                 {PrimaryMode::IdExact, PrimaryMode::IdRaw, PrimaryMode::IdFallback}) {
+                if (mode != PrimaryMode::IdExact && !tess.impostors) continue;
+                FrameOptions opt;
+                opt.width = w;
+                opt.height = h;
+                opt.primary = mode;
+                FrameRenderer r(scene, opt);
+                const FrameBuffers& b = r.render(&p.ids, &p.plan);
+                // id-raw and id-fallback: judged one pixel away from any ID edge of the buffer.
+                FrameBuffers judged = b;
+                if (mode != PrimaryMode::IdExact)
+                    for (int y = 0; y < h; ++y)
+                        for (int x = 0; x < w; ++x) {
+                            bool edge = false;
+                            for (int dy = -1; dy <= 1; ++dy)
+                                for (int dx = -1; dx <= 1; ++dx) {
+                                    const int u = std::clamp(x + dx, 0, w - 1),
+                                              v = std::clamp(y + dy, 0, h - 1);
+                                    edge = edge || p.ids.at(u, v) != p.ids.at(x, y);
+                                }
+                            // An edge pixel is given the oracle's answer (not judged).
+                            if (edge) {
+                                const int want = test::expectedObject(
+                                    *scene, test::oracleRay(scene->cameraDesc, w, h, x, y));
+                                judged.ids[size_t(y) * w + size_t(x)] =
+                                    want >= 0 ? objectIdFromIndex(std::uint32_t(want)) : kNoObject;
+                            }
+                        }
+                test::Tally t;
+                test::tallyFrame(*scene, judged, w, h, t);
+                EXPECT_EQ(t.wrong, 0u)
+                    << "scene " << k << ", " << primaryModeName(mode) << ", "
+                    << (tess.impostors ? "impostors" : tess.sphere.name()) << ": " << t.wrong
+                    << " of " << t.decided << ", first " << t.first;
+            }
+        }
     }
 }
 

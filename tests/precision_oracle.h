@@ -1,0 +1,172 @@
+// The double-precision oracle of the precision tests (render and GL): each pixel centre's ray
+// in double from the same float camera, what it meets among spheres and planes, the object a
+// pixel must show where that is decidable, and random scenes that the float formulation finds
+// hard. docs/architecture.md ("How exact a hit is") gives the margin and where it comes from.
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "core/rng.h"
+#include "frame/frame_renderer.h"
+
+namespace paprsek::test {
+
+using DVec3 = glm::dvec3;
+
+// The margin a float ray may be off the double one, at distance t from the camera and for an
+// object of size r: 1e-4 of the object (its own float rounding, the sphere test's) and 1e-6 of
+// the distance (the float ray's direction, rounded in the camera basis, the pixel position and
+// the normalisation: a few units of 2^-24 each, times t).
+inline double margin(double r, double t) {
+    return 1e-4 * r + 1e-6 * t;
+}
+
+// The camera's pixel-centre ray in double, from the same float camera description.
+struct DRay {
+    DVec3 o, d;
+};
+inline DRay oracleRay(const CameraDesc& c, int width, int height, int x, int y) {
+    const DVec3 pos(c.position), look(c.lookAt), up0(c.up);
+    const DVec3 f = glm::normalize(look - pos);
+    const DVec3 r = glm::normalize(glm::cross(f, up0));
+    const DVec3 u = glm::cross(r, f);
+    const double t = std::tan(0.5 * double(c.fovY) * 3.14159265358979323846 / 180.0);
+    const double aspect = double(width) / double(height);
+    const double sx = (2.0 * (x + 0.5) / width - 1.0) * t * aspect;
+    const double sy = (1.0 - 2.0 * (y + 0.5) / height) * t;
+    return DRay{pos, glm::normalize(f + sx * r + sy * u)};
+}
+
+// What the oracle says of one object along one ray.
+struct Verdict {
+    enum Kind { Miss, Hit, Unsure } kind = Miss;
+    double t = 0.0;  // the hit's distance (Hit), or the nearest it could be (Unsure)
+};
+
+inline Verdict sphereVerdict(const Sphere& s, const DRay& ray) {
+    const DVec3 oc = ray.o - DVec3(s.center);
+    const double r = s.radius;
+    const double b = glm::dot(oc, ray.d);
+    const double f = glm::length(oc - b * ray.d);  // the ray's closest approach
+    const double tClosest = -b;
+    Verdict v;
+    if (tClosest + r <= 0.0) return v;  // behind the camera
+    const double m = margin(r, std::max(0.0, tClosest));
+    if (glm::length(oc) <= r + m) return Verdict{Verdict::Unsure, 0.0};  // around the camera
+    if (f > r + m) return v;
+    const double h = std::sqrt(std::max(0.0, r * r - f * f));
+    const double tNear = tClosest - h;
+    if (f < r - m && tNear > 0.0) return Verdict{Verdict::Hit, tNear};
+    return Verdict{Verdict::Unsure, std::max(0.0, tClosest - r)};
+}
+
+inline Verdict planeVerdict(const Plane& p, const DRay& ray) {
+    const DVec3 n(p.normal);
+    const double den = glm::dot(n, ray.d);
+    const double t = (double(p.offset) - glm::dot(n, ray.o)) / den;
+    if (!(t > 0.0) || !std::isfinite(t)) return Verdict{};
+    // Grazing rays (under a milliradian) or far hits are too close to call.
+    if (std::abs(den) < 1e-3 || t > 1e6) return Verdict{Verdict::Unsure, t};
+    return Verdict{Verdict::Hit, t};
+}
+
+struct Tally {
+    std::size_t decided = 0, wrong = 0;
+    std::string first;  // the first wrong pixel, described
+};
+
+// The object every decidable pixel must show: the nearest sure hit, when every other object is
+// a sure miss or cannot come nearer than it by the margin. -1: undecidable; -2: background.
+inline int expectedObject(const Scene& scene, const DRay& ray) {
+    int best = -1;
+    double bestT = INFINITY;
+    std::vector<Verdict> vs(scene.objects.size());
+    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+        const Shape& shape = scene.objects[i].prim.shape;
+        if (const Sphere* s = std::get_if<Sphere>(&shape))
+            vs[i] = sphereVerdict(*s, ray);
+        else if (const Plane* p = std::get_if<Plane>(&shape))
+            vs[i] = planeVerdict(*p, ray);
+        else
+            return -1;  // the oracle knows spheres and planes
+        if (vs[i].kind == Verdict::Hit && vs[i].t < bestT) {
+            bestT = vs[i].t;
+            best = int(i);
+        }
+    }
+    for (std::size_t i = 0; i < vs.size(); ++i) {
+        if (int(i) == best || vs[i].kind == Verdict::Miss) continue;
+        if (best < 0) return -1;  // an unsure object and nothing sure
+        // Which is nearer is decidable when the other cannot come within 1e-5 of the distance
+        // (a hundred times the float rounding of t).
+        if (vs[i].t <= bestT * (1.0 + 1e-5)) return -1;
+    }
+    return best < 0 ? -2 : best;
+}
+
+// Compares the frame's IDs with the oracle's at every decidable pixel.
+inline void tallyFrame(const Scene& scene, const FrameBuffers& b, int width, int height,
+                       Tally& tally) {
+    for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width; ++x) {
+            const int want =
+                expectedObject(scene, oracleRay(scene.cameraDesc, width, height, x, y));
+            if (want == -1) continue;
+            ++tally.decided;
+            const ObjectId expect = want == -2 ? kNoObject : objectIdFromIndex(std::uint32_t(want));
+            const ObjectId got = b.ids[size_t(y) * size_t(width) + size_t(x)];
+            if (got != expect) {
+                if (tally.wrong++ == 0) {
+                    std::ostringstream s;
+                    s << "pixel " << x << "," << y << ": shows " << got << ", the oracle "
+                      << expect;
+                    tally.first = s.str();
+                }
+            }
+        }
+}
+
+// A random scene of spheres (and sometimes a ground plane) that the float formulation finds
+// hard: long lenses, distance/radius up to 10^4, sub-pixel spheres, far from the origin.
+inline std::string randomScene(std::uint64_t seed) {
+    Rng rng(seed);
+    auto pick = [&](float lo, float hi) { return rng.uniform(lo, hi); };
+    auto logPick = [&](float lo, float hi) { return std::exp(pick(std::log(lo), std::log(hi))); };
+    const float scale = std::array<float, 4>{1e-3f, 1.0f, 1.0f, 1e3f}[rng.next() % 4];
+    const float offset = std::array<float, 4>{0.0f, 0.0f, 1e4f, 1e5f}[rng.next() % 4] * scale;
+    const float fov = rng.next() % 4 == 0 ? pick(10.0f, 60.0f) : logPick(0.1f, 2.0f);
+    const float dist = logPick(5.0f, 5000.0f) * scale;
+    const DVec3 eye(offset + pick(-1, 1) * scale, offset * 0.5f, offset * 0.25f);
+    const DVec3 fwd = glm::normalize(DVec3(pick(-0.3f, 0.3f), pick(-0.3f, 0.3f), 1.0));
+    const DVec3 look = eye + fwd * double(dist);
+    // The view's half width at the look-at distance.
+    const double half = double(dist) * std::tan(0.5 * double(fov) * 3.14159265358979 / 180.0);
+    std::ostringstream s;
+    s.precision(9);
+    s << "{\"camera\": {\"position\": [" << eye.x << ", " << eye.y << ", " << eye.z
+      << "], \"look_at\": [" << look.x << ", " << look.y << ", " << look.z << "], \"fov\": " << fov
+      << "},\n \"lights\": [{\"position\": [" << eye.x << ", " << eye.y + 10.0 * half << ", "
+      << eye.z << "]}],\n \"objects\": [";
+    const int n = 10 + int(rng.next() % 40);
+    for (int i = 0; i < n; ++i) {
+        const double d = double(dist) * pick(0.5f, 1.5f);
+        const double ratio = double(logPick(10.0f, 1e4f));
+        const double r = d / ratio;
+        const DVec3 c =
+            eye + fwd * d +
+            DVec3(pick(-1.2f, 1.2f), pick(-1.2f, 1.2f), 0.0) * half * (d / double(dist));
+        s << (i ? ",\n  " : "") << "{\"type\": \"sphere\", \"center\": [" << c.x << ", " << c.y
+          << ", " << c.z << "], \"radius\": " << r << "}";
+    }
+    if (rng.next() % 3 == 0)
+        s << ",\n  {\"type\": \"plane\", \"normal\": [0, 1, 0], \"offset\": " << eye.y - 0.8 * half
+          << "}";
+    s << "]}";
+    return s.str();
+}
+
+}  // namespace paprsek::test
