@@ -12,6 +12,7 @@
 
 #include "core/rng.h"
 #include "frame/frame_renderer.h"
+#include "geometry/mesh.h"
 
 namespace paprsek::test {
 
@@ -74,9 +75,85 @@ inline Verdict planeVerdict(const Plane& p, const DRay& ray) {
     return Verdict{Verdict::Hit, t};
 }
 
+// Slabs in double of the box grown by g on every side (shrunk for g < 0).
+inline bool boxSlabs(const Box& b, double g, const DRay& ray, double& tNear, double& tFar) {
+    tNear = -INFINITY;
+    tFar = INFINITY;
+    for (int a = 0; a < 3; ++a) {
+        const double lo = double(b.lo[a]) - g, hi = double(b.hi[a]) + g;
+        if (!(hi > lo)) return false;  // shrunk away
+        if (ray.d[a] == 0.0) {
+            if (ray.o[a] < lo || ray.o[a] > hi) return false;
+            continue;
+        }
+        double t0 = (lo - ray.o[a]) / ray.d[a], t1 = (hi - ray.o[a]) / ray.d[a];
+        if (t0 > t1) std::swap(t0, t1);
+        tNear = std::max(tNear, t0);
+        tFar = std::min(tFar, t1);
+    }
+    return tNear <= tFar && tFar > 0.0;
+}
+
+// A box is surely hit where the ray crosses it shrunk by the margin, surely missed where it
+// misses it grown by the margin.
+inline Verdict boxVerdict(const Box& b, const DRay& ray) {
+    const double size = 0.5 * glm::length(DVec3(b.hi) - DVec3(b.lo));
+    const double reach = glm::length(0.5 * (DVec3(b.lo) + DVec3(b.hi)) - ray.o) + size;
+    double tn = 0.0, tf = 0.0;
+    if (!boxSlabs(b, margin(size, reach), ray, tn, tf)) return Verdict{};
+    const double m = margin(size, std::max(0.0, tn));
+    double sn = 0.0, sf = 0.0;
+    if (!boxSlabs(b, 0.0, ray, sn, sf) || sn <= m || !boxSlabs(b, -m, ray, tn, tf))
+        return Verdict{Verdict::Unsure, std::max(0.0, sn - m)};
+    return Verdict{Verdict::Hit, sn};
+}
+
+// A mesh (world space) triangle by triangle in double: a sure hit where the ray crosses a
+// triangle farther than the margin from each of its edges, a sure miss where it passes every
+// triangle's plane outside one of its edges by the margin (or misses the plane).
+inline Verdict meshVerdict(const MeshData& mesh, const DRay& ray) {
+    Verdict best;
+    double unsure = INFINITY;
+    for (std::size_t k = 0; k < mesh.triangleCount(); ++k) {
+        const DVec3 a(mesh.positions[mesh.indices[3 * k]]),
+            b(mesh.positions[mesh.indices[3 * k + 1]]), c(mesh.positions[mesh.indices[3 * k + 2]]);
+        const DVec3 n = glm::cross(b - a, c - a);
+        const double area2 = glm::length(n);
+        if (!(area2 > 0.0)) continue;
+        const double den = glm::dot(n, ray.d);
+        if (den == 0.0) continue;
+        const double t = glm::dot(n, a - ray.o) / den;
+        const DVec3 p = ray.o + t * ray.d;
+        // Signed distances from p to the three edges, in the triangle's plane.
+        double inside = INFINITY;
+        const DVec3 v[3] = {a, b, c};
+        for (int e = 0; e < 3; ++e) {
+            const DVec3 p0 = v[e], p1 = v[(e + 1) % 3];
+            const DVec3 edge = p1 - p0;
+            inside = std::min(inside,
+                              glm::dot(glm::cross(edge, p - p0), n) / (area2 * glm::length(edge)));
+        }
+        const double size =
+            0.5 * std::max({glm::length(b - a), glm::length(c - a), glm::length(c - b)});
+        const double m = margin(size, std::max(0.0, t));
+        // Grazing crossings (under a milliradian) and crossings at the camera are unsure.
+        const bool grazing = std::abs(den) < 1e-3 * area2;
+        if (inside < -m || t < -m) continue;  // surely not this triangle
+        if (inside > m && t > m && !grazing) {
+            if (best.kind != Verdict::Hit || t < best.t) best = Verdict{Verdict::Hit, t};
+        } else {
+            unsure = std::min(unsure, std::max(0.0, t - m));
+        }
+    }
+    if (unsure < INFINITY && (best.kind != Verdict::Hit || unsure <= best.t))
+        return Verdict{Verdict::Unsure, unsure};
+    return best;
+}
+
 struct Tally {
     std::size_t decided = 0, wrong = 0;
-    std::string first;  // the first wrong pixel, described
+    std::array<std::size_t, 5> byKind{};  // decided pixels that show an object, by ShapeKind
+    std::string first;                    // the first wrong pixel, described
 };
 
 // The object every decidable pixel must show: the nearest sure hit, when every other object is
@@ -86,13 +163,19 @@ inline int expectedObject(const Scene& scene, const DRay& ray) {
     double bestT = INFINITY;
     std::vector<Verdict> vs(scene.objects.size());
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {
-        const Shape& shape = scene.objects[i].prim.shape;
+        const Primitive& prim = scene.objects[i].prim;
+        const Shape& shape = prim.shape;
+        if (!prim.worldFromObject.isIdentity()) return -1;  // world-space shapes only
         if (const Sphere* s = std::get_if<Sphere>(&shape))
             vs[i] = sphereVerdict(*s, ray);
         else if (const Plane* p = std::get_if<Plane>(&shape))
             vs[i] = planeVerdict(*p, ray);
+        else if (const Box* b = std::get_if<Box>(&shape))
+            vs[i] = boxVerdict(*b, ray);
+        else if (const Mesh* mesh = std::get_if<Mesh>(&shape))
+            vs[i] = meshVerdict(*mesh->data, ray);
         else
-            return -1;  // the oracle knows spheres and planes
+            return -1;  // the oracle knows spheres, planes, axis-aligned boxes and meshes
         if (vs[i].kind == Verdict::Hit && vs[i].t < bestT) {
             bestT = vs[i].t;
             best = int(i);
@@ -117,6 +200,8 @@ inline void tallyFrame(const Scene& scene, const FrameBuffers& b, int width, int
                 expectedObject(scene, oracleRay(scene.cameraDesc, width, height, x, y));
             if (want == -1) continue;
             ++tally.decided;
+            if (want >= 0)
+                ++tally.byKind[std::size_t(shapeKind(scene.objects[size_t(want)].prim.shape))];
             const ObjectId expect = want == -2 ? kNoObject : objectIdFromIndex(std::uint32_t(want));
             const ObjectId got = b.ids[size_t(y) * size_t(width) + size_t(x)];
             if (got != expect) {
@@ -130,8 +215,9 @@ inline void tallyFrame(const Scene& scene, const FrameBuffers& b, int width, int
         }
 }
 
-// A random scene of spheres (and sometimes a ground plane) that the float formulation finds
-// hard: long lenses, distance/radius up to 10^4, sub-pixel spheres, far from the origin.
+// A random scene of spheres (sometimes a ground plane, up to three boxes) that the float
+// formulation finds hard: long lenses, distance/radius up to 10^4, sub-pixel spheres, far from the
+// origin.
 inline std::string randomScene(std::uint64_t seed) {
     Rng rng(seed);
     auto pick = [&](float lo, float hi) { return rng.uniform(lo, hi); };
@@ -165,6 +251,34 @@ inline std::string randomScene(std::uint64_t seed) {
     if (rng.next() % 3 == 0)
         s << ",\n  {\"type\": \"plane\", \"normal\": [0, 1, 0], \"offset\": " << eye.y - 0.8 * half
           << "}";
+    // A few axis-aligned boxes of the spheres' sizes.
+    const int boxes = int(rng.next() % 4);
+    for (int i = 0; i < boxes; ++i) {
+        const double d = double(dist) * pick(0.5f, 1.5f);
+        const double e = d / double(logPick(5.0f, 300.0f));
+        const DVec3 c =
+            eye + fwd * d +
+            DVec3(pick(-1.0f, 1.0f), pick(-1.0f, 1.0f), 0.0) * half * (d / double(dist));
+        s << ",\n  {\"type\": \"box\", \"min\": [" << c.x - e << ", " << c.y - 0.5 * e << ", "
+          << c.z - e << "], \"max\": [" << c.x + e << ", " << c.y + 0.5 * e << ", " << c.z + e
+          << "]}";
+    }
+    // Sometimes an octahedron mesh (closed, every edge shared).
+    if (rng.next() % 2 == 0) {
+        const double d = double(dist) * pick(0.5f, 1.5f);
+        const double e = d / double(logPick(5.0f, 300.0f));
+        const DVec3 c =
+            eye + fwd * d +
+            DVec3(pick(-1.0f, 1.0f), pick(-1.0f, 1.0f), 0.0) * half * (d / double(dist));
+        s << ",\n  {\"type\": \"mesh\", \"vertices\": [";
+        const DVec3 corner[6] = {{e, 0, 0},  {-e, 0, 0}, {0, e, 0},
+                                 {0, -e, 0}, {0, 0, e},  {0, 0, -e}};
+        for (int i = 0; i < 6; ++i)
+            s << (i ? ", " : "") << "[" << c.x + corner[i].x << ", " << c.y + corner[i].y << ", "
+              << c.z + corner[i].z << "]";
+        s << "], \"triangles\": [[0, 2, 4], [2, 1, 4], [1, 3, 4], [3, 0, 4], [2, 0, 5], [1, 2, 5], "
+             "[3, 1, 5], [0, 3, 5]]}";
+    }
     s << "]}";
     return s.str();
 }

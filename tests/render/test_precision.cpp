@@ -72,6 +72,7 @@ TEST(Precision, RandomHardScenesShowTheOraclesObjectAtEveryDecidablePixel) {
     if (const char* env = std::getenv("PAPRSEK_PRECISION_SCENES")) scenes = std::atoi(env);
     const int w = 160, h = 120;
     std::size_t decided = 0;
+    std::array<std::size_t, 5> byKind{};
     for (int k = 0; k < scenes; ++k) {
         const std::string text = randomScene(0x9e3779b97f4a7c15ull * std::uint64_t(k + 1));
         auto scene = test::sceneFromText(text);
@@ -79,6 +80,7 @@ TEST(Precision, RandomHardScenesShowTheOraclesObjectAtEveryDecidablePixel) {
             Tally t;
             tallyFrame(*scene, renderMode(scene, mode, w, h), w, h, t);
             decided += t.decided;
+            for (std::size_t i = 0; i < byKind.size(); ++i) byKind[i] += t.byKind[i];
             EXPECT_EQ(t.wrong, 0u)
                 << "scene " << k << " in " << primaryModeName(mode) << ": " << t.wrong << " of "
                 << t.decided << " pixels, first " << t.first << "\n"
@@ -86,6 +88,9 @@ TEST(Precision, RandomHardScenesShowTheOraclesObjectAtEveryDecidablePixel) {
         }
     }
     EXPECT_GT(decided, std::size_t(scenes) * w * h);  // most pixels are decidable
+    // Every kind the oracle knows is judged somewhere, not only skipped.
+    for (ShapeKind k : {ShapeKind::Sphere, ShapeKind::Plane, ShapeKind::Box, ShapeKind::Mesh})
+        EXPECT_GT(byKind[std::size_t(k)], std::size_t(scenes) * 2) << int(k);
 }
 
 // The generated family's 1,000 spheres over a ground plane, where the float reject lost hits.
