@@ -41,6 +41,8 @@ endif()
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 find_package(glm CONFIG REQUIRED)
+# Float images (.exr): OpenEXR rather than a hand-written writer (docs/architecture.md).
+find_package(OpenEXR CONFIG REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(tinyobjloader CONFIG REQUIRED)
@@ -56,6 +58,7 @@ include(cmake/glad.cmake)
 # ---- paprsek_core: everything that renders without GL ----------------------------------------
 add_library(paprsek_core STATIC
     src/core/image.cpp
+    src/core/image_file.cpp
     src/core/thread_pool.cpp
     src/core/rng.cpp
     src/core/image_compare.cpp
@@ -85,7 +88,8 @@ add_library(paprsek_core STATIC
 target_include_directories(paprsek_core PUBLIC src)
 target_link_libraries(paprsek_core
     PUBLIC glm::glm Threads::Threads
-    PRIVATE paprsek_warnings nlohmann_json::nlohmann_json tinyobjloader::tinyobjloader PkgConfig::STB)
+    PRIVATE paprsek_warnings nlohmann_json::nlohmann_json tinyobjloader::tinyobjloader PkgConfig::STB
+            OpenEXR::OpenEXR)
 
 paprsek_embed(paprsek_embedded_shaders ${CMAKE_CURRENT_BINARY_DIR}/embedded_shaders.cpp
     id_vert shaders/id.vert id_frag shaders/id.frag

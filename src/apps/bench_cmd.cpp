@@ -444,7 +444,7 @@ int run(const BenchArgs& args) {
                              ".json");
     // Every scene is read before anything is measured: a bad one fails at once.
     std::vector<std::shared_ptr<const Scene>> loaded;
-    for (const std::string& s : scenes) loaded.push_back(loadScene(s));
+    for (const std::string& s : scenes) loaded.push_back(withCamera(loadScene(s), base, "bench"));
     if (!args.images.empty()) std::filesystem::create_directories(args.images);
 
     auto context = makeHeadlessContext(base.gl);

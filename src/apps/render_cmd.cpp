@@ -11,6 +11,7 @@
 #include "apps/commands.h"
 #include "core/error.h"
 #include "core/image_compare.h"
+#include "core/image_file.h"
 #include "frame/cpu_id_source.h"
 #include "frame/views.h"
 #include "pipeline/frame_pipeline.h"
@@ -117,7 +118,7 @@ void printCheck(FramePipeline& pipeline, const std::shared_ptr<const Scene>& sce
 }
 
 int compareWith(const RenderArgs& args, const Rgba8Image& out) {
-    ImageDiff d = compareImages(out, readImage8(args.compare));
+    ImageDiff d = compareImages(out, readImageAs8(args.compare));
     bool pass = d.meanAbs <= args.threshold;
     std::printf(
         "compare: %s, mean %.4f, max %d, %zu of %zu pixels differ, PSNR %.2f dB, threshold "
@@ -127,12 +128,30 @@ int compareWith(const RenderArgs& args, const Rgba8Image& out) {
     return pass ? kExitOk : kExitCompareFailed;
 }
 
+// A frame that shows no object of a scene that has some says so (a warning, not an error).
+void warnIfNothingInView(const Scene& scene, const FrameBuffers& frame) {
+    if (scene.objects.empty()) return;
+    for (ObjectId id : frame.ids)
+        if (id != kNoObject) return;
+    const CameraDesc& c = scene.cameraDesc;
+    std::fprintf(stderr,
+                 "paprsek: render: warning: nothing in view (the camera at %g, %g, %g looks at %g, "
+                 "%g, %g; --camera, --eye and --look-at move it)\n",
+                 double(c.position.x), double(c.position.y), double(c.position.z),
+                 double(c.lookAt.x), double(c.lookAt.y), double(c.lookAt.z));
+}
+
 int run(const RenderArgs& args) {
     auto scene =
         std::make_shared<const Scene>(buildRenderableScene(loadSceneOrDefault(args.scene)));
     const FrameSetup setup =
         resolve(args.frame, "render", scene->cameraDesc.width, scene->cameraDesc.height);
     const View view = parseView(args.view);
+    // The output names are checked before anything is rendered.
+    imageFormatOf(args.output);
+    if (!args.idsOutput.empty() && imageFormatOf(args.idsOutput, "--ids") != ImageFormat::Png)
+        throw Error("--ids: " + args.idsOutput + ": the raw IDs are written as .png");
+    scene = withCamera(scene, setup, "render");
     auto context = openHeadlessContext(setup, args.check);
     FramePipeline pipeline(scene, setup, context != nullptr, context ? context->name() : "",
                            Present::Compose, args.check);
@@ -146,9 +165,11 @@ int run(const RenderArgs& args) {
     st.traceMs = t.traceMs;
 
     const Image* composed = pipeline.glFill() ? &pipeline.image() : nullptr;
-    Rgba8Image out = toRgba8(makeViewImage(pipeline.buffers(), view, composed));
+    const Image shown = makeViewImage(pipeline.buffers(), view, composed);
+    const Rgba8Image out = toRgba8(shown);
     // Written before any comparison, so that a failing comparison leaves the image to look at.
-    writePng(args.output, out);
+    writeImage(args.output, shown);
+    warnIfNothingInView(*scene, pipeline.buffers());
     if (!args.idsOutput.empty()) writePng(args.idsOutput, rawIdImage(pipeline.buffers()));
     if (!args.quiet) printSummary(args, pipeline, st, t);
     if (args.check) printCheck(pipeline, scene, view, out);
@@ -162,7 +183,9 @@ Command addRenderCommand(CLI::App& app) {
     CLI::App* cmd = app.add_subcommand("render", "Render a scene headless to a PNG file");
     cmd->add_option("scene", args->scene,
                     "Scene file (JSON); the built-in default scene if omitted");
-    cmd->add_option("-o,--output", args->output, "Output PNG (folders are created)")
+    cmd->add_option("-o,--output", args->output,
+                    "Output image: .png (8-bit) or .exr (32-bit float, linear); folders are "
+                    "created")
         ->capture_default_str();
     cmd->add_option("--view", args->view, "shaded, id, normal, depth, cost or grid")
         ->capture_default_str();

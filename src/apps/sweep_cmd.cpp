@@ -394,6 +394,7 @@ int run(const SweepArgs& args) {
         std::make_shared<const Scene>(buildRenderableScene(loadSceneOrDefault(args.scene)));
     const FrameSetup base =
         resolve(args.frame, "sweep", scene->cameraDesc.width, scene->cameraDesc.height);
+    scene = withCamera(scene, base, "sweep");
     std::vector<Level> levels;
     for (const std::string& s : splitList(args.levels)) levels.push_back(parseLevel(s));
     std::vector<PrimaryMode> modes;

@@ -159,7 +159,11 @@ class Viewer {
     }
     void openScene(const std::string& path, std::shared_ptr<Scene> scene);
     void setScene(std::shared_ptr<Scene> scene);
-    void resetCamera() { camera_ = base_->cameraDesc; }
+    // The scene's camera as the command line changes it (the start, and the R key's).
+    void resetCamera() {
+        camera_ = base_->cameraDesc;
+        applyCamera(setup_.camera, camera_, "view");
+    }
     // The frame's setup at the window's size, with what the keys set.
     FrameSetup frameSetup(int width, int height) const;
     void checkReload();

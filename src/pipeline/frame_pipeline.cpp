@@ -12,6 +12,14 @@
 
 namespace paprsek {
 
+std::shared_ptr<const Scene> withCamera(std::shared_ptr<const Scene> scene, const FrameSetup& setup,
+                                        const std::string& command) {
+    if (!setup.camera.any()) return scene;
+    auto edited = std::make_shared<Scene>(*scene);
+    applyCamera(setup.camera, edited->cameraDesc, command);
+    return edited;
+}
+
 bool needsIdPass(const FrameSetup& setup, bool check) {
     const FrameOptions& f = setup.frame;
     return f.primary != PrimaryMode::Trace || check || (f.grid.enabled() && f.grid.idTest);

@@ -31,6 +31,10 @@ struct FrameTimes {
 // through presenter() (the viewer).
 enum class Present : std::uint8_t { Compose, Window };
 
+// The scene with the command line's camera (itself when the setup changes no camera).
+std::shared_ptr<const Scene> withCamera(std::shared_ptr<const Scene> scene, const FrameSetup& setup,
+                                        const std::string& command);
+
 // Does a frame of this setup run the ID pass? `check` asks for the buffer whatever the mode.
 bool needsIdPass(const FrameSetup& setup, bool check = false);
 // A headless context where the setup needs GL (the ID pass or the gl fill), else nullptr. A

@@ -2,6 +2,8 @@
 
 #include <cctype>
 #include <charconv>
+#include <cmath>
+#include <cstdlib>
 
 #include <CLI/CLI.hpp>
 
@@ -9,6 +11,7 @@
 #include "core/image.h"
 #include "pipeline/frame_pipeline.h"
 #include "platform/gl_context.h"
+#include "scene/scene_loader.h"
 
 namespace paprsek {
 
@@ -103,6 +106,14 @@ void bindHybridSettings(CLI::App& cmd, FrameSettings& s, const std::string& grou
         ->capture_default_str();
     opt("--pixel-size", s.pixelSize, "One ray per NxN block of pixels (thesis table 4.2)")
         ->capture_default_str();
+    opt("--camera", s.camera,
+        "The camera as JSON, e.g. the line the viewer's C key prints: {\"position\": [0, 1, -6], "
+        "\"look_at\": [0, 0, 0], \"up\": [0, 1, 0], \"fov\": 45}");
+    opt("--eye", s.eye, "Camera position X,Y,Z (after --camera)");
+    opt("--look-at", s.lookAt, "Point the camera looks at, X,Y,Z (after --camera)");
+    opt("--up", s.up, "Camera up direction X,Y,Z (after --camera)");
+    opt("--fov", s.fov, "Vertical field of view in degrees (after --camera)")
+        ->check(CLI::Range(0.0f, 179.9f));
     opt("--shader-dir", s.shaderDir,
         "Read the GLSL from this folder instead of the embedded copies (development)");
 }
@@ -113,6 +124,24 @@ void bindFrameSettings(CLI::App& cmd, FrameSettings& s) {
     const std::string group = "Frame options (render, view, sweep, bench)";
     bindTraceSettings(cmd, s, group);
     bindHybridSettings(cmd, s, group);
+}
+
+void applyCamera(const CameraEdit& e, CameraDesc& c, const std::string& command) {
+    if (!e.any()) return;
+    if (e.replace) {
+        const int w = c.width, h = c.height;
+        c = e.whole;
+        c.width = w;
+        c.height = h;
+    }
+    if (e.eye) c.position = e.eyeAt;
+    if (e.lookAt) c.lookAt = e.lookAtPoint;
+    if (e.up) c.up = e.upDir;
+    if (e.fov > 0.0f) c.fovY = e.fov;
+    if (!(glm::length(c.lookAt - c.position) > 0.0f))
+        throw Error(command + ": the camera's position and look-at point must differ");
+    if (!(glm::length(glm::cross(glm::normalize(c.lookAt - c.position), c.up)) >= 1e-6f))
+        throw Error(command + ": the camera's up direction must not be parallel to its view");
 }
 
 TessOptions parseTess(const std::string& text, float errorPx, ProxyFit fit) {
@@ -135,6 +164,41 @@ std::string tessName(const TessOptions& tess) {
 }
 
 namespace {
+
+Vec3 parseVec3(const std::string& option, const std::string& text) {
+    Vec3 v(0.0f);
+    const char* p = text.c_str();
+    for (int i = 0; i < 3; ++i) {
+        char* end = nullptr;
+        v[i] = std::strtof(p, &end);
+        const bool last = i == 2;
+        if (end == p || !std::isfinite(v[i]) || (last ? *end != '\0' : *end != ','))
+            throw Error(option + " must be three numbers X,Y,Z (got \"" + text + "\")");
+        p = end + 1;
+    }
+    return v;
+}
+
+CameraEdit parseCameraEdit(const FrameSettings& s) {
+    CameraEdit e;
+    if (!s.camera.empty()) {
+        // The viewer prints `"camera": {...}`; a bare object is taken too.
+        std::string text = s.camera;
+        const auto brace = text.find('{');
+        if (brace == std::string::npos)
+            throw Error("--camera must be a JSON object, e.g. {\"position\": [0, 1, -6]}");
+        text = text.substr(brace);
+        const SceneDesc d =
+            parseSceneDesc("{\"camera\": " + text + ", \"objects\": []}", "--camera", "");
+        e.replace = true;
+        e.whole = d.camera;
+    }
+    if ((e.eye = !s.eye.empty())) e.eyeAt = parseVec3("--eye", s.eye);
+    if ((e.lookAt = !s.lookAt.empty())) e.lookAtPoint = parseVec3("--look-at", s.lookAt);
+    if ((e.up = !s.up.empty())) e.upDir = parseVec3("--up", s.up);
+    e.fov = s.fov;
+    return e;
+}
 
 FrameSetup resolveUnprefixed(const FrameSettings& s, int sceneWidth, int sceneHeight) {
     FrameSetup setup;
@@ -180,6 +244,7 @@ FrameSetup resolveUnprefixed(const FrameSettings& s, int sceneWidth, int sceneHe
 #endif
     setup.embree = s.embree;
     setup.shaderDir = s.shaderDir;
+    setup.camera = parseCameraEdit(s);
     return setup;
 }
 

@@ -37,6 +37,20 @@ struct FrameSettings {
     int pixelSize = 1;
     bool embree = false;
     std::string shaderDir;
+    // The camera: --camera takes the JSON the viewer's C key prints (the whole camera but its
+    // resolution); --eye, --look-at, --up, --fov then change one part each.
+    std::string camera, eye, lookAt, up;
+    float fov = 0.0f;  // 0: the scene's
+};
+
+// What the command line changes of a scene's camera.
+struct CameraEdit {
+    bool replace = false;  // --camera: `whole` replaces the scene's camera (resolution kept)
+    CameraDesc whole;
+    bool eye = false, lookAt = false, up = false;
+    Vec3 eyeAt{0.0f}, lookAtPoint{0.0f}, upDir{0.0f};
+    float fov = 0.0f;  // 0: unchanged
+    bool any() const { return replace || eye || lookAt || up || fov > 0.0f; }
 };
 
 // The resolved form: what the frame pipeline runs.
@@ -47,7 +61,12 @@ struct FrameSetup {
     bool fillAuto = true;     // the grid's fill is gl where a context can be made, else cpu
     bool embree = false;      // closest hits and shadow rays through the Embree peer
     std::string shaderDir;
+    CameraEdit camera;
 };
+
+// The scene's camera as the command line changes it; throws Error("<command>: ...") when the
+// result is not a camera (the eye on the look-at point, up along the view).
+void applyCamera(const CameraEdit& edit, CameraDesc& camera, const std::string& command);
 
 // Adds every frame option to `cmd`, writing into `settings` (which must outlive the parse).
 void bindFrameSettings(CLI::App& cmd, FrameSettings& settings);

@@ -277,8 +277,28 @@ void buildAcceleration(Scene& s) {
     s.scale = std::max(s.scale, 1e-6f);
 }
 
+namespace {
+
+// A camera for a scene file without one: the whole of its bounded objects in view, from the
+// front and a little above (the default camera's direction), with the file's field of view.
+void frameBounds(CameraDesc& c, const Aabb& bounds) {
+    const Vec3 centre = bounds.center();
+    const float radius = std::max(0.5f * glm::length(bounds.extent()), 1e-6f);
+    const float half = 0.5f * c.fovY * kPi / 180.0f;
+    const float aspect = float(c.width) / float(c.height);
+    const float fit = std::sin(std::min(half, std::atan(std::tan(half) * aspect)));
+    const Vec3 from = glm::normalize(Vec3(0.0f, 1.0f, -6.0f));
+    c.lookAt = centre;
+    c.position = centre + from * (1.05f * radius / fit);
+    c.up = Vec3(0.0f, 1.0f, 0.0f);
+}
+
+}  // namespace
+
 Scene buildScene(const SceneDesc& desc) {
-    return Builder(desc).build();
+    Scene s = Builder(desc).build();
+    if (!desc.camera.given && !s.bounds.empty()) frameBounds(s.cameraDesc, s.bounds);
+    return s;
 }
 
 namespace {

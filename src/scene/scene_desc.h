@@ -20,6 +20,7 @@ struct CameraDesc {
     float fovY = 45.0f;  // vertical field of view, degrees
     int width = 640;
     int height = 480;
+    bool given = false;  // the file has a camera; without one the scene is framed from its bounds
     SourceLoc loc;
 };
 

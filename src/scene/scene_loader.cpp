@@ -169,6 +169,7 @@ CameraDesc readCamera(const JsonValue& v) {
     Fields f(v, "camera");
     CameraDesc c;
     c.loc = v.loc;
+    c.given = true;
     c.position = f.vec3("position", c.position);
     c.lookAt = f.vec3("look_at", c.lookAt);
     c.up = f.vec3("up", c.up);

@@ -19,6 +19,7 @@
 #include "core/error.h"
 #include "core/image.h"
 #include "core/image_compare.h"
+#include "core/image_file.h"
 #include "pipeline/frame_settings.h"
 
 #include "test_util.h"
@@ -759,6 +760,99 @@ TEST_F(Cli, RenderSweepAndBenchRenderTheSameBytes) {
                    path("bench"));
     ASSERT_EQ(b.exitCode, 0) << b.output;
     EXPECT_TRUE(fileBytes(path("bench/scene3-subsample_8.png")) == fileBytes(path("grid.png")));
+}
+
+// ---- Image formats, the camera on the command line -----------------------------------------
+
+TEST_F(Cli, WritesFloatImagesByExtensionAndRefusesOthersBeforeRendering) {
+    const std::string scene = test::sourcePath("assets/scenes/scene3.json");
+    ASSERT_EQ(run("render " + scene + " --size 64x48 -q -o " + path("a.png")).exitCode, 0);
+    Result exr = run("render " + scene + " --size 64x48 -q -o " + path("a.exr"));
+    ASSERT_EQ(exr.exitCode, 0) << exr.output;
+    const Image linear = readExr(path("a.exr"));
+    ASSERT_EQ(linear.width(), 64);
+    // The float image is the linear frame: rounded, the PNG's bytes; and brighter than 1 where
+    // highlights are (which 8 bits clamp).
+    EXPECT_TRUE(toRgba8(linear).bytes == readImage8(path("a.png")).bytes);
+    float brightest = 0.0f;
+    for (const Rgb& c : linear.pixels()) brightest = std::max({brightest, c.r, c.g, c.b});
+    EXPECT_GT(brightest, 0.5f);
+    // --compare reads what -o writes.
+    Result cmp = run("render " + scene + " --size 64x48 -q -o " + path("b.png") + " --compare " +
+                     path("a.exr") + " --threshold 0");
+    EXPECT_EQ(cmp.exitCode, 0) << cmp.output;
+    for (const char* bad : {"a.jpg", "a.EXRX", "noextension"}) {
+        Result r = run("render " + scene + " --size 64x48 -o " + path(bad));
+        EXPECT_EQ(r.exitCode, 1) << bad;
+        EXPECT_EQ(lineCount(r.output), 1) << r.output;
+        EXPECT_NE(r.output.find("paprsek writes .png (8-bit) and .exr (32-bit float)"),
+                  std::string::npos)
+            << r.output;
+        EXPECT_FALSE(std::filesystem::exists(path(bad)));
+    }
+    Result ids =
+        run("render " + scene + " --size 64x48 -o " + path("c.png") + " --ids " + path("ids.exr"));
+    EXPECT_EQ(ids.exitCode, 1);
+    EXPECT_NE(ids.output.find("the raw IDs are written as .png"), std::string::npos) << ids.output;
+    EXPECT_FALSE(std::filesystem::exists(path("c.png")));
+}
+
+TEST_F(Cli, TakesTheCameraFromTheCommandLine) {
+    const std::string scene = test::sourcePath("assets/scenes/scene1.json");
+    const std::string base = "render " + scene + " --size 96x72 -q ";
+    ASSERT_EQ(run(base + "-o " + path("own.png")).exitCode, 0);
+    // The scene's own camera given as the viewer's C key prints it: the same bytes.
+    const SceneDesc d = loadSceneDesc(scene);
+    const CameraDesc& c = d.camera;
+    char json[512];
+    std::snprintf(json, sizeof json,
+                  "\"camera\": {\"position\": [%.9g, %.9g, %.9g], \"look_at\": [%.9g, %.9g, "
+                  "%.9g], \"up\": [%.9g, %.9g, %.9g], \"fov\": %.9g}",
+                  double(c.position.x), double(c.position.y), double(c.position.z),
+                  double(c.lookAt.x), double(c.lookAt.y), double(c.lookAt.z), double(c.up.x),
+                  double(c.up.y), double(c.up.z), double(c.fovY));
+    Result same = run(base + "--camera '" + std::string(json) + "' -o " + path("same.png"));
+    ASSERT_EQ(same.exitCode, 0) << same.output;
+    EXPECT_TRUE(fileBytes(path("same.png")) == fileBytes(path("own.png")));
+    // Moved: another image; and the same as a scene file with that camera.
+    Result moved = run(base + "--eye 0,6,-9 --fov 30 -o " + path("moved.png"));
+    ASSERT_EQ(moved.exitCode, 0) << moved.output;
+    EXPECT_GT(compareImages(readImage8(path("moved.png")), readImage8(path("own.png"))).meanAbs,
+              2.0);
+    // Bad cameras: one line each.
+    for (const auto& [flags, words] :
+         {std::pair{"--eye 1,2", "--eye must be three numbers X,Y,Z"},
+          std::pair{"--camera 'position'", "--camera must be a JSON object"},
+          std::pair{"--camera '{\"fov\": 200}'", "--camera:1:20: scene: \"fov\" must be between"},
+          std::pair{"--eye 1,1,1 --look-at 1,1,1", "position and look-at point must differ"}}) {
+        Result r = run(base + flags + " -o " + path("bad.png"));
+        EXPECT_EQ(r.exitCode, 1) << flags << ": " << r.output;
+        EXPECT_EQ(lineCount(r.output), 1) << r.output;
+        EXPECT_NE(r.output.find(words), std::string::npos) << r.output;
+        EXPECT_FALSE(std::filesystem::exists(path("bad.png")));
+    }
+}
+
+TEST_F(Cli, FramesASceneWithoutACameraAndWarnsWhenNothingIsInView) {
+    const std::string scene =
+        write("far.json",
+              "{\"lights\": [{\"position\": [100, 80, 0]}], \"objects\": [{\"type\": \"sphere\", "
+              "\"center\": [100, 50, 30], \"radius\": 2}, {\"type\": \"box\", \"min\": [96, 46, "
+              "26], \"max\": [97, 47, 27]}]}");
+    Result framed = run("render " + scene + " --size 80x60 --view id -o " + path("f.png"));
+    ASSERT_EQ(framed.exitCode, 0) << framed.output;
+    EXPECT_EQ(framed.output.find("nothing in view"), std::string::npos) << framed.output;
+    const Rgba8Image img = readImage8(path("f.png"));
+    std::size_t covered = 0;
+    for (std::size_t i = 0; i < img.bytes.size(); i += 4)
+        covered += img.bytes[i] || img.bytes[i + 1] || img.bytes[i + 2];
+    EXPECT_GT(covered, 80u * 60u / 20u) << "the objects fill a good part of the frame";
+    Result away =
+        run("render " + scene + " --size 80x60 --look-at 100,50,-1000 -o " + path("away.png"));
+    EXPECT_EQ(away.exitCode, 0) << away.output;
+    EXPECT_NE(away.output.find("paprsek: render: warning: nothing in view"), std::string::npos)
+        << away.output;
+    EXPECT_TRUE(std::filesystem::exists(path("away.png")));
 }
 
 }  // namespace
