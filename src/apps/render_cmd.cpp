@@ -70,7 +70,9 @@ void printSummary(const RenderArgs& args, const FramePipeline& pipeline, const F
                   const FrameTimes& t) {
     const FrameOptions& opt = pipeline.setup().frame;
     std::string primary = primaryModeName(opt.primary);
-    if (opt.primary != PrimaryMode::Trace) {
+    if (opt.spp > 1) {
+        primary = "trace (" + std::to_string(opt.spp) + " samples a pixel, every one traced)";
+    } else if (opt.primary != PrimaryMode::Trace) {
         char buf[256];
         std::snprintf(buf, sizeof buf,
                       " via %s (id pass %.1f ms, readback %.2f ms, %zu triangles; %llu "
@@ -147,6 +149,8 @@ int run(const RenderArgs& args) {
     const FrameSetup setup =
         resolve(args.frame, "render", scene->cameraDesc.width, scene->cameraDesc.height);
     const View view = parseView(args.view);
+    if (view == View::Grid && !setup.frame.grid.enabled())
+        throw Error("render: --view grid shows the adaptive grid's squares: it needs --subsample");
     // The output names are checked before anything is rendered.
     imageFormatOf(args.output);
     if (!args.idsOutput.empty() && imageFormatOf(args.idsOutput, "--ids") != ImageFormat::Png)

@@ -241,8 +241,10 @@ FrameSetup Viewer::frameSetup(int width, int height) const {
     FrameSetup s = setup_;
     s.frame.width = width;
     s.frame.height = height;
-    s.frame.grid.square = subsample_ ? gridSquare_ : 0;
-    if (subsample_) {
+    // Anti-aliased frames trace every sample: the grid stays off with them.
+    const bool grid = subsample_ && s.frame.spp == 1;
+    s.frame.grid.square = grid ? gridSquare_ : 0;
+    if (grid) {
         s.frame.grid.minSquare = std::min(s.frame.grid.minSquare, gridSquare_);
         s.frame.pixelSize = 1;
     }

@@ -1,6 +1,7 @@
 #include "frame/frame_renderer.h"
 
 #include <chrono>
+#include <cmath>
 
 #include "core/error.h"
 
@@ -16,6 +17,11 @@ FrameRenderer::FrameRenderer(std::shared_ptr<const Scene> scene, const FrameOpti
     if (options.pixelSize < 1 || options.tileSize % options.pixelSize != 0)
         throw Error("frame: the pixel size must divide the tile size (" +
                     std::to_string(options.tileSize) + ")");
+    const int k = int(std::lround(std::sqrt(double(std::max(options.spp, 1)))));
+    if (options.spp < 1 || k * k != options.spp)
+        throw Error("frame: samples a pixel must be a square (1, 4, 9, 16, ...)");
+    if (options.spp > 1 && (options.grid.enabled() || options.pixelSize > 1))
+        throw Error("frame: samples a pixel go with neither the grid nor a pixel size");
     tracer_.setCamera(scene_->camera(options.width, options.height));
     for (Worker& w : workers_) w.state = tracer_.makeState();
     size_t n = size_t(options.width) * size_t(options.height);
@@ -39,6 +45,44 @@ PixelSample FrameRenderer::hybridPixel(int x, int y, Worker& w, std::uint64_t li
                              lights, split);
 }
 
+namespace {
+
+// A well-mixed 64-bit hash (SplitMix64's finaliser) of a pixel and a stratum.
+std::uint64_t sampleHash(int x, int y, int s) {
+    std::uint64_t z =
+        (std::uint64_t(std::uint32_t(x)) << 32 | std::uint32_t(y)) * 0x9e3779b97f4a7c15ull +
+        std::uint64_t(s) * 0xbf58476d1ce4e5b9ull;
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+    return z ^ (z >> 31);
+}
+
+}  // namespace
+
+// The mean of k x k stratified, jittered samples; the debug views take the middle stratum's.
+PixelSample FrameRenderer::supersampled(int x, int y, Worker& w) const {
+    const int k = int(std::lround(std::sqrt(double(options_.spp))));
+    const float inv = 1.0f / float(k);
+    Rgb sum(0.0f);
+    PixelSample middle;
+    std::uint32_t tests = 0;
+    for (int j = 0; j < k; ++j)
+        for (int i = 0; i < k; ++i) {
+            const std::uint64_t h = sampleHash(x, y, j * k + i);
+            const float u = float(h >> 40) * (1.0f / 16777216.0f);
+            const float v = float((h >> 16) & 0xffffff) * (1.0f / 16777216.0f);
+            const Ray ray = tracer_.camera().rayThrough(float(x) + (float(i) + u) * inv,
+                                                        float(y) + (float(j) + v) * inv);
+            const PixelSample s = tracer_.traceRay(ray, w.state);
+            sum += s.color;
+            tests += s.tests;
+            if (j == k / 2 && i == k / 2) middle = s;
+        }
+    middle.color = sum / float(k * k);
+    middle.tests = tests;
+    return middle;
+}
+
 void FrameRenderer::traceTile(std::size_t tile, Worker& w) {
     const int ts = options_.tileSize;
     const int tilesX = (options_.width + ts - 1) / ts;
@@ -46,6 +90,11 @@ void FrameRenderer::traceTile(std::size_t tile, Worker& w) {
     const int x1 = std::min(x0 + ts, options_.width), y1 = std::min(y0 + ts, options_.height);
     const int ps = options_.pixelSize;  // divides the tile size
     w.state.beginTile();
+    if (options_.spp > 1) {
+        for (int y = y0; y < y1; ++y)
+            for (int x = x0; x < x1; ++x) store(x, y, supersampled(x, y, w));
+        return;
+    }
     if (ps == 1 &&
         (options_.primary == PrimaryMode::Trace || options_.primary == PrimaryMode::IdExact)) {
         tracePackets(x0, y0, x1, y1, w);
@@ -118,7 +167,8 @@ void FrameRenderer::store(int x, int y, const PixelSample& s) {
 
 const FrameBuffers& FrameRenderer::render(const IdBuffer* ids, const ProxyPlan* plan) {
     auto start = std::chrono::steady_clock::now();
-    resolver_.beginFrame(ids, plan, options_.primary);
+    // Supersampled frames trace every sample: no ID buffer is needed.
+    resolver_.beginFrame(ids, plan, options_.spp > 1 ? PrimaryMode::Trace : options_.primary);
     for (Worker& w : workers_) {
         w.state.stats = RayStats{};
         w.state.counter = TestCounter{};

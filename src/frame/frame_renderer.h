@@ -35,6 +35,10 @@ struct FrameOptions {
     ProxyFit fit = ProxyFit::Inscribed;  // of the ID pass's proxies (for id-exact's neighbours)
     GridOptions grid;                    // adaptive subsampling (off unless grid.square > 0)
     int pixelSize = 1;  // one ray per NxN block, copied to the block (thesis table 4.2)
+    // Samples a pixel (a square: k x k strata, each jittered by a hash of pixel and stratum, so
+    // the image is the same at any thread count). Above 1 every sample is traced: the hybrid
+    // modes resolve pixel centres, which the samples are not.
+    int spp = 1;
     bool operator==(const FrameOptions&) const = default;
 };
 
@@ -111,6 +115,7 @@ class FrameRenderer {
         GridStats grid;
     };
     void traceTile(std::size_t tile, Worker& w);
+    PixelSample supersampled(int x, int y, Worker& w) const;
     void tracePackets(int x0, int y0, int x1, int y1, Worker& w);
     PixelSample hybridPixel(int x, int y, Worker& w, std::uint64_t lights = kAllLights,
                             ShadeSplit* split = nullptr) const;

@@ -22,7 +22,9 @@ std::shared_ptr<const Scene> withCamera(std::shared_ptr<const Scene> scene, cons
 
 bool needsIdPass(const FrameSetup& setup, bool check) {
     const FrameOptions& f = setup.frame;
-    return f.primary != PrimaryMode::Trace || check || (f.grid.enabled() && f.grid.idTest);
+    if (check) return true;
+    if (f.spp > 1) return false;  // every sample is traced
+    return f.primary != PrimaryMode::Trace || (f.grid.enabled() && f.grid.idTest);
 }
 
 std::unique_ptr<GlContext> makeHeadlessContext(const std::string& name,

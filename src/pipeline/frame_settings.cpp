@@ -106,6 +106,10 @@ void bindHybridSettings(CLI::App& cmd, FrameSettings& s, const std::string& grou
         ->capture_default_str();
     opt("--pixel-size", s.pixelSize, "One ray per NxN block of pixels (thesis table 4.2)")
         ->capture_default_str();
+    opt("--spp", s.spp,
+        "Anti-aliasing: samples a pixel, a square (4: 2x2 strata, jittered; the same image at "
+        "any thread count); above 1 every sample is traced")
+        ->capture_default_str();
     opt("--camera", s.camera,
         "The camera as JSON, e.g. the line the viewer's C key prints: {\"position\": [0, 1, -6], "
         "\"look_at\": [0, 0, 0], \"up\": [0, 1, 0], \"fov\": 45}");
@@ -239,6 +243,13 @@ FrameSetup resolveUnprefixed(const FrameSettings& s, int sceneWidth, int sceneHe
     setup.fillAuto = s.fill == "auto";
     if (!setup.fillAuto) opt.grid.fill = parseGridFill(s.fill);
     opt.pixelSize = s.pixelSize;
+    const int k = int(std::lround(std::sqrt(double(std::max(s.spp, 1)))));
+    if (s.spp < 1 || s.spp > 1024 || k * k != s.spp)
+        throw Error("--spp must be a square from 1 to 1024: 1, 4, 9, 16, ... (got " +
+                    std::to_string(s.spp) + ")");
+    if (s.spp > 1 && (opt.grid.enabled() || s.pixelSize != 1))
+        throw Error("--spp traces every sample: it goes with neither --subsample nor --pixel-size");
+    opt.spp = s.spp;
 #ifndef PAPRSEK_HAVE_EMBREE
     if (s.embree) throw Error("--embree: this build has no Embree (libembree-dev)");
 #endif

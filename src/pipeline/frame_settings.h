@@ -35,6 +35,7 @@ struct FrameSettings {
     std::string gridTest = "ids";
     std::string fill = "auto";
     int pixelSize = 1;
+    int spp = 1;
     bool embree = false;
     std::string shaderDir;
     // The camera: --camera takes the JSON the viewer's C key prints (the whole camera but its

@@ -25,8 +25,10 @@ struct Camera {
         float sy = (1.0f - 2.0f * py / float(height)) * tanHalfFovY;
         return forward + sx * right + sy * up;
     }
-    Ray primaryRay(int x, int y) const {
-        return Ray{position, glm::normalize(rayDirection(float(x) + 0.5f, float(y) + 0.5f))};
+    Ray primaryRay(int x, int y) const { return rayThrough(float(x) + 0.5f, float(y) + 0.5f); }
+    // The ray through image point (px, py) in pixels (a sample of an anti-aliased pixel).
+    Ray rayThrough(float px, float py) const {
+        return Ray{position, glm::normalize(rayDirection(px, py))};
     }
 };
 

@@ -379,8 +379,12 @@ void Tracer::splitBackground(ShadeSplit& split) const {
 
 PixelSample Tracer::tracePixel(int x, int y, State& st, std::uint64_t lights,
                                ShadeSplit* split) const {
+    return traceRay(camera_.primaryRay(x, y), st, lights, split);
+}
+
+PixelSample Tracer::traceRay(const Ray& ray, State& st, std::uint64_t lights,
+                             ShadeSplit* split) const {
     std::uint64_t before = st.counter.tests;
-    Ray ray = camera_.primaryRay(x, y);
     ++st.stats.primary;
     Hit hit;
     std::uint32_t object = 0;

@@ -120,6 +120,9 @@ class Tracer {
     // the grid's decomposition of the pixel.
     PixelSample tracePixel(int x, int y, State& st, std::uint64_t lights = kAllLights,
                            ShadeSplit* split = nullptr) const;
+    // The same for any ray from the camera's position (an anti-aliasing sample).
+    PixelSample traceRay(const Ray& ray, State& st, std::uint64_t lights = kAllLights,
+                         ShadeSplit* split = nullptr) const;
     // The pixel of a primary ray whose closest hit (on `object`) is already known.
     PixelSample shadePrimary(const Ray& ray, const Hit& hit, std::uint32_t object, State& st,
                              std::uint64_t lights = kAllLights, ShadeSplit* split = nullptr) const;

@@ -244,6 +244,9 @@ const BadInput kBadInputs[] = {
     {"bad_grid_test", "", "--subsample 80x60 --grid-test edges", "--grid-test must be ids"},
     {"bad_pixel_size", "", "--pixel-size 3", "--pixel-size must be 1, 2, 4, 8 or 16"},
     {"pixel_size_and_grid", "", "--pixel-size 2 --subsample 80x60", "cannot be combined"},
+    {"spp_not_square", "", "--spp 3", "--spp must be a square from 1 to 1024"},
+    {"grid_view_without_grid", "", "--view grid", "--view grid shows the adaptive grid's squares"},
+    {"spp_and_grid", "", "--spp 4 --subsample 8", "--spp traces every sample"},
 };
 
 INSTANTIATE_TEST_SUITE_P(Bad, CliErrors, ::testing::ValuesIn(kBadInputs),

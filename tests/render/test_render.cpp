@@ -3,6 +3,8 @@
 // count changes nothing.
 #include <gtest/gtest.h>
 
+#include "core/image_compare.h"
+
 #include "frame/frame_renderer.h"
 #include "frame/views.h"
 #include "frame_test_util.h"
@@ -301,6 +303,38 @@ TEST_P(ShippedScene, PrimaryPacketsFindTheSingleRayHitsBitForBit) {
 
 INSTANTIATE_TEST_SUITE_P(All, ShippedScene, ::testing::ValuesIn(shippedScenes()),
                          [](const auto& info) { return baseName(info.param); });
+
+// Anti-aliasing: stratified, jittered samples converge to the many-sample image, the same bytes
+// at any thread count, and a refused sample count.
+TEST(AntiAliasing, StratifiedSamplesConvergeAndAreTheSameAtAnyThreadCount) {
+    auto scene = test::cachedScene(test::sourcePath("assets/scenes/scene1.json"));
+    auto frame = [&](int spp, unsigned threads) {
+        FrameOptions opt;
+        opt.width = 160;
+        opt.height = 120;
+        opt.spp = spp;
+        opt.threads = threads;
+        FrameRenderer r(scene, opt);
+        const FrameBuffers& b = r.render();
+        EXPECT_EQ(test::nonFinitePixels(b.color), 0u);
+        EXPECT_EQ(r.stats().rays.primary, std::uint64_t(160 * 120 * spp));
+        return toRgba8(b.color);
+    };
+    const Rgba8Image many = frame(256, 2);
+    double previous = 0.0;
+    for (int spp : {1, 4, 16}) {
+        const double psnr = compareImages(frame(spp, 2), many).psnr;
+        EXPECT_GT(psnr, previous + 3.0) << spp << " samples";
+        previous = psnr;
+    }
+    EXPECT_GT(previous, 35.0);  // 16 samples
+    const Rgba8Image two = frame(4, 2);
+    EXPECT_TRUE(frame(4, 1).bytes == two.bytes);
+    EXPECT_TRUE(frame(4, 3).bytes == two.bytes);
+    FrameOptions bad;
+    bad.spp = 3;
+    EXPECT_THROW(FrameRenderer(scene, bad), Error);
+}
 
 TEST(Views, EachDebugViewIsFiniteAndDistinct) {
     auto scene = test::cachedScene(test::sourcePath("assets/scenes/default.json"));
