@@ -432,6 +432,8 @@ void benchScene(Bench& bench, const BenchArgs& args, const FrameSetup& base,
 
 int run(const BenchArgs& args) {
     const FrameSetup base = resolve(args.frame, "bench", 640, 480);
+    // Its rows measure the primary modes and the grid, which --spp would replace by tracing.
+    if (base.frame.spp > 1) throw Error("bench: --spp: the rows measure one sample a pixel");
     const std::vector<std::size_t> lightCounts = parseLights(args.lights);
     for (const std::string& o : args.only)
         if (std::find(std::begin(kConfigs), std::end(kConfigs), o) == std::end(kConfigs))

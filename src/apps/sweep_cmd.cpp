@@ -367,7 +367,7 @@ void Sweep::measure(const Level* level, PrimaryMode mode) {
     r.psnr = d.psnr;
     r.maxError = d.maxAbs;
     const std::string tag = fileSafe(r.level) + "-" + r.mode;
-    if (level && mode == PrimaryMode::IdRaw)
+    if (level && mode == PrimaryMode::IdRaw && pipeline.hasIds())
         writeWrongIdImage((dir_ / ("wrong-ids-" + fileSafe(level->name) + ".png")).string(),
                           pipeline.image(), pipeline.ids(), exact_);
     if (args_.images) writePng((dir_ / ("render-" + tag + ".png")).string(), image);
@@ -395,6 +395,8 @@ int run(const SweepArgs& args) {
     const FrameSetup base =
         resolve(args.frame, "sweep", scene->cameraDesc.width, scene->cameraDesc.height);
     scene = withCamera(scene, base, "sweep");
+    // The sweep measures the ID pass, which frames of several samples a pixel do not use.
+    if (base.frame.spp > 1) throw Error("sweep: --spp: the sweep measures one sample a pixel");
     std::vector<Level> levels;
     for (const std::string& s : splitList(args.levels)) levels.push_back(parseLevel(s));
     std::vector<PrimaryMode> modes;

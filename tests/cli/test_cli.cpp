@@ -728,6 +728,12 @@ TEST_F(Cli, FrameOptionErrorsSayTheSameWordsInEverySubcommand) {
                 << r.output;
         }
     EXPECT_FALSE(std::filesystem::exists(path("r.png")));
+    // Several samples a pixel: the sweep and the bench measure one, and say so.
+    for (const char* sub : {"sweep", "bench"}) {
+        Result r = run(commands.at(sub) + " --spp 4");
+        EXPECT_EQ(r.exitCode, 1) << r.output;
+        EXPECT_NE(r.output.find(std::string(sub) + ": --spp: "), std::string::npos) << r.output;
+    }
 }
 
 // The same settings give the same bytes through render, sweep and bench: one pipeline.
