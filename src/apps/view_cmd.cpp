@@ -169,6 +169,7 @@ class Viewer {
     void checkReload();
     void key(int k);
     void frameKey(int k);
+    void sceneKey(int k);
     int leakReport() const;
     void move(double dt);
     void open();
@@ -330,6 +331,15 @@ void Viewer::frameKey(int k) {
         case GLFW_KEY_V:
             view_ = (view_ + 1) % 5;
             break;
+        default:
+            sceneKey(k);
+            break;
+    }
+}
+
+// The keys of the scene and the camera: animation, reset, print, screenshot.
+void Viewer::sceneKey(int k) {
+    switch (k) {
         case GLFW_KEY_SPACE:
             animate_ = !animate_;
             if (!animate_) {  // back to the resting scene
