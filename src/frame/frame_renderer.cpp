@@ -1,7 +1,6 @@
 #include "frame/frame_renderer.h"
 
 #include <chrono>
-#include <cmath>
 
 #include "core/error.h"
 
@@ -12,14 +11,13 @@ FrameRenderer::FrameRenderer(std::shared_ptr<const Scene> scene, const FrameOpti
       options_(options),
       tracer_(*scene_, options.trace),
       resolver_(*scene_, tracer_, options.fit, options.width, options.height),
+      sampleSide_(sampleSide(options.spp)),
       pool_(options.threads),
       workers_(pool_.size()) {
     if (options.pixelSize < 1 || options.tileSize % options.pixelSize != 0)
         throw Error("frame: the pixel size must divide the tile size (" +
                     std::to_string(options.tileSize) + ")");
-    const int k = int(std::lround(std::sqrt(double(std::max(options.spp, 1)))));
-    if (options.spp < 1 || k * k != options.spp)
-        throw Error("frame: samples a pixel must be a square (1, 4, 9, 16, ...)");
+    if (sampleSide_ == 0) throw Error("frame: samples a pixel must be a square (1, 4, 9, 16, ...)");
     if (options.spp > 1 && (options.grid.enabled() || options.pixelSize > 1))
         throw Error("frame: samples a pixel go with neither the grid nor a pixel size");
     tracer_.setCamera(scene_->camera(options.width, options.height));
@@ -61,7 +59,7 @@ std::uint64_t sampleHash(int x, int y, int s) {
 
 // The mean of k x k stratified, jittered samples; the debug views take the middle stratum's.
 PixelSample FrameRenderer::supersampled(int x, int y, Worker& w) const {
-    const int k = int(std::lround(std::sqrt(double(options_.spp))));
+    const int k = sampleSide_;
     const float inv = 1.0f / float(k);
     Rgb sum(0.0f);
     PixelSample middle;

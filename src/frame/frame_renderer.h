@@ -42,6 +42,13 @@ struct FrameOptions {
     bool operator==(const FrameOptions&) const = default;
 };
 
+// The side k of the k x k strata of `spp` samples a pixel; 0 where spp is not a square >= 1.
+inline int sampleSide(int spp) {
+    long long k = 1;
+    while (k * k < spp) ++k;
+    return spp >= 1 && k * k == spp ? int(k) : 0;
+}
+
 // The options of the reference trace of the same frame: every primary ray traced, no grid, one
 // ray per pixel (what --check, the sweep and the bench compare with).
 inline FrameOptions referenceOptions(FrameOptions options) {
@@ -139,6 +146,7 @@ class FrameRenderer {
     FrameOptions options_;
     Tracer tracer_;
     PrimaryResolver resolver_;
+    int sampleSide_;  // of the anti-aliasing strata (sampleSide(options_.spp))
     ThreadPool pool_;
     std::vector<Worker> workers_;  // one per thread, allocated once
     FrameBuffers buffers_;

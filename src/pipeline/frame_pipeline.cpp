@@ -48,16 +48,25 @@ std::unique_ptr<GlContext> openHeadlessContext(const FrameSetup& setup, bool che
     return makeHeadlessContext(setup.gl, explicitGlFill ? "--fill gl needs an OpenGL context" : "");
 }
 
+namespace {
+
+// The setup with the grid's auto fill decided: gl where a context is current, else cpu.
+FrameSetup withFill(FrameSetup setup, bool gl) {
+    if (setup.fillAuto) setup.frame.grid.fill = gl ? GridFill::Gl : GridFill::Cpu;
+    setup.fillAuto = false;
+    return setup;
+}
+
+}  // namespace
+
 FramePipeline::FramePipeline(std::shared_ptr<const Scene> scene, const FrameSetup& setup, bool gl,
                              std::string glName, Present present, bool check)
     : scene_(std::move(scene)),
-      setup_(setup),
+      setup_(withFill(setup, gl)),
       gl_(gl),
       glName_(std::move(glName)),
       present_(present),
       check_(check) {
-    if (setup_.fillAuto) setup_.frame.grid.fill = gl_ ? GridFill::Gl : GridFill::Cpu;
-    setup_.fillAuto = false;
     camera_ = scene_->camera(setup_.frame.width, setup_.frame.height);
     buildRenderer();
     buildGl();
@@ -114,14 +123,14 @@ bool FramePipeline::glFill() const {
 
 void FramePipeline::render() {
     times_ = FrameTimes{};
-    const bool idPass = needsIdPass(setup_, check_);
-    if (idPass) {
+    idPassRan_ = needsIdPass(setup_, check_);
+    if (idPassRan_) {
         planProxies(*scene_, camera_, setup_.tess, plan_);
         idSource_->render(camera_, plan_, ids_);
         times_.idMs = idSource_->stats().renderMs;
         times_.readbackMs = idSource_->stats().readbackMs;
     }
-    renderer_->render(idPass ? &ids_ : nullptr, &plan_);
+    renderer_->render(idPassRan_ ? &ids_ : nullptr, &plan_);
     times_.traceMs = renderer_->stats().traceMs;
     if (present_ == Present::Compose && glFill()) {
         presenter_->compose(renderer_->buffers().color, renderer_->gridMesh(), composed_);
@@ -135,9 +144,7 @@ const Image& FramePipeline::image() const {
 }
 
 void FramePipeline::reconfigure(const FrameSetup& setup) {
-    FrameSetup next = setup;
-    if (next.fillAuto) next.frame.grid.fill = gl_ ? GridFill::Gl : GridFill::Cpu;
-    next.fillAuto = false;
+    const FrameSetup next = withFill(setup, gl_);
     FrameOptions withOldGrid = next.frame;
     withOldGrid.grid = setup_.frame.grid;
     const bool rebuild = !(withOldGrid == setup_.frame) || next.embree != setup_.embree;

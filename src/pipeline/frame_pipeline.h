@@ -78,8 +78,8 @@ class FramePipeline {
     const FrameTimes& times() const { return times_; }
     // The shaded frame: GL's composition with the gl fill (headless), else the CPU's image.
     const Image& image() const;
-    // The ID buffer and the plan it was drawn from (empty where the ID pass did not run).
-    bool hasIds() const { return idSource_ != nullptr; }
+    // The ID buffer and the plan it was drawn from; hasIds: the last frame ran the ID pass.
+    bool hasIds() const { return idPassRan_; }
     const IdBuffer& ids() const { return ids_; }
     const ProxyPlan& plan() const { return plan_; }
     // "egl (device)", "osmesa", "cpu", or "" without an ID pass.
@@ -108,6 +108,7 @@ class FramePipeline {
     ProxyPlan plan_;
     Image composed_;
     FrameTimes times_;
+    bool idPassRan_ = false;
 };
 
 }  // namespace paprsek

@@ -9,7 +9,6 @@
 
 #include "core/error.h"
 #include "core/image.h"
-#include "pipeline/frame_pipeline.h"
 #include "platform/gl_context.h"
 #include "scene/scene_loader.h"
 
@@ -243,8 +242,7 @@ FrameSetup resolveUnprefixed(const FrameSettings& s, int sceneWidth, int sceneHe
     setup.fillAuto = s.fill == "auto";
     if (!setup.fillAuto) opt.grid.fill = parseGridFill(s.fill);
     opt.pixelSize = s.pixelSize;
-    const int k = int(std::lround(std::sqrt(double(std::max(s.spp, 1)))));
-    if (s.spp < 1 || s.spp > 1024 || k * k != s.spp)
+    if (s.spp > 1024 || sampleSide(s.spp) == 0)
         throw Error("--spp must be a square from 1 to 1024: 1, 4, 9, 16, ... (got " +
                     std::to_string(s.spp) + ")");
     if (s.spp > 1 && (opt.grid.enabled() || s.pixelSize != 1))
