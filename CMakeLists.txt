@@ -43,6 +43,9 @@ find_package(PkgConfig REQUIRED)
 find_package(glm CONFIG REQUIRED)
 # Float images (.exr): OpenEXR rather than a hand-written writer (docs/architecture.md).
 find_package(OpenEXR CONFIG REQUIRED)
+# SIMD lanes dispatched at run time: Highway rather than hand-written per-ISA kernels
+# (docs/architecture.md, "Lanes").
+find_package(hwy CONFIG REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(tinyobjloader CONFIG REQUIRED)
@@ -75,6 +78,9 @@ add_library(paprsek_core STATIC
     src/scene/scene_watch.cpp
     src/trace/tracer.cpp
     src/trace/primary_packet.cpp
+    src/lanes/simd.cpp
+    src/lanes/shadow_packet.cpp
+    src/lanes/primary_spheres.cpp
     src/geometry/tessellate.cpp
     src/frame/frame_renderer.cpp
     src/frame/frame_grid.cpp
@@ -88,7 +94,7 @@ add_library(paprsek_core STATIC
 target_include_directories(paprsek_core PUBLIC src)
 target_link_libraries(paprsek_core
     PUBLIC glm::glm Threads::Threads
-    PRIVATE paprsek_warnings nlohmann_json::nlohmann_json tinyobjloader::tinyobjloader PkgConfig::STB
+    PRIVATE paprsek_warnings hwy::hwy nlohmann_json::nlohmann_json tinyobjloader::tinyobjloader PkgConfig::STB
             OpenEXR::OpenEXR)
 
 paprsek_embed(paprsek_embedded_shaders ${CMAKE_CURRENT_BINARY_DIR}/embedded_shaders.cpp

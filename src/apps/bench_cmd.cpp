@@ -18,6 +18,7 @@
 #include "core/error.h"
 #include "core/image_compare.h"
 #include "frame/cpu_id_source.h"
+#include "lanes/simd.h"
 #include "scene/scene_loader.h"
 #ifdef PAPRSEK_HAVE_EMBREE
 #include <embree3/rtcore.h>
@@ -61,17 +62,9 @@ Machine probeMachine(unsigned threads, const GlContext* context) {
             break;
         }
     if (m.cpu.empty()) m.cpu = "unknown CPU";
-    __builtin_cpu_init();
-    if (__builtin_cpu_supports("avx512f")) {
-        m.simd = "AVX-512";
-        m.lanes = 16;
-    } else if (__builtin_cpu_supports("avx2")) {
-        m.simd = "AVX2";
-        m.lanes = 8;
-    } else {
-        m.simd = "SSE2";
-        m.lanes = 4;
-    }
+    m.simd = simdInUseName();
+    for (const SimdTarget& t : simdTargets())
+        if (t.name == m.simd) m.lanes = t.floatLanes;
     m.threads = threads;
     m.gl = context ? currentGlInfo().renderer : "none";
 #ifdef PAPRSEK_HAVE_EMBREE
@@ -117,11 +110,12 @@ struct Record {
 struct Config {
     std::string name;
     PrimaryMode primary = PrimaryMode::Trace;
-    bool precompute = true, cameraSpace = true, shadowCache = true;
+    bool precompute = true, cameraSpace = true, shadowCache = true, shadowPackets = true;
     std::string grid;                           // "8" (square pixels) or empty
     bool embree = false;                        // Embree's queries in the reference tracer
     bool primaryOnly = false, packets = false;  // primary rays only: own BVH, or Embree x16
-    bool meshSpheres = false;                   // the ID pass draws icospheres, not impostors
+    bool shadowOnly = false;   // the primary hits' shadow rays only (packets: Embree's x16)
+    bool meshSpheres = false;  // the ID pass draws icospheres, not impostors
 
     FrameSetup apply(FrameSetup s, float tessError) const {
         FrameOptions& f = s.frame;
@@ -129,6 +123,7 @@ struct Config {
         f.trace.precompute = f.trace.precompute && precompute;
         f.trace.cameraSpace = f.trace.cameraSpace && cameraSpace;
         f.trace.shadowCache = f.trace.shadowCache && shadowCache;
+        f.trace.shadowPackets = f.trace.shadowPackets && shadowPackets;
         f.grid.square = 0;
         if (!grid.empty()) {
             f.grid.square = parseGridSquare(grid, f.width, f.height);
@@ -160,6 +155,9 @@ class Bench {
     // Primary rays only: the kernel the thesis's SIMD section speeds up.
     double primaryRays(FramePipeline& pipeline, const Config& c, const EmbreeQueries* embree,
                        std::vector<std::uint32_t>& hits) const;
+    // The primary hits' shadow rays only, as packets: paprsek's kernel or Embree's.
+    double shadowRays(FramePipeline& pipeline, const Config& c, const EmbreeQueries* embree,
+                      const ShadowScene& own, const std::vector<ShadowPacket>& packets) const;
     const BenchArgs& args_;
     const FrameSetup& base_;
     GlContext* context_;
@@ -183,6 +181,64 @@ double Bench::primaryRays(FramePipeline& pipeline, const Config& c, const Embree
     return std::chrono::duration<double, std::milli>(Clock::now() - p0).count();
 }
 
+// The shadow rays of the frame's primary hits, one packet per 4x4 tile and light, made as the
+// shading makes them (LightRay from the side the camera sees).
+std::vector<ShadowPacket> primaryShadowPackets(const Tracer& tracer) {
+    const Camera& cam = tracer.camera();
+    const Scene& scene = tracer.scene();
+    const int side = Tracer::kPacketSide;
+    std::vector<ShadowPacket> out;
+    std::vector<ShadowPacket> tile(scene.lights.size());
+    TestCounter counter;
+    for (int y0 = 0; y0 < cam.height; y0 += side)
+        for (int x0 = 0; x0 < cam.width; x0 += side) {
+            for (ShadowPacket& p : tile) p.active = 0;
+            for (int k = 0; k < side * side; ++k) {
+                const int x = x0 + k % side, y = y0 + k / side;
+                if (x >= cam.width || y >= cam.height) continue;
+                const Ray ray = cam.primaryRay(x, y);
+                Hit hit;
+                std::uint32_t object = 0;
+                if (!tracer.closestHitPrimary(ray, hit, object, counter)) continue;
+                const SurfacePoint sp = surfaceAt(ray, hit, false);
+                const bool outside = glm::dot(ray.dir, sp.ng) < 0.0f;
+                for (size_t i = 0; i < scene.lights.size(); ++i) {
+                    LightRay lr;
+                    if (lightRay(sp.p, outside ? sp.n : -sp.n, outside ? sp.ng : -sp.ng,
+                                 scene.lights[i].position, scene.scale, lr))
+                        tile[i].set(k, lr.shadow, lr.maxT);
+                }
+            }
+            for (const ShadowPacket& p : tile)
+                if (p.active) out.push_back(p);
+        }
+    return out;
+}
+
+double Bench::shadowRays(FramePipeline& pipeline, const Config& c, const EmbreeQueries* embree,
+                         const ShadowScene& own, const std::vector<ShadowPacket>& packets) const {
+    using Clock = std::chrono::steady_clock;
+    const std::size_t n = packets.size(), chunk = 64;
+    std::vector<std::uint32_t> occluded(n);
+    const auto p0 = Clock::now();
+    pipeline.renderer().pool().run((n + chunk - 1) / chunk, [&](std::size_t job, unsigned) {
+        TestCounter counter;
+        for (std::size_t i = job * chunk; i < std::min(n, (job + 1) * chunk); ++i) {
+#ifdef PAPRSEK_HAVE_EMBREE
+            if (c.packets) {
+                occluded[i] = embree->occludedPacket(packets[i], counter);
+                continue;
+            }
+#else
+            (void)c;
+            (void)embree;
+#endif
+            occluded[i] = occludedPacket(own, packets[i], counter);
+        }
+    });
+    return std::chrono::duration<double, std::milli>(Clock::now() - p0).count();
+}
+
 Record Bench::run(const std::string& sceneName, const std::shared_ptr<const Scene>& scene,
                   const Config& c, const Rgba8Image& reference, const std::string& suffix) {
     const FrameSetup setup = c.apply(base_, args_.frame.tessError);
@@ -198,6 +254,14 @@ Record Bench::run(const std::string& sceneName, const std::shared_ptr<const Scen
     const EmbreeQueries* packets = nullptr;
 #endif
     std::vector<std::uint32_t> hits;
+    std::vector<ShadowPacket> shadows;
+    std::uint64_t shadowCount = 0;
+    const ShadowScene own(*scene);
+    if (c.shadowOnly) {
+        shadows = primaryShadowPackets(pipeline.renderer().tracer());
+        for (const ShadowPacket& p : shadows)
+            shadowCount += std::uint64_t(__builtin_popcount(p.active));
+    }
     std::vector<double> total, id, trace, present;
     RayStats rays;
     double traceSum = 0.0;
@@ -210,6 +274,9 @@ Record Bench::run(const std::string& sceneName, const std::shared_ptr<const Scen
         if (c.primaryOnly) {
             t.traceMs = primaryRays(pipeline, c, packets, hits);
             if (timed) rays.primary += std::uint64_t(w) * std::uint64_t(h);
+        } else if (c.shadowOnly) {
+            t.traceMs = shadowRays(pipeline, c, packets, own, shadows);
+            if (timed) rays.shadow += shadowCount;
         } else {
             pipeline.render();
             t = pipeline.times();
@@ -243,7 +310,7 @@ Record Bench::run(const std::string& sceneName, const std::shared_ptr<const Scen
     r.mraysReflection = double(rays.reflection) / us;
     r.mraysRefraction = double(rays.refraction) / us;
     r.mraysTotal = double(rays.total()) / us;
-    if (c.primaryOnly) {
+    if (c.primaryOnly || c.shadowOnly) {
         r.psnr = NAN;  // no image
     } else {
         const Rgba8Image img = toRgba8(pipeline.image());
@@ -291,9 +358,12 @@ const char* const kConfigs[] = {"trace",
                                 "primary rays",
                                 "embree",
                                 "embree primary rays x16",
+                                "shadow rays",
+                                "embree shadow rays x16",
                                 "trace --no-precompute",
                                 "trace --no-camera-space",
-                                "trace --no-shadow-cache"};
+                                "trace --no-shadow-cache",
+                                "trace --no-shadow-packets"};
 
 // The rows of a scene at its own lights, in table order.
 std::vector<Config> sceneConfigs(bool gl, int w, int h) {
@@ -322,6 +392,9 @@ std::vector<Config> sceneConfigs(bool gl, int w, int h) {
     Config primary = named("primary rays");
     primary.primaryOnly = true;
     configs.push_back(primary);
+    Config shadows = named("shadow rays");
+    shadows.shadowOnly = true;
+    configs.push_back(shadows);
 #ifdef PAPRSEK_HAVE_EMBREE
     Config embree = named("embree");
     embree.embree = true;
@@ -329,6 +402,9 @@ std::vector<Config> sceneConfigs(bool gl, int w, int h) {
     Config packets = named("embree primary rays x16");
     packets.primaryOnly = packets.packets = true;
     configs.push_back(packets);
+    Config embreeShadows = named("embree shadow rays x16");
+    embreeShadows.shadowOnly = embreeShadows.packets = true;
+    configs.push_back(embreeShadows);
 #endif
     return configs;
 }
@@ -342,7 +418,9 @@ std::vector<Config> switchConfigs() {
     noCam.cameraSpace = false;
     Config noCache = named("trace --no-shadow-cache");
     noCache.shadowCache = false;
-    return {on, noPre, noCam, noCache};
+    Config noPackets = named("trace --no-shadow-packets");
+    noPackets.shadowPackets = false;
+    return {on, noPre, noCam, noCache, noPackets};
 }
 
 void printHeader(const Machine& m, const BenchArgs& args, int w, int h) {
@@ -450,6 +528,7 @@ int run(const BenchArgs& args) {
     if (!args.images.empty()) std::filesystem::create_directories(args.images);
 
     auto context = makeHeadlessContext(base.gl);
+    selectSimd(base.simd);  // before the machine line names it
     const Machine m =
         probeMachine(std::max(1u, std::thread::hardware_concurrency()), context.get());
     printHeader(m, args, base.frame.width, base.frame.height);

@@ -6,6 +6,7 @@
 
 #include "apps/commands.h"
 #include "core/error.h"
+#include "lanes/simd.h"
 #include "platform/gl_context.h"
 
 namespace paprsek {
@@ -26,6 +27,11 @@ void probe(const char* name, const std::function<std::unique_ptr<GlContext>()>& 
 int run() {
     std::printf("paprsek 0.1.0\n");
     std::printf("cpu threads: %u\n", std::thread::hardware_concurrency());
+    std::printf("SIMD targets (--simd), the widest first; in use: %s\n", simdInUse().c_str());
+    for (const SimdTarget& t : simdTargets())
+        std::printf("  %-8s %2d float lane%s, %s\n", t.name.c_str(), t.floatLanes,
+                    t.floatLanes == 1 ? "" : "s",
+                    t.supported ? "supported" : "not supported by this CPU");
     std::printf("GL backends:\n");
     probe("egl", createEglContext);
     probe("osmesa", createOsMesaContext);

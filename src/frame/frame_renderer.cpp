@@ -112,6 +112,8 @@ void FrameRenderer::traceTile(std::size_t tile, Worker& w) {
 // (meshes, CSG, transformed shapes) are traced again singly.
 void FrameRenderer::tracePackets(int x0, int y0, int x1, int y1, Worker& w) {
     const int side = Tracer::kPacketSide;
+    constexpr int kLanes = Tracer::kPacketSide * Tracer::kPacketSide;
+    static_assert(kLanes <= kShadowLanes, "a primary packet's hits fit one shadow packet");
     const bool trace = options_.primary == PrimaryMode::Trace;
     Tracer::State& st = w.state;
     ObjectId objects[Tracer::kPacketSide * Tracer::kPacketSide];
@@ -128,29 +130,55 @@ void FrameRenderer::tracePackets(int x0, int y0, int x1, int y1, Worker& w) {
                 tracer_.closestHitsPrimaryPacket(bx, by, objects, dist, st.counter);
                 tests = (st.counter.tests - before) / std::uint64_t(side * side);
             }
+            // The hits known by their distance or trusted from the ID buffer are shaded
+            // together (their shadow rays as packets); the others at once.
+            Ray rays[kLanes];
+            Hit hits[kLanes];
+            std::uint32_t hitObjects[kLanes];
+            int at[kLanes];
+            std::uint32_t cost[kLanes];
+            int count = 0;
             for (int y = by; y < ey; ++y)
                 for (int x = bx; x < ex; ++x) {
+                    const int k = (y - by) * side + (x - bx);
+                    PixelSample s;
                     if (!trace && !resolver_.inBand(x, y)) {
-                        store(x, y, hybridPixel(x, y, w));
+                        ObjectIndex object = 0;
+                        if (resolver_.resolveHit(x, y, resolver_.buffered(x, y), options_.primary,
+                                                 st, w.primary, nullptr, rays[count], hits[count],
+                                                 object, s) == PrimaryResolver::Resolved::Shade) {
+                            hitObjects[count] = object;
+                            cost[count] = s.tests;
+                            at[count++] = k;
+                        } else {
+                            store(x, y, s);
+                        }
                         continue;
                     }
                     if (!trace) ++w.primary.retraced;
-                    const int k = (y - by) * side + (x - bx);
-                    PixelSample s;
-                    Hit hit;
                     if (objects[k] == kNoObject) {
                         ++st.stats.primary;
                         s = tracer_.background();
-                    } else if (tracer_.primaryHitAt(indexFromObjectId(objects[k]), dist[k], hit)) {
+                    } else if (tracer_.primaryHitAt(indexFromObjectId(objects[k]), dist[k],
+                                                    hits[count])) {
                         ++st.stats.primary;
-                        s = tracer_.shadePrimary(tracer_.camera().primaryRay(x, y), hit,
-                                                 indexFromObjectId(objects[k]), st);
+                        rays[count] = tracer_.camera().primaryRay(x, y);
+                        hitObjects[count] = indexFromObjectId(objects[k]);
+                        cost[count] = std::uint32_t(tests);
+                        at[count++] = k;
+                        continue;
                     } else {
                         s = tracer_.tracePixel(x, y, st);
                     }
                     s.tests = std::uint32_t(tests);
                     store(x, y, s);
                 }
+            PixelSample shaded[kLanes];
+            tracer_.shadePrimaryPacket(rays, hits, hitObjects, count, st, shaded);
+            for (int i = 0; i < count; ++i) {
+                shaded[i].tests = cost[i];
+                store(bx + at[i] % side, by + at[i] / side, shaded[i]);
+            }
         }
 }
 

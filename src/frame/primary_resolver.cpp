@@ -70,43 +70,61 @@ bool PrimaryResolver::doubt(std::uint32_t object, const Ray& ray, const Hit& hit
     return found;
 }
 
-PixelSample PrimaryResolver::resolve(int x, int y, ObjectId id, PrimaryMode mode, Tracer::State& st,
-                                     PrimaryStats& stats, std::uint64_t lights,
-                                     ShadeSplit* split) const {
+PrimaryResolver::Resolved PrimaryResolver::resolveHit(int x, int y, ObjectId id, PrimaryMode mode,
+                                                      Tracer::State& st, PrimaryStats& stats,
+                                                      ShadeSplit* split, Ray& ray, Hit& hit,
+                                                      ObjectIndex& object, PixelSample& out) const {
     const bool exact = mode == PrimaryMode::IdExact;
     if (exact && band_[index(x, y)]) {
         ++stats.retraced;
-        return tracer_.tracePixel(x, y, st, kAllLights, split);
+        out = tracer_.tracePixel(x, y, st, kAllLights, split);
+        return Resolved::Sample;
     }
     if (id == kNoObject) {
         ++stats.trusted;
         ++st.stats.primary;
         if (split) tracer_.splitBackground(*split);
-        return tracer_.background();
+        out = tracer_.background();
+        return Resolved::Sample;
     }
-    const ObjectIndex object = indexFromObjectId(id);
+    object = indexFromObjectId(id);
     const std::uint64_t before = st.counter.tests;
-    const Ray ray = tracer_.camera().primaryRay(x, y);
-    Hit hit;
+    ray = tracer_.camera().primaryRay(x, y);
     if (!tracer_.intersectPrimary(object, ray, Interval{}, hit, st.counter)) {
         if (mode == PrimaryMode::IdRaw) {
             ++stats.trusted;
             ++st.stats.primary;
-            PixelSample s = tracer_.background();
+            out = tracer_.background();
             if (split) tracer_.splitBackground(*split);
-            s.tests = std::uint32_t(st.counter.tests - before);
-            return s;
+            out.tests = std::uint32_t(st.counter.tests - before);
+            return Resolved::Sample;
         }
         ++stats.fallback;
-        return tracer_.tracePixel(x, y, st, kAllLights, split);
+        out = tracer_.tracePixel(x, y, st, kAllLights, split);
+        return Resolved::Sample;
     }
     if (exact && doubt(object, ray, hit, st.counter)) {
         ++stats.retraced;
-        return tracer_.tracePixel(x, y, st, kAllLights, split);
+        out = tracer_.tracePixel(x, y, st, kAllLights, split);
+        return Resolved::Sample;
     }
     ++stats.trusted;
     ++st.stats.primary;
-    PixelSample s = tracer_.shadePrimary(ray, hit, object, st, lights, split);
+    out.tests = std::uint32_t(st.counter.tests - before);
+    return Resolved::Shade;
+}
+
+PixelSample PrimaryResolver::resolve(int x, int y, ObjectId id, PrimaryMode mode, Tracer::State& st,
+                                     PrimaryStats& stats, std::uint64_t lights,
+                                     ShadeSplit* split) const {
+    Ray ray;
+    Hit hit;
+    ObjectIndex object = 0;
+    PixelSample s;
+    const std::uint64_t before = st.counter.tests;
+    if (resolveHit(x, y, id, mode, st, stats, split, ray, hit, object, s) == Resolved::Sample)
+        return s;
+    s = tracer_.shadePrimary(ray, hit, object, st, lights, split);
     s.tests = std::uint32_t(st.counter.tests - before);
     return s;
 }

@@ -61,6 +61,14 @@ class PrimaryResolver {
     PixelSample resolve(int x, int y, ObjectId id, PrimaryMode mode, Tracer::State& st,
                         PrimaryStats& stats, std::uint64_t lights = kAllLights,
                         ShadeSplit* split = nullptr) const;
+    // resolve up to the trusted hit's shading, so that a caller can shade many hits together
+    // (Tracer::shadePrimaryPacket): Shade leaves the primary ray, its hit on `object` and the
+    // tests spent in `out.tests`, for the caller to shade as shadePrimary does; Sample has filled
+    // `out` (background, or traced fully).
+    enum class Resolved : std::uint8_t { Sample, Shade };
+    Resolved resolveHit(int x, int y, ObjectId id, PrimaryMode mode, Tracer::State& st,
+                        PrimaryStats& stats, ShadeSplit* split, Ray& ray, Hit& hit,
+                        ObjectIndex& object, PixelSample& out) const;
 
   private:
     std::size_t index(int x, int y) const { return size_t(y) * size_t(width_) + size_t(x); }

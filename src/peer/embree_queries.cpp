@@ -198,4 +198,45 @@ void EmbreeQueries::primaryPackets(const Camera& camera, int width, int height, 
     });
 }
 
+std::uint32_t EmbreeQueries::occludedPacket(const ShadowPacket& packet,
+                                            TestCounter& counter) const {
+    flushDenormals();
+    std::uint32_t done = 0;
+    for (std::uint32_t o : beside_)
+        for (std::uint32_t m = packet.active & ~done; m; m &= m - 1) {
+            const int k = __builtin_ctz(m);
+            if (paprsek::occluded(scene_.objects[o].prim, packet.ray(k),
+                                  Interval{0.0f, packet.tMax[k]}, counter))
+                done |= 1u << k;
+        }
+    const std::uint32_t live = packet.active & ~done;
+    if (!live) return done;
+    static_assert(kShadowLanes == 16, "one Embree packet of 16 a shadow packet");
+    alignas(64) RTCRay16 r;
+    alignas(64) int valid[16];
+    for (int k = 0; k < 16; ++k) {
+        valid[k] = live >> k & 1u ? -1 : 0;
+        r.org_x[k] = packet.ox[k];
+        r.org_y[k] = packet.oy[k];
+        r.org_z[k] = packet.oz[k];
+        r.dir_x[k] = packet.dx[k];
+        r.dir_y[k] = packet.dy[k];
+        r.dir_z[k] = packet.dz[k];
+        r.tnear[k] = 0.0f;
+        r.tfar[k] = valid[k] ? packet.tMax[k] : 0.0f;
+        r.time[k] = 0.0f;
+        r.mask[k] = ~0u;
+        r.id[k] = unsigned(k);
+        r.flags[k] = 0;
+    }
+    RTCIntersectContext ctx;
+    rtcInitIntersectContext(&ctx);
+    ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    rtcOccluded16(valid, rtc_, &ctx, &r);
+    counter.tests += std::uint64_t(__builtin_popcount(live));
+    for (int k = 0; k < 16; ++k)
+        if (valid[k] && r.tfar[k] < 0.0f) done |= 1u << k;
+    return done;
+}
+
 }  // namespace paprsek

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/thread_pool.h"
+#include "lanes/shadow_packet.h"
 #include "scene/scene.h"
 #include "trace/tracer.h"
 
@@ -32,6 +33,10 @@ class EmbreeQueries : public RayQueries {
     // pixel (kNoObject: nothing), row 0 at the top. Objects beside Embree are not tested here.
     void primaryPackets(const Camera& camera, int width, int height, ThreadPool& pool,
                         std::vector<std::uint32_t>& objects) const;
+
+    // Shadow rays in packets of 16 (rtcOccluded16), the objects beside Embree tested per lane
+    // by paprsek's code: the mask of lanes occluded, as lanes/shadow_packet.h's occludedPacket.
+    std::uint32_t occludedPacket(const ShadowPacket& packet, TestCounter& counter) const;
 
     std::size_t spheres() const { return sphereObject_.size(); }
     std::size_t meshes() const { return meshObject_.size(); }

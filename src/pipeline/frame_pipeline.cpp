@@ -6,6 +6,7 @@
 #include "frame/cpu_id_source.h"
 #include "gl/gl_id_source.h"
 #include "gl/presenter.h"
+#include "lanes/simd.h"
 #ifdef PAPRSEK_HAVE_EMBREE
 #include "peer/embree_queries.h"
 #endif
@@ -67,6 +68,7 @@ FramePipeline::FramePipeline(std::shared_ptr<const Scene> scene, const FrameSetu
       glName_(std::move(glName)),
       present_(present),
       check_(check) {
+    selectSimd(setup_.simd);
     camera_ = scene_->camera(setup_.frame.width, setup_.frame.height);
     buildRenderer();
     buildGl();
@@ -145,6 +147,7 @@ const Image& FramePipeline::image() const {
 
 void FramePipeline::reconfigure(const FrameSetup& setup) {
     const FrameSetup next = withFill(setup, gl_);
+    selectSimd(next.simd);
     FrameOptions withOldGrid = next.frame;
     withOldGrid.grid = setup_.frame.grid;
     const bool rebuild = !(withOldGrid == setup_.frame) || next.embree != setup_.embree;

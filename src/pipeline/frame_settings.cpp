@@ -9,6 +9,7 @@
 
 #include "core/error.h"
 #include "core/image.h"
+#include "lanes/simd.h"
 #include "platform/gl_context.h"
 #include "scene/scene_loader.h"
 
@@ -60,7 +61,17 @@ void bindTraceSettings(CLI::App& cmd, FrameSettings& s, const std::string& group
          "Shadow rays search the closest hit instead of stopping at the first (3.1.2.2)");
     flag("--no-shadow-cache", s.noShadowCache,
          "Do not test each light's last occluder first (3.1.5.1)");
+    flag("--no-shadow-packets", s.noShadowPackets,
+         "Trace the shadow rays of primary hits one by one, not as packets over SIMD lanes");
     flag("--no-bvh", s.noBvh, "Test every object for every ray (no BVH)");
+    std::string targets;
+    for (const std::string& n : simdNames()) {
+        if (!targets.empty()) targets += ", ";
+        targets += n;
+    }
+    opt("--simd", s.simd,
+        "SIMD target of the lane kernels: " + targets + " (auto: the best this CPU runs)")
+        ->capture_default_str();
     flag("--no-textures", s.noTextures, "Shade with the materials' plain colours");
     flag("--embree", s.embree,
          "Trace closest hits and shadow rays with Embree (the peer), same shading");
@@ -217,6 +228,9 @@ FrameSetup resolveUnprefixed(const FrameSettings& s, int sceneWidth, int sceneHe
     opt.trace.anyHitShadows = !s.noAnyHit;
     opt.trace.shadowCache = !s.noShadowCache;
     opt.trace.useBvh = !s.noBvh;
+    opt.trace.shadowPackets = !s.noShadowPackets;
+    checkSimd(s.simd);
+    setup.simd = s.simd;
     opt.trace.textures = !s.noTextures;
     opt.primary = parsePrimaryMode(s.primary);
     if (s.proxy != "inscribed" && s.proxy != "circumscribed")

@@ -24,7 +24,8 @@ struct FrameSettings {
     int depth = -1;
     float minWeight = TraceOptions{}.minWeight;
     bool noPrecompute = false, noCameraSpace = false, noAnyHit = false, noShadowCache = false;
-    bool noBvh = false, noTextures = false;
+    bool noBvh = false, noTextures = false, noShadowPackets = false;
+    std::string simd = "auto";
     std::string primary = "id-exact";
     std::string gl = "auto";
     std::string tess = "impostor";  // or auto (per-object levels from tessError), N, uv:SxT
@@ -63,6 +64,7 @@ struct FrameSetup {
     bool embree = false;      // closest hits and shadow rays through the Embree peer
     std::string shaderDir;
     CameraEdit camera;
+    std::string simd = "auto";  // the lane kernels' target (lanes/simd.h), checked by resolve
 };
 
 // The scene's camera as the command line changes it; throws Error("<command>: ...") when the

@@ -1,11 +1,13 @@
 // Primary rays as packets: a tile of up to 4x4 pixels shares one traversal of the 4-wide BVH,
 // culled by the tile's frustum and by the farthest closest hit found so far; at the leaves,
-// untransformed spheres are tested against four rays at once (the thesis's "4 rays x 1 object",
-// section 3.1.6). The sphere test is intersectSpherePrimary operation for operation, lane by
-// lane (no contraction: the project builds with -ffp-contract=off), so each ray's distance is
-// the single-ray one bit for bit.
+// untransformed spheres are tested against the packet's 16 rays at once over the SIMD lanes of
+// the target in use (lanes/primary_spheres.h; the thesis's "4 rays x 1 object", section 3.1.6,
+// made 16). The sphere test is intersectSpherePrimary operation for operation, lane by lane (no
+// contraction: the project builds with -ffp-contract=off), so each ray's distance is the
+// single-ray one bit for bit.
 #include <cstring>
 
+#include "lanes/primary_spheres.h"
 #include "trace/tracer.h"
 
 #if defined(__SSE2__)
@@ -17,6 +19,7 @@ namespace paprsek {
 namespace {
 
 constexpr int kLanes = Tracer::kPacketSide * Tracer::kPacketSide;
+static_assert(kLanes == kPrimaryLanes, "a tile's rays fill the sphere kernel's lanes");
 
 // The four side planes of the pyramid from the eye through the tile's corner rays, normals
 // inwards (a degenerate tile of one row or column gives zero normals, which cull nothing).
@@ -101,64 +104,18 @@ void Tracer::closestHitsPrimaryPacket(int x0, int y0, ObjectId objects[], float 
     // One leaf primitive against every ray of the packet.
     auto testLeaf = [&](std::uint32_t object) {
         const float radius = primaryRadius_[object];
-#if defined(__SSE2__)
         if (radius >= 0.0f) {
             const glm::vec4& kc = primaryConstants_[object];
-            const __m128 ocx = _mm_set1_ps(kc.x), ocy = _mm_set1_ps(kc.y), ocz = _mm_set1_ps(kc.z),
-                         c = _mm_set1_ps(kc.w);
-            const __m128 zero = _mm_setzero_ps(), two = _mm_set1_ps(2.0f);
-            const __m128 rr = _mm_set1_ps(radius * radius);
-            const __m128 limit = _mm_set1_ps(1e-3f * radius);
-            const __m128 absMask = _mm_castsi128_ps(_mm_set1_epi32(0x7fffffff));
-            for (int g = 0; g < kLanes; g += 4) {
-                const __m128 ddx = _mm_load_ps(dx + g), ddy = _mm_load_ps(dy + g),
-                             ddz = _mm_load_ps(dz + g), tm = _mm_load_ps(tMax + g);
-                // b = dot(oc, dir), as glm: (x + y) + z.
-                const __m128 b = _mm_add_ps(_mm_add_ps(_mm_mul_ps(ocx, ddx), _mm_mul_ps(ocy, ddy)),
-                                            _mm_mul_ps(ocz, ddz));
-                const __m128 bb = _mm_mul_ps(b, b);
-                const __m128 disc = _mm_sub_ps(bb, c);
-                // As intersectSpherePrimary: not below -slack (b^2 + |c|).
-                const __m128 floor = _mm_mul_ps(_mm_set1_ps(-kSphereRejectSlack),
-                                                _mm_add_ps(bb, _mm_and_ps(c, absMask)));
-                const __m128 thesisHit = _mm_cmpge_ps(disc, floor);
-                const __m128 fx = _mm_sub_ps(ocx, _mm_mul_ps(b, ddx)),
-                             fy = _mm_sub_ps(ocy, _mm_mul_ps(b, ddy)),
-                             fz = _mm_sub_ps(ocz, _mm_mul_ps(b, ddz));
-                const __m128 ff = _mm_add_ps(_mm_add_ps(_mm_mul_ps(fx, fx), _mm_mul_ps(fy, fy)),
-                                             _mm_mul_ps(fz, fz));
-                const __m128 h = _mm_sub_ps(rr, ff);
-                const __m128 s = _mm_sqrt_ps(h);  // NaN where h < 0: those lanes miss below
-                const __m128 nb = _mm_xor_ps(b, _mm_set1_ps(-0.0f));  // -b, exactly
-                __m128 t = _mm_sub_ps(nb, s);
-                const __m128 far = _mm_add_ps(nb, s);
-                const __m128 nearOk = _mm_cmpgt_ps(t, zero);
-                t = _mm_or_ps(_mm_and_ps(nearOk, t), _mm_andnot_ps(nearOk, far));
-                const __m128 qx = _mm_add_ps(ocx, _mm_mul_ps(t, ddx)),
-                             qy = _mm_add_ps(ocy, _mm_mul_ps(t, ddy)),
-                             qz = _mm_add_ps(ocz, _mm_mul_ps(t, ddz));
-                const __m128 qq = _mm_add_ps(_mm_add_ps(_mm_mul_ps(qx, qx), _mm_mul_ps(qy, qy)),
-                                             _mm_mul_ps(qz, qz));
-                const __m128 qd = _mm_add_ps(_mm_add_ps(_mm_mul_ps(qx, ddx), _mm_mul_ps(qy, ddy)),
-                                             _mm_mul_ps(qz, ddz));
-                const __m128 step = _mm_div_ps(_mm_sub_ps(qq, rr), _mm_mul_ps(two, qd));
-                const __m128 refine = _mm_cmple_ps(_mm_and_ps(step, absMask), limit);
-                t = _mm_or_ps(_mm_and_ps(refine, _mm_sub_ps(t, step)), _mm_andnot_ps(refine, t));
-                const __m128 inRange =
-                    _mm_and_ps(_mm_and_ps(thesisHit, _mm_cmpge_ps(h, zero)),
-                               _mm_and_ps(_mm_cmpgt_ps(t, zero), _mm_cmplt_ps(t, tm)));
-                const int hits = _mm_movemask_ps(inRange);
-                if (hits) {
-                    alignas(16) float tv[4];
-                    _mm_store_ps(tv, t);
-                    for (int l = 0; l < 4; ++l)
-                        if (hits >> l & 1) take(g + l, object, tv[l]);
-                }
+            alignas(64) float tv[kLanes];
+            const std::uint32_t hits =
+                primarySphereLanes(Vec3(kc), kc.w, radius, dx, dy, dz, tMax, tv);
+            for (std::uint32_t m = hits; m; m &= m - 1) {
+                const int k = __builtin_ctz(m);
+                take(k, object, tv[k]);
             }
             counter.tests += std::uint64_t(nx * ny);
             return;
         }
-#endif
         for (int k = 0; k < kLanes; ++k) {
             Hit hit;
             if (active[k] &&

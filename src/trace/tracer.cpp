@@ -22,7 +22,8 @@ Tracer::Tracer(const Scene& scene, const TraceOptions& options)
       options_(options),
       maxDepth_(options.maxDepth >= 0 ? options.maxDepth : scene.maxDepth),
       primaryConstants_(scene.objects.size(), glm::vec4(0.0f)),
-      primaryRadius_(scene.objects.size(), -1.0f) {
+      primaryRadius_(scene.objects.size(), -1.0f),
+      shadowScene_(scene) {
     for (const Material& m : scene.materials)
         uvMaterial_.push_back(options.textures && uvTexture(m.texture) ? 1 : 0);
     setCamera(scene.camera());
@@ -204,7 +205,8 @@ Rgb Tracer::shade(const Ray& ray, const Hit& hit, int depth, State& st) const {
 
 template <bool kProbe>
 Rgb Tracer::shadeSurface(const Ray& ray, const SurfacePoint& sp, int depth, State& st,
-                         std::uint64_t lights, ShadeSplit* splitArg, std::uint64_t* keyArg) const {
+                         std::uint64_t lights, ShadeSplit* splitArg, std::uint64_t* keyArg,
+                         const std::uint64_t* visible) const {
     ShadeSplit* const split = kProbe ? splitArg : nullptr;
     std::uint64_t* const key = kProbe ? keyArg : nullptr;
     const Material& mat = scene_.materials[sp.material];
@@ -225,15 +227,16 @@ Rgb Tracer::shadeSurface(const Ray& ray, const SurfacePoint& sp, int depth, Stat
     for (size_t i = 0; i < scene_.lights.size(); ++i) {
         if (!(lights & lightBit(i))) continue;
         const Light& light = scene_.lights[i];
-        Vec3 toLight = light.position - sp.p;
-        float dist = glm::length(toLight);
-        if (!(dist > 0.0f)) continue;
-        Vec3 l = toLight / dist;
-        float nDotL = glm::dot(n, l);
-        if (nDotL <= 0.0f || glm::dot(ng, l) <= 0.0f) continue;
-        Ray shadow{offsetRayOrigin(sp.p, ng, l, scene_.scale), l};
-        ++st.stats.shadow;
-        if (occluded(shadow, glm::length(light.position - shadow.origin), int(i), st)) continue;
+        LightRay lr;
+        if (!lightRay(sp.p, n, ng, light.position, scene_.scale, lr)) continue;
+        if (visible) {
+            if (!(*visible & lightBit(i))) continue;
+        } else {
+            ++st.stats.shadow;
+            if (occluded(lr.shadow, lr.maxT, int(i), st)) continue;
+        }
+        const Vec3& l = lr.l;
+        const float nDotL = lr.nDotL;
         lit |= lightBit(i);
         color += mat.diffuse * tex * light.color * nDotL;
         if (split) mod += mat.diffuse * light.color * nDotL;
@@ -370,6 +373,46 @@ PixelSample Tracer::shadePrimary(const Ray& ray, const Hit& hit, std::uint32_t o
         split->reflQ = split->reflTexture >= 0 ? 1.0f / ((hit.t + split->reflDist) * axial) : 0.0f;
     }
     return out;
+}
+
+void Tracer::shadePrimaryPacket(const Ray rays[], const Hit hits[], const std::uint32_t objects[],
+                                int count, State& st, PixelSample out[]) const {
+    const bool packets = options_.shadowPackets && options_.anyHitShadows && options_.useBvh &&
+                         !queries_ && scene_.lights.size() <= 64 && count <= kShadowLanes;
+    if (!packets) {
+        for (int k = 0; k < count; ++k) out[k] = shadePrimary(rays[k], hits[k], objects[k], st);
+        return;
+    }
+    SurfacePoint sp[kShadowLanes];
+    std::uint64_t visible[kShadowLanes];
+    for (int k = 0; k < count; ++k) {
+        sp[k] = surface(rays[k], hits[k]);
+        visible[k] = 0;
+    }
+    for (size_t i = 0; i < scene_.lights.size(); ++i) {
+        ShadowPacket packet;
+        for (int k = 0; k < count; ++k) {
+            // The side seen, as shadeSurface decides it.
+            const bool outside = glm::dot(rays[k].dir, sp[k].ng) < 0.0f;
+            LightRay lr;
+            if (lightRay(sp[k].p, outside ? sp[k].n : -sp[k].n, outside ? sp[k].ng : -sp[k].ng,
+                         scene_.lights[i].position, scene_.scale, lr))
+                packet.set(k, lr.shadow, lr.maxT);
+        }
+        if (!packet.active) continue;
+        st.stats.shadow += std::uint64_t(__builtin_popcount(packet.active));
+        const std::uint32_t lit = packet.active & ~occludedPacket(shadowScene_, packet, st.counter);
+        for (std::uint32_t m = lit; m; m &= m - 1) visible[__builtin_ctz(m)] |= lightBit(i);
+    }
+    for (int k = 0; k < count; ++k) {
+        PixelSample& o = out[k];
+        o = PixelSample{};
+        o.id = scene_.objects[objects[k]].id;
+        o.depth = hits[k].t;
+        o.normal = sp[k].n;
+        o.color =
+            shadeSurface<false>(rays[k], sp[k], 0, st, kAllLights, nullptr, nullptr, &visible[k]);
+    }
 }
 
 void Tracer::splitBackground(ShadeSplit& split) const {

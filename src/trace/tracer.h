@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/object_id.h"
+#include "lanes/shadow_packet.h"
 #include "scene/scene.h"
 
 namespace paprsek {
@@ -20,8 +21,11 @@ struct TraceOptions {
     bool cameraSpace = true;    // 3.1.2.1: primary rays relative to the camera origin
     bool anyHitShadows = true;  // 3.1.2.2: shadow rays stop at the first occluder
     bool shadowCache = true;    // 3.1.5.1: each light tests its last occluder first
-    bool useBvh = true;         // off: test every object (for tests and measurements)
-    bool textures = true;       // off: materials shade with their plain colours (the viewer's T)
+    // 3.1.6 for shadows: the shadow rays of a packet of primary hits traverse the BVH together,
+    // over SIMD lanes (lanes/shadow_packet.h); the same occlusion, ray for ray.
+    bool shadowPackets = true;
+    bool useBvh = true;    // off: test every object (for tests and measurements)
+    bool textures = true;  // off: materials shade with their plain colours (the viewer's T)
     // Adaptive depth control (Hall and Greenberg 1983): a reflected or refracted ray whose
     // weight in the pixel (the product of the reflectivities and transmittances on its way) is
     // below this is not traced. Bounds the ray tree of mirror and glass scenes at any depth (a
@@ -126,6 +130,11 @@ class Tracer {
     // The pixel of a primary ray whose closest hit (on `object`) is already known.
     PixelSample shadePrimary(const Ray& ray, const Hit& hit, std::uint32_t object, State& st,
                              std::uint64_t lights = kAllLights, ShadeSplit* split = nullptr) const;
+    // shadePrimary for up to kShadowLanes primary hits at once (all lights): for each light the
+    // shadow rays of all the hits are traced as one packet, then each hit is shaded as
+    // shadePrimary would, pixel for pixel the same colour.
+    void shadePrimaryPacket(const Ray rays[], const Hit hits[], const std::uint32_t objects[],
+                            int count, State& st, PixelSample out[]) const;
     // The split of a primary ray that met nothing.
     void splitBackground(ShadeSplit& split) const;
     PixelSample background() const {
@@ -170,9 +179,12 @@ class Tracer {
     // surface's decomposition (the first reflection is split too when depth is 0); `key`
     // accumulates the secondary key. kProbe false compiles split and key away (the reference
     // path pays nothing for them).
+    // `visible`, if given, holds the lights whose shadow rays are already traced and found
+    // unoccluded (shadePrimaryPacket): no shadow ray is traced then.
     template <bool kProbe>
     Rgb shadeSurface(const Ray& ray, const SurfacePoint& sp, int depth, State& st,
-                     std::uint64_t lights, ShadeSplit* split, std::uint64_t* key) const;
+                     std::uint64_t lights, ShadeSplit* split, std::uint64_t* key,
+                     const std::uint64_t* visible = nullptr) const;
     template <bool kProbe>
     Rgb traceSplit(const Ray& ray, int depth, RayKind kind, State& st, ShadeSplit* split,
                    std::uint64_t* key) const;
@@ -196,7 +208,29 @@ class Tracer {
     // w = offset - dot(n, o).
     std::vector<glm::vec4> primaryConstants_;
     std::vector<float> primaryRadius_;  // per object: an untransformed sphere's radius, else -1
+    ShadowScene shadowScene_;
 };
+
+// The shadow ray from a point toward a light, as the shading traces it: false where the light
+// lies behind the side seen (n, ng face the viewer), so that no ray is traced.
+struct LightRay {
+    Vec3 l;       // unit, toward the light
+    float nDotL;  // dot(n, l)
+    Ray shadow;   // from the offset point
+    float maxT;   // to the light
+};
+inline bool lightRay(const Vec3& p, const Vec3& n, const Vec3& ng, const Vec3& lightPosition,
+                     float sceneScale, LightRay& out) {
+    const Vec3 toLight = lightPosition - p;
+    const float dist = glm::length(toLight);
+    if (!(dist > 0.0f)) return false;
+    out.l = toLight / dist;
+    out.nDotL = glm::dot(n, out.l);
+    if (out.nDotL <= 0.0f || glm::dot(ng, out.l) <= 0.0f) return false;
+    out.shadow = Ray{offsetRayOrigin(p, ng, out.l, sceneScale), out.l};
+    out.maxT = glm::length(lightPosition - out.shadow.origin);
+    return true;
+}
 
 // Schlick's approximation of the Fresnel reflectance; cosTheta on the side of the lower index.
 float schlick(float cosTheta, float n1, float n2);

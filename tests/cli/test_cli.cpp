@@ -580,10 +580,15 @@ TEST_F(Cli, BenchPrintsTheMachineAndWritesOneRecordPerSceneAndConfiguration) {
         byConfig[rec["config"].get<std::string>() + " " +
                  std::to_string(rec["lights"].get<int>())] = rec;
     }
-    for (const char* c : {"trace 2", "id-raw 2", "id-exact 2", "subsample 32 2", "subsample 8 2",
-                          "primary rays 2", "trace --no-precompute 1", "trace --no-camera-space 2",
-                          "trace --no-shadow-cache 1", "trace --no-shadow-cache 2"})
+    for (const char* c :
+         {"trace 2", "id-raw 2", "id-exact 2", "subsample 32 2", "subsample 8 2", "primary rays 2",
+          "trace --no-precompute 1", "trace --no-camera-space 2", "trace --no-shadow-cache 1",
+          "trace --no-shadow-cache 2", "trace --no-shadow-packets 2", "shadow rays 2"})
         EXPECT_EQ(byConfig.count(c), 1u) << c << "\n" << r.output;
+    EXPECT_TRUE(byConfig["trace --no-shadow-packets 2"]["psnr_db"].is_null());
+    EXPECT_GT(byConfig["shadow rays 2"]["mrays"]["shadow"].get<double>(), 0.0);
+    // The machine line names the SIMD target the kernels run.
+    EXPECT_NE(r.output.find(m["simd"].get<std::string>() + " ("), std::string::npos) << r.output;
     // Exact configurations give the reference image.
     EXPECT_TRUE(byConfig["id-exact 2"]["psnr_db"].is_null()) << byConfig["id-exact 2"];
     EXPECT_TRUE(byConfig["trace --no-shadow-cache 1"]["psnr_db"].is_null());
@@ -592,10 +597,35 @@ TEST_F(Cli, BenchPrintsTheMachineAndWritesOneRecordPerSceneAndConfiguration) {
         const auto& psnr = byConfig["embree 2"]["psnr_db"];  // null: identical
         EXPECT_TRUE(psnr.is_null() || psnr.get<double>() > 35.0) << "the same image: " << psnr;
         EXPECT_EQ(byConfig.count("embree primary rays x16 2"), 1u);
+        EXPECT_GT(byConfig["embree shadow rays x16 2"]["mrays"]["shadow"].get<double>(), 0.0);
     }
     Result bad = run("bench " + scene + " --lights 0");
     EXPECT_EQ(bad.exitCode, 1);
     EXPECT_NE(bad.output.find("--lights must list light counts"), std::string::npos) << bad.output;
+}
+
+// --simd forces the lane kernels' target: every target gives the same bytes; one unknown or
+// missing on this CPU is refused in one line.
+TEST_F(Cli, SimdTargetsAreListedForcedAndGiveTheSameImage) {
+    Result info = run("info");
+    ASSERT_EQ(info.exitCode, 0) << info.output;
+    EXPECT_NE(info.output.find("SIMD targets (--simd)"), std::string::npos) << info.output;
+    EXPECT_NE(info.output.find("scalar"), std::string::npos) << info.output;
+    const std::string scene = test::sourcePath("assets/scenes/scene1.json");
+    Result def = run("render " + scene + " --size 96x72 -q -o " + path("auto.png"));
+    ASSERT_EQ(def.exitCode, 0) << def.output;
+    for (const char* simd : {"scalar", "sse4"}) {
+        Result r = run("render " + scene + " --size 96x72 -q --simd " + simd + " -o " +
+                       path(std::string(simd) + ".png"));
+        ASSERT_EQ(r.exitCode, 0) << r.output;
+        EXPECT_TRUE(fileBytes(path(std::string(simd) + ".png")) == fileBytes(path("auto.png")))
+            << simd;
+    }
+    Result bad = run("render " + scene + " --simd mmx -o " + path("bad.png"));
+    EXPECT_EQ(bad.exitCode, 1);
+    EXPECT_EQ(bad.output.rfind("paprsek: render: --simd mmx: unknown target (auto, ", 0), 0u)
+        << bad.output;
+    EXPECT_FALSE(std::filesystem::exists(path("bad.png")));
 }
 
 TEST_F(Cli, BenchRunsOnlyTheConfigurationsAskedFor) {

@@ -228,9 +228,11 @@ TEST_P(ShippedScene, EveryOptimisationOffLeavesEveryPixelUnchanged) {
         {"camera-space", [](TraceOptions& t) { t.cameraSpace = false; }},
         {"any-hit", [](TraceOptions& t) { t.anyHitShadows = false; }},
         {"shadow-cache", [](TraceOptions& t) { t.shadowCache = false; }},
+        {"shadow-packets", [](TraceOptions& t) { t.shadowPackets = false; }},
         {"all",
          [](TraceOptions& t) {
              t.precompute = t.cameraSpace = t.anyHitShadows = t.shadowCache = false;
+             t.shadowPackets = false;
          }},
     };
     if (scene->objects.size() <= 2000)  // brute force over 10,000+ objects takes minutes

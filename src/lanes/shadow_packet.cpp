@@ -1,0 +1,213 @@
+// The shadow packet kernel (lanes/shadow_packet.h), compiled once per SIMD target.
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "lanes/shadow_packet.cpp"
+#include <hwy/foreach_target.h>  // must come before highway.h
+#include <hwy/highway.h>
+
+#include "geometry/bvh.h"
+#include "lanes/shadow_packet.h"
+#include "scene/scene.h"
+
+HWY_BEFORE_NAMESPACE();
+namespace paprsek {
+namespace HWY_NAMESPACE {
+namespace hn = hwy::HWY_NAMESPACE;
+
+namespace {
+
+using D = hn::ScalableTag<float>;
+using V = hn::Vec<D>;
+
+// The mask bits of a comparison, lane 0 lowest.
+template <class M>
+HWY_INLINE std::uint32_t bitsOf(D d, M m) {
+    std::uint8_t bytes[8] = {};
+    hn::StoreMaskBits(d, m, bytes);
+    std::uint32_t b = 0;
+    for (int i = 0; i < 4; ++i) b |= std::uint32_t(bytes[i]) << (8 * i);
+    return b;
+}
+
+// a < b ? a : b and a > b ? a : b, as SSE's minps/maxps (and glm::min/max) decide them, NaN
+// included: the second operand where the comparison fails.
+HWY_INLINE V minLike(V a, V b) {
+    return hn::IfThenElse(hn::Lt(a, b), a, b);
+}
+HWY_INLINE V maxLike(V a, V b) {
+    return hn::IfThenElse(hn::Gt(a, b), a, b);
+}
+
+// The reciprocal directions of the packet's rays, lane by lane (WideRay's 1 / dir).
+struct Inverse {
+    alignas(64) float ix[kShadowLanes], iy[kShadowLanes], iz[kShadowLanes];
+};
+
+// Child c of a wide node against the lanes in `mask`: hitsBoxes4's slab test, lane by lane.
+HWY_INLINE std::uint32_t boxMask(const Bvh4Node& n, int c, const ShadowPacket& p, const Inverse& l,
+                                 std::uint32_t mask) {
+    const D d;
+    const size_t N = hn::Lanes(d);
+    const std::uint32_t group = N >= 32 ? ~0u : (1u << N) - 1u;
+    const V widen = hn::Set(d, kBoxExitWiden);
+    const V lo[3] = {hn::Set(d, n.lo[0][c]), hn::Set(d, n.lo[1][c]), hn::Set(d, n.lo[2][c])};
+    const V hi[3] = {hn::Set(d, n.hi[0][c]), hn::Set(d, n.hi[1][c]), hn::Set(d, n.hi[2][c])};
+    const float* o[3] = {p.ox, p.oy, p.oz};
+    const float* inv[3] = {l.ix, l.iy, l.iz};
+    std::uint32_t out = 0;
+    for (size_t g = 0; g < size_t(kShadowLanes); g += N) {
+        if (!((mask >> g) & group)) continue;
+        V tNear = hn::Zero(d);  // the interval's start, 0
+        V tFar = hn::LoadU(d, p.tMax + g);
+        for (int a = 0; a < 3; ++a) {
+            const V org = hn::LoadU(d, o[a] + g), id = hn::LoadU(d, inv[a] + g);
+            const V t0 = hn::Mul(hn::Sub(lo[a], org), id);
+            const V t1 = hn::Mul(hn::Sub(hi[a], org), id);
+            const V near = minLike(t1, t0), far = hn::Mul(maxLike(t1, t0), widen);
+            tNear = maxLike(near, tNear);
+            tFar = minLike(far, tFar);
+        }
+        out |= bitsOf(d, hn::Le(tNear, tFar)) << g;
+    }
+    return out & mask;
+}
+
+// An untransformed sphere against the lanes in `mask`: sphereRootsUnit and pickRoot, operation
+// for operation. Returns the lanes it occludes.
+HWY_INLINE std::uint32_t sphereMask(const glm::vec4& s, const ShadowPacket& p, std::uint32_t mask) {
+    const D d;
+    const size_t N = hn::Lanes(d);
+    const std::uint32_t group = N >= 32 ? ~0u : (1u << N) - 1u;
+    const V cx = hn::Set(d, s.x), cy = hn::Set(d, s.y), cz = hn::Set(d, s.z);
+    const V rr = hn::Set(d, s.w * s.w);
+    const V zero = hn::Zero(d);
+    std::uint32_t out = 0;
+    for (size_t g = 0; g < size_t(kShadowLanes); g += N) {
+        if (!((mask >> g) & group)) continue;
+        const V ocx = hn::Sub(hn::LoadU(d, p.ox + g), cx);
+        const V ocy = hn::Sub(hn::LoadU(d, p.oy + g), cy);
+        const V ocz = hn::Sub(hn::LoadU(d, p.oz + g), cz);
+        const V dx = hn::LoadU(d, p.dx + g), dy = hn::LoadU(d, p.dy + g),
+                dz = hn::LoadU(d, p.dz + g);
+        // glm::dot sums (x + y) + z.
+        const V b = hn::Add(hn::Add(hn::Mul(ocx, dx), hn::Mul(ocy, dy)), hn::Mul(ocz, dz));
+        const V fx = hn::Sub(ocx, hn::Mul(b, dx)), fy = hn::Sub(ocy, hn::Mul(b, dy)),
+                fz = hn::Sub(ocz, hn::Mul(b, dz));
+        const V ff = hn::Add(hn::Add(hn::Mul(fx, fx), hn::Mul(fy, fy)), hn::Mul(fz, fz));
+        const V disc = hn::Sub(rr, ff);
+        const auto meets = hn::Not(hn::Lt(disc, zero));
+        if (hn::AllFalse(d, meets)) continue;
+        const V sq = hn::Sqrt(disc);
+        const V nb = hn::Neg(b);
+        const V q = hn::IfThenElse(hn::Gt(b, zero), hn::Sub(nb, sq), hn::Add(nb, sq));
+        const V oo = hn::Add(hn::Add(hn::Mul(ocx, ocx), hn::Mul(ocy, ocy)), hn::Mul(ocz, ocz));
+        const V c = hn::Sub(oo, rr);
+        const V r0 = hn::Div(c, q), r1 = q;
+        const auto swap = hn::Gt(r0, r1);
+        const V t0 = hn::IfThenElse(swap, r1, r0), t1 = hn::IfThenElse(swap, r0, r1);
+        const V tMax = hn::LoadU(d, p.tMax + g);
+        const auto in0 = hn::And(hn::Gt(t0, zero), hn::Lt(t0, tMax));
+        const auto in1 = hn::And(hn::Gt(t1, zero), hn::Lt(t1, tMax));
+        const auto hit = hn::And(hn::And(meets, hn::Not(hn::Eq(q, zero))), hn::Or(in0, in1));
+        out |= bitsOf(d, hit) << g;
+    }
+    return out & mask;
+}
+
+// Any object of one leaf entry against the lanes in `mask`; returns the lanes occluded.
+HWY_INLINE std::uint32_t objectMask(const ShadowScene& ss, std::uint32_t object,
+                                    const ShadowPacket& p, std::uint32_t mask,
+                                    TestCounter& counter) {
+    const glm::vec4& s = ss.spheres[object];
+    if (s.w >= 0.0f) {
+        counter.tests += std::uint64_t(__builtin_popcount(mask));
+        return sphereMask(s, p, mask);
+    }
+    const Primitive& prim = ss.scene->objects[object].prim;
+    std::uint32_t out = 0;
+    for (std::uint32_t m = mask; m; m &= m - 1) {
+        const int k = __builtin_ctz(m);
+        if (occluded(prim, p.ray(k), Interval{0.0f, p.tMax[k]}, counter)) out |= 1u << k;
+    }
+    return out;
+}
+
+}  // namespace
+
+std::uint32_t OccludedPacket(const ShadowScene& ss, const ShadowPacket& p, TestCounter& counter) {
+    const Scene& scene = *ss.scene;
+    std::uint32_t done = 0;  // the lanes found occluded
+    const std::uint32_t active = p.active;
+    for (std::uint32_t plane : scene.planes) {
+        done |= objectMask(ss, plane, p, active & ~done, counter);
+        if (done == active) return done;
+    }
+    const std::vector<Bvh4Node>& nodes = scene.bvh.wideNodes();
+    if (nodes.empty()) return done;
+    const std::vector<std::uint32_t>& indices = scene.bvh.indices();
+
+    Inverse l;
+    {
+        const D d;
+        const V one = hn::Set(d, 1.0f);
+        for (size_t g = 0; g < size_t(kShadowLanes); g += hn::Lanes(d)) {
+            hn::Store(hn::Div(one, hn::LoadU(d, p.dx + g)), d, l.ix + g);
+            hn::Store(hn::Div(one, hn::LoadU(d, p.dy + g)), d, l.iy + g);
+            hn::Store(hn::Div(one, hn::LoadU(d, p.dz + g)), d, l.iz + g);
+        }
+    }
+    struct Entry {
+        std::uint32_t child, count, mask;
+    };
+    Entry stack[3 * Bvh::kMaxDepth + 4];
+    int top = 0;
+    Entry cur{0, 0, active & ~done};
+    for (;;) {
+        const std::uint32_t mask = cur.mask & ~done;
+        if (mask) {
+            if (cur.count > 0) {
+                for (std::uint32_t i = 0; i < cur.count; ++i) {
+                    const std::uint32_t live = mask & ~done;
+                    if (!live) break;
+                    done |= objectMask(ss, scene.bounded[indices[cur.child + i]], p, live, counter);
+                }
+                if (done == active) return done;
+            } else {
+                const Bvh4Node& n = nodes[cur.child];
+                for (int c = 0; c < 4; ++c) {
+                    if (!(n.used >> c & 1u)) continue;
+                    const std::uint32_t m = boxMask(n, c, p, l, mask);
+                    if (m) stack[top++] = Entry{n.child[c], n.count[c], m};
+                }
+            }
+        }
+        if (top == 0) return done;
+        cur = stack[--top];
+    }
+}
+
+}  // namespace HWY_NAMESPACE
+}  // namespace paprsek
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+namespace paprsek {
+
+HWY_EXPORT(OccludedPacket);
+
+ShadowScene::ShadowScene(const Scene& s) : scene(&s), spheres(s.objects.size(), glm::vec4(-1.0f)) {
+    for (size_t i = 0; i < s.objects.size(); ++i) {
+        const Primitive& p = s.objects[i].prim;
+        if (shapeKind(p.shape) == ShapeKind::Sphere && p.worldFromObject.isIdentity()) {
+            const Sphere& sp = shapeAs<Sphere>(p.shape);
+            spheres[i] = glm::vec4(sp.center, sp.radius);
+        }
+    }
+}
+
+std::uint32_t occludedPacket(const ShadowScene& scene, const ShadowPacket& packet,
+                             TestCounter& counter) {
+    return HWY_DYNAMIC_DISPATCH(OccludedPacket)(scene, packet, counter);
+}
+
+}  // namespace paprsek
+#endif  // HWY_ONCE

@@ -1,0 +1,56 @@
+// Shadow rays as packets: up to kShadowLanes any-hit rays, each with its own origin, direction
+// and end, share one traversal of the 4-wide BVH; every node's four boxes are tested against all
+// the packet's rays at once, over the SIMD lanes of the target in use (src/lanes/simd.h).
+//
+// Exact by construction: a lane's box tests are those of Bvh::traverse's single ray (the same
+// operations in the same order, NaN cases included), so it reaches the same leaves; untransformed
+// spheres are tested over lanes with sphereRootsUnit's operations (no fused multiply-add: the
+// project builds with -ffp-contract=off and the kernel calls no MulAdd), every other object with
+// the single-ray occluded(). So a lane is occluded exactly when Tracer::occluded says so for its
+// ray, on every target; only the count of tests differs (no shadow cache, other order).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "core/math.h"
+
+namespace paprsek {
+
+struct Scene;
+struct TestCounter;
+
+constexpr int kShadowLanes = 16;
+
+struct alignas(64) ShadowPacket {
+    float ox[kShadowLanes], oy[kShadowLanes], oz[kShadowLanes];
+    float dx[kShadowLanes], dy[kShadowLanes], dz[kShadowLanes];
+    float tMax[kShadowLanes];  // each ray's interval is (0, tMax)
+    std::uint32_t active = 0;  // bit k: lane k holds a ray
+    void set(int k, const Ray& r, float maxT) {
+        ox[k] = r.origin.x;
+        oy[k] = r.origin.y;
+        oz[k] = r.origin.z;
+        dx[k] = r.dir.x;
+        dy[k] = r.dir.y;
+        dz[k] = r.dir.z;
+        tMax[k] = maxT;
+        active |= 1u << k;
+    }
+    Ray ray(int k) const { return Ray{Vec3(ox[k], oy[k], oz[k]), Vec3(dx[k], dy[k], dz[k])}; }
+};
+
+// What the kernel reads of a scene: the objects, and per object its centre and radius when it is
+// an untransformed sphere (w < 0 otherwise), kept apart from the 200-byte objects so that the
+// leaves' tests touch 16 bytes an object.
+struct ShadowScene {
+    const Scene* scene = nullptr;
+    std::vector<glm::vec4> spheres;
+    explicit ShadowScene(const Scene& s);
+};
+
+// The mask of active lanes whose ray meets an object in (0, tMax).
+std::uint32_t occludedPacket(const ShadowScene& scene, const ShadowPacket& packet,
+                             TestCounter& counter);
+
+}  // namespace paprsek

@@ -1,0 +1,196 @@
+// The lane kernels (src/lanes) at every SIMD target this binary holds: the shadow packet's
+// occlusion is the single ray's, lane for lane, on random scenes and rays made to hit the
+// kernel's corner cases; every shipped scene renders the same bytes at every target, and
+// id-exact equals the trace at each.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "core/image_compare.h"
+#include "core/rng.h"
+#include "frame/frame_renderer.h"
+#include "frame/proxy_plan.h"
+#include "frame_test_util.h"
+#include "lanes/shadow_packet.h"
+#include "lanes/simd.h"
+#include "test_util.h"
+#include "trace/tracer.h"
+
+namespace paprsek {
+namespace {
+
+std::vector<std::string> targetNames() {
+    std::vector<std::string> out;
+    for (const SimdTarget& t : simdTargets()) out.push_back(t.name);
+    return out;
+}
+
+// Selects a target for one test and gives the CPU's own choice back after it.
+class AtTarget : public ::testing::TestWithParam<std::string> {
+  protected:
+    void SetUp() override {
+        for (const SimdTarget& t : simdTargets())
+            if (t.name == GetParam() && !t.supported)
+                GTEST_SKIP() << "this CPU does not support " << t.name;
+        selectSimd(GetParam());
+        ASSERT_EQ(simdInUseName(), GetParam());
+    }
+    void TearDown() override { selectSimd("auto"); }
+};
+
+std::string f3(float x, float y, float z) {
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "[%.9g, %.9g, %.9g]", double(x), double(y), double(z));
+    return buf;
+}
+
+// Spheres (some scaled by a transform, so not the kernel's lane spheres), boxes, a mesh, a CSG
+// difference and a plane, in a 10-unit cube.
+std::shared_ptr<const Scene> randomScene(std::uint64_t seed) {
+    Rng rng(seed);
+    auto p = [&] { return f3(rng.uniform(-5, 5), rng.uniform(-5, 5), rng.uniform(-5, 5)); };
+    std::string objects = R"({"type": "plane", "normal": [0, 1, 0], "offset": -4.5})";
+    for (int i = 0; i < 60; ++i) {
+        const float r = rng.uniform(0.05f, 1.2f);
+        char rs[32];
+        std::snprintf(rs, sizeof rs, "%.9g", double(r));
+        const int kind = i % 6;
+        if (kind < 3) {
+            objects += R"(, {"type": "sphere", "center": )" + p() + R"(, "radius": )" + rs + "}";
+        } else if (kind == 3) {
+            objects += R"(, {"type": "sphere", "center": [0, 0, 0], "radius": )" + std::string(rs) +
+                       R"(, "transform": {"translate": )" + p() + R"(, "scale": [1, 0.5, 2]}})";
+        } else if (kind == 4) {
+            objects += R"(, {"type": "box", "center": )" + p() + R"(, "size": [0.8, 0.3, 1.1]})";
+        } else {
+            objects += R"(, {"type": "mesh", "vertices": [)" + p() + ", " + p() + ", " + p() +
+                       R"(], "triangles": [[0, 1, 2]]})";
+        }
+    }
+    objects += R"(, {"type": "csg", "op": "difference", "children": [
+        {"type": "sphere", "center": [1, 1, 1], "radius": 1.5},
+        {"type": "box", "center": [1, 1, 1], "size": [0.5, 0.5, 4]}]})";
+    return test::sceneFromText(R"({"camera": {"position": [0, 0, -20], "look_at": [0, 0, 0]},
+      "lights": [{"position": [0, 30, 0]}], "objects": [)" +
+                               objects + "]}");
+}
+
+TEST_P(AtTarget, ShadowPacketsOccludeExactlyAsSingleRays) {
+    std::size_t rays = 0, occludedRays = 0;
+    for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+        auto scene = randomScene(seed);
+        Tracer tracer(*scene, TraceOptions{});
+        ShadowScene shadows(*scene);
+        Tracer::State st = tracer.makeState();
+        Rng rng(seed * 977);
+        for (int n = 0; n < 400; ++n) {
+            ShadowPacket packet;
+            // Rays of one packet share a neighbourhood and a target, as a tile's do; some lanes
+            // are empty, some axis-aligned (infinite reciprocals), some start on an object.
+            const Vec3 base(rng.uniform(-6, 6), rng.uniform(-6, 6), rng.uniform(-6, 6));
+            const Vec3 target(rng.uniform(-8, 8), rng.uniform(-8, 8), rng.uniform(-8, 8));
+            for (int k = 0; k < kShadowLanes; ++k) {
+                if (rng.uniform() < 0.15f) continue;
+                Vec3 o = base + Vec3(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1));
+                const float pick = rng.uniform();
+                if (pick < 0.2f) {
+                    const glm::vec4& s = shadows.spheres[1 + std::size_t(k) % 3];
+                    if (s.w > 0.0f) o = Vec3(s) + Vec3(s.w, 0.0f, 0.0f);  // on a sphere
+                }
+                Vec3 d = target - o;
+                if (pick > 0.9f) d = Vec3(0.0f, rng.uniform() < 0.5f ? 1.0f : -1.0f, 0.0f);
+                if (glm::length(d) == 0.0f) continue;
+                const float len = glm::length(d);
+                d /= len;
+                packet.set(k, Ray{o, d}, rng.uniform() < 0.2f ? kInfinity : len);
+            }
+            TestCounter counter;
+            const std::uint32_t got = occludedPacket(shadows, packet, counter);
+            for (int k = 0; k < kShadowLanes; ++k) {
+                const bool active = packet.active >> k & 1u;
+                const bool lane = got >> k & 1u;
+                if (!active) {
+                    EXPECT_FALSE(lane) << "an empty lane is never occluded";
+                    continue;
+                }
+                const bool single = tracer.occluded(packet.ray(k), packet.tMax[k], -1, st);
+                ++rays;
+                occludedRays += single;
+                ASSERT_EQ(lane, single) << "seed " << seed << ", packet " << n << ", lane " << k;
+            }
+        }
+    }
+    // Both answers are well represented.
+    EXPECT_GT(occludedRays, rays / 10);
+    EXPECT_LT(occludedRays, rays - rays / 10);
+}
+
+// Shipped scenes at 160x120: the scalar target's trace is the reference.
+std::vector<std::string> shippedScenes() {
+    std::vector<std::string> out;
+    for (const char* n : {"default", "scene1", "scene2", "scene3", "csg", "glass"})
+        out.push_back(test::sourcePath(std::string("assets/scenes/") + n + ".json"));
+    out.push_back(std::string(PAPRSEK_BUILD_DIR) + "/scenes/spheres10000.json");
+    return out;
+}
+
+FrameBuffers renderAt(const std::shared_ptr<const Scene>& scene, PrimaryMode mode,
+                      bool shadowPackets) {
+    FrameOptions opt;
+    opt.width = 160;
+    opt.height = 120;
+    opt.threads = 2;
+    opt.primary = mode;
+    opt.trace.shadowPackets = shadowPackets;
+    FrameRenderer r(scene, opt);
+    if (mode == PrimaryMode::Trace) return r.render();
+    const Camera cam = scene->camera(opt.width, opt.height);
+    const IdBuffer ids = test::exactIds(*scene, cam);
+    ProxyPlan plan;
+    TessOptions tess;
+    tess.impostors = true;
+    planProxies(*scene, cam, tess, plan);
+    return r.render(&ids, &plan);
+}
+
+std::size_t differing(const FrameBuffers& a, const FrameBuffers& b) {
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < a.color.pixels().size(); ++i)
+        n += !(a.color.pixels()[i] == b.color.pixels()[i]) || a.ids[i] != b.ids[i];
+    return n;
+}
+
+TEST_P(AtTarget, EveryShippedSceneIsTheScalarTargetsTraceBitForBitAndIdExactEqualsIt) {
+    for (const std::string& path : shippedScenes()) {
+        SCOPED_TRACE(path);
+        auto scene = test::cachedScene(path);
+        selectSimd("scalar");
+        const FrameBuffers reference = renderAt(scene, PrimaryMode::Trace, false);
+        selectSimd(GetParam());
+        EXPECT_EQ(differing(renderAt(scene, PrimaryMode::Trace, true), reference), 0u) << "trace";
+        EXPECT_EQ(differing(renderAt(scene, PrimaryMode::IdExact, true), reference), 0u)
+            << "id-exact";
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Simd, AtTarget, ::testing::ValuesIn(targetNames()),
+                         [](const auto& info) { return info.param; });
+
+TEST(Simd, TargetsAreListedAndUnknownOnesRefused) {
+    const std::vector<SimdTarget> targets = simdTargets();
+    ASSERT_FALSE(targets.empty());
+    EXPECT_TRUE(std::any_of(targets.begin(), targets.end(),
+                            [](const SimdTarget& t) { return t.supported; }));
+    EXPECT_EQ(simdNames().front(), "auto");
+    EXPECT_THROW(selectSimd("mmx"), Error);
+    selectSimd("auto");
+    // auto picks the widest supported target.
+    for (const SimdTarget& t : targets)
+        if (t.supported) {
+            EXPECT_EQ(simdInUseName(), t.name);
+            break;
+        }
+}
+
+}  // namespace
+}  // namespace paprsek
