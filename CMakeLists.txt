@@ -80,7 +80,7 @@ add_library(paprsek_core STATIC
     src/trace/primary_packet.cpp
     src/lanes/simd.cpp
     src/lanes/shadow_packet.cpp
-    src/lanes/primary_spheres.cpp
+    src/lanes/primary_lanes.cpp
     src/geometry/tessellate.cpp
     src/frame/frame_renderer.cpp
     src/frame/frame_grid.cpp

@@ -116,65 +116,77 @@ void FrameRenderer::tracePackets(int x0, int y0, int x1, int y1, Worker& w) {
     static_assert(kLanes <= kShadowLanes, "a primary packet's hits fit one shadow packet");
     const bool trace = options_.primary == PrimaryMode::Trace;
     Tracer::State& st = w.state;
-    ObjectId objects[Tracer::kPacketSide * Tracer::kPacketSide];
-    float dist[Tracer::kPacketSide * Tracer::kPacketSide];
+    ObjectId objects[kLanes];
+    float dist[kLanes];
+    PrimaryResolver::Block block;
     for (int by = y0; by < y1; by += side)
         for (int bx = x0; bx < x1; bx += side) {
             const int ex = std::min(bx + side, x1), ey = std::min(by + side, y1);
-            bool packet = trace;
-            for (int y = by; y < ey && !packet; ++y)
-                for (int x = bx; x < ex && !packet; ++x) packet = resolver_.inBand(x, y);
-            std::uint64_t tests = 0;
-            if (packet) {
-                const std::uint64_t before = st.counter.tests;
-                tracer_.closestHitsPrimaryPacket(bx, by, objects, dist, st.counter);
-                tests = (st.counter.tests - before) / std::uint64_t(side * side);
+            std::uint32_t inside = 0, band = 0;
+            for (int y = by; y < ey; ++y)
+                for (int x = bx; x < ex; ++x) {
+                    const std::uint32_t bit = 1u << ((y - by) * side + (x - bx));
+                    inside |= bit;
+                    if (trace || resolver_.inBand(x, y)) band |= bit;
+                }
+            Tracer::PacketRays rays;
+            // id-exact: the pixels off the band trust the ID buffer, resolved together.
+            block.shade = block.full = block.done = 0;
+            if (inside & ~band) {
+                tracer_.primaryRays(bx, by, rays);
+                resolver_.resolveBlock(bx, by, inside & ~band, rays, st, w.primary, block);
             }
-            // The hits known by their distance or trusted from the ID buffer are shaded
-            // together (their shadow rays as packets); the others at once.
-            Ray rays[kLanes];
+            // The band and the pixels the proof gave up on are traced fully, as one packet.
+            const std::uint32_t full = band | block.full;
+            std::uint32_t tests = 0;
+            if (full) {
+                const std::uint64_t before = st.counter.tests;
+                tracer_.closestHitsPrimaryPacket(bx, by, objects, dist, st.counter, &rays);
+                tests = std::uint32_t((st.counter.tests - before) / std::uint64_t(kLanes));
+            }
+            if (!trace) w.primary.retraced += std::uint64_t(__builtin_popcount(band));
+            // Every hit known by its distance is shaded with the others (their shadow rays as
+            // packets); the rest are final already or traced singly.
+            Ray shadeRays[kLanes];
             Hit hits[kLanes];
             std::uint32_t hitObjects[kLanes];
             int at[kLanes];
             std::uint32_t cost[kLanes];
             int count = 0;
-            for (int y = by; y < ey; ++y)
-                for (int x = bx; x < ex; ++x) {
-                    const int k = (y - by) * side + (x - bx);
-                    PixelSample s;
-                    if (!trace && !resolver_.inBand(x, y)) {
-                        ObjectIndex object = 0;
-                        if (resolver_.resolveHit(x, y, resolver_.buffered(x, y), options_.primary,
-                                                 st, w.primary, nullptr, rays[count], hits[count],
-                                                 object, s) == PrimaryResolver::Resolved::Shade) {
-                            hitObjects[count] = object;
-                            cost[count] = s.tests;
-                            at[count++] = k;
-                        } else {
-                            store(x, y, s);
-                        }
-                        continue;
-                    }
-                    if (!trace) ++w.primary.retraced;
-                    if (objects[k] == kNoObject) {
-                        ++st.stats.primary;
-                        s = tracer_.background();
-                    } else if (tracer_.primaryHitAt(indexFromObjectId(objects[k]), dist[k],
-                                                    hits[count])) {
-                        ++st.stats.primary;
-                        rays[count] = tracer_.camera().primaryRay(x, y);
-                        hitObjects[count] = indexFromObjectId(objects[k]);
-                        cost[count] = std::uint32_t(tests);
-                        at[count++] = k;
-                        continue;
-                    } else {
-                        s = tracer_.tracePixel(x, y, st);
-                    }
-                    s.tests = std::uint32_t(tests);
+            auto queue = [&](int k, const Hit& hit, std::uint32_t object, std::uint32_t c) {
+                shadeRays[count] =
+                    Ray{tracer_.camera().position, Vec3(rays.dx[k], rays.dy[k], rays.dz[k])};
+                hits[count] = hit;
+                hitObjects[count] = object;
+                cost[count] = c;
+                at[count++] = k;
+            };
+            for (std::uint32_t bits = inside; bits; bits &= bits - 1) {
+                const int k = __builtin_ctz(bits);
+                const int x = bx + k % side, y = by + k / side;
+                if (block.done >> k & 1u) {
+                    store(x, y, block.sample[k]);
+                } else if (block.shade >> k & 1u) {
+                    queue(k, block.hit[k], block.object[k], block.sample[k].tests);
+                } else if (objects[k] == kNoObject) {
+                    ++st.stats.primary;
+                    PixelSample s = tracer_.background();
+                    s.tests = tests;
                     store(x, y, s);
+                } else {
+                    Hit hit;
+                    if (tracer_.primaryHitAt(indexFromObjectId(objects[k]), dist[k], hit)) {
+                        ++st.stats.primary;
+                        queue(k, hit, indexFromObjectId(objects[k]), tests);
+                    } else {
+                        PixelSample s = tracer_.tracePixel(x, y, st);
+                        s.tests = tests;
+                        store(x, y, s);
+                    }
                 }
+            }
             PixelSample shaded[kLanes];
-            tracer_.shadePrimaryPacket(rays, hits, hitObjects, count, st, shaded);
+            tracer_.shadePrimaryPacket(shadeRays, hits, hitObjects, count, st, shaded);
             for (int i = 0; i < count; ++i) {
                 shaded[i].tests = cost[i];
                 store(bx + at[i] % side, by + at[i] / side, shaded[i]);

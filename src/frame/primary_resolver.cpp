@@ -129,6 +129,105 @@ PixelSample PrimaryResolver::resolve(int x, int y, ObjectId id, PrimaryMode mode
     return s;
 }
 
+std::uint32_t PrimaryResolver::doubtLanes(std::uint32_t object, const Tracer::PacketRays& rays,
+                                          std::uint32_t lanes, const float t[],
+                                          TestCounter& counter) const {
+    constexpr int kLanes = Tracer::kPacketSide * Tracer::kPacketSide;
+    alignas(64) float nearer[kLanes], scratch[kLanes];
+    for (int k = 0; k < kLanes; ++k) nearer[k] = lanes >> k & 1u ? nextUp(t[k]) : 0.0f;
+    std::uint32_t doubtful = 0;
+    for (const std::uint32_t* n = neighbours_.begin(object); n != neighbours_.end(object); ++n) {
+        const std::uint32_t live = lanes & ~doubtful;
+        if (!live) return doubtful;
+        doubtful |= tracer_.intersectPrimaryLanes(*n, rays, live, nearer, scratch, counter);
+    }
+    if (fit_ != ProxyFit::Inscribed) return doubtful;
+    // The objects whose boxes hold a hit point (docs/architecture.md, case i): one query for
+    // the box around every lane's point.
+    const float m = neighbours_.margin;
+    const Vec3 eye = tracer_.camera().position;
+    Vec3 p[kLanes];
+    Aabb around;
+    for (std::uint32_t bits = lanes & ~doubtful; bits; bits &= bits - 1) {
+        const int k = __builtin_ctz(bits);
+        p[k] = Ray{eye, Vec3(rays.dx[k], rays.dy[k], rays.dz[k])}.at(t[k]);
+        around.extend(p[k] - Vec3(m));
+        around.extend(p[k] + Vec3(m));
+    }
+    if (around.empty()) return doubtful;
+    scene_.bvh.overlapping(around, [&](std::uint32_t k) {
+        const std::uint32_t b = scene_.bounded[k];
+        const std::uint32_t live = lanes & ~doubtful;
+        if (b != object && live)
+            doubtful |= tracer_.intersectPrimaryLanes(b, rays, live, nearer, scratch, counter);
+    });
+    for (std::uint32_t pl : scene_.planes) {
+        if (pl == object) continue;
+        const Plane& plane = shapeAs<Plane>(scene_.objects[pl].prim.shape);
+        std::uint32_t close = 0;
+        for (std::uint32_t bits = lanes & ~doubtful; bits; bits &= bits - 1) {
+            const int k = __builtin_ctz(bits);
+            if (std::abs(glm::dot(plane.normal, p[k]) - plane.offset) <= m) close |= 1u << k;
+        }
+        doubtful |= tracer_.intersectPrimaryLanes(pl, rays, close, nearer, scratch, counter);
+    }
+    return doubtful;
+}
+
+void PrimaryResolver::resolveBlock(int x0, int y0, std::uint32_t lanes,
+                                   const Tracer::PacketRays& rays, Tracer::State& st,
+                                   PrimaryStats& stats, Block& out) const {
+    constexpr int side = Tracer::kPacketSide;
+    out.shade = out.full = out.done = 0;
+    // The block's buffered objects, each with the lanes that name it.
+    std::uint32_t groupObject[side * side], groupLanes[side * side];
+    int groups = 0;
+    for (std::uint32_t bits = lanes; bits; bits &= bits - 1) {
+        const int k = __builtin_ctz(bits);
+        const int x = x0 + k % side, y = y0 + k / side;
+        const ObjectId id = buffered(x, y);
+        if (id != kNoObject && tracer_.distanceHit(indexFromObjectId(id))) {
+            const std::uint32_t object = indexFromObjectId(id);
+            int g = 0;
+            while (g < groups && groupObject[g] != object) ++g;
+            if (g == groups) {
+                groupObject[groups] = object;
+                groupLanes[groups++] = 0;
+            }
+            groupLanes[g] |= 1u << k;
+            continue;
+        }
+        Ray ray;
+        if (resolveHit(x, y, id, PrimaryMode::IdExact, st, stats, nullptr, ray, out.hit[k],
+                       out.object[k], out.sample[k]) == Resolved::Shade)
+            out.shade |= 1u << k;
+        else
+            out.done |= 1u << k;
+    }
+    alignas(64) float t[side * side], open[side * side];
+    for (int k = 0; k < side * side; ++k) open[k] = kInfinity;
+    for (int g = 0; g < groups; ++g) {
+        const std::uint32_t object = groupObject[g], mask = groupLanes[g];
+        const std::uint32_t hit =
+            tracer_.intersectPrimaryLanes(object, rays, mask, open, t, st.counter);
+        const std::uint32_t missed = mask & ~hit;
+        const std::uint32_t doubted = doubtLanes(object, rays, hit, t, st.counter);
+        const std::uint32_t trusted = hit & ~doubted;
+        stats.fallback += std::uint64_t(__builtin_popcount(missed));
+        stats.retraced += std::uint64_t(__builtin_popcount(doubted));
+        stats.trusted += std::uint64_t(__builtin_popcount(trusted));
+        st.stats.primary += std::uint64_t(__builtin_popcount(trusted));
+        out.full |= missed | doubted;
+        for (std::uint32_t bits = trusted; bits; bits &= bits - 1) {
+            const int k = __builtin_ctz(bits);
+            out.object[k] = object;
+            tracer_.primaryHitAt(object, t[k], out.hit[k]);
+            out.sample[k].tests = 0;
+        }
+        out.shade |= trusted;
+    }
+}
+
 // Marks every pixel within r of an ID edge, where r covers the proxies' silhouette error and a
 // pixel of rasterization tolerance, and the rectangles of objects too small to trust.
 void PrimaryResolver::buildBand(const ProxyPlan& plan) {

@@ -70,7 +70,27 @@ class PrimaryResolver {
                         PrimaryStats& stats, ShadeSplit* split, Ray& ray, Hit& hit,
                         ObjectIndex& object, PixelSample& out) const;
 
+    // id-exact over a packet: the pixels of the 4x4 block at (x0, y0) in `lanes` (none of them in
+    // the band) resolved together. Buffered objects whose hit is a distance are intersected and
+    // proven over SIMD lanes, per object of the block rather than per pixel (a superset of each
+    // pixel's doubt tests: never fewer pixels traced fully than resolve's); other pixels go
+    // through resolveHit one by one. The stats count as resolve's.
+    struct Block {
+        std::uint32_t shade = 0;  // trusted: hit[k] on object[k], to be shaded by the caller
+        std::uint32_t full = 0;   // missed the buffered object, or doubted: to be traced fully
+        std::uint32_t done = 0;   // sample[k] is the pixel (background, or resolved singly)
+        ObjectIndex object[Tracer::kPacketSide * Tracer::kPacketSide];
+        Hit hit[Tracer::kPacketSide * Tracer::kPacketSide];
+        PixelSample sample[Tracer::kPacketSide * Tracer::kPacketSide];
+    };
+    void resolveBlock(int x0, int y0, std::uint32_t lanes, const Tracer::PacketRays& rays,
+                      Tracer::State& st, PrimaryStats& stats, Block& out) const;
+
   private:
+    // doubt over lanes: of the `lanes` that hit `object` at t[k], those a nearer object could
+    // take (a superset of doubt's per pixel: the box query covers every lane's hit point).
+    std::uint32_t doubtLanes(std::uint32_t object, const Tracer::PacketRays& rays,
+                             std::uint32_t lanes, const float t[], TestCounter& counter) const;
     std::size_t index(int x, int y) const { return size_t(y) * size_t(width_) + size_t(x); }
     // id-exact's proof for a hit on `object`: could anything at or before it be the reference's?
     bool doubt(std::uint32_t object, const Ray& ray, const Hit& hit, TestCounter& counter) const;

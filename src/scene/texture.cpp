@@ -126,8 +126,10 @@ Rgb Texture::bilinear(const Vec2& uv) const {
     float y = wrapCoord(uv.y * float(h) - 0.5f, h, clamp_);
     int x0 = std::min(int(x), w - 1), y0 = std::min(int(y), h - 1);
     float fx = x - float(x0), fy = y - float(y0);
-    int x1 = clamp_ ? std::min(x0 + 1, w - 1) : (x0 + 1) % w;
-    int y1 = clamp_ ? std::min(y0 + 1, h - 1) : (y0 + 1) % h;
+    // x0 and y0 lie in [0, size - 1]: the next texel wraps to 0 only past the last one (a
+    // compare, where % cost two integer divisions a lookup).
+    int x1 = x0 + 1 < w ? x0 + 1 : (clamp_ ? w - 1 : 0);
+    int y1 = y0 + 1 < h ? y0 + 1 : (clamp_ ? h - 1 : 0);
     Rgb top = glm::mix(image_.at(x0, y0), image_.at(x1, y0), fx);
     Rgb bottom = glm::mix(image_.at(x0, y1), image_.at(x1, y1), fx);
     return glm::mix(top, bottom, fy);

@@ -1,13 +1,13 @@
 // Primary rays as packets: a tile of up to 4x4 pixels shares one traversal of the 4-wide BVH,
 // culled by the tile's frustum and by the farthest closest hit found so far; at the leaves,
 // untransformed spheres are tested against the packet's 16 rays at once over the SIMD lanes of
-// the target in use (lanes/primary_spheres.h; the thesis's "4 rays x 1 object", section 3.1.6,
+// the target in use (lanes/primary_lanes.h; the thesis's "4 rays x 1 object", section 3.1.6,
 // made 16). The sphere test is intersectSpherePrimary operation for operation, lane by lane (no
 // contraction: the project builds with -ffp-contract=off), so each ray's distance is the
 // single-ray one bit for bit.
 #include <cstring>
 
-#include "lanes/primary_spheres.h"
+#include "lanes/primary_lanes.h"
 #include "trace/tracer.h"
 
 #if defined(__SSE2__)
@@ -40,24 +40,62 @@ Frustum tileFrustum(const Vec3 corner[4]) {
 
 }  // namespace
 
+void Tracer::primaryRays(int x0, int y0, PacketRays& rays) const {
+    primaryRayLanes(camera_, x0, y0, rays.dx, rays.dy, rays.dz);
+}
+
+std::uint32_t Tracer::intersectPrimaryLanes(std::uint32_t object, const PacketRays& rays,
+                                            std::uint32_t lanes, const float tMax[], float t[],
+                                            TestCounter& counter) const {
+    if (!lanes) return 0;
+    if (options_.precompute && options_.cameraSpace && distanceHit_[object]) {
+        alignas(64) float tm[kLanes];
+        for (int k = 0; k < kLanes; ++k) tm[k] = lanes >> k & 1u ? tMax[k] : 0.0f;
+        counter.tests += std::uint64_t(__builtin_popcount(lanes));
+        const glm::vec4& kc = primaryConstants_[object];
+        if (primaryRadius_[object] >= 0.0f)
+            return primarySphereLanes(Vec3(kc), kc.w, primaryRadius_[object], rays.dx, rays.dy,
+                                      rays.dz, tm, t) &
+                   lanes;
+        const Plane& pl = shapeAs<Plane>(scene_.objects[object].prim.shape);
+        return primaryPlaneLanes(pl.normal, kc.w, rays.dx, rays.dy, rays.dz, tm, t) & lanes;
+    }
+    std::uint32_t out = 0;
+    for (std::uint32_t m = lanes; m; m &= m - 1) {
+        const int k = __builtin_ctz(m);
+        Hit hit;
+        const Ray ray{camera_.position, Vec3(rays.dx[k], rays.dy[k], rays.dz[k])};
+        if (intersectPrimary(object, ray, Interval{0.0f, tMax[k]}, hit, counter)) {
+            t[k] = hit.t;
+            out |= 1u << k;
+        }
+    }
+    return out;
+}
+
 void Tracer::closestHitsPrimaryPacket(int x0, int y0, ObjectId objects[], float t[],
-                                      TestCounter& counter) const {
+                                      TestCounter& counter, PacketRays* raysOut) const {
     const int side = kPacketSide;
     const int nx = std::min(side, camera_.width - x0), ny = std::min(side, camera_.height - y0);
-    Ray rays[kLanes];
+    // The rays over lanes, each camera_.primaryRay's direction bit for bit.
+    PacketRays local;
+    PacketRays& pr = raysOut ? *raysOut : local;
+    primaryRayLanes(camera_, x0, y0, pr.dx, pr.dy, pr.dz);
+    const float* dx = pr.dx;
+    const float* dy = pr.dy;
+    const float* dz = pr.dz;
     bool active[kLanes];
     for (int k = 0; k < kLanes; ++k) {
-        const int cx = k % side, cy = k / side;
-        active[k] = cx < nx && cy < ny;
-        rays[k] = camera_.primaryRay(x0 + std::min(cx, nx - 1), y0 + std::min(cy, ny - 1));
+        active[k] = k % side < nx && k / side < ny;
         objects[k] = kNoObject;
         t[k] = kInfinity;
     }
+    auto ray = [&](int k) { return Ray{camera_.position, Vec3(dx[k], dy[k], dz[k])}; };
     if (queries_ || !options_.useBvh || !options_.precompute || !options_.cameraSpace) {
         for (int k = 0; k < kLanes; ++k) {
             Hit hit;
             std::uint32_t object = 0;
-            if (active[k] && closestHitPrimary(rays[k], hit, object, counter)) {
+            if (active[k] && closestHitPrimary(ray(k), hit, object, counter)) {
                 objects[k] = objectIdFromIndex(object);
                 t[k] = hit.t;
             }
@@ -66,13 +104,8 @@ void Tracer::closestHitsPrimaryPacket(int x0, int y0, ObjectId objects[], float 
     }
     // tMax: the interval's end, open to the closest hit itself, so that of objects hit at one
     // distance the lowest index can win, as in closestOver.
-    alignas(16) float dx[kLanes], dy[kLanes], dz[kLanes], tMax[kLanes];
-    for (int k = 0; k < kLanes; ++k) {
-        dx[k] = rays[k].dir.x;
-        dy[k] = rays[k].dir.y;
-        dz[k] = rays[k].dir.z;
-        tMax[k] = active[k] ? kInfinity : 0.0f;  // an inactive lane can hit nothing
-    }
+    alignas(64) float tMax[kLanes];
+    for (int k = 0; k < kLanes; ++k) tMax[k] = active[k] ? kInfinity : 0.0f;  // inactive: no hit
     auto take = [&](int k, std::uint32_t object, float tHit) {
         const ObjectId id = objectIdFromIndex(object);
         if (objects[k] != kNoObject && !(tHit < t[k]) && id > objects[k]) return;
@@ -80,18 +113,33 @@ void Tracer::closestHitsPrimaryPacket(int x0, int y0, ObjectId objects[], float 
         t[k] = tHit;
         tMax[k] = nextUp(tHit);
     };
-    for (std::uint32_t p : scene_.planes)
+    for (std::uint32_t p : scene_.planes) {
+        const Primitive& prim = scene_.objects[p].prim;
+        if (prim.worldFromObject.isIdentity()) {
+            // intersectPrimary's plane form, over lanes.
+            alignas(64) float tv[kLanes];
+            const std::uint32_t hits = primaryPlaneLanes(
+                shapeAs<Plane>(prim.shape).normal, primaryConstants_[p].w, dx, dy, dz, tMax, tv);
+            counter.tests += std::uint64_t(nx * ny);
+            for (std::uint32_t m = hits; m; m &= m - 1) {
+                const int k = __builtin_ctz(m);
+                take(k, p, tv[k]);
+            }
+            continue;
+        }
         for (int k = 0; k < kLanes; ++k) {
             Hit hit;
-            if (active[k] && intersectPrimary(p, rays[k], Interval{0.0f, tMax[k]}, hit, counter))
+            if (active[k] && intersectPrimary(p, ray(k), Interval{0.0f, tMax[k]}, hit, counter))
                 take(k, p, hit.t);
         }
+    }
     const std::vector<Bvh4Node>& nodes = scene_.bvh.wideNodes();
     if (nodes.empty()) return;
     const std::vector<std::uint32_t>& indices = scene_.bvh.indices();
 
-    const Vec3 corner[4] = {rays[0].dir, rays[nx - 1].dir, rays[(ny - 1) * side + nx - 1].dir,
-                            rays[(ny - 1) * side].dir};
+    auto dir = [&](int k) { return Vec3(dx[k], dy[k], dz[k]); };
+    const Vec3 corner[4] = {dir(0), dir(nx - 1), dir((ny - 1) * side + nx - 1),
+                            dir((ny - 1) * side)};
     const Frustum fr = tileFrustum(corner);
     const Vec3 eye = camera_.position;
     auto farthestHit = [&] {
@@ -119,7 +167,7 @@ void Tracer::closestHitsPrimaryPacket(int x0, int y0, ObjectId objects[], float 
         for (int k = 0; k < kLanes; ++k) {
             Hit hit;
             if (active[k] &&
-                intersectPrimary(object, rays[k], Interval{0.0f, tMax[k]}, hit, counter))
+                intersectPrimary(object, ray(k), Interval{0.0f, tMax[k]}, hit, counter))
                 take(k, object, hit.t);
         }
     };

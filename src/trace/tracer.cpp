@@ -24,6 +24,13 @@ Tracer::Tracer(const Scene& scene, const TraceOptions& options)
       primaryConstants_(scene.objects.size(), glm::vec4(0.0f)),
       primaryRadius_(scene.objects.size(), -1.0f),
       shadowScene_(scene) {
+    distanceHit_.assign(scene.objects.size(), 0);
+    for (size_t i = 0; i < scene.objects.size(); ++i) {
+        const Primitive& p = scene.objects[i].prim;
+        const ShapeKind k = shapeKind(p.shape);
+        distanceHit_[i] =
+            p.worldFromObject.isIdentity() && (k == ShapeKind::Sphere || k == ShapeKind::Plane);
+    }
     for (const Material& m : scene.materials)
         uvMaterial_.push_back(options.textures && uvTexture(m.texture) ? 1 : 0);
     setCamera(scene.camera());
@@ -261,7 +268,8 @@ Rgb Tracer::shadeSurface(const Ray& ray, const SurfacePoint& sp, int depth, Stat
     }
     if (depth >= maxDepth_) return color;
 
-    Vec3 mirror = glm::normalize(reflect(ray.dir, n));
+    if (!(mat.reflectivity > 0.0f) && !(mat.transparency > 0.0f)) return color;
+    const Vec3 mirror = glm::normalize(reflect(ray.dir, n));
     const float weight = st.weight;
     const float minWeight = options_.minWeight;
     // Traces a secondary ray at its weight in the pixel; 0 where the weight is too small.

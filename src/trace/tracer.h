@@ -156,9 +156,27 @@ class Tracer {
     // receives the ObjectId hit, or kNoObject for a miss or a pixel beyond the image, t[k] the
     // distance. Each ray's hit is closestHitPrimary's, bit for bit (ties included: the lowest
     // index wins in both).
+    // `rays`, if given, receives the packet's ray directions (camera().primaryRay's, bit for
+    // bit), lane k for the pixel (x0 + k % side, y0 + k / side) or, beyond the image, the last
+    // column's or row's.
     static constexpr int kPacketSide = 4;
+    struct PacketRays {
+        alignas(64) float dx[kPacketSide * kPacketSide];
+        alignas(64) float dy[kPacketSide * kPacketSide];
+        alignas(64) float dz[kPacketSide * kPacketSide];
+    };
     void closestHitsPrimaryPacket(int x0, int y0, ObjectId objects[], float t[],
-                                  TestCounter& counter) const;
+                                  TestCounter& counter, PacketRays* rays = nullptr) const;
+    // The directions of the packet's rays alone (closestHitsPrimaryPacket's `rays`).
+    void primaryRays(int x0, int y0, PacketRays& rays) const;
+    // intersectPrimary over the lanes of `lanes` of a packet's rays: the lanes that meet `object`
+    // within (0, tMax[k]), with t[k] their distances, bit for bit intersectPrimary's (over SIMD
+    // lanes where the object is an untransformed sphere or plane, singly otherwise).
+    std::uint32_t intersectPrimaryLanes(std::uint32_t object, const PacketRays& rays,
+                                        std::uint32_t lanes, const float tMax[], float t[],
+                                        TestCounter& counter) const;
+    // Whether a primary hit on `object` is all in its distance (primaryHitAt succeeds).
+    bool distanceHit(std::uint32_t object) const { return distanceHit_[object] != 0; }
     // The hit of a primary ray on `object` at distance t, where a distance is all the hit holds
     // (an untransformed sphere or plane, as intersectPrimary makes it); false for other objects.
     bool primaryHitAt(std::uint32_t object, float t, Hit& hit) const;
@@ -208,6 +226,7 @@ class Tracer {
     // w = offset - dot(n, o).
     std::vector<glm::vec4> primaryConstants_;
     std::vector<float> primaryRadius_;  // per object: an untransformed sphere's radius, else -1
+    std::vector<std::uint8_t> distanceHit_;  // per object: an untransformed sphere or plane
     ShadowScene shadowScene_;
 };
 

@@ -11,8 +11,10 @@
 #include "frame/frame_renderer.h"
 #include "frame/proxy_plan.h"
 #include "frame_test_util.h"
+#include "lanes/primary_lanes.h"
 #include "lanes/shadow_packet.h"
 #include "lanes/simd.h"
+#include "scene/camera.h"
 #include "test_util.h"
 #include "trace/tracer.h"
 
@@ -123,6 +125,28 @@ TEST_P(AtTarget, ShadowPacketsOccludeExactlyAsSingleRays) {
     // Both answers are well represented.
     EXPECT_GT(occludedRays, rays / 10);
     EXPECT_LT(occludedRays, rays - rays / 10);
+}
+
+TEST_P(AtTarget, PrimaryRayLanesAreTheCamerasRaysBitForBit) {
+    CameraDesc desc;
+    desc.position = Vec3(0.3f, 1.7f, -9.1f);
+    desc.lookAt = Vec3(0.2f, -0.4f, 2.0f);
+    desc.fovY = 53.0f;
+    for (auto [w, h] : {std::pair{642, 481}, std::pair{37, 5}}) {
+        const Camera cam = Camera::fromDesc(desc, w, h);
+        std::size_t differing = 0;
+        for (int y0 = 0; y0 < h; y0 += 4)
+            for (int x0 = 0; x0 < w; x0 += 4) {
+                alignas(64) float dx[kPrimaryLanes], dy[kPrimaryLanes], dz[kPrimaryLanes];
+                primaryRayLanes(cam, x0, y0, dx, dy, dz);
+                for (int k = 0; k < kPrimaryLanes; ++k) {
+                    const int x = std::min(x0 + k % 4, w - 1), y = std::min(y0 + k / 4, h - 1);
+                    const Vec3 d = cam.primaryRay(x, y).dir;
+                    differing += !(d.x == dx[k] && d.y == dy[k] && d.z == dz[k]);
+                }
+            }
+        EXPECT_EQ(differing, 0u) << w << "x" << h;
+    }
 }
 
 // Shipped scenes at 160x120: the scalar target's trace is the reference.
