@@ -1,5 +1,7 @@
 #include "trace/tracer.h"
 
+#include "lanes/phong_lanes.h"
+
 namespace paprsek {
 
 float schlick(float cosTheta, float n1, float n2) {
@@ -212,8 +214,7 @@ Rgb Tracer::shade(const Ray& ray, const Hit& hit, int depth, State& st) const {
 
 template <bool kProbe>
 Rgb Tracer::shadeSurface(const Ray& ray, const SurfacePoint& sp, int depth, State& st,
-                         std::uint64_t lights, ShadeSplit* splitArg, std::uint64_t* keyArg,
-                         const std::uint64_t* visible) const {
+                         std::uint64_t lights, ShadeSplit* splitArg, std::uint64_t* keyArg) const {
     ShadeSplit* const split = kProbe ? splitArg : nullptr;
     std::uint64_t* const key = kProbe ? keyArg : nullptr;
     const Material& mat = scene_.materials[sp.material];
@@ -236,12 +237,8 @@ Rgb Tracer::shadeSurface(const Ray& ray, const SurfacePoint& sp, int depth, Stat
         const Light& light = scene_.lights[i];
         LightRay lr;
         if (!lightRay(sp.p, n, ng, light.position, scene_.scale, lr)) continue;
-        if (visible) {
-            if (!(*visible & lightBit(i))) continue;
-        } else {
-            ++st.stats.shadow;
-            if (occluded(lr.shadow, lr.maxT, int(i), st)) continue;
-        }
+        ++st.stats.shadow;
+        if (occluded(lr.shadow, lr.maxT, int(i), st)) continue;
         const Vec3& l = lr.l;
         const float nDotL = lr.nDotL;
         lit |= lightBit(i);
@@ -269,6 +266,16 @@ Rgb Tracer::shadeSurface(const Ray& ray, const SurfacePoint& sp, int depth, Stat
     if (depth >= maxDepth_) return color;
 
     if (!(mat.reflectivity > 0.0f) && !(mat.transparency > 0.0f)) return color;
+    return addSecondary<kProbe>(ray, sp, outside, depth, st, split, key, color);
+}
+
+template <bool kProbe>
+Rgb Tracer::addSecondary(const Ray& ray, const SurfacePoint& sp, bool outside, int depth, State& st,
+                         ShadeSplit* split, std::uint64_t* key, Rgb color) const {
+    const Material& mat = scene_.materials[sp.material];
+    const Vec3 n = outside ? sp.n : -sp.n;
+    const Vec3 ng = outside ? sp.ng : -sp.ng;
+    const Vec3 toEye = -ray.dir;
     const Vec3 mirror = glm::normalize(reflect(ray.dir, n));
     const float weight = st.weight;
     const float minWeight = options_.minWeight;
@@ -386,40 +393,71 @@ PixelSample Tracer::shadePrimary(const Ray& ray, const Hit& hit, std::uint32_t o
 void Tracer::shadePrimaryPacket(const Ray rays[], const Hit hits[], const std::uint32_t objects[],
                                 int count, State& st, PixelSample out[]) const {
     const bool packets = options_.shadowPackets && options_.anyHitShadows && options_.useBvh &&
-                         !queries_ && scene_.lights.size() <= 64 && count <= kShadowLanes;
+                         !queries_ && scene_.lights.size() <= std::size_t(kPhongLights) &&
+                         count <= kShadowLanes;
     if (!packets) {
         for (int k = 0; k < count; ++k) out[k] = shadePrimary(rays[k], hits[k], objects[k], st);
         return;
     }
+    static_assert(kShadowLanes == kPhongLanes, "one packet of hits, shadowed and shaded");
     SurfacePoint sp[kShadowLanes];
-    std::uint64_t visible[kShadowLanes];
+    bool outside[kShadowLanes];
+    PhongLanes ph;
+    ph.lights = int(scene_.lights.size());
+    std::uint32_t lanes = 0;
     for (int k = 0; k < count; ++k) {
         sp[k] = surface(rays[k], hits[k]);
-        visible[k] = 0;
+        lanes |= 1u << k;
+        // shadeSurface's direct part up to the lights: the texel, the side seen, the material.
+        const Material& mat = scene_.materials[sp[k].material];
+        const int texture = options_.textures ? mat.texture : -1;
+        Rgb tex(1.0f);
+        if (texture >= 0) tex = scene_.textures[size_t(texture)].eval(sp[k].uv, sp[k].objectPoint);
+        outside[k] = glm::dot(rays[k].dir, sp[k].ng) < 0.0f;
+        const Vec3 n = outside[k] ? sp[k].n : -sp[k].n;
+        const Vec3 toEye = -rays[k].dir;
+        const Rgb amb = scene_.ambient * mat.ambient;
+        const Vec3 ng = outside[k] ? sp[k].ng : -sp[k].ng;
+        ph.nx[k] = n.x, ph.ny[k] = n.y, ph.nz[k] = n.z;
+        ph.px[k] = sp[k].p.x, ph.py[k] = sp[k].p.y, ph.pz[k] = sp[k].p.z;
+        ph.gx[k] = ng.x, ph.gy[k] = ng.y, ph.gz[k] = ng.z;
+        ph.ex[k] = toEye.x, ph.ey[k] = toEye.y, ph.ez[k] = toEye.z;
+        ph.texR[k] = tex.r, ph.texG[k] = tex.g, ph.texB[k] = tex.b;
+        ph.ambR[k] = amb.r, ph.ambG[k] = amb.g, ph.ambB[k] = amb.b;
+        ph.difR[k] = mat.diffuse.r, ph.difG[k] = mat.diffuse.g, ph.difB[k] = mat.diffuse.b;
+        ph.speR[k] = mat.specular.r, ph.speG[k] = mat.specular.g, ph.speB[k] = mat.specular.b;
+        ph.shininess[k] = mat.shininess;
+        if (mat.specular != Rgb(0.0f)) ph.specular |= 1u << k;
+    }
+    for (int k = count; k < kPhongLanes; ++k) {  // lanes without a point: defined, unused
+        ph.nx[k] = ph.ny[k] = ph.nz[k] = ph.ex[k] = ph.ey[k] = ph.ez[k] = 0.0f;
+        ph.px[k] = ph.py[k] = ph.pz[k] = ph.gx[k] = ph.gy[k] = ph.gz[k] = 0.0f;
+        ph.texR[k] = ph.texG[k] = ph.texB[k] = ph.ambR[k] = ph.ambG[k] = ph.ambB[k] = 0.0f;
+        ph.difR[k] = ph.difG[k] = ph.difB[k] = ph.speR[k] = ph.speG[k] = ph.speB[k] = 0.0f;
+        ph.shininess[k] = 1.0f;
     }
     for (size_t i = 0; i < scene_.lights.size(); ++i) {
         ShadowPacket packet;
-        for (int k = 0; k < count; ++k) {
-            // The side seen, as shadeSurface decides it.
-            const bool outside = glm::dot(rays[k].dir, sp[k].ng) < 0.0f;
-            LightRay lr;
-            if (lightRay(sp[k].p, outside ? sp[k].n : -sp[k].n, outside ? sp[k].ng : -sp[k].ng,
-                         scene_.lights[i].position, scene_.scale, lr))
-                packet.set(k, lr.shadow, lr.maxT);
-        }
+        ph.lightColor[i] = scene_.lights[i].color;
+        for (int k = 0; k < kPhongLanes; ++k)
+            ph.lx[i][k] = ph.ly[i][k] = ph.lz[i][k] = ph.nDotL[i][k] = 0.0f;
+        lightRayLanes(ph, int(i), scene_.lights[i].position, scene_.scale, lanes, packet);
         if (!packet.active) continue;
         st.stats.shadow += std::uint64_t(__builtin_popcount(packet.active));
-        const std::uint32_t lit = packet.active & ~occludedPacket(shadowScene_, packet, st.counter);
-        for (std::uint32_t m = lit; m; m &= m - 1) visible[__builtin_ctz(m)] |= lightBit(i);
+        ph.lit[i] = packet.active & ~occludedPacket(shadowScene_, packet, st.counter);
     }
+    phongLanes(ph, lanes);
     for (int k = 0; k < count; ++k) {
         PixelSample& o = out[k];
         o = PixelSample{};
         o.id = scene_.objects[objects[k]].id;
         o.depth = hits[k].t;
         o.normal = sp[k].n;
-        o.color =
-            shadeSurface<false>(rays[k], sp[k], 0, st, kAllLights, nullptr, nullptr, &visible[k]);
+        Rgb color(ph.outR[k], ph.outG[k], ph.outB[k]);
+        const Material& mat = scene_.materials[sp[k].material];
+        if (0 < maxDepth_ && (mat.reflectivity > 0.0f || mat.transparency > 0.0f))
+            color = addSecondary<false>(rays[k], sp[k], outside[k], 0, st, nullptr, nullptr, color);
+        o.color = color;
     }
 }
 

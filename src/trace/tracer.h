@@ -130,9 +130,10 @@ class Tracer {
     // The pixel of a primary ray whose closest hit (on `object`) is already known.
     PixelSample shadePrimary(const Ray& ray, const Hit& hit, std::uint32_t object, State& st,
                              std::uint64_t lights = kAllLights, ShadeSplit* split = nullptr) const;
-    // shadePrimary for up to kShadowLanes primary hits at once (all lights): for each light the
-    // shadow rays of all the hits are traced as one packet, then each hit is shaded as
-    // shadePrimary would, pixel for pixel the same colour.
+    // shadePrimary for up to kShadowLanes primary hits at once (all lights) over SIMD lanes: the
+    // shadow rays of each light made (lanes/phong_lanes.h) and traced as one packet
+    // (lanes/shadow_packet.h), the direct light over lanes, reflection and refraction singly;
+    // pixel for pixel shadePrimary's colour, bit for bit.
     void shadePrimaryPacket(const Ray rays[], const Hit hits[], const std::uint32_t objects[],
                             int count, State& st, PixelSample out[]) const;
     // The split of a primary ray that met nothing.
@@ -197,12 +198,14 @@ class Tracer {
     // surface's decomposition (the first reflection is split too when depth is 0); `key`
     // accumulates the secondary key. kProbe false compiles split and key away (the reference
     // path pays nothing for them).
-    // `visible`, if given, holds the lights whose shadow rays are already traced and found
-    // unoccluded (shadePrimaryPacket): no shadow ray is traced then.
     template <bool kProbe>
     Rgb shadeSurface(const Ray& ray, const SurfacePoint& sp, int depth, State& st,
-                     std::uint64_t lights, ShadeSplit* split, std::uint64_t* key,
-                     const std::uint64_t* visible = nullptr) const;
+                     std::uint64_t lights, ShadeSplit* split, std::uint64_t* key) const;
+    // The reflected and refracted light of a surface added to `color` (its direct light), for a
+    // material that reflects or refracts, below the maximum depth; `outside`: the side seen.
+    template <bool kProbe>
+    Rgb addSecondary(const Ray& ray, const SurfacePoint& sp, bool outside, int depth, State& st,
+                     ShadeSplit* split, std::uint64_t* key, Rgb color) const;
     template <bool kProbe>
     Rgb traceSplit(const Ray& ray, int depth, RayKind kind, State& st, ShadeSplit* split,
                    std::uint64_t* key) const;

@@ -1,6 +1,7 @@
 // The lane kernels (src/lanes) at every SIMD target this binary holds: the shadow packet's
 // occlusion is the single ray's, lane for lane, on random scenes and rays made to hit the
-// kernel's corner cases; every shipped scene renders the same bytes at every target, and
+// kernel's corner cases; the packets' rays are the camera's; every shipped scene renders at every
+// target the bytes of the scalar shading (--no-shadow-packets: no lane code in the shading), and
 // id-exact equals the trace at each.
 #include <gtest/gtest.h>
 

@@ -1,0 +1,185 @@
+// The direct-light kernel (lanes/phong_lanes.h), compiled once per SIMD target.
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "lanes/phong_lanes.cpp"
+#include <hwy/foreach_target.h>  // must come before highway.h
+#include <hwy/highway.h>
+
+#include <cmath>
+
+#include "lanes/phong_lanes.h"
+
+HWY_BEFORE_NAMESPACE();
+namespace paprsek {
+namespace HWY_NAMESPACE {
+namespace hn = hwy::HWY_NAMESPACE;
+
+void PhongLanesKernel(PhongLanes& p, std::uint32_t lanes) {
+    const hn::ScalableTag<float> d;
+    using V = hn::Vec<decltype(d)>;
+    const size_t N = hn::Lanes(d);
+    const std::uint32_t group = N >= 32 ? ~0u : (1u << N) - 1u;
+    const V zero = hn::Zero(d), two = hn::Set(d, 2.0f);
+    // A lane mask as a vector mask.
+    auto maskOf = [&](std::uint32_t bits, size_t g) {
+        alignas(64) std::uint8_t bytes[8] = {};
+        const std::uint32_t b = bits >> g;
+        bytes[0] = std::uint8_t(b);
+        bytes[1] = std::uint8_t(b >> 8);
+        return hn::LoadMaskBits(d, bytes);
+    };
+    auto dot3 = [](V ax, V ay, V az, V bx, V by, V bz) {
+        return hn::Add(hn::Add(hn::Mul(ax, bx), hn::Mul(ay, by)), hn::Mul(az, bz));
+    };
+    for (size_t g = 0; g < size_t(kPhongLanes); g += N) {
+        if (!((lanes >> g) & group)) continue;
+        const V tr = hn::LoadU(d, p.texR + g), tg = hn::LoadU(d, p.texG + g),
+                tb = hn::LoadU(d, p.texB + g);
+        // color = ambient * mat.ambient * tex
+        V cr = hn::Mul(hn::LoadU(d, p.ambR + g), tr), cg = hn::Mul(hn::LoadU(d, p.ambG + g), tg),
+          cb = hn::Mul(hn::LoadU(d, p.ambB + g), tb);
+        // mat.diffuse * tex, the left end of the diffuse product
+        const V dtr = hn::Mul(hn::LoadU(d, p.difR + g), tr),
+                dtg = hn::Mul(hn::LoadU(d, p.difG + g), tg),
+                dtb = hn::Mul(hn::LoadU(d, p.difB + g), tb);
+        const V nx = hn::LoadU(d, p.nx + g), ny = hn::LoadU(d, p.ny + g),
+                nz = hn::LoadU(d, p.nz + g);
+        const V ex = hn::LoadU(d, p.ex + g), ey = hn::LoadU(d, p.ey + g),
+                ez = hn::LoadU(d, p.ez + g);
+        const V shin = hn::LoadU(d, p.shininess + g);
+        for (int i = 0; i < p.lights; ++i) {
+            const std::uint32_t litBits = p.lit[i] & lanes;
+            if (!((litBits >> g) & group)) continue;
+            const auto lit = maskOf(litBits, g);
+            const Rgb& lc = p.lightColor[i];
+            const V nDotL = hn::LoadU(d, p.nDotL[i] + g);
+            // color += mat.diffuse * tex * light.color * nDotL
+            cr = hn::IfThenElse(lit, hn::Add(cr, hn::Mul(hn::Mul(dtr, hn::Set(d, lc.r)), nDotL)),
+                                cr);
+            cg = hn::IfThenElse(lit, hn::Add(cg, hn::Mul(hn::Mul(dtg, hn::Set(d, lc.g)), nDotL)),
+                                cg);
+            cb = hn::IfThenElse(lit, hn::Add(cb, hn::Mul(hn::Mul(dtb, hn::Set(d, lc.b)), nDotL)),
+                                cb);
+            const std::uint32_t specBits = litBits & p.specular;
+            if (!((specBits >> g) & group)) continue;
+            // rDotV = dot(reflect(-l, n), toEye), reflect(v, n) = v - 2 dot(v, n) n
+            const V vx = hn::Neg(hn::LoadU(d, p.lx[i] + g)),
+                    vy = hn::Neg(hn::LoadU(d, p.ly[i] + g)),
+                    vz = hn::Neg(hn::LoadU(d, p.lz[i] + g));
+            const V k = hn::Mul(two, dot3(vx, vy, vz, nx, ny, nz));
+            const V rx = hn::Sub(vx, hn::Mul(k, nx)), ry = hn::Sub(vy, hn::Mul(k, ny)),
+                    rz = hn::Sub(vz, hn::Mul(k, nz));
+            const V rDotV = dot3(rx, ry, rz, ex, ey, ez);
+            const auto shiny = hn::And(maskOf(specBits, g), hn::Gt(rDotV, zero));
+            if (hn::AllFalse(d, shiny)) continue;
+            // std::pow per lane: the scalar shading's own power, bit for bit.
+            alignas(64) float base[kPhongLanes], exponent[kPhongLanes], power[kPhongLanes];
+            hn::Store(rDotV, d, base);
+            hn::Store(shin, d, exponent);
+            alignas(64) std::uint8_t shinyBytes[8] = {};
+            hn::StoreMaskBits(d, shiny, shinyBytes);
+            const std::uint32_t shinyBits =
+                std::uint32_t(shinyBytes[0]) | std::uint32_t(shinyBytes[1]) << 8;
+            for (size_t j = 0; j < N; ++j)
+                power[j] = shinyBits >> j & 1u ? std::pow(base[j], exponent[j]) : 0.0f;
+            const V pw = hn::Load(d, power);
+            // color += mat.specular * light.color * pow(rDotV, shininess)
+            cr = hn::IfThenElse(
+                shiny,
+                hn::Add(cr, hn::Mul(hn::Mul(hn::LoadU(d, p.speR + g), hn::Set(d, lc.r)), pw)), cr);
+            cg = hn::IfThenElse(
+                shiny,
+                hn::Add(cg, hn::Mul(hn::Mul(hn::LoadU(d, p.speG + g), hn::Set(d, lc.g)), pw)), cg);
+            cb = hn::IfThenElse(
+                shiny,
+                hn::Add(cb, hn::Mul(hn::Mul(hn::LoadU(d, p.speB + g), hn::Set(d, lc.b)), pw)), cb);
+        }
+        hn::StoreU(cr, d, p.outR + g);
+        hn::StoreU(cg, d, p.outG + g);
+        hn::StoreU(cb, d, p.outB + g);
+    }
+}
+
+void LightRayLanes(PhongLanes& p, int light, const Vec3& position, float sceneScale,
+                   std::uint32_t lanes, ShadowPacket& packet) {
+    const hn::ScalableTag<float> d;
+    using V = hn::Vec<decltype(d)>;
+    const size_t N = hn::Lanes(d);
+    const std::uint32_t group = N >= 32 ? ~0u : (1u << N) - 1u;
+    const V zero = hn::Zero(d);
+    const V Lx = hn::Set(d, position.x), Ly = hn::Set(d, position.y), Lz = hn::Set(d, position.z);
+    const V offScale = hn::Set(d, kRayOffsetScale * sceneScale),
+            offRel = hn::Set(d, kRayOffsetRelative);
+    auto dot3 = [](V ax, V ay, V az, V bx, V by, V bz) {
+        return hn::Add(hn::Add(hn::Mul(ax, bx), hn::Mul(ay, by)), hn::Mul(az, bz));
+    };
+    std::uint32_t active = 0;
+    for (size_t g = 0; g < size_t(kPhongLanes); g += N) {
+        if (!((lanes >> g) & group)) continue;
+        const V px = hn::LoadU(d, p.px + g), py = hn::LoadU(d, p.py + g),
+                pz = hn::LoadU(d, p.pz + g);
+        const V gx = hn::LoadU(d, p.gx + g), gy = hn::LoadU(d, p.gy + g),
+                gz = hn::LoadU(d, p.gz + g);
+        // toLight, its length, l = toLight / dist
+        const V tx = hn::Sub(Lx, px), ty = hn::Sub(Ly, py), tz = hn::Sub(Lz, pz);
+        const V dist = hn::Sqrt(dot3(tx, ty, tz, tx, ty, tz));
+        const V lx = hn::Div(tx, dist), ly = hn::Div(ty, dist), lz = hn::Div(tz, dist);
+        const V nDotL = dot3(hn::LoadU(d, p.nx + g), hn::LoadU(d, p.ny + g), hn::LoadU(d, p.nz + g),
+                             lx, ly, lz);
+        const V gDotL = dot3(gx, gy, gz, lx, ly, lz);
+        // dist > 0, and neither nDotL <= 0 nor dot(ng, l) <= 0 (NaN passes, as in lightRay)
+        const auto ok = hn::And(hn::Gt(dist, zero), hn::And(hn::Not(hn::Le(nDotL, zero)),
+                                                            hn::Not(hn::Le(gDotL, zero))));
+        alignas(64) std::uint8_t bytes[8] = {};
+        hn::StoreMaskBits(d, ok, bytes);
+        const std::uint32_t okBits =
+            ((std::uint32_t(bytes[0]) | std::uint32_t(bytes[1]) << 8) << g) & lanes;
+        if (!okBits) continue;
+        active |= okBits;
+        // offsetRayOrigin(p, ng, l, scale): eps = c1 scale + c2 maxAbs(p), to the side of l
+        const V eps = hn::Add(
+            offScale, hn::Mul(offRel, hn::Max(hn::Max(hn::Abs(px), hn::Abs(py)), hn::Abs(pz))));
+        const auto ahead = hn::Ge(dot3(lx, ly, lz, gx, gy, gz), zero);
+        const V ox =
+            hn::IfThenElse(ahead, hn::Add(px, hn::Mul(eps, gx)), hn::Sub(px, hn::Mul(eps, gx)));
+        const V oy =
+            hn::IfThenElse(ahead, hn::Add(py, hn::Mul(eps, gy)), hn::Sub(py, hn::Mul(eps, gy)));
+        const V oz =
+            hn::IfThenElse(ahead, hn::Add(pz, hn::Mul(eps, gz)), hn::Sub(pz, hn::Mul(eps, gz)));
+        const V rx = hn::Sub(Lx, ox), ry = hn::Sub(Ly, oy), rz = hn::Sub(Lz, oz);
+        const V maxT = hn::Sqrt(dot3(rx, ry, rz, rx, ry, rz));
+        hn::StoreU(ox, d, packet.ox + g);
+        hn::StoreU(oy, d, packet.oy + g);
+        hn::StoreU(oz, d, packet.oz + g);
+        hn::StoreU(lx, d, packet.dx + g);
+        hn::StoreU(ly, d, packet.dy + g);
+        hn::StoreU(lz, d, packet.dz + g);
+        hn::StoreU(maxT, d, packet.tMax + g);
+        hn::StoreU(lx, d, p.lx[light] + g);
+        hn::StoreU(ly, d, p.ly[light] + g);
+        hn::StoreU(lz, d, p.lz[light] + g);
+        hn::StoreU(nDotL, d, p.nDotL[light] + g);
+    }
+    packet.active = active;
+}
+
+}  // namespace HWY_NAMESPACE
+}  // namespace paprsek
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+namespace paprsek {
+
+HWY_EXPORT(PhongLanesKernel);
+HWY_EXPORT(LightRayLanes);
+
+void lightRayLanes(PhongLanes& p, int light, const Vec3& position, float sceneScale,
+                   std::uint32_t lanes, ShadowPacket& packet) {
+    HWY_DYNAMIC_DISPATCH(LightRayLanes)(p, light, position, sceneScale, lanes, packet);
+}
+
+void phongLanes(PhongLanes& p, std::uint32_t lanes) {
+    HWY_DYNAMIC_DISPATCH(PhongLanesKernel)(p, lanes);
+}
+
+}  // namespace paprsek
+#endif  // HWY_ONCE
