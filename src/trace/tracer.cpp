@@ -1,6 +1,7 @@
 #include "trace/tracer.h"
 
 #include "lanes/phong_lanes.h"
+#include "lanes/texture_lanes.h"
 
 namespace paprsek {
 
@@ -404,7 +405,9 @@ void Tracer::shadePrimaryPacket(const Ray rays[], const Hit hits[], const std::u
     bool outside[kShadowLanes];
     PhongLanes ph;
     ph.lights = int(scene_.lights.size());
-    std::uint32_t lanes = 0;
+    std::uint32_t lanes = 0, imageLanes = 0;
+    int imageTexture[kShadowLanes];
+    alignas(64) float u[kShadowLanes] = {}, v[kShadowLanes] = {};
     for (int k = 0; k < count; ++k) {
         sp[k] = surface(rays[k], hits[k]);
         lanes |= 1u << k;
@@ -412,7 +415,15 @@ void Tracer::shadePrimaryPacket(const Ray rays[], const Hit hits[], const std::u
         const Material& mat = scene_.materials[sp[k].material];
         const int texture = options_.textures ? mat.texture : -1;
         Rgb tex(1.0f);
-        if (texture >= 0) tex = scene_.textures[size_t(texture)].eval(sp[k].uv, sp[k].objectPoint);
+        if (texture >= 0 && scene_.textures[size_t(texture)].kind() == TextureKind::Image) {
+            // Read below, over lanes, with the tile's other lanes of this texture.
+            imageTexture[k] = texture;
+            u[k] = sp[k].uv.x;
+            v[k] = sp[k].uv.y;
+            imageLanes |= 1u << k;
+        } else if (texture >= 0) {
+            tex = scene_.textures[size_t(texture)].eval(sp[k].uv, sp[k].objectPoint);
+        }
         outside[k] = glm::dot(rays[k].dir, sp[k].ng) < 0.0f;
         const Vec3 n = outside[k] ? sp[k].n : -sp[k].n;
         const Vec3 toEye = -rays[k].dir;
@@ -428,6 +439,15 @@ void Tracer::shadePrimaryPacket(const Ray rays[], const Hit hits[], const std::u
         ph.speR[k] = mat.specular.r, ph.speG[k] = mat.specular.g, ph.speB[k] = mat.specular.b;
         ph.shininess[k] = mat.shininess;
         if (mat.specular != Rgb(0.0f)) ph.specular |= 1u << k;
+    }
+    // Image textures: Texture::eval over lanes, one call per texture of the tile.
+    for (std::uint32_t left = imageLanes; left;) {
+        const int texture = imageTexture[__builtin_ctz(left)];
+        std::uint32_t same = 0;
+        for (std::uint32_t m = left; m; m &= m - 1)
+            if (imageTexture[__builtin_ctz(m)] == texture) same |= 1u << __builtin_ctz(m);
+        imageTexelLanes(scene_.textures[size_t(texture)], u, v, same, ph.texR, ph.texG, ph.texB);
+        left &= ~same;
     }
     for (int k = count; k < kPhongLanes; ++k) {  // lanes without a point: defined, unused
         ph.nx[k] = ph.ny[k] = ph.nz[k] = ph.ex[k] = ph.ey[k] = ph.ez[k] = 0.0f;

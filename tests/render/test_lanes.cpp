@@ -5,7 +5,9 @@
 // id-exact equals the trace at each.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "core/image_compare.h"
 #include "core/rng.h"
@@ -15,7 +17,9 @@
 #include "lanes/primary_lanes.h"
 #include "lanes/shadow_packet.h"
 #include "lanes/simd.h"
+#include "lanes/texture_lanes.h"
 #include "scene/camera.h"
+#include "scene/texture.h"
 #include "test_util.h"
 #include "trace/tracer.h"
 
@@ -147,6 +151,42 @@ TEST_P(AtTarget, PrimaryRayLanesAreTheCamerasRaysBitForBit) {
                 }
             }
         EXPECT_EQ(differing, 0u) << w << "x" << h;
+    }
+}
+
+TEST_P(AtTarget, ImageTexelLanesAreTextureEvalBitForBit) {
+    Image img(37, 11);
+    Rng fill(5);
+    for (Rgb& c : img.pixels()) c = Rgb(fill.uniform(), fill.uniform(), fill.uniform());
+    const float inf = std::numeric_limits<float>::infinity();
+    const float odd[] = {0.0f,  1.0f,  -1.0f, 0.5f / 37.0f, 1e-30f, -1e-30f,      7.999f,
+                         1e13f, -1e9f, 3e38f, inf,          -inf,   std::nanf("")};
+    for (bool clamp : {false, true}) {
+        const Texture tex = Texture::bitmap(img, clamp);
+        Rng rng(clamp ? 11 : 12);
+        std::size_t differing = 0;
+        for (int n = 0; n < 2000; ++n) {
+            alignas(64) float u[kTextureLanes], v[kTextureLanes], r[kTextureLanes],
+                g[kTextureLanes], b[kTextureLanes];
+            std::uint32_t lanes = 0;
+            for (int k = 0; k < kTextureLanes; ++k) {
+                const float pick = rng.uniform();
+                u[k] = pick < 0.1f ? odd[n % 13] : rng.uniform(-40.0f, 40.0f);
+                v[k] = pick > 0.9f ? odd[(n + k) % 13] : rng.uniform(-3.0f, 3.0f);
+                r[k] = g[k] = b[k] = -7.0f;  // a lane not asked for keeps it
+                if (rng.uniform() < 0.8f) lanes |= 1u << k;
+            }
+            imageTexelLanes(tex, u, v, lanes, r, g, b);
+            for (int k = 0; k < kTextureLanes; ++k) {
+                if (!(lanes >> k & 1u)) {
+                    differing += !(r[k] == -7.0f && g[k] == -7.0f && b[k] == -7.0f);
+                    continue;
+                }
+                const Rgb e = tex.eval(Vec2(u[k], v[k]), Vec3(0.0f));
+                differing += !(e.r == r[k] && e.g == g[k] && e.b == b[k]);
+            }
+        }
+        EXPECT_EQ(differing, 0u) << (clamp ? "clamp" : "repeat");
     }
 }
 
