@@ -241,7 +241,8 @@ double Bench::shadowRays(FramePipeline& pipeline, const Config& c, const EmbreeQ
 
 Record Bench::run(const std::string& sceneName, const std::shared_ptr<const Scene>& scene,
                   const Config& c, const Rgba8Image& reference, const std::string& suffix) {
-    const FrameSetup setup = c.apply(base_, args_.frame.tessError);
+    FrameSetup setup = c.apply(base_, args_.frame.tessError);
+    setup.frame.viewData = false;  // the rows measure (and --images writes) the shaded image
     if (needsIdPass(setup) && !context_)
         throw Error("bench: " + c.name + " needs an OpenGL context");
     FramePipeline pipeline(scene, setup, context_ != nullptr, context_ ? context_->name() : "");

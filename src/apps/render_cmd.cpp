@@ -146,9 +146,10 @@ void warnIfNothingInView(const Scene& scene, const FrameBuffers& frame) {
 int run(const RenderArgs& args) {
     auto scene =
         std::make_shared<const Scene>(buildRenderableScene(loadSceneOrDefault(args.scene)));
-    const FrameSetup setup =
-        resolve(args.frame, "render", scene->cameraDesc.width, scene->cameraDesc.height);
     const View view = parseView(args.view);
+    FrameSetup setup =
+        resolve(args.frame, "render", scene->cameraDesc.width, scene->cameraDesc.height);
+    setup.frame.viewData = needsViewData(view);
     if (view == View::Grid && !setup.frame.grid.enabled())
         throw Error("render: --view grid shows the adaptive grid's squares: it needs --subsample");
     // The output names are checked before anything is rendered.

@@ -335,6 +335,7 @@ void Sweep::measure(const Level* level, PrimaryMode mode) {
     }
     FrameSetup setup = base_;
     setup.frame.primary = mode;
+    setup.frame.viewData = false;  // its rows and images read colours and IDs only
     if (level) {
         setup.tess = level->tess;
         setup.tess.fit = setup.frame.fit;

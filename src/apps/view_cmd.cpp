@@ -242,6 +242,7 @@ FrameSetup Viewer::frameSetup(int width, int height) const {
     FrameSetup s = setup_;
     s.frame.width = width;
     s.frame.height = height;
+    s.frame.viewData = needsViewData(kViews[view_]);  // the V key rebuilds the frame for it
     // Anti-aliased frames trace every sample: the grid stays off with them.
     const bool grid = subsample_ && s.frame.spp == 1;
     s.frame.grid.square = grid ? gridSquare_ : 0;

@@ -25,9 +25,11 @@ FrameRenderer::FrameRenderer(std::shared_ptr<const Scene> scene, const FrameOpti
     size_t n = size_t(options.width) * size_t(options.height);
     buffers_.color = Image(options.width, options.height);
     buffers_.ids.assign(n, kNoObject);
-    buffers_.normals.assign(n, Vec3(0.0f));
-    buffers_.depth.assign(n, kInfinity);
-    buffers_.cost.assign(n, 0u);
+    if (options.viewData) {
+        buffers_.normals.assign(n, Vec3(0.0f));
+        buffers_.depth.assign(n, kInfinity);
+        buffers_.cost.assign(n, 0u);
+    }
     setGrid(options.grid);
 }
 
@@ -198,6 +200,7 @@ void FrameRenderer::store(int x, int y, const PixelSample& s) {
     size_t i = size_t(y) * size_t(options_.width) + size_t(x);
     buffers_.color.pixels()[i] = s.color;
     buffers_.ids[i] = s.id;
+    if (!options_.viewData) return;
     buffers_.normals[i] = s.normal;
     buffers_.depth[i] = s.depth;
     buffers_.cost[i] = s.tests;

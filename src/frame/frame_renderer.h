@@ -39,6 +39,11 @@ struct FrameOptions {
     // the image is the same at any thread count). Above 1 every sample is traced: the hybrid
     // modes resolve pixel centres, which the samples are not.
     int spp = 1;
+    // Keep each pixel's normal, depth and test count for the debug views (normal, depth, cost).
+    // Off, a frame writes only colours and IDs: 16 of its 36 bytes a pixel, 6 MB less memory
+    // traffic a 640x480 frame (docs/performance.md). render, view, sweep and bench turn it off
+    // unless the view shown reads it.
+    bool viewData = true;
     bool operator==(const FrameOptions&) const = default;
 };
 
@@ -67,10 +72,10 @@ constexpr std::uint8_t kGridBorder = 0x80;
 struct FrameBuffers {
     Image color;
     std::vector<ObjectId> ids;
-    std::vector<Vec3> normals;
-    std::vector<float> depth;
-    std::vector<std::uint32_t> cost;
-    std::vector<std::uint8_t> fill;  // subsampled frames only
+    std::vector<Vec3> normals;        // empty without FrameOptions::viewData
+    std::vector<float> depth;         // empty without FrameOptions::viewData
+    std::vector<std::uint32_t> cost;  // empty without FrameOptions::viewData
+    std::vector<std::uint8_t> fill;   // subsampled frames only
 };
 
 struct FrameStats {

@@ -51,7 +51,13 @@ Rgb heat(float x) {
 }
 }  // namespace
 
+bool needsViewData(View view) {
+    return view == View::Normal || view == View::Depth || view == View::Cost;
+}
+
 Image makeViewImage(const FrameBuffers& b, View view, const Image* shaded) {
+    if (needsViewData(view) && b.depth.size() != b.ids.size())
+        throw Error("frame: this view needs the frame's view data (FrameOptions::viewData)");
     const Image& color = shaded ? *shaded : b.color;
     Image out(color.width(), color.height());
     std::vector<Rgb>& px = out.pixels();

@@ -13,7 +13,10 @@ enum class View { Shaded, Id, Normal, Depth, Cost, Grid };
 
 // Parses "shaded", "id", "normal", "depth", "cost", "grid"; throws Error otherwise.
 View parseView(const std::string& name);
-// `shaded` replaces the buffers' colour image (the GL-composed frame of the gl fill).
+// Whether a view reads the frame's view data (FrameOptions::viewData): normal, depth and cost.
+bool needsViewData(View view);
+// `shaded` replaces the buffers' colour image (the GL-composed frame of the gl fill). Throws
+// Error for a view whose data the frame did not keep.
 Image makeViewImage(const FrameBuffers& buffers, View view, const Image* shaded = nullptr);
 // A stable, well-spread colour per ID; the background is black.
 Rgb idColor(ObjectId id);

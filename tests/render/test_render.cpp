@@ -360,5 +360,29 @@ TEST(Views, EachDebugViewIsFiniteAndDistinct) {
     }
 }
 
+// Without view data a frame keeps only colours and IDs, the same ones; the views that need the
+// rest refuse in words rather than read an empty buffer.
+TEST(Views, WithoutViewDataTheFrameIsTheSameAndItsDataViewsRefuse) {
+    auto scene = test::cachedScene(test::sourcePath("assets/scenes/scene1.json"));
+    for (PrimaryMode mode : {PrimaryMode::Trace, PrimaryMode::IdFallback}) {
+        FrameOptions full;
+        full.primary = mode;
+        FrameOptions lean = full;
+        lean.viewData = false;
+        const Camera cam = scene->camera(full.width, full.height);
+        const IdBuffer ids = test::exactIds(*scene, cam);
+        FrameRenderer a(scene, full), b(scene, lean);
+        const FrameBuffers& fa = mode == PrimaryMode::Trace ? a.render() : a.render(&ids);
+        const FrameBuffers& fb = mode == PrimaryMode::Trace ? b.render() : b.render(&ids);
+        EXPECT_EQ(toRgba8(fa.color).bytes, toRgba8(fb.color).bytes) << primaryModeName(mode);
+        EXPECT_EQ(fa.ids, fb.ids);
+        EXPECT_TRUE(fb.normals.empty() && fb.depth.empty() && fb.cost.empty());
+        EXPECT_EQ(toRgba8(makeViewImage(fb, View::Id)).bytes,
+                  toRgba8(makeViewImage(fa, View::Id)).bytes);
+        for (View v : {View::Normal, View::Depth, View::Cost})
+            EXPECT_THROW(makeViewImage(fb, v), Error);
+    }
+}
+
 }  // namespace
 }  // namespace paprsek
