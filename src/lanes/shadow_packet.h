@@ -22,6 +22,9 @@ struct TestCounter;
 
 constexpr int kShadowLanes = 16;
 
+// The kernel reads whole SIMD groups of lanes: a group with an active lane must have all its
+// lanes defined (value-initialise the packet, `ShadowPacket p{}`, or write whole groups, as
+// lightRayLanes does); a group without one is not read.
 struct alignas(64) ShadowPacket {
     float ox[kShadowLanes], oy[kShadowLanes], oz[kShadowLanes];
     float dx[kShadowLanes], dy[kShadowLanes], dz[kShadowLanes];

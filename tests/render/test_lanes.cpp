@@ -91,7 +91,7 @@ TEST_P(AtTarget, ShadowPacketsOccludeExactlyAsSingleRays) {
         Tracer::State st = tracer.makeState();
         Rng rng(seed * 977);
         for (int n = 0; n < 400; ++n) {
-            ShadowPacket packet;
+            ShadowPacket packet{};  // value-initialised: every lane defined
             // Rays of one packet share a neighbourhood and a target, as a tile's do; some lanes
             // are empty, some axis-aligned (infinite reciprocals), some start on an object.
             const Vec3 base(rng.uniform(-6, 6), rng.uniform(-6, 6), rng.uniform(-6, 6));
