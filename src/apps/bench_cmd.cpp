@@ -257,7 +257,7 @@ Record Bench::run(const std::string& sceneName, const std::shared_ptr<const Scen
     std::vector<std::uint32_t> hits;
     std::vector<ShadowPacket> shadows;
     std::uint64_t shadowCount = 0;
-    const ShadowScene own(*scene);
+    const ShadowScene& own = pipeline.renderer().tracer().shadowScene();
     if (c.shadowOnly) {
         shadows = primaryShadowPackets(pipeline.renderer().tracer());
         for (const ShadowPacket& p : shadows)

@@ -111,7 +111,7 @@ std::string simdInUseName() {
 std::string simdInUse() {
     int lanes = 0;
     const std::string name = nameOf(HWY_DYNAMIC_DISPATCH(ProbeTarget)(&lanes));
-    return name + " (" + std::to_string(lanes) + " float lanes)";
+    return name + " (" + std::to_string(lanes) + (lanes == 1 ? " float lane)" : " float lanes)");
 }
 
 }  // namespace paprsek

@@ -128,11 +128,8 @@ bool Tracer::intersectPrimary(std::uint32_t object, const Ray& ray, const Interv
 }
 
 bool Tracer::primaryHitAt(std::uint32_t object, float t, Hit& hit) const {
-    const Primitive& p = scene_.objects[object].prim;
-    if (!p.worldFromObject.isIdentity() ||
-        !(std::holds_alternative<Sphere>(p.shape) || std::holds_alternative<Plane>(p.shape)))
-        return false;
-    hit = Hit{t, &p, 0, 0.0f, 0.0f, false};
+    if (!distanceHit_[object]) return false;
+    hit = Hit{t, &scene_.objects[object].prim, 0, 0.0f, 0.0f, false};
     return true;
 }
 

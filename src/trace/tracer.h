@@ -118,6 +118,8 @@ class Tracer {
     const TraceOptions& options() const { return options_; }
     State makeState() const;
     void setQueries(const RayQueries* queries) { queries_ = queries; }
+    // What the shadow packet kernel reads of the scene (lanes/shadow_packet.h).
+    const ShadowScene& shadowScene() const { return shadowScene_; }
 
     // `lights` restricts the primary hit's shadow rays to the lights whose bits are set (the
     // others are taken as blocked: the adaptive grid's exact fill); `split`, if given, receives
