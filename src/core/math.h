@@ -61,6 +61,26 @@ struct Aabb {
     }
 };
 
+// x^s for Phong's specular lobe. An integral s in [1, 65535] (every shipped material's) by
+// binary powering, the exponent's bits from the lowest: r *= b where a bit is set, then b *= b
+// while bits remain; any other s through std::pow. Defined here rather than left to libm, whose
+// powf is picked per CPU at load time (an FMA build on some machines): this one gives the same
+// bits on every x86-64, and the lane kernels (lanes/phong_lanes.cpp) run it over 8-16 lanes.
+inline bool binaryPowerExponent(float s) {
+    return s >= 1.0f && s <= 65535.0f && s == float(int(s));
+}
+inline float specularPower(float x, float s) {
+    if (!binaryPowerExponent(s)) return std::pow(x, s);
+    unsigned n = unsigned(s);
+    float r = 1.0f, b = x;
+    for (;;) {
+        if (n & 1u) r *= b;
+        n >>= 1;
+        if (!n) return r;
+        b *= b;
+    }
+}
+
 // The next float above a positive finite x (std::nextafter(x, inf) without the library call
 // and its special cases, for the hot paths).
 inline float nextUp(float x) {

@@ -206,10 +206,10 @@ bool spans(const Primitive& prim, const Ray& ray, SpanList& out, TestCounter& co
     return true;
 }
 
-SurfacePoint surfaceAt(const Ray& ray, const Hit& hit, bool wantUv) {
+void surfaceAt(const Ray& ray, const Hit& hit, bool wantUv, SurfacePoint& sp) {
     const Primitive& leaf = *hit.leaf;
     const Transform& xf = leaf.worldFromObject;
-    SurfacePoint sp;
+    sp.uv = Vec2(0.0f);
     sp.p = ray.at(hit.t);
     sp.material = leaf.material;
     Vec3 po = xf.isIdentity() ? sp.p : xf.pointToObject(sp.p);
@@ -282,7 +282,6 @@ SurfacePoint surfaceAt(const Ray& ray, const Hit& hit, bool wantUv) {
     }
     sp.n = n;
     sp.ng = ng;
-    return sp;
 }
 
 Aabb shapeBounds(const Shape& shape, const Transform& xf) {

@@ -238,7 +238,13 @@ inline bool occluded(const Primitive& prim, const Ray& ray, const Interval& iv,
 bool spans(const Primitive& prim, const Ray& ray, SpanList& out, TestCounter& counter);
 // The surface at a hit. Without `wantUv` a sphere's texture coordinates (two inverse
 // trigonometric calls) are left at zero: the tracer asks for them only where a texture reads them.
-SurfacePoint surfaceAt(const Ray& ray, const Hit& hit, bool wantUv = true);
+// Written into `sp` (every field): a hot loop's array of points is filled in place.
+void surfaceAt(const Ray& ray, const Hit& hit, bool wantUv, SurfacePoint& sp);
+inline SurfacePoint surfaceAt(const Ray& ray, const Hit& hit, bool wantUv = true) {
+    SurfacePoint sp;
+    surfaceAt(ray, hit, wantUv, sp);
+    return sp;
+}
 
 // World bounds of a shape under a transform (planes: empty).
 Aabb shapeBounds(const Shape& shape, const Transform& worldFromObject);

@@ -15,6 +15,7 @@ namespace hn = hwy::HWY_NAMESPACE;
 
 void PhongLanesKernel(PhongLanes& p, std::uint32_t lanes) {
     const hn::ScalableTag<float> d;
+    const hn::RebindToSigned<decltype(d)> di;
     using V = hn::Vec<decltype(d)>;
     const size_t N = hn::Lanes(d);
     const std::uint32_t group = N >= 32 ? ~0u : (1u << N) - 1u;
@@ -71,16 +72,38 @@ void PhongLanesKernel(PhongLanes& p, std::uint32_t lanes) {
             const V rDotV = dot3(rx, ry, rz, ex, ey, ez);
             const auto shiny = hn::And(maskOf(specBits, g), hn::Gt(rDotV, zero));
             if (hn::AllFalse(d, shiny)) continue;
-            // std::pow per lane: the scalar shading's own power, bit for bit.
-            alignas(64) float base[kPhongLanes], exponent[kPhongLanes], power[kPhongLanes];
-            hn::Store(rDotV, d, base);
-            hn::Store(shin, d, exponent);
-            alignas(64) std::uint8_t shinyBytes[8] = {};
-            hn::StoreMaskBits(d, shiny, shinyBytes);
-            const std::uint32_t shinyBits =
-                std::uint32_t(shinyBytes[0]) | std::uint32_t(shinyBytes[1]) << 8;
-            for (size_t j = 0; j < N; ++j)
-                power[j] = shinyBits >> j & 1u ? std::pow(base[j], exponent[j]) : 0.0f;
+            // specularPower per lane (core/math.h): binary powering over lanes for integral
+            // exponents, std::pow for a lane with any other.
+            alignas(64) float power[kPhongLanes];
+            const auto binary =
+                hn::And(hn::And(hn::Ge(shin, hn::Set(d, 1.0f)), hn::Le(shin, hn::Set(d, 65535.0f))),
+                        hn::Eq(shin, hn::ConvertTo(d, hn::ConvertTo(di, shin))));
+            {
+                const auto n =
+                    hn::IfThenElseZero(hn::RebindMask(di, binary), hn::ConvertTo(di, shin));
+                V r = hn::Set(d, 1.0f), b = rDotV;
+                for (int bit = 0;; ++bit) {
+                    const auto set = hn::RebindMask(d, hn::TestBit(n, hn::Set(di, 1 << bit)));
+                    r = hn::IfThenElse(set, hn::Mul(r, b), r);
+                    if (bit == 16 ||
+                        hn::AllTrue(di, hn::Eq(hn::ShiftRightSame(n, bit + 1), hn::Zero(di))))
+                        break;
+                    b = hn::Mul(b, b);
+                }
+                hn::Store(r, d, power);
+            }
+            const auto other = hn::AndNot(binary, shiny);
+            if (!hn::AllFalse(d, other)) {
+                alignas(64) float base[kPhongLanes], exponent[kPhongLanes];
+                hn::Store(rDotV, d, base);
+                hn::Store(shin, d, exponent);
+                alignas(64) std::uint8_t otherBytes[8] = {};
+                hn::StoreMaskBits(d, other, otherBytes);
+                const std::uint32_t otherBits =
+                    std::uint32_t(otherBytes[0]) | std::uint32_t(otherBytes[1]) << 8;
+                for (size_t j = 0; j < N; ++j)
+                    if (otherBits >> j & 1u) power[j] = std::pow(base[j], exponent[j]);
+            }
             const V pw = hn::Load(d, power);
             // color += mat.specular * light.color * pow(rDotV, shininess)
             cr = hn::IfThenElse(

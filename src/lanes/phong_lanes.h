@@ -2,7 +2,7 @@
 // Lambert's diffuse and Phong's specular term (thesis chapter 2), for points whose shadow rays
 // are already traced (Tracer::shadePrimaryPacket). Lane for lane the operations of
 // Tracer::shadeSurface's direct part, in its order and with no fused multiply-add; the specular
-// power is std::pow per lane, the one the scalar shading calls. So every lane's colour is the
+// power is specularPower's (core/math.h) over lanes. So every lane's colour is the
 // scalar shading's bit for bit, at every target (tests/render/test_lanes.cpp).
 #pragma once
 

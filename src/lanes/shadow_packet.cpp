@@ -41,74 +41,100 @@ HWY_INLINE V maxLike(V a, V b) {
 struct Inverse {
     alignas(64) float ix[kShadowLanes], iy[kShadowLanes], iz[kShadowLanes];
 };
-
-// Child c of a wide node against the lanes in `mask`: hitsBoxes4's slab test, lane by lane.
-HWY_INLINE std::uint32_t boxMask(const Bvh4Node& n, int c, const ShadowPacket& p, const Inverse& l,
-                                 std::uint32_t mask) {
+HWY_INLINE Inverse inverseOf(const ShadowPacket& p) {
+    Inverse l;
     const D d;
-    const size_t N = hn::Lanes(d);
-    const std::uint32_t group = N >= 32 ? ~0u : (1u << N) - 1u;
-    const V widen = hn::Set(d, kBoxExitWiden);
-    const V lo[3] = {hn::Set(d, n.lo[0][c]), hn::Set(d, n.lo[1][c]), hn::Set(d, n.lo[2][c])};
-    const V hi[3] = {hn::Set(d, n.hi[0][c]), hn::Set(d, n.hi[1][c]), hn::Set(d, n.hi[2][c])};
-    const float* o[3] = {p.ox, p.oy, p.oz};
-    const float* inv[3] = {l.ix, l.iy, l.iz};
-    std::uint32_t out = 0;
-    for (size_t g = 0; g < size_t(kShadowLanes); g += N) {
-        if (!((mask >> g) & group)) continue;
-        V tNear = hn::Zero(d);  // the interval's start, 0
-        V tFar = hn::LoadU(d, p.tMax + g);
-        for (int a = 0; a < 3; ++a) {
-            const V org = hn::LoadU(d, o[a] + g), id = hn::LoadU(d, inv[a] + g);
-            const V t0 = hn::Mul(hn::Sub(lo[a], org), id);
-            const V t1 = hn::Mul(hn::Sub(hi[a], org), id);
-            const V near = minLike(t1, t0), far = hn::Mul(maxLike(t1, t0), widen);
-            tNear = maxLike(near, tNear);
-            tFar = minLike(far, tFar);
-        }
-        out |= bitsOf(d, hn::Le(tNear, tFar)) << g;
+    const V one = hn::Set(d, 1.0f);
+    for (size_t g = 0; g < size_t(kShadowLanes); g += hn::Lanes(d)) {
+        hn::Store(hn::Div(one, hn::LoadU(d, p.dx + g)), d, l.ix + g);
+        hn::Store(hn::Div(one, hn::LoadU(d, p.dy + g)), d, l.iy + g);
+        hn::Store(hn::Div(one, hn::LoadU(d, p.dz + g)), d, l.iz + g);
     }
-    return out & mask;
+    return l;
 }
 
-// An untransformed sphere against the lanes in `mask`: sphereRootsUnit and pickRoot, operation
-// for operation. Returns the lanes it occludes.
-HWY_INLINE std::uint32_t sphereMask(const glm::vec4& s, const ShadowPacket& p, std::uint32_t mask) {
+// The roots of an untransformed sphere for one SIMD group of lanes, sphereRootsUnit's
+// operations in its order: `valid` where the line meets the sphere (and q is not 0), t0 <= t1.
+struct SphereRoots {
+    V t0, t1;
+    hn::Mask<D> valid;
+};
+HWY_INLINE SphereRoots sphereRootsLanes(const glm::vec4& s, const ShadowPacket& p, size_t g) {
+    const D d;
+    const V cx = hn::Set(d, s.x), cy = hn::Set(d, s.y), cz = hn::Set(d, s.z);
+    const V rr = hn::Set(d, s.w * s.w);
+    const V zero = hn::Zero(d);
+    const V ocx = hn::Sub(hn::LoadU(d, p.ox + g), cx);
+    const V ocy = hn::Sub(hn::LoadU(d, p.oy + g), cy);
+    const V ocz = hn::Sub(hn::LoadU(d, p.oz + g), cz);
+    const V dx = hn::LoadU(d, p.dx + g), dy = hn::LoadU(d, p.dy + g), dz = hn::LoadU(d, p.dz + g);
+    // glm::dot sums (x + y) + z.
+    const V b = hn::Add(hn::Add(hn::Mul(ocx, dx), hn::Mul(ocy, dy)), hn::Mul(ocz, dz));
+    const V fx = hn::Sub(ocx, hn::Mul(b, dx)), fy = hn::Sub(ocy, hn::Mul(b, dy)),
+            fz = hn::Sub(ocz, hn::Mul(b, dz));
+    const V ff = hn::Add(hn::Add(hn::Mul(fx, fx), hn::Mul(fy, fy)), hn::Mul(fz, fz));
+    const V disc = hn::Sub(rr, ff);
+    const auto meets = hn::Not(hn::Lt(disc, zero));
+    if (hn::AllFalse(d, meets)) return SphereRoots{zero, zero, meets};
+    const V sq = hn::Sqrt(disc);
+    const V nb = hn::Neg(b);
+    const V q = hn::IfThenElse(hn::Gt(b, zero), hn::Sub(nb, sq), hn::Add(nb, sq));
+    const V oo = hn::Add(hn::Add(hn::Mul(ocx, ocx), hn::Mul(ocy, ocy)), hn::Mul(ocz, ocz));
+    const V c = hn::Sub(oo, rr);
+    const V r0 = hn::Div(c, q), r1 = q;
+    const auto swap = hn::Gt(r0, r1);
+    return SphereRoots{hn::IfThenElse(swap, r1, r0), hn::IfThenElse(swap, r0, r1),
+                       hn::And(meets, hn::Not(hn::Eq(q, zero)))};
+}
+
+// An untransformed sphere against the lanes in `mask`: sphereRootsUnit and pickRoot over
+// (0, tMax), operation for operation. Returns the lanes it hits; where tOut is given, it receives
+// pickRoot's root of those lanes.
+HWY_INLINE std::uint32_t sphereMask(const glm::vec4& s, const ShadowPacket& p, std::uint32_t mask,
+                                    float* tOut = nullptr) {
     const D d;
     const size_t N = hn::Lanes(d);
     const std::uint32_t group = N >= 32 ? ~0u : (1u << N) - 1u;
-    const V cx = hn::Set(d, s.x), cy = hn::Set(d, s.y), cz = hn::Set(d, s.z);
-    const V rr = hn::Set(d, s.w * s.w);
     const V zero = hn::Zero(d);
     std::uint32_t out = 0;
     for (size_t g = 0; g < size_t(kShadowLanes); g += N) {
         if (!((mask >> g) & group)) continue;
-        const V ocx = hn::Sub(hn::LoadU(d, p.ox + g), cx);
-        const V ocy = hn::Sub(hn::LoadU(d, p.oy + g), cy);
-        const V ocz = hn::Sub(hn::LoadU(d, p.oz + g), cz);
-        const V dx = hn::LoadU(d, p.dx + g), dy = hn::LoadU(d, p.dy + g),
-                dz = hn::LoadU(d, p.dz + g);
-        // glm::dot sums (x + y) + z.
-        const V b = hn::Add(hn::Add(hn::Mul(ocx, dx), hn::Mul(ocy, dy)), hn::Mul(ocz, dz));
-        const V fx = hn::Sub(ocx, hn::Mul(b, dx)), fy = hn::Sub(ocy, hn::Mul(b, dy)),
-                fz = hn::Sub(ocz, hn::Mul(b, dz));
-        const V ff = hn::Add(hn::Add(hn::Mul(fx, fx), hn::Mul(fy, fy)), hn::Mul(fz, fz));
-        const V disc = hn::Sub(rr, ff);
-        const auto meets = hn::Not(hn::Lt(disc, zero));
-        if (hn::AllFalse(d, meets)) continue;
-        const V sq = hn::Sqrt(disc);
-        const V nb = hn::Neg(b);
-        const V q = hn::IfThenElse(hn::Gt(b, zero), hn::Sub(nb, sq), hn::Add(nb, sq));
-        const V oo = hn::Add(hn::Add(hn::Mul(ocx, ocx), hn::Mul(ocy, ocy)), hn::Mul(ocz, ocz));
-        const V c = hn::Sub(oo, rr);
-        const V r0 = hn::Div(c, q), r1 = q;
-        const auto swap = hn::Gt(r0, r1);
-        const V t0 = hn::IfThenElse(swap, r1, r0), t1 = hn::IfThenElse(swap, r0, r1);
+        const SphereRoots r = sphereRootsLanes(s, p, g);
+        if (hn::AllFalse(d, r.valid)) continue;
         const V tMax = hn::LoadU(d, p.tMax + g);
-        const auto in0 = hn::And(hn::Gt(t0, zero), hn::Lt(t0, tMax));
-        const auto in1 = hn::And(hn::Gt(t1, zero), hn::Lt(t1, tMax));
-        const auto hit = hn::And(hn::And(meets, hn::Not(hn::Eq(q, zero))), hn::Or(in0, in1));
+        const auto in0 = hn::And(hn::Gt(r.t0, zero), hn::Lt(r.t0, tMax));
+        const auto in1 = hn::And(hn::Gt(r.t1, zero), hn::Lt(r.t1, tMax));
+        const auto hit = hn::And(r.valid, hn::Or(in0, in1));
+        if (tOut) hn::StoreU(hn::IfThenElse(in0, r.t0, r.t1), d, tOut + g);
         out |= bitsOf(d, hit) << g;
+    }
+    return out & mask;
+}
+
+// An untransformed plane (normal, offset) against the lanes in `mask`: intersect's plane test,
+// offset - dot(n, o) over dot(n, d), within (0, tMax). Returns the lanes it hits; where tOut is
+// given, it receives their distances.
+HWY_INLINE std::uint32_t planeMask(const glm::vec4& pl, const ShadowPacket& p, std::uint32_t mask,
+                                   float* tOut = nullptr) {
+    const D d;
+    const size_t N = hn::Lanes(d);
+    const std::uint32_t group = N >= 32 ? ~0u : (1u << N) - 1u;
+    const V nx = hn::Set(d, pl.x), ny = hn::Set(d, pl.y), nz = hn::Set(d, pl.z);
+    const V offset = hn::Set(d, pl.w), zero = hn::Zero(d);
+    std::uint32_t out = 0;
+    for (size_t g = 0; g < size_t(kShadowLanes); g += N) {
+        if (!((mask >> g) & group)) continue;
+        const V no = hn::Add(
+            hn::Add(hn::Mul(nx, hn::LoadU(d, p.ox + g)), hn::Mul(ny, hn::LoadU(d, p.oy + g))),
+            hn::Mul(nz, hn::LoadU(d, p.oz + g)));
+        const V den = hn::Add(
+            hn::Add(hn::Mul(nx, hn::LoadU(d, p.dx + g)), hn::Mul(ny, hn::LoadU(d, p.dy + g))),
+            hn::Mul(nz, hn::LoadU(d, p.dz + g)));
+        const auto nonZero = hn::Not(hn::Eq(den, zero));
+        const V t = hn::Div(hn::Sub(offset, no), hn::IfThenElse(nonZero, den, hn::Set(d, 1.0f)));
+        const auto in = hn::And(hn::Gt(t, zero), hn::Lt(t, hn::LoadU(d, p.tMax + g)));
+        if (tOut) hn::StoreU(t, d, tOut + g);
+        out |= bitsOf(d, hn::And(nonZero, in)) << g;
     }
     return out & mask;
 }
@@ -131,30 +157,66 @@ HWY_INLINE std::uint32_t objectMask(const ShadowScene& ss, std::uint32_t object,
     return out;
 }
 
+// Child c of a wide node against the lanes in `mask`: hitsBoxes4's slab test, lane by lane.
+// kEnter: `enter` receives the least distance at which a lane that hits enters the box (the
+// traversal order and culling of closestPacket).
+template <bool kEnter>
+HWY_INLINE std::uint32_t boxMask(const Bvh4Node& n, int c, const ShadowPacket& p, const Inverse& l,
+                                 std::uint32_t mask, float& enter) {
+    const D d;
+    const size_t N = hn::Lanes(d);
+    const std::uint32_t group = N >= 32 ? ~0u : (1u << N) - 1u;
+    const V widen = hn::Set(d, kBoxExitWiden);
+    const V lo[3] = {hn::Set(d, n.lo[0][c]), hn::Set(d, n.lo[1][c]), hn::Set(d, n.lo[2][c])};
+    const V hi[3] = {hn::Set(d, n.hi[0][c]), hn::Set(d, n.hi[1][c]), hn::Set(d, n.hi[2][c])};
+    const float* o[3] = {p.ox, p.oy, p.oz};
+    const float* inv[3] = {l.ix, l.iy, l.iz};
+    std::uint32_t out = 0;
+    V least = hn::Set(d, kInfinity);
+    for (size_t g = 0; g < size_t(kShadowLanes); g += N) {
+        const std::uint32_t want = (mask >> g) & group;
+        if (!want) continue;
+        V tNear = hn::Zero(d);  // the interval's start, 0
+        V tFar = hn::LoadU(d, p.tMax + g);
+        for (int a = 0; a < 3; ++a) {
+            const V org = hn::LoadU(d, o[a] + g), id = hn::LoadU(d, inv[a] + g);
+            const V t0 = hn::Mul(hn::Sub(lo[a], org), id);
+            const V t1 = hn::Mul(hn::Sub(hi[a], org), id);
+            const V near = minLike(t1, t0), far = hn::Mul(maxLike(t1, t0), widen);
+            tNear = maxLike(near, tNear);
+            tFar = minLike(far, tFar);
+        }
+        const auto hit = hn::Le(tNear, tFar);
+        const std::uint32_t bits = bitsOf(d, hit) & want;
+        if (!bits) continue;
+        out |= bits << g;
+        if (kEnter) least = hn::Min(least, hn::IfThenElse(hit, tNear, hn::Set(d, kInfinity)));
+    }
+    if (kEnter) enter = hn::GetLane(hn::MinOfLanes(d, least));
+    return out;
+}
+
 }  // namespace
 
 std::uint32_t OccludedPacket(const ShadowScene& ss, const ShadowPacket& p, TestCounter& counter) {
     const Scene& scene = *ss.scene;
     std::uint32_t done = 0;  // the lanes found occluded
     const std::uint32_t active = p.active;
-    for (std::uint32_t plane : scene.planes) {
-        done |= objectMask(ss, plane, p, active & ~done, counter);
+    for (size_t i = 0; i < scene.planes.size(); ++i) {
+        const std::uint32_t live = active & ~done;
+        if (ss.planeLanes[i]) {
+            counter.tests += std::uint64_t(__builtin_popcount(live));
+            done |= planeMask(ss.planes[i], p, live);
+        } else {
+            done |= objectMask(ss, scene.planes[i], p, live, counter);
+        }
         if (done == active) return done;
     }
     const std::vector<Bvh4Node>& nodes = scene.bvh.wideNodes();
     if (nodes.empty()) return done;
     const std::vector<std::uint32_t>& indices = scene.bvh.indices();
 
-    Inverse l;
-    {
-        const D d;
-        const V one = hn::Set(d, 1.0f);
-        for (size_t g = 0; g < size_t(kShadowLanes); g += hn::Lanes(d)) {
-            hn::Store(hn::Div(one, hn::LoadU(d, p.dx + g)), d, l.ix + g);
-            hn::Store(hn::Div(one, hn::LoadU(d, p.dy + g)), d, l.iy + g);
-            hn::Store(hn::Div(one, hn::LoadU(d, p.dz + g)), d, l.iz + g);
-        }
-    }
+    const Inverse l = inverseOf(p);
     struct Entry {
         std::uint32_t child, count, mask;
     };
@@ -175,13 +237,114 @@ std::uint32_t OccludedPacket(const ShadowScene& ss, const ShadowPacket& p, TestC
                 const Bvh4Node& n = nodes[cur.child];
                 for (int c = 0; c < 4; ++c) {
                     if (!(n.used >> c & 1u)) continue;
-                    const std::uint32_t m = boxMask(n, c, p, l, mask);
+                    float unused;
+                    const std::uint32_t m = boxMask<false>(n, c, p, l, mask, unused);
                     if (m) stack[top++] = Entry{n.child[c], n.count[c], m};
                 }
             }
         }
         if (top == 0) return done;
         cur = stack[--top];
+    }
+}
+
+// closestOver's rule for a lane's candidate: nearer, or as near (the interval ends just above the
+// best distance) and of a lower index.
+namespace {
+struct ClosestState {
+    const ShadowScene& ss;
+    ShadowPacket& p;
+    Hit* hits;
+    std::uint32_t* objects;
+    std::uint32_t found = 0;
+    HWY_INLINE void take(int k, const Hit& h, std::uint32_t object) {
+        if ((found >> k & 1u) && !(h.t < hits[k].t || object < objects[k])) return;
+        hits[k] = h;
+        objects[k] = object;
+        p.tMax[k] = nextUp(h.t);
+        found |= 1u << k;
+    }
+    // Lanes `hit` of a lane test with distances t, on `object`.
+    HWY_INLINE void takeLanes(std::uint32_t hit, const float* t, std::uint32_t object) {
+        const Primitive* prim = &ss.scene->objects[object].prim;
+        for (std::uint32_t m = hit; m; m &= m - 1) {
+            const int k = __builtin_ctz(m);
+            take(k, Hit{t[k], prim, 0, 0.0f, 0.0f, false}, object);
+        }
+    }
+    HWY_INLINE void object(std::uint32_t object, std::uint32_t mask, TestCounter& counter) {
+        alignas(64) float t[kShadowLanes];
+        const glm::vec4& s = ss.spheres[object];
+        if (s.w >= 0.0f) {
+            counter.tests += std::uint64_t(__builtin_popcount(mask));
+            takeLanes(sphereMask(s, p, mask, t), t, object);
+            return;
+        }
+        const Primitive& prim = ss.scene->objects[object].prim;
+        for (std::uint32_t m = mask; m; m &= m - 1) {
+            const int k = __builtin_ctz(m);
+            Hit h;
+            if (intersect(prim, p.ray(k), Interval{0.0f, p.tMax[k]}, h, counter))
+                take(k, h, object);
+        }
+    }
+};
+}  // namespace
+
+std::uint32_t ClosestPacket(const ShadowScene& ss, ShadowPacket& p, Hit hits[],
+                            std::uint32_t objects[], TestCounter& counter) {
+    const Scene& scene = *ss.scene;
+    ClosestState cs{ss, p, hits, objects};
+    const std::uint32_t active = p.active;
+    for (size_t i = 0; i < scene.planes.size(); ++i) {
+        if (ss.planeLanes[i]) {
+            alignas(64) float t[kShadowLanes];
+            counter.tests += std::uint64_t(__builtin_popcount(active));
+            cs.takeLanes(planeMask(ss.planes[i], p, active, t), t, scene.planes[i]);
+        } else {
+            cs.object(scene.planes[i], active, counter);
+        }
+    }
+    const std::vector<Bvh4Node>& nodes = scene.bvh.wideNodes();
+    if (nodes.empty()) return cs.found;
+    const std::vector<std::uint32_t>& indices = scene.bvh.indices();
+    const Inverse l = inverseOf(p);
+    struct Entry {
+        std::uint32_t child, count, mask;
+        float enter;
+    };
+    Entry stack[3 * Bvh::kMaxDepth + 4];
+    int top = 0;
+    Entry cur{0, 0, active, 0.0f};
+    for (;;) {
+        if (cur.count > 0) {
+            for (std::uint32_t i = 0; i < cur.count; ++i)
+                cs.object(scene.bounded[indices[cur.child + i]], cur.mask, counter);
+        } else {
+            const Bvh4Node& n = nodes[cur.child];
+            Entry children[4];
+            int hitCount = 0;
+            for (int c = 0; c < 4; ++c) {
+                if (!(n.used >> c & 1u)) continue;
+                float enter;
+                const std::uint32_t m = boxMask<true>(n, c, p, l, cur.mask, enter);
+                if (!m) continue;
+                // Nearest first: kept sorted by entry distance, farthest at the front.
+                int j = hitCount++;
+                for (; j > 0 && children[j - 1].enter < enter; --j) children[j] = children[j - 1];
+                children[j] = Entry{n.child[c], n.count[c], m, enter};
+            }
+            for (int j = 0; j < hitCount; ++j) stack[top++] = children[j];
+        }
+        // Entries that every lane's closest hit since has passed are skipped.
+        for (;;) {
+            if (top == 0) return cs.found;
+            cur = stack[--top];
+            float reach = 0.0f;
+            for (std::uint32_t m = cur.mask; m; m &= m - 1)
+                reach = std::max(reach, p.tMax[__builtin_ctz(m)]);
+            if (!(cur.enter > reach)) break;
+        }
     }
 }
 
@@ -193,8 +356,13 @@ HWY_AFTER_NAMESPACE();
 namespace paprsek {
 
 HWY_EXPORT(OccludedPacket);
+HWY_EXPORT(ClosestPacket);
 
-ShadowScene::ShadowScene(const Scene& s) : scene(&s), spheres(s.objects.size(), glm::vec4(-1.0f)) {
+ShadowScene::ShadowScene(const Scene& s)
+    : scene(&s),
+      spheres(s.objects.size(), glm::vec4(-1.0f)),
+      planes(s.planes.size(), glm::vec4(0.0f)),
+      planeLanes(s.planes.size(), 0) {
     for (size_t i = 0; i < s.objects.size(); ++i) {
         const Primitive& p = s.objects[i].prim;
         if (shapeKind(p.shape) == ShapeKind::Sphere && p.worldFromObject.isIdentity()) {
@@ -202,11 +370,24 @@ ShadowScene::ShadowScene(const Scene& s) : scene(&s), spheres(s.objects.size(), 
             spheres[i] = glm::vec4(sp.center, sp.radius);
         }
     }
+    for (size_t i = 0; i < s.planes.size(); ++i) {
+        const Primitive& p = s.objects[s.planes[i]].prim;
+        if (shapeKind(p.shape) == ShapeKind::Plane && p.worldFromObject.isIdentity()) {
+            const Plane& pl = shapeAs<Plane>(p.shape);
+            planes[i] = glm::vec4(pl.normal, pl.offset);
+            planeLanes[i] = 1;
+        }
+    }
 }
 
 std::uint32_t occludedPacket(const ShadowScene& scene, const ShadowPacket& packet,
                              TestCounter& counter) {
     return HWY_DYNAMIC_DISPATCH(OccludedPacket)(scene, packet, counter);
+}
+
+std::uint32_t closestPacket(const ShadowScene& scene, ShadowPacket& packet, Hit hits[],
+                            std::uint32_t objects[], TestCounter& counter) {
+    return HWY_DYNAMIC_DISPATCH(ClosestPacket)(scene, packet, hits, objects, counter);
 }
 
 }  // namespace paprsek

@@ -17,6 +17,7 @@
 
 namespace paprsek {
 
+struct Hit;
 struct Scene;
 struct TestCounter;
 
@@ -43,17 +44,27 @@ struct alignas(64) ShadowPacket {
     Ray ray(int k) const { return Ray{Vec3(ox[k], oy[k], oz[k]), Vec3(dx[k], dy[k], dz[k])}; }
 };
 
-// What the kernel reads of a scene: the objects, and per object its centre and radius when it is
+// What the kernels read of a scene: the objects, and per object its centre and radius when it is
 // an untransformed sphere (w < 0 otherwise), kept apart from the 200-byte objects so that the
-// leaves' tests touch 16 bytes an object.
+// leaves' tests touch 16 bytes an object; per entry of Scene::planes its normal and offset when
+// it is untransformed (planeLanes bit i), so that planes are tested over lanes too.
 struct ShadowScene {
     const Scene* scene = nullptr;
     std::vector<glm::vec4> spheres;
+    std::vector<glm::vec4> planes;         // xyz: normal, w: offset
+    std::vector<std::uint8_t> planeLanes;  // per plane: 1 where `planes` holds it
     explicit ShadowScene(const Scene& s);
 };
 
 // The mask of active lanes whose ray meets an object in (0, tMax).
 std::uint32_t occludedPacket(const ShadowScene& scene, const ShadowPacket& packet,
                              TestCounter& counter);
+
+// The closest hits of the active lanes' rays in (0, tMax) (reflection and refraction rays): the
+// mask of lanes that hit, with hits[k] and objects[k] (the top-level object) of each, bit for
+// bit Tracer::closestHit's for the lane's ray, ties included (of objects at one distance the
+// lowest index wins). The packet's tMax of a lane that hits becomes the float above its distance.
+std::uint32_t closestPacket(const ShadowScene& scene, ShadowPacket& packet, Hit hits[],
+                            std::uint32_t objects[], TestCounter& counter);
 
 }  // namespace paprsek

@@ -245,7 +245,7 @@ Rgb Tracer::shadeSurface(const Ray& ray, const SurfacePoint& sp, int depth, Stat
         if (mat.specular != Rgb(0.0f)) {
             float rDotV = glm::dot(reflect(-l, n), toEye);
             if (rDotV > 0.0f) {
-                Rgb s = mat.specular * light.color * std::pow(rDotV, mat.shininess);
+                Rgb s = mat.specular * light.color * specularPower(rDotV, mat.shininess);
                 color += s;
                 if (split) spec += s;
             }
@@ -388,17 +388,35 @@ PixelSample Tracer::shadePrimary(const Ray& ray, const Hit& hit, std::uint32_t o
     return out;
 }
 
+bool Tracer::lanesShading() const {
+    return options_.shadowPackets && options_.anyHitShadows && options_.useBvh && !queries_ &&
+           scene_.lights.size() <= std::size_t(kPhongLights);
+}
+
 void Tracer::shadePrimaryPacket(const Ray rays[], const Hit hits[], const std::uint32_t objects[],
                                 int count, State& st, PixelSample out[]) const {
-    const bool packets = options_.shadowPackets && options_.anyHitShadows && options_.useBvh &&
-                         !queries_ && scene_.lights.size() <= std::size_t(kPhongLights) &&
-                         count <= kShadowLanes;
-    if (!packets) {
+    if (!lanesShading() || count > kShadowLanes) {
         for (int k = 0; k < count; ++k) out[k] = shadePrimary(rays[k], hits[k], objects[k], st);
         return;
     }
-    static_assert(kShadowLanes == kPhongLanes, "one packet of hits, shadowed and shaded");
     SurfacePoint sp[kShadowLanes];
+    Rgb color[kShadowLanes];
+    float weight[kShadowLanes] = {};
+    for (int k = 0; k < count; ++k) weight[k] = st.weight;
+    shadeLanes(rays, hits, count, 0, weight, st, sp, color);
+    for (int k = 0; k < count; ++k) {
+        PixelSample& o = out[k];
+        o = PixelSample{};
+        o.id = scene_.objects[objects[k]].id;
+        o.depth = hits[k].t;
+        o.normal = sp[k].n;
+        o.color = color[k];
+    }
+}
+
+void Tracer::shadeLanes(const Ray rays[], const Hit hits[], int count, int depth,
+                        const float weight[], State& st, SurfacePoint sp[], Rgb color[]) const {
+    static_assert(kShadowLanes == kPhongLanes, "one packet of hits, shadowed and shaded");
     bool outside[kShadowLanes];
     PhongLanes ph;
     ph.lights = int(scene_.lights.size());
@@ -406,7 +424,7 @@ void Tracer::shadePrimaryPacket(const Ray rays[], const Hit hits[], const std::u
     int imageTexture[kShadowLanes];
     alignas(64) float u[kShadowLanes] = {}, v[kShadowLanes] = {};
     for (int k = 0; k < count; ++k) {
-        sp[k] = surface(rays[k], hits[k]);
+        surfaceAt(rays[k], hits[k], uvMaterial_[hits[k].leaf->material] != 0, sp[k]);
         lanes |= 1u << k;
         // shadeSurface's direct part up to the lights: the texel, the side seen, the material.
         const Material& mat = scene_.materials[sp[k].material];
@@ -464,18 +482,69 @@ void Tracer::shadePrimaryPacket(const Ray rays[], const Hit hits[], const std::u
         ph.lit[i] = packet.active & ~occludedPacket(shadowScene_, packet, st.counter);
     }
     phongLanes(ph, lanes);
+    for (int k = 0; k < count; ++k) color[k] = Rgb(ph.outR[k], ph.outG[k], ph.outB[k]);
+    if (depth >= maxDepth_) return;
+
+    // The secondary light, addSecondary's, level by level: the mirror rays of the lanes whose
+    // material only reflects are traced here, and their hits shaded together, over lanes, one
+    // level deeper; a lane whose material refracts takes addSecondary's ray tree singly. The
+    // colours add up in addSecondary's order, so each lane's colour is still its bit for bit.
+    ShadowPacket mirrors{};  // lane k: lane k's mirror ray
+    float mirrorWeight[kShadowLanes] = {};
+    const float minWeight = options_.minWeight;
     for (int k = 0; k < count; ++k) {
-        PixelSample& o = out[k];
-        o = PixelSample{};
-        o.id = scene_.objects[objects[k]].id;
-        o.depth = hits[k].t;
-        o.normal = sp[k].n;
-        Rgb color(ph.outR[k], ph.outG[k], ph.outB[k]);
         const Material& mat = scene_.materials[sp[k].material];
-        if (0 < maxDepth_ && (mat.reflectivity > 0.0f || mat.transparency > 0.0f))
-            color = addSecondary<false>(rays[k], sp[k], outside[k], 0, st, nullptr, nullptr, color);
-        o.color = color;
+        if (!(mat.reflectivity > 0.0f) && !(mat.transparency > 0.0f)) continue;
+        if (mat.transparency > 0.0f) {
+            const float saved = st.weight;
+            st.weight = weight[k];
+            color[k] = addSecondary<false>(rays[k], sp[k], outside[k], depth, st, nullptr, nullptr,
+                                           color[k]);
+            st.weight = saved;
+            continue;
+        }
+        const float w = weight[k] * mat.reflectivity;
+        if (w < minWeight) {
+            color[k] += mat.reflectivity * Rgb(0.0f);
+            continue;
+        }
+        const Vec3 nk = outside[k] ? sp[k].n : -sp[k].n;
+        const Vec3 ngk = outside[k] ? sp[k].ng : -sp[k].ng;
+        const Vec3 mirror = glm::normalize(reflect(rays[k].dir, nk));
+        mirrors.set(k, Ray{offsetRayOrigin(sp[k].p, ngk, mirror, scene_.scale), mirror}, kInfinity);
+        mirrorWeight[k] = w;
     }
+    if (!mirrors.active) return;
+    st.stats.reflection += std::uint64_t(__builtin_popcount(mirrors.active));
+    Hit mirrorHit[kShadowLanes];
+    std::uint32_t mirrorObject[kShadowLanes];
+    const std::uint32_t met =
+        closestPacket(shadowScene_, mirrors, mirrorHit, mirrorObject, st.counter);
+    // The hits, packed into the next level's lanes.
+    Ray next[kShadowLanes];
+    Hit nextHit[kShadowLanes];
+    float nextWeight[kShadowLanes];
+    int from[kShadowLanes];
+    int n = 0;
+    for (std::uint32_t m = mirrors.active; m; m &= m - 1) {
+        const int k = __builtin_ctz(m);
+        const float reflectivity = scene_.materials[sp[k].material].reflectivity;
+        if (!(met >> k & 1u)) {
+            color[k] += reflectivity * scene_.background;
+            continue;
+        }
+        next[n] = mirrors.ray(k);
+        nextHit[n] = mirrorHit[k];
+        nextWeight[n] = mirrorWeight[k];
+        from[n] = k;
+        ++n;
+    }
+    if (n == 0) return;
+    SurfacePoint nextSp[kShadowLanes];
+    Rgb seen[kShadowLanes];
+    shadeLanes(next, nextHit, n, depth + 1, nextWeight, st, nextSp, seen);
+    for (int i = 0; i < n; ++i)
+        color[from[i]] += scene_.materials[sp[from[i]].material].reflectivity * seen[i];
 }
 
 void Tracer::splitBackground(ShadeSplit& split) const {

@@ -196,6 +196,15 @@ class Tracer {
     bool uvTexture(int texture) const;
 
   private:
+    // Whether shading runs over lanes (shadePrimaryPacket): shadow packets on, BVH, no peer,
+    // at most kPhongLights lights.
+    bool lanesShading() const;
+    // The colours of up to kShadowLanes hits of rays at one depth, with the rays' weights in
+    // their pixels: shadeSurface's, bit for bit, with the direct light and its shadow rays over
+    // lanes and the mirror rays of reflecting materials traced and shaded as the next level's
+    // lanes. `sp` receives each hit's surface point.
+    void shadeLanes(const Ray rays[], const Hit hits[], int count, int depth, const float weight[],
+                    State& st, SurfacePoint sp[], Rgb color[]) const;
     // The shading with the grid's controls: only lights in `lights`; `split` receives this
     // surface's decomposition (the first reflection is split too when depth is 0); `key`
     // accumulates the secondary key. kProbe false compiles split and key away (the reference

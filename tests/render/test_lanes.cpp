@@ -5,6 +5,7 @@
 // id-exact equals the trace at each.
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -74,6 +75,9 @@ std::shared_ptr<const Scene> randomScene(std::uint64_t seed) {
                        R"(], "triangles": [[0, 1, 2]]})";
         }
     }
+    // Two spheres alike: ties, which the lowest index wins.
+    objects += R"(, {"type": "sphere", "center": [2, -1, 0.5], "radius": 0.7})";
+    objects += R"(, {"type": "sphere", "center": [2, -1, 0.5], "radius": 0.7})";
     objects += R"(, {"type": "csg", "op": "difference", "children": [
         {"type": "sphere", "center": [1, 1, 1], "radius": 1.5},
         {"type": "box", "center": [1, 1, 1], "size": [0.5, 0.5, 4]}]})";
@@ -130,6 +134,70 @@ TEST_P(AtTarget, ShadowPacketsOccludeExactlyAsSingleRays) {
     // Both answers are well represented.
     EXPECT_GT(occludedRays, rays / 10);
     EXPECT_LT(occludedRays, rays - rays / 10);
+}
+
+TEST_P(AtTarget, ClosestPacketsHitExactlyAsSingleRays) {
+    std::size_t rays = 0, hitRays = 0, laneObjects = 0;
+    for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+        auto scene = randomScene(seed);
+        Tracer tracer(*scene, TraceOptions{});
+        ShadowScene packets(*scene);
+        Rng rng(seed * 1013);
+        for (int n = 0; n < 400; ++n) {
+            // Mirror rays of a tile: nearby origins, spread directions; some lanes empty, some
+            // along an axis, some from a point on a sphere.
+            ShadowPacket packet{};
+            const Vec3 base(rng.uniform(-6, 6), rng.uniform(-6, 6), rng.uniform(-6, 6));
+            for (int k = 0; k < kShadowLanes; ++k) {
+                if (rng.uniform() < 0.15f) continue;
+                Vec3 o = base + Vec3(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1));
+                const float pick = rng.uniform();
+                if (pick < 0.2f) {
+                    const glm::vec4& s = packets.spheres[1 + std::size_t(k) % 3];
+                    if (s.w > 0.0f) o = Vec3(s) + Vec3(0.0f, s.w, 0.0f);
+                }
+                Vec3 d(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1));
+                if (pick > 0.9f) d = Vec3(rng.uniform() < 0.5f ? 1.0f : -1.0f, 0.0f, 0.0f);
+                if (pick > 0.8f && pick <= 0.9f) d = Vec3(2, -1, 0.5f) - o;  // at the twins
+                if (glm::length(d) == 0.0f) continue;
+                packet.set(k, Ray{o, glm::normalize(d)}, kInfinity);
+            }
+            Hit hits[kShadowLanes];
+            std::uint32_t objects[kShadowLanes];
+            TestCounter counter;
+            ShadowPacket traced = packet;
+            const std::uint32_t met = closestPacket(packets, traced, hits, objects, counter);
+            for (int k = 0; k < kShadowLanes; ++k) {
+                const bool lane = met >> k & 1u;
+                if (!(packet.active >> k & 1u)) {
+                    EXPECT_FALSE(lane) << "an empty lane never hits";
+                    continue;
+                }
+                Hit h;
+                std::uint32_t object = 0;
+                const bool single =
+                    tracer.closestHit(packet.ray(k), Interval{}, h, object, counter);
+                ++rays;
+                ASSERT_EQ(lane, single) << "seed " << seed << ", packet " << n << ", lane " << k;
+                if (!single) continue;
+                ++hitRays;
+                laneObjects += packets.spheres[object].w >= 0.0f;
+                ASSERT_EQ(objects[k], object) << "seed " << seed << ", packet " << n;
+                EXPECT_EQ(std::bit_cast<std::uint32_t>(hits[k].t),
+                          std::bit_cast<std::uint32_t>(h.t));
+                EXPECT_EQ(hits[k].leaf, h.leaf);
+                EXPECT_EQ(hits[k].triangle, h.triangle);
+                EXPECT_EQ(hits[k].b1, h.b1);
+                EXPECT_EQ(hits[k].b2, h.b2);
+                EXPECT_EQ(hits[k].flip, h.flip);
+            }
+        }
+    }
+    // Hits and misses, lane spheres and the other kinds all represented.
+    EXPECT_GT(hitRays, rays / 10);
+    EXPECT_LT(hitRays, rays - rays / 10);
+    EXPECT_GT(laneObjects, hitRays / 10);
+    EXPECT_LT(laneObjects, hitRays - hitRays / 10);
 }
 
 TEST_P(AtTarget, PrimaryRayLanesAreTheCamerasRaysBitForBit) {
@@ -236,6 +304,65 @@ TEST_P(AtTarget, EveryShippedSceneIsTheScalarTargetsTraceBitForBitAndIdExactEqua
         EXPECT_EQ(differing(renderAt(scene, PrimaryMode::IdExact, true), reference), 0u)
             << "id-exact";
     }
+}
+
+// Mirrors reflecting mirrors (the lanes' level-by-level reflections), a glass sphere inside a
+// mirror room (the single ray tree of a refracting lane), shininess that is not integral (the
+// power's std::pow lanes), a transformed plane: at each target the scalar shading's bytes.
+TEST_P(AtTarget, MirrorsGlassAndOddShininessAreTheScalarTargetsBitForBit) {
+    auto scene = test::sceneFromText(R"({
+      "camera": {"position": [0, 1.5, -5], "look_at": [0, 0.8, 0], "fov": 60},
+      "max_depth": 6,
+      "lights": [{"position": [0, 3.5, -1]}, {"position": [-2, 2, -3], "intensity": 0.4}],
+      "materials": {
+        "mirror": {"diffuse": 0.1, "specular": 0.7, "shininess": 37.5, "reflect": 0.85},
+        "wall": {"diffuse": [0.6, 0.5, 0.4], "specular": 0.3, "shininess": 12.25, "reflect": 0.3},
+        "glass": {"diffuse": 0, "ambient": 0, "specular": 0.9, "shininess": 200,
+                  "transparency": 0.9, "ior": 1.5},
+        "matte": {"diffuse": [0.2, 0.7, 0.3], "specular": 0.5, "shininess": 3}
+      },
+      "objects": [
+        {"type": "plane", "normal": [0, 1, 0], "offset": 0, "material": "wall"},
+        {"type": "plane", "normal": [0, 0, -1], "offset": -4, "material": "mirror"},
+        {"type": "plane", "normal": [1, 0, 0], "offset": -3, "material": "mirror"},
+        {"type": "plane", "normal": [0, 1, 0], "offset": 0, "material": "matte",
+         "transform": {"translate": [0, 4, 0], "rotate": [180, 0, 0]}},
+        {"type": "sphere", "center": [-1, 1, 0.5], "radius": 0.9, "material": "mirror"},
+        {"type": "sphere", "center": [1.2, 0.7, -0.5], "radius": 0.7, "material": "glass"},
+        {"type": "sphere", "center": [0.5, 0.4, 1.5], "radius": 0.4, "material": "matte"},
+        {"type": "box", "center": [1.8, 0.3, 1.5], "size": [0.6, 0.6, 0.6], "material": "mirror"}
+      ]})");
+    selectSimd("scalar");
+    const FrameBuffers reference = renderAt(scene, PrimaryMode::Trace, false);
+    selectSimd(GetParam());
+    EXPECT_EQ(differing(renderAt(scene, PrimaryMode::Trace, true), reference), 0u) << "trace";
+    EXPECT_EQ(differing(renderAt(scene, PrimaryMode::IdExact, true), reference), 0u) << "id-exact";
+}
+
+TEST(SpecularPower, BinaryPoweringIsCloseToTheExactPowerAndOtherExponentsArePows) {
+    Rng rng(3);
+    double worst = 0.0;
+    for (int n = 0; n < 20000; ++n) {
+        const float x = rng.uniform(0.05f, 1.0f);
+        const float s = float(1 + n % 400);
+        ASSERT_TRUE(binaryPowerExponent(s));
+        const double exact = std::pow(double(x), double(s));
+        const float got = specularPower(x, s);
+        // In units of s float roundings: each squaring doubles the relative error before it.
+        if (exact > 1e-30)
+            worst = std::max(worst, std::abs(double(got) - exact) / exact / (double(s) * 0x1p-24));
+    }
+    // At most s roundings of 2^-24, as multiplying x by itself s times would give: for s up to
+    // 400, under 1/100 of an 8-bit step at full intensity.
+    EXPECT_LT(worst, 1.0);
+    EXPECT_GT(worst, 0.0);
+    EXPECT_EQ(specularPower(0.5f, 1.0f), 0.5f);
+    EXPECT_EQ(specularPower(0.5f, 3.0f), 0.125f);
+    for (float s : {0.5f, 37.5f, 70000.0f, 1e30f}) {
+        EXPECT_FALSE(binaryPowerExponent(s)) << s;
+        EXPECT_EQ(specularPower(0.7f, s), std::pow(0.7f, s)) << s;
+    }
+    EXPECT_FALSE(binaryPowerExponent(std::nanf("")));
 }
 
 INSTANTIATE_TEST_SUITE_P(Simd, AtTarget, ::testing::ValuesIn(targetNames()),
