@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "core/error.h"
+#include "core/scratch.h"
 
 namespace paprsek {
 
@@ -149,8 +150,8 @@ void FrameRenderer::tracePackets(int x0, int y0, int x1, int y1, Worker& w) {
             if (!trace) w.primary.retraced += std::uint64_t(__builtin_popcount(band));
             // Every hit known by its distance is shaded with the others (their shadow rays as
             // packets); the rest are final already or traced singly.
-            Ray shadeRays[kLanes];
-            Hit hits[kLanes];
+            Scratch<Ray, kLanes> shadeRays;
+            Scratch<Hit, kLanes> hits;
             std::uint32_t hitObjects[kLanes];
             int at[kLanes];
             std::uint32_t cost[kLanes];
@@ -187,8 +188,9 @@ void FrameRenderer::tracePackets(int x0, int y0, int x1, int y1, Worker& w) {
                     }
                 }
             }
-            PixelSample shaded[kLanes];
-            tracer_.shadePrimaryPacket(shadeRays, hits, hitObjects, count, st, shaded);
+            Scratch<PixelSample, kLanes> shaded;
+            tracer_.shadePrimaryPacket(shadeRays.data(), hits.data(), hitObjects, count, st,
+                                       shaded.data());
             for (int i = 0; i < count; ++i) {
                 shaded[i].tests = cost[i];
                 store(bx + at[i] % side, by + at[i] / side, shaded[i]);

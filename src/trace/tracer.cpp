@@ -1,5 +1,6 @@
 #include "trace/tracer.h"
 
+#include "core/scratch.h"
 #include "lanes/phong_lanes.h"
 #include "lanes/texture_lanes.h"
 
@@ -399,11 +400,11 @@ void Tracer::shadePrimaryPacket(const Ray rays[], const Hit hits[], const std::u
         for (int k = 0; k < count; ++k) out[k] = shadePrimary(rays[k], hits[k], objects[k], st);
         return;
     }
-    SurfacePoint sp[kShadowLanes];
+    Scratch<SurfacePoint, kShadowLanes> sp;
     Rgb color[kShadowLanes];
     float weight[kShadowLanes] = {};
     for (int k = 0; k < count; ++k) weight[k] = st.weight;
-    shadeLanes(rays, hits, count, 0, weight, st, sp, color);
+    shadeLanes(rays, hits, count, 0, weight, st, sp.data(), color);
     for (int k = 0; k < count; ++k) {
         PixelSample& o = out[k];
         o = PixelSample{};
@@ -516,13 +517,13 @@ void Tracer::shadeLanes(const Ray rays[], const Hit hits[], int count, int depth
     }
     if (!mirrors.active) return;
     st.stats.reflection += std::uint64_t(__builtin_popcount(mirrors.active));
-    Hit mirrorHit[kShadowLanes];
+    Scratch<Hit, kShadowLanes> mirrorHit;
     std::uint32_t mirrorObject[kShadowLanes];
     const std::uint32_t met =
-        closestPacket(shadowScene_, mirrors, mirrorHit, mirrorObject, st.counter);
+        closestPacket(shadowScene_, mirrors, mirrorHit.data(), mirrorObject, st.counter);
     // The hits, packed into the next level's lanes.
-    Ray next[kShadowLanes];
-    Hit nextHit[kShadowLanes];
+    Scratch<Ray, kShadowLanes> next;
+    Scratch<Hit, kShadowLanes> nextHit;
     float nextWeight[kShadowLanes];
     int from[kShadowLanes];
     int n = 0;
@@ -540,9 +541,9 @@ void Tracer::shadeLanes(const Ray rays[], const Hit hits[], int count, int depth
         ++n;
     }
     if (n == 0) return;
-    SurfacePoint nextSp[kShadowLanes];
+    Scratch<SurfacePoint, kShadowLanes> nextSp;
     Rgb seen[kShadowLanes];
-    shadeLanes(next, nextHit, n, depth + 1, nextWeight, st, nextSp, seen);
+    shadeLanes(next.data(), nextHit.data(), n, depth + 1, nextWeight, st, nextSp.data(), seen);
     for (int i = 0; i < n; ++i)
         color[from[i]] += scene_.materials[sp[from[i]].material].reflectivity * seen[i];
 }
