@@ -26,8 +26,27 @@ HWY_INLINE std::uint32_t bitsOf(DF d, M m) {
     return std::uint32_t(bytes[0]) | std::uint32_t(bytes[1]) << 8;
 }
 
-// wrapCoord over lanes: the non-finite to 0, clamp, or repeat where x is already in [0, size);
-// the lanes in *slow (repeat, outside) are left for wrapCoord.
+#if HWY_TARGET != HWY_SCALAR
+// wrapCoord's repeat of a coordinate outside [0, size) with |x| < 1e12, its operations over
+// double lanes (half a vector at a time): x - trunc(x / n) n in double, rounded to float, x's
+// sign, then + size where negative.
+HWY_INLINE VF repeatLanes(DF d, VF x, int size) {
+    const hn::Half<DF> dh;
+    const hn::Rebind<double, decltype(dh)> dd;
+    const auto n = hn::Set(dd, double(size));
+    auto wrapHalf = [&](hn::Vec<decltype(dh)> xh) {
+        const auto xd = hn::PromoteTo(dd, xh);
+        return hn::DemoteTo(dh, hn::Sub(xd, hn::Mul(hn::Trunc(hn::Div(xd, n)), n)));
+    };
+    const VF m = hn::CopySign(
+        hn::Combine(d, wrapHalf(hn::UpperHalf(dh, x)), wrapHalf(hn::LowerHalf(dh, x))), x);
+    return hn::IfThenElse(hn::Lt(m, hn::Zero(d)), hn::Add(m, hn::Set(d, float(size))), m);
+}
+#endif
+
+// wrapCoord over lanes: the non-finite to 0, clamp, or repeat (over double lanes where the
+// target has them); the lanes in *slow (repeat, outside, beyond 1e12 or on the scalar target)
+// are left for wrapCoord.
 HWY_INLINE VF wrapLanes(DF d, VF x, int size, bool clamp, std::uint32_t& slow) {
     const VF zero = hn::Zero(d);
     const auto finite = hn::IsFinite(x);
@@ -39,7 +58,16 @@ HWY_INLINE VF wrapLanes(DF d, VF x, int size, bool clamp, std::uint32_t& slow) {
         return hn::IfThenElse(finite, c, zero);
     }
     const auto inside = hn::And(hn::Ge(x, zero), hn::Lt(x, hn::Set(d, float(size))));
-    slow = bitsOf(d, hn::AndNot(inside, finite));
+    const auto outside = hn::AndNot(inside, finite);
+#if HWY_TARGET != HWY_SCALAR
+    if (!hn::AllFalse(d, outside)) {
+        const auto near = hn::Lt(hn::Abs(x), hn::Set(d, 1e12f));
+        slow = bitsOf(d, hn::AndNot(near, outside));
+        return hn::IfThenElse(
+            finite, hn::IfThenElse(hn::And(outside, near), repeatLanes(d, x, size), x), zero);
+    }
+#endif
+    slow = bitsOf(d, outside);
     return hn::IfThenElse(finite, x, zero);
 }
 
