@@ -221,9 +221,16 @@ void surfaceAt(const Ray& ray, const Hit& hit, bool wantUv, SurfacePoint& sp) {
             n = (po - s.center) / s.radius;
             float len = glm::length(n);
             if (len > 0.0f) n /= len;
+            Vec3 nt = n;  // the normal in the textures' frame
+            if (s.frame) {
+                sp.objectPoint = s.frame->pointToObject(sp.p);
+                nt = s.frame->vectorToObject(n);
+                const float lt = glm::length(nt);
+                if (lt > 0.0f) nt /= lt;
+            }
             if (wantUv)
-                sp.uv = Vec2(0.5f + std::atan2(n.z, n.x) / (2.0f * kPi),
-                             std::acos(std::clamp(n.y, -1.0f, 1.0f)) / kPi);
+                sp.uv = Vec2(0.5f + std::atan2(nt.z, nt.x) / (2.0f * kPi),
+                             std::acos(std::clamp(nt.y, -1.0f, 1.0f)) / kPi);
             break;
         }
         case ShapeKind::Plane: {

@@ -20,9 +20,17 @@ namespace paprsek {
 struct Primitive;
 struct MeshData;
 
+// In world space whenever the scene can make it so. A sphere placed by a rotation (with any
+// translation and uniform scale) is still a sphere: it is intersected in world space like any
+// other, and `frame`, where set, is the placement, which orients its textures (uv and the solid
+// textures' object point are taken in the scene file's object space).
 struct Sphere {
     Vec3 center{0.0f};
     float radius = 1.0f;
+    std::shared_ptr<const Transform> frame;
+    Sphere() = default;
+    Sphere(const Vec3& c, float r, std::shared_ptr<const Transform> f = nullptr)
+        : center(c), radius(r), frame(std::move(f)) {}
 };
 
 // The plane dot(normal, p) = offset; texture coordinates are planar along uAxis/vAxis / uvScale.

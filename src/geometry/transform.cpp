@@ -44,6 +44,20 @@ bool Transform::isTranslateUniformScale(float* scale) const {
     return true;
 }
 
+bool Transform::isSimilarity(float* scale) const {
+    const float s2 = glm::dot(linear_[0], linear_[0]);
+    if (!(s2 > 0.0f) || !std::isfinite(s2)) return false;
+    constexpr float kTolerance = 1e-5f;  // relative, on squared lengths and dot products
+    for (int c = 0; c < 3; ++c)
+        for (int r = c; r < 3; ++r) {
+            const float d = glm::dot(linear_[c], linear_[r]);
+            if (std::abs(d - (c == r ? s2 : 0.0f)) > kTolerance * s2) return false;
+        }
+    if (!(glm::determinant(linear_) > 0.0f)) return false;  // a mirror turns textures over
+    if (scale) *scale = std::sqrt(s2);
+    return true;
+}
+
 Aabb Transform::boundsToWorld(const Aabb& b) const {
     Aabb out;
     for (int i = 0; i < 8; ++i) {

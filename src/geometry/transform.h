@@ -31,6 +31,10 @@ class Transform {
     Vec3 normalToWorld(const Vec3& n) const { return glm::normalize(glm::transpose(inverse_) * n); }
     // True for translation plus uniform positive scale (spheres stay spheres, boxes stay boxes).
     bool isTranslateUniformScale(float* scale) const;
+    // True for a rotation times a uniform positive scale, plus a translation, to within float
+    // rounding (a rotation from Euler angles is orthonormal only to about 1e-7): it maps every
+    // sphere to a sphere, of radius times the scale.
+    bool isSimilarity(float* scale) const;
     Aabb boundsToWorld(const Aabb& b) const;
 
   private:

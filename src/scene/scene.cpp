@@ -95,6 +95,10 @@ class Builder {
                 if (world.isTranslateUniformScale(&s)) {
                     // Exact: a translated, uniformly scaled sphere is a world-space sphere.
                     p.shape = Sphere{world.pointToWorld(d.center), d.radius * s};
+                } else if (world.isSimilarity(&s)) {
+                    // Rotated too: a world-space sphere whose textures keep the rotation.
+                    p.shape = Sphere{world.pointToWorld(d.center), d.radius * s,
+                                     std::make_shared<const Transform>(world)};
                 } else {
                     p.shape = Sphere{d.center, d.radius};
                     p.worldFromObject = world;

@@ -5,6 +5,7 @@
 #include "core/rng.h"
 #include "geometry/mesh.h"
 #include "geometry/shapes.h"
+#include "test_util.h"
 
 namespace paprsek {
 namespace {
@@ -78,6 +79,66 @@ TEST(Sphere, ScaledNonUniformlyIsAnEllipsoid) {
     EXPECT_NEAR(h.t, 5.0f - y, 1e-5f);
     Vec3 expected = glm::normalize(Vec3(1.0f / 4.0f, y, 0.0f));
     EXPECT_NEAR(glm::dot(sp.n, expected), 1.0f, 1e-5f);
+}
+
+TEST(Transform, SimilaritiesAreRotationsTimesAUniformScale) {
+    float s = 0.0f;
+    EXPECT_TRUE(Transform::rotateXyz({10, 30, -70}).isSimilarity(&s));
+    EXPECT_NEAR(s, 1.0f, 1e-6f);
+    EXPECT_TRUE((Transform::translate({1, 2, 3}) * Transform::rotateXyz({0, 45, 0}) *
+                 Transform::scale({2.5f, 2.5f, 2.5f}))
+                    .isSimilarity(&s));
+    EXPECT_NEAR(s, 2.5f, 1e-5f);
+    EXPECT_FALSE(Transform::scale({1, 2, 1}).isSimilarity(nullptr));
+    EXPECT_FALSE(Transform::scale({-1, 1, 1}).isSimilarity(nullptr));  // a mirror
+    EXPECT_FALSE(Transform(Mat3(1, 0.1f, 0, 0, 1, 0, 0, 0, 1), Vec3(0)).isSimilarity(nullptr));
+    EXPECT_FALSE(Transform::scale({0, 0, 0}).isSimilarity(nullptr));
+}
+
+// A sphere the scene rotates is a world-space sphere (the lanes', impostors' and peers' kind),
+// and its textures turn with it: a point on it has the uv that the same object-space point has
+// on the sphere unrotated.
+TEST(Sphere, RotatedInTheSceneIsAWorldSphereWithTurnedTextures) {
+    auto scene = test::sceneFromText(R"({"camera": {"position": [0, 0, -10], "look_at": [0, 0, 0]},
+      "objects": [
+        {"type": "sphere", "center": [1, 2, 3], "radius": 1.5, "transform": {"rotate": [0, 90, 0]}},
+        {"type": "sphere", "center": [1, 2, 3], "radius": 1.5},
+        {"type": "sphere", "center": [0, 0, 0], "radius": 1, "transform": {"scale": [1, 2, 1]}}]})");
+    ASSERT_EQ(scene->objects.size(), 3u);
+    const Primitive& turned = scene->objects[0].prim;
+    const Primitive& plain = scene->objects[1].prim;
+    ASSERT_EQ(shapeKind(turned.shape), ShapeKind::Sphere);
+    EXPECT_TRUE(turned.worldFromObject.isIdentity());
+    const Sphere& ts = shapeAs<Sphere>(turned.shape);
+    ASSERT_NE(ts.frame, nullptr);
+    EXPECT_NEAR(glm::length(ts.center - Vec3(1, 2, 3)), 0.0f, 1e-5f);  // rotated about its centre
+    EXPECT_FLOAT_EQ(ts.radius, 1.5f);
+    EXPECT_EQ(shapeAs<Sphere>(plain.shape).frame, nullptr);
+    // Non-uniform scale: still an ellipsoid in object space.
+    EXPECT_FALSE(scene->objects[2].prim.worldFromObject.isIdentity());
+    Rng rng(8);
+    for (int i = 0; i < 200; ++i) {
+        const Vec3 d =
+            glm::normalize(Vec3(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)));
+        const Ray ray{Vec3(1, 2, 3) - 10.0f * d, d};
+        TestCounter counter;
+        Hit h;
+        ASSERT_TRUE(intersect(turned, ray, Interval{}, h, counter));
+        const SurfacePoint sp = surfaceAt(ray, h);
+        EXPECT_NEAR(glm::length(sp.p - Vec3(1, 2, 3)), 1.5f, 1e-5f);
+        EXPECT_NEAR(glm::length(sp.n - (sp.p - Vec3(1, 2, 3)) / 1.5f), 0.0f, 1e-5f);
+        // The same object-space point on the sphere unrotated: rotating by -90 about y.
+        const Vec3 local = ts.frame->pointToObject(sp.p);
+        EXPECT_NEAR(glm::length(sp.objectPoint - local), 0.0f, 1e-6f);
+        const Vec3 q = local - Vec3(1, 2, 3);
+        const Ray toQ{Vec3(1, 2, 3) + 3.0f * q, -glm::normalize(q)};
+        Hit hp;
+        ASSERT_TRUE(intersect(plain, toQ, Interval{}, hp, counter));
+        const SurfacePoint ref = surfaceAt(toQ, hp);
+        if (std::abs(sp.uv.x - ref.uv.x) > 0.5f) continue;  // across the seam at u = 0 / 1
+        EXPECT_NEAR(sp.uv.x, ref.uv.x, 1e-4f);
+        EXPECT_NEAR(sp.uv.y, ref.uv.y, 1e-4f);
+    }
 }
 
 TEST(Plane, HitNormalAndPlanarUv) {
