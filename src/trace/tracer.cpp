@@ -128,12 +128,6 @@ bool Tracer::intersectPrimary(std::uint32_t object, const Ray& ray, const Interv
     return intersect(p, ray, iv, hit, counter);
 }
 
-bool Tracer::primaryHitAt(std::uint32_t object, float t, Hit& hit) const {
-    if (!distanceHit_[object]) return false;
-    hit = Hit{t, &scene_.objects[object].prim, 0, 0.0f, 0.0f, false};
-    return true;
-}
-
 bool Tracer::closestHitPrimary(const Ray& ray, Hit& hit, std::uint32_t& object,
                                TestCounter& counter) const {
     if (queries_) return queries_->closestHit(ray, Interval{}, hit, object, counter);
@@ -473,10 +467,10 @@ void Tracer::shadeLanes(const Ray rays[], const Hit hits[], int count, int depth
         ph.shininess[k] = 1.0f;
     }
     for (size_t i = 0; i < scene_.lights.size(); ++i) {
+        // lightRayLanes writes every group of lanes that has a ray, and phongLanes reads only
+        // those: the light's other lanes are left unwritten.
         ShadowPacket packet;
         ph.lightColor[i] = scene_.lights[i].color;
-        for (int k = 0; k < kPhongLanes; ++k)
-            ph.lx[i][k] = ph.ly[i][k] = ph.lz[i][k] = ph.nDotL[i][k] = 0.0f;
         lightRayLanes(ph, int(i), scene_.lights[i].position, scene_.scale, lanes, packet);
         if (!packet.active) continue;
         st.stats.shadow += std::uint64_t(__builtin_popcount(packet.active));
@@ -490,7 +484,8 @@ void Tracer::shadeLanes(const Ray rays[], const Hit hits[], int count, int depth
     // material only reflects are traced here, and their hits shaded together, over lanes, one
     // level deeper; a lane whose material refracts takes addSecondary's ray tree singly. The
     // colours add up in addSecondary's order, so each lane's colour is still its bit for bit.
-    ShadowPacket mirrors{};  // lane k: lane k's mirror ray
+    ShadowPacket mirrors;  // lane k: lane k's mirror ray; cleared once a lane has one
+    bool cleared = false;
     float mirrorWeight[kShadowLanes] = {};
     const float minWeight = options_.minWeight;
     for (int k = 0; k < count; ++k) {
@@ -512,6 +507,10 @@ void Tracer::shadeLanes(const Ray rays[], const Hit hits[], int count, int depth
         const Vec3 nk = outside[k] ? sp[k].n : -sp[k].n;
         const Vec3 ngk = outside[k] ? sp[k].ng : -sp[k].ng;
         const Vec3 mirror = glm::normalize(reflect(rays[k].dir, nk));
+        if (!cleared) {  // the kernels read whole groups of lanes
+            mirrors = ShadowPacket{};
+            cleared = true;
+        }
         mirrors.set(k, Ray{offsetRayOrigin(sp[k].p, ngk, mirror, scene_.scale), mirror}, kInfinity);
         mirrorWeight[k] = w;
     }

@@ -182,7 +182,13 @@ class Tracer {
     bool distanceHit(std::uint32_t object) const { return distanceHit_[object] != 0; }
     // The hit of a primary ray on `object` at distance t, where a distance is all the hit holds
     // (an untransformed sphere or plane, as intersectPrimary makes it); false for other objects.
-    bool primaryHitAt(std::uint32_t object, float t, Hit& hit) const;
+    // Inline: the hit is built where the caller keeps it (a copy through memory just written
+    // field by field stalls the store buffer, measured in docs/performance.md).
+    bool primaryHitAt(std::uint32_t object, float t, Hit& hit) const {
+        if (!distanceHit_[object]) return false;
+        hit = Hit{t, &scene_.objects[object].prim, 0, 0.0f, 0.0f, false};
+        return true;
+    }
     // Primary-ray test against one object only (the hybrid mode's per-pixel test).
     bool intersectPrimary(std::uint32_t object, const Ray& ray, const Interval& iv, Hit& hit,
                           TestCounter& counter) const;
