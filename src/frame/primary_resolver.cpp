@@ -233,40 +233,74 @@ void PrimaryResolver::resolveBlock(int x0, int y0, std::uint32_t lanes,
 void PrimaryResolver::buildBand(const ProxyPlan& plan) {
     const int w = width_, h = height_;
     const std::vector<ObjectId>& id = ids_->ids;
-    band_.assign(size_t(w) * size_t(h), 0);
-    scratch_.assign(size_t(w) * size_t(h), 0);
-    for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x) {
-            size_t i = size_t(y) * size_t(w) + size_t(x);
-            if ((x + 1 < w && id[i] != id[i + 1]) || (y + 1 < h && id[i] != id[i + size_t(w)])) {
-                scratch_[i] = 1;
-                if (x + 1 < w && id[i] != id[i + 1]) scratch_[i + 1] = 1;
-                if (y + 1 < h && id[i] != id[i + size_t(w)]) scratch_[i + size_t(w)] = 1;
+    const size_t W = size_t(w);
+    band_.assign(W * size_t(h), 0);
+    scratch_.assign(W * size_t(h), 0);
+    // The pixels on either side of an ID change, rows then columns: byte loops the compiler
+    // runs over SIMD lanes.
+    for (int y = 0; y < h; ++y) {
+        const ObjectId* row = &id[size_t(y) * W];
+        std::uint8_t* mark = &scratch_[size_t(y) * W];
+        for (int x = 0; x + 1 < w; ++x) {
+            const std::uint8_t edge = row[x] != row[x + 1];
+            mark[x] |= edge;
+            mark[x + 1] |= edge;
+        }
+        if (y + 1 < h) {
+            const ObjectId* below = row + W;
+            std::uint8_t* markBelow = mark + W;
+            for (int x = 0; x < w; ++x) {
+                const std::uint8_t edge = row[x] != below[x];
+                mark[x] |= edge;
+                markBelow[x] |= edge;
             }
         }
+    }
     const int r = int(std::ceil(std::min(plan.maxErrorPx, float(w + h)))) + 1;
-    // Separable square dilation by r: rows into band_, then columns back into scratch_.
-    for (int y = 0; y < h; ++y) {
-        const std::uint8_t* src = &scratch_[size_t(y) * size_t(w)];
-        std::uint8_t* dst = &band_[size_t(y) * size_t(w)];
-        int last = -1 - 2 * r;  // the last marked column seen so far
-        for (int x = 0; x < std::min(w, r); ++x)
-            if (src[x]) last = x;
-        for (int x = 0; x < w; ++x) {
-            if (x + r < w && src[x + r]) last = x + r;
-            dst[x] = std::uint8_t(last >= x - r);
-        }
-    }
-    for (int x = 0; x < w; ++x) {
-        int last = -1 - 2 * r;
-        for (int y = 0; y < std::min(h, r); ++y)
-            if (band_[size_t(y) * size_t(w) + size_t(x)]) last = y;
+    if (r <= kDirectDilation) {
+        // Separable square dilation by a small r: each row the OR of its 2r + 1 shifted copies,
+        // then each row the OR of the 2r + 1 rows around it.
         for (int y = 0; y < h; ++y) {
-            if (y + r < h && band_[size_t(y + r) * size_t(w) + size_t(x)]) last = y + r;
-            scratch_[size_t(y) * size_t(w) + size_t(x)] = std::uint8_t(last >= y - r);
+            const std::uint8_t* src = &scratch_[size_t(y) * W];
+            std::uint8_t* dst = &band_[size_t(y) * W];
+            for (int s = -r; s <= r; ++s) {
+                const int lo = std::max(0, -s), hi = std::min(w, w - s);
+                for (int x = lo; x < hi; ++x) dst[x] |= src[x + s];
+            }
         }
+        std::fill(scratch_.begin(), scratch_.end(), std::uint8_t(0));
+        for (int y = 0; y < h; ++y) {
+            std::uint8_t* dst = &scratch_[size_t(y) * W];
+            for (int yy = std::max(0, y - r); yy <= std::min(h - 1, y + r); ++yy) {
+                const std::uint8_t* src = &band_[size_t(yy) * W];
+                for (int x = 0; x < w; ++x) dst[x] |= src[x];
+            }
+        }
+        band_.swap(scratch_);
+    } else {
+        // Any r: running distances to the last mark, rows into band_, columns back into scratch_.
+        for (int y = 0; y < h; ++y) {
+            const std::uint8_t* src = &scratch_[size_t(y) * W];
+            std::uint8_t* dst = &band_[size_t(y) * W];
+            int last = -1 - 2 * r;  // the last marked column seen so far
+            for (int x = 0; x < std::min(w, r); ++x)
+                if (src[x]) last = x;
+            for (int x = 0; x < w; ++x) {
+                if (x + r < w && src[x + r]) last = x + r;
+                dst[x] = std::uint8_t(last >= x - r);
+            }
+        }
+        for (int x = 0; x < w; ++x) {
+            int last = -1 - 2 * r;
+            for (int y = 0; y < std::min(h, r); ++y)
+                if (band_[size_t(y) * W + size_t(x)]) last = y;
+            for (int y = 0; y < h; ++y) {
+                if (y + r < h && band_[size_t(y + r) * W + size_t(x)]) last = y + r;
+                scratch_[size_t(y) * W + size_t(x)] = std::uint8_t(last >= y - r);
+            }
+        }
+        band_.swap(scratch_);
     }
-    band_.swap(scratch_);
     for (const PixelRect& rect : plan.smallObjects)
         for (int y = rect.y0; y < rect.y1; ++y)
             std::fill(&band_[size_t(y) * size_t(w) + size_t(rect.x0)],

@@ -95,6 +95,7 @@ class PrimaryResolver {
     // id-exact's proof for a hit on `object`: could anything at or before it be the reference's?
     bool doubt(std::uint32_t object, const Ray& ray, const Hit& hit, TestCounter& counter) const;
     void buildBand(const ProxyPlan& plan);
+    static constexpr int kDirectDilation = 8;  // band radii up to this: shifted ORs
 
     const Scene& scene_;
     const Tracer& tracer_;

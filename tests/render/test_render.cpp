@@ -5,7 +5,10 @@
 
 #include "core/image_compare.h"
 
+#include "core/rng.h"
 #include "frame/frame_renderer.h"
+#include "frame/primary_resolver.h"
+#include "frame/proxy_plan.h"
 #include "frame/views.h"
 #include "frame_test_util.h"
 #include "test_util.h"
@@ -381,6 +384,51 @@ TEST(Views, WithoutViewDataTheFrameIsTheSameAndItsDataViewsRefuse) {
                   toRgba8(makeViewImage(fa, View::Id)).bytes);
         for (View v : {View::Normal, View::Depth, View::Cost})
             EXPECT_THROW(makeViewImage(fb, v), Error);
+    }
+}
+
+// The band id-exact re-traces: every pixel within r (the square of side 2r + 1) of a pixel beside
+// an ID change, r = ceil(maxErrorPx) + 1, plus the small objects' rectangles; against the
+// definition, for small radii (shifted ORs) and large ones (running distances).
+TEST(Band, IsTheSquareDilationOfTheIdEdgesAndTheSmallObjects) {
+    auto scene = test::sceneFromText(R"({"camera": {"position": [0, 0, -5], "look_at": [0, 0, 0]},
+      "objects": [{"type": "sphere", "center": [0, 0, 0], "radius": 1}]})");
+    Tracer tracer(*scene, TraceOptions{});
+    const int w = 161, h = 97;
+    Rng rng(4);
+    for (float error : {0.0f, 0.5f, 2.7f, 6.5f, 7.5f, 12.0f}) {
+        IdBuffer ids;
+        ids.resize(w, h);
+        // Blobs of a few IDs: long runs, so that the band does not cover everything.
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x)
+                ids.ids[size_t(y * w + x)] = ObjectId(1 + ((x / 40 + y / 30) % 3));
+        for (int n = 0; n < 3; ++n)
+            ids.ids[size_t(int(rng.uniform(0, float(h))) * w + int(rng.uniform(0, float(w))))] = 9;
+        ProxyPlan plan;
+        plan.maxErrorPx = error;
+        plan.smallObjects.push_back(PixelRect{150, 2, 155, 4});
+        PrimaryResolver resolver(*scene, tracer, ProxyFit::Inscribed, w, h);
+        resolver.beginFrame(&ids, &plan, PrimaryMode::IdExact);
+        const int r = int(std::ceil(error)) + 1;
+        auto edge = [&](int x, int y) {
+            const ObjectId c = ids.at(x, y);
+            return (x > 0 && ids.at(x - 1, y) != c) || (x + 1 < w && ids.at(x + 1, y) != c) ||
+                   (y > 0 && ids.at(x, y - 1) != c) || (y + 1 < h && ids.at(x, y + 1) != c);
+        };
+        std::size_t wrong = 0, inBand = 0;
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x) {
+                bool want = x >= 150 && x < 155 && y >= 2 && y < 4;
+                for (int yy = std::max(0, y - r); yy <= std::min(h - 1, y + r) && !want; ++yy)
+                    for (int xx = std::max(0, x - r); xx <= std::min(w - 1, x + r) && !want; ++xx)
+                        want = edge(xx, yy);
+                wrong += resolver.inBand(x, y) != want;
+                inBand += want;
+            }
+        EXPECT_EQ(wrong, 0u) << "maxErrorPx " << error;
+        EXPECT_GT(inBand, 0u);
+        EXPECT_LT(inBand, std::size_t(w * h)) << "maxErrorPx " << error;
     }
 }
 
