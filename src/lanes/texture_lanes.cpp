@@ -83,6 +83,9 @@ void ImageTexelLanes(const Texture& texture, const float u[], const float v[], s
     const int w = image.width(), h = image.height();
     const bool clamp = texture.clamp();
     const float* texels = &image.pixels()[0].x;  // RGB floats, row-major
+    const std::int32_t* packed =
+        texture.packed().empty() ? nullptr
+                                 : reinterpret_cast<const std::int32_t*>(texture.packed().data());
     const VF one = hn::Set(d, 1.0f), half = hn::Set(d, 0.5f);
     const VF fw = hn::Set(d, float(w)), fh = hn::Set(d, float(h));
     const VI wi = hn::Set(di, w), hi = hn::Set(di, h), onei = hn::Set(di, 1), zeroi = hn::Zero(di);
@@ -129,19 +132,40 @@ void ImageTexelLanes(const Texture& texture, const float u[], const float v[], s
         const VI x1 = hn::IfThenElse(hn::Lt(x1n, wi), x1n, clamp ? lastX : zeroi);
         const VI y1 = hn::IfThenElse(hn::Lt(y1n, hi), y1n, clamp ? lastY : zeroi);
         const VI row0 = hn::Mul(y0, wi), row1 = hn::Mul(y1, wi);
-        const VI i00 = hn::Mul(hn::Add(row0, x0), three), i10 = hn::Mul(hn::Add(row0, x1), three);
-        const VI i01 = hn::Mul(hn::Add(row1, x0), three), i11 = hn::Mul(hn::Add(row1, x1), three);
         const VF gx = hn::Sub(one, fx), gy = hn::Sub(one, fy);
         float* outs[3] = {rOut, gOut, bOut};
+        // Four texels a lane: gathered as one word each where the image is packed (each channel
+        // its byte over 255, readImageFloat's division), else one float a channel.
+        VI a = zeroi, b = zeroi, p = zeroi, q = zeroi;
+        VI i00 = zeroi, i10 = zeroi, i01 = zeroi, i11 = zeroi;
+        if (packed) {
+            a = hn::GatherIndex(di, packed, hn::Add(row0, x0));
+            b = hn::GatherIndex(di, packed, hn::Add(row0, x1));
+            p = hn::GatherIndex(di, packed, hn::Add(row1, x0));
+            q = hn::GatherIndex(di, packed, hn::Add(row1, x1));
+        } else {
+            i00 = hn::Mul(hn::Add(row0, x0), three), i10 = hn::Mul(hn::Add(row0, x1), three);
+            i01 = hn::Mul(hn::Add(row1, x0), three), i11 = hn::Mul(hn::Add(row1, x1), three);
+        }
+        const VI byte = hn::Set(di, 0xff);
+        const VF v255 = hn::Set(d, 255.0f);
+        auto channel = [&](VI word, int c) {
+            return hn::Div(hn::ConvertTo(d, hn::And(hn::ShiftRightSame(word, 8 * c), byte)), v255);
+        };
         for (int c = 0; c < 3; ++c) {
-            const VI ci = hn::Set(di, c);
-            const VF a = hn::GatherIndex(d, texels, hn::Add(i00, ci));
-            const VF b = hn::GatherIndex(d, texels, hn::Add(i10, ci));
-            const VF p = hn::GatherIndex(d, texels, hn::Add(i01, ci));
-            const VF q = hn::GatherIndex(d, texels, hn::Add(i11, ci));
+            VF ac, bc, pc, qc;
+            if (packed) {
+                ac = channel(a, c), bc = channel(b, c), pc = channel(p, c), qc = channel(q, c);
+            } else {
+                const VI ci = hn::Set(di, c);
+                ac = hn::GatherIndex(d, texels, hn::Add(i00, ci));
+                bc = hn::GatherIndex(d, texels, hn::Add(i10, ci));
+                pc = hn::GatherIndex(d, texels, hn::Add(i01, ci));
+                qc = hn::GatherIndex(d, texels, hn::Add(i11, ci));
+            }
             // glm::mix(a, b, t) = a (1 - t) + b t: the rows, then between them.
-            const VF top = hn::Add(hn::Mul(a, gx), hn::Mul(b, fx));
-            const VF bottom = hn::Add(hn::Mul(p, gx), hn::Mul(q, fx));
+            const VF top = hn::Add(hn::Mul(ac, gx), hn::Mul(bc, fx));
+            const VF bottom = hn::Add(hn::Mul(pc, gx), hn::Mul(qc, fx));
             const VF texel = hn::Add(hn::Mul(top, gy), hn::Mul(bottom, fy));
             hn::StoreU(hn::IfThenElse(write, texel, hn::LoadU(d, outs[c] + g)), d, outs[c] + g);
         }

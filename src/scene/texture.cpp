@@ -108,6 +108,20 @@ Texture Texture::bitmap(Image image, bool clamp) {
     t.kind_ = TextureKind::Image;
     t.image_ = std::move(image);
     t.clamp_ = clamp;
+    // The byte of a channel value, where it is exactly one (value * 255 rounded, checked back).
+    auto byteOf = [](float v, std::uint32_t& b) {
+        if (!(v >= 0.0f && v <= 1.0f)) return false;
+        b = std::uint32_t(v * 255.0f + 0.5f);
+        return float(b) / 255.0f == v;
+    };
+    std::vector<std::uint32_t> packed;
+    packed.reserve(t.image_.pixels().size());
+    for (const Rgb& c : t.image_.pixels()) {
+        std::uint32_t r, g, b;
+        if (!byteOf(c.r, r) || !byteOf(c.g, g) || !byteOf(c.b, b)) return t;
+        packed.push_back(r | g << 8 | b << 16);
+    }
+    t.packed_ = std::move(packed);
     return t;
 }
 

@@ -22,6 +22,11 @@ class Texture {
     TextureKind kind() const { return kind_; }
     const Image& image() const { return image_; }
     bool clamp() const { return clamp_; }
+    // Where every channel of the image is a byte over 255 (as 8-bit files load), the same texels
+    // packed four bytes each (red lowest, fourth byte 0), a quarter of the floats' memory: the
+    // lane kernel gathers one word a texel and divides each byte by 255, the same floats bit for
+    // bit. Empty otherwise.
+    const std::vector<std::uint32_t>& packed() const { return packed_; }
     // The two colours and the scale of the procedural kinds (a checker square is 1/scale wide).
     Rgb colorA() const { return a_; }
     Rgb colorB() const { return b_; }
@@ -32,6 +37,7 @@ class Texture {
 
     TextureKind kind_ = TextureKind::Checker;
     Image image_;
+    std::vector<std::uint32_t> packed_;
     bool clamp_ = false;
     Rgb a_{1.0f}, b_{0.0f};
     float scale_ = 1.0f;

@@ -223,15 +223,23 @@ TEST_P(AtTarget, PrimaryRayLanesAreTheCamerasRaysBitForBit) {
 }
 
 TEST_P(AtTarget, ImageTexelLanesAreTextureEvalBitForBit) {
-    Image img(37, 11);
+    // Any floats, and bytes over 255 (as 8-bit files load: the packed texels' path).
+    Image img(37, 11), bytes(37, 11);
     Rng fill(5);
     for (Rgb& c : img.pixels()) c = Rgb(fill.uniform(), fill.uniform(), fill.uniform());
+    for (Rgb& c : bytes.pixels())
+        c = Rgb(float(int(fill.uniform(0, 255.99f))), float(int(fill.uniform(0, 255.99f))),
+                float(int(fill.uniform(0, 255.99f)))) /
+            255.0f;
+    ASSERT_TRUE(Texture::bitmap(img, false).packed().empty());
+    ASSERT_FALSE(Texture::bitmap(bytes, false).packed().empty());
     const float inf = std::numeric_limits<float>::infinity();
     const float odd[] = {0.0f,  1.0f,  -1.0f, 0.5f / 37.0f, 1e-30f, -1e-30f,      7.999f,
                          1e13f, -1e9f, 3e38f, inf,          -inf,   std::nanf("")};
-    for (bool clamp : {false, true}) {
-        const Texture tex = Texture::bitmap(img, clamp);
-        Rng rng(clamp ? 11 : 12);
+    for (int variant = 0; variant < 4; ++variant) {
+        const bool clamp = variant & 1;
+        const Texture tex = Texture::bitmap(variant < 2 ? img : bytes, clamp);
+        Rng rng(11 + std::uint64_t(variant));
         std::size_t differing = 0;
         for (int n = 0; n < 2000; ++n) {
             alignas(64) float u[kTextureLanes], v[kTextureLanes], r[kTextureLanes],
@@ -254,7 +262,7 @@ TEST_P(AtTarget, ImageTexelLanesAreTextureEvalBitForBit) {
                 differing += !(e.r == r[k] && e.g == g[k] && e.b == b[k]);
             }
         }
-        EXPECT_EQ(differing, 0u) << (clamp ? "clamp" : "repeat");
+        EXPECT_EQ(differing, 0u) << (clamp ? "clamp" : "repeat") << (variant < 2 ? "" : ", packed");
     }
 }
 
