@@ -97,10 +97,10 @@ class FrameRenderer {
     void setCamera(const Camera& camera) { tracer_.setCamera(camera); }
     // Scene queries by another engine (the bench's Embree peer); nullptr: paprsek's own.
     void setQueries(const RayQueries* queries) { tracer_.setQueries(queries); }
-    // The scene's objects moved (animation): per-frame constants and id-exact's neighbour lists
-    // are rebuilt before the next frame.
+    // The scene's objects moved (animation): the tracer's copies of the geometry, per-frame
+    // constants and id-exact's neighbour lists are rebuilt before the next frame.
     void sceneChanged() {
-        tracer_.setCamera(tracer_.camera());
+        tracer_.sceneChanged();
         resolver_.sceneChanged();
     }
     const FrameBuffers& buffers() const { return buffers_; }

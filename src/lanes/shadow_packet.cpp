@@ -140,10 +140,9 @@ HWY_INLINE std::uint32_t planeMask(const glm::vec4& pl, const ShadowPacket& p, s
 }
 
 // Any object of one leaf entry against the lanes in `mask`; returns the lanes occluded.
-HWY_INLINE std::uint32_t objectMask(const ShadowScene& ss, std::uint32_t object,
+HWY_INLINE std::uint32_t objectMask(const ShadowScene& ss, std::uint32_t object, const glm::vec4& s,
                                     const ShadowPacket& p, std::uint32_t mask,
                                     TestCounter& counter) {
-    const glm::vec4& s = ss.spheres[object];
     if (s.w >= 0.0f) {
         counter.tests += std::uint64_t(__builtin_popcount(mask));
         return sphereMask(s, p, mask);
@@ -208,13 +207,12 @@ std::uint32_t OccludedPacket(const ShadowScene& ss, const ShadowPacket& p, TestC
             counter.tests += std::uint64_t(__builtin_popcount(live));
             done |= planeMask(ss.planes[i], p, live);
         } else {
-            done |= objectMask(ss, scene.planes[i], p, live, counter);
+            done |= objectMask(ss, scene.planes[i], ss.spheres[scene.planes[i]], p, live, counter);
         }
         if (done == active) return done;
     }
     const std::vector<Bvh4Node>& nodes = scene.bvh.wideNodes();
     if (nodes.empty()) return done;
-    const std::vector<std::uint32_t>& indices = scene.bvh.indices();
 
     const Inverse l = inverseOf(p);
     struct Entry {
@@ -230,7 +228,8 @@ std::uint32_t OccludedPacket(const ShadowScene& ss, const ShadowPacket& p, TestC
                 for (std::uint32_t i = 0; i < cur.count; ++i) {
                     const std::uint32_t live = mask & ~done;
                     if (!live) break;
-                    done |= objectMask(ss, scene.bounded[indices[cur.child + i]], p, live, counter);
+                    const std::uint32_t j = cur.child + i;  // leaf slot: contiguous
+                    done |= objectMask(ss, ss.leafObjects[j], ss.leafSpheres[j], p, live, counter);
                 }
                 if (done == active) return done;
             } else {
@@ -272,9 +271,9 @@ struct ClosestState {
             take(k, Hit{t[k], prim, 0, 0.0f, 0.0f, false}, object);
         }
     }
-    HWY_INLINE void object(std::uint32_t object, std::uint32_t mask, TestCounter& counter) {
+    HWY_INLINE void object(std::uint32_t object, const glm::vec4& s, std::uint32_t mask,
+                           TestCounter& counter) {
         alignas(64) float t[kShadowLanes];
-        const glm::vec4& s = ss.spheres[object];
         if (s.w >= 0.0f) {
             counter.tests += std::uint64_t(__builtin_popcount(mask));
             takeLanes(sphereMask(s, p, mask, t), t, object);
@@ -302,12 +301,11 @@ std::uint32_t ClosestPacket(const ShadowScene& ss, ShadowPacket& p, Hit hits[],
             counter.tests += std::uint64_t(__builtin_popcount(active));
             cs.takeLanes(planeMask(ss.planes[i], p, active, t), t, scene.planes[i]);
         } else {
-            cs.object(scene.planes[i], active, counter);
+            cs.object(scene.planes[i], ss.spheres[scene.planes[i]], active, counter);
         }
     }
     const std::vector<Bvh4Node>& nodes = scene.bvh.wideNodes();
     if (nodes.empty()) return cs.found;
-    const std::vector<std::uint32_t>& indices = scene.bvh.indices();
     const Inverse l = inverseOf(p);
     struct Entry {
         std::uint32_t child, count, mask;
@@ -319,7 +317,8 @@ std::uint32_t ClosestPacket(const ShadowScene& ss, ShadowPacket& p, Hit hits[],
     for (;;) {
         if (cur.count > 0) {
             for (std::uint32_t i = 0; i < cur.count; ++i)
-                cs.object(scene.bounded[indices[cur.child + i]], cur.mask, counter);
+                cs.object(ss.leafObjects[cur.child + i], ss.leafSpheres[cur.child + i], cur.mask,
+                          counter);
         } else {
             const Bvh4Node& n = nodes[cur.child];
             Entry children[4];
@@ -369,6 +368,13 @@ ShadowScene::ShadowScene(const Scene& s)
             const Sphere& sp = shapeAs<Sphere>(p.shape);
             spheres[i] = glm::vec4(sp.center, sp.radius);
         }
+    }
+    const std::vector<std::uint32_t>& indices = s.bvh.indices();
+    leafObjects.resize(indices.size());
+    leafSpheres.resize(indices.size());
+    for (size_t j = 0; j < indices.size(); ++j) {
+        leafObjects[j] = s.bounded[indices[j]];
+        leafSpheres[j] = spheres[leafObjects[j]];
     }
     for (size_t i = 0; i < s.planes.size(); ++i) {
         const Primitive& p = s.objects[s.planes[i]].prim;

@@ -53,6 +53,11 @@ struct ShadowScene {
     std::vector<glm::vec4> spheres;
     std::vector<glm::vec4> planes;         // xyz: normal, w: offset
     std::vector<std::uint8_t> planeLanes;  // per plane: 1 where `planes` holds it
+    // Per slot of the BVH's leaf order (Bvh::indices): the object and its `spheres` entry, so
+    // that a leaf's tests read contiguous memory instead of three arrays at random (at 100,000
+    // spheres those misses were a third of the frame). Built with the BVH; rebuild after it.
+    std::vector<std::uint32_t> leafObjects;
+    std::vector<glm::vec4> leafSpheres;
     explicit ShadowScene(const Scene& s);
 };
 

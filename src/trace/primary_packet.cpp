@@ -135,8 +135,6 @@ void Tracer::closestHitsPrimaryPacket(int x0, int y0, ObjectId objects[], float 
     }
     const std::vector<Bvh4Node>& nodes = scene_.bvh.wideNodes();
     if (nodes.empty()) return;
-    const std::vector<std::uint32_t>& indices = scene_.bvh.indices();
-
     auto dir = [&](int k) { return Vec3(dx[k], dy[k], dz[k]); };
     const Vec3 corner[4] = {dir(0), dir(nx - 1), dir((ny - 1) * side + nx - 1),
                             dir((ny - 1) * side)};
@@ -149,11 +147,13 @@ void Tracer::closestHitsPrimaryPacket(int x0, int y0, ObjectId objects[], float 
     };
     float maxT = farthestHit();
 
-    // One leaf primitive against every ray of the packet.
-    auto testLeaf = [&](std::uint32_t object) {
-        const float radius = primaryRadius_[object];
+    // The primitive of one leaf slot against every ray of the packet.
+    const std::vector<std::uint32_t>& leafObjects = shadowScene_.leafObjects;
+    auto testLeaf = [&](std::uint32_t slot) {
+        const std::uint32_t object = leafObjects[slot];
+        const float radius = leafRadius_[slot];
         if (radius >= 0.0f) {
-            const glm::vec4& kc = primaryConstants_[object];
+            const glm::vec4& kc = leafPrimary_[slot];
             alignas(64) float tv[kLanes];
             const std::uint32_t hits =
                 primarySphereLanes(Vec3(kc), kc.w, radius, dx, dy, dz, tMax, tv);
@@ -181,8 +181,7 @@ void Tracer::closestHitsPrimaryPacket(int x0, int y0, ObjectId objects[], float 
         const WideEntry e = stack[--top];
         if (e.enter > maxT * maxT) continue;
         if (e.count > 0) {
-            for (std::uint32_t i = 0; i < e.count; ++i)
-                testLeaf(scene_.bounded[indices[e.child + i]]);
+            for (std::uint32_t i = 0; i < e.count; ++i) testLeaf(e.child + i);
             maxT = farthestHit();
             continue;
         }

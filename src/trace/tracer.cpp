@@ -54,6 +54,18 @@ void Tracer::setCamera(const Camera& camera) {
                 glm::vec4(0.0f, 0.0f, 0.0f, pl->offset - glm::dot(pl->normal, camera.position));
         }
     }
+    const std::vector<std::uint32_t>& leaf = shadowScene_.leafObjects;
+    leafPrimary_.resize(leaf.size());
+    leafRadius_.resize(leaf.size());
+    for (std::size_t j = 0; j < leaf.size(); ++j) {
+        leafPrimary_[j] = primaryConstants_[leaf[j]];
+        leafRadius_[j] = primaryRadius_[leaf[j]];
+    }
+}
+
+void Tracer::sceneChanged() {
+    shadowScene_ = ShadowScene(scene_);
+    setCamera(camera_);
 }
 
 Tracer::State Tracer::makeState() const {

@@ -113,6 +113,9 @@ class Tracer {
 
     // Sets the camera of the primary rays and precomputes their per-object constants.
     void setCamera(const Camera& camera);
+    // The scene's objects moved and its BVH was rebuilt (animation): the lane kernels' copies of
+    // the geometry and the per-frame constants are made again.
+    void sceneChanged();
     const Camera& camera() const { return camera_; }
     const Scene& scene() const { return scene_; }
     const TraceOptions& options() const { return options_; }
@@ -247,6 +250,10 @@ class Tracer {
     std::vector<glm::vec4> primaryConstants_;
     std::vector<float> primaryRadius_;  // per object: an untransformed sphere's radius, else -1
     std::vector<std::uint8_t> distanceHit_;  // per object: an untransformed sphere or plane
+    // primaryConstants_ and primaryRadius_ per slot of the BVH's leaf order (ShadowScene's
+    // leafObjects), read contiguously by the primary packets' leaves.
+    std::vector<glm::vec4> leafPrimary_;
+    std::vector<float> leafRadius_;
     ShadowScene shadowScene_;
 };
 

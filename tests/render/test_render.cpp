@@ -11,6 +11,7 @@
 #include "frame/proxy_plan.h"
 #include "frame/views.h"
 #include "frame_test_util.h"
+#include "scene/animation.h"
 #include "test_util.h"
 
 namespace paprsek {
@@ -430,6 +431,40 @@ TEST(Band, IsTheSquareDilationOfTheIdEdgesAndTheSmallObjects) {
         EXPECT_GT(inBand, 0u);
         EXPECT_LT(inBand, std::size_t(w * h)) << "maxErrorPx " << error;
     }
+}
+
+// The viewer's animation moves spheres in the scene a renderer already holds: after
+// sceneChanged, its frame is a new renderer's of the moved scene, shadows and mirror rays (the
+// lane kernels' copies of the geometry) included.
+TEST(Animation, AFrameAfterSceneChangedIsAFreshRenderersOfTheMovedScene) {
+    auto base = test::sceneFromText(R"({"camera": {"position": [0, 4, -9], "look_at": [0, 0.5, 0]},
+      "lights": [{"position": [2, 6, -2]}],
+      "materials": {"mirror": {"diffuse": 0.2, "reflect": 0.7}},
+      "objects": [{"type": "plane", "normal": [0, 1, 0], "offset": 0},
+                  {"type": "sphere", "center": [0, 1, 0], "radius": 1, "material": "mirror"},
+                  {"type": "sphere", "center": [2, 0.6, -1], "radius": 0.6},
+                  {"type": "sphere", "center": [-2, 0.8, 1], "radius": 0.8}]})");
+    auto moving = std::make_shared<Scene>(*base);
+    FrameOptions opt;
+    opt.width = 96;
+    opt.height = 72;
+    opt.threads = 2;
+    opt.primary = PrimaryMode::Trace;
+    FrameRenderer renderer(moving, opt);
+    const Image before = renderer.render().color;
+    SceneAnimation anim(*base);
+    anim.apply(1.1, *moving);
+    renderer.sceneChanged();
+    const Image after = renderer.render().color;
+    FrameRenderer fresh(std::make_shared<const Scene>(*moving), opt);
+    const Image expected = fresh.render().color;
+    auto differing = [](const Image& a, const Image& b) {
+        std::size_t n = 0;
+        for (std::size_t i = 0; i < a.pixels().size(); ++i) n += !(a.pixels()[i] == b.pixels()[i]);
+        return n;
+    };
+    EXPECT_EQ(differing(after, expected), 0u);
+    EXPECT_GT(differing(before, expected), 100u) << "the spheres moved";
 }
 
 }  // namespace
