@@ -101,9 +101,15 @@ struct Record {
     std::size_t lights = 0;
     int frames = 0;
     double fps = 0, totalMs = 0, idMs = 0, traceMs = 0, presentMs = 0;
+    double minMs = 0, maxMs = 0;  // the fastest and slowest frame: the row's spread
     double mraysPrimary = 0, mraysShadow = 0, mraysReflection = 0, mraysRefraction = 0,
            mraysTotal = 0;
-    double psnr = 0;  // against the reference trace; infinite when identical
+    double psnr = 0;  // against the reference trace; infinite when identical, NaN: no image
+    // What the PSNR column says: "identical", "differs" or "none" (a row without an image).
+    const char* image() const {
+        if (std::isnan(psnr)) return "none";
+        return std::isinf(psnr) ? "identical" : "differs";
+    }
 };
 
 // One configuration: what it changes in the base setup of the command line.
@@ -301,6 +307,8 @@ Record Bench::run(const std::string& sceneName, const std::shared_ptr<const Scen
     r.lights = scene->lights.size();
     r.frames = int(total.size());
     r.totalMs = median(total);
+    r.minMs = total.empty() ? 0.0 : *std::min_element(total.begin(), total.end());
+    r.maxMs = total.empty() ? 0.0 : *std::max_element(total.begin(), total.end());
     r.fps = r.totalMs > 0 ? 1000.0 / r.totalMs : 0.0;
     r.idMs = median(id);
     r.traceMs = median(trace);
@@ -424,28 +432,34 @@ std::vector<Config> switchConfigs() {
     return {on, noPre, noCam, noCache, noPackets};
 }
 
-void printHeader(const Machine& m, const BenchArgs& args, int w, int h) {
+void printHeader(const Machine& m, const BenchArgs& args, int w, int h, std::size_t rows) {
     std::printf("machine: %s, %u threads, %s (%d float lanes), GL: %s, peer: %s\n", m.cpu.c_str(),
                 m.threads, m.simd.c_str(), m.lanes, m.gl.c_str(), m.embree.c_str());
-    std::printf("%dx%d, %d warm-up frames, then at least %.2f s and 3 frames per row (medians)\n",
-                w, h, args.warmup, args.seconds);
     std::printf(
-        "| scene | config | lights | fps | total ms | id ms | trace ms | present ms | "
+        "%dx%d, %zu rows: %d warm-up frames, then at least %.2f s and 3 frames each (medians; "
+        "min-max: the fastest and slowest frame)\n",
+        w, h, rows, args.warmup, args.seconds);
+    std::printf(
+        "| scene | config | lights | fps | total ms | min-max ms | id ms | trace ms | present ms | "
         "Mrays/s prim | shadow | refl | refr | all | PSNR dB |\n");
     std::printf(
-        "| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: "
+        "| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: "
         "| ---: | ---: |\n");
     std::fflush(stdout);
 }
 
 void printRecord(const Record& r) {
-    std::printf("| %s | %s | %zu | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n",
+    const std::string spread = num(r.minMs, 2) + "-" + num(r.maxMs, 2);
+    const std::string psnr = std::isnan(r.psnr)   ? "-"
+                             : std::isinf(r.psnr) ? "identical"
+                                                  : num(r.psnr, 2);
+    std::printf("| %s | %s | %zu | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n",
                 r.scene.c_str(), r.config.c_str(), r.lights, num(r.fps, 1).c_str(),
-                num(r.totalMs, 2).c_str(), num(r.idMs, 2).c_str(), num(r.traceMs, 2).c_str(),
-                num(r.presentMs, 2).c_str(), num(r.mraysPrimary, 2).c_str(),
-                num(r.mraysShadow, 2).c_str(), num(r.mraysReflection, 2).c_str(),
-                num(r.mraysRefraction, 2).c_str(), num(r.mraysTotal, 2).c_str(),
-                num(r.psnr, 2).c_str());
+                num(r.totalMs, 2).c_str(), spread.c_str(), num(r.idMs, 2).c_str(),
+                num(r.traceMs, 2).c_str(), num(r.presentMs, 2).c_str(),
+                num(r.mraysPrimary, 2).c_str(), num(r.mraysShadow, 2).c_str(),
+                num(r.mraysReflection, 2).c_str(), num(r.mraysRefraction, 2).c_str(),
+                num(r.mraysTotal, 2).c_str(), psnr.c_str());
     std::fflush(stdout);
 }
 
@@ -457,6 +471,7 @@ std::string recordJson(const Record& r) {
     o << "{\"scene\": " << jsonString(r.scene) << ", \"config\": " << jsonString(config)
       << ", \"lights\": " << r.lights << ", \"frames\": " << r.frames
       << ", \"fps\": " << jsonNumber(r.fps) << ", \"ms\": {\"total\": " << jsonNumber(r.totalMs)
+      << ", \"total_min\": " << jsonNumber(r.minMs) << ", \"total_max\": " << jsonNumber(r.maxMs)
       << ", \"id_pass\": " << jsonNumber(r.idMs) << ", \"trace\": " << jsonNumber(r.traceMs)
       << ", \"present\": " << jsonNumber(r.presentMs)
       << "}, \"mrays\": {\"primary\": " << jsonNumber(r.mraysPrimary)
@@ -464,7 +479,7 @@ std::string recordJson(const Record& r) {
       << ", \"reflection\": " << jsonNumber(r.mraysReflection)
       << ", \"refraction\": " << jsonNumber(r.mraysRefraction)
       << ", \"total\": " << jsonNumber(r.mraysTotal) << "}, \"psnr_db\": " << jsonNumber(r.psnr)
-      << "}";
+      << ", \"image\": " << jsonString(r.image()) << "}";
     return o.str();
 }
 
@@ -481,6 +496,23 @@ void writeJson(const std::string& path, const Machine& m, int w, int h,
     writeFileAtomic(path, o.str());
 }
 
+bool wantedConfig(const BenchArgs& args, const std::string& config) {
+    return args.only.empty() ||
+           std::find(args.only.begin(), args.only.end(), config) != args.only.end();
+}
+
+// The rows benchScene will run, said before the first: its own lights' configurations, then the
+// switches over the light counts, per scene.
+std::size_t countRows(const BenchArgs& args, bool gl, const FrameSetup& base,
+                      const std::vector<std::size_t>& lightCounts, std::size_t scenes) {
+    std::size_t perScene = 0;
+    for (const Config& c : sceneConfigs(gl, base.frame.width, base.frame.height))
+        perScene += wantedConfig(args, c.name);
+    for (const Config& c : switchConfigs())
+        perScene += wantedConfig(args, c.name) * lightCounts.size();
+    return perScene * scenes;
+}
+
 // Every row of one scene: its own lights, then the switches over the light counts.
 void benchScene(Bench& bench, const BenchArgs& args, const FrameSetup& base,
                 const std::string& name, const std::shared_ptr<const Scene>& scene, bool gl,
@@ -489,10 +521,7 @@ void benchScene(Bench& bench, const BenchArgs& args, const FrameSetup& base,
         FrameRenderer r(s, referenceOptions(base.frame));
         return toRgba8(r.render().color);
     };
-    auto wanted = [&](const std::string& config) {
-        return args.only.empty() ||
-               std::find(args.only.begin(), args.only.end(), config) != args.only.end();
-    };
+    auto wanted = [&](const std::string& config) { return wantedConfig(args, config); };
     auto emit = [&](const Record& r) {
         printRecord(r);
         records.push_back(r);
@@ -532,7 +561,8 @@ int run(const BenchArgs& args) {
     selectSimd(base.simd);  // before the machine line names it
     const Machine m =
         probeMachine(std::max(1u, std::thread::hardware_concurrency()), context.get());
-    printHeader(m, args, base.frame.width, base.frame.height);
+    printHeader(m, args, base.frame.width, base.frame.height,
+                countRows(args, context != nullptr, base, lightCounts, scenes.size()));
     Bench bench(args, base, context.get());
     std::vector<Record> records;
     for (size_t si = 0; si < scenes.size(); ++si)

@@ -577,6 +577,13 @@ TEST_F(Cli, BenchPrintsTheMachineAndWritesOneRecordPerSceneAndConfiguration) {
         EXPECT_GT(rec["fps"].get<double>(), 0.0);
         EXPECT_TRUE(rec["ms"]["total"].is_number());
         EXPECT_TRUE(rec["mrays"]["primary"].is_number());
+        // The spread: the fastest and slowest frame around the median.
+        EXPECT_LE(rec["ms"]["total_min"].get<double>(), rec["ms"]["total"].get<double>());
+        EXPECT_GE(rec["ms"]["total_max"].get<double>(), rec["ms"]["total"].get<double>());
+        // PSNR null exactly where the image is identical or there is none; said which.
+        const std::string image = rec["image"];
+        EXPECT_TRUE(image == "identical" || image == "differs" || image == "none") << image;
+        EXPECT_EQ(rec["psnr_db"].is_null(), image != "differs") << rec;
         byConfig[rec["config"].get<std::string>() + " " +
                  std::to_string(rec["lights"].get<int>())] = rec;
     }
@@ -586,6 +593,18 @@ TEST_F(Cli, BenchPrintsTheMachineAndWritesOneRecordPerSceneAndConfiguration) {
           "trace --no-shadow-cache 2", "trace --no-shadow-packets 2", "shadow rays 2"})
         EXPECT_EQ(byConfig.count(c), 1u) << c << "\n" << r.output;
     EXPECT_TRUE(byConfig["trace --no-shadow-packets 2"]["psnr_db"].is_null());
+    EXPECT_EQ(byConfig["primary rays 2"]["image"], "none");
+    EXPECT_EQ(byConfig["id-exact 2"]["image"], "identical");
+    // The number of rows is said before the first, and the table has that many.
+    const std::size_t rows = json["records"].size();
+    EXPECT_NE(r.output.find("64x48, " + std::to_string(rows) + " rows: "), std::string::npos)
+        << r.output;
+    std::size_t tableRows = 0;
+    for (std::size_t at = r.output.find("\n| scene3 |"); at != std::string::npos;
+         at = r.output.find("\n| scene3 |", at + 1))
+        ++tableRows;
+    EXPECT_EQ(tableRows, rows);
+    EXPECT_NE(r.output.find("| identical |"), std::string::npos) << "not inf: " << r.output;
     EXPECT_GT(byConfig["shadow rays 2"]["mrays"]["shadow"].get<double>(), 0.0);
     // The machine line names the SIMD target the kernels run.
     EXPECT_NE(r.output.find(m["simd"].get<std::string>() + " ("), std::string::npos) << r.output;
