@@ -158,6 +158,7 @@ add_executable(paprsek
     src/apps/generate_cmd.cpp
     src/apps/view_cmd.cpp
     src/apps/app_util.cpp
+    src/apps/help_formatter.cpp
     src/apps/sweep_cmd.cpp
     src/apps/bench_cmd.cpp
     ${CMAKE_CURRENT_BINARY_DIR}/embedded_assets.cpp

@@ -5,6 +5,7 @@
 #include <exception>
 
 #include "apps/commands.h"
+#include "apps/help_formatter.h"
 #include "core/error.h"
 
 int main(int argc, char** argv) {
@@ -21,6 +22,8 @@ int main(int argc, char** argv) {
         return "paprsek: " + std::string(e.what()) + " (see --help)\n";
     });
     app.set_version_flag("--version", "paprsek 0.1.0");
+    // Before the subcommands, which take the formatter of the app they are added to.
+    app.formatter(std::make_shared<paprsek::HelpFormatter>());
     std::vector<std::pair<CLI::App*, paprsek::Command>> commands;
     auto add = [&](paprsek::Command (*make)(CLI::App&)) {
         size_t before = app.get_subcommands({}).size();

@@ -51,7 +51,7 @@ void bindTraceSettings(CLI::App& cmd, FrameSettings& s, const std::string& group
     opt("--min-weight", s.minWeight,
         "Skip reflected and refracted rays weighing less than this in their pixel (0: the whole "
         "ray tree)")
-        ->capture_default_str()
+        ->default_str("1/1024")
         ->check(CLI::Range(0.0f, 1.0f));
     flag("--no-precompute", s.noPrecompute,
          "Do not precompute per-frame primary-ray constants (thesis 3.1.1)");

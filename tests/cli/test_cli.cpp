@@ -670,7 +670,15 @@ TEST_F(Cli, EverySubcommandHasHelp) {
         Result r = run(std::string(sub) + " --help");
         EXPECT_EQ(r.exitCode, 0) << sub;
         EXPECT_NE(r.output.find("Usage"), std::string::npos) << sub << r.output;
+        // Users' words, not the option library's type and validator labels.
+        for (const char* label : {"FLOAT", "INT", ":NONNEGATIVE", ":POSITIVE", " in [", "0.000976"})
+            EXPECT_EQ(r.output.find(label), std::string::npos) << sub << ": " << label << "\n"
+                                                               << r.output;
     }
+    const Result render = run("render --help");
+    EXPECT_NE(render.output.find("--depth N "), std::string::npos) << render.output;
+    EXPECT_NE(render.output.find("(0 to 64)"), std::string::npos) << render.output;
+    EXPECT_NE(render.output.find("--min-weight X=1/1024"), std::string::npos) << render.output;
 }
 
 TEST_F(Cli, GeneratedSphereScenesAreDeterministicAndRender) {
