@@ -492,71 +492,109 @@ void Tracer::shadeLanes(const Ray rays[], const Hit hits[], int count, int depth
     for (int k = 0; k < count; ++k) color[k] = Rgb(ph.outR[k], ph.outG[k], ph.outB[k]);
     if (depth >= maxDepth_) return;
 
-    // The secondary light, addSecondary's, level by level: the mirror rays of the lanes whose
-    // material only reflects are traced here, and their hits shaded together, over lanes, one
-    // level deeper; a lane whose material refracts takes addSecondary's ray tree singly. The
-    // colours add up in addSecondary's order, so each lane's colour is still its bit for bit.
-    ShadowPacket mirrors;  // lane k: lane k's mirror ray; cleared once a lane has one
-    bool cleared = false;
-    float mirrorWeight[kShadowLanes] = {};
+    // The secondary light, addSecondary's, level by level: each lane's mirror ray (a reflecting
+    // material), refracted ray and Fresnel-reflected ray (a transparent one) join one packet per
+    // kind; each packet is traced and its hits shaded together, one level deeper, and the colours
+    // are added in addSecondary's order, so each lane's colour is still its bit for bit.
     const float minWeight = options_.minWeight;
+    struct Branch {
+        ShadowPacket rays;  // cleared once a lane has a ray: the kernels read whole groups
+        float weight[kShadowLanes];
+        Rgb seen[kShadowLanes];
+        bool cleared = false;
+        void add(int k, const Ray& r, float w) {
+            if (!cleared) {
+                rays = ShadowPacket{};
+                cleared = true;
+            }
+            rays.set(k, r, kInfinity);
+            weight[k] = w;
+        }
+    };
+    Branch mirror, through, fresnelMirror;
+    float fresnel[kShadowLanes];
+    std::uint32_t secondary = 0;  // lanes with reflected or refracted light
     for (int k = 0; k < count; ++k) {
         const Material& mat = scene_.materials[sp[k].material];
         if (!(mat.reflectivity > 0.0f) && !(mat.transparency > 0.0f)) continue;
-        if (mat.transparency > 0.0f) {
-            const float saved = st.weight;
-            st.weight = weight[k];
-            color[k] = addSecondary<false>(rays[k], sp[k], outside[k], depth, st, nullptr, nullptr,
-                                           color[k]);
-            st.weight = saved;
-            continue;
-        }
-        const float w = weight[k] * mat.reflectivity;
-        if (w < minWeight) {
-            color[k] += mat.reflectivity * Rgb(0.0f);
-            continue;
-        }
+        secondary |= 1u << k;
         const Vec3 nk = outside[k] ? sp[k].n : -sp[k].n;
         const Vec3 ngk = outside[k] ? sp[k].ng : -sp[k].ng;
-        const Vec3 mirror = glm::normalize(reflect(rays[k].dir, nk));
-        if (!cleared) {  // the kernels read whole groups of lanes
-            mirrors = ShadowPacket{};
-            cleared = true;
+        const Vec3 dir = glm::normalize(reflect(rays[k].dir, nk));
+        const Ray reflected{offsetRayOrigin(sp[k].p, ngk, dir, scene_.scale), dir};
+        if (mat.reflectivity > 0.0f && weight[k] * mat.reflectivity >= minWeight)
+            mirror.add(k, reflected, weight[k] * mat.reflectivity);
+        if (!(mat.transparency > 0.0f)) continue;
+        const float n1 = outside[k] ? 1.0f : mat.ior, n2 = outside[k] ? mat.ior : 1.0f;
+        const float cosI = glm::dot(-rays[k].dir, nk);
+        Vec3 refracted;
+        fresnel[k] = 1.0f;  // total internal reflection: everything is reflected
+        if (refractDir(rays[k].dir, nk, n1 / n2, refracted)) {
+            // Schlick wants the angle on the side of the lower index.
+            const float cosT = -glm::dot(refracted, nk);
+            fresnel[k] = schlick(n1 <= n2 ? cosI : cosT, n1, n2);
+            const float w = weight[k] * mat.transparency * (1.0f - fresnel[k]);
+            if (w >= minWeight)
+                through.add(
+                    k, Ray{offsetRayOrigin(sp[k].p, ngk, refracted, scene_.scale), refracted}, w);
         }
-        mirrors.set(k, Ray{offsetRayOrigin(sp[k].p, ngk, mirror, scene_.scale), mirror}, kInfinity);
-        mirrorWeight[k] = w;
+        const float w = weight[k] * mat.transparency * fresnel[k];
+        if (w >= minWeight) fresnelMirror.add(k, reflected, w);
     }
-    if (!mirrors.active) return;
-    st.stats.reflection += std::uint64_t(__builtin_popcount(mirrors.active));
-    Scratch<Hit, kShadowLanes> mirrorHit;
-    std::uint32_t mirrorObject[kShadowLanes];
-    const std::uint32_t met =
-        closestPacket(shadowScene_, mirrors, mirrorHit.data(), mirrorObject, st.counter);
-    // The hits, packed into the next level's lanes.
+    if (!secondary) return;
+    shadeBranch(mirror.rays, mirror.weight, RayKind::Reflection, depth, st, mirror.seen);
+    shadeBranch(through.rays, through.weight, RayKind::Refraction, depth, st, through.seen);
+    shadeBranch(fresnelMirror.rays, fresnelMirror.weight, RayKind::Reflection, depth, st,
+                fresnelMirror.seen);
+    for (std::uint32_t m = secondary; m; m &= m - 1) {
+        const int k = __builtin_ctz(m);
+        const std::uint32_t bit = 1u << k;
+        const Material& mat = scene_.materials[sp[k].material];
+        // A ray below the weight limit brings no light (addSecondary's secondary() gives 0).
+        if (mat.reflectivity > 0.0f)
+            color[k] += mat.reflectivity * (mirror.rays.active & bit ? mirror.seen[k] : Rgb(0.0f));
+        if (mat.transparency > 0.0f) {
+            const Rgb t = through.rays.active & bit ? through.seen[k] : Rgb(0.0f);
+            const Rgb r = fresnelMirror.rays.active & bit ? fresnelMirror.seen[k] : Rgb(0.0f);
+            color[k] += mat.transparency * ((1.0f - fresnel[k]) * t + fresnel[k] * r);
+        }
+    }
+}
+
+void Tracer::shadeBranch(ShadowPacket& packet, const float weight[], RayKind kind, int depth,
+                         State& st, Rgb seen[]) const {
+    if (!packet.active) return;
+    const std::uint64_t traced = std::uint64_t(__builtin_popcount(packet.active));
+    if (kind == RayKind::Refraction)
+        st.stats.refraction += traced;
+    else
+        st.stats.reflection += traced;
+    Scratch<Hit, kShadowLanes> hit;
+    std::uint32_t object[kShadowLanes];
+    const std::uint32_t met = closestPacket(shadowScene_, packet, hit.data(), object, st.counter);
+    // The hits, packed into the next level's lanes; a miss sees the background.
     Scratch<Ray, kShadowLanes> next;
     Scratch<Hit, kShadowLanes> nextHit;
     float nextWeight[kShadowLanes];
     int from[kShadowLanes];
     int n = 0;
-    for (std::uint32_t m = mirrors.active; m; m &= m - 1) {
+    for (std::uint32_t m = packet.active; m; m &= m - 1) {
         const int k = __builtin_ctz(m);
-        const float reflectivity = scene_.materials[sp[k].material].reflectivity;
         if (!(met >> k & 1u)) {
-            color[k] += reflectivity * scene_.background;
+            seen[k] = scene_.background;
             continue;
         }
-        next[n] = mirrors.ray(k);
-        nextHit[n] = mirrorHit[k];
-        nextWeight[n] = mirrorWeight[k];
+        next[n] = packet.ray(k);
+        nextHit[n] = hit[k];
+        nextWeight[n] = weight[k];
         from[n] = k;
         ++n;
     }
     if (n == 0) return;
     Scratch<SurfacePoint, kShadowLanes> nextSp;
-    Rgb seen[kShadowLanes];
-    shadeLanes(next.data(), nextHit.data(), n, depth + 1, nextWeight, st, nextSp.data(), seen);
-    for (int i = 0; i < n; ++i)
-        color[from[i]] += scene_.materials[sp[from[i]].material].reflectivity * seen[i];
+    Rgb shaded[kShadowLanes];
+    shadeLanes(next.data(), nextHit.data(), n, depth + 1, nextWeight, st, nextSp.data(), shaded);
+    for (int i = 0; i < n; ++i) seen[from[i]] = shaded[i];
 }
 
 void Tracer::splitBackground(ShadeSplit& split) const {

@@ -210,10 +210,15 @@ class Tracer {
     bool lanesShading() const;
     // The colours of up to kShadowLanes hits of rays at one depth, with the rays' weights in
     // their pixels: shadeSurface's, bit for bit, with the direct light and its shadow rays over
-    // lanes and the mirror rays of reflecting materials traced and shaded as the next level's
-    // lanes. `sp` receives each hit's surface point.
+    // lanes, and the mirror, refracted and Fresnel-reflected rays of the lanes traced and shaded
+    // as the next level's packets. `sp` receives each hit's surface point.
     void shadeLanes(const Ray rays[], const Hit hits[], int count, int depth, const float weight[],
                     State& st, SurfacePoint sp[], Rgb color[]) const;
+    // The light the active lanes of a packet of secondary rays (of one kind, from hits at
+    // `depth`, with their weights) bring back: traced as one closest-hit packet, the hits shaded
+    // over lanes at depth + 1; seen[k] for each active lane (the background on a miss).
+    void shadeBranch(ShadowPacket& packet, const float weight[], RayKind kind, int depth, State& st,
+                     Rgb seen[]) const;
     // The shading with the grid's controls: only lights in `lights`; `split` receives this
     // surface's decomposition (the first reflection is split too when depth is 0); `key`
     // accumulates the secondary key. kProbe false compiles split and key away (the reference
