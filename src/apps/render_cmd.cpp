@@ -170,13 +170,16 @@ int run(const RenderArgs& args) {
     st.traceMs = t.traceMs;
 
     const Image* composed = pipeline.glFill() ? &pipeline.image() : nullptr;
-    const Image shown = makeViewImage(pipeline.buffers(), view, composed);
+    const std::vector<std::uint8_t> bounded = boundedObjects(*scene);
+    std::string legend;
+    const Image shown = makeViewImage(pipeline.buffers(), view, composed, &bounded, &legend);
     const Rgba8Image out = toRgba8(shown);
     // Written before any comparison, so that a failing comparison leaves the image to look at.
     writeImage(args.output, shown);
     warnIfNothingInView(*scene, pipeline.buffers());
     if (!args.idsOutput.empty()) writePng(args.idsOutput, rawIdImage(pipeline.buffers()));
     if (!args.quiet) printSummary(args, pipeline, st, t);
+    if (!args.quiet && !legend.empty()) std::printf("view: %s\n", legend.c_str());
     if (args.check) printCheck(pipeline, scene, view, out);
     return args.compare.empty() ? kExitOk : compareWith(args, out);
 }

@@ -195,6 +195,7 @@ class Viewer {
     std::shared_ptr<const Scene> base_;
     std::shared_ptr<Scene> scene_;  // the base, or its animated copy
     std::unique_ptr<SceneAnimation> animation_;
+    std::vector<std::uint8_t> bounded_;  // per object: has bounds (the depth view's range)
     CameraDesc camera_;
     int width_ = 0, height_ = 0;
     GridMesh noMesh_;
@@ -233,6 +234,7 @@ void Viewer::setScene(std::shared_ptr<Scene> scene) {
     base_ = std::make_shared<const Scene>(*scene);
     scene_ = std::move(scene);
     animation_ = std::make_unique<SceneAnimation>(*base_);
+    bounded_ = boundedObjects(*base_);
     error_.clear();
     // GL objects are keyed by the scene's meshes: they start afresh.
     if (pipeline_) pipeline_->setScene(scene_);
@@ -441,7 +443,7 @@ void Viewer::frame(double dt) {
     if (view == View::Shaded)
         presenter.draw(b.color, pipeline_->glFill() ? pipeline_->renderer().gridMesh() : noMesh_);
     else
-        presenter.draw(makeViewImage(b, view), noMesh_);
+        presenter.draw(makeViewImage(b, view, nullptr, &bounded_), noMesh_);
     overlay_->clear();
     if (showGrid_ && grid.enabled())
         for (const GridSquare& sq : pipeline_->renderer().gridSquares()) {

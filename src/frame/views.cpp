@@ -1,5 +1,8 @@
 #include "frame/views.h"
 
+#include <cstdio>
+#include <tuple>
+
 #include "core/error.h"
 
 namespace paprsek {
@@ -55,7 +58,9 @@ bool needsViewData(View view) {
     return view == View::Normal || view == View::Depth || view == View::Cost;
 }
 
-Image makeViewImage(const FrameBuffers& b, View view, const Image* shaded) {
+Image makeViewImage(const FrameBuffers& b, View view, const Image* shaded,
+                    const std::vector<std::uint8_t>* bounded, std::string* legend) {
+    if (legend) legend->clear();
     if (needsViewData(view) && b.depth.size() != b.ids.size())
         throw Error("frame: this view needs the frame's view data (FrameOptions::viewData)");
     const Image& color = shaded ? *shaded : b.color;
@@ -90,22 +95,53 @@ Image makeViewImage(const FrameBuffers& b, View view, const Image* shaded) {
                 px[i] = b.ids[i] == kNoObject ? Rgb(0.0f) : 0.5f * (b.normals[i] + Vec3(1.0f));
             break;
         case View::Depth: {
-            float lo = kInfinity, hi = 0.0f;
-            for (float d : b.depth)
-                if (std::isfinite(d)) lo = std::min(lo, d), hi = std::max(hi, d);
-            float range = hi > lo ? hi - lo : 1.0f;
-            for (size_t i = 0; i < px.size(); ++i)
-                px[i] = std::isfinite(b.depth[i]) ? Rgb(1.0f - 0.9f * (b.depth[i] - lo) / range)
-                                                  : Rgb(0.0f);
+            // The range of the bounded objects seen, where there are any; else of every hit.
+            auto range = [&](bool boundedOnly) {
+                float lo = kInfinity, hi = 0.0f;
+                for (size_t i = 0; i < px.size(); ++i) {
+                    const float d = b.depth[i];
+                    if (!std::isfinite(d) || b.ids[i] == kNoObject) continue;
+                    const std::size_t object = indexFromObjectId(b.ids[i]);
+                    if (boundedOnly && !(object < bounded->size() && (*bounded)[object])) continue;
+                    lo = std::min(lo, d), hi = std::max(hi, d);
+                }
+                return std::pair{lo, hi};
+            };
+            auto [lo, hi] = range(bounded != nullptr);
+            if (lo > hi) std::tie(lo, hi) = range(false);
+            const float span = hi > lo ? hi - lo : 1.0f;
+            for (size_t i = 0; i < px.size(); ++i) {
+                const float d = b.depth[i];
+                px[i] = std::isfinite(d)
+                            ? Rgb(1.0f - 0.9f * std::clamp((d - lo) / span, 0.0f, 1.0f))
+                            : Rgb(0.0f);
+            }
+            if (legend && lo <= hi) {
+                char text[160];
+                std::snprintf(text, sizeof text,
+                              "depth %.3g (white) to %.3g (dark grey); nearer white, farther "
+                              "dark grey, no hit black",
+                              double(lo), double(hi));
+                *legend = text;
+            }
             break;
         }
         case View::Cost: {
             std::uint32_t hi = 1;
             for (std::uint32_t c : b.cost) hi = std::max(hi, c);
             for (size_t i = 0; i < px.size(); ++i) px[i] = heat(float(b.cost[i]) / float(hi));
+            if (legend)
+                *legend = "cost 0 (black) through blue, red and yellow to " + std::to_string(hi) +
+                          " intersection tests (white)";
             break;
         }
     }
+    return out;
+}
+
+std::vector<std::uint8_t> boundedObjects(const Scene& scene) {
+    std::vector<std::uint8_t> out(scene.objects.size());
+    for (std::size_t i = 0; i < out.size(); ++i) out[i] = scene.objects[i].prim.bounded() ? 1 : 0;
     return out;
 }
 

@@ -664,6 +664,18 @@ TEST_F(Cli, BenchRunsOnlyTheConfigurationsAskedFor) {
         << bad.output;
 }
 
+// The depth and cost views say what their shades mean; -q says nothing.
+TEST_F(Cli, DataViewsPrintTheirLegend) {
+    const std::string scene = test::sourcePath("assets/scenes/scene1.json");
+    Result depth = run("render " + scene + " --size 96x72 --view depth -o " + path("d.png"));
+    ASSERT_EQ(depth.exitCode, 0) << depth.output;
+    EXPECT_NE(depth.output.find("\nview: depth "), std::string::npos) << depth.output;
+    Result cost = run("render " + scene + " --size 96x72 --view cost -o " + path("c.png"));
+    EXPECT_NE(cost.output.find("\nview: cost 0 (black)"), std::string::npos) << cost.output;
+    Result quiet = run("render " + scene + " --size 96x72 --view depth -q -o " + path("q.png"));
+    EXPECT_EQ(quiet.output, "");
+}
+
 TEST_F(Cli, EverySubcommandHasHelp) {
     for (const char* sub :
          {"render", "info", "generate", "generate spheres", "view", "sweep", "bench"}) {

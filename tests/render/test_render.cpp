@@ -3,6 +3,8 @@
 // count changes nothing.
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include "core/image_compare.h"
 
 #include "core/rng.h"
@@ -362,6 +364,38 @@ TEST(Views, EachDebugViewIsFiniteAndDistinct) {
                       ObjectId(raw.bytes[4 * i + 2]) << 16 | ObjectId(raw.bytes[4 * i + 3]) << 24;
         ASSERT_EQ(id, b.ids[i]);
     }
+}
+
+// The depth view of a scene with a floor to the horizon spans its bounded objects (scene1's
+// spheres): they show many shades, not the near-white of a range set by the plane's far pixels;
+// the legend says the range, and the cost view's legend its maximum.
+TEST(Views, DepthSpansTheBoundedObjectsAndTheLegendsSayTheRanges) {
+    auto scene = test::cachedScene(test::sourcePath("assets/scenes/scene1.json"));
+    FrameBuffers b = renderWith(scene, FrameOptions{});
+    const std::vector<std::uint8_t> bounded = boundedObjects(*scene);
+    std::string legend;
+    const Rgba8Image withBounds =
+        toRgba8(makeViewImage(b, View::Depth, nullptr, &bounded, &legend));
+    const Rgba8Image plain = toRgba8(makeViewImage(b, View::Depth));
+    auto sphereShades = [&](const Rgba8Image& img) {
+        std::set<int> shades;
+        for (size_t i = 0; i < b.ids.size(); ++i)
+            if (b.ids[i] != kNoObject && bounded[indexFromObjectId(b.ids[i])])
+                shades.insert(img.bytes[4 * i]);
+        return shades;
+    };
+    const std::set<int> spread = sphereShades(withBounds), washed = sphereShades(plain);
+    EXPECT_GT(spread.size(), 2 * washed.size()) << spread.size() << " against " << washed.size();
+    EXPECT_GE(*spread.begin(), 25);    // the farthest sphere: dark grey (0.1), not black
+    EXPECT_GE(*spread.rbegin(), 250);  // the nearest: white
+    EXPECT_EQ(legend.rfind("depth ", 0), 0u) << legend;
+    makeViewImage(b, View::Cost, nullptr, nullptr, &legend);
+    std::uint32_t most = 0;
+    for (std::uint32_t c : b.cost) most = std::max(most, c);
+    EXPECT_NE(legend.find("to " + std::to_string(most) + " intersection tests"), std::string::npos)
+        << legend;
+    makeViewImage(b, View::Id, nullptr, nullptr, &legend);
+    EXPECT_TRUE(legend.empty());
 }
 
 // Without view data a frame keeps only colours and IDs, the same ones; the views that need the
