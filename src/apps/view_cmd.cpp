@@ -90,6 +90,7 @@ T nextIn(const T (&cycle)[N], T value) {
 const char* kHelp[] = {
     "Esc        quit",
     "H          this help",
+    "O          on-screen display on/off",
     "1 2 3      thesis scenes 1, 2, 3",
     "T          textures on/off",
     "M          grid squares (32, 16, 8, 4 px)",
@@ -101,7 +102,8 @@ const char* kHelp[] = {
     "+ -        tessellation (auto, levels 0-5)",
     "V          view (shaded, id, normal, depth, cost)",
     "Space      animation on/off",
-    "mouse drag orbit, wheel: closer/farther",
+    "Drag       orbit (mouse)",
+    "Wheel      closer / farther",
     "W A S D    fly; Q E down/up",
     "R          reset the camera",
     "C          print the camera as scene JSON",
@@ -204,7 +206,7 @@ class Viewer {
     // tessellation, the grid's minimum square and fill), the grid's squares and whether it is on.
     FrameSetup setup_;
     int gridSquare_ = 8, view_ = 0;
-    bool subsample_ = true, showGrid_ = false, animate_ = false, help_ = false;
+    bool subsample_ = true, showGrid_ = false, animate_ = false, help_ = false, osd_ = true;
     double time_ = 0.0;
     bool quit_ = false;
     int shots_ = 0;
@@ -281,6 +283,9 @@ void Viewer::key(int k) {
             break;
         case GLFW_KEY_H:
             help_ = !help_;
+            break;
+        case GLFW_KEY_O:
+            osd_ = !osd_;
             break;
         case GLFW_KEY_1:
         case GLFW_KEY_2:
@@ -452,7 +457,7 @@ void Viewer::frame(double dt) {
             overlay_->rect(float(sq.x), float(sq.y), float(sq.size), 1.0f, c, 0.8f);
             overlay_->rect(float(sq.x), float(sq.y), 1.0f, float(sq.size), c, 0.8f);
         }
-    drawOsd();
+    if (osd_) drawOsd();
     overlay_->draw(w, h);
     glFinish();
     presentMs_ =
@@ -487,7 +492,7 @@ void Viewer::drawOsd() {
                     (setup_.frame.trace.textures ? "on" : "off") + ", animation " +
                     (animate_ ? "on" : "off"));
     lines.push_back("GL: " + glRenderer_);
-    lines.push_back("H: help");
+    lines.push_back("H: help, O: hide this");
     if (help_)
         for (const char* l : kHelp) lines.push_back(std::string("  ") + l);
     float wmax = 0.0f;

@@ -401,6 +401,13 @@ TEST_F(Cli, ViewShowsTheSceneAndItsOnScreenDisplay) {
     // The text's colour (1, 1, 0.25): lines on the left, the fps at the top right.
     EXPECT_GT(countColour(img, 255, 255, 64, 2, 0, 0, 300, 140), 500);
     EXPECT_GT(countColour(img, 255, 255, 64, 2, 380, 0, 480, 20), 30);
+    // O hides the display: none of its text is left.
+    Result hidden =
+        run("view --size 480x360 --frames 3 --script o --screenshot " + path("o.png"), kXvfb);
+    ASSERT_EQ(hidden.exitCode, 0) << hidden.output;
+    const Rgba8Image bare = readImage8(path("o.png"));
+    EXPECT_LT(countColour(bare, 255, 255, 64, 2, 0, 0, 300, 140), 20);
+    EXPECT_LT(countColour(bare, 255, 255, 64, 2, 380, 0, 480, 20), 5);
 }
 
 TEST_F(Cli, ViewKeysSwitchScenesDrawTheGridAndEscQuits) {
