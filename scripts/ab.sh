@@ -10,8 +10,11 @@ cd "$(dirname "$0")/.."
 runs=$1 scene=$2 a=$3 b=$4
 ta=() tb=()
 abin=${A_BIN:-build/paprsek} bbin=${B_BIN:-build/paprsek}
-ms() { "$1" render "$scene" $2 -o /tmp/paprsek-ab.png | sed -E 's/.*threads, (median of [0-9]+ frames )?([0-9.]+) ms.*/\2/'; }
-tests() { "$1" render "$scene" $2 -o /tmp/paprsek-ab.png | sed -E 's/.* ([0-9]+) tests.*/\1/'; }
+# The full report line (-v; a binary from before -v prints it by default).
+full() { case "$("$1" render --help)" in *--verbose*) echo -v ;; esac; }
+line() { "$1" render "$scene" $2 $(full "$1") -o /tmp/paprsek-ab.png | grep '^render:'; }
+ms() { line "$1" "$2" | sed -E 's/.*threads, (median of [0-9]+ frames )?([0-9.]+) ms.*/\2/'; }
+tests() { line "$1" "$2" | sed -E 's/.* ([0-9]+) tests.*/\1/'; }
 for ((i = 0; i < runs; i++)); do ta+=("$(ms "$abin" "$a")"); tb+=("$(ms "$bbin" "$b")"); done
 ma=$(printf '%s\n' "${ta[@]}" | sort -n | sed -n "$(((runs + 1) / 2))p")
 mb=$(printf '%s\n' "${tb[@]}" | sort -n | sed -n "$(((runs + 1) / 2))p")

@@ -21,7 +21,7 @@ row() {
     local label=$1 scene=$2
     shift 2
     local text summary check
-    text=$(build/paprsek render "$scene" --frames "$frames" --check "$@" -o "$out")
+    text=$(build/paprsek render "$scene" --frames "$frames" --check -v "$@" -o "$out" | grep -v '^time:')
     summary=$(head -1 <<<"$text")
     check=$(tail -1 <<<"$text")
     local total cpu idms present rays tests psnr max wrong

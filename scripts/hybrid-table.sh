@@ -15,7 +15,7 @@ for scene in assets/scenes/{scene1,scene2,scene3,csg,glass,default}.json build/s
     for mode in trace id-raw id-fallback id-exact; do
         lines=()
         for ((i = 0; i < runs; i++)); do
-            lines+=("$(build/paprsek render "$scene" --primary "$mode" "$@" -o /tmp/paprsek-hybrid.png | head -1)")
+            lines+=("$(build/paprsek render "$scene" --primary "$mode" -v "$@" -o /tmp/paprsek-hybrid.png | head -1)")
         done
         median=$(printf '%s\n' "${lines[@]}" | sed -E 's/.*threads, (median of [0-9]+ frames )?([0-9.]+) ms.*/\2 &/' | sort -n |
                  sed -n "$(((runs + 1) / 2))p" | cut -d' ' -f2-)
@@ -27,7 +27,7 @@ for scene in assets/scenes/{scene1,scene2,scene3,csg,glass,default}.json build/s
             tris=$(sed -E 's/.* ([0-9]+) triangles.*/\1/' <<<"$median")
             split=$(sed -E 's/.* ([0-9]+) trusted, ([0-9]+) fallen back, ([0-9]+) re-traced.*/\1 \/ \2 \/ \3/' <<<"$median")
         fi
-        check=$(build/paprsek render "$scene" --primary "$mode" "$@" --check -o /tmp/paprsek-hybrid.png | tail -1)
+        check=$(build/paprsek render "$scene" --primary "$mode" -v "$@" --check -o /tmp/paprsek-hybrid.png | grep '^check:')
         wrong=$(sed -E 's/check: ([0-9]+) pixels with.*/\1/' <<<"$check")
         differ=$(sed -E 's/.*[;,] ([0-9]+) pixels differ.*/\1/' <<<"$check")
         [ "$mode" = trace ] && wrong="-"

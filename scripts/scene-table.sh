@@ -14,7 +14,7 @@ for scene in assets/scenes/{scene1,scene2,scene3,csg,glass,default}.json build/s
     name=$(basename "$scene" .json)
     lines=()
     for ((i = 0; i < runs; i++)); do
-        lines+=("$("$bin" render "$scene" --primary trace -o "docs/images/$name.png")")
+        lines+=("$("$bin" render "$scene" --primary trace -v -o "docs/images/$name.png" | head -1)")
     done
     median=$(printf '%s\n' "${lines[@]}" | sed -E 's/.*threads, ([0-9.]+) ms.*/\1 &/' | sort -n |
              sed -n "$(((runs + 1) / 2))p" | cut -d' ' -f2-)

@@ -1,6 +1,7 @@
 // `paprsek render`: renders a scene headless and writes a PNG; optionally compares it with a
 // reference image, so any render can become a test.
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <iomanip>
 #include <memory>
@@ -8,6 +9,7 @@
 #include <string>
 
 #include "apps/app_util.h"
+
 #include "apps/commands.h"
 #include "core/error.h"
 #include "core/image_compare.h"
@@ -32,7 +34,17 @@ struct RenderArgs {
     std::string compare;
     double threshold = 0.0;
     bool quiet = false;
+    bool verbose = false;
 };
+
+// Wall-clock stages of a render, for the report.
+struct Stages {
+    double loadMs = 0, setupMs = 0, firstMs = 0, writeMs = 0;
+};
+using StageClock = std::chrono::steady_clock;
+double msSince(StageClock::time_point t0) {
+    return std::chrono::duration<double, std::milli>(StageClock::now() - t0).count();
+}
 
 std::string gridSummary(const FrameOptions& opt, const GridStats& g, bool idsTested,
                         double presentMs) {
@@ -65,6 +77,33 @@ struct MedianTimes {
         return FrameTimes{median(id), median(read), median(trace), median(present)};
     }
 };
+
+// The default report: one line a person reads (size, mode, time a frame, fps, Mrays/s), then
+// where the process's time went. -v gives the full counters instead of the first line.
+void printShortSummary(const RenderArgs& args, const FramePipeline& pipeline, const FrameStats& st,
+                       const FrameTimes& t) {
+    const FrameOptions& opt = pipeline.setup().frame;
+    std::string mode = primaryModeName(opt.primary);
+    if (opt.spp > 1)
+        mode = "trace, " + std::to_string(opt.spp) + " samples a pixel";
+    else if (opt.primary != PrimaryMode::Trace)
+        mode += " via " + pipeline.idSourceName();
+    if (opt.grid.enabled()) mode += ", subsampled";
+    const double mrays = t.traceMs > 0 ? double(st.rays.total()) / (t.traceMs * 1000.0) : 0.0;
+    const double ms = t.total();
+    std::printf("render: %dx%d, %s, %.1f ms a frame (%.1f fps%s), %.1f Mrays/s -> %s\n", st.width,
+                st.height, mode.c_str(), ms, ms > 0 ? 1000.0 / ms : 0.0,
+                args.frames > 1 ? (", median of " + std::to_string(args.frames)).c_str() : "",
+                mrays, args.output.c_str());
+}
+
+void printStages(const RenderArgs& args, const Stages& s) {
+    std::printf(
+        "time: load %.1f ms, setup %.1f ms, first frame %.1f ms (warm-up included%s), write "
+        "%.1f ms\n",
+        s.loadMs, s.setupMs, s.firstMs, args.frames > 1 ? "; --frames takes the median" : "",
+        s.writeMs);
+}
 
 void printSummary(const RenderArgs& args, const FramePipeline& pipeline, const FrameStats& st,
                   const FrameTimes& t) {
@@ -144,8 +183,11 @@ void warnIfNothingInView(const Scene& scene, const FrameBuffers& frame) {
 }
 
 int run(const RenderArgs& args) {
+    Stages stages;
+    auto t0 = StageClock::now();
     auto scene =
         std::make_shared<const Scene>(buildRenderableScene(loadSceneOrDefault(args.scene)));
+    stages.loadMs = msSince(t0);
     const View view = parseView(args.view);
     FrameSetup setup =
         resolve(args.frame, "render", scene->cameraDesc.width, scene->cameraDesc.height);
@@ -156,13 +198,17 @@ int run(const RenderArgs& args) {
     imageFormatOf(args.output);
     if (!args.idsOutput.empty() && imageFormatOf(args.idsOutput, "--ids") != ImageFormat::Png)
         throw Error("--ids: " + args.idsOutput + ": the raw IDs are written as .png");
+    t0 = StageClock::now();
     scene = withCamera(scene, setup, "render");
     auto context = openHeadlessContext(setup, args.check);
     FramePipeline pipeline(scene, setup, context != nullptr, context ? context->name() : "",
                            Present::Compose, args.check);
+    stages.setupMs = msSince(t0);
     MedianTimes times;
     for (int f = 0; f < args.frames; ++f) {
+        t0 = StageClock::now();
         pipeline.render();
+        if (f == 0) stages.firstMs = msSince(t0);
         times.add(pipeline.times());
     }
     FrameStats st = pipeline.stats();
@@ -175,10 +221,18 @@ int run(const RenderArgs& args) {
     const Image shown = makeViewImage(pipeline.buffers(), view, composed, &bounded, &legend);
     const Rgba8Image out = toRgba8(shown);
     // Written before any comparison, so that a failing comparison leaves the image to look at.
+    t0 = StageClock::now();
     writeImage(args.output, shown);
+    stages.writeMs = msSince(t0);
     warnIfNothingInView(*scene, pipeline.buffers());
     if (!args.idsOutput.empty()) writePng(args.idsOutput, rawIdImage(pipeline.buffers()));
-    if (!args.quiet) printSummary(args, pipeline, st, t);
+    if (!args.quiet) {
+        if (args.verbose)
+            printSummary(args, pipeline, st, t);
+        else
+            printShortSummary(args, pipeline, st, t);
+        printStages(args, stages);
+    }
     if (!args.quiet && !legend.empty()) std::printf("view: %s\n", legend.c_str());
     if (args.check) printCheck(pipeline, scene, view, out);
     return args.compare.empty() ? kExitOk : compareWith(args, out);
@@ -212,6 +266,9 @@ Command addRenderCommand(CLI::App& app) {
         ->capture_default_str()
         ->check(CLI::Range(1, 100000));
     cmd->add_flag("-q,--quiet", args->quiet, "Print nothing on success");
+    cmd->add_flag("-v,--verbose", args->verbose,
+                  "Report every counter: rays by kind, intersection tests, the ID pass's trusted "
+                  "and re-traced pixels, the grid's corners and fills");
     return [args] { return run(*args); };
 }
 

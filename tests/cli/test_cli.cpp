@@ -81,10 +81,15 @@ TEST_F(Cli, RendersTheBuiltInSceneWithNoArgumentsAndPrintsOneSummaryLine) {
     size_t n;
     while ((n = fread(buf, 1, sizeof buf, p)) > 0) out.append(buf, n);
     ASSERT_EQ(WEXITSTATUS(pclose(p)), 0) << out;
-    EXPECT_EQ(lineCount(out), 1) << out;
-    EXPECT_NE(out.find("640x480"), std::string::npos) << out;
+    // The short report: size, mode, time a frame, fps, Mrays/s; then the process's stages.
+    EXPECT_EQ(lineCount(out), 2) << out;
+    EXPECT_EQ(out.rfind("render: 640x480, id-exact via ", 0), 0u) << out;
+    EXPECT_NE(out.find(" ms a frame ("), std::string::npos) << out;
+    EXPECT_NE(out.find(" fps), "), std::string::npos) << out;
     EXPECT_NE(out.find("Mrays/s"), std::string::npos) << out;
-    EXPECT_NE(out.find("primary"), std::string::npos) << out;
+    EXPECT_NE(out.find("\ntime: load "), std::string::npos) << out;
+    EXPECT_NE(out.find(", write "), std::string::npos) << out;
+    EXPECT_LT(out.find('\n'), 120u) << "one short line: " << out;
     EXPECT_TRUE(std::filesystem::exists(dir_ / "render.png"));
 }
 
@@ -92,7 +97,7 @@ TEST_F(Cli, WritesIntoAMissingFolderWithTheRequestedSizeAndView) {
     std::string out = path("a/b/c.png");
     Result r =
         run("render " + test::sourcePath("assets/scenes/csg.json") +
-            " --size 160x120 --threads 1 --view normal --ids " + path("ids.png") + " -o " + out);
+            " --size 160x120 --threads 1 --view normal -v --ids " + path("ids.png") + " -o " + out);
     ASSERT_EQ(r.exitCode, 0) << r.output;
     ASSERT_TRUE(std::filesystem::exists(out));
     EXPECT_TRUE(std::filesystem::exists(path("ids.png")));
@@ -265,13 +270,13 @@ const char* kNoEgl = "__EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent";
 const char* kNoOsMesa = "GALLIUM_DRIVER=softpipe";
 
 TEST_F(Cli, RendersThroughTheGlIdPassByDefaultAndIdExactEqualsTheReference) {
-    Result r = run("render " + test::sourcePath("assets/scenes/scene1.json") +
+    Result r = run("render -v " + test::sourcePath("assets/scenes/scene1.json") +
                    " --size 160x120 --check -o " + path("a.png"));
     ASSERT_EQ(r.exitCode, 0) << r.output;
     EXPECT_NE(r.output.find("primary id-exact via egl"), std::string::npos) << r.output;
     EXPECT_NE(r.output.find("check: "), std::string::npos) << r.output;
     EXPECT_NE(r.output.find("; 0 pixels differ from the reference"), std::string::npos) << r.output;
-    Result raw = run("render " + test::sourcePath("assets/scenes/scene1.json") +
+    Result raw = run("render -v " + test::sourcePath("assets/scenes/scene1.json") +
                      " --size 160x120 --check --primary id-raw --tess 0 -o " + path("b.png"));
     ASSERT_EQ(raw.exitCode, 0) << raw.output;
     EXPECT_EQ(raw.output.find("; 0 pixels differ from the reference"), std::string::npos)
@@ -279,28 +284,28 @@ TEST_F(Cli, RendersThroughTheGlIdPassByDefaultAndIdExactEqualsTheReference) {
 }
 
 TEST_F(Cli, ForcedBackendThatIsMissingIsAnError) {
-    Result egl = run("render --size 32x24 --gl egl -o " + path("e.png"), kNoEgl);
+    Result egl = run("render -v --size 32x24 --gl egl -o " + path("e.png"), kNoEgl);
     EXPECT_EQ(egl.exitCode, 1) << egl.output;
     EXPECT_EQ(lineCount(egl.output), 1) << egl.output;
     EXPECT_NE(egl.output.find("paprsek: EGL: "), std::string::npos) << egl.output;
     EXPECT_FALSE(std::filesystem::exists(path("e.png")));
-    Result osmesa = run("render --size 32x24 --gl osmesa -o " + path("o.png"), kNoOsMesa);
+    Result osmesa = run("render -v --size 32x24 --gl osmesa -o " + path("o.png"), kNoOsMesa);
     EXPECT_EQ(osmesa.exitCode, 1) << osmesa.output;
     EXPECT_NE(osmesa.output.find("paprsek: OSMesa: "), std::string::npos) << osmesa.output;
     Result bogus =
-        run("render --size 32x24 --gl osmesa -o " + path("g.png"), "GALLIUM_DRIVER=bogus");
+        run("render -v --size 32x24 --gl osmesa -o " + path("g.png"), "GALLIUM_DRIVER=bogus");
     EXPECT_EQ(bogus.exitCode, 1) << bogus.output;
     EXPECT_NE(bogus.output.find("not a software driver"), std::string::npos) << bogus.output;
 }
 
 TEST_F(Cli, AutoFallsBackToOsMesaThenToTheCpuIdSource) {
-    Result osmesa = run("render --size 32x24 -o " + path("a.png"), kNoEgl);
+    Result osmesa = run("render -v --size 32x24 -o " + path("a.png"), kNoEgl);
     ASSERT_EQ(osmesa.exitCode, 0) << osmesa.output;
     EXPECT_NE(osmesa.output.find("via osmesa"), std::string::npos) << osmesa.output;
     Result cpu =
-        run("render --size 32x24 -o " + path("b.png"), std::string(kNoEgl) + " " + kNoOsMesa);
+        run("render -v --size 32x24 -o " + path("b.png"), std::string(kNoEgl) + " " + kNoOsMesa);
     ASSERT_EQ(cpu.exitCode, 0) << cpu.output;
-    EXPECT_EQ(lineCount(cpu.output), 2) << cpu.output;  // the reason, then the summary
+    EXPECT_EQ(lineCount(cpu.output), 3) << cpu.output;  // the reason, the summary, the stages
     EXPECT_NE(cpu.output.find("using the CPU ID source"), std::string::npos) << cpu.output;
     EXPECT_NE(cpu.output.find("via cpu"), std::string::npos) << cpu.output;
     EXPECT_TRUE(std::filesystem::exists(path("b.png")));
@@ -308,44 +313,45 @@ TEST_F(Cli, AutoFallsBackToOsMesaThenToTheCpuIdSource) {
 
 TEST_F(Cli, SubsamplesWithEachFillAndDrawsTheGridView) {
     const std::string scene = test::sourcePath("assets/scenes/scene1.json");
-    Result gl =
-        run("render " + scene + " --size 160x120 --subsample 20x15 --check -o " + path("gl.png"));
+    Result gl = run("render -v " + scene + " --size 160x120 --subsample 20x15 --check -o " +
+                    path("gl.png"));
     ASSERT_EQ(gl.exitCode, 0) << gl.output;
     EXPECT_NE(gl.output.find("grid 8 px (20x15) min 1, test ids, fill gl"), std::string::npos)
         << gl.output;
     EXPECT_NE(gl.output.find("present "), std::string::npos) << gl.output;
     EXPECT_NE(gl.output.find("0 with a wrong object in the image"), std::string::npos) << gl.output;
-    Result exact = run("render " + scene +
+    Result exact = run("render -v " + scene +
                        " --size 160x120 --subsample 8 --min-square 2 --fill exact --check -o " +
                        path("exact.png"));
     ASSERT_EQ(exact.exitCode, 0) << exact.output;
     EXPECT_NE(exact.output.find("fill exact"), std::string::npos) << exact.output;
     Result cpu =
-        run("render " + scene + " --size 160x120 --subsample 20x15 --fill cpu --view grid -o " +
+        run("render -v " + scene + " --size 160x120 --subsample 20x15 --fill cpu --view grid -o " +
             path("grid.png") + " --compare " + path("gl.png") + " --threshold 1000");
     ASSERT_EQ(cpu.exitCode, 0) << cpu.output;
     EXPECT_NE(cpu.output.find("fill cpu"), std::string::npos) << cpu.output;
     // The grid view is not the image.
     EXPECT_EQ(cpu.output.find(" 0 of 19200 pixels differ"), std::string::npos) << cpu.output;
-    Result trace = run("render " + scene +
+    Result trace = run("render -v " + scene +
                        " --size 160x120 --primary trace --subsample 20x15 --grid-test corners "
                        "--fill cpu -o " +
                        path("t.png"));
     ASSERT_EQ(trace.exitCode, 0) << trace.output;
     EXPECT_NE(trace.output.find("test corners"), std::string::npos) << trace.output;
-    Result blocks = run("render " + scene + " --size 160x120 --pixel-size 4 -o " + path("p.png"));
+    Result blocks =
+        run("render -v " + scene + " --size 160x120 --pixel-size 4 -o " + path("p.png"));
     ASSERT_EQ(blocks.exitCode, 0) << blocks.output;
     EXPECT_NE(blocks.output.find("pixel size 4"), std::string::npos) << blocks.output;
 }
 
 TEST_F(Cli, GlFillWithoutAContextIsAnErrorAndAutoFillFallsBackToTheCpu) {
     const std::string none = std::string(kNoEgl) + " " + kNoOsMesa;
-    Result gl = run("render --size 64x48 --subsample 8 --fill gl -o " + path("a.png"), none);
+    Result gl = run("render -v --size 64x48 --subsample 8 --fill gl -o " + path("a.png"), none);
     EXPECT_EQ(gl.exitCode, 1) << gl.output;
     EXPECT_EQ(lineCount(gl.output), 1) << gl.output;
     EXPECT_NE(gl.output.find("--fill gl needs an OpenGL context"), std::string::npos) << gl.output;
     EXPECT_FALSE(std::filesystem::exists(path("a.png")));
-    Result autoFill = run("render --size 64x48 --subsample 8 -o " + path("b.png"), none);
+    Result autoFill = run("render -v --size 64x48 --subsample 8 -o " + path("b.png"), none);
     ASSERT_EQ(autoFill.exitCode, 0) << autoFill.output;
     EXPECT_NE(autoFill.output.find("fill cpu"), std::string::npos) << autoFill.output;
 }
