@@ -46,6 +46,15 @@ Result run(const std::string& args, const std::string& env = "") {
     return r;
 }
 
+// The viewer's display for tests that start it (set up by scripts/setup.sh).
+const char* kXvfbPrefix = "xvfb-run -a -s '-screen 0 1024x768x24'";
+
+// Exit codes of a process that ended by a signal: -1 (the shell itself), or the shell's 128 + N
+// for paprsek killed by signal N (a crash, an abort).
+bool diedBySignal(const Result& r) {
+    return r.exitCode < 0 || r.exitCode >= 128;
+}
+
 int lineCount(const std::string& s) {
     int n = 0;
     for (char c : s) n += c == '\n';
@@ -154,12 +163,34 @@ TEST_P(CliErrors, OneLineNonZeroExitAndNoOutputFile) {
     if (*c.scene) args = write("bad.json", c.scene) + " " + args;
     std::string out = path("out.png");
     Result r = run("render " + args + " -o " + out);
-    EXPECT_NE(r.exitCode, 0) << r.output;
+    // docs/errors.md: exit 1 for bad input, 2 for a command line the parser refuses; never a
+    // signal; one line, "paprsek: " first.
+    EXPECT_FALSE(diedBySignal(r)) << "exit " << r.exitCode << ": " << r.output;
+    EXPECT_TRUE(r.exitCode == 1 || r.exitCode == 2) << "exit " << r.exitCode << ": " << r.output;
+    EXPECT_EQ(r.output.rfind("paprsek: ", 0), 0u) << r.output;
     EXPECT_EQ(lineCount(r.output), 1) << r.output;
     EXPECT_NE(r.output.find(c.expected), std::string::npos) << r.output;
     EXPECT_FALSE(std::filesystem::exists(out));
     for (auto& e : std::filesystem::directory_iterator(dir_))
         EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << e.path();
+}
+
+// The scene checks are the same in every subcommand that reads a scene: one line, the file's
+// line and column, exit 1, no signal.
+TEST_F(Cli, EverySubcommandReportsABadSceneInOneLine) {
+    const std::string bad = write("bad.json", "{\"objects\": [],\n  \"backgrund\": 1}");
+    for (const std::string& cmd :
+         {"sweep " + bad + " --levels 1 -o " + path("sweep"), "bench " + bad + " --seconds 0",
+          "view " + bad + " --frames 1"}) {
+        Result r = run(cmd, cmd.rfind("view", 0) == 0 ? kXvfbPrefix : "");
+        EXPECT_FALSE(diedBySignal(r)) << cmd << ": exit " << r.exitCode;
+        EXPECT_EQ(r.exitCode, 1) << cmd << ": " << r.output;
+        EXPECT_EQ(lineCount(r.output), 1) << cmd << ": " << r.output;
+        EXPECT_EQ(r.output.rfind("paprsek: ", 0), 0u) << r.output;
+        EXPECT_NE(r.output.find("bad.json:2:3: scene: unknown key \"backgrund\""),
+                  std::string::npos)
+            << cmd << ": " << r.output;
+    }
 }
 
 const BadInput kBadInputs[] = {
@@ -232,6 +263,8 @@ const BadInput kBadInputs[] = {
     {"missing_scene", "", "/nonexistent/scene.json", "scene: cannot read /nonexistent/scene.json"},
     {"bad_size", "", "--size 640by480", "--size must be WIDTHxHEIGHT"},
     {"huge_size", "", "--size 100000x100000", "too large"},
+    {"negative_image_size", "", "--size -3x2", "--size must be WIDTHxHEIGHT"},
+    {"size_past_the_limit", "", "--size 8193x8193", "too large"},
     {"bad_view", "", "--view bogus", "unknown view \"bogus\""},
     {"bad_primary", "", "--primary fast", "unknown primary mode \"fast\""},
     {"bad_gl", "", "--gl vulkan", "unknown backend \"vulkan\""},
