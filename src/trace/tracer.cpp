@@ -207,6 +207,39 @@ std::uint64_t mixKey(std::uint64_t key, std::uint64_t value) {
 }
 }  // namespace
 
+namespace {
+// The rays a reflecting or transparent surface sends on, as the shading traces them (the one
+// place both the single-ray tree and the lanes make them): the mirror ray, and for a transparent
+// material the refracted ray (Snell) unless the light is totally reflected, with Schlick's
+// Fresnel weight of the reflected part (1 on total internal reflection).
+struct SecondaryRays {
+    Ray reflected;
+    Ray refracted;
+    bool refracts = false;
+    float fresnel = 1.0f;
+};
+SecondaryRays secondaryRays(const Ray& ray, const SurfacePoint& sp, bool outside,
+                            const Material& mat, float sceneScale) {
+    SecondaryRays out;
+    const Vec3 n = outside ? sp.n : -sp.n;
+    const Vec3 ng = outside ? sp.ng : -sp.ng;
+    const Vec3 mirror = glm::normalize(reflect(ray.dir, n));
+    out.reflected = Ray{offsetRayOrigin(sp.p, ng, mirror, sceneScale), mirror};
+    if (!(mat.transparency > 0.0f)) return out;
+    const float n1 = outside ? 1.0f : mat.ior, n2 = outside ? mat.ior : 1.0f;
+    const float cosI = glm::dot(-ray.dir, n);
+    Vec3 refracted;
+    if (refractDir(ray.dir, n, n1 / n2, refracted)) {
+        // Schlick wants the angle on the side of the lower index.
+        const float cosT = -glm::dot(refracted, n);
+        out.fresnel = schlick(n1 <= n2 ? cosI : cosT, n1, n2);
+        out.refracted = Ray{offsetRayOrigin(sp.p, ng, refracted, sceneScale), refracted};
+        out.refracts = true;
+    }
+    return out;
+}
+}  // namespace
+
 bool Tracer::uvTexture(int texture) const {
     if (texture < 0) return false;
     TextureKind k = scene_.textures[size_t(texture)].kind();
@@ -278,10 +311,7 @@ template <bool kProbe>
 Rgb Tracer::addSecondary(const Ray& ray, const SurfacePoint& sp, bool outside, int depth, State& st,
                          ShadeSplit* split, std::uint64_t* key, Rgb color) const {
     const Material& mat = scene_.materials[sp.material];
-    const Vec3 n = outside ? sp.n : -sp.n;
-    const Vec3 ng = outside ? sp.ng : -sp.ng;
-    const Vec3 toEye = -ray.dir;
-    const Vec3 mirror = glm::normalize(reflect(ray.dir, n));
+    const SecondaryRays rays = secondaryRays(ray, sp, outside, mat, scene_.scale);
     const float weight = st.weight;
     const float minWeight = options_.minWeight;
     // Traces a secondary ray at its weight in the pixel; 0 where the weight is too small.
@@ -293,7 +323,7 @@ Rgb Tracer::addSecondary(const Ray& ray, const SurfacePoint& sp, bool outside, i
         return c;
     };
     if (mat.reflectivity > 0.0f) {
-        Ray r{offsetRayOrigin(sp.p, ng, mirror, scene_.scale), mirror};
+        const Ray& r = rays.reflected;
         if (split && depth == 0) {
             // The first reflection keeps its own texture: the grid's second texture unit.
             ShadeSplit seen;
@@ -311,22 +341,13 @@ Rgb Tracer::addSecondary(const Ray& ray, const SurfacePoint& sp, bool outside, i
         }
     }
     if (mat.transparency > 0.0f) {
-        float n1 = outside ? 1.0f : mat.ior, n2 = outside ? mat.ior : 1.0f;
-        float cosI = glm::dot(toEye, n);
-        Vec3 refracted;
-        Rgb through(0.0f);
-        float fresnel = 1.0f;  // total internal reflection: everything is reflected
-        if (refractDir(ray.dir, n, n1 / n2, refracted)) {
-            // Schlick wants the angle on the side of the lower index.
-            float cosT = -glm::dot(refracted, n);
-            fresnel = schlick(n1 <= n2 ? cosI : cosT, n1, n2);
-            Ray t{offsetRayOrigin(sp.p, ng, refracted, scene_.scale), refracted};
-            through = secondary(t, RayKind::Refraction,
-                                weight * mat.transparency * (1.0f - fresnel), nullptr);
-        }
-        Ray r{offsetRayOrigin(sp.p, ng, mirror, scene_.scale), mirror};
-        Rgb reflected =
-            secondary(r, RayKind::Reflection, weight * mat.transparency * fresnel, nullptr);
+        const float fresnel = rays.fresnel;
+        const Rgb through = rays.refracts
+                                ? secondary(rays.refracted, RayKind::Refraction,
+                                            weight * mat.transparency * (1.0f - fresnel), nullptr)
+                                : Rgb(0.0f);
+        Rgb reflected = secondary(rays.reflected, RayKind::Reflection,
+                                  weight * mat.transparency * fresnel, nullptr);
         Rgb c = mat.transparency * ((1.0f - fresnel) * through + fresnel * reflected);
         color += c;
         if (split) split->add += c;
@@ -431,7 +452,7 @@ void Tracer::shadeLanes(const Ray rays[], const Hit hits[], int count, int depth
     int imageTexture[kShadowLanes];
     alignas(64) float u[kShadowLanes] = {}, v[kShadowLanes] = {};
     for (int k = 0; k < count; ++k) {
-        surfaceAt(rays[k], hits[k], uvMaterial_[hits[k].leaf->material] != 0, sp[k]);
+        surface(rays[k], hits[k], sp[k]);
         lanes |= 1u << k;
         // shadeSurface's direct part up to the lights: the texel, the side seen, the material.
         const Material& mat = scene_.materials[sp[k].material];
@@ -518,28 +539,15 @@ void Tracer::shadeLanes(const Ray rays[], const Hit hits[], int count, int depth
         const Material& mat = scene_.materials[sp[k].material];
         if (!(mat.reflectivity > 0.0f) && !(mat.transparency > 0.0f)) continue;
         secondary |= 1u << k;
-        const Vec3 nk = outside[k] ? sp[k].n : -sp[k].n;
-        const Vec3 ngk = outside[k] ? sp[k].ng : -sp[k].ng;
-        const Vec3 dir = glm::normalize(reflect(rays[k].dir, nk));
-        const Ray reflected{offsetRayOrigin(sp[k].p, ngk, dir, scene_.scale), dir};
+        const SecondaryRays next = secondaryRays(rays[k], sp[k], outside[k], mat, scene_.scale);
         if (mat.reflectivity > 0.0f && weight[k] * mat.reflectivity >= minWeight)
-            mirror.add(k, reflected, weight[k] * mat.reflectivity);
+            mirror.add(k, next.reflected, weight[k] * mat.reflectivity);
         if (!(mat.transparency > 0.0f)) continue;
-        const float n1 = outside[k] ? 1.0f : mat.ior, n2 = outside[k] ? mat.ior : 1.0f;
-        const float cosI = glm::dot(-rays[k].dir, nk);
-        Vec3 refracted;
-        fresnel[k] = 1.0f;  // total internal reflection: everything is reflected
-        if (refractDir(rays[k].dir, nk, n1 / n2, refracted)) {
-            // Schlick wants the angle on the side of the lower index.
-            const float cosT = -glm::dot(refracted, nk);
-            fresnel[k] = schlick(n1 <= n2 ? cosI : cosT, n1, n2);
-            const float w = weight[k] * mat.transparency * (1.0f - fresnel[k]);
-            if (w >= minWeight)
-                through.add(
-                    k, Ray{offsetRayOrigin(sp[k].p, ngk, refracted, scene_.scale), refracted}, w);
-        }
+        fresnel[k] = next.fresnel;
+        const float wThrough = weight[k] * mat.transparency * (1.0f - fresnel[k]);
+        if (next.refracts && wThrough >= minWeight) through.add(k, next.refracted, wThrough);
         const float w = weight[k] * mat.transparency * fresnel[k];
-        if (w >= minWeight) fresnelMirror.add(k, reflected, w);
+        if (w >= minWeight) fresnelMirror.add(k, next.reflected, w);
     }
     if (!secondary) return;
     shadeBranch(mirror.rays, mirror.weight, RayKind::Reflection, depth, st, mirror.seen);

@@ -248,6 +248,10 @@ class Tracer {
     SurfacePoint surface(const Ray& ray, const Hit& hit, bool split = false) const {
         return surfaceAt(ray, hit, split || uvMaterial_[hit.leaf->material]);
     }
+    // The same, written into `sp` in place (a packet's array of points).
+    void surface(const Ray& ray, const Hit& hit, SurfacePoint& sp) const {
+        surfaceAt(ray, hit, uvMaterial_[hit.leaf->material] != 0, sp);
+    }
 
     std::vector<std::uint8_t> uvMaterial_;  // per material: its texture is read through uv
     // Per object: xyz = o - c of a world-space sphere for the camera origin, w = C; for planes
