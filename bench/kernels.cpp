@@ -148,29 +148,29 @@ void GridSplit(benchmark::State& state) {
     const size_t stride = size_t(w) + 1;
     std::vector<GridSample> lattice(stride * (h + 1));
     std::vector<std::uint8_t> seen(lattice.size());
+    std::vector<GridSquare> level, next;
     for (auto _ : state) {
         std::fill(seen.begin(), seen.end(), 0);
         std::size_t leaves = 0;
         for (int y = 0; y < h; y += square)
-            for (int x = 0; x < w; x += square)
-                subdivideSquare(
-                    x, y, square, 1, w, h,
-                    [&](int cx, int cy) -> const GridSample& {
-                        cx = std::min(cx, w - 1);
-                        cy = std::min(cy, h - 1);
-                        GridSample& g = lattice[size_t(cy) * stride + size_t(cx)];
-                        if (!seen[size_t(cy) * stride + size_t(cx)]) {
-                            seen[size_t(cy) * stride + size_t(cx)] = 1;
-                            g.pixel.id = id[size_t(cy) * w + size_t(cx)];
-                        }
-                        return g;
-                    },
-                    [&](const GridSquare&, const GridSample* const c[4]) {
-                        return sameKey(*c[0], *c[1]) && sameKey(*c[0], *c[2]) &&
-                               sameKey(*c[0], *c[3]);
-                    },
-                    [&](const GridSquare&, bool, const GridSample* const*) { ++leaves; },
-                    [](const GridSquare&) {});
+            for (int x = 0; x < w; x += square) level.push_back(GridSquare{x, y, square});
+        subdivideLevels(
+            level, next, 1, w, h, [](const std::vector<GridSquare>&) {},
+            [&](int cx, int cy) -> const GridSample& {
+                cx = std::min(cx, w - 1);
+                cy = std::min(cy, h - 1);
+                GridSample& g = lattice[size_t(cy) * stride + size_t(cx)];
+                if (!seen[size_t(cy) * stride + size_t(cx)]) {
+                    seen[size_t(cy) * stride + size_t(cx)] = 1;
+                    g.pixel.id = id[size_t(cy) * w + size_t(cx)];
+                }
+                return g;
+            },
+            [&](const GridSquare&, const GridSample* const c[4]) {
+                return sameKey(*c[0], *c[1]) && sameKey(*c[0], *c[2]) && sameKey(*c[0], *c[3]);
+            },
+            [&](const GridSquare&, bool, const GridSample* const*) { ++leaves; },
+            [](const GridSquare&) {});
         benchmark::DoNotOptimize(leaves);
     }
     state.SetItemsProcessed(state.iterations() * w * h);

@@ -131,15 +131,6 @@ GridTerms SquareRamp::eval(const Linear& l, float px, float py) const {
     return t;
 }
 
-bool SquareRamp::upper(int px, int py) const {
-    // Is the pixel centre on or above the diagonal from (xs, ys) to (xe, ye)? In integers.
-    return (2LL * (px - xs) + 1) * (ye - ys) >= (2LL * (py - ys) + 1) * (xe - xs);
-}
-
-GridTerms SquareRamp::at(int px, int py) const {
-    return eval(upper(px, py) ? upper_ : lower_, float(px), float(py));
-}
-
 GridTerms SquareRamp::atWindow(float wx, float wy, bool up) const {
     return eval(up ? upper_ : lower_, wx - 0.5f, wy - 0.5f);
 }

@@ -81,30 +81,43 @@ struct GridStats {
     }
 };
 
-// The grid's recursion over one square. corner(x, y) returns the sample at an (unclamped)
-// lattice point; uniform(square, corners) decides; leaf(square, uniform) fills; split(square)
-// is told of each division. Corners at x >= w or y >= h are sampled at the last column or row.
-template <class Corner, class Uniform, class Leaf, class Split>
-void subdivideSquare(int x, int y, int size, int minSize, int w, int h, Corner&& corner,
-                     Uniform&& uniform, Leaf&& leaf, Split&& split) {
-    if (x >= w || y >= h) return;
-    const GridSample* c[4] = {&corner(x, y), &corner(x + size, y), &corner(x, y + size),
-                              &corner(x + size, y + size)};
-    GridSquare sq{x, y, size, SquareFill::Traced};
-    if (uniform(sq, c)) {
-        leaf(sq, true, c);
-        return;
+// The grid's subdivision, level by level, of the squares in `level` (top-level squares; both
+// vectors are scratch, left empty). Before a level is decided, sample(level) is given all its
+// squares, so that the corners they need can be traced together (as packets); then for each
+// square corner(x, y) returns the sample at an (unclamped) lattice point, uniform(square,
+// corners) decides, leaf(square, uniform, corners) fills, and split(square) is told of each
+// division into four. Squares at x >= w or y >= h are dropped; corners at x >= w or y >= h are
+// sampled at the last column or row. Leaves come in level order, each level in the order of its
+// parents.
+template <class Sample, class Corner, class Uniform, class Leaf, class Split>
+void subdivideLevels(std::vector<GridSquare>& level, std::vector<GridSquare>& next, int minSize,
+                     int w, int h, Sample&& sample, Corner&& corner, Uniform&& uniform, Leaf&& leaf,
+                     Split&& split) {
+    while (!level.empty()) {
+        sample(static_cast<const std::vector<GridSquare>&>(level));
+        next.clear();
+        for (const GridSquare& sq : level) {
+            const GridSample* c[4] = {&corner(sq.x, sq.y), &corner(sq.x + sq.size, sq.y),
+                                      &corner(sq.x, sq.y + sq.size),
+                                      &corner(sq.x + sq.size, sq.y + sq.size)};
+            if (uniform(sq, c)) {
+                leaf(sq, true, c);
+                continue;
+            }
+            if (sq.size <= minSize) {
+                leaf(sq, false, c);
+                continue;
+            }
+            split(sq);
+            const int half = sq.size / 2;
+            for (int k = 0; k < 4; ++k) {
+                const int x = sq.x + (k & 1) * half, y = sq.y + (k >> 1) * half;
+                if (x < w && y < h) next.push_back(GridSquare{x, y, half, SquareFill::Traced});
+            }
+        }
+        level.swap(next);
     }
-    if (size <= minSize) {
-        leaf(sq, false, c);
-        return;
-    }
-    split(sq);
-    const int half = size / 2;
-    subdivideSquare(x, y, half, minSize, w, h, corner, uniform, leaf, split);
-    subdivideSquare(x + half, y, half, minSize, w, h, corner, uniform, leaf, split);
-    subdivideSquare(x, y + half, half, minSize, w, h, corner, uniform, leaf, split);
-    subdivideSquare(x + half, y + half, half, minSize, w, h, corner, uniform, leaf, split);
+    next.clear();
 }
 
 // The interpolated terms of a pixel: mod, add, reflMod (3 each), then u*q, v*q, q and the same
@@ -123,10 +136,24 @@ class SquareRamp {
   public:
     SquareRamp(const GridSquare& sq, const GridSample* const corners[4], int width, int height);
     // Terms at pixel (px, py) of the square.
-    GridTerms at(int px, int py) const;
+    GridTerms at(int px, int py) const {
+        GridTerms t;
+        at(px, py, t);
+        return t;
+    }
+    // The same written in place (a fill's array of terms: a copy of the returned value through
+    // memory just written float by float stalls the store buffer, docs/performance.md).
+    void at(int px, int py, GridTerms& t) const {
+        const Linear& l = upper(px, py) ? upper_ : lower_;
+        const float u = float(px) - float(x0_), v = float(py) - float(y0_);
+        for (int k = 0; k < kGridTerms; ++k) t[size_t(k)] = l.base[k] + u * l.dx[k] + v * l.dy[k];
+    }
     // Terms at a window position (pixel edges; pixel centres are at +0.5) on a triangle.
     GridTerms atWindow(float wx, float wy, bool upper) const;
-    bool upper(int px, int py) const;
+    bool upper(int px, int py) const {
+        // Is the pixel centre on or above the diagonal from (xs, ys) to (xe, ye)? In integers.
+        return (2LL * (px - xs) + 1) * (ye - ys) >= (2LL * (py - ys) + 1) * (xe - xs);
+    }
     int xs, ys, xe, ye;  // the pixel rectangle [xs, xe) x [ys, ye)
 
   private:

@@ -1,13 +1,17 @@
 // FrameRenderer's adaptive grid (frame/adaptive_grid.h has the logic it drives).
 //
-// One task per row of top-level squares (rows keep the threads' lattice writes apart). Corner
-// samples live on a lattice shared by all squares: a corner is traced once per frame by the first
-// thread that needs it, and a sample is a pure function of its pixel, so the image does not depend
-// on which thread traced what.
+// One task per row of top-level squares, subdivided level by level. Corner samples live on a
+// lattice shared by all squares: before a level is decided, the thread claims the corners its
+// squares need that no thread has taken, traces them as packets of 16 (shaded over lanes, splits
+// included), and waits for any another thread claimed. A corner is traced once per frame, and a
+// sample is a pure function of its pixel, so the image does not depend on which thread traced
+// what or with which other corners.
 #include <thread>
 
 #include "core/error.h"
+#include "core/scratch.h"
 #include "frame/frame_renderer.h"
+#include "lanes/texture_lanes.h"
 
 namespace paprsek {
 
@@ -32,6 +36,15 @@ void FrameRenderer::setGrid(const GridOptions& grid) {
     for (size_t i = 0; i < n; ++i) latticeState_[i].store(0u, std::memory_order_relaxed);
     latticeFrame_ = 0;
     buffers_.fill.assign(size_t(options_.width) * size_t(options_.height), 0);
+    // Any worker may take any row: each holds room for a row's largest level (all its squares of
+    // the minimum size) and their corners, so that no frame allocates.
+    const size_t squares = size_t((options_.width + m - 1) / m) * size_t(s / m);
+    for (Worker& w : workers_) {
+        w.level.reserve(squares);
+        w.next.reserve(squares);
+        w.corners.reserve(4 * squares);
+        w.waits.reserve(4 * squares);
+    }
 }
 
 void FrameRenderer::renderGrid() {
@@ -56,44 +69,130 @@ void FrameRenderer::gridRow(std::size_t row, Worker& w) {
     const int y = int(row) * s;
     std::vector<GridSquare>& leaves = rowSquares_[row];
     leaves.clear();
-    for (int x = 0; x < options_.width; x += s) {
-        w.state.beginTile();
-        subdivideSquare(
-            x, y, s, options_.grid.minSquare, options_.width, options_.height,
-            [&](int cx, int cy) -> const GridSample& { return corner(cx, cy, w); },
-            [&](const GridSquare& sq, const GridSample* const c[4]) {
-                return uniformSquare(sq, c);
-            },
-            [&](const GridSquare& sq, bool uniform, const GridSample* const c[4]) {
-                GridSquare leaf = sq;
-                leaf.fill = !uniform                                ? SquareFill::Traced
-                            : options_.grid.fill == GridFill::Exact ? SquareFill::Exact
-                                                                    : SquareFill::Interpolated;
-                leaves.push_back(leaf);
-                fillSquare(leaf, c, w);
-            },
-            [&](const GridSquare&) { ++w.grid.splits; });
-    }
+    w.level.clear();
+    for (int x = 0; x < options_.width; x += s)
+        w.level.push_back(GridSquare{x, y, s, SquareFill::Traced});
+    w.state.beginTile();
+    subdivideLevels(
+        w.level, w.next, options_.grid.minSquare, options_.width, options_.height,
+        [&](const std::vector<GridSquare>& level) { sampleCorners(level, w); },
+        [&](int cx, int cy) -> const GridSample& { return lattice_[latticeIndex(cx, cy)]; },
+        [&](const GridSquare& sq, const GridSample* const c[4]) { return uniformSquare(sq, c); },
+        [&](const GridSquare& sq, bool uniform, const GridSample* const c[4]) {
+            leaves.push_back(sq);
+            GridSquare& leaf = leaves.back();  // written in place, read back whole below
+            leaf.fill = !uniform                                ? SquareFill::Traced
+                        : options_.grid.fill == GridFill::Exact ? SquareFill::Exact
+                                                                : SquareFill::Interpolated;
+            fillSquare(leaf, c, w);
+        },
+        [&](const GridSquare&) { ++w.grid.splits; });
 }
 
-const GridSample& FrameRenderer::corner(int x, int y, Worker& w) {
-    const size_t i = latticeIndex(x, y);
-    std::atomic<std::uint32_t>& state = latticeState_[i];
+void FrameRenderer::sampleCorners(const std::vector<GridSquare>& level, Worker& w) {
     const std::uint32_t busy = 2 * latticeFrame_ + 1, ready = busy + 1;
-    std::uint32_t seen = state.load(std::memory_order_acquire);
-    if (seen == ready) return lattice_[i];
-    if (seen != busy && state.compare_exchange_strong(seen, busy, std::memory_order_acq_rel)) {
-        GridSample& g = lattice_[i];
-        const int px = std::min(x, options_.width - 1), py = std::min(y, options_.height - 1);
-        g.split = ShadeSplit{};
-        g.pixel = primaryPixel(px, py, w, kAllLights, &g.split);
-        ++w.grid.samples;
-        state.store(ready, std::memory_order_release);
-        return g;
+    // Claim the corners no thread has taken yet; trace them; only then wait for those another
+    // thread is tracing (which waits for nothing while it traces its own: no deadlock).
+    std::vector<std::uint32_t>& mine = w.corners;
+    std::vector<std::uint32_t>& wait = w.waits;
+    mine.clear();
+    wait.clear();
+    auto corners = [&](auto&& each) {
+        for (const GridSquare& sq : level)
+            for (int k = 0; k < 4; ++k)
+                each(std::uint32_t(
+                    latticeIndex(sq.x + (k & 1) * sq.size, sq.y + (k >> 1) * sq.size)));
+    };
+    corners([&](std::uint32_t i) {
+        std::uint32_t seen = latticeState_[i].load(std::memory_order_acquire);
+        if (seen == ready) return;
+        if (seen != busy &&
+            latticeState_[i].compare_exchange_strong(seen, busy, std::memory_order_acq_rel)) {
+            mine.push_back(i);
+            return;
+        }
+        wait.push_back(i);  // busy: claimed by another thread, or by this one for another square
+    });
+    for (std::size_t at = 0; at < mine.size(); at += kCornerPacket)
+        traceCorners(mine.data() + at, int(std::min(mine.size() - at, kCornerPacket)), w);
+    for (std::uint32_t i : wait)
+        // Another thread is tracing it: a wait of at most one packet.
+        while (latticeState_[i].load(std::memory_order_acquire) != ready) std::this_thread::yield();
+}
+
+// Up to kCornerPacket corners claimed by this thread. In trace and id-exact modes (id-exact is
+// the trace bit for bit) their primary rays go as one packet of scattered pixels, cheaper than
+// id-exact's proof for pixels this far apart, and the hits known by their distance are shaded
+// over lanes with their splits; other hits, and the other modes, one corner at a time. Each
+// sample is its pixel's tracePixel (or hybrid pixel), split included, bit for bit.
+void FrameRenderer::traceCorners(const std::uint32_t lattice[], int count, Worker& w) {
+    const std::uint32_t ready = 2 * latticeFrame_ + 2;
+    Tracer::State& st = w.state;
+    int px[kCornerPacket] = {}, py[kCornerPacket] = {};
+    for (int k = 0; k < count; ++k) {
+        const int m = options_.grid.minSquare;
+        const int x = int(lattice[k] % latticeStride_) * m,
+                  y = int(lattice[k] / latticeStride_) * m;
+        px[k] = std::min(x, options_.width - 1);
+        py[k] = std::min(y, options_.height - 1);
     }
-    // Another thread is tracing it: a wait of about one ray.
-    while (state.load(std::memory_order_acquire) != ready) std::this_thread::yield();
-    return lattice_[i];
+    w.grid.samples += std::uint64_t(count);
+    if (options_.primary != PrimaryMode::Trace && options_.primary != PrimaryMode::IdExact) {
+        for (int k = 0; k < count; ++k) {
+            GridSample& g = lattice_[lattice[k]];
+            g.split = ShadeSplit{};
+            g.pixel = hybridPixel(px[k], py[k], w, kAllLights, &g.split);
+            latticeState_[lattice[k]].store(ready, std::memory_order_release);
+        }
+        return;
+    }
+    static_assert(kCornerPacket == std::size_t(Tracer::kPacketSide * Tracer::kPacketSide));
+    ObjectId objects[kCornerPacket];
+    float dist[kCornerPacket];
+    Tracer::PacketRays rays;
+    const std::uint64_t before = st.counter.tests;
+    tracer_.closestHitsPrimaryPixels(px, py, count, objects, dist, st.counter, rays);
+    const std::uint32_t tests = std::uint32_t((st.counter.tests - before) / std::uint64_t(count));
+    Scratch<Ray, kCornerPacket> shadeRays;
+    Scratch<Hit, kCornerPacket> hits;
+    std::uint32_t hitObjects[kCornerPacket];
+    int at[kCornerPacket];
+    int n = 0;
+    for (int k = 0; k < count; ++k) {
+        GridSample& g = lattice_[lattice[k]];
+        Hit hit;
+        if (objects[k] == kNoObject) {
+            ++st.stats.primary;
+            g.pixel = tracer_.background();
+            g.pixel.tests = tests;
+            tracer_.splitBackground(g.split);
+        } else if (tracer_.primaryHitAt(indexFromObjectId(objects[k]), dist[k], hit)) {
+            ++st.stats.primary;
+            shadeRays[n] = Ray{tracer_.camera().position, Vec3(rays.dx[k], rays.dy[k], rays.dz[k])};
+            hits[n] = hit;
+            hitObjects[n] = indexFromObjectId(objects[k]);
+            at[n++] = k;
+            continue;
+        } else {
+            g.split = ShadeSplit{};
+            g.pixel = tracer_.tracePixel(px[k], py[k], st, kAllLights, &g.split);
+            g.pixel.tests = tests;
+        }
+        latticeState_[lattice[k]].store(ready, std::memory_order_release);
+    }
+    if (n == 0) return;
+    Scratch<PixelSample, kCornerPacket> shaded;
+    Scratch<ShadeSplit, kCornerPacket> splits;
+    for (int i = 0; i < n; ++i) splits[i] = ShadeSplit{};
+    tracer_.shadePrimaryPacket(shadeRays.data(), hits.data(), hitObjects, n, st, shaded.data(),
+                               splits.data());
+    for (int i = 0; i < n; ++i) {
+        GridSample& g = lattice_[lattice[at[i]]];
+        g.pixel = shaded[i];
+        g.pixel.tests = tests;
+        g.split = splits[i];
+        latticeState_[lattice[at[i]]].store(ready, std::memory_order_release);
+    }
 }
 
 bool FrameRenderer::uniformSquare(const GridSquare& sq, const GridSample* const c[4]) const {
@@ -124,15 +223,22 @@ bool FrameRenderer::uniformSquare(const GridSquare& sq, const GridSample* const 
     if (options_.grid.idTest && resolver_.ids()) {
         // Every buffered ID inside names the corners' object, and (id-exact) no pixel inside
         // is one whose buffered ID could be wrong.
+        // Row by row without an early exit inside a row: the compiler's vector loop.
         const int w = options_.width;
         const int xe = std::min(sq.x + sq.size, w), ye = std::min(sq.y + sq.size, options_.height);
         const bool exact = options_.primary == PrimaryMode::IdExact;
+        const ObjectId id = a.pixel.id;
         for (int y = sq.y; y < ye; ++y) {
-            const size_t row = size_t(y) * size_t(w);
-            for (int x = sq.x; x < xe; ++x) {
-                if (resolver_.ids()->ids[row + size_t(x)] != a.pixel.id) return false;
-                if (exact && resolver_.band()[row + size_t(x)]) return false;
-            }
+            const size_t row = size_t(y) * size_t(w) + size_t(sq.x);
+            const ObjectId* ids = resolver_.ids()->ids.data() + row;
+            ObjectId other = 0;
+            for (int i = 0; i < xe - sq.x; ++i) other |= ids[i] ^ id;
+            if (other) return false;
+            if (!exact) continue;
+            const std::uint8_t* band = resolver_.band().data() + row;
+            std::uint8_t in = 0;
+            for (int i = 0; i < xe - sq.x; ++i) in |= band[i];
+            if (in) return false;
         }
     }
     return true;
@@ -174,19 +280,16 @@ void FrameRenderer::fillSquare(const GridSquare& sq, const GridSample* const c[4
         return;
     }
     if (sq.fill == SquareFill::Interpolated) {
-        const GridSample& a = *c[0];
-        const SquareRamp ramp(sq, c, width, height);
-        const bool cpu = options_.grid.fill == GridFill::Cpu;
+        if (options_.grid.fill == GridFill::Cpu) {
+            fillInterpolated(sq, c);
+            return;
+        }
+        // The gl fill leaves the colour to the presenter.
+        PixelSample s = c[0]->pixel;
+        s.tests = 0;
+        s.color = Rgb(0.0f);
         for (int y = sq.y; y < ye; ++y)
-            for (int x = sq.x; x < xe; ++x) {
-                PixelSample s = a.pixel;
-                s.tests = 0;
-                // The gl fill leaves the colour to the presenter.
-                s.color =
-                    cpu ? gridColor(*scene_, ramp.at(x, y), a.split.texture, a.split.reflTexture)
-                        : Rgb(0.0f);
-                store(x, y, s);
-            }
+            for (int x = sq.x; x < xe; ++x) store(x, y, s);
         return;
     }
     // Exact and traced squares: every pixel traced, but the square's own corners (its top left,
@@ -211,6 +314,61 @@ void FrameRenderer::fillSquare(const GridSquare& sq, const GridSample* const c[4
                   sq.fill == SquareFill::Exact ? exactFillPixel(x, y, *c[0], w)
                                                : primaryPixel(x, y, w, kAllLights, nullptr));
         }
+}
+
+// The CPU fill: gridColor of each pixel's interpolated terms, with the texels of an image
+// texture read over lanes (imageTexelLanes, Texture::eval's bits), kTextureLanes pixels at once.
+void FrameRenderer::fillInterpolated(const GridSquare& sq, const GridSample* const c[4]) {
+    const int width = options_.width;
+    const SquareRamp ramp(sq, c, width, options_.height);
+    const GridSample& a = *c[0];
+    const int textures[2] = {a.split.texture, a.split.reflTexture};
+    PixelSample s = a.pixel;
+    s.tests = 0;
+    const int cols = ramp.xe - ramp.xs;
+    const int count = cols * (ramp.ye - ramp.ys);
+    for (int first = 0; first < count; first += kTextureLanes) {
+        const int n = std::min(kTextureLanes, count - first);
+        Scratch<GridTerms, kTextureLanes> terms;
+        for (int i = 0; i < n; ++i)
+            ramp.at(ramp.xs + (first + i) % cols, ramp.ys + (first + i) / cols, terms[i]);
+        // texel[0] modulates mod (terms 0-2), texel[1] reflMod (6-8); white without a texture.
+        alignas(64) float texel[2][3][kTextureLanes];
+        for (int unit = 0; unit < 2; ++unit) {
+            const int q = unit == 0 ? 11 : 14;  // u*q, v*q, q at q-2, q-1, q
+            std::uint32_t lanes = 0;
+            alignas(64) float u[kTextureLanes], v[kTextureLanes];
+            for (int i = 0; i < kTextureLanes; ++i) {
+                texel[unit][0][i] = texel[unit][1][i] = texel[unit][2][i] = 1.0f;
+                u[i] = v[i] = 0.0f;
+                if (i >= n || textures[unit] < 0 || !(terms[i][size_t(q)] > 0.0f)) continue;
+                const Vec2 uv =
+                    Vec2(terms[i][size_t(q - 2)], terms[i][size_t(q - 1)]) / terms[i][size_t(q)];
+                u[i] = uv.x;
+                v[i] = uv.y;
+                lanes |= 1u << i;
+            }
+            if (!lanes) continue;
+            const Texture& tex = scene_->textures[size_t(textures[unit])];
+            if (tex.kind() == TextureKind::Image) {
+                imageTexelLanes(tex, u, v, lanes, texel[unit][0], texel[unit][1], texel[unit][2]);
+                continue;
+            }
+            for (std::uint32_t m = lanes; m; m &= m - 1) {
+                const int i = __builtin_ctz(m);
+                const Rgb t = tex.eval(Vec2(u[i], v[i]), Vec3(0.0f));
+                texel[unit][0][i] = t.r, texel[unit][1][i] = t.g, texel[unit][2][i] = t.b;
+            }
+        }
+        for (int i = 0; i < n; ++i) {
+            const GridTerms& t = terms[i];
+            const Rgb tex(texel[0][0][i], texel[0][1][i], texel[0][2][i]);
+            const Rgb reflTex(texel[1][0][i], texel[1][1][i], texel[1][2][i]);
+            s.color = tex * Rgb(t[0], t[1], t[2]) + reflTex * Rgb(t[6], t[7], t[8]) +
+                      Rgb(t[3], t[4], t[5]);
+            store(ramp.xs + (first + i) % cols, ramp.ys + (first + i) / cols, s);
+        }
+    }
 }
 
 void FrameRenderer::buildMesh() {

@@ -125,6 +125,10 @@ class FrameRenderer {
         Tracer::State state;
         PrimaryStats primary;
         GridStats grid;
+        // The grid's scratch, kept between frames: a row's squares of one level and the next,
+        // the lattice corners this thread claimed and those it found claimed.
+        std::vector<GridSquare> level, next;
+        std::vector<std::uint32_t> corners, waits;
     };
     void traceTile(std::size_t tile, Worker& w);
     PixelSample supersampled(int x, int y, Worker& w) const;
@@ -141,9 +145,13 @@ class FrameRenderer {
         return size_t(y / options_.grid.minSquare) * latticeStride_ +
                size_t(x / options_.grid.minSquare);
     }
-    const GridSample& corner(int x, int y, Worker& w);
+    // The corners of a level's squares, each traced once per frame by the thread that claims it.
+    void sampleCorners(const std::vector<GridSquare>& level, Worker& w);
+    static constexpr std::size_t kCornerPacket = 16;
+    void traceCorners(const std::uint32_t lattice[], int count, Worker& w);
     bool uniformSquare(const GridSquare& sq, const GridSample* const c[4]) const;
     void fillSquare(const GridSquare& sq, const GridSample* const c[4], Worker& w);
+    void fillInterpolated(const GridSquare& sq, const GridSample* const c[4]);
     PixelSample exactFillPixel(int x, int y, const GridSample& key, Worker& w) const;
     void buildMesh();
 

@@ -81,12 +81,44 @@ void Tracer::closestHitsPrimaryPacket(int x0, int y0, ObjectId objects[], float 
     PacketRays local;
     PacketRays& pr = raysOut ? *raysOut : local;
     primaryRayLanes(camera_, x0, y0, pr.dx, pr.dy, pr.dz);
+    std::uint32_t active = 0;
+    for (int k = 0; k < kLanes; ++k)
+        if (k % side < nx && k / side < ny) active |= 1u << k;
+    auto dir = [&](int k) { return Vec3(pr.dx[k], pr.dy[k], pr.dz[k]); };
+    const Vec3 corner[4] = {dir(0), dir(nx - 1), dir((ny - 1) * side + nx - 1),
+                            dir((ny - 1) * side)};
+    closestHitsPrimaryRays(pr, active, corner, objects, t, counter);
+}
+
+void Tracer::closestHitsPrimaryPixels(const int px[], const int py[], int count, ObjectId objects[],
+                                      float t[], TestCounter& counter, PacketRays& rays) const {
+    int x0 = px[0], x1 = px[0], y0 = py[0], y1 = py[0];
+    for (int k = 0; k < kLanes; ++k) {
+        // Lanes past the count repeat the first ray (defined, inactive).
+        const int i = k < count ? k : 0;
+        const Vec3 d = camera_.primaryRay(px[i], py[i]).dir;
+        rays.dx[k] = d.x, rays.dy[k] = d.y, rays.dz[k] = d.z;
+        x0 = std::min(x0, px[i]), x1 = std::max(x1, px[i]);
+        y0 = std::min(y0, py[i]), y1 = std::max(y1, py[i]);
+    }
+    // Every pixel of the bounding rectangle lies inside the pyramid of its corner rays (the
+    // directions are affine in the pixel's position).
+    const Vec3 corner[4] = {camera_.primaryRay(x0, y0).dir, camera_.primaryRay(x1, y0).dir,
+                            camera_.primaryRay(x1, y1).dir, camera_.primaryRay(x0, y1).dir};
+    const std::uint32_t active = count >= kLanes ? ~0u >> (32 - kLanes) : (1u << count) - 1u;
+    closestHitsPrimaryRays(rays, active, corner, objects, t, counter);
+}
+
+void Tracer::closestHitsPrimaryRays(const PacketRays& pr, std::uint32_t activeLanes,
+                                    const Vec3 corner[4], ObjectId objects[], float t[],
+                                    TestCounter& counter) const {
     const float* dx = pr.dx;
     const float* dy = pr.dy;
     const float* dz = pr.dz;
+    const std::uint64_t rayCount = std::uint64_t(__builtin_popcount(activeLanes));
     bool active[kLanes];
     for (int k = 0; k < kLanes; ++k) {
-        active[k] = k % side < nx && k / side < ny;
+        active[k] = activeLanes >> k & 1u;
         objects[k] = kNoObject;
         t[k] = kInfinity;
     }
@@ -120,7 +152,7 @@ void Tracer::closestHitsPrimaryPacket(int x0, int y0, ObjectId objects[], float 
             alignas(64) float tv[kLanes];
             const std::uint32_t hits = primaryPlaneLanes(
                 shapeAs<Plane>(prim.shape).normal, primaryConstants_[p].w, dx, dy, dz, tMax, tv);
-            counter.tests += std::uint64_t(nx * ny);
+            counter.tests += rayCount;
             for (std::uint32_t m = hits; m; m &= m - 1) {
                 const int k = __builtin_ctz(m);
                 take(k, p, tv[k]);
@@ -135,9 +167,6 @@ void Tracer::closestHitsPrimaryPacket(int x0, int y0, ObjectId objects[], float 
     }
     const std::vector<Bvh4Node>& nodes = scene_.bvh.wideNodes();
     if (nodes.empty()) return;
-    auto dir = [&](int k) { return Vec3(dx[k], dy[k], dz[k]); };
-    const Vec3 corner[4] = {dir(0), dir(nx - 1), dir((ny - 1) * side + nx - 1),
-                            dir((ny - 1) * side)};
     const Frustum fr = tileFrustum(corner);
     const Vec3 eye = camera_.position;
     auto farthestHit = [&] {
@@ -161,7 +190,7 @@ void Tracer::closestHitsPrimaryPacket(int x0, int y0, ObjectId objects[], float 
                 const int k = __builtin_ctz(m);
                 take(k, object, tv[k]);
             }
-            counter.tests += std::uint64_t(nx * ny);
+            counter.tests += rayCount;
             return;
         }
         for (int k = 0; k < kLanes; ++k) {

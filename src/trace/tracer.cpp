@@ -390,7 +390,7 @@ Rgb Tracer::traceSplit(const Ray& ray, int depth, RayKind kind, State& st, Shade
         return scene_.background;
     }
     if (key) *key = mixKey(*key, scene_.objects[object].id);
-    Rgb c = shadeSurface<kProbe>(ray, surface(ray, hit, kProbe), depth, st, kAllLights, split, key);
+    Rgb c = shadeSurface<kProbe>(ray, surface(ray, hit), depth, st, kAllLights, split, key);
     if (split) split->hitDist = hit.t;
     return c;
 }
@@ -400,20 +400,23 @@ PixelSample Tracer::shadePrimary(const Ray& ray, const Hit& hit, std::uint32_t o
     PixelSample out;
     out.id = scene_.objects[object].id;
     out.depth = hit.t;
-    SurfacePoint sp = surface(ray, hit, split != nullptr);
+    SurfacePoint sp = surface(ray, hit);
     out.normal = sp.n;
     std::uint64_t key = 0;
     out.color = split ? shadeSurface<true>(ray, sp, 0, st, lights, split, &key)
                       : shadeSurface<false>(ray, sp, 0, st, lights, nullptr, nullptr);
-    if (split) {
-        split->secondary = key;
-        // A mirror's image lies as far behind it as the reflected ray travelled.
-        const float axial = glm::dot(ray.dir, camera_.forward) / glm::length(ray.dir);
-        split->hitDist = hit.t;
-        split->q = 1.0f / (hit.t * axial);
-        split->reflQ = split->reflTexture >= 0 ? 1.0f / ((hit.t + split->reflDist) * axial) : 0.0f;
-    }
+    if (split) finishPrimarySplit(ray, hit.t, key, *split);
     return out;
+}
+
+void Tracer::finishPrimarySplit(const Ray& ray, float t, std::uint64_t key,
+                                ShadeSplit& split) const {
+    split.secondary = key;
+    // A mirror's image lies as far behind it as the reflected ray travelled.
+    const float axial = glm::dot(ray.dir, camera_.forward) / glm::length(ray.dir);
+    split.hitDist = t;
+    split.q = 1.0f / (t * axial);
+    split.reflQ = split.reflTexture >= 0 ? 1.0f / ((t + split.reflDist) * axial) : 0.0f;
 }
 
 bool Tracer::lanesShading() const {
@@ -422,17 +425,21 @@ bool Tracer::lanesShading() const {
 }
 
 void Tracer::shadePrimaryPacket(const Ray rays[], const Hit hits[], const std::uint32_t objects[],
-                                int count, State& st, PixelSample out[]) const {
+                                int count, State& st, PixelSample out[], ShadeSplit split[]) const {
     if (!lanesShading() || count > kShadowLanes) {
-        for (int k = 0; k < count; ++k) out[k] = shadePrimary(rays[k], hits[k], objects[k], st);
+        for (int k = 0; k < count; ++k)
+            out[k] = shadePrimary(rays[k], hits[k], objects[k], st, kAllLights,
+                                  split ? &split[k] : nullptr);
         return;
     }
     Scratch<SurfacePoint, kShadowLanes> sp;
     Rgb color[kShadowLanes];
     float weight[kShadowLanes] = {};
+    std::uint64_t key[kShadowLanes] = {};
     for (int k = 0; k < count; ++k) weight[k] = st.weight;
-    shadeLanes(rays, hits, count, 0, weight, st, sp.data(), color);
+    shadeLanes(rays, hits, count, 0, weight, st, sp.data(), color, split ? key : nullptr, split);
     for (int k = 0; k < count; ++k) {
+        if (split) finishPrimarySplit(rays[k], hits[k].t, key[k], split[k]);
         PixelSample& o = out[k];
         o = PixelSample{};
         o.id = scene_.objects[objects[k]].id;
@@ -443,7 +450,8 @@ void Tracer::shadePrimaryPacket(const Ray rays[], const Hit hits[], const std::u
 }
 
 void Tracer::shadeLanes(const Ray rays[], const Hit hits[], int count, int depth,
-                        const float weight[], State& st, SurfacePoint sp[], Rgb color[]) const {
+                        const float weight[], State& st, SurfacePoint sp[], Rgb color[],
+                        std::uint64_t key[], ShadeSplit split[]) const {
     static_assert(kShadowLanes == kPhongLanes, "one packet of hits, shadowed and shaded");
     bool outside[kShadowLanes];
     PhongLanes ph;
@@ -511,6 +519,7 @@ void Tracer::shadeLanes(const Ray rays[], const Hit hits[], int count, int depth
     }
     phongLanes(ph, lanes);
     for (int k = 0; k < count; ++k) color[k] = Rgb(ph.outR[k], ph.outG[k], ph.outB[k]);
+    if (key) probeLanes(ph, rays, sp, count, key, split);
     if (depth >= maxDepth_) return;
 
     // The secondary light, addSecondary's, level by level: each lane's mirror ray (a reflecting
@@ -550,27 +559,86 @@ void Tracer::shadeLanes(const Ray rays[], const Hit hits[], int count, int depth
         if (w >= minWeight) fresnelMirror.add(k, next.reflected, w);
     }
     if (!secondary) return;
-    shadeBranch(mirror.rays, mirror.weight, RayKind::Reflection, depth, st, mirror.seen);
-    shadeBranch(through.rays, through.weight, RayKind::Refraction, depth, st, through.seen);
+    // A probe's first reflection is split too (the grid's second texture), a ray below the
+    // weight limit leaving its split empty; deeper rays only carry the key on.
+    const bool splitMirror = split && depth == 0;
+    Scratch<ShadeSplit, kShadowLanes> mirrorSplit;
+    if (splitMirror)
+        for (int k = 0; k < count; ++k) mirrorSplit[k] = ShadeSplit{};
+    shadeBranch(mirror.rays, mirror.weight, RayKind::Reflection, depth, st, mirror.seen, key,
+                splitMirror ? mirrorSplit.data() : nullptr);
+    shadeBranch(through.rays, through.weight, RayKind::Refraction, depth, st, through.seen, key,
+                nullptr);
     shadeBranch(fresnelMirror.rays, fresnelMirror.weight, RayKind::Reflection, depth, st,
-                fresnelMirror.seen);
+                fresnelMirror.seen, key, nullptr);
     for (std::uint32_t m = secondary; m; m &= m - 1) {
         const int k = __builtin_ctz(m);
         const std::uint32_t bit = 1u << k;
         const Material& mat = scene_.materials[sp[k].material];
         // A ray below the weight limit brings no light (addSecondary's secondary() gives 0).
-        if (mat.reflectivity > 0.0f)
-            color[k] += mat.reflectivity * (mirror.rays.active & bit ? mirror.seen[k] : Rgb(0.0f));
+        if (mat.reflectivity > 0.0f) {
+            const Rgb c = mirror.rays.active & bit ? mirror.seen[k] : Rgb(0.0f);
+            color[k] += mat.reflectivity * c;
+            if (splitMirror) {
+                const ShadeSplit& seen = mirrorSplit[k];
+                split[k].reflMod = mat.reflectivity * seen.mod;
+                split[k].reflUv = seen.uv;
+                split[k].reflDist = seen.hitDist;
+                split[k].reflTexture = seen.texture;
+                split[k].add += mat.reflectivity * seen.add;
+            } else if (split) {
+                split[k].add += mat.reflectivity * c;
+            }
+        }
         if (mat.transparency > 0.0f) {
             const Rgb t = through.rays.active & bit ? through.seen[k] : Rgb(0.0f);
             const Rgb r = fresnelMirror.rays.active & bit ? fresnelMirror.seen[k] : Rgb(0.0f);
-            color[k] += mat.transparency * ((1.0f - fresnel[k]) * t + fresnel[k] * r);
+            const Rgb c = mat.transparency * ((1.0f - fresnel[k]) * t + fresnel[k] * r);
+            color[k] += c;
+            if (split) split[k].add += c;
         }
     }
 }
 
+void Tracer::probeLanes(const PhongLanes& ph, const Ray rays[], const SurfacePoint sp[], int count,
+                        std::uint64_t key[], ShadeSplit split[]) const {
+    for (int k = 0; k < count; ++k) {
+        std::uint64_t lit = 0;
+        for (int i = 0; i < ph.lights; ++i)
+            if (ph.lit[i] >> k & 1u) lit |= lightBit(std::size_t(i));
+        key[k] = mixKey(key[k], lit);
+        if (!split) continue;
+        // shadeSurface's split terms, operation for operation, from the lanes' light directions.
+        const Material& mat = scene_.materials[sp[k].material];
+        const int texture = options_.textures ? mat.texture : -1;
+        const Vec3 n(ph.nx[k], ph.ny[k], ph.nz[k]);
+        const Vec3 toEye = -rays[k].dir;
+        Rgb mod = scene_.ambient * mat.ambient, spec(0.0f);
+        for (int i = 0; i < ph.lights; ++i) {
+            if (!(ph.lit[i] >> k & 1u)) continue;
+            const Rgb& lightColor = scene_.lights[size_t(i)].color;
+            mod += mat.diffuse * lightColor * ph.nDotL[i][k];
+            if (mat.specular != Rgb(0.0f)) {
+                const Vec3 l(ph.lx[i][k], ph.ly[i][k], ph.lz[i][k]);
+                const float rDotV = glm::dot(reflect(-l, n), toEye);
+                if (rDotV > 0.0f)
+                    spec += mat.specular * lightColor * specularPower(rDotV, mat.shininess);
+            }
+        }
+        const bool uv = uvTexture(texture);
+        ShadeSplit& out = split[k];
+        out = ShadeSplit{};
+        out.lights = lit;
+        out.material = sp[k].material;
+        out.texture = uv ? texture : -1;
+        out.mod = uv ? mod : mod * Rgb(ph.texR[k], ph.texG[k], ph.texB[k]);
+        out.add = spec;
+        out.uv = sp[k].uv;
+    }
+}
+
 void Tracer::shadeBranch(ShadowPacket& packet, const float weight[], RayKind kind, int depth,
-                         State& st, Rgb seen[]) const {
+                         State& st, Rgb seen[], std::uint64_t key[], ShadeSplit split[]) const {
     if (!packet.active) return;
     const std::uint64_t traced = std::uint64_t(__builtin_popcount(packet.active));
     if (kind == RayKind::Refraction)
@@ -584,14 +652,18 @@ void Tracer::shadeBranch(ShadowPacket& packet, const float weight[], RayKind kin
     Scratch<Ray, kShadowLanes> next;
     Scratch<Hit, kShadowLanes> nextHit;
     float nextWeight[kShadowLanes];
+    std::uint64_t nextKey[kShadowLanes];
     int from[kShadowLanes];
     int n = 0;
     for (std::uint32_t m = packet.active; m; m &= m - 1) {
         const int k = __builtin_ctz(m);
         if (!(met >> k & 1u)) {
             seen[k] = scene_.background;
+            if (key) key[k] = mixKey(key[k], kNoObject);
+            if (split) split[k].add = scene_.background;
             continue;
         }
+        if (key) nextKey[n] = mixKey(key[k], scene_.objects[object[k]].id);
         next[n] = packet.ray(k);
         nextHit[n] = hit[k];
         nextWeight[n] = weight[k];
@@ -600,9 +672,18 @@ void Tracer::shadeBranch(ShadowPacket& packet, const float weight[], RayKind kin
     }
     if (n == 0) return;
     Scratch<SurfacePoint, kShadowLanes> nextSp;
+    Scratch<ShadeSplit, kShadowLanes> nextSplit;
     Rgb shaded[kShadowLanes];
-    shadeLanes(next.data(), nextHit.data(), n, depth + 1, nextWeight, st, nextSp.data(), shaded);
-    for (int i = 0; i < n; ++i) seen[from[i]] = shaded[i];
+    shadeLanes(next.data(), nextHit.data(), n, depth + 1, nextWeight, st, nextSp.data(), shaded,
+               key ? nextKey : nullptr, split ? nextSplit.data() : nullptr);
+    for (int i = 0; i < n; ++i) {
+        seen[from[i]] = shaded[i];
+        if (key) key[from[i]] = nextKey[i];
+        if (split) {
+            split[from[i]] = nextSplit[i];
+            split[from[i]].hitDist = nextHit[i].t;
+        }
+    }
 }
 
 void Tracer::splitBackground(ShadeSplit& split) const {

@@ -15,6 +15,8 @@
 
 namespace paprsek {
 
+struct PhongLanes;
+
 struct TraceOptions {
     int maxDepth = -1;          // reflection/refraction depth; -1: the scene's
     bool precompute = true;     // 3.1.1: per-frame constant C = |o-c|^2 - r^2 of primary rays
@@ -66,7 +68,7 @@ struct ShadeSplit {
     std::uint64_t lights = 0;     // bit (i mod 64): light i lit the point (the combined light key)
     std::uint64_t secondary = 0;  // hash of the objects secondary rays met and of their lights
     Rgb mod{0.0f}, add{0.0f}, reflMod{0.0f};
-    Vec2 uv{0.0f}, reflUv{0.0f};
+    Vec2 uv{0.0f}, reflUv{0.0f};  // read only where texture, reflTexture >= 0 (else 0)
     // Reciprocal view depths (along the camera's axis) of the surface and of the reflected
     // surface's mirror image: interpolating uv * q and q, then dividing, is exact for planes.
     float q = 0.0f, reflQ = 0.0f;
@@ -138,9 +140,11 @@ class Tracer {
     // shadePrimary for up to kShadowLanes primary hits at once (all lights) over SIMD lanes: the
     // shadow rays of each light made (lanes/phong_lanes.h) and traced as one packet
     // (lanes/shadow_packet.h), the direct light over lanes, reflection and refraction singly;
-    // pixel for pixel shadePrimary's colour, bit for bit.
+    // pixel for pixel shadePrimary's colour, bit for bit. `split`, if given, receives each
+    // pixel's split (the grid's corners), shadePrimary's bit for bit.
     void shadePrimaryPacket(const Ray rays[], const Hit hits[], const std::uint32_t objects[],
-                            int count, State& st, PixelSample out[]) const;
+                            int count, State& st, PixelSample out[],
+                            ShadeSplit split[] = nullptr) const;
     // The split of a primary ray that met nothing.
     void splitBackground(ShadeSplit& split) const;
     PixelSample background() const {
@@ -173,6 +177,11 @@ class Tracer {
     };
     void closestHitsPrimaryPacket(int x0, int y0, ObjectId objects[], float t[],
                                   TestCounter& counter, PacketRays* rays = nullptr) const;
+    // The same for up to kPacketSide^2 pixels anywhere in the image, (px[k], py[k]) for k below
+    // `count` (the grid's corners): objects[k] and t[k] as above, kNoObject past the count;
+    // `rays` receives lane k's direction (camera().primaryRay(px[k], py[k])'s).
+    void closestHitsPrimaryPixels(const int px[], const int py[], int count, ObjectId objects[],
+                                  float t[], TestCounter& counter, PacketRays& rays) const;
     // The directions of the packet's rays alone (closestHitsPrimaryPacket's `rays`).
     void primaryRays(int x0, int y0, PacketRays& rays) const;
     // intersectPrimary over the lanes of `lanes` of a packet's rays: the lanes that meet `object`
@@ -211,14 +220,24 @@ class Tracer {
     // The colours of up to kShadowLanes hits of rays at one depth, with the rays' weights in
     // their pixels: shadeSurface's, bit for bit, with the direct light and its shadow rays over
     // lanes, and the mirror, refracted and Fresnel-reflected rays of the lanes traced and shaded
-    // as the next level's packets. `sp` receives each hit's surface point.
+    // as the next level's packets. `sp` receives each hit's surface point. A probe (the grid's
+    // corners) passes `key`, each lane's secondary key carried on as shadeSurface<true> does,
+    // and `split` where the lanes' splits are wanted (the first reflection's too at depth 0).
     void shadeLanes(const Ray rays[], const Hit hits[], int count, int depth, const float weight[],
-                    State& st, SurfacePoint sp[], Rgb color[]) const;
+                    State& st, SurfacePoint sp[], Rgb color[], std::uint64_t key[] = nullptr,
+                    ShadeSplit split[] = nullptr) const;
+    // A probe's lanes after the direct light: the light key mixed into each lane's key and, with
+    // `split`, shadeSurface's split terms from the lanes' light directions.
+    void probeLanes(const PhongLanes& ph, const Ray rays[], const SurfacePoint sp[], int count,
+                    std::uint64_t key[], ShadeSplit split[]) const;
+    // shadePrimary's last touches to a split: the key and the interpolation's depths.
+    void finishPrimarySplit(const Ray& ray, float t, std::uint64_t key, ShadeSplit& split) const;
     // The light the active lanes of a packet of secondary rays (of one kind, from hits at
     // `depth`, with their weights) bring back: traced as one closest-hit packet, the hits shaded
-    // over lanes at depth + 1; seen[k] for each active lane (the background on a miss).
+    // over lanes at depth + 1; seen[k] for each active lane (the background on a miss). A probe's
+    // `key` and `split` as shadeLanes's, per lane of the packet.
     void shadeBranch(ShadowPacket& packet, const float weight[], RayKind kind, int depth, State& st,
-                     Rgb seen[]) const;
+                     Rgb seen[], std::uint64_t key[] = nullptr, ShadeSplit split[] = nullptr) const;
     // The shading with the grid's controls: only lights in `lights`; `split` receives this
     // surface's decomposition (the first reflection is split too when depth is 0); `key`
     // accumulates the secondary key. kProbe false compiles split and key away (the reference
@@ -235,6 +254,11 @@ class Tracer {
     Rgb traceSplit(const Ray& ray, int depth, RayKind kind, State& st, ShadeSplit* split,
                    std::uint64_t* key) const;
 
+    // The packet traversal of both: the lanes of `active`, culled by the pyramid of the four
+    // corner directions (in order around it), which holds every ray of the packet.
+    void closestHitsPrimaryRays(const PacketRays& rays, std::uint32_t active, const Vec3 corner[4],
+                                ObjectId objects[], float t[], TestCounter& counter) const;
+
     template <class TestObject>
     bool closestOver(const Ray& ray, Interval iv, Hit& hit, std::uint32_t& object,
                      TestObject&& testObject) const;
@@ -244,9 +268,10 @@ class Tracer {
     int maxDepth_;
     Camera camera_;
     const RayQueries* queries_ = nullptr;
-    // The surface at a hit, with texture coordinates only where the material reads them.
-    SurfacePoint surface(const Ray& ray, const Hit& hit, bool split = false) const {
-        return surfaceAt(ray, hit, split || uvMaterial_[hit.leaf->material]);
+    // The surface at a hit, with texture coordinates only where the material reads them (the
+    // grid's split reads them only there too).
+    SurfacePoint surface(const Ray& ray, const Hit& hit) const {
+        return surfaceAt(ray, hit, uvMaterial_[hit.leaf->material] != 0);
     }
     // The same, written into `sp` in place (a packet's array of points).
     void surface(const Ray& ray, const Hit& hit, SurfacePoint& sp) const {

@@ -347,6 +347,72 @@ TEST_P(AtTarget, MirrorsGlassAndOddShininessAreTheScalarTargetsBitForBit) {
     EXPECT_EQ(differing(renderAt(scene, PrimaryMode::IdExact, true), reference), 0u) << "id-exact";
 }
 
+bool sameSplit(const ShadeSplit& a, const ShadeSplit& b) {
+    return a.lights == b.lights && a.secondary == b.secondary && a.mod == b.mod && a.add == b.add &&
+           a.reflMod == b.reflMod && a.uv == b.uv && a.reflUv == b.reflUv && a.q == b.q &&
+           a.reflQ == b.reflQ && a.hitDist == b.hitDist && a.reflDist == b.reflDist &&
+           a.texture == b.texture && a.reflTexture == b.reflTexture && a.material == b.material;
+}
+
+// The grid's corners go as packets of scattered pixels, shaded over lanes with their splits
+// (the probe: light keys, the secondary key through every level of reflection, the first
+// reflection's own split): each corner is the scalar tracePixel's sample and split, bit for bit,
+// and the subsampled frame the scalar shading's, in the trace and id-exact modes.
+TEST_P(AtTarget, GridCornersAreTheScalarProbesSamplesAndSplitsBitForBit) {
+    std::vector<std::string> paths = shippedScenes();
+    paths.pop_back();  // the sphere field's corners are the same code as scene1's
+    for (const std::string& path : paths) {
+        SCOPED_TRACE(path);
+        auto scene = test::cachedScene(path);
+        for (PrimaryMode mode : {PrimaryMode::Trace, PrimaryMode::IdExact}) {
+            FrameOptions opt;
+            opt.width = 160;
+            opt.height = 120;
+            opt.threads = 2;
+            opt.primary = mode;
+            opt.grid.square = 8;
+            opt.grid.fill = GridFill::Cpu;
+            FrameRenderer r(scene, opt);
+            const Camera cam = scene->camera(opt.width, opt.height);
+            const IdBuffer ids = test::exactIds(*scene, cam);
+            ProxyPlan plan;
+            TessOptions tess;
+            tess.impostors = true;
+            planProxies(*scene, cam, tess, plan);
+            const FrameBuffers& frame = r.render(&ids, &plan);
+
+            TraceOptions scalar = opt.trace;
+            scalar.shadowPackets = false;
+            Tracer tracer(*scene, scalar);
+            tracer.setCamera(cam);
+            Tracer::State st = tracer.makeState();
+            std::size_t corners = 0, wrongSample = 0, wrongSplit = 0;
+            for (const GridSquare& sq : r.gridSquares())
+                for (int k = 0; k < 4; ++k) {
+                    const int x = sq.x + (k & 1) * sq.size, y = sq.y + (k >> 1) * sq.size;
+                    const GridSample& g = r.gridSample(x, y);
+                    ShadeSplit split;
+                    const PixelSample s =
+                        tracer.tracePixel(std::min(x, opt.width - 1), std::min(y, opt.height - 1),
+                                          st, kAllLights, &split);
+                    ++corners;
+                    wrongSample += !(s.color == g.pixel.color) || s.id != g.pixel.id;
+                    wrongSplit += !sameSplit(split, g.split);
+                }
+            EXPECT_GT(corners, 4u * 300u);
+            EXPECT_EQ(wrongSample, 0u) << primaryModeName(mode);
+            EXPECT_EQ(wrongSplit, 0u) << primaryModeName(mode);
+
+            selectSimd("scalar");
+            opt.trace.shadowPackets = false;
+            FrameRenderer reference(scene, opt);
+            const FrameBuffers& expected = reference.render(&ids, &plan);
+            selectSimd(GetParam());
+            EXPECT_EQ(differing(frame, expected), 0u) << primaryModeName(mode);
+        }
+    }
+}
+
 TEST(SpecularPower, BinaryPoweringIsCloseToTheExactPowerAndOtherExponentsArePows) {
     Rng rng(3);
     double worst = 0.0;

@@ -41,6 +41,7 @@ struct Leaf {
 struct GridRun {
     std::vector<Leaf> leaves;
     int splits = 0;
+    int levels = 0;  // times the subdivision offered a level
     const Leaf* leafAt(int x, int y) const {
         for (const Leaf& l : leaves)
             if (x >= l.sq.x && x < l.sq.x + l.sq.size && y >= l.sq.y && y < l.sq.y + l.sq.size)
@@ -53,24 +54,31 @@ struct GridRun {
 // naming the corners' object.
 GridRun runGrid(Field& f, int square, int minSquare, bool idTest) {
     GridRun run;
+    std::vector<GridSquare> level, next;
     for (int y = 0; y < f.h; y += square)
-        for (int x = 0; x < f.w; x += square)
-            subdivideSquare(
-                x, y, square, minSquare, f.w, f.h,
-                [&](int cx, int cy) -> const GridSample& { return f.corner(cx, cy); },
-                [&](const GridSquare& sq, const GridSample* const c[4]) {
-                    for (int k = 1; k < 4; ++k)
-                        if (!sameKey(*c[0], *c[k])) return false;
-                    if (idTest)
-                        for (int py = sq.y; py < std::min(sq.y + sq.size, f.h); ++py)
-                            for (int px = sq.x; px < std::min(sq.x + sq.size, f.w); ++px)
-                                if (f.id[f.at(px, py)] != c[0]->pixel.id) return false;
-                    return true;
-                },
-                [&](const GridSquare& sq, bool uniform, const GridSample* const*) {
-                    run.leaves.push_back({sq, uniform});
-                },
-                [&](const GridSquare&) { ++run.splits; });
+        for (int x = 0; x < f.w; x += square) level.push_back(GridSquare{x, y, square});
+    subdivideLevels(
+        level, next, minSquare, f.w, f.h,
+        [&](const std::vector<GridSquare>& squares) {
+            // Each level is offered whole before it is decided.
+            for (const GridSquare& sq : squares) EXPECT_TRUE(sq.x < f.w && sq.y < f.h);
+            ++run.levels;
+        },
+        [&](int cx, int cy) -> const GridSample& { return f.corner(cx, cy); },
+        [&](const GridSquare& sq, const GridSample* const c[4]) {
+            for (int k = 1; k < 4; ++k)
+                if (!sameKey(*c[0], *c[k])) return false;
+            if (idTest)
+                for (int py = sq.y; py < std::min(sq.y + sq.size, f.h); ++py)
+                    for (int px = sq.x; px < std::min(sq.x + sq.size, f.w); ++px)
+                        if (f.id[f.at(px, py)] != c[0]->pixel.id) return false;
+            return true;
+        },
+        [&](const GridSquare& sq, bool uniform, const GridSample* const*) {
+            run.leaves.push_back({sq, uniform});
+        },
+        [&](const GridSquare&) { ++run.splits; });
+    EXPECT_TRUE(level.empty() && next.empty());
     return run;
 }
 
@@ -107,6 +115,7 @@ TEST(AdaptiveGrid, OnePixelObjectIsMissedByTheCornersAndFoundByTheIdBuffer) {
     // Squares (0,0,16), (0,0,8), (4,4,4) and (4,6,2) split; each split adds its edge midpoints
     // and centre: 5 corner rays.
     EXPECT_EQ(ids.splits, 4);
+    EXPECT_EQ(ids.levels, 5);  // the top level and one per depth of division
     EXPECT_EQ(g.samples.size(), 20u + 4u * 5u);
     EXPECT_EQ(ids.leaves.size(), 11u + 3u + 3u + 3u + 4u);
     const Leaf* l = ids.leafAt(5, 6);
