@@ -554,7 +554,7 @@ void Viewer::open() {
                     "\")");
     if (args_.frame.gl != "auto")
         throw Error("view: --gl: the viewer draws through its window's context (GLFW)");
-    if (setup_.fillAuto) setup_.frame.grid.fill = GridFill::Gl;
+    const bool fillAuto = setup_.fillAuto;
     setup_.fillAuto = false;
     subsample_ = setup_.frame.grid.enabled();
     if (subsample_) gridSquare_ = setup_.frame.grid.square;
@@ -569,6 +569,9 @@ void Viewer::open() {
     glfwSetScrollCallback(window_->handle(), onScroll);
     glfwSwapInterval(0);
     glRenderer_ = currentGlInfo().renderer;
+    // The auto fill: gl on a GPU, the CPU's lane fill where GL itself runs on the CPU.
+    if (fillAuto)
+        setup_.frame.grid.fill = softwareRenderer(glRenderer_) ? GridFill::Cpu : GridFill::Gl;
     overlay_ = std::make_unique<Overlay>(setup_.shaderDir);
     openScene(first, std::move(firstScene));
 }

@@ -7,6 +7,7 @@
 #include "gl/gl_id_source.h"
 #include "gl/presenter.h"
 #include "lanes/simd.h"
+#include "platform/gl_context.h"
 #ifdef PAPRSEK_HAVE_EMBREE
 #include "peer/embree_queries.h"
 #endif
@@ -51,9 +52,13 @@ std::unique_ptr<GlContext> openHeadlessContext(const FrameSetup& setup, bool che
 
 namespace {
 
-// The setup with the grid's auto fill decided: gl where a context is current, else cpu.
+// The setup with the grid's auto fill decided: gl where a context is current and draws on a GPU;
+// cpu without one, and on a software renderer, whose drawing takes the tracer's own cores (on
+// llvmpipe the lane fill is faster, docs/performance.md).
 FrameSetup withFill(FrameSetup setup, bool gl) {
-    if (setup.fillAuto) setup.frame.grid.fill = gl ? GridFill::Gl : GridFill::Cpu;
+    if (setup.fillAuto)
+        setup.frame.grid.fill =
+            gl && !softwareRenderer(currentGlInfo().renderer) ? GridFill::Gl : GridFill::Cpu;
     setup.fillAuto = false;
     return setup;
 }

@@ -112,7 +112,7 @@ void bindHybridSettings(CLI::App& cmd, FrameSettings& s, const std::string& grou
         ->capture_default_str();
     opt("--fill", s.fill,
         "Uniform squares: exact (traced against their one object), cpu or gl (interpolated; "
-        "auto: gl where a context can be made)")
+        "auto: gl on a GPU, cpu without one or on a software renderer such as llvmpipe)")
         ->capture_default_str();
     opt("--pixel-size", s.pixelSize, "One ray per NxN block of pixels (thesis table 4.2)")
         ->capture_default_str();

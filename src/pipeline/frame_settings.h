@@ -60,7 +60,7 @@ struct FrameSetup {
     FrameOptions frame;
     TessOptions tess;
     std::string gl = "auto";  // auto, egl, osmesa (GlBackend's names)
-    bool fillAuto = true;     // the grid's fill is gl where a context can be made, else cpu
+    bool fillAuto = true;     // the grid's fill is gl on a GPU's context, else cpu
     bool embree = false;      // closest hits and shadow rays through the Embree peer
     std::string shaderDir;
     CameraEdit camera;

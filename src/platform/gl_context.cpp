@@ -2,6 +2,8 @@
 
 #include <glad/gl.h>
 
+#include <cctype>
+
 #include "core/error.h"
 
 namespace paprsek {
@@ -35,6 +37,14 @@ GlInfo currentGlInfo() {
         return s ? std::string(reinterpret_cast<const char*>(s)) : std::string("?");
     };
     return GlInfo{str(GL_VENDOR), str(GL_RENDERER), str(GL_VERSION)};
+}
+
+bool softwareRenderer(const std::string& renderer) {
+    std::string r = renderer;
+    for (char& c : r) c = char(std::tolower(static_cast<unsigned char>(c)));
+    for (const char* name : {"llvmpipe", "softpipe", "swrast", "swiftshader"})
+        if (r.find(name) != std::string::npos) return true;
+    return false;
 }
 
 }  // namespace paprsek

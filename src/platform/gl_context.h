@@ -53,5 +53,8 @@ struct GlInfo {
     std::string vendor, renderer, version;
 };
 GlInfo currentGlInfo();
+// Whether a GL_RENDERER string names a software rasterizer (Mesa's llvmpipe, softpipe and swrast,
+// SwiftShader): its drawing runs on the same CPU cores as the tracer.
+bool softwareRenderer(const std::string& renderer);
 
 }  // namespace paprsek

@@ -20,7 +20,9 @@
 #include "core/image.h"
 #include "core/image_compare.h"
 #include "core/image_file.h"
+#include "pipeline/frame_pipeline.h"
 #include "pipeline/frame_settings.h"
+#include "platform/gl_context.h"
 
 #include "test_util.h"
 
@@ -346,8 +348,8 @@ TEST_F(Cli, AutoFallsBackToOsMesaThenToTheCpuIdSource) {
 
 TEST_F(Cli, SubsamplesWithEachFillAndDrawsTheGridView) {
     const std::string scene = test::sourcePath("assets/scenes/scene1.json");
-    Result gl = run("render -v " + scene + " --size 160x120 --subsample 20x15 --check -o " +
-                    path("gl.png"));
+    Result gl = run("render -v " + scene +
+                    " --size 160x120 --subsample 20x15 --fill gl --check -o " + path("gl.png"));
     ASSERT_EQ(gl.exitCode, 0) << gl.output;
     EXPECT_NE(gl.output.find("grid 8 px (20x15) min 1, test ids, fill gl"), std::string::npos)
         << gl.output;
@@ -795,6 +797,33 @@ TEST(FrameSettings, ReachEveryRenderingSubcommand) {
         for (const std::string& name : names)
             EXPECT_NE(r.output.find(name + " "), std::string::npos) << sub << " lacks " << name;
     }
+}
+
+// The grid's auto fill draws through GL only where GL has its own processor: a software
+// renderer rasterizes on the tracer's cores, where the lane fill is faster.
+TEST(FrameSettings, AutoFillIsGlOnAGpuAndCpuOnASoftwareRenderer) {
+    EXPECT_TRUE(softwareRenderer("llvmpipe (LLVM 15.0.6, 256 bits)"));
+    EXPECT_TRUE(softwareRenderer("softpipe"));
+    EXPECT_TRUE(softwareRenderer("Google SwiftShader"));
+    EXPECT_FALSE(softwareRenderer("NVIDIA H100 PCIe/PCIe/SSE2"));
+    EXPECT_FALSE(softwareRenderer("AMD Radeon RX 7900 XTX (radeonsi, navi31, LLVM 15.0.6)"));
+    EXPECT_FALSE(softwareRenderer("Mesa Intel(R) UHD Graphics 630 (CFL GT2)"));
+
+    FrameSettings s;
+    s.subsample = "8";
+    const FrameSetup setup = resolve(s, "render", 64, 48);
+    ASSERT_TRUE(setup.fillAuto);
+    auto scene = test::cachedScene(test::sourcePath("assets/scenes/scene1.json"));
+    std::unique_ptr<GlContext> context = makeHeadlessContext("auto");
+    if (context) {
+        const std::string renderer = currentGlInfo().renderer;
+        FramePipeline gl(scene, setup, true, context->name());
+        EXPECT_EQ(gl.setup().frame.grid.fill,
+                  softwareRenderer(renderer) ? GridFill::Cpu : GridFill::Gl)
+            << renderer;
+    }
+    FramePipeline none(scene, setup, false);
+    EXPECT_EQ(none.setup().frame.grid.fill, GridFill::Cpu);
 }
 
 TEST(FrameSettings, ResolveChecksOnceAndNamesTheSubcommand) {
