@@ -275,6 +275,21 @@ std::vector<std::string> shippedScenes() {
     return out;
 }
 
+// An ID buffer without GL (exact IDs) and the impostor plan id-exact's band is drawn from.
+struct ExactIdPass {
+    IdBuffer ids;
+    ProxyPlan plan;
+};
+ExactIdPass exactIdPass(const Scene& scene, const FrameOptions& opt) {
+    ExactIdPass pass;
+    const Camera cam = scene.camera(opt.width, opt.height);
+    pass.ids = test::exactIds(scene, cam);
+    TessOptions tess;
+    tess.impostors = true;
+    planProxies(scene, cam, tess, pass.plan);
+    return pass;
+}
+
 FrameBuffers renderAt(const std::shared_ptr<const Scene>& scene, PrimaryMode mode,
                       bool shadowPackets) {
     FrameOptions opt;
@@ -285,13 +300,8 @@ FrameBuffers renderAt(const std::shared_ptr<const Scene>& scene, PrimaryMode mod
     opt.trace.shadowPackets = shadowPackets;
     FrameRenderer r(scene, opt);
     if (mode == PrimaryMode::Trace) return r.render();
-    const Camera cam = scene->camera(opt.width, opt.height);
-    const IdBuffer ids = test::exactIds(*scene, cam);
-    ProxyPlan plan;
-    TessOptions tess;
-    tess.impostors = true;
-    planProxies(*scene, cam, tess, plan);
-    return r.render(&ids, &plan);
+    const ExactIdPass pass = exactIdPass(*scene, opt);
+    return r.render(&pass.ids, &pass.plan);
 }
 
 std::size_t differing(const FrameBuffers& a, const FrameBuffers& b) {
@@ -373,18 +383,13 @@ TEST_P(AtTarget, GridCornersAreTheScalarProbesSamplesAndSplitsBitForBit) {
             opt.grid.square = 8;
             opt.grid.fill = GridFill::Cpu;
             FrameRenderer r(scene, opt);
-            const Camera cam = scene->camera(opt.width, opt.height);
-            const IdBuffer ids = test::exactIds(*scene, cam);
-            ProxyPlan plan;
-            TessOptions tess;
-            tess.impostors = true;
-            planProxies(*scene, cam, tess, plan);
-            const FrameBuffers& frame = r.render(&ids, &plan);
+            const ExactIdPass pass = exactIdPass(*scene, opt);
+            const FrameBuffers& frame = r.render(&pass.ids, &pass.plan);
 
             TraceOptions scalar = opt.trace;
             scalar.shadowPackets = false;
             Tracer tracer(*scene, scalar);
-            tracer.setCamera(cam);
+            tracer.setCamera(scene->camera(opt.width, opt.height));
             Tracer::State st = tracer.makeState();
             std::size_t corners = 0, wrongSample = 0, wrongSplit = 0;
             for (const GridSquare& sq : r.gridSquares())
@@ -406,7 +411,7 @@ TEST_P(AtTarget, GridCornersAreTheScalarProbesSamplesAndSplitsBitForBit) {
             selectSimd("scalar");
             opt.trace.shadowPackets = false;
             FrameRenderer reference(scene, opt);
-            const FrameBuffers& expected = reference.render(&ids, &plan);
+            const FrameBuffers& expected = reference.render(&pass.ids, &pass.plan);
             selectSimd(GetParam());
             EXPECT_EQ(differing(frame, expected), 0u) << primaryModeName(mode);
         }
