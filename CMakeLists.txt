@@ -47,6 +47,7 @@ find_package(OpenEXR CONFIG REQUIRED)
 # (docs/architecture.md, "Lanes").
 find_package(hwy CONFIG REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(simdjson CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(tinyobjloader CONFIG REQUIRED)
 find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
@@ -65,6 +66,7 @@ add_library(paprsek_core STATIC
     src/core/thread_pool.cpp
     src/core/rng.cpp
     src/core/image_compare.cpp
+    src/core/memory.cpp
     src/geometry/transform.cpp
     src/geometry/bvh.cpp
     src/geometry/shapes.cpp
@@ -96,7 +98,7 @@ add_library(paprsek_core STATIC
 target_include_directories(paprsek_core PUBLIC src)
 target_link_libraries(paprsek_core
     PUBLIC glm::glm Threads::Threads
-    PRIVATE paprsek_warnings hwy::hwy nlohmann_json::nlohmann_json tinyobjloader::tinyobjloader PkgConfig::STB
+    PRIVATE paprsek_warnings hwy::hwy nlohmann_json::nlohmann_json simdjson::simdjson tinyobjloader::tinyobjloader PkgConfig::STB
             OpenEXR::OpenEXR)
 
 paprsek_embed(paprsek_embedded_shaders ${CMAKE_CURRENT_BINARY_DIR}/embedded_shaders.cpp

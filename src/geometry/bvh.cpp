@@ -1,7 +1,10 @@
 #include "geometry/bvh.h"
 
+#include "core/memory.h"
+
 #include <algorithm>
-#include <numeric>
+#include <exception>
+#include <thread>
 
 namespace paprsek {
 
@@ -11,16 +14,28 @@ constexpr float kTraversalCost = 1.0f;
 constexpr float kIntersectCost = 1.0f;
 }  // namespace
 
-Bvh::Bvh(const std::vector<Aabb>& boxes) {
+Bvh::Bvh(const std::vector<Aabb>& boxes, int threads) {
     if (boxes.empty()) return;
-    indices_.resize(boxes.size());
-    std::iota(indices_.begin(), indices_.end(), 0u);
-    std::vector<Aabb> padded(boxes.size());
-    for (size_t i = 0; i < boxes.size(); ++i) padded[i] = boxes[i].padded();
-    std::vector<Vec3> centers(boxes.size());
-    for (size_t i = 0; i < boxes.size(); ++i) centers[i] = boxes[i].center();
-    nodes_.reserve(2 * boxes.size() / kMaxLeafSize + 1);
-    buildNode(padded, centers, 0, std::uint32_t(boxes.size()), 1);
+    // The builder partitions the boxes themselves (with their centres and indices), not indices
+    // into them: at a million objects every pass then reads memory in order.
+    std::vector<BuildItem> items;
+    items.reserve(boxes.size());
+    adviseHugePages(items);
+    items.resize(boxes.size());
+    for (size_t i = 0; i < boxes.size(); ++i)
+        items[i] = BuildItem{boxes[i].padded(), boxes[i].center(), std::uint32_t(i)};
+    nodes_.reserve(2 * boxes.size() - 1);  // the most a tree of one-box leaves has
+    adviseHugePages(nodes_);
+    // Subtrees for twice as many threads as cores (halves are seldom even), at most 64.
+    const unsigned cores =
+        threads > 0 ? unsigned(threads) : std::max(1u, std::thread::hardware_concurrency());
+    int spawnLevels = 0;
+    while (cores > 1 && (1u << spawnLevels) < 2 * cores && spawnLevels < 6) ++spawnLevels;
+    depth_ = buildNode(items.data(), nodes_, 0, std::uint32_t(items.size()), 1, spawnLevels,
+                       nullptr, nullptr);
+    indices_.resize(items.size());
+    for (size_t i = 0; i < items.size(); ++i) indices_[i] = items[i].index;
+    std::vector<BuildItem>().swap(items);
     if (nodes_[0].count > 0) {
         // A single leaf: one wide node holding it.
         Bvh4Node root;
@@ -37,6 +52,7 @@ Bvh::Bvh(const std::vector<Aabb>& boxes) {
         wide_.push_back(root);
     } else {
         wide_.reserve(nodes_.size() / 2 + 1);
+        adviseHugePages(wide_);
         collapse(0);
     }
 }
@@ -88,62 +104,130 @@ std::uint32_t Bvh::collapse(std::uint32_t node) {
     return self;
 }
 
-std::uint32_t Bvh::buildNode(const std::vector<Aabb>& boxes, const std::vector<Vec3>& centers,
-                             std::uint32_t begin, std::uint32_t end, int depth) {
-    depth_ = std::max(depth_, depth);
-    std::uint32_t self = std::uint32_t(nodes_.size());
-    nodes_.emplace_back();
+namespace {
+
+// The boxes and centres binned along one axis, as SSE registers (x, y, z and a lane that is not
+// read). A bin is written when first used (`used` has a bit per bin), so small nodes do not pay
+// for clearing 16 bins three times.
+struct AxisBins {
+    __m128 lo[kBins], hi[kBins], centerLo[kBins], centerHi[kBins];
+    int count[kBins];
+    unsigned used;
+};
+
+Aabb toAabb(__m128 lo, __m128 hi) {
+    alignas(16) float l[4], h[4];
+    _mm_store_ps(l, lo);
+    _mm_store_ps(h, hi);
+    return Aabb{Vec3(l[0], l[1], l[2]), Vec3(h[0], h[1], h[2])};
+}
+
+// Aabb::extend (lo = p < lo ? p : lo, hi = hi < p ? p : hi) over SSE: minps(a, b) is a < b ? a : b.
+inline void extendBox(__m128& lo, __m128& hi, __m128 plo, __m128 phi) {
+    lo = _mm_min_ps(plo, lo);
+    hi = _mm_max_ps(phi, hi);
+}
+
+}  // namespace
+
+// Builds the subtree over items[begin, end) into `nodes` in preorder (the left child follows its
+// parent; an inner node's `first` is its right child) and returns the subtree's depth. `bounds`
+// and `centerBounds` are those of the items, known from the parent's bins (null at the root).
+// Large subtrees build their right half on a thread of its own (spawnLevels deep) into a vector
+// of their own, spliced in after the left half: the same tree, node for node, as one thread
+// builds, and the same as the one-pass-per-axis builder before it (the same bins, the same
+// candidates in the same order, the same std::partition).
+int Bvh::buildNode(BuildItem* items, std::vector<BvhNode>& nodes, std::uint32_t begin,
+                   std::uint32_t end, int depth, int spawnLevels, const Aabb* knownBounds,
+                   const Aabb* knownCenterBounds) {
+    const std::uint32_t self = std::uint32_t(nodes.size());
+    nodes.emplace_back();
     Aabb bounds, centerBounds;
-    for (std::uint32_t i = begin; i < end; ++i) {
-        bounds.extend(boxes[indices_[i]]);
-        centerBounds.extend(centers[indices_[i]]);
+    if (knownBounds) {
+        bounds = *knownBounds;
+        centerBounds = *knownCenterBounds;
+    } else {
+        for (std::uint32_t i = begin; i < end; ++i) {
+            bounds.extend(items[i].box);
+            centerBounds.extend(items[i].center);
+        }
     }
-    nodes_[self].bounds = bounds;
-    std::uint32_t n = end - begin;
+    nodes[self].bounds = bounds;
+    const std::uint32_t n = end - begin;
 
     auto makeLeaf = [&] {
-        nodes_[self].first = begin;
-        nodes_[self].count = std::uint16_t(n);
-        return self;
+        nodes[self].first = begin;
+        nodes[self].count = std::uint16_t(n);
+        return depth;
     };
     if (n <= 1 || depth >= kMaxDepth) return makeLeaf();
 
-    // Binned SAH: try kBins-1 split planes on each axis of the centroid bounds.
+    // Binned SAH: kBins-1 split planes on each axis of the centroid bounds, the three axes binned
+    // in one pass over the items.
+    const Vec3 extent = centerBounds.extent();
+    alignas(16) float scaleLanes[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+    alignas(16) float originLanes[4] = {centerBounds.lo.x, centerBounds.lo.y, centerBounds.lo.z,
+                                        0.0f};
+    for (int axis = 0; axis < 3; ++axis)
+        if (extent[axis] > 0.0f) scaleLanes[axis] = float(kBins) / extent[axis];
+    const __m128 scale = _mm_load_ps(scaleLanes), origin = _mm_load_ps(originLanes);
+    AxisBins bins[3];
+    for (AxisBins& b : bins) b.used = 0;
+    for (std::uint32_t i = begin; i < end; ++i) {
+        const BuildItem& it = items[i];
+        // lo.xyz hi.x | hi.xyz center.x | center.xyz index: the fourth lanes are never read.
+        const __m128 lo = _mm_loadu_ps(&it.box.lo.x), hi = _mm_loadu_ps(&it.box.hi.x);
+        const __m128 c = _mm_loadu_ps(&it.center.x);
+        alignas(16) std::int32_t bin[4];
+        _mm_store_si128(reinterpret_cast<__m128i*>(bin),
+                        _mm_cvttps_epi32(_mm_mul_ps(_mm_sub_ps(c, origin), scale)));
+        for (int axis = 0; axis < 3; ++axis) {
+            const int b = std::min(kBins - 1, bin[axis]);
+            AxisBins& ab = bins[axis];
+            if (ab.used >> b & 1u) {
+                extendBox(ab.lo[b], ab.hi[b], lo, hi);
+                extendBox(ab.centerLo[b], ab.centerHi[b], c, c);
+                ++ab.count[b];
+            } else {
+                ab.used |= 1u << b;
+                ab.lo[b] = lo;
+                ab.hi[b] = hi;
+                ab.centerLo[b] = ab.centerHi[b] = c;
+                ab.count[b] = 1;
+            }
+        }
+    }
+    // The sweeps visit the used bins only: an empty bin changes neither side's box nor count, so
+    // a split after it costs what the split before it does, and the strict < keeps the first.
     float bestCost = kInfinity;
     int bestAxis = -1, bestSplit = 0;
-    Vec3 extent = centerBounds.extent();
     for (int axis = 0; axis < 3; ++axis) {
         if (!(extent[axis] > 0.0f)) continue;
-        Aabb binBox[kBins];
-        int binCount[kBins] = {};
-        float scale = float(kBins) / extent[axis];
-        for (std::uint32_t i = begin; i < end; ++i) {
-            std::uint32_t p = indices_[i];
-            int b = std::min(kBins - 1, int((centers[p][axis] - centerBounds.lo[axis]) * scale));
-            binBox[b].extend(boxes[p]);
-            ++binCount[b];
-        }
+        const AxisBins& ab = bins[axis];
+        int used[kBins], m = 0;
+        for (unsigned bits = ab.used; bits; bits &= bits - 1) used[m++] = __builtin_ctz(bits);
         float rightArea[kBins];
         int rightCount[kBins];
-        Aabb acc;
+        __m128 accLo = _mm_set1_ps(kInfinity), accHi = _mm_set1_ps(-kInfinity);
         int cnt = 0;
-        for (int b = kBins - 1; b > 0; --b) {
-            acc.extend(binBox[b]);
-            cnt += binCount[b];
-            rightArea[b] = acc.area();
-            rightCount[b] = cnt;
+        for (int j = m - 1; j > 0; --j) {
+            extendBox(accLo, accHi, ab.lo[used[j]], ab.hi[used[j]]);
+            cnt += ab.count[used[j]];
+            rightArea[j] = toAabb(accLo, accHi).area();
+            rightCount[j] = cnt;
         }
-        acc = Aabb();
+        accLo = _mm_set1_ps(kInfinity);
+        accHi = _mm_set1_ps(-kInfinity);
         cnt = 0;
-        for (int b = 0; b < kBins - 1; ++b) {
-            acc.extend(binBox[b]);
-            cnt += binCount[b];
-            if (cnt == 0 || rightCount[b + 1] == 0) continue;
-            float cost = acc.area() * float(cnt) + rightArea[b + 1] * float(rightCount[b + 1]);
+        for (int j = 0; j + 1 < m; ++j) {
+            extendBox(accLo, accHi, ab.lo[used[j]], ab.hi[used[j]]);
+            cnt += ab.count[used[j]];
+            const float cost = toAabb(accLo, accHi).area() * float(cnt) +
+                               rightArea[j + 1] * float(rightCount[j + 1]);
             if (cost < bestCost) {
                 bestCost = cost;
                 bestAxis = axis;
-                bestSplit = b;
+                bestSplit = used[j];
             }
         }
     }
@@ -153,26 +237,74 @@ std::uint32_t Bvh::buildNode(const std::vector<Aabb>& boxes, const std::vector<V
     if (n <= std::uint32_t(kMaxLeafSize) && leafCost <= splitCost) return makeLeaf();
 
     std::uint32_t mid;
-    if (bestAxis >= 0) {
-        float scale = float(kBins) / extent[bestAxis];
-        auto* split =
-            std::partition(indices_.data() + begin, indices_.data() + end, [&](std::uint32_t p) {
-                int b = std::min(kBins - 1,
-                                 int((centers[p][bestAxis] - centerBounds.lo[bestAxis]) * scale));
-                return b <= bestSplit;
-            });
-        mid = std::uint32_t(split - indices_.data());
-        nodes_[self].axis = std::uint16_t(bestAxis);
+    Aabb side[2], sideCenters[2];  // the children's bounds, from the bins
+    const bool sidesKnown = bestAxis >= 0;
+    if (sidesKnown) {
+        const AxisBins& ab = bins[bestAxis];
+        for (int k = 0; k < 2; ++k) {
+            __m128 lo = _mm_set1_ps(kInfinity), hi = _mm_set1_ps(-kInfinity);
+            __m128 clo = lo, chi = hi;
+            for (int b = k ? bestSplit + 1 : 0; b < (k ? kBins : bestSplit + 1); ++b) {
+                if (!(ab.used >> b & 1u)) continue;
+                extendBox(lo, hi, ab.lo[b], ab.hi[b]);
+                extendBox(clo, chi, ab.centerLo[b], ab.centerHi[b]);
+            }
+            side[k] = toAabb(lo, hi);
+            sideCenters[k] = toAabb(clo, chi);
+        }
+        const float s = scaleLanes[bestAxis], lo = centerBounds.lo[bestAxis];
+        auto* split = std::partition(items + begin, items + end, [&](const BuildItem& it) {
+            return std::min(kBins - 1, int((it.center[bestAxis] - lo) * s)) <= bestSplit;
+        });
+        mid = std::uint32_t(split - items);
+        nodes[self].axis = std::uint16_t(bestAxis);
     } else {
         // All centroids coincide: split the list in half (keeps leaves small).
         mid = begin + n / 2;
-        nodes_[self].axis = 0;
+        nodes[self].axis = 0;
     }
-    buildNode(boxes, centers, begin, mid, depth + 1);
-    std::uint32_t right = buildNode(boxes, centers, mid, end, depth + 1);
-    nodes_[self].first = right;
-    nodes_[self].count = 0;
-    return self;
+    const Aabb* leftBounds = sidesKnown ? &side[0] : nullptr;
+    const Aabb* rightBounds = sidesKnown ? &side[1] : nullptr;
+    const Aabb* leftCenters = sidesKnown ? &sideCenters[0] : nullptr;
+    const Aabb* rightCenters = sidesKnown ? &sideCenters[1] : nullptr;
+    nodes[self].count = 0;
+    constexpr std::uint32_t kSpawnItems = 1u << 14;
+    if (spawnLevels > 0 && end - mid >= kSpawnItems && mid - begin >= kSpawnItems) {
+        std::vector<BvhNode> right;
+        right.reserve(2 * (end - mid) - 1);
+        int rightDepth = 0;
+        std::exception_ptr failed;
+        std::thread worker([&] {
+            try {
+                rightDepth = buildNode(items, right, mid, end, depth + 1, spawnLevels - 1,
+                                       rightBounds, rightCenters);
+            } catch (...) {
+                failed = std::current_exception();
+            }
+        });
+        int leftDepth = 0;
+        try {
+            leftDepth = buildNode(items, nodes, begin, mid, depth + 1, spawnLevels - 1, leftBounds,
+                                  leftCenters);
+        } catch (...) {
+            worker.join();
+            throw;
+        }
+        worker.join();
+        if (failed) std::rethrow_exception(failed);
+        const std::uint32_t offset = std::uint32_t(nodes.size());
+        for (BvhNode& r : right)
+            if (r.count == 0) r.first += offset;
+        nodes.insert(nodes.end(), right.begin(), right.end());
+        nodes[self].first = offset;
+        return std::max(leftDepth, rightDepth);
+    }
+    const int leftDepth =
+        buildNode(items, nodes, begin, mid, depth + 1, spawnLevels, leftBounds, leftCenters);
+    nodes[self].first = std::uint32_t(nodes.size());
+    const int rightDepth =
+        buildNode(items, nodes, mid, end, depth + 1, spawnLevels, rightBounds, rightCenters);
+    return std::max(leftDepth, rightDepth);
 }
 
 }  // namespace paprsek

@@ -42,7 +42,9 @@ class Bvh {
     static constexpr int kMaxDepth = 64;
 
     Bvh() = default;
-    explicit Bvh(const std::vector<Aabb>& boxes);
+    // Builds over the boxes on `threads` threads (0: one per core); any count builds the same
+    // tree.
+    explicit Bvh(const std::vector<Aabb>& boxes, int threads = 0);
 
     bool empty() const { return nodes_.empty(); }
     const std::vector<BvhNode>& nodes() const { return nodes_; }
@@ -60,8 +62,14 @@ class Bvh {
     void overlapping(const Aabb& box, Visit&& visit) const;
 
   private:
-    std::uint32_t buildNode(const std::vector<Aabb>& boxes, const std::vector<Vec3>& centers,
-                            std::uint32_t begin, std::uint32_t end, int depth);
+    struct BuildItem {
+        Aabb box;  // padded
+        Vec3 center;
+        std::uint32_t index;
+    };
+    static int buildNode(BuildItem* items, std::vector<BvhNode>& nodes, std::uint32_t begin,
+                         std::uint32_t end, int depth, int spawnLevels, const Aabb* bounds,
+                         const Aabb* centerBounds);
     std::uint32_t collapse(std::uint32_t node);
 
     std::vector<BvhNode> nodes_;  // the binary tree (box queries)

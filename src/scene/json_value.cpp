@@ -5,14 +5,43 @@
 #include <cmath>
 #include <iterator>
 
+#include <cstring>
+
+#include <simdjson.h>
 #include <nlohmann/json.hpp>
 
 namespace paprsek {
 
-const JsonValue* JsonValue::find(const std::string& key) const {
+const JsonValue* JsonValue::find(std::string_view key) const {
     for (const JsonMember& m : members)
         if (m.key == key) return &m.value;
     return nullptr;
+}
+
+bool operator==(const JsonValue& a, const JsonValue& b) {
+    if (a.kind != b.kind || a.loc.str() != b.loc.str()) return false;
+    switch (a.kind) {
+        case JsonValue::Kind::Null:
+            return true;
+        case JsonValue::Kind::Bool:
+            return a.boolean == b.boolean;
+        case JsonValue::Kind::Number:
+            return std::memcmp(&a.number, &b.number, sizeof a.number) == 0 &&
+                   a.integer == b.integer;
+        case JsonValue::Kind::String:
+            return a.string == b.string;
+        case JsonValue::Kind::Array:
+            return a.items == b.items;
+        case JsonValue::Kind::Object:
+            if (a.members.size() != b.members.size()) return false;
+            for (size_t i = 0; i < a.members.size(); ++i)
+                if (a.members[i].key != b.members[i].key ||
+                    a.members[i].keyLoc.str() != b.members[i].keyLoc.str() ||
+                    !(a.members[i].value == b.members[i].value))
+                    return false;
+            return true;
+    }
+    return false;
 }
 
 const char* JsonValue::kindName(Kind k) {
@@ -65,7 +94,7 @@ struct TrackingIterator {
 
 class LocatingSax : public nlohmann::json_sax<nlohmann::json> {
   public:
-    LocatingSax(const std::string& text, const std::string& file, const char** last)
+    LocatingSax(std::string_view text, const std::string& file, const char** last)
         : text_(text), file_(std::make_shared<const std::string>(file)), last_(last) {
         lineStarts_.push_back(0);
         for (size_t i = 0; i < text.size(); ++i)
@@ -209,7 +238,7 @@ class LocatingSax : public nlohmann::json_sax<nlohmann::json> {
         std::string key;
         SourceLoc keyLoc;
     };
-    const std::string& text_;
+    std::string_view text_;
     std::shared_ptr<const std::string> file_;
     const char** last_;
     std::vector<size_t> lineStarts_;
@@ -220,13 +249,256 @@ class LocatingSax : public nlohmann::json_sax<nlohmann::json> {
 
 }  // namespace
 
-JsonValue parseJson(const std::string& text, const std::string& file) {
+JsonValue parseJsonCarefully(std::string_view text, const std::string& file) {
     if (text.empty()) throw SceneError(SourceLoc{file, 1, 1}, "malformed JSON: the file is empty");
     const char* last = nullptr;
     LocatingSax sax(text, file, &last);
     TrackingIterator begin{text.data(), &last}, end{text.data() + text.size(), &last};
     nlohmann::json::sax_parse(begin, end, &sax);
     return std::move(sax.root);
+}
+
+namespace {
+
+namespace od = simdjson::ondemand;
+
+// The fast path declines: the careful path reads the text again and says why.
+struct Decline {};
+
+// Line and column of a place in the text, counted forward from the last place asked for: the fast
+// path asks in document order, so the whole text is scanned for line breaks once.
+class Locator {
+  public:
+    Locator(const char* text, std::size_t size, const std::string& file)
+        : text_(text), size_(size), file_(std::make_shared<const std::string>(file)) {}
+
+    SourceLoc at(const char* p) {
+        std::size_t offset = std::size_t(p - text_);
+        if (offset > size_) throw Decline{};
+        if (offset < pos_) pos_ = lineStart_ = 0, line_ = 1;
+        while (const void* nl = std::memchr(text_ + pos_, '\n', offset - pos_)) {
+            ++line_;
+            pos_ = lineStart_ = std::size_t(static_cast<const char*>(nl) - text_) + 1;
+        }
+        pos_ = offset;
+        return SourceLoc{file_, line_, int(offset - lineStart_ + 1)};
+    }
+
+  private:
+    const char* text_;
+    std::size_t size_;
+    std::shared_ptr<const std::string> file_;
+    std::size_t pos_ = 0, lineStart_ = 0;
+    int line_ = 1;
+};
+
+// A string's raw text runs from just past its opening quote to the first unescaped quote. Returns
+// it when it needs no unescaping; nullopt-like empty data when it has a backslash. Control
+// characters are refused as the careful path refuses them.
+bool plainString(const char* raw, std::string_view& out) {
+    const char* p = raw;
+    for (;; ++p) {
+        const unsigned char c = static_cast<unsigned char>(*p);
+        if (c == '"') break;
+        if (c == '\\') return false;
+        if (c < 0x20) throw Decline{};
+    }
+    out = std::string_view(raw, std::size_t(p - raw));
+    return true;
+}
+
+void checkEscapedString(const char* raw) {
+    for (const char* p = raw;; ++p) {
+        const unsigned char c = static_cast<unsigned char>(*p);
+        if (c == '\\') {
+            ++p;
+            continue;
+        }
+        if (c == '"') return;
+        if (c < 0x20) throw Decline{};
+    }
+}
+
+class FastFiller {
+  public:
+    explicit FastFiller(Locator& locate) : locate_(locate) {}
+
+    // Fills dst from v, reusing dst's storage (its strings and vectors keep their capacity).
+    void fill(JsonValue& dst, od::value v) {
+        const char* start = v.raw_json_token().data();
+        dst.loc = locate_.at(start);
+        switch (v.type().value()) {
+            case od::json_type::object: {
+                dst.kind = JsonValue::Kind::Object;
+                dst.items.clear();
+                std::size_t n = 0;
+                for (auto member : v.get_object()) {
+                    od::field f;
+                    if (std::move(member).get(f)) throw Decline{};
+                    if (n == dst.members.size()) dst.members.emplace_back();
+                    JsonMember& m = dst.members[n];
+                    fillKey(m, f);
+                    for (std::size_t i = 0; i < n; ++i)
+                        if (dst.members[i].key == m.key) throw Decline{};  // careful path names it
+                    ++n;
+                    fill(m.value, f.value());
+                }
+                dst.members.resize(n);
+                return;
+            }
+            case od::json_type::array: {
+                dst.kind = JsonValue::Kind::Array;
+                dst.members.clear();
+                std::size_t n = 0;
+                for (auto item : v.get_array()) {
+                    if (n == dst.items.size()) dst.items.emplace_back();
+                    fill(dst.items[n++], item.value());
+                }
+                dst.items.resize(n);
+                return;
+            }
+            default:
+                break;
+        }
+        dst.items.clear();
+        dst.members.clear();
+        fillScalar(dst, v, start);
+    }
+
+    void fillKey(JsonMember& m, od::field& f) {
+        const char* raw = f.key().raw();
+        m.keyLoc = locate_.at(raw - 1);
+        std::string_view plain;
+        if (plainString(raw, plain)) {
+            m.key.assign(plain);
+        } else {
+            checkEscapedString(raw);
+            m.key.assign(f.unescaped_key().value());
+        }
+    }
+
+  private:
+    void fillScalar(JsonValue& dst, od::value& v, const char* start) {
+        switch (v.type().value()) {
+            case od::json_type::number: {
+                dst.kind = JsonValue::Kind::Number;
+                switch (v.get_number_type().value()) {
+                    case od::number_type::signed_integer:
+                        dst.number = double(v.get_int64().value());
+                        dst.integer = true;
+                        break;
+                    case od::number_type::unsigned_integer:
+                        dst.number = double(v.get_uint64().value());
+                        dst.integer = true;
+                        break;
+                    case od::number_type::floating_point_number:
+                        dst.number = v.get_double().value();
+                        dst.integer = false;
+                        break;
+                    default:
+                        throw Decline{};
+                }
+                if (!std::isfinite(dst.number)) throw Decline{};
+                return;
+            }
+            case od::json_type::string: {
+                dst.kind = JsonValue::Kind::String;
+                std::string_view plain;
+                if (plainString(start + 1, plain)) {
+                    dst.string.assign(plain);
+                } else {
+                    checkEscapedString(start + 1);
+                    dst.string.assign(v.get_string().value());
+                }
+                return;
+            }
+            case od::json_type::boolean:
+                dst.kind = JsonValue::Kind::Bool;
+                dst.boolean = v.get_bool().value();
+                return;
+            case od::json_type::null:
+                if (!v.is_null().value()) throw Decline{};
+                dst.kind = JsonValue::Kind::Null;
+                return;
+            default:
+                throw Decline{};
+        }
+    }
+
+    Locator& locate_;
+};
+
+bool parseFast(const char* data, std::size_t size, std::size_t capacity, const std::string& file,
+               JsonValue& root, const JsonArrayStream* stream) {
+    Locator locate(data, size, file);
+    FastFiller filler(locate);
+    od::parser parser;
+    // A UTF-8 byte-order mark is skipped (as the careful path skips it) but still counted in
+    // the columns of the first line.
+    const std::size_t bom = size >= 3 && std::memcmp(data, "\xEF\xBB\xBF", 3) == 0 ? 3 : 0;
+    try {
+        od::document doc =
+            parser.iterate(simdjson::padded_string_view(data + bom, size - bom, capacity - bom));
+        od::object object;
+        if (doc.get_object().get(object)) return false;
+        root = JsonValue{};
+        root.kind = JsonValue::Kind::Object;
+        // The opening brace: after a byte-order mark and white space, as the careful path counts.
+        std::size_t open = bom;
+        while (open < size && std::strchr(" \t\r\n", data[open]) && data[open]) ++open;
+        root.loc = locate.at(data + open);
+        JsonValue element;
+        for (auto member : object) {
+            od::field f;
+            if (std::move(member).get(f)) return false;
+            root.members.emplace_back();
+            JsonMember& m = root.members.back();
+            filler.fillKey(m, f);
+            for (std::size_t i = 0; i + 1 < root.members.size(); ++i)
+                if (root.members[i].key == m.key) return false;
+            od::value v = f.value();
+            od::array array;
+            if (stream && m.key == stream->key && v.type().value() == od::json_type::array &&
+                !v.get_array().get(array)) {
+                m.value.kind = JsonValue::Kind::Array;
+                m.value.loc = locate.at(v.raw_json_token().data());
+                // count_elements checks the array's structure and rewinds it.
+                stream->begin(array.count_elements().value());
+                for (auto item : array) {
+                    filler.fill(element, item.value());
+                    stream->element(element);
+                }
+            } else {
+                filler.fill(m.value, v);
+            }
+        }
+        // Nothing but white space may follow the root object.
+        const char* after = nullptr;
+        if (!doc.current_location().get(after)) return false;
+        return true;
+    } catch (const simdjson::simdjson_error&) {
+        return false;
+    } catch (const Decline&) {
+        return false;
+    }
+}
+
+}  // namespace
+
+bool parseJsonFast(std::string_view text, std::size_t readable, const std::string& file,
+                   JsonValue& root, const JsonArrayStream* stream) {
+    if (text.empty()) return false;
+    if (readable >= text.size() + simdjson::SIMDJSON_PADDING)
+        return parseFast(text.data(), text.size(), readable, file, root, stream);
+    simdjson::padded_string padded(text);
+    return parseFast(padded.data(), padded.size(), padded.size() + simdjson::SIMDJSON_PADDING, file,
+                     root, stream);
+}
+
+JsonValue parseJson(const std::string& text, const std::string& file) {
+    JsonValue root;
+    if (parseJsonFast(text, text.capacity(), file, root)) return root;
+    return parseJsonCarefully(text, file);
 }
 
 }  // namespace paprsek

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "core/memory.h"
 #include "geometry/mesh.h"
 #include "scene/scene_loader.h"
 
@@ -52,14 +53,14 @@ class Builder {
                 if (desc_.textures[i].name == m.texture) mat.texture = int(i);
             s.materials.push_back(mat);
         }
+        s.objects.reserve(desc_.objects.size());
+        adviseHugePages(s.objects);
         for (size_t i = 0; i < desc_.objects.size(); ++i) {
             SceneObject o;
             o.prim = makePrimitive(desc_.objects[i], Transform(), 0);
             o.id = objectIdFromIndex(std::uint32_t(i));
-            o.name = desc_.objects[i].name;
             s.objects.push_back(std::move(o));
         }
-        buildAcceleration(s);
         return s;
     }
 
@@ -86,7 +87,7 @@ class Builder {
         Vec3 pivot(0.0f);
         if (d.type == ShapeKind::Sphere) pivot = d.center;
         if (d.type == ShapeKind::Box) pivot = 0.5f * (d.lo + d.hi);
-        Transform world = parent * d.transform.toTransform(pivot);
+        Transform world = parent * d.transform->toTransform(pivot);
         Primitive p;
         p.material = materialIndex(d.material, material);
         float s = 1.0f;
@@ -131,7 +132,7 @@ class Builder {
                 break;
             }
             case ShapeKind::Mesh:
-                p.shape = Mesh{makeMesh(d, world)};
+                p.shape = Mesh{makeMesh(*d.mesh, world)};
                 break;
             case ShapeKind::Csg: {
                 auto child = [&](size_t i) {
@@ -155,7 +156,7 @@ class Builder {
         return p;
     }
 
-    std::shared_ptr<const MeshData> makeMesh(const ObjectDesc& d, const Transform& world) {
+    std::shared_ptr<const MeshData> makeMesh(const MeshDesc& d, const Transform& world) {
         auto m = std::make_shared<MeshData>();
         if (!d.objPath.empty()) {
             loadObj(d, *m);
@@ -171,7 +172,7 @@ class Builder {
         return m;
     }
 
-    void loadObj(const ObjectDesc& d, MeshData& m) {
+    void loadObj(const MeshDesc& d, MeshData& m) {
         tinyobj::ObjReaderConfig config;
         config.triangulate = true;
         config.vertex_color = false;
@@ -257,11 +258,18 @@ class Builder {
 
 }  // namespace
 
-void buildAcceleration(Scene& s) {
+namespace {
+
+// The bounded and plane lists, the bounds and the scale; returns the bounded objects' boxes, for
+// the BVH.
+std::vector<Aabb> placeObjects(Scene& s) {
     s.bounded.clear();
     s.planes.clear();
     s.bounds = Aabb{};
     std::vector<Aabb> boxes;
+    boxes.reserve(s.objects.size());
+    adviseHugePages(boxes);
+    s.bounded.reserve(s.objects.size());
     for (size_t i = 0; i < s.objects.size(); ++i) {
         const Primitive& p = s.objects[i].prim;
         if (p.bounded()) {
@@ -275,10 +283,16 @@ void buildAcceleration(Scene& s) {
             s.planes.push_back(std::uint32_t(i));
         }
     }
-    s.bvh = Bvh(boxes);
     s.scale = s.bounds.empty() ? std::max(1.0f, glm::length(s.cameraDesc.position))
                                : std::max(maxAbs(s.bounds.lo), maxAbs(s.bounds.hi));
     s.scale = std::max(s.scale, 1e-6f);
+    return boxes;
+}
+
+}  // namespace
+
+void buildAcceleration(Scene& s) {
+    s.bvh = Bvh(placeObjects(s));
 }
 
 namespace {
@@ -301,7 +315,9 @@ void frameBounds(CameraDesc& c, const Aabb& bounds) {
 
 Scene buildScene(const SceneDesc& desc) {
     Scene s = Builder(desc).build();
+    const std::vector<Aabb> boxes = placeObjects(s);
     if (!desc.camera.given && !s.bounds.empty()) frameBounds(s.cameraDesc, s.bounds);
+    s.bvh = Bvh(boxes);
     return s;
 }
 
@@ -365,6 +381,18 @@ void checkRenderable(const SceneDesc& desc, const Scene& scene) {
 Scene buildRenderableScene(const SceneDesc& desc) {
     Scene s = buildScene(desc);
     checkRenderable(desc, s);
+    return s;
+}
+
+Scene buildRenderableScene(SceneDesc&& desc) {
+    // As above, with the description's objects let go before the BVH is built: at a million
+    // objects they are 200 MB that the build would otherwise hold on to.
+    Scene s = Builder(desc).build();
+    std::vector<Aabb> boxes = placeObjects(s);
+    if (!desc.camera.given && !s.bounds.empty()) frameBounds(s.cameraDesc, s.bounds);
+    checkRenderable(desc, s);
+    std::vector<ObjectDesc>().swap(desc.objects);  // `= {}` would keep the storage
+    s.bvh = Bvh(boxes);
     return s;
 }
 

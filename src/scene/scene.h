@@ -31,10 +31,11 @@ struct Light {
     Rgb color{1.0f};  // colour times intensity
 };
 
+// An object as the tracer sees it; its name and file location stay in the SceneDesc, at the same
+// index.
 struct SceneObject {
     Primitive prim;
     ObjectId id = kNoObject;
-    std::string name;
 };
 
 struct Scene {
@@ -68,8 +69,10 @@ void buildAcceleration(Scene& scene);
 // objects, no lights, or the camera inside a solid object (sphere, box or CSG; open meshes have no
 // inside).
 void checkRenderable(const SceneDesc& desc, const Scene& scene);
-// buildScene, then checkRenderable: what the commands render.
+// buildScene, then checkRenderable: what the commands render. The second form empties
+// desc.objects once they are built (before the BVH), for a smaller peak in memory.
 Scene buildRenderableScene(const SceneDesc& desc);
+Scene buildRenderableScene(SceneDesc&& desc);
 // Loads, builds and checks a scene file.
 std::shared_ptr<const Scene> loadScene(const std::string& path);
 

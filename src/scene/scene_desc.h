@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -73,12 +74,58 @@ struct TransformDesc {
     }
 };
 
+// A part that most objects lack, held behind a pointer so that it costs 8 bytes where it is
+// absent (a scene of a million spheres has no meshes and few transforms); copies copy the part.
+template <class T>
+class Part {
+  public:
+    Part() = default;
+    Part(const Part& o) : p_(o.p_ ? std::make_unique<T>(*o.p_) : nullptr) {}
+    Part(Part&&) noexcept = default;
+    Part& operator=(const Part& o) {
+        if (this != &o) p_ = o.p_ ? std::make_unique<T>(*o.p_) : nullptr;
+        return *this;
+    }
+    Part& operator=(Part&&) noexcept = default;
+    Part& operator=(T value) {
+        p_ = std::make_unique<T>(std::move(value));
+        return *this;
+    }
+    explicit operator bool() const { return p_ != nullptr; }
+    // The part, made empty (default values) the first time it is asked for.
+    T& make() {
+        if (!p_) p_ = std::make_unique<T>();
+        return *p_;
+    }
+    // The part, or the defaults where it is absent.
+    const T& operator*() const { return p_ ? *p_ : defaults(); }
+    const T* operator->() const { return &**this; }
+
+  private:
+    static const T& defaults() {
+        static const T d{};
+        return d;
+    }
+    std::unique_ptr<T> p_;
+};
+
+// A mesh object's triangles: inline data, or an OBJ file.
+struct MeshDesc {
+    std::string objPath;
+    SourceLoc fileLoc;
+    std::vector<Vec3> vertices;
+    std::vector<Vec3> normals;
+    std::vector<Vec2> uvs;
+    std::vector<std::uint32_t> indices;
+};
+
 struct ObjectDesc {
     ShapeKind type = ShapeKind::Sphere;
+    CsgOp op = CsgOp::Union;  // csg: children combined left to right
     std::string name;
     std::string material;  // empty: the parent's (CSG) or the default material
     SourceLoc materialLoc;
-    TransformDesc transform;
+    Part<TransformDesc> transform;  // absent: the identity
     // sphere
     Vec3 center{0.0f};
     float radius = 1.0f;
@@ -88,16 +135,8 @@ struct ObjectDesc {
     float uvScale = 1.0f;
     // box
     Vec3 lo{-0.5f}, hi{0.5f};
-    // mesh: inline data, or an OBJ file
-    std::string objPath;
-    SourceLoc fileLoc;
-    std::vector<Vec3> vertices;
-    std::vector<Vec3> normals;
-    std::vector<Vec2> uvs;
-    std::vector<std::uint32_t> indices;
-    // csg: children combined left to right
-    CsgOp op = CsgOp::Union;
-    std::vector<ObjectDesc> children;
+    Part<MeshDesc> mesh;
+    std::vector<ObjectDesc> children;  // csg
     SourceLoc loc;
 };
 

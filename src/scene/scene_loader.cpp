@@ -1,14 +1,18 @@
 #include "scene/scene_loader.h"
 
 #include <algorithm>
+#include <array>
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
+#include <optional>
 #include <sstream>
 
 #include "core/image.h"
+#include "core/memory.h"
 #include "scene/json_value.h"
 
 namespace paprsek {
@@ -43,6 +47,10 @@ std::string suggestion(const std::string& word, const std::vector<std::string>& 
         }
     }
     return best.empty() ? "" : " (did you mean \"" + best + "\"?)";
+}
+
+std::string quoted(std::string_view key) {
+    return "\"" + std::string(key) + "\"";
 }
 
 [[noreturn]] void fail(const JsonValue& v, const std::string& message) {
@@ -96,53 +104,62 @@ class Fields {
     Fields(const JsonValue& v, const std::string& what) : v_(v), what_(what) {
         expectKind(v, Kind::Object, what);
     }
-    const JsonValue* get(const std::string& key) {
-        known_.push_back(key);
+    // Keys are the readers' literals: they outlive the Fields.
+    const JsonValue* get(std::string_view key) {
+        if (knownCount_ < known_.size())
+            known_[knownCount_++] = key;
+        else
+            moreKnown_.push_back(key);
         return v_.find(key);
     }
-    const JsonValue& require(const std::string& key) {
+    const JsonValue& require(std::string_view key) {
         const JsonValue* f = get(key);
-        if (!f) fail(v_, what_ + " needs \"" + key + "\"");
+        if (!f) fail(v_, what_ + " needs \"" + std::string(key) + "\"");
         return *f;
     }
     void allow(std::initializer_list<const char*> keys) {
-        for (const char* k : keys) known_.push_back(k);
+        for (const char* k : keys) get(k);
     }
-    float number(const std::string& key, float fallback) {
+    float number(std::string_view key, float fallback) {
         const JsonValue* f = get(key);
-        return f ? readNumber(*f, "\"" + key + "\"") : fallback;
+        return f ? readNumber(*f, quoted(key)) : fallback;
     }
-    float positive(const std::string& key, float fallback) {
-        const JsonValue* f = get(key);
-        if (!f) return fallback;
-        float x = readNumber(*f, "\"" + key + "\"");
-        if (!(x > 0.0f)) fail(*f, "\"" + key + "\" must be > 0, got " + shortNumber(f->number));
-        return x;
-    }
-    float unit(const std::string& key, float fallback) {
+    float positive(std::string_view key, float fallback) {
         const JsonValue* f = get(key);
         if (!f) return fallback;
-        float x = readNumber(*f, "\"" + key + "\"");
-        if (x < 0.0f || x > 1.0f) fail(*f, "\"" + key + "\" must be between 0 and 1");
+        float x = readNumber(*f, quoted(key));
+        if (!(x > 0.0f)) fail(*f, quoted(key) + " must be > 0, got " + shortNumber(f->number));
         return x;
     }
-    Vec3 vec3(const std::string& key, Vec3 fallback) {
+    float unit(std::string_view key, float fallback) {
         const JsonValue* f = get(key);
-        return f ? readVec3(*f, "\"" + key + "\"") : fallback;
+        if (!f) return fallback;
+        float x = readNumber(*f, quoted(key));
+        if (x < 0.0f || x > 1.0f) fail(*f, quoted(key) + " must be between 0 and 1");
+        return x;
     }
-    Rgb color(const std::string& key, Rgb fallback) {
+    Vec3 vec3(std::string_view key, Vec3 fallback) {
         const JsonValue* f = get(key);
-        return f ? readColor(*f, "\"" + key + "\"") : fallback;
+        return f ? readVec3(*f, quoted(key)) : fallback;
     }
-    std::string string(const std::string& key, const std::string& fallback) {
+    Rgb color(std::string_view key, Rgb fallback) {
         const JsonValue* f = get(key);
-        return f ? readString(*f, "\"" + key + "\"") : fallback;
+        return f ? readColor(*f, quoted(key)) : fallback;
+    }
+    std::string string(std::string_view key, const std::string& fallback) {
+        const JsonValue* f = get(key);
+        return f ? readString(*f, quoted(key)) : fallback;
     }
     void finish() const {
+        const auto knownEnd = known_.begin() + std::ptrdiff_t(knownCount_);
         for (const JsonMember& m : v_.members) {
-            if (std::find(known_.begin(), known_.end(), m.key) != known_.end()) continue;
+            if (std::find(known_.begin(), knownEnd, m.key) != knownEnd ||
+                std::find(moreKnown_.begin(), moreKnown_.end(), m.key) != moreKnown_.end())
+                continue;
+            std::vector<std::string> names(known_.begin(), knownEnd);
+            names.insert(names.end(), moreKnown_.begin(), moreKnown_.end());
             throw SceneError(
-                m.keyLoc, "unknown key \"" + m.key + "\" in " + what_ + suggestion(m.key, known_));
+                m.keyLoc, "unknown key \"" + m.key + "\" in " + what_ + suggestion(m.key, names));
         }
     }
     const JsonValue& value() const { return v_; }
@@ -156,7 +173,10 @@ class Fields {
   private:
     const JsonValue& v_;
     std::string what_;
-    std::vector<std::string> known_;
+    // The keys asked for: a few, held without a heap allocation per object read.
+    std::array<std::string_view, 24> known_;
+    std::size_t knownCount_ = 0;
+    std::vector<std::string_view> moreKnown_;
 };
 
 std::string resolvePath(const std::string& baseDir, const std::string& path) {
@@ -291,7 +311,7 @@ std::vector<Vec3> readVec3List(const JsonValue& v, const std::string& what) {
     return out;
 }
 
-void readInlineMesh(Fields& f, ObjectDesc& o) {
+void readInlineMesh(Fields& f, MeshDesc& o) {
     o.vertices = readVec3List(f.require("vertices"), "\"vertices\"");
     const JsonValue& tris = f.require("triangles");
     expectKind(tris, Kind::Array, "\"triangles\"");
@@ -381,12 +401,13 @@ ObjectDesc readObject(const JsonValue& v, const std::string& baseDir, int depth)
     } else if (type == "mesh") {
         o.type = ShapeKind::Mesh;
         if (const JsonValue* file = f.get("file")) {
-            o.objPath = resolvePath(baseDir, readString(*file, "\"file\""));
-            o.fileLoc = file->loc;
+            MeshDesc& mesh = o.mesh.make();
+            mesh.objPath = resolvePath(baseDir, readString(*file, "\"file\""));
+            mesh.fileLoc = file->loc;
             f.allow({"vertices", "triangles", "normals", "uvs"});
             if (v.find("vertices")) fail(*file, "give \"file\" or \"vertices\", not both");
         } else {
-            readInlineMesh(f, o);
+            readInlineMesh(f, o.mesh.make());
         }
     } else if (type == "csg") {
         o.type = ShapeKind::Csg;
@@ -428,9 +449,20 @@ void checkMaterialNames(const ObjectDesc& o, const std::vector<MaterialDesc>& ma
 
 }  // namespace
 
-SceneDesc parseSceneDesc(const std::string& text, const std::string& file,
-                         const std::string& baseDir) {
-    JsonValue root = parseJson(text, file);
+namespace {
+
+// The objects of a scene read while the fast path streams them: each element's JSON tree is read
+// into its ObjectDesc and dropped. The first error is kept and thrown where the careful path would
+// reach it, after the scene's other members (the rest of the file is still parsed, so a syntax
+// error anywhere wins, as it does on the careful path).
+struct StreamedObjects {
+    bool used = false;
+    std::vector<ObjectDesc> objects;
+    std::optional<SceneError> error;
+};
+
+SceneDesc readScene(const JsonValue& root, const std::string& file, const std::string& baseDir,
+                    StreamedObjects* streamed) {
     Fields f(root, "the scene");
     SceneDesc s;
     s.file = file;
@@ -459,7 +491,13 @@ SceneDesc parseSceneDesc(const std::string& text, const std::string& file,
     const JsonValue& objects = f.require("objects");
     expectKind(objects, Kind::Array, "\"objects\"");
     s.objectsLoc = objects.loc;
-    for (const JsonValue& o : objects.items) s.objects.push_back(readObject(o, baseDir, 0));
+    if (streamed && streamed->used) {
+        if (streamed->error) throw *streamed->error;
+        s.objects = std::move(streamed->objects);
+    } else {
+        s.objects.reserve(objects.items.size());
+        for (const JsonValue& o : objects.items) s.objects.push_back(readObject(o, baseDir, 0));
+    }
     f.finish();
 
     std::vector<std::string> textureNames, materialNames;
@@ -475,17 +513,76 @@ SceneDesc parseSceneDesc(const std::string& text, const std::string& file,
     return s;
 }
 
+}  // namespace
+
+SceneDesc parseSceneDesc(const std::string& text, const std::string& file,
+                         const std::string& baseDir) {
+    return parseSceneDesc(text, text.capacity(), file, baseDir);
+}
+
+SceneDesc parseSceneDesc(std::string_view text, std::size_t readable, const std::string& file,
+                         const std::string& baseDir) {
+    StreamedObjects streamed;
+    JsonArrayStream stream;
+    stream.key = "objects";
+    stream.begin = [&](std::size_t count) {
+        streamed.used = true;
+        streamed.objects.reserve(count);
+        adviseHugePages(streamed.objects);
+    };
+    stream.element = [&](const JsonValue& v) {
+        if (streamed.error) return;
+        try {
+            streamed.objects.push_back(readObject(v, baseDir, 0));
+        } catch (const SceneError& e) {
+            streamed.error = e;
+        }
+    };
+    JsonValue root;
+    if (parseJsonFast(text, readable, file, root, &stream))
+        return readScene(root, file, baseDir, &streamed);
+    streamed = StreamedObjects{};
+    return readScene(parseJsonCarefully(text, file), file, baseDir, nullptr);
+}
+
 SceneDesc loadSceneDesc(const std::string& path) {
     std::error_code ec;
     if (std::filesystem::is_directory(path, ec))
         throw Error("scene: " + path + " is a folder, not a scene file");
-    std::ifstream in(path, std::ios::binary);
+    std::FILE* in = std::fopen(path.c_str(), "rb");
     if (!in) throw Error("scene: cannot read " + path + ": " + std::strerror(errno));
-    std::ostringstream buf;
-    buf << in.rdbuf();
-    if (in.bad()) throw Error("scene: cannot read " + path);
+    // Read at once into a buffer with room for the fast parser's padding after the end, neither
+    // zeroed first nor grown on the way (a scene of a million objects is 174 MB).
+    std::size_t size = std::filesystem::file_size(path, ec);
+    if (ec) size = 0;
+    constexpr std::size_t kPadding = 64;
+    std::size_t capacity = size + kPadding, have = 0;
+    std::unique_ptr<char[]> text(new char[capacity]);
+    adviseHugePages(text.get(), capacity);
+    auto grow = [&] {
+        capacity = 2 * capacity + (1 << 16);
+        std::unique_ptr<char[]> grown(new char[capacity]);
+        std::memcpy(grown.get(), text.get(), have);
+        text = std::move(grown);
+    };
+    for (;;) {  // to the end: a pipe has no size, a file may have grown since
+        const std::size_t room = capacity - kPadding - have;
+        if (room == 0) {
+            const int c = std::fgetc(in);
+            if (c == EOF) break;
+            grow();
+            text[have++] = char(c);
+            continue;
+        }
+        const std::size_t got = std::fread(text.get() + have, 1, room, in);
+        have += got;
+        if (got < room) break;
+    }
+    const bool bad = std::ferror(in);
+    std::fclose(in);
+    if (bad) throw Error("scene: cannot read " + path);
     std::string dir = std::filesystem::path(path).parent_path().string();
-    return parseSceneDesc(buf.str(), path, dir);
+    return parseSceneDesc(std::string_view(text.get(), have), capacity, path, dir);
 }
 
 }  // namespace paprsek

@@ -2,7 +2,9 @@
 // a SceneError naming file:line:column; paths inside the scene resolve against the scene's folder.
 #pragma once
 
+#include <cstddef>
 #include <string>
+#include <string_view>
 
 #include "scene/scene_desc.h"
 
@@ -12,6 +14,9 @@ namespace paprsek {
 SceneDesc loadSceneDesc(const std::string& path);
 // Parses scene text; `file` names it in errors and `baseDir` resolves relative paths.
 SceneDesc parseSceneDesc(const std::string& text, const std::string& file,
+                         const std::string& baseDir);
+// The same over text of which `readable` bytes may be read (64 past its end spare a copy).
+SceneDesc parseSceneDesc(std::string_view text, std::size_t readable, const std::string& file,
                          const std::string& baseDir);
 
 // Edit distance, for "did you mean" suggestions.

@@ -1,6 +1,9 @@
 // The BVH returns exactly the hits of brute force, closest and any, on random scenes.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstring>
+
 #include "core/rng.h"
 #include "geometry/bvh.h"
 #include "geometry/shapes.h"
@@ -105,6 +108,51 @@ TEST(Bvh, CoincidentCentroidsStillMakeSmallLeaves) {
     std::vector<int> seen(100, 0);
     for (std::uint32_t i : bvh.indices()) ++seen[i];
     for (int s : seen) EXPECT_EQ(s, 1);
+}
+
+TEST(Bvh, AnyThreadCountBuildsTheSameTreeNodeForNode) {
+    // Large enough that the build hands subtrees to threads (halves of 16,384 boxes and more),
+    // with a cluster of coincident centres that takes the split-in-half path.
+    Rng rng(12345);
+    std::vector<Aabb> boxes;
+    for (const Primitive& p : randomPrimitives(rng, 150000, 60.0f)) boxes.push_back(p.bounds);
+    boxes.insert(boxes.end(), 40000, Aabb{Vec3(-1), Vec3(1)});
+    const Bvh one(boxes, 1);
+    ASSERT_GT(one.nodes().size(), 1000u);
+    for (int threads : {2, 3, 16}) {
+        SCOPED_TRACE(threads);
+        const Bvh many(boxes, threads);
+        EXPECT_EQ(many.depth(), one.depth());
+        ASSERT_EQ(many.nodes().size(), one.nodes().size());
+        EXPECT_EQ(std::memcmp(many.nodes().data(), one.nodes().data(),
+                              one.nodes().size() * sizeof(BvhNode)),
+                  0);
+        EXPECT_EQ(many.indices(), one.indices());
+        ASSERT_EQ(many.wideNodes().size(), one.wideNodes().size());
+        EXPECT_EQ(std::memcmp(many.wideNodes().data(), one.wideNodes().data(),
+                              one.wideNodes().size() * sizeof(Bvh4Node)),
+                  0);
+    }
+    // Every box is referenced exactly once, and a node's box holds its children's.
+    std::vector<int> seen(boxes.size(), 0);
+    for (std::uint32_t i : one.indices()) ++seen[i];
+    EXPECT_EQ(std::count(seen.begin(), seen.end(), 1), std::ptrdiff_t(boxes.size()));
+    const std::vector<BvhNode>& nodes = one.nodes();
+    for (size_t i = 0; i < nodes.size(); ++i) {
+        if (nodes[i].count > 0) {
+            for (std::uint32_t k = 0; k < nodes[i].count; ++k) {
+                const Aabb& b = boxes[one.indices()[nodes[i].first + k]];
+                EXPECT_TRUE(glm::all(glm::lessThanEqual(nodes[i].bounds.lo, b.lo)));
+                EXPECT_TRUE(glm::all(glm::greaterThanEqual(nodes[i].bounds.hi, b.hi)));
+            }
+            continue;
+        }
+        for (size_t child : {i + 1, size_t(nodes[i].first)}) {
+            EXPECT_TRUE(glm::all(glm::lessThanEqual(nodes[i].bounds.lo, nodes[child].bounds.lo)));
+            EXPECT_TRUE(
+                glm::all(glm::greaterThanEqual(nodes[i].bounds.hi, nodes[child].bounds.hi)));
+        }
+    }
 }
 
 }  // namespace

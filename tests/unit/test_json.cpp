@@ -1,6 +1,9 @@
 // The located JSON reader: every value and key knows its line and column.
 #include <gtest/gtest.h>
 
+#include <string>
+#include <vector>
+
 #include "scene/json_value.h"
 
 namespace paprsek {
@@ -51,6 +54,98 @@ TEST(Json, MalformedInputNamesTheOffendingCharacter) {
     expectError("", "f.json:1:1", "empty");
     expectError("{\"a\": 1e999}", "f.json:1:7", "not finite");
     expectError("{\"a\": 1,\n \"a\": 2}", "f.json:2:2", "duplicate key");
+}
+
+// The fast path (simdjson) and the careful one (nlohmann) must build the same tree with the same
+// locations wherever the fast one accepts; wherever it declines, the careful one names the error.
+const char* const kAgreeing[] = {
+    "{}",
+    "  {\"a\": []}  \n",
+    "{\"a\": 12.5, \"bb\": [true, false, null, \"x\\\"y\"], \"c\": {\"d\": -3}}",
+    "{\r\n  \"crlf\": 1,\r\n  \"n\": [1,\r\n 2]\r\n}",
+    "{\"big\": 18446744073709551615, \"neg\": -9223372036854775808, \"e\": 1e300}",
+    "{\"zero\": 0, \"negzero\": -0, \"negzerof\": -0.0, \"tiny\": 1e-320, \"under\": 1e-400}",
+    "{\"esc\\u00e9key\": \"caf\\u00e9 \\ud83d\\ude00 \\n\\t\\/\"}",
+    "{\"utf8\": \"\xc5\xbelu\xc5\xa5ou\xc4\x8dk\xc3\xbd k\xc5\xaf\xc5\x88\"}",
+    "\xEF\xBB\xBF{\"bom\": 1}",
+    "{\"deep\": [[[[[[[[[[{\"x\": [1, {\"y\": {}}]}]]]]]]]]]]}",
+    "{\"f\": 0.30000000000000004, \"g\": 123456789012345678, \"h\": 1E2, \"i\": 5e-1}",
+};
+
+TEST(Json, FastAndCarefulPathsBuildTheSameTree) {
+    for (const char* text : kAgreeing) {
+        SCOPED_TRACE(text);
+        const std::string t = text;
+        JsonValue fast;
+        ASSERT_TRUE(parseJsonFast(t, t.capacity(), "f.json", fast));
+        JsonValue careful = parseJsonCarefully(t, "f.json");
+        EXPECT_TRUE(fast == careful);
+        // The comparison sees a moved location.
+        if (!careful.members.empty()) {
+            JsonValue moved = careful;
+            moved.members.back().keyLoc.column += 1;
+            EXPECT_FALSE(fast == moved);
+        }
+    }
+}
+
+TEST(Json, FastPathDeclinesWhatTheCarefulPathRefuses) {
+    const char* const refused[] = {
+        "{\"a\": 1,}",
+        "{\"a\": [1,]}",
+        "{\"a\": 01}",
+        "{\"a\": 1} x",
+        "{\"a\": 1e999}",
+        "{\"a\": \"x\ty\"}",
+        "{\"a\": \"\\ud800\"}",
+        "{\"a\": 1, \"a\": 2}",
+        "{\"a\": {\"b\": 1, \"b\": 1}}",
+        "{\"a\": 123456789012345678901234567890}",
+        "{\"a\" 1}",
+        "{\"a\": tru}",
+        "{\"a\": \"\xff\"}",
+        "[1, 2]",
+        "{\"a\": [1, 2}",
+    };
+    for (const char* text : refused) {
+        SCOPED_TRACE(text);
+        const std::string t = text;
+        JsonValue fast;
+        EXPECT_FALSE(parseJsonFast(t, t.capacity(), "f.json", fast));
+        bool carefulRefuses = false;
+        try {
+            parseJsonCarefully(t, "f.json");
+        } catch (const SceneError&) {
+            carefulRefuses = true;
+        }
+        // A big integer and a root array are well-formed: the careful path reads them.
+        if (t != "[1, 2]" && t.find("1234567890123456789012") == std::string::npos) {
+            EXPECT_TRUE(carefulRefuses);
+        }
+    }
+}
+
+TEST(Json, FastPathStreamsOneArrayAndKeepsItsPlace) {
+    const std::string text =
+        "{\"a\": 1,\n \"list\": [{\"x\": 1}, {\"x\": 2},\n  {\"x\": 3}], \"z\": 0}";
+    std::vector<std::string> seen;
+    size_t announced = 0;
+    JsonArrayStream stream;
+    stream.key = "list";
+    stream.begin = [&](size_t n) { announced = n; };
+    stream.element = [&](const JsonValue& v) {
+        seen.push_back(v.loc.str() + "=" + std::to_string(int(v.find("x")->number)));
+    };
+    JsonValue root;
+    ASSERT_TRUE(parseJsonFast(text, text.capacity(), "f.json", root, &stream));
+    EXPECT_EQ(announced, 3u);
+    EXPECT_EQ(seen, (std::vector<std::string>{"f.json:2:11=1", "f.json:2:21=2", "f.json:3:3=3"}));
+    ASSERT_EQ(root.members.size(), 3u);
+    EXPECT_EQ(root.members[1].key, "list");
+    EXPECT_EQ(root.members[1].value.kind, JsonValue::Kind::Array);
+    EXPECT_TRUE(root.members[1].value.items.empty());
+    EXPECT_EQ(root.members[1].value.loc.str(), "f.json:2:10");
+    EXPECT_EQ(root.members[2].keyLoc.str(), "f.json:3:14");
 }
 
 }  // namespace

@@ -43,11 +43,11 @@ TEST(SceneLoader, ReadsEveryPartOfAScene) {
     EXPECT_EQ(d.materials[0].texture, "c");
     EXPECT_FLOAT_EQ(d.materials[0].ior, 1.33f);
     ASSERT_EQ(d.objects.size(), 5u);
-    EXPECT_EQ(d.objects[0].transform.scale, Vec3(2.0f));
+    EXPECT_EQ(d.objects[0].transform->scale, Vec3(2.0f));
     EXPECT_FLOAT_EQ(d.objects[1].offset, -1.0f);
     EXPECT_EQ(d.objects[1].normal, Vec3(0, 1, 0));
     EXPECT_EQ(d.objects[2].hi, Vec3(1, 2, 3));
-    EXPECT_EQ(d.objects[3].indices.size(), 3u);
+    EXPECT_EQ(d.objects[3].mesh->indices.size(), 3u);
     EXPECT_EQ(d.objects[4].children.size(), 2u);
     EXPECT_EQ(d.objects[4].op, CsgOp::Difference);
 }
@@ -156,6 +156,66 @@ const BadCase kBadCases[] = {
 INSTANTIATE_TEST_SUITE_P(Bad, SceneErrors, ::testing::ValuesIn(kBadCases),
                          [](const auto& info) { return std::string(info.param.name); });
 
+// A scene of `count` spheres, one a line from line 3 on; `bad` (if any) has a negative radius.
+std::string manySpheres(int count, int bad) {
+    std::string text = "{\"lights\": [{\"position\": [0, 9, 0]}],\n \"objects\": [\n";
+    for (int i = 0; i < count; ++i) {
+        text += "  {\"type\": \"sphere\", \"center\": [" + std::to_string(i % 100) + ", 0, " +
+                std::to_string(i / 100) + "], \"radius\": " + (i == bad ? "-0.25" : "0.25") + "}";
+        text += i + 1 < count ? ",\n" : "\n";
+    }
+    return text + " ]}\n";
+}
+
+TEST(SceneLoader, AnErrorNearTheEndOfALargeSceneNamesItsLineAndColumn) {
+    // The objects are streamed (the fast path): the error still names its exact place.
+    const std::string text = manySpheres(100000, 99990);
+    try {
+        parseSceneDesc(text, "big.json", "");
+        FAIL() << "no error";
+    } catch (const SceneError& e) {
+        // Line 3 holds sphere 0; the bad radius's value starts after `"radius": `.
+        const std::string line = "  {\"type\": \"sphere\", \"center\": [90, 0, 999], \"radius\": ";
+        EXPECT_EQ(e.loc().str(),
+                  "big.json:" + std::to_string(3 + 99990) + ":" + std::to_string(line.size() + 1));
+        EXPECT_NE(std::string(e.what()).find("\"radius\" must be > 0"), std::string::npos)
+            << e.what();
+    }
+    const SceneDesc good = parseSceneDesc(manySpheres(100000, -1), "big.json", "");
+    ASSERT_EQ(good.objects.size(), 100000u);
+    EXPECT_EQ(good.objects[99990].loc.str(), "big.json:99993:3");
+    EXPECT_EQ(good.objects[99990].center, Vec3(90, 0, 999));
+}
+
+TEST(SceneLoader, StreamedObjectsReportErrorsInTheOrderOfTheWholeFileRead) {
+    auto errorOf = [](const std::string& text) {
+        try {
+            parseSceneDesc(text, "s.json", "");
+        } catch (const SceneError& e) {
+            return e.loc().str() + " " + e.message();
+        }
+        return std::string("no error");
+    };
+    // A syntax error after a bad object wins, as the file is read whole first.
+    EXPECT_EQ(errorOf("{\"objects\": [{\"type\": \"sphere\", \"radius\": -1}],\n \"lights\": [}"),
+              errorOf(std::string("{\"objects\": [{\"type\": \"sphere\", \"radius\": 1}],\n ") +
+                      "\"lights\": [}"));
+    EXPECT_NE(errorOf("{\"objects\": [], \"lights\": [}").find("s.json:1:28 malformed JSON"),
+              std::string::npos);
+    // The camera is read before the objects, wherever the file puts them.
+    EXPECT_EQ(
+        errorOf(
+            "{\"objects\": [{\"type\": \"sphere\", \"radius\": -1}], \"camera\": {\"fov\": 0}}"),
+        "s.json:1:67 \"fov\" must be between 0 and 180 degrees");
+    // The first bad object of several is the one named.
+    EXPECT_EQ(
+        errorOf("{\"objects\": [{\"type\": \"cube\"}, {\"type\": \"sphere\", \"radius\": -1}]}"),
+        "s.json:1:23 unknown object type \"cube\"");
+    // A duplicate key inside a streamed object is found by the careful path, at its place.
+    EXPECT_EQ(errorOf("{\"objects\": [{\"type\": \"sphere\", \"type\": \"box\"}]}"),
+              "s.json:1:33 duplicate key \"type\"");
+}
+
 TEST(SceneLoader, UnreadableFileIsAnErrorNotACrash) {
     EXPECT_THROW(loadSceneDesc("/nonexistent/scene.json"), Error);
     EXPECT_THROW(loadSceneDesc(test::sourcePath("assets")), Error);
@@ -184,10 +244,11 @@ TEST(SceneLoader, ObjSliversAreDroppedAndUnusableNormalsGiveWayToFaceNormals) {
 }
 
 TEST(SceneLoader, ObjMeshLoadsWithItsTextureCoordinates) {
-    auto scene = loadScene(test::sourcePath("assets/scenes/scene3.json"));
+    const SceneDesc desc = loadSceneDesc(test::sourcePath("assets/scenes/scene3.json"));
+    auto scene = std::make_shared<const Scene>(buildRenderableScene(desc));
     const SceneObject* pyramid = nullptr;
-    for (const SceneObject& o : scene->objects)
-        if (o.name == "pyramid") pyramid = &o;
+    for (size_t i = 0; i < desc.objects.size(); ++i)
+        if (desc.objects[i].name == "pyramid") pyramid = &scene->objects[i];
     ASSERT_NE(pyramid, nullptr);
     const Mesh* m = std::get_if<Mesh>(&pyramid->prim.shape);
     ASSERT_NE(m, nullptr);
