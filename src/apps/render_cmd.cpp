@@ -39,7 +39,7 @@ struct RenderArgs {
 
 // Wall-clock stages of a render, for the report.
 struct Stages {
-    double loadMs = 0, setupMs = 0, firstMs = 0, writeMs = 0;
+    double loadMs = 0, parseMs = 0, bvhMs = 0, setupMs = 0, firstMs = 0, writeMs = 0;
 };
 using StageClock = std::chrono::steady_clock;
 double msSince(StageClock::time_point t0) {
@@ -99,10 +99,10 @@ void printShortSummary(const RenderArgs& args, const FramePipeline& pipeline, co
 
 void printStages(const RenderArgs& args, const Stages& s) {
     std::printf(
-        "time: load %.1f ms, setup %.1f ms, first frame %.1f ms (warm-up included%s), write "
-        "%.1f ms\n",
-        s.loadMs, s.setupMs, s.firstMs, args.frames > 1 ? "; --frames takes the median" : "",
-        s.writeMs);
+        "time: load %.1f ms (read and parse %.1f, build %.1f of which the BVH %.1f), setup %.1f "
+        "ms, first frame %.1f ms (warm-up included%s), write %.1f ms\n",
+        s.loadMs, s.parseMs, s.loadMs - s.parseMs, s.bvhMs, s.setupMs, s.firstMs,
+        args.frames > 1 ? "; --frames takes the median" : "", s.writeMs);
 }
 
 void printSummary(const RenderArgs& args, const FramePipeline& pipeline, const FrameStats& st,
@@ -185,9 +185,11 @@ void warnIfNothingInView(const Scene& scene, const FrameBuffers& frame) {
 int run(const RenderArgs& args) {
     Stages stages;
     auto t0 = StageClock::now();
-    auto scene =
-        std::make_shared<const Scene>(buildRenderableScene(loadSceneOrDefault(args.scene)));
+    SceneDesc desc = loadSceneOrDefault(args.scene);
+    stages.parseMs = msSince(t0);
+    auto scene = std::make_shared<const Scene>(buildRenderableScene(std::move(desc)));
     stages.loadMs = msSince(t0);
+    stages.bvhMs = scene->bvhMs;
     const View view = parseView(args.view);
     FrameSetup setup =
         resolve(args.frame, "render", scene->cameraDesc.width, scene->cameraDesc.height);

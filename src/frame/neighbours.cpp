@@ -1,5 +1,7 @@
 #include "frame/neighbours.h"
 
+#include "core/thread_pool.h"
+
 namespace paprsek {
 
 namespace {
@@ -136,43 +138,76 @@ float depthMargin(const Scene& scene, const Camera& camera) {
 NeighbourLists buildNeighbours(const Scene& scene, ProxyFit fit, float margin) {
     const size_t n = scene.objects.size();
     std::vector<Aabb> boxes(n);
-    for (std::uint32_t i : scene.bounded)
+    std::vector<std::uint8_t> bounded(n, 0), plane(n, 0);
+    for (std::uint32_t i : scene.bounded) {
         boxes[i] = widen(neighbourBox(scene.objects[i].prim, fit), margin);
-    std::vector<std::vector<std::uint32_t>> lists(n);
+        bounded[i] = 1;
+    }
+    for (std::uint32_t p : scene.planes) plane[p] = 1;
     auto listed = [&](std::uint32_t a, std::uint32_t b) {
         return fit == ProxyFit::Circumscribed ||
                interiorsMayOverlap(scene.objects[a].prim, scene.objects[b].prim);
     };
-    for (std::uint32_t i : scene.bounded)
-        scene.bvh.overlapping(boxes[i], [&](std::uint32_t k) {
-            std::uint32_t j = scene.bounded[k];
-            if (j != i && overlap(boxes[i], boxes[j]) && listed(i, j)) lists[i].push_back(j);
-        });
-    for (std::uint32_t p : scene.planes) {
-        const Plane& pl = *std::get_if<Plane>(&scene.objects[p].prim.shape);
-        for (std::uint32_t i : scene.bounded)
-            if (straddles(pl, boxes[i], margin) && listed(p, i)) {
-                lists[p].push_back(i);
-                lists[i].push_back(p);
+    auto planeOf = [&](std::uint32_t p) -> const Plane& {
+        return *std::get_if<Plane>(&scene.objects[p].prim.shape);
+    };
+    // One object's list, sorted and without repeats: a bounded object's overlapping bounded
+    // objects and the planes through its box; a plane's objects through it and the planes it
+    // meets (or runs beside within the margin).
+    auto listOf = [&](std::uint32_t i, std::vector<std::uint32_t>& l) {
+        l.clear();
+        if (bounded[i]) {
+            scene.bvh.overlapping(boxes[i], [&](std::uint32_t k) {
+                std::uint32_t j = scene.bounded[k];
+                if (j != i && overlap(boxes[i], boxes[j]) && listed(i, j)) l.push_back(j);
+            });
+            for (std::uint32_t p : scene.planes)
+                if (straddles(planeOf(p), boxes[i], margin) && listed(p, i)) l.push_back(p);
+        } else if (plane[i]) {
+            const Plane& pl = planeOf(i);
+            for (std::uint32_t b : scene.bounded)
+                if (straddles(pl, boxes[b], margin) && listed(i, b)) l.push_back(b);
+            for (std::uint32_t q : scene.planes) {
+                if (q == i) continue;
+                const Plane& other = planeOf(q);
+                bool parallel = glm::length(glm::cross(pl.normal, other.normal)) < 1e-6f;
+                if (!parallel || std::abs(glm::dot(pl.normal, other.normal) * other.offset -
+                                          pl.offset) <= margin)
+                    l.push_back(q);
             }
-        for (std::uint32_t q : scene.planes) {
-            if (q == p) continue;
-            const Plane& other = *std::get_if<Plane>(&scene.objects[q].prim.shape);
-            bool parallel = glm::length(glm::cross(pl.normal, other.normal)) < 1e-6f;
-            if (!parallel ||
-                std::abs(glm::dot(pl.normal, other.normal) * other.offset - pl.offset) <= margin)
-                lists[p].push_back(q);
         }
+        std::sort(l.begin(), l.end());
+        l.erase(std::unique(l.begin(), l.end()), l.end());
+    };
+    // Chunks of objects on every core (a million objects take a query each), each into a list
+    // of its own, joined in object order: the same lists at any thread count.
+    constexpr size_t kChunk = 16384;
+    const size_t chunks = std::max<size_t>(1, (n + kChunk - 1) / kChunk);
+    std::vector<std::vector<std::uint32_t>> items(chunks), counts(chunks);
+    auto fill = [&](size_t c) {
+        std::vector<std::uint32_t> l;
+        for (size_t i = c * kChunk; i < std::min(n, (c + 1) * kChunk); ++i) {
+            listOf(std::uint32_t(i), l);
+            items[c].insert(items[c].end(), l.begin(), l.end());
+            counts[c].push_back(std::uint32_t(l.size()));
+        }
+    };
+    if (chunks > 1) {
+        ThreadPool pool;
+        pool.run(chunks, [&](size_t c, unsigned) { fill(c); });
+    } else {
+        fill(0);
     }
     NeighbourLists out;
     out.margin = margin;
     out.offsets.reserve(n + 1);
     out.offsets.push_back(0);
-    for (auto& l : lists) {
-        std::sort(l.begin(), l.end());
-        l.erase(std::unique(l.begin(), l.end()), l.end());
-        out.items.insert(out.items.end(), l.begin(), l.end());
-        out.offsets.push_back(std::uint32_t(out.items.size()));
+    size_t total = 0;
+    for (const auto& chunk : items) total += chunk.size();
+    out.items.reserve(total);
+    for (size_t c = 0; c < chunks; ++c) {
+        out.items.insert(out.items.end(), items[c].begin(), items[c].end());
+        for (std::uint32_t k : counts[c]) out.offsets.push_back(out.offsets.back() + k);
     }
     return out;
 }

@@ -40,6 +40,9 @@ class Planner {
           plan_(plan),
           focal_(0.5f * float(camera.height) / camera.tanHalfFovY) {}
 
+    // Planning only (the errors, no parts), or drawing too.
+    bool dry = false;
+
     float add(const Primitive& p, ObjectId id) {
         switch (shapeKind(p.shape)) {
             case ShapeKind::Sphere:
@@ -71,8 +74,7 @@ class Planner {
                 part.kind = ProxyPart::Kind::Mesh;
                 part.mesh = &m;
                 part.id = id;
-                plan_.parts.push_back(part);
-                plan_.triangles += m.triangleCount();
+                keep(part, m.triangleCount());
                 return 0.0f;
             }
             case ShapeKind::Csg: {
@@ -88,6 +90,12 @@ class Planner {
     }
 
   private:
+    void keep(const ProxyPart& part, std::size_t triangles) {
+        if (dry) return;
+        plan_.parts.push_back(part);
+        plan_.triangles += triangles;
+    }
+
     float errorPx(const SphereTessellation& t, float radius, float distance) const {
         float d = proxyInradius(t);
         float gap = options_.fit == ProxyFit::Inscribed ? 1.0f - d : 1.0f / d - 1.0f;
@@ -95,14 +103,17 @@ class Planner {
     }
 
     float addSphere(const Primitive& p, const Sphere& s, ObjectId id) {
-        float radius = s.radius * maxAxisScale(p.worldFromObject.linear());
-        Vec3 centre = p.worldFromObject.pointToWorld(s.center);
+        // (The identity's scale is 1 and its point the point itself, exactly.)
+        const bool identity = p.worldFromObject.isIdentity();
+        float radius = identity ? s.radius : s.radius * maxAxisScale(p.worldFromObject.linear());
+        Vec3 centre = identity ? s.center : p.worldFromObject.pointToWorld(s.center);
         // The silhouette is at least this far away: a conservative distance for the error.
         float distance = glm::length(centre - camera_.position) - radius;
         if (options_.impostors && p.worldFromObject.isIdentity() &&
             distance > 0.02f * radius + 4.0f * plan_.nearPlane) {
             // Exact silhouette: no error beyond the rasterizer's, which the band's extra pixel
             // covers. Well clear of the camera, so that the quad is in front of the near plane.
+            if (dry) return 0.0f;
             Mat4 m(0.0f);
             m[0][0] = s.radius;
             m[3] = glm::vec4(s.center, 1.0f);
@@ -124,8 +135,7 @@ class Planner {
         part.tess = t;
         part.worldFromProxy = m;
         part.id = id;
-        plan_.parts.push_back(part);
-        plan_.triangles += t.triangles();
+        keep(part, t.triangles());
         // A circumscribed proxy covers every pixel of its sphere: it can only add pixels, which
         // the exact test then rejects.
         return options_.fit == ProxyFit::Inscribed ? err : 0.0f;
@@ -136,8 +146,7 @@ class Planner {
         part.kind = kind;
         part.worldFromProxy = m;
         part.id = id;
-        plan_.parts.push_back(part);
-        plan_.triangles += triangles;
+        keep(part, triangles);
     }
 
     const Scene& scene_;
@@ -168,7 +177,7 @@ bool projectBox(const Camera& cam, const Aabb& b, PixelRect& r) {
 }  // namespace
 
 void planProxies(const Scene& scene, const Camera& camera, const TessOptions& options,
-                 ProxyPlan& plan) {
+                 ProxyPlan& plan, bool smallTraced, ThreadPool* pool) {
     plan.parts.clear();
     plan.smallObjects.clear();
     plan.errorPx.assign(scene.objects.size(), 0.0f);
@@ -177,19 +186,55 @@ void planProxies(const Scene& scene, const Camera& camera, const TessOptions& op
     // The near plane: far below the scene's size. Whatever comes nearer would be clipped away
     // and leave a wrong ID; then every pixel is traced.
     plan.nearPlane = 1e-5f * scene.scale;
-    Planner planner(scene, camera, options, plan);
-    for (size_t i = 0; i < scene.objects.size(); ++i) {
-        const SceneObject& o = scene.objects[i];
-        if (o.prim.bounded() && o.prim.bounds.empty()) continue;  // never hit, never drawn
-        plan.errorPx[i] = planner.add(o.prim, o.id);
-        plan.maxErrorPx = std::max(plan.maxErrorPx, plan.errorPx[i]);
-    }
+    // First the errors alone, for the band's width, and each object's screen rectangle; then
+    // which objects are worth drawing; then their parts. The first two run in chunks on the
+    // pool's threads (a million objects are ~100 ms of one core), each chunk writing its own
+    // objects and its own summary; only the first reads the objects themselves (184 bytes each:
+    // at a million the reading is most of the time).
+    const size_t n = scene.objects.size();
+    constexpr size_t kChunk = 8192;
+    const size_t chunks = std::max<size_t>(1, (n + kChunk - 1) / kChunk);
+    plan.chunkMaxError.assign(chunks, 0.0f);
+    plan.chunkTooNear.assign(chunks, 0);
+    plan.chunkSmall.resize(chunks);
+    plan.rects.resize(n);
+    plan.undrawn.assign(n, 0);
+    auto forChunks = [&](const auto& fn) {
+        if (pool && chunks > 1)
+            pool->run(chunks, [&](size_t c, unsigned) { fn(c); });
+        else
+            for (size_t c = 0; c < chunks; ++c) fn(c);
+    };
     auto tooNear = [&](const Aabb& b) {
         Vec3 q = glm::clamp(camera.position, b.lo, b.hi);
         return glm::length(q - camera.position) < 2.0f * plan.nearPlane;
     };
-    for (std::uint32_t i : scene.bounded)
-        if (tooNear(scene.objects[i].prim.bounds)) plan.maxErrorPx = kHugeErrorPx;
+    forChunks([&](size_t c) {
+        Planner planner(scene, camera, options, plan);
+        planner.dry = true;
+        float maxError = 0.0f;
+        bool near = false;
+        for (size_t i = c * kChunk; i < std::min(n, (c + 1) * kChunk); ++i) {
+            const SceneObject& o = scene.objects[i];
+            PixelRect& r = plan.rects[i];
+            r = PixelRect{0, 0, -1, -1};  // not on the screen's plane
+            if (o.prim.bounded() && o.prim.bounds.empty()) {
+                plan.undrawn[i] = 1;  // never hit, never drawn
+                continue;
+            }
+            plan.errorPx[i] = planner.add(o.prim, o.id);
+            maxError = std::max(maxError, plan.errorPx[i]);
+            if (!o.prim.bounded()) continue;
+            near = near || tooNear(o.prim.bounds);
+            if (!projectBox(camera, o.prim.bounds, r)) r = PixelRect{0, 0, -1, -1};
+        }
+        plan.chunkMaxError[c] = maxError;
+        plan.chunkTooNear[c] = near;
+    });
+    for (size_t c = 0; c < chunks; ++c) {
+        plan.maxErrorPx = std::max(plan.maxErrorPx, plan.chunkMaxError[c]);
+        if (plan.chunkTooNear[c]) plan.maxErrorPx = kHugeErrorPx;
+    }
     for (std::uint32_t i : scene.planes) {
         const Plane& pl = *std::get_if<Plane>(&scene.objects[i].prim.shape);
         if (std::abs(glm::dot(pl.normal, camera.position) - pl.offset) < 2.0f * plan.nearPlane)
@@ -197,16 +242,36 @@ void planProxies(const Scene& scene, const Camera& camera, const TessOptions& op
     }
     // An object a few pixels wide may have a proxy that covers no pixel centre at all, and then
     // no ID edge marks it: its whole rectangle is traced.
-    int margin = int(std::ceil(plan.maxErrorPx)) + 2;
-    for (std::uint32_t i : scene.bounded) {
-        PixelRect r;
-        if (!projectBox(camera, scene.objects[i].prim.bounds, r)) continue;
-        if (r.x1 - r.x0 >= 2 * margin + 2 && r.y1 - r.y0 >= 2 * margin + 2) continue;
-        r = PixelRect{std::max(0, r.x0 - margin), std::max(0, r.y0 - margin),
-                      std::min(camera.width, r.x1 + margin),
-                      std::min(camera.height, r.y1 + margin)};
-        if (r.x0 < r.x1 && r.y0 < r.y1) plan.smallObjects.push_back(r);
-    }
+    const int margin = int(std::ceil(plan.maxErrorPx)) + 2;
+    // Objects that draw nothing worth drawing: wholly off the screen, or (smallTraced) small, so
+    // that id-exact traces every pixel they could cover. Their proxies are left out of the pass:
+    // a pixel a small object truly covers lies in its rectangle, and whatever else shows in the
+    // buffer there is traced over; outside it the object covers nothing.
+    std::vector<std::uint8_t>& undrawn = plan.undrawn;
+    forChunks([&](size_t c) {
+        std::vector<PixelRect>& small = plan.chunkSmall[c];
+        small.clear();
+        for (size_t i = c * kChunk; i < std::min(n, (c + 1) * kChunk); ++i) {
+            PixelRect r = plan.rects[i];
+            if (r.x1 < r.x0) continue;  // unbounded, empty, or partly behind the camera
+            if (r.x1 <= 0 || r.y1 <= 0 || r.x0 >= camera.width || r.y0 >= camera.height) {
+                undrawn[i] = 1;
+                continue;
+            }
+            if (r.x1 - r.x0 >= 2 * margin + 2 && r.y1 - r.y0 >= 2 * margin + 2) continue;
+            r = PixelRect{std::max(0, r.x0 - margin), std::max(0, r.y0 - margin),
+                          std::min(camera.width, r.x1 + margin),
+                          std::min(camera.height, r.y1 + margin)};
+            if (r.x0 < r.x1 && r.y0 < r.y1) small.push_back(r);
+            undrawn[i] = smallTraced;
+        }
+    });
+    for (size_t c = 0; c < chunks; ++c)
+        plan.smallObjects.insert(plan.smallObjects.end(), plan.chunkSmall[c].begin(),
+                                 plan.chunkSmall[c].end());
+    Planner planner(scene, camera, options, plan);
+    for (size_t i = 0; i < n; ++i)
+        if (!undrawn[i]) planner.add(scene.objects[i].prim, scene.objects[i].id);
 }
 
 }  // namespace paprsek

@@ -5,6 +5,7 @@
 
 #include <vector>
 
+#include "core/thread_pool.h"
 #include "geometry/mesh.h"
 #include "geometry/tessellate.h"
 #include "scene/scene.h"
@@ -43,11 +44,21 @@ struct ProxyPlan {
     std::vector<float> errorPx;  // per object: how far its proxy's silhouette may fall short
     float maxErrorPx = 0.0f;     // over all objects: the re-trace band's width
     std::vector<PixelRect> smallObjects;  // screen rectangles of objects too small to trust
+    std::vector<std::uint8_t> undrawn;    // per object: off the screen (or small), so not drawn
+    // Scratch of the planning, per chunk of objects (kept for the next frame's plan).
+    std::vector<float> chunkMaxError;
+    std::vector<std::uint8_t> chunkTooNear;
+    std::vector<std::vector<PixelRect>> chunkSmall;
+    std::vector<PixelRect> rects;  // per object: its box on the screen (x1 < x0: none)
     std::size_t triangles = 0;
     float nearPlane = 1e-3f;  // of the GL projection; nothing is nearer (else all is re-traced)
 };
 
+// Objects wholly off the screen are never drawn. With `smallTraced` (id-exact, which traces
+// every pixel of a small object's rectangle whatever the buffer says) small objects are not drawn
+// either: the pass then costs what is seen, not what the scene holds.
+// With a pool the objects are visited on its threads; the plan is the same.
 void planProxies(const Scene& scene, const Camera& camera, const TessOptions& options,
-                 ProxyPlan& plan);
+                 ProxyPlan& plan, bool smallTraced = false, ThreadPool* pool = nullptr);
 
 }  // namespace paprsek

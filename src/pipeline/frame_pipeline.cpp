@@ -1,5 +1,6 @@
 #include "pipeline/frame_pipeline.h"
 
+#include <chrono>
 #include <cstdio>
 
 #include "core/error.h"
@@ -132,9 +133,16 @@ void FramePipeline::render() {
     times_ = FrameTimes{};
     idPassRan_ = needsIdPass(setup_, check_);
     if (idPassRan_) {
-        planProxies(*scene_, camera_, setup_.tess, plan_);
+        // The grid reads the buffer's IDs to find uniform squares: there every object is drawn.
+        const auto planStart = std::chrono::steady_clock::now();
+        planProxies(*scene_, camera_, setup_.tess, plan_,
+                    setup_.frame.primary == PrimaryMode::IdExact && !setup_.frame.grid.enabled(),
+                    &renderer_->pool());
+        const double planMs =
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - planStart)
+                .count();
         idSource_->render(camera_, plan_, ids_);
-        times_.idMs = idSource_->stats().renderMs;
+        times_.idMs = planMs + idSource_->stats().renderMs;
         times_.readbackMs = idSource_->stats().readbackMs;
     }
     renderer_->render(idPassRan_ ? &ids_ : nullptr, &plan_);

@@ -20,7 +20,7 @@ class RayQueries;
 
 // The phases of the last frame, in milliseconds.
 struct FrameTimes {
-    double idMs = 0.0;        // the ID pass's draw (or the CPU ID source)
+    double idMs = 0.0;        // the ID pass: its proxy plan and its draw (or the CPU ID source)
     double readbackMs = 0.0;  // the ID buffer's readback
     double traceMs = 0.0;     // FrameRenderer: primary rays, shading, the grid
     double presentMs = 0.0;   // the gl fill's upload, draw and readback

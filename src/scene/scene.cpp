@@ -2,6 +2,7 @@
 
 #include <tiny_obj_loader.h>
 
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 
@@ -289,10 +290,18 @@ std::vector<Aabb> placeObjects(Scene& s) {
     return boxes;
 }
 
+// The BVH over the boxes, timed.
+void buildBvh(Scene& s, const std::vector<Aabb>& boxes) {
+    const auto start = std::chrono::steady_clock::now();
+    s.bvh = Bvh(boxes);
+    s.bvhMs =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
 }  // namespace
 
 void buildAcceleration(Scene& s) {
-    s.bvh = Bvh(placeObjects(s));
+    buildBvh(s, placeObjects(s));
 }
 
 namespace {
@@ -317,7 +326,7 @@ Scene buildScene(const SceneDesc& desc) {
     Scene s = Builder(desc).build();
     const std::vector<Aabb> boxes = placeObjects(s);
     if (!desc.camera.given && !s.bounds.empty()) frameBounds(s.cameraDesc, s.bounds);
-    s.bvh = Bvh(boxes);
+    buildBvh(s, boxes);
     return s;
 }
 
@@ -392,7 +401,7 @@ Scene buildRenderableScene(SceneDesc&& desc) {
     if (!desc.camera.given && !s.bounds.empty()) frameBounds(s.cameraDesc, s.bounds);
     checkRenderable(desc, s);
     std::vector<ObjectDesc>().swap(desc.objects);  // `= {}` would keep the storage
-    s.bvh = Bvh(boxes);
+    buildBvh(s, boxes);
     return s;
 }
 

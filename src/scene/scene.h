@@ -53,6 +53,7 @@ struct Scene {
     Bvh bvh;                             // over bounded: leaf index k means objects[bounded[k]]
     Aabb bounds;                         // of the bounded objects
     float scale = 1.0f;                  // size of the scene, for ray offsets
+    double bvhMs = 0.0;                  // how long the BVH took to build, for reports
 
     Camera camera(int width, int height) const {
         return Camera::fromDesc(cameraDesc, width, height);

@@ -44,9 +44,11 @@ struct Pass {
     ProxyPlan plan;
 };
 
-Pass glPass(const Scene& scene, const Camera& cam, const TessOptions& tess) {
+// smallTraced: the plan of id-exact frames, which leaves small objects out of the pass.
+Pass glPass(const Scene& scene, const Camera& cam, const TessOptions& tess,
+            bool smallTraced = false) {
     Pass p;
-    planProxies(scene, cam, tess, p.plan);
+    planProxies(scene, cam, tess, p.plan, smallTraced);
     GlIdSource source;
     source.render(cam, p.plan, p.ids);
     return p;
@@ -268,19 +270,23 @@ TEST_P(IdExactShipped, EqualsTheReferenceAtEveryTessellation) {
     impostors.impostors = true;
     levels.push_back(impostors);
     for (const TessOptions& t : levels) {
-        Camera cam = scene->camera();
-        Pass p = glPass(*scene, cam, t);
-        FrameOptions opt;
-        opt.primary = PrimaryMode::IdExact;
-        opt.fit = t.fit;
-        FrameRenderer r(scene, opt);
-        const std::vector<Rgb>& img = r.render(&p.ids, &p.plan).color.pixels();
-        size_t differing = 0;
-        for (size_t i = 0; i < img.size(); ++i) differing += !(img[i] == ref[i]);
-        EXPECT_EQ(differing, 0u) << t.sphere.name()
-                                 << (t.fit == ProxyFit::Circumscribed ? " circumscribed" : "")
-                                 << (t.errorPx > 0 ? " auto" : "")
-                                 << (t.impostors ? " impostors" : "");
+        // render's default plans without the small objects (they are traced): that plan too.
+        for (bool smallTraced : {false, true}) {
+            if (smallTraced && !t.impostors) continue;
+            Camera cam = scene->camera();
+            Pass p = glPass(*scene, cam, t, smallTraced);
+            FrameOptions opt;
+            opt.primary = PrimaryMode::IdExact;
+            opt.fit = t.fit;
+            FrameRenderer r(scene, opt);
+            const std::vector<Rgb>& img = r.render(&p.ids, &p.plan).color.pixels();
+            size_t differing = 0;
+            for (size_t i = 0; i < img.size(); ++i) differing += !(img[i] == ref[i]);
+            EXPECT_EQ(differing, 0u)
+                << t.sphere.name() << (t.fit == ProxyFit::Circumscribed ? " circumscribed" : "")
+                << (t.errorPx > 0 ? " auto" : "") << (t.impostors ? " impostors" : "")
+                << (smallTraced ? " without the small objects" : "");
+        }
     }
 }
 
@@ -340,7 +346,7 @@ std::string randomScene(Rng& rng) {
 TEST(IdExactProperty, RandomScenesAndCamerasDifferFromTheReferenceInNoPixel) {
     REQUIRE_GL(ctx, GlBackend::Auto);
     Rng rng(20261212);
-    size_t rawDiffering = 0, fallbackDiffering = 0, trusted = 0, pixels = 0;
+    size_t rawDiffering = 0, fallbackDiffering = 0, trusted = 0, pixels = 0, culledParts = 0;
     for (int s = 0; s < 200; ++s) {
         std::string json = randomScene(rng);
         auto scene = test::sceneFromText(json);
@@ -365,6 +371,16 @@ TEST(IdExactProperty, RandomScenesAndCamerasDifferFromTheReferenceInNoPixel) {
                 ASSERT_EQ(differing, 0u) << "scene " << s << " " << t.sphere.name() << "\n" << json;
                 trusted += r.stats().primary.trusted;
                 pixels += img.size();
+                // The plan that leaves the small objects out of the pass: exact as well.
+                Pass culled = glPass(*scene, cam, t, true);
+                culledParts += p.plan.parts.size() - culled.plan.parts.size();
+                FrameRenderer rc(scene, opt);
+                const std::vector<Rgb>& imgc = rc.render(&culled.ids, &culled.plan).color.pixels();
+                size_t differingCulled = 0;
+                for (size_t i = 0; i < imgc.size(); ++i) differingCulled += !(imgc[i] == ref[i]);
+                ASSERT_EQ(differingCulled, 0u)
+                    << "scene " << s << " " << t.sphere.name() << " culled\n"
+                    << json;
             } else
                 (mode == PrimaryMode::IdRaw ? rawDiffering : fallbackDiffering) += differing;
         }
@@ -374,6 +390,8 @@ TEST(IdExactProperty, RandomScenesAndCamerasDifferFromTheReferenceInNoPixel) {
     EXPECT_GT(fallbackDiffering, 0u);
     // ... and id-exact must owe its exactness to the ID buffer, not to re-tracing everything.
     EXPECT_GT(trusted, pixels / 2);
+    // ... and the culled plans did leave objects out.
+    EXPECT_GT(culledParts, 0u);
     std::printf(
         "random scenes: id-raw differs in %zu pixels, id-fallback in %zu, id-exact in 0 "
         "(%zu of %zu pixels trusted)\n",
