@@ -2,7 +2,9 @@
 // giving one clear line, a non-zero exit and no output file.
 #include <gtest/gtest.h>
 
+#include <sys/resource.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <array>
 #include <chrono>
@@ -13,6 +15,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
+#include <utility>
 
 #include <CLI/CLI.hpp>
 
@@ -531,6 +534,52 @@ TEST_F(Cli, LongViewSessionLeaksNoGlObjectsAndNoMemory) {
     EXPECT_EQ(glEnd, glAt) << r.output;
 #ifndef PAPRSEK_SANITIZED  // ASan's quarantine keeps freed memory resident on purpose
     EXPECT_LT(memEnd - memAt, 4.0) << r.output;
+#endif
+}
+
+// Runs paprsek with `args` (no shell) and returns its exit status and peak resident memory in
+// KB, as the kernel counted it for the child.
+std::pair<int, long> runForPeakKb(const std::vector<std::string>& args) {
+    std::vector<char*> argv;
+    std::string exe = PAPRSEK_EXE;
+    argv.push_back(exe.data());
+    std::vector<std::string> copy = args;
+    for (std::string& a : copy) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    const pid_t pid = fork();
+    if (pid == 0) {
+        std::FILE* quiet = std::freopen("/dev/null", "w", stdout);
+        (void)quiet;
+        execv(exe.c_str(), argv.data());
+        _exit(127);
+    }
+    int status = 0;
+    struct rusage usage {};
+    if (pid < 0 || wait4(pid, &status, 0, &usage) != pid) return {-1, 0};
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, usage.ru_maxrss};
+}
+
+TEST_F(Cli, PeakMemoryGrowsByAFewHundredBytesAnObject) {
+    // 100,000 spheres against 1,000, traced: what the objects cost at the peak (the scene file
+    // and its parse, the descriptions, the objects, the BVH), over the fixed cost of the process.
+    const std::string dir = std::string(PAPRSEK_BUILD_DIR) + "/scenes/";
+    auto peak = [&](const std::string& scene) {
+        return runForPeakKb({"render", dir + scene, "--primary", "trace", "--size", "160x120", "-q",
+                             "-o", path(scene + ".png")});
+    };
+    const auto [smallExit, smallKb] = peak("spheres1000.json");
+    const auto [largeExit, largeKb] = peak("spheres100000.json");
+    ASSERT_EQ(smallExit, 0);
+    ASSERT_EQ(largeExit, 0);
+    const double perObject = double(largeKb - smallKb) * 1024.0 / 99000.0;
+    std::printf("peak memory: %ld KB at 1,000 spheres, %ld KB at 100,000: %.0f bytes an object\n",
+                smallKb, largeKb, perObject);
+    EXPECT_GT(largeKb, smallKb);
+#ifndef PAPRSEK_SANITIZED  // the sanitizers' shadow memory and quarantine are not the program's
+    // docs/architecture.md, "Large scenes": ~690 bytes an object here, of which the rounding of
+    // a dozen buffers to 2 MB pages is ~200 (~480 an object at a million; 2,800 before the
+    // streamed parse). 1,000 leaves room for other allocators and page sizes.
+    EXPECT_LT(perObject, 1000.0);
 #endif
 }
 
