@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <limits>
 #include <sstream>
 #include <thread>
 
@@ -483,8 +484,71 @@ std::string recordJson(const Record& r) {
     return o.str();
 }
 
+// What a scene costs before its first frame: reading and parsing the file, building the scene
+// (objects, checks, BVH), and the BVH alone against Embree's over the same objects.
+struct Load {
+    std::string scene;
+    std::size_t objects = 0;
+    double parseMs = 0, buildMs = 0, bvhMs = 0;
+    double embreeMs = std::numeric_limits<double>::quiet_NaN();  // NaN: Embree missing
+};
+
+double msSince(std::chrono::steady_clock::time_point t0) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+std::shared_ptr<const Scene> loadTimed(const std::string& path, Load& load) {
+    auto t0 = std::chrono::steady_clock::now();
+    SceneDesc desc = loadSceneDesc(path);
+    load.parseMs = msSince(t0);
+    auto scene = std::make_shared<const Scene>(buildRenderableScene(std::move(desc)));
+    load.buildMs = msSince(t0) - load.parseMs;
+    load.scene = std::filesystem::path(path).stem().string();
+    load.objects = scene->objects.size();
+    // The BVH: the median of three builds over the bounded objects' boxes; Embree's the same
+    // (its device, geometry and rtcCommitScene, as the peer's queries build them).
+    std::vector<Aabb> boxes;
+    boxes.reserve(scene->bounded.size());
+    for (std::uint32_t i : scene->bounded) boxes.push_back(scene->objects[i].prim.bounds);
+    std::vector<double> own, peer;
+    for (int k = 0; k < 3; ++k) {
+        t0 = std::chrono::steady_clock::now();
+        const Bvh bvh(boxes);
+        own.push_back(msSince(t0));
+#ifdef PAPRSEK_HAVE_EMBREE
+        t0 = std::chrono::steady_clock::now();
+        { const EmbreeQueries queries(*scene); }
+        peer.push_back(msSince(t0));
+#endif
+    }
+    load.bvhMs = median(own);
+    if (!peer.empty()) load.embreeMs = median(peer);
+    return scene;
+}
+
+void printLoad(const Load& l) {
+    auto rate = [&](double ms) { return num(double(l.objects) / ms / 1000.0, 2); };
+    std::printf("load: %s: %zu objects, read and parse %s ms, build %s ms; BVH %s ms (%s M/s)",
+                l.scene.c_str(), l.objects, num(l.parseMs, 1).c_str(), num(l.buildMs, 1).c_str(),
+                num(l.bvhMs, 1).c_str(), rate(l.bvhMs).c_str());
+    if (std::isnan(l.embreeMs))
+        std::printf(", Embree missing\n");
+    else
+        std::printf(", Embree's %s ms (%s M/s)\n", num(l.embreeMs, 1).c_str(),
+                    rate(l.embreeMs).c_str());
+}
+
+std::string loadJson(const Load& l) {
+    std::ostringstream o;
+    o << "{\"scene\": " << jsonString(l.scene) << ", \"objects\": " << l.objects
+      << ", \"ms\": {\"read_and_parse\": " << jsonNumber(l.parseMs)
+      << ", \"build\": " << jsonNumber(l.buildMs) << ", \"bvh\": " << jsonNumber(l.bvhMs)
+      << ", \"embree_bvh\": " << jsonNumber(l.embreeMs) << "}}";
+    return o.str();
+}
+
 void writeJson(const std::string& path, const Machine& m, int w, int h,
-               const std::vector<Record>& records) {
+               const std::vector<Record>& records, const std::vector<Load>& loads) {
     std::ostringstream o;
     o << "{\n  \"machine\": {\"cpu\": " << jsonString(m.cpu) << ", \"threads\": " << m.threads
       << ", \"simd\": " << jsonString(m.simd) << ", \"simd_lanes\": " << m.lanes
@@ -492,6 +556,9 @@ void writeJson(const std::string& path, const Machine& m, int w, int h,
       << "},\n  \"width\": " << w << ",\n  \"height\": " << h << ",\n  \"records\": [\n";
     for (size_t i = 0; i < records.size(); ++i)
         o << "    " << recordJson(records[i]) << (i + 1 < records.size() ? "," : "") << "\n";
+    o << "  ],\n  \"loads\": [\n";
+    for (size_t i = 0; i < loads.size(); ++i)
+        o << "    " << loadJson(loads[i]) << (i + 1 < loads.size() ? "," : "") << "\n";
     o << "  ]\n}\n";
     writeFileAtomic(path, o.str());
 }
@@ -554,7 +621,9 @@ int run(const BenchArgs& args) {
                              ".json");
     // Every scene is read before anything is measured: a bad one fails at once.
     std::vector<std::shared_ptr<const Scene>> loaded;
-    for (const std::string& s : scenes) loaded.push_back(withCamera(loadScene(s), base, "bench"));
+    std::vector<Load> loads(scenes.size());
+    for (size_t i = 0; i < scenes.size(); ++i)
+        loaded.push_back(withCamera(loadTimed(scenes[i], loads[i]), base, "bench"));
     if (!args.images.empty()) std::filesystem::create_directories(args.images);
 
     auto context = makeHeadlessContext(base.gl);
@@ -568,7 +637,9 @@ int run(const BenchArgs& args) {
     for (size_t si = 0; si < scenes.size(); ++si)
         benchScene(bench, args, base, std::filesystem::path(scenes[si]).stem().string(), loaded[si],
                    context != nullptr, lightCounts, records);
-    if (!args.json.empty()) writeJson(args.json, m, base.frame.width, base.frame.height, records);
+    for (const Load& l : loads) printLoad(l);
+    if (!args.json.empty())
+        writeJson(args.json, m, base.frame.width, base.frame.height, records, loads);
     return kExitOk;
 }
 

@@ -701,6 +701,16 @@ TEST_F(Cli, BenchPrintsTheMachineAndWritesOneRecordPerSceneAndConfiguration) {
          at = r.output.find("\n| scene3 |", at + 1))
         ++tableRows;
     EXPECT_EQ(tableRows, rows);
+    // What the scene cost to load: parse, build, and the BVH against Embree's (where it is).
+    ASSERT_EQ(json["loads"].size(), 1u);
+    const auto& load = json["loads"][0];
+    EXPECT_EQ(load["scene"], "scene3");
+    EXPECT_GT(load["objects"].get<int>(), 3);
+    EXPECT_GT(load["ms"]["read_and_parse"].get<double>(), 0.0);
+    EXPECT_GT(load["ms"]["build"].get<double>(), load["ms"]["bvh"].get<double>());
+    EXPECT_GT(load["ms"]["bvh"].get<double>(), 0.0);
+    EXPECT_EQ(load["ms"]["embree_bvh"].is_null(), m["embree"] == "missing");
+    EXPECT_NE(r.output.find("\nload: scene3: "), std::string::npos) << r.output;
     EXPECT_NE(r.output.find("| identical |"), std::string::npos) << "not inf: " << r.output;
     EXPECT_GT(byConfig["shadow rays 2"]["mrays"]["shadow"].get<double>(), 0.0);
     // The machine line names the SIMD target the kernels run.
