@@ -36,6 +36,31 @@ Bvh::Bvh(const std::vector<Aabb>& boxes, int threads) {
     indices_.resize(items.size());
     for (size_t i = 0; i < items.size(); ++i) indices_[i] = items[i].index;
     std::vector<BuildItem>().swap(items);
+    makeWide();
+}
+
+bool Bvh::refit(const std::vector<Aabb>& boxes) {
+    if (nodes_.empty() || boxes.size() != indices_.size()) return false;
+    // Preorder: children come after their parent, so a reverse walk sees them first.
+    for (std::size_t i = nodes_.size(); i-- > 0;) {
+        BvhNode& n = nodes_[i];
+        Aabb b;
+        if (n.count > 0) {
+            for (std::uint32_t k = 0; k < n.count; ++k)
+                b.extend(boxes[indices_[n.first + k]].padded());
+        } else {
+            b = nodes_[i + 1].bounds;
+            b.extend(nodes_[n.first].bounds);
+        }
+        n.bounds = b;
+    }
+    wide_.clear();
+    makeWide();
+    return true;
+}
+
+// The 4-wide form of the binary tree.
+void Bvh::makeWide() {
     if (nodes_[0].count > 0) {
         // A single leaf: one wide node holding it.
         Bvh4Node root;

@@ -46,6 +46,12 @@ class Bvh {
     // tree.
     explicit Bvh(const std::vector<Aabb>& boxes, int threads = 0);
 
+    // Refits the tree to moved boxes (the same count, box i the same primitive): every node's
+    // box becomes the union of its children's, bottom up, and the 4-wide form is collapsed again.
+    // O(n) and no SAH: the tree's quality falls as things move away from where it was built.
+    // False (nothing changed) when the count differs; then build anew.
+    bool refit(const std::vector<Aabb>& boxes);
+
     bool empty() const { return nodes_.empty(); }
     const std::vector<BvhNode>& nodes() const { return nodes_; }
     const std::vector<Bvh4Node>& wideNodes() const { return wide_; }
@@ -71,6 +77,7 @@ class Bvh {
                          std::uint32_t end, int depth, int spawnLevels, const Aabb* bounds,
                          const Aabb* centerBounds);
     std::uint32_t collapse(std::uint32_t node);
+    void makeWide();
 
     std::vector<BvhNode> nodes_;  // the binary tree (box queries)
     std::vector<Bvh4Node> wide_;  // the same tree, four children a node (ray traversal)

@@ -24,7 +24,9 @@ void SceneAnimation::apply(double t, Scene& scene) const {
         std::get<Sphere>(p.shape).center = m.rest + offset;
         p.bounds = shapeBounds(p.shape, p.worldFromObject);
     }
-    buildAcceleration(scene);
+    // The spheres stay within a radius of where the tree was built: refitting keeps its
+    // quality (docs/performance.md, "a million objects": refit against rebuild).
+    refitAcceleration(scene);
 }
 
 }  // namespace paprsek

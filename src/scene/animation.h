@@ -1,7 +1,7 @@
 // Animation for the viewer (the thesis's animated scenes): the spheres of a scene move along
 // small closed paths, each with its own phase, hopping over their resting places. Only spheres
-// placed directly in world space move; everything else stays. The BVH is rebuilt per frame
-// (scene 1's 120 spheres: a fraction of a millisecond).
+// placed directly in world space move; everything else stays. The BVH is refitted per frame,
+// not rebuilt (100,000 spheres: see docs/performance.md).
 #pragma once
 
 #include <vector>

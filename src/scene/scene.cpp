@@ -304,6 +304,18 @@ void buildAcceleration(Scene& s) {
     buildBvh(s, placeObjects(s));
 }
 
+void refitAcceleration(Scene& s) {
+    const std::vector<std::uint32_t> before = s.bounded;
+    const std::vector<Aabb> boxes = placeObjects(s);
+    const auto start = std::chrono::steady_clock::now();
+    if (s.bounded != before || !s.bvh.refit(boxes)) {
+        buildBvh(s, boxes);
+        return;
+    }
+    s.bvhMs =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
 namespace {
 
 // A camera for a scene file without one: the whole of its bounded objects in view, from the

@@ -53,7 +53,7 @@ struct Scene {
     Bvh bvh;                             // over bounded: leaf index k means objects[bounded[k]]
     Aabb bounds;                         // of the bounded objects
     float scale = 1.0f;                  // size of the scene, for ray offsets
-    double bvhMs = 0.0;                  // how long the BVH took to build, for reports
+    double bvhMs = 0.0;                  // how long the BVH took to build (or refit), for reports
 
     Camera camera(int width, int height) const {
         return Camera::fromDesc(cameraDesc, width, height);
@@ -66,6 +66,10 @@ Scene buildScene(const SceneDesc& desc);
 // (Re)builds what depends on the objects' places: the bounded and plane lists, the BVH, the
 // bounds and the scale. Call after moving objects.
 void buildAcceleration(Scene& scene);
+// The same after objects moved but none appeared, vanished or became empty: the BVH is refitted
+// (O(n), the tree kept) rather than rebuilt; otherwise rebuilt. docs/performance.md measures the
+// two for the viewer's animation.
+void refitAcceleration(Scene& scene);
 // Refuses a scene that would render nothing meaningful (SceneError at the place to fix): no
 // objects, no lights, or the camera inside a solid object (sphere, box or CSG; open meshes have no
 // inside).

@@ -42,6 +42,19 @@ TEST_P(BvhVsBruteForce, SameClosestHitAndSameOcclusion) {
         for (const Primitive& p : prims) boxes.push_back(p.bounds);
         Bvh bvh(boxes);
         ASSERT_LE(bvh.depth(), Bvh::kMaxDepth);
+        if (scene >= 3) {
+            // The last two: the primitives move after the build and the tree is refitted.
+            for (Primitive& p : prims) {
+                const Vec3 move(rng.uniform(-1.0f, 1.0f), rng.uniform(-1.0f, 1.0f),
+                                rng.uniform(-1.0f, 1.0f));
+                if (Sphere* sp = std::get_if<Sphere>(&p.shape)) sp->center += move;
+                if (Box* b = std::get_if<Box>(&p.shape)) b->lo += move, b->hi += move;
+                p.bounds = shapeBounds(p.shape, p.worldFromObject);
+            }
+            boxes.clear();
+            for (const Primitive& p : prims) boxes.push_back(p.bounds);
+            ASSERT_TRUE(bvh.refit(boxes));
+        }
         for (int i = 0; i < 3000; ++i) {
             Vec3 o(rng.uniform(-2 * spread, 2 * spread), rng.uniform(-2 * spread, 2 * spread),
                    rng.uniform(-2 * spread, 2 * spread));
@@ -108,6 +121,25 @@ TEST(Bvh, CoincidentCentroidsStillMakeSmallLeaves) {
     std::vector<int> seen(100, 0);
     for (std::uint32_t i : bvh.indices()) ++seen[i];
     for (int s : seen) EXPECT_EQ(s, 1);
+}
+
+TEST(Bvh, RefitOverTheSameBoxesGivesTheBuiltTreeAndRefusesAnotherCount) {
+    Rng rng(777);
+    std::vector<Aabb> boxes;
+    for (const Primitive& p : randomPrimitives(rng, 5000, 20.0f)) boxes.push_back(p.bounds);
+    const Bvh built(boxes);
+    Bvh refitted(boxes);
+    ASSERT_TRUE(refitted.refit(boxes));
+    ASSERT_EQ(refitted.nodes().size(), built.nodes().size());
+    EXPECT_EQ(std::memcmp(refitted.nodes().data(), built.nodes().data(),
+                          built.nodes().size() * sizeof(BvhNode)),
+              0);
+    ASSERT_EQ(refitted.wideNodes().size(), built.wideNodes().size());
+    EXPECT_EQ(std::memcmp(refitted.wideNodes().data(), built.wideNodes().data(),
+                          built.wideNodes().size() * sizeof(Bvh4Node)),
+              0);
+    boxes.pop_back();
+    EXPECT_FALSE(refitted.refit(boxes));
 }
 
 TEST(Bvh, AnyThreadCountBuildsTheSameTreeNodeForNode) {
