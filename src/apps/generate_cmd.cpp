@@ -1,6 +1,8 @@
 // `paprsek generate`: the project's own generated assets: the scaling family of sphere scenes
 // and the bitmap textures of the shipped scenes. Deterministic: same seed, same bytes.
+#include <charconv>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 
@@ -16,8 +18,20 @@ namespace paprsek {
 
 namespace {
 
+// A float as the file should hold it: the shortest decimal that reads back (as a double, then a
+// float, as the loader reads it) to the same float, so 0.2302f is written "0.2302", not
+// "0.23019999265670776". Where that double could round to another float, the float's exact
+// value instead.
+double written(float f) {
+    char buf[32];
+    const auto res = std::to_chars(buf, buf + sizeof buf, f);
+    *res.ptr = '\0';
+    const double d = std::strtod(buf, nullptr);
+    return float(d) == f ? d : double(f);
+}
+
 nlohmann::json vec(float x, float y, float z) {
-    return nlohmann::json::array({x, y, z});
+    return nlohmann::json::array({written(x), written(y), written(z)});
 }
 
 // Rounds to 4 decimals so the files stay short and diff well.
@@ -40,7 +54,7 @@ int generateSpheres(int count, std::uint64_t seed, const std::string& out) {
     scene["ambient"] = vec(0.15f, 0.15f, 0.15f);
     scene["lights"] = nlohmann::json::array(
         {{{"position", vec(r4(0.6f * side), r4(2.0f * side), r4(-1.0f * side))},
-          {"intensity", 1.0f}}});
+          {"intensity", written(1.0f)}}});
     nlohmann::json materials = nlohmann::json::object();
     const float palette[8][3] = {{0.9f, 0.2f, 0.2f}, {0.2f, 0.8f, 0.3f},   {0.2f, 0.4f, 0.9f},
                                  {0.9f, 0.8f, 0.2f}, {0.8f, 0.3f, 0.8f},   {0.2f, 0.8f, 0.8f},
@@ -48,9 +62,9 @@ int generateSpheres(int count, std::uint64_t seed, const std::string& out) {
     for (int i = 0; i < 8; ++i)
         materials["m" + std::to_string(i)] = {
             {"diffuse", vec(palette[i][0], palette[i][1], palette[i][2])},
-            {"specular", 0.4f},
+            {"specular", written(0.4f)},
             {"shininess", 40}};
-    materials["ground"] = {{"diffuse", 0.6f}};
+    materials["ground"] = {{"diffuse", written(0.6f)}};
     scene["materials"] = materials;
     nlohmann::json objects = nlohmann::json::array();
     objects.push_back(
@@ -62,7 +76,7 @@ int generateSpheres(int count, std::uint64_t seed, const std::string& out) {
             {{"type", "sphere"},
              {"center", vec(r4(rng.uniform(-half, half)), r4(rng.uniform(radius, 0.5f * side)),
                             r4(rng.uniform(-half, half)))},
-             {"radius", radius},
+             {"radius", written(radius)},
              {"material", "m" + std::to_string(rng.next() % 8)}});
     }
     scene["objects"] = objects;

@@ -13,6 +13,7 @@
 #include <functional>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <regex>
 #include <set>
 #include <sstream>
 #include <utility>
@@ -804,6 +805,10 @@ TEST_F(Cli, GeneratedSphereScenesAreDeterministicAndRender) {
     ASSERT_EQ(run("generate spheres --count 50 --seed 9 -o " + path("a.json")).exitCode, 0);
     ASSERT_EQ(run("generate spheres --count 50 --seed 9 -o " + path("b.json")).exitCode, 0);
     EXPECT_EQ(fileBytes(path("a.json")), fileBytes(path("b.json")));
+    // Each float written as its shortest decimal ("0.2302"), not as the double it widens to
+    // ("0.23019999265670776"): the values are rounded to 4 decimals.
+    const std::string text = fileBytes(path("a.json"));
+    EXPECT_FALSE(std::regex_search(text, std::regex("[0-9]\\.[0-9]{6,}"))) << text.substr(0, 400);
     auto scene = loadScene(path("a.json"));
     EXPECT_EQ(scene->objects.size(), 51u);  // 50 spheres and the ground
     EXPECT_EQ(run("render " + path("a.json") + " --size 64x48 -q -o " + path("a.png")).exitCode, 0);
