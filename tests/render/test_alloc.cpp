@@ -1,10 +1,11 @@
 // No allocation per frame: once a FrameRenderer has rendered a frame of a given size and mode,
 // the next frames allocate nothing (buffers, tiles, the grid's lattice and mesh, per-thread
-// states are all kept). This binary replaces the global operator new to count, only while a
-// frame is measured.
+// states are all kept). This binary replaces the global operator new (every form) to count, only
+// while a frame is measured.
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <cstddef>
 #include <cstdlib>
 #include <new>
 
@@ -24,16 +25,81 @@ std::atomic<long> g_allocations{0};
 std::atomic<bool> g_counting{false};
 }  // namespace
 
-void* operator new(std::size_t n) {
+// Every form is replaced, so that whatever allocates (a library's nothrow new, an alignas type's
+// aligned new) is counted and every block goes back the way it came (malloc and free; under
+// AddressSanitizer a block from its own nothrow new freed here was a reported mismatch).
+namespace {
+void* counted(std::size_t n, std::size_t align = 0) noexcept {
     if (g_counting.load(std::memory_order_relaxed))
         g_allocations.fetch_add(1, std::memory_order_relaxed);
-    if (void* p = std::malloc(n ? n : 1)) return p;
+    if (n == 0) n = 1;
+    if (align <= alignof(std::max_align_t)) return std::malloc(n);
+    return std::aligned_alloc(align, (n + align - 1) / align * align);
+}
+void* countedOrThrow(std::size_t n, std::size_t align = 0) {
+    if (void* p = counted(n, align)) return p;
     throw std::bad_alloc();
+}
+}  // namespace
+
+void* operator new(std::size_t n) {
+    return countedOrThrow(n);
+}
+void* operator new[](std::size_t n) {
+    return countedOrThrow(n);
+}
+void* operator new(std::size_t n, std::align_val_t a) {
+    return countedOrThrow(n, std::size_t(a));
+}
+void* operator new[](std::size_t n, std::align_val_t a) {
+    return countedOrThrow(n, std::size_t(a));
+}
+void* operator new(std::size_t n, const std::nothrow_t&) noexcept {
+    return counted(n);
+}
+void* operator new[](std::size_t n, const std::nothrow_t&) noexcept {
+    return counted(n);
+}
+void* operator new(std::size_t n, std::align_val_t a, const std::nothrow_t&) noexcept {
+    return counted(n, std::size_t(a));
+}
+void* operator new[](std::size_t n, std::align_val_t a, const std::nothrow_t&) noexcept {
+    return counted(n, std::size_t(a));
 }
 void operator delete(void* p) noexcept {
     std::free(p);
 }
+void operator delete[](void* p) noexcept {
+    std::free(p);
+}
 void operator delete(void* p, std::size_t) noexcept {
+    std::free(p);
+}
+void operator delete[](void* p, std::size_t) noexcept {
+    std::free(p);
+}
+void operator delete(void* p, std::align_val_t) noexcept {
+    std::free(p);
+}
+void operator delete[](void* p, std::align_val_t) noexcept {
+    std::free(p);
+}
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept {
+    std::free(p);
+}
+void operator delete[](void* p, std::size_t, std::align_val_t) noexcept {
+    std::free(p);
+}
+void operator delete(void* p, const std::nothrow_t&) noexcept {
+    std::free(p);
+}
+void operator delete[](void* p, const std::nothrow_t&) noexcept {
+    std::free(p);
+}
+void operator delete(void* p, std::align_val_t, const std::nothrow_t&) noexcept {
+    std::free(p);
+}
+void operator delete[](void* p, std::align_val_t, const std::nothrow_t&) noexcept {
     std::free(p);
 }
 
