@@ -405,6 +405,10 @@ class FastFiller {
                 dst.kind = JsonValue::Kind::String;
                 std::string_view plain;
                 if (plainString(start + 1, plain)) {
+                    // Consumed all the same: a value left unread is skipped by counting
+                    // brackets, and the skip would pass over malformed text after it.
+                    simdjson::ondemand::raw_json_string raw;
+                    if (v.get_raw_json_string().get(raw)) throw Decline{};
                     dst.string.assign(plain);
                 } else {
                     checkEscapedString(start + 1);

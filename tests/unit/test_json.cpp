@@ -91,6 +91,13 @@ TEST(Json, FastAndCarefulPathsBuildTheSameTree) {
 
 TEST(Json, FastPathDeclinesWhatTheCarefulPathRefuses) {
     const char* const refused[] = {
+        // Malformed text right after a string read in place (such a string is still consumed:
+        // a value left unread is skipped by counting brackets, and the scene fuzzer found a
+        // file, tests/fuzz/regressions/scene, whose error that skip passed over).
+        "{\"a\": \"x\": 1}",
+        "{\"a\": \"x\" \"y\"}",
+        "{\"a\": {\"b\": \"c\"]}",
+        "{\"a\": [\"x\" : 1]}",
         "{\"a\": 1,}",
         "{\"a\": [1,]}",
         "{\"a\": 01}",
