@@ -16,6 +16,7 @@
 
 #include "apps/app_util.h"
 #include "apps/commands.h"
+#include "core/clock.h"
 #include "core/error.h"
 #include "core/image_compare.h"
 #include "frame/cpu_id_source.h"
@@ -492,10 +493,6 @@ struct Load {
     double parseMs = 0, buildMs = 0, bvhMs = 0;
     double embreeMs = std::numeric_limits<double>::quiet_NaN();  // NaN: Embree missing
 };
-
-double msSince(std::chrono::steady_clock::time_point t0) {
-    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-}
 
 std::shared_ptr<const Scene> loadTimed(const std::string& path, Load& load) {
     auto t0 = std::chrono::steady_clock::now();

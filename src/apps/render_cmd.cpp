@@ -11,6 +11,7 @@
 #include "apps/app_util.h"
 
 #include "apps/commands.h"
+#include "core/clock.h"
 #include "core/error.h"
 #include "core/image_compare.h"
 #include "core/image_file.h"
@@ -42,9 +43,6 @@ struct Stages {
     double loadMs = 0, parseMs = 0, bvhMs = 0, setupMs = 0, firstMs = 0, writeMs = 0;
 };
 using StageClock = std::chrono::steady_clock;
-double msSince(StageClock::time_point t0) {
-    return std::chrono::duration<double, std::milli>(StageClock::now() - t0).count();
-}
 
 std::string gridSummary(const FrameOptions& opt, const GridStats& g, bool idsTested,
                         double presentMs) {

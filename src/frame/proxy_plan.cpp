@@ -109,8 +109,7 @@ class Planner {
         Vec3 centre = identity ? s.center : p.worldFromObject.pointToWorld(s.center);
         // The silhouette is at least this far away: a conservative distance for the error.
         float distance = glm::length(centre - camera_.position) - radius;
-        if (options_.impostors && p.worldFromObject.isIdentity() &&
-            distance > 0.02f * radius + 4.0f * plan_.nearPlane) {
+        if (options_.impostors && identity && distance > 0.02f * radius + 4.0f * plan_.nearPlane) {
             // Exact silhouette: no error beyond the rasterizer's, which the band's extra pixel
             // covers. Well clear of the camera, so that the quad is in front of the near plane.
             if (dry) return 0.0f;

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cstdio>
 
+#include "core/clock.h"
 #include "core/error.h"
 #include "frame/cpu_id_source.h"
 #include "gl/gl_id_source.h"
@@ -138,9 +139,7 @@ void FramePipeline::render() {
         planProxies(*scene_, camera_, setup_.tess, plan_,
                     setup_.frame.primary == PrimaryMode::IdExact && !setup_.frame.grid.enabled(),
                     &renderer_->pool());
-        const double planMs =
-            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - planStart)
-                .count();
+        const double planMs = msSince(planStart);
         idSource_->render(camera_, plan_, ids_);
         times_.idMs = planMs + idSource_->stats().renderMs;
         times_.readbackMs = idSource_->stats().readbackMs;

@@ -3,9 +3,8 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <iterator>
-
 #include <cstring>
+#include <iterator>
 
 #include <simdjson.h>
 #include <nlohmann/json.hpp>
@@ -292,9 +291,9 @@ class Locator {
     int line_ = 1;
 };
 
-// A string's raw text runs from just past its opening quote to the first unescaped quote. Returns
-// it when it needs no unescaping; nullopt-like empty data when it has a backslash. Control
-// characters are refused as the careful path refuses them.
+// A string's raw text runs from just past its opening quote to the first unescaped quote. True,
+// with the text in `out`, when it needs no unescaping; false when it has a backslash. Control
+// characters are refused (the fast path declines) as the careful path refuses them.
 bool plainString(const char* raw, std::string_view& out) {
     const char* p = raw;
     for (;; ++p) {
@@ -319,6 +318,14 @@ void checkEscapedString(const char* raw) {
     }
 }
 
+// Whether the last of the first n members repeats the key of an earlier one (the careful path
+// names the error).
+bool repeatsKey(const std::vector<JsonMember>& members, std::size_t n) {
+    for (std::size_t i = 0; i + 1 < n; ++i)
+        if (members[i].key == members[n - 1].key) return true;
+    return false;
+}
+
 class FastFiller {
   public:
     explicit FastFiller(Locator& locate) : locate_(locate) {}
@@ -327,7 +334,8 @@ class FastFiller {
     void fill(JsonValue& dst, od::value v) {
         const char* start = v.raw_json_token().data();
         dst.loc = locate_.at(start);
-        switch (v.type().value()) {
+        const od::json_type type = v.type().value();
+        switch (type) {
             case od::json_type::object: {
                 dst.kind = JsonValue::Kind::Object;
                 dst.items.clear();
@@ -338,9 +346,7 @@ class FastFiller {
                     if (n == dst.members.size()) dst.members.emplace_back();
                     JsonMember& m = dst.members[n];
                     fillKey(m, f);
-                    for (std::size_t i = 0; i < n; ++i)
-                        if (dst.members[i].key == m.key) throw Decline{};  // careful path names it
-                    ++n;
+                    if (repeatsKey(dst.members, ++n)) throw Decline{};
                     fill(m.value, f.value());
                 }
                 dst.members.resize(n);
@@ -362,7 +368,7 @@ class FastFiller {
         }
         dst.items.clear();
         dst.members.clear();
-        fillScalar(dst, v, start);
+        fillScalar(dst, v, type, start);
     }
 
     void fillKey(JsonMember& m, od::field& f) {
@@ -378,8 +384,8 @@ class FastFiller {
     }
 
   private:
-    void fillScalar(JsonValue& dst, od::value& v, const char* start) {
-        switch (v.type().value()) {
+    void fillScalar(JsonValue& dst, od::value& v, od::json_type type, const char* start) {
+        switch (type) {
             case od::json_type::number: {
                 dst.kind = JsonValue::Kind::Number;
                 switch (v.get_number_type().value()) {
@@ -458,8 +464,7 @@ bool parseFast(const char* data, std::size_t size, std::size_t capacity, const s
             root.members.emplace_back();
             JsonMember& m = root.members.back();
             filler.fillKey(m, f);
-            for (std::size_t i = 0; i + 1 < root.members.size(); ++i)
-                if (root.members[i].key == m.key) return false;
+            if (repeatsKey(root.members, root.members.size())) return false;
             od::value v = f.value();
             od::array array;
             if (stream && m.key == stream->key && v.type().value() == od::json_type::array &&

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "core/clock.h"
 #include "core/memory.h"
 #include "geometry/mesh.h"
 #include "scene/scene_loader.h"
@@ -294,8 +295,7 @@ std::vector<Aabb> placeObjects(Scene& s) {
 void buildBvh(Scene& s, const std::vector<Aabb>& boxes) {
     const auto start = std::chrono::steady_clock::now();
     s.bvh = Bvh(boxes);
-    s.bvhMs =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    s.bvhMs = msSince(start);
 }
 
 }  // namespace
@@ -312,8 +312,7 @@ void refitAcceleration(Scene& s) {
         buildBvh(s, boxes);
         return;
     }
-    s.bvhMs =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    s.bvhMs = msSince(start);
 }
 
 namespace {
@@ -332,12 +331,20 @@ void frameBounds(CameraDesc& c, const Aabb& bounds) {
     c.up = Vec3(0.0f, 1.0f, 0.0f);
 }
 
+// Everything of the scene but its BVH, whose boxes go to `boxes`: the objects built and placed,
+// the camera framed where the file has none.
+Scene buildWithoutBvh(const SceneDesc& desc, std::vector<Aabb>& boxes) {
+    Scene s = Builder(desc).build();
+    boxes = placeObjects(s);
+    if (!desc.camera.given && !s.bounds.empty()) frameBounds(s.cameraDesc, s.bounds);
+    return s;
+}
+
 }  // namespace
 
 Scene buildScene(const SceneDesc& desc) {
-    Scene s = Builder(desc).build();
-    const std::vector<Aabb> boxes = placeObjects(s);
-    if (!desc.camera.given && !s.bounds.empty()) frameBounds(s.cameraDesc, s.bounds);
+    std::vector<Aabb> boxes;
+    Scene s = buildWithoutBvh(desc, boxes);
     buildBvh(s, boxes);
     return s;
 }
@@ -408,9 +415,8 @@ Scene buildRenderableScene(const SceneDesc& desc) {
 Scene buildRenderableScene(SceneDesc&& desc) {
     // As above, with the description's objects let go before the BVH is built: at a million
     // objects they are 200 MB that the build would otherwise hold on to.
-    Scene s = Builder(desc).build();
-    std::vector<Aabb> boxes = placeObjects(s);
-    if (!desc.camera.given && !s.bounds.empty()) frameBounds(s.cameraDesc, s.bounds);
+    std::vector<Aabb> boxes;
+    Scene s = buildWithoutBvh(desc, boxes);
     checkRenderable(desc, s);
     std::vector<ObjectDesc>().swap(desc.objects);  // `= {}` would keep the storage
     buildBvh(s, boxes);
