@@ -13,7 +13,6 @@
 #include <functional>
 #include <map>
 #include <nlohmann/json.hpp>
-#include <regex>
 #include <set>
 #include <sstream>
 #include <utility>
@@ -801,6 +800,22 @@ TEST_F(Cli, EverySubcommandHasHelp) {
     EXPECT_NE(render.output.find("--min-weight X=1/1024"), std::string::npos) << render.output;
 }
 
+// Where the first decimal fraction of six or more digits starts in `text` (a digit, a point, then
+// the digits), or 0 when there is none; std::regex is avoided (GCC 12 warns inside it under the
+// sanitizers' -O2).
+std::size_t firstLongFraction(const std::string& text) {
+    const auto digit = [&](std::size_t i) {
+        return i < text.size() && text[i] >= '0' && text[i] <= '9';
+    };
+    for (std::size_t i = 1; i + 1 < text.size(); ++i) {
+        if (text[i] != '.' || !digit(i - 1)) continue;
+        std::size_t n = 0;
+        while (digit(i + 1 + n)) ++n;
+        if (n >= 6) return i;
+    }
+    return 0;
+}
+
 TEST_F(Cli, GeneratedSphereScenesAreDeterministicAndRender) {
     ASSERT_EQ(run("generate spheres --count 50 --seed 9 -o " + path("a.json")).exitCode, 0);
     ASSERT_EQ(run("generate spheres --count 50 --seed 9 -o " + path("b.json")).exitCode, 0);
@@ -808,7 +823,7 @@ TEST_F(Cli, GeneratedSphereScenesAreDeterministicAndRender) {
     // Each float written as its shortest decimal ("0.2302"), not as the double it widens to
     // ("0.23019999265670776"): the values are rounded to 4 decimals.
     const std::string text = fileBytes(path("a.json"));
-    EXPECT_FALSE(std::regex_search(text, std::regex("[0-9]\\.[0-9]{6,}"))) << text.substr(0, 400);
+    EXPECT_EQ(firstLongFraction(text), 0u) << text.substr(0, 400);
     auto scene = loadScene(path("a.json"));
     EXPECT_EQ(scene->objects.size(), 51u);  // 50 spheres and the ground
     EXPECT_EQ(run("render " + path("a.json") + " --size 64x48 -q -o " + path("a.png")).exitCode, 0);
