@@ -206,6 +206,11 @@ bool spans(const Primitive& prim, const Ray& ray, SpanList& out, TestCounter& co
     return true;
 }
 
+Vec2 sphereUv(const Vec3& n) {
+    return Vec2(0.5f + std::atan2(n.z, n.x) / (2.0f * kPi),
+                std::acos(std::clamp(n.y, -1.0f, 1.0f)) / kPi);
+}
+
 void surfaceAt(const Ray& ray, const Hit& hit, bool wantUv, SurfacePoint& sp) {
     const Primitive& leaf = *hit.leaf;
     const Transform& xf = leaf.worldFromObject;
@@ -228,9 +233,7 @@ void surfaceAt(const Ray& ray, const Hit& hit, bool wantUv, SurfacePoint& sp) {
                 const float lt = glm::length(nt);
                 if (lt > 0.0f) nt /= lt;
             }
-            if (wantUv)
-                sp.uv = Vec2(0.5f + std::atan2(nt.z, nt.x) / (2.0f * kPi),
-                             std::acos(std::clamp(nt.y, -1.0f, 1.0f)) / kPi);
+            if (wantUv) sp.uv = sphereUv(nt);
             break;
         }
         case ShapeKind::Plane: {

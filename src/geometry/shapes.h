@@ -244,6 +244,9 @@ inline bool occluded(const Primitive& prim, const Ray& ray, const Interval& iv,
 // All intervals of the whole line o + t d (t from -inf to +inf) inside the solid, sorted.
 // Only bounded solids have spans. Returns false if the list overflowed.
 bool spans(const Primitive& prim, const Ray& ray, SpanList& out, TestCounter& counter);
+// A sphere's texture coordinates at the unit normal n of its texture frame: longitude from +x
+// toward +z, latitude from the +y pole.
+Vec2 sphereUv(const Vec3& n);
 // The surface at a hit. Without `wantUv` a sphere's texture coordinates (two inverse
 // trigonometric calls) are left at zero: the tracer asks for them only where a texture reads them.
 // Written into `sp` (every field): a hot loop's array of points is filled in place.

@@ -2,6 +2,7 @@
 
 #include "core/scratch.h"
 #include "lanes/phong_lanes.h"
+#include "lanes/surface_lanes.h"
 #include "lanes/texture_lanes.h"
 
 namespace paprsek {
@@ -459,9 +460,58 @@ void Tracer::shadeLanes(const Ray rays[], const Hit hits[], int count, int depth
     std::uint32_t lanes = 0, imageLanes = 0;
     int imageTexture[kShadowLanes];
     alignas(64) float u[kShadowLanes] = {}, v[kShadowLanes] = {};
+    // World-space spheres and planes: their surface points over lanes (surfaceLanes, the
+    // operations of surfaceAt); other shapes one at a time.
+    SurfaceLanes sl;
     for (int k = 0; k < count; ++k) {
-        surface(rays[k], hits[k], sp[k]);
-        lanes |= 1u << k;
+        const Primitive& leaf = *hits[k].leaf;
+        const std::uint32_t bit = 1u << k;
+        lanes |= bit;
+        if (hits[k].flip || !leaf.worldFromObject.isIdentity()) continue;
+        const ShapeKind kind = shapeKind(leaf.shape);
+        if (kind == ShapeKind::Sphere) {
+            const Sphere& s = shapeAs<Sphere>(leaf.shape);
+            if (s.frame) continue;
+            sl.cx[k] = s.center.x, sl.cy[k] = s.center.y, sl.cz[k] = s.center.z;
+            sl.r[k] = s.radius;
+            sl.spheres |= bit;
+        } else if (kind == ShapeKind::Plane) {
+            const Plane& pl = shapeAs<Plane>(leaf.shape);
+            sl.cx[k] = pl.normal.x, sl.cy[k] = pl.normal.y, sl.cz[k] = pl.normal.z;
+            sl.ux[k] = pl.uAxis.x, sl.uy[k] = pl.uAxis.y, sl.uz[k] = pl.uAxis.z;
+            sl.vx[k] = pl.vAxis.x, sl.vy[k] = pl.vAxis.y, sl.vz[k] = pl.vAxis.z;
+            sl.uvScale[k] = pl.uvScale;
+            sl.planes |= bit;
+        } else {
+            continue;
+        }
+        sl.ox[k] = rays[k].origin.x, sl.oy[k] = rays[k].origin.y, sl.oz[k] = rays[k].origin.z;
+        sl.dx[k] = rays[k].dir.x, sl.dy[k] = rays[k].dir.y, sl.dz[k] = rays[k].dir.z;
+        sl.t[k] = hits[k].t;
+    }
+    const std::uint32_t laneSurfaces = sl.spheres | sl.planes;
+    if (laneSurfaces) surfaceLanes(sl, ph);
+    for (int k = 0; k < count; ++k) {
+        if (laneSurfaces >> k & 1u) {
+            // The point surfaceAt would give, from the kernel's lanes.
+            // (Each field from the lanes, none copied from another just written: a copy
+            // read back over the stores writing it would wait for them.)
+            SurfacePoint& s = sp[k];
+            const Vec3 p(ph.px[k], ph.py[k], ph.pz[k]), n(sl.nx[k], sl.ny[k], sl.nz[k]);
+            s.p = p;
+            s.n = n;
+            s.ng = n;
+            s.objectPoint = p;
+            s.material = hits[k].leaf->material;
+            if (sl.planes >> k & 1u)
+                s.uv = Vec2(sl.u[k], sl.v[k]);
+            else
+                s.uv = uvMaterial_[s.material] ? sphereUv(n) : Vec2(0.0f);
+            outside[k] = sl.outside >> k & 1u;
+        } else {
+            surface(rays[k], hits[k], sp[k]);
+            outside[k] = glm::dot(rays[k].dir, sp[k].ng) < 0.0f;
+        }
         // shadeSurface's direct part up to the lights: the texel, the side seen, the material.
         const Material& mat = scene_.materials[sp[k].material];
         const int texture = options_.textures ? mat.texture : -1;
@@ -475,15 +525,16 @@ void Tracer::shadeLanes(const Ray rays[], const Hit hits[], int count, int depth
         } else if (texture >= 0) {
             tex = scene_.textures[size_t(texture)].eval(sp[k].uv, sp[k].objectPoint);
         }
-        outside[k] = glm::dot(rays[k].dir, sp[k].ng) < 0.0f;
-        const Vec3 n = outside[k] ? sp[k].n : -sp[k].n;
-        const Vec3 toEye = -rays[k].dir;
+        if (!(laneSurfaces >> k & 1u)) {
+            const Vec3 n = outside[k] ? sp[k].n : -sp[k].n;
+            const Vec3 toEye = -rays[k].dir;
+            const Vec3 ng = outside[k] ? sp[k].ng : -sp[k].ng;
+            ph.nx[k] = n.x, ph.ny[k] = n.y, ph.nz[k] = n.z;
+            ph.px[k] = sp[k].p.x, ph.py[k] = sp[k].p.y, ph.pz[k] = sp[k].p.z;
+            ph.gx[k] = ng.x, ph.gy[k] = ng.y, ph.gz[k] = ng.z;
+            ph.ex[k] = toEye.x, ph.ey[k] = toEye.y, ph.ez[k] = toEye.z;
+        }
         const Rgb amb = scene_.ambient * mat.ambient;
-        const Vec3 ng = outside[k] ? sp[k].ng : -sp[k].ng;
-        ph.nx[k] = n.x, ph.ny[k] = n.y, ph.nz[k] = n.z;
-        ph.px[k] = sp[k].p.x, ph.py[k] = sp[k].p.y, ph.pz[k] = sp[k].p.z;
-        ph.gx[k] = ng.x, ph.gy[k] = ng.y, ph.gz[k] = ng.z;
-        ph.ex[k] = toEye.x, ph.ey[k] = toEye.y, ph.ez[k] = toEye.z;
         ph.texR[k] = tex.r, ph.texG[k] = tex.g, ph.texB[k] = tex.b;
         ph.ambR[k] = amb.r, ph.ambG[k] = amb.g, ph.ambB[k] = amb.b;
         ph.difR[k] = mat.diffuse.r, ph.difG[k] = mat.diffuse.g, ph.difB[k] = mat.diffuse.b;

@@ -18,6 +18,7 @@
 #include "lanes/primary_lanes.h"
 #include "lanes/shadow_packet.h"
 #include "lanes/simd.h"
+#include "lanes/surface_lanes.h"
 #include "lanes/texture_lanes.h"
 #include "scene/camera.h"
 #include "scene/texture.h"
@@ -220,6 +221,91 @@ TEST_P(AtTarget, PrimaryRayLanesAreTheCamerasRaysBitForBit) {
             }
         EXPECT_EQ(differing, 0u) << w << "x" << h;
     }
+}
+
+// The surface kernel against surfaceAt and shadeLanes's scalar view of the point, bit for bit,
+// on random spheres and planes, rays from either side, hits at the centre (a zero normal) and
+// lanes of neither kind in between.
+TEST_P(AtTarget, SurfaceLanesAreSurfaceAtBitForBit) {
+    Rng rng(77);
+    const auto same = [](float a, float b) {
+        return std::bit_cast<std::uint32_t>(a) == std::bit_cast<std::uint32_t>(b);
+    };
+    const auto unit = [&] {
+        const Vec3 v(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1));
+        return glm::length(v) > 1e-3f ? glm::normalize(v) : Vec3(0, 1, 0);
+    };
+    std::size_t checked = 0, differing = 0, insides = 0;
+    for (int packet = 0; packet < 3000; ++packet) {
+        SurfaceLanes sl;
+        PhongLanes ph;
+        Primitive prims[kPhongLanes];
+        Ray rays[kPhongLanes];
+        float t[kPhongLanes];
+        for (int k = 0; k < kPhongLanes; ++k) {
+            const int kind = int(rng.uniform(0, 3));  // sphere, plane, neither
+            const Vec3 c(rng.uniform(-50, 50), rng.uniform(-5, 5), rng.uniform(-50, 50));
+            rays[k] = Ray{Vec3(rng.uniform(-60, 60), rng.uniform(-9, 9), rng.uniform(-60, 60)),
+                          unit() * rng.uniform(0.5f, 2.0f)};
+            t[k] = rng.uniform(0.0f, 80.0f);
+            if (kind == 0) {
+                const float r = rng.uniform(0.01f, 9.0f);
+                prims[k].shape = Sphere(c, r);
+                // Every 16th sphere lane is hit at its centre: no length to divide by.
+                if (packet % 16 == k) {
+                    rays[k].origin = c;
+                    t[k] = 0.0f;
+                }
+                sl.cx[k] = c.x, sl.cy[k] = c.y, sl.cz[k] = c.z, sl.r[k] = r;
+                sl.spheres |= 1u << k;
+            } else if (kind == 1) {
+                Plane pl;
+                pl.normal = unit();
+                pl.uAxis = unit();
+                pl.vAxis = glm::cross(pl.normal, pl.uAxis);
+                pl.uvScale = rng.uniform(0.1f, 8.0f);
+                prims[k].shape = pl;
+                sl.cx[k] = pl.normal.x, sl.cy[k] = pl.normal.y, sl.cz[k] = pl.normal.z;
+                sl.ux[k] = pl.uAxis.x, sl.uy[k] = pl.uAxis.y, sl.uz[k] = pl.uAxis.z;
+                sl.vx[k] = pl.vAxis.x, sl.vy[k] = pl.vAxis.y, sl.vz[k] = pl.vAxis.z;
+                sl.uvScale[k] = pl.uvScale;
+                sl.planes |= 1u << k;
+            } else {
+                continue;
+            }
+            sl.ox[k] = rays[k].origin.x, sl.oy[k] = rays[k].origin.y, sl.oz[k] = rays[k].origin.z;
+            sl.dx[k] = rays[k].dir.x, sl.dy[k] = rays[k].dir.y, sl.dz[k] = rays[k].dir.z;
+            sl.t[k] = t[k];
+        }
+        surfaceLanes(sl, ph);
+        for (int k = 0; k < kPhongLanes; ++k) {
+            if (!((sl.spheres | sl.planes) >> k & 1u)) continue;
+            Hit hit;
+            hit.t = t[k];
+            hit.leaf = &prims[k];
+            const SurfacePoint sp = surfaceAt(rays[k], hit, false);
+            const bool outside = glm::dot(rays[k].dir, sp.ng) < 0.0f;
+            insides += !outside;
+            const Vec3 n = outside ? sp.n : -sp.n, e = -rays[k].dir;
+            bool ok = (sl.outside >> k & 1u) == unsigned(outside);
+            for (int a = 0; a < 3; ++a) {
+                const float* lanesP[3] = {ph.px, ph.py, ph.pz};
+                const float* lanesN[3] = {sl.nx, sl.ny, sl.nz};
+                const float* lanesS[3] = {ph.nx, ph.ny, ph.nz};
+                const float* lanesG[3] = {ph.gx, ph.gy, ph.gz};
+                const float* lanesE[3] = {ph.ex, ph.ey, ph.ez};
+                ok = ok && same(lanesP[a][k], sp.p[a]) && same(lanesN[a][k], sp.n[a]) &&
+                     same(lanesS[a][k], n[a]) && same(lanesG[a][k], n[a]) &&
+                     same(lanesE[a][k], e[a]);
+            }
+            if (sl.planes >> k & 1u) ok = ok && same(sl.u[k], sp.uv.x) && same(sl.v[k], sp.uv.y);
+            differing += !ok;
+            ++checked;
+        }
+    }
+    EXPECT_EQ(differing, 0u) << "of " << checked << " lanes";
+    EXPECT_GT(checked, 25000u);
+    EXPECT_GT(insides, checked / 4);  // both sides seen
 }
 
 TEST_P(AtTarget, ImageTexelLanesAreTextureEvalBitForBit) {
