@@ -1,6 +1,8 @@
 // Helpers of the render and GL tests: exact first-hit IDs and grid options for a scene.
 #pragma once
 
+#include <gtest/gtest.h>
+
 #include "frame/cpu_id_source.h"
 #include "frame/frame_renderer.h"
 
@@ -11,6 +13,12 @@ inline size_t nonFinitePixels(const Image& image) {
     size_t n = 0;
     for (const Rgb& c : image.pixels()) n += !finiteRgb(c);
     return n;
+}
+
+// A rendered frame, checked for non-finite pixels on its way (a test failure, not an exit).
+inline const FrameBuffers& finite(const FrameBuffers& frame) {
+    EXPECT_EQ(nonFinitePixels(frame.color), 0u) << "a rendered frame has NaN or infinite pixels";
+    return frame;
 }
 
 // The exact first-hit object of every pixel (the CPU ID source).

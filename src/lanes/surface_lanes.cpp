@@ -59,14 +59,14 @@ void SurfaceLanesKernel(SurfaceLanes& s, PhongLanes& p) {
         if ((s.planes >> g) & group) {
             const V scale =
                 hn::IfThenElse(plane, hn::MaskedLoad(plane, d, s.uvScale + g), hn::Set(d, 1.0f));
-            const V u = hn::Div(dot3(px, py, pz, hn::MaskedLoad(plane, d, s.ux + g),
-                                     hn::MaskedLoad(plane, d, s.uy + g),
-                                     hn::MaskedLoad(plane, d, s.uz + g)),
-                                scale);
-            const V v = hn::Div(dot3(px, py, pz, hn::MaskedLoad(plane, d, s.vx + g),
-                                     hn::MaskedLoad(plane, d, s.vy + g),
-                                     hn::MaskedLoad(plane, d, s.vz + g)),
-                                scale);
+            const V u = hn::Div(
+                dot3(px, py, pz, hn::MaskedLoad(plane, d, s.ux + g),
+                     hn::MaskedLoad(plane, d, s.uy + g), hn::MaskedLoad(plane, d, s.uz + g)),
+                scale);
+            const V v = hn::Div(
+                dot3(px, py, pz, hn::MaskedLoad(plane, d, s.vx + g),
+                     hn::MaskedLoad(plane, d, s.vy + g), hn::MaskedLoad(plane, d, s.vz + g)),
+                scale);
             hn::StoreU(u, d, s.u + g);
             hn::StoreU(v, d, s.v + g);
         }
@@ -75,7 +75,8 @@ void SurfaceLanesKernel(SurfaceLanes& s, PhongLanes& p) {
         alignas(64) std::uint8_t bytes[8] = {};
         hn::StoreMaskBits(d, out, bytes);
         outside |= (std::uint32_t(bytes[0]) | std::uint32_t(bytes[1]) << 8) << g;
-        const V sx = hn::IfThenElse(out, nx, hn::Neg(nx)), sy = hn::IfThenElse(out, ny, hn::Neg(ny)),
+        const V sx = hn::IfThenElse(out, nx, hn::Neg(nx)),
+                sy = hn::IfThenElse(out, ny, hn::Neg(ny)),
                 sz = hn::IfThenElse(out, nz, hn::Neg(nz));
         hn::StoreU(nx, d, s.nx + g);
         hn::StoreU(ny, d, s.ny + g);

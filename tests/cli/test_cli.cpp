@@ -8,6 +8,7 @@
 
 #include <array>
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <fstream>
 #include <functional>
@@ -33,13 +34,26 @@ namespace paprsek {
 namespace {
 
 struct Result {
-    int exitCode = -1;
+    int exitCode = -1;   // -1: ended by a signal (see `signal`)
+    int signal = 0;      // the signal that ended the process, or 0
     std::string output;  // stdout and stderr together
 };
 
-// Runs paprsek with `args`; `env` ("NAME=value ...") is set for that run only.
-Result run(const std::string& args, const std::string& env = "") {
-    std::string cmd = env + " " + std::string(PAPRSEK_EXE) + " " + args + " 2>&1";
+// The display for tests that start the viewer (set up by scripts/setup.sh): a wrapper that runs
+// paprsek as its child.
+const char* kXvfbPrefix = "xvfb-run -a -s '-screen 0 1024x768x24'";
+
+// Runs paprsek with `args`. `env` is assignments ("NAME=value ...", set for that run only), an
+// env(1) command ("env -u NAME") or kXvfbPrefix. The shell execs paprsek (through env(1), which
+// execs too), so the status is paprsek's own: a crash is its signal, not a shell's report of it.
+// Under xvfb-run the status is the wrapper's, which gives a signal as 128 + N.
+// `before` is shell text run first; its $$ is paprsek's pid (the shell becomes paprsek).
+Result run(const std::string& args, const std::string& env = "", const std::string& before = "") {
+    const bool wrapped = env.find("xvfb-run") != std::string::npos;
+    const bool envCommand = env.rfind("env ", 0) == 0;  // "env -u NAME"
+    const std::string launcher = env.empty() ? "" : envCommand ? env + " " : "env " + env + " ";
+    std::string cmd =
+        before + " exec " + launcher + std::string(PAPRSEK_EXE) + " " + args + " 2>&1";
     Result r;
     FILE* p = popen(cmd.c_str(), "r");
     if (!p) return r;
@@ -48,16 +62,13 @@ Result run(const std::string& args, const std::string& env = "") {
     while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.output.append(buf.data(), n);
     int status = pclose(p);
     r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    r.signal = WIFSIGNALED(status) ? WTERMSIG(status) : 0;
+    if (wrapped && r.exitCode > 128) r.signal = r.exitCode - 128;
     return r;
 }
 
-// The viewer's display for tests that start it (set up by scripts/setup.sh).
-const char* kXvfbPrefix = "xvfb-run -a -s '-screen 0 1024x768x24'";
-
-// Exit codes of a process that ended by a signal: -1 (the shell itself), or the shell's 128 + N
-// for paprsek killed by signal N (a crash, an abort).
 bool diedBySignal(const Result& r) {
-    return r.exitCode < 0 || r.exitCode >= 128;
+    return r.signal != 0 || r.exitCode < 0;
 }
 
 int lineCount(const std::string& s) {
@@ -140,6 +151,7 @@ struct BadInput {
     const char* scene;     // written to bad.json; empty: use `args` as is
     const char* args;      // extra arguments
     const char* expected;  // part of the one line
+    int code = 1;          // docs/errors.md: 1 bad input, 2 a command line the parser refuses
 };
 
 class CliErrors : public Cli, public ::testing::WithParamInterface<BadInput> {};
@@ -170,14 +182,28 @@ TEST_P(CliErrors, OneLineNonZeroExitAndNoOutputFile) {
     Result r = run("render " + args + " -o " + out);
     // docs/errors.md: exit 1 for bad input, 2 for a command line the parser refuses; never a
     // signal; one line, "paprsek: " first.
-    EXPECT_FALSE(diedBySignal(r)) << "exit " << r.exitCode << ": " << r.output;
-    EXPECT_TRUE(r.exitCode == 1 || r.exitCode == 2) << "exit " << r.exitCode << ": " << r.output;
+    EXPECT_FALSE(diedBySignal(r)) << "signal " << r.signal << ": " << r.output;
+    EXPECT_EQ(r.exitCode, c.code) << r.output;
     EXPECT_EQ(r.output.rfind("paprsek: ", 0), 0u) << r.output;
     EXPECT_EQ(lineCount(r.output), 1) << r.output;
     EXPECT_NE(r.output.find(c.expected), std::string::npos) << r.output;
     EXPECT_FALSE(std::filesystem::exists(out));
     for (auto& e : std::filesystem::directory_iterator(dir_))
         EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << e.path();
+}
+
+// The harness itself: a paprsek that dies by a signal (an abort, as a failed assertion raises,
+// sent half a second in) is seen as that signal, and the render it cut short left no file.
+TEST_F(Cli, AProcessEndedByASignalIsSeenAsOne) {
+    const std::string out = path("slow.png");
+    const Result r =
+        run("render --size 1920x1080 --spp 1024 -q -o " + out, "", "(sleep 0.5; kill -ABRT $$) &");
+    EXPECT_TRUE(diedBySignal(r)) << "exit " << r.exitCode << ": " << r.output;
+    EXPECT_EQ(r.signal, SIGABRT) << r.output;
+    EXPECT_FALSE(std::filesystem::exists(out));
+    const Result fine = run("info");
+    EXPECT_FALSE(diedBySignal(fine));
+    EXPECT_EQ(fine.exitCode, 0);
 }
 
 // The scene checks are the same in every subcommand that reads a scene: one line, the file's
@@ -277,7 +303,10 @@ const BadInput kBadInputs[] = {
     {"bad_uv_tess", "", "--tess uv:2x1", "uv:SLICESxSTACKS"},
     {"bad_proxy", "", "--proxy outside", "--proxy must be inscribed or circumscribed"},
     {"missing_shader_dir", "", "--shader-dir /nonexistent", "GL: cannot read shader"},
-    {"unknown_option", "", "--frobnicate", "frobnicate"},
+    {"unknown_option", "", "--frobnicate", "frobnicate", 2},
+    {"not_a_number", "", "--threads abc", "Could not convert: --threads = abc", 2},
+    {"out_of_range", "", "--depth 99", "--depth: Value 99 not in range 0 to 64", 2},
+    {"extra_argument", "", "one.json two.json", "not expected: two.json", 2},
     {"bad_grid", "", "--subsample 30x20", "does not cut 640x480 into square cells"},
     {"grid_not_power_of_two", "", "--subsample 12", "must be a power of two"},
     {"bad_grid_spec", "", "--subsample fine", "--subsample must be COLUMNSxROWS"},
@@ -414,7 +443,6 @@ TEST_F(Cli, GlfwWindowContextWorksUnderXvfbAndSaysWhyWithoutADisplay) {
 }
 
 // The viewer under Xvfb (set up by scripts/setup.sh): scripted keys, one per frame.
-const char* kXvfb = "xvfb-run -a -s '-screen 0 1024x768x24'";
 
 // Pixels of a screenshot matching a colour within tol per channel, in a rectangle.
 int countColour(const Rgba8Image& img, int r, int g, int b, int tol, int x0 = 0, int y0 = 0,
@@ -430,7 +458,7 @@ int countColour(const Rgba8Image& img, int r, int g, int b, int tol, int x0 = 0,
 }
 
 TEST_F(Cli, ViewShowsTheSceneAndItsOnScreenDisplay) {
-    Result r = run("view --size 480x360 --frames 3 --screenshot " + path("a.png"), kXvfb);
+    Result r = run("view --size 480x360 --frames 3 --screenshot " + path("a.png"), kXvfbPrefix);
     ASSERT_EQ(r.exitCode, 0) << r.output;
     Rgba8Image img = readImage8(path("a.png"));
     ASSERT_EQ(img.width, 480);
@@ -447,7 +475,7 @@ TEST_F(Cli, ViewShowsTheSceneAndItsOnScreenDisplay) {
     EXPECT_GT(countColour(img, 255, 255, 64, 2, 380, 0, 480, 20), 30);
     // O hides the display: none of its text is left.
     Result hidden =
-        run("view --size 480x360 --frames 3 --script o --screenshot " + path("o.png"), kXvfb);
+        run("view --size 480x360 --frames 3 --script o --screenshot " + path("o.png"), kXvfbPrefix);
     ASSERT_EQ(hidden.exitCode, 0) << hidden.output;
     const Rgba8Image bare = readImage8(path("o.png"));
     EXPECT_LT(countColour(bare, 255, 255, 64, 2, 0, 0, 300, 140), 20);
@@ -455,16 +483,17 @@ TEST_F(Cli, ViewShowsTheSceneAndItsOnScreenDisplay) {
 }
 
 TEST_F(Cli, ViewKeysSwitchScenesDrawTheGridAndEscQuits) {
-    ASSERT_EQ(run("view --size 320x240 --frames 2 --screenshot " + path("one.png"), kXvfb).exitCode,
-              0);
-    Result two =
-        run("view --size 320x240 --frames 3 --script 2 --screenshot " + path("two.png"), kXvfb);
+    ASSERT_EQ(
+        run("view --size 320x240 --frames 2 --screenshot " + path("one.png"), kXvfbPrefix).exitCode,
+        0);
+    Result two = run("view --size 320x240 --frames 3 --script 2 --screenshot " + path("two.png"),
+                     kXvfbPrefix);
     ASSERT_EQ(two.exitCode, 0) << two.output;
     Rgba8Image a = readImage8(path("one.png")), b = readImage8(path("two.png"));
     EXPECT_GT(compareImages(a, b).meanAbs, 20.0) << "key 2 switches to scene 2";
 
     Result grid =
-        run("view --size 320x240 --frames 3 --script g --screenshot " + path("g.png"), kXvfb);
+        run("view --size 320x240 --frames 3 --script g --screenshot " + path("g.png"), kXvfbPrefix);
     ASSERT_EQ(grid.exitCode, 0) << grid.output;
     // Grid lines: cyan at 80% over the frame.
     const int before = countColour(a, 0, 230, 230, 30),
@@ -472,10 +501,10 @@ TEST_F(Cli, ViewKeysSwitchScenesDrawTheGridAndEscQuits) {
     EXPECT_GT(after, before + 2000) << before << " -> " << after;
 
     auto start = std::chrono::steady_clock::now();
-    Result esc = run("view --size 160x120 --frames 100000 --script \"h esc\"", kXvfb);
+    Result esc = run("view --size 160x120 --frames 100000 --script \"h esc\"", kXvfbPrefix);
     EXPECT_EQ(esc.exitCode, 0) << esc.output;
     EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(60));
-    Result bad = run("view --size 160x120 --frames 2 --script \"ctrl\"", kXvfb);
+    Result bad = run("view --size 160x120 --frames 2 --script \"ctrl\"", kXvfbPrefix);
     EXPECT_EQ(bad.exitCode, 1) << bad.output;
     EXPECT_NE(bad.output.find("unknown key \"ctrl\""), std::string::npos) << bad.output;
 }
@@ -486,7 +515,7 @@ TEST_F(Cli, ViewKeepsTheLastGoodSceneAndShowsTheError) {
     write("assets/scenes/scene1.json", "{\"objects\": [}");
     const std::string good = test::sourcePath("assets/scenes/scene3.json");
     const std::string env =
-        std::string("PAPRSEK_ASSETS=") + (dir_ / "assets").string() + " " + kXvfb;
+        std::string("PAPRSEK_ASSETS=") + (dir_ / "assets").string() + " " + kXvfbPrefix;
     Result r =
         run("view " + good + " --size 480x360 --frames 3 --script 1 --screenshot " + path("e.png"),
             env);
@@ -494,10 +523,10 @@ TEST_F(Cli, ViewKeepsTheLastGoodSceneAndShowsTheError) {
     EXPECT_NE(r.output.find("scene1.json:1:14: scene: malformed JSON"), std::string::npos)
         << r.output;
     EXPECT_NE(r.output.find("keeping the last good scene"), std::string::npos) << r.output;
-    ASSERT_EQ(
-        run("view " + good + " --size 480x360 --frames 3 --screenshot " + path("ok.png"), kXvfb)
-            .exitCode,
-        0);
+    ASSERT_EQ(run("view " + good + " --size 480x360 --frames 3 --screenshot " + path("ok.png"),
+                  kXvfbPrefix)
+                  .exitCode,
+              0);
     Rgba8Image e = readImage8(path("e.png")), ok = readImage8(path("ok.png"));
     // The error in red on screen; below the display, the same scene 3.
     EXPECT_GT(countColour(e, 255, 77, 77, 3, 0, 0, 480, 200), 100);
@@ -517,8 +546,8 @@ TEST_F(Cli, LongViewSessionLeaksNoGlObjectsAndNoMemory) {
         " 2 g resize u m 3 resize v v v v v i 1 resize t t space space f f f m m m g"
         " u i i + - 2 3 1 n n n";  // 37 frames
     for (int i = 0; i < 40; ++i) script += cycle;
-    Result r =
-        run("view --size 128x96 --frames 1500 --leak-check 148 --script '" + script + "'", kXvfb);
+    Result r = run("view --size 128x96 --frames 1500 --leak-check 148 --script '" + script + "'",
+                   kXvfbPrefix);
     ASSERT_EQ(r.exitCode, 0) << r.output;
     int glAt = -1, glEnd = -1;
     double memAt = 0, memEnd = 0;

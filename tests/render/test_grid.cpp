@@ -54,6 +54,7 @@ TEST_P(GridShipped, ExactFillDiffersOnlyWherePixelsLightKeyDiffersFromItsSquares
     for (auto [square, minSquare] : {std::pair{8, 1}, std::pair{32, 4}}) {
         FrameRenderer r(scene, test::gridOptions(*scene, square, minSquare, GridFill::Exact));
         const FrameBuffers& b = r.render(&ids, nullptr);
+        EXPECT_EQ(test::nonFinitePixels(b.color), 0u);
         const auto squareOf = squareOfPixel(r);
         Tracer::State st = r.tracer().makeState();
         const int w = r.options().width;
@@ -108,7 +109,9 @@ TEST_P(GridShipped, OneTwoAndThreeThreadsGiveTheSameBytes) {
             FrameOptions opt = test::gridOptions(*scene, 16, 2, fill);
             opt.threads = threads;
             FrameRenderer r(scene, opt);
-            Rgba8Image img = toRgba8(r.render(&ids, nullptr).color);
+            const FrameBuffers& b = r.render(&ids, nullptr);
+            EXPECT_EQ(test::nonFinitePixels(b.color), 0u);
+            Rgba8Image img = toRgba8(b.color);
             if (threads == 1)
                 first = img;
             else
@@ -142,12 +145,14 @@ TEST(GridThesis, CornersOnlyMissASmallObjectAndTheIdTestFindsIt) {
     {
         FrameRenderer corners(scene, opt);
         const FrameBuffers& b = corners.render();
+        EXPECT_EQ(test::nonFinitePixels(b.color), 0u);
         EXPECT_EQ(std::count(b.ids.begin(), b.ids.end(), sphere), 0) << "the corners saw it";
     }
     const IdBuffer ids = test::exactIds(*scene, scene->camera());
     opt.grid.idTest = true;
     FrameRenderer withIds(scene, opt);
     const FrameBuffers& b = withIds.render(&ids, nullptr);
+    EXPECT_EQ(test::nonFinitePixels(b.color), 0u);
     EXPECT_EQ(b.ids, ref.ids);
     EXPECT_EQ(toRgba8(b.color).bytes, toRgba8(ref.color).bytes);
 }
@@ -160,6 +165,7 @@ TEST(GridInterpolation, SmoothDiffuseSurfaceIsCloseToTheReferenceWithFewRays) {
       "objects": [{"type": "plane", "normal": [0, 1, 0], "offset": 0, "material": "matte"}]})");
     FrameRenderer r(scene, test::gridOptions(*scene, 16, 1, GridFill::Cpu, false));
     const FrameBuffers& b = r.render();
+    EXPECT_EQ(test::nonFinitePixels(b.color), 0u);
     ImageDiff d = compareImages(toRgba8(b.color), toRgba8(reference(scene).color));
     EXPECT_GT(d.psnr, 45.0);
     EXPECT_LE(d.maxAbs, 2);
@@ -178,6 +184,7 @@ TEST(PixelSize, EachBlockRepeatsItsTopLeftPixel) {
     opt.pixelSize = 4;
     FrameRenderer r(scene, opt);
     const FrameBuffers& b = r.render();
+    EXPECT_EQ(test::nonFinitePixels(b.color), 0u);
     EXPECT_EQ(r.stats().rays.primary, std::uint64_t(opt.width / 4) * std::uint64_t(opt.height / 4));
     for (int y = 0; y < opt.height; ++y)
         for (int x = 0; x < opt.width; ++x)

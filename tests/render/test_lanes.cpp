@@ -385,9 +385,9 @@ FrameBuffers renderAt(const std::shared_ptr<const Scene>& scene, PrimaryMode mod
     opt.primary = mode;
     opt.trace.shadowPackets = shadowPackets;
     FrameRenderer r(scene, opt);
-    if (mode == PrimaryMode::Trace) return r.render();
+    if (mode == PrimaryMode::Trace) return test::finite(r.render());
     const ExactIdPass pass = exactIdPass(*scene, opt);
-    return r.render(&pass.ids, &pass.plan);
+    return test::finite(r.render(&pass.ids, &pass.plan));
 }
 
 std::size_t differing(const FrameBuffers& a, const FrameBuffers& b) {
@@ -470,7 +470,7 @@ TEST_P(AtTarget, GridCornersAreTheScalarProbesSamplesAndSplitsBitForBit) {
             opt.grid.fill = GridFill::Cpu;
             FrameRenderer r(scene, opt);
             const ExactIdPass pass = exactIdPass(*scene, opt);
-            const FrameBuffers& frame = r.render(&pass.ids, &pass.plan);
+            const FrameBuffers& frame = test::finite(r.render(&pass.ids, &pass.plan));
 
             TraceOptions scalar = opt.trace;
             scalar.shadowPackets = false;
@@ -497,7 +497,7 @@ TEST_P(AtTarget, GridCornersAreTheScalarProbesSamplesAndSplitsBitForBit) {
             selectSimd("scalar");
             opt.trace.shadowPackets = false;
             FrameRenderer reference(scene, opt);
-            const FrameBuffers& expected = reference.render(&pass.ids, &pass.plan);
+            const FrameBuffers& expected = test::finite(reference.render(&pass.ids, &pass.plan));
             selectSimd(GetParam());
             EXPECT_EQ(differing(frame, expected), 0u) << primaryModeName(mode);
         }

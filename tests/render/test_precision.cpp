@@ -31,7 +31,7 @@ FrameBuffers renderMode(const std::shared_ptr<const Scene>& scene, PrimaryMode m
     opt.threads = 2;
     opt.primary = mode;
     FrameRenderer r(scene, opt);
-    if (mode == PrimaryMode::Trace) return r.render();
+    if (mode == PrimaryMode::Trace) return test::finite(r.render());
     const Camera cam = scene->camera(width, height);
     const IdBuffer ids = test::exactIds(*scene, cam);
     ProxyPlan plan;
@@ -39,7 +39,7 @@ FrameBuffers renderMode(const std::shared_ptr<const Scene>& scene, PrimaryMode m
     tess.impostors = true;
     tess.errorPx = 1.0f;
     planProxies(*scene, cam, tess, plan);
-    return r.render(&ids, &plan);
+    return test::finite(r.render(&ids, &plan));
 }
 
 // The scene: a long lens on a sphere of radius 0.5 at 2,000 units.

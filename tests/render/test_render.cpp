@@ -200,6 +200,7 @@ TEST(AnalyticRender, SmallFarSphereFacingTheLightIsLitEverywhere) {
     opt.width = opt.height = 96;
     FrameRenderer r(scene, opt);
     const FrameBuffers& b = r.render();
+    EXPECT_EQ(test::nonFinitePixels(b.color), 0u);
     int onSphere = 0, shadowed = 0;
     for (size_t i = 0; i < b.ids.size(); ++i) {
         if (b.ids[i] == kNoObject) continue;
@@ -410,8 +411,10 @@ TEST(Views, WithoutViewDataTheFrameIsTheSameAndItsDataViewsRefuse) {
         const Camera cam = scene->camera(full.width, full.height);
         const IdBuffer ids = test::exactIds(*scene, cam);
         FrameRenderer a(scene, full), b(scene, lean);
-        const FrameBuffers& fa = mode == PrimaryMode::Trace ? a.render() : a.render(&ids);
-        const FrameBuffers& fb = mode == PrimaryMode::Trace ? b.render() : b.render(&ids);
+        const FrameBuffers& fa =
+            test::finite(mode == PrimaryMode::Trace ? a.render() : a.render(&ids));
+        const FrameBuffers& fb =
+            test::finite(mode == PrimaryMode::Trace ? b.render() : b.render(&ids));
         EXPECT_EQ(toRgba8(fa.color).bytes, toRgba8(fb.color).bytes) << primaryModeName(mode);
         EXPECT_EQ(fa.ids, fb.ids);
         EXPECT_TRUE(fb.normals.empty() && fb.depth.empty() && fb.cost.empty());
@@ -485,13 +488,13 @@ TEST(Animation, AFrameAfterSceneChangedIsAFreshRenderersOfTheMovedScene) {
     opt.threads = 2;
     opt.primary = PrimaryMode::Trace;
     FrameRenderer renderer(moving, opt);
-    const Image before = renderer.render().color;
+    const Image before = test::finite(renderer.render()).color;
     SceneAnimation anim(*base);
     anim.apply(1.1, *moving);
     renderer.sceneChanged();
-    const Image after = renderer.render().color;
+    const Image after = test::finite(renderer.render()).color;
     FrameRenderer fresh(std::make_shared<const Scene>(*moving), opt);
-    const Image expected = fresh.render().color;
+    const Image expected = test::finite(fresh.render()).color;
     auto differing = [](const Image& a, const Image& b) {
         std::size_t n = 0;
         for (std::size_t i = 0; i < a.pixels().size(); ++i) n += !(a.pixels()[i] == b.pixels()[i]);
