@@ -21,6 +21,7 @@
 #include "core/image_compare.h"
 #include "frame/cpu_id_source.h"
 #include "lanes/simd.h"
+#include "pipeline/cli_range.h"
 #include "scene/scene_loader.h"
 #ifdef PAPRSEK_HAVE_EMBREE
 #include <embree3/rtcore.h>
@@ -649,10 +650,10 @@ Command addBenchCommand(CLI::App& app) {
     cmd->add_option("scenes", args->scenes, "Scene files (JSON); the thesis's scenes 1-3 if none");
     cmd->add_option("--warmup", args->warmup, "Untimed frames before each row")
         ->capture_default_str()
-        ->check(CLI::Range(0, 1000));
+        ->check(cliRange(0, 1000));
     cmd->add_option("--seconds", args->seconds, "Time per row, at least 3 frames")
         ->capture_default_str()
-        ->check(CLI::Range(0.0, 3600.0));
+        ->check(cliRange(0.0, 3600.0));
     cmd->add_option("--json", args->json, "Also write the machine and every row as JSON");
     cmd->add_option("--lights", args->lights,
                     "Light counts of the optimisation rows (thesis graph 4.2)")

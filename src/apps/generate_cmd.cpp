@@ -12,6 +12,7 @@
 #include "core/error.h"
 #include "core/image.h"
 #include "core/rng.h"
+#include "pipeline/cli_range.h"
 #include "scene/texture.h"
 
 namespace paprsek {
@@ -178,7 +179,7 @@ Command addGenerateCommand(CLI::App& app) {
     CLI::App* spheres = cmd->add_subcommand("spheres", "A scene of N random spheres over a plane");
     spheres->add_option("--count", args->count, "Number of spheres")
         ->capture_default_str()
-        ->check(CLI::Range(1, 10000000));
+        ->check(cliRange(1, 10000000));
     spheres->add_option("--seed", args->seed, "Random seed")->capture_default_str();
     spheres->add_option("-o,--output", args->out, "Scene file to write")->required();
     CLI::App* textures =

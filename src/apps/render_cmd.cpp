@@ -9,6 +9,7 @@
 #include <string>
 
 #include "apps/app_util.h"
+#include "pipeline/cli_range.h"
 
 #include "apps/commands.h"
 #include "core/clock.h"
@@ -264,7 +265,7 @@ Command addRenderCommand(CLI::App& app) {
         ->check(CLI::NonNegativeNumber);
     cmd->add_option("--frames", args->frames, "Render this many frames and report the median")
         ->capture_default_str()
-        ->check(CLI::Range(1, 100000));
+        ->check(cliRange(1, 100000));
     cmd->add_flag("-q,--quiet", args->quiet, "Print nothing on success");
     cmd->add_flag("-v,--verbose", args->verbose,
                   "Report every counter: rays by kind, intersection tests, the ID pass's trusted "

@@ -19,6 +19,7 @@
 #include "core/error.h"
 #include "core/image_compare.h"
 #include "frame/cpu_id_source.h"
+#include "pipeline/cli_range.h"
 #include "pipeline/frame_pipeline.h"
 #include "scene/scene_loader.h"
 
@@ -434,7 +435,7 @@ Command addSweepCommand(CLI::App& app) {
     cmd->add_option("--modes", args->modes, "Comma-separated primary modes")->capture_default_str();
     cmd->add_option("--frames", args->frames, "Frames per level and mode (the median is kept)")
         ->capture_default_str()
-        ->check(CLI::Range(1, 10000));
+        ->check(cliRange(1, 10000));
     cmd->add_option("-o,--output", args->output,
                     "Folder for sweep.csv, sweep.json, sweep.png and "
                     "the wrong-ID images")

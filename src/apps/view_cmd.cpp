@@ -26,6 +26,7 @@
 #include "gl/gl_objects.h"
 #include "gl/overlay.h"
 #include "gl/presenter.h"
+#include "pipeline/cli_range.h"
 #include "pipeline/frame_pipeline.h"
 #include "platform/gl_context.h"
 #include "scene/animation.h"
@@ -642,12 +643,12 @@ Command addViewCommand(CLI::App& app) {
         "+, -)");
     cmd->add_option("--frames", args->frames, "Stop after this many frames (0: run until Esc)")
         ->capture_default_str()
-        ->check(CLI::Range(0, 10000000));
+        ->check(cliRange(0, 10000000));
     cmd->add_option("--screenshot", args->screenshot, "Save the last frame as a PNG");
     cmd->add_option("--leak-check", args->leakCheck,
                     "Count GL objects and resident memory at this frame and at the last; exit 3 "
                     "if GL objects grew (with --frames and a --script that ends where it began)")
-        ->check(CLI::Range(0, 10000000));
+        ->check(cliRange(0, 10000000));
     bindFrameSettings(*cmd, args->frame);
     return [args] {
         Viewer viewer(*args);

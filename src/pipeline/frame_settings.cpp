@@ -10,6 +10,7 @@
 #include "core/error.h"
 #include "core/image.h"
 #include "lanes/simd.h"
+#include "pipeline/cli_range.h"
 #include "platform/gl_context.h"
 #include "scene/scene_loader.h"
 
@@ -47,12 +48,12 @@ void bindTraceSettings(CLI::App& cmd, FrameSettings& s, const std::string& group
     opt("--size", s.size, "Image size WIDTHxHEIGHT (default: the scene's)")->capture_default_str();
     opt("--threads", s.threads, "Threads (0: all cores)")->capture_default_str();
     opt("--depth", s.depth, "Reflection/refraction depth (default: the scene's)")
-        ->check(CLI::Range(0, 64));
+        ->check(cliRange(0, 64));
     opt("--min-weight", s.minWeight,
         "Skip reflected and refracted rays weighing less than this in their pixel (0: the whole "
         "ray tree)")
         ->default_str("1/1024")
-        ->check(CLI::Range(0.0f, 1.0f));
+        ->check(cliRange(0.0f, 1.0f));
     flag("--no-precompute", s.noPrecompute,
          "Do not precompute per-frame primary-ray constants (thesis 3.1.1)");
     flag("--no-camera-space", s.noCameraSpace,
@@ -127,7 +128,7 @@ void bindHybridSettings(CLI::App& cmd, FrameSettings& s, const std::string& grou
     opt("--look-at", s.lookAt, "Point the camera looks at, X,Y,Z (after --camera)");
     opt("--up", s.up, "Camera up direction X,Y,Z (after --camera)");
     opt("--fov", s.fov, "Vertical field of view in degrees (after --camera)")
-        ->check(CLI::Range(0.0f, 179.9f));
+        ->check(cliRange(0.0f, 179.9f));
     opt("--shader-dir", s.shaderDir,
         "Read the GLSL from this folder instead of the embedded copies (development)");
 }

@@ -306,6 +306,8 @@ const BadInput kBadInputs[] = {
     {"unknown_option", "", "--frobnicate", "frobnicate", 2},
     {"not_a_number", "", "--threads abc", "Could not convert: --threads = abc", 2},
     {"out_of_range", "", "--depth 99", "--depth: Value 99 not in range 0 to 64", 2},
+    // A float bound in its shortest words, not std::to_string's "179.899994".
+    {"float_out_of_range", "", "--fov 200", "--fov: Value 200 not in range 0 to 179.9 (", 2},
     {"extra_argument", "", "one.json two.json", "not expected: two.json", 2},
     {"bad_grid", "", "--subsample 30x20", "does not cut 640x480 into square cells"},
     {"grid_not_power_of_two", "", "--subsample 12", "must be a power of two"},
