@@ -1,7 +1,10 @@
 // Pieces the subcommands share: medians, the scene file or the built-in one, JSON text.
 #pragma once
 
+#include <atomic>
+#include <functional>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "scene/scene_desc.h"
@@ -19,5 +22,27 @@ SceneDesc loadSceneOrDefault(const std::string& path);
 // JSON text: a number (null where it is not finite) and a quoted string.
 std::string jsonNumber(double v);
 std::string jsonString(const std::string& s);
+
+// A progress line on stderr for long work: after a second, "render: [#####     ] 42%"
+// rewritten in place every tenth of a second from `fraction` (0 to 1, read on its own thread),
+// and blanked when the work ends (the destructor), so that the report after it starts on a clean
+// line. `enabled` false: nothing at all.
+class ProgressLine {
+  public:
+    ProgressLine(std::string what, bool enabled, std::function<double()> fraction);
+    ~ProgressLine();
+    ProgressLine(const ProgressLine&) = delete;
+    ProgressLine& operator=(const ProgressLine&) = delete;
+
+  private:
+    std::string what_;
+    std::function<double()> fraction_;
+    std::atomic<bool> stop_{false};
+    bool shown_ = false;  // written by the thread, read after it is joined
+    std::thread thread_;
+};
+
+// Whether a progress line is wanted: "always", "never", or "auto" (stderr is a terminal).
+bool progressWanted(const std::string& mode);
 
 }  // namespace paprsek

@@ -1,6 +1,7 @@
 // `paprsek render`: renders a scene headless and writes a PNG; optionally compares it with a
 // reference image, so any render can become a test.
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <iomanip>
@@ -33,6 +34,7 @@ struct RenderArgs {
     std::string idsOutput;
     bool check = false;
     int frames = 1;
+    std::string progress = "auto";
     std::string compare;
     double threshold = 0.0;
     bool quiet = false;
@@ -197,6 +199,7 @@ int run(const RenderArgs& args) {
         throw Error("render: --view grid shows the adaptive grid's squares: it needs --subsample");
     // The output names are checked before anything is rendered.
     imageFormatOf(args.output);
+    const bool showProgress = !args.quiet && progressWanted(args.progress);
     if (!args.idsOutput.empty() && imageFormatOf(args.idsOutput, "--ids") != ImageFormat::Png)
         throw Error("--ids: " + args.idsOutput + ": the raw IDs are written as .png");
     t0 = StageClock::now();
@@ -206,11 +209,24 @@ int run(const RenderArgs& args) {
                            Present::Compose, args.check);
     stages.setupMs = msSince(t0);
     MedianTimes times;
-    for (int f = 0; f < args.frames; ++f) {
-        t0 = StageClock::now();
-        pipeline.render();
-        if (f == 0) stages.firstMs = msSince(t0);
-        times.add(pipeline.times());
+    {
+        // Frames done, and the share of the tiles (or grid rows) taken in the frame under way.
+        std::atomic<int> done{0};
+        std::atomic<bool> inFrame{false};
+        const ThreadPool& pool = pipeline.renderer().pool();
+        ProgressLine progress("render", showProgress, [&] {
+            const double part = inFrame.load() ? pool.progress() : 0.0;
+            return (double(done.load()) + part) / double(args.frames);
+        });
+        for (int f = 0; f < args.frames; ++f) {
+            t0 = StageClock::now();
+            inFrame.store(true);
+            pipeline.render();
+            inFrame.store(false);
+            done.store(f + 1);
+            if (f == 0) stages.firstMs = msSince(t0);
+            times.add(pipeline.times());
+        }
     }
     FrameStats st = pipeline.stats();
     const FrameTimes t = times.medians();
@@ -266,6 +282,10 @@ Command addRenderCommand(CLI::App& app) {
     cmd->add_option("--frames", args->frames, "Render this many frames and report the median")
         ->capture_default_str()
         ->check(cliRange(1, 100000));
+    cmd->add_option("--progress", args->progress,
+                    "A progress line on stderr for renders longer than a second: auto (when "
+                    "stderr is a terminal), always or never")
+        ->capture_default_str();
     cmd->add_flag("-q,--quiet", args->quiet, "Print nothing on success");
     cmd->add_flag("-v,--verbose", args->verbose,
                   "Report every counter: rays by kind, intersection tests, the ID pass's trusted "

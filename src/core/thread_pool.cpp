@@ -54,6 +54,7 @@ void ThreadPool::run(std::size_t count, const std::function<void(std::size_t, un
         job_ = &fn;
         count_ = count;
         next_.store(0, std::memory_order_relaxed);
+        progressCount_.store(count, std::memory_order_relaxed);
         busy_ = unsigned(workers_.size());
         error_ = nullptr;
         ++generation_;

@@ -27,6 +27,14 @@ class ThreadPool {
     // Runs fn(task, worker) for task in [0, count); the calling thread works too (worker 0).
     // Returns when all tasks are done; rethrows the first exception a task threw.
     void run(std::size_t count, const std::function<void(std::size_t, unsigned)>& fn);
+    // The share of the latest job's tasks taken so far, 0 to 1 (1 before any job): for a
+    // progress display, read from any thread while run() works.
+    double progress() const {
+        const std::size_t count = progressCount_.load(std::memory_order_relaxed);
+        if (count == 0) return 1.0;
+        const std::size_t taken = next_.load(std::memory_order_relaxed);
+        return taken >= count ? 1.0 : double(taken) / double(count);
+    }
 
   private:
     void workerLoop(unsigned worker);
@@ -39,6 +47,7 @@ class ThreadPool {
     const std::function<void(std::size_t, unsigned)>* job_ = nullptr;
     std::size_t count_ = 0;
     std::atomic<std::size_t> next_{0};
+    std::atomic<std::size_t> progressCount_{0};  // count_, for progress() from other threads
     unsigned busy_ = 0;
     std::size_t generation_ = 0;
     bool stop_ = false;

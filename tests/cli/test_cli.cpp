@@ -319,6 +319,7 @@ const BadInput kBadInputs[] = {
     {"bad_pixel_size", "", "--pixel-size 3", "--pixel-size must be 1, 2, 4, 8 or 16"},
     {"pixel_size_and_grid", "", "--pixel-size 2 --subsample 80x60", "cannot be combined"},
     {"spp_not_square", "", "--spp 3", "--spp must be a square from 1 to 1024"},
+    {"bad_progress", "", "--progress sometimes", "--progress must be auto, always or never"},
     {"grid_view_without_grid", "", "--view grid", "--view grid shows the adaptive grid's squares"},
     {"spp_and_grid", "", "--spp 4 --subsample 8", "--spp traces every sample"},
 };
@@ -845,6 +846,25 @@ std::size_t firstLongFraction(const std::string& text) {
         if (n >= 6) return i;
     }
     return 0;
+}
+
+// A render longer than a second shows a progress line on stderr when asked (or on a terminal:
+// these runs read a pipe, so auto shows none), blanked before the report.
+TEST_F(Cli, LongRendersShowAProgressLineWhenAsked) {
+    const std::string args = "render --size 1280x960 --spp 16 -o " + path("p.png");
+    const Result shown = run(args + " --progress always");
+    ASSERT_EQ(shown.exitCode, 0) << shown.output;
+    const std::size_t bar = shown.output.find("\rrender: [");
+    ASSERT_NE(bar, std::string::npos) << shown.output;
+    EXPECT_NE(shown.output.find("%", bar), std::string::npos);
+    const std::size_t report = shown.output.find("render: 1280x960");
+    ASSERT_NE(report, std::string::npos) << shown.output;
+    EXPECT_LT(bar, report);
+    EXPECT_EQ(shown.output[report - 1], '\r') << "the report starts on a blanked line";
+    const Result piped = run(args);  // --progress auto, stderr a pipe
+    EXPECT_EQ(piped.exitCode, 0) << piped.output;
+    EXPECT_EQ(piped.output.find('\r'), std::string::npos) << piped.output;
+    EXPECT_EQ(piped.output.rfind("render: 1280x960", 0), 0u) << piped.output;
 }
 
 TEST_F(Cli, GeneratedSphereScenesAreDeterministicAndRender) {
