@@ -395,13 +395,18 @@ TEST_F(Cli, SubsamplesWithEachFillAndDrawsTheGridView) {
                        path("exact.png"));
     ASSERT_EQ(exact.exitCode, 0) << exact.output;
     EXPECT_NE(exact.output.find("fill exact"), std::string::npos) << exact.output;
-    Result cpu =
-        run("render -v " + scene + " --size 160x120 --subsample 20x15 --fill cpu --view grid -o " +
-            path("grid.png") + " --compare " + path("gl.png") + " --threshold 1000");
+    // The cpu fill draws what the gl fill draws (llvmpipe: 66 pixels one step apart); the grid
+    // view of the same frame is another picture.
+    Result cpu = run("render -v " + scene + " --size 160x120 --subsample 20x15 --fill cpu -o " +
+                     path("cpu.png") + " --compare " + path("gl.png") + " --threshold 0.5");
     ASSERT_EQ(cpu.exitCode, 0) << cpu.output;
     EXPECT_NE(cpu.output.find("fill cpu"), std::string::npos) << cpu.output;
-    // The grid view is not the image.
-    EXPECT_EQ(cpu.output.find(" 0 of 19200 pixels differ"), std::string::npos) << cpu.output;
+    EXPECT_NE(cpu.output.find("compare: pass"), std::string::npos) << cpu.output;
+    Result grid =
+        run("render " + scene + " --size 160x120 --subsample 20x15 --fill cpu --view grid -o " +
+            path("grid.png") + " --compare " + path("gl.png"));
+    EXPECT_EQ(grid.exitCode, 3) << grid.output;
+    EXPECT_NE(grid.output.find("compare: FAIL"), std::string::npos) << grid.output;
     Result trace = run("render -v " + scene +
                        " --size 160x120 --primary trace --subsample 20x15 --grid-test corners "
                        "--fill cpu -o " +

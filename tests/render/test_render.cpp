@@ -131,7 +131,9 @@ TEST(Robustness, NoAcneOrSelfShadowingAtScalesFromAThousandthToAHundredThousand)
         EXPECT_GT(facing, 2000);
         EXPECT_EQ(dark, 0) << "shadow acne on the sphere";
         // The whole picture (grazing floor, its reflections, box and triangle) is the unit
-        // scene's up to rounding: acne or a self-hit would change whole runs of pixels.
+        // scene's up to rounding: acne or a self-hit would change whole runs of pixels. (At
+        // scale 1 the picture is the reference itself: only the acne count above applies.)
+        if (s == 1.0) continue;
         const Rgba8Image img = toRgba8(b.color);
         int off = 0;
         for (size_t i = 0; i < img.bytes.size(); ++i)
