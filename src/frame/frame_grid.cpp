@@ -181,14 +181,18 @@ void FrameRenderer::traceCorners(const std::uint32_t lattice[], int count, Worke
         latticeState_[lattice[k]].store(ready, std::memory_order_release);
     }
     if (n == 0) return;
-    Scratch<PixelSample, kCornerPacket> shaded;
+    Tracer::ShadedPacket shaded;
     Scratch<ShadeSplit, kCornerPacket> splits;
     for (int i = 0; i < n; ++i) splits[i] = ShadeSplit{};
-    tracer_.shadePrimaryPacket(shadeRays.data(), hits.data(), hitObjects, n, st, shaded.data(),
+    tracer_.shadePrimaryPacket(shadeRays.data(), hits.data(), hitObjects, n, st, shaded,
                                splits.data());
     for (int i = 0; i < n; ++i) {
         GridSample& g = lattice_[lattice[at[i]]];
-        g.pixel = shaded[i];
+        g.pixel = PixelSample{};
+        g.pixel.color = shaded.color[i];
+        g.pixel.id = scene_->objects[hitObjects[i]].id;
+        g.pixel.normal = shaded.normal[i];
+        g.pixel.depth = hits[i].t;
         g.pixel.tests = tests;
         g.split = splits[i];
         latticeState_[lattice[at[i]]].store(ready, std::memory_order_release);

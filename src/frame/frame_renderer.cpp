@@ -188,24 +188,29 @@ void FrameRenderer::tracePackets(int x0, int y0, int x1, int y1, Worker& w) {
                     }
                 }
             }
-            Scratch<PixelSample, kLanes> shaded;
+            Tracer::ShadedPacket shaded;
             tracer_.shadePrimaryPacket(shadeRays.data(), hits.data(), hitObjects, count, st,
-                                       shaded.data());
-            for (int i = 0; i < count; ++i) {
-                shaded[i].tests = cost[i];
-                store(bx + at[i] % side, by + at[i] / side, shaded[i]);
-            }
+                                       shaded);
+            const Scene& scene = tracer_.scene();
+            for (int i = 0; i < count; ++i)
+                store(bx + at[i] % side, by + at[i] / side, shaded.color[i],
+                      scene.objects[hitObjects[i]].id, shaded.normal[i], hits[i].t, cost[i]);
         }
 }
 
 void FrameRenderer::store(int x, int y, const PixelSample& s) {
+    store(x, y, s.color, s.id, s.normal, s.depth, s.tests);
+}
+
+void FrameRenderer::store(int x, int y, const Rgb& color, ObjectId id, const Vec3& normal,
+                          float depth, std::uint32_t tests) {
     size_t i = size_t(y) * size_t(options_.width) + size_t(x);
-    buffers_.color.pixels()[i] = s.color;
-    buffers_.ids[i] = s.id;
+    buffers_.color.pixels()[i] = color;
+    buffers_.ids[i] = id;
     if (!options_.viewData) return;
-    buffers_.normals[i] = s.normal;
-    buffers_.depth[i] = s.depth;
-    buffers_.cost[i] = s.tests;
+    buffers_.normals[i] = normal;
+    buffers_.depth[i] = depth;
+    buffers_.cost[i] = tests;
 }
 
 const FrameBuffers& FrameRenderer::render(const IdBuffer* ids, const ProxyPlan* plan) {

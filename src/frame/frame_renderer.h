@@ -138,6 +138,9 @@ class FrameRenderer {
     PixelSample primaryPixel(int x, int y, Worker& w, std::uint64_t lights,
                              ShadeSplit* split) const;
     void store(int x, int y, const PixelSample& s);
+    // The same, from a sample's fields (a packet's shaded pixels, read as they were written).
+    void store(int x, int y, const Rgb& color, ObjectId id, const Vec3& normal, float depth,
+               std::uint32_t tests);
     // The adaptive grid (frame_grid.cpp).
     void renderGrid();
     void gridRow(std::size_t row, Worker& w);

@@ -426,27 +426,25 @@ bool Tracer::lanesShading() const {
 }
 
 void Tracer::shadePrimaryPacket(const Ray rays[], const Hit hits[], const std::uint32_t objects[],
-                                int count, State& st, PixelSample out[], ShadeSplit split[]) const {
+                                int count, State& st, ShadedPacket& out, ShadeSplit split[]) const {
     if (!lanesShading() || count > kShadowLanes) {
-        for (int k = 0; k < count; ++k)
-            out[k] = shadePrimary(rays[k], hits[k], objects[k], st, kAllLights,
-                                  split ? &split[k] : nullptr);
+        for (int k = 0; k < count; ++k) {
+            const PixelSample s = shadePrimary(rays[k], hits[k], objects[k], st, kAllLights,
+                                               split ? &split[k] : nullptr);
+            out.color[k] = s.color;
+            out.normal[k] = s.normal;
+        }
         return;
     }
     Scratch<SurfacePoint, kShadowLanes> sp;
-    Rgb color[kShadowLanes];
     float weight[kShadowLanes] = {};
     std::uint64_t key[kShadowLanes] = {};
     for (int k = 0; k < count; ++k) weight[k] = st.weight;
-    shadeLanes(rays, hits, count, 0, weight, st, sp.data(), color, split ? key : nullptr, split);
+    shadeLanes(rays, hits, count, 0, weight, st, sp.data(), out.color, split ? key : nullptr,
+               split);
     for (int k = 0; k < count; ++k) {
         if (split) finishPrimarySplit(rays[k], hits[k].t, key[k], split[k]);
-        PixelSample& o = out[k];
-        o = PixelSample{};
-        o.id = scene_.objects[objects[k]].id;
-        o.depth = hits[k].t;
-        o.normal = sp[k].n;
-        o.color = color[k];
+        out.normal[k] = sp[k].n;
     }
 }
 

@@ -142,8 +142,14 @@ class Tracer {
     // (lanes/shadow_packet.h), the direct light over lanes, reflection and refraction singly;
     // pixel for pixel shadePrimary's colour, bit for bit. `split`, if given, receives each
     // pixel's split (the grid's corners), shadePrimary's bit for bit.
+    // The pixels come back field by field (ShadedPacket); their IDs and depths are the caller's
+    // objects and hit distances.
+    struct ShadedPacket {
+        Rgb color[kShadowLanes];
+        Vec3 normal[kShadowLanes];
+    };
     void shadePrimaryPacket(const Ray rays[], const Hit hits[], const std::uint32_t objects[],
-                            int count, State& st, PixelSample out[],
+                            int count, State& st, ShadedPacket& out,
                             ShadeSplit split[] = nullptr) const;
     // The split of a primary ray that met nothing.
     void splitBackground(ShadeSplit& split) const;
