@@ -708,9 +708,23 @@ TEST_F(Cli, BenchPrintsTheMachineAndWritesOneRecordPerSceneAndConfiguration) {
     for (const auto& rec : json["records"]) {
         EXPECT_EQ(rec["scene"], "scene3");
         EXPECT_GE(rec["frames"].get<int>(), 3);
-        EXPECT_GT(rec["fps"].get<double>(), 0.0);
-        EXPECT_TRUE(rec["ms"]["total"].is_number());
-        EXPECT_TRUE(rec["mrays"]["primary"].is_number());
+        // fps is the median frame's; the phases' medians add up to a time within the frames'
+        // range (loosely: a median of sums is not the sum of medians, and three frames on a
+        // shared machine move by several times, but a phase in other units fails); rays by kind
+        // add up to all rays.
+        const auto& ms = rec["ms"];
+        const double total = ms["total"].get<double>();
+        EXPECT_GT(total, 0.0) << rec;
+        EXPECT_NEAR(rec["fps"].get<double>(), 1000.0 / total, 1e-3 * 1000.0 / total) << rec;
+        const double phases =
+            ms["id_pass"].get<double>() + ms["trace"].get<double>() + ms["present"].get<double>();
+        EXPECT_LE(phases, 1.05 * ms["total_max"].get<double>() + 0.05) << rec;
+        EXPECT_GE(phases, 0.5 * ms["total_min"].get<double>()) << rec;
+        const auto& mr = rec["mrays"];
+        const double kinds = mr["primary"].get<double>() + mr["shadow"].get<double>() +
+                             mr["reflection"].get<double>() + mr["refraction"].get<double>();
+        EXPECT_NEAR(kinds, mr["total"].get<double>(), 1e-3 * mr["total"].get<double>() + 1e-6)
+            << rec;
         // The spread: the fastest and slowest frame around the median.
         EXPECT_LE(rec["ms"]["total_min"].get<double>(), rec["ms"]["total"].get<double>());
         EXPECT_GE(rec["ms"]["total_max"].get<double>(), rec["ms"]["total"].get<double>());
@@ -757,8 +771,10 @@ TEST_F(Cli, BenchPrintsTheMachineAndWritesOneRecordPerSceneAndConfiguration) {
     EXPECT_TRUE(byConfig["trace --no-shadow-cache 1"]["psnr_db"].is_null());
     if (m["embree"] != "missing") {
         ASSERT_EQ(byConfig.count("embree 2"), 1u);
+        // Embree's own sphere and triangle tests may round a grazing hit the other way: the
+        // reference image, or one a rounding away (60 dB: a few pixels one step apart).
         const auto& psnr = byConfig["embree 2"]["psnr_db"];  // null: identical
-        EXPECT_TRUE(psnr.is_null() || psnr.get<double>() > 35.0) << "the same image: " << psnr;
+        EXPECT_TRUE(psnr.is_null() || psnr.get<double>() > 60.0) << "the same image: " << psnr;
         EXPECT_EQ(byConfig.count("embree primary rays x16 2"), 1u);
         EXPECT_GT(byConfig["embree shadow rays x16 2"]["mrays"]["shadow"].get<double>(), 0.0);
     }
