@@ -1,6 +1,7 @@
 // Textures: checker parity, bilinear filtering with repeat and clamp, the noise's range.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <vector>
@@ -35,6 +36,65 @@ TEST(Texture, RepeatWrapsAndClampHoldsTheEdge) {
     EXPECT_FLOAT_EQ(repeat.eval({0.0f, 0.25f}, {}).r, 0.5f);
     EXPECT_FLOAT_EQ(clamp.eval({0.0f, 0.25f}, {}).r, 0.0f);
     EXPECT_FLOAT_EQ(clamp.eval({5.0f, 0.25f}, {}).r, 1.0f);
+}
+
+// An oracle that shares no code with Texture::bilinear: a 3x2 image whose every texel and
+// channel differs (a swap of u and v, a flip or an RGB/BGR swap changes the answer), sampled at
+// random coordinates on both axes far outside [0, 1], against the bilinear weights worked out in
+// double precision, for repeat and clamp.
+TEST(Texture, BilinearMatchesAnIndependentOracleInEveryWrapModeOnBothAxes) {
+    const int w = 3, h = 2;
+    Image img(w, h);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x)
+            img.at(x, y) = Rgb(0.1f * float(1 + x + w * y), 0.05f * float(7 - x - w * y),
+                               x == 1 ? 0.9f : 0.2f * float(y + 1));
+    auto texel = [&](int x, int y, int c) { return double(img.at(x, y)[c]); };
+    for (bool clamp : {false, true}) {
+        const Texture t = Texture::bitmap(img, clamp);
+        std::uint64_t state = 12345;
+        auto uniform = [&] {  // [-3, 3)
+            state = state * 6364136223846793005ull + 1442695040888963407ull;
+            return -3.0 + 6.0 * double(state >> 11) / double(1ull << 53);
+        };
+        auto axis = [&](double c, int size, int& i0, int& i1, double& f) {
+            double x = c * size - 0.5;
+            if (clamp) {
+                x = std::min(std::max(x, 0.0), double(size - 1));
+                i0 = std::min(int(std::floor(x)), size - 1);
+                i1 = std::min(i0 + 1, size - 1);
+            } else {
+                x -= size * std::floor(x / size);
+                i0 = std::min(int(std::floor(x)), size - 1);
+                i1 = (i0 + 1) % size;
+            }
+            f = x - i0;
+        };
+        int worst = 0;
+        double maxErr = 0.0;
+        for (int i = 0; i < 4000; ++i) {
+            const float u = float(uniform()), v = float(uniform());
+            int x0, x1, y0, y1;
+            double fx, fy;
+            axis(double(u), w, x0, x1, fx);
+            axis(double(v), h, y0, y1, fy);
+            const Rgb got = t.eval({u, v}, {});
+            for (int c = 0; c < 3; ++c) {
+                const double want =
+                    (1 - fy) * ((1 - fx) * texel(x0, y0, c) + fx * texel(x1, y0, c)) +
+                    fy * ((1 - fx) * texel(x0, y1, c) + fx * texel(x1, y1, c));
+                const double err = std::abs(double(got[c]) - want);
+                if (err > maxErr) maxErr = err, worst = i;
+            }
+        }
+        EXPECT_LT(maxErr, 2e-6) << (clamp ? "clamp" : "repeat") << ", sample " << worst;
+    }
+    // The layout by hand: x across, y down, red first.
+    const Texture t = Texture::bitmap(img, true);
+    const Rgb corner = t.eval({1.0f / 6.0f, 0.75f}, {});  // texel (0, 1)'s centre
+    EXPECT_FLOAT_EQ(corner.r, 0.4f);
+    EXPECT_FLOAT_EQ(corner.g, 0.2f);
+    EXPECT_FLOAT_EQ(corner.b, 0.4f);
 }
 
 TEST(Texture, CheckerAlternatesPerSquare) {
