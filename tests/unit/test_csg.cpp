@@ -1,6 +1,12 @@
-// CSG interval algebra (thesis section 2.6) on hand-made span lists, and on real solids.
+// CSG interval algebra (thesis section 2.6) on hand-made span lists, on real solids, and against
+// an oracle that shares no code with the span lists.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
+#include <functional>
+
+#include "core/rng.h"
 #include "geometry/csg.h"
 
 namespace paprsek {
@@ -102,6 +108,102 @@ TEST(CsgSolids, RayStartingInsideAUnionLeavesThroughTheFarSide) {
     TestCounter c;
     ASSERT_TRUE(intersect(u, r, Interval{}, h, c));
     EXPECT_NEAR(h.t, 2.5f, 1e-5f);
+}
+
+// A random CSG tree of spheres and boxes (at most 8 leaves: no span list can overflow) and,
+// beside it, its point-membership test written from the set operations alone.
+struct Solid {
+    std::shared_ptr<const Primitive> prim;
+    std::function<bool(const Vec3&)> inside;
+};
+
+Solid randomSolid(Rng& rng, int depth) {
+    if (depth == 0 || rng.uniform() < 0.2f) {
+        const Vec3 c(rng.uniform(-2, 2), rng.uniform(-2, 2), rng.uniform(-2, 2));
+        auto p = std::make_shared<Primitive>();
+        if (rng.uniform() < 0.5f) {
+            const float r = rng.uniform(0.3f, 1.5f);
+            p->shape = Sphere{c, r};
+            p->bounds = shapeBounds(p->shape, Transform());
+            return {p, [c, r](const Vec3& q) {
+                        const glm::dvec3 d = glm::dvec3(q) - glm::dvec3(c);
+                        return glm::dot(d, d) < double(r) * double(r);
+                    }};
+        }
+        const Vec3 h(rng.uniform(0.2f, 1.2f), rng.uniform(0.2f, 1.2f), rng.uniform(0.2f, 1.2f));
+        p->shape = Box{c - h, c + h};
+        p->bounds = shapeBounds(p->shape, Transform());
+        const Vec3 lo = c - h, hi = c + h;
+        return {p, [lo, hi](const Vec3& q) {
+                    return q.x > lo.x && q.x < hi.x && q.y > lo.y && q.y < hi.y && q.z > lo.z &&
+                           q.z < hi.z;
+                }};
+    }
+    const Solid a = randomSolid(rng, depth - 1), b = randomSolid(rng, depth - 1);
+    const CsgOp op = CsgOp(int(rng.uniform(0.0f, 2.999f)));
+    auto p = std::make_shared<Primitive>();
+    p->shape = Csg{op, a.prim, b.prim};
+    p->bounds = shapeBounds(p->shape, Transform());
+    auto ia = a.inside, ib = b.inside;
+    return {p, [op, ia, ib](const Vec3& q) {
+                const bool x = ia(q), y = ib(q);
+                return op == CsgOp::Union ? x || y : op == CsgOp::Intersection ? x && y : x && !y;
+            }};
+}
+
+// The first hit of random rays (from outside and from inside) on random trees: the span lists'
+// against membership sampled every 1/500 along the ray and refined by bisection, and the hit's
+// normal against the side the ray comes from.
+TEST(CsgOracle, FirstHitsOfRandomTreesMatchPointMembershipAlongTheRay) {
+    Rng rng(2026);
+    int rays = 0, hits = 0, farOff = 0, wrongSide = 0, missedOrExtra = 0;
+    const float tEnd = 24.0f, step = 0.002f;
+    for (int tree = 0; tree < 60; ++tree) {
+        const Solid solid = randomSolid(rng, 3);
+        for (int i = 0; i < 40; ++i, ++rays) {
+            const Vec3 target(rng.uniform(-1.5f, 1.5f), rng.uniform(-1.5f, 1.5f),
+                              rng.uniform(-1.5f, 1.5f));
+            Vec3 o(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1));
+            o = i % 4 == 0 ? 1.5f * o : target + 9.0f * glm::normalize(o + Vec3(0.01f, 0, 0));
+            const Vec3 d = glm::normalize(target - o + Vec3(0.0f, 1e-4f, 0.0f));
+            const Ray ray{o, d};
+            auto in = [&](float t) { return solid.inside(o + t * d); };
+            // The oracle's first change of membership after t = step.
+            const bool startIn = in(step);
+            float found = -1.0f;
+            for (float t = 2 * step; t < tEnd; t += step)
+                if (in(t) != startIn) {
+                    float lo = t - step, hi = t;
+                    for (int k = 0; k < 40; ++k) {
+                        const float mid = 0.5f * (lo + hi);
+                        (in(mid) == startIn ? lo : hi) = mid;
+                    }
+                    found = hi;
+                    break;
+                }
+            Hit hit;
+            TestCounter counter;
+            const bool got = intersect(*solid.prim, ray, Interval{step, tEnd}, hit, counter);
+            if (got != (found >= 0.0f)) {
+                ++missedOrExtra;
+                continue;
+            }
+            if (!got) continue;
+            ++hits;
+            if (std::abs(hit.t - found) > 1e-3f) ++farOff;
+            // Entering a solid the normal faces the ray; leaving it, it faces along it.
+            const SurfacePoint sp = surfaceAt(ray, hit);
+            if ((glm::dot(sp.n, d) < 0.0f) != !startIn) ++wrongSide;
+        }
+    }
+    EXPECT_GT(hits, rays / 8) << "of " << rays << " rays";  // many trees are small or empty
+    std::printf("csg oracle: %d rays, %d hits, %d missed or extra, %d off by > 1e-3\n", rays, hits,
+                missedOrExtra, farOff);
+    // Sampling can miss a sliver thinner than its step, or see a grazing ray either way:
+    // a handful, never a pattern.
+    EXPECT_LE(missedOrExtra, rays / 200) << "of " << rays << " rays";
+    EXPECT_LE(farOff, hits / 200) << "of " << hits << " hits";
+    EXPECT_EQ(wrongSide, 0) << "of " << hits << " hits";
 }
 
 }  // namespace
