@@ -4,6 +4,9 @@
 // no context can be created, and says so.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <cstdlib>
+
 #include <map>
 #include <sstream>
 
@@ -21,17 +24,28 @@
 namespace paprsek {
 namespace {
 
-std::unique_ptr<GlContext> contextOrSkip(GlBackend backend) {
+// A headless context of `backend`, or null with the reason in `why`.
+std::unique_ptr<GlContext> contextOrSkip(GlBackend backend, std::string& why) {
     try {
         return createHeadlessContext(backend);
     } catch (const Error& e) {
+        why = e.what();
         return nullptr;
     }
 }
 
-#define REQUIRE_GL(ctx, backend)       \
-    auto ctx = contextOrSkip(backend); \
-    if (!ctx) GTEST_SKIP() << "no GL context can be created here for this backend"
+// In CI (CI set) a GL test that cannot make its context fails, so that the GL suite cannot
+// vanish as skips; elsewhere it is skipped with the reason.
+bool inCi() {
+    const char* ci = std::getenv("CI");
+    return ci && *ci;
+}
+
+#define REQUIRE_GL(ctx, backend)                                       \
+    std::string ctx##Why;                                              \
+    auto ctx = contextOrSkip(backend, ctx##Why);                       \
+    if (!ctx && inCi()) FAIL() << "no GL context in CI: " << ctx##Why; \
+    if (!ctx) GTEST_SKIP() << "no GL context can be created here: " << ctx##Why
 
 std::string shipped(const std::string& name) {
     if (name.rfind("spheres", 0) == 0)
@@ -199,16 +213,28 @@ INSTANTIATE_TEST_SUITE_P(EglAndOsMesa, GlBackends,
                          });
 
 TEST(GlContexts, HeadlessContextsLoadGlAndHaveNoDefaultFramebuffer) {
+    // Each backend on its own: one missing does not drop the other's checks.
+    std::string missing;
     for (GlBackend backend : {GlBackend::Egl, GlBackend::OsMesa}) {
-        REQUIRE_GL(ctx, backend);
+        std::string why;
+        auto ctx = contextOrSkip(backend, why);
+        if (!ctx) {
+            missing += (missing.empty() ? "" : "; ") + why;
+            continue;
+        }
         EXPECT_NE(ctx->procAddress("glReadPixels"), nullptr) << ctx->name();
         int w = -1, h = -1;
         ctx->size(w, h);
         EXPECT_EQ(w, 0);
         EXPECT_EQ(h, 0);
+        // At least the 4.5 core profile paprsek asks for (a driver may give 4.6).
         GlInfo info = currentGlInfo();
-        EXPECT_NE(info.version.find("4.5"), std::string::npos) << info.version;
+        int major = 0, minor = 0;
+        EXPECT_EQ(std::sscanf(info.version.c_str(), "%d.%d", &major, &minor), 2) << info.version;
+        EXPECT_GE(major * 10 + minor, 45) << info.version;
     }
+    if (!missing.empty() && inCi()) FAIL() << "no GL context in CI: " << missing;
+    if (!missing.empty()) GTEST_SKIP() << "no GL context can be created here: " << missing;
 }
 
 TEST(GlIdPass, EglAndOsMesaGiveIdenticalBuffers) {
