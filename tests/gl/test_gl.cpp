@@ -237,20 +237,28 @@ TEST(GlContexts, HeadlessContextsLoadGlAndHaveNoDefaultFramebuffer) {
     if (!missing.empty()) GTEST_SKIP() << "no GL context can be created here: " << missing;
 }
 
-TEST(GlIdPass, EglAndOsMesaGiveIdenticalBuffers) {
+// Two backends on the same renderer rasterize the same buffers; EGL on a GPU is another
+// renderer (its rounding rules its own), whose buffers the property tests check instead.
+TEST(GlIdPass, EglAndOsMesaGiveIdenticalBuffersOnTheSameRenderer) {
     for (const char* name : {"default", "scene1", "csg"}) {
         auto scene = test::cachedScene(shipped(name));
         Camera cam = scene->camera();
         IdBuffer egl, osmesa;
+        std::string eglRenderer, osmesaRenderer;
         {
             REQUIRE_GL(ctx, GlBackend::Egl);
+            eglRenderer = currentGlInfo().renderer;
             egl = glPass(*scene, cam, ico(2)).ids;
         }
         {
             REQUIRE_GL(ctx, GlBackend::OsMesa);
+            osmesaRenderer = currentGlInfo().renderer;
             osmesa = glPass(*scene, cam, ico(2)).ids;
         }
-        EXPECT_EQ(egl.ids, osmesa.ids) << name;
+        if (eglRenderer != osmesaRenderer)
+            GTEST_SKIP() << "EGL runs " << eglRenderer << ", OSMesa " << osmesaRenderer
+                         << ": different rasterizers need not agree bit for bit";
+        EXPECT_EQ(egl.ids, osmesa.ids) << name << " on " << eglRenderer;
     }
 }
 
