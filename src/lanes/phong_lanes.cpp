@@ -4,6 +4,8 @@
 #include <hwy/foreach_target.h>  // must come before highway.h
 #include <hwy/highway.h>
 
+#include "lanes/lane_ops-inl.h"
+
 #include <cmath>
 
 #include "lanes/phong_lanes.h"
@@ -20,17 +22,6 @@ void PhongLanesKernel(PhongLanes& p, std::uint32_t lanes) {
     const size_t N = hn::Lanes(d);
     const std::uint32_t group = N >= 32 ? ~0u : (1u << N) - 1u;
     const V zero = hn::Zero(d), two = hn::Set(d, 2.0f);
-    // A lane mask as a vector mask.
-    auto maskOf = [&](std::uint32_t bits, size_t g) {
-        alignas(64) std::uint8_t bytes[8] = {};
-        const std::uint32_t b = bits >> g;
-        bytes[0] = std::uint8_t(b);
-        bytes[1] = std::uint8_t(b >> 8);
-        return hn::LoadMaskBits(d, bytes);
-    };
-    auto dot3 = [](V ax, V ay, V az, V bx, V by, V bz) {
-        return hn::Add(hn::Add(hn::Mul(ax, bx), hn::Mul(ay, by)), hn::Mul(az, bz));
-    };
     for (size_t g = 0; g < size_t(kPhongLanes); g += N) {
         if (!((lanes >> g) & group)) continue;
         const V tr = hn::LoadU(d, p.texR + g), tg = hn::LoadU(d, p.texG + g),
@@ -50,7 +41,7 @@ void PhongLanesKernel(PhongLanes& p, std::uint32_t lanes) {
         for (int i = 0; i < p.lights; ++i) {
             const std::uint32_t litBits = p.lit[i] & lanes;
             if (!((litBits >> g) & group)) continue;
-            const auto lit = maskOf(litBits, g);
+            const auto lit = ops::maskOf(d, litBits, g);
             const Rgb& lc = p.lightColor[i];
             const V nDotL = hn::LoadU(d, p.nDotL[i] + g);
             // color += mat.diffuse * tex * light.color * nDotL
@@ -66,11 +57,11 @@ void PhongLanesKernel(PhongLanes& p, std::uint32_t lanes) {
             const V vx = hn::Neg(hn::LoadU(d, p.lx[i] + g)),
                     vy = hn::Neg(hn::LoadU(d, p.ly[i] + g)),
                     vz = hn::Neg(hn::LoadU(d, p.lz[i] + g));
-            const V k = hn::Mul(two, dot3(vx, vy, vz, nx, ny, nz));
+            const V k = hn::Mul(two, ops::dot3(vx, vy, vz, nx, ny, nz));
             const V rx = hn::Sub(vx, hn::Mul(k, nx)), ry = hn::Sub(vy, hn::Mul(k, ny)),
                     rz = hn::Sub(vz, hn::Mul(k, nz));
-            const V rDotV = dot3(rx, ry, rz, ex, ey, ez);
-            const auto shiny = hn::And(maskOf(specBits, g), hn::Gt(rDotV, zero));
+            const V rDotV = ops::dot3(rx, ry, rz, ex, ey, ez);
+            const auto shiny = hn::And(ops::maskOf(d, specBits, g), hn::Gt(rDotV, zero));
             if (hn::AllFalse(d, shiny)) continue;
             // specularPower per lane (core/math.h): binary powering over lanes for integral
             // exponents, std::pow for a lane with any other.
@@ -97,10 +88,7 @@ void PhongLanesKernel(PhongLanes& p, std::uint32_t lanes) {
                 alignas(64) float base[kPhongLanes], exponent[kPhongLanes];
                 hn::Store(rDotV, d, base);
                 hn::Store(shin, d, exponent);
-                alignas(64) std::uint8_t otherBytes[8] = {};
-                hn::StoreMaskBits(d, other, otherBytes);
-                const std::uint32_t otherBits =
-                    std::uint32_t(otherBytes[0]) | std::uint32_t(otherBytes[1]) << 8;
+                const std::uint32_t otherBits = ops::bitsOf(d, other);
                 for (size_t j = 0; j < N; ++j)
                     if (otherBits >> j & 1u) power[j] = std::pow(base[j], exponent[j]);
             }
@@ -132,9 +120,6 @@ void LightRayLanes(PhongLanes& p, int light, const Vec3& position, float sceneSc
     const V Lx = hn::Set(d, position.x), Ly = hn::Set(d, position.y), Lz = hn::Set(d, position.z);
     const V offScale = hn::Set(d, kRayOffsetScale * sceneScale),
             offRel = hn::Set(d, kRayOffsetRelative);
-    auto dot3 = [](V ax, V ay, V az, V bx, V by, V bz) {
-        return hn::Add(hn::Add(hn::Mul(ax, bx), hn::Mul(ay, by)), hn::Mul(az, bz));
-    };
     std::uint32_t active = 0;
     for (size_t g = 0; g < size_t(kPhongLanes); g += N) {
         if (!((lanes >> g) & group)) continue;
@@ -144,24 +129,21 @@ void LightRayLanes(PhongLanes& p, int light, const Vec3& position, float sceneSc
                 gz = hn::LoadU(d, p.gz + g);
         // toLight, its length, l = toLight / dist
         const V tx = hn::Sub(Lx, px), ty = hn::Sub(Ly, py), tz = hn::Sub(Lz, pz);
-        const V dist = hn::Sqrt(dot3(tx, ty, tz, tx, ty, tz));
+        const V dist = hn::Sqrt(ops::dot3(tx, ty, tz, tx, ty, tz));
         const V lx = hn::Div(tx, dist), ly = hn::Div(ty, dist), lz = hn::Div(tz, dist);
-        const V nDotL = dot3(hn::LoadU(d, p.nx + g), hn::LoadU(d, p.ny + g), hn::LoadU(d, p.nz + g),
-                             lx, ly, lz);
-        const V gDotL = dot3(gx, gy, gz, lx, ly, lz);
+        const V nDotL = ops::dot3(hn::LoadU(d, p.nx + g), hn::LoadU(d, p.ny + g),
+                                  hn::LoadU(d, p.nz + g), lx, ly, lz);
+        const V gDotL = ops::dot3(gx, gy, gz, lx, ly, lz);
         // dist > 0, and neither nDotL <= 0 nor dot(ng, l) <= 0 (NaN passes, as in lightRay)
         const auto ok = hn::And(hn::Gt(dist, zero), hn::And(hn::Not(hn::Le(nDotL, zero)),
                                                             hn::Not(hn::Le(gDotL, zero))));
-        alignas(64) std::uint8_t bytes[8] = {};
-        hn::StoreMaskBits(d, ok, bytes);
-        const std::uint32_t okBits =
-            ((std::uint32_t(bytes[0]) | std::uint32_t(bytes[1]) << 8) << g) & lanes;
+        const std::uint32_t okBits = (ops::bitsOf(d, ok) << g) & lanes;
         if (!okBits) continue;
         active |= okBits;
         // offsetRayOrigin(p, ng, l, scale): eps = c1 scale + c2 maxAbs(p), to the side of l
         const V eps = hn::Add(
             offScale, hn::Mul(offRel, hn::Max(hn::Max(hn::Abs(px), hn::Abs(py)), hn::Abs(pz))));
-        const auto ahead = hn::Ge(dot3(lx, ly, lz, gx, gy, gz), zero);
+        const auto ahead = hn::Ge(ops::dot3(lx, ly, lz, gx, gy, gz), zero);
         const V ox =
             hn::IfThenElse(ahead, hn::Add(px, hn::Mul(eps, gx)), hn::Sub(px, hn::Mul(eps, gx)));
         const V oy =
@@ -169,7 +151,7 @@ void LightRayLanes(PhongLanes& p, int light, const Vec3& position, float sceneSc
         const V oz =
             hn::IfThenElse(ahead, hn::Add(pz, hn::Mul(eps, gz)), hn::Sub(pz, hn::Mul(eps, gz)));
         const V rx = hn::Sub(Lx, ox), ry = hn::Sub(Ly, oy), rz = hn::Sub(Lz, oz);
-        const V maxT = hn::Sqrt(dot3(rx, ry, rz, rx, ry, rz));
+        const V maxT = hn::Sqrt(ops::dot3(rx, ry, rz, rx, ry, rz));
         hn::StoreU(ox, d, packet.ox + g);
         hn::StoreU(oy, d, packet.oy + g);
         hn::StoreU(oz, d, packet.oz + g);

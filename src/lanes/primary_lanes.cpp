@@ -4,6 +4,8 @@
 #include <hwy/foreach_target.h>  // must come before highway.h
 #include <hwy/highway.h>
 
+#include "lanes/lane_ops-inl.h"
+
 #include "geometry/shapes.h"
 #include "lanes/primary_lanes.h"
 #include "scene/camera.h"
@@ -13,16 +15,7 @@ namespace paprsek {
 namespace HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 
-namespace {
-
-template <class D, class M>
-HWY_INLINE std::uint32_t bitsOf(D d, M m) {
-    std::uint8_t bits[8] = {};
-    hn::StoreMaskBits(d, m, bits);
-    return std::uint32_t(bits[0]) | std::uint32_t(bits[1]) << 8;
-}
-
-}  // namespace
+using ops::bitsOf;
 
 void PrimaryRayLanes(const Camera& cam, int x0, int y0, float dxOut[], float dyOut[],
                      float dzOut[]) {

@@ -4,6 +4,8 @@
 #include <hwy/foreach_target.h>  // must come before highway.h
 #include <hwy/highway.h>
 
+#include "lanes/lane_ops-inl.h"
+
 #include "geometry/bvh.h"
 #include "lanes/shadow_packet.h"
 #include "scene/scene.h"
@@ -18,15 +20,7 @@ namespace {
 using D = hn::ScalableTag<float>;
 using V = hn::Vec<D>;
 
-// The mask bits of a comparison, lane 0 lowest.
-template <class M>
-HWY_INLINE std::uint32_t bitsOf(D d, M m) {
-    std::uint8_t bytes[8] = {};
-    hn::StoreMaskBits(d, m, bytes);
-    std::uint32_t b = 0;
-    for (int i = 0; i < 4; ++i) b |= std::uint32_t(bytes[i]) << (8 * i);
-    return b;
-}
+using ops::bitsOf;  // the mask bits of a comparison, lane 0 lowest
 
 // a < b ? a : b and a > b ? a : b, as SSE's minps/maxps (and glm::min/max) decide them, NaN
 // included: the second operand where the comparison fails.

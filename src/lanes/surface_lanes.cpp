@@ -4,6 +4,8 @@
 #include <hwy/foreach_target.h>  // must come before highway.h
 #include <hwy/highway.h>
 
+#include "lanes/lane_ops-inl.h"
+
 #include "lanes/surface_lanes.h"
 
 HWY_BEFORE_NAMESPACE();
@@ -17,25 +19,14 @@ void SurfaceLanesKernel(SurfaceLanes& s, PhongLanes& p) {
     const size_t N = hn::Lanes(d);
     const std::uint32_t group = N >= 32 ? ~0u : (1u << N) - 1u;
     const std::uint32_t lanes = s.spheres | s.planes;
-    auto maskOf = [&](std::uint32_t bits, size_t g) {
-        alignas(64) std::uint8_t bytes[8] = {};
-        const std::uint32_t b = bits >> g;
-        bytes[0] = std::uint8_t(b);
-        bytes[1] = std::uint8_t(b >> 8);
-        return hn::LoadMaskBits(d, bytes);
-    };
-    // glm's dot of three: the products summed left to right.
-    auto dot3 = [](V ax, V ay, V az, V bx, V by, V bz) {
-        return hn::Add(hn::Add(hn::Mul(ax, bx), hn::Mul(ay, by)), hn::Mul(az, bz));
-    };
     const V zero = hn::Zero(d);
     std::uint32_t outside = 0;
     for (size_t g = 0; g < size_t(kPhongLanes); g += N) {
         if (!((lanes >> g) & group)) continue;
         // Lanes of neither kind read zeros; their outputs are written, and mean nothing. (Whole
         // vectors: a masked store is slow on some CPUs, AMD's among them.)
-        const auto any = maskOf(lanes, g), sphere = maskOf(s.spheres, g),
-                   plane = maskOf(s.planes, g);
+        const auto any = ops::maskOf(d, lanes, g), sphere = ops::maskOf(d, s.spheres, g),
+                   plane = ops::maskOf(d, s.planes, g);
         const V dx = hn::MaskedLoad(any, d, s.dx + g), dy = hn::MaskedLoad(any, d, s.dy + g),
                 dz = hn::MaskedLoad(any, d, s.dz + g), t = hn::MaskedLoad(any, d, s.t + g);
         // p = origin + t * dir
@@ -49,7 +40,7 @@ void SurfaceLanesKernel(SurfaceLanes& s, PhongLanes& p) {
         const V r = hn::IfThenElse(sphere, hn::MaskedLoad(sphere, d, s.r + g), hn::Set(d, 1.0f));
         const V qx = hn::Div(hn::Sub(px, cx), r), qy = hn::Div(hn::Sub(py, cy), r),
                 qz = hn::Div(hn::Sub(pz, cz), r);
-        const V len = hn::Sqrt(dot3(qx, qy, qz, qx, qy, qz));
+        const V len = hn::Sqrt(ops::dot3(qx, qy, qz, qx, qy, qz));
         const auto unit = hn::And(sphere, hn::Gt(len, zero));
         const V lenOr1 = hn::IfThenElse(unit, len, hn::Set(d, 1.0f));
         const V nx = hn::IfThenElse(sphere, hn::IfThenElse(unit, hn::Div(qx, lenOr1), qx), cx),
@@ -60,21 +51,19 @@ void SurfaceLanesKernel(SurfaceLanes& s, PhongLanes& p) {
             const V scale =
                 hn::IfThenElse(plane, hn::MaskedLoad(plane, d, s.uvScale + g), hn::Set(d, 1.0f));
             const V u = hn::Div(
-                dot3(px, py, pz, hn::MaskedLoad(plane, d, s.ux + g),
-                     hn::MaskedLoad(plane, d, s.uy + g), hn::MaskedLoad(plane, d, s.uz + g)),
+                ops::dot3(px, py, pz, hn::MaskedLoad(plane, d, s.ux + g),
+                          hn::MaskedLoad(plane, d, s.uy + g), hn::MaskedLoad(plane, d, s.uz + g)),
                 scale);
             const V v = hn::Div(
-                dot3(px, py, pz, hn::MaskedLoad(plane, d, s.vx + g),
-                     hn::MaskedLoad(plane, d, s.vy + g), hn::MaskedLoad(plane, d, s.vz + g)),
+                ops::dot3(px, py, pz, hn::MaskedLoad(plane, d, s.vx + g),
+                          hn::MaskedLoad(plane, d, s.vy + g), hn::MaskedLoad(plane, d, s.vz + g)),
                 scale);
             hn::StoreU(u, d, s.u + g);
             hn::StoreU(v, d, s.v + g);
         }
         // The side seen: outside where dot(dir, ng) < 0 (ng = n for both shapes).
-        const auto out = hn::And(any, hn::Lt(dot3(dx, dy, dz, nx, ny, nz), zero));
-        alignas(64) std::uint8_t bytes[8] = {};
-        hn::StoreMaskBits(d, out, bytes);
-        outside |= (std::uint32_t(bytes[0]) | std::uint32_t(bytes[1]) << 8) << g;
+        const auto out = hn::And(any, hn::Lt(ops::dot3(dx, dy, dz, nx, ny, nz), zero));
+        outside |= ops::bitsOf(d, out) << g;
         const V sx = hn::IfThenElse(out, nx, hn::Neg(nx)),
                 sy = hn::IfThenElse(out, ny, hn::Neg(ny)),
                 sz = hn::IfThenElse(out, nz, hn::Neg(nz));

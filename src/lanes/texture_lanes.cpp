@@ -4,6 +4,8 @@
 #include <hwy/foreach_target.h>  // must come before highway.h
 #include <hwy/highway.h>
 
+#include "lanes/lane_ops-inl.h"
+
 #include "lanes/texture_lanes.h"
 #include "scene/texture.h"
 
@@ -19,12 +21,7 @@ using DI = hn::RebindToSigned<DF>;
 using VF = hn::Vec<DF>;
 using VI = hn::Vec<DI>;
 
-template <class M>
-HWY_INLINE std::uint32_t bitsOf(DF d, M m) {
-    alignas(64) std::uint8_t bytes[8] = {};
-    hn::StoreMaskBits(d, m, bytes);
-    return std::uint32_t(bytes[0]) | std::uint32_t(bytes[1]) << 8;
-}
+using ops::bitsOf;
 
 #if HWY_TARGET != HWY_SCALAR
 // wrapCoord's repeat of a coordinate outside [0, size) with |x| < 1e12, its operations over
