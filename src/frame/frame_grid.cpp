@@ -188,12 +188,8 @@ void FrameRenderer::traceCorners(const std::uint32_t lattice[], int count, Worke
                                splits.data());
     for (int i = 0; i < n; ++i) {
         GridSample& g = lattice_[lattice[at[i]]];
-        g.pixel = PixelSample{};
-        g.pixel.color = shaded.color[i];
-        g.pixel.id = scene_->objects[hitObjects[i]].id;
-        g.pixel.normal = shaded.normal[i];
-        g.pixel.depth = hits[i].t;
-        g.pixel.tests = tests;
+        g.pixel = PixelSample{shaded.color[i], scene_->objects[hitObjects[i]].id, shaded.normal[i],
+                              hits[i].t, tests};
         g.split = splits[i];
         latticeState_[lattice[at[i]]].store(ready, std::memory_order_release);
     }

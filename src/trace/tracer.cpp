@@ -507,10 +507,18 @@ void Tracer::shadeLanes(const Ray rays[], const Hit hits[], int count, int depth
                 s.uv = uvMaterial_[s.material] ? sphereUv(n) : Vec2(0.0f);
             outside[k] = sl.outside >> k & 1u;
         } else {
+            // surfaceAt, and the side seen as the kernel gives it for its lanes.
             surface(rays[k], hits[k], sp[k]);
             outside[k] = glm::dot(rays[k].dir, sp[k].ng) < 0.0f;
+            const Vec3 n = outside[k] ? sp[k].n : -sp[k].n;
+            const Vec3 toEye = -rays[k].dir;
+            const Vec3 ng = outside[k] ? sp[k].ng : -sp[k].ng;
+            ph.nx[k] = n.x, ph.ny[k] = n.y, ph.nz[k] = n.z;
+            ph.px[k] = sp[k].p.x, ph.py[k] = sp[k].p.y, ph.pz[k] = sp[k].p.z;
+            ph.gx[k] = ng.x, ph.gy[k] = ng.y, ph.gz[k] = ng.z;
+            ph.ex[k] = toEye.x, ph.ey[k] = toEye.y, ph.ez[k] = toEye.z;
         }
-        // shadeSurface's direct part up to the lights: the texel, the side seen, the material.
+        // shadeSurface's direct part up to the lights: the texel and the material.
         const Material& mat = scene_.materials[sp[k].material];
         const int texture = options_.textures ? mat.texture : -1;
         Rgb tex(1.0f);
@@ -522,15 +530,6 @@ void Tracer::shadeLanes(const Ray rays[], const Hit hits[], int count, int depth
             imageLanes |= 1u << k;
         } else if (texture >= 0) {
             tex = scene_.textures[size_t(texture)].eval(sp[k].uv, sp[k].objectPoint);
-        }
-        if (!(laneSurfaces >> k & 1u)) {
-            const Vec3 n = outside[k] ? sp[k].n : -sp[k].n;
-            const Vec3 toEye = -rays[k].dir;
-            const Vec3 ng = outside[k] ? sp[k].ng : -sp[k].ng;
-            ph.nx[k] = n.x, ph.ny[k] = n.y, ph.nz[k] = n.z;
-            ph.px[k] = sp[k].p.x, ph.py[k] = sp[k].p.y, ph.pz[k] = sp[k].p.z;
-            ph.gx[k] = ng.x, ph.gy[k] = ng.y, ph.gz[k] = ng.z;
-            ph.ex[k] = toEye.x, ph.ey[k] = toEye.y, ph.ez[k] = toEye.z;
         }
         const Rgb amb = scene_.ambient * mat.ambient;
         ph.texR[k] = tex.r, ph.texG[k] = tex.g, ph.texB[k] = tex.b;
