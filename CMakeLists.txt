@@ -151,6 +151,20 @@ if(TARGET paprsek_embree)
     target_link_libraries(paprsek_pipeline PUBLIC paprsek_embree)
 endif()
 
+# ---- paprsek_report: the sweep's and the bench's rows as data, plots and an HTML page --------
+add_library(paprsek_report STATIC
+    src/report/text_out.cpp
+    src/report/plot.cpp
+    src/report/raster_text.cpp
+    src/report/sweep_data.cpp
+    src/report/sweep_plot.cpp
+    src/report/bench_data.cpp
+    src/report/bench_plot.cpp
+    src/report/html_report.cpp
+)
+target_link_libraries(paprsek_report PUBLIC paprsek_core
+                      PRIVATE paprsek_warnings nlohmann_json::nlohmann_json PkgConfig::STB)
+
 # ---- the paprsek executable --------------------------------------------------------------------
 paprsek_embed(paprsek_embedded_assets ${CMAKE_CURRENT_BINARY_DIR}/embedded_assets.cpp
     default_scene assets/scenes/default.json)
@@ -164,9 +178,10 @@ add_executable(paprsek
     src/apps/help_formatter.cpp
     src/apps/sweep_cmd.cpp
     src/apps/bench_cmd.cpp
+    src/apps/report_cmd.cpp
     ${CMAKE_CURRENT_BINARY_DIR}/embedded_assets.cpp
 )
-target_link_libraries(paprsek PRIVATE paprsek_pipeline paprsek_warnings CLI11::CLI11
+target_link_libraries(paprsek PRIVATE paprsek_pipeline paprsek_report paprsek_warnings CLI11::CLI11
                       nlohmann_json::nlohmann_json glfw)
 if(TARGET paprsek_embree)
     target_link_libraries(paprsek PRIVATE paprsek_embree embree)

@@ -28,7 +28,9 @@ paprsek_test(unit_tests
     unit/test_tessellate.cpp
     unit/test_adaptive_grid.cpp
     unit/test_scene_watch.cpp
+    unit/test_report.cpp
 )
+target_link_libraries(unit_tests PRIVATE paprsek_report)
 paprsek_test(render_tests
     render/test_render.cpp
     render/test_grid.cpp

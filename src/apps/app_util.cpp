@@ -5,12 +5,19 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <iomanip>
 #include <sstream>
 
 #include <unistd.h>
 
+#ifdef PAPRSEK_HAVE_EMBREE
+#include <embree3/rtcore.h>
+#endif
+
 #include "core/error.h"
+#include "lanes/simd.h"
+#include "platform/gl_context.h"
 #include "scene/scene_loader.h"
 
 namespace paprsek::embedded {
@@ -22,28 +29,6 @@ namespace paprsek {
 SceneDesc loadSceneOrDefault(const std::string& path) {
     return path.empty() ? parseSceneDesc(std::string(embedded::default_scene), "<built-in>", "")
                         : loadSceneDesc(path);
-}
-
-std::string jsonNumber(double v) {
-    if (!std::isfinite(v)) return "null";
-    std::ostringstream s;
-    s << std::setprecision(6) << v;
-    return s.str();
-}
-
-std::string jsonString(const std::string& s) {
-    std::string out = "\"";
-    for (char c : s) {
-        if (c == '"' || c == '\\') out += '\\';
-        out += c;
-    }
-    return out + "\"";
-}
-
-std::string fileSafe(std::string s) {
-    for (char& c : s)
-        if (!std::isalnum(static_cast<unsigned char>(c)) && c != '.' && c != '-') c = '_';
-    return s;
 }
 
 double median(std::vector<double> v) {
@@ -89,6 +74,56 @@ bool progressWanted(const std::string& mode) {
     if (mode == "never") return false;
     if (mode == "auto") return isatty(STDERR_FILENO) != 0;
     throw Error("--progress must be auto, always or never, not \"" + mode + "\"");
+}
+
+BenchMachine probeMachine(unsigned threads, const GlContext* context) {
+    BenchMachine m;
+    std::ifstream info("/proc/cpuinfo");
+    for (std::string line; std::getline(info, line);)
+        if (line.rfind("model name", 0) == 0) {
+            m.cpu = line.substr(line.find(':') + 2);
+            break;
+        }
+    if (m.cpu.empty()) m.cpu = "unknown CPU";
+    m.simd = simdInUseName();
+    for (const SimdTarget& t : simdTargets())
+        if (t.name == m.simd) m.lanes = t.floatLanes;
+    m.threads = threads;
+    m.gl = context ? currentGlInfo().renderer : "none";
+#ifdef PAPRSEK_HAVE_EMBREE
+    m.embree = "Embree " + std::to_string(RTC_VERSION_MAJOR) + "." +
+               std::to_string(RTC_VERSION_MINOR) + "." + std::to_string(RTC_VERSION_PATCH);
+#else
+    m.embree = "missing";
+#endif
+    return m;
+}
+
+namespace {
+std::string& commandLineText() {
+    static std::string text;
+    return text;
+}
+}  // namespace
+
+void setCommandLine(int argc, char** argv) {
+    std::string& text = commandLineText();
+    text.clear();
+    for (int i = 0; i < argc; ++i) {
+        std::string a = i == 0 ? "paprsek" : argv[i];
+        const bool plain =
+            !a.empty() && a.find_first_of(" \t'\"\\$`!*?;&|<>()") == std::string::npos;
+        if (!plain) {
+            std::string q = "'";
+            for (char c : a) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+            a = q + "'";
+        }
+        text += (i ? " " : "") + a;
+    }
+}
+
+const std::string& commandLine() {
+    return commandLineText();
 }
 
 }  // namespace paprsek

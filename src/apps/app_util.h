@@ -7,21 +7,18 @@
 #include <thread>
 #include <vector>
 
+#include "report/bench_data.h"
+#include "report/text_out.h"
 #include "scene/scene_desc.h"
 
 namespace paprsek {
 
-// s with every character but letters, digits, "." and "-" as "_" (a file name).
-std::string fileSafe(std::string s);
+class GlContext;
 
 double median(std::vector<double> v);
 
 // The scene file at `path`, or the built-in default scene when path is empty.
 SceneDesc loadSceneOrDefault(const std::string& path);
-
-// JSON text: a number (null where it is not finite) and a quoted string.
-std::string jsonNumber(double v);
-std::string jsonString(const std::string& s);
 
 // A progress line on stderr for long work: after a second, "render: [#####     ] 42%"
 // rewritten in place every tenth of a second from `fraction` (0 to 1, read on its own thread),
@@ -44,5 +41,14 @@ class ProgressLine {
 
 // Whether a progress line is wanted: "always", "never", or "auto" (stderr is a terminal).
 bool progressWanted(const std::string& mode);
+
+// The machine the measurements ran on: CPU, threads, SIMD target in use, the GL renderer of
+// `context` (none: "none") and the Embree peer.
+BenchMachine probeMachine(unsigned threads, const GlContext* context);
+
+// The command line as a shell would take it back ("paprsek bench ... --json 'a b.json'"): main
+// records it, and the outputs that say how they were made print it.
+void setCommandLine(int argc, char** argv);
+const std::string& commandLine();
 
 }  // namespace paprsek

@@ -22,6 +22,8 @@
 #include "frame/cpu_id_source.h"
 #include "lanes/simd.h"
 #include "pipeline/cli_range.h"
+#include "report/bench_data.h"
+#include "report/bench_plot.h"
 #include "scene/scene_loader.h"
 #ifdef PAPRSEK_HAVE_EMBREE
 #include <embree3/rtcore.h>
@@ -43,41 +45,13 @@ struct BenchArgs {
     int warmup = 2;
     double seconds = 1.0;
     std::string json;
+    std::string plot;  // a PNG of the rows (bench_plot.h), or empty
     std::string lights = "1,2,4,8";
     std::vector<std::string> only;  // configurations to run (exact names); empty: all
     std::string images;             // a folder for each row's image, or empty
     FrameSettings frame;            // the base of every row; each row changes what its name says
     BenchArgs() { frame.size = "640x480"; }
 };
-
-struct Machine {
-    std::string cpu, simd, gl, embree;
-    unsigned threads = 0;
-    int lanes = 4;
-};
-
-Machine probeMachine(unsigned threads, const GlContext* context) {
-    Machine m;
-    std::ifstream info("/proc/cpuinfo");
-    for (std::string line; std::getline(info, line);)
-        if (line.rfind("model name", 0) == 0) {
-            m.cpu = line.substr(line.find(':') + 2);
-            break;
-        }
-    if (m.cpu.empty()) m.cpu = "unknown CPU";
-    m.simd = simdInUseName();
-    for (const SimdTarget& t : simdTargets())
-        if (t.name == m.simd) m.lanes = t.floatLanes;
-    m.threads = threads;
-    m.gl = context ? currentGlInfo().renderer : "none";
-#ifdef PAPRSEK_HAVE_EMBREE
-    m.embree = "Embree " + std::to_string(RTC_VERSION_MAJOR) + "." +
-               std::to_string(RTC_VERSION_MINOR) + "." + std::to_string(RTC_VERSION_PATCH);
-#else
-    m.embree = "missing";
-#endif
-    return m;
-}
 
 // The scene with `n` lights: its own first, then copies of them turned about the vertical axis
 // through the scene's centre (thesis graph 4.2 varies the light count).
@@ -99,21 +73,8 @@ std::shared_ptr<const Scene> withLights(const Scene& base, std::size_t n) {
     return s;
 }
 
-struct Record {
-    std::string scene, config;
-    std::size_t lights = 0;
-    int frames = 0;
-    double fps = 0, totalMs = 0, idMs = 0, traceMs = 0, presentMs = 0;
-    double minMs = 0, maxMs = 0;  // the fastest and slowest frame: the row's spread
-    double mraysPrimary = 0, mraysShadow = 0, mraysReflection = 0, mraysRefraction = 0,
-           mraysTotal = 0;
-    double psnr = 0;  // against the reference trace; infinite when identical, NaN: no image
-    // What the PSNR column says: "identical", "differs" or "none" (a row without an image).
-    const char* image() const {
-        if (std::isnan(psnr)) return "none";
-        return std::isinf(psnr) ? "identical" : "differs";
-    }
-};
+using Record = BenchRecord;
+using Load = BenchLoad;
 
 // One configuration: what it changes in the base setup of the command line.
 struct Config {
@@ -156,9 +117,9 @@ class Bench {
     Bench(const BenchArgs& args, const FrameSetup& base, GlContext* context)
         : args_(args), base_(base), context_(context) {}
 
-    // A row; `suffix` follows the configuration's name (the light count).
+    // A row; `lightSeries`: one of the optimisation rows over light counts.
     Record run(const std::string& sceneName, const std::shared_ptr<const Scene>& scene,
-               const Config& c, const Rgba8Image& reference, const std::string& suffix = "");
+               const Config& c, const Rgba8Image& reference, bool lightSeries = false);
 
   private:
     // Primary rays only: the kernel the thesis's SIMD section speeds up.
@@ -249,7 +210,7 @@ double Bench::shadowRays(FramePipeline& pipeline, const Config& c, const EmbreeQ
 }
 
 Record Bench::run(const std::string& sceneName, const std::shared_ptr<const Scene>& scene,
-                  const Config& c, const Rgba8Image& reference, const std::string& suffix) {
+                  const Config& c, const Rgba8Image& reference, bool lightSeries) {
     FrameSetup setup = c.apply(base_, args_.frame.tessError);
     setup.frame.viewData = false;  // the rows measure (and --images writes) the shaded image
     if (needsIdPass(setup) && !context_)
@@ -306,7 +267,8 @@ Record Bench::run(const std::string& sceneName, const std::shared_ptr<const Scen
     }
     Record r;
     r.scene = sceneName;
-    r.config = c.name + suffix;
+    r.config = c.name;
+    r.lightSeries = lightSeries;
     r.lights = scene->lights.size();
     r.frames = int(total.size());
     r.totalMs = median(total);
@@ -329,7 +291,7 @@ Record Bench::run(const std::string& sceneName, const std::shared_ptr<const Scen
         r.psnr = compareImages(img, reference).psnr;
         if (!args_.images.empty())
             writePng((std::filesystem::path(args_.images) /
-                      (fileSafe(sceneName + "-" + r.config) + ".png"))
+                      (fileSafe(sceneName + "-" + r.label()) + ".png"))
                          .string(),
                      img);
     }
@@ -435,9 +397,8 @@ std::vector<Config> switchConfigs() {
     return {on, noPre, noCam, noCache, noPackets};
 }
 
-void printHeader(const Machine& m, const BenchArgs& args, int w, int h, std::size_t rows) {
-    std::printf("machine: %s, %u threads, %s (%d float lanes), GL: %s, peer: %s\n", m.cpu.c_str(),
-                m.threads, m.simd.c_str(), m.lanes, m.gl.c_str(), m.embree.c_str());
+void printHeader(const BenchMachine& m, const BenchArgs& args, int w, int h, std::size_t rows) {
+    std::printf("machine: %s\n", m.line().c_str());
     std::printf(
         "%dx%d, %zu rows: %d warm-up frames, then at least %.2f s and 3 frames each (medians; "
         "min-max: the fastest and slowest frame)\n",
@@ -457,7 +418,7 @@ void printRecord(const Record& r) {
                              : std::isinf(r.psnr) ? "identical"
                                                   : num(r.psnr, 2);
     std::printf("| %s | %s | %zu | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n",
-                r.scene.c_str(), r.config.c_str(), r.lights, num(r.fps, 1).c_str(),
+                r.scene.c_str(), r.label().c_str(), r.lights, num(r.fps, 1).c_str(),
                 num(r.totalMs, 2).c_str(), spread.c_str(), num(r.idMs, 2).c_str(),
                 num(r.traceMs, 2).c_str(), num(r.presentMs, 2).c_str(),
                 num(r.mraysPrimary, 2).c_str(), num(r.mraysShadow, 2).c_str(),
@@ -466,35 +427,8 @@ void printRecord(const Record& r) {
     std::fflush(stdout);
 }
 
-std::string recordJson(const Record& r) {
-    std::string config = r.config;
-    const auto paren = config.find(" (lights ");
-    if (paren != std::string::npos) config.resize(paren);
-    std::ostringstream o;
-    o << "{\"scene\": " << jsonString(r.scene) << ", \"config\": " << jsonString(config)
-      << ", \"lights\": " << r.lights << ", \"frames\": " << r.frames
-      << ", \"fps\": " << jsonNumber(r.fps) << ", \"ms\": {\"total\": " << jsonNumber(r.totalMs)
-      << ", \"total_min\": " << jsonNumber(r.minMs) << ", \"total_max\": " << jsonNumber(r.maxMs)
-      << ", \"id_pass\": " << jsonNumber(r.idMs) << ", \"trace\": " << jsonNumber(r.traceMs)
-      << ", \"present\": " << jsonNumber(r.presentMs)
-      << "}, \"mrays\": {\"primary\": " << jsonNumber(r.mraysPrimary)
-      << ", \"shadow\": " << jsonNumber(r.mraysShadow)
-      << ", \"reflection\": " << jsonNumber(r.mraysReflection)
-      << ", \"refraction\": " << jsonNumber(r.mraysRefraction)
-      << ", \"total\": " << jsonNumber(r.mraysTotal) << "}, \"psnr_db\": " << jsonNumber(r.psnr)
-      << ", \"image\": " << jsonString(r.image()) << "}";
-    return o.str();
-}
-
 // What a scene costs before its first frame: reading and parsing the file, building the scene
 // (objects, checks, BVH), and the BVH alone against Embree's over the same objects.
-struct Load {
-    std::string scene;
-    std::size_t objects = 0;
-    double parseMs = 0, buildMs = 0, bvhMs = 0;
-    double embreeMs = std::numeric_limits<double>::quiet_NaN();  // NaN: Embree missing
-};
-
 std::shared_ptr<const Scene> loadTimed(const std::string& path, Load& load) {
     auto t0 = std::chrono::steady_clock::now();
     SceneDesc desc = loadSceneDesc(path);
@@ -536,31 +470,6 @@ void printLoad(const Load& l) {
                     rate(l.embreeMs).c_str());
 }
 
-std::string loadJson(const Load& l) {
-    std::ostringstream o;
-    o << "{\"scene\": " << jsonString(l.scene) << ", \"objects\": " << l.objects
-      << ", \"ms\": {\"read_and_parse\": " << jsonNumber(l.parseMs)
-      << ", \"build\": " << jsonNumber(l.buildMs) << ", \"bvh\": " << jsonNumber(l.bvhMs)
-      << ", \"embree_bvh\": " << jsonNumber(l.embreeMs) << "}}";
-    return o.str();
-}
-
-void writeJson(const std::string& path, const Machine& m, int w, int h,
-               const std::vector<Record>& records, const std::vector<Load>& loads) {
-    std::ostringstream o;
-    o << "{\n  \"machine\": {\"cpu\": " << jsonString(m.cpu) << ", \"threads\": " << m.threads
-      << ", \"simd\": " << jsonString(m.simd) << ", \"simd_lanes\": " << m.lanes
-      << ", \"gl_renderer\": " << jsonString(m.gl) << ", \"embree\": " << jsonString(m.embree)
-      << "},\n  \"width\": " << w << ",\n  \"height\": " << h << ",\n  \"records\": [\n";
-    for (size_t i = 0; i < records.size(); ++i)
-        o << "    " << recordJson(records[i]) << (i + 1 < records.size() ? "," : "") << "\n";
-    o << "  ],\n  \"loads\": [\n";
-    for (size_t i = 0; i < loads.size(); ++i)
-        o << "    " << loadJson(loads[i]) << (i + 1 < loads.size() ? "," : "") << "\n";
-    o << "  ]\n}\n";
-    writeFileAtomic(path, o.str());
-}
-
 bool wantedConfig(const BenchArgs& args, const std::string& config) {
     return args.only.empty() ||
            std::find(args.only.begin(), args.only.end(), config) != args.only.end();
@@ -598,8 +507,7 @@ void benchScene(Bench& bench, const BenchArgs& args, const FrameSetup& base,
         auto lit = withLights(*scene, n);
         const Rgba8Image litRef = referenceOf(lit);
         for (const Config& c : switchConfigs())
-            if (wanted(c.name))
-                emit(bench.run(name, lit, c, litRef, " (lights " + std::to_string(n) + ")"));
+            if (wanted(c.name)) emit(bench.run(name, lit, c, litRef, true));
     }
 }
 
@@ -626,18 +534,26 @@ int run(const BenchArgs& args) {
 
     auto context = makeHeadlessContext(base.gl);
     selectSimd(base.simd);  // before the machine line names it
-    const Machine m =
-        probeMachine(std::max(1u, std::thread::hardware_concurrency()), context.get());
+    BenchRun result;
+    result.machine = probeMachine(std::max(1u, std::thread::hardware_concurrency()), context.get());
+    result.command = commandLine();
+    result.width = base.frame.width;
+    result.height = base.frame.height;
+    const BenchMachine& m = result.machine;
     printHeader(m, args, base.frame.width, base.frame.height,
                 countRows(args, context != nullptr, base, lightCounts, scenes.size()));
     Bench bench(args, base, context.get());
-    std::vector<Record> records;
     for (size_t si = 0; si < scenes.size(); ++si)
         benchScene(bench, args, base, std::filesystem::path(scenes[si]).stem().string(), loaded[si],
-                   context != nullptr, lightCounts, records);
+                   context != nullptr, lightCounts, result.records);
     for (const Load& l : loads) printLoad(l);
-    if (!args.json.empty())
-        writeJson(args.json, m, base.frame.width, base.frame.height, records, loads);
+    result.loads = loads;
+    if (!args.json.empty()) writeFileAtomic(args.json, benchJson(result));
+    if (!args.plot.empty()) {
+        const std::string problem = writeBenchPlot(args.plot, result);
+        if (!problem.empty()) throw Error("bench: --plot: gnuplot failed: " + problem);
+        std::printf("bench: plot -> %s\n", args.plot.c_str());
+    }
     return kExitOk;
 }
 
@@ -655,6 +571,9 @@ Command addBenchCommand(CLI::App& app) {
         ->capture_default_str()
         ->check(cliRange(0.0, 3600.0));
     cmd->add_option("--json", args->json, "Also write the machine and every row as JSON");
+    cmd->add_option("--plot", args->plot,
+                    "Also draw the rows as a PNG: fps per configuration beside the peer's, "
+                    "the optimisations over light counts (gnuplot)");
     cmd->add_option("--lights", args->lights,
                     "Light counts of the optimisation rows (thesis graph 4.2)")
         ->capture_default_str();

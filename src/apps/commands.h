@@ -16,6 +16,7 @@ Command addGenerateCommand(CLI::App& app);
 Command addViewCommand(CLI::App& app);
 Command addSweepCommand(CLI::App& app);
 Command addBenchCommand(CLI::App& app);
+Command addReportCommand(CLI::App& app);
 
 // Exit codes shared by all subcommands.
 constexpr int kExitOk = 0;

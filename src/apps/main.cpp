@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <exception>
 
+#include "apps/app_util.h"
 #include "apps/commands.h"
 #include "apps/help_formatter.h"
 #include "core/error.h"
@@ -15,6 +16,7 @@ int main(int argc, char** argv) {
     // Blocks up to 64 MiB come from the heap instead, which keeps up to 256 MiB of free memory.
     mallopt(M_MMAP_THRESHOLD, 64 << 20);
     mallopt(M_TRIM_THRESHOLD, 256 << 20);
+    paprsek::setCommandLine(argc, argv);
     CLI::App app{"paprsek: a real-time hybrid ray tracer", "paprsek"};
     app.require_subcommand(1);
     // Usage errors are one line too, like every other error.
@@ -36,6 +38,7 @@ int main(int argc, char** argv) {
     add(paprsek::addViewCommand);
     add(paprsek::addSweepCommand);
     add(paprsek::addBenchCommand);
+    add(paprsek::addReportCommand);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

@@ -13,6 +13,7 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <thread>
 
 #include "apps/app_util.h"
 #include "apps/commands.h"
@@ -21,6 +22,8 @@
 #include "frame/cpu_id_source.h"
 #include "pipeline/cli_range.h"
 #include "pipeline/frame_pipeline.h"
+#include "report/sweep_data.h"
+#include "report/sweep_plot.h"
 #include "scene/scene_loader.h"
 
 namespace paprsek {
@@ -79,153 +82,7 @@ std::vector<std::string> splitList(const std::string& s) {
     return out;
 }
 
-struct Row {
-    std::string level, mode;
-    std::size_t triangles = 0;
-    double idMs = 0, readbackMs = 0, cpuMs = 0, totalMs = 0;
-    std::size_t wrongIds = 0, fallback = 0, retraced = 0;
-    double psnr = 0;  // infinite when identical
-    int maxError = 0;
-};
-
-const char* kCsvHeader =
-    "level,mode,triangles,id_ms,readback_ms,cpu_ms,total_ms,wrong_id_pixels,fallback_pixels,"
-    "retraced_pixels,psnr_db,max_error";
-
-std::string csvLine(const Row& r) {
-    std::ostringstream s;
-    s << r.level << "," << r.mode << "," << r.triangles << "," << std::fixed << std::setprecision(3)
-      << r.idMs << "," << r.readbackMs << "," << r.cpuMs << "," << r.totalMs << "," << r.wrongIds
-      << "," << r.fallback << "," << r.retraced << ",";
-    if (std::isinf(r.psnr))
-        s << "inf";
-    else
-        s << std::setprecision(2) << r.psnr;
-    s << "," << r.maxError;
-    return s.str();
-}
-
-// The rows of an earlier run of the same sweep (for --resume); throws if the file is not one.
-std::vector<Row> readCsv(const std::string& path) {
-    std::ifstream in(path);
-    std::string line;
-    if (!std::getline(in, line) || line != kCsvHeader)
-        throw Error("sweep: " + path + " is not a sweep CSV (cannot --resume from it)");
-    std::vector<Row> rows;
-    while (std::getline(in, line)) {
-        std::vector<std::string> f;
-        std::stringstream ls(line);
-        for (std::string item; std::getline(ls, item, ',');) f.push_back(item);
-        if (f.size() != 12) continue;  // a line cut short by an interruption
-        Row r;
-        r.level = f[0];
-        r.mode = f[1];
-        r.triangles = std::stoull(f[2]);
-        r.idMs = std::stod(f[3]);
-        r.readbackMs = std::stod(f[4]);
-        r.cpuMs = std::stod(f[5]);
-        r.totalMs = std::stod(f[6]);
-        r.wrongIds = std::stoull(f[7]);
-        r.fallback = std::stoull(f[8]);
-        r.retraced = std::stoull(f[9]);
-        r.psnr = f[10] == "inf" ? INFINITY : std::stod(f[10]);
-        r.maxError = std::stoi(f[11]);
-        rows.push_back(r);
-    }
-    return rows;
-}
-
-void writeJson(const std::string& path, const std::string& scene, int w, int h, int frames,
-               const std::vector<Row>& rows) {
-    std::ostringstream o;
-    o << "{\n  \"scene\": \"" << scene << "\",\n  \"width\": " << w << ",\n  \"height\": " << h
-      << ",\n  \"frames\": " << frames << ",\n  \"psnr_null_means\": \"identical to the reference\""
-      << ",\n  \"rows\": [\n";
-    for (size_t i = 0; i < rows.size(); ++i) {
-        const Row& r = rows[i];
-        o << "    {\"level\": \"" << r.level << "\", \"mode\": \"" << r.mode
-          << "\", \"triangles\": " << r.triangles << ", \"id_ms\": " << jsonNumber(r.idMs)
-          << ", \"readback_ms\": " << jsonNumber(r.readbackMs)
-          << ", \"cpu_ms\": " << jsonNumber(r.cpuMs) << ", \"total_ms\": " << jsonNumber(r.totalMs)
-          << ", \"wrong_id_pixels\": " << r.wrongIds << ", \"fallback_pixels\": " << r.fallback
-          << ", \"retraced_pixels\": " << r.retraced << ", \"psnr_db\": " << jsonNumber(r.psnr)
-          << ", \"max_error\": " << r.maxError << "}" << (i + 1 < rows.size() ? "," : "") << "\n";
-    }
-    o << "  ]\n}\n";
-    writeFileAtomic(path, o.str());
-}
-
-using RowsByMode = std::map<std::string, std::vector<const Row*>>;
-
-// One of the plot's panels: a line per mode through its levels (wrong-ID pixels, or PSNR), the
-// reference as a point.
-std::string plotSeries(const RowsByMode& byMode, const Row* reference, bool psnr) {
-    std::ostringstream p;
-    p << "plot ";
-    bool first = true;
-    for (const auto& [mode, list] : byMode) {
-        p << (first ? "" : ", ") << "'-' using 1:2 with linespoints title '" << mode
-          << "', '-' using 1:2:3 with labels offset 0,0.8 font ',7' notitle";
-        first = false;
-    }
-    if (reference)
-        p << (first ? "" : ", ") << "'-' using 1:2 with points pt 7 ps 2 title 'trace "
-          << "(reference)'";
-    p << "\n";
-    for (const auto& [mode, list] : byMode) {
-        for (int pass = 0; pass < 2; ++pass) {
-            for (const Row* r : list) {
-                // Identical images have infinite PSNR: drawn at 100 dB.
-                const double y = psnr ? (std::isinf(r->psnr) ? 100.0 : r->psnr)
-                                      : double(std::max<std::size_t>(r->wrongIds, 1));
-                p << r->totalMs << " " << y;
-                if (pass == 1) p << " " << r->level;
-                p << "\n";
-            }
-            p << "e\n";
-        }
-    }
-    if (reference) p << reference->totalMs << " " << (psnr ? 100.0 : 1.0) << "\ne\n";
-    return p.str();
-}
-
-// The plot through gnuplot (scripts/setup.sh installs gnuplot-nox): frame time against wrong-ID
-// pixels and against PSNR, one line per mode through its levels, the reference marked.
-bool plot(const std::filesystem::path& dir, const std::vector<Row>& rows) {
-    RowsByMode byMode;
-    const Row* reference = nullptr;
-    for (const Row& r : rows) {
-        if (r.mode == "trace")
-            reference = &r;
-        else
-            byMode[r.mode].push_back(&r);
-    }
-    std::ostringstream gp;
-    gp << "set terminal pngcairo size 1000,760 font 'Sans,10'\n"
-       << "set output '" << (dir / "sweep.png").string() << "'\n"
-       << "set multiplot layout 2,1 title 'paprsek sweep: accuracy against frame time'\n"
-       << "set grid\nset key outside right\nset xlabel 'frame time (ms)'\n";
-    gp << "set ylabel 'pixels with a wrong buffered ID'\nset logscale y\n"
-       << plotSeries(byMode, reference, false);
-    gp << "unset logscale y\nset ylabel 'PSNR against the reference (dB; identical = 100)'\n"
-       << plotSeries(byMode, reference, true) << "unset multiplot\n";
-    const std::filesystem::path script = dir / "sweep.gp";
-    writeFileAtomic(script.string(), gp.str());
-    const std::string cmd = "gnuplot '" + script.string() + "' 2>&1";
-    FILE* p = popen(cmd.c_str(), "r");
-    if (!p) return false;
-    char buf[512];
-    std::string out;
-    while (std::fgets(buf, sizeof buf, p)) out += buf;
-    const int rc = pclose(p);
-    if (rc != 0) {
-        std::fprintf(stderr, "sweep: gnuplot failed (%s); no sweep.png\n",
-                     out.empty() ? "is gnuplot-nox installed? scripts/setup.sh installs it"
-                                 : out.substr(0, out.find('\n')).c_str());
-        return false;
-    }
-    return true;
-}
+using Row = SweepRow;
 
 // The render with every pixel whose buffered ID is wrong in magenta.
 void writeWrongIdImage(const std::string& path, const Image& render, const IdBuffer& ids,
@@ -314,14 +171,14 @@ void Sweep::openCsv() {
     std::filesystem::create_directories(dir_);
     const std::string csv = (dir_ / "sweep.csv").string();
     if (args_.resume && std::filesystem::exists(csv)) {
-        rows_ = readCsv(csv);
+        rows_ = readSweepCsv(csv);
         for (const Row& r : rows_) done_.insert({r.level, r.mode});
     }
     {
         std::ofstream out(csv, std::ios::trunc);
         if (!out) throw Error("sweep: cannot write " + csv);
-        out << kCsvHeader << "\n";
-        for (const Row& r : rows_) out << csvLine(r) << "\n";
+        out << kSweepCsvHeader << "\n";
+        for (const Row& r : rows_) out << sweepCsvLine(r) << "\n";
     }
     out_.open(csv, std::ios::app);
 }
@@ -373,7 +230,7 @@ void Sweep::measure(const Level* level, PrimaryMode mode) {
         writeWrongIdImage((dir_ / ("wrong-ids-" + fileSafe(level->name) + ".png")).string(),
                           pipeline.image(), pipeline.ids(), exact_);
     if (args_.images) writePng((dir_ / ("render-" + tag + ".png")).string(), image);
-    out_ << csvLine(r) << "\n";
+    out_ << sweepCsvLine(r) << "\n";
     out_.flush();
     rows_.push_back(r);
     progress_.finished(r);
@@ -381,13 +238,23 @@ void Sweep::measure(const Level* level, PrimaryMode mode) {
 }
 
 void Sweep::finish(std::size_t levels, std::size_t modes) {
-    writeJson((dir_ / "sweep.json").string(), args_.scene.empty() ? "<built-in>" : args_.scene,
-              base_.frame.width, base_.frame.height, args_.frames, rows_);
-    const bool plotted = plot(dir_, rows_);
+    SweepInfo info;
+    info.scene = args_.scene.empty() ? "<built-in>" : args_.scene;
+    info.machine =
+        probeMachine(std::max(1u, std::thread::hardware_concurrency()), &context_).line();
+    info.command = commandLine();
+    info.width = base_.frame.width;
+    info.height = base_.frame.height;
+    info.frames = args_.frames;
+    writeFileAtomic((dir_ / "sweep.json").string(), sweepJson(info, rows_));
+    const std::string problem = writeSweepPlot(dir_.string(), info, rows_);
+    if (!problem.empty())
+        std::fprintf(stderr, "sweep: gnuplot failed (%s); no sweep.png\n", problem.c_str());
+    const int sheet = writeContactSheet(dir_.string(), info, rows_);
     std::printf(
-        "sweep: %zu levels x %zu modes at %dx%d, %d frames each -> %s/sweep.csv, sweep.json%s\n",
+        "sweep: %zu levels x %zu modes at %dx%d, %d frames each -> %s/sweep.csv, sweep.json%s%s\n",
         levels, modes, base_.frame.width, base_.frame.height, args_.frames, dir_.string().c_str(),
-        plotted ? ", sweep.png" : "");
+        problem.empty() ? ", sweep.png" : "", sheet > 0 ? ", contact-sheet.png" : "");
 }
 
 int run(const SweepArgs& args) {
@@ -437,8 +304,8 @@ Command addSweepCommand(CLI::App& app) {
         ->capture_default_str()
         ->check(cliRange(1, 10000));
     cmd->add_option("-o,--output", args->output,
-                    "Folder for sweep.csv, sweep.json, sweep.png and "
-                    "the wrong-ID images")
+                    "Folder for sweep.csv, sweep.json, sweep.png (and its gnuplot script), "
+                    "contact-sheet.png and each level's wrong-ID image")
         ->required();
     cmd->add_flag("--resume", args->resume,
                   "Keep the rows of an earlier sweep.csv and measure "

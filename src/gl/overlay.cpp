@@ -47,9 +47,9 @@ void Overlay::rect(float x, float y, float w, float h, Rgb c, float alpha) {
 }
 
 void Overlay::text(float x, float y, const std::string& s, Rgb c, float scale) {
-    // stb_easy_font writes 4 vertices of 16 bytes (x, y, z, rgba8) per quad; about 270 bytes
-    // per character at most.
-    scratch_.resize(s.size() * 300 + 64);
+    // stb_easy_font writes 4 vertices of 16 bytes (x, y, z, rgba8) per quad, up to 11 quads
+    // (704 bytes) a character ("X"); with less room it drops the end of the text.
+    scratch_.resize(s.size() * 704 + 64);
     std::string copy = s;
     const int quads = stb_easy_font_print(0.0f, 0.0f, copy.data(), nullptr, scratch_.data(),
                                           int(scratch_.size()));

@@ -693,6 +693,114 @@ TEST_F(Cli, SweepWritesCsvJsonPlotAndImagesAndResumes) {
         << bad.output;
 }
 
+// The data blocks of a gnuplot script ("$s1 << EOD" ... "EOD"): each block's rows.
+std::vector<std::vector<std::vector<double>>> gnuplotBlocks(const std::string& path) {
+    std::vector<std::vector<std::vector<double>>> blocks;
+    bool in = false;
+    for (const std::string& line : lines(path)) {
+        if (line.size() > 1 && line[0] == '$' && line.find("<< EOD") != std::string::npos) {
+            blocks.emplace_back();
+            in = true;
+        } else if (line == "EOD") {
+            in = false;
+        } else if (in) {
+            std::istringstream s(line);
+            std::vector<double> row;
+            for (double v; s >> v;) row.push_back(v);
+            blocks.back().push_back(row);
+        }
+    }
+    return blocks;
+}
+
+// The sweep, the bench and the report as a reader gets them: every file, plots of the size
+// drawn, series in the order of their x, and a page that parses and links only what exists.
+TEST_F(Cli, SweepBenchAndReportWriteEveryFileAndAPageThatLinksOnlyThem) {
+    const std::string dir = path("results");
+    Result s = run("sweep " + test::sourcePath("assets/scenes/scene1.json") +
+                   " --size 96x72 --frames 1 --levels 80,20,uv:8x6,2px,1px --modes "
+                   "id-raw,id-exact,trace -o " +
+                   dir + "/sweep-scene1");
+    ASSERT_EQ(s.exitCode, 0) << s.output;
+    EXPECT_NE(s.output.find("sweep.png, contact-sheet.png"), std::string::npos) << s.output;
+    Result b = run("bench " + test::sourcePath("assets/scenes/scene3.json") +
+                   " --size 64x48 --seconds 0 --warmup 0 --lights 1,2 --json " + dir +
+                   "/bench.json --plot " + dir + "/bench.png");
+    ASSERT_EQ(b.exitCode, 0) << b.output;
+    for (const char* f :
+         {"sweep-scene1/sweep.csv", "sweep-scene1/sweep.json", "sweep-scene1/sweep.png",
+          "sweep-scene1/sweep.gp", "sweep-scene1/contact-sheet.png",
+          "sweep-scene1/wrong-ids-uv_8x6.png", "bench.json", "bench.png", "bench.gp"})
+        EXPECT_TRUE(std::filesystem::exists(dir + "/" + f)) << f;
+    const Rgba8Image plot = readImage8(dir + "/sweep-scene1/sweep.png");
+    EXPECT_EQ(plot.width, 1600);
+    EXPECT_EQ(plot.height, 980);
+    // Every series of the sweep's plot runs one way in x: no line doubles back.
+    const auto blocks = gnuplotBlocks(dir + "/sweep-scene1/sweep.gp");
+    EXPECT_GE(blocks.size(), 8u);
+    for (const auto& block : blocks)
+        for (size_t i = 1; i < block.size(); ++i) {
+            ASSERT_EQ(block[i].size(), 2u);
+            EXPECT_LE(block[i - 1][0], block[i][0]);
+        }
+    auto sweepJson = nlohmann::json::parse(std::ifstream(dir + "/sweep-scene1/sweep.json"));
+    EXPECT_EQ(sweepJson["command"].get<std::string>().rfind("paprsek sweep ", 0), 0u);
+    EXPECT_FALSE(sweepJson["machine"].get<std::string>().empty());
+    auto benchJson = nlohmann::json::parse(std::ifstream(dir + "/bench.json"));
+    EXPECT_EQ(benchJson["command"].get<std::string>().rfind("paprsek bench ", 0), 0u);
+
+    Result r = run("report " + dir);
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_NE(r.output.find("1 sweeps, 1 bench runs, 3 images"), std::string::npos) << r.output;
+    const std::string page = dir + "/report.html";
+    // Python's html.parser: the page parses, its elements close, and every src and href is a
+    // file beside it (no network).
+    const std::string check = path("check_html.py");
+    {
+        std::ofstream py(check);
+        py << R"(import html.parser, os, sys
+page = sys.argv[1]
+void = {"meta", "img", "br", "hr", "link", "input"}
+class Page(html.parser.HTMLParser):
+    def __init__(self):
+        super().__init__()
+        self.open, self.refs, self.errors = [], [], []
+    def handle_starttag(self, tag, attrs):
+        if tag not in void: self.open.append(tag)
+        for k, v in attrs:
+            if k in ("src", "href"): self.refs.append(v)
+    def handle_endtag(self, tag):
+        if not self.open or self.open.pop() != tag: self.errors.append("unbalanced " + tag)
+p = Page()
+p.feed(open(page, encoding="utf-8").read())
+p.close()
+base = os.path.dirname(page)
+missing = [r for r in p.refs if "://" in r or not os.path.isfile(os.path.join(base, r))]
+print("refs", len(p.refs), "missing", missing, "errors", p.errors, "open", p.open)
+sys.exit(1 if missing or p.errors or p.open or not p.refs else 0)
+)";
+    }
+    FILE* py = popen(("python3 " + check + " " + page + " 2>&1").c_str(), "r");
+    ASSERT_NE(py, nullptr);
+    std::string said;
+    char buf[512];
+    while (std::fgets(buf, sizeof buf, py)) said += buf;
+    EXPECT_EQ(pclose(py), 0) << said;
+    std::ifstream html(page);
+    const std::string text((std::istreambuf_iterator<char>(html)),
+                           std::istreambuf_iterator<char>());
+    for (const char* want : {"sweep-scene1/sweep.png", "sweep-scene1/contact-sheet.png",
+                             "bench.png", "paprsek sweep ", "paprsek bench ", "<table>"})
+        EXPECT_NE(text.find(want), std::string::npos) << want;
+
+    std::filesystem::create_directories(path("empty"));
+    Result none = run("report " + path("empty"));
+    EXPECT_EQ(none.exitCode, 1);
+    EXPECT_EQ(lineCount(none.output), 1) << none.output;
+    EXPECT_NE(none.output.find("holds no sweep.json and no bench JSON"), std::string::npos)
+        << none.output;
+}
+
 TEST_F(Cli, BenchPrintsTheMachineAndWritesOneRecordPerSceneAndConfiguration) {
     const std::string scene = test::sourcePath("assets/scenes/scene3.json");
     Result r = run("bench " + scene + " --size 64x48 --seconds 0 --warmup 0 --lights 1,2 --json " +
@@ -838,7 +946,7 @@ TEST_F(Cli, DataViewsPrintTheirLegend) {
 
 TEST_F(Cli, EverySubcommandHasHelp) {
     for (const char* sub :
-         {"render", "info", "generate", "generate spheres", "view", "sweep", "bench"}) {
+         {"render", "info", "generate", "generate spheres", "view", "sweep", "bench", "report"}) {
         Result r = run(std::string(sub) + " --help");
         EXPECT_EQ(r.exitCode, 0) << sub;
         EXPECT_NE(r.output.find("Usage"), std::string::npos) << sub << r.output;
@@ -872,20 +980,28 @@ std::size_t firstLongFraction(const std::string& text) {
 // A render longer than a second shows a progress line on stderr when asked (or on a terminal:
 // these runs read a pipe, so auto shows none), blanked before the report.
 TEST_F(Cli, LongRendersShowAProgressLineWhenAsked) {
-    const std::string args = "render --size 1280x960 --spp 16 -o " + path("p.png");
-    const Result shown = run(args + " --progress always");
-    ASSERT_EQ(shown.exitCode, 0) << shown.output;
+    // The line appears after a second: the smallest of these frames that takes longer (the
+    // first under a sanitizer, which runs ten times slower; a larger one on a fast machine).
+    Result shown;
+    std::string args, size;
+    for (const char* s : {"320x240", "640x480", "1280x960", "2560x1920"}) {
+        size = s;
+        args = "render --size " + size + " --spp 16 -o " + path("p.png");
+        shown = run(args + " --progress always");
+        ASSERT_EQ(shown.exitCode, 0) << shown.output;
+        if (shown.output.find("\rrender: [") != std::string::npos) break;
+    }
     const std::size_t bar = shown.output.find("\rrender: [");
     ASSERT_NE(bar, std::string::npos) << shown.output;
     EXPECT_NE(shown.output.find("%", bar), std::string::npos);
-    const std::size_t report = shown.output.find("render: 1280x960");
+    const std::size_t report = shown.output.find("render: " + size);
     ASSERT_NE(report, std::string::npos) << shown.output;
     EXPECT_LT(bar, report);
     EXPECT_EQ(shown.output[report - 1], '\r') << "the report starts on a blanked line";
     const Result piped = run(args);  // --progress auto, stderr a pipe
     EXPECT_EQ(piped.exitCode, 0) << piped.output;
     EXPECT_EQ(piped.output.find('\r'), std::string::npos) << piped.output;
-    EXPECT_EQ(piped.output.rfind("render: 1280x960", 0), 0u) << piped.output;
+    EXPECT_EQ(piped.output.rfind("render: " + size, 0), 0u) << piped.output;
 }
 
 TEST_F(Cli, GeneratedSphereScenesAreDeterministicAndRender) {

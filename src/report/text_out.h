@@ -1,0 +1,16 @@
+// Text as paprsek's outputs write it: JSON numbers with six significant digits (null where not
+// finite), quoted strings, and names made safe for files.
+#pragma once
+
+#include <string>
+
+namespace paprsek {
+
+std::string jsonNumber(double v);
+// Quotes and escapes s (quotes, backslashes and control characters).
+std::string jsonString(const std::string& s);
+
+// s with every character but letters, digits, "." and "-" as "_" (a file name).
+std::string fileSafe(std::string s);
+
+}  // namespace paprsek
