@@ -179,6 +179,7 @@ add_executable(paprsek
     src/apps/sweep_cmd.cpp
     src/apps/bench_cmd.cpp
     src/apps/report_cmd.cpp
+    src/apps/completion_cmd.cpp
     ${CMAKE_CURRENT_BINARY_DIR}/embedded_assets.cpp
 )
 target_link_libraries(paprsek PRIVATE paprsek_pipeline paprsek_report paprsek_warnings CLI11::CLI11
@@ -188,6 +189,33 @@ if(TARGET paprsek_embree)
 endif()
 # The viewer finds the thesis's scenes (keys 1, 2, 3) here unless PAPRSEK_ASSETS says otherwise.
 target_compile_definitions(paprsek PRIVATE PAPRSEK_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
+
+# ---- install: cmake --install build --prefix P ----------------------------------------------
+# The executable, the assets under share/paprsek (found from bin/../share/paprsek, apps/app_util.h),
+# the bash completion and the man page, both written by the executable from its own command line.
+include(GNUInstallDirs)
+set(PAPRSEK_COMPLETION ${CMAKE_CURRENT_BINARY_DIR}/paprsek.bash-completion)
+add_custom_command(OUTPUT ${PAPRSEK_COMPLETION}
+    COMMAND paprsek completion bash -o ${PAPRSEK_COMPLETION}
+    DEPENDS paprsek COMMENT "Writing the bash completion")
+set(PAPRSEK_DOCS ${PAPRSEK_COMPLETION})
+find_program(PAPRSEK_HELP2MAN help2man)
+if(PAPRSEK_HELP2MAN)
+    set(PAPRSEK_MANPAGE ${CMAKE_CURRENT_BINARY_DIR}/paprsek.1)
+    add_custom_command(OUTPUT ${PAPRSEK_MANPAGE}
+        COMMAND ${CMAKE_COMMAND} -DPAPRSEK=$<TARGET_FILE:paprsek> -DHELP2MAN=${PAPRSEK_HELP2MAN}
+                -DOUT=${PAPRSEK_MANPAGE} -P ${PROJECT_SOURCE_DIR}/cmake/manpage.cmake
+        DEPENDS paprsek ${PROJECT_SOURCE_DIR}/cmake/manpage.cmake COMMENT "Writing the man page")
+    list(APPEND PAPRSEK_DOCS ${PAPRSEK_MANPAGE})
+    install(FILES ${PAPRSEK_MANPAGE} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+else()
+    message(STATUS "paprsek: help2man not found, no man page (scripts/setup.sh installs it)")
+endif()
+add_custom_target(paprsek_docs ALL DEPENDS ${PAPRSEK_DOCS})
+install(TARGETS paprsek RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY assets/ DESTINATION ${CMAKE_INSTALL_DATADIR}/paprsek)
+install(FILES ${PAPRSEK_COMPLETION} DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions
+        RENAME paprsek)
 
 # The scaling family (1,000 / 10,000 / 100,000 spheres) is generated, not committed.
 set(PAPRSEK_GENERATED_SCENES "")

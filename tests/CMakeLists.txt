@@ -57,6 +57,10 @@ target_link_libraries(cli_tests PRIVATE nlohmann_json::nlohmann_json paprsek_pip
 
 add_subdirectory(fuzz)
 
+# An installed paprsek: cmake --install into a temporary prefix, run from there.
+add_test(NAME install COMMAND ${PROJECT_SOURCE_DIR}/tests/install/test_install.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(install PROPERTIES TIMEOUT 300)
+
 # Formatting is part of the suite: every source matches .clang-format.
 find_program(PAPRSEK_CLANG_FORMAT clang-format)
 if(PAPRSEK_CLANG_FORMAT)

@@ -5,6 +5,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <sstream>
@@ -97,6 +99,19 @@ BenchMachine probeMachine(unsigned threads, const GlContext* context) {
     m.embree = "missing";
 #endif
     return m;
+}
+
+std::string assetDir() {
+    const char* env = std::getenv("PAPRSEK_ASSETS");
+    if (env && *env) return env;
+    std::error_code ec;
+    const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+    if (!ec) {
+        const std::filesystem::path installed =
+            exe.parent_path().parent_path() / "share" / "paprsek";
+        if (std::filesystem::is_directory(installed / "scenes", ec)) return installed.string();
+    }
+    return PAPRSEK_ASSET_DIR;
 }
 
 namespace {

@@ -42,6 +42,11 @@ class ProgressLine {
 // Whether a progress line is wanted: "always", "never", or "auto" (stderr is a terminal).
 bool progressWanted(const std::string& mode);
 
+// Where the shipped scenes, textures and meshes are: $PAPRSEK_ASSETS where set, else
+// share/paprsek beside an installed executable (BIN/../share/paprsek), else the source tree's
+// assets/ (a build that was not installed).
+std::string assetDir();
+
 // The machine the measurements ran on: CPU, threads, SIMD target in use, the GL renderer of
 // `context` (none: "none") and the Embree peer.
 BenchMachine probeMachine(unsigned threads, const GlContext* context);

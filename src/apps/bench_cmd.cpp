@@ -523,8 +523,7 @@ int run(const BenchArgs& args) {
     std::vector<std::string> scenes = args.scenes;
     if (scenes.empty())
         for (int n = 1; n <= 3; ++n)
-            scenes.push_back(std::string(PAPRSEK_ASSET_DIR) + "/scenes/scene" + std::to_string(n) +
-                             ".json");
+            scenes.push_back(assetDir() + "/scenes/scene" + std::to_string(n) + ".json");
     // Every scene is read before anything is measured: a bad one fails at once.
     std::vector<std::shared_ptr<const Scene>> loaded;
     std::vector<Load> loads(scenes.size());

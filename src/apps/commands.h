@@ -17,6 +17,7 @@ Command addViewCommand(CLI::App& app);
 Command addSweepCommand(CLI::App& app);
 Command addBenchCommand(CLI::App& app);
 Command addReportCommand(CLI::App& app);
+Command addCompletionCommand(CLI::App& app);
 
 // Exit codes shared by all subcommands.
 constexpr int kExitOk = 0;

@@ -4,6 +4,7 @@
 #include <functional>
 #include <thread>
 
+#include "apps/app_util.h"
 #include "apps/commands.h"
 #include "core/error.h"
 #include "lanes/simd.h"
@@ -27,6 +28,7 @@ void probe(const char* name, const std::function<std::unique_ptr<GlContext>()>& 
 int run() {
     std::printf("paprsek 0.1.0\n");
     std::printf("cpu threads: %u\n", std::thread::hardware_concurrency());
+    std::printf("assets: %s\n", assetDir().c_str());
     std::printf("SIMD targets (--simd), the widest first; in use: %s\n", simdInUse().c_str());
     for (const SimdTarget& t : simdTargets())
         std::printf("  %-8s %2d float lane%s, %s\n", t.name.c_str(), t.floatLanes,

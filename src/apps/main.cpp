@@ -39,6 +39,7 @@ int main(int argc, char** argv) {
     add(paprsek::addSweepCommand);
     add(paprsek::addBenchCommand);
     add(paprsek::addReportCommand);
+    add(paprsek::addCompletionCommand);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

@@ -64,11 +64,9 @@ double residentMiB() {
     return double(resident) * double(::sysconf(_SC_PAGESIZE)) / (1024.0 * 1024.0);
 }
 
-// The thesis's scenes ship in assets/; PAPRSEK_ASSETS overrides where they are found.
+// The thesis's scenes ship in the assets (assetDir: PAPRSEK_ASSETS, the install, the source).
 std::string builtInScene(int n) {
-    const char* env = std::getenv("PAPRSEK_ASSETS");
-    const std::string dir = env && *env ? env : PAPRSEK_ASSET_DIR;
-    return dir + "/scenes/scene" + std::to_string(n) + ".json";
+    return assetDir() + "/scenes/scene" + std::to_string(n) + ".json";
 }
 
 // What the keys cycle through: the grid's squares in pixels (20x15 ... 160x120 at 640x480),

@@ -57,16 +57,16 @@ void barPanel(std::ostringstream& g, const PlotPanel& p, const std::vector<Bar>&
               const std::string& title, const std::string& xlabel, const std::string& unit) {
     const int n = int(bars.size());
     g << "reset\nset grid x lc rgb '#dddddd'\n" << p.setup();
-    g << "set title " << gnuplotQuote(title) << " font ',11'\nset xlabel "
-      << gnuplotQuote(xlabel) << "\nunset ylabel\nunset key\nset ytics (";
+    g << "set title " << gnuplotQuote(title) << " font ',11'\nset xlabel " << gnuplotQuote(xlabel)
+      << "\nunset ylabel\nunset key\nset ytics (";
     for (int i = 0; i < n; ++i)
         g << (i ? ", " : "") << gnuplotQuote(bars[size_t(i)].name) << " " << n - 1 - i;
     g << ") scale 0\nset xtics nomirror\n";
     for (int i = 0; i < n; ++i) {
         const Bar& b = bars[size_t(i)];
         if (!std::isfinite(b.value)) continue;
-        g << "set label " << gnuplotQuote(valueText(b, unit))
-          << " at first " << num(std::max(b.hi, b.value)) << ", first " << n - 1 - i
+        g << "set label " << gnuplotQuote(valueText(b, unit)) << " at first "
+          << num(std::max(b.hi, b.value)) << ", first " << n - 1 - i
           << " offset 0.8,0 left front font ',9'\n";
     }
     std::ostringstream own, peer;
@@ -80,10 +80,12 @@ void barPanel(std::ostringstream& g, const PlotPanel& p, const std::vector<Bar>&
     for (auto [data, colour] : {std::pair{own.str(), kOwn}, std::pair{peer.str(), kPeer}}) {
         if (data.empty()) continue;
         // Inline data, once for the bars and once for their error bars.
-        plot += ", '-' using ($1/2):2:(0):1:($2-0.34):($2+0.34) with boxxyerror fs solid 0.85 "
-                "noborder lc rgb '" +
-                std::string(colour) + "' notitle, '-' using 1:2:3:4 with xerrorbars pt 0 lw 1.2 "
-                                      "lc rgb '#202020' notitle";
+        plot +=
+            ", '-' using ($1/2):2:(0):1:($2-0.34):($2+0.34) with boxxyerror fs solid 0.85 "
+            "noborder lc rgb '" +
+            std::string(colour) +
+            "' notitle, '-' using 1:2:3:4 with xerrorbars pt 0 lw 1.2 "
+            "lc rgb '#202020' notitle";
         g << "";
     }
     g << plot << "\n";
@@ -100,7 +102,8 @@ PlotAxis barAxis(const std::vector<Bar>& bars, double widthPx, const std::string
     PlotAxis a = PlotAxis::linearFit(0, hi, true);
     for (const Bar& b : bars) {
         if (!std::isfinite(b.value)) continue;
-        const double end = std::max(b.value, b.hi), room = 1 - (textWidthPx(valueText(b, unit)) + 14) / widthPx;
+        const double end = std::max(b.value, b.hi),
+                     room = 1 - (textWidthPx(valueText(b, unit)) + 14) / widthPx;
         if (room > 0.2) a.hi = std::max(a.hi, end / room);
     }
     return a;
@@ -142,14 +145,21 @@ std::string writeBenchPlot(const std::string& png, const BenchRun& run) {
                        run.machine.line()})
       << " font ',12'\n";
     for (size_t s = 0; s < scenes.size(); ++s) {
-        const std::size_t rows = std::max<std::size_t>(1, std::max(frames[s].size(), kernels[s].size()));
+        const std::size_t rows =
+            std::max<std::size_t>(1, std::max(frames[s].size(), kernels[s].size()));
         const double y0 = top[s] + 45, y1 = y0 + double(rows) * 26 + 10;
-        PlotPanel a{W, H, {215, y0, 590, y1}, barAxis(frames[s], 375, "fps"),
+        PlotPanel a{W,
+                    H,
+                    {215, y0, 590, y1},
+                    barAxis(frames[s], 375, "fps"),
                     {-0.6, double(frames[s].size()) - 0.4}};
         if (frames[s].empty()) a.y = {-0.6, 0.6};
         barPanel(g, a, frames[s], scenes[s] + ": frames per second (blue paprsek, orange Embree)",
                  "frames per second", "fps");
-        PlotPanel b{W, H, {800, y0, 1010, y1}, barAxis(kernels[s], 210, "Mrays/s"),
+        PlotPanel b{W,
+                    H,
+                    {800, y0, 1010, y1},
+                    barAxis(kernels[s], 210, "Mrays/s"),
                     {-0.6, double(kernels[s].size()) - 0.4}};
         if (kernels[s].empty()) b.y = {-0.6, 0.6};
         barPanel(g, b, kernels[s], scenes[s] + ": ray kernels alone", "million rays per second",
@@ -162,7 +172,10 @@ std::string writeBenchPlot(const std::string& png, const BenchRun& run) {
                 hi = std::max(hi, 1000.0 / std::max(r->minMs, 1e-9));
                 lmax = std::max(lmax, double(r->lights));
             }
-        PlotPanel c{W, H, {1135, y0, 1335, y1}, PlotAxis::logFit(1, lmax),
+        PlotPanel c{W,
+                    H,
+                    {1135, y0, 1335, y1},
+                    PlotAxis::logFit(1, lmax),
                     PlotAxis::linearFit(0, hi, true)};
         c.x.lo = 0.8;
         c.x.hi = lmax * 1.25;
@@ -190,9 +203,9 @@ std::string writeBenchPlot(const std::string& png, const BenchRun& run) {
                 order.push_back(r.config);
         for (const std::string& config : order) {
             std::vector<const BenchRecord*> list = series[s][config];
-            std::stable_sort(list.begin(), list.end(), [](const BenchRecord* x, const BenchRecord* y) {
-                return x->lights < y->lights;
-            });
+            std::stable_sort(
+                list.begin(), list.end(),
+                [](const BenchRecord* x, const BenchRecord* y) { return x->lights < y->lights; });
             plot += std::string(plot.empty() ? "plot " : ", ") +
                     "'-' using 1:2:3:4 with yerrorlines lw 1.5 pt 7 ps 0.7 lc rgb '" +
                     colours[k++ % 6] + "' title " +

@@ -26,11 +26,20 @@ std::string esc(const std::string& s) {
     std::string o;
     for (char c : s) {
         switch (c) {
-        case '&': o += "&amp;"; break;
-        case '<': o += "&lt;"; break;
-        case '>': o += "&gt;"; break;
-        case '"': o += "&quot;"; break;
-        default: o += c;
+            case '&':
+                o += "&amp;";
+                break;
+            case '<':
+                o += "&lt;";
+                break;
+            case '>':
+                o += "&gt;";
+                break;
+            case '"':
+                o += "&quot;";
+                break;
+            default:
+                o += c;
         }
     }
     return o;
@@ -81,9 +90,9 @@ std::string sweepSection(const fs::path& json, const fs::path& base, ReportSumma
     const fs::path dir = json.parent_path();
     std::ostringstream h;
     h << "<section>\n<h2>Tessellation sweep: " << esc(info.scene) << "</h2>\n<p>" << info.width
-      << "x" << info.height << ", " << info.frames << " frames a row (medians), "
-      << rows.size() << " rows from <a href=\"" << esc(linkTo(json, base)) << "\">"
-      << esc(linkTo(json, base)) << "</a>";
+      << "x" << info.height << ", " << info.frames << " frames a row (medians), " << rows.size()
+      << " rows from <a href=\"" << esc(linkTo(json, base)) << "\">" << esc(linkTo(json, base))
+      << "</a>";
     if (!info.machine.empty()) h << "; " << esc(info.machine);
     h << ".</p>\n" << commandBlock(info.command);
     const std::string problem = writeSweepPlot(dir.string(), info, rows);
@@ -100,11 +109,11 @@ std::string sweepSection(const fs::path& json, const fs::path& base, ReportSumma
          "ms</th><th>total ms</th><th>wrong-ID pixels</th><th>re-traced</th><th>fall-back</th>"
          "<th>PSNR dB</th><th>max error</th></tr>\n";
     for (const SweepRow& r : rows)
-        h << "<tr><td>" << esc(r.level) << "</td><td>" << esc(r.mode) << "</td><td>"
-          << r.triangles << "</td><td>" << fixed(r.idMs + r.readbackMs, 1) << "</td><td>"
-          << fixed(r.cpuMs, 1) << "</td><td>" << fixed(r.totalMs, 1) << "</td><td>"
-          << r.wrongIds << "</td><td>" << r.retraced << "</td><td>" << r.fallback << "</td><td>"
-          << fixed(r.psnr, 2) << "</td><td>" << r.maxError << "</td></tr>\n";
+        h << "<tr><td>" << esc(r.level) << "</td><td>" << esc(r.mode) << "</td><td>" << r.triangles
+          << "</td><td>" << fixed(r.idMs + r.readbackMs, 1) << "</td><td>" << fixed(r.cpuMs, 1)
+          << "</td><td>" << fixed(r.totalMs, 1) << "</td><td>" << r.wrongIds << "</td><td>"
+          << r.retraced << "</td><td>" << r.fallback << "</td><td>" << fixed(r.psnr, 2)
+          << "</td><td>" << r.maxError << "</td></tr>\n";
     h << "</table>\n</section>\n";
     summary.sweeps.push_back(linkTo(json, base));
     return h.str();
@@ -113,8 +122,8 @@ std::string sweepSection(const fs::path& json, const fs::path& base, ReportSumma
 std::string benchSection(const fs::path& json, const fs::path& base, ReportSummary& summary) {
     const BenchRun run = readBenchJson(json.string());
     std::ostringstream h;
-    h << "<section>\n<h2>Bench: " << esc(json.stem().string()) << "</h2>\n<p>" << run.width
-      << "x" << run.height << ", " << run.records.size() << " rows from <a href=\""
+    h << "<section>\n<h2>Bench: " << esc(json.stem().string()) << "</h2>\n<p>" << run.width << "x"
+      << run.height << ", " << run.records.size() << " rows from <a href=\""
       << esc(linkTo(json, base)) << "\">" << esc(linkTo(json, base)) << "</a>; "
       << esc(run.machine.line()) << ".</p>\n"
       << commandBlock(run.command);
@@ -129,12 +138,12 @@ std::string benchSection(const fs::path& json, const fs::path& base, ReportSumma
          "ms</th><th>min-max ms</th><th>ID pass ms</th><th>trace ms</th><th>Mrays/s</th>"
          "<th>PSNR dB</th></tr>\n";
     for (const BenchRecord& r : run.records)
-        h << "<tr><td>" << esc(r.scene) << "</td><td>" << esc(r.label()) << "</td><td>"
-          << r.lights << "</td><td>" << fixed(r.fps, 1) << "</td><td>" << fixed(r.totalMs, 2)
-          << "</td><td>" << fixed(r.minMs, 2) << "-" << fixed(r.maxMs, 2) << "</td><td>"
-          << fixed(r.idMs, 2) << "</td><td>" << fixed(r.traceMs, 2) << "</td><td>"
-          << fixed(r.mraysTotal, 2) << "</td><td>"
-          << (std::isnan(r.psnr) ? std::string("no image") : fixed(r.psnr, 2)) << "</td></tr>\n";
+        h << "<tr><td>" << esc(r.scene) << "</td><td>" << esc(r.label()) << "</td><td>" << r.lights
+          << "</td><td>" << fixed(r.fps, 1) << "</td><td>" << fixed(r.totalMs, 2) << "</td><td>"
+          << fixed(r.minMs, 2) << "-" << fixed(r.maxMs, 2) << "</td><td>" << fixed(r.idMs, 2)
+          << "</td><td>" << fixed(r.traceMs, 2) << "</td><td>" << fixed(r.mraysTotal, 2)
+          << "</td><td>" << (std::isnan(r.psnr) ? std::string("no image") : fixed(r.psnr, 2))
+          << "</td></tr>\n";
     h << "</table>\n";
     if (!run.loads.empty()) {
         h << "<h3>Loading</h3>\n<table>\n<tr><th>scene</th><th>objects</th><th>read and parse "
@@ -181,9 +190,14 @@ ReportSummary writeReport(const std::string& dirName, const std::string& outName
     std::ostringstream sweeps, benches;
     for (const fs::path& f : files) {
         switch (kindOf(f)) {
-        case Kind::Sweep: sweeps << sweepSection(f, base, summary); break;
-        case Kind::Bench: benches << benchSection(f, base, summary); break;
-        case Kind::None: break;
+            case Kind::Sweep:
+                sweeps << sweepSection(f, base, summary);
+                break;
+            case Kind::Bench:
+                benches << benchSection(f, base, summary);
+                break;
+            case Kind::None:
+                break;
         }
     }
     if (summary.sweeps.empty() && summary.benches.empty())
@@ -194,9 +208,8 @@ ReportSummary writeReport(const std::string& dirName, const std::string& outName
     h << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
       << "<title>paprsek report: " << esc(dir.filename().string()) << "</title>\n<style>" << kStyle
       << "</style>\n</head>\n<body>\n<h1>paprsek report</h1>\n<p>" << summary.sweeps.size()
-      << " sweep" << (summary.sweeps.size() == 1 ? "" : "s") << " and "
-      << summary.benches.size() << " bench run" << (summary.benches.size() == 1 ? "" : "s")
-      << " from <code>" << esc(dirName)
+      << " sweep" << (summary.sweeps.size() == 1 ? "" : "s") << " and " << summary.benches.size()
+      << " bench run" << (summary.benches.size() == 1 ? "" : "s") << " from <code>" << esc(dirName)
       << "</code>. Each section says the machine and the command that measured it; the plots "
          "are drawn again from the JSON beside them.</p>\n"
       << sweeps.str() << benches.str() << "</body>\n</html>\n";

@@ -42,8 +42,12 @@ PlotAxis PlotAxis::linearFit(double min, double max, bool fromZero) {
 
 // Measured on pngcairo's Sans at 9 pt: about 6 px a character in words, 7 in digits; the
 // wider is taken, so that a box is never smaller than its text.
-double textWidthPx(const std::string& s, double pt) { return double(s.size()) * 0.78 * pt; }
-double textHeightPx(double pt) { return 1.55 * pt; }
+double textWidthPx(const std::string& s, double pt) {
+    return double(s.size()) * 0.78 * pt;
+}
+double textHeightPx(double pt) {
+    return 1.55 * pt;
+}
 
 std::string PlotPanel::setup() const {
     std::ostringstream g;
@@ -53,8 +57,7 @@ std::string PlotPanel::setup() const {
       << 1 - area.y1 / H << "\n";
     g << (x.log ? "set logscale x\n" : "unset logscale x\n")
       << (y.log ? "set logscale y\n" : "unset logscale y\n");
-    g << "set xrange [" << x.lo << ":" << x.hi << "]\nset yrange [" << y.lo << ":" << y.hi
-      << "]\n";
+    g << "set xrange [" << x.lo << ":" << x.hi << "]\nset yrange [" << y.lo << ":" << y.hi << "]\n";
     return g.str();
 }
 
@@ -64,8 +67,7 @@ std::string PlotPanel::screen(double xPx, double yPx) const {
     return s.str();
 }
 
-bool LabelPlacer::place(double x, double y, const std::string& text, PixelBox& where,
-                        double pt) {
+bool LabelPlacer::place(double x, double y, const std::string& text, PixelBox& where, double pt) {
     const double w = textWidthPx(text, pt), h = textHeightPx(pt), gap = 7;
     // Right of the point, above, below, left, then its four corners; never further, where a
     // label would seem to name another point.

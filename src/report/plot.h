@@ -22,7 +22,7 @@ struct PixelBox {
 struct PlotAxis {
     double lo = 0, hi = 1;
     bool log = false;
-    double step = 0;  // linear: the tic step linearFit chose
+    double step = 0;              // linear: the tic step linearFit chose
     double unit(double v) const;  // 0 at lo, 1 at hi
     // Decades around [minPositive, max] (log), or rounded ends from 0 or the data (linear).
     static PlotAxis logFit(double minPositive, double max);

@@ -16,14 +16,14 @@
 
 namespace paprsek {
 
-void drawText(Rgba8Image& image, int x, int y, const std::string& text, int scale,
-              std::uint8_t r, std::uint8_t g, std::uint8_t b) {
+void drawText(Rgba8Image& image, int x, int y, const std::string& text, int scale, std::uint8_t r,
+              std::uint8_t g, std::uint8_t b) {
     // 4 vertices of 16 bytes (x, y, z, rgba8) a quad, up to 11 quads (704 bytes) a character
     // ("X"); with less room stb_easy_font drops the end of the text.
     std::vector<char> quads(text.size() * 704 + 64);
     std::string copy = text;
-    const int n = stb_easy_font_print(0.0f, 0.0f, copy.data(), nullptr, quads.data(),
-                                      int(quads.size()));
+    const int n =
+        stb_easy_font_print(0.0f, 0.0f, copy.data(), nullptr, quads.data(), int(quads.size()));
     for (int q = 0; q < n; ++q) {
         const float* v = reinterpret_cast<const float*>(quads.data() + std::size_t(q) * 64);
         // The quad's corners 0 and 2 are opposite: its rectangle, in font units.
@@ -33,8 +33,9 @@ void drawText(Rgba8Image& image, int x, int y, const std::string& text, int scal
                   y1 = y + int(std::lround(v[9] * float(scale)));
         for (int py = std::max(0, y0); py < std::min(image.height, y1); ++py)
             for (int px = std::max(0, x0); px < std::min(image.width, x1); ++px) {
-                std::uint8_t* p = &image.bytes[(std::size_t(py) * std::size_t(image.width) +
-                                                std::size_t(px)) * 4];
+                std::uint8_t* p =
+                    &image
+                         .bytes[(std::size_t(py) * std::size_t(image.width) + std::size_t(px)) * 4];
                 p[0] = r;
                 p[1] = g;
                 p[2] = b;
@@ -48,6 +49,8 @@ int textWidth(const std::string& text, int scale) {
     return stb_easy_font_width(copy.data()) * scale;
 }
 
-int textHeight(int scale) { return 12 * scale; }
+int textHeight(int scale) {
+    return 12 * scale;
+}
 
 }  // namespace paprsek

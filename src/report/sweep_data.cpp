@@ -24,20 +24,28 @@ SweepFamily sweepFamily(const std::string& level) {
 
 const char* sweepFamilyTitle(SweepFamily f) {
     switch (f) {
-    case SweepFamily::Reference: return "reference trace";
-    case SweepFamily::Icosphere: return "icosphere";
-    case SweepFamily::UvSphere: return "UV sphere";
-    case SweepFamily::PixelError: return "pixel-error LOD";
+        case SweepFamily::Reference:
+            return "reference trace";
+        case SweepFamily::Icosphere:
+            return "icosphere";
+        case SweepFamily::UvSphere:
+            return "UV sphere";
+        case SweepFamily::PixelError:
+            return "pixel-error LOD";
     }
     return "";
 }
 
 std::string sweepLevelLabel(const std::string& level) {
     switch (sweepFamily(level)) {
-    case SweepFamily::Reference: return "trace";
-    case SweepFamily::Icosphere: return level + " tri/sphere";
-    case SweepFamily::UvSphere: return "UV " + level.substr(3);
-    case SweepFamily::PixelError: return level.substr(0, level.size() - 2) + " px error";
+        case SweepFamily::Reference:
+            return "trace";
+        case SweepFamily::Icosphere:
+            return level + " tri/sphere";
+        case SweepFamily::UvSphere:
+            return "UV " + level.substr(3);
+        case SweepFamily::PixelError:
+            return level.substr(0, level.size() - 2) + " px error";
     }
     return level;
 }
@@ -94,10 +102,10 @@ std::vector<SweepRow> readSweepCsv(const std::string& path) {
 
 std::string sweepJson(const SweepInfo& info, const std::vector<SweepRow>& rows) {
     std::ostringstream o;
-    o << "{\n  \"scene\": " << jsonString(info.scene) << ",\n  \"machine\": "
-      << jsonString(info.machine) << ",\n  \"command\": " << jsonString(info.command)
-      << ",\n  \"width\": " << info.width << ",\n  \"height\": " << info.height
-      << ",\n  \"frames\": " << info.frames
+    o << "{\n  \"scene\": " << jsonString(info.scene)
+      << ",\n  \"machine\": " << jsonString(info.machine)
+      << ",\n  \"command\": " << jsonString(info.command) << ",\n  \"width\": " << info.width
+      << ",\n  \"height\": " << info.height << ",\n  \"frames\": " << info.frames
       << ",\n  \"psnr_null_means\": \"identical to the reference\",\n  \"rows\": [\n";
     for (size_t i = 0; i < rows.size(); ++i) {
         const SweepRow& r = rows[i];

@@ -24,10 +24,14 @@ constexpr SweepFamily kFamilies[] = {SweepFamily::Icosphere, SweepFamily::UvSphe
 
 const char* familyColour(SweepFamily f) {
     switch (f) {
-    case SweepFamily::Icosphere: return "#1f5fb4";
-    case SweepFamily::UvSphere: return "#2a9a3c";
-    case SweepFamily::PixelError: return "#d2561c";
-    case SweepFamily::Reference: break;
+        case SweepFamily::Icosphere:
+            return "#1f5fb4";
+        case SweepFamily::UvSphere:
+            return "#2a9a3c";
+        case SweepFamily::PixelError:
+            return "#d2561c";
+        case SweepFamily::Reference:
+            break;
     }
     return "#000000";
 }
@@ -162,8 +166,7 @@ struct Labelled {
 };
 
 // A panel's labels where they fit, after all its points (data coordinates) are blocked.
-void placeLabels(std::ostringstream& g, const PlotPanel& panel,
-                 const std::vector<Labelled>& labels,
+void placeLabels(std::ostringstream& g, const PlotPanel& panel, const std::vector<Labelled>& labels,
                  const std::vector<std::pair<double, double>>& points) {
     LabelPlacer placer(panel.area);
     for (const auto& [x, y] : points) placer.blockPoint(panel.px(x), panel.py(y));
@@ -251,8 +254,8 @@ void wrongIdPanel(Script& s, const std::vector<SweepRow>& rows, int W, int H) {
         std::vector<std::pair<double, double>> xy;
         for (const SweepRow* r : it->second) {
             xy.push_back({double(r->triangles), scale.y(double(r->wrongIds))});
-            labels.push_back({double(r->triangles), scale.y(double(r->wrongIds)),
-                              sweepLevelLabel(r->level)});
+            labels.push_back(
+                {double(r->triangles), scale.y(double(r->wrongIds)), sweepLevelLabel(r->level)});
         }
         plot += std::string(plot.empty() ? "plot " : ", ") + s.block(xy) +
                 " using 1:2 with linespoints lw 1.5 pt 7 ps 0.8 lc rgb '" + familyColour(f) +
@@ -267,7 +270,8 @@ void timePanel(Script& s, const std::vector<SweepRow>& rows, int W, int H) {
     // The exact mode's rows where there are any: the ID pass and the CPU's share of its frame.
     std::map<SweepFamily, std::vector<const SweepRow*>> byFamily;
     const char* mode = "id-exact";
-    if (std::none_of(rows.begin(), rows.end(), [](const SweepRow& r) { return r.mode == "id-exact"; }))
+    if (std::none_of(rows.begin(), rows.end(),
+                     [](const SweepRow& r) { return r.mode == "id-exact"; }))
         mode = "id-raw";
     for (const SweepRow& r : rows)
         if (r.mode == mode) byFamily[sweepFamily(r.level)].push_back(&r);
@@ -301,10 +305,10 @@ void timePanel(Script& s, const std::vector<SweepRow>& rows, int W, int H) {
                 "' title " + gnuplotQuote(name + ": CPU");
     }
     if (ref)
-        plot += std::string(plot.empty() ? "plot " : ", ") + num(ref->totalMs) +
-                " with lines lw 2 lc rgb '#000000' title " +
-                gnuplotQuote("trace, no ID pass: " + num(std::round(ref->totalMs * 10) / 10) +
-                             " ms");
+        plot +=
+            std::string(plot.empty() ? "plot " : ", ") + num(ref->totalMs) +
+            " with lines lw 2 lc rgb '#000000' title " +
+            gnuplotQuote("trace, no ID pass: " + num(std::round(ref->totalMs * 10) / 10) + " ms");
     g << (plot.empty() ? "plot NaN notitle" : plot) << "\n";
 }
 
@@ -348,14 +352,16 @@ void tradeOffPanel(Script& s, const std::vector<SweepRow>& rows, int W, int H) {
         for (const SweepRow* r : series.rows) xy.push_back({r->totalMs, scale.y(r->psnr)});
         points.insert(points.end(), xy.begin(), xy.end());
         const bool ref = series.family == SweepFamily::Reference;
-        const std::string title =
-            ref ? "trace (the exact reference)"
-                : std::string(sweepFamilyTitle(series.family)) + ", " + series.mode +
-                      (series.mode == "id-exact" ? " (exact)" : "");
+        const std::string title = ref ? "trace (the exact reference)"
+                                      : std::string(sweepFamilyTitle(series.family)) + ", " +
+                                            series.mode +
+                                            (series.mode == "id-exact" ? " (exact)" : "");
         plot += std::string(plot.empty() ? "plot " : ", ") + s.block(xy) +
                 " using 1:2 with points pt " + std::to_string(modePoint(series.mode)) + " ps " +
-                (ref ? "2.2" : series.mode == "id-exact" ? "1.4" : "1.0") + " lw 1.5 lc rgb '" +
-                familyColour(series.family) + "' title " + gnuplotQuote(title);
+                (ref                         ? "2.2"
+                 : series.mode == "id-exact" ? "1.4"
+                                             : "1.0") +
+                " lw 1.5 lc rgb '" + familyColour(series.family) + "' title " + gnuplotQuote(title);
     }
     placeLabels(g, p, labels, points);
     g << (plot.empty() ? "plot NaN notitle" : plot) << "\n";
@@ -381,7 +387,8 @@ void exactnessPanel(Script& s, const std::vector<SweepRow>& rows, int W, int H) 
         if (!exact && series.mode != "id-fallback") continue;
         std::vector<std::pair<double, double>> xy;
         for (const SweepRow* r : series.rows)
-            xy.push_back({double(r->triangles), scale.y(double(exact ? r->retraced : r->fallback))});
+            xy.push_back(
+                {double(r->triangles), scale.y(double(exact ? r->retraced : r->fallback))});
         plot += std::string(plot.empty() ? "plot " : ", ") + s.block(xy) +
                 " using 1:2 with linespoints lw 1.5 pt 7 ps 0.7 " + (exact ? "" : "dt 2 ") +
                 "lc rgb '" + familyColour(series.family) + "' title " +
@@ -407,9 +414,10 @@ std::string writeSweepPlot(const std::string& dir, const SweepInfo& info,
        << s.data.str() << "set terminal pngcairo size " << W << "," << H
        << " font 'Sans,9' noenhanced background rgb 'white'\nset output "
        << gnuplotQuote((d / "sweep.png").string()) << "\nset multiplot title "
-       << gnuplotLines({"paprsek sweep of " + std::filesystem::path(info.scene).filename().string() +
-                            " at " + std::to_string(info.width) + "x" +
-                            std::to_string(info.height) + ", " + std::to_string(info.frames) +
+       << gnuplotLines({"paprsek sweep of " +
+                            std::filesystem::path(info.scene).filename().string() + " at " +
+                            std::to_string(info.width) + "x" + std::to_string(info.height) + ", " +
+                            std::to_string(info.frames) +
                             (info.frames == 1 ? " frame" : " frames") + " a row (medians)",
                         info.machine})
        << " font ',12'\n"
@@ -440,7 +448,8 @@ int writeContactSheet(const std::string& dir, const SweepInfo& info,
     // Thumbnails at most 240 pixels wide, an integer fraction of the frame.
     int frameW = 0, frameH = 0;
     for (const auto& [f, cells] : families)
-        for (const Cell& c : cells) frameW = std::max(frameW, c.image.width), frameH = std::max(frameH, c.image.height);
+        for (const Cell& c : cells)
+            frameW = std::max(frameW, c.image.width), frameH = std::max(frameH, c.image.height);
     const int shrink = std::max(1, (frameW + 239) / 240);
     const int tw = (frameW + shrink - 1) / shrink, th = (frameH + shrink - 1) / shrink;
     const int scale = 2, lineH = 20, captionH = 2 * lineH + 6, pad = 12;
@@ -457,10 +466,9 @@ int writeContactSheet(const std::string& dir, const SweepInfo& info,
     }
     const std::string title = "wrong-ID pixels (magenta) of id-raw per tessellation level: " +
                               std::filesystem::path(info.scene).filename().string();
-    const std::string note =
-        "a thumbnail pixel is magenta where any frame pixel it covers is; " +
-        std::to_string(frameW) + "x" + std::to_string(frameH) + " frames shown at 1/" +
-        std::to_string(shrink);
+    const std::string note = "a thumbnail pixel is magenta where any frame pixel it covers is; " +
+                             std::to_string(frameW) + "x" + std::to_string(frameH) +
+                             " frames shown at 1/" + std::to_string(shrink);
     Rgba8Image sheet;
     sheet.width = std::max({labelW + int(columns) * (cellW + pad) + pad,
                             textWidth(title, scale) + 2 * pad, textWidth(note, scale) + 2 * pad});
@@ -479,19 +487,22 @@ int writeContactSheet(const std::string& dir, const SweepInfo& info,
                     // The block's mean colour, or magenta where any pixel of it is.
                     unsigned sum[3] = {0, 0, 0}, n = 0;
                     bool wrong = false;
-                    for (int sy = ty * shrink; sy < std::min(c.image.height, (ty + 1) * shrink); ++sy)
+                    for (int sy = ty * shrink; sy < std::min(c.image.height, (ty + 1) * shrink);
+                         ++sy)
                         for (int sx = tx * shrink; sx < std::min(c.image.width, (tx + 1) * shrink);
                              ++sx) {
                             const std::uint8_t* p =
                                 &c.image.bytes[(std::size_t(sy) * std::size_t(c.image.width) +
-                                                std::size_t(sx)) * 4];
+                                                std::size_t(sx)) *
+                                               4];
                             wrong = wrong || (p[0] == 255 && p[1] == 0 && p[2] == 255);
                             for (int k = 0; k < 3; ++k) sum[k] += p[k];
                             ++n;
                         }
                     if (n == 0) continue;
                     std::uint8_t* q = &sheet.bytes[(std::size_t(y + ty) * std::size_t(sheet.width) +
-                                                    std::size_t(x + tx)) * 4];
+                                                    std::size_t(x + tx)) *
+                                                   4];
                     for (int k = 0; k < 3; ++k)
                         q[k] = wrong ? (k == 1 ? 0 : 255) : std::uint8_t(sum[k] / n);
                 }
