@@ -58,8 +58,8 @@ void collect(const CLI::App& app, const std::string& path,
     for (const CLI::App* sub : app.get_subcommands({})) {
         if (sub->get_group().empty()) continue;  // hidden, like this one
         subs[path].insert(sub->get_name());
-        collect(*sub, path.empty() ? sub->get_name() : path + " " + sub->get_name(), options,
-                subs, valued);
+        collect(*sub, path.empty() ? sub->get_name() : path + " " + sub->get_name(), options, subs,
+                valued);
     }
 }
 

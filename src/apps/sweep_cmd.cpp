@@ -149,6 +149,9 @@ class Sweep {
     IdBuffer exact_;  // the exact first-hit IDs
     Progress progress_;
     std::size_t step_ = 0;
+    // The mode whose frames show each level's wrong IDs: the least exact measured (the contact
+    // sheet picks the same).
+    PrimaryMode imageMode_ = PrimaryMode::IdRaw;
 };
 
 Sweep::Sweep(const SweepArgs& args, std::shared_ptr<const Scene> scene, const FrameSetup& base,
@@ -159,6 +162,10 @@ Sweep::Sweep(const SweepArgs& args, std::shared_ptr<const Scene> scene, const Fr
       context_(context),
       dir_(args.output),
       progress_(steps) {
+    std::vector<PrimaryMode> modes;
+    for (const std::string& name : splitList(args.modes)) modes.push_back(parsePrimaryMode(name));
+    for (PrimaryMode m : {PrimaryMode::IdExact, PrimaryMode::IdFallback, PrimaryMode::IdRaw})
+        if (std::find(modes.begin(), modes.end(), m) != modes.end()) imageMode_ = m;
     openCsv();
     FrameRenderer reference(scene_, referenceOptions(base_.frame));
     ref_ = toRgba8(reference.render().color);
@@ -226,7 +233,7 @@ void Sweep::measure(const Level* level, PrimaryMode mode) {
     r.psnr = d.psnr;
     r.maxError = d.maxAbs;
     const std::string tag = fileSafe(r.level) + "-" + r.mode;
-    if (level && mode == PrimaryMode::IdRaw && pipeline.hasIds())
+    if (level && mode == imageMode_ && pipeline.hasIds())
         writeWrongIdImage((dir_ / ("wrong-ids-" + fileSafe(level->name) + ".png")).string(),
                           pipeline.image(), pipeline.ids(), exact_);
     if (args_.images) writePng((dir_ / ("render-" + tag + ".png")).string(), image);

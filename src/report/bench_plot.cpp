@@ -49,7 +49,9 @@ std::string valueText(const Bar& b, const std::string& unit) {
 
 struct Layout {
     int W = 1560;
-    int blockH(std::size_t rows) const { return std::max(300, int(rows) * 26 + 150); }
+    // A panel's height: 26 pixels a bar, at least 140; a scene's block adds titles and labels.
+    static double panelH(std::size_t rows) { return std::max(140.0, double(rows) * 26 + 10); }
+    int blockH(std::size_t rows) const { return int(panelH(rows)) + 130; }
 };
 
 // Horizontal bars, the first at the top, each with its error bar and its value at the end.
@@ -147,21 +149,20 @@ std::string writeBenchPlot(const std::string& png, const BenchRun& run) {
     for (size_t s = 0; s < scenes.size(); ++s) {
         const std::size_t rows =
             std::max<std::size_t>(1, std::max(frames[s].size(), kernels[s].size()));
-        const double y0 = top[s] + 45, y1 = y0 + double(rows) * 26 + 10;
-        PlotPanel a{W,
-                    H,
-                    {215, y0, 590, y1},
-                    barAxis(frames[s], 375, "fps"),
-                    {-0.6, double(frames[s].size()) - 0.4}};
-        if (frames[s].empty()) a.y = {-0.6, 0.6};
+        const double y0 = top[s] + 45, y1 = y0 + Layout::panelH(rows);
+        // Rows from the top, each as thick as in a panel of five or more.
+        auto rowAxis = [](std::size_t n) {
+            return PlotAxis{std::min(-0.6, double(n) - 5.4), std::max(0.6, double(n) - 0.4)};
+        };
+        PlotPanel a{
+            W, H, {215, y0, 590, y1}, barAxis(frames[s], 375, "fps"), rowAxis(frames[s].size())};
         barPanel(g, a, frames[s], scenes[s] + ": frames per second (blue paprsek, orange Embree)",
                  "frames per second", "fps");
         PlotPanel b{W,
                     H,
                     {800, y0, 1010, y1},
                     barAxis(kernels[s], 210, "Mrays/s"),
-                    {-0.6, double(kernels[s].size()) - 0.4}};
-        if (kernels[s].empty()) b.y = {-0.6, 0.6};
+                    rowAxis(kernels[s].size())};
         barPanel(g, b, kernels[s], scenes[s] + ": ray kernels alone", "million rays per second",
                  "Mrays/s");
         // The optimisations over light counts.
@@ -217,7 +218,8 @@ std::string writeBenchPlot(const std::string& png, const BenchRun& run) {
             data += "e\n";
         }
         if (plot.empty()) {
-            g << "set label 'no light-series rows (--lights none)' at graph 0.05, graph 0.5\n"
+            g << "unset xtics\nunset ytics\nunset ylabel\nunset xlabel\nunset key\n"
+              << "set label 'no light-series rows (--lights none)' at graph 0.05, graph 0.5\n"
               << "plot NaN notitle\n";
             continue;
         }

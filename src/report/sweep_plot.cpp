@@ -464,7 +464,8 @@ int writeContactSheet(const std::string& dir, const SweepInfo& info,
             cellW = std::max({cellW, textWidth(sweepLevelLabel(c.row->level), scale),
                               textWidth(caption(*c.row), scale)});
     }
-    const std::string title = "wrong-ID pixels (magenta) of id-raw per tessellation level: " +
+    const std::string mode = families.begin()->second.front().row->mode;
+    const std::string title = "wrong-ID pixels (magenta) of " + mode + " per tessellation level: " +
                               std::filesystem::path(info.scene).filename().string();
     const std::string note = "a thumbnail pixel is magenta where any frame pixel it covers is; " +
                              std::to_string(frameW) + "x" + std::to_string(frameH) +
