@@ -6,15 +6,7 @@
 
 #include "gl/shader.h"
 
-// stb_easy_font is header-only and not written for -Wall -Wextra.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wsign-compare"
-#pragma GCC diagnostic ignored "-Wunused-parameter"
-#pragma GCC diagnostic ignored "-Wunused-function"
-#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
-#pragma GCC diagnostic ignored "-Wconversion"
-#include <stb_easy_font.h>
-#pragma GCC diagnostic pop
+#include "core/easy_font.h"
 
 namespace paprsek {
 
@@ -47,9 +39,7 @@ void Overlay::rect(float x, float y, float w, float h, Rgb c, float alpha) {
 }
 
 void Overlay::text(float x, float y, const std::string& s, Rgb c, float scale) {
-    // stb_easy_font writes 4 vertices of 16 bytes (x, y, z, rgba8) per quad, up to 11 quads
-    // (704 bytes) a character ("X"); with less room it drops the end of the text.
-    scratch_.resize(s.size() * 704 + 64);
+    scratch_.resize(s.size() * kEasyFontBytesPerChar + 64);
     std::string copy = s;
     const int quads = stb_easy_font_print(0.0f, 0.0f, copy.data(), nullptr, scratch_.data(),
                                           int(scratch_.size()));

@@ -4,23 +4,13 @@
 #include <cmath>
 #include <vector>
 
-// stb_easy_font is header-only and not written for -Wall -Wextra.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wsign-compare"
-#pragma GCC diagnostic ignored "-Wunused-parameter"
-#pragma GCC diagnostic ignored "-Wunused-function"
-#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
-#pragma GCC diagnostic ignored "-Wconversion"
-#include <stb_easy_font.h>
-#pragma GCC diagnostic pop
+#include "core/easy_font.h"
 
 namespace paprsek {
 
 void drawText(Rgba8Image& image, int x, int y, const std::string& text, int scale, std::uint8_t r,
               std::uint8_t g, std::uint8_t b) {
-    // 4 vertices of 16 bytes (x, y, z, rgba8) a quad, up to 11 quads (704 bytes) a character
-    // ("X"); with less room stb_easy_font drops the end of the text.
-    std::vector<char> quads(text.size() * 704 + 64);
+    std::vector<char> quads(text.size() * kEasyFontBytesPerChar + 64);
     std::string copy = text;
     const int n =
         stb_easy_font_print(0.0f, 0.0f, copy.data(), nullptr, quads.data(), int(quads.size()));
