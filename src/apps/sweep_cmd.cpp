@@ -46,32 +46,15 @@ struct Level {
     TessOptions tess;
 };
 
-// "80" (triangles of an icosphere: 20 * 4^n), "uv:SxT" or "0.5px" (per-object levels within
-// that silhouette error).
-Level parseLevel(const std::string& s) {
-    Level l{s, TessOptions{}};
-    if (s.size() > 2 && s.compare(s.size() - 2, 2, "px") == 0) {
-        char* end = nullptr;
-        const float px = std::strtof(s.c_str(), &end);
-        if (end != s.c_str() + s.size() - 2 || !(px > 0.0f) || !std::isfinite(px))
-            throw Error("sweep: level \"" + s + "\" must be a positive pixel error, e.g. 0.5px");
-        l.tess.errorPx = px;
-        return l;
+// A level in --tess's words (frame_settings.h): "80" (an icosphere's triangles, or "2", its
+// level), "uv:SxT", "0.5px" (per-object levels within that silhouette error), "impostor",
+// "auto" (within --tess-error).
+Level parseLevel(const std::string& s, float tessError) {
+    try {
+        return Level{s, parseTess(s, tessError, ProxyFit::Inscribed)};
+    } catch (const Error& e) {
+        throw Error("sweep: level \"" + s + "\": " + e.what());
     }
-    if (s.rfind("uv:", 0) == 0) {
-        l.tess.sphere = parseSphereTessellation(s);
-        return l;
-    }
-    char* end = nullptr;
-    const long tris = std::strtol(s.c_str(), &end, 10);
-    for (int level = 0; level <= 7; ++level)
-        if (end == s.c_str() + s.size() && tris == 20L << (2 * level)) {
-            l.tess.sphere.level = level;
-            return l;
-        }
-    throw Error("sweep: level \"" + s +
-                "\" must be icosphere triangles (20, 80, 320, ... 327680), uv:SxT or a pixel "
-                "error such as 1px");
 }
 
 std::vector<std::string> splitList(const std::string& s) {
@@ -274,7 +257,8 @@ int run(const SweepArgs& args) {
     // The sweep measures the ID pass, which frames of several samples a pixel do not use.
     if (base.frame.spp > 1) throw Error("sweep: --spp: the sweep measures one sample a pixel");
     std::vector<Level> levels;
-    for (const std::string& s : splitList(args.levels)) levels.push_back(parseLevel(s));
+    for (const std::string& s : splitList(args.levels))
+        levels.push_back(parseLevel(s, args.frame.tessError));
     std::vector<PrimaryMode> modes;
     for (const std::string& s : splitList(args.modes)) modes.push_back(parsePrimaryMode(s));
     if (levels.empty() || modes.empty()) throw Error("sweep: no levels or no modes to measure");
@@ -303,8 +287,9 @@ Command addSweepCommand(CLI::App& app) {
     cmd->add_option("scene", args->scene,
                     "Scene file (JSON); the built-in default scene if omitted");
     cmd->add_option("--levels", args->levels,
-                    "Comma-separated: icosphere triangles (20, 80, ...), uv:SxT, or per-object "
-                    "levels within a pixel error (1px)")
+                    "Comma-separated, in --tess's words: icosphere triangles (20, 80, ...) or "
+                    "levels (0..7), uv:SxT, per-object levels within a pixel error (1px), "
+                    "impostor, auto")
         ->capture_default_str();
     cmd->add_option("--modes", args->modes, "Comma-separated primary modes")->capture_default_str();
     cmd->add_option("--frames", args->frames, "Frames per level and mode (the median is kept)")

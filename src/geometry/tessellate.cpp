@@ -32,10 +32,17 @@ SphereTessellation parseSphereTessellation(const std::string& text) {
         t.stacks = b;
         return t;
     }
-    if (std::sscanf(text.c_str(), "%d%c", &a, &extra) != 1 || a < 0 || a > 7)
-        throw Error("tess: \"" + text + "\" must be an icosphere level 0..7 or uv:SxT");
-    t.level = a;
-    return t;
+    // An icosphere by its level (0..7) or by its triangles (20, 80, ... 327680: 20 * 4^level).
+    if (std::sscanf(text.c_str(), "%d%c", &a, &extra) == 1) {
+        for (int level = 0; level <= 7; ++level)
+            if (a == level || a == 20 << (2 * level)) {
+                t.level = level;
+                return t;
+            }
+    }
+    throw Error("tess: \"" + text +
+                "\" must be an icosphere level 0..7 or its triangles (20, 80, ... 327680), or "
+                "uv:SxT");
 }
 
 ProxyMesh icosphere(int level) {

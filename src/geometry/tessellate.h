@@ -28,7 +28,8 @@ struct SphereTessellation {
     std::size_t triangles() const;
     std::string name() const;  // "ico3", "uv:40x21"
 };
-// Parses "N" (icosphere level N) or "uv:SxT"; throws Error("tess: ...").
+// Parses "N" (icosphere level N, 0..7), its triangle count ("320": level 2) or "uv:SxT";
+// throws Error("tess: ...").
 SphereTessellation parseSphereTessellation(const std::string& text);
 
 // Vertices on the unit sphere (inscribed). Deterministic: the same mesh on every run.

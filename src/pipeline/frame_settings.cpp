@@ -90,8 +90,8 @@ void bindHybridSettings(CLI::App& cmd, FrameSettings& s, const std::string& grou
         ->capture_default_str();
     opt("--tess", s.tess,
         "Sphere proxies of the ID pass: impostor (a quad whose fragments intersect the true "
-        "sphere), auto (per object, the coarsest icosphere within --tess-error), icosphere level "
-        "N (0: 20 triangles, 5: 20,480) or uv:SxT")
+        "sphere), auto (per object, the coarsest icosphere within --tess-error), Npx (auto "
+        "within N pixels), an icosphere by level or triangles (0 or 20, 5 or 20480), or uv:SxT")
         ->capture_default_str();
     opt("--tess-error", s.tessError,
         "Silhouette error in pixels of auto's icospheres (and of spheres that cannot be "
@@ -161,11 +161,24 @@ void applyCamera(const CameraEdit& e, CameraDesc& c, const std::string& command)
 
 TessOptions parseTess(const std::string& text, float errorPx, ProxyFit fit) {
     TessOptions tess;
+    const bool pixels = text.size() > 2 && text.compare(text.size() - 2, 2, "px") == 0;
     if (text == "impostor" || text == "auto") {
         tess.impostors = text == "impostor";
         tess.errorPx = errorPx;  // auto, and spheres that cannot be impostors
+    } else if (pixels) {
+        // "1px": auto within that silhouette error (what --tess auto --tess-error 1 says).
+        char* end = nullptr;
+        const float px = std::strtof(text.c_str(), &end);
+        if (end != text.c_str() + text.size() - 2 || !(px > 0.0f) || !std::isfinite(px))
+            throw Error("tess: \"" + text + "\" must be a positive pixel error, e.g. 0.5px");
+        tess.errorPx = px;
     } else {
-        tess.sphere = parseSphereTessellation(text);
+        try {
+            tess.sphere = parseSphereTessellation(text);
+        } catch (const Error& e) {
+            throw Error(std::string(e.what()) +
+                        ", impostor, auto, or a pixel error such as 1px (auto within it)");
+        }
         tess.errorPx = 0.0f;
     }
     tess.fit = fit;

@@ -16,8 +16,9 @@ namespace paprsek {
 
 SweepFamily sweepFamily(const std::string& level) {
     if (level == "reference") return SweepFamily::Reference;
+    if (level == "impostor") return SweepFamily::Impostor;
     if (level.rfind("uv:", 0) == 0) return SweepFamily::UvSphere;
-    if (level.size() > 2 && level.compare(level.size() - 2, 2, "px") == 0)
+    if (level == "auto" || (level.size() > 2 && level.compare(level.size() - 2, 2, "px") == 0))
         return SweepFamily::PixelError;
     return SweepFamily::Icosphere;
 }
@@ -32,6 +33,8 @@ const char* sweepFamilyTitle(SweepFamily f) {
             return "UV sphere";
         case SweepFamily::PixelError:
             return "pixel-error LOD";
+        case SweepFamily::Impostor:
+            return "impostor";
     }
     return "";
 }
@@ -41,11 +44,13 @@ std::string sweepLevelLabel(const std::string& level) {
         case SweepFamily::Reference:
             return "trace";
         case SweepFamily::Icosphere:
-            return level + " tri/sphere";
+            return level.size() == 1 ? "level " + level : level + " tri/sphere";
         case SweepFamily::UvSphere:
             return "UV " + level.substr(3);
         case SweepFamily::PixelError:
-            return level.substr(0, level.size() - 2) + " px error";
+            return level == "auto" ? "auto" : level.substr(0, level.size() - 2) + " px error";
+        case SweepFamily::Impostor:
+            return "impostor";
     }
     return level;
 }

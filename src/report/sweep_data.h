@@ -18,12 +18,13 @@ struct SweepRow {
 };
 
 // The three ways a level names its tessellation, each a series of its own in the plots.
-enum class SweepFamily { Reference, Icosphere, UvSphere, PixelError };
+enum class SweepFamily { Reference, Icosphere, UvSphere, PixelError, Impostor };
 
-// "reference", "80" (icosphere triangles), "uv:8x6", "0.5px".
+// "reference", "80" or "2" (an icosphere by triangles or level), "uv:8x6", "0.5px" or "auto",
+// "impostor".
 SweepFamily sweepFamily(const std::string& level);
 const char* sweepFamilyTitle(SweepFamily f);  // "icosphere", "UV sphere", "pixel-error LOD"
-// A level with its unit: "80 triangles a sphere", "UV 8x6", "1 px error".
+// A level with its unit: "80 tri/sphere", "level 2" (320 tri/sphere), "UV 8x6", "1 px error".
 std::string sweepLevelLabel(const std::string& level);
 
 // The sweep's file header, one row as a CSV line, and a sweep.csv read back (rows cut short by an

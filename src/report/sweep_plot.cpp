@@ -20,7 +20,7 @@ namespace paprsek {
 namespace {
 
 constexpr SweepFamily kFamilies[] = {SweepFamily::Icosphere, SweepFamily::UvSphere,
-                                     SweepFamily::PixelError};
+                                     SweepFamily::PixelError, SweepFamily::Impostor};
 
 const char* familyColour(SweepFamily f) {
     switch (f) {
@@ -30,6 +30,8 @@ const char* familyColour(SweepFamily f) {
             return "#2a9a3c";
         case SweepFamily::PixelError:
             return "#d2561c";
+        case SweepFamily::Impostor:
+            return "#8e44ad";
         case SweepFamily::Reference:
             break;
     }

@@ -689,7 +689,8 @@ TEST_F(Cli, SweepWritesCsvJsonPlotAndImagesAndResumes) {
 
     Result bad = run("sweep --levels 21 -o " + path("bad"));
     EXPECT_EQ(bad.exitCode, 1);
-    EXPECT_NE(bad.output.find("level \"21\" must be icosphere triangles"), std::string::npos)
+    EXPECT_NE(bad.output.find("level \"21\": tess: \"21\" must be an icosphere level"),
+              std::string::npos)
         << bad.output;
 }
 
@@ -979,6 +980,41 @@ std::size_t firstLongFraction(const std::string& text) {
 
 // A render longer than a second shows a progress line on stderr when asked (or on a terminal:
 // these runs read a pipe, so auto shows none), blanked before the report.
+// One tessellation vocabulary: a level or its triangles, Npx as auto within N pixels, the same
+// words in render's --tess and sweep's --levels.
+TEST_F(Cli, TessellationSpecsMeanTheSameEverywhere) {
+    const std::string scene = test::sourcePath("assets/scenes/scene1.json");
+    auto ids = [&](const std::string& tess, const std::string& name) {
+        Result r = run("render " + scene + " --size 96x72 -q --primary id-raw --tess " + tess +
+                       " -o " + path(name));
+        EXPECT_EQ(r.exitCode, 0) << tess << ": " << r.output;
+        return fileBytes(path(name));
+    };
+    EXPECT_EQ(ids("2", "level.png"), ids("320", "triangles.png"));
+    EXPECT_EQ(ids("1px", "px.png"), ids("auto --tess-error 1", "auto.png"));
+    EXPECT_NE(ids("0.25px", "fine.png"), ids("4px", "coarse.png"));
+    Result sweep = run("sweep " + scene +
+                       " --size 96x72 --frames 1 --levels 2,320,impostor,auto --modes id-raw -o " +
+                       path("sw"));
+    ASSERT_EQ(sweep.exitCode, 0) << sweep.output;
+    const std::vector<std::string> csv = lines(path("sw/sweep.csv"));
+    ASSERT_EQ(csv.size(), 5u);
+    // The level's two names draw the same triangles and miss the same pixels.
+    auto fields = [](const std::string& line) {
+        std::vector<std::string> f;
+        std::stringstream in(line);
+        for (std::string x; std::getline(in, x, ',');) f.push_back(x);
+        return f;
+    };
+    EXPECT_EQ(fields(csv[1])[2], fields(csv[2])[2]);
+    EXPECT_EQ(fields(csv[1])[7], fields(csv[2])[7]);
+    Result bad = run("render " + scene + " --tess 21 -o " + path("bad.png"));
+    EXPECT_EQ(bad.exitCode, 1);
+    EXPECT_EQ(lineCount(bad.output), 1) << bad.output;
+    EXPECT_NE(bad.output.find("or a pixel error such as 1px"), std::string::npos) << bad.output;
+    EXPECT_FALSE(std::filesystem::exists(path("bad.png")));
+}
+
 TEST_F(Cli, LongRendersShowAProgressLineWhenAsked) {
     // The line appears after a second: the smallest of these frames that takes longer (the
     // first under a sanitizer, which runs ten times slower; a larger one on a fast machine).
