@@ -221,6 +221,7 @@ class Viewer {
     // Timings of the last frame and the fps over the last second.
     double idMs_ = 0.0, traceMs_ = 0.0, presentMs_ = 0.0, fps_ = 0.0;
     std::deque<double> frameTimes_;
+    std::vector<double> frameMs_;  // with --frames: each frame's time, for the median at the end
     FrameStats stats_;
 };
 
@@ -604,7 +605,12 @@ int Viewer::run() {
             lastReload = now;
         }
         move(dt);
+        const auto frameStart = std::chrono::steady_clock::now();
         frame(dt);
+        if (args_.frames > 0)
+            frameMs_.push_back(std::chrono::duration<double, std::milli>(
+                                   std::chrono::steady_clock::now() - frameStart)
+                                   .count());
         frameTimes_.push_back(std::chrono::duration<double>(now.time_since_epoch()).count());
         while (frameTimes_.size() > 2 && frameTimes_.back() - frameTimes_.front() > 1.0)
             frameTimes_.pop_front();
@@ -620,6 +626,13 @@ int Viewer::run() {
         if (last_frame) break;
     }
     if (args_.frames == 0 && !args_.screenshot.empty()) screenshot(args_.screenshot);
+    // --frames means what it means to render and sweep: this many frames, and their median.
+    if (!frameMs_.empty()) {
+        const double ms = median(frameMs_);
+        std::printf("view: %zu frames at %dx%d, median %.2f ms a frame (%.1f fps)\n",
+                    frameMs_.size(), setup_.frame.width, setup_.frame.height, ms,
+                    ms > 0 ? 1000.0 / ms : 0.0);
+    }
     const int rc = args_.leakCheck > 0 ? leakReport() : kExitOk;
     // GL objects go before the window's context.
     pipeline_.reset();
@@ -639,7 +652,9 @@ Command addViewCommand(CLI::App& app) {
         "--script", args->script,
         "Keys to press, one per frame, e.g. \"2 g m p\" (letters, digits, esc, space, resize, "
         "+, -)");
-    cmd->add_option("--frames", args->frames, "Stop after this many frames (0: run until Esc)")
+    cmd->add_option("--frames", args->frames,
+                    "Render this many frames, then stop and report the median (0: run until "
+                    "Esc)")
         ->capture_default_str()
         ->check(cliRange(0, 10000000));
     cmd->add_option("--screenshot", args->screenshot, "Save the last frame as a PNG");

@@ -468,6 +468,8 @@ int countColour(const Rgba8Image& img, int r, int g, int b, int tol, int x0 = 0,
 TEST_F(Cli, ViewShowsTheSceneAndItsOnScreenDisplay) {
     Result r = run("view --size 480x360 --frames 3 --screenshot " + path("a.png"), kXvfbPrefix);
     ASSERT_EQ(r.exitCode, 0) << r.output;
+    // --frames: this many frames and their median, as render and sweep say it.
+    EXPECT_NE(r.output.find("view: 3 frames at 480x360, median "), std::string::npos) << r.output;
     Rgba8Image img = readImage8(path("a.png"));
     ASSERT_EQ(img.width, 480);
     // Not blank: the scene's many colours below the text panel.
