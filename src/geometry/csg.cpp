@@ -1,5 +1,7 @@
 #include "geometry/csg.h"
 
+#include <algorithm>
+
 namespace paprsek {
 
 namespace {
@@ -17,10 +19,12 @@ bool inside(CsgOp op, bool inA, bool inB) {
 }  // namespace
 
 bool combineSpans(CsgOp op, const SpanList& a, const SpanList& b, SpanList& out) {
-    // Walk the endpoints of both lists in order of t: 2 per span, even = enter, odd = exit.
+    // Walk the endpoints of both lists in order of t: 2 per span, even = enter, odd = exit, up
+    // to where both lists are exact.
+    const float limit = std::min(a.validTo, b.validTo);
     int ia = 0, ib = 0;
     const int na = 2 * a.count, nb = 2 * b.count;
-    bool inA = false, inB = false, in = false, ok = true;
+    bool inA = false, inB = false, in = false;
     Span current;
     while (ia < na || ib < nb) {
         const Hit* ha =
@@ -29,6 +33,7 @@ bool combineSpans(CsgOp op, const SpanList& a, const SpanList& b, SpanList& out)
             ib < nb ? (ib % 2 ? &b.items[ib / 2].exit : &b.items[ib / 2].enter) : nullptr;
         bool fromA = hb == nullptr || (ha != nullptr && ha->t <= hb->t);
         Hit event = fromA ? *ha : *hb;
+        if (event.t >= limit) break;
         if (fromA) {
             inA = (ia % 2) == 0;
             ++ia;
@@ -45,38 +50,58 @@ bool combineSpans(CsgOp op, const SpanList& a, const SpanList& b, SpanList& out)
         } else {
             current.exit = event;
             // Zero-length spans (touching surfaces) are no solid.
-            if (current.exit.t > current.enter.t && !out.push(current)) ok = false;
+            if (current.exit.t > current.enter.t) out.push(current);
         }
     }
-    return ok;
+    if (limit < kInfinity) {
+        // A child's list was cut: so is this one, open at the cut if inside there.
+        if (in && limit > current.enter.t) {
+            current.exit = Hit{limit, nullptr, 0, 0.0f, 0.0f, false};
+            out.push(current);
+        }
+        out.validTo = std::min(out.validTo, limit);
+    }
+    return out.complete();
 }
 
 bool csgSpans(const Csg& csg, const Ray& ray, SpanList& out, TestCounter& counter) {
     SpanList a, b;
-    bool ok = spans(*csg.a, ray, a, counter);
-    // An empty A leaves nothing for intersection and difference.
-    if (a.count == 0 && csg.op != CsgOp::Union) return ok;
-    ok = spans(*csg.b, ray, b, counter) && ok;
-    return combineSpans(csg.op, a, b, out) && ok;
+    a.from = b.from = out.from;
+    spans(*csg.a, ray, a, counter);
+    // An empty A leaves nothing for intersection and difference (up to where A is exact).
+    if (a.count == 0 && csg.op != CsgOp::Union) {
+        out.validTo = std::min(out.validTo, a.validTo);
+        return out.complete();
+    }
+    spans(*csg.b, ray, b, counter);
+    return combineSpans(csg.op, a, b, out);
 }
 
 bool intersectCsg(const Csg& csg, const Ray& ray, const Interval& iv, Hit& hit,
                   TestCounter& counter) {
-    SpanList list;
-    csgSpans(csg, ray, list, counter);
-    for (int i = 0; i < list.count; ++i) {
-        const Span& s = list.items[i];
-        if (s.enter.t >= iv.tMax) return false;
-        if (s.enter.t > iv.tMin) {
-            hit = s.enter;
-            return true;
+    // A tree with more spans than a list holds is asked again from where its list was cut;
+    // each round starts past the last, kMaxSpans spans or more further. A window's ends are no
+    // surface (their hits name no leaf) and are never the answer.
+    float from = -kInfinity;
+    for (;;) {
+        SpanList list;
+        list.from = from;
+        csgSpans(csg, ray, list, counter);
+        for (int i = 0; i < list.count; ++i) {
+            const Span& s = list.items[i];
+            if (s.enter.t >= iv.tMax) return false;
+            if (s.enter.leaf && s.enter.t > iv.tMin) {
+                hit = s.enter;
+                return true;
+            }
+            if (s.exit.leaf && s.exit.t > iv.tMin && s.exit.t < iv.tMax) {
+                hit = s.exit;
+                return true;
+            }
         }
-        if (s.exit.t > iv.tMin && s.exit.t < iv.tMax) {
-            hit = s.exit;
-            return true;
-        }
+        if (list.complete() || list.validTo >= iv.tMax || !(list.validTo > from)) return false;
+        from = list.validTo;
     }
-    return false;
 }
 
 Aabb csgBounds(const Csg& csg) {

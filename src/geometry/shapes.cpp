@@ -99,40 +99,76 @@ namespace {
 // the outward normal.
 bool meshSpans(const Primitive& prim, const MeshData& m, const Ray& ray, SpanList& out,
                TestCounter& counter) {
+    // The nearest crossings from out.from on, kept sorted as the BVH finds them in any order;
+    // `cut` is the nearest one that did not fit (the list is exact before it).
     constexpr int kMaxCrossings = 2 * kMaxSpans;
     Hit crossings[kMaxCrossings];
     int n = 0;
-    bool overflow = false;
+    float cut = kInfinity;
+    // Before out.from only the last crossing matters: the ray is inside after it if it enters.
+    float lastBefore = -kInfinity;
+    bool insideAtFrom = false;
+    auto entering = [&](std::uint32_t tri) {
+        const std::uint32_t* ix = &m.indices[3 * size_t(tri)];
+        const Vec3 ng = glm::cross(m.positions[ix[1]] - m.positions[ix[0]],
+                                   m.positions[ix[2]] - m.positions[ix[0]]);
+        return glm::dot(ng, ray.dir) < 0.0f;
+    };
     Interval all{-kInfinity, kInfinity};
     m.bvh.traverse(ray, all, [&](std::uint32_t tri, Interval& r) {
         ++counter.tests;
         float t, b1, b2;
-        if (hitTriangle(m, tri, ray, r, t, b1, b2)) {
-            if (n == kMaxCrossings)
-                overflow = true;
-            else
-                crossings[n++] = Hit{t, &prim, tri, b1, b2, false};
+        if (!hitTriangle(m, tri, ray, r, t, b1, b2)) return false;
+        if (t < out.from) {
+            if (t > lastBefore) lastBefore = t, insideAtFrom = entering(tri);
+            return false;
         }
+        if (t >= cut) return false;
+        const Hit h{t, &prim, tri, b1, b2, false};
+        if (n == kMaxCrossings) {
+            if (t >= crossings[n - 1].t) {
+                cut = t;
+                return false;
+            }
+            cut = crossings[--n].t;  // the farthest kept makes room
+        }
+        int i = n++;
+        for (; i > 0 && crossings[i - 1].t > t; --i) crossings[i] = crossings[i - 1];
+        crossings[i] = h;
         return false;
     });
-    std::sort(crossings, crossings + n, [](const Hit& a, const Hit& b) { return a.t < b.t; });
-    bool inside = false;
+    bool inside = insideAtFrom;
     Span current;
+    current.enter = Hit{out.from, nullptr, 0, 0.0f, 0.0f, false};  // the window's start
     for (int i = 0; i < n; ++i) {
-        const std::uint32_t* ix = &m.indices[3 * size_t(crossings[i].triangle)];
-        Vec3 ng = glm::cross(m.positions[ix[1]] - m.positions[ix[0]],
-                             m.positions[ix[2]] - m.positions[ix[0]]);
-        bool entering = glm::dot(ng, ray.dir) < 0.0f;
-        if (entering && !inside) {
+        const bool in = entering(crossings[i].triangle);
+        if (in && !inside) {
             current.enter = crossings[i];
             inside = true;
-        } else if (!entering && inside) {
+        } else if (!in && inside) {
             current.exit = crossings[i];
             inside = false;
-            if (!out.push(current)) overflow = true;
+            out.push(current);
         }
     }
-    return !overflow;
+    if (cut < kInfinity) {
+        // Inside where the kept crossings end: the span is open at the cut.
+        if (inside) {
+            current.exit = Hit{cut, nullptr, 0, 0.0f, 0.0f, false};
+            out.push(current);
+        }
+        out.validTo = std::min(out.validTo, cut);
+    }
+    return out.complete();
+}
+
+// A solid's one span [t0, t1] from `from` on (starting at the window's start, no surface,
+// when it holds it).
+bool pushSpan(const Primitive& prim, float t0, float t1, SpanList& out) {
+    if (t1 <= out.from) return true;
+    const Hit enter =
+        t0 >= out.from ? Hit{t0, &prim, 0, 0, 0, false} : Hit{out.from, nullptr, 0, 0, 0, false};
+    return out.push(Span{enter, Hit{t1, &prim, 0, 0, 0, false}});
 }
 
 }  // namespace
@@ -184,16 +220,14 @@ bool spans(const Primitive& prim, const Ray& ray, SpanList& out, TestCounter& co
             float t0, t1;
             bool unit = prim.worldFromObject.isIdentity();
             if (sphereRoots(shapeAs<Sphere>(prim.shape), toObject(prim, ray), unit, t0, t1))
-                return out.push(
-                    Span{Hit{t0, &prim, 0, 0, 0, false}, Hit{t1, &prim, 0, 0, 0, false}});
+                return pushSpan(prim, t0, t1, out);
             return true;
         }
         case ShapeKind::Box: {
             ++counter.tests;
             float t0, t1;
             if (boxSlabs(shapeAs<Box>(prim.shape), toObject(prim, ray), t0, t1))
-                return out.push(
-                    Span{Hit{t0, &prim, 0, 0, 0, false}, Hit{t1, &prim, 0, 0, 0, false}});
+                return pushSpan(prim, t0, t1, out);
             return true;
         }
         case ShapeKind::Mesh:

@@ -6,6 +6,7 @@
 // which leaf); the surface (point, normal, texture coordinates) is computed once, for the winner.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <memory>
 #include <utility>
@@ -144,11 +145,24 @@ struct Span {
     Hit enter, exit;
 };
 constexpr int kMaxSpans = 16;
+// The spans of a ray's line inside a solid, in order, for t from `from` on: a span that holds
+// `from` starts there (an enter at t = from that names no leaf: no surface). A list holds
+// kMaxSpans; a solid with more keeps the nearest, and `validTo` says up to where the list is the
+// solid's: every event before it is exact, a span still open there ends at t = validTo (again
+// naming no leaf), and a caller that needs more asks again from validTo (intersectCsg does; a
+// surface exactly at validTo comes in that next list).
 struct SpanList {
     Span items[kMaxSpans];
     int count = 0;
+    float from = -kInfinity;
+    float validTo = kInfinity;
+    bool complete() const { return validTo == kInfinity; }
+    // Appends s, or, when full, cuts the list at s's start.
     bool push(const Span& s) {
-        if (count == kMaxSpans) return false;
+        if (count == kMaxSpans) {
+            validTo = std::min(validTo, s.enter.t);
+            return false;
+        }
         items[count++] = s;
         return true;
     }
@@ -243,6 +257,7 @@ inline bool occluded(const Primitive& prim, const Ray& ray, const Interval& iv,
 }
 // All intervals of the whole line o + t d (t from -inf to +inf) inside the solid, sorted.
 // Only bounded solids have spans. Returns false if the list overflowed.
+// The spans of prim along ray's line from out.from on (SpanList); false if the list was cut.
 bool spans(const Primitive& prim, const Ray& ray, SpanList& out, TestCounter& counter);
 // A sphere's texture coordinates at the unit normal n of its texture frame: longitude from +x
 // toward +z, latitude from the +y pole.

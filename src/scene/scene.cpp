@@ -393,6 +393,7 @@ void checkRenderable(const SceneDesc& desc, const Scene& scene) {
             glm::any(glm::greaterThan(eye, p.bounds.hi)))
             continue;
         SpanList list;
+        list.from = -2 * margin;  // the spans near the eye, however many lie behind it
         TestCounter counter;
         spans(p, line, list, counter);
         for (int k = 0; k < list.count; ++k)

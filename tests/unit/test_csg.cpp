@@ -8,6 +8,7 @@
 
 #include "core/rng.h"
 #include "geometry/csg.h"
+#include "geometry/mesh.h"
 
 namespace paprsek {
 namespace {
@@ -204,6 +205,81 @@ TEST(CsgOracle, FirstHitsOfRandomTreesMatchPointMembershipAlongTheRay) {
     EXPECT_LE(missedOrExtra, rays / 200) << "of " << rays << " rays";
     EXPECT_LE(farOff, hits / 200) << "of " << hits << " hits";
     EXPECT_EQ(wrongSide, 0) << "of " << hits << " hits";
+}
+
+// Trees with more spans along a ray than a list holds (kMaxSpans): a union of 30 beads on a
+// string, cut by a box that hides the first 20, and a mesh of 30 cubes (60 crossings, more than
+// a mesh's list of crossings keeps). The first hit is the 21st bead or cube, found by asking the
+// tree again from where its list was cut; before, the cut lists left nothing or the wrong one.
+std::shared_ptr<const Primitive> box(Vec3 lo, Vec3 hi) {
+    auto p = std::make_shared<Primitive>();
+    p->shape = Box{lo, hi};
+    p->bounds = shapeBounds(p->shape, Transform());
+    return p;
+}
+
+std::shared_ptr<const Primitive> node(CsgOp op, std::shared_ptr<const Primitive> a,
+                                      std::shared_ptr<const Primitive> b) {
+    auto p = std::make_shared<Primitive>();
+    p->shape = Csg{op, std::move(a), std::move(b)};
+    p->bounds = shapeBounds(p->shape, Transform());
+    return p;
+}
+
+// 30 cubes of side 0.4 centred at x = 0, 0.5, 1, ...: one closed mesh, wound outward.
+std::shared_ptr<const Primitive> cubeRow() {
+    auto m = std::make_shared<MeshData>();
+    for (int k = 0; k < 30; ++k) {
+        const Vec3 c(0.5f * float(k), 0.0f, 0.0f);
+        const auto base = std::uint32_t(m->positions.size());
+        for (int v = 0; v < 8; ++v)
+            m->positions.push_back(c + 0.2f * Vec3(v & 1 ? 1 : -1, v & 2 ? 1 : -1, v & 4 ? 1 : -1));
+        // Faces as quads of corner numbers, counter-clockwise seen from outside.
+        const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
+                                 {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+        for (const auto& q : quads)
+            for (int t : {0, 1, 2, 0, 2, 3}) m->indices.push_back(base + std::uint32_t(q[t]));
+    }
+    m->finalize();
+    auto p = std::make_shared<Primitive>();
+    p->shape = Mesh{m};
+    p->bounds = shapeBounds(p->shape, Transform());
+    return p;
+}
+
+TEST(CsgOracle, TreesWithMoreSpansThanAListHoldsFindTheRightFirstHit) {
+    std::shared_ptr<const Primitive> beads = sphere({0, 0, 0}, 0.2f);
+    for (int k = 1; k < 30; ++k)
+        beads = node(CsgOp::Union, beads, sphere({0.5f * float(k), 0, 0}, 0.2f));
+    const Ray ray{{-5, 0, 0}, {1, 0, 0}};
+    Hit hit;
+    TestCounter c;
+    // Beads 0..19 (x up to 9.7) lie inside the box: bead 20's front at x = 9.8 is the first.
+    const auto hidden = node(CsgOp::Difference, beads, box({-1, -1, -1}, {9.75f, 1, 1}));
+    ASSERT_TRUE(intersect(*hidden, ray, Interval{}, hit, c));
+    EXPECT_NEAR(hit.t, 5.0f + 9.8f, 1e-4f);
+    // Kept: only beads 24.. (x from 11.8).
+    const auto kept = node(CsgOp::Intersection, beads, box({11.7f, -1, -1}, {20, 1, 1}));
+    ASSERT_TRUE(intersect(*kept, ray, Interval{}, hit, c));
+    EXPECT_NEAR(hit.t, 5.0f + 11.8f, 1e-4f);
+    // From inside bead 25, looking back: its near wall at x = 12.3 is the first surface.
+    ASSERT_TRUE(intersect(*beads, Ray{{12.45f, 0, 0}, {-1, 0, 0}}, Interval{}, hit, c));
+    EXPECT_NEAR(hit.t, 0.15f, 1e-4f);
+    // Occlusion past all of them, and none where the box leaves nothing.
+    EXPECT_TRUE(occluded(*hidden, ray, Interval{0, 20}, c));
+    EXPECT_FALSE(occluded(*hidden, ray, Interval{0, 14.7f}, c));
+
+    const auto cubes = cubeRow();
+    const auto cut = node(CsgOp::Difference, cubes, box({-1, -1, -1}, {9.75f, 1, 1}));
+    ASSERT_TRUE(intersect(*cut, ray, Interval{}, hit, c));
+    EXPECT_NEAR(hit.t, 5.0f + 9.8f, 1e-4f) << "the 21st cube's front face";
+    const SurfacePoint sp = surfaceAt(ray, hit);
+    EXPECT_LT(sp.n.x, -0.99f) << "it faces the ray";
+    const auto far = node(CsgOp::Intersection, cubes, box({13.7f, -1, -1}, {20, 1, 1}));
+    ASSERT_TRUE(intersect(*far, ray, Interval{}, hit, c));
+    EXPECT_NEAR(hit.t, 5.0f + 13.8f, 1e-4f);
+    // A window's ends are no surface: within (0, 14.7) the cut row has nothing.
+    EXPECT_FALSE(intersect(*cut, ray, Interval{0, 14.7f}, hit, c));
 }
 
 }  // namespace
