@@ -96,8 +96,7 @@ void FrameRenderer::traceTile(std::size_t tile, Worker& w) {
             for (int x = x0; x < x1; ++x) store(x, y, supersampled(x, y, w));
         return;
     }
-    if (ps == 1 &&
-        (options_.primary == PrimaryMode::Trace || options_.primary == PrimaryMode::IdExact)) {
+    if (ps == 1) {
         tracePackets(x0, y0, x1, y1, w);
         return;
     }
@@ -109,15 +108,17 @@ void FrameRenderer::traceTile(std::size_t tile, Worker& w) {
         }
 }
 
-// The pixels that trace their primary ray fully (all of them in trace mode, id-exact's band)
-// take it from a packet of Tracer::kPacketSide^2 rays, which finds each ray's closestHitPrimary
-// hit bit for bit; the rest go through the resolver. Objects whose hit needs more than a distance
+// The pixels that trace their primary ray fully (all of them in trace mode, id-exact's band, the
+// pixels id-fallback and id-exact give up on) take it from a packet of Tracer::kPacketSide^2
+// rays, which finds each ray's closestHitPrimary hit bit for bit; the rest go through the
+// resolver, a block at a time, in every ID mode. Objects whose hit needs more than a distance
 // (meshes, CSG, transformed shapes) are traced again singly.
 void FrameRenderer::tracePackets(int x0, int y0, int x1, int y1, Worker& w) {
     const int side = Tracer::kPacketSide;
     constexpr int kLanes = Tracer::kPacketSide * Tracer::kPacketSide;
     static_assert(kLanes <= kShadowLanes, "a primary packet's hits fit one shadow packet");
     const bool trace = options_.primary == PrimaryMode::Trace;
+    const bool exact = options_.primary == PrimaryMode::IdExact;  // the only mode with a band
     Tracer::State& st = w.state;
     ObjectId objects[kLanes];
     float dist[kLanes];
@@ -130,14 +131,15 @@ void FrameRenderer::tracePackets(int x0, int y0, int x1, int y1, Worker& w) {
                 for (int x = bx; x < ex; ++x) {
                     const std::uint32_t bit = 1u << ((y - by) * side + (x - bx));
                     inside |= bit;
-                    if (trace || resolver_.inBand(x, y)) band |= bit;
+                    if (trace || (exact && resolver_.inBand(x, y))) band |= bit;
                 }
             Tracer::PacketRays rays;
             // id-exact: the pixels off the band trust the ID buffer, resolved together.
             block.shade = block.full = block.done = 0;
             if (inside & ~band) {
                 tracer_.primaryRays(bx, by, rays);
-                resolver_.resolveBlock(bx, by, inside & ~band, rays, st, w.primary, block);
+                resolver_.resolveBlock(bx, by, inside & ~band, rays, options_.primary, st,
+                                       w.primary, block);
             }
             // The band and the pixels the proof gave up on are traced fully, as one packet.
             const std::uint32_t full = band | block.full;

@@ -175,8 +175,8 @@ std::uint32_t PrimaryResolver::doubtLanes(std::uint32_t object, const Tracer::Pa
 }
 
 void PrimaryResolver::resolveBlock(int x0, int y0, std::uint32_t lanes,
-                                   const Tracer::PacketRays& rays, Tracer::State& st,
-                                   PrimaryStats& stats, Block& out) const {
+                                   const Tracer::PacketRays& rays, PrimaryMode mode,
+                                   Tracer::State& st, PrimaryStats& stats, Block& out) const {
     constexpr int side = Tracer::kPacketSide;
     out.shade = out.full = out.done = 0;
     // The block's buffered objects, each with the lanes that name it.
@@ -198,8 +198,8 @@ void PrimaryResolver::resolveBlock(int x0, int y0, std::uint32_t lanes,
             continue;
         }
         Ray ray;
-        if (resolveHit(x, y, id, PrimaryMode::IdExact, st, stats, nullptr, ray, out.hit[k],
-                       out.object[k], out.sample[k]) == Resolved::Shade)
+        if (resolveHit(x, y, id, mode, st, stats, nullptr, ray, out.hit[k], out.object[k],
+                       out.sample[k]) == Resolved::Shade)
             out.shade |= 1u << k;
         else
             out.done |= 1u << k;
@@ -211,13 +211,27 @@ void PrimaryResolver::resolveBlock(int x0, int y0, std::uint32_t lanes,
         const std::uint32_t hit =
             tracer_.intersectPrimaryLanes(object, rays, mask, open, t, st.counter);
         const std::uint32_t missed = mask & ~hit;
-        const std::uint32_t doubted = doubtLanes(object, rays, hit, t, st.counter);
+        const std::uint32_t doubted =
+            mode == PrimaryMode::IdExact ? doubtLanes(object, rays, hit, t, st.counter) : 0u;
         const std::uint32_t trusted = hit & ~doubted;
-        stats.fallback += std::uint64_t(__builtin_popcount(missed));
         stats.retraced += std::uint64_t(__builtin_popcount(doubted));
         stats.trusted += std::uint64_t(__builtin_popcount(trusted));
         st.stats.primary += std::uint64_t(__builtin_popcount(trusted));
-        out.full |= missed | doubted;
+        out.full |= doubted;
+        if (mode == PrimaryMode::IdRaw) {
+            // id-raw trusts a miss too: the background, as resolveHit gives it.
+            stats.trusted += std::uint64_t(__builtin_popcount(missed));
+            st.stats.primary += std::uint64_t(__builtin_popcount(missed));
+            for (std::uint32_t bits = missed; bits; bits &= bits - 1) {
+                const int k = __builtin_ctz(bits);
+                out.sample[k] = tracer_.background();
+                out.sample[k].tests = 0;
+            }
+            out.done |= missed;
+        } else {
+            stats.fallback += std::uint64_t(__builtin_popcount(missed));
+            out.full |= missed;
+        }
         for (std::uint32_t bits = trusted; bits; bits &= bits - 1) {
             const int k = __builtin_ctz(bits);
             out.object[k] = object;

@@ -70,7 +70,7 @@ class PrimaryResolver {
                         PrimaryStats& stats, ShadeSplit* split, Ray& ray, Hit& hit,
                         ObjectIndex& object, PixelSample& out) const;
 
-    // id-exact over a packet: the pixels of the 4x4 block at (x0, y0) in `lanes` (none of them in
+    // The ID modes over a packet: the pixels of the 4x4 block at (x0, y0) in `lanes` (none in
     // the band) resolved together. Buffered objects whose hit is a distance are intersected and
     // proven over SIMD lanes, per object of the block rather than per pixel (a superset of each
     // pixel's doubt tests: never fewer pixels traced fully than resolve's); other pixels go
@@ -83,8 +83,10 @@ class PrimaryResolver {
         Hit hit[Tracer::kPacketSide * Tracer::kPacketSide];
         PixelSample sample[Tracer::kPacketSide * Tracer::kPacketSide];
     };
+    // `mode` is id-raw, id-fallback or id-exact, each as resolve does it per pixel: a lane that
+    // misses its buffered object is background (id-raw) or traced fully; only id-exact doubts.
     void resolveBlock(int x0, int y0, std::uint32_t lanes, const Tracer::PacketRays& rays,
-                      Tracer::State& st, PrimaryStats& stats, Block& out) const;
+                      PrimaryMode mode, Tracer::State& st, PrimaryStats& stats, Block& out) const;
 
   private:
     // doubt over lanes: of the `lanes` that hit `object` at t[k], those a nearer object could

@@ -63,7 +63,9 @@ void barPanel(std::ostringstream& g, const PlotPanel& p, const std::vector<Bar>&
       << "\nunset ylabel\nunset key\nset ytics (";
     for (int i = 0; i < n; ++i)
         g << (i ? ", " : "") << gnuplotQuote(bars[size_t(i)].name) << " " << n - 1 - i;
-    g << ") scale 0\nset xtics nomirror\n";
+    // At most five intervals of tics, whatever room the values took past the bars.
+    g << ") scale 0\nset xtics nomirror 0, " << num(PlotAxis::linearFit(0, p.x.hi, true).step)
+      << "\n";
     for (int i = 0; i < n; ++i) {
         const Bar& b = bars[size_t(i)];
         if (!std::isfinite(b.value)) continue;
