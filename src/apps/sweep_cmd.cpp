@@ -156,14 +156,43 @@ Sweep::Sweep(const SweepArgs& args, std::shared_ptr<const Scene> scene, const Fr
     cpu.render(reference.tracer().camera(), ProxyPlan{}, exact_);
 }
 
-// The CSV is rewritten from what --resume keeps, then grows a row at a time.
+// What a sweep's rows depend on besides their level and mode: a resumed sweep must match it.
+std::string sweepSettings(const SweepArgs& args, const FrameSetup& base) {
+    std::ostringstream s;
+    s << "scene=" << (args.scene.empty() ? "<built-in>" : args.scene)
+      << " size=" << base.frame.width << "x" << base.frame.height << " frames=" << args.frames
+      << " proxy=" << args.frame.proxy << " tess-error=" << args.frame.tessError
+      << " simd=" << args.frame.simd << " threads=" << base.frame.threads << "\n";
+    return s.str();
+}
+
+// The CSV is rewritten from what --resume keeps, then grows a row at a time. --resume keeps the
+// rows of the levels and modes still asked for, and only from a sweep of the same settings
+// (sweep.settings beside the CSV); other rows are dropped, other settings refused.
 void Sweep::openCsv() {
     std::filesystem::create_directories(dir_);
     const std::string csv = (dir_ / "sweep.csv").string();
+    const std::string settingsFile = (dir_ / "sweep.settings").string();
+    const std::string settings = sweepSettings(args_, base_);
     if (args_.resume && std::filesystem::exists(csv)) {
-        rows_ = readSweepCsv(csv);
-        for (const Row& r : rows_) done_.insert({r.level, r.mode});
+        std::ifstream in(settingsFile);
+        std::string before;
+        std::getline(in, before);
+        if (in && before + "\n" != settings)
+            throw Error("sweep: --resume: " + csv + " was measured with " + before + ", not " +
+                        settings.substr(0, settings.size() - 1) +
+                        " (sweep without --resume, or into another folder)");
+        std::set<std::pair<std::string, std::string>> wanted;
+        for (const std::string& m : splitList(args_.modes))
+            for (const std::string& l : splitList(args_.levels))
+                wanted.insert({m == "trace" ? "reference" : l, m});
+        for (const Row& r : readSweepCsv(csv))
+            if (wanted.count({r.level, r.mode}) && !done_.count({r.level, r.mode})) {
+                rows_.push_back(r);
+                done_.insert({r.level, r.mode});
+            }
     }
+    writeFileAtomic(settingsFile, settings);
     {
         std::ofstream out(csv, std::ios::trunc);
         if (!out) throw Error("sweep: cannot write " + csv);

@@ -689,6 +689,27 @@ TEST_F(Cli, SweepWritesCsvJsonPlotAndImagesAndResumes) {
     for (size_t i = 0; i + 1 < csv.size(); ++i) EXPECT_EQ(again[i], csv[i]);
     EXPECT_EQ(again.back().rfind("1px,id-exact,", 0), 0u);
 
+    // Resuming another sweep's folder: other settings are refused in one line, rows of levels or
+    // modes no longer asked for are dropped.
+    Result other = run("sweep " + scene +
+                       " --size 64x48 --frames 1 --levels 20,5120,1px --modes "
+                       "id-raw,id-exact,trace --resume -o " +
+                       path("sw"));
+    EXPECT_EQ(other.exitCode, 1);
+    EXPECT_EQ(lineCount(other.output), 1) << other.output;
+    EXPECT_NE(other.output.find("size=96x72"), std::string::npos) << other.output;
+    EXPECT_NE(other.output.find("not scene="), std::string::npos) << other.output;
+    Result fewer =
+        run("sweep " + scene + " --size 96x72 --frames 1 --levels 20,1px --modes id-raw,trace -o " +
+            path("sw") + " --resume");
+    ASSERT_EQ(fewer.exitCode, 0) << fewer.output;
+    const std::vector<std::string> kept = lines(path("sw/sweep.csv"));
+    ASSERT_EQ(kept.size(), 1u + 1u + 2u) << fewer.output;
+    for (size_t i = 1; i < kept.size(); ++i)
+        EXPECT_TRUE(kept[i].rfind("reference,trace,", 0) == 0 ||
+                    kept[i].find(",id-raw,") != std::string::npos)
+            << kept[i];
+
     Result bad = run("sweep --levels 21 -o " + path("bad"));
     EXPECT_EQ(bad.exitCode, 1);
     EXPECT_NE(bad.output.find("level \"21\": tess: \"21\" must be an icosphere level"),
