@@ -31,10 +31,14 @@ CLI::Validator cliRange(T lo, T hi) {
     return CLI::Validator(
         [lo, hi](std::string& input) {
             T value;
-            if (CLI::detail::lexical_cast(input, value) && !(value < lo || value > hi))
-                return std::string();
-            return "Value " + input + " not in range " + shortestNumber(lo) + " to " +
-                   shortestNumber(hi);
+            const bool number = CLI::detail::lexical_cast(input, value);
+            if (number && !(value < lo || value > hi)) return std::string();
+            const std::string range = shortestNumber(lo) + " to " + shortestNumber(hi);
+            // "--depth -o out.png": the option took the next one as its value.
+            if (!number && input.size() > 1 && input[0] == '-')
+                return "needs a number from " + range + ", not the option " + input;
+            if (!number) return "needs a number from " + range + ", not \"" + input + "\"";
+            return "Value " + input + " not in range " + range;
         },
         desc.str());
 }

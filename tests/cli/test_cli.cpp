@@ -309,6 +309,10 @@ const BadInput kBadInputs[] = {
     // A float bound in its shortest words, not std::to_string's "179.899994".
     {"float_out_of_range", "", "--fov 200", "--fov: Value 200 not in range 0 to 179.9 (", 2},
     {"extra_argument", "", "one.json two.json", "not expected: two.json", 2},
+    // An option without its value takes the next option as it ("--depth -o out.png").
+    {"option_as_value", "", "--depth", "--depth: needs a number from 0 to 64, not the option -o",
+     2},
+    {"word_as_number", "", "--fov wide", "--fov: needs a number from 0 to 179.9, not \"wide\"", 2},
     {"bad_grid", "", "--subsample 30x20", "does not cut 640x480 into square cells"},
     {"grid_not_power_of_two", "", "--subsample 12", "must be a power of two"},
     {"bad_grid_spec", "", "--subsample fine", "--subsample must be COLUMNSxROWS"},
