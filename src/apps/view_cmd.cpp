@@ -107,6 +107,8 @@ const char* kHelp[] = {
     "R          reset the camera",
     "C          print the camera as scene JSON",
     "P          screenshot (paprsek-N.png)",
+    "[ ]        previous / next scene file in the scene's folder",
+    "Drop       open a scene file dropped on the window",
 };
 
 int keyFromToken(const std::string& t) {
@@ -115,12 +117,14 @@ int keyFromToken(const std::string& t) {
     if (t == "space") return GLFW_KEY_SPACE;
     if (t == "plus" || t == "+") return GLFW_KEY_EQUAL;
     if (t == "minus" || t == "-") return GLFW_KEY_MINUS;
+    if (t == "[") return GLFW_KEY_LEFT_BRACKET;
+    if (t == "]") return GLFW_KEY_RIGHT_BRACKET;
     if (t.size() == 1 && std::isalpha(static_cast<unsigned char>(t[0])))
         return GLFW_KEY_A + (std::tolower(static_cast<unsigned char>(t[0])) - 'a');
     if (t.size() == 1 && std::isdigit(static_cast<unsigned char>(t[0])))
         return GLFW_KEY_0 + (t[0] - '0');
     throw Error("view: unknown key \"" + t +
-                "\" in --script (letters, digits, esc, space, +, -, resize)");
+                "\" in --script (letters, digits, esc, space, +, -, [, ], resize)");
 }
 
 // v turned by angle about the unit axis k (Rodrigues).
@@ -184,6 +188,13 @@ class Viewer {
     static void onScroll(GLFWwindow* w, double, double dy) {
         static_cast<Viewer*>(glfwGetWindowUserPointer(w))->scroll_ += dy;
     }
+    static void onDrop(GLFWwindow* w, int count, const char** paths) {
+        if (count > 0) static_cast<Viewer*>(glfwGetWindowUserPointer(w))->dropped_ = paths[0];
+    }
+    // Opens `path`, or keeps the scene on screen and shows why not.
+    void tryOpen(const std::string& path);
+    // The scene file `step` places after the current one among its folder's .json files.
+    std::string sceneInFolder(int step) const;
 
     ViewArgs args_;
     std::unique_ptr<GlfwWindow> window_;
@@ -192,6 +203,7 @@ class Viewer {
     std::string glRenderer_;
 
     std::string path_, error_;
+    std::string dropped_;  // a file dropped on the window, opened on the next frame
     std::unique_ptr<SceneFileWatcher> watcher_;
     std::shared_ptr<const Scene> base_;
     std::shared_ptr<Scene> scene_;  // the base, or its animated copy
@@ -230,6 +242,36 @@ void Viewer::openScene(const std::string& path, std::shared_ptr<Scene> scene) {
     path_ = path;
     setScene(scene);
     resetCamera();
+}
+
+void Viewer::tryOpen(const std::string& path) {
+    try {
+        openScene(path);
+        std::fprintf(stderr, "view: opened %s\n", path.c_str());
+    } catch (const Error& e) {
+        error_ = e.what();
+        std::fprintf(stderr, "paprsek: %s (keeping the last good scene)\n", e.what());
+    }
+}
+
+std::string Viewer::sceneInFolder(int step) const {
+    namespace fs = std::filesystem;
+    // The built-in scene has no folder: the shipped scenes' is its.
+    const fs::path current = path_.empty() || !fs::exists(path_) ? fs::path() : fs::path(path_);
+    const fs::path folder =
+        current.empty() ? fs::path(assetDir()) / "scenes" : current.parent_path();
+    std::vector<fs::path> files;
+    std::error_code ec;
+    for (const fs::directory_entry& e : fs::directory_iterator(folder.empty() ? "." : folder, ec))
+        if (e.is_regular_file(ec) && e.path().extension() == ".json") files.push_back(e.path());
+    if (files.empty()) return "";
+    std::sort(files.begin(), files.end());
+    auto at = std::find_if(files.begin(), files.end(), [&](const fs::path& f) {
+        return !current.empty() && fs::equivalent(f, current, ec);
+    });
+    const long n = long(files.size());
+    const long i = at == files.end() ? (step > 0 ? -1 : 0) : long(at - files.begin());
+    return files[size_t(((i + step) % n + n) % n)].string();
 }
 
 void Viewer::setScene(std::shared_ptr<Scene> scene) {
@@ -290,13 +332,14 @@ void Viewer::key(int k) {
         case GLFW_KEY_1:
         case GLFW_KEY_2:
         case GLFW_KEY_3:
-            try {
-                openScene(builtInScene(k - GLFW_KEY_0));
-            } catch (const Error& e) {
-                error_ = e.what();
-                std::fprintf(stderr, "paprsek: %s (keeping the last good scene)\n", e.what());
-            }
+            tryOpen(builtInScene(k - GLFW_KEY_0));
             break;
+        case GLFW_KEY_LEFT_BRACKET:
+        case GLFW_KEY_RIGHT_BRACKET: {
+            const std::string next = sceneInFolder(k == GLFW_KEY_RIGHT_BRACKET ? 1 : -1);
+            if (!next.empty()) tryOpen(next);
+            break;
+        }
         default:
             frameKey(k);
             break;
@@ -567,6 +610,7 @@ void Viewer::open() {
     glfwSetWindowUserPointer(window_->handle(), this);
     glfwSetKeyCallback(window_->handle(), onKey);
     glfwSetScrollCallback(window_->handle(), onScroll);
+    glfwSetDropCallback(window_->handle(), onDrop);
     glfwSwapInterval(0);
     glRenderer_ = currentGlInfo().renderer;
     // The auto fill: gl on a GPU, the CPU's lane fill where GL itself runs on the CPU.
@@ -592,6 +636,10 @@ int Viewer::run() {
         while (!keys_.empty() && !quit_) {
             key(keys_.front());
             keys_.pop_front();
+        }
+        if (!dropped_.empty()) {
+            tryOpen(dropped_);
+            dropped_.clear();
         }
         if (quit_) break;
         auto now = std::chrono::steady_clock::now();

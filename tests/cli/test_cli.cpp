@@ -506,6 +506,20 @@ TEST_F(Cli, ViewKeysSwitchScenesDrawTheGridAndEscQuits) {
     Rgba8Image a = readImage8(path("one.png")), b = readImage8(path("two.png"));
     EXPECT_GT(compareImages(a, b).meanAbs, 20.0) << "key 2 switches to scene 2";
 
+    // [ and ]: the scene files of the scene's folder in name order, wrapping around.
+    const std::string scene3 = test::sourcePath("assets/scenes/scene3.json");
+    Result next = run("view " + scene3 + " --size 160x120 --frames 3 --script ']' --screenshot " +
+                          path("next.png"),
+                      kXvfbPrefix);
+    ASSERT_EQ(next.exitCode, 0) << next.output;
+    EXPECT_NE(next.output.find("view: opened " + test::sourcePath("assets/scenes/csg.json")),
+              std::string::npos)
+        << next.output;
+    Result back = run("view " + scene3 + " --size 160x120 --frames 3 --script '[ ['", kXvfbPrefix);
+    ASSERT_EQ(back.exitCode, 0) << back.output;
+    EXPECT_NE(back.output.find("scene1.json"), std::string::npos) << back.output;
+    EXPECT_EQ(back.output.find("csg.json"), std::string::npos) << back.output;
+
     Result grid =
         run("view --size 320x240 --frames 3 --script g --screenshot " + path("g.png"), kXvfbPrefix);
     ASSERT_EQ(grid.exitCode, 0) << grid.output;
