@@ -10,42 +10,42 @@ set tmargin at screen 0.921875
 set bmargin at screen 0.773777
 unset logscale x
 unset logscale y
-set xrange [0:89.0899]
+set xrange [0:103.188]
 set yrange [-0.6:7.6]
 set title 'scene1: frames per second (blue paprsek, orange Embree)' font ',11'
 set xlabel 'frames per second'
 unset ylabel
 unset key
 set ytics ('trace' 7, 'id-raw' 6, 'id-fallback' 5, 'id-exact' 4, 'id-exact --tess auto' 3, 'subsample 20x15' 2, 'subsample 80x60' 1, 'embree' 0) scale 0
-set xtics nomirror 0, 20
-set label '69.0 fps' at first 72.4218, first 7 offset 0.8,0 left front font ',9'
-set label '28.6 fps' at first 34.4252, first 6 offset 0.8,0 left front font ',9'
-set label '29.8 fps' at first 35.6091, first 5 offset 0.8,0 left front font ',9'
-set label '52.8 fps' at first 64.3675, first 4 offset 0.8,0 left front font ',9'
-set label '53.4 fps' at first 56.9496, first 3 offset 0.8,0 left front font ',9'
-set label '47.7 fps' at first 52.778, first 2 offset 0.8,0 left front font ',9'
-set label '50.7 fps' at first 64.1318, first 1 offset 0.8,0 left front font ',9'
-set label '24.5 fps' at first 25.8759, first 0 offset 0.8,0 left front font ',9'
+set xtics nomirror 0, 50
+set label '60.6 fps' at first 83.8821, first 7 offset 0.8,0 left front font ',9'
+set label '51.6 fps' at first 66.7922, first 6 offset 0.8,0 left front font ',9'
+set label '59.0 fps' at first 75.2321, first 5 offset 0.8,0 left front font ',9'
+set label '61.8 fps' at first 65.3821, first 4 offset 0.8,0 left front font ',9'
+set label '51.5 fps' at first 54.6983, first 3 offset 0.8,0 left front font ',9'
+set label '48.7 fps' at first 52.2772, first 2 offset 0.8,0 left front font ',9'
+set label '49.1 fps' at first 51.2526, first 1 offset 0.8,0 left front font ',9'
+set label '23.7 fps' at first 25.6433, first 0 offset 0.8,0 left front font ',9'
 plot NaN notitle, '-' using ($1/2):2:(0):1:($2-0.34):($2+0.34) with boxxyerror fs solid 0.85 noborder lc rgb '#1f5fb4' notitle, '-' using 1:2:3:4 with xerrorbars pt 0 lw 1.2 lc rgb '#202020' notitle, '-' using ($1/2):2:(0):1:($2-0.34):($2+0.34) with boxxyerror fs solid 0.85 noborder lc rgb '#e08a1e' notitle, '-' using 1:2:3:4 with xerrorbars pt 0 lw 1.2 lc rgb '#202020' notitle
-68.9751 7 56.6524 72.4218
-28.6173 6 26.7997 34.4252
-29.7586 5 27.8721 35.6091
-52.7587 4 44.9129 64.3675
-53.391 3 47.1821 56.9496
-47.6522 2 39.6855 52.778
-50.6753 1 39.7436 64.1318
+60.5876 7 40.6426 83.8821
+51.5679 6 36.8334 66.7922
+59.0302 5 43.5793 75.2321
+61.8114 4 45.7287 65.3821
+51.5399 3 40.6532 54.6983
+48.7371 2 36.4413 52.2772
+49.0899 1 39.2235 51.2526
 e
-68.9751 7 56.6524 72.4218
-28.6173 6 26.7997 34.4252
-29.7586 5 27.8721 35.6091
-52.7587 4 44.9129 64.3675
-53.391 3 47.1821 56.9496
-47.6522 2 39.6855 52.778
-50.6753 1 39.7436 64.1318
+60.5876 7 40.6426 83.8821
+51.5679 6 36.8334 66.7922
+59.0302 5 43.5793 75.2321
+61.8114 4 45.7287 65.3821
+51.5399 3 40.6532 54.6983
+48.7371 2 36.4413 52.2772
+49.0899 1 39.2235 51.2526
 e
-24.5211 0 22.0788 25.8759
+23.7336 0 19.6481 25.6433
 e
-24.5211 0 22.0788 25.8759
+23.7336 0 19.6481 25.6433
 e
 reset
 set grid x lc rgb '#dddddd'
@@ -55,7 +55,7 @@ set tmargin at screen 0.921875
 set bmargin at screen 0.773777
 unset logscale x
 unset logscale y
-set xrange [0:473.554]
+set xrange [0:460.743]
 set yrange [-1.4:3.6]
 set title 'scene1: ray kernels alone' font ',11'
 set xlabel 'million rays per second'
@@ -63,22 +63,22 @@ unset ylabel
 unset key
 set ytics ('primary rays' 3, 'shadow rays' 2, 'embree primary rays x16' 1, 'embree shadow rays x16' 0) scale 0
 set xtics nomirror 0, 100
-set label '116.9 Mrays/s' at first 126.177, first 3 offset 0.8,0 left front font ',9'
-set label '215.6 Mrays/s' at first 236.191, first 2 offset 0.8,0 left front font ',9'
-set label '28.8 Mrays/s' at first 32.1593, first 1 offset 0.8,0 left front font ',9'
-set label '41.9 Mrays/s' at first 45.7059, first 0 offset 0.8,0 left front font ',9'
+set label '96.6 Mrays/s' at first 121.152, first 3 offset 0.8,0 left front font ',9'
+set label '210.6 Mrays/s' at first 229.801, first 2 offset 0.8,0 left front font ',9'
+set label '29.3 Mrays/s' at first 31.0022, first 1 offset 0.8,0 left front font ',9'
+set label '40.4 Mrays/s' at first 43.7568, first 0 offset 0.8,0 left front font ',9'
 plot NaN notitle, '-' using ($1/2):2:(0):1:($2-0.34):($2+0.34) with boxxyerror fs solid 0.85 noborder lc rgb '#1f5fb4' notitle, '-' using 1:2:3:4 with xerrorbars pt 0 lw 1.2 lc rgb '#202020' notitle, '-' using ($1/2):2:(0):1:($2-0.34):($2+0.34) with boxxyerror fs solid 0.85 noborder lc rgb '#e08a1e' notitle, '-' using 1:2:3:4 with xerrorbars pt 0 lw 1.2 lc rgb '#202020' notitle
-116.921 3 89.922 126.177
-215.559 2 137.634 236.191
+96.6199 3 42.7897 121.152
+210.633 2 147.507 229.801
 e
-116.921 3 89.922 126.177
-215.559 2 137.634 236.191
+96.6199 3 42.7897 121.152
+210.633 2 147.507 229.801
 e
-28.8316 1 24.535 32.1593
-41.9105 0 30.5999 45.7059
+29.32 1 24.1312 31.0022
+40.4219 0 27.3948 43.7568
 e
-28.8316 1 24.535 32.1593
-41.9105 0 30.5999 45.7059
+29.32 1 24.1312 31.0022
+40.4219 0 27.3948 43.7568
 e
 reset
 set grid lc rgb '#dddddd'
@@ -97,30 +97,30 @@ set xlabel 'lights'
 set ylabel 'frames per second'
 set key at screen 0.865385,0.921875 left top Left reverse samplen 2 font ',9'
 plot '-' using 1:2:3:4 with yerrorlines lw 1.5 pt 7 ps 0.7 lc rgb '#1f5fb4' title 'trace (all on)', '-' using 1:2:3:4 with yerrorlines lw 1.5 pt 7 ps 0.7 lc rgb '#2a9a3c' title 'trace --no-precompute', '-' using 1:2:3:4 with yerrorlines lw 1.5 pt 7 ps 0.7 lc rgb '#d2561c' title 'trace --no-camera-space', '-' using 1:2:3:4 with yerrorlines lw 1.5 pt 7 ps 0.7 lc rgb '#8e44ad' title 'trace --no-shadow-cache', '-' using 1:2:3:4 with yerrorlines lw 1.5 pt 7 ps 0.7 lc rgb '#7f7f7f' title 'trace --no-shadow-packets'
-1 94.3273 81.7374 98.8045
-2 79.8517 60.6053 83.0855
-4 62.7015 56.5851 65.4712
-8 41.2371 34.0682 43.63
+1 87.567 53.0653 94.3432
+2 80.6754 51.6801 84.6819
+4 57.3524 44.2744 59.8
+8 43.7945 36.3795 45.6602
 e
-1 54.6334 36.1479 56.8282
-2 50.9778 45.3174 52.7855
-4 44.1217 41.4554 45.1775
-8 33.2449 31.9345 34.3684
+1 55.5895 47.3518 58.4546
+2 51.3019 35.4891 53.3891
+4 39.9182 33.5748 42.8984
+8 31.8348 27.8519 32.9839
 e
-1 52.5437 41.7727 57.0216
-2 50.5249 43.9845 52.5467
-4 41.559 36.6067 44.7774
-8 33.4044 30.0001 34.3777
+1 54.0408 51.291 57.0978
+2 49.52 35.754 50.8006
+4 41.4757 39.0514 43.4567
+8 31.6307 29.8361 32.9098
 e
-1 90.8998 67.1578 97.7574
-2 82.066 73.9104 84.0569
-4 60.4597 47.9382 64.1853
-8 43.3214 41.642 45.5394
+1 89.2352 45.0489 93.5699
+2 40.0539 37.5177 81.9242
+4 58.3796 51.8796 62.1976
+8 41.5837 33.5838 43.0801
 e
-1 47.6159 39.5382 51.8057
-2 35.3662 34.1537 36.5408
-4 17.5328 16.8335 17.8573
-8 11.7453 10.089 12.1427
+1 46.5142 34.7109 51.0376
+2 32.3093 25.4726 33.6043
+4 20.9584 20.1236 22.1499
+8 11.4185 9.68345 12.1746
 e
 reset
 set grid x lc rgb '#dddddd'
@@ -130,7 +130,7 @@ set tmargin at screen 0.685462
 set bmargin at screen 0.537364
 unset logscale x
 unset logscale y
-set xrange [0:17.7369]
+set xrange [0:17.1542]
 set yrange [-0.6:7.6]
 set title 'scene2: frames per second (blue paprsek, orange Embree)' font ',11'
 set xlabel 'frames per second'
@@ -138,34 +138,34 @@ unset ylabel
 unset key
 set ytics ('trace' 7, 'id-raw' 6, 'id-fallback' 5, 'id-exact' 4, 'id-exact --tess auto' 3, 'subsample 20x15' 2, 'subsample 80x60' 1, 'embree' 0) scale 0
 set xtics nomirror 0, 5
-set label '12.0 fps' at first 12.2291, first 7 offset 0.8,0 left front font ',9'
-set label '2.74 fps' at first 2.75368, first 6 offset 0.8,0 left front font ',9'
-set label '2.79 fps' at first 2.81455, first 5 offset 0.8,0 left front font ',9'
-set label '11.0 fps' at first 11.271, first 4 offset 0.8,0 left front font ',9'
-set label '11.3 fps' at first 11.6869, first 3 offset 0.8,0 left front font ',9'
-set label '13.1 fps' at first 13.6151, first 2 offset 0.8,0 left front font ',9'
-set label '13.8 fps' at first 14.4185, first 1 offset 0.8,0 left front font ',9'
-set label '1.74 fps' at first 1.74658, first 0 offset 0.8,0 left front font ',9'
+set label '11.8 fps' at first 12.3386, first 7 offset 0.8,0 left front font ',9'
+set label '11.0 fps' at first 12.0778, first 6 offset 0.8,0 left front font ',9'
+set label '11.5 fps' at first 12.135, first 5 offset 0.8,0 left front font ',9'
+set label '9.17 fps' at first 11.5462, first 4 offset 0.8,0 left front font ',9'
+set label '8.69 fps' at first 11.1829, first 3 offset 0.8,0 left front font ',9'
+set label '10.7 fps' at first 13.1785, first 2 offset 0.8,0 left front font ',9'
+set label '13.2 fps' at first 13.9447, first 1 offset 0.8,0 left front font ',9'
+set label '1.58 fps' at first 1.57884, first 0 offset 0.8,0 left front font ',9'
 plot NaN notitle, '-' using ($1/2):2:(0):1:($2-0.34):($2+0.34) with boxxyerror fs solid 0.85 noborder lc rgb '#1f5fb4' notitle, '-' using 1:2:3:4 with xerrorbars pt 0 lw 1.2 lc rgb '#202020' notitle, '-' using ($1/2):2:(0):1:($2-0.34):($2+0.34) with boxxyerror fs solid 0.85 noborder lc rgb '#e08a1e' notitle, '-' using 1:2:3:4 with xerrorbars pt 0 lw 1.2 lc rgb '#202020' notitle
-11.9896 7 11.6956 12.2291
-2.73523 6 2.70813 2.75368
-2.78986 5 2.71321 2.81455
-11.049 4 10.6305 11.271
-11.292 3 9.24419 11.6869
-13.1219 2 11.9881 13.6151
-13.7926 1 10.2727 14.4185
+11.8375 7 9.63076 12.3386
+11.0337 6 10.2115 12.0778
+11.5052 5 9.30873 12.135
+9.17414 4 8.51346 11.5462
+8.68941 3 6.62068 11.1829
+10.6934 2 9.72252 13.1785
+13.2229 1 11.5688 13.9447
 e
-11.9896 7 11.6956 12.2291
-2.73523 6 2.70813 2.75368
-2.78986 5 2.71321 2.81455
-11.049 4 10.6305 11.271
-11.292 3 9.24419 11.6869
-13.1219 2 11.9881 13.6151
-13.7926 1 10.2727 14.4185
+11.8375 7 9.63076 12.3386
+11.0337 6 10.2115 12.0778
+11.5052 5 9.30873 12.135
+9.17414 4 8.51346 11.5462
+8.68941 3 6.62068 11.1829
+10.6934 2 9.72252 13.1785
+13.2229 1 11.5688 13.9447
 e
-1.74336 0 1.72724 1.74658
+1.57507 0 1.5037 1.57884
 e
-1.74336 0 1.72724 1.74658
+1.57507 0 1.5037 1.57884
 e
 reset
 set grid x lc rgb '#dddddd'
@@ -175,7 +175,7 @@ set tmargin at screen 0.685462
 set bmargin at screen 0.537364
 unset logscale x
 unset logscale y
-set xrange [0:715.72]
+set xrange [0:611.091]
 set yrange [-1.4:3.6]
 set title 'scene2: ray kernels alone' font ',11'
 set xlabel 'million rays per second'
@@ -183,22 +183,22 @@ unset ylabel
 unset key
 set ytics ('primary rays' 3, 'shadow rays' 2, 'embree primary rays x16' 1, 'embree shadow rays x16' 0) scale 0
 set xtics nomirror 0, 200
-set label '134.4 Mrays/s' at first 143.17, first 3 offset 0.8,0 left front font ',9'
-set label '329.4 Mrays/s' at first 356.974, first 2 offset 0.8,0 left front font ',9'
-set label '30.5 Mrays/s' at first 31.3438, first 1 offset 0.8,0 left front font ',9'
-set label '24.3 Mrays/s' at first 25.8697, first 0 offset 0.8,0 left front font ',9'
+set label '129.7 Mrays/s' at first 136.45, first 3 offset 0.8,0 left front font ',9'
+set label '282.1 Mrays/s' at first 304.789, first 2 offset 0.8,0 left front font ',9'
+set label '28.3 Mrays/s' at first 30.5054, first 1 offset 0.8,0 left front font ',9'
+set label '22.6 Mrays/s' at first 24.7321, first 0 offset 0.8,0 left front font ',9'
 plot NaN notitle, '-' using ($1/2):2:(0):1:($2-0.34):($2+0.34) with boxxyerror fs solid 0.85 noborder lc rgb '#1f5fb4' notitle, '-' using 1:2:3:4 with xerrorbars pt 0 lw 1.2 lc rgb '#202020' notitle, '-' using ($1/2):2:(0):1:($2-0.34):($2+0.34) with boxxyerror fs solid 0.85 noborder lc rgb '#e08a1e' notitle, '-' using 1:2:3:4 with xerrorbars pt 0 lw 1.2 lc rgb '#202020' notitle
-134.392 3 66.0904 143.17
-329.408 2 244.332 356.974
+129.746 3 74.6291 136.45
+282.082 2 251.653 304.789
 e
-134.392 3 66.0904 143.17
-329.408 2 244.332 356.974
+129.746 3 74.6291 136.45
+282.082 2 251.653 304.789
 e
-30.5303 1 27.8721 31.3438
-24.2696 0 22.0763 25.8697
+28.3354 1 25.3778 30.5054
+22.6308 0 19.5363 24.7321
 e
-30.5303 1 27.8721 31.3438
-24.2696 0 22.0763 25.8697
+28.3354 1 25.3778 30.5054
+22.6308 0 19.5363 24.7321
 e
 reset
 set grid lc rgb '#dddddd'
@@ -217,30 +217,30 @@ set xlabel 'lights'
 set ylabel 'frames per second'
 set key at screen 0.865385,0.685462 left top Left reverse samplen 2 font ',9'
 plot '-' using 1:2:3:4 with yerrorlines lw 1.5 pt 7 ps 0.7 lc rgb '#1f5fb4' title 'trace (all on)', '-' using 1:2:3:4 with yerrorlines lw 1.5 pt 7 ps 0.7 lc rgb '#2a9a3c' title 'trace --no-precompute', '-' using 1:2:3:4 with yerrorlines lw 1.5 pt 7 ps 0.7 lc rgb '#d2561c' title 'trace --no-camera-space', '-' using 1:2:3:4 with yerrorlines lw 1.5 pt 7 ps 0.7 lc rgb '#8e44ad' title 'trace --no-shadow-cache', '-' using 1:2:3:4 with yerrorlines lw 1.5 pt 7 ps 0.7 lc rgb '#7f7f7f' title 'trace --no-shadow-packets'
-1 18.5049 16.165 18.7795
-2 15.8337 15.3505 16.7926
-4 11.6536 10.9634 12.9623
-8 9.54468 9.09678 9.61474
+1 13.9903 12.6681 16.7886
+2 14.9338 11.5389 15.9988
+4 7.48683 6.96976 10.1983
+8 8.85082 8.70731 9.17322
 e
-1 15.3399 13.237 16.1609
-2 13.9023 12.3218 14.5278
-4 11.6897 11.0142 12.0215
-8 8.81094 8.60556 8.97521
+1 10.9878 10.5547 11.86
+2 11.2942 6.83055 13.1402
+4 9.25778 7.95437 11.2883
+8 8.71284 8.12057 9.25883
 e
-1 15.6231 13.161 16.653
-2 14.2568 11.3231 14.8195
-4 11.9851 11.438 12.2726
-8 9.35106 9.1493 9.62677
+1 11.917 7.92682 13.486
+2 12.7206 10.8285 13.9777
+4 11.1255 9.54763 11.4564
+8 8.87751 8.5792 9.09083
 e
-1 17.6736 16.5229 18.5046
-2 15.8511 13.721 16.4223
-4 13.092 12.9447 13.2557
-8 9.70283 9.57965 9.90864
+1 16.8648 14.3272 17.3745
+2 10.1303 8.11688 11.7729
+4 12.5226 11.8331 13.2093
+8 8.54114 6.90384 9.36032
 e
-1 7.75904 7.50677 7.97919
-2 5.71372 5.65592 5.75377
-4 3.46327 3.43576 3.47281
-8 1.97852 1.92149 2.04394
+1 6.9904 6.81821 7.54706
+2 3.05845 3.01604 3.12011
+4 2.76424 2.56883 3.24753
+8 1.87454 1.81032 1.91284
 e
 reset
 set grid x lc rgb '#dddddd'
@@ -250,7 +250,7 @@ set tmargin at screen 0.449049
 set bmargin at screen 0.300951
 unset logscale x
 unset logscale y
-set xrange [0:83.4732]
+set xrange [0:81.2497]
 set yrange [-0.6:7.6]
 set title 'scene3: frames per second (blue paprsek, orange Embree)' font ',11'
 set xlabel 'frames per second'
@@ -258,34 +258,34 @@ unset ylabel
 unset key
 set ytics ('trace' 7, 'id-raw' 6, 'id-fallback' 5, 'id-exact' 4, 'id-exact --tess auto' 3, 'subsample 20x15' 2, 'subsample 80x60' 1, 'embree' 0) scale 0
 set xtics nomirror 0, 20
-set label '45.7 fps' at first 46.9561, first 7 offset 0.8,0 left front font ',9'
-set label '17.6 fps' at first 17.7776, first 6 offset 0.8,0 left front font ',9'
-set label '17.5 fps' at first 17.6869, first 5 offset 0.8,0 left front font ',9'
-set label '36.5 fps' at first 37.292, first 4 offset 0.8,0 left front font ',9'
-set label '33.6 fps' at first 35.5644, first 3 offset 0.8,0 left front font ',9'
-set label '61.9 fps' at first 67.856, first 2 offset 0.8,0 left front font ',9'
-set label '59.3 fps' at first 62.2812, first 1 offset 0.8,0 left front font ',9'
-set label '10.3 fps' at first 10.4961, first 0 offset 0.8,0 left front font ',9'
+set label '42.9 fps' at first 46.2293, first 7 offset 0.8,0 left front font ',9'
+set label '37.6 fps' at first 39.3732, first 6 offset 0.8,0 left front font ',9'
+set label '40.8 fps' at first 43.8443, first 5 offset 0.8,0 left front font ',9'
+set label '36.4 fps' at first 38.0958, first 4 offset 0.8,0 left front font ',9'
+set label '26.7 fps' at first 35.3242, first 3 offset 0.8,0 left front font ',9'
+set label '50.4 fps' at first 65.7566, first 2 offset 0.8,0 left front font ',9'
+set label '53.7 fps' at first 66.0485, first 1 offset 0.8,0 left front font ',9'
+set label '7.78 fps' at first 7.92374, first 0 offset 0.8,0 left front font ',9'
 plot NaN notitle, '-' using ($1/2):2:(0):1:($2-0.34):($2+0.34) with boxxyerror fs solid 0.85 noborder lc rgb '#1f5fb4' notitle, '-' using 1:2:3:4 with xerrorbars pt 0 lw 1.2 lc rgb '#202020' notitle, '-' using ($1/2):2:(0):1:($2-0.34):($2+0.34) with boxxyerror fs solid 0.85 noborder lc rgb '#e08a1e' notitle, '-' using 1:2:3:4 with xerrorbars pt 0 lw 1.2 lc rgb '#202020' notitle
-45.6643 7 42.4701 46.9561
-17.5733 6 16.7356 17.7776
-17.4616 5 14.4497 17.6869
-36.5452 4 34.4948 37.292
-33.5926 3 27.557 35.5644
-61.9085 2 56.9139 67.856
-59.29 1 53.6265 62.2812
+42.8923 7 36.3531 46.2293
+37.6116 6 34.4979 39.3732
+40.7902 5 29.5742 43.8443
+36.4451 4 22.0916 38.0958
+26.7183 3 21.2695 35.3242
+50.4017 2 45.6671 65.7566
+53.7423 1 41.8228 66.0485
 e
-45.6643 7 42.4701 46.9561
-17.5733 6 16.7356 17.7776
-17.4616 5 14.4497 17.6869
-36.5452 4 34.4948 37.292
-33.5926 3 27.557 35.5644
-61.9085 2 56.9139 67.856
-59.29 1 53.6265 62.2812
+42.8923 7 36.3531 46.2293
+37.6116 6 34.4979 39.3732
+40.7902 5 29.5742 43.8443
+36.4451 4 22.0916 38.0958
+26.7183 3 21.2695 35.3242
+50.4017 2 45.6671 65.7566
+53.7423 1 41.8228 66.0485
 e
-10.3077 0 9.22228 10.4961
+7.78235 0 7.06314 7.92374
 e
-10.3077 0 9.22228 10.4961
+7.78235 0 7.06314 7.92374
 e
 reset
 set grid x lc rgb '#dddddd'
@@ -295,7 +295,7 @@ set tmargin at screen 0.449049
 set bmargin at screen 0.300951
 unset logscale x
 unset logscale y
-set xrange [0:593.009]
+set xrange [0:625.624]
 set yrange [-1.4:3.6]
 set title 'scene3: ray kernels alone' font ',11'
 set xlabel 'million rays per second'
@@ -303,22 +303,22 @@ unset ylabel
 unset key
 set ytics ('primary rays' 3, 'shadow rays' 2, 'embree primary rays x16' 1, 'embree shadow rays x16' 0) scale 0
 set xtics nomirror 0, 200
-set label '130.3 Mrays/s' at first 133.932, first 3 offset 0.8,0 left front font ',9'
-set label '266.2 Mrays/s' at first 295.77, first 2 offset 0.8,0 left front font ',9'
-set label '24.8 Mrays/s' at first 25.3749, first 1 offset 0.8,0 left front font ',9'
-set label '29.6 Mrays/s' at first 30.786, first 0 offset 0.8,0 left front font ',9'
+set label '95.3 Mrays/s' at first 105.383, first 3 offset 0.8,0 left front font ',9'
+set label '263.1 Mrays/s' at first 312.037, first 2 offset 0.8,0 left front font ',9'
+set label '21.8 Mrays/s' at first 26.5473, first 1 offset 0.8,0 left front font ',9'
+set label '28.0 Mrays/s' at first 29.1914, first 0 offset 0.8,0 left front font ',9'
 plot NaN notitle, '-' using ($1/2):2:(0):1:($2-0.34):($2+0.34) with boxxyerror fs solid 0.85 noborder lc rgb '#1f5fb4' notitle, '-' using 1:2:3:4 with xerrorbars pt 0 lw 1.2 lc rgb '#202020' notitle, '-' using ($1/2):2:(0):1:($2-0.34):($2+0.34) with boxxyerror fs solid 0.85 noborder lc rgb '#e08a1e' notitle, '-' using 1:2:3:4 with xerrorbars pt 0 lw 1.2 lc rgb '#202020' notitle
-130.32 3 105.282 133.932
-266.242 2 196.06 295.77
+95.3243 3 35.7194 105.383
+263.051 2 152.231 312.037
 e
-130.32 3 105.282 133.932
-266.242 2 196.06 295.77
+95.3243 3 35.7194 105.383
+263.051 2 152.231 312.037
 e
-24.7913 1 21.5251 25.3749
-29.6209 0 27.6554 30.786
+21.8075 1 18.9399 26.5473
+27.9781 0 23.4155 29.1914
 e
-24.7913 1 21.5251 25.3749
-29.6209 0 27.6554 30.786
+21.8075 1 18.9399 26.5473
+27.9781 0 23.4155 29.1914
 e
 reset
 set grid lc rgb '#dddddd'
@@ -337,30 +337,30 @@ set xlabel 'lights'
 set ylabel 'frames per second'
 set key at screen 0.865385,0.449049 left top Left reverse samplen 2 font ',9'
 plot '-' using 1:2:3:4 with yerrorlines lw 1.5 pt 7 ps 0.7 lc rgb '#1f5fb4' title 'trace (all on)', '-' using 1:2:3:4 with yerrorlines lw 1.5 pt 7 ps 0.7 lc rgb '#2a9a3c' title 'trace --no-precompute', '-' using 1:2:3:4 with yerrorlines lw 1.5 pt 7 ps 0.7 lc rgb '#d2561c' title 'trace --no-camera-space', '-' using 1:2:3:4 with yerrorlines lw 1.5 pt 7 ps 0.7 lc rgb '#8e44ad' title 'trace --no-shadow-cache', '-' using 1:2:3:4 with yerrorlines lw 1.5 pt 7 ps 0.7 lc rgb '#7f7f7f' title 'trace --no-shadow-packets'
-1 51.0251 48.4435 52.7858
-2 46.7177 43.4934 47.5581
-4 41.229 39.2517 42.012
-8 35.0743 32.4241 35.4739
+1 47.8958 38.4157 50.0809
+2 42.7479 33.3187 46.0259
+4 38.4077 30.3249 41.365
+8 33.9507 28.2109 35.4745
 e
-1 40.8042 39.8149 41.5747
-2 38.2124 36.7177 38.8166
-4 34.3509 31.0813 34.7339
-8 29.9023 28.8043 30.2514
+1 37.0721 34.7464 40.7563
+2 29.2056 27.4394 30.2713
+4 31.6526 29.5967 33.5206
+8 28.2238 25.8562 29.9067
 e
-1 41.6475 32.5663 42.3713
-2 38.4553 33.0809 39.0964
-4 34.267 30.1936 34.7507
-8 30.1517 27.755 30.5211
+1 38.2112 35.3456 40.8338
+2 29.4979 26.5799 35.8798
+4 31.7995 30.3713 33.072
+8 28.0322 23.8875 30.3057
 e
-1 51.6639 41.827 53.2136
-2 45.9103 44.0263 47.1222
-4 40.5168 35.486 41.6755
-8 34.5773 30.0806 35.5957
+1 48.9018 36.619 51.3679
+2 37.0312 35.0938 45.4955
+4 39.7917 37.1168 41.5908
+8 33.722 31.8105 35.302
 e
-1 28.4777 27.0047 29.2071
-2 21.8588 21.2632 22.1136
-4 16.5052 14.5221 16.9835
-8 11.6361 9.62881 11.7009
+1 27.0258 24.4032 28.4629
+2 16.2751 15.7739 17.0125
+4 16.4579 15.897 16.8731
+8 11.4622 11.3053 11.7238
 e
 reset
 set grid x lc rgb '#dddddd'
@@ -370,7 +370,7 @@ set tmargin at screen 0.212636
 set bmargin at screen 0.064538
 unset logscale x
 unset logscale y
-set xrange [0:86.5744]
+set xrange [0:84.6426]
 set yrange [-0.6:7.6]
 set title 'spheres1000: frames per second (blue paprsek, orange Embree)' font ',11'
 set xlabel 'frames per second'
@@ -378,34 +378,34 @@ unset ylabel
 unset key
 set ytics ('trace' 7, 'id-raw' 6, 'id-fallback' 5, 'id-exact' 4, 'id-exact --tess auto' 3, 'subsample 20x15' 2, 'subsample 80x60' 1, 'embree' 0) scale 0
 set xtics nomirror 0, 20
-set label '68.3 fps' at first 70.3769, first 7 offset 0.8,0 left front font ',9'
-set label '29.2 fps' at first 29.8918, first 6 offset 0.8,0 left front font ',9'
-set label '28.9 fps' at first 34.3905, first 5 offset 0.8,0 left front font ',9'
-set label '50.7 fps' at first 53.9409, first 4 offset 0.8,0 left front font ',9'
-set label '36.3 fps' at first 38.4753, first 3 offset 0.8,0 left front font ',9'
-set label '39.1 fps' at first 40.8168, first 2 offset 0.8,0 left front font ',9'
-set label '35.5 fps' at first 36.9163, first 1 offset 0.8,0 left front font ',9'
-set label '21.4 fps' at first 21.9684, first 0 offset 0.8,0 left front font ',9'
+set label '66.5 fps' at first 68.8066, first 7 offset 0.8,0 left front font ',9'
+set label '57.6 fps' at first 59.8824, first 6 offset 0.8,0 left front font ',9'
+set label '57.5 fps' at first 59.6637, first 5 offset 0.8,0 left front font ',9'
+set label '52.7 fps' at first 54.4268, first 4 offset 0.8,0 left front font ',9'
+set label '27.9 fps' at first 37.4796, first 3 offset 0.8,0 left front font ',9'
+set label '30.8 fps' at first 36.3106, first 2 offset 0.8,0 left front font ',9'
+set label '27.5 fps' at first 33.2829, first 1 offset 0.8,0 left front font ',9'
+set label '20.3 fps' at first 21.4417, first 0 offset 0.8,0 left front font ',9'
 plot NaN notitle, '-' using ($1/2):2:(0):1:($2-0.34):($2+0.34) with boxxyerror fs solid 0.85 noborder lc rgb '#1f5fb4' notitle, '-' using 1:2:3:4 with xerrorbars pt 0 lw 1.2 lc rgb '#202020' notitle, '-' using ($1/2):2:(0):1:($2-0.34):($2+0.34) with boxxyerror fs solid 0.85 noborder lc rgb '#e08a1e' notitle, '-' using 1:2:3:4 with xerrorbars pt 0 lw 1.2 lc rgb '#202020' notitle
-68.3091 7 61.6477 70.3769
-29.202 6 27.4808 29.8918
-28.9118 5 25.9783 34.3905
-50.7152 4 41.8932 53.9409
-36.2518 3 30.0735 38.4753
-39.083 2 34.3514 40.8168
-35.5262 1 33.9871 36.9163
+66.5162 7 53.6991 68.8066
+57.6037 6 49.9146 59.8824
+57.4919 5 49.5508 59.6637
+52.6677 4 28.9029 54.4268
+27.8687 3 21.3032 37.4796
+30.7772 2 25.5862 36.3106
+27.4988 1 24.1876 33.2829
 e
-68.3091 7 61.6477 70.3769
-29.202 6 27.4808 29.8918
-28.9118 5 25.9783 34.3905
-50.7152 4 41.8932 53.9409
-36.2518 3 30.0735 38.4753
-39.083 2 34.3514 40.8168
-35.5262 1 33.9871 36.9163
+66.5162 7 53.6991 68.8066
+57.6037 6 49.9146 59.8824
+57.4919 5 49.5508 59.6637
+52.6677 4 28.9029 54.4268
+27.8687 3 21.3032 37.4796
+30.7772 2 25.5862 36.3106
+27.4988 1 24.1876 33.2829
 e
-21.4261 0 19.5798 21.9684
+20.3399 0 16.3139 21.4417
 e
-21.4261 0 19.5798 21.9684
+20.3399 0 16.3139 21.4417
 e
 reset
 set grid x lc rgb '#dddddd'
@@ -415,7 +415,7 @@ set tmargin at screen 0.212636
 set bmargin at screen 0.064538
 unset logscale x
 unset logscale y
-set xrange [0:163.749]
+set xrange [0:157.332]
 set yrange [-1.4:3.6]
 set title 'spheres1000: ray kernels alone' font ',11'
 set xlabel 'million rays per second'
@@ -423,22 +423,22 @@ unset ylabel
 unset key
 set ytics ('primary rays' 3, 'shadow rays' 2, 'embree primary rays x16' 1, 'embree shadow rays x16' 0) scale 0
 set xtics nomirror 0, 50
-set label '68.0 Mrays/s' at first 69.685, first 3 offset 0.8,0 left front font ',9'
-set label '79.7 Mrays/s' at first 87.1455, first 2 offset 0.8,0 left front font ',9'
-set label '18.4 Mrays/s' at first 19.3246, first 1 offset 0.8,0 left front font ',9'
-set label '28.6 Mrays/s' at first 29.6005, first 0 offset 0.8,0 left front font ',9'
+set label '64.4 Mrays/s' at first 69.2954, first 3 offset 0.8,0 left front font ',9'
+set label '70.6 Mrays/s' at first 83.7305, first 2 offset 0.8,0 left front font ',9'
+set label '18.3 Mrays/s' at first 19.7034, first 1 offset 0.8,0 left front font ',9'
+set label '27.7 Mrays/s' at first 29.3362, first 0 offset 0.8,0 left front font ',9'
 plot NaN notitle, '-' using ($1/2):2:(0):1:($2-0.34):($2+0.34) with boxxyerror fs solid 0.85 noborder lc rgb '#1f5fb4' notitle, '-' using 1:2:3:4 with xerrorbars pt 0 lw 1.2 lc rgb '#202020' notitle, '-' using ($1/2):2:(0):1:($2-0.34):($2+0.34) with boxxyerror fs solid 0.85 noborder lc rgb '#e08a1e' notitle, '-' using 1:2:3:4 with xerrorbars pt 0 lw 1.2 lc rgb '#202020' notitle
-68.0437 3 56.9791 69.685
-79.6895 2 63.2136 87.1455
+64.4016 3 52.2899 69.2954
+70.6285 2 57.0117 83.7305
 e
-68.0437 3 56.9791 69.685
-79.6895 2 63.2136 87.1455
+64.4016 3 52.2899 69.2954
+70.6285 2 57.0117 83.7305
 e
-18.3516 1 15.8737 19.3246
-28.582 0 24.5967 29.6005
+18.296 1 16.0936 19.7034
+27.6524 0 23.2442 29.3362
 e
-18.3516 1 15.8737 19.3246
-28.582 0 24.5967 29.6005
+18.296 1 16.0936 19.7034
+27.6524 0 23.2442 29.3362
 e
 reset
 set grid lc rgb '#dddddd'
@@ -457,29 +457,29 @@ set xlabel 'lights'
 set ylabel 'frames per second'
 set key at screen 0.865385,0.212636 left top Left reverse samplen 2 font ',9'
 plot '-' using 1:2:3:4 with yerrorlines lw 1.5 pt 7 ps 0.7 lc rgb '#1f5fb4' title 'trace (all on)', '-' using 1:2:3:4 with yerrorlines lw 1.5 pt 7 ps 0.7 lc rgb '#2a9a3c' title 'trace --no-precompute', '-' using 1:2:3:4 with yerrorlines lw 1.5 pt 7 ps 0.7 lc rgb '#d2561c' title 'trace --no-camera-space', '-' using 1:2:3:4 with yerrorlines lw 1.5 pt 7 ps 0.7 lc rgb '#8e44ad' title 'trace --no-shadow-cache', '-' using 1:2:3:4 with yerrorlines lw 1.5 pt 7 ps 0.7 lc rgb '#7f7f7f' title 'trace --no-shadow-packets'
-1 75.2621 60.8639 77.7309
-2 51.2447 32.6465 55.8338
-4 36.1229 31.4117 37.4275
-8 18.5502 16.3045 19.1858
+1 59.3542 42.4868 73.4667
+2 50.6984 45.5351 54.4203
+4 31.0615 28.3095 37.7836
+8 23.0991 22.0641 23.4042
 e
-1 38.221 34.3415 40.4475
-2 31.0591 25.6922 32.7693
-4 24.6283 21.7034 26.2015
-8 14.4109 13.7219 14.8347
+1 32.0508 22.9183 36.3482
+2 32.0668 30.1334 33.6911
+4 21.5208 19.7061 22.6748
+8 16.057 15.0461 17.6776
 e
-1 36.383 26.5085 38.392
-2 30.3411 26.3785 33.2267
-4 23.2985 19.7818 25.0777
-8 14.695 14.2668 17.4388
+1 28.8836 22.4045 32.4024
+2 32.7011 31.2199 33.6509
+4 21.6831 21.3086 24.6449
+8 15.7557 15.2837 17.344
 e
-1 50.6781 42.1487 63.9223
-2 51.2355 42.3286 54.1518
-4 29.3767 24.6879 31.7533
-8 22.3602 20.4553 23.2077
+1 55.0582 45.1406 67.0754
+2 45.2711 38.6355 53.2462
+4 29.623 26.0024 30.3215
+8 20.0603 19.4841 23.2776
 e
-1 36.6734 34.2417 42.4254
-2 28.6967 23.6478 30.0933
-4 14.7419 13.4704 17.2026
-8 9.89749 9.39611 10.161
+1 41.1294 32.402 43.0799
+2 29.0306 28.0004 30.3321
+4 17.5751 16.8238 17.8534
+8 7.60468 7.31347 8.16133
 e
 unset multiplot
