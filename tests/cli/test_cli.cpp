@@ -1081,6 +1081,20 @@ TEST_F(Cli, LongRendersShowAProgressLineWhenAsked) {
     EXPECT_EQ(piped.output.rfind("render: " + size, 0), 0u) << piped.output;
 }
 
+// The shipped textures are what `generate textures` makes, byte for byte: the repo's images are
+// the project's own, and a change to the generator shows here.
+TEST_F(Cli, GeneratedTexturesAreTheShippedOnes) {
+    Result r = run("generate textures -o " + path("textures"));
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    int compared = 0;
+    for (const auto& e : std::filesystem::directory_iterator(test::sourcePath("assets/textures"))) {
+        const std::string name = e.path().filename().string();
+        EXPECT_TRUE(fileBytes(path("textures/" + name)) == fileBytes(e.path().string())) << name;
+        ++compared;
+    }
+    EXPECT_GE(compared, 3);
+}
+
 TEST_F(Cli, GeneratedSphereScenesAreDeterministicAndRender) {
     ASSERT_EQ(run("generate spheres --count 50 --seed 9 -o " + path("a.json")).exitCode, 0);
     ASSERT_EQ(run("generate spheres --count 50 --seed 9 -o " + path("b.json")).exitCode, 0);
