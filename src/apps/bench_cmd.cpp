@@ -298,14 +298,6 @@ Record Bench::run(const std::string& sceneName, const std::shared_ptr<const Scen
     return r;
 }
 
-std::string num(double v, int digits) {
-    if (std::isnan(v)) return "-";
-    if (std::isinf(v)) return "inf";
-    std::ostringstream s;
-    s << std::fixed << std::setprecision(digits) << v;
-    return s.str();
-}
-
 std::vector<std::size_t> parseLights(const std::string& lights) {
     std::vector<std::size_t> counts;
     std::stringstream in(lights == "none" ? std::string() : lights);
@@ -413,17 +405,18 @@ void printHeader(const BenchMachine& m, const BenchArgs& args, int w, int h, std
 }
 
 void printRecord(const Record& r) {
-    const std::string spread = num(r.minMs, 2) + "-" + num(r.maxMs, 2);
+    const std::string spread = fixedNumber(r.minMs, 2) + "-" + fixedNumber(r.maxMs, 2);
     const std::string psnr = std::isnan(r.psnr)   ? "-"
                              : std::isinf(r.psnr) ? "identical"
-                                                  : num(r.psnr, 2);
+                                                  : fixedNumber(r.psnr, 2);
     std::printf("| %s | %s | %zu | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n",
-                r.scene.c_str(), r.label().c_str(), r.lights, num(r.fps, 1).c_str(),
-                num(r.totalMs, 2).c_str(), spread.c_str(), num(r.idMs, 2).c_str(),
-                num(r.traceMs, 2).c_str(), num(r.presentMs, 2).c_str(),
-                num(r.mraysPrimary, 2).c_str(), num(r.mraysShadow, 2).c_str(),
-                num(r.mraysReflection, 2).c_str(), num(r.mraysRefraction, 2).c_str(),
-                num(r.mraysTotal, 2).c_str(), psnr.c_str());
+                r.scene.c_str(), r.label().c_str(), r.lights, fixedNumber(r.fps, 1).c_str(),
+                fixedNumber(r.totalMs, 2).c_str(), spread.c_str(), fixedNumber(r.idMs, 2).c_str(),
+                fixedNumber(r.traceMs, 2).c_str(), fixedNumber(r.presentMs, 2).c_str(),
+                fixedNumber(r.mraysPrimary, 2).c_str(), fixedNumber(r.mraysShadow, 2).c_str(),
+                fixedNumber(r.mraysReflection, 2).c_str(),
+                fixedNumber(r.mraysRefraction, 2).c_str(), fixedNumber(r.mraysTotal, 2).c_str(),
+                psnr.c_str());
     std::fflush(stdout);
 }
 
@@ -459,14 +452,15 @@ std::shared_ptr<const Scene> loadTimed(const std::string& path, Load& load) {
 }
 
 void printLoad(const Load& l) {
-    auto rate = [&](double ms) { return num(double(l.objects) / ms / 1000.0, 2); };
+    auto rate = [&](double ms) { return fixedNumber(double(l.objects) / ms / 1000.0, 2); };
     std::printf("load: %s: %zu objects, read and parse %s ms, build %s ms; BVH %s ms (%s M/s)",
-                l.scene.c_str(), l.objects, num(l.parseMs, 1).c_str(), num(l.buildMs, 1).c_str(),
-                num(l.bvhMs, 1).c_str(), rate(l.bvhMs).c_str());
+                l.scene.c_str(), l.objects, fixedNumber(l.parseMs, 1).c_str(),
+                fixedNumber(l.buildMs, 1).c_str(), fixedNumber(l.bvhMs, 1).c_str(),
+                rate(l.bvhMs).c_str());
     if (std::isnan(l.embreeMs))
         std::printf(", Embree missing\n");
     else
-        std::printf(", Embree's %s ms (%s M/s)\n", num(l.embreeMs, 1).c_str(),
+        std::printf(", Embree's %s ms (%s M/s)\n", fixedNumber(l.embreeMs, 1).c_str(),
                     rate(l.embreeMs).c_str());
 }
 

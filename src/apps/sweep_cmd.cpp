@@ -113,14 +113,18 @@ class Progress {
 class Sweep {
   public:
     Sweep(const SweepArgs& args, std::shared_ptr<const Scene> scene, const FrameSetup& base,
-          GlContext& context, std::size_t steps);
-    // One row: `level` null is the reference trace. Rows already in `done` are skipped.
-    void measure(const Level* level, PrimaryMode mode);
-    void finish(std::size_t levels, std::size_t modes);
+          GlContext& context, std::vector<Level> levels, std::vector<PrimaryMode> modes);
+    // Every row: the reference trace (if trace is a mode), then each level in each ID mode.
+    void run();
 
   private:
+    // One row: `level` null is the reference trace. Rows already in `done` are skipped.
+    void measure(const Level* level, PrimaryMode mode);
+    void finish();
     void openCsv();
     const SweepArgs& args_;
+    const std::vector<Level> levels_;
+    const std::vector<PrimaryMode> modes_;
     std::shared_ptr<const Scene> scene_;
     FrameSetup base_;
     GlContext& context_;
@@ -137,18 +141,29 @@ class Sweep {
     PrimaryMode imageMode_ = PrimaryMode::IdRaw;
 };
 
+bool hasMode(const std::vector<PrimaryMode>& modes, PrimaryMode m) {
+    return std::find(modes.begin(), modes.end(), m) != modes.end();
+}
+
+// The rows a sweep measures: a level per ID mode, and the reference if trace is asked for.
+std::size_t rowCount(std::size_t levels, const std::vector<PrimaryMode>& modes) {
+    const auto idModes = std::count_if(modes.begin(), modes.end(),
+                                       [](PrimaryMode m) { return m != PrimaryMode::Trace; });
+    return levels * std::size_t(idModes) + (hasMode(modes, PrimaryMode::Trace) ? 1 : 0);
+}
+
 Sweep::Sweep(const SweepArgs& args, std::shared_ptr<const Scene> scene, const FrameSetup& base,
-             GlContext& context, std::size_t steps)
+             GlContext& context, std::vector<Level> levels, std::vector<PrimaryMode> modes)
     : args_(args),
+      levels_(std::move(levels)),
+      modes_(std::move(modes)),
       scene_(std::move(scene)),
       base_(base),
       context_(context),
       dir_(args.output),
-      progress_(steps) {
-    std::vector<PrimaryMode> modes;
-    for (const std::string& name : splitList(args.modes)) modes.push_back(parsePrimaryMode(name));
+      progress_(rowCount(levels_.size(), modes_)) {
     for (PrimaryMode m : {PrimaryMode::IdExact, PrimaryMode::IdFallback, PrimaryMode::IdRaw})
-        if (std::find(modes.begin(), modes.end(), m) != modes.end()) imageMode_ = m;
+        if (hasMode(modes_, m)) imageMode_ = m;
     openCsv();
     FrameRenderer reference(scene_, referenceOptions(base_.frame));
     ref_ = toRgba8(reference.render().color);
@@ -183,9 +198,9 @@ void Sweep::openCsv() {
                         settings.substr(0, settings.size() - 1) +
                         " (sweep without --resume, or into another folder)");
         std::set<std::pair<std::string, std::string>> wanted;
-        for (const std::string& m : splitList(args_.modes))
-            for (const std::string& l : splitList(args_.levels))
-                wanted.insert({m == "trace" ? "reference" : l, m});
+        for (PrimaryMode m : modes_)
+            for (const Level& l : levels_)
+                wanted.insert({m == PrimaryMode::Trace ? "reference" : l.name, primaryModeName(m)});
         for (const Row& r : readSweepCsv(csv))
             if (wanted.count({r.level, r.mode}) && !done_.count({r.level, r.mode})) {
                 rows_.push_back(r);
@@ -256,7 +271,15 @@ void Sweep::measure(const Level* level, PrimaryMode mode) {
     ++step_;
 }
 
-void Sweep::finish(std::size_t levels, std::size_t modes) {
+void Sweep::run() {
+    if (hasMode(modes_, PrimaryMode::Trace)) measure(nullptr, PrimaryMode::Trace);
+    for (const Level& l : levels_)
+        for (PrimaryMode m : modes_)
+            if (m != PrimaryMode::Trace) measure(&l, m);
+    finish();
+}
+
+void Sweep::finish() {
     SweepInfo info;
     info.scene = args_.scene.empty() ? "<built-in>" : args_.scene;
     info.machine =
@@ -272,8 +295,9 @@ void Sweep::finish(std::size_t levels, std::size_t modes) {
     const int sheet = writeContactSheet(dir_.string(), info, rows_);
     std::printf(
         "sweep: %zu levels x %zu modes at %dx%d, %d frames each -> %s/sweep.csv, sweep.json%s%s\n",
-        levels, modes, base_.frame.width, base_.frame.height, args_.frames, dir_.string().c_str(),
-        problem.empty() ? ", sweep.png" : "", sheet > 0 ? ", contact-sheet.png" : "");
+        levels_.size(), modes_.size(), base_.frame.width, base_.frame.height, args_.frames,
+        dir_.string().c_str(), problem.empty() ? ", sweep.png" : "",
+        sheet > 0 ? ", contact-sheet.png" : "");
 }
 
 int run(const SweepArgs& args) {
@@ -293,17 +317,7 @@ int run(const SweepArgs& args) {
     if (levels.empty() || modes.empty()) throw Error("sweep: no levels or no modes to measure");
 
     auto context = makeHeadlessContext(base.gl, "the sweep measures the GL ID pass");
-    const bool traceWanted =
-        std::find(modes.begin(), modes.end(), PrimaryMode::Trace) != modes.end();
-    const auto idModes = std::count_if(modes.begin(), modes.end(),
-                                       [](PrimaryMode m) { return m != PrimaryMode::Trace; });
-    Sweep sweep(args, scene, base, *context,
-                levels.size() * std::size_t(idModes) + (traceWanted ? 1 : 0));
-    if (traceWanted) sweep.measure(nullptr, PrimaryMode::Trace);
-    for (const Level& l : levels)
-        for (PrimaryMode m : modes)
-            if (m != PrimaryMode::Trace) sweep.measure(&l, m);
-    sweep.finish(levels.size(), modes.size());
+    Sweep(args, scene, base, *context, std::move(levels), std::move(modes)).run();
     return kExitOk;
 }
 

@@ -144,12 +144,6 @@ void stepTessellation(TessOptions& tess, int step, float errorPx) {
     if (next >= 0) tess.sphere.level = next;
 }
 
-std::string fixed(double v, int digits) {
-    std::ostringstream s;
-    s << std::fixed << std::setprecision(digits) << v;
-    return s.str();
-}
-
 class Viewer {
   public:
     explicit Viewer(const ViewArgs& args) : args_(args) {
@@ -522,11 +516,11 @@ void Viewer::drawOsd() {
                         std::to_string(g.minSquare) + " px, fill " + gridFillName(g.fill));
     else
         lines.push_back("subsampling off");
-    lines.push_back("frame " + fixed(idMs_ + traceMs_ + presentMs_, 1) + " ms: id pass " +
-                    fixed(idMs_, 1) + ", trace " + fixed(traceMs_, 1) + ", present " +
-                    fixed(presentMs_, 1));
+    lines.push_back("frame " + fixedNumber(idMs_ + traceMs_ + presentMs_, 1) + " ms: id pass " +
+                    fixedNumber(idMs_, 1) + ", trace " + fixedNumber(traceMs_, 1) + ", present " +
+                    fixedNumber(presentMs_, 1));
     const double mrays = traceMs_ > 0 ? double(stats_.rays.total()) / (traceMs_ * 1000.0) : 0.0;
-    lines.push_back(fixed(mrays, 2) + " Mrays/s, " + std::to_string(stats_.rays.total()) +
+    lines.push_back(fixedNumber(mrays, 2) + " Mrays/s, " + std::to_string(stats_.rays.total()) +
                     " rays, " + std::to_string(stats_.rays.tests) + " tests");
     lines.push_back(std::string("primary ") + primaryModeName(pipeline_->setup().frame.primary) +
                     ", tessellation " + tessName(pipeline_->setup().tess) + ", " +
@@ -553,7 +547,7 @@ void Viewer::drawOsd() {
         overlay_->text(pad, y, error_, Rgb(1.0f, 0.3f, 0.3f), s);
     }
     // Top right, over everything: the average fps.
-    const std::string fps = fixed(fps_, 1) + " fps";
+    const std::string fps = fixedNumber(fps_, 1) + " fps";
     const float fw = overlay_->textWidth(fps, s);
     overlay_->rect(float(width_) - fw - 2 * pad, 0.0f, fw + 2 * pad, lh + pad, dim, 0.8f);
     overlay_->text(float(width_) - fw - pad, pad, fps, text, s);
@@ -622,6 +616,7 @@ void Viewer::open() {
 
 int Viewer::run() {
     open();
+    if (args_.frames > 0) frameMs_.reserve(std::size_t(args_.frames));  // none in the loop
     auto last = std::chrono::steady_clock::now();
     auto lastReload = last;
     for (int n = 0; !quit_ && !glfwWindowShouldClose(window_->handle()); ++n) {

@@ -255,9 +255,9 @@ inline bool occluded(const Primitive& prim, const Ray& ray, const Interval& iv,
     Hit ignored;
     return intersect(prim, ray, iv, ignored, counter);
 }
-// All intervals of the whole line o + t d (t from -inf to +inf) inside the solid, sorted.
-// Only bounded solids have spans. Returns false if the list overflowed.
-// The spans of prim along ray's line from out.from on (SpanList); false if the list was cut.
+// The intervals of the line o + t d inside the solid, sorted, from out.from on (the whole line by
+// default; SpanList says how a long list is cut). Only bounded solids have spans. Returns false
+// if the list was cut.
 bool spans(const Primitive& prim, const Ray& ray, SpanList& out, TestCounter& counter);
 // A sphere's texture coordinates at the unit normal n of its texture frame: longitude from +x
 // toward +z, latitude from the +y pole.

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "report/plot.h"
+#include "report/text_out.h"
 
 namespace paprsek {
 
@@ -15,12 +16,6 @@ namespace {
 
 const char* kOwn = "#1f5fb4";
 const char* kPeer = "#e08a1e";
-
-std::string num(double v, const char* format = "%.6g") {
-    char b[32];
-    std::snprintf(b, sizeof b, format, v);
-    return b;
-}
 
 // A value and its spread: the row's frames from slowest to fastest, as the same quantity.
 struct Bar {
@@ -44,7 +39,7 @@ Bar kernelBar(const BenchRecord& r) {
 }
 
 std::string valueText(const Bar& b, const std::string& unit) {
-    return num(b.value, b.value < 10 ? "%.2f" : "%.1f") + " " + unit;
+    return fixedNumber(b.value, b.value < 10 ? 2 : 1) + " " + unit;
 }
 
 struct Layout {
@@ -64,21 +59,21 @@ void barPanel(std::ostringstream& g, const PlotPanel& p, const std::vector<Bar>&
     for (int i = 0; i < n; ++i)
         g << (i ? ", " : "") << gnuplotQuote(bars[size_t(i)].name) << " " << n - 1 - i;
     // At most five intervals of tics, whatever room the values took past the bars.
-    g << ") scale 0\nset xtics nomirror 0, " << num(PlotAxis::linearFit(0, p.x.hi, true).step)
-      << "\n";
+    g << ") scale 0\nset xtics nomirror 0, "
+      << plotNumber(PlotAxis::linearFit(0, p.x.hi, true).step) << "\n";
     for (int i = 0; i < n; ++i) {
         const Bar& b = bars[size_t(i)];
         if (!std::isfinite(b.value)) continue;
         g << "set label " << gnuplotQuote(valueText(b, unit)) << " at first "
-          << num(std::max(b.hi, b.value)) << ", first " << n - 1 - i
+          << plotNumber(std::max(b.hi, b.value)) << ", first " << n - 1 - i
           << " offset 0.8,0 left front font ',9'\n";
     }
     std::ostringstream own, peer;
     for (int i = 0; i < n; ++i) {
         const Bar& b = bars[size_t(i)];
         if (!std::isfinite(b.value)) continue;
-        (b.peer ? peer : own) << num(b.value) << " " << n - 1 - i << " " << num(b.lo) << " "
-                              << num(b.hi) << "\n";
+        (b.peer ? peer : own) << plotNumber(b.value) << " " << n - 1 - i << " " << plotNumber(b.lo)
+                              << " " << plotNumber(b.hi) << "\n";
     }
     std::string plot = "plot NaN notitle";
     for (auto [data, colour] : {std::pair{own.str(), kOwn}, std::pair{peer.str(), kPeer}}) {
@@ -90,7 +85,6 @@ void barPanel(std::ostringstream& g, const PlotPanel& p, const std::vector<Bar>&
             std::string(colour) +
             "' notitle, '-' using 1:2:3:4 with xerrorbars pt 0 lw 1.2 "
             "lc rgb '#202020' notitle";
-        g << "";
     }
     g << plot << "\n";
     for (const std::string& data : {own.str(), peer.str()})
@@ -214,9 +208,9 @@ std::string writeBenchPlot(const std::string& png, const BenchRun& run) {
                     colours[k++ % 6] + "' title " +
                     gnuplotQuote(config == "trace" ? "trace (all on)" : config);
             for (const BenchRecord* r : list)
-                data += num(double(r->lights)) + " " + num(r->fps) + " " +
-                        num(1000.0 / std::max(r->maxMs, 1e-9)) + " " +
-                        num(1000.0 / std::max(r->minMs, 1e-9)) + "\n";
+                data += plotNumber(double(r->lights)) + " " + plotNumber(r->fps) + " " +
+                        plotNumber(1000.0 / std::max(r->maxMs, 1e-9)) + " " +
+                        plotNumber(1000.0 / std::max(r->minMs, 1e-9)) + "\n";
             data += "e\n";
         }
         if (plot.empty()) {

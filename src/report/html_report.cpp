@@ -15,6 +15,7 @@
 #include "report/bench_plot.h"
 #include "report/sweep_data.h"
 #include "report/sweep_plot.h"
+#include "report/text_out.h"
 
 namespace paprsek {
 
@@ -45,12 +46,9 @@ std::string esc(const std::string& s) {
     return o;
 }
 
+// A table's number; an infinite PSNR is an identical image.
 std::string fixed(double v, int digits) {
-    if (std::isnan(v)) return "-";
-    if (std::isinf(v)) return "identical";
-    char b[32];
-    std::snprintf(b, sizeof b, "%.*f", digits, v);
-    return b;
+    return std::isinf(v) ? "identical" : fixedNumber(v, digits);
 }
 
 // A path relative to the page, with "/" whatever the platform, for src and href.

@@ -89,6 +89,12 @@ bool LabelPlacer::place(double x, double y, const std::string& text, PixelBox& w
     return false;
 }
 
+std::string plotNumber(double v) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.6g", v);
+    return b;
+}
+
 std::string gnuplotQuote(const std::string& s) {
     std::string out = "'";
     for (char c : s) {

@@ -67,6 +67,9 @@ class LabelPlacer {
     std::vector<PixelBox> taken_, placed_;
 };
 
+// A number as the plots' scripts write it (six significant digits).
+std::string plotNumber(double v);
+
 // A gnuplot string literal: single-quoted, its quotes doubled.
 std::string gnuplotQuote(const std::string& s);
 // Lines of text as one double-quoted gnuplot string ("\n" between them).

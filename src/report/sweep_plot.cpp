@@ -46,12 +46,6 @@ int modePoint(const std::string& mode) {
     return 3;
 }
 
-std::string num(double v) {
-    char b[32];
-    std::snprintf(b, sizeof b, "%.6g", v);
-    return b;
-}
-
 std::string countText(double v) {
     char b[32];
     if (v >= 1e6)
@@ -75,17 +69,17 @@ struct CountScale {
         t << "set ytics (";
         const char* sep = "";
         if (zeros) {
-            t << "\"0\" " << num(zeroAt);
+            t << "\"0\" " << plotNumber(zeroAt);
             sep = ", ";
         }
         for (double d = zeros ? axis.lo * 10 : axis.lo; d <= axis.hi * 1.0001; d *= 10) {
-            t << sep << "\"" << countText(d) << "\" " << num(d);
+            t << sep << "\"" << countText(d) << "\" " << plotNumber(d);
             sep = ", ";
         }
         t << ")\nunset mytics\n";
         if (zeros)
-            t << "set arrow from graph 0, first " << num(breakAt) << " to graph 1, first "
-              << num(breakAt) << " nohead dt 2 lc rgb '#888888'\n";
+            t << "set arrow from graph 0, first " << plotNumber(breakAt) << " to graph 1, first "
+              << plotNumber(breakAt) << " nohead dt 2 lc rgb '#888888'\n";
         return t.str();
     }
 };
@@ -122,10 +116,10 @@ struct PsnrScale {
         std::ostringstream t;
         t << "set ytics (";
         for (double v = axis.lo; v <= identicalAt - axis.step + 1e-9; v += axis.step)
-            t << "\"" << num(v) << "\" " << num(v) << ", ";
-        t << "\"identical\" " << num(identicalAt) << ")\nunset mytics\n"
-          << "set arrow from graph 0, first " << num(breakAt) << " to graph 1, first "
-          << num(breakAt) << " nohead dt 2 lc rgb '#888888'\n";
+            t << "\"" << plotNumber(v) << "\" " << plotNumber(v) << ", ";
+        t << "\"identical\" " << plotNumber(identicalAt) << ")\nunset mytics\n"
+          << "set arrow from graph 0, first " << plotNumber(breakAt) << " to graph 1, first "
+          << plotNumber(breakAt) << " nohead dt 2 lc rgb '#888888'\n";
         return t.str();
     }
 };
@@ -156,7 +150,7 @@ struct Script {
                          [](const auto& a, const auto& b) { return a.first < b.first; });
         const std::string name = "$s" + std::to_string(++blocks);
         data << name << " << EOD\n";
-        for (const auto& [x, y] : xy) data << num(x) << " " << num(y) << "\n";
+        for (const auto& [x, y] : xy) data << plotNumber(x) << " " << plotNumber(y) << "\n";
         data << "EOD\n";
         return name;
     }
@@ -307,10 +301,10 @@ void timePanel(Script& s, const std::vector<SweepRow>& rows, int W, int H) {
                 "' title " + gnuplotQuote(name + ": CPU");
     }
     if (ref)
-        plot +=
-            std::string(plot.empty() ? "plot " : ", ") + num(ref->totalMs) +
-            " with lines lw 2 lc rgb '#000000' title " +
-            gnuplotQuote("trace, no ID pass: " + num(std::round(ref->totalMs * 10) / 10) + " ms");
+        plot += std::string(plot.empty() ? "plot " : ", ") + plotNumber(ref->totalMs) +
+                " with lines lw 2 lc rgb '#000000' title " +
+                gnuplotQuote(
+                    "trace, no ID pass: " + plotNumber(std::round(ref->totalMs * 10) / 10) + " ms");
     g << (plot.empty() ? "plot NaN notitle" : plot) << "\n";
 }
 
@@ -329,7 +323,7 @@ void tradeOffPanel(Script& s, const std::vector<SweepRow>& rows, int W, int H) {
         for (double d = std::pow(10.0, std::floor(std::log10(p.x.lo))); d <= p.x.hi; d *= 10)
             for (double m : {1.0, 2.0, 5.0})
                 if (d * m >= p.x.lo && d * m <= p.x.hi)
-                    timeTics += (timeTics.empty() ? "" : ", ") + num(d * m);
+                    timeTics += (timeTics.empty() ? "" : ", ") + plotNumber(d * m);
     } else {
         p.x = PlotAxis::linearFit(lo, hi, false);
     }

@@ -32,6 +32,14 @@ std::string jsonString(const std::string& s) {
     return out + "\"";
 }
 
+std::string fixedNumber(double v, int digits) {
+    if (std::isnan(v)) return "-";
+    if (std::isinf(v)) return "inf";
+    char b[64];
+    std::snprintf(b, sizeof b, "%.*f", digits, v);
+    return b;
+}
+
 std::string fileSafe(std::string s) {
     for (char& c : s)
         if (!std::isalnum(static_cast<unsigned char>(c)) && c != '.' && c != '-') c = '_';

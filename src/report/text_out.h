@@ -10,6 +10,9 @@ std::string jsonNumber(double v);
 // Quotes and escapes s (quotes, backslashes and control characters).
 std::string jsonString(const std::string& s);
 
+// v with `digits` decimals ("12.35"); "-" where it is NaN (no value), "inf" where infinite.
+std::string fixedNumber(double v, int digits);
+
 // s with every character but letters, digits, "." and "-" as "_" (a file name).
 std::string fileSafe(std::string s);
 
