@@ -49,7 +49,9 @@ find_package(hwy CONFIG REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(simdjson CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
-find_package(tinyobjloader CONFIG REQUIRED)
+# Model files (OBJ+MTL, glTF, PLY, STL and more): assimp rather than a parser per format
+# (docs/architecture.md, "Model files").
+find_package(assimp CONFIG REQUIRED)
 find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
 find_package(glfw3 3.3 REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
@@ -74,6 +76,7 @@ add_library(paprsek_core STATIC
     src/geometry/mesh.cpp
     src/scene/json_value.cpp
     src/scene/scene_loader.cpp
+    src/scene/model_import.cpp
     src/scene/texture.cpp
     src/scene/scene.cpp
     src/scene/animation.cpp
@@ -99,7 +102,7 @@ add_library(paprsek_core STATIC
 target_include_directories(paprsek_core PUBLIC src)
 target_link_libraries(paprsek_core
     PUBLIC glm::glm Threads::Threads
-    PRIVATE paprsek_warnings hwy::hwy nlohmann_json::nlohmann_json simdjson::simdjson tinyobjloader::tinyobjloader PkgConfig::STB
+    PRIVATE paprsek_warnings hwy::hwy nlohmann_json::nlohmann_json simdjson::simdjson assimp::assimp PkgConfig::STB
             OpenEXR::OpenEXR)
 
 paprsek_embed(paprsek_embedded_shaders ${CMAKE_CURRENT_BINARY_DIR}/embedded_shaders.cpp

@@ -36,6 +36,7 @@ paprsek_test(render_tests
     render/test_grid.cpp
     render/test_precision.cpp
     render/test_lanes.cpp
+    render/test_models.cpp
 )
 add_dependencies(render_tests paprsek_scenes)
 # Its own binary: it replaces the global operator new to count allocations.

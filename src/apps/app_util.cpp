@@ -29,8 +29,11 @@ extern const std::string_view default_scene;
 namespace paprsek {
 
 SceneDesc loadSceneOrDefault(const std::string& path) {
-    return path.empty() ? parseSceneDesc(std::string(embedded::default_scene), "<built-in>", "")
-                        : loadSceneDesc(path);
+    SceneDesc desc = path.empty()
+                         ? parseSceneDesc(std::string(embedded::default_scene), "<built-in>", "")
+                         : loadSceneDesc(path);
+    for (const std::string& note : desc.notes) std::fprintf(stderr, "note: %s\n", note.c_str());
+    return desc;
 }
 
 double median(std::vector<double> v) {

@@ -424,7 +424,7 @@ void printRecord(const Record& r) {
 // (objects, checks, BVH), and the BVH alone against Embree's over the same objects.
 std::shared_ptr<const Scene> loadTimed(const std::string& path, Load& load) {
     auto t0 = std::chrono::steady_clock::now();
-    SceneDesc desc = loadSceneDesc(path);
+    SceneDesc desc = loadSceneOrDefault(path);
     load.parseMs = msSince(t0);
     auto scene = std::make_shared<const Scene>(buildRenderableScene(std::move(desc)));
     load.buildMs = msSince(t0) - load.parseMs;

@@ -261,7 +261,8 @@ Command addRenderCommand(CLI::App& app) {
     auto args = std::make_shared<RenderArgs>();
     CLI::App* cmd = app.add_subcommand("render", "Render a scene headless to a PNG file");
     cmd->add_option("scene", args->scene,
-                    "Scene file (JSON); the built-in default scene if omitted");
+                    "Scene file (JSON) or model file (.gltf, .glb, .obj, .ply, .stl, ...); the "
+                    "built-in default scene if omitted");
     cmd->add_option("-o,--output", args->output,
                     "Output image: .png (8-bit) or .exr (32-bit float, linear); folders are "
                     "created")

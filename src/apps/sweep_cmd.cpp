@@ -328,7 +328,8 @@ Command addSweepCommand(CLI::App& app) {
     CLI::App* cmd = app.add_subcommand(
         "sweep", "Accuracy against speed over tessellation levels and primary modes");
     cmd->add_option("scene", args->scene,
-                    "Scene file (JSON); the built-in default scene if omitted");
+                    "Scene file (JSON) or model file (.gltf, .glb, .obj, .ply, .stl, ...); the "
+                    "built-in default scene if omitted");
     cmd->add_option("--levels", args->levels,
                     "Comma-separated, in --tess's words: icosphere triangles (20, 80, ...) or "
                     "levels (0..7), uv:SxT, per-object levels within a pixel error (1px), "

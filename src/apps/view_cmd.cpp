@@ -30,6 +30,7 @@
 #include "pipeline/frame_pipeline.h"
 #include "platform/gl_context.h"
 #include "scene/animation.h"
+#include "scene/model_import.h"
 #include "scene/scene_loader.h"
 #include "scene/scene_watch.h"
 
@@ -154,7 +155,7 @@ class Viewer {
 
   private:
     void openScene(const std::string& path) {
-        openScene(path, std::make_shared<Scene>(buildRenderableScene(loadSceneDesc(path))));
+        openScene(path, std::make_shared<Scene>(buildRenderableScene(loadSceneOrDefault(path))));
     }
     void openScene(const std::string& path, std::shared_ptr<Scene> scene);
     void setScene(std::shared_ptr<Scene> scene);
@@ -187,7 +188,8 @@ class Viewer {
     }
     // Opens `path`, or keeps the scene on screen and shows why not.
     void tryOpen(const std::string& path);
-    // The scene file `step` places after the current one among its folder's .json files.
+    // The scene file `step` places after the current one among its folder's .json and model
+    // files.
     std::string sceneInFolder(int step) const;
 
     ViewArgs args_;
@@ -257,7 +259,9 @@ std::string Viewer::sceneInFolder(int step) const {
     std::vector<fs::path> files;
     std::error_code ec;
     for (const fs::directory_entry& e : fs::directory_iterator(folder.empty() ? "." : folder, ec))
-        if (e.is_regular_file(ec) && e.path().extension() == ".json") files.push_back(e.path());
+        if (e.is_regular_file(ec) &&
+            (e.path().extension() == ".json" || isModelFile(e.path().string())))
+            files.push_back(e.path());
     if (files.empty()) return "";
     std::sort(files.begin(), files.end());
     auto at = std::find_if(files.begin(), files.end(), [&](const fs::path& f) {
@@ -597,7 +601,7 @@ void Viewer::open() {
     if (subsample_) gridSquare_ = setup_.frame.grid.square;
     const std::string first = args_.scene.empty() ? builtInScene(1) : args_.scene;
     // The scene is read before the window opens: a bad one is a plain one-line error.
-    auto firstScene = std::make_shared<Scene>(buildRenderableScene(loadSceneDesc(first)));
+    auto firstScene = std::make_shared<Scene>(buildRenderableScene(loadSceneOrDefault(first)));
     window_ = createGlfwWindow(w, h, true, args_.fullscreen);
     baseWidth_ = w;
     baseHeight_ = h;
@@ -689,7 +693,9 @@ int Viewer::run() {
 Command addViewCommand(CLI::App& app) {
     auto args = std::make_shared<ViewArgs>();
     CLI::App* cmd = app.add_subcommand("view", "The windowed demo (needs a display: X11 or Xvfb)");
-    cmd->add_option("scene", args->scene, "Scene file (JSON); thesis scene 1 if omitted");
+    cmd->add_option("scene", args->scene,
+                    "Scene file (JSON) or model file (.gltf, .glb, .obj, .ply, .stl, ...); thesis "
+                    "scene 1 if omitted");
     cmd->add_flag("--fullscreen", args->fullscreen, "Full screen on the primary monitor");
     cmd->add_option(
         "--script", args->script,

@@ -190,6 +190,34 @@ Rgba8Image readImage8(const std::string& path) {
     return out;
 }
 
+Image decodeImageFloat(const std::uint8_t* bytes, std::size_t size, const std::string& what) {
+    // What glTF embeds: PNG and JPEG, checked as readImage8 checks files before decoding.
+    const bool png = size >= 8 && bytes[0] == 0x89 && bytes[1] == 'P' && bytes[2] == 'N';
+    const bool jpeg = size >= 3 && bytes[0] == 0xff && bytes[1] == 0xd8 && bytes[2] == 0xff;
+    if (!png && !jpeg) throw Error("image: " + what + ": not a PNG or JPEG image");
+    if (size > std::size_t(INT32_MAX)) throw Error("image: " + what + ": larger than 2 GiB");
+    int w = 0, h = 0, n = 0;
+    if (!stbi_info_from_memory(bytes, int(size), &w, &h, &n))
+        throw Error("image: " + what + ": " + failureText(stbi_failure_reason(), "cannot read"));
+    if (w <= 0 || h <= 0 || (long long)w * h > (1LL << 26) ||
+        (long long)w * h * std::max(n, 1) > 4096LL * (long long)size + 4096)
+        throw Error("image: " + what + ": claims " + std::to_string(w) + "x" + std::to_string(h) +
+                    " pixels (at most 64 Mpixels, and what its " + std::to_string(size) +
+                    " bytes can hold)");
+    unsigned char* data = stbi_load_from_memory(bytes, int(size), &w, &h, &n, 4);
+    if (!data || w <= 0 || h <= 0) {
+        if (data) stbi_image_free(data);
+        throw Error("image: " + what + ": " + failureText(stbi_failure_reason(), "cannot decode"));
+    }
+    Image out(w, h);
+    for (size_t i = 0; i < out.pixels().size(); ++i) {
+        const std::uint8_t* p = &data[i * 4];
+        out.pixels()[i] = Rgb(p[0], p[1], p[2]) / 255.0f;
+    }
+    stbi_image_free(data);
+    return out;
+}
+
 Image readImageFloat(const std::string& path) {
     Rgba8Image bytes = readImage8(path);
     Image out(bytes.width, bytes.height);

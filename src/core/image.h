@@ -2,6 +2,7 @@
 // atomic PNG writer (temporary file, then rename: an error never leaves a half-written PNG).
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -46,6 +47,9 @@ void writePng(const std::string& path, const Rgba8Image& image);
 Rgba8Image readImage8(const std::string& path);
 // Reads an image as linear floats in [0, 1] (for textures).
 Image readImageFloat(const std::string& path);
+// Decodes a PNG or JPEG held in memory (a model file's embedded texture) as readImageFloat
+// does; `what` names it in errors.
+Image decodeImageFloat(const std::uint8_t* bytes, std::size_t size, const std::string& what);
 
 // The largest frame paprsek renders: 64 Mpixels, about 2.3 GiB of frame buffers (36 bytes a
 // pixel: colour, IDs, depth, readback and PNG). Larger sizes are refused before anything is

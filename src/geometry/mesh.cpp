@@ -1,5 +1,9 @@
 #include "geometry/mesh.h"
 
+#include <cmath>
+#include <utility>
+#include <vector>
+
 namespace paprsek {
 
 void MeshData::finalize() {
@@ -14,6 +18,42 @@ void MeshData::finalize() {
     int minAxis = (e.x <= e.y && e.x <= e.z) ? 0 : (e.y <= e.z ? 1 : 2);
     uAxis = minAxis == 0 ? 1 : 0;
     vAxis = minAxis == 2 ? 1 : 2;
+}
+
+void orientToNormals(MeshData& m) {
+    if (m.normals.size() != m.positions.size()) return;
+    auto usable = [](const Vec3& n) {
+        const float l = glm::length(n);
+        return l > 0.0f && std::isfinite(l);
+    };
+    std::vector<std::uint32_t> bad;
+    for (std::uint32_t v = 0; v < std::uint32_t(m.normals.size()); ++v)
+        if (!usable(m.normals[v])) bad.push_back(v);
+    const std::size_t n = m.triangleCount();
+    if (!bad.empty()) {
+        for (std::uint32_t v : bad) m.normals[v] = Vec3(0.0f);
+        std::vector<bool> isBad(m.normals.size(), false);
+        for (std::uint32_t v : bad) isBad[v] = true;
+        for (std::size_t t = 0; t < n; ++t) {
+            const std::uint32_t* ix = &m.indices[3 * t];
+            const Vec3 face = glm::cross(m.positions[ix[1]] - m.positions[ix[0]],
+                                         m.positions[ix[2]] - m.positions[ix[0]]);
+            if (!usable(face)) continue;
+            for (int k = 0; k < 3; ++k)
+                if (isBad[ix[k]]) m.normals[ix[k]] += face;
+        }
+        // Used by no triangle of any area: never shaded; any unit vector will do.
+        for (std::uint32_t v : bad)
+            if (!usable(m.normals[v])) m.normals[v] = Vec3(0.0f, 0.0f, 1.0f);
+    }
+    for (std::size_t t = 0; t < n; ++t) {
+        std::uint32_t* ix = &m.indices[3 * t];
+        const Vec3 face = glm::cross(m.positions[ix[1]] - m.positions[ix[0]],
+                                     m.positions[ix[2]] - m.positions[ix[0]]);
+        const Vec3 mean = glm::normalize(m.normals[ix[0]]) + glm::normalize(m.normals[ix[1]]) +
+                          glm::normalize(m.normals[ix[2]]);
+        if (glm::dot(face, mean) < 0.0f) std::swap(ix[1], ix[2]);
+    }
 }
 
 bool intersectTriangle(const Vec3& p0, const Vec3& p1, const Vec3& p2, const Ray& ray,

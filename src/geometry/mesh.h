@@ -24,6 +24,13 @@ struct MeshData {
     void finalize();
 };
 
+// Makes the file's vertex normals the authority on which side of a triangle is outside: a
+// triangle wound against the mean of its corners' normals is turned around (two corners
+// swapped), so that the tracer, which turns a hit's normals toward the ray by the winding, keeps
+// them; a normal that cannot be normalised is replaced by the area-weighted mean of the face
+// normals of the triangles that use it (the rest of the mesh keeps its smooth normals).
+void orientToNormals(MeshData& m);
+
 // Möller–Trumbore; returns t and barycentrics.
 bool intersectTriangle(const Vec3& p0, const Vec3& p1, const Vec3& p2, const Ray& ray,
                        const Interval& iv, float& t, float& b1, float& b2);

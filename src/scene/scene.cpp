@@ -1,7 +1,5 @@
 #include "scene/scene.h"
 
-#include <tiny_obj_loader.h>
-
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -69,6 +67,7 @@ class Builder {
   private:
     Texture loadTexture(const TextureDesc& t) {
         if (t.kind != TextureKind::Image) return Texture::procedural(t);
+        if (t.image) return Texture::bitmap(*t.image, t.clamp);
         try {
             return Texture::bitmap(readImageFloat(t.path), t.clamp);
         } catch (const Error& e) {
@@ -160,99 +159,16 @@ class Builder {
 
     std::shared_ptr<const MeshData> makeMesh(const MeshDesc& d, const Transform& world) {
         auto m = std::make_shared<MeshData>();
-        if (!d.objPath.empty()) {
-            loadObj(d, *m);
-        } else {
-            m->positions = d.vertices;
-            m->normals = d.normals;
-            m->uvs = d.uvs;
-            m->indices = d.indices;
-        }
+        // A model file's parts are inline data by now (the loader read it: model_import.h).
+        m->positions = d.vertices;
+        m->normals = d.normals;
+        m->uvs = d.uvs;
+        m->indices = d.indices;
         for (Vec3& v : m->positions) v = world.pointToWorld(v);
         for (Vec3& n : m->normals) n = world.normalToWorld(n);
+        orientToNormals(*m);
         m->finalize();
         return m;
-    }
-
-    void loadObj(const MeshDesc& d, MeshData& m) {
-        tinyobj::ObjReaderConfig config;
-        config.triangulate = true;
-        config.vertex_color = false;
-        config.mtl_search_path = "";
-        tinyobj::ObjReader reader;
-        auto fail = [&](const std::string& why) {
-            throw SceneError(d.fileLoc, "cannot read OBJ file " + d.objPath + ": " + why);
-        };
-        std::error_code ec;
-        if (!std::filesystem::is_regular_file(d.objPath, ec)) fail("no such file");
-        if (!reader.ParseFromFile(d.objPath, config)) {
-            std::string e = reader.Error();
-            while (!e.empty() && (e.back() == '\n' || e.back() == '\r')) e.pop_back();
-            fail(e.empty() ? "parse error" : e);
-        }
-        const tinyobj::attrib_t& a = reader.GetAttrib();
-        bool normals = true, uvs = true;
-        for (const auto& shape : reader.GetShapes())
-            for (const auto& ix : shape.mesh.indices) {
-                // In size_t: an index near INT_MAX must not overflow on its way to the check.
-                if (ix.vertex_index < 0 || 3 * size_t(ix.vertex_index) + 2 >= a.vertices.size())
-                    fail("vertex index out of range");
-                normals = normals && ix.normal_index >= 0 &&
-                          3 * size_t(ix.normal_index) + 2 < a.normals.size();
-                uvs = uvs && ix.texcoord_index >= 0 &&
-                      2 * size_t(ix.texcoord_index) + 1 < a.texcoords.size();
-            }
-        for (const auto& shape : reader.GetShapes())
-            for (const auto& ix : shape.mesh.indices) {
-                size_t v = size_t(ix.vertex_index);
-                m.indices.push_back(std::uint32_t(m.positions.size()));
-                m.positions.emplace_back(a.vertices[3 * v], a.vertices[3 * v + 1],
-                                         a.vertices[3 * v + 2]);
-                if (normals) {
-                    size_t n = size_t(ix.normal_index);
-                    m.normals.emplace_back(a.normals[3 * n], a.normals[3 * n + 1],
-                                           a.normals[3 * n + 2]);
-                }
-                if (uvs) {
-                    size_t t = size_t(ix.texcoord_index);
-                    m.uvs.emplace_back(a.texcoords[2 * t], 1.0f - a.texcoords[2 * t + 1]);
-                }
-            }
-        if (m.indices.empty()) fail("no triangles");
-        for (const Vec3& p : m.positions)
-            if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
-                fail("a vertex is not finite");
-        // Normals that cannot be normalised: the mesh is shaded with its face normals instead.
-        for (const Vec3& n : m.normals)
-            if (!(glm::length(n) > 0.0f) || !std::isfinite(glm::length(n))) {
-                m.normals.clear();
-                break;
-            }
-        dropDegenerate(m);
-        if (m.indices.empty()) fail("every triangle is degenerate (zero area)");
-    }
-
-    // OBJ exporters leave slivers of zero area: they can never be hit, so they are dropped (each
-    // corner has a vertex of its own, so whole corner triples go).
-    static void dropDegenerate(MeshData& m) {
-        size_t kept = 0;
-        const size_t n = m.indices.size() / 3;
-        for (size_t t = 0; t < n; ++t) {
-            const Vec3& a = m.positions[3 * t];
-            const Vec3 c = glm::cross(m.positions[3 * t + 1] - a, m.positions[3 * t + 2] - a);
-            if (!(glm::length(c) > 0.0f)) continue;
-            for (size_t k = 0; k < 3; ++k) {
-                m.positions[3 * kept + k] = m.positions[3 * t + k];
-                if (!m.normals.empty()) m.normals[3 * kept + k] = m.normals[3 * t + k];
-                if (!m.uvs.empty()) m.uvs[3 * kept + k] = m.uvs[3 * t + k];
-            }
-            ++kept;
-        }
-        m.positions.resize(3 * kept);
-        if (!m.normals.empty()) m.normals.resize(3 * kept);
-        if (!m.uvs.empty()) m.uvs.resize(3 * kept);
-        m.indices.resize(3 * kept);
-        for (size_t i = 0; i < m.indices.size(); ++i) m.indices[i] = std::uint32_t(i);
     }
 
     const SceneDesc& desc_;

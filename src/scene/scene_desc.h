@@ -14,6 +14,8 @@
 
 namespace paprsek {
 
+class Image;
+
 struct CameraDesc {
     Vec3 position{0.0f, 1.0f, -6.0f};
     Vec3 lookAt{0.0f};
@@ -39,6 +41,8 @@ struct TextureDesc {
     TextureKind kind = TextureKind::Checker;
     std::string path;    // image: resolved against the scene file's folder
     bool clamp = false;  // image: clamp instead of repeat
+    // image: already decoded (a model file's embedded texture); then `path` is unused
+    std::shared_ptr<const Image> image;
     Rgb colorA{1.0f}, colorB{0.0f};
     float scale = 1.0f;  // checker: squares per uv unit; marble, wood: pattern frequency
     SourceLoc loc;
@@ -109,9 +113,10 @@ class Part {
     std::unique_ptr<T> p_;
 };
 
-// A mesh object's triangles: inline data, or an OBJ file.
+// A mesh object's triangles: inline data, or a model file (read by the scene loader into parts of
+// inline data, scene/model_import.h).
 struct MeshDesc {
-    std::string objPath;
+    std::string file;
     SourceLoc fileLoc;
     std::vector<Vec3> vertices;
     std::vector<Vec3> normals;
@@ -153,6 +158,8 @@ struct SceneDesc {
     SourceLoc loc;         // the scene as a whole (its opening brace)
     SourceLoc lightsLoc;   // the "lights" array, or the scene's loc where there is none
     SourceLoc objectsLoc;  // the "objects" array
+    // What the loader skipped and the user should hear of (a model file's points and lines).
+    std::vector<std::string> notes;
 };
 
 }  // namespace paprsek

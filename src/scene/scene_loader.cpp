@@ -1,5 +1,7 @@
 #include "scene/scene_loader.h"
 
+#include "scene/model_import.h"
+
 #include <algorithm>
 #include <array>
 #include <cerrno>
@@ -402,7 +404,7 @@ ObjectDesc readObject(const JsonValue& v, const std::string& baseDir, int depth)
         o.type = ShapeKind::Mesh;
         if (const JsonValue* file = f.get("file")) {
             MeshDesc& mesh = o.mesh.make();
-            mesh.objPath = resolvePath(baseDir, readString(*file, "\"file\""));
+            mesh.file = resolvePath(baseDir, readString(*file, "\"file\""));
             mesh.fileLoc = file->loc;
             f.allow({"vertices", "triangles", "normals", "uvs"});
             if (v.find("vertices")) fail(*file, "give \"file\" or \"vertices\", not both");
@@ -510,6 +512,7 @@ SceneDesc readScene(const JsonValue& root, const std::string& file, const std::s
                                                suggestion(m.texture, textureNames));
     }
     for (const ObjectDesc& o : s.objects) checkMaterialNames(o, s.materials, materialNames);
+    importModelObjects(s);
     return s;
 }
 
@@ -549,6 +552,7 @@ SceneDesc loadSceneDesc(const std::string& path) {
     std::error_code ec;
     if (std::filesystem::is_directory(path, ec))
         throw Error("scene: " + path + " is a folder, not a scene file");
+    if (isModelFile(path)) return modelSceneDesc(path);
     std::FILE* in = std::fopen(path.c_str(), "rb");
     if (!in) throw Error("scene: cannot read " + path + ": " + std::strerror(errno));
     // Read at once into a buffer with room for the fast parser's padding after the end, neither

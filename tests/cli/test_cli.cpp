@@ -171,6 +171,8 @@ void writeBadFiles(const std::function<void(const std::string&, const std::strin
     write("huge.png", std::string(reinterpret_cast<const char*>(huge), sizeof huge));
     write("forged.ppm", std::string("P6\n200 260227\n255\n\0\0", 20));
     write("deep.ppm", std::string("P6 # 16-bit\n2 2\n65535\n") + std::string(24, '\x7f'));
+    write("picture.glb", png);  // an image under a model's name
+    write("lines.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nl 1 2 3\n");
 }
 
 TEST_P(CliErrors, OneLineNonZeroExitAndNoOutputFile) {
@@ -272,6 +274,10 @@ const BadInput kBadInputs[] = {
      "{\"objects\": [{\"type\": \"mesh\", \"vertices\": [[0,0,0], [1,0,0], [0,1,0]],\n"
      "  \"triangles\": [[0, 1, 2]], \"normals\": [[0,0,1], [0,0,0], [0,0,1]]}]}",
      "", "bad.json:2:50: scene: a normal must not be zero"},
+    {"image_as_model", "{\"objects\": [{\"type\": \"mesh\", \"file\": \"picture.glb\"}]}", "",
+     "picture.glb: a PNG image, not a model format paprsek reads"},
+    {"lines_only_obj", "{\"objects\": [{\"type\": \"mesh\", \"file\": \"lines.obj\"}]}", "",
+     "lines.obj: no faces (2 lines, which paprsek does not render)"},
     {"degenerate_obj", "{\"objects\": [{\"type\": \"mesh\", \"file\": \"flat.obj\"}]}", "",
      "bad.json:1:39: scene: cannot read OBJ file"},
     {"truncated_texture",
@@ -342,6 +348,23 @@ TEST_F(Cli, UnwritableOutputIsOneLineAndNonZero) {
 // glvnd finds no EGL vendor with this, and OSMesa's softpipe has no GL 4.5 core profile.
 const char* kNoEgl = "__EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent";
 const char* kNoOsMesa = "GALLIUM_DRIVER=softpipe";
+
+// A model file is a scene of its own: framed and lit without any JSON, its skipped lines said.
+TEST_F(Cli, RendersAModelFileGivenAsTheScene) {
+    const std::string model =
+        write("tri.obj", "v 0 0 0\nv 3 0 0\nv 3 3 0\nv 0 -1 0\nf 1 2 3\nl 1 4\n");
+    const std::string out = path("tri.png");
+    const Result r = run("render " + model + " --size 64x48 -o " + out);
+    EXPECT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_NE(r.output.find("note: model " + model + ": 1 line skipped"), std::string::npos)
+        << r.output;
+    const Rgba8Image img = readImage8(out);
+    ASSERT_EQ(img.width, 64);
+    // The triangle fills a good part of the frame (framed from its bounds) and is lit.
+    int lit = 0;
+    for (size_t p = 0; p < img.bytes.size(); p += 4) lit += img.bytes[p] > 100;
+    EXPECT_GT(lit, 200);
+}
 
 TEST_F(Cli, RendersThroughTheGlIdPassByDefaultAndIdExactEqualsTheReference) {
     Result r = run("render -v " + test::sourcePath("assets/scenes/scene1.json") +

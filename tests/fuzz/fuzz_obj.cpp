@@ -1,5 +1,5 @@
 // Fuzz target: OBJ files, through the scene path a user takes ("type": "mesh", "file": ...):
-// tinyobjloader, paprsek's checks, the mesh BVH, then a small traced frame of finite pixels.
+// assimp's OBJ reader, paprsek's import and checks, the mesh BVH, then a small traced frame.
 #include "core/error.h"
 #include "fuzz_target.h"
 #include "scene/scene.h"

@@ -229,7 +229,7 @@ TEST(SceneLoader, EveryShippedSceneLoads) {
     }
 }
 
-TEST(SceneLoader, ObjSliversAreDroppedAndUnusableNormalsGiveWayToFaceNormals) {
+TEST(SceneLoader, ObjSliversAreDroppedAndAnUnusableNormalGivesWayToItsFacesNormal) {
     auto dir = test::tempDir("slivers");
     std::ofstream(dir / "m.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 2 0 0\n"
                                     "vn 0 0 1\nvn 0 0 0\n"
@@ -239,7 +239,9 @@ TEST(SceneLoader, ObjSliversAreDroppedAndUnusableNormalsGiveWayToFaceNormals) {
     Scene s = buildScene(d);
     const MeshData& m = *std::get<Mesh>(s.objects[0].prim.shape).data;
     EXPECT_EQ(m.triangleCount(), 1u) << "the collinear face 1 2 4 is gone";
-    EXPECT_TRUE(m.normals.empty()) << "a zero normal: face normals instead";
+    // The zero normal of the face that stays is its face's normal; the other normals are kept.
+    ASSERT_EQ(m.normals.size(), m.positions.size());
+    for (const Vec3& n : m.normals) EXPECT_EQ(n, Vec3(0, 0, 1));
     std::filesystem::remove_all(dir);
 }
 

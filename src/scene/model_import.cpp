@@ -1,0 +1,585 @@
+#include "scene/model_import.h"
+
+#include <assimp/material.h>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+#include <assimp/Importer.hpp>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <functional>
+
+#include "core/image.h"
+
+namespace paprsek {
+
+namespace {
+
+// What assimp reads that paprsek has tried: the common interchange formats.
+constexpr const char* kExtensions[] = {"obj", "gltf", "glb", "ply", "stl", "off",
+                                       "3ds", "dae",  "fbx", "x3d", "lwo", "ase"};
+// Beyond these a file is refused before it is read (a scene of a million triangles is ~40 MB
+// of mesh in paprsek): one line instead of running out of memory.
+constexpr std::size_t kMaxTriangles = std::size_t(1) << 26;
+constexpr std::uintmax_t kMaxFileBytes = std::uintmax_t(4) << 30;
+
+std::string lower(std::string s) {
+    for (char& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
+    return s;
+}
+
+std::string extensionOf(const std::string& path) {
+    std::string e = std::filesystem::path(path).extension().string();
+    return lower(e.empty() ? e : e.substr(1));
+}
+
+// What a file's first bytes say it is, for the error on a file that is no model.
+std::string detectedType(const std::string& path) {
+    unsigned char b[8] = {};
+    std::FILE* f = std::fopen(path.c_str(), "rb");
+    if (!f) return "";
+    const std::size_t n = std::fread(b, 1, sizeof b, f);
+    std::fclose(f);
+    auto starts = [&](std::initializer_list<unsigned> magic) {
+        std::size_t i = 0;
+        for (unsigned m : magic)
+            if (i >= n || b[i++] != m) return false;
+        return true;
+    };
+    if (n == 0) return "an empty file";
+    if (starts({0x89, 'P', 'N', 'G'})) return "a PNG image";
+    if (starts({0xff, 0xd8, 0xff})) return "a JPEG image";
+    if (starts({'G', 'I', 'F'})) return "a GIF image";
+    if (starts({0x1f, 0x8b})) return "gzip-compressed data";
+    if (starts({'P', 'K', 3, 4})) return "a zip archive";
+    if (starts({'%', 'P', 'D', 'F'})) return "a PDF document";
+    if (starts({0x7f, 'E', 'L', 'F'})) return "a program (ELF)";
+    if (starts({0xff, 0xfe}) || starts({0xfe, 0xff}))
+        return "UTF-16 text (save it as UTF-8 or ASCII)";
+    if (starts({'{'})) return "JSON text";
+    return "";
+}
+
+std::string count(std::size_t n, const char* what) {
+    return std::to_string(n) + " " + what + (n == 1 ? "" : "s");
+}
+
+// "3 points and 1 line", or only the kind there is.
+std::string pointsAndLines(const ImportedModel& m) {
+    if (m.points == 0) return count(m.lines, "line");
+    if (m.lines == 0) return count(m.points, "point");
+    return count(m.points, "point") + " and " + count(m.lines, "line");
+}
+
+std::string firstLine(std::string s) {
+    const std::size_t nl = s.find_first_of("\r\n");
+    if (nl != std::string::npos) s.resize(nl);
+    while (!s.empty() && s.back() == ' ') s.pop_back();
+    return s;
+}
+
+Vec3 vec(const aiVector3D& v) {
+    return Vec3(v.x, v.y, v.z);
+}
+Rgb rgb(const aiColor3D& c) {
+    return Rgb(c.r, c.g, c.b);
+}
+
+Mat4 matrix(const aiMatrix4x4& m) {
+    Mat4 out;  // glm: [column][row]; assimp: row-major
+    for (int r = 0; r < 4; ++r)
+        for (int c = 0; c < 4; ++c) out[c][r] = m[unsigned(r)][unsigned(c)];
+    return out;
+}
+
+bool finite(const Vec3& v) {
+    return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
+
+class Reader {
+  public:
+    Reader(const std::string& path, const SourceLoc& at) : path_(path), at_(at) {
+        what_ = extensionOf(path) == "obj" ? "OBJ" : "model";
+    }
+
+    [[noreturn]] void fail(const std::string& why) const {
+        throw SceneError(at_, "cannot read " + what_ + " file " + path_ + ": " + why);
+    }
+
+    ImportedModel read() {
+        std::error_code ec;
+        if (!std::filesystem::is_regular_file(path_, ec)) fail("no such file");
+        const std::uintmax_t bytes = std::filesystem::file_size(path_, ec);
+        if (!ec && bytes > kMaxFileBytes) fail("larger than 4 GiB");
+        const std::string type = detectedType(path_);
+        if (type.rfind("UTF-16", 0) == 0 || type == "an empty file") fail(type);
+        if (!type.empty() && type != "JSON text")  // an image, an archive, a program: not read
+            fail(type + ", not a model format paprsek reads (" + modelExtensions() + ")");
+        Assimp::Importer importer;
+        // Points and lines are kept apart (SortByPType) to be counted, never triangulated away;
+        // no normals are made up (a mesh without them is shaded flat, as the file asks).
+        const unsigned flags = aiProcess_Triangulate | aiProcess_SortByPType |
+                               aiProcess_JoinIdenticalVertices | aiProcess_FlipUVs |
+                               aiProcess_ValidateDataStructure;
+        const aiScene* scene = importer.ReadFile(path_, flags);
+        if (!scene) {
+            std::string why = firstLine(importer.GetErrorString());
+            if (why.find("No suitable reader") != std::string::npos)
+                fail(std::string("not a model format paprsek reads (") + modelExtensions() + ")");
+            fail(why.empty() ? "parse error" : why);
+        }
+        if (!scene->mRootNode) fail("no scene nodes");
+        readMaterials(*scene);
+        used_.assign(model_.materials.size(), -1);
+        walk(*scene, *scene->mRootNode, Mat4(1.0f), 0);
+        if (model_.parts.empty() || model_.triangles == 0) {
+            if (model_.points + model_.lines > 0)
+                fail("no faces (" + pointsAndLines(model_) + ", which paprsek does not render)");
+            fail(droppedDegenerate_ ? "every triangle is degenerate (zero area)" : "no triangles");
+        }
+        readCameras(*scene);
+        readLights(*scene);
+        // Materials no part uses are left out, and the parts renumbered.
+        std::vector<std::size_t> keep;
+        std::vector<std::size_t> renumber(model_.materials.size(), 0);
+        for (std::size_t i = 0; i < model_.materials.size(); ++i)
+            if (used_[i] >= 0) {
+                renumber[i] = keep.size();
+                keep.push_back(i);
+            }
+        ImportedModel out;
+        for (std::size_t i : keep) {
+            out.materials.push_back(model_.materials[i]);
+            out.fileMaterial.push_back(model_.fileMaterial[i]);
+        }
+        for (ModelPart& p : model_.parts) p.material = renumber[p.material];
+        for (const MaterialDesc& m : out.materials)
+            for (const TextureDesc& t : model_.textures)
+                if (t.name == m.texture &&
+                    std::none_of(out.textures.begin(), out.textures.end(),
+                                 [&](const TextureDesc& k) { return k.name == t.name; }))
+                    out.textures.push_back(t);
+        out.parts = std::move(model_.parts);
+        out.cameras = std::move(model_.cameras);
+        out.lights = std::move(model_.lights);
+        out.points = model_.points;
+        out.lines = model_.lines;
+        out.triangles = model_.triangles;
+        out.bounds = model_.bounds;
+        return out;
+    }
+
+  private:
+    std::string stem() const { return std::filesystem::path(path_).stem().string(); }
+
+    void readMaterials(const aiScene& scene) {
+        for (unsigned i = 0; i < scene.mNumMaterials; ++i) {
+            const aiMaterial& a = *scene.mMaterials[i];
+            MaterialDesc m;
+            aiString name;
+            const std::string own = a.Get(AI_MATKEY_NAME, name) == AI_SUCCESS ? name.C_Str() : "";
+            // assimp's stand-in for "no material": paprsek's default material instead.
+            // So is the nameless material of a format that has none (PLY, STL, OFF).
+            const std::string e = extensionOf(path_);
+            const bool fromFile = own != AI_DEFAULT_MATERIAL_NAME &&
+                                  !(own.empty() && (e == "ply" || e == "stl" || e == "off"));
+            m.name = stem() + "/" + (own.empty() ? "material " + std::to_string(i) : own);
+            m.loc = at_;
+            aiColor3D c;
+            if (a.Get(AI_MATKEY_BASE_COLOR, c) == AI_SUCCESS ||
+                a.Get(AI_MATKEY_COLOR_DIFFUSE, c) == AI_SUCCESS)
+                m.diffuse = rgb(c);
+            m.ambient = m.diffuse;
+            float shininess = 0.0f, opacity = 1.0f, ior = 0.0f, metallic = -1.0f, roughness = -1.0f,
+                  strength = 1.0f;
+            if (a.Get(AI_MATKEY_COLOR_SPECULAR, c) == AI_SUCCESS) m.specular = rgb(c);
+            if (a.Get(AI_MATKEY_SHININESS_STRENGTH, strength) == AI_SUCCESS &&
+                std::isfinite(strength))
+                m.specular *= std::max(strength, 0.0f);
+            if (a.Get(AI_MATKEY_SHININESS, shininess) == AI_SUCCESS && shininess > 0.0f)
+                m.shininess = std::min(shininess, 10000.0f);
+            if (a.Get(AI_MATKEY_OPACITY, opacity) == AI_SUCCESS && std::isfinite(opacity))
+                m.transparency = std::clamp(1.0f - opacity, 0.0f, 1.0f);
+            if (a.Get(AI_MATKEY_REFRACTI, ior) == AI_SUCCESS && ior >= 1.0f && ior <= 10.0f)
+                m.ior = ior;
+            // glTF's metal/rough: a metal reflects (its base colour as specular), a rough
+            // surface's highlight widens (Blinn-Phong exponent 2 / r^4 - 2).
+            if (a.Get(AI_MATKEY_METALLIC_FACTOR, metallic) == AI_SUCCESS &&
+                a.Get(AI_MATKEY_ROUGHNESS_FACTOR, roughness) == AI_SUCCESS &&
+                std::isfinite(metallic) && std::isfinite(roughness)) {
+                metallic = std::clamp(metallic, 0.0f, 1.0f);
+                roughness = std::clamp(roughness, 0.03f, 1.0f);
+                m.specular = Rgb(0.04f) * (1.0f - metallic) + m.diffuse * metallic;
+                m.diffuse *= 1.0f - metallic;
+                m.ambient = m.diffuse;
+                m.shininess = std::clamp(2.0f / std::pow(roughness, 4.0f) - 2.0f, 1.0f, 10000.0f);
+                m.reflectivity = metallic * (1.0f - roughness);
+            }
+            m.diffuse = glm::clamp(m.diffuse, Rgb(0.0f), Rgb(1.0f));
+            m.ambient = glm::clamp(m.ambient, Rgb(0.0f), Rgb(1.0f));
+            m.specular = glm::clamp(m.specular, Rgb(0.0f), Rgb(1.0f));
+            readTexture(scene, a, m);
+            model_.materials.push_back(m);
+            model_.fileMaterial.push_back(fromFile);
+        }
+        if (model_.materials.empty()) {
+            MaterialDesc m;
+            m.name = stem() + "/default";
+            model_.materials.push_back(m);
+            model_.fileMaterial.push_back(false);
+        }
+    }
+
+    void readTexture(const aiScene& scene, const aiMaterial& a, MaterialDesc& m) {
+        aiString file;
+        if (a.GetTexture(aiTextureType_BASE_COLOR, 0, &file) != AI_SUCCESS &&
+            a.GetTexture(aiTextureType_DIFFUSE, 0, &file) != AI_SUCCESS)
+            return;
+        TextureDesc t;
+        t.kind = TextureKind::Image;
+        t.loc = at_;
+        t.name = m.name + "/texture";
+        const std::string name = file.C_Str();
+        if (const aiTexture* embedded = scene.GetEmbeddedTexture(file.C_Str())) {
+            try {
+                if (embedded->mHeight == 0) {
+                    t.image = std::make_shared<const Image>(decodeImageFloat(
+                        reinterpret_cast<const std::uint8_t*>(embedded->pcData), embedded->mWidth,
+                        path_ + " (embedded texture " + name + ")"));
+                } else {
+                    Image img(int(embedded->mWidth), int(embedded->mHeight));
+                    for (std::size_t i = 0; i < img.pixels().size(); ++i) {
+                        const aiTexel& x = embedded->pcData[i];
+                        img.pixels()[i] = Rgb(x.r, x.g, x.b) / 255.0f;
+                    }
+                    t.image = std::make_shared<const Image>(std::move(img));
+                }
+            } catch (const Error& e) {
+                fail(e.what());
+            }
+        } else {
+            t.path = (std::filesystem::path(path_).parent_path() / name).string();
+        }
+        // A texture multiplies the diffuse colour in paprsek as in the formats paprsek reads.
+        m.texture = t.name;
+        m.textureLoc = at_;
+        model_.textures.push_back(std::move(t));
+    }
+
+    void walk(const aiScene& scene, const aiNode& node, const Mat4& parent, int depth) {
+        if (depth > 256) fail("the node hierarchy is deeper than 256");
+        const Mat4 world = parent * matrix(node.mTransformation);
+        const Mat3 normalMatrix = glm::transpose(glm::inverse(Mat3(world)));
+        for (unsigned k = 0; k < node.mNumMeshes; ++k) {
+            if (node.mMeshes[k] >= scene.mNumMeshes) fail("a node names a missing mesh");
+            addMesh(*scene.mMeshes[node.mMeshes[k]], world, normalMatrix);
+        }
+        for (unsigned c = 0; c < node.mNumChildren; ++c)
+            walk(scene, *node.mChildren[c], world, depth + 1);
+    }
+
+    void addMesh(const aiMesh& mesh, const Mat4& world, const Mat3& normalMatrix) {
+        if (!(mesh.mPrimitiveTypes & (aiPrimitiveType_TRIANGLE | aiPrimitiveType_POLYGON))) {
+            for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
+                if (mesh.mFaces[f].mNumIndices == 1) ++model_.points;
+                if (mesh.mFaces[f].mNumIndices == 2) ++model_.lines;
+            }
+            return;
+        }
+        std::size_t material = mesh.mMaterialIndex < model_.materials.size()
+                                   ? mesh.mMaterialIndex
+                                   : model_.materials.size() - 1;
+        if (used_[material] < 0) {
+            used_[material] = int(model_.parts.size());
+            model_.parts.push_back(ModelPart{MeshDesc{}, material});
+        }
+        MeshDesc& out = model_.parts[std::size_t(used_[material])].mesh;
+        const std::uint32_t base = std::uint32_t(out.vertices.size());
+        if (out.vertices.size() + mesh.mNumVertices > std::size_t(UINT32_MAX))
+            fail("more than 4 billion vertices");
+        // Normals and coordinates are kept only where every mesh of the part has them.
+        const bool normals = mesh.HasNormals() && (base == 0 || !out.normals.empty());
+        const bool uvs = mesh.HasTextureCoords(0) && (base == 0 || !out.uvs.empty());
+        if (!normals) out.normals.clear();
+        if (!uvs) out.uvs.clear();
+        for (unsigned v = 0; v < mesh.mNumVertices; ++v) {
+            const Vec3 p = Vec3(world * glm::vec4(vec(mesh.mVertices[v]), 1.0f));
+            if (!finite(p)) fail("a vertex is not finite");
+            out.vertices.push_back(p);
+            model_.bounds.extend(p);
+            if (normals) out.normals.push_back(normalMatrix * vec(mesh.mNormals[v]));
+            if (uvs) out.uvs.emplace_back(mesh.mTextureCoords[0][v].x, mesh.mTextureCoords[0][v].y);
+        }
+        for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
+            const aiFace& face = mesh.mFaces[f];
+            if (face.mNumIndices == 1) ++model_.points;
+            if (face.mNumIndices == 2) ++model_.lines;
+            if (face.mNumIndices != 3) continue;
+            for (unsigned k = 0; k < 3; ++k)
+                if (face.mIndices[k] >= mesh.mNumVertices) fail("vertex index out of range");
+            const Vec3& a = out.vertices[base + face.mIndices[0]];
+            const Vec3 n = glm::cross(out.vertices[base + face.mIndices[1]] - a,
+                                      out.vertices[base + face.mIndices[2]] - a);
+            // Slivers of zero area can never be hit: dropped.
+            if (!(glm::length(n) > 0.0f)) {
+                droppedDegenerate_ = true;
+                continue;
+            }
+            if (++model_.triangles > kMaxTriangles) fail("more than 67 million triangles");
+            for (unsigned k = 0; k < 3; ++k) out.indices.push_back(base + face.mIndices[k]);
+        }
+    }
+
+    // The node a camera or a light hangs from: its world transform.
+    bool nodeTransform(const aiScene& scene, const aiString& name, Mat4& out) const {
+        std::function<bool(const aiNode&, const Mat4&)> find = [&](const aiNode& n,
+                                                                   const Mat4& parent) {
+            const Mat4 world = parent * matrix(n.mTransformation);
+            if (n.mName == name) {
+                out = world;
+                return true;
+            }
+            for (unsigned c = 0; c < n.mNumChildren; ++c)
+                if (find(*n.mChildren[c], world)) return true;
+            return false;
+        };
+        return find(*scene.mRootNode, Mat4(1.0f));
+    }
+
+    void readCameras(const aiScene& scene) {
+        for (unsigned i = 0; i < scene.mNumCameras; ++i) {
+            const aiCamera& c = *scene.mCameras[i];
+            Mat4 world(1.0f);
+            nodeTransform(scene, c.mName, world);
+            // A glTF camera sits at its node's origin looking down its -z, +y up (assimp's
+            // glTF reader also copies the node's translation into mPosition, so that is not
+            // used); elsewhere assimp's position, look and up vectors are in the node's space.
+            // paprsek's camera takes the vertical angle: assimp's glTF reader stores glTF's
+            // vertical angle times the aspect ratio, its other readers half the horizontal one.
+            const std::string e = extensionOf(path_);
+            const bool gltf = e == "gltf" || e == "glb";
+            const Vec3 local = gltf ? Vec3(0.0f) : vec(c.mPosition);
+            const Vec3 look = gltf ? Vec3(0.0f, 0.0f, -1.0f) : vec(c.mLookAt);
+            const Vec3 up = gltf ? Vec3(0.0f, 1.0f, 0.0f) : vec(c.mUp);
+            CameraDesc d;
+            d.position = Vec3(world * glm::vec4(local, 1.0f));
+            const Vec3 forward = Mat3(world) * look;
+            d.lookAt = d.position + forward;
+            d.up = Mat3(world) * up;
+            const float aspect = c.mAspect > 0.0f ? c.mAspect : 4.0f / 3.0f;
+            const float fovY = gltf ? c.mHorizontalFOV / (c.mAspect > 0.0f ? c.mAspect : 1.0f)
+                                    : 2.0f * std::atan(std::tan(c.mHorizontalFOV) / aspect);
+            d.fovY = fovY * 180.0f / kPi;
+            d.given = true;
+            d.loc = at_;
+            if (!finite(d.position) || !finite(forward) || !(glm::length(forward) > 0.0f) ||
+                !(glm::length(glm::cross(forward, d.up)) > 0.0f) || !(d.fovY > 0.5f) ||
+                !(d.fovY < 179.0f))
+                continue;  // a camera paprsek cannot use: framed instead
+            model_.cameras.push_back(d);
+        }
+    }
+
+    void readLights(const aiScene& scene) {
+        const float radius = std::max(0.5f * glm::length(model_.bounds.extent()), 1e-3f);
+        for (unsigned i = 0; i < scene.mNumLights; ++i) {
+            const aiLight& l = *scene.mLights[i];
+            Mat4 world(1.0f);
+            nodeTransform(scene, l.mName, world);
+            LightDesc d;
+            d.loc = at_;
+            d.color = rgb(l.mColorDiffuse);
+            const float peak = std::max({d.color.r, d.color.g, d.color.b});
+            if (!(peak > 0.0f) || !std::isfinite(peak)) continue;
+            if (l.mType == aiLightSource_DIRECTIONAL) {
+                // A point far along the direction, back from the model.
+                Vec3 dir = Mat3(world) * vec(l.mDirection);
+                if (!(glm::length(dir) > 0.0f)) continue;
+                d.position = model_.bounds.center() - glm::normalize(dir) * (100.0f * radius);
+            } else if (l.mType == aiLightSource_POINT || l.mType == aiLightSource_SPOT) {
+                d.position = Vec3(world * glm::vec4(vec(l.mPosition), 1.0f));
+            } else {
+                continue;  // ambient and area lights: paprsek's ambient term stands for them
+            }
+            if (finite(d.position)) model_.lights.push_back(d);
+        }
+        // Photometric intensities (glTF's candela) are far above paprsek's 0..1 scale: all the
+        // lights are scaled by one factor that brings the brightest channel of any to 1.
+        float peak = 0.0f;
+        for (const LightDesc& l : model_.lights)
+            peak = std::max({peak, l.color.r, l.color.g, l.color.b});
+        if (peak > 1.0f)
+            for (LightDesc& l : model_.lights) l.color /= peak;
+    }
+
+    std::string path_;
+    SourceLoc at_;
+    std::string what_;
+    ImportedModel model_;
+    std::vector<int> used_;  // per material: its part, or -1
+    bool droppedDegenerate_ = false;
+};
+
+// All parts as one mesh (for an object that names its material, and for CSG children).
+MeshDesc mergedParts(ImportedModel& model) {
+    MeshDesc out = std::move(model.parts.front().mesh);
+    for (std::size_t i = 1; i < model.parts.size(); ++i) {
+        MeshDesc& p = model.parts[i].mesh;
+        const std::uint32_t base = std::uint32_t(out.vertices.size());
+        const bool normals = !out.normals.empty() && !p.normals.empty();
+        const bool uvs = !out.uvs.empty() && !p.uvs.empty();
+        out.vertices.insert(out.vertices.end(), p.vertices.begin(), p.vertices.end());
+        if (normals)
+            out.normals.insert(out.normals.end(), p.normals.begin(), p.normals.end());
+        else
+            out.normals.clear();
+        if (uvs)
+            out.uvs.insert(out.uvs.end(), p.uvs.begin(), p.uvs.end());
+        else
+            out.uvs.clear();
+        for (std::uint32_t k : p.indices) out.indices.push_back(base + k);
+    }
+    return out;
+}
+
+std::string skippedNote(const std::string& path, const ImportedModel& m) {
+    if (m.points + m.lines == 0) return "";
+    return "model " + path + ": " + pointsAndLines(m) + " skipped (paprsek renders faces only)";
+}
+
+// Adds the model's materials and textures to the scene under unique names.
+void addMaterials(SceneDesc& desc, ImportedModel& model) {
+    auto unique = [](const auto& list, std::string name) {
+        auto taken = [&](const std::string& n) {
+            return std::any_of(list.begin(), list.end(),
+                               [&](const auto& x) { return x.name == n; });
+        };
+        if (!taken(name)) return name;
+        for (int k = 2;; ++k)
+            if (!taken(name + " " + std::to_string(k))) return name + " " + std::to_string(k);
+    };
+    for (TextureDesc& t : model.textures) {
+        const std::string was = t.name;
+        t.name = unique(desc.textures, t.name);
+        for (MaterialDesc& m : model.materials)
+            if (m.texture == was) m.texture = t.name;
+        desc.textures.push_back(t);
+    }
+    for (MaterialDesc& m : model.materials) {
+        m.name = unique(desc.materials, m.name);
+        desc.materials.push_back(m);
+    }
+}
+
+void mergeInto(ObjectDesc& o, const std::string& path, SceneDesc& desc) {
+    ImportedModel model = importModel(path, o.mesh->fileLoc);
+    if (const std::string note = skippedNote(path, model); !note.empty())
+        desc.notes.push_back(note);
+    o.mesh = mergedParts(model);
+}
+
+void importChildren(ObjectDesc& o, SceneDesc& desc) {
+    for (ObjectDesc& c : o.children) {
+        if (c.type == ShapeKind::Mesh && c.mesh && !c.mesh->file.empty())
+            mergeInto(c, c.mesh->file, desc);
+        importChildren(c, desc);
+    }
+}
+
+// A top-level mesh object without a material: one object per part of the file, each with the
+// file's material (paprsek's default where the file has none).
+void expandObject(const ObjectDesc& o, ImportedModel model, SceneDesc& desc,
+                  std::vector<ObjectDesc>& out) {
+    const std::string path = o.mesh->file;
+    if (const std::string note = skippedNote(path, model); !note.empty())
+        desc.notes.push_back(note);
+    addMaterials(desc, model);
+    for (std::size_t i = 0; i < model.parts.size(); ++i) {
+        ObjectDesc part = o;
+        part.mesh = std::move(model.parts[i].mesh);
+        const std::size_t m = model.parts[i].material;
+        if (model.fileMaterial[m]) part.material = model.materials[m].name;
+        if (model.parts.size() > 1)
+            part.name = (o.name.empty() ? std::filesystem::path(path).stem().string() : o.name) +
+                        "/" + std::to_string(i + 1);
+        out.push_back(std::move(part));
+    }
+}
+
+}  // namespace
+
+bool isModelFile(const std::string& path) {
+    const std::string e = extensionOf(path);
+    return std::find_if(std::begin(kExtensions), std::end(kExtensions),
+                        [&](const char* k) { return e == k; }) != std::end(kExtensions);
+}
+
+const char* modelExtensions() {
+    return ".obj (with .mtl), .gltf, .glb, .ply, .stl, .off, .3ds, .dae, .fbx, .x3d, .lwo, .ase";
+}
+
+ImportedModel importModel(const std::string& path, const SourceLoc& at) {
+    return Reader(path, at).read();
+}
+
+void importModelObjects(SceneDesc& desc) {
+    bool any = false;
+    for (const ObjectDesc& o : desc.objects)
+        if (o.type == ShapeKind::Mesh || o.type == ShapeKind::Csg) any = true;
+    if (!any) return;  // a million spheres: nothing to look at twice
+    std::vector<ObjectDesc> objects;
+    objects.reserve(desc.objects.size());
+    for (ObjectDesc& o : desc.objects) {
+        importChildren(o, desc);
+        if (o.type != ShapeKind::Mesh || !o.mesh || o.mesh->file.empty()) {
+            objects.push_back(std::move(o));
+            continue;
+        }
+        const std::string path = o.mesh->file;
+        if (!o.material.empty()) {
+            mergeInto(o, path, desc);
+            objects.push_back(std::move(o));
+            continue;
+        }
+        expandObject(o, importModel(path, o.mesh->fileLoc), desc, objects);
+    }
+    desc.objects = std::move(objects);
+}
+
+SceneDesc modelSceneDesc(const std::string& path) {
+    SceneDesc desc;
+    desc.file = path;
+    desc.loc = SourceLoc(path, 0, 0);
+    desc.lightsLoc = desc.objectsLoc = desc.loc;
+    desc.background = Rgb(0.1f, 0.12f, 0.18f);
+    desc.ambient = Rgb(0.15f);
+    desc.maxDepth = 5;
+    ObjectDesc o;
+    o.type = ShapeKind::Mesh;
+    o.loc = desc.loc;
+    o.name = std::filesystem::path(path).stem().string();
+    MeshDesc& m = o.mesh.make();
+    m.file = path;
+    m.fileLoc = desc.loc;
+    // One read of the file gives the parts, the cameras and the lights.
+    ImportedModel model = importModel(path, desc.loc);
+    if (!model.cameras.empty()) desc.camera = model.cameras.front();
+    desc.lights = model.lights;
+    if (desc.lights.empty()) {
+        const Vec3 c = model.bounds.center();
+        const float r = std::max(0.5f * glm::length(model.bounds.extent()), 1e-3f);
+        LightDesc key, fill;
+        key.position = c + r * Vec3(-2.0f, 4.0f, -3.0f);
+        fill.position = c + r * Vec3(3.0f, 1.5f, -2.0f);
+        fill.intensity = 0.4f;
+        key.loc = fill.loc = desc.loc;
+        desc.lights = {key, fill};
+    }
+    expandObject(o, std::move(model), desc, desc.objects);
+    return desc;
+}
+
+}  // namespace paprsek
