@@ -60,6 +60,7 @@ fuzz)
         -DPAPRSEK_FUZZ_RUNS="${PAPRSEK_FUZZ_RUNS:-20000}"
     cmake --build build-fuzz --parallel "$jobs" --target fuzz_scene fuzz_obj fuzz_texture
     ASAN_OPTIONS="detect_leaks=1" UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" \
+        LSAN_OPTIONS="suppressions=$root/tests/sanitize/lsan.supp:print_suppressions=0" \
         ctest --test-dir build-fuzz --output-on-failure -R '^fuzz_(scene|obj|texture)$'
     ;;
 *)

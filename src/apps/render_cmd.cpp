@@ -44,6 +44,7 @@ struct RenderArgs {
 // Wall-clock stages of a render, for the report.
 struct Stages {
     double loadMs = 0, parseMs = 0, bvhMs = 0, setupMs = 0, firstMs = 0, writeMs = 0;
+    double importMs = 0, meshBvhMs = 0;
 };
 using StageClock = std::chrono::steady_clock;
 
@@ -99,10 +100,15 @@ void printShortSummary(const RenderArgs& args, const FramePipeline& pipeline, co
 }
 
 void printStages(const RenderArgs& args, const Stages& s) {
+    char models[64] = "", meshes[64] = "";
+    if (s.importMs > 0)
+        std::snprintf(models, sizeof models, " of which model files %.1f", s.importMs);
+    if (s.meshBvhMs > 0)
+        std::snprintf(meshes, sizeof meshes, " and the meshes' BVHs %.1f", s.meshBvhMs);
     std::printf(
-        "time: load %.1f ms (read and parse %.1f, build %.1f of which the BVH %.1f), setup %.1f "
-        "ms, first frame %.1f ms (warm-up included%s), write %.1f ms\n",
-        s.loadMs, s.parseMs, s.loadMs - s.parseMs, s.bvhMs, s.setupMs, s.firstMs,
+        "time: load %.1f ms (read and parse %.1f%s, build %.1f of which the BVH %.1f%s), setup "
+        "%.1f ms, first frame %.1f ms (warm-up included%s), write %.1f ms\n",
+        s.loadMs, s.parseMs, models, s.loadMs - s.parseMs, s.bvhMs, meshes, s.setupMs, s.firstMs,
         args.frames > 1 ? "; --frames takes the median" : "", s.writeMs);
 }
 
@@ -188,9 +194,11 @@ int run(const RenderArgs& args) {
     auto t0 = StageClock::now();
     SceneDesc desc = loadSceneOrDefault(args.scene);
     stages.parseMs = msSince(t0);
+    stages.importMs = desc.importMs;
     auto scene = std::make_shared<const Scene>(buildRenderableScene(std::move(desc)));
     stages.loadMs = msSince(t0);
     stages.bvhMs = scene->bvhMs;
+    stages.meshBvhMs = scene->meshBvhMs;
     const View view = parseView(args.view);
     FrameSetup setup =
         resolve(args.frame, "render", scene->cameraDesc.width, scene->cameraDesc.height);

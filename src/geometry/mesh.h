@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/math.h"
+#include "core/rgb.h"
 #include "geometry/bvh.h"
 
 namespace paprsek {
@@ -14,6 +15,7 @@ struct MeshData {
     std::vector<Vec3> positions;
     std::vector<Vec3> normals;           // per vertex; empty: flat shading
     std::vector<Vec2> uvs;               // per vertex; empty: planar coordinates from the bounds
+    std::vector<Rgb> colors;             // per vertex, in [0, 1]; empty: none (white)
     std::vector<std::uint32_t> indices;  // three per triangle
     Aabb bounds;
     Bvh bvh;

@@ -249,6 +249,7 @@ void surfaceAt(const Ray& ray, const Hit& hit, bool wantUv, SurfacePoint& sp) {
     const Primitive& leaf = *hit.leaf;
     const Transform& xf = leaf.worldFromObject;
     sp.uv = Vec2(0.0f);
+    sp.tint = Rgb(1.0f);
     sp.p = ray.at(hit.t);
     sp.material = leaf.material;
     Vec3 po = xf.isIdentity() ? sp.p : xf.pointToObject(sp.p);
@@ -303,6 +304,9 @@ void surfaceAt(const Ray& ray, const Hit& hit, bool wantUv, SurfacePoint& sp) {
                 float len = glm::length(sn);
                 if (len > 0.0f) n = sn / len;
             }
+            if (!m.colors.empty())
+                sp.tint =
+                    b0 * m.colors[ix[0]] + hit.b1 * m.colors[ix[1]] + hit.b2 * m.colors[ix[2]];
             if (!m.uvs.empty()) {
                 sp.uv = b0 * m.uvs[ix[0]] + hit.b1 * m.uvs[ix[1]] + hit.b2 * m.uvs[ix[2]];
             } else {

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "core/math.h"
+#include "core/rgb.h"
 #include "geometry/transform.h"
 
 namespace paprsek {
@@ -132,6 +133,7 @@ struct SurfacePoint {
     Vec3 ng{0.0f, 1.0f, 0.0f};  // unit geometric normal, world, outward of the solid
     Vec2 uv{0.0f};
     Vec3 objectPoint{0.0f};  // for solid procedural textures
+    Rgb tint{1.0f};          // a mesh's vertex colour, multiplying the texel; 1 elsewhere
     std::uint32_t material = 0;
 };
 

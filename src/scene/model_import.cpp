@@ -3,10 +3,12 @@
 #include <assimp/material.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <malloc.h>
 #include <assimp/Importer.hpp>
 
 #include <algorithm>
 #include <cctype>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -118,11 +120,23 @@ class Reader {
         if (type.rfind("UTF-16", 0) == 0 || type == "an empty file") fail(type);
         if (!type.empty() && type != "JSON text")  // an image, an archive, a program: not read
             fail(type + ", not a model format paprsek reads (" + modelExtensions() + ")");
-        Assimp::Importer importer;
+        // One importer a thread, kept: making one registers every reader and step (~15 ms).
+        static thread_local Assimp::Importer importer;
+        // The scene is let go after its parts are copied out, and the heap trimmed: paprsek keeps
+        // freed memory (main.cpp's mallopt), and assimp's readers leave megabytes of transient
+        // buffers behind, which a viewer that reloads a model would otherwise keep resident.
+        struct Free {
+            Assimp::Importer& importer;
+            ~Free() {
+                importer.FreeScene();
+                malloc_trim(0);
+            }
+        } freeAfter{importer};
         // Points and lines are kept apart (SortByPType) to be counted, never triangulated away;
         // no normals are made up (a mesh without them is shaded flat, as the file asks).
-        const unsigned flags = aiProcess_Triangulate | aiProcess_SortByPType |
-                               aiProcess_JoinIdenticalVertices | aiProcess_FlipUVs |
+        // Nor are vertices joined: for an indexed format it finds nothing and costs 1.1 s a
+        // million triangles, for OBJ and STL it saves memory at 1.2 s (docs/performance.md).
+        const unsigned flags = aiProcess_Triangulate | aiProcess_SortByPType | aiProcess_FlipUVs |
                                aiProcess_ValidateDataStructure;
         const aiScene* scene = importer.ReadFile(path_, flags);
         if (!scene) {
@@ -303,8 +317,10 @@ class Reader {
         // Normals and coordinates are kept only where every mesh of the part has them.
         const bool normals = mesh.HasNormals() && (base == 0 || !out.normals.empty());
         const bool uvs = mesh.HasTextureCoords(0) && (base == 0 || !out.uvs.empty());
+        const bool colors = mesh.HasVertexColors(0) && (base == 0 || !out.colors.empty());
         if (!normals) out.normals.clear();
         if (!uvs) out.uvs.clear();
+        if (!colors) out.colors.clear();
         for (unsigned v = 0; v < mesh.mNumVertices; ++v) {
             const Vec3 p = Vec3(world * glm::vec4(vec(mesh.mVertices[v]), 1.0f));
             if (!finite(p)) fail("a vertex is not finite");
@@ -312,6 +328,12 @@ class Reader {
             model_.bounds.extend(p);
             if (normals) out.normals.push_back(normalMatrix * vec(mesh.mNormals[v]));
             if (uvs) out.uvs.emplace_back(mesh.mTextureCoords[0][v].x, mesh.mTextureCoords[0][v].y);
+            if (colors) {
+                const aiColor4D& c = mesh.mColors[0][v];
+                const Rgb rgb(c.r, c.g, c.b);
+                out.colors.push_back(finite(rgb) ? glm::clamp(rgb, Rgb(0.0f), Rgb(1.0f))
+                                                 : Rgb(1.0f));
+            }
         }
         for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
             const aiFace& face = mesh.mFaces[f];
@@ -423,6 +445,15 @@ class Reader {
     bool droppedDegenerate_ = false;
 };
 
+// A model file read, its time added to the scene's.
+ImportedModel timedImport(const std::string& path, const SourceLoc& at, SceneDesc& desc) {
+    const auto start = std::chrono::steady_clock::now();
+    ImportedModel m = Reader(path, at).read();
+    desc.importMs +=
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    return m;
+}
+
 // All parts as one mesh (for an object that names its material, and for CSG children).
 MeshDesc mergedParts(ImportedModel& model) {
     MeshDesc out = std::move(model.parts.front().mesh);
@@ -440,6 +471,10 @@ MeshDesc mergedParts(ImportedModel& model) {
             out.uvs.insert(out.uvs.end(), p.uvs.begin(), p.uvs.end());
         else
             out.uvs.clear();
+        if (!out.colors.empty() && !p.colors.empty())
+            out.colors.insert(out.colors.end(), p.colors.begin(), p.colors.end());
+        else
+            out.colors.clear();
         for (std::uint32_t k : p.indices) out.indices.push_back(base + k);
     }
     return out;
@@ -475,7 +510,7 @@ void addMaterials(SceneDesc& desc, ImportedModel& model) {
 }
 
 void mergeInto(ObjectDesc& o, const std::string& path, SceneDesc& desc) {
-    ImportedModel model = importModel(path, o.mesh->fileLoc);
+    ImportedModel model = timedImport(path, o.mesh->fileLoc, desc);
     if (const std::string note = skippedNote(path, model); !note.empty())
         desc.notes.push_back(note);
     o.mesh = mergedParts(model);
@@ -544,7 +579,7 @@ void importModelObjects(SceneDesc& desc) {
             objects.push_back(std::move(o));
             continue;
         }
-        expandObject(o, importModel(path, o.mesh->fileLoc), desc, objects);
+        expandObject(o, timedImport(path, o.mesh->fileLoc, desc), desc, objects);
     }
     desc.objects = std::move(objects);
 }
@@ -565,16 +600,18 @@ SceneDesc modelSceneDesc(const std::string& path) {
     m.file = path;
     m.fileLoc = desc.loc;
     // One read of the file gives the parts, the cameras and the lights.
-    ImportedModel model = importModel(path, desc.loc);
+    ImportedModel model = timedImport(path, desc.loc, desc);
     if (!model.cameras.empty()) desc.camera = model.cameras.front();
+    desc.camera.frameFrom = Vec3(0.0f, 1.0f, 6.0f);  // the model's front: +z
     desc.lights = model.lights;
     if (desc.lights.empty()) {
         const Vec3 c = model.bounds.center();
         const float r = std::max(0.5f * glm::length(model.bounds.extent()), 1e-3f);
         LightDesc key, fill;
-        key.position = c + r * Vec3(-2.0f, 4.0f, -3.0f);
-        fill.position = c + r * Vec3(3.0f, 1.5f, -2.0f);
-        fill.intensity = 0.4f;
+        key.position = c + r * Vec3(-2.0f, 4.0f, 3.0f);
+        fill.position = c + r * Vec3(3.0f, 1.5f, 2.0f);
+        key.intensity = 0.8f;  // together at most 1.1 of the diffuse colour: nothing clips
+        fill.intensity = 0.3f;
         key.loc = fill.loc = desc.loc;
         desc.lights = {key, fill};
     }

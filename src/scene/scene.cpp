@@ -163,15 +163,21 @@ class Builder {
         m->positions = d.vertices;
         m->normals = d.normals;
         m->uvs = d.uvs;
+        m->colors = d.colors;
         m->indices = d.indices;
         for (Vec3& v : m->positions) v = world.pointToWorld(v);
         for (Vec3& n : m->normals) n = world.normalToWorld(n);
         orientToNormals(*m);
+        const auto start = std::chrono::steady_clock::now();
         m->finalize();
+        meshBvhMs_ += msSince(start);
         return m;
     }
 
     const SceneDesc& desc_;
+
+  public:
+    double meshBvhMs_ = 0.0;
 };
 
 }  // namespace
@@ -241,7 +247,7 @@ void frameBounds(CameraDesc& c, const Aabb& bounds) {
     const float half = 0.5f * c.fovY * kPi / 180.0f;
     const float aspect = float(c.width) / float(c.height);
     const float fit = std::sin(std::min(half, std::atan(std::tan(half) * aspect)));
-    const Vec3 from = glm::normalize(Vec3(0.0f, 1.0f, -6.0f));
+    const Vec3 from = glm::normalize(c.frameFrom);
     c.lookAt = centre;
     c.position = centre + from * (1.05f * radius / fit);
     c.up = Vec3(0.0f, 1.0f, 0.0f);
@@ -250,7 +256,9 @@ void frameBounds(CameraDesc& c, const Aabb& bounds) {
 // Everything of the scene but its BVH, whose boxes go to `boxes`: the objects built and placed,
 // the camera framed where the file has none.
 Scene buildWithoutBvh(const SceneDesc& desc, std::vector<Aabb>& boxes) {
-    Scene s = Builder(desc).build();
+    Builder builder(desc);
+    Scene s = builder.build();
+    s.meshBvhMs = builder.meshBvhMs_;
     boxes = placeObjects(s);
     if (!desc.camera.given && !s.bounds.empty()) frameBounds(s.cameraDesc, s.bounds);
     return s;

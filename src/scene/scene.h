@@ -54,6 +54,7 @@ struct Scene {
     Aabb bounds;                         // of the bounded objects
     float scale = 1.0f;                  // size of the scene, for ray offsets
     double bvhMs = 0.0;                  // how long the BVH took to build (or refit), for reports
+    double meshBvhMs = 0.0;              // the meshes' own BVHs, built with their objects
 
     Camera camera(int width, int height) const {
         return Camera::fromDesc(cameraDesc, width, height);

@@ -24,6 +24,9 @@ struct CameraDesc {
     int width = 640;
     int height = 480;
     bool given = false;  // the file has a camera; without one the scene is framed from its bounds
+    // Without a camera: the side it frames the scene from (a scene file's front is -z, a model
+    // file's +z, as glTF and most exporters face a model).
+    Vec3 frameFrom{0.0f, 1.0f, -6.0f};
     SourceLoc loc;
 };
 
@@ -121,6 +124,7 @@ struct MeshDesc {
     std::vector<Vec3> vertices;
     std::vector<Vec3> normals;
     std::vector<Vec2> uvs;
+    std::vector<Rgb> colors;  // per vertex, in [0, 1]; multiply the material's colour
     std::vector<std::uint32_t> indices;
 };
 
@@ -160,6 +164,7 @@ struct SceneDesc {
     SourceLoc objectsLoc;  // the "objects" array
     // What the loader skipped and the user should hear of (a model file's points and lines).
     std::vector<std::string> notes;
+    double importMs = 0.0;  // spent reading model files (scene/model_import.h)
 };
 
 }  // namespace paprsek

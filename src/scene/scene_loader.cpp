@@ -349,6 +349,13 @@ void readInlineMesh(Fields& f, MeshDesc& o) {
         }
         if (o.uvs.size() != o.vertices.size()) fail(*uv, "\"uvs\" must have one entry per vertex");
     }
+    if (const JsonValue* c = f.get("colors")) {
+        expectKind(*c, Kind::Array, "\"colors\"");
+        for (const JsonValue& item : c->items)
+            o.colors.push_back(readColor(item, "a vertex colour"));
+        if (o.colors.size() != o.vertices.size())
+            fail(*c, "\"colors\" must have one entry per vertex");
+    }
 }
 
 ObjectDesc readObject(const JsonValue& v, const std::string& baseDir, int depth) {
@@ -406,7 +413,7 @@ ObjectDesc readObject(const JsonValue& v, const std::string& baseDir, int depth)
             MeshDesc& mesh = o.mesh.make();
             mesh.file = resolvePath(baseDir, readString(*file, "\"file\""));
             mesh.fileLoc = file->loc;
-            f.allow({"vertices", "triangles", "normals", "uvs"});
+            f.allow({"vertices", "triangles", "normals", "uvs", "colors"});
             if (v.find("vertices")) fail(*file, "give \"file\" or \"vertices\", not both");
         } else {
             readInlineMesh(f, o.mesh.make());

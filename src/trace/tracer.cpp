@@ -260,6 +260,7 @@ Rgb Tracer::shadeSurface(const Ray& ray, const SurfacePoint& sp, int depth, Stat
     const int texture = options_.textures ? mat.texture : -1;
     Rgb tex(1.0f);
     if (texture >= 0) tex = scene_.textures[size_t(texture)].eval(sp.uv, sp.objectPoint);
+    tex *= sp.tint;  // a mesh's vertex colour: 1 elsewhere, which changes no bit
 
     // Shade the side the ray sees.
     bool outside = glm::dot(ray.dir, sp.ng) < 0.0f;
@@ -298,7 +299,7 @@ Rgb Tracer::shadeSurface(const Ray& ray, const SurfacePoint& sp, int depth, Stat
         split->lights = lit;
         split->material = sp.material;
         split->texture = uv ? texture : -1;
-        split->mod = uv ? mod : mod * tex;
+        split->mod = uv ? mod * sp.tint : mod * tex;
         split->add = spec;
         split->uv = sp.uv;
     }
@@ -500,6 +501,7 @@ void Tracer::shadeLanes(const Ray rays[], const Hit hits[], int count, int depth
             s.n = n;
             s.ng = n;
             s.objectPoint = p;
+            s.tint = Rgb(1.0f);
             s.material = hits[k].leaf->material;
             if (sl.planes >> k & 1u)
                 s.uv = Vec2(sl.u[k], sl.v[k]);
@@ -548,6 +550,12 @@ void Tracer::shadeLanes(const Ray rays[], const Hit hits[], int count, int depth
         imageTexelLanes(scene_.textures[size_t(texture)], u, v, same, ph.texR, ph.texG, ph.texB);
         left &= ~same;
     }
+    for (int k = 0; k < count; ++k)  // a mesh's vertex colours, as shadeSurface multiplies them
+        if (sp[k].tint != Rgb(1.0f)) {
+            ph.texR[k] *= sp[k].tint.r;
+            ph.texG[k] *= sp[k].tint.g;
+            ph.texB[k] *= sp[k].tint.b;
+        }
     for (int k = count; k < kPhongLanes; ++k) {  // lanes without a point: defined, unused
         ph.nx[k] = ph.ny[k] = ph.nz[k] = ph.ex[k] = ph.ey[k] = ph.ez[k] = 0.0f;
         ph.px[k] = ph.py[k] = ph.pz[k] = ph.gx[k] = ph.gy[k] = ph.gz[k] = 0.0f;
@@ -679,7 +687,7 @@ void Tracer::probeLanes(const PhongLanes& ph, const Ray rays[], const SurfacePoi
         out.lights = lit;
         out.material = sp[k].material;
         out.texture = uv ? texture : -1;
-        out.mod = uv ? mod : mod * Rgb(ph.texR[k], ph.texG[k], ph.texB[k]);
+        out.mod = uv ? mod * sp[k].tint : mod * Rgb(ph.texR[k], ph.texG[k], ph.texB[k]);
         out.add = spec;
         out.uv = sp[k].uv;
     }

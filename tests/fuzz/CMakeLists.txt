@@ -43,8 +43,18 @@ foreach(t ${fuzz_targets})
             set(dict_arg -dict=${dict})
         endif()
         file(MAKE_DIRECTORY ${work})
+        # OBJ files go through assimp (uninstrumented), whose reader zeroes a large buffer per
+        # file and leaks a little on each file it refuses (tests/sanitize/lsan.supp): ~40
+        # executions a second against thousands for the others. A quarter of the runs, and no
+        # leak scan after every input (LeakSanitizer still checks the whole run at its end).
+        set(runs ${PAPRSEK_FUZZ_RUNS})
+        set(extra)
+        if(t STREQUAL "obj")
+            math(EXPR runs "${PAPRSEK_FUZZ_RUNS} / 4")
+            set(extra -detect_leaks=0)
+        endif()
         add_test(NAME fuzz_${t}
-                 COMMAND fuzz_${t} -runs=${PAPRSEK_FUZZ_RUNS} -max_len=8192 -timeout=20
+                 COMMAND fuzz_${t} -runs=${runs} ${extra} -max_len=8192 -timeout=20
                          -rss_limit_mb=4096 -print_final_stats=1 ${dict_arg}
                          -artifact_prefix=${PROJECT_BINARY_DIR}/fuzz-crash-${t}- ${work} ${seeds})
         set_tests_properties(fuzz_${t} PROPERTIES TIMEOUT 1800)

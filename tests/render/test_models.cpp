@@ -8,8 +8,10 @@
 #include <glm/gtc/quaternion.hpp>
 
 #include "core/image.h"
+#include "frame/adaptive_grid.h"
 #include "frame/frame_renderer.h"
 #include "frame_test_util.h"
+#include "lanes/simd.h"
 #include "scene/model_import.h"
 #include "scene/scene.h"
 #include "scene/scene_loader.h"
@@ -151,8 +153,86 @@ TEST(Models, PlyAndStlRenderAsTheirTriangles) {
     }
 }
 
+// A PLY's vertex colours multiply the material's colour as a texture would: the same image as
+// the inline mesh with those colours; the lanes shade them as the scalar tracer does, bit for
+// bit; and the grid's split of a pixel (under a checker texture too) rebuilds its colour.
+TEST(Models, VertexColoursShadeAsTheirInlineMeshOverLanesAndInTheGridsSplit) {
+    const auto dir = test::tempDir("vertex-colours");
+    std::ofstream(dir / "c.ply") << "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\n"
+                                    "property float y\nproperty float z\nproperty uchar red\n"
+                                    "property uchar green\nproperty uchar blue\nelement face 2\n"
+                                    "property list uchar int vertex_indices\nend_header\n"
+                                    "0 0 0 255 0 0\n3 0 0 0 255 0\n3 3 0 0 0 255\n"
+                                    "0 3 0 255 255 51\n3 0 1 2\n3 0 2 3\n";
+    const std::string inline_ =
+        R"({"type": "mesh", "vertices": [[0, 0, 0], [3, 0, 0], [3, 3, 0], [0, 3, 0]],
+            "triangles": [[0, 1, 2], [0, 2, 3]],
+            "colors": [[1, 0, 0], [0, 1, 0], [0, 0, 1], [1, 1, 0.2]])";
+    for (const std::string& material : {std::string(""), std::string("checked")}) {
+        SCOPED_TRACE(material.empty() ? "plain" : "checker texture");
+        const std::string materials =
+            R"(, "textures": {"c": {"type": "checker", "scale": 4}},
+               "materials": {"checked": {"texture": "c", "specular": [0.3, 0.3, 0.3]}})";
+        const std::string use = material.empty() ? "" : R"(, "material": "checked")";
+        auto scene = [&](const std::string& object) {
+            return parse(
+                std::string("{") + kFront + materials + ", \"objects\": [" + object + use + "}]}",
+                dir);
+        };
+        const SceneDesc fromFile = scene(R"({"type": "mesh", "file": "c.ply")");
+        const Rgba8Image a = renderScene(fromFile), b = renderScene(scene(inline_));
+        const Difference d = compare(a, b);
+        EXPECT_LE(d.max, 1) << "different pixels: " << d.pixels;
+
+        auto built = std::make_shared<const Scene>(buildRenderableScene(fromFile));
+        FrameOptions opt;
+        opt.width = 96;
+        opt.height = 72;
+        FrameRenderer lanes(built, opt);
+        const FrameBuffers& frame = lanes.render();
+        TraceOptions scalar = opt.trace;
+        scalar.shadowPackets = false;
+        Tracer tracer(*built, scalar);
+        tracer.setCamera(built->camera(opt.width, opt.height));
+        Tracer::State st = tracer.makeState();
+        int wrong = 0, wrongSplit = 0, coloured = 0;
+        for (int y = 0; y < opt.height; ++y)
+            for (int x = 0; x < opt.width; ++x) {
+                ShadeSplit split;
+                const PixelSample s = tracer.tracePixel(x, y, st, kAllLights, &split);
+                wrong += !(s.color == frame.color.pixels()[size_t(y) * 96 + size_t(x)]);
+                if (s.id == kNoObject) continue;
+                ++coloured;
+                const Rgb c = gridColor(*built, termsOf(split), split.texture, split.reflTexture);
+                for (int k = 0; k < 3; ++k)
+                    wrongSplit += std::abs(c[k] - s.color[k]) > 1e-3f * (1.0f + s.color[k]);
+            }
+        EXPECT_EQ(wrong, 0) << "lanes against the scalar tracer";
+        EXPECT_EQ(wrongSplit, 0);
+        EXPECT_GT(coloured, 1000);
+    }
+    // The colours are there: the red corner's pixels are red, the blue corner's blue.
+    const Rgba8Image img = renderScene(parse(
+        std::string("{") + kFront + R"(, "objects": [)" + R"({"type": "mesh", "file": "c.ply"}]})",
+        dir));
+    auto at = [&](int x, int y) { return &img.bytes[(size_t(y) * 96 + size_t(x)) * 4]; };
+    // kFront's camera: 8 units away, 40 degrees: 12.4 pixels a unit about pixel (48, 36) at
+    // (1.5, 1); the red corner's (0.2, 0.2) falls on (32, 46), the blue's (2.8, 2.8) on (64, 14).
+    const int redX = 32, redY = 46, blueX = 64, blueY = 14;
+    EXPECT_GT(at(redX, redY)[0], 2 * at(redX, redY)[2]) << "red";
+    EXPECT_GT(at(blueX, blueY)[2], 2 * at(blueX, blueY)[0]) << "blue";
+}
+
 // A glTF written the way an exporter writes one: a parent node translated, a child rotated and
 // scaled, a second child with a textured material, a camera node and a point light node.
+std::string gltfJson();
+
+// The file's bytes.
+std::string bytesOf(const std::filesystem::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
 void writeGltf(const std::filesystem::path& dir) {
     const float pos[] = {-0.5f, -0.5f, 0, 0.5f, -0.5f, 0, 0.5f, 0.5f, 0, -0.5f, 0.5f, 0};
     const float nrm[] = {0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1};
@@ -173,7 +253,11 @@ void writeGltf(const std::filesystem::path& dir) {
         tex.bytes[size_t(p) * 4 + 3] = 255;
     }
     writePng((dir / "tex.png").string(), tex);
-    std::ofstream(dir / "m.gltf") << R"({"asset": {"version": "2.0"}, "scene": 0,
+    std::ofstream(dir / "m.gltf") << gltfJson();
+}
+
+std::string gltfJson() {
+    return R"({"asset": {"version": "2.0"}, "scene": 0,
   "scenes": [{"nodes": [0, 3, 4]}],
   "nodes": [
     {"name": "parent", "translation": [1, 0, 0], "children": [1, 2]},
@@ -199,6 +283,50 @@ void writeGltf(const std::filesystem::path& dir) {
     {"bufferView": 1, "componentType": 5126, "count": 4, "type": "VEC3"},
     {"bufferView": 2, "componentType": 5126, "count": 4, "type": "VEC2"},
     {"bufferView": 3, "componentType": 5123, "count": 6, "type": "SCALAR"}]})";
+}
+
+// The same scene as one binary .glb: the JSON chunk, then one buffer holding the geometry and
+// the texture's PNG (an image in a buffer view, as exporters embed them).
+void writeGlb(const std::filesystem::path& dir) {
+    writeGltf(dir);  // q.bin and tex.png, whose bytes go in
+    std::string bin = bytesOf(dir / "q.bin");
+    const std::string png = bytesOf(dir / "tex.png");
+    const std::size_t pngAt = bin.size();
+    bin += png;
+    while (bin.size() % 4) bin += '\0';
+    std::string json = gltfJson();
+    auto replace = [&](const std::string& from, const std::string& to) {
+        const std::size_t at = json.find(from);
+        ASSERT_NE(at, std::string::npos) << from;
+        json.replace(at, from.size(), to);
+    };
+    replace(R"("images": [{"uri": "tex.png"}])",
+            R"("images": [{"bufferView": 4, "mimeType": "image/png"}])");
+    replace(R"("buffers": [{"uri": "q.bin", "byteLength": 140}])",
+            R"("buffers": [{"byteLength": )" + std::to_string(bin.size()) + "}]");
+    replace(R"({"buffer": 0, "byteOffset": 128, "byteLength": 12}])",
+            R"({"buffer": 0, "byteOffset": 128, "byteLength": 12}, {"buffer": 0, "byteOffset": )" +
+                std::to_string(pngAt) + R"(, "byteLength": )" + std::to_string(png.size()) + "}]");
+    while (json.size() % 4) json += ' ';
+    auto u32 = [](std::uint32_t v) { return std::string(reinterpret_cast<const char*>(&v), 4); };
+    const std::string glb = u32(0x46546c67) + u32(2) +
+                            u32(std::uint32_t(12 + 8 + json.size() + 8 + bin.size())) +
+                            u32(std::uint32_t(json.size())) + u32(0x4e4f534a) + json +
+                            u32(std::uint32_t(bin.size())) + u32(0x004e4942) + bin;
+    std::ofstream(dir / "m.glb", std::ios::binary) << glb;
+    std::filesystem::remove(dir / "tex.png");  // the .glb must not find it beside itself
+}
+
+TEST(Models, BinaryGltfWithItsTextureEmbeddedRendersAsTheGltf) {
+    const auto dir = test::tempDir("glb");
+    writeGltf(dir);
+    const Rgba8Image gltf = renderScene(loadSceneDesc((dir / "m.gltf").string()));
+    const auto glbDir = test::tempDir("glb-only");
+    writeGlb(glbDir);
+    const SceneDesc glb = loadSceneDesc((glbDir / "m.glb").string());
+    ASSERT_EQ(glb.textures.size(), 1u);
+    EXPECT_TRUE(glb.textures[0].image) << "decoded from the file's own bytes";
+    EXPECT_EQ(compare(gltf, renderScene(glb)).pixels, 0);
 }
 
 TEST(Models, GltfAsTheSceneRendersItsNodesCameraLightAndMaterials) {
@@ -325,6 +453,28 @@ TEST(Models, FilesThatAreNoModelSayWhatTheyAreInOneLine) {
             EXPECT_EQ(e.loc().str(), (dir / "s.json").string() + ":1:39") << what;
         }
     }
+}
+
+// Inside a CSG node, and where the object names its material, a file is one mesh of all its
+// triangles (a solid must be one primitive), with the scene's material.
+TEST(Models, AFileInACsgNodeOrWithAMaterialIsOneMesh) {
+    const auto dir = test::tempDir("csg-model");
+    std::ofstream(dir / "two.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nusemtl a\nf 1 3 2\n"
+                                      "f 1 2 4\nusemtl b\nf 1 4 3\nf 2 3 4\n";
+    const SceneDesc d = parse(R"({"materials": {"m": {}}, "objects": [
+        {"type": "mesh", "file": "two.obj", "material": "m"},
+        {"type": "csg", "op": "intersection", "children": [
+          {"type": "box", "min": [0, 0, 0], "max": [0.5, 0.5, 0.5]},
+          {"type": "mesh", "file": "two.obj"}]}]})",
+                              dir);
+    ASSERT_EQ(d.objects.size(), 2u);
+    EXPECT_EQ(d.objects[0].material, "m");
+    EXPECT_TRUE(d.objects[0].mesh->file.empty());
+    EXPECT_EQ(d.objects[0].mesh->indices.size(), 12u) << "both materials' triangles";
+    ASSERT_EQ(d.objects[1].children.size(), 2u);
+    EXPECT_EQ(d.objects[1].children[1].mesh->indices.size(), 12u);
+    const Scene s = buildScene(d);
+    EXPECT_EQ(s.objects.size(), 2u);
 }
 
 }  // namespace
