@@ -17,6 +17,8 @@
 #include <embree3/rtcore.h>
 #endif
 
+#include <CLI/CLI.hpp>
+
 #include "core/error.h"
 #include "lanes/simd.h"
 #include "platform/gl_context.h"
@@ -28,12 +30,22 @@ extern const std::string_view default_scene;
 
 namespace paprsek {
 
-SceneDesc loadSceneOrDefault(const std::string& path) {
+SceneDesc loadSceneOrDefault(const std::string& path, const std::string& up) {
+    if (up != "y" && up != "z") throw Error("--model-up must be y or z");
+    const ModelOptions model{up == "z"};
+    if (path.empty() && model.zUp)
+        throw Error("--model-up z reads a model file given as the scene");
     SceneDesc desc = path.empty()
                          ? parseSceneDesc(std::string(embedded::default_scene), "<built-in>", "")
-                         : loadSceneDesc(path);
+                         : loadSceneDesc(path, model);
     for (const std::string& note : desc.notes) std::fprintf(stderr, "note: %s\n", note.c_str());
     return desc;
+}
+
+void addUpOption(CLI::App* cmd, std::string& up) {
+    cmd->add_option("--model-up", up,
+                    "A model file given as the scene is y-up (glTF's rule) or z-up (many CAD, STL "
+                    "and PLY exports: turned to stand up)");
 }
 
 double median(std::vector<double> v) {

@@ -11,14 +11,21 @@
 #include "report/text_out.h"
 #include "scene/scene_desc.h"
 
+namespace CLI {
+class App;
+}
+
 namespace paprsek {
 
 class GlContext;
 
 double median(std::vector<double> v);
 
-// The scene file at `path`, or the built-in default scene when path is empty.
-SceneDesc loadSceneOrDefault(const std::string& path);
+// The scene file at `path`, or the built-in default scene when path is empty; the loader's notes
+// on stderr. `up` ("y" or "z") is how a model file given as the scene is read.
+SceneDesc loadSceneOrDefault(const std::string& path, const std::string& up = "y");
+// --model-up for the commands that take a model file as the scene.
+void addUpOption(CLI::App* cmd, std::string& up);
 
 // A progress line on stderr for long work: after a second, "render: [#####     ] 42%"
 // rewritten in place every tenth of a second from `fraction` (0 to 1, read on its own thread),

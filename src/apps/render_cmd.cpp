@@ -39,6 +39,7 @@ struct RenderArgs {
     double threshold = 0.0;
     bool quiet = false;
     bool verbose = false;
+    std::string up = "y";
 };
 
 // Wall-clock stages of a render, for the report.
@@ -192,7 +193,7 @@ void warnIfNothingInView(const Scene& scene, const FrameBuffers& frame) {
 int run(const RenderArgs& args) {
     Stages stages;
     auto t0 = StageClock::now();
-    SceneDesc desc = loadSceneOrDefault(args.scene);
+    SceneDesc desc = loadSceneOrDefault(args.scene, args.up);
     stages.parseMs = msSince(t0);
     stages.importMs = desc.importMs;
     auto scene = std::make_shared<const Scene>(buildRenderableScene(std::move(desc)));
@@ -271,6 +272,7 @@ Command addRenderCommand(CLI::App& app) {
     cmd->add_option("scene", args->scene,
                     "Scene file (JSON) or model file (.gltf, .glb, .obj, .ply, .stl, ...); the "
                     "built-in default scene if omitted");
+    addUpOption(cmd, args->up);
     cmd->add_option("-o,--output", args->output,
                     "Output image: .png (8-bit) or .exr (32-bit float, linear); folders are "
                     "created")

@@ -44,8 +44,9 @@ struct ViewArgs {
     std::string script;
     int frames = 0;  // 0: until Esc or the window closes
     std::string screenshot;
-    int leakCheck = 0;    // > 0: compare GL objects and memory at this frame and at the last
-    FrameSettings frame;  // the first frame's; the keys change it from there
+    int leakCheck = 0;     // > 0: compare GL objects and memory at this frame and at the last
+    std::string up = "y";  // how a model file given as the scene is read
+    FrameSettings frame;   // the first frame's; the keys change it from there
     ViewArgs() {
         frame.size = "640x480";  // the window's
         frame.subsample = "8";   // 8-pixel squares (80x60 at 640x480)
@@ -154,8 +155,14 @@ class Viewer {
     int run();
 
   private:
+    // --model-up reads the model files the viewer opens; scene files say their own.
+    ModelOptions modelOptions(const std::string& path) const {
+        return ModelOptions{args_.up == "z" && isModelFile(path)};
+    }
+    std::string upOf(const std::string& path) const { return modelOptions(path).zUp ? "z" : "y"; }
     void openScene(const std::string& path) {
-        openScene(path, std::make_shared<Scene>(buildRenderableScene(loadSceneOrDefault(path))));
+        openScene(path, std::make_shared<Scene>(
+                            buildRenderableScene(loadSceneOrDefault(path, upOf(path)))));
     }
     void openScene(const std::string& path, std::shared_ptr<Scene> scene);
     void setScene(std::shared_ptr<Scene> scene);
@@ -234,7 +241,7 @@ class Viewer {
 };
 
 void Viewer::openScene(const std::string& path, std::shared_ptr<Scene> scene) {
-    watcher_ = std::make_unique<SceneFileWatcher>(path);
+    watcher_ = std::make_unique<SceneFileWatcher>(path, modelOptions(path));
     path_ = path;
     setScene(scene);
     resetCamera();
@@ -601,7 +608,9 @@ void Viewer::open() {
     if (subsample_) gridSquare_ = setup_.frame.grid.square;
     const std::string first = args_.scene.empty() ? builtInScene(1) : args_.scene;
     // The scene is read before the window opens: a bad one is a plain one-line error.
-    auto firstScene = std::make_shared<Scene>(buildRenderableScene(loadSceneOrDefault(first)));
+    if (args_.up != "y" && args_.up != "z") throw Error("--model-up must be y or z");
+    auto firstScene = std::make_shared<Scene>(
+        buildRenderableScene(loadSceneOrDefault(first, args_.scene.empty() ? "y" : args_.up)));
     window_ = createGlfwWindow(w, h, true, args_.fullscreen);
     baseWidth_ = w;
     baseHeight_ = h;
@@ -696,6 +705,7 @@ Command addViewCommand(CLI::App& app) {
     cmd->add_option("scene", args->scene,
                     "Scene file (JSON) or model file (.gltf, .glb, .obj, .ply, .stl, ...); thesis "
                     "scene 1 if omitted");
+    addUpOption(cmd, args->up);
     cmd->add_flag("--fullscreen", args->fullscreen, "Full screen on the primary monitor");
     cmd->add_option(
         "--script", args->script,

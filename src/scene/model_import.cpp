@@ -103,8 +103,13 @@ bool finite(const Vec3& v) {
 
 class Reader {
   public:
-    Reader(const std::string& path, const SourceLoc& at) : path_(path), at_(at) {
+    Reader(const std::string& path, const SourceLoc& at, const ModelOptions& options)
+        : path_(path), at_(at) {
         what_ = extensionOf(path) == "obj" ? "OBJ" : "model";
+        if (options.zUp) {  // (x, y, z) -> (x, z, -y)
+            root_[1] = glm::vec4(0.0f, 0.0f, -1.0f, 0.0f);
+            root_[2] = glm::vec4(0.0f, 1.0f, 0.0f, 0.0f);
+        }
     }
 
     [[noreturn]] void fail(const std::string& why) const {
@@ -148,7 +153,7 @@ class Reader {
         if (!scene->mRootNode) fail("no scene nodes");
         readMaterials(*scene);
         used_.assign(model_.materials.size(), -1);
-        walk(*scene, *scene->mRootNode, Mat4(1.0f), 0);
+        walk(*scene, *scene->mRootNode, root_, 0);
         if (model_.parts.empty() || model_.triangles == 0) {
             if (model_.points + model_.lines > 0)
                 fail("no faces (" + pointsAndLines(model_) + ", which paprsek does not render)");
@@ -368,7 +373,7 @@ class Reader {
                 if (find(*n.mChildren[c], world)) return true;
             return false;
         };
-        return find(*scene.mRootNode, Mat4(1.0f));
+        return find(*scene.mRootNode, root_);
     }
 
     void readCameras(const aiScene& scene) {
@@ -440,15 +445,17 @@ class Reader {
     std::string path_;
     SourceLoc at_;
     std::string what_;
+    Mat4 root_{1.0f};  // above the file's root node: the up axis
     ImportedModel model_;
     std::vector<int> used_;  // per material: its part, or -1
     bool droppedDegenerate_ = false;
 };
 
 // A model file read, its time added to the scene's.
-ImportedModel timedImport(const std::string& path, const SourceLoc& at, SceneDesc& desc) {
+ImportedModel timedImport(const std::string& path, const SourceLoc& at, SceneDesc& desc,
+                          const ModelOptions& options) {
     const auto start = std::chrono::steady_clock::now();
-    ImportedModel m = Reader(path, at).read();
+    ImportedModel m = Reader(path, at, options).read();
     desc.importMs +=
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     return m;
@@ -510,7 +517,7 @@ void addMaterials(SceneDesc& desc, ImportedModel& model) {
 }
 
 void mergeInto(ObjectDesc& o, const std::string& path, SceneDesc& desc) {
-    ImportedModel model = timedImport(path, o.mesh->fileLoc, desc);
+    ImportedModel model = timedImport(path, o.mesh->fileLoc, desc, ModelOptions{o.mesh->zUp});
     if (const std::string note = skippedNote(path, model); !note.empty())
         desc.notes.push_back(note);
     o.mesh = mergedParts(model);
@@ -556,8 +563,9 @@ const char* modelExtensions() {
     return ".obj (with .mtl), .gltf, .glb, .ply, .stl, .off, .3ds, .dae, .fbx, .x3d, .lwo, .ase";
 }
 
-ImportedModel importModel(const std::string& path, const SourceLoc& at) {
-    return Reader(path, at).read();
+ImportedModel importModel(const std::string& path, const SourceLoc& at,
+                          const ModelOptions& options) {
+    return Reader(path, at, options).read();
 }
 
 void importModelObjects(SceneDesc& desc) {
@@ -579,12 +587,13 @@ void importModelObjects(SceneDesc& desc) {
             objects.push_back(std::move(o));
             continue;
         }
-        expandObject(o, timedImport(path, o.mesh->fileLoc, desc), desc, objects);
+        expandObject(o, timedImport(path, o.mesh->fileLoc, desc, ModelOptions{o.mesh->zUp}), desc,
+                     objects);
     }
     desc.objects = std::move(objects);
 }
 
-SceneDesc modelSceneDesc(const std::string& path) {
+SceneDesc modelSceneDesc(const std::string& path, const ModelOptions& options) {
     SceneDesc desc;
     desc.file = path;
     desc.loc = SourceLoc(path, 0, 0);
@@ -600,7 +609,7 @@ SceneDesc modelSceneDesc(const std::string& path) {
     m.file = path;
     m.fileLoc = desc.loc;
     // One read of the file gives the parts, the cameras and the lights.
-    ImportedModel model = timedImport(path, desc.loc, desc);
+    ImportedModel model = timedImport(path, desc.loc, desc, options);
     if (!model.cameras.empty()) desc.camera = model.cameras.front();
     desc.camera.frameFrom = Vec3(0.0f, 1.0f, 6.0f);  // the model's front: +z
     desc.lights = model.lights;

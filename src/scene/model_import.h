@@ -18,6 +18,12 @@ bool isModelFile(const std::string& path);
 // The extensions paprsek reads models from, for help and errors ("obj, gltf, glb, ...").
 const char* modelExtensions();
 
+// How a model file is read. Z-up files (CAD exports, many STL and PLY files) stand up when
+// turned by -90 degrees about x: (x, y, z) becomes (x, z, -y).
+struct ModelOptions {
+    bool zUp = false;
+};
+
 struct ModelPart {
     MeshDesc mesh;         // inline triangles
     std::size_t material;  // into ImportedModel::materials
@@ -38,17 +44,19 @@ struct ImportedModel {
 // Reads a model file. Every failure is one line, SceneError(at, "cannot read <what> file PATH:
 // <reason>"), where <what> is "OBJ" for .obj and "model" otherwise; a file that is no model at all
 // names the type its bytes show (a PNG image, UTF-16 text, ...).
-ImportedModel importModel(const std::string& path, const SourceLoc& at);
+ImportedModel importModel(const std::string& path, const SourceLoc& at,
+                          const ModelOptions& options = {});
 
 // Replaces every mesh object of `desc` that names a file with the file's parts (called by the
 // scene loader): a top-level object without a material becomes one object per part, each with
 // the file's material; one that names a material, and every CSG child, becomes one mesh of all
-// the parts. The notes (skipped points and lines) go to desc.notes.
+// the parts. An object's "up": "z" reads its file Z-up. The notes (skipped points and lines) go
+// to desc.notes.
 void importModelObjects(SceneDesc& desc);
 
 // A scene of one model file: its parts, its first camera (or none: framed from the bounds), its
 // lights (or two lights placed from the bounds: a key light above, left and in front, and a
 // dimmer fill light from the right).
-SceneDesc modelSceneDesc(const std::string& path);
+SceneDesc modelSceneDesc(const std::string& path, const ModelOptions& options = {});
 
 }  // namespace paprsek

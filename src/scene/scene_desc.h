@@ -120,6 +120,7 @@ class Part {
 // inline data, scene/model_import.h).
 struct MeshDesc {
     std::string file;
+    bool zUp = false;  // the file is Z-up ("up": "z")
     SourceLoc fileLoc;
     std::vector<Vec3> vertices;
     std::vector<Vec3> normals;

@@ -413,6 +413,11 @@ ObjectDesc readObject(const JsonValue& v, const std::string& baseDir, int depth)
             MeshDesc& mesh = o.mesh.make();
             mesh.file = resolvePath(baseDir, readString(*file, "\"file\""));
             mesh.fileLoc = file->loc;
+            if (const JsonValue* up = f.get("up")) {
+                const std::string axis = readString(*up, "\"up\"");
+                if (axis != "y" && axis != "z") fail(*up, "\"up\" must be \"y\" or \"z\"");
+                mesh.zUp = axis == "z";
+            }
             f.allow({"vertices", "triangles", "normals", "uvs", "colors"});
             if (v.find("vertices")) fail(*file, "give \"file\" or \"vertices\", not both");
         } else {
@@ -555,11 +560,15 @@ SceneDesc parseSceneDesc(std::string_view text, std::size_t readable, const std:
     return readScene(parseJsonCarefully(text, file), file, baseDir, nullptr);
 }
 
-SceneDesc loadSceneDesc(const std::string& path) {
+SceneDesc loadSceneDesc(const std::string& path, const ModelOptions& model) {
     std::error_code ec;
     if (std::filesystem::is_directory(path, ec))
         throw Error("scene: " + path + " is a folder, not a scene file");
-    if (isModelFile(path)) return modelSceneDesc(path);
+    if (isModelFile(path)) return modelSceneDesc(path, model);
+    if (model.zUp)
+        throw Error(
+            "scene: --model-up z reads a model file given as the scene; in a scene file, give "
+            "its mesh objects \"up\": \"z\"");
     std::FILE* in = std::fopen(path.c_str(), "rb");
     if (!in) throw Error("scene: cannot read " + path + ": " + std::strerror(errno));
     // Read at once into a buffer with room for the fast parser's padding after the end, neither

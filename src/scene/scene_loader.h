@@ -6,12 +6,15 @@
 #include <string>
 #include <string_view>
 
+#include "scene/model_import.h"
 #include "scene/scene_desc.h"
 
 namespace paprsek {
 
 // Reads and parses a scene file. Throws SceneError (bad content) or Error (unreadable file).
-SceneDesc loadSceneDesc(const std::string& path);
+// A model file (model_import.h) is read as a scene of its own, with `model`'s options (which a
+// scene file refuses: its mesh objects say "up" themselves).
+SceneDesc loadSceneDesc(const std::string& path, const ModelOptions& model = {});
 // Parses scene text; `file` names it in errors and `baseDir` resolves relative paths.
 SceneDesc parseSceneDesc(const std::string& text, const std::string& file,
                          const std::string& baseDir);

@@ -5,7 +5,8 @@
 
 namespace paprsek {
 
-SceneFileWatcher::SceneFileWatcher(std::string path) : path_(std::move(path)), seen_(stamp()) {}
+SceneFileWatcher::SceneFileWatcher(std::string path, ModelOptions model)
+    : path_(std::move(path)), model_(model), seen_(stamp()) {}
 
 SceneFileWatcher::Stamp SceneFileWatcher::stamp() const {
     std::error_code ec;
@@ -20,7 +21,7 @@ std::shared_ptr<Scene> SceneFileWatcher::poll() {
     if (now == seen_) return nullptr;
     seen_ = now;
     try {
-        auto scene = std::make_shared<Scene>(buildRenderableScene(loadSceneDesc(path_)));
+        auto scene = std::make_shared<Scene>(buildRenderableScene(loadSceneDesc(path_, model_)));
         error_.clear();
         return scene;
     } catch (const Error& e) {

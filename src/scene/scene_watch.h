@@ -7,6 +7,8 @@
 #include <memory>
 #include <string>
 
+#include "scene/model_import.h"
+
 #include "scene/scene.h"
 
 namespace paprsek {
@@ -14,7 +16,7 @@ namespace paprsek {
 class SceneFileWatcher {
   public:
     // Remembers the file's current state: only later changes count.
-    explicit SceneFileWatcher(std::string path);
+    explicit SceneFileWatcher(std::string path, ModelOptions model = {});
     // The scene as the file now holds it, if the file changed since the last call; nullptr if it
     // did not change or does not load (then error() says why, in one line).
     std::shared_ptr<Scene> poll();
@@ -30,6 +32,7 @@ class SceneFileWatcher {
     Stamp stamp() const;
 
     std::string path_, error_;
+    ModelOptions model_;
     Stamp seen_;
 };
 

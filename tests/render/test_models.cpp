@@ -455,6 +455,31 @@ TEST(Models, FilesThatAreNoModelSayWhatTheyAreInOneLine) {
     }
 }
 
+// A Z-up export stands up with "up": "z" (and --model-up z for a model given as the scene):
+// the same triangle written Y-up renders the same bytes.
+TEST(Models, AZUpFileStandsUpAsItsYUpTwin) {
+    const auto dir = test::tempDir("z-up");
+    std::ofstream(dir / "y.stl") << "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\n"
+                                    "vertex 3 0 0\nvertex 3 3 0\nendloop\nendfacet\nendsolid t\n";
+    // (x, y, z) Y-up is (x, -z, y) Z-up.
+    std::ofstream(dir / "z.stl") << "solid t\nfacet normal 0 -1 0\nouter loop\nvertex 0 0 0\n"
+                                    "vertex 3 0 0\nvertex 3 0 3\nendloop\nendfacet\nendsolid t\n";
+    auto scene = [&](const std::string& object) {
+        return parse(std::string("{") + kFront + ", \"objects\": [" + object + "]}", dir);
+    };
+    const Rgba8Image y = renderScene(scene(R"({"type": "mesh", "file": "y.stl"})"));
+    EXPECT_EQ(
+        compare(y, renderScene(scene(R"({"type": "mesh", "file": "z.stl", "up": "z"})"))).pixels,
+        0);
+    EXPECT_GT(compare(y, renderScene(scene(R"({"type": "mesh", "file": "z.stl"})"))).pixels, 500)
+        << "read Y-up, it lies flat";
+    EXPECT_EQ(compare(renderScene(loadSceneDesc((dir / "y.stl").string())),
+                      renderScene(loadSceneDesc((dir / "z.stl").string(), ModelOptions{true})))
+                  .pixels,
+              0);
+    EXPECT_THROW(scene(R"({"type": "mesh", "file": "z.stl", "up": "x"})"), SceneError);
+}
+
 // Inside a CSG node, and where the object names its material, a file is one mesh of all its
 // triangles (a solid must be one primitive), with the scene's material.
 TEST(Models, AFileInACsgNodeOrWithAMaterialIsOneMesh) {
