@@ -1,8 +1,13 @@
 // `paprsek generate`: the project's own generated assets: the scaling family of sphere scenes
 // and the bitmap textures of the shipped scenes. Deterministic: same seed, same bytes.
+#include <algorithm>
+#include <cerrno>
 #include <charconv>
+#include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <string>
 
@@ -152,6 +157,70 @@ Image tiles(int w, int h) {
     return img;
 }
 
+// A rolling terrain of about `triangles` triangles as a binary PLY (the large-mesh scene of the
+// bench, docs/results.md): a height field of a few noise octaves over [-5, 5]^2, with its exact
+// normals and vertex colours by height, written atomically.
+int generateTerrain(long long triangles, const std::string& out) {
+    const int n = std::max(2, int(std::ceil(std::sqrt(double(triangles) / 2.0))) + 1);
+    auto height = [](float x, float z) {
+        return 0.6f * gradientNoise(Vec3(x * 0.35f, 0.5f, z * 0.35f)) +
+               0.25f * gradientNoise(Vec3(x * 0.9f, 1.5f, z * 0.9f)) +
+               0.08f * gradientNoise(Vec3(x * 2.7f, 2.5f, z * 2.7f));
+    };
+    const long long faces = 2LL * (n - 1) * (n - 1);
+    std::string header =
+        "ply\nformat binary_little_endian 1.0\ncomment paprsek generate terrain\n"
+        "element vertex " +
+        std::to_string(static_cast<long long>(n) * n) +
+        "\nproperty float x\nproperty float y\nproperty float z\n"
+        "property float nx\nproperty float ny\nproperty float nz\n"
+        "property uchar red\nproperty uchar green\nproperty uchar blue\n"
+        "element face " +
+        std::to_string(faces) + "\nproperty list uchar int vertex_indices\nend_header\n";
+    const std::string tmp = out + ".tmp";
+    if (const auto parent = std::filesystem::path(out).parent_path(); !parent.empty())
+        std::filesystem::create_directories(parent);
+    std::FILE* f = std::fopen(tmp.c_str(), "wb");
+    if (!f) throw Error("generate: cannot write " + out + ": " + std::strerror(errno));
+    bool ok = std::fwrite(header.data(), 1, header.size(), f) == header.size();
+    const float step = 10.0f / float(n - 1), e = 0.5f * step;
+    for (int j = 0; j < n && ok; ++j)
+        for (int i = 0; i < n && ok; ++i) {
+            const float x = -5.0f + float(i) * step, z = -5.0f + float(j) * step;
+            const float y = height(x, z);
+            // The normal from central differences of the height field.
+            const Vec3 nrm = glm::normalize(Vec3(height(x - e, z) - height(x + e, z), 2.0f * e,
+                                                 height(x, z - e) - height(x, z + e)));
+            const float t = std::clamp(0.5f + y, 0.0f, 1.0f);
+            const Rgb c = t < 0.45f
+                              ? glm::mix(Rgb(0.15f, 0.3f, 0.6f), Rgb(0.3f, 0.55f, 0.25f), t / 0.45f)
+                              : glm::mix(Rgb(0.3f, 0.55f, 0.25f), Rgb(0.92f, 0.92f, 0.9f),
+                                         (t - 0.45f) / 0.55f);
+            const float v[6] = {x, y, z, nrm.x, nrm.y, nrm.z};
+            const unsigned char rgb[3] = {toByte(c.r), toByte(c.g), toByte(c.b)};
+            ok = std::fwrite(v, sizeof v, 1, f) == 1 && std::fwrite(rgb, 3, 1, f) == 1;
+        }
+    for (int j = 0; j + 1 < n && ok; ++j)
+        for (int i = 0; i + 1 < n && ok; ++i) {
+            const std::int32_t a = j * n + i, b = a + 1, c = a + n, d = c + 1;
+            // Counter-clockwise seen from above (+y), as the normals point.
+            const std::int32_t tri[2][3] = {{a, c, b}, {b, c, d}};
+            for (const auto& t : tri) {
+                const unsigned char three = 3;
+                ok = ok && std::fwrite(&three, 1, 1, f) == 1 && std::fwrite(t, sizeof t, 1, f) == 1;
+            }
+        }
+    ok = std::fclose(f) == 0 && ok;
+    std::error_code ec;
+    if (ok) std::filesystem::rename(tmp, out, ec);
+    if (!ok || ec) {
+        std::filesystem::remove(tmp, ec);
+        throw Error("generate: cannot write " + out);
+    }
+    std::printf("generate: %s (%lld triangles, %dx%d vertices)\n", out.c_str(), faces, n, n);
+    return kExitOk;
+}
+
 int generateTextures(const std::string& dir) {
     auto save = [&](const std::string& name, const Image& img) {
         std::string path = (std::filesystem::path(dir) / name).string();
@@ -171,6 +240,7 @@ Command addGenerateCommand(CLI::App& app) {
     cmd->require_subcommand(1);
     struct Args {
         int count = 1000;
+        long long triangles = 1000000;
         std::uint64_t seed = 1;
         std::string out;
         std::string dir = "assets/textures";
@@ -182,11 +252,19 @@ Command addGenerateCommand(CLI::App& app) {
         ->check(cliRange(1, 10000000));
     spheres->add_option("--seed", args->seed, "Random seed")->capture_default_str();
     spheres->add_option("-o,--output", args->out, "Scene file to write")->required();
+    CLI::App* terrain = cmd->add_subcommand(
+        "terrain",
+        "A rolling terrain as a binary PLY with normals and vertex colours (a large mesh)");
+    terrain->add_option("--triangles", args->triangles, "About this many triangles")
+        ->capture_default_str()
+        ->check(cliRange(2LL, 100000000LL));
+    terrain->add_option("-o,--output", args->out, "PLY file to write")->required();
     CLI::App* textures =
         cmd->add_subcommand("textures", "The bitmap textures of the shipped scenes");
     textures->add_option("-o,--output", args->dir, "Folder to write into")->capture_default_str();
-    return [args, spheres] {
+    return [args, spheres, terrain] {
         if (spheres->parsed()) return generateSpheres(args->count, args->seed, args->out);
+        if (terrain->parsed()) return generateTerrain(args->triangles, args->out);
         return generateTextures(args->dir);
     };
 }

@@ -611,7 +611,7 @@ SceneDesc modelSceneDesc(const std::string& path, const ModelOptions& options) {
     // One read of the file gives the parts, the cameras and the lights.
     ImportedModel model = timedImport(path, desc.loc, desc, options);
     if (!model.cameras.empty()) desc.camera = model.cameras.front();
-    desc.camera.frameFrom = Vec3(0.0f, 1.0f, 6.0f);  // the model's front: +z
+    desc.camera.frameFrom = Vec3(0.0f, 2.0f, 6.0f);  // the model's front (+z), from 18 degrees up
     desc.lights = model.lights;
     if (desc.lights.empty()) {
         const Vec3 c = model.bounds.center();

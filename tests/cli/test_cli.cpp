@@ -366,6 +366,22 @@ TEST_F(Cli, RendersAModelFileGivenAsTheScene) {
     EXPECT_GT(lit, 200);
 }
 
+// The bench's large mesh: a generated terrain renders as a model scene, with its colours.
+TEST_F(Cli, GeneratedTerrainIsAModelThatRenders) {
+    const std::string ply = path("terrain.ply");
+    const Result g = run("generate terrain --triangles 5000 -o " + ply);
+    ASSERT_EQ(g.exitCode, 0) << g.output;
+    EXPECT_NE(g.output.find("(5000 triangles, 51x51 vertices)"), std::string::npos) << g.output;
+    const std::string out = path("terrain.png");
+    const Result r = run("render " + ply + " --size 64x48 -o " + out);
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    const Rgba8Image img = readImage8(out);
+    int green = 0;  // the lowlands' vertex colour
+    for (size_t p = 0; p < img.bytes.size(); p += 4)
+        green += img.bytes[p + 1] > img.bytes[p] + 20 && img.bytes[p + 1] > img.bytes[p + 2];
+    EXPECT_GT(green, 50);
+}
+
 TEST_F(Cli, RendersThroughTheGlIdPassByDefaultAndIdExactEqualsTheReference) {
     Result r = run("render -v " + test::sourcePath("assets/scenes/scene1.json") +
                    " --size 160x120 --check -o " + path("a.png"));
