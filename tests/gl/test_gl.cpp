@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include <fstream>
 #include <map>
 #include <sstream>
 
@@ -430,6 +431,107 @@ TEST(IdExactProperty, RandomScenesAndCamerasDifferFromTheReferenceInNoPixel) {
         "random scenes: id-raw differs in %zu pixels, id-fallback in %zu, id-exact in 0 "
         "(%zu of %zu pixels trusted)\n",
         rawDiffering, fallbackDiffering, trusted, pixels);
+}
+
+// Random meshes beside spheres and a floor: triangle soups (non-manifold, self-intersecting,
+// some triangles facing away) and concave star prisms read from OBJ files through the model
+// importer (ear-clipped caps, file normals against the winding on some faces), crossing the
+// spheres and each other, from random cameras: id-exact is the reference in every pixel.
+TEST(IdExactProperty, RandomMeshScenesDifferFromTheReferenceInNoPixel) {
+    REQUIRE_GL(ctx, GlBackend::Auto);
+    const auto dir = test::tempDir("random-meshes");
+    Rng rng(20261217);
+    size_t trusted = 0, pixels = 0, meshPixels = 0;
+    for (int s = 0; s < 60; ++s) {
+        std::ostringstream o;
+        o << "{\"objects\": [{\"type\": \"plane\", \"normal\": [0, 1, 0], \"offset\": 0}";
+        const int meshes = 1 + int(rng.next() % 3);
+        for (int m = 0; m < meshes; ++m) {
+            const float cx = rng.uniform(-2, 2), cy = rng.uniform(0, 2), cz = rng.uniform(-2, 2);
+            if (rng.next() % 2) {
+                const int tris = 3 + int(rng.next() % 25);
+                o << ",\n{\"type\": \"mesh\", \"vertices\": [";
+                for (int v = 0; v < 3 * tris; ++v)
+                    o << (v ? ", [" : "[") << cx + rng.uniform(-1.2f, 1.2f) << ", "
+                      << cy + rng.uniform(-1.2f, 1.2f) << ", " << cz + rng.uniform(-1.2f, 1.2f)
+                      << "]";
+                o << "], \"triangles\": [";
+                for (int t = 0; t < tris; ++t)
+                    o << (t ? ", [" : "[") << 3 * t << ", " << 3 * t + 1 << ", " << 3 * t + 2
+                      << "]";
+                o << "], \"material\": \"m\"}";
+            } else {
+                // A star prism: a concave polygon top and bottom, quads around.
+                const int points = 5 + int(rng.next() % 4);
+                const float r0 = rng.uniform(0.8f, 1.5f), r1 = r0 * rng.uniform(0.25f, 0.6f);
+                const float h = rng.uniform(0.3f, 1.5f);
+                std::ostringstream obj;
+                const int k = 2 * points;
+                for (int side = 0; side < 2; ++side)
+                    for (int i = 0; i < k; ++i) {
+                        const float a = 2.0f * kPi * float(i) / float(k);
+                        const float r = i % 2 ? r1 : r0;
+                        obj << "v " << cx + r * std::cos(a) << " " << cy + side * h << " "
+                            << cz + r * std::sin(a) << "\n";
+                    }
+                obj << "vn 0 1 0\nvn 0 -1 0\n";
+                obj << "f";  // the top, its normal up whatever the winding written
+                for (int i = k; i >= 1; --i) obj << " " << k + i << "//1";
+                obj << "\nf";
+                for (int i = 1; i <= k; ++i) obj << " " << i << "//2";
+                obj << "\n";
+                for (int i = 0; i < k; ++i) {
+                    const int a = i + 1, b = (i + 1) % k + 1;
+                    obj << "f " << a << " " << b << " " << k + b << " " << k + a << "\n";
+                }
+                const std::string file =
+                    (dir / ("star" + std::to_string(s) + "-" + std::to_string(m) + ".obj"))
+                        .string();
+                std::ofstream(file) << obj.str();
+                o << ",\n{\"type\": \"mesh\", \"file\": \"" << file << "\"}";
+            }
+        }
+        for (int i = 0; i < 3; ++i)
+            o << ",\n{\"type\": \"sphere\", \"center\": [" << rng.uniform(-2.5f, 2.5f) << ", "
+              << rng.uniform(0, 2) << ", " << rng.uniform(-2.5f, 2.5f)
+              << "], \"radius\": " << rng.uniform(0.3f, 1.0f) << ", \"material\": \"m\"}";
+        const float az = rng.uniform(0, 2 * kPi), dist = rng.uniform(5, 10);
+        o << "],\n\"camera\": {\"position\": [" << dist * std::cos(az) << ", "
+          << rng.uniform(0.5f, 6) << ", " << dist * std::sin(az)
+          << "], \"look_at\": [0, 0.8, 0], \"fov\": " << rng.uniform(35, 65)
+          << ", \"resolution\": [96, 72]},\n"
+          << "\"lights\": [{\"position\": [3, 8, -4]}, {\"position\": [-5, 5, 2], "
+             "\"intensity\": 0.5}],\n"
+          << "\"materials\": {\"m\": {\"reflect\": 0.3, \"specular\": 0.5}}}";
+        const std::string json = o.str();
+        auto scene = test::sceneFromText(json);
+        const Camera cam = scene->camera();
+        Pass p = glPass(*scene, cam, ico(int(rng.next() % 3), ProxyFit::Inscribed));
+        FrameOptions opt;
+        opt.width = cam.width;
+        opt.height = cam.height;
+        FrameRenderer reference(scene, opt);
+        const FrameBuffers& refFrame = reference.render();
+        const std::vector<Rgb> ref = refFrame.color.pixels();
+        for (size_t i = 0; i < refFrame.ids.size(); ++i) {
+            const ObjectId id = refFrame.ids[i];
+            meshPixels += id != kNoObject && std::holds_alternative<Mesh>(
+                                                 scene->objects[indexFromObjectId(id)].prim.shape);
+        }
+        opt.primary = PrimaryMode::IdExact;
+        FrameRenderer r(scene, opt);
+        const std::vector<Rgb>& img = r.render(&p.ids, &p.plan).color.pixels();
+        size_t differing = 0;
+        for (size_t i = 0; i < img.size(); ++i) differing += !(img[i] == ref[i]);
+        ASSERT_EQ(differing, 0u) << "scene " << s << "\n" << json;
+        trusted += r.stats().primary.trusted;
+        pixels += img.size();
+    }
+    EXPECT_GT(meshPixels, pixels / 20) << "the meshes are in view";
+    EXPECT_GT(trusted, pixels / 2) << "id-exact trusts the buffer";
+    std::printf(
+        "random mesh scenes: id-exact in 0 pixels off (%zu of %zu trusted, %zu on meshes)\n",
+        trusted, pixels, meshPixels);
 }
 
 // The adaptive grid's GL presentation: the composed frame matches the CPU interpolation, a
