@@ -161,7 +161,16 @@ class Reader {
         }
         readCameras(*scene);
         readLights(*scene);
-        // Materials no part uses are left out, and the parts renumbered.
+        // A part whose every triangle was a sliver is no object; materials no part uses are
+        // left out, and the parts renumbered.
+        std::vector<ModelPart> parts;
+        for (ModelPart& p : model_.parts) {
+            if (p.mesh.indices.empty())
+                used_[p.material] = -1;
+            else
+                parts.push_back(std::move(p));
+        }
+        model_.parts = std::move(parts);
         std::vector<std::size_t> keep;
         std::vector<std::size_t> renumber(model_.materials.size(), 0);
         for (std::size_t i = 0; i < model_.materials.size(); ++i)

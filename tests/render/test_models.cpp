@@ -494,6 +494,11 @@ TEST(Models, AFileInACsgNodeOrWithAMaterialIsOneMesh) {
                               dir);
     ASSERT_EQ(d.objects.size(), 2u);
     EXPECT_EQ(d.objects[0].material, "m");
+    // A material whose faces are all slivers makes no object of its own.
+    std::ofstream(dir / "sliver.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 2 0 0\nusemtl a\nf 1 2 3\n"
+                                         "usemtl b\nf 1 2 4\n";
+    EXPECT_EQ(parse(R"({"objects": [{"type": "mesh", "file": "sliver.obj"}]})", dir).objects.size(),
+              1u);
     EXPECT_TRUE(d.objects[0].mesh->file.empty());
     EXPECT_EQ(d.objects[0].mesh->indices.size(), 12u) << "both materials' triangles";
     ASSERT_EQ(d.objects[1].children.size(), 2u);
