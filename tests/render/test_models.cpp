@@ -20,12 +20,17 @@
 namespace paprsek {
 namespace {
 
-Rgba8Image renderScene(const SceneDesc& desc) {
-    auto scene = std::make_shared<const Scene>(buildRenderableScene(desc));
+// The tests' frame: 96 x 72, the trace.
+FrameOptions smallFrame() {
     FrameOptions opt;
     opt.width = 96;
     opt.height = 72;
-    FrameRenderer r(scene, opt);
+    return opt;
+}
+
+Rgba8Image renderScene(const SceneDesc& desc) {
+    auto scene = std::make_shared<const Scene>(buildRenderableScene(desc));
+    FrameRenderer r(scene, smallFrame());
     const FrameBuffers& b = r.render();
     EXPECT_EQ(test::nonFinitePixels(b.color), 0u);
     return toRgba8(b.color);
@@ -185,9 +190,7 @@ TEST(Models, VertexColoursShadeAsTheirInlineMeshOverLanesAndInTheGridsSplit) {
         EXPECT_LE(d.max, 1) << "different pixels: " << d.pixels;
 
         auto built = std::make_shared<const Scene>(buildRenderableScene(fromFile));
-        FrameOptions opt;
-        opt.width = 96;
-        opt.height = 72;
+        const FrameOptions opt = smallFrame();
         FrameRenderer lanes(built, opt);
         const FrameBuffers& frame = lanes.render();
         TraceOptions scalar = opt.trace;
