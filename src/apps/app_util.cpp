@@ -30,9 +30,12 @@ extern const std::string_view default_scene;
 
 namespace paprsek {
 
-SceneDesc loadSceneOrDefault(const std::string& path, const std::string& up) {
+ModelOptions parseModelUp(const std::string& up) {
     if (up != "y" && up != "z") throw Error("--model-up must be y or z");
-    const ModelOptions model{up == "z"};
+    return ModelOptions{up == "z"};
+}
+
+SceneDesc loadSceneOrDefault(const std::string& path, const ModelOptions& model) {
     if (path.empty() && model.zUp)
         throw Error("--model-up z reads a model file given as the scene");
     SceneDesc desc = path.empty()

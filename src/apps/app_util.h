@@ -9,6 +9,7 @@
 
 #include "report/bench_data.h"
 #include "report/text_out.h"
+#include "scene/model_import.h"
 #include "scene/scene_desc.h"
 
 namespace CLI {
@@ -22,10 +23,11 @@ class GlContext;
 double median(std::vector<double> v);
 
 // The scene file at `path`, or the built-in default scene when path is empty; the loader's notes
-// on stderr. `up` ("y" or "z") is how a model file given as the scene is read.
-SceneDesc loadSceneOrDefault(const std::string& path, const std::string& up = "y");
-// --model-up for the commands that take a model file as the scene.
+// on stderr. `model` is how a model file given as the scene is read.
+SceneDesc loadSceneOrDefault(const std::string& path, const ModelOptions& model = {});
+// --model-up for the commands that take a model file as the scene, and its word read.
 void addUpOption(CLI::App* cmd, std::string& up);
+ModelOptions parseModelUp(const std::string& up);
 
 // A progress line on stderr for long work: after a second, "render: [#####     ] 42%"
 // rewritten in place every tenth of a second from `fraction` (0 to 1, read on its own thread),

@@ -1,13 +1,11 @@
 // `paprsek generate`: the project's own generated assets: the scaling family of sphere scenes
 // and the bitmap textures of the shipped scenes. Deterministic: same seed, same bytes.
 #include <algorithm>
-#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
 #include <filesystem>
 #include <string>
 
@@ -177,15 +175,13 @@ int generateTerrain(long long triangles, const std::string& out) {
         "property uchar red\nproperty uchar green\nproperty uchar blue\n"
         "element face " +
         std::to_string(faces) + "\nproperty list uchar int vertex_indices\nend_header\n";
-    const std::string tmp = out + ".tmp";
-    if (const auto parent = std::filesystem::path(out).parent_path(); !parent.empty())
-        std::filesystem::create_directories(parent);
-    std::FILE* f = std::fopen(tmp.c_str(), "wb");
-    if (!f) throw Error("generate: cannot write " + out + ": " + std::strerror(errno));
-    bool ok = std::fwrite(header.data(), 1, header.size(), f) == header.size();
+    // The whole file in memory (27 MB at a million triangles), then written atomically.
+    std::string bytes = std::move(header);
+    bytes.reserve(bytes.size() + size_t(n) * size_t(n) * 27 + size_t(faces) * 13);
+    auto put = [&](const void* p, size_t size) { bytes.append(static_cast<const char*>(p), size); };
     const float step = 10.0f / float(n - 1), e = 0.5f * step;
-    for (int j = 0; j < n && ok; ++j)
-        for (int i = 0; i < n && ok; ++i) {
+    for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i) {
             const float x = -5.0f + float(i) * step, z = -5.0f + float(j) * step;
             const float y = height(x, z);
             // The normal from central differences of the height field.
@@ -198,25 +194,21 @@ int generateTerrain(long long triangles, const std::string& out) {
                                          (t - 0.45f) / 0.55f);
             const float v[6] = {x, y, z, nrm.x, nrm.y, nrm.z};
             const unsigned char rgb[3] = {toByte(c.r), toByte(c.g), toByte(c.b)};
-            ok = std::fwrite(v, sizeof v, 1, f) == 1 && std::fwrite(rgb, 3, 1, f) == 1;
+            put(v, sizeof v);
+            put(rgb, sizeof rgb);
         }
-    for (int j = 0; j + 1 < n && ok; ++j)
-        for (int i = 0; i + 1 < n && ok; ++i) {
+    for (int j = 0; j + 1 < n; ++j)
+        for (int i = 0; i + 1 < n; ++i) {
             const std::int32_t a = j * n + i, b = a + 1, c = a + n, d = c + 1;
             // Counter-clockwise seen from above (+y), as the normals point.
             const std::int32_t tri[2][3] = {{a, c, b}, {b, c, d}};
             for (const auto& t : tri) {
                 const unsigned char three = 3;
-                ok = ok && std::fwrite(&three, 1, 1, f) == 1 && std::fwrite(t, sizeof t, 1, f) == 1;
+                put(&three, 1);
+                put(t, sizeof t);
             }
         }
-    ok = std::fclose(f) == 0 && ok;
-    std::error_code ec;
-    if (ok) std::filesystem::rename(tmp, out, ec);
-    if (!ok || ec) {
-        std::filesystem::remove(tmp, ec);
-        throw Error("generate: cannot write " + out);
-    }
+    writeFileAtomic(out, bytes);
     std::printf("generate: %s (%lld triangles, %dx%d vertices)\n", out.c_str(), faces, n, n);
     return kExitOk;
 }

@@ -193,7 +193,7 @@ void warnIfNothingInView(const Scene& scene, const FrameBuffers& frame) {
 int run(const RenderArgs& args) {
     Stages stages;
     auto t0 = StageClock::now();
-    SceneDesc desc = loadSceneOrDefault(args.scene, args.up);
+    SceneDesc desc = loadSceneOrDefault(args.scene, parseModelUp(args.up));
     stages.parseMs = msSince(t0);
     stages.importMs = desc.importMs;
     auto scene = std::make_shared<const Scene>(buildRenderableScene(std::move(desc)));

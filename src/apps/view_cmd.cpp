@@ -157,12 +157,11 @@ class Viewer {
   private:
     // --model-up reads the model files the viewer opens; scene files say their own.
     ModelOptions modelOptions(const std::string& path) const {
-        return ModelOptions{args_.up == "z" && isModelFile(path)};
+        return ModelOptions{modelUp_.zUp && isModelFile(path)};
     }
-    std::string upOf(const std::string& path) const { return modelOptions(path).zUp ? "z" : "y"; }
     void openScene(const std::string& path) {
         openScene(path, std::make_shared<Scene>(
-                            buildRenderableScene(loadSceneOrDefault(path, upOf(path)))));
+                            buildRenderableScene(loadSceneOrDefault(path, modelOptions(path)))));
     }
     void openScene(const std::string& path, std::shared_ptr<Scene> scene);
     void setScene(std::shared_ptr<Scene> scene);
@@ -200,6 +199,7 @@ class Viewer {
     std::string sceneInFolder(int step) const;
 
     ViewArgs args_;
+    ModelOptions modelUp_;  // --model-up, read
     std::unique_ptr<GlfwWindow> window_;
     std::unique_ptr<FramePipeline> pipeline_;
     std::unique_ptr<Overlay> overlay_;
@@ -608,9 +608,10 @@ void Viewer::open() {
     if (subsample_) gridSquare_ = setup_.frame.grid.square;
     const std::string first = args_.scene.empty() ? builtInScene(1) : args_.scene;
     // The scene is read before the window opens: a bad one is a plain one-line error.
-    if (args_.up != "y" && args_.up != "z") throw Error("--model-up must be y or z");
-    auto firstScene = std::make_shared<Scene>(
-        buildRenderableScene(loadSceneOrDefault(first, args_.scene.empty() ? "y" : args_.up)));
+    modelUp_ = parseModelUp(args_.up);
+    // The first scene is the one --model-up names: a scene file refuses it.
+    auto firstScene = std::make_shared<Scene>(buildRenderableScene(
+        loadSceneOrDefault(first, args_.scene.empty() ? ModelOptions{} : modelUp_)));
     window_ = createGlfwWindow(w, h, true, args_.fullscreen);
     baseWidth_ = w;
     baseHeight_ = h;

@@ -190,6 +190,20 @@ Rgba8Image readImage8(const std::string& path) {
     return out;
 }
 
+namespace {
+
+// 8-bit RGBA as linear floats in [0, 1], each byte over 255 (alpha dropped).
+Image floatFromRgba8(const std::uint8_t* rgba, int w, int h) {
+    Image out(w, h);
+    for (size_t i = 0; i < out.pixels().size(); ++i) {
+        const std::uint8_t* p = &rgba[i * 4];
+        out.pixels()[i] = Rgb(p[0], p[1], p[2]) / 255.0f;
+    }
+    return out;
+}
+
+}  // namespace
+
 Image decodeImageFloat(const std::uint8_t* bytes, std::size_t size, const std::string& what) {
     // What glTF embeds: PNG and JPEG, checked as readImage8 checks files before decoding.
     const bool png = size >= 8 && bytes[0] == 0x89 && bytes[1] == 'P' && bytes[2] == 'N';
@@ -209,23 +223,14 @@ Image decodeImageFloat(const std::uint8_t* bytes, std::size_t size, const std::s
         if (data) stbi_image_free(data);
         throw Error("image: " + what + ": " + failureText(stbi_failure_reason(), "cannot decode"));
     }
-    Image out(w, h);
-    for (size_t i = 0; i < out.pixels().size(); ++i) {
-        const std::uint8_t* p = &data[i * 4];
-        out.pixels()[i] = Rgb(p[0], p[1], p[2]) / 255.0f;
-    }
+    Image out = floatFromRgba8(data, w, h);
     stbi_image_free(data);
     return out;
 }
 
 Image readImageFloat(const std::string& path) {
-    Rgba8Image bytes = readImage8(path);
-    Image out(bytes.width, bytes.height);
-    for (size_t i = 0; i < out.pixels().size(); ++i) {
-        const std::uint8_t* p = &bytes.bytes[i * 4];
-        out.pixels()[i] = Rgb(p[0], p[1], p[2]) / 255.0f;
-    }
-    return out;
+    const Rgba8Image bytes = readImage8(path);
+    return floatFromRgba8(bytes.bytes.data(), bytes.width, bytes.height);
 }
 
 }  // namespace paprsek

@@ -26,25 +26,26 @@ void orientToNormals(MeshData& m) {
         const float l = glm::length(n);
         return l > 0.0f && std::isfinite(l);
     };
-    std::vector<std::uint32_t> bad;
-    for (std::uint32_t v = 0; v < std::uint32_t(m.normals.size()); ++v)
-        if (!usable(m.normals[v])) bad.push_back(v);
+    std::vector<bool> bad(m.normals.size(), false);
+    bool anyBad = false;
+    for (std::size_t v = 0; v < m.normals.size(); ++v)
+        if (!usable(m.normals[v])) {
+            bad[v] = anyBad = true;
+            m.normals[v] = Vec3(0.0f);  // summed from its faces below
+        }
     const std::size_t n = m.triangleCount();
-    if (!bad.empty()) {
-        for (std::uint32_t v : bad) m.normals[v] = Vec3(0.0f);
-        std::vector<bool> isBad(m.normals.size(), false);
-        for (std::uint32_t v : bad) isBad[v] = true;
+    if (anyBad) {
         for (std::size_t t = 0; t < n; ++t) {
             const std::uint32_t* ix = &m.indices[3 * t];
             const Vec3 face = glm::cross(m.positions[ix[1]] - m.positions[ix[0]],
                                          m.positions[ix[2]] - m.positions[ix[0]]);
             if (!usable(face)) continue;
             for (int k = 0; k < 3; ++k)
-                if (isBad[ix[k]]) m.normals[ix[k]] += face;
+                if (bad[ix[k]]) m.normals[ix[k]] += face;
         }
         // Used by no triangle of any area: never shaded; any unit vector will do.
-        for (std::uint32_t v : bad)
-            if (!usable(m.normals[v])) m.normals[v] = Vec3(0.0f, 0.0f, 1.0f);
+        for (std::size_t v = 0; v < m.normals.size(); ++v)
+            if (bad[v] && !usable(m.normals[v])) m.normals[v] = Vec3(0.0f, 0.0f, 1.0f);
     }
     for (std::size_t t = 0; t < n; ++t) {
         std::uint32_t* ix = &m.indices[3 * t];

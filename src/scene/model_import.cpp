@@ -147,7 +147,7 @@ class Reader {
         if (!scene) {
             std::string why = firstLine(importer.GetErrorString());
             if (why.find("No suitable reader") != std::string::npos)
-                fail(std::string("not a model format paprsek reads (") + modelExtensions() + ")");
+                fail("not a model format paprsek reads (" + modelExtensions() + ")");
             fail(why.empty() ? "parse error" : why);
         }
         if (!scene->mRootNode) fail("no scene nodes");
@@ -568,8 +568,15 @@ bool isModelFile(const std::string& path) {
                         [&](const char* k) { return e == k; }) != std::end(kExtensions);
 }
 
-const char* modelExtensions() {
-    return ".obj (with .mtl), .gltf, .glb, .ply, .stl, .off, .3ds, .dae, .fbx, .x3d, .lwo, .ase";
+const std::string& modelExtensions() {
+    static const std::string list = [] {
+        std::string l;
+        for (const char* e : kExtensions)
+            l += (l.empty() ? "." : ", .") + std::string(e) +
+                 (std::string(e) == "obj" ? " (with .mtl)" : "");
+        return l;
+    }();
+    return list;
 }
 
 ImportedModel importModel(const std::string& path, const SourceLoc& at,

@@ -16,7 +16,7 @@ namespace paprsek {
 // reads as a model rather than as a JSON scene.
 bool isModelFile(const std::string& path);
 // The extensions paprsek reads models from, for help and errors ("obj, gltf, glb, ...").
-const char* modelExtensions();
+const std::string& modelExtensions();
 
 // How a model file is read. Z-up files (CAD exports, many STL and PLY files) stand up when
 // turned by -90 degrees about x: (x, y, z) becomes (x, z, -y).
