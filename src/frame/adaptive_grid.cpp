@@ -135,6 +135,56 @@ GridTerms SquareRamp::atWindow(float wx, float wy, bool up) const {
     return eval(up ? upper_ : lower_, wx - 0.5f, wy - 0.5f);
 }
 
+namespace {
+// acos to within 7e-5 radians (Abramowitz and Stegun 4.4.45): a square root and a cubic, where
+// libm's acos costs several times as much and the bounds below need no more.
+float roughAcos(float x) {
+    x = std::clamp(x, -1.0f, 1.0f);
+    const float a = std::abs(x);
+    const float r =
+        std::sqrt(1.0f - a) * (1.5707288f + a * (-0.2121144f + a * (0.0742610f - 0.0187293f * a)));
+    return x < 0.0f ? kPi - r : r;
+}
+
+// The half angle of the cone around unit directions d[0..3] with its axis along their sum.
+struct Cone {
+    Vec3 axis;
+    float angle;
+};
+Cone coneOf(const Vec3 d[4]) {
+    const Vec3 sum = d[0] + d[1] + d[2] + d[3];
+    const float len = glm::length(sum);
+    if (!(len > 1e-6f)) return Cone{d[0], kPi};
+    const Vec3 axis = sum / len;
+    float cosine = 1.0f;
+    for (int k = 0; k < 4; ++k) cosine = std::min(cosine, glm::dot(axis, d[k]));
+    return Cone{axis, roughAcos(cosine)};
+}
+}  // namespace
+
+MirrorRange mirrorCosineRange(const Vec3 normals[4], const Vec3 points[4], const Vec3& eye,
+                              const Vec3& light) {
+    Vec3 n[4], v[4], l[4], h[4];
+    float lv = 1.0f;  // the smallest cosine between l and v at a corner
+    for (int k = 0; k < 4; ++k) {
+        v[k] = glm::normalize(eye - points[k]);
+        l[k] = glm::normalize(light - points[k]);
+        n[k] = glm::dot(normals[k], v[k]) < 0.0f ? -normals[k] : normals[k];  // the side seen
+        h[k] = glm::normalize(l[k] + v[k]);
+        lv = std::min(lv, glm::dot(l[k], v[k]));
+    }
+    const Cone cn = coneOf(n), cv = coneOf(v), cl = coneOf(l), ch = coneOf(h);
+    // Between the corners a curved surface's normals may leave their cone a little; 1e-4 covers
+    // roughAcos.
+    const float spread = 1.1f * cn.angle + ch.angle + 1e-4f;
+    const float between = roughAcos(glm::dot(cn.axis, ch.axis));
+    const float nearest = std::max(0.0f, between - spread);
+    const float farthest = std::min(0.5f * kPi, between + spread);
+    const float omega = std::min(kPi, roughAcos(lv) + cl.angle + cv.angle);
+    const float s = std::sin(nearest);
+    return MirrorRange{std::cos(2.0f * farthest), 1.0f - s * s * (1.0f + std::cos(omega))};
+}
+
 Rgb gridColor(const Scene& scene, const GridTerms& t, int texture, int reflTexture) {
     Rgb tex(1.0f), reflTex(1.0f);
     if (texture >= 0 && t[11] > 0.0f)

@@ -12,6 +12,7 @@
 #include <array>
 #include <cstdint>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "core/object_id.h"
@@ -35,6 +36,10 @@ struct GridOptions {
     bool operator==(const GridOptions&) const = default;
 };
 
+// The CLI's smallest square: a square that is not uniform at this size is traced as one packet
+// of Tracer::kPacketSide^2 pixels (cheaper than subdividing it into corners; docs/performance.md).
+constexpr int kDefaultMinSquare = 4;
+
 // The top-level square size of a grid spec: "80x60" (squares across and down; both must give
 // the same power-of-two size for the image) or "8" (pixels). Throws Error otherwise.
 int parseGridSquare(const std::string& spec, int width, int height);
@@ -55,6 +60,23 @@ inline bool sameKey(const GridSample& a, const GridSample& b) {
 
 // Interpolated squares need corner normals within about 37 degrees of each other.
 constexpr float kGridCrease = 0.8f;
+
+// A bound on the spread of a square's Phong factor r.v (r: the light direction mirrored about the
+// normal, v: toward the eye) from its four corners' normals (any orientation) and points: every
+// point whose normal, light and eye directions lie within the cones of the corners' has r.v in
+// [lo, hi]. With h the half vector of l and v, r.v = 1 - 2 sin^2(n,h) (cos^2(l,v)/2 + p^2) for
+// some 0 <= p^2 <= sin^2(l,v)/2, which gives hi from the nearest the normals come to h and lo
+// (cos 2(n,h)) from the farthest. The fill's interpolation cannot show a highlight that lies
+// between the corners; a wide range says one may.
+struct MirrorRange {
+    float lo = 0.0f, hi = 0.0f;
+};
+MirrorRange mirrorCosineRange(const Vec3 normals[4], const Vec3 points[4], const Vec3& eye,
+                              const Vec3& light);
+// A uniform square whose specular term (the material's specular times a light's colour times
+// the spread of r.v to the shininess) may vary by more than this is split as if its keys
+// differed: about 5 of 255 levels.
+constexpr float kGridHighlight = 0.02f;
 
 enum class SquareFill : std::uint8_t { Exact = 0, Interpolated = 1, Traced = 2 };
 constexpr int kSquareFills = 3;
@@ -89,6 +111,11 @@ struct GridStats {
 // division into four. Squares at x >= w or y >= h are dropped; corners at x >= w or y >= h are
 // sampled at the last column or row. Leaves come in level order, each level in the order of its
 // parents.
+// What uniform(square, corners) may say of a square: split it (or trace it at the minimum
+// size), fill it as uniform, or trace it whole without splitting (nothing inside it could be
+// filled). A bool is taken as uniform or split.
+enum class SquareVerdict : std::uint8_t { Split, Uniform, Whole };
+
 template <class Sample, class Corner, class Uniform, class Leaf, class Split>
 void subdivideLevels(std::vector<GridSquare>& level, std::vector<GridSquare>& next, int minSize,
                      int w, int h, Sample&& sample, Corner&& corner, Uniform&& uniform, Leaf&& leaf,
@@ -100,11 +127,17 @@ void subdivideLevels(std::vector<GridSquare>& level, std::vector<GridSquare>& ne
             const GridSample* c[4] = {&corner(sq.x, sq.y), &corner(sq.x + sq.size, sq.y),
                                       &corner(sq.x, sq.y + sq.size),
                                       &corner(sq.x + sq.size, sq.y + sq.size)};
-            if (uniform(sq, c)) {
+            const auto said = uniform(sq, c);
+            SquareVerdict verdict;
+            if constexpr (std::is_same_v<std::decay_t<decltype(said)>, bool>)
+                verdict = said ? SquareVerdict::Uniform : SquareVerdict::Split;
+            else
+                verdict = said;
+            if (verdict == SquareVerdict::Uniform) {
                 leaf(sq, true, c);
                 continue;
             }
-            if (sq.size <= minSize) {
+            if (verdict == SquareVerdict::Whole || sq.size <= minSize) {
                 leaf(sq, false, c);
                 continue;
             }

@@ -195,10 +195,11 @@ void FrameRenderer::traceCorners(const std::uint32_t lattice[], int count, Worke
     }
 }
 
-bool FrameRenderer::uniformSquare(const GridSquare& sq, const GridSample* const c[4]) const {
+SquareVerdict FrameRenderer::uniformSquare(const GridSquare& sq,
+                                           const GridSample* const c[4]) const {
     const GridSample& a = *c[0];
     for (int k = 1; k < 4; ++k)
-        if (!sameKey(a, *c[k])) return false;
+        if (!sameKey(a, *c[k])) return SquareVerdict::Split;
     if (options_.grid.fill != GridFill::Exact && a.pixel.id != kNoObject) {
         // Interpolation needs one material, no crease between the corners (a box's edge: the
         // keys agree across it) and texture coordinates without a seam. A plane's uv is
@@ -206,18 +207,22 @@ bool FrameRenderer::uniformSquare(const GridSquare& sq, const GridSample* const 
         // from 1 to 0), seen as a jump of more than half the texture.
         const bool plane = std::holds_alternative<Plane>(
             scene_->objects[indexFromObjectId(a.pixel.id)].prim.shape);
+        // What a refracted ray sees moves across the square as no linear term does (the split
+        // keeps it as one colour, its textures unread), nor would it in a smaller square.
+        if (scene_->materials[a.split.material].transparency > 0.0f) return SquareVerdict::Whole;
         for (int k = 1; k < 4; ++k) {
             const ShadeSplit& b = c[k]->split;
             if (b.material != a.split.material || b.texture != a.split.texture ||
                 b.reflTexture != a.split.reflTexture)
-                return false;
-            if (glm::dot(c[k]->pixel.normal, a.pixel.normal) < kGridCrease) return false;
+                return SquareVerdict::Split;
+            if (glm::dot(c[k]->pixel.normal, a.pixel.normal) < kGridCrease)
+                return SquareVerdict::Split;
             if (!plane && a.split.texture >= 0 &&
                 (std::abs(b.uv.x - a.split.uv.x) > 0.5f || std::abs(b.uv.y - a.split.uv.y) > 0.5f))
-                return false;
+                return SquareVerdict::Split;
             if (a.split.reflTexture >= 0 && (std::abs(b.reflUv.x - a.split.reflUv.x) > 0.5f ||
                                              std::abs(b.reflUv.y - a.split.reflUv.y) > 0.5f))
-                return false;
+                return SquareVerdict::Split;
         }
     }
     if (options_.grid.idTest && resolver_.ids()) {
@@ -233,15 +238,46 @@ bool FrameRenderer::uniformSquare(const GridSquare& sq, const GridSample* const 
             const ObjectId* ids = resolver_.ids()->ids.data() + row;
             ObjectId other = 0;
             for (int i = 0; i < xe - sq.x; ++i) other |= ids[i] ^ id;
-            if (other) return false;
+            if (other) return SquareVerdict::Split;
             if (!exact) continue;
             const std::uint8_t* band = resolver_.band().data() + row;
             std::uint8_t in = 0;
             for (int i = 0; i < xe - sq.x; ++i) in |= band[i];
-            if (in) return false;
+            if (in) return SquareVerdict::Split;
         }
     }
-    return true;
+    // Last, as the dearest test.
+    if (options_.grid.fill != GridFill::Exact && a.pixel.id != kNoObject && highlightBetween(sq, c))
+        return SquareVerdict::Split;
+    return SquareVerdict::Uniform;
+}
+
+// Could a specular highlight lie between the corners of a square that shows one material? Per
+// light that lit the corners, the spread of the Phong factor that the corners' cones allow.
+bool FrameRenderer::highlightBetween(const GridSquare& sq, const GridSample* const c[4]) const {
+    const Material& mat = scene_->materials[c[0]->split.material];
+    const float strength = std::max({mat.specular.r, mat.specular.g, mat.specular.b});
+    if (!(strength > 0.0f)) return false;
+    const Camera& camera = tracer_.camera();
+    Vec3 normals[4], points[4];
+    bool placed = false;
+    for (std::size_t i = 0; i < scene_->lights.size(); ++i) {
+        const Light& light = scene_->lights[i];
+        const float most = strength * std::max({light.color.r, light.color.g, light.color.b});
+        if (!(c[0]->split.lights & lightBit(i)) || most <= kGridHighlight) continue;
+        for (int k = 0; k < 4 && !placed; ++k) {
+            const int x = std::min(sq.x + (k & 1) * sq.size, options_.width - 1);
+            const int y = std::min(sq.y + (k >> 1) * sq.size, options_.height - 1);
+            normals[k] = c[k]->pixel.normal;
+            points[k] = camera.primaryRay(x, y).at(c[k]->pixel.depth);
+        }
+        placed = true;
+        const MirrorRange m = mirrorCosineRange(normals, points, camera.position, light.position);
+        const float spread = specularPower(std::max(m.hi, 0.0f), mat.shininess) -
+                             specularPower(std::max(m.lo, 0.0f), mat.shininess);
+        if (spread * most > kGridHighlight) return true;
+    }
+    return false;
 }
 
 PixelSample FrameRenderer::exactFillPixel(int x, int y, const GridSample& key, Worker& w) const {
@@ -292,11 +328,19 @@ void FrameRenderer::fillSquare(const GridSquare& sq, const GridSample* const c[4
             for (int x = sq.x; x < xe; ++x) store(x, y, s);
         return;
     }
-    // Exact and traced squares: every pixel traced, but the square's own corners (its top left,
-    // and those clamped into it at the image's edges) are reused. Only these: whether another
-    // square's corner inside this one is traced yet depends on the threads' timing, and an
-    // exact-filled pixel may differ from a fully traced one.
     w.state.beginTile();
+    if (sq.fill == SquareFill::Traced && sq.size >= Tracer::kPacketSide) {
+        // Every pixel as the frame without a grid traces it: 4x4 packets, shaded over lanes.
+        // A pixel's sample does not depend on how it is traced, so the square's corners come out
+        // as the lattice has them.
+        tracePackets(sq.x, sq.y, xe, ye, w);
+        return;
+    }
+    // Exact squares and traced ones smaller than a packet: every pixel traced (an exact one
+    // against the square's object), but the square's own corners (its top left, and those
+    // clamped into it at the image's edges) are reused. Only these: whether another square's
+    // corner inside this one is traced yet depends on the threads' timing, and an exact-filled
+    // pixel may differ from a fully traced one.
     const int cx[4] = {sq.x, std::min(sq.x + sq.size, width - 1), sq.x,
                        std::min(sq.x + sq.size, width - 1)};
     const int cy[4] = {sq.y, sq.y, std::min(sq.y + sq.size, height - 1),

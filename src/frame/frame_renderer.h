@@ -152,7 +152,8 @@ class FrameRenderer {
     void sampleCorners(const std::vector<GridSquare>& level, Worker& w);
     static constexpr std::size_t kCornerPacket = 16;
     void traceCorners(const std::uint32_t lattice[], int count, Worker& w);
-    bool uniformSquare(const GridSquare& sq, const GridSample* const c[4]) const;
+    SquareVerdict uniformSquare(const GridSquare& sq, const GridSample* const c[4]) const;
+    bool highlightBetween(const GridSquare& sq, const GridSample* const c[4]) const;
     void fillSquare(const GridSquare& sq, const GridSample* const c[4], Worker& w);
     void fillInterpolated(const GridSquare& sq, const GridSample* const c[4]);
     PixelSample exactFillPixel(int x, int y, const GridSample& key, Worker& w) const;

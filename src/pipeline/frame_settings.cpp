@@ -1,5 +1,6 @@
 #include "pipeline/frame_settings.h"
 
+#include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cmath>
@@ -105,8 +106,10 @@ void bindHybridSettings(CLI::App& cmd, FrameSettings& s, const std::string& grou
         "squares (thesis 3.2.1); off: none")
         ->capture_default_str();
     opt("--min-square", s.minSquare,
-        "Smallest square of the grid's subdivision, in pixels (1, 2, 4, ...)")
-        ->capture_default_str();
+        "Smallest square of the grid's subdivision, in pixels (1, 2, 4, ...); default 4 (or the "
+        "square size if smaller), where a square that is not uniform is traced as one 4x4 "
+        "packet")
+        ->check(CLI::PositiveNumber);
     opt("--grid-test", s.gridTest,
         "A square is uniform when its corner keys agree (corners) and also every ID-buffer "
         "pixel inside names the same object (ids)")
@@ -258,13 +261,16 @@ FrameSetup resolveUnprefixed(const FrameSettings& s, int sceneWidth, int sceneHe
         s.pixelSize != 16)
         throw Error("--pixel-size must be 1, 2, 4, 8 or 16");
     // The grid's details are kept without a grid too: the bench's grid rows use them.
-    opt.grid.minSquare = s.minSquare;
+    opt.grid.minSquare = s.minSquare > 0 ? s.minSquare : kDefaultMinSquare;
     if (s.gridTest != "ids" && s.gridTest != "corners")
         throw Error("--grid-test must be ids or corners");
     opt.grid.idTest = s.gridTest == "ids";
     if (!s.subsample.empty() && s.subsample != "off") {
         opt.grid.square = parseGridSquare(s.subsample, opt.width, opt.height);
-        checkMinSquare(s.minSquare, opt.grid.square);
+        if (s.minSquare > 0)
+            checkMinSquare(s.minSquare, opt.grid.square);
+        else
+            opt.grid.minSquare = std::min(kDefaultMinSquare, opt.grid.square);
         if (s.pixelSize != 1) throw Error("--pixel-size and --subsample cannot be combined");
     }
     setup.fillAuto = s.fill == "auto";

@@ -32,7 +32,7 @@ struct FrameSettings {
     float tessError = 1.0f;
     std::string proxy = "inscribed";
     std::string subsample;  // empty or "off": no subsampling
-    int minSquare = 1;
+    int minSquare = 0;      // 0: kDefaultMinSquare, or the square size if smaller
     std::string gridTest = "ids";
     std::string fill = "auto";
     int pixelSize = 1;

@@ -429,7 +429,8 @@ TEST_F(Cli, SubsamplesWithEachFillAndDrawsTheGridView) {
     Result gl = run("render -v " + scene +
                     " --size 160x120 --subsample 20x15 --fill gl --check -o " + path("gl.png"));
     ASSERT_EQ(gl.exitCode, 0) << gl.output;
-    EXPECT_NE(gl.output.find("grid 8 px (20x15) min 1, test ids, fill gl"), std::string::npos)
+    // The default smallest square is 4 pixels (one packet), or the square where that is smaller.
+    EXPECT_NE(gl.output.find("grid 8 px (20x15) min 4, test ids, fill gl"), std::string::npos)
         << gl.output;
     EXPECT_NE(gl.output.find("present "), std::string::npos) << gl.output;
     EXPECT_NE(gl.output.find("0 with a wrong object in the image"), std::string::npos) << gl.output;
@@ -456,6 +457,9 @@ TEST_F(Cli, SubsamplesWithEachFillAndDrawsTheGridView) {
                        path("t.png"));
     ASSERT_EQ(trace.exitCode, 0) << trace.output;
     EXPECT_NE(trace.output.find("test corners"), std::string::npos) << trace.output;
+    Result small = run("render -v " + scene + " --size 160x120 --subsample 2 -o " + path("s.png"));
+    ASSERT_EQ(small.exitCode, 0) << small.output;
+    EXPECT_NE(small.output.find("grid 2 px (80x60) min 2,"), std::string::npos) << small.output;
     Result blocks =
         run("render -v " + scene + " --size 160x120 --pixel-size 4 -o " + path("p.png"));
     ASSERT_EQ(blocks.exitCode, 0) << blocks.output;

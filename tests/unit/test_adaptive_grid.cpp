@@ -5,6 +5,7 @@
 #include <map>
 
 #include "core/error.h"
+#include "core/rng.h"
 #include "frame/adaptive_grid.h"
 
 namespace paprsek {
@@ -182,6 +183,104 @@ GridSample linearSample(int x, int y) {
     s.split.q = 1.0f;  // constant: u*q stays linear
     s.split.reflQ = 1.0f;
     return s;
+}
+
+TEST(AdaptiveGrid, AWholeVerdictTracesTheSquareWithoutSplittingIt) {
+    // Object 7 fills the left half (and the column its squares' right corners sample); its
+    // squares are said to be traced whole (as a refracting
+    // material's are), the rest splits along the edge down to the minimum.
+    Field f(64, 32);
+    for (int y = 0; y < f.h; ++y)
+        for (int x = 0; x < f.w; ++x) f.id[f.at(x, y)] = x <= 32 ? 7 : (x < 45 ? 1 : 2);
+    std::vector<GridSquare> level, next;
+    for (int y = 0; y < f.h; y += 16)
+        for (int x = 0; x < f.w; x += 16) level.push_back(GridSquare{x, y, 16});
+    std::vector<Leaf> leaves;
+    int splits = 0;
+    subdivideLevels(
+        level, next, 2, f.w, f.h, [](const std::vector<GridSquare>&) {},
+        [&](int cx, int cy) -> const GridSample& { return f.corner(cx, cy); },
+        [&](const GridSquare&, const GridSample* const c[4]) {
+            for (int k = 1; k < 4; ++k)
+                if (!sameKey(*c[0], *c[k])) return SquareVerdict::Split;
+            return c[0]->pixel.id == 7 ? SquareVerdict::Whole : SquareVerdict::Uniform;
+        },
+        [&](const GridSquare& sq, bool uniform, const GridSample* const*) {
+            leaves.push_back({sq, uniform});
+        },
+        [&](const GridSquare&) { ++splits; });
+    int whole = 0, small = 0;
+    for (const Leaf& l : leaves) {
+        if (l.sq.x < 32) {
+            EXPECT_EQ(l.sq.size, 16) << l.sq.x << "," << l.sq.y;
+            EXPECT_FALSE(l.uniform);
+            ++whole;
+        } else if (!l.uniform) {
+            EXPECT_EQ(l.sq.size, 2);
+            ++small;
+        }
+    }
+    EXPECT_EQ(whole, 4);
+    EXPECT_GT(small, 0);  // the 1|2 edge at x = 45 still splits
+    EXPECT_GT(splits, 0);
+}
+
+// The Phong factor r.v at points between a square's corners lies within mirrorCosineRange, on
+// sphere patches and plane squares seen from random eyes and lit from random lights; and the
+// range is narrow where no highlight is near, so it splits only where one may be.
+TEST(MirrorRange, BoundsThePhongFactorBetweenTheCorners) {
+    Rng rng(20261217);
+    auto unit = [&] {
+        for (;;) {
+            Vec3 v(rng.uniform() * 2 - 1, rng.uniform() * 2 - 1, rng.uniform() * 2 - 1);
+            if (glm::length(v) > 0.1f && glm::length(v) < 1.0f) return glm::normalize(v);
+        }
+    };
+    int narrow = 0, cases = 0;
+    for (int trial = 0; trial < 4000; ++trial) {
+        const bool sphere = trial % 2 == 0;
+        const Vec3 centre(rng.uniform() * 4 - 2, rng.uniform() * 4 - 2, rng.uniform() * 4 - 2);
+        const float radius = 0.5f + rng.uniform() * 2.0f;
+        const Vec3 d0 = unit();
+        const Vec3 e1 = glm::normalize(glm::cross(d0, unit())), e2 = glm::cross(d0, e1);
+        const float size = 0.01f + rng.uniform() * 0.3f;
+        // The surface point and normal at (u, v) in [0, 1]^2 of the square.
+        auto at = [&](float u, float v, Vec3& p, Vec3& n) {
+            if (sphere) {
+                n = glm::normalize(d0 + (u - 0.5f) * size * e1 + (v - 0.5f) * size * e2);
+                p = centre + radius * n;
+            } else {
+                n = d0;
+                p = centre + (u - 0.5f) * size * radius * e1 + (v - 0.5f) * size * radius * e2;
+            }
+        };
+        const Vec3 eye = centre + d0 * (radius + 0.5f + rng.uniform() * 8.0f) + unit() * 2.0f;
+        const Vec3 light = centre + unit() * (radius + 1.0f + rng.uniform() * 10.0f);
+        Vec3 normals[4], points[4];
+        for (int k = 0; k < 4; ++k) at(float(k & 1), float(k >> 1), points[k], normals[k]);
+        const MirrorRange range = mirrorCosineRange(normals, points, eye, light);
+        ASSERT_LE(range.lo, range.hi);
+        float lo = 1.0f, hi = -1.0f;
+        for (int j = 0; j <= 8; ++j)
+            for (int i = 0; i <= 8; ++i) {
+                Vec3 p, n;
+                at(float(i) / 8.0f, float(j) / 8.0f, p, n);
+                const Vec3 v = glm::normalize(eye - p), l = glm::normalize(light - p);
+                if (glm::dot(n, v) < 0.0f) n = -n;
+                const float rv = glm::dot(glm::reflect(-l, n), v);
+                lo = std::min(lo, rv);
+                hi = std::max(hi, rv);
+            }
+        EXPECT_GE(lo, range.lo - 1e-4f) << "trial " << trial;
+        EXPECT_LE(hi, range.hi + 1e-4f) << "trial " << trial;
+        ++cases;
+        const float spread = specularPower(std::max(range.hi, 0.0f), 40.0f) -
+                             specularPower(std::max(range.lo, 0.0f), 40.0f);
+        if (spread < kGridHighlight) ++narrow;
+    }
+    // Squares away from their highlight are the common case: for a shininess of 40 most
+    // squares' ranges leave them unsplit.
+    EXPECT_GT(narrow, cases / 2) << narrow << " of " << cases;
 }
 
 TEST(SquareRamp, ReproducesLinearTermsInsideAndAtTheQuadVertices) {
