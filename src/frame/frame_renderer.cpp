@@ -133,6 +133,10 @@ void FrameRenderer::tracePackets(int x0, int y0, int x1, int y1, Worker& w) {
                     inside |= bit;
                     if (trace || (exact && resolver_.inBand(x, y))) band |= bit;
                 }
+            // id-exact: a block that the band touches is traced fully as one packet whatever
+            // the proof would say of its other pixels, as the packet costs the same for 16 lanes
+            // as for one.
+            if (band) band = inside;
             Tracer::PacketRays rays;
             // id-exact: the pixels off the band trust the ID buffer, resolved together.
             block.shade = block.full = block.done = 0;
