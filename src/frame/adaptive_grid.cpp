@@ -146,33 +146,56 @@ float roughAcos(float x) {
     return x < 0.0f ? kPi - r : r;
 }
 
-// The half angle of the cone around unit directions d[0..3] with its axis along their sum.
+// Four unit directions, coordinate by coordinate (loops over the four the compiler runs as one
+// SIMD register each).
+struct Four {
+    float x[4], y[4], z[4];
+    void normalize() {
+        for (int k = 0; k < 4; ++k) {
+            const float len = std::sqrt(x[k] * x[k] + y[k] * y[k] + z[k] * z[k]);
+            x[k] /= len, y[k] /= len, z[k] /= len;
+        }
+    }
+};
+
+// The half angle of the cone around four unit directions with its axis along their sum.
 struct Cone {
     Vec3 axis;
     float angle;
 };
-Cone coneOf(const Vec3 d[4]) {
-    const Vec3 sum = d[0] + d[1] + d[2] + d[3];
+Cone coneOf(const Four& d) {
+    const Vec3 sum(d.x[0] + d.x[1] + d.x[2] + d.x[3], d.y[0] + d.y[1] + d.y[2] + d.y[3],
+                   d.z[0] + d.z[1] + d.z[2] + d.z[3]);
     const float len = glm::length(sum);
-    if (!(len > 1e-6f)) return Cone{d[0], kPi};
+    if (!(len > 1e-6f)) return Cone{Vec3(d.x[0], d.y[0], d.z[0]), kPi};
     const Vec3 axis = sum / len;
     float cosine = 1.0f;
-    for (int k = 0; k < 4; ++k) cosine = std::min(cosine, glm::dot(axis, d[k]));
+    for (int k = 0; k < 4; ++k)
+        cosine = std::min(cosine, axis.x * d.x[k] + axis.y * d.y[k] + axis.z * d.z[k]);
     return Cone{axis, roughAcos(cosine)};
 }
 }  // namespace
 
 MirrorRange mirrorCosineRange(const Vec3 normals[4], const Vec3 points[4], const Vec3& eye,
                               const Vec3& light) {
-    Vec3 n[4], v[4], l[4], h[4];
+    Four n, v, l, h;
+    for (int k = 0; k < 4; ++k) {
+        v.x[k] = eye.x - points[k].x, v.y[k] = eye.y - points[k].y, v.z[k] = eye.z - points[k].z;
+        l.x[k] = light.x - points[k].x, l.y[k] = light.y - points[k].y;
+        l.z[k] = light.z - points[k].z;
+    }
+    v.normalize();
+    l.normalize();
     float lv = 1.0f;  // the smallest cosine between l and v at a corner
     for (int k = 0; k < 4; ++k) {
-        v[k] = glm::normalize(eye - points[k]);
-        l[k] = glm::normalize(light - points[k]);
-        n[k] = glm::dot(normals[k], v[k]) < 0.0f ? -normals[k] : normals[k];  // the side seen
-        h[k] = glm::normalize(l[k] + v[k]);
-        lv = std::min(lv, glm::dot(l[k], v[k]));
+        // The side seen.
+        const Vec3& m = normals[k];
+        const float side = m.x * v.x[k] + m.y * v.y[k] + m.z * v.z[k] < 0.0f ? -1.0f : 1.0f;
+        n.x[k] = side * m.x, n.y[k] = side * m.y, n.z[k] = side * m.z;
+        h.x[k] = l.x[k] + v.x[k], h.y[k] = l.y[k] + v.y[k], h.z[k] = l.z[k] + v.z[k];
+        lv = std::min(lv, l.x[k] * v.x[k] + l.y[k] * v.y[k] + l.z[k] * v.z[k]);
     }
+    h.normalize();
     const Cone cn = coneOf(n), cv = coneOf(v), cl = coneOf(l), ch = coneOf(h);
     // Between the corners a curved surface's normals may leave their cone a little; 1e-4 covers
     // roughAcos.

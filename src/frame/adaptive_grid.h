@@ -181,6 +181,14 @@ class SquareRamp {
         const float u = float(px) - float(x0_), v = float(py) - float(y0_);
         for (int k = 0; k < kGridTerms; ++k) t[size_t(k)] = l.base[k] + u * l.dx[k] + v * l.dy[k];
     }
+    // The two planes (upper first) as the fill's lanes take them (lanes/fill_lanes.h), and the
+    // pixel offsets are from (xs, ys), corner A.
+    void planes(float base[2][kGridTerms], float dx[2][kGridTerms], float dy[2][kGridTerms]) const {
+        for (int k = 0; k < kGridTerms; ++k) {
+            base[0][k] = upper_.base[k], dx[0][k] = upper_.dx[k], dy[0][k] = upper_.dy[k];
+            base[1][k] = lower_.base[k], dx[1][k] = lower_.dx[k], dy[1][k] = lower_.dy[k];
+        }
+    }
     // Terms at a window position (pixel edges; pixel centres are at +0.5) on a triangle.
     GridTerms atWindow(float wx, float wy, bool upper) const;
     bool upper(int px, int py) const {

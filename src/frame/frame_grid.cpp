@@ -11,6 +11,7 @@
 #include "core/error.h"
 #include "core/scratch.h"
 #include "frame/frame_renderer.h"
+#include "lanes/fill_lanes.h"
 #include "lanes/texture_lanes.h"
 
 namespace paprsek {
@@ -360,58 +361,63 @@ void FrameRenderer::fillSquare(const GridSquare& sq, const GridSample* const c[4
         }
 }
 
-// The CPU fill: gridColor of each pixel's interpolated terms, with the texels of an image
-// texture read over lanes (imageTexelLanes, Texture::eval's bits), kTextureLanes pixels at once.
+// The CPU fill: gridColor of each pixel's interpolated terms, kFillLanes pixels at once: the
+// terms, divisions and colour over lanes (lanes/fill_lanes.h), the texels of an image texture
+// too (imageTexelLanes, Texture::eval's bits), each lane gridColor's operations in its order.
 void FrameRenderer::fillInterpolated(const GridSquare& sq, const GridSample* const c[4]) {
-    const int width = options_.width;
-    const SquareRamp ramp(sq, c, width, options_.height);
+    constexpr int L = kFillLanes;
+    static_assert(kFillTerms == kGridTerms && kFillLanes <= kTextureLanes);
+    const SquareRamp ramp(sq, c, options_.width, options_.height);
     const GridSample& a = *c[0];
     const int textures[2] = {a.split.texture, a.split.reflTexture};
-    PixelSample s = a.pixel;
-    s.tests = 0;
-    const int cols = ramp.xe - ramp.xs;
-    const int count = cols * (ramp.ye - ramp.ys);
-    for (int first = 0; first < count; first += kTextureLanes) {
-        const int n = std::min(kTextureLanes, count - first);
-        Scratch<GridTerms, kTextureLanes> terms;
-        for (int i = 0; i < n; ++i)
-            ramp.at(ramp.xs + (first + i) % cols, ramp.ys + (first + i) / cols, terms[i]);
-        // texel[0] modulates mod (terms 0-2), texel[1] reflMod (6-8); white without a texture.
-        alignas(64) float texel[2][3][kTextureLanes];
-        for (int unit = 0; unit < 2; ++unit) {
-            const int q = unit == 0 ? 11 : 14;  // u*q, v*q, q at q-2, q-1, q
-            std::uint32_t lanes = 0;
-            alignas(64) float u[kTextureLanes], v[kTextureLanes];
-            for (int i = 0; i < kTextureLanes; ++i) {
-                texel[unit][0][i] = texel[unit][1][i] = texel[unit][2][i] = 1.0f;
-                u[i] = v[i] = 0.0f;
-                if (i >= n || textures[unit] < 0 || !(terms[i][size_t(q)] > 0.0f)) continue;
-                const Vec2 uv =
-                    Vec2(terms[i][size_t(q - 2)], terms[i][size_t(q - 1)]) / terms[i][size_t(q)];
-                u[i] = uv.x;
-                v[i] = uv.y;
-                lanes |= 1u << i;
+    const int count = (ramp.xe - ramp.xs) * (ramp.ye - ramp.ys);
+    FillLanes f;
+    ramp.planes(f.base, f.dx, f.dy);
+    int px[L], py[L];
+    int x = ramp.xs, y = ramp.ys;
+    for (int first = 0; first < count; first += L) {
+        const int n = std::min(L, count - first);
+        // The square's pixels row by row; lanes past the last repeat it.
+        for (int i = 0; i < L; ++i) {
+            if (i < n) {
+                px[i] = x;
+                py[i] = y;
+                if (++x == ramp.xe) {
+                    x = ramp.xs;
+                    ++y;
+                }
+            } else {
+                px[i] = px[n - 1];
+                py[i] = py[n - 1];
             }
+            f.u[i] = float(px[i]) - float(sq.x);
+            f.v[i] = float(py[i]) - float(sq.y);
+            f.upper[i] = ramp.upper(px[i], py[i]) ? -1 : 0;
+        }
+        fillTermLanes(f);
+        const std::uint32_t chunk = (1u << n) - 1u;  // n <= 16
+        for (int unit = 0; unit < 2; ++unit) {
+            for (int ch = 0; ch < 3; ++ch) std::fill_n(f.texel[unit][ch], L, 1.0f);
+            const std::uint32_t lanes = textures[unit] < 0 ? 0u : f.valid[unit] & chunk;
             if (!lanes) continue;
             const Texture& tex = scene_->textures[size_t(textures[unit])];
+            const float* u = f.uv[unit][0];
+            const float* v = f.uv[unit][1];
             if (tex.kind() == TextureKind::Image) {
-                imageTexelLanes(tex, u, v, lanes, texel[unit][0], texel[unit][1], texel[unit][2]);
+                imageTexelLanes(tex, u, v, lanes, f.texel[unit][0], f.texel[unit][1],
+                                f.texel[unit][2]);
                 continue;
             }
             for (std::uint32_t m = lanes; m; m &= m - 1) {
                 const int i = __builtin_ctz(m);
                 const Rgb t = tex.eval(Vec2(u[i], v[i]), Vec3(0.0f));
-                texel[unit][0][i] = t.r, texel[unit][1][i] = t.g, texel[unit][2][i] = t.b;
+                f.texel[unit][0][i] = t.r, f.texel[unit][1][i] = t.g, f.texel[unit][2][i] = t.b;
             }
         }
-        for (int i = 0; i < n; ++i) {
-            const GridTerms& t = terms[i];
-            const Rgb tex(texel[0][0][i], texel[0][1][i], texel[0][2][i]);
-            const Rgb reflTex(texel[1][0][i], texel[1][1][i], texel[1][2][i]);
-            s.color = tex * Rgb(t[0], t[1], t[2]) + reflTex * Rgb(t[6], t[7], t[8]) +
-                      Rgb(t[3], t[4], t[5]);
-            store(ramp.xs + (first + i) % cols, ramp.ys + (first + i) / cols, s);
-        }
+        fillColourLanes(f);
+        for (int i = 0; i < n; ++i)
+            store(px[i], py[i], Rgb(f.colour[0][i], f.colour[1][i], f.colour[2][i]), a.pixel.id,
+                  a.pixel.normal, a.pixel.depth, 0);
     }
 }
 

@@ -204,21 +204,6 @@ void FrameRenderer::tracePackets(int x0, int y0, int x1, int y1, Worker& w) {
         }
 }
 
-void FrameRenderer::store(int x, int y, const PixelSample& s) {
-    store(x, y, s.color, s.id, s.normal, s.depth, s.tests);
-}
-
-void FrameRenderer::store(int x, int y, const Rgb& color, ObjectId id, const Vec3& normal,
-                          float depth, std::uint32_t tests) {
-    size_t i = size_t(y) * size_t(options_.width) + size_t(x);
-    buffers_.color.pixels()[i] = color;
-    buffers_.ids[i] = id;
-    if (!options_.viewData) return;
-    buffers_.normals[i] = normal;
-    buffers_.depth[i] = depth;
-    buffers_.cost[i] = tests;
-}
-
 const FrameBuffers& FrameRenderer::render(const IdBuffer* ids, const ProxyPlan* plan) {
     auto start = std::chrono::steady_clock::now();
     // Supersampled frames trace every sample: no ID buffer is needed.

@@ -137,10 +137,21 @@ class FrameRenderer {
                             ShadeSplit* split = nullptr) const;
     PixelSample primaryPixel(int x, int y, Worker& w, std::uint64_t lights,
                              ShadeSplit* split) const;
-    void store(int x, int y, const PixelSample& s);
+    void store(int x, int y, const PixelSample& s) {
+        store(x, y, s.color, s.id, s.normal, s.depth, s.tests);
+    }
     // The same, from a sample's fields (a packet's shaded pixels, read as they were written).
+    // Inline: the fills call it for every pixel.
     void store(int x, int y, const Rgb& color, ObjectId id, const Vec3& normal, float depth,
-               std::uint32_t tests);
+               std::uint32_t tests) {
+        const size_t i = size_t(y) * size_t(options_.width) + size_t(x);
+        buffers_.color.pixels()[i] = color;
+        buffers_.ids[i] = id;
+        if (!options_.viewData) return;
+        buffers_.normals[i] = normal;
+        buffers_.depth[i] = depth;
+        buffers_.cost[i] = tests;
+    }
     // The adaptive grid (frame_grid.cpp).
     void renderGrid();
     void gridRow(std::size_t row, Worker& w);

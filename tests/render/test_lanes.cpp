@@ -12,9 +12,11 @@
 
 #include "core/image_compare.h"
 #include "core/rng.h"
+#include "frame/adaptive_grid.h"
 #include "frame/frame_renderer.h"
 #include "frame/proxy_plan.h"
 #include "frame_test_util.h"
+#include "lanes/fill_lanes.h"
 #include "lanes/primary_lanes.h"
 #include "lanes/shadow_packet.h"
 #include "lanes/simd.h"
@@ -306,6 +308,70 @@ TEST_P(AtTarget, SurfaceLanesAreSurfaceAtBitForBit) {
     EXPECT_EQ(differing, 0u) << "of " << checked << " lanes";
     EXPECT_GT(checked, 25000u);
     EXPECT_GT(insides, checked / 4);  // both sides seen
+}
+
+TEST_P(AtTarget, FillLanesAreTheScalarInterpolationBitForBit) {
+    // Random corner terms (q of either sign, so some lanes have no texture coordinates), squares
+    // of 1 to 8 pixels, every pixel: the lanes' terms, coordinates and colour against
+    // SquareRamp::at and gridColor's arithmetic.
+    Rng rng(31);
+    std::size_t differing = 0, checked = 0, noUv = 0;
+    for (int n = 0; n < 400; ++n) {
+        GridSample corners[4];
+        for (GridSample& c : corners) {
+            ShadeSplit& s = c.split;
+            s.mod = Rgb(rng.uniform(0, 2), rng.uniform(0, 2), rng.uniform(0, 2));
+            s.add = Rgb(rng.uniform(0, 1), rng.uniform(0, 1), rng.uniform(0, 1));
+            s.reflMod = Rgb(rng.uniform(0, 1), rng.uniform(0, 1), rng.uniform(0, 1));
+            s.uv = Vec2(rng.uniform(-9, 9), rng.uniform(-9, 9));
+            s.reflUv = Vec2(rng.uniform(-9, 9), rng.uniform(-9, 9));
+            s.q = rng.uniform(-0.2f, 1.0f);
+            s.reflQ = rng.uniform(-0.2f, 1.0f);
+        }
+        const GridSample* c[4] = {&corners[0], &corners[1], &corners[2], &corners[3]};
+        const int size = 1 << int(rng.uniform(0, 3.99f));
+        const GridSquare sq{int(rng.uniform(0, 50)), int(rng.uniform(0, 50)), size};
+        const SquareRamp ramp(sq, c, 64, 64);
+        FillLanes f;
+        ramp.planes(f.base, f.dx, f.dy);
+        int px[kFillLanes], py[kFillLanes];
+        for (int k = 0; k < kFillLanes; ++k) {
+            px[k] = ramp.xs + int(rng.uniform(0, float(ramp.xe - ramp.xs) - 0.01f));
+            py[k] = ramp.ys + int(rng.uniform(0, float(ramp.ye - ramp.ys) - 0.01f));
+            f.u[k] = float(px[k]) - float(sq.x);
+            f.v[k] = float(py[k]) - float(sq.y);
+            f.upper[k] = ramp.upper(px[k], py[k]) ? -1 : 0;
+        }
+        fillTermLanes(f);
+        for (int unit = 0; unit < 2; ++unit)
+            for (int ch = 0; ch < 3; ++ch)
+                for (int k = 0; k < kFillLanes; ++k) f.texel[unit][ch][k] = rng.uniform(0, 1);
+        fillColourLanes(f);
+        for (int k = 0; k < kFillLanes; ++k) {
+            const GridTerms t = ramp.at(px[k], py[k]);
+            bool same = true;
+            for (int ch = 0; ch < 3; ++ch)
+                same = same && f.mod[ch][k] == t[size_t(ch)] && f.add[ch][k] == t[size_t(3 + ch)] &&
+                       f.reflMod[ch][k] == t[size_t(6 + ch)];
+            for (int unit = 0; unit < 2; ++unit) {
+                const size_t q = unit == 0 ? 11 : 14;
+                const bool valid = t[q] > 0.0f;
+                const Vec2 uv = valid ? Vec2(t[q - 2], t[q - 1]) / t[q] : Vec2(0.0f);
+                same = same && (f.valid[unit] >> k & 1u) == std::uint32_t(valid) &&
+                       f.uv[unit][0][k] == uv.x && f.uv[unit][1][k] == uv.y;
+                noUv += !valid;
+            }
+            const Rgb tex(f.texel[0][0][k], f.texel[0][1][k], f.texel[0][2][k]);
+            const Rgb refl(f.texel[1][0][k], f.texel[1][1][k], f.texel[1][2][k]);
+            const Rgb colour =
+                tex * Rgb(t[0], t[1], t[2]) + refl * Rgb(t[6], t[7], t[8]) + Rgb(t[3], t[4], t[5]);
+            same = same && colour == Rgb(f.colour[0][k], f.colour[1][k], f.colour[2][k]);
+            differing += !same;
+            ++checked;
+        }
+    }
+    EXPECT_EQ(differing, 0u) << "of " << checked << " lanes";
+    EXPECT_GT(noUv, checked / 20);  // the q <= 0 lanes are exercised
 }
 
 TEST_P(AtTarget, ImageTexelLanesAreTextureEvalBitForBit) {
