@@ -154,12 +154,18 @@ NeighbourLists buildNeighbours(const Scene& scene, ProxyFit fit, float margin) {
     // One object's list, sorted and without repeats: a bounded object's overlapping bounded
     // objects and the planes through its box; a plane's objects through it and the planes it
     // meets (or runs beside within the margin).
-    auto listOf = [&](std::uint32_t i, std::vector<std::uint32_t>& l) {
+    auto listOf = [&](std::uint32_t i, std::vector<std::uint32_t>& l,
+                      std::vector<std::uint32_t>& boxed) {
         l.clear();
+        boxed.clear();
         if (bounded[i]) {
             scene.bvh.overlapping(boxes[i], [&](std::uint32_t k) {
                 std::uint32_t j = scene.bounded[k];
-                if (j != i && overlap(boxes[i], boxes[j]) && listed(i, j)) l.push_back(j);
+                if (j == i || !overlap(boxes[i], boxes[j])) return;
+                if (listed(i, j))
+                    l.push_back(j);
+                else
+                    boxed.push_back(j);
             });
             for (std::uint32_t p : scene.planes)
                 if (straddles(planeOf(p), boxes[i], margin) && listed(p, i)) l.push_back(p);
@@ -178,18 +184,28 @@ NeighbourLists buildNeighbours(const Scene& scene, ProxyFit fit, float margin) {
         }
         std::sort(l.begin(), l.end());
         l.erase(std::unique(l.begin(), l.end()), l.end());
+        std::sort(boxed.begin(), boxed.end());
+        boxed.erase(std::unique(boxed.begin(), boxed.end()), boxed.end());
     };
     // Chunks of objects on every core (a million objects take a query each), each into a list
     // of its own, joined in object order: the same lists at any thread count.
     constexpr size_t kChunk = 16384;
     const size_t chunks = std::max<size_t>(1, (n + kChunk - 1) / kChunk);
     std::vector<std::vector<std::uint32_t>> items(chunks), counts(chunks);
+    std::vector<std::vector<std::uint32_t>> boxItems(chunks), boxCounts(chunks);
+    std::vector<std::uint8_t> boxQueries(n, 1);
     auto fill = [&](size_t c) {
-        std::vector<std::uint32_t> l;
+        std::vector<std::uint32_t> l, boxed;
         for (size_t i = c * kChunk; i < std::min(n, (c + 1) * kChunk); ++i) {
-            listOf(std::uint32_t(i), l);
+            listOf(std::uint32_t(i), l, boxed);
             items[c].insert(items[c].end(), l.begin(), l.end());
             counts[c].push_back(std::uint32_t(l.size()));
+            // Circumscribed proxies list every overlapping object above: nothing is boxed.
+            const bool listable = bounded[i] && boxed.size() <= NeighbourLists::kMostBoxed;
+            boxQueries[i] = std::uint8_t(!listable);
+            if (!listable) boxed.clear();
+            boxItems[c].insert(boxItems[c].end(), boxed.begin(), boxed.end());
+            boxCounts[c].push_back(std::uint32_t(boxed.size()));
         }
     };
     if (chunks > 1) {
@@ -209,6 +225,13 @@ NeighbourLists buildNeighbours(const Scene& scene, ProxyFit fit, float margin) {
         out.items.insert(out.items.end(), items[c].begin(), items[c].end());
         for (std::uint32_t k : counts[c]) out.offsets.push_back(out.offsets.back() + k);
     }
+    out.boxOffsets.reserve(n + 1);
+    out.boxOffsets.push_back(0);
+    for (size_t c = 0; c < chunks; ++c) {
+        out.boxItems.insert(out.boxItems.end(), boxItems[c].begin(), boxItems[c].end());
+        for (std::uint32_t k : boxCounts[c]) out.boxOffsets.push_back(out.boxOffsets.back() + k);
+    }
+    out.boxQueries = std::move(boxQueries);
     return out;
 }
 

@@ -23,6 +23,21 @@ struct NeighbourLists {
     const std::uint32_t* end(std::uint32_t object) const {
         return items.data() + offsets[object + 1];
     }
+    // For a bounded object with inscribed proxies: the other bounded objects whose widened boxes
+    // overlap its own and are not in its list above, i.e. every object whose box can hold one of
+    // its hit points (id-exact's case a, found without a box query per pixel), unless there are
+    // more than kMostBoxed: then, and for planes, boxQuery(object) and the list is empty.
+    static constexpr std::uint32_t kMostBoxed = 16;
+    std::vector<std::uint32_t> boxOffsets;  // objects + 1 entries
+    std::vector<std::uint32_t> boxItems;
+    std::vector<std::uint8_t> boxQueries;  // 1: ask the BVH
+    bool boxQuery(std::uint32_t object) const { return boxQueries[object] != 0; }
+    const std::uint32_t* boxBegin(std::uint32_t object) const {
+        return boxItems.data() + boxOffsets[object];
+    }
+    const std::uint32_t* boxEnd(std::uint32_t object) const {
+        return boxItems.data() + boxOffsets[object + 1];
+    }
 };
 
 // The box that holds an object and every proxy the plan may draw for it.

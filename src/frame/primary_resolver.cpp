@@ -155,12 +155,33 @@ std::uint32_t PrimaryResolver::doubtLanes(std::uint32_t object, const Tracer::Pa
         around.extend(p[k] + Vec3(m));
     }
     if (around.empty()) return doubtful;
-    scene_.bvh.overlapping(around, [&](std::uint32_t k) {
-        const std::uint32_t b = scene_.bounded[k];
-        const std::uint32_t live = lanes & ~doubtful;
-        if (b != object && live)
-            doubtful |= tracer_.intersectPrimaryLanes(b, rays, live, nearer, scratch, counter);
-    });
+    if (!neighbours_.boxQuery(object)) {
+        // A bounded object's few box neighbours, each tested on the lanes whose point its box
+        // holds (within m): each pixel's own doubt, without a query.
+        for (const std::uint32_t* b = neighbours_.boxBegin(object); b != neighbours_.boxEnd(object);
+             ++b) {
+            const Aabb& box = scene_.objects[*b].prim.bounds;
+            const Vec3 lo = box.lo - Vec3(m), hi = box.hi + Vec3(m);
+            std::uint32_t close = 0;
+            for (std::uint32_t bits = lanes & ~doubtful; bits; bits &= bits - 1) {
+                const int k = __builtin_ctz(bits);
+                const Vec3& q = p[k];
+                if (q.x >= lo.x && q.y >= lo.y && q.z >= lo.z && q.x <= hi.x && q.y <= hi.y &&
+                    q.z <= hi.z)
+                    close |= 1u << k;
+            }
+            if (close)
+                doubtful |=
+                    tracer_.intersectPrimaryLanes(*b, rays, close, nearer, scratch, counter);
+        }
+    } else {
+        scene_.bvh.overlapping(around, [&](std::uint32_t k) {
+            const std::uint32_t b = scene_.bounded[k];
+            const std::uint32_t live = lanes & ~doubtful;
+            if (b != object && live)
+                doubtful |= tracer_.intersectPrimaryLanes(b, rays, live, nearer, scratch, counter);
+        });
+    }
     for (std::uint32_t pl : scene_.planes) {
         if (pl == object) continue;
         const Plane& plane = shapeAs<Plane>(scene_.objects[pl].prim.shape);

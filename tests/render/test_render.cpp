@@ -9,6 +9,7 @@
 
 #include "core/rng.h"
 #include "frame/frame_renderer.h"
+#include "frame/neighbours.h"
 #include "frame/primary_resolver.h"
 #include "frame/proxy_plan.h"
 #include "frame/views.h"
@@ -70,6 +71,50 @@ std::string scaledScene(double s) {
 // A closed box of mirrors with glass spheres inside: no ray escapes, and every glass hit spawns
 // a refracted and a reflected ray, so the full ray tree grows geometrically with the depth.
 // Adaptive depth control bounds it.
+// id-exact's lists for a bounded object: a sphere whose interior overlaps it is a neighbour
+// (tested on every lane), one that only touches it is boxed (tested on the lanes whose hit
+// point its box holds), a far one is neither; planes, and an object boxed by more than
+// kMostBoxed others, ask the BVH instead.
+TEST(NeighbourLists, OverlappingSpheresAreNeighboursTouchingOnesAreBoxedPlanesQuery) {
+    std::string objects = R"({"type": "plane", "normal": [0, 1, 0], "offset": -5},
+        {"type": "sphere", "center": [0, 0, 0], "radius": 1},
+        {"type": "sphere", "center": [1.5, 0, 0], "radius": 1},
+        {"type": "sphere", "center": [0, 2, 0], "radius": 1},
+        {"type": "sphere", "center": [40, 0, 0], "radius": 1})";
+    // A crowd: 20 small spheres in a corner of one big sphere's box, none touching it.
+    objects += R"(, {"type": "sphere", "center": [60, 0, 0], "radius": 2})";
+    for (int k = 0; k < 20; ++k)
+        objects += R"(, {"type": "sphere", "center": [)" + std::to_string(58.2 + 0.18 * k) +
+                   R"(, 1.8, 1.8], "radius": 0.05})";
+    auto scene = test::sceneFromText(R"({"camera": {"position": [0, 0, -30], "look_at": [0, 0, 0]},
+        "objects": [)" + objects + "]}");
+    const NeighbourLists lists = buildNeighbours(*scene, ProxyFit::Inscribed, 1e-4f);
+    auto has = [](const std::uint32_t* b, const std::uint32_t* e, std::uint32_t i) {
+        return std::find(b, e, i) != e;
+    };
+    ASSERT_EQ(scene->objects.size(), 26u);
+    // 0: the plane, 1: the sphere at the origin, 2: overlapping it, 3: touching it, 4: far.
+    EXPECT_TRUE(lists.boxQuery(0));
+    EXPECT_FALSE(lists.boxQuery(1));
+    EXPECT_TRUE(has(lists.begin(1), lists.end(1), 2));
+    EXPECT_FALSE(has(lists.boxBegin(1), lists.boxEnd(1), 2));
+    EXPECT_FALSE(has(lists.begin(1), lists.end(1), 3));
+    EXPECT_TRUE(has(lists.boxBegin(1), lists.boxEnd(1), 3));
+    EXPECT_TRUE(has(lists.boxBegin(3), lists.boxEnd(3), 1));
+    EXPECT_FALSE(has(lists.begin(1), lists.end(1), 4) ||
+                 has(lists.boxBegin(1), lists.boxEnd(1), 4));
+    EXPECT_EQ(lists.boxEnd(4) - lists.boxBegin(4), 0);
+    EXPECT_FALSE(lists.boxQuery(4));
+    // 5: the big sphere's box holds all 20, more than kMostBoxed: a query, and no list.
+    static_assert(NeighbourLists::kMostBoxed < 20);
+    EXPECT_TRUE(lists.boxQuery(5));
+    EXPECT_EQ(lists.boxEnd(5) - lists.boxBegin(5), 0);
+    // Circumscribed proxies reach beyond the boxes: every overlap is a neighbour, none boxed.
+    const NeighbourLists wide = buildNeighbours(*scene, ProxyFit::Circumscribed, 1e-4f);
+    EXPECT_TRUE(has(wide.begin(1), wide.end(1), 3));
+    EXPECT_EQ(wide.boxEnd(1) - wide.boxBegin(1), 0);
+}
+
 TEST(Robustness, GlassInAMirrorBoxFinishesAtDepth64) {
     auto scene = [](int depth) {
         return test::sceneFromText(R"({
