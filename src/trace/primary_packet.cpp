@@ -85,8 +85,18 @@ void Tracer::closestHitsPrimaryPacket(int x0, int y0, ObjectId objects[], float 
     for (int k = 0; k < kLanes; ++k)
         if (k % side < nx && k / side < ny) active |= 1u << k;
     auto dir = [&](int k) { return Vec3(pr.dx[k], pr.dy[k], pr.dz[k]); };
-    const Vec3 corner[4] = {dir(0), dir(nx - 1), dir((ny - 1) * side + nx - 1),
-                            dir((ny - 1) * side)};
+    if (nx > 1 && ny > 1) {
+        const Vec3 corner[4] = {dir(0), dir(nx - 1), dir((ny - 1) * side + nx - 1),
+                                dir((ny - 1) * side)};
+        closestHitsPrimaryRays(pr, active, corner, objects, t, counter);
+        return;
+    }
+    // A block of one row or column (at the image's edge): the pyramid through its outer pixel
+    // edges, as one through its centres would have no width.
+    const Vec3 corner[4] = {camera_.rayThrough(float(x0), float(y0)).dir,
+                            camera_.rayThrough(float(x0 + nx), float(y0)).dir,
+                            camera_.rayThrough(float(x0 + nx), float(y0 + ny)).dir,
+                            camera_.rayThrough(float(x0), float(y0 + ny)).dir};
     closestHitsPrimaryRays(pr, active, corner, objects, t, counter);
 }
 
@@ -101,10 +111,14 @@ void Tracer::closestHitsPrimaryPixels(const int px[], const int py[], int count,
         x0 = std::min(x0, px[i]), x1 = std::max(x1, px[i]);
         y0 = std::min(y0, py[i]), y1 = std::max(y1, py[i]);
     }
-    // Every pixel of the bounding rectangle lies inside the pyramid of its corner rays (the
-    // directions are affine in the pixel's position).
-    const Vec3 corner[4] = {camera_.primaryRay(x0, y0).dir, camera_.primaryRay(x1, y0).dir,
-                            camera_.primaryRay(x1, y1).dir, camera_.primaryRay(x0, y1).dir};
+    // Every pixel of the bounding rectangle lies inside the pyramid through its outer pixel
+    // edges (the directions are affine in the position on the image). Through the edges, not
+    // the centres: scattered pixels often share a row or a column (a grid's corners do), and
+    // a pyramid of zero width culls nothing beside it.
+    const Vec3 corner[4] = {camera_.rayThrough(float(x0), float(y0)).dir,
+                            camera_.rayThrough(float(x1 + 1), float(y0)).dir,
+                            camera_.rayThrough(float(x1 + 1), float(y1 + 1)).dir,
+                            camera_.rayThrough(float(x0), float(y1 + 1)).dir};
     const std::uint32_t active = count >= kLanes ? ~0u >> (32 - kLanes) : (1u << count) - 1u;
     closestHitsPrimaryRays(rays, active, corner, objects, t, counter);
 }

@@ -357,6 +357,78 @@ TEST_P(ShippedScene, PrimaryPacketsFindTheSingleRayHitsBitForBit) {
     }
 }
 
+// Packets of scattered pixels (the grid's corners): a row, a column, a single pixel, random
+// ones. Each lane finds the single ray's hit bit for bit, and the packet's culling pyramid has a
+// width even where its pixels share a row or a column: a pyramid through the pixels' centres
+// had none there, and such a packet tested every object its plane crossed (10,000 tests a ray
+// in 10,000 spheres).
+TEST(PrimaryPackets, ScatteredPixelsOnARowOrAColumnAreCulledAndFindTheSingleRayHits) {
+    std::string objects;
+    for (int i = 0; i < 16; ++i)
+        for (int j = 0; j < 16; ++j)
+            for (int k = 0; k < 6; ++k)
+                objects += std::string(objects.empty() ? "" : ", ") +
+                           R"({"type": "sphere", "radius": 0.3, "center": [)" +
+                           std::to_string(i - 7.5) + ", " + std::to_string(j - 7.5) + ", " +
+                           std::to_string(2.0 * k) + "]}";
+    auto scene = test::sceneFromText(
+        R"({"camera": {"position": [0, 0, -20], "look_at": [0, 0, 0], "fov": 40},
+            "objects": [)" +
+        objects + "]}");
+    Tracer tracer(*scene, TraceOptions{});
+    tracer.setCamera(scene->camera(320, 240));
+    const Camera& cam = tracer.camera();
+    constexpr int kLanes = Tracer::kPacketSide * Tracer::kPacketSide;
+    Rng rng(3);
+    std::vector<std::vector<std::pair<int, int>>> packets;
+    for (int y : {0, 57, 120, 239}) {  // rows of 16 pixels 8 apart, and columns of 16
+        std::vector<std::pair<int, int>> row, column;
+        for (int k = 0; k < kLanes; ++k) {
+            row.push_back({std::min(319, 20 + 8 * k), y});
+            column.push_back({y * 4 / 3, std::min(239, 5 + 14 * k)});
+        }
+        packets.push_back(row);
+        packets.push_back(column);
+        packets.push_back({{y, y}});
+    }
+    for (int n = 0; n < 8; ++n) {
+        std::vector<std::pair<int, int>> scattered;
+        for (int k = 0; k < kLanes; ++k)
+            scattered.push_back({int(rng.uniform(0, 319.9f)), int(rng.uniform(0, 239.9f))});
+        packets.push_back(scattered);
+    }
+    size_t differing = 0, hits = 0;
+    for (const auto& pixels : packets) {
+        int px[kLanes] = {}, py[kLanes] = {};
+        const int count = int(pixels.size());
+        for (int k = 0; k < count; ++k)
+            px[k] = pixels[size_t(k)].first, py[k] = pixels[size_t(k)].second;
+        std::uint32_t ids[kLanes];
+        float t[kLanes];
+        Tracer::PacketRays rays;
+        TestCounter packet, single;
+        tracer.closestHitsPrimaryPixels(px, py, count, ids, t, packet, rays);
+        for (int k = 0; k < count; ++k) {
+            Hit hit;
+            std::uint32_t object = 0;
+            const bool found =
+                tracer.closestHitPrimary(cam.primaryRay(px[k], py[k]), hit, object, single);
+            hits += found;
+            differing += found ? !(ids[k] == objectIdFromIndex(object) && t[k] == hit.t)
+                               : ids[k] != kNoObject;
+        }
+        // A row, a column or one pixel is culled to a few single rays' worth of tests, far
+        // from the 1,536 objects; pixels scattered over the image share its whole pyramid.
+        const bool line = &pixels - packets.data() < 12;
+        if (line) {
+            EXPECT_LT(packet.tests, 4 * single.tests + std::uint64_t(count) * 64u)
+                << count << " pixels from (" << px[0] << "," << py[0] << ")";
+        }
+    }
+    EXPECT_EQ(differing, 0u);
+    EXPECT_GT(hits, 40u);
+}
+
 INSTANTIATE_TEST_SUITE_P(All, ShippedScene, ::testing::ValuesIn(shippedScenes()),
                          [](const auto& info) { return baseName(info.param); });
 
