@@ -433,6 +433,56 @@ TEST(IdExactProperty, RandomScenesAndCamerasDifferFromTheReferenceInNoPixel) {
         rawDiffering, fallbackDiffering, trusted, pixels);
 }
 
+// Faces that lie in one plane: axis-aligned boxes standing on the floor and on each other,
+// seen from above, from the side and from below the floor, where the floor and a box's bottom
+// face are hit at one distance up to rounding. Their interiors are disjoint, so no neighbour
+// list names them; only the box case of id-exact's proof (the objects whose boxes hold the hit
+// point) sends those pixels to the reference (with that case dropped this test fails).
+TEST(IdExactProperty, CoplanarFacesOfTouchingBoxesAndTheFloorDifferInNoPixel) {
+    REQUIRE_GL(ctx, GlBackend::Auto);
+    const std::string boxes = R"({"type": "plane", "normal": [0, 1, 0], "offset": 0},
+        {"type": "box", "min": [-1, 0, -1], "max": [1, 1, 1]},
+        {"type": "box", "min": [-1, 1, -1], "max": [1, 2, 1]},
+        {"type": "box", "min": [1, 0, -1], "max": [2.5, 1.5, 1]},
+        {"type": "box", "min": [-0.5, 2, -0.5], "max": [0.5, 2.5, 0.5]})";
+    const char* cameras[] = {
+        R"({"position": [0, -3, -6], "look_at": [0, 0, 0]})",         // below the floor
+        R"({"position": [0.3, -0.001, -7], "look_at": [0, 0, 0]})",   // grazing, just below
+        R"({"position": [4, 6, -7], "look_at": [0, 1, 0]})",          // above
+        R"({"position": [-7, 1.0, 0.2], "look_at": [0, 1, 0]})",      // level with a shared face
+        R"({"position": [1.0, 1.5, -8], "look_at": [1.0, 1.5, 0]})",  // along the step
+    };
+    size_t pixels = 0, trusted = 0;
+    for (const char* camera : cameras) {
+        auto scene = test::sceneFromText(
+            std::string(R"({"camera": )") + camera +
+            R"(, "lights": [{"position": [3, 8, -4]}, {"position": [-2, -5, -3]}],
+            "objects": [)" +
+            boxes + "]}");
+        const Camera cam = scene->camera(160, 120);
+        const Pass p = glPass(*scene, cam, ico(0));
+        FrameOptions opt;
+        opt.width = cam.width;
+        opt.height = cam.height;
+        FrameRenderer reference(scene, opt);
+        reference.setCamera(cam);
+        const FrameBuffers ref = reference.render();
+        opt.primary = PrimaryMode::IdExact;
+        FrameRenderer r(scene, opt);
+        r.setCamera(cam);
+        const FrameBuffers& img = r.render(&p.ids, &p.plan);
+        size_t differing = 0;
+        for (size_t i = 0; i < img.ids.size(); ++i)
+            differing +=
+                !(img.color.pixels()[i] == ref.color.pixels()[i]) || img.ids[i] != ref.ids[i];
+        EXPECT_EQ(differing, 0u) << camera;
+        EXPECT_EQ(test::nonFinitePixels(img.color), 0u);
+        pixels += img.ids.size();
+        trusted += r.stats().primary.trusted;
+    }
+    EXPECT_GT(trusted, pixels / 2);
+}
+
 // Random meshes beside spheres and a floor: triangle soups (non-manifold, self-intersecting,
 // some triangles facing away) and concave star prisms read from OBJ files through the model
 // importer (ear-clipped caps, file normals against the winding on some faces), crossing the
