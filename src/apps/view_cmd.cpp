@@ -237,6 +237,7 @@ class Viewer {
     double idMs_ = 0.0, traceMs_ = 0.0, presentMs_ = 0.0, fps_ = 0.0;
     std::deque<double> frameTimes_;
     std::vector<double> frameMs_;  // with --frames: each frame's time, for the median at the end
+    std::vector<double> idMsAll_, traceMsAll_, presentMsAll_;  // and its phases
     FrameStats stats_;
 };
 
@@ -630,7 +631,10 @@ void Viewer::open() {
 
 int Viewer::run() {
     open();
-    if (args_.frames > 0) frameMs_.reserve(std::size_t(args_.frames));  // none in the loop
+    if (args_.frames > 0) {  // no allocation in the loop
+        for (std::vector<double>* v : {&frameMs_, &idMsAll_, &traceMsAll_, &presentMsAll_})
+            v->reserve(std::size_t(args_.frames));
+    }
     auto last = std::chrono::steady_clock::now();
     auto lastReload = last;
     for (int n = 0; !quit_ && !glfwWindowShouldClose(window_->handle()); ++n) {
@@ -664,10 +668,14 @@ int Viewer::run() {
         move(dt);
         const auto frameStart = std::chrono::steady_clock::now();
         frame(dt);
-        if (args_.frames > 0)
+        if (args_.frames > 0) {
             frameMs_.push_back(std::chrono::duration<double, std::milli>(
                                    std::chrono::steady_clock::now() - frameStart)
                                    .count());
+            idMsAll_.push_back(idMs_);
+            traceMsAll_.push_back(traceMs_);
+            presentMsAll_.push_back(presentMs_);
+        }
         frameTimes_.push_back(std::chrono::duration<double>(now.time_since_epoch()).count());
         while (frameTimes_.size() > 2 && frameTimes_.back() - frameTimes_.front() > 1.0)
             frameTimes_.pop_front();
@@ -686,9 +694,13 @@ int Viewer::run() {
     // --frames means what it means to render and sweep: this many frames, and their median.
     if (!frameMs_.empty()) {
         const double ms = median(frameMs_);
-        std::printf("view: %zu frames at %dx%d, median %.2f ms a frame (%.1f fps)\n",
-                    frameMs_.size(), setup_.frame.width, setup_.frame.height, ms,
-                    ms > 0 ? 1000.0 / ms : 0.0);
+        const double present = median(presentMsAll_);
+        std::printf(
+            "view: %zu frames at %dx%d, median %.2f ms a frame (%.1f fps): id pass %.2f, trace "
+            "%.2f, present %.2f ms (%.0f%% of the frame; medians)\n",
+            frameMs_.size(), setup_.frame.width, setup_.frame.height, ms,
+            ms > 0 ? 1000.0 / ms : 0.0, median(idMsAll_), median(traceMsAll_), present,
+            ms > 0 ? 100.0 * present / ms : 0.0);
     }
     const int rc = args_.leakCheck > 0 ? leakReport() : kExitOk;
     // GL objects go before the window's context.

@@ -517,6 +517,8 @@ TEST_F(Cli, ViewShowsTheSceneAndItsOnScreenDisplay) {
     ASSERT_EQ(r.exitCode, 0) << r.output;
     // --frames: this many frames and their median, as render and sweep say it.
     EXPECT_NE(r.output.find("view: 3 frames at 480x360, median "), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find(" ms ("), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("% of the frame; medians)"), std::string::npos) << r.output;
     Rgba8Image img = readImage8(path("a.png"));
     ASSERT_EQ(img.width, 480);
     // Not blank: the scene's many colours below the text panel.
