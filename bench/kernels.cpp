@@ -167,7 +167,9 @@ void GridSplit(benchmark::State& state) {
                 return g;
             },
             [&](const GridSquare&, const GridSample* const c[4]) {
-                return sameKey(*c[0], *c[1]) && sameKey(*c[0], *c[2]) && sameKey(*c[0], *c[3]);
+                return sameKey(*c[0], *c[1]) && sameKey(*c[0], *c[2]) && sameKey(*c[0], *c[3])
+                           ? SquareVerdict::Uniform
+                           : SquareVerdict::Split;
             },
             [&](const GridSquare&, bool, const GridSample* const*) { ++leaves; },
             [](const GridSquare&) {});

@@ -12,7 +12,6 @@
 #include <array>
 #include <cstdint>
 #include <string>
-#include <type_traits>
 #include <vector>
 
 #include "core/object_id.h"
@@ -103,19 +102,19 @@ struct GridStats {
     }
 };
 
+// What uniform(square, corners) may say of a square: split it (or trace it at the minimum
+// size), fill it as uniform, or trace it whole without splitting (nothing inside it could be
+// filled).
+enum class SquareVerdict : std::uint8_t { Split, Uniform, Whole };
+
 // The grid's subdivision, level by level, of the squares in `level` (top-level squares; both
 // vectors are scratch, left empty). Before a level is decided, sample(level) is given all its
 // squares, so that the corners they need can be traced together (as packets); then for each
 // square corner(x, y) returns the sample at an (unclamped) lattice point, uniform(square,
-// corners) decides, leaf(square, uniform, corners) fills, and split(square) is told of each
-// division into four. Squares at x >= w or y >= h are dropped; corners at x >= w or y >= h are
-// sampled at the last column or row. Leaves come in level order, each level in the order of its
-// parents.
-// What uniform(square, corners) may say of a square: split it (or trace it at the minimum
-// size), fill it as uniform, or trace it whole without splitting (nothing inside it could be
-// filled). A bool is taken as uniform or split.
-enum class SquareVerdict : std::uint8_t { Split, Uniform, Whole };
-
+// corners) decides (a SquareVerdict), leaf(square, uniform, corners) fills, and split(square) is
+// told of each division into four. Squares at x >= w or y >= h are dropped; corners at x >= w or y
+// >= h are sampled at the last column or row. Leaves come in level order, each level in the order
+// of its parents.
 template <class Sample, class Corner, class Uniform, class Leaf, class Split>
 void subdivideLevels(std::vector<GridSquare>& level, std::vector<GridSquare>& next, int minSize,
                      int w, int h, Sample&& sample, Corner&& corner, Uniform&& uniform, Leaf&& leaf,
@@ -127,12 +126,7 @@ void subdivideLevels(std::vector<GridSquare>& level, std::vector<GridSquare>& ne
             const GridSample* c[4] = {&corner(sq.x, sq.y), &corner(sq.x + sq.size, sq.y),
                                       &corner(sq.x, sq.y + sq.size),
                                       &corner(sq.x + sq.size, sq.y + sq.size)};
-            const auto said = uniform(sq, c);
-            SquareVerdict verdict;
-            if constexpr (std::is_same_v<std::decay_t<decltype(said)>, bool>)
-                verdict = said ? SquareVerdict::Uniform : SquareVerdict::Split;
-            else
-                verdict = said;
+            const SquareVerdict verdict = uniform(sq, c);
             if (verdict == SquareVerdict::Uniform) {
                 leaf(sq, true, c);
                 continue;

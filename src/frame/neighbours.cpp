@@ -214,23 +214,24 @@ NeighbourLists buildNeighbours(const Scene& scene, ProxyFit fit, float margin) {
     } else {
         fill(0);
     }
+    // The chunks' lists joined in object order, with each object's offset.
+    auto join = [&](const std::vector<std::vector<std::uint32_t>>& chunkItems,
+                    const std::vector<std::vector<std::uint32_t>>& chunkCounts,
+                    std::vector<std::uint32_t>& offsets, std::vector<std::uint32_t>& joined) {
+        offsets.reserve(n + 1);
+        offsets.push_back(0);
+        size_t total = 0;
+        for (const auto& chunk : chunkItems) total += chunk.size();
+        joined.reserve(total);
+        for (size_t c = 0; c < chunks; ++c) {
+            joined.insert(joined.end(), chunkItems[c].begin(), chunkItems[c].end());
+            for (std::uint32_t k : chunkCounts[c]) offsets.push_back(offsets.back() + k);
+        }
+    };
     NeighbourLists out;
     out.margin = margin;
-    out.offsets.reserve(n + 1);
-    out.offsets.push_back(0);
-    size_t total = 0;
-    for (const auto& chunk : items) total += chunk.size();
-    out.items.reserve(total);
-    for (size_t c = 0; c < chunks; ++c) {
-        out.items.insert(out.items.end(), items[c].begin(), items[c].end());
-        for (std::uint32_t k : counts[c]) out.offsets.push_back(out.offsets.back() + k);
-    }
-    out.boxOffsets.reserve(n + 1);
-    out.boxOffsets.push_back(0);
-    for (size_t c = 0; c < chunks; ++c) {
-        out.boxItems.insert(out.boxItems.end(), boxItems[c].begin(), boxItems[c].end());
-        for (std::uint32_t k : boxCounts[c]) out.boxOffsets.push_back(out.boxOffsets.back() + k);
-    }
+    join(items, counts, out.offsets, out.items);
+    join(boxItems, boxCounts, out.boxOffsets, out.boxItems);
     out.boxQueries = std::move(boxQueries);
     return out;
 }

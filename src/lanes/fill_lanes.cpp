@@ -25,6 +25,7 @@ void FillTermLanes(FillLanes& f) {
     const std::size_t N = hn::Lanes(d);
     // The q terms: 11 (the surface's texture) and 14 (the first reflection's).
     constexpr int kQ[2] = {11, 14};
+    f.valid[0] = f.valid[1] = 0;
     for (std::size_t g = 0; g < std::size_t(kFillLanes); g += N) {
         const VF u = hn::LoadU(d, f.u + g), v = hn::LoadU(d, f.v + g);
         const auto upper = hn::RebindMask(d, hn::Lt(hn::LoadU(di, f.upper + g), hn::Zero(di)));
@@ -52,8 +53,7 @@ void FillTermLanes(FillLanes& f) {
                        f.uv[unit][0] + g);
             hn::StoreU(hn::IfThenElseZero(positive, hn::Div(term(q - 1), qv)), d,
                        f.uv[unit][1] + g);
-            const std::uint32_t bits = ops::bitsOf(d, positive);
-            f.valid[unit] = (g == 0 ? 0u : f.valid[unit]) | bits << g;
+            f.valid[unit] |= ops::bitsOf(d, positive) << g;
         }
     }
 }

@@ -27,6 +27,16 @@ struct Frustum {
     Vec3 n[4];
 };
 
+// The corner rays of the pyramid through the outer edges of the pixels [x0, x1) x [y0, y1):
+// every pixel centre inside lies strictly within it (the directions are affine in the position
+// on the image), and it has width even for one row or column of pixels.
+void edgePyramid(const Camera& camera, int x0, int y0, int x1, int y1, Vec3 corner[4]) {
+    corner[0] = camera.rayThrough(float(x0), float(y0)).dir;
+    corner[1] = camera.rayThrough(float(x1), float(y0)).dir;
+    corner[2] = camera.rayThrough(float(x1), float(y1)).dir;
+    corner[3] = camera.rayThrough(float(x0), float(y1)).dir;
+}
+
 Frustum tileFrustum(const Vec3 corner[4]) {
     Frustum f;
     const Vec3 mid = corner[0] + corner[1] + corner[2] + corner[3];
@@ -93,10 +103,8 @@ void Tracer::closestHitsPrimaryPacket(int x0, int y0, ObjectId objects[], float 
     }
     // A block of one row or column (at the image's edge): the pyramid through its outer pixel
     // edges, as one through its centres would have no width.
-    const Vec3 corner[4] = {camera_.rayThrough(float(x0), float(y0)).dir,
-                            camera_.rayThrough(float(x0 + nx), float(y0)).dir,
-                            camera_.rayThrough(float(x0 + nx), float(y0 + ny)).dir,
-                            camera_.rayThrough(float(x0), float(y0 + ny)).dir};
+    Vec3 corner[4];
+    edgePyramid(camera_, x0, y0, x0 + nx, y0 + ny, corner);
     closestHitsPrimaryRays(pr, active, corner, objects, t, counter);
 }
 
@@ -111,14 +119,10 @@ void Tracer::closestHitsPrimaryPixels(const int px[], const int py[], int count,
         x0 = std::min(x0, px[i]), x1 = std::max(x1, px[i]);
         y0 = std::min(y0, py[i]), y1 = std::max(y1, py[i]);
     }
-    // Every pixel of the bounding rectangle lies inside the pyramid through its outer pixel
-    // edges (the directions are affine in the position on the image). Through the edges, not
-    // the centres: scattered pixels often share a row or a column (a grid's corners do), and
-    // a pyramid of zero width culls nothing beside it.
-    const Vec3 corner[4] = {camera_.rayThrough(float(x0), float(y0)).dir,
-                            camera_.rayThrough(float(x1 + 1), float(y0)).dir,
-                            camera_.rayThrough(float(x1 + 1), float(y1 + 1)).dir,
-                            camera_.rayThrough(float(x0), float(y1 + 1)).dir};
+    // Through the edges, not the centres: scattered pixels often share a row or a column (a
+    // grid's corners do), and a pyramid of zero width culls nothing beside it.
+    Vec3 corner[4];
+    edgePyramid(camera_, x0, y0, x1 + 1, y1 + 1, corner);
     const std::uint32_t active = count >= kLanes ? ~0u >> (32 - kLanes) : (1u << count) - 1u;
     closestHitsPrimaryRays(rays, active, corner, objects, t, counter);
 }

@@ -68,12 +68,12 @@ GridRun runGrid(Field& f, int square, int minSquare, bool idTest) {
         [&](int cx, int cy) -> const GridSample& { return f.corner(cx, cy); },
         [&](const GridSquare& sq, const GridSample* const c[4]) {
             for (int k = 1; k < 4; ++k)
-                if (!sameKey(*c[0], *c[k])) return false;
+                if (!sameKey(*c[0], *c[k])) return SquareVerdict::Split;
             if (idTest)
                 for (int py = sq.y; py < std::min(sq.y + sq.size, f.h); ++py)
                     for (int px = sq.x; px < std::min(sq.x + sq.size, f.w); ++px)
-                        if (f.id[f.at(px, py)] != c[0]->pixel.id) return false;
-            return true;
+                        if (f.id[f.at(px, py)] != c[0]->pixel.id) return SquareVerdict::Split;
+            return SquareVerdict::Uniform;
         },
         [&](const GridSquare& sq, bool uniform, const GridSample* const*) {
             run.leaves.push_back({sq, uniform});
