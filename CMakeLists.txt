@@ -83,6 +83,7 @@ add_library(paprsek_core STATIC
     src/scene/scene_watch.cpp
     src/trace/tracer.cpp
     src/trace/primary_packet.cpp
+    src/trace/occluder_lists.cpp
     src/lanes/simd.cpp
     src/lanes/shadow_packet.cpp
     src/lanes/primary_lanes.cpp

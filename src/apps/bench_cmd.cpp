@@ -74,6 +74,13 @@ std::shared_ptr<const Scene> withLights(const Scene& base, std::size_t n) {
 }
 
 using Record = BenchRecord;
+
+// A packet of the primary hits' shadow rays toward one light, with the object each ray leaves.
+struct ShadowWork {
+    ShadowPacket packet;
+    std::uint32_t light = 0;
+    std::uint32_t objects[kShadowLanes] = {};
+};
 using Load = BenchLoad;
 
 // One configuration: what it changes in the base setup of the command line.
@@ -81,6 +88,7 @@ struct Config {
     std::string name;
     PrimaryMode primary = PrimaryMode::Trace;
     bool precompute = true, cameraSpace = true, shadowCache = true, shadowPackets = true;
+    bool occluderLists = true, anyHit = true;
     std::string grid;                           // "8" (square pixels) or empty
     bool embree = false;                        // Embree's queries in the reference tracer
     bool primaryOnly = false, packets = false;  // primary rays only: own BVH, or Embree x16
@@ -94,6 +102,8 @@ struct Config {
         f.trace.cameraSpace = f.trace.cameraSpace && cameraSpace;
         f.trace.shadowCache = f.trace.shadowCache && shadowCache;
         f.trace.shadowPackets = f.trace.shadowPackets && shadowPackets;
+        f.trace.occluderLists = f.trace.occluderLists && occluderLists;
+        f.trace.anyHitShadows = f.trace.anyHitShadows && anyHit;
         f.grid.square = 0;
         if (!grid.empty()) {
             f.grid.square = parseGridSquare(grid, f.width, f.height);
@@ -127,7 +137,7 @@ class Bench {
                        std::vector<std::uint32_t>& hits) const;
     // The primary hits' shadow rays only, as packets: paprsek's kernel or Embree's.
     double shadowRays(FramePipeline& pipeline, const Config& c, const EmbreeQueries* embree,
-                      const ShadowScene& own, const std::vector<ShadowPacket>& packets) const;
+                      const std::vector<ShadowWork>& packets) const;
     const BenchArgs& args_;
     const FrameSetup& base_;
     GlContext* context_;
@@ -153,16 +163,17 @@ double Bench::primaryRays(FramePipeline& pipeline, const Config& c, const Embree
 
 // The shadow rays of the frame's primary hits, one packet per 4x4 tile and light, made as the
 // shading makes them (LightRay from the side the camera sees).
-std::vector<ShadowPacket> primaryShadowPackets(const Tracer& tracer) {
+std::vector<ShadowWork> primaryShadowPackets(const Tracer& tracer) {
     const Camera& cam = tracer.camera();
     const Scene& scene = tracer.scene();
     const int side = Tracer::kPacketSide;
-    std::vector<ShadowPacket> out;
-    std::vector<ShadowPacket> tile(scene.lights.size());
+    std::vector<ShadowWork> out;
+    std::vector<ShadowWork> tile(scene.lights.size());
+    for (std::size_t i = 0; i < tile.size(); ++i) tile[i].light = std::uint32_t(i);
     TestCounter counter;
     for (int y0 = 0; y0 < cam.height; y0 += side)
         for (int x0 = 0; x0 < cam.width; x0 += side) {
-            for (ShadowPacket& p : tile) p.active = 0;
+            for (ShadowWork& p : tile) p.packet.active = 0;
             for (int k = 0; k < side * side; ++k) {
                 const int x = x0 + k % side, y = y0 + k / side;
                 if (x >= cam.width || y >= cam.height) continue;
@@ -175,18 +186,21 @@ std::vector<ShadowPacket> primaryShadowPackets(const Tracer& tracer) {
                 for (size_t i = 0; i < scene.lights.size(); ++i) {
                     LightRay lr;
                     if (lightRay(sp.p, outside ? sp.n : -sp.n, outside ? sp.ng : -sp.ng,
-                                 scene.lights[i].position, scene.scale, lr))
-                        tile[i].set(k, lr.shadow, lr.maxT);
+                                 scene.lights[i].position, scene.scale, lr)) {
+                        tile[i].packet.set(k, lr.shadow, lr.maxT);
+                        tile[i].objects[k] = object;
+                    }
                 }
             }
-            for (const ShadowPacket& p : tile)
-                if (p.active) out.push_back(p);
+            for (const ShadowWork& p : tile)
+                if (p.packet.active) out.push_back(p);
         }
     return out;
 }
 
 double Bench::shadowRays(FramePipeline& pipeline, const Config& c, const EmbreeQueries* embree,
-                         const ShadowScene& own, const std::vector<ShadowPacket>& packets) const {
+                         const std::vector<ShadowWork>& packets) const {
+    const Tracer& tracer = pipeline.renderer().tracer();
     using Clock = std::chrono::steady_clock;
     const std::size_t n = packets.size(), chunk = 64;
     std::vector<std::uint32_t> occluded(n);
@@ -196,14 +210,15 @@ double Bench::shadowRays(FramePipeline& pipeline, const Config& c, const EmbreeQ
         for (std::size_t i = job * chunk; i < std::min(n, (job + 1) * chunk); ++i) {
 #ifdef PAPRSEK_HAVE_EMBREE
             if (c.packets) {
-                occluded[i] = embree->occludedPacket(packets[i], counter);
+                occluded[i] = embree->occludedPacket(packets[i].packet, counter);
                 continue;
             }
 #else
             (void)c;
             (void)embree;
 #endif
-            occluded[i] = occludedPacket(own, packets[i], counter);
+            occluded[i] = tracer.occludedLanes(packets[i].packet, packets[i].light,
+                                               packets[i].objects, counter);
         }
     });
     return std::chrono::duration<double, std::milli>(Clock::now() - p0).count();
@@ -225,13 +240,12 @@ Record Bench::run(const std::string& sceneName, const std::shared_ptr<const Scen
     const EmbreeQueries* packets = nullptr;
 #endif
     std::vector<std::uint32_t> hits;
-    std::vector<ShadowPacket> shadows;
+    std::vector<ShadowWork> shadows;
     std::uint64_t shadowCount = 0;
-    const ShadowScene& own = pipeline.renderer().tracer().shadowScene();
     if (c.shadowOnly) {
         shadows = primaryShadowPackets(pipeline.renderer().tracer());
-        for (const ShadowPacket& p : shadows)
-            shadowCount += std::uint64_t(__builtin_popcount(p.active));
+        for (const ShadowWork& p : shadows)
+            shadowCount += std::uint64_t(__builtin_popcount(p.packet.active));
     }
     std::vector<double> total, id, trace, present;
     RayStats rays;
@@ -246,7 +260,7 @@ Record Bench::run(const std::string& sceneName, const std::shared_ptr<const Scen
             t.traceMs = primaryRays(pipeline, c, packets, hits);
             if (timed) rays.primary += std::uint64_t(w) * std::uint64_t(h);
         } else if (c.shadowOnly) {
-            t.traceMs = shadowRays(pipeline, c, packets, own, shadows);
+            t.traceMs = shadowRays(pipeline, c, packets, shadows);
             if (timed) rays.shadow += shadowCount;
         } else {
             pipeline.render();
@@ -325,11 +339,14 @@ const char* const kConfigs[] = {"trace",
                                 "embree",
                                 "embree primary rays x16",
                                 "shadow rays",
+                                "shadow rays --no-occluder-lists",
                                 "embree shadow rays x16",
                                 "trace --no-precompute",
                                 "trace --no-camera-space",
                                 "trace --no-shadow-cache",
-                                "trace --no-shadow-packets"};
+                                "trace --no-shadow-packets",
+                                "trace --no-occluder-lists",
+                                "basic algorithm"};
 
 // The rows of a scene at its own lights, in table order.
 std::vector<Config> sceneConfigs(bool gl, int w, int h) {
@@ -361,6 +378,10 @@ std::vector<Config> sceneConfigs(bool gl, int w, int h) {
     Config shadows = named("shadow rays");
     shadows.shadowOnly = true;
     configs.push_back(shadows);
+    Config bvhShadows = named("shadow rays --no-occluder-lists");
+    bvhShadows.shadowOnly = true;
+    bvhShadows.occluderLists = false;
+    configs.push_back(bvhShadows);
 #ifdef PAPRSEK_HAVE_EMBREE
     Config embree = named("embree");
     embree.embree = true;
@@ -386,7 +407,14 @@ std::vector<Config> switchConfigs() {
     noCache.shadowCache = false;
     Config noPackets = named("trace --no-shadow-packets");
     noPackets.shadowPackets = false;
-    return {on, noPre, noCam, noCache, noPackets};
+    Config noLists = named("trace --no-occluder-lists");
+    noLists.occluderLists = false;
+    // The thesis's basic algorithm: none of its section 3.1's means (closest hits for shadows
+    // too), the BVH kept.
+    Config basic = named("basic algorithm");
+    basic.precompute = basic.cameraSpace = basic.shadowCache = basic.shadowPackets = false;
+    basic.occluderLists = basic.anyHit = false;
+    return {on, noPre, noCam, noCache, noPackets, noLists, basic};
 }
 
 void printHeader(const BenchMachine& m, const BenchArgs& args, int w, int h, std::size_t rows) {

@@ -45,6 +45,7 @@ struct RenderArgs {
 // Wall-clock stages of a render, for the report.
 struct Stages {
     double loadMs = 0, parseMs = 0, bvhMs = 0, setupMs = 0, firstMs = 0, writeMs = 0;
+    double listsMs = 0;  // the occluder lists' build, within the setup
     double importMs = 0, meshBvhMs = 0;
 };
 using StageClock = std::chrono::steady_clock;
@@ -101,16 +102,18 @@ void printShortSummary(const RenderArgs& args, const FramePipeline& pipeline, co
 }
 
 void printStages(const RenderArgs& args, const Stages& s) {
-    char models[64] = "", meshes[64] = "";
+    char models[64] = "", meshes[64] = "", lists[64] = "";
     if (s.importMs > 0)
         std::snprintf(models, sizeof models, " of which model files %.1f", s.importMs);
     if (s.meshBvhMs > 0)
         std::snprintf(meshes, sizeof meshes, " and the meshes' BVHs %.1f", s.meshBvhMs);
+    if (s.listsMs > 0)
+        std::snprintf(lists, sizeof lists, " (of which occluder lists %.1f)", s.listsMs);
     std::printf(
         "time: load %.1f ms (read and parse %.1f%s, build %.1f of which the BVH %.1f%s), setup "
-        "%.1f ms, first frame %.1f ms (warm-up included%s), write %.1f ms\n",
-        s.loadMs, s.parseMs, models, s.loadMs - s.parseMs, s.bvhMs, meshes, s.setupMs, s.firstMs,
-        args.frames > 1 ? "; --frames takes the median" : "", s.writeMs);
+        "%.1f ms%s, first frame %.1f ms (warm-up included%s), write %.1f ms\n",
+        s.loadMs, s.parseMs, models, s.loadMs - s.parseMs, s.bvhMs, meshes, s.setupMs, lists,
+        s.firstMs, args.frames > 1 ? "; --frames takes the median" : "", s.writeMs);
 }
 
 void printSummary(const RenderArgs& args, const FramePipeline& pipeline, const FrameStats& st,
@@ -217,6 +220,7 @@ int run(const RenderArgs& args) {
     FramePipeline pipeline(scene, setup, context != nullptr, context ? context->name() : "",
                            Present::Compose, args.check);
     stages.setupMs = msSince(t0);
+    stages.listsMs = pipeline.renderer().tracer().occluderLists().buildMs();
     MedianTimes times;
     {
         // Frames done, and the share of the tiles (or grid rows) taken in the frame under way.

@@ -18,6 +18,8 @@ namespace paprsek {
 using ObjectIndex = std::uint32_t;
 using ObjectId = std::uint32_t;
 constexpr ObjectId kNoObject = 0;
+// Where an index is optional (the object a shadow ray leaves, when the caller knows it).
+constexpr ObjectIndex kNoObjectIndex = ~ObjectIndex(0);
 
 constexpr ObjectId objectIdFromIndex(ObjectIndex index) {
     return index + 1;

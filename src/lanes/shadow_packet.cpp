@@ -154,14 +154,14 @@ HWY_INLINE std::uint32_t objectMask(const ShadowScene& ss, std::uint32_t object,
 // kEnter: `enter` receives the least distance at which a lane that hits enters the box (the
 // traversal order and culling of closestPacket).
 template <bool kEnter>
-HWY_INLINE std::uint32_t boxMask(const Bvh4Node& n, int c, const ShadowPacket& p, const Inverse& l,
-                                 std::uint32_t mask, float& enter) {
+HWY_INLINE std::uint32_t slabMask(const float boxLo[3], const float boxHi[3], const ShadowPacket& p,
+                                  const Inverse& l, std::uint32_t mask, float& enter) {
     const D d;
     const size_t N = hn::Lanes(d);
     const std::uint32_t group = N >= 32 ? ~0u : (1u << N) - 1u;
     const V widen = hn::Set(d, kBoxExitWiden);
-    const V lo[3] = {hn::Set(d, n.lo[0][c]), hn::Set(d, n.lo[1][c]), hn::Set(d, n.lo[2][c])};
-    const V hi[3] = {hn::Set(d, n.hi[0][c]), hn::Set(d, n.hi[1][c]), hn::Set(d, n.hi[2][c])};
+    const V lo[3] = {hn::Set(d, boxLo[0]), hn::Set(d, boxLo[1]), hn::Set(d, boxLo[2])};
+    const V hi[3] = {hn::Set(d, boxHi[0]), hn::Set(d, boxHi[1]), hn::Set(d, boxHi[2])};
     const float* o[3] = {p.ox, p.oy, p.oz};
     const float* inv[3] = {l.ix, l.iy, l.iz};
     std::uint32_t out = 0;
@@ -188,13 +188,19 @@ HWY_INLINE std::uint32_t boxMask(const Bvh4Node& n, int c, const ShadowPacket& p
     if (kEnter) enter = hn::GetLane(hn::MinOfLanes(d, least));
     return out;
 }
+template <bool kEnter>
+HWY_INLINE std::uint32_t boxMask(const Bvh4Node& n, int c, const ShadowPacket& p, const Inverse& l,
+                                 std::uint32_t mask, float& enter) {
+    const float lo[3] = {n.lo[0][c], n.lo[1][c], n.lo[2][c]};
+    const float hi[3] = {n.hi[0][c], n.hi[1][c], n.hi[2][c]};
+    return slabMask<kEnter>(lo, hi, p, l, mask, enter);
+}
 
-}  // namespace
-
-std::uint32_t OccludedPacket(const ShadowScene& ss, const ShadowPacket& p, TestCounter& counter) {
+// The lanes of `active` that one of the scene's planes occludes.
+HWY_INLINE std::uint32_t planesMask(const ShadowScene& ss, const ShadowPacket& p,
+                                    std::uint32_t active, TestCounter& counter) {
     const Scene& scene = *ss.scene;
-    std::uint32_t done = 0;  // the lanes found occluded
-    const std::uint32_t active = p.active;
+    std::uint32_t done = 0;
     for (size_t i = 0; i < scene.planes.size(); ++i) {
         const std::uint32_t live = active & ~done;
         if (ss.planeLanes[i]) {
@@ -203,8 +209,42 @@ std::uint32_t OccludedPacket(const ShadowScene& ss, const ShadowPacket& p, TestC
         } else {
             done |= objectMask(ss, scene.planes[i], ss.spheres[scene.planes[i]], p, live, counter);
         }
-        if (done == active) return done;
+        if (done == active) break;
     }
+    return done;
+}
+
+}  // namespace
+
+std::uint32_t OccludedListed(const ShadowScene& ss, const ShadowPacket& p, std::uint32_t active,
+                             const std::uint32_t* items, std::uint32_t count,
+                             TestCounter& counter) {
+    std::uint32_t done = planesMask(ss, p, active, counter);
+    Inverse l;
+    bool inverse = false;
+    for (std::uint32_t i = 0; i < count && done != active; ++i) {
+        const std::uint32_t o = items[i];
+        std::uint32_t live = active & ~done;
+        if (!(ss.spheres[o].w >= 0.0f)) {
+            // Other shapes cost more than a box: the lanes that meet the object's box (which
+            // the BVH's boxes around it hold), as its leaf would be reached.
+            if (!inverse) l = inverseOf(p), inverse = true;
+            const Aabb& b = ss.scene->objects[o].prim.bounds;
+            const float lo[3] = {b.lo.x, b.lo.y, b.lo.z}, hi[3] = {b.hi.x, b.hi.y, b.hi.z};
+            float unused;
+            live = slabMask<false>(lo, hi, p, l, live, unused);
+            if (!live) continue;
+        }
+        done |= objectMask(ss, o, ss.spheres[o], p, live, counter);
+    }
+    return done;
+}
+
+std::uint32_t OccludedPacket(const ShadowScene& ss, const ShadowPacket& p, std::uint32_t active,
+                             TestCounter& counter) {
+    const Scene& scene = *ss.scene;
+    std::uint32_t done = planesMask(ss, p, active, counter);  // the lanes found occluded
+    if (done == active) return done;
     const std::vector<Bvh4Node>& nodes = scene.bvh.wideNodes();
     if (nodes.empty()) return done;
 
@@ -349,6 +389,7 @@ HWY_AFTER_NAMESPACE();
 namespace paprsek {
 
 HWY_EXPORT(OccludedPacket);
+HWY_EXPORT(OccludedListed);
 HWY_EXPORT(ClosestPacket);
 
 ShadowScene::ShadowScene(const Scene& s)
@@ -381,8 +422,15 @@ ShadowScene::ShadowScene(const Scene& s)
 }
 
 std::uint32_t occludedPacket(const ShadowScene& scene, const ShadowPacket& packet,
+                             std::uint32_t lanes, TestCounter& counter) {
+    return HWY_DYNAMIC_DISPATCH(OccludedPacket)(scene, packet, lanes & packet.active, counter);
+}
+
+std::uint32_t occludedListed(const ShadowScene& scene, const ShadowPacket& packet,
+                             std::uint32_t lanes, const std::uint32_t* objects, std::uint32_t count,
                              TestCounter& counter) {
-    return HWY_DYNAMIC_DISPATCH(OccludedPacket)(scene, packet, counter);
+    return HWY_DYNAMIC_DISPATCH(OccludedListed)(scene, packet, lanes & packet.active, objects,
+                                                count, counter);
 }
 
 std::uint32_t closestPacket(const ShadowScene& scene, ShadowPacket& packet, Hit hits[],

@@ -61,8 +61,18 @@ struct ShadowScene {
     explicit ShadowScene(const Scene& s);
 };
 
-// The mask of active lanes whose ray meets an object in (0, tMax).
+// The mask of active lanes whose ray meets an object in (0, tMax); of `lanes` only, where given.
 std::uint32_t occludedPacket(const ShadowScene& scene, const ShadowPacket& packet,
+                             std::uint32_t lanes, TestCounter& counter);
+inline std::uint32_t occludedPacket(const ShadowScene& scene, const ShadowPacket& packet,
+                                    TestCounter& counter) {
+    return occludedPacket(scene, packet, packet.active, counter);
+}
+// The same where only the planes and `objects[0..count)` (Scene::objects indices of bounded
+// objects: an occluder list, trace/occluder_lists.h) can occlude the lanes of `lanes`: each
+// listed object tested over the lanes not yet occluded, in the list's order.
+std::uint32_t occludedListed(const ShadowScene& scene, const ShadowPacket& packet,
+                             std::uint32_t lanes, const std::uint32_t* objects, std::uint32_t count,
                              TestCounter& counter);
 
 // The closest hits of the active lanes' rays in (0, tMax) (reflection and refraction rays): the

@@ -65,6 +65,9 @@ void bindTraceSettings(CLI::App& cmd, FrameSettings& s, const std::string& group
          "Do not test each light's last occluder first (3.1.5.1)");
     flag("--no-shadow-packets", s.noShadowPackets,
          "Trace the shadow rays of primary hits one by one, not as packets over SIMD lanes");
+    flag("--no-occluder-lists", s.noOccluderLists,
+         "Shadow rays walk the BVH, not each object's list of what can lie between it and the "
+         "light");
     flag("--no-bvh", s.noBvh, "Test every object for every ray (no BVH)");
     std::string targets;
     for (const std::string& n : simdNames()) {
@@ -246,6 +249,7 @@ FrameSetup resolveUnprefixed(const FrameSettings& s, int sceneWidth, int sceneHe
     opt.trace.shadowCache = !s.noShadowCache;
     opt.trace.useBvh = !s.noBvh;
     opt.trace.shadowPackets = !s.noShadowPackets;
+    opt.trace.occluderLists = !s.noOccluderLists;
     checkSimd(s.simd);
     setup.simd = s.simd;
     opt.trace.textures = !s.noTextures;

@@ -24,7 +24,7 @@ struct FrameSettings {
     int depth = -1;
     float minWeight = TraceOptions{}.minWeight;
     bool noPrecompute = false, noCameraSpace = false, noAnyHit = false, noShadowCache = false;
-    bool noBvh = false, noTextures = false, noShadowPackets = false;
+    bool noBvh = false, noTextures = false, noShadowPackets = false, noOccluderLists = false;
     std::string simd = "auto";
     std::string primary = "id-exact";
     std::string gl = "auto";

@@ -29,6 +29,7 @@ Tracer::Tracer(const Scene& scene, const TraceOptions& options)
       primaryConstants_(scene.objects.size(), glm::vec4(0.0f)),
       primaryRadius_(scene.objects.size(), -1.0f),
       shadowScene_(scene) {
+    if (options_.occluderLists && options_.anyHitShadows) lists_ = OccluderLists(scene);
     distanceHit_.assign(scene.objects.size(), 0);
     for (size_t i = 0; i < scene.objects.size(); ++i) {
         const Primitive& p = scene.objects[i].prim;
@@ -66,6 +67,7 @@ void Tracer::setCamera(const Camera& camera) {
 
 void Tracer::sceneChanged() {
     shadowScene_ = ShadowScene(scene_);
+    if (options_.occluderLists && options_.anyHitShadows) lists_ = OccluderLists(scene_);
     setCamera(camera_);
 }
 
@@ -150,7 +152,8 @@ bool Tracer::closestHitPrimary(const Ray& ray, Hit& hit, std::uint32_t& object,
                        });
 }
 
-bool Tracer::occluded(const Ray& ray, float maxT, int light, State& st) const {
+bool Tracer::occluded(const Ray& ray, float maxT, int light, State& st,
+                      std::uint32_t object) const {
     Interval iv{0.0f, maxT};
     if (queries_) return queries_->occluded(ray, iv, st.counter);
     if (!options_.anyHitShadows) {
@@ -180,7 +183,15 @@ bool Tracer::occluded(const Ray& ray, float maxT, int light, State& st) const {
             found = true;
             break;
         }
-    if (!found) {
+    const std::uint32_t *listed = nullptr, *listEnd = nullptr;
+    if (!found && light >= 0 && object != kNoObjectIndex &&
+        lists_.find(std::size_t(light), object, listed, listEnd)) {
+        for (; listed != listEnd; ++listed)
+            if (test(*listed)) {
+                found = true;
+                break;
+            }
+    } else if (!found) {
         if (options_.useBvh) {
             scene_.bvh.traverse(ray, iv, [&](std::uint32_t k, Interval&) {
                 found = test(scene_.bounded[k]);
@@ -248,12 +259,13 @@ bool Tracer::uvTexture(int texture) const {
 }
 
 Rgb Tracer::shade(const Ray& ray, const Hit& hit, int depth, State& st) const {
-    return shadeSurface(ray, surface(ray, hit), depth, st);
+    return shadeSurface(ray, surface(ray, hit), depth, st, kNoObjectIndex);
 }
 
 template <bool kProbe>
-Rgb Tracer::shadeSurface(const Ray& ray, const SurfacePoint& sp, int depth, State& st,
-                         std::uint64_t lights, ShadeSplit* splitArg, std::uint64_t* keyArg) const {
+Rgb Tracer::shadeSurface(const Ray& ray, const SurfacePoint& sp, std::uint32_t object, int depth,
+                         State& st, std::uint64_t lights, ShadeSplit* splitArg,
+                         std::uint64_t* keyArg) const {
     ShadeSplit* const split = kProbe ? splitArg : nullptr;
     std::uint64_t* const key = kProbe ? keyArg : nullptr;
     const Material& mat = scene_.materials[sp.material];
@@ -278,7 +290,7 @@ Rgb Tracer::shadeSurface(const Ray& ray, const SurfacePoint& sp, int depth, Stat
         LightRay lr;
         if (!lightRay(sp.p, n, ng, light.position, scene_.scale, lr)) continue;
         ++st.stats.shadow;
-        if (occluded(lr.shadow, lr.maxT, int(i), st)) continue;
+        if (occluded(lr.shadow, lr.maxT, int(i), st, object)) continue;
         const Vec3& l = lr.l;
         const float nDotL = lr.nDotL;
         lit |= lightBit(i);
@@ -357,8 +369,9 @@ Rgb Tracer::addSecondary(const Ray& ray, const SurfacePoint& sp, bool outside, i
     return color;
 }
 
-Rgb Tracer::shadeSurface(const Ray& ray, const SurfacePoint& sp, int depth, State& st) const {
-    return shadeSurface<false>(ray, sp, depth, st, kAllLights, nullptr, nullptr);
+Rgb Tracer::shadeSurface(const Ray& ray, const SurfacePoint& sp, int depth, State& st,
+                         std::uint32_t object) const {
+    return shadeSurface<false>(ray, sp, object, depth, st, kAllLights, nullptr, nullptr);
 }
 
 Rgb Tracer::trace(const Ray& ray, int depth, RayKind kind, State& st) const {
@@ -392,7 +405,7 @@ Rgb Tracer::traceSplit(const Ray& ray, int depth, RayKind kind, State& st, Shade
         return scene_.background;
     }
     if (key) *key = mixKey(*key, scene_.objects[object].id);
-    Rgb c = shadeSurface<kProbe>(ray, surface(ray, hit), depth, st, kAllLights, split, key);
+    Rgb c = shadeSurface<kProbe>(ray, surface(ray, hit), object, depth, st, kAllLights, split, key);
     if (split) split->hitDist = hit.t;
     return c;
 }
@@ -405,8 +418,8 @@ PixelSample Tracer::shadePrimary(const Ray& ray, const Hit& hit, std::uint32_t o
     SurfacePoint sp = surface(ray, hit);
     out.normal = sp.n;
     std::uint64_t key = 0;
-    out.color = split ? shadeSurface<true>(ray, sp, 0, st, lights, split, &key)
-                      : shadeSurface<false>(ray, sp, 0, st, lights, nullptr, nullptr);
+    out.color = split ? shadeSurface<true>(ray, sp, object, 0, st, lights, split, &key)
+                      : shadeSurface<false>(ray, sp, object, 0, st, lights, nullptr, nullptr);
     if (split) finishPrimarySplit(ray, hit.t, key, *split);
     return out;
 }
@@ -441,17 +454,17 @@ void Tracer::shadePrimaryPacket(const Ray rays[], const Hit hits[], const std::u
     float weight[kShadowLanes] = {};
     std::uint64_t key[kShadowLanes] = {};
     for (int k = 0; k < count; ++k) weight[k] = st.weight;
-    shadeLanes(rays, hits, count, 0, weight, st, sp.data(), out.color, split ? key : nullptr,
-               split);
+    shadeLanes(rays, hits, objects, count, 0, weight, st, sp.data(), out.color,
+               split ? key : nullptr, split);
     for (int k = 0; k < count; ++k) {
         if (split) finishPrimarySplit(rays[k], hits[k].t, key[k], split[k]);
         out.normal[k] = sp[k].n;
     }
 }
 
-void Tracer::shadeLanes(const Ray rays[], const Hit hits[], int count, int depth,
-                        const float weight[], State& st, SurfacePoint sp[], Rgb color[],
-                        std::uint64_t key[], ShadeSplit split[]) const {
+void Tracer::shadeLanes(const Ray rays[], const Hit hits[], const std::uint32_t objects[],
+                        int count, int depth, const float weight[], State& st, SurfacePoint sp[],
+                        Rgb color[], std::uint64_t key[], ShadeSplit split[]) const {
     static_assert(kShadowLanes == kPhongLanes, "one packet of hits, shadowed and shaded");
     bool outside[kShadowLanes];
     PhongLanes ph;
@@ -563,6 +576,9 @@ void Tracer::shadeLanes(const Ray rays[], const Hit hits[], int count, int depth
         ph.difR[k] = ph.difG[k] = ph.difB[k] = ph.speR[k] = ph.speG[k] = ph.speB[k] = 0.0f;
         ph.shininess[k] = 1.0f;
     }
+    // Each lane's object, every lane defined (occludedLanes compares all of them).
+    alignas(64) std::uint32_t laneObjects[kShadowLanes];
+    for (int k = 0; k < kShadowLanes; ++k) laneObjects[k] = k < count ? objects[k] : kNoObjectIndex;
     for (size_t i = 0; i < scene_.lights.size(); ++i) {
         // lightRayLanes writes every group of lanes that has a ray, and phongLanes reads only
         // those: the light's other lanes are left unwritten.
@@ -571,7 +587,7 @@ void Tracer::shadeLanes(const Ray rays[], const Hit hits[], int count, int depth
         lightRayLanes(ph, int(i), scene_.lights[i].position, scene_.scale, lanes, packet);
         if (!packet.active) continue;
         st.stats.shadow += std::uint64_t(__builtin_popcount(packet.active));
-        ph.lit[i] = packet.active & ~occludedPacket(shadowScene_, packet, st.counter);
+        ph.lit[i] = packet.active & ~occludedLanes(packet, i, laneObjects, st.counter);
     }
     phongLanes(ph, lanes);
     for (int k = 0; k < count; ++k) color[k] = Rgb(ph.outR[k], ph.outG[k], ph.outB[k]);
@@ -656,6 +672,27 @@ void Tracer::shadeLanes(const Ray rays[], const Hit hits[], int count, int depth
     }
 }
 
+std::uint32_t Tracer::occludedLanes(const ShadowPacket& packet, std::size_t light,
+                                    const std::uint32_t objects[], TestCounter& counter) const {
+    if (lists_.kept() == 0) return occludedPacket(shadowScene_, packet, packet.active, counter);
+    std::uint32_t done = 0, traverse = 0;
+    for (std::uint32_t left = packet.active; left;) {
+        const std::uint32_t object = objects[__builtin_ctz(left)];
+        std::uint32_t same = 0;  // branch-free over all lanes: the compiler's vector compare
+        for (int k = 0; k < kShadowLanes; ++k) same |= std::uint32_t(objects[k] == object) << k;
+        same &= left;
+        left &= ~same;
+        const std::uint32_t *begin, *end;
+        if (lists_.find(light, object, begin, end))
+            done |= occludedListed(shadowScene_, packet, same, begin, std::uint32_t(end - begin),
+                                   counter);
+        else
+            traverse |= same;
+    }
+    if (traverse) done |= occludedPacket(shadowScene_, packet, traverse, counter);
+    return done;
+}
+
 void Tracer::probeLanes(const PhongLanes& ph, const Ray rays[], const SurfacePoint sp[], int count,
                         std::uint64_t key[], ShadeSplit split[]) const {
     for (int k = 0; k < count; ++k) {
@@ -707,6 +744,7 @@ void Tracer::shadeBranch(ShadowPacket& packet, const float weight[], RayKind kin
     // The hits, packed into the next level's lanes; a miss sees the background.
     Scratch<Ray, kShadowLanes> next;
     Scratch<Hit, kShadowLanes> nextHit;
+    std::uint32_t nextObject[kShadowLanes];
     float nextWeight[kShadowLanes];
     std::uint64_t nextKey[kShadowLanes];
     int from[kShadowLanes];
@@ -722,6 +760,7 @@ void Tracer::shadeBranch(ShadowPacket& packet, const float weight[], RayKind kin
         if (key) nextKey[n] = mixKey(key[k], scene_.objects[object[k]].id);
         next[n] = packet.ray(k);
         nextHit[n] = hit[k];
+        nextObject[n] = object[k];
         nextWeight[n] = weight[k];
         from[n] = k;
         ++n;
@@ -730,8 +769,8 @@ void Tracer::shadeBranch(ShadowPacket& packet, const float weight[], RayKind kin
     Scratch<SurfacePoint, kShadowLanes> nextSp;
     Scratch<ShadeSplit, kShadowLanes> nextSplit;
     Rgb shaded[kShadowLanes];
-    shadeLanes(next.data(), nextHit.data(), n, depth + 1, nextWeight, st, nextSp.data(), shaded,
-               key ? nextKey : nullptr, split ? nextSplit.data() : nullptr);
+    shadeLanes(next.data(), nextHit.data(), nextObject, n, depth + 1, nextWeight, st, nextSp.data(),
+               shaded, key ? nextKey : nullptr, split ? nextSplit.data() : nullptr);
     for (int i = 0; i < n; ++i) {
         seen[from[i]] = shaded[i];
         if (key) key[from[i]] = nextKey[i];

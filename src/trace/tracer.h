@@ -12,6 +12,7 @@
 #include "core/object_id.h"
 #include "lanes/shadow_packet.h"
 #include "scene/scene.h"
+#include "trace/occluder_lists.h"
 
 namespace paprsek {
 
@@ -26,6 +27,9 @@ struct TraceOptions {
     // 3.1.6 for shadows: the shadow rays of a packet of primary hits traverse the BVH together,
     // over SIMD lanes (lanes/shadow_packet.h); the same occlusion, ray for ray.
     bool shadowPackets = true;
+    // 3.1.5.2: per light and object, the objects that can lie between them (trace/
+    // occluder_lists.h); a shadow ray from an object with a list tests only those.
+    bool occluderLists = true;
     bool useBvh = true;    // off: test every object (for tests and measurements)
     bool textures = true;  // off: materials shade with their plain colours (the viewer's T)
     // Adaptive depth control (Hall and Greenberg 1983): a reflected or refracted ray whose
@@ -210,11 +214,22 @@ class Tracer {
     // Primary-ray test against one object only (the hybrid mode's per-pixel test).
     bool intersectPrimary(std::uint32_t object, const Ray& ray, const Interval& iv, Hit& hit,
                           TestCounter& counter) const;
-    // Is anything between the ray origin and maxT? light >= 0 uses that light's shadow cache.
-    bool occluded(const Ray& ray, float maxT, int light, State& st) const;
-    // Whitted shading at a primary or secondary hit.
+    // Is anything between the ray origin and maxT? light >= 0 uses that light's shadow cache
+    // and, where the ray leaves a point of `object` (a Scene::objects index), the object's
+    // occluder list for the light.
+    bool occluded(const Ray& ray, float maxT, int light, State& st,
+                  std::uint32_t object = kNoObjectIndex) const;
+    // The lanes of a packet of shadow rays toward light `light` that something blocks; lane k
+    // leaves a point of objects[k] (all kShadowLanes defined): lanes of one object with an
+    // occluder list test that list, the others traverse the BVH together.
+    std::uint32_t occludedLanes(const ShadowPacket& packet, std::size_t light,
+                                const std::uint32_t objects[], TestCounter& counter) const;
+    // The occluder lists in use (empty where the option is off).
+    const OccluderLists& occluderLists() const { return lists_; }
+    // Whitted shading at a primary or secondary hit (on `object`, where it is known).
     Rgb shade(const Ray& ray, const Hit& hit, int depth, State& st) const;
-    Rgb shadeSurface(const Ray& ray, const SurfacePoint& sp, int depth, State& st) const;
+    Rgb shadeSurface(const Ray& ray, const SurfacePoint& sp, int depth, State& st,
+                     std::uint32_t object = kNoObjectIndex) const;
     // Does the grid interpolate this texture through uv (bitmaps and checkers), or is it folded
     // into the corner colours (solid textures)?
     bool uvTexture(int texture) const;
@@ -229,9 +244,9 @@ class Tracer {
     // as the next level's packets. `sp` receives each hit's surface point. A probe (the grid's
     // corners) passes `key`, each lane's secondary key carried on as shadeSurface<true> does,
     // and `split` where the lanes' splits are wanted (the first reflection's too at depth 0).
-    void shadeLanes(const Ray rays[], const Hit hits[], int count, int depth, const float weight[],
-                    State& st, SurfacePoint sp[], Rgb color[], std::uint64_t key[] = nullptr,
-                    ShadeSplit split[] = nullptr) const;
+    void shadeLanes(const Ray rays[], const Hit hits[], const std::uint32_t objects[], int count,
+                    int depth, const float weight[], State& st, SurfacePoint sp[], Rgb color[],
+                    std::uint64_t key[] = nullptr, ShadeSplit split[] = nullptr) const;
     // A probe's lanes after the direct light: the light key mixed into each lane's key and, with
     // `split`, shadeSurface's split terms from the lanes' light directions.
     void probeLanes(const PhongLanes& ph, const Ray rays[], const SurfacePoint sp[], int count,
@@ -249,8 +264,8 @@ class Tracer {
     // accumulates the secondary key. kProbe false compiles split and key away (the reference
     // path pays nothing for them).
     template <bool kProbe>
-    Rgb shadeSurface(const Ray& ray, const SurfacePoint& sp, int depth, State& st,
-                     std::uint64_t lights, ShadeSplit* split, std::uint64_t* key) const;
+    Rgb shadeSurface(const Ray& ray, const SurfacePoint& sp, std::uint32_t object, int depth,
+                     State& st, std::uint64_t lights, ShadeSplit* split, std::uint64_t* key) const;
     // The reflected and refracted light of a surface added to `color` (its direct light), for a
     // material that reflects or refracts, below the maximum depth; `outside`: the side seen.
     template <bool kProbe>
@@ -295,6 +310,7 @@ class Tracer {
     std::vector<glm::vec4> leafPrimary_;
     std::vector<float> leafRadius_;
     ShadowScene shadowScene_;
+    OccluderLists lists_;
 };
 
 // The shadow ray from a point toward a light, as the shading traces it: false where the light

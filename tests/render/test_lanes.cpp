@@ -57,7 +57,8 @@ std::string f3(float x, float y, float z) {
 
 // Spheres (some scaled by a transform, so not the kernel's lane spheres), boxes, a mesh, a CSG
 // difference and a plane, in a 10-unit cube.
-std::shared_ptr<const Scene> randomScene(std::uint64_t seed) {
+std::shared_ptr<const Scene> randomScene(
+    std::uint64_t seed, const std::string& lights = R"([{"position": [0, 30, 0]}])") {
     Rng rng(seed);
     auto p = [&] { return f3(rng.uniform(-5, 5), rng.uniform(-5, 5), rng.uniform(-5, 5)); };
     std::string objects = R"({"type": "plane", "normal": [0, 1, 0], "offset": -4.5})";
@@ -85,7 +86,7 @@ std::shared_ptr<const Scene> randomScene(std::uint64_t seed) {
         {"type": "sphere", "center": [1, 1, 1], "radius": 1.5},
         {"type": "box", "center": [1, 1, 1], "size": [0.5, 0.5, 4]}]})";
     return test::sceneFromText(R"({"camera": {"position": [0, 0, -20], "look_at": [0, 0, 0]},
-      "lights": [{"position": [0, 30, 0]}], "objects": [)" +
+      "lights": )" + lights + R"(, "objects": [)" +
                                objects + "]}");
 }
 
@@ -137,6 +138,78 @@ TEST_P(AtTarget, ShadowPacketsOccludeExactlyAsSingleRays) {
     // Both answers are well represented.
     EXPECT_GT(occludedRays, rays / 10);
     EXPECT_LT(occludedRays, rays - rays / 10);
+}
+
+// The shadow volume's lists (trace/occluder_lists.h): every object whose test succeeds for a
+// shadow ray from a point of an object is on that object's list, and a packet of such rays
+// through the lists is occluded lane for lane as single rays through the BVH are. Hit points
+// on random objects of every kind, toward a far light and one among the objects.
+TEST_P(AtTarget, OccluderListsHoldEveryOccluderAndChangeNoShadow) {
+    std::size_t checked = 0, occluders = 0, listedLanes = 0;
+    for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+        auto scene =
+            randomScene(seed, R"([{"position": [0, 30, 0]}, {"position": [0.3, 0.2, -0.4]}])");
+        Tracer lists(*scene, TraceOptions{});
+        TraceOptions plain;
+        plain.occluderLists = false;
+        Tracer bvh(*scene, plain);
+        ASSERT_GT(lists.occluderLists().kept(), 0u);
+        Tracer::State st = bvh.makeState();
+        Rng rng(seed * 31);
+        for (int n = 0; n < 300; ++n) {
+            const std::size_t light = std::size_t(n % 2);
+            const Vec3 lightPos = scene->lights[light].position;
+            ShadowPacket packet{};
+            std::uint32_t objects[kShadowLanes];
+            for (int k = 0; k < kShadowLanes; ++k) {
+                objects[k] = kNoObjectIndex;
+                // A ray from outside at a random bounded object's box.
+                const std::uint32_t target = scene->bounded[rng.next() % scene->bounded.size()];
+                const Aabb& b = scene->objects[target].prim.bounds;
+                const Vec3 to =
+                    b.lo + (b.hi - b.lo) * Vec3(rng.uniform(), rng.uniform(), rng.uniform());
+                const Vec3 from(rng.uniform(-12, 12), rng.uniform(-12, 12), rng.uniform(-12, 12));
+                const Ray ray{from, glm::normalize(to - from)};
+                Hit hit;
+                std::uint32_t object = 0;
+                TestCounter counter;
+                if (!bvh.closestHit(ray, Interval{}, hit, object, counter)) continue;
+                const SurfacePoint sp = surfaceAt(ray, hit, false);
+                const bool outside = glm::dot(ray.dir, sp.ng) < 0.0f;
+                LightRay lr;
+                if (!lightRay(sp.p, outside ? sp.n : -sp.n, outside ? sp.ng : -sp.ng, lightPos,
+                              scene->scale, lr))
+                    continue;
+                packet.set(k, lr.shadow, lr.maxT);
+                objects[k] = object;
+                const std::uint32_t *begin, *end;
+                if (!lists.occluderLists().find(light, object, begin, end)) continue;
+                ++listedLanes;
+                for (std::uint32_t j : scene->bounded) {
+                    if (!occluded(scene->objects[j].prim, lr.shadow, Interval{0.0f, lr.maxT},
+                                  counter))
+                        continue;
+                    ++occluders;
+                    EXPECT_NE(std::find(begin, end, j), end)
+                        << "seed " << seed << ": object " << j << " occludes a ray from object "
+                        << object << " toward light " << light << " but is not on its list";
+                }
+                ++checked;
+            }
+            TestCounter counter;
+            const std::uint32_t got = lists.occludedLanes(packet, light, objects, counter);
+            for (int k = 0; k < kShadowLanes; ++k) {
+                if (!(packet.active >> k & 1u)) continue;
+                ASSERT_EQ(got >> k & 1u,
+                          bvh.occluded(packet.ray(k), packet.tMax[k], int(light), st) ? 1u : 0u)
+                    << "seed " << seed << ", packet " << n << ", lane " << k;
+            }
+        }
+    }
+    // Lists were asked, and many of their rays were blocked.
+    EXPECT_GT(checked, 5000u);
+    EXPECT_GT(listedLanes, 5000u);
+    EXPECT_GT(occluders, 500u);
 }
 
 TEST_P(AtTarget, ClosestPacketsHitExactlyAsSingleRays) {

@@ -283,10 +283,11 @@ TEST_P(ShippedScene, EveryOptimisationOffLeavesEveryPixelUnchanged) {
         {"any-hit", [](TraceOptions& t) { t.anyHitShadows = false; }},
         {"shadow-cache", [](TraceOptions& t) { t.shadowCache = false; }},
         {"shadow-packets", [](TraceOptions& t) { t.shadowPackets = false; }},
+        {"occluder-lists", [](TraceOptions& t) { t.occluderLists = false; }},
         {"all",
          [](TraceOptions& t) {
              t.precompute = t.cameraSpace = t.anyHitShadows = t.shadowCache = false;
-             t.shadowPackets = false;
+             t.shadowPackets = t.occluderLists = false;
          }},
     };
     if (scene->objects.size() <= 2000)  // brute force over 10,000+ objects takes minutes
