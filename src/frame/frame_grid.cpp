@@ -247,10 +247,132 @@ SquareVerdict FrameRenderer::uniformSquare(const GridSquare& sq,
             if (in) return SquareVerdict::Split;
         }
     }
-    // Last, as the dearest test.
-    if (options_.grid.fill != GridFill::Exact && a.pixel.id != kNoObject && highlightBetween(sq, c))
+    // Last, as the dearest tests.
+    if (options_.grid.fill != GridFill::Exact && a.pixel.id != kNoObject &&
+        (highlightBetween(sq, c) || shadowBetween(sq, c)))
         return SquareVerdict::Split;
     return SquareVerdict::Uniform;
+}
+
+namespace {
+
+// A convex region as the planes that bound it (inside: dot(n, x) <= d), with its box.
+struct ConvexRegion {
+    glm::vec4 planes[5];
+    int count = 0;
+    Aabb box;
+    // False only where the box lies wholly outside one of the planes (or the region's box).
+    bool mayMeet(const Aabb& b) const {
+        if (b.lo.x > box.hi.x || b.hi.x < box.lo.x || b.lo.y > box.hi.y || b.hi.y < box.lo.y ||
+            b.lo.z > box.hi.z || b.hi.z < box.lo.z)
+            return false;
+        const Vec3 c = b.center(), h = 0.5f * b.extent();
+        for (int i = 0; i < count; ++i) {
+            const Vec3 n(planes[i]);
+            if (glm::dot(n, c) - glm::dot(glm::abs(n), h) > planes[i].w) return false;
+        }
+        return true;
+    }
+    // The same for an object: a world-space sphere by its ball, anything else by its box.
+    bool mayMeet(const Primitive& o) const {
+        if (!mayMeet(o.bounds)) return false;
+        if (shapeKind(o.shape) != ShapeKind::Sphere || !o.worldFromObject.isIdentity()) return true;
+        const Sphere& s = shapeAs<Sphere>(o.shape);
+        for (int i = 0; i < count; ++i)
+            if (glm::dot(Vec3(planes[i]), s.center) - s.radius > planes[i].w) return false;
+        return true;
+    }
+};
+
+}  // namespace
+
+// Could a shadow edge lie between the corners of a square on a plane, which the light key of the
+// corners cannot see (the thesis's small objects between corners, for shadows)? The square's
+// points lie in the quadrilateral of its corners' points (a plane seen through a square of
+// pixels), so their rays toward a light lie in the pyramid from the light over it. Toward a
+// light that lit the four corners, any object whose box may meet the pyramid, or another plane
+// that cuts it, might shadow a point inside. Toward one that lit none, a point inside may be lit
+// unless one convex object (a sphere or a box) blocks all four corners' rays: then it blocks
+// every ray of the pyramid (a ray to a point between the corners passes through the convex hull
+// of the four blocked points).
+bool FrameRenderer::shadowBetween(const GridSquare& sq, const GridSample* const c[4]) const {
+    const std::uint32_t object = indexFromObjectId(c[0]->pixel.id);
+    if (!std::holds_alternative<Plane>(scene_->objects[object].prim.shape)) return false;
+    const std::uint64_t lit = c[0]->split.lights;
+    const Camera& camera = tracer_.camera();
+    Vec3 p[4];  // around the quadrilateral: the corners 0, 1, 3, 2
+    const int around[4] = {0, 1, 3, 2};
+    for (int k = 0; k < 4; ++k) {
+        const int corner = around[k];
+        const int x = std::min(sq.x + (corner & 1) * sq.size, options_.width - 1);
+        const int y = std::min(sq.y + (corner >> 1) * sq.size, options_.height - 1);
+        p[k] = camera.primaryRay(x, y).at(c[corner]->pixel.depth);
+    }
+    // The offset origins of shadow rays and the corners' rounding: a margin of the scene's scale.
+    const float margin = 1e-4f * scene_->scale;
+    const Vec3 centre = 0.25f * (p[0] + p[1] + p[2] + p[3]);
+    for (std::size_t i = 0; i < scene_->lights.size(); ++i) {
+        const bool litHere = lit & lightBit(i);
+        const Vec3 l = scene_->lights[i].position;
+        // A light behind the plane lights no point of it (the corners' key says so).
+        const Plane& own = shapeAs<Plane>(scene_->objects[object].prim.shape);
+        if (!litHere && (glm::dot(own.normal, l) - own.offset) *
+                                (glm::dot(own.normal, camera.position) - own.offset) <=
+                            0.0f)
+            continue;
+        ConvexRegion r;
+        // Each face through three of its points, turned so that the other points lie inside.
+        auto face = [&](const Vec3& a, const Vec3& b, const Vec3& e, const Vec3& inside) {
+            Vec3 n = glm::cross(b - a, e - a);
+            const float len = glm::length(n);
+            if (!(len > 0.0f)) return;  // degenerate: the other faces bound it
+            n /= len;
+            if (glm::dot(n, inside - a) > 0.0f) n = -n;
+            r.planes[r.count++] = glm::vec4(n, glm::dot(n, a) + margin);
+        };
+        const Vec3 inside = 0.5f * (centre + l);
+        for (int k = 0; k < 4; ++k) face(l, p[k], p[(k + 1) % 4], inside);
+        face(p[0], p[1], p[2], inside);
+        r.box.extend(l);
+        for (const Vec3& q : p) r.box.extend(q);
+        r.box.lo -= Vec3(margin);
+        r.box.hi += Vec3(margin);
+        for (std::uint32_t plane : scene_->planes) {
+            if (plane == object) continue;
+            const Primitive& other = scene_->objects[plane].prim;
+            const Plane* pl = std::get_if<Plane>(&other.shape);
+            if (!pl || !other.worldFromObject.isIdentity()) return true;  // not bounded here
+            // A plane cuts the pyramid where its corners do not all lie on one side.
+            int below = glm::dot(pl->normal, l) < pl->offset;
+            for (const Vec3& q : p) below += glm::dot(pl->normal, q) < pl->offset;
+            if (below != 0 && below != 5) return true;
+        }
+        const std::vector<BvhNode>& nodes = scene_->bvh.nodes();
+        auto enter = [&](std::uint32_t n) { return r.mayMeet(nodes[n].bounds); };
+        auto leftFirst = [](std::uint32_t) { return false; };
+        if (litHere) {
+            if (scene_->bvh.search(enter, leftFirst, [&](std::uint32_t k) {
+                    return r.mayMeet(scene_->objects[scene_->bounded[k]].prim);
+                }))
+                return true;
+            continue;
+        }
+        const bool covered = scene_->bvh.search(enter, leftFirst, [&](std::uint32_t k) {
+            const Primitive& o = scene_->objects[scene_->bounded[k]].prim;
+            const ShapeKind kind = shapeKind(o.shape);
+            if ((kind != ShapeKind::Sphere && kind != ShapeKind::Box) || !r.mayMeet(o))
+                return false;
+            TestCounter counter;
+            for (const Vec3& q : p) {
+                const Vec3 d = l - q;
+                const float len = glm::length(d);
+                if (!occluded(o, Ray{q, d / len}, Interval{0.0f, len}, counter)) return false;
+            }
+            return true;
+        });
+        if (!covered) return true;
+    }
+    return false;
 }
 
 // Could a specular highlight lie between the corners of a square that shows one material? Per

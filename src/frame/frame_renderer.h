@@ -165,6 +165,7 @@ class FrameRenderer {
     void traceCorners(const std::uint32_t lattice[], int count, Worker& w);
     SquareVerdict uniformSquare(const GridSquare& sq, const GridSample* const c[4]) const;
     bool highlightBetween(const GridSquare& sq, const GridSample* const c[4]) const;
+    bool shadowBetween(const GridSquare& sq, const GridSample* const c[4]) const;
     void fillSquare(const GridSquare& sq, const GridSample* const c[4], Worker& w);
     void fillInterpolated(const GridSquare& sq, const GridSample* const c[4]);
     PixelSample exactFillPixel(int x, int y, const GridSample& key, Worker& w) const;

@@ -67,6 +67,13 @@ class Bvh {
     template <class Visit>
     void overlapping(const Aabb& box, Visit&& visit) const;
 
+    // A walk of the binary tree by any test of a region: enter(node) says whether node (an
+    // index into nodes()) may hold some of it, rightFirst(node) of an inner node whether to
+    // visit its right child before its left, and visit(index) is called for each primitive of
+    // an entered leaf, returning true to stop the walk. Returns whether it was stopped.
+    template <class Enter, class RightFirst, class Visit>
+    bool search(Enter&& enter, RightFirst&& rightFirst, Visit&& visit) const;
+
   private:
     struct BuildItem {
         Aabb box;  // padded
@@ -182,6 +189,30 @@ void Bvh::traverse(const Ray& ray, Interval& iv, LeafFn&& leaf) const {
             if (top == 0) return;
             cur = stack[--top];
         } while (cur.enter > iv.tMax);
+    }
+}
+
+template <class Enter, class RightFirst, class Visit>
+bool Bvh::search(Enter&& enter, RightFirst&& rightFirst, Visit&& visit) const {
+    if (nodes_.empty()) return false;
+    std::uint32_t stack[kMaxDepth + 1];
+    int top = 0;
+    std::uint32_t node = 0;
+    for (;;) {
+        if (enter(node)) {
+            const BvhNode& n = nodes_[node];
+            if (n.count == 0) {
+                const std::uint32_t left = node + 1, right = n.first;
+                const bool r = rightFirst(node);
+                stack[top++] = r ? left : right;
+                node = r ? right : left;
+                continue;
+            }
+            for (std::uint32_t i = 0; i < n.count; ++i)
+                if (visit(indices_[n.first + i])) return true;
+        }
+        if (top == 0) return false;
+        node = stack[--top];
     }
 }
 

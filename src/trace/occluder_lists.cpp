@@ -76,34 +76,21 @@ struct Balls {
 bool coneList(const Scene& scene, const Balls& balls, const ShadowCone& cone, std::uint32_t most,
               std::vector<std::uint32_t>& found) {
     const std::vector<BvhNode>& nodes = scene.bvh.nodes();
-    const std::vector<std::uint32_t>& indices = scene.bvh.indices();
     found.clear();
-    std::uint32_t stack[Bvh::kMaxDepth + 1];
-    int top = 0;
-    std::uint32_t node = 0;
-    for (;;) {
-        const BvhNode& n = nodes[node];
-        if (overlaps(n.bounds, cone.box) && cone.meets(balls.nodes[node])) {
-            if (n.count == 0) {
-                // Left child next, right child first where the cone runs from the light toward
-                // the left's side of the split: the object's end first either way.
-                const std::uint32_t left = node + 1, right = n.first;
-                const bool rightFirst = cone.axis[n.axis] > 0.0;
-                stack[top++] = rightFirst ? left : right;
-                node = rightFirst ? right : left;
-                continue;
-            }
-            for (std::uint32_t i = 0; i < n.count; ++i) {
-                const std::uint32_t o = scene.bounded[indices[n.first + i]];
-                if (overlaps(scene.objects[o].prim.bounds, cone.box) &&
-                    cone.meets(balls.objects[o]))
-                    found.push_back(o);
-            }
-            if (found.size() > most) return false;
-        }
-        if (top == 0) return true;
-        node = stack[--top];
-    }
+    const bool over = scene.bvh.search(
+        [&](std::uint32_t node) {
+            return overlaps(nodes[node].bounds, cone.box) && cone.meets(balls.nodes[node]);
+        },
+        // The right child holds the higher coordinates on the split axis: first where the cone
+        // runs toward them from the light, so the object's end comes first.
+        [&](std::uint32_t node) { return cone.axis[nodes[node].axis] > 0.0; },
+        [&](std::uint32_t k) {
+            const std::uint32_t o = scene.bounded[k];
+            if (overlaps(scene.objects[o].prim.bounds, cone.box) && cone.meets(balls.objects[o]))
+                found.push_back(o);
+            return found.size() > most;
+        });
+    return !over;
 }
 
 }  // namespace

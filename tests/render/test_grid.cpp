@@ -157,6 +157,48 @@ TEST(GridThesis, CornersOnlyMissASmallObjectAndTheIdTestFindsIt) {
     EXPECT_EQ(toRgba8(b.color).bytes, toRgba8(ref.color).bytes);
 }
 
+// The shadow of a small sphere on a plane falls between the corners of a 32-pixel square, all
+// four lit: the corners' light key cannot see it, the pyramid from the light over the square
+// can (FrameRenderer::shadowBetween), so the square splits and the shadow is traced.
+TEST(GridShadows, ASmallShadowBetweenLitCornersIsKept) {
+    auto scene = test::sceneFromText(R"({
+      "camera": {"position": [0, 0, -10], "look_at": [0, 0, 0], "fov": 40, "resolution": [128, 96]},
+      "lights": [{"position": [-5, 5, -10]}],
+      "objects": [
+        {"type": "plane", "normal": [0, 0, -1], "offset": -3},
+        {"type": "sphere", "center": [-4.5, 3.2, -4], "radius": 0.15}]})");
+    const FrameBuffers ref = reference(scene);
+    const IdBuffer ids = test::exactIds(*scene, scene->camera());
+    FrameOptions opt = test::gridOptions(*scene, 32, 1, GridFill::Cpu, true);
+    opt.primary = PrimaryMode::Trace;
+    FrameRenderer r(scene, opt);
+    const FrameBuffers& b = r.render(&ids, nullptr);
+    EXPECT_EQ(test::nonFinitePixels(b.color), 0u);
+    // The shadow is there in the reference: some plane pixels are much darker than the rest.
+    const Rgba8Image want = toRgba8(ref.color), got = toRgba8(b.color);
+    std::size_t shadowed = 0;
+    const int w = want.width;
+    for (std::size_t i = 0; i < ref.ids.size(); ++i)
+        shadowed += ref.ids[i] == objectIdFromIndex(0) &&
+                    want.bytes[4 * i] + 40 < want.bytes[4 * (std::size_t(w) * 48 + 64)];
+    ASSERT_GT(shadowed, 2u) << "the test's shadow must fall on the plane";
+    const ImageDiff d = compareImages(got, want);
+    EXPECT_LE(d.maxAbs, 8) << "the shadow between the corners was interpolated away";
+}
+
+// The sphere families' shadows fall between corners everywhere: on the floor, with lit corners
+// (a sphere's whole shadow) and unlit ones (light between two shadows).
+TEST(GridShadows, TheSphereFamilysShadowsSurviveTheGrid) {
+    auto scene = test::cachedScene(shipped("spheres1000"));
+    const IdBuffer ids = test::exactIds(*scene, scene->camera());
+    FrameOptions opt = test::gridOptions(*scene, 8, 4, GridFill::Cpu, true);
+    FrameRenderer r(scene, opt);
+    const FrameBuffers& b = r.render(&ids, nullptr);
+    EXPECT_EQ(test::nonFinitePixels(b.color), 0u);
+    const ImageDiff d = compareImages(toRgba8(b.color), toRgba8(reference(scene).color));
+    EXPECT_GT(d.psnr, 50.0) << "without the shadow bound: 36 dB";
+}
+
 TEST(GridInterpolation, SmoothDiffuseSurfaceIsCloseToTheReferenceWithFewRays) {
     auto scene = test::sceneFromText(R"({
       "camera": {"position": [0, 8, -3], "look_at": [0, 0, 0], "fov": 50, "resolution": [160, 120]},
