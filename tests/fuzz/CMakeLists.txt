@@ -1,11 +1,14 @@
 # Fuzz targets (docs/testing.md). Each target is one LLVMFuzzerTestOneInput over the
-# loader paprsek exposes to users' files: scene text, OBJ files, texture files.
+# loader paprsek exposes to users' files: scene text, model files by format family (OBJ, PLY,
+# STL as mesh objects; glTF as the scene), texture files.
 #   - Every build: <target>_replay runs the target over its seed corpus and kept regressions as
 #     an ordinary test (GCC has no libFuzzer; this keeps every found input fixed).
 #   - PAPRSEK_FUZZ=ON (clang): <target> links libFuzzer and a test fuzzes it for
 #     PAPRSEK_FUZZ_RUNS executions from the seeds (scripts/sanitize.sh fuzz).
 set(PAPRSEK_FUZZ_RUNS 20000 CACHE STRING "Executions per fuzz target in the fuzz tests")
-set(fuzz_targets scene obj texture)
+set(fuzz_targets scene obj ply stl gltf texture)
+# The targets whose files go through assimp (see the runs below).
+set(model_targets obj ply stl gltf)
 
 # The seed corpus: the shipped scenes, meshes and textures, and the small seeds kept here.
 set(corpus_root ${PROJECT_BINARY_DIR}/fuzz-corpus)
@@ -14,7 +17,9 @@ file(GLOB obj_assets ${PROJECT_SOURCE_DIR}/assets/meshes/*.obj)
 file(GLOB texture_assets ${PROJECT_SOURCE_DIR}/assets/textures/*.png)
 foreach(t ${fuzz_targets})
     file(MAKE_DIRECTORY ${corpus_root}/${t})
-    file(COPY ${${t}_assets} DESTINATION ${corpus_root}/${t})
+    if(${t}_assets)
+        file(COPY ${${t}_assets} DESTINATION ${corpus_root}/${t})
+    endif()
 endforeach()
 
 foreach(t ${fuzz_targets})
@@ -43,14 +48,19 @@ foreach(t ${fuzz_targets})
             set(dict_arg -dict=${dict})
         endif()
         file(MAKE_DIRECTORY ${work})
-        # OBJ files go through assimp (uninstrumented), whose reader zeroes a large buffer per
-        # file and leaks a little on each file it refuses (tests/sanitize/lsan.supp): ~40
-        # executions a second against thousands for the others. A quarter of the runs, and no
-        # leak scan after every input (LeakSanitizer still checks the whole run at its end).
+        # Model files go through assimp (uninstrumented), whose OBJ reader zeroes a large
+        # buffer per file and which leaks a little on each file it refuses
+        # (tests/sanitize/lsan.supp): ~40 OBJ executions a second against thousands for the
+        # others. A quarter of the runs for OBJ, an eighth for each later format, and no leak
+        # scan after every input (LeakSanitizer still checks the whole run at its end).
         set(runs ${PAPRSEK_FUZZ_RUNS})
         set(extra)
         if(t STREQUAL "obj")
             math(EXPR runs "${PAPRSEK_FUZZ_RUNS} / 4")
+        elseif(t IN_LIST model_targets)
+            math(EXPR runs "${PAPRSEK_FUZZ_RUNS} / 8")
+        endif()
+        if(t IN_LIST model_targets)
             set(extra -detect_leaks=0)
         endif()
         add_test(NAME fuzz_${t}

@@ -1,0 +1,6 @@
+// Fuzz target: STL files (ASCII and binary) as mesh objects (tests/fuzz/fuzz_model.h).
+#include "fuzz_model.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+    return paprsek::fuzz::meshFile("mesh.stl", data, size);
+}
