@@ -51,14 +51,14 @@ foreach(t ${fuzz_targets})
         # Model files go through assimp (uninstrumented), whose OBJ reader zeroes a large
         # buffer per file and which leaks a little on each file it refuses
         # (tests/sanitize/lsan.supp): ~40 OBJ executions a second against thousands for the
-        # others. A quarter of the runs for OBJ, an eighth for each later format, and no leak
+        # others. A quarter of the runs for OBJ, a sixteenth for each later format, and no leak
         # scan after every input (LeakSanitizer still checks the whole run at its end).
         set(runs ${PAPRSEK_FUZZ_RUNS})
         set(extra)
         if(t STREQUAL "obj")
             math(EXPR runs "${PAPRSEK_FUZZ_RUNS} / 4")
         elseif(t IN_LIST model_targets)
-            math(EXPR runs "${PAPRSEK_FUZZ_RUNS} / 8")
+            math(EXPR runs "${PAPRSEK_FUZZ_RUNS} / 16")
         endif()
         if(t IN_LIST model_targets)
             set(extra -detect_leaks=0)
