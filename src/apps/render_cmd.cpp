@@ -88,10 +88,13 @@ void printShortSummary(const RenderArgs& args, const FramePipeline& pipeline, co
                        const FrameTimes& t) {
     const FrameOptions& opt = pipeline.setup().frame;
     std::string mode = primaryModeName(opt.primary);
-    if (opt.spp > 1)
-        mode = "trace, " + std::to_string(opt.spp) + " samples a pixel";
-    else if (opt.primary != PrimaryMode::Trace)
+    if (opt.primary != PrimaryMode::Trace && (opt.spp == 1 || opt.adaptiveSpp))
         mode += " via " + pipeline.idSourceName();
+    if (opt.spp > 1 && opt.adaptiveSpp)
+        mode += ", " + std::to_string(opt.spp) + " samples at " + std::to_string(st.supersampled) +
+                " edge pixels";
+    else if (opt.spp > 1)
+        mode = "trace, " + std::to_string(opt.spp) + " samples a pixel";
     if (opt.grid.enabled()) mode += ", subsampled";
     const double mrays = t.traceMs > 0 ? double(st.rays.total()) / (t.traceMs * 1000.0) : 0.0;
     const double ms = t.total();
@@ -120,7 +123,7 @@ void printSummary(const RenderArgs& args, const FramePipeline& pipeline, const F
                   const FrameTimes& t) {
     const FrameOptions& opt = pipeline.setup().frame;
     std::string primary = primaryModeName(opt.primary);
-    if (opt.spp > 1) {
+    if (opt.spp > 1 && !opt.adaptiveSpp) {
         primary = "trace (" + std::to_string(opt.spp) + " samples a pixel, every one traced)";
     } else if (opt.primary != PrimaryMode::Trace) {
         char buf[256];
@@ -136,6 +139,9 @@ void printSummary(const RenderArgs& args, const FramePipeline& pipeline, const F
     if (opt.grid.enabled())
         primary += gridSummary(opt, st.grid, pipeline.hasIds() && opt.grid.idTest, t.presentMs);
     if (opt.pixelSize > 1) primary += ", pixel size " + std::to_string(opt.pixelSize);
+    if (opt.spp > 1 && opt.adaptiveSpp)
+        primary += ", " + std::to_string(opt.spp) + " samples at " +
+                   std::to_string(st.supersampled) + " edge pixels";
     const double mrays = t.traceMs > 0 ? double(st.rays.total()) / (t.traceMs * 1000.0) : 0.0;
     std::printf(
         "render: %dx%d, %u threads, %s%.1f ms (trace %.1f ms), primary %s, rays: %llu primary, "

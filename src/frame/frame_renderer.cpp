@@ -1,5 +1,6 @@
 #include "frame/frame_renderer.h"
 
+#include <algorithm>
 #include <chrono>
 
 #include "core/error.h"
@@ -84,6 +85,63 @@ PixelSample FrameRenderer::supersampled(int x, int y, Worker& w) const {
     return middle;
 }
 
+// A colour step that anti-aliasing should smooth: the second difference across a pixel (along a
+// row, a column or a diagonal) of more than about five 8-bit levels in some channel. Smooth
+// shading changes linearly from pixel to pixel and passes; shadow edges, highlights and texture
+// detail do not. 0.05 (~13 levels): docs/results.md weighs it against 0.02, 0.1 and 0.2.
+constexpr float kEdgeContrast = 0.05f;
+
+void FrameRenderer::supersampleEdges() {
+    const int w = options_.width, h = options_.height;
+    edges_.assign(std::size_t(w) * std::size_t(h), 0);
+    const std::vector<Rgb>& color = buffers_.color.pixels();
+    const std::vector<ObjectId>& ids = buffers_.ids;
+    // Marks: a pixel whose ID differs from a neighbour's (of 8), or with a colour step across it
+    // (kEdgeContrast; at the image's border, the pixel itself stands in for the missing one).
+    // Row by row, each row's marks from the one-ray frame alone, so any thread order gives the
+    // same marks.
+    pool_.run(std::size_t(h), [&](std::size_t row, unsigned) {
+        const int y = int(row);
+        auto at = [&](int x, int y) {
+            return std::size_t(std::clamp(y, 0, h - 1)) * std::size_t(w) +
+                   std::size_t(std::clamp(x, 0, w - 1));
+        };
+        for (int x = 0; x < w; ++x) {
+            const std::size_t i = at(x, y);
+            std::uint8_t edge = 0;
+            for (int dy = -1; dy <= 1 && !edge; ++dy)
+                for (int dx = -1; dx <= 1; ++dx)
+                    if (ids[at(x + dx, y + dy)] != ids[i]) {
+                        edge = 1;
+                        break;
+                    }
+            // Across the pixel: the row, the column and both diagonals.
+            const int step[4][2] = {{1, 0}, {0, 1}, {1, 1}, {1, -1}};
+            for (int k = 0; k < 4 && !edge; ++k) {
+                const Rgb d = glm::abs(color[at(x - step[k][0], y - step[k][1])] - 2.0f * color[i] +
+                                       color[at(x + step[k][0], y + step[k][1])]);
+                edge = std::max({d.r, d.g, d.b}) > kEdgeContrast;
+            }
+            edges_[i] = edge;
+        }
+    });
+    const int ts = options_.tileSize;
+    const int tilesX = (w + ts - 1) / ts;
+    const std::size_t tiles = std::size_t(tilesX) * std::size_t((h + ts - 1) / ts);
+    pool_.run(tiles, [&](std::size_t tile, unsigned worker) {
+        Worker& wk = workers_[worker];
+        wk.state.beginTile();
+        const int x0 = int(tile % std::size_t(tilesX)) * ts,
+                  y0 = int(tile / std::size_t(tilesX)) * ts;
+        for (int y = y0; y < std::min(y0 + ts, h); ++y)
+            for (int x = x0; x < std::min(x0 + ts, w); ++x)
+                if (edges_[std::size_t(y) * std::size_t(w) + std::size_t(x)]) {
+                    store(x, y, supersampled(x, y, wk));
+                    ++wk.supersampled;
+                }
+    });
+}
+
 void FrameRenderer::traceTile(std::size_t tile, Worker& w) {
     const int ts = options_.tileSize;
     const int tilesX = (options_.width + ts - 1) / ts;
@@ -91,7 +149,7 @@ void FrameRenderer::traceTile(std::size_t tile, Worker& w) {
     const int x1 = std::min(x0 + ts, options_.width), y1 = std::min(y0 + ts, options_.height);
     const int ps = options_.pixelSize;  // divides the tile size
     w.state.beginTile();
-    if (options_.spp > 1) {
+    if (options_.spp > 1 && !options_.adaptiveSpp) {
         for (int y = y0; y < y1; ++y)
             for (int x = x0; x < x1; ++x) store(x, y, supersampled(x, y, w));
         return;
@@ -206,13 +264,16 @@ void FrameRenderer::tracePackets(int x0, int y0, int x1, int y1, Worker& w) {
 
 const FrameBuffers& FrameRenderer::render(const IdBuffer* ids, const ProxyPlan* plan) {
     auto start = std::chrono::steady_clock::now();
-    // Supersampled frames trace every sample: no ID buffer is needed.
-    resolver_.beginFrame(ids, plan, options_.spp > 1 ? PrimaryMode::Trace : options_.primary);
+    // Supersampled frames trace every sample: no ID buffer is needed (but for the one-ray
+    // frame under adaptive supersampling).
+    const bool every = options_.spp > 1 && !options_.adaptiveSpp;
+    resolver_.beginFrame(ids, plan, every ? PrimaryMode::Trace : options_.primary);
     for (Worker& w : workers_) {
         w.state.stats = RayStats{};
         w.state.counter = TestCounter{};
         w.primary = PrimaryStats{};
         w.grid = GridStats{};
+        w.supersampled = 0;
     }
     if (options_.grid.enabled()) {
         renderGrid();
@@ -222,6 +283,7 @@ const FrameBuffers& FrameRenderer::render(const IdBuffer* ids, const ProxyPlan* 
             size_t((options_.width + ts - 1) / ts) * size_t((options_.height + ts - 1) / ts);
         pool_.run(tiles,
                   [&](std::size_t tile, unsigned worker) { traceTile(tile, workers_[worker]); });
+        if (options_.spp > 1 && options_.adaptiveSpp) supersampleEdges();
     }
     stats_ = FrameStats{options_.width, options_.height, pool_.size(), 0.0,
                         RayStats{},     PrimaryStats{},  GridStats{}};
@@ -230,7 +292,9 @@ const FrameBuffers& FrameRenderer::render(const IdBuffer* ids, const ProxyPlan* 
         stats_.rays += w.state.stats;
         stats_.primary += w.primary;
         stats_.grid += w.grid;
+        stats_.supersampled += options_.adaptiveSpp ? w.supersampled : 0;
     }
+    if (every) stats_.supersampled = std::size_t(options_.width) * std::size_t(options_.height);
     stats_.traceMs =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     return buffers_;

@@ -39,6 +39,10 @@ struct FrameOptions {
     // the image is the same at any thread count). Above 1 every sample is traced: the hybrid
     // modes resolve pixel centres, which the samples are not.
     int spp = 1;
+    // With spp > 1: supersample only the pixels at an edge of the one-ray frame (an object ID
+    // that differs from a neighbour's, or a colour step to one: silhouettes, shadow edges,
+    // highlights, texture detail); the others keep their one ray, through the primary mode.
+    bool adaptiveSpp = false;
     // Keep each pixel's normal, depth and test count for the debug views (normal, depth, cost).
     // Off, a frame writes only colours and IDs: 16 of its 36 bytes a pixel, 6 MB less memory
     // traffic a 640x480 frame (docs/performance.md). render, view, sweep and bench turn it off
@@ -85,6 +89,7 @@ struct FrameStats {
     RayStats rays;
     PrimaryStats primary;
     GridStats grid;
+    std::size_t supersampled = 0;  // pixels whose every sample was traced (spp > 1)
 };
 
 class FrameRenderer {
@@ -117,6 +122,8 @@ class FrameRenderer {
     // subdivision order), and (with the gl fill) the interpolated ones as a mesh for the presenter.
     const std::vector<GridSquare>& gridSquares() const { return squares_; }
     const GridMesh& gridMesh() const { return mesh_; }
+    // Per pixel of the last frame under --adaptive-spp: 1 where it was supersampled.
+    const std::vector<std::uint8_t>& supersampledPixels() const { return edges_; }
     // A corner sample of the last subsampled frame (x, y on the lattice, unclamped).
     const GridSample& gridSample(int x, int y) const { return lattice_[latticeIndex(x, y)]; }
 
@@ -125,6 +132,7 @@ class FrameRenderer {
         Tracer::State state;
         PrimaryStats primary;
         GridStats grid;
+        std::size_t supersampled = 0;
         // The grid's scratch, kept between frames: a row's squares of one level and the next,
         // the lattice corners this thread claimed and those it found claimed.
         std::vector<GridSquare> level, next;
@@ -132,6 +140,9 @@ class FrameRenderer {
     };
     void traceTile(std::size_t tile, Worker& w);
     PixelSample supersampled(int x, int y, Worker& w) const;
+    // --adaptive-spp's second pass: the pixels at an edge of the one-ray frame just made are
+    // marked (edges_), then supersampled, a tile at a time.
+    void supersampleEdges();
     void tracePackets(int x0, int y0, int x1, int y1, Worker& w);
     PixelSample hybridPixel(int x, int y, Worker& w, std::uint64_t lights = kAllLights,
                             ShadeSplit* split = nullptr) const;
@@ -180,6 +191,7 @@ class FrameRenderer {
     std::vector<Worker> workers_;  // one per thread, allocated once
     FrameBuffers buffers_;
     FrameStats stats_;
+    std::vector<std::uint8_t> edges_;  // per pixel: 1 where --adaptive-spp supersamples it
     // The grid's corner samples on the lattice of minimum-size squares; each is traced once per
     // frame by whichever thread needs it first (state: 2*frame+1 being traced, 2*frame+2 ready).
     std::vector<GridSample> lattice_;

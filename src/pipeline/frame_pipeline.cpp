@@ -27,7 +27,7 @@ std::shared_ptr<const Scene> withCamera(std::shared_ptr<const Scene> scene, cons
 bool needsIdPass(const FrameSetup& setup, bool check) {
     const FrameOptions& f = setup.frame;
     if (check) return true;
-    if (f.spp > 1) return false;  // every sample is traced
+    if (f.spp > 1 && !f.adaptiveSpp) return false;  // every sample is traced
     return f.primary != PrimaryMode::Trace || (f.grid.enabled() && f.grid.idTest);
 }
 

@@ -127,6 +127,12 @@ void bindHybridSettings(CLI::App& cmd, FrameSettings& s, const std::string& grou
         "Anti-aliasing: samples a pixel, a square (4: 2x2 strata, jittered; the same image at "
         "any thread count); above 1 every sample is traced")
         ->capture_default_str();
+    cmd.add_flag(
+           "--adaptive-spp", s.adaptiveSpp,
+           "With --spp: supersample only the pixels at an edge of the one-ray frame (an object, "
+           "shadow, highlight or texture step to a neighbour); the rest keep one ray, through "
+           "--primary")
+        ->group(group);
     opt("--camera", s.camera,
         "The camera as JSON, e.g. the line the viewer's C key prints: {\"position\": [0, 1, -6], "
         "\"look_at\": [0, 0, 0], \"up\": [0, 1, 0], \"fov\": 45}");
@@ -286,6 +292,11 @@ FrameSetup resolveUnprefixed(const FrameSettings& s, int sceneWidth, int sceneHe
     if (s.spp > 1 && (opt.grid.enabled() || s.pixelSize != 1))
         throw Error("--spp traces every sample: it goes with neither --subsample nor --pixel-size");
     opt.spp = s.spp;
+    if (s.adaptiveSpp && s.spp == 1)
+        throw Error(
+            "--adaptive-spp chooses the pixels that --spp supersamples: give --spp 4 or "
+            "more");
+    opt.adaptiveSpp = s.adaptiveSpp;
 #ifndef PAPRSEK_HAVE_EMBREE
     if (s.embree) throw Error("--embree: this build has no Embree (libembree-dev)");
 #endif

@@ -37,6 +37,7 @@ struct FrameSettings {
     std::string fill = "auto";
     int pixelSize = 1;
     int spp = 1;
+    bool adaptiveSpp = false;
     bool embree = false;
     std::string shaderDir;
     // The camera: --camera takes the JSON the viewer's C key prints (the whole camera but its

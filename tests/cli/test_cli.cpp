@@ -332,6 +332,7 @@ const BadInput kBadInputs[] = {
     {"bad_progress", "", "--progress sometimes", "--progress must be auto, always or never"},
     {"grid_view_without_grid", "", "--view grid", "--view grid shows the adaptive grid's squares"},
     {"spp_and_grid", "", "--spp 4 --subsample 8", "--spp traces every sample"},
+    {"adaptive_spp_without_spp", "", "--adaptive-spp", "--adaptive-spp chooses the pixels"},
 };
 
 INSTANTIATE_TEST_SUITE_P(Bad, CliErrors, ::testing::ValuesIn(kBadInputs),

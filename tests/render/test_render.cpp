@@ -465,6 +465,58 @@ TEST(AntiAliasing, StratifiedSamplesConvergeAndAreTheSameAtAnyThreadCount) {
     EXPECT_THROW(FrameRenderer(scene, bad), Error);
 }
 
+// Adaptive anti-aliasing: the one-ray frame through the primary mode, then every sample of the
+// pixels at its edges. A supersampled pixel is --spp's own, every other the one-ray frame's; the
+// marks fall on silhouettes and shadow edges, not on smooth shading; the same bytes at any
+// thread count; closer to the many-sample image than one ray, at a fraction of the samples.
+TEST(AntiAliasing, AdaptiveSamplesOnlyTheEdgesAndKeepsTheirFullSamples) {
+    auto scene = test::cachedScene(test::sourcePath("assets/scenes/scene3.json"));
+    auto options = [&](int spp, bool adaptive, unsigned threads) {
+        FrameOptions opt;
+        opt.width = 160;
+        opt.height = 120;
+        opt.spp = spp;
+        opt.adaptiveSpp = adaptive;
+        opt.threads = threads;
+        opt.trace.textures = false;  // textures at this size are detail nearly everywhere
+        return opt;
+    };
+    FrameRenderer one(scene, options(1, false, 2)), every(scene, options(16, false, 2));
+    const Rgba8Image single = toRgba8(one.render().color), full = toRgba8(every.render().color);
+    FrameRenderer adaptive(scene, options(16, true, 2));
+    const FrameBuffers& b = adaptive.render();
+    EXPECT_EQ(test::nonFinitePixels(b.color), 0u);
+    const Rgba8Image got = toRgba8(b.color);
+    const std::vector<std::uint8_t>& marked = adaptive.supersampledPixels();
+    ASSERT_EQ(marked.size(), std::size_t(160 * 120));
+    std::size_t count = 0, silhouettes = 0, unmarkedSilhouettes = 0;
+    for (std::size_t i = 0; i < marked.size(); ++i) {
+        const auto px = [&](const Rgba8Image& img) {
+            return std::vector<std::uint8_t>(img.bytes.begin() + std::ptrdiff_t(4 * i),
+                                             img.bytes.begin() + std::ptrdiff_t(4 * i + 4));
+        };
+        ASSERT_EQ(px(got), px(marked[i] ? full : single)) << "pixel " << i;
+        count += marked[i];
+        // A pixel whose right neighbour shows another object is a silhouette: always marked.
+        if (i % 160 != 159 && one.buffers().ids[i] != one.buffers().ids[i + 1]) {
+            ++silhouettes;
+            unmarkedSilhouettes += !marked[i];
+        }
+    }
+    EXPECT_EQ(adaptive.stats().supersampled, count);
+    EXPECT_GT(silhouettes, 100u);
+    EXPECT_EQ(unmarkedSilhouettes, 0u);
+    EXPECT_LT(count, marked.size() * 3 / 4) << "smooth shading is not an edge";
+    EXPECT_GT(count, marked.size() / 50);
+    for (unsigned threads : {1u, 3u}) {
+        FrameRenderer other(scene, options(16, true, threads));
+        EXPECT_TRUE(toRgba8(other.render().color).bytes == got.bytes) << threads << " threads";
+    }
+    FrameRenderer manyR(scene, options(256, false, 2));
+    const Rgba8Image many = toRgba8(manyR.render().color);
+    EXPECT_GT(compareImages(got, many).psnr, compareImages(single, many).psnr + 6.0);
+}
+
 TEST(Views, EachDebugViewIsFiniteAndDistinct) {
     auto scene = test::cachedScene(test::sourcePath("assets/scenes/default.json"));
     FrameBuffers b = renderWith(scene, FrameOptions{});
