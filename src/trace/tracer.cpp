@@ -67,7 +67,11 @@ void Tracer::setCamera(const Camera& camera) {
 
 void Tracer::sceneChanged() {
     shadowScene_ = ShadowScene(scene_);
-    if (options_.occluderLists && options_.anyHitShadows) lists_ = OccluderLists(scene_);
+    // Moved objects invalidate the lists. Made again where that costs about a millisecond (an
+    // animated frame pays it); larger animated scenes shadow through the BVH.
+    const bool small = scene_.bounded.size() * scene_.lights.size() <= 4096;
+    lists_ = options_.occluderLists && options_.anyHitShadows && small ? OccluderLists(scene_)
+                                                                       : OccluderLists();
     setCamera(camera_);
 }
 

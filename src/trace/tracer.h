@@ -120,7 +120,8 @@ class Tracer {
     // Sets the camera of the primary rays and precomputes their per-object constants.
     void setCamera(const Camera& camera);
     // The scene's objects moved and its BVH was rebuilt (animation): the lane kernels' copies of
-    // the geometry and the per-frame constants are made again.
+    // the geometry and the per-frame constants are made again, and the occluder lists where they
+    // are small (up to 4,096 light and object pairs; larger scenes' are dropped while they move).
     void sceneChanged();
     const Camera& camera() const { return camera_; }
     const Scene& scene() const { return scene_; }
