@@ -207,7 +207,10 @@ int Bvh::buildNode(BuildItem* items, std::vector<BvhNode>& nodes, std::uint32_t 
         _mm_store_si128(reinterpret_cast<__m128i*>(bin),
                         _mm_cvttps_epi32(_mm_mul_ps(_mm_sub_ps(c, origin), scale)));
         for (int axis = 0; axis < 3; ++axis) {
-            const int b = std::min(kBins - 1, bin[axis]);
+            // Clamped at both ends: a centroid that the scale turns to NaN or past the int range
+            // (a subnormal or overflowing extent, from a model's extreme coordinates) converts
+            // to INT_MIN.
+            const int b = std::clamp(bin[axis], 0, kBins - 1);
             AxisBins& ab = bins[axis];
             if (ab.used >> b & 1u) {
                 extendBox(ab.lo[b], ab.hi[b], lo, hi);

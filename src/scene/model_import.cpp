@@ -11,10 +11,14 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <functional>
+#include <iterator>
 
 #include "core/image.h"
+#include "scene/ply_check.h"
 
 namespace paprsek {
 
@@ -116,6 +120,22 @@ class Reader {
         throw SceneError(at_, "cannot read " + what_ + " file " + path_ + ": " + why);
     }
 
+    // A file that opens as PLY (whatever its name: the reader goes by content too) is checked
+    // whole before the reader sees it (scene/ply_check.h).
+    void checkPly() const {
+        std::ifstream in(path_, std::ios::binary);
+        char magic[4] = {};
+        in.read(magic, 4);
+        if (in.gcount() < 4 || std::memcmp(magic, "ply", 3) != 0 ||
+            (magic[3] != '\n' && magic[3] != '\r'))
+            return;
+        in.seekg(0);
+        const std::string bytes((std::istreambuf_iterator<char>(in)),
+                                std::istreambuf_iterator<char>());
+        const std::string why = plyProblem(bytes);
+        if (!why.empty()) fail("not a PLY file paprsek reads: " + why);
+    }
+
     ImportedModel read() {
         std::error_code ec;
         if (!std::filesystem::is_regular_file(path_, ec)) fail("no such file");
@@ -125,6 +145,7 @@ class Reader {
         if (type.rfind("UTF-16", 0) == 0 || type == "an empty file") fail(type);
         if (!type.empty() && type != "JSON text")  // an image, an archive, a program: not read
             fail(type + ", not a model format paprsek reads (" + modelExtensions() + ")");
+        checkPly();
         // One importer a thread, kept: making one registers every reader and step (~15 ms).
         static thread_local Assimp::Importer importer;
         // The scene is let go after its parts are copied out, and the heap trimmed: paprsek keeps

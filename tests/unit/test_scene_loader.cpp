@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "geometry/mesh.h"
+#include "scene/ply_check.h"
 #include "test_util.h"
 
 namespace paprsek {
@@ -258,6 +259,48 @@ TEST(SceneLoader, ObjMeshLoadsWithItsTextureCoordinates) {
     EXPECT_EQ(m->data->uvs.size(), m->data->positions.size());
     // Scaled by 0.9 about the origin of its file: the apex stands 1.35 high.
     EXPECT_NEAR(m->data->bounds.hi.y, 1.35f, 1e-5f);
+}
+
+}  // namespace
+}  // namespace paprsek
+
+namespace paprsek {
+namespace {
+
+// The PLY check before the model reader (scene/ply_check.h): what fuzz_ply found the reader
+// crash on is refused in words, and every well-formed file of each format passes.
+TEST(PlyCheck, RefusesWhatTheReaderWouldReadPastAndPassesWellFormedFiles) {
+    const std::string header =
+        "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\n"
+        "property float y\nproperty float z\nelement face 1\nproperty list uchar int "
+        "vertex_indices\n"
+        "end_header\n";
+    std::string body(36, '\0');
+    body += char(3);
+    for (int i = 0; i < 3; ++i) body += std::string("\0\0\0\0", 4).replace(0, 1, 1, char(i));
+    EXPECT_EQ(plyProblem(header + body), "");
+    EXPECT_EQ(plyProblem(header + body.substr(0, body.size() - 1)),
+              "the body ends inside the face elements");
+    EXPECT_EQ(plyProblem(header + body.substr(0, 20)), "the body ends inside the vertex elements");
+    std::string big = header;
+    big.replace(big.find("little"), 6, "big");
+    EXPECT_EQ(plyProblem(big + body.substr(0, 36) + char(3) + std::string(12, '\0')), "");
+    std::string longList = header + body;
+    longList[header.size() + 36] = char(200);  // 200 indices where 3 are
+    EXPECT_EQ(plyProblem(longList), "the body ends inside the face elements");
+    const std::string ascii =
+        "ply\r\nformat ascii 1.0\r\ncomment quad\r\nelement vertex 4\r\nproperty float x\r\n"
+        "property float y\r\nproperty float z\r\nelement face 1\r\nproperty list uchar int v\r\n"
+        "end_header\r\n0 0 0\r\n1 0 0\r\n1 1 0\r\n0 1 0\r\n4 0 1 2 3\r\n";
+    EXPECT_EQ(plyProblem(ascii), "");
+    EXPECT_EQ(plyProblem(ascii.substr(0, ascii.size() - 4)),
+              "the body ends inside the face elements");
+    std::string type = ascii;
+    type.replace(type.find("float y"), 5, "floax");
+    EXPECT_EQ(plyProblem(type), "unknown property type \"floax\"");
+    EXPECT_EQ(plyProblem(ascii.substr(0, ascii.find("end_header"))), "no end_header");
+    EXPECT_NE(plyProblem("ply\nformat text 1.0\n"), "");
+    EXPECT_NE(plyProblem("ply\nformat ascii 1.0\nproperty float x\nend_header\n"), "");
 }
 
 }  // namespace
