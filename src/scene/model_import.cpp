@@ -120,15 +120,15 @@ class Reader {
         throw SceneError(at_, "cannot read " + what_ + " file " + path_ + ": " + why);
     }
 
-    // A file that opens as PLY (whatever its name: the reader goes by content too) is checked
-    // whole before the reader sees it (scene/ply_check.h).
+    // A file named .ply or that opens with "ply" (the reader goes by name and by content) is
+    // checked whole before the reader sees it (scene/ply_check.h).
     void checkPly() const {
         std::ifstream in(path_, std::ios::binary);
-        char magic[4] = {};
-        in.read(magic, 4);
-        if (in.gcount() < 4 || std::memcmp(magic, "ply", 3) != 0 ||
-            (magic[3] != '\n' && magic[3] != '\r'))
-            return;
+        char magic[3] = {};
+        in.read(magic, 3);
+        const bool opensAsPly = in.gcount() == 3 && std::memcmp(magic, "ply", 3) == 0;
+        if (!opensAsPly && extensionOf(path_) != "ply") return;
+        in.clear();
         in.seekg(0);
         const std::string bytes((std::istreambuf_iterator<char>(in)),
                                 std::istreambuf_iterator<char>());

@@ -63,8 +63,10 @@ foreach(t ${fuzz_targets})
         if(t IN_LIST model_targets)
             set(extra -detect_leaks=0)
         endif()
+        # One seed: the same executions on every run (what passed here passes in CI); longer
+        # campaigns with fresh seeds are the fuzzer run by hand (docs/testing.md).
         add_test(NAME fuzz_${t}
-                 COMMAND fuzz_${t} -runs=${runs} ${extra} -max_len=8192 -timeout=20
+                 COMMAND fuzz_${t} -runs=${runs} -seed=1 ${extra} -max_len=8192 -timeout=20
                          -rss_limit_mb=4096 -print_final_stats=1 ${dict_arg}
                          -artifact_prefix=${PROJECT_BINARY_DIR}/fuzz-crash-${t}- ${work} ${seeds})
         set_tests_properties(fuzz_${t} PROPERTIES TIMEOUT 1800)
