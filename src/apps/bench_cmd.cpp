@@ -3,7 +3,10 @@
 // reference, with the machine printed first. Configurations are named as on the render command
 // line ("trace --no-shadow-cache", "id-exact", "subsample 80x60", "embree"), so every row can
 // be reproduced with `paprsek render`.
+#include <unistd.h>
+
 #include <algorithm>
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -450,13 +453,14 @@ void printRecord(const Record& r) {
 
 // What a scene costs before its first frame: reading and parsing the file, building the scene
 // (objects, checks, BVH), and the BVH alone against Embree's over the same objects.
-std::shared_ptr<const Scene> loadTimed(const std::string& path, Load& load) {
+std::shared_ptr<const Scene> loadTimed(const std::string& path, const std::string& name,
+                                       Load& load) {
     auto t0 = std::chrono::steady_clock::now();
     SceneDesc desc = loadSceneOrDefault(path);
     load.parseMs = msSince(t0);
     auto scene = std::make_shared<const Scene>(buildRenderableScene(std::move(desc)));
     load.buildMs = msSince(t0) - load.parseMs;
-    load.scene = std::filesystem::path(path).stem().string();
+    load.scene = name;
     load.objects = scene->objects.size();
     // The BVH: the median of three builds over the bounded objects' boxes; Embree's the same
     // (its device, geometry and rtcCommitScene, as the peer's queries build them).
@@ -543,14 +547,45 @@ int run(const BenchArgs& args) {
             throw Error("bench: --only: unknown configuration \"" + o +
                         "\" (names as in the table, e.g. id-exact,primary rays)");
     std::vector<std::string> scenes = args.scenes;
-    if (scenes.empty())
+    if (scenes.empty()) {
         for (int n = 1; n <= 3; ++n)
             scenes.push_back(assetDir() + "/scenes/scene" + std::to_string(n) + ".json");
+        scenes.push_back("terrain:1000000");  // the large mesh
+    }
+    // Generated scenes, `terrain:N`: written to a temporary PLY, read as any model file, removed.
+    std::vector<std::filesystem::path> generated;
+    struct Remove {
+        std::vector<std::filesystem::path>& files;
+        ~Remove() {
+            std::error_code ec;
+            for (const auto& f : files) std::filesystem::remove(f, ec);
+        }
+    } removeAfter{generated};
+    std::vector<std::string> names;  // in the table: a file's stem, or terrainN
+    for (std::string& s : scenes) {
+        names.push_back(std::filesystem::path(s).stem().string());
+        if (s.rfind("terrain:", 0) != 0) continue;
+        const std::string count = s.substr(8);
+        long long triangles = 0;
+        const auto r = std::from_chars(count.data(), count.data() + count.size(), triangles);
+        if (r.ec != std::errc() || r.ptr != count.data() + count.size() || triangles < 2 ||
+            triangles > 100000000)
+            throw Error("bench: " + s +
+                        ": a generated terrain is terrain:N, N triangles from 2 "
+                        "to 100000000");
+        const std::filesystem::path file =
+            std::filesystem::temp_directory_path() /
+            ("paprsek-" + std::to_string(::getpid()) + "-terrain" + count + ".ply");
+        generateTerrain(triangles, file.string());
+        generated.push_back(file);
+        s = file.string();
+        names.back() = "terrain" + count;
+    }
     // Every scene is read before anything is measured: a bad one fails at once.
     std::vector<std::shared_ptr<const Scene>> loaded;
     std::vector<Load> loads(scenes.size());
     for (size_t i = 0; i < scenes.size(); ++i)
-        loaded.push_back(withCamera(loadTimed(scenes[i], loads[i]), base, "bench"));
+        loaded.push_back(withCamera(loadTimed(scenes[i], names[i], loads[i]), base, "bench"));
     if (!args.images.empty()) std::filesystem::create_directories(args.images);
 
     auto context = makeHeadlessContext(base.gl);
@@ -565,8 +600,8 @@ int run(const BenchArgs& args) {
                 countRows(args, context != nullptr, base, lightCounts, scenes.size()));
     Bench bench(args, base, context.get());
     for (size_t si = 0; si < scenes.size(); ++si)
-        benchScene(bench, args, base, std::filesystem::path(scenes[si]).stem().string(), loaded[si],
-                   context != nullptr, lightCounts, result.records);
+        benchScene(bench, args, base, names[si], loaded[si], context != nullptr, lightCounts,
+                   result.records);
     for (const Load& l : loads) printLoad(l);
     result.loads = loads;
     if (!args.json.empty()) writeFileAtomic(args.json, benchJson(result));
@@ -584,7 +619,9 @@ Command addBenchCommand(CLI::App& app) {
     auto args = std::make_shared<BenchArgs>();
     CLI::App* cmd = app.add_subcommand(
         "bench", "Benchmarks: fps, ms per phase and Mrays/s per scene and configuration");
-    cmd->add_option("scenes", args->scenes, "Scene files (JSON); the thesis's scenes 1-3 if none");
+    cmd->add_option("scenes", args->scenes,
+                    "Scene or model files, or terrain:N (a generated terrain of N triangles); "
+                    "the thesis's scenes 1-3 and terrain:1000000 if none");
     cmd->add_option("--warmup", args->warmup, "Untimed frames before each row")
         ->capture_default_str()
         ->check(cliRange(0, 1000));

@@ -19,6 +19,10 @@ Command addBenchCommand(CLI::App& app);
 Command addReportCommand(CLI::App& app);
 Command addCompletionCommand(CLI::App& app);
 
+// `paprsek generate terrain`: a rolling terrain of about `triangles` triangles as a binary PLY at
+// `out` (the bench's large-mesh scene).
+int generateTerrain(long long triangles, const std::string& out);
+
 // Exit codes shared by all subcommands.
 constexpr int kExitOk = 0;
 constexpr int kExitError = 1;

@@ -155,6 +155,8 @@ Image tiles(int w, int h) {
     return img;
 }
 
+}  // namespace
+
 // A rolling terrain of about `triangles` triangles as a binary PLY (the large-mesh scene of the
 // bench, docs/results.md): a height field of a few noise octaves over [-5, 5]^2, with its exact
 // normals and vertex colours by height, written atomically.
@@ -212,6 +214,8 @@ int generateTerrain(long long triangles, const std::string& out) {
     std::printf("generate: %s (%lld triangles, %dx%d vertices)\n", out.c_str(), faces, n, n);
     return kExitOk;
 }
+
+namespace {
 
 int generateTextures(const std::string& dir) {
     auto save = [&](const std::string& name, const Image& img) {

@@ -1020,6 +1020,29 @@ TEST_F(Cli, BenchRunsOnlyTheConfigurationsAskedFor) {
         << bad.output;
 }
 
+// terrain:N benches a generated terrain (the default set's large mesh) under its own name, and
+// leaves no file behind; a bad count is one line.
+TEST_F(Cli, BenchGeneratesTheTerrainItIsAskedFor) {
+    Result r =
+        run("bench terrain:2000 --size 64x48 --seconds 0 --warmup 0 --lights none --only "
+            "trace --json " +
+            path("terrain.json"));
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    auto json = nlohmann::json::parse(std::ifstream(path("terrain.json")));
+    ASSERT_EQ(json["records"].size(), 1u);
+    EXPECT_EQ(json["records"][0]["scene"], "terrain2000");
+    EXPECT_EQ(json["records"][0]["psnr_db"], nullptr) << "identical to its reference";
+    const std::size_t at = r.output.find("generate: ");
+    ASSERT_NE(at, std::string::npos) << r.output;
+    const std::string file = r.output.substr(at + 10, r.output.find(' ', at + 10) - at - 10);
+    EXPECT_FALSE(std::filesystem::exists(file)) << file;
+    Result bad = run("bench terrain:1");
+    EXPECT_EQ(bad.exitCode, 1);
+    EXPECT_EQ(bad.output,
+              "paprsek: bench: terrain:1: a generated terrain is terrain:N, N "
+              "triangles from 2 to 100000000\n");
+}
+
 // The depth and cost views say what their shades mean; -q says nothing.
 TEST_F(Cli, DataViewsPrintTheirLegend) {
     const std::string scene = test::sourcePath("assets/scenes/scene1.json");
