@@ -22,12 +22,13 @@ env -u PAPRSEK_ASSETS "$exe" info | grep -qxF "assets: $prefix/share/paprsek" ||
 env -u PAPRSEK_ASSETS "$exe" render "$prefix/share/paprsek/scenes/scene2.json" --size 64x48 -q \
     -o "$prefix/out.png"
 [ -s "$prefix/out.png" ] || fail "no image rendered from the installed scene"
-# bench's default scenes are the installed thesis scenes.
+# bench's default scenes are the installed thesis scenes and a generated terrain.
 out=$(env -u PAPRSEK_ASSETS "$exe" bench --size 32x24 --seconds 0 --warmup 0 --lights none \
       --only trace --gl osmesa)
 for n in 1 2 3; do
     grep -q "| scene$n | trace |" <<<"$out" || fail "bench did not run the installed scene$n"
 done
+grep -q "| terrain1000000 | trace |" <<<"$out" || fail "bench did not run its generated terrain"
 
 # The man page names every subcommand; the completion completes them, their options and words.
 for sub in render view sweep bench report info generate; do
