@@ -82,6 +82,13 @@ struct MedianTimes {
     }
 };
 
+// What --adaptive-spp did, for both summaries; empty without it.
+std::string adaptiveSummary(const FrameOptions& opt, const FrameStats& st) {
+    if (opt.spp == 1 || !opt.adaptiveSpp) return "";
+    return ", " + std::to_string(opt.spp) + " samples at " + std::to_string(st.supersampled) +
+           " edge pixels";
+}
+
 // The default report: one line a person reads (size, mode, time a frame, fps, Mrays/s), then
 // where the process's time went. -v gives the full counters instead of the first line.
 void printShortSummary(const RenderArgs& args, const FramePipeline& pipeline, const FrameStats& st,
@@ -90,11 +97,9 @@ void printShortSummary(const RenderArgs& args, const FramePipeline& pipeline, co
     std::string mode = primaryModeName(opt.primary);
     if (opt.primary != PrimaryMode::Trace && (opt.spp == 1 || opt.adaptiveSpp))
         mode += " via " + pipeline.idSourceName();
-    if (opt.spp > 1 && opt.adaptiveSpp)
-        mode += ", " + std::to_string(opt.spp) + " samples at " + std::to_string(st.supersampled) +
-                " edge pixels";
-    else if (opt.spp > 1)
+    if (opt.spp > 1 && !opt.adaptiveSpp)
         mode = "trace, " + std::to_string(opt.spp) + " samples a pixel";
+    mode += adaptiveSummary(opt, st);
     if (opt.grid.enabled()) mode += ", subsampled";
     const double mrays = t.traceMs > 0 ? double(st.rays.total()) / (t.traceMs * 1000.0) : 0.0;
     const double ms = t.total();
@@ -139,9 +144,7 @@ void printSummary(const RenderArgs& args, const FramePipeline& pipeline, const F
     if (opt.grid.enabled())
         primary += gridSummary(opt, st.grid, pipeline.hasIds() && opt.grid.idTest, t.presentMs);
     if (opt.pixelSize > 1) primary += ", pixel size " + std::to_string(opt.pixelSize);
-    if (opt.spp > 1 && opt.adaptiveSpp)
-        primary += ", " + std::to_string(opt.spp) + " samples at " +
-                   std::to_string(st.supersampled) + " edge pixels";
+    primary += adaptiveSummary(opt, st);
     const double mrays = t.traceMs > 0 ? double(st.rays.total()) / (t.traceMs * 1000.0) : 0.0;
     std::printf(
         "render: %dx%d, %u threads, %s%.1f ms (trace %.1f ms), primary %s, rays: %llu primary, "

@@ -273,13 +273,13 @@ struct ConvexRegion {
         }
         return true;
     }
-    // The same for an object: a world-space sphere by its ball, anything else by its box.
-    bool mayMeet(const Primitive& o) const {
-        if (!mayMeet(o.bounds)) return false;
-        if (shapeKind(o.shape) != ShapeKind::Sphere || !o.worldFromObject.isIdentity()) return true;
-        const Sphere& s = shapeAs<Sphere>(o.shape);
+    // The same for an object: its box, and a world-space sphere (ShadowScene::spheres: centre,
+    // radius; w < 0 for other objects) by its ball too.
+    bool mayMeet(const Aabb& bounds, const glm::vec4& sphere) const {
+        if (!mayMeet(bounds)) return false;
+        if (sphere.w < 0.0f) return true;
         for (int i = 0; i < count; ++i)
-            if (glm::dot(Vec3(planes[i]), s.center) - s.radius > planes[i].w) return false;
+            if (glm::dot(Vec3(planes[i]), Vec3(sphere)) - sphere.w > planes[i].w) return false;
         return true;
     }
 };
@@ -297,7 +297,8 @@ struct ConvexRegion {
 // of the four blocked points).
 bool FrameRenderer::shadowBetween(const GridSquare& sq, const GridSample* const c[4]) const {
     const std::uint32_t object = indexFromObjectId(c[0]->pixel.id);
-    if (!std::holds_alternative<Plane>(scene_->objects[object].prim.shape)) return false;
+    const Plane* own = std::get_if<Plane>(&scene_->objects[object].prim.shape);
+    if (!own) return false;
     const std::uint64_t lit = c[0]->split.lights;
     const Camera& camera = tracer_.camera();
     Vec3 p[4];  // around the quadrilateral: the corners 0, 1, 3, 2
@@ -311,13 +312,17 @@ bool FrameRenderer::shadowBetween(const GridSquare& sq, const GridSample* const 
     // The offset origins of shadow rays and the corners' rounding: a margin of the scene's scale.
     const float margin = 1e-4f * scene_->scale;
     const Vec3 centre = 0.25f * (p[0] + p[1] + p[2] + p[3]);
+    const std::vector<BvhNode>& nodes = scene_->bvh.nodes();
+    const std::vector<glm::vec4>& spheres = tracer_.shadowScene().spheres;
+    auto mayMeetObject = [&](const ConvexRegion& r, std::uint32_t o) {
+        return r.mayMeet(scene_->objects[o].prim.bounds, spheres[o]);
+    };
     for (std::size_t i = 0; i < scene_->lights.size(); ++i) {
         const bool litHere = lit & lightBit(i);
         const Vec3 l = scene_->lights[i].position;
         // A light behind the plane lights no point of it (the corners' key says so).
-        const Plane& own = shapeAs<Plane>(scene_->objects[object].prim.shape);
-        if (!litHere && (glm::dot(own.normal, l) - own.offset) *
-                                (glm::dot(own.normal, camera.position) - own.offset) <=
+        if (!litHere && (glm::dot(own->normal, l) - own->offset) *
+                                (glm::dot(own->normal, camera.position) - own->offset) <=
                             0.0f)
             continue;
         ConvexRegion r;
@@ -347,20 +352,20 @@ bool FrameRenderer::shadowBetween(const GridSquare& sq, const GridSample* const 
             for (const Vec3& q : p) below += glm::dot(pl->normal, q) < pl->offset;
             if (below != 0 && below != 5) return true;
         }
-        const std::vector<BvhNode>& nodes = scene_->bvh.nodes();
         auto enter = [&](std::uint32_t n) { return r.mayMeet(nodes[n].bounds); };
         auto leftFirst = [](std::uint32_t) { return false; };
         if (litHere) {
             if (scene_->bvh.search(enter, leftFirst, [&](std::uint32_t k) {
-                    return r.mayMeet(scene_->objects[scene_->bounded[k]].prim);
+                    return mayMeetObject(r, scene_->bounded[k]);
                 }))
                 return true;
             continue;
         }
         const bool covered = scene_->bvh.search(enter, leftFirst, [&](std::uint32_t k) {
-            const Primitive& o = scene_->objects[scene_->bounded[k]].prim;
+            const std::uint32_t index = scene_->bounded[k];
+            const Primitive& o = scene_->objects[index].prim;
             const ShapeKind kind = shapeKind(o.shape);
-            if ((kind != ShapeKind::Sphere && kind != ShapeKind::Box) || !r.mayMeet(o))
+            if ((kind != ShapeKind::Sphere && kind != ShapeKind::Box) || !mayMeetObject(r, index))
                 return false;
             TestCounter counter;
             for (const Vec3& q : p) {

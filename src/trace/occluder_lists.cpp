@@ -2,10 +2,9 @@
 
 #include <chrono>
 #include <cmath>
-#include <functional>
-#include <thread>
 
 #include "core/clock.h"
+#include "core/thread_pool.h"
 #include "scene/scene.h"
 
 namespace paprsek {
@@ -129,10 +128,16 @@ OccluderLists::OccluderLists(const Scene& scene, std::uint32_t most)
         std::size_t begin = 0, end = 0;
         std::vector<std::uint32_t> items, counts;
     };
-    const std::size_t threads = std::min<std::size_t>(
-        std::max(1u, std::thread::hardware_concurrency()), std::max<std::size_t>(1, slots / 4096));
+    const std::size_t wanted = std::max<std::size_t>(1, slots / 4096);  // 4,096 slots a part
+    ThreadPool pool(unsigned(std::min<std::size_t>(wanted, std::thread::hardware_concurrency())));
+    const std::size_t threads = pool.size();
     std::vector<Part> parts(threads);
-    auto build = [&](Part& part) {
+    for (std::size_t t = 0; t < threads; ++t) {
+        parts[t].begin = slots * t / threads;
+        parts[t].end = slots * (t + 1) / threads;
+    }
+    pool.run(threads, [&](std::size_t job, unsigned) {
+        Part& part = parts[job];
         std::vector<std::uint32_t> found;
         part.counts.reserve(part.end - part.begin);
         for (std::size_t slot = part.begin; slot < part.end; ++slot) {
@@ -149,15 +154,7 @@ OccluderLists::OccluderLists(const Scene& scene, std::uint32_t most)
             }
             part.counts.push_back(count);
         }
-    };
-    std::vector<std::thread> pool;
-    for (std::size_t t = 0; t < threads; ++t) {
-        parts[t].begin = slots * t / threads;
-        parts[t].end = slots * (t + 1) / threads;
-        if (t > 0) pool.emplace_back(build, std::ref(parts[t]));
-    }
-    build(parts[0]);
-    for (std::thread& t : pool) t.join();
+    });
     for (const Part& part : parts) {
         std::size_t at = 0;
         for (std::size_t slot = part.begin; slot < part.end; ++slot) {
