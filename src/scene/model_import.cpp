@@ -87,6 +87,22 @@ std::string firstLine(std::string s) {
     return s;
 }
 
+// A mesh's primitive types as its faces have them. The importer owns the scene and lets it be
+// changed between its steps; ReadFile hands it out as const.
+void recountPrimitiveTypes(const aiMesh& read) {
+    aiMesh& mesh = const_cast<aiMesh&>(read);
+    unsigned types = 0;
+    for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
+        const unsigned n = mesh.mFaces[f].mNumIndices;
+        if (n == 0) continue;  // an empty face (a PLY list of no indices): skipped later
+        types |= unsigned(n == 1   ? aiPrimitiveType_POINT
+                          : n == 2 ? aiPrimitiveType_LINE
+                          : n == 3 ? aiPrimitiveType_TRIANGLE
+                                   : aiPrimitiveType_POLYGON);
+    }
+    mesh.mPrimitiveTypes = types;
+}
+
 Vec3 vec(const aiVector3D& v) {
     return Vec3(v.x, v.y, v.z);
 }
@@ -162,9 +178,16 @@ class Reader {
         // no normals are made up (a mesh without them is shaded flat, as the file asks).
         // Nor are vertices joined: for an indexed format it finds nothing and costs 1.1 s a
         // million triangles, for OBJ and STL it saves memory at 1.2 s (docs/performance.md).
-        const unsigned flags = aiProcess_Triangulate | aiProcess_SortByPType | aiProcess_FlipUVs |
-                               aiProcess_ValidateDataStructure;
-        const aiScene* scene = importer.ReadFile(path_, flags);
+        // The steps run in two calls: a reader may mark a mesh's primitive types wrongly (assimp's
+        // PLY reader marks polygons in a file with none; its triangulation then stops the process
+        // on an assertion), so between them each mesh's types are recounted from its faces.
+        const aiScene* scene = importer.ReadFile(path_, aiProcess_ValidateDataStructure);
+        if (scene) {
+            for (unsigned m = 0; m < scene->mNumMeshes; ++m)
+                recountPrimitiveTypes(*scene->mMeshes[m]);
+            scene = importer.ApplyPostProcessing(aiProcess_Triangulate | aiProcess_SortByPType |
+                                                 aiProcess_FlipUVs);
+        }
         if (!scene) {
             std::string why = firstLine(importer.GetErrorString());
             if (why.find("No suitable reader") != std::string::npos)
