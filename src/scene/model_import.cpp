@@ -87,20 +87,24 @@ std::string firstLine(std::string s) {
     return s;
 }
 
-// A mesh's primitive types as its faces have them. The importer owns the scene and lets it be
-// changed between its steps; ReadFile hands it out as const.
+// A mesh's primitive types as its faces have them, its empty faces (a PLY list of no indices)
+// dropped. The importer owns the scene and lets it be changed between its steps; ReadFile hands
+// it out as const. Faces are swapped, not copied, so that each index array keeps one owner.
 void recountPrimitiveTypes(const aiMesh& read) {
     aiMesh& mesh = const_cast<aiMesh&>(read);
-    unsigned types = 0;
+    unsigned types = 0, kept = 0;
     for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
         const unsigned n = mesh.mFaces[f].mNumIndices;
-        if (n == 0) continue;  // an empty face (a PLY list of no indices): skipped later
+        if (n == 0) continue;
+        std::swap(mesh.mFaces[kept++], mesh.mFaces[f]);
         types |= unsigned(n == 1   ? aiPrimitiveType_POINT
                           : n == 2 ? aiPrimitiveType_LINE
                           : n == 3 ? aiPrimitiveType_TRIANGLE
                                    : aiPrimitiveType_POLYGON);
     }
-    mesh.mPrimitiveTypes = types;
+    mesh.mNumFaces = kept;
+    // A mesh left with no face is one type, so that no step splits or triangulates it.
+    mesh.mPrimitiveTypes = types ? types : unsigned(aiPrimitiveType_TRIANGLE);
 }
 
 Vec3 vec(const aiVector3D& v) {
