@@ -128,6 +128,9 @@ std::string plyProblem(std::string_view bytes) {
     // The body: every declared element in full.
     for (const Element& e : elements) {
         const std::string ends = "the body ends inside the " + e.name + " elements";
+        // A face listing no vertex: assimp's PLY reader frees memory it does not own on one.
+        const bool face = e.name == "face";
+        const char* emptyFace = "a face with no vertex indices";
         for (std::uint64_t n = 0; n < e.count; ++n) {
             for (const Property& p : e.properties) {
                 if (ascii) {
@@ -148,6 +151,7 @@ std::string plyProblem(std::string_view bytes) {
                     if (!readCount(t, items) || items > (1u << 20))
                         return "a list count \"" + std::string(t.substr(0, 12)) + "\" in the " +
                                e.name + " elements";
+                    if (items == 0 && face) return emptyFace;
                     for (std::uint64_t i = 0; i < items; ++i)
                         if (!token(t)) return ends;
                 } else if (p.countSize) {
@@ -158,6 +162,7 @@ std::string plyProblem(std::string_view bytes) {
                     pos += std::size_t(p.countSize);
                     if (items < 0 || items > (1 << 20))
                         return "a list count out of range in the " + e.name + " elements";
+                    if (items == 0 && face) return emptyFace;
                     if (std::uint64_t(bytes.size() - pos) <
                         std::uint64_t(items) * std::uint64_t(p.size))
                         return ends;

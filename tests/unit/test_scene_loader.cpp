@@ -288,6 +288,9 @@ TEST(PlyCheck, RefusesWhatTheReaderWouldReadPastAndPassesWellFormedFiles) {
     std::string longList = header + body;
     longList[header.size() + 36] = char(200);  // 200 indices where 3 are
     EXPECT_EQ(plyProblem(longList), "the body ends inside the face elements");
+    std::string emptyFace = header + body;
+    emptyFace[header.size() + 36] = char(0);  // a face of no indices, 12 bytes left over
+    EXPECT_EQ(plyProblem(emptyFace), "a face with no vertex indices");
     const std::string ascii =
         "ply\r\nformat ascii 1.0\r\ncomment quad\r\nelement vertex 4\r\nproperty float x\r\n"
         "property float y\r\nproperty float z\r\nelement face 1\r\nproperty list uchar int v\r\n"
@@ -298,6 +301,9 @@ TEST(PlyCheck, RefusesWhatTheReaderWouldReadPastAndPassesWellFormedFiles) {
     std::string type = ascii;
     type.replace(type.find("float y"), 5, "floax");
     EXPECT_EQ(plyProblem(type), "unknown property type \"floax\"");
+    std::string asciiEmpty = ascii;
+    asciiEmpty.replace(asciiEmpty.find("4 0 1 2 3"), 9, "0");
+    EXPECT_EQ(plyProblem(asciiEmpty), "a face with no vertex indices");
     EXPECT_EQ(plyProblem(ascii.substr(0, ascii.find("end_header"))), "no end_header");
     EXPECT_NE(plyProblem("ply\nformat text 1.0\n"), "");
     EXPECT_NE(plyProblem("ply\nformat ascii 1.0\nproperty float x\nend_header\n"), "");
