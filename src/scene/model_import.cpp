@@ -16,6 +16,7 @@
 #include <fstream>
 #include <functional>
 #include <iterator>
+#include <memory>
 
 #include "core/image.h"
 #include "scene/ply_check.h"
@@ -166,15 +167,22 @@ class Reader {
         if (!type.empty() && type != "JSON text")  // an image, an archive, a program: not read
             fail(type + ", not a model format paprsek reads (" + modelExtensions() + ")");
         checkPly();
-        // One importer a thread, kept: making one registers every reader and step (~15 ms).
-        static thread_local Assimp::Importer importer;
+        // One importer a thread, kept while its reads succeed: making one registers every reader
+        // and step (~15 ms). One whose read failed is let go: assimp's readers keep state across
+        // reads, and its PLY reader, after refusing a file, frees memory it no longer owns in a
+        // later read (found by fuzzing: a bad free in the next good file's read).
+        static thread_local std::unique_ptr<Assimp::Importer> kept;
+        if (!kept) kept = std::make_unique<Assimp::Importer>();
+        Assimp::Importer& importer = *kept;
         // The scene is let go after its parts are copied out, and the heap trimmed: paprsek keeps
         // freed memory (main.cpp's mallopt), and assimp's readers leave megabytes of transient
         // buffers behind, which a viewer that reloads a model would otherwise keep resident.
         struct Free {
             Assimp::Importer& importer;
+            bool read = false;
             ~Free() {
                 importer.FreeScene();
+                if (!read) kept.reset();
                 malloc_trim(0);
             }
         } freeAfter{importer};
@@ -198,6 +206,7 @@ class Reader {
                 fail("not a model format paprsek reads (" + modelExtensions() + ")");
             fail(why.empty() ? "parse error" : why);
         }
+        freeAfter.read = true;
         if (!scene->mRootNode) fail("no scene nodes");
         readMaterials(*scene);
         used_.assign(model_.materials.size(), -1);
