@@ -19,6 +19,7 @@
 #include <memory>
 
 #include "core/image.h"
+#include "scene/glb_check.h"
 #include "scene/ply_check.h"
 
 namespace paprsek {
@@ -157,6 +158,21 @@ class Reader {
         if (!why.empty()) fail("not a PLY file paprsek reads: " + why);
     }
 
+    // The same for a binary glTF container (scene/glb_check.h).
+    void checkGlb() const {
+        std::ifstream in(path_, std::ios::binary);
+        char magic[4] = {};
+        in.read(magic, 4);
+        const bool opensAsGlb = in.gcount() == 4 && std::memcmp(magic, "glTF", 4) == 0;
+        if (!opensAsGlb && extensionOf(path_) != "glb") return;
+        in.clear();
+        in.seekg(0);
+        const std::string bytes((std::istreambuf_iterator<char>(in)),
+                                std::istreambuf_iterator<char>());
+        const std::string why = glbProblem(bytes);
+        if (!why.empty()) fail("not a binary glTF file paprsek reads: " + why);
+    }
+
     ImportedModel read() {
         std::error_code ec;
         if (!std::filesystem::is_regular_file(path_, ec)) fail("no such file");
@@ -167,6 +183,7 @@ class Reader {
         if (!type.empty() && type != "JSON text")  // an image, an archive, a program: not read
             fail(type + ", not a model format paprsek reads (" + modelExtensions() + ")");
         checkPly();
+        checkGlb();
         // One importer a thread, kept while its reads succeed: making one registers every reader
         // and step (~15 ms). One whose read failed is let go: assimp's readers keep state across
         // reads, and its PLY reader, after refusing a file, frees memory it no longer owns in a

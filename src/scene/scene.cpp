@@ -307,6 +307,35 @@ void checkRenderable(const SceneDesc& desc, const Scene& scene) {
                          "to \"lights\"");
     const Vec3 eye = desc.camera.position;
     const SourceLoc& where = desc.camera.loc.line > 0 ? desc.camera.loc : desc.loc;
+    // Geometry, camera and lights within a billion units of the origin: the tracer's products of
+    // three coordinates (a triangle's distance, a box's slabs) then stay finite in float, where a
+    // vertex at 1e37 (a fuzzed glTF) made pixels NaN. At that distance float resolves 64 units
+    // anyway.
+    constexpr float kReach = 1e9f;
+    auto tooFar = [](const std::string& what, float reach) {
+        char text[160];
+        std::snprintf(text, sizeof text,
+                      "%s reaches %.3g units from the origin, beyond the 1e9 within which "
+                      "paprsek's float geometry stays finite; scale the scene down",
+                      what.c_str(), double(reach));
+        return std::string(text);
+    };
+    for (size_t i = 0; i < scene.objects.size() && i < desc.objects.size(); ++i) {
+        const Primitive& p = scene.objects[i].prim;
+        if (!p.bounded() || p.bounds.empty()) continue;
+        const float reach = std::max(maxAbs(p.bounds.lo), maxAbs(p.bounds.hi));
+        if (!(reach <= kReach)) {
+            const ObjectDesc& o = desc.objects[i];
+            throw SceneError(o.loc, tooFar("the " + std::string(typeName(o.type)) +
+                                               (o.name.empty() ? "" : " \"" + o.name + "\""),
+                                           reach));
+        }
+    }
+    if (maxAbs(eye) > kReach) throw SceneError(where, tooFar("the camera", maxAbs(eye)));
+    for (const LightDesc& l : desc.lights)
+        if (maxAbs(l.position) > kReach)
+            throw SceneError(l.loc.line > 0 ? l.loc : desc.lightsLoc,
+                             tooFar("a light", maxAbs(l.position)));
     // Inside a solid: the eye lies strictly within one of the spans of a line through it.
     const Ray line{eye, glm::normalize(desc.camera.lookAt - eye)};
     const float margin = 1e-5f * scene.scale;

@@ -266,6 +266,14 @@ const BadInput kBadInputs[] = {
      " \"objects\": [{\"type\": \"box\"}, {\"type\": \"sphere\", \"name\": \"ball\", \"radius\": "
      "2}]}",
      "", "bad.json:1:12: scene: the camera at (0, 0, 0.5) is inside the sphere \"ball\" at "},
+    {"object_beyond_reach",
+     "{\"lights\": [{\"position\": [0, 5, 0]}],\n"
+     " \"objects\": [{\"type\": \"sphere\"}, {\"type\": \"sphere\", \"center\": [0, -3e9, 0]}]}",
+     "", "bad.json:2:34: scene: the sphere reaches 3e+09 units from the origin, beyond the 1e9"},
+    {"light_beyond_reach",
+     "{\"lights\": [{\"position\": [0, 5, 0]}, {\"position\": [0, 5, 2e10]}],\n"
+     " \"objects\": [{\"type\": \"sphere\"}]}",
+     "", "bad.json:1:38: scene: a light reaches 2e+10 units from the origin"},
     {"collinear_triangle",
      "{\"objects\": [{\"type\": \"mesh\", \"vertices\": [[0,0,0], [1,1,1], [2,2,2]],\n"
      "  \"triangles\": [[0, 1, 2]]}]}",

@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "geometry/mesh.h"
+#include "scene/glb_check.h"
 #include "scene/ply_check.h"
 #include "test_util.h"
 
@@ -307,6 +308,38 @@ TEST(PlyCheck, RefusesWhatTheReaderWouldReadPastAndPassesWellFormedFiles) {
     EXPECT_EQ(plyProblem(ascii.substr(0, ascii.find("end_header"))), "no end_header");
     EXPECT_NE(plyProblem("ply\nformat text 1.0\n"), "");
     EXPECT_NE(plyProblem("ply\nformat ascii 1.0\nproperty float x\nend_header\n"), "");
+}
+
+}  // namespace
+}  // namespace paprsek
+
+namespace paprsek {
+namespace {
+
+// The GLB check before the model reader: a container whose chunks leave the file, or whose header
+// lies about its length, is refused in words; a well-formed one passes.
+TEST(GlbCheck, RefusesChunksPastTheStatedLengthAndPassesAWellFormedContainer) {
+    auto u32 = [](std::uint32_t v) {
+        std::string s(4, '\0');
+        for (int i = 0; i < 4; ++i) s[std::size_t(i)] = char(v >> (8 * i) & 0xff);
+        return s;
+    };
+    const std::string json = "{\"asset\":{\"version\":\"2.0\"}}     ";  // 32 bytes, padded
+    const std::string bin(8, '\0');
+    auto glb = [&](std::uint32_t length, std::uint32_t jsonSize) {
+        return "glTF" + u32(2) + u32(length) + u32(jsonSize) + "JSON" + json + u32(8) +
+               std::string("BIN\0", 4) + bin;
+    };
+    const std::uint32_t total = 12 + 8 + 32 + 8 + 8;
+    EXPECT_EQ(glbProblem(glb(total, 32)), "");
+    EXPECT_EQ(glbProblem(glb(total, 0x9e000630u)), "the JSON chunk runs past the stated length");
+    EXPECT_EQ(glbProblem(glb(total + 2, 32)), "a stated length of 70 bytes in a file of 68");
+    EXPECT_EQ(glbProblem(glb(total, 30)), "the second chunk is not of type BIN");
+    std::string v1 = glb(total, 32);
+    v1[4] = 1;
+    EXPECT_EQ(glbProblem(v1), "version 1 (paprsek reads glTF 2)");
+    EXPECT_EQ(glbProblem("glTF"), "no 12-byte header opening with \"glTF\"");
+    EXPECT_EQ(glbProblem(glb(total, 32) + u32(0) + "BIN"), "");  // bytes past the length: unread
 }
 
 }  // namespace
