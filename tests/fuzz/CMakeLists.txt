@@ -24,14 +24,19 @@ endforeach()
 
 foreach(t ${fuzz_targets})
     set(seeds ${corpus_root}/${t} ${CMAKE_CURRENT_SOURCE_DIR}/seeds/${t})
+    # Each kept regression has its expectations (outcome, time, memory) in expect/<target>/.
+    set(expected)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${t})
         list(APPEND seeds ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${t})
+        set(expected --expectations ${CMAKE_CURRENT_SOURCE_DIR}/expect/${t}
+                     ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${t})
     endif()
     add_executable(fuzz_${t}_replay fuzz_${t}.cpp fuzz_util.cpp replay_main.cpp)
     target_link_libraries(fuzz_${t}_replay PRIVATE paprsek_core paprsek_warnings)
     target_include_directories(fuzz_${t}_replay PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
     target_compile_definitions(fuzz_${t}_replay PRIVATE PAPRSEK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-    add_test(NAME fuzz_${t}_replay COMMAND fuzz_${t}_replay ${seeds})
+    add_test(NAME fuzz_${t}_replay COMMAND fuzz_${t}_replay ${corpus_root}/${t}
+                                           ${CMAKE_CURRENT_SOURCE_DIR}/seeds/${t} ${expected})
     set_tests_properties(fuzz_${t}_replay PROPERTIES TIMEOUT 600)
 
     if(PAPRSEK_FUZZ)
@@ -63,10 +68,16 @@ foreach(t ${fuzz_targets})
         if(t IN_LIST model_targets)
             set(extra -detect_leaks=0)
         endif()
+        # Inputs up to 8 KiB, but whole shipped PNGs (up to 128 KiB) for the texture target, so
+        # that it mutates real files rather than their first 8 KiB.
+        set(max_len 8192)
+        if(t STREQUAL "texture")
+            set(max_len 262144)
+        endif()
         # One seed: the same executions on every run (what passed here passes in CI); longer
         # campaigns with fresh seeds are the fuzzer run by hand (docs/testing.md).
         add_test(NAME fuzz_${t}
-                 COMMAND fuzz_${t} -runs=${runs} -seed=1 ${extra} -max_len=8192 -timeout=20
+                 COMMAND fuzz_${t} -runs=${runs} -seed=1 ${extra} -max_len=${max_len} -timeout=20
                          -rss_limit_mb=4096 -print_final_stats=1 ${dict_arg}
                          -artifact_prefix=${PROJECT_BINARY_DIR}/fuzz-crash-${t}- ${work} ${seeds})
         set_tests_properties(fuzz_${t} PROPERTIES TIMEOUT 1800)

@@ -16,9 +16,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     std::shared_ptr<const Scene> scene;
     try {
         scene = std::make_shared<const Scene>(buildRenderableScene(loadSceneDesc(file)));
-    } catch (const Error&) {
-        return 0;
+    } catch (const Error& e) {
+        return fuzz::refused(e);
     }
     fuzz::traceSmallFrame(std::move(scene));
-    return 0;
+    return fuzz::accepted();
 }

@@ -21,11 +21,11 @@ inline int meshFile(const char* name, const std::uint8_t* data, std::size_t size
     try {
         scene = std::make_shared<const Scene>(
             buildRenderableScene(parseSceneDesc(text, "fuzz.json", "")));
-    } catch (const Error&) {
-        return 0;
+    } catch (const Error& e) {
+        return refused(e);
     }
     traceSmallFrame(std::move(scene));
-    return 0;
+    return accepted();
 }
 
 }  // namespace paprsek::fuzz

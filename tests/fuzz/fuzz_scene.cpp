@@ -32,9 +32,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     try {
         SceneDesc desc = parseSceneDesc(text, "fuzz.json", PAPRSEK_SOURCE_DIR "/assets/scenes");
         scene = std::make_shared<const Scene>(buildRenderableScene(desc));
-    } catch (const Error&) {
-        return 0;  // refused with a message: what a user sees
+    } catch (const Error& e) {
+        return fuzz::refused(e);  // refused with a message: what a user sees
     }
     fuzz::traceSmallFrame(std::move(scene));
-    return 0;
+    return fuzz::accepted();
 }

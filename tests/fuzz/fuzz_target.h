@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <exception>
 #include <memory>
 #include <string>
 
@@ -24,6 +25,18 @@ namespace paprsek::fuzz {
 [[noreturn]] inline void fail(const std::string& what) {
     std::fprintf(stderr, "fuzz: %s\n", what.c_str());
     std::abort();
+}
+
+// What the last input came to: "accepted", or "refused: " and the error's words. The replay
+// checks it against a kept regression's expectations (replay_main.cpp).
+std::string& outcome();
+inline int accepted() {
+    outcome() = "accepted";
+    return 0;
+}
+inline int refused(const std::exception& e) {
+    outcome() = std::string("refused: ") + e.what();
+    return 0;
 }
 
 // A file of this process's own holding `bytes` (the OBJ and texture paths read files).

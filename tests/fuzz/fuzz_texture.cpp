@@ -11,8 +11,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     Image image;
     try {
         image = readImageFloat(path);
-    } catch (const Error&) {
-        return 0;
+    } catch (const Error& e) {
+        return fuzz::refused(e);
     }
     if (image.width() <= 0 || image.height() <= 0) fuzz::fail("an image without pixels");
     for (bool clamp : {false, true}) {
@@ -25,5 +25,5 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                 fuzz::fail("a texel outside [0, 1]");
         }
     }
-    return 0;
+    return fuzz::accepted();
 }

@@ -1,5 +1,6 @@
 #include <unistd.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
@@ -8,10 +9,18 @@
 
 namespace paprsek::fuzz {
 
+std::string& outcome() {
+    static std::string last;
+    return last;
+}
+
 std::string writeScratch(const char* name, const std::uint8_t* data, std::size_t size) {
     static const std::filesystem::path dir = [] {
-        auto d =
-            std::filesystem::temp_directory_path() / ("paprsek-fuzz-" + std::to_string(::getpid()));
+        // The process id at a fixed width: the scene text that names the file is then as long
+        // on every run, and so are the loops that read it (libFuzzer counts their iterations).
+        char name[32];
+        std::snprintf(name, sizeof name, "paprsek-fuzz-%010d", int(::getpid()));
+        auto d = std::filesystem::temp_directory_path() / name;
         std::filesystem::create_directories(d);
         return d;
     }();
