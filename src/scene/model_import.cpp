@@ -1,5 +1,6 @@
 #include "scene/model_import.h"
 
+#include <assimp/BaseImporter.h>
 #include <assimp/material.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
@@ -17,6 +18,7 @@
 #include <functional>
 #include <iterator>
 #include <memory>
+#include <set>
 
 #include "core/image.h"
 #include "scene/glb_check.h"
@@ -173,6 +175,28 @@ class Reader {
         if (!why.empty()) fail("not a binary glTF file paprsek reads: " + why);
     }
 
+    // Where two or more of assimp's readers claim the file's extension (.gltf and .glb: its
+    // glTF 1 and glTF 2 readers), it asks each whether the content is theirs, and when none says
+    // so it tries the file on every other reader by content. A .gltf that was no glTF then
+    // reached its Quick3D reader, which asked for a 2 TB allocation (found by fuzzing). paprsek
+    // asks the claiming readers itself and refuses the file when none recognises it.
+    void checkClaimed(Assimp::Importer& importer) const {
+        const std::string ext = extensionOf(path_);
+        int claims = 0;
+        bool recognised = false;
+        for (std::size_t i = 0; i < importer.GetImporterCount(); ++i) {
+            Assimp::BaseImporter* reader = importer.GetImporter(i);
+            std::set<std::string> extensions;
+            reader->GetExtensionList(extensions);
+            if (!extensions.count(ext)) continue;
+            ++claims;
+            recognised = recognised || reader->CanRead(path_, importer.GetIOHandler(), false);
+        }
+        if (claims >= 2 && !recognised)
+            fail("not a ." + ext + " file: none of the readers for ." + ext +
+                 " recognises its content");
+    }
+
     ImportedModel read() {
         std::error_code ec;
         if (!std::filesystem::is_regular_file(path_, ec)) fail("no such file");
@@ -191,6 +215,7 @@ class Reader {
         static thread_local std::unique_ptr<Assimp::Importer> kept;
         if (!kept) kept = std::make_unique<Assimp::Importer>();
         Assimp::Importer& importer = *kept;
+        checkClaimed(importer);
         // The scene is let go after its parts are copied out, and the heap trimmed: paprsek keeps
         // freed memory (main.cpp's mallopt), and assimp's readers leave megabytes of transient
         // buffers behind, which a viewer that reloads a model would otherwise keep resident.
