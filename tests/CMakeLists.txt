@@ -39,10 +39,13 @@ paprsek_test(render_tests
     render/test_models.cpp
 )
 add_dependencies(render_tests paprsek_scenes)
-# Its own binary: it replaces the global operator new to count allocations.
+# Its own binary: it replaces the global operator new and wraps the C allocation functions of
+# every object linked into it, to count allocations.
 paprsek_test(alloc_tests
     render/test_alloc.cpp
 )
+target_link_options(alloc_tests PRIVATE
+    -Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=aligned_alloc,--wrap=posix_memalign)
 
 paprsek_test(gl_tests
     gl/test_gl.cpp

@@ -47,7 +47,7 @@ void ThreadPool::workerLoop(unsigned worker) {
     }
 }
 
-void ThreadPool::run(std::size_t count, const std::function<void(std::size_t, unsigned)>& fn) {
+void ThreadPool::run(std::size_t count, TaskRef fn) {
     if (count == 0) return;
     {
         std::lock_guard<std::mutex> lock(mutex_);

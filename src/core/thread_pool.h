@@ -8,12 +8,32 @@
 #include <condition_variable>
 #include <cstddef>
 #include <exception>
-#include <functional>
+#include <memory>
 #include <mutex>
 #include <thread>
+#include <type_traits>
 #include <vector>
 
 namespace paprsek {
+
+// What ThreadPool::run calls: a reference to any callable taking (task, worker), which neither
+// owns nor allocates (a std::function allocates for a lambda that captures more than two
+// references: one allocation a frame in the CPU ID pass, found by the allocation test). The
+// callable must outlive the run() it is passed to, as a lambda written in the call does.
+class TaskRef {
+  public:
+    template <class F, class = std::enable_if_t<!std::is_same_v<std::decay_t<F>, TaskRef>>>
+    TaskRef(F&& f) noexcept  // NOLINT(google-explicit-constructor): a lambda converts to it
+        : object_(const_cast<void*>(static_cast<const void*>(std::addressof(f)))),
+          call_([](void* object, std::size_t task, unsigned worker) {
+              (*static_cast<std::remove_reference_t<F>*>(object))(task, worker);
+          }) {}
+    void operator()(std::size_t task, unsigned worker) const { call_(object_, task, worker); }
+
+  private:
+    void* object_;
+    void (*call_)(void*, std::size_t, unsigned);
+};
 
 class ThreadPool {
   public:
@@ -26,7 +46,7 @@ class ThreadPool {
     unsigned size() const { return unsigned(workers_.size()) + 1; }
     // Runs fn(task, worker) for task in [0, count); the calling thread works too (worker 0).
     // Returns when all tasks are done; rethrows the first exception a task threw.
-    void run(std::size_t count, const std::function<void(std::size_t, unsigned)>& fn);
+    void run(std::size_t count, TaskRef fn);
     // The share of the latest job's tasks taken so far, 0 to 1 (1 before any job): for a
     // progress display, read from any thread while run() works.
     double progress() const {
@@ -44,7 +64,7 @@ class ThreadPool {
     std::mutex mutex_;
     std::condition_variable wake_;
     std::condition_variable done_;
-    const std::function<void(std::size_t, unsigned)>* job_ = nullptr;
+    const TaskRef* job_ = nullptr;
     std::size_t count_ = 0;
     std::atomic<std::size_t> next_{0};
     std::atomic<std::size_t> progressCount_{0};  // count_, for progress() from other threads

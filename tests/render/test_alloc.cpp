@@ -1,7 +1,8 @@
 // No allocation per frame: once a FrameRenderer has rendered a frame of a given size and mode,
-// the next frames allocate nothing (buffers, tiles, the grid's lattice and mesh, per-thread
-// states are all kept). This binary replaces the global operator new (every form) to count, only
-// while a frame is measured.
+// the next frame allocates nothing (buffers, tiles, the grid's lattice and mesh, per-thread
+// states are all kept), nor do the proxy plan and the CPU ID pass before it. This binary replaces
+// the global operator new (every form) and wraps malloc, calloc, realloc, aligned_alloc and
+// posix_memalign at link time, to count, only while a frame is measured.
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -25,16 +26,57 @@ std::atomic<long> g_allocations{0};
 std::atomic<bool> g_counting{false};
 }  // namespace
 
-// Every form is replaced, so that whatever allocates (a library's nothrow new, an alignas type's
-// aligned new) is counted and every block goes back the way it came (malloc and free; under
-// AddressSanitizer a block from its own nothrow new freed here was a reported mismatch).
+// The C allocation functions, wrapped at link time (tests/CMakeLists.txt: -Wl,--wrap=...): every
+// call from paprsek's code and the other objects linked into this binary comes here and is
+// counted; calls from shared libraries (libstdc++'s own, a GL driver's) are not.
+extern "C" {
+void* __real_malloc(std::size_t n);
+void* __real_calloc(std::size_t count, std::size_t n);
+void* __real_realloc(void* p, std::size_t n);
+void* __real_aligned_alloc(std::size_t align, std::size_t n);
+int __real_posix_memalign(void** out, std::size_t align, std::size_t n);
+}
+
 namespace {
-void* counted(std::size_t n, std::size_t align = 0) noexcept {
+void count() noexcept {
     if (g_counting.load(std::memory_order_relaxed))
         g_allocations.fetch_add(1, std::memory_order_relaxed);
+}
+}  // namespace
+
+extern "C" {
+void* __wrap_malloc(std::size_t n) {
+    count();
+    return __real_malloc(n);
+}
+void* __wrap_calloc(std::size_t count_, std::size_t n) {
+    count();
+    return __real_calloc(count_, n);
+}
+void* __wrap_realloc(void* p, std::size_t n) {
+    count();
+    return __real_realloc(p, n);
+}
+void* __wrap_aligned_alloc(std::size_t align, std::size_t n) {
+    count();
+    return __real_aligned_alloc(align, n);
+}
+int __wrap_posix_memalign(void** out, std::size_t align, std::size_t n) {
+    count();
+    return __real_posix_memalign(out, align, n);
+}
+}
+
+// Every form of operator new is replaced, so that whatever allocates (a library's nothrow new,
+// an alignas type's aligned new) is counted and every block goes back the way it came (malloc and
+// free; under AddressSanitizer a block from its own nothrow new freed here was a reported
+// mismatch).
+namespace {
+void* counted(std::size_t n, std::size_t align = 0) noexcept {
+    count();
     if (n == 0) n = 1;
-    if (align <= alignof(std::max_align_t)) return std::malloc(n);
-    return std::aligned_alloc(align, (n + align - 1) / align * align);
+    if (align <= alignof(std::max_align_t)) return __real_malloc(n);
+    return __real_aligned_alloc(align, (n + align - 1) / align * align);
 }
 void* countedOrThrow(std::size_t n, std::size_t align = 0) {
     if (void* p = counted(n, align)) return p;
@@ -134,19 +176,31 @@ TEST_P(SteadyFrame, AllocatesNothing) {
         CpuIdSource cpu(*scene, pool);
         IdBuffer ids;
         ProxyPlan plan;
-        planProxies(*scene, cam, TessOptions{}, plan);
-        cpu.render(cam, plan, ids);
         const bool hybrid = m.primary != PrimaryMode::Trace;
+        // A frame as the pipeline runs it: the proxy plan and the ID pass (here the CPU's ID
+        // source; a GL driver's own allocations are not paprsek's), then the CPU frame.
+        auto frame = [&](FrameRenderer& r) {
+            if (hybrid) {
+                planProxies(*scene, cam, TessOptions{}, plan);
+                cpu.render(cam, plan, ids);
+            }
+            r.render(hybrid ? &ids : nullptr, hybrid ? &plan : nullptr);
+        };
         g_allocations = 0;
         g_counting = true;
         FrameRenderer r(scene, opt);
-        r.render(hybrid ? &ids : nullptr, hybrid ? &plan : nullptr);  // sizes everything
+        frame(r);  // the first frame sizes everything
         g_counting = false;
         EXPECT_GT(g_allocations.load(), 0) << "setting up allocates: the counter counts";
-        r.render(hybrid ? &ids : nullptr, hybrid ? &plan : nullptr);
         g_allocations = 0;
         g_counting = true;
-        r.render(hybrid ? &ids : nullptr, hybrid ? &plan : nullptr);
+        void* volatile block = std::malloc(24);  // through the link-time wrapper (volatile:
+        std::free(block);                        // the pair is not optimised away)
+        g_counting = false;
+        EXPECT_EQ(g_allocations.load(), 1) << "malloc is counted";
+        g_allocations = 0;
+        g_counting = true;
+        frame(r);  // the next one allocates nothing
         g_counting = false;
         EXPECT_EQ(g_allocations.load(), 0);
     }
