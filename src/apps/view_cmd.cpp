@@ -22,6 +22,7 @@
 #include "apps/app_util.h"
 #include "apps/commands.h"
 #include "core/error.h"
+#include "frame/sample_accumulator.h"
 #include "frame/views.h"
 #include "gl/gl_objects.h"
 #include "gl/overlay.h"
@@ -46,7 +47,11 @@ struct ViewArgs {
     std::string screenshot;
     int leakCheck = 0;     // > 0: compare GL objects and memory at this frame and at the last
     std::string up = "y";  // how a model file given as the scene is read
-    FrameSettings frame;   // the first frame's; the keys change it from there
+    // Progressive refinement: while nothing changes, up to this many samples a pixel are
+    // averaged (0: off). Off under --frames (which measures the interactive frame) unless given.
+    int refine = 64;
+    bool refineGiven = false;
+    FrameSettings frame;  // the first frame's; the keys change it from there
     ViewArgs() {
         frame.size = "640x480";  // the window's
         frame.subsample = "8";   // 8-pixel squares (80x60 at 640x480)
@@ -109,6 +114,7 @@ const char* kHelp[] = {
     "R          reset the camera",
     "C          print the camera as scene JSON",
     "P          screenshot (paprsek-N.png)",
+    "B          refine at rest (jittered samples averaged) on/off",
     "[ ]        previous / next scene file in the scene's folder",
     "Drop       open a scene file dropped on the window",
 };
@@ -180,6 +186,9 @@ class Viewer {
     void move(double dt);
     void open();
     void frame(double dt);
+    // Progressive refinement's next sample, when nothing has changed since the last frame;
+    // false when the frame must be rendered afresh (and the samples were let go).
+    bool refineAtRest();
     void drawOsd();
     void screenshot(const std::string& path);
     static void onKey(GLFWwindow* w, int key, int, int action, int) {
@@ -221,6 +230,23 @@ class Viewer {
     FrameSetup setup_;
     int gridSquare_ = 8, view_ = 0;
     bool subsample_ = true, showGrid_ = false, animate_ = false, help_ = false, osd_ = true;
+    // Progressive refinement: what the shown frame depends on, as of the last frame; the
+    // samples averaged since it last changed; the most to average (the B key: 0 or --refine).
+    struct RestKey {
+        FrameOptions frame;
+        TessOptions tess;
+        Vec3 position{0.0f}, lookAt{0.0f}, up{0.0f};
+        float fovY = 0.0f;
+        int view = 0;
+        unsigned scene = 0;
+        bool animate = false;
+        bool operator==(const RestKey&) const = default;
+    };
+    RestKey restKey_;
+    bool restKeyValid_ = false;
+    unsigned sceneGeneration_ = 0;  // counts setScene (opened, reloaded, switched)
+    SampleAccumulator refine_;
+    int refineMax_ = 0;
     double time_ = 0.0;
     bool quit_ = false;
     int shots_ = 0;
@@ -281,6 +307,7 @@ std::string Viewer::sceneInFolder(int step) const {
 }
 
 void Viewer::setScene(std::shared_ptr<Scene> scene) {
+    ++sceneGeneration_;
     base_ = std::make_shared<const Scene>(*scene);
     scene_ = std::move(scene);
     animation_ = std::make_unique<SceneAnimation>(*base_);
@@ -407,6 +434,9 @@ void Viewer::sceneKey(int k) {
         case GLFW_KEY_R:
             resetCamera();
             break;
+        case GLFW_KEY_B:
+            refineMax_ = refineMax_ > 0 ? 0 : std::max(args_.refine, 64);
+            break;
         case GLFW_KEY_C: {
             const CameraDesc& c = camera_;
             std::printf(
@@ -483,18 +513,23 @@ void Viewer::frame(double dt) {
         pipeline_->sceneChanged();
     }
     pipeline_->setCamera(Camera::fromDesc(camera_, w, h));
-    pipeline_->render();
+    const bool refined = refineAtRest();
+    if (!refined) {
+        pipeline_->render();
+        stats_ = pipeline_->stats();
+        idMs_ = pipeline_->times().idMs + pipeline_->times().readbackMs;
+        traceMs_ = pipeline_->times().traceMs;
+    }
     const FrameBuffers& b = pipeline_->buffers();
-    stats_ = pipeline_->stats();
-    idMs_ = pipeline_->times().idMs + pipeline_->times().readbackMs;
-    traceMs_ = pipeline_->times().traceMs;
     const GridOptions& grid = pipeline_->setup().frame.grid;
 
     auto start = std::chrono::steady_clock::now();
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     const View view = kViews[view_];
     GlPresenter& presenter = *pipeline_->presenter();
-    if (view == View::Shaded)
+    if (refined)
+        presenter.draw(refine_.mean(), noMesh_);
+    else if (view == View::Shaded)
         presenter.draw(b.color, pipeline_->glFill() ? pipeline_->renderer().gridMesh() : noMesh_);
     else
         presenter.draw(makeViewImage(b, view, nullptr, &bounded_), noMesh_);
@@ -511,6 +546,31 @@ void Viewer::frame(double dt) {
     glFinish();
     presentMs_ =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+bool Viewer::refineAtRest() {
+    const FrameSetup& setup = pipeline_->setup();
+    RestKey key{setup.frame,  setup.tess, camera_.position, camera_.lookAt, camera_.up,
+                camera_.fovY, view_,      sceneGeneration_, animate_};
+    const bool rest = restKeyValid_ && key == restKey_;
+    restKey_ = key;
+    restKeyValid_ = true;
+    // The shaded view only, of a scene at rest; an animated one never rests.
+    if (!rest || refineMax_ == 0 || kViews[view_] != View::Shaded || animate_) {
+        refine_.clear();
+        return false;
+    }
+    if (refine_.count() == 0) refine_.reset(setup.frame.width, setup.frame.height);
+    if (refine_.count() >= refineMax_) {  // converged: shown again, nothing traced
+        idMs_ = traceMs_ = 0.0;
+        return true;
+    }
+    FrameRenderer& renderer = pipeline_->renderer();
+    refine_.add(renderer.renderSample(unsigned(refine_.count())).color);
+    stats_ = renderer.stats();
+    idMs_ = 0.0;
+    traceMs_ = stats_.traceMs;
+    return true;
 }
 
 void Viewer::drawOsd() {
@@ -540,6 +600,15 @@ void Viewer::drawOsd() {
     lines.push_back(std::string("view ") + kViewNames[view_] + ", textures " +
                     (setup_.frame.trace.textures ? "on" : "off") + ", animation " +
                     (animate_ ? "on" : "off"));
+    if (refineMax_ == 0)
+        lines.push_back("refine at rest: off (B)");
+    else if (refine_.count() == 0)
+        lines.push_back("refine at rest: up to " + std::to_string(refineMax_) +
+                        " samples a pixel once nothing moves (B)");
+    else
+        lines.push_back("refine at rest: " + std::to_string(refine_.count()) + " of " +
+                        std::to_string(refineMax_) + " samples a pixel" +
+                        (refine_.count() >= refineMax_ ? ", done" : "") + " (B)");
     lines.push_back("GL: " + glRenderer_);
     lines.push_back("H: help, O: hide this");
     if (help_)
@@ -596,6 +665,7 @@ int Viewer::leakReport() const {
 
 // The settings of the first frame, then the window, its callbacks, the overlay and the scene.
 void Viewer::open() {
+    refineMax_ = args_.frames > 0 && !args_.refineGiven ? 0 : args_.refine;
     setup_ = resolve(args_.frame, "view", 640, 480);
     const int w = setup_.frame.width, h = setup_.frame.height;
     if (w < 64 || h < 48 || w > 8192 || h > 8192)
@@ -701,6 +771,11 @@ int Viewer::run() {
             frameMs_.size(), setup_.frame.width, setup_.frame.height, ms,
             ms > 0 ? 1000.0 / ms : 0.0, median(idMsAll_), median(traceMsAll_), present,
             ms > 0 ? 100.0 * present / ms : 0.0);
+        if (refineMax_ > 0)
+            std::printf(
+                "view: the last frame averages %d of up to %d samples a pixel (refined "
+                "at rest)\n",
+                refine_.count(), refineMax_);
     }
     const int rc = args_.leakCheck > 0 ? leakReport() : kExitOk;
     // GL objects go before the window's context.
@@ -730,6 +805,13 @@ Command addViewCommand(CLI::App& app) {
         ->capture_default_str()
         ->check(cliRange(0, 10000000));
     cmd->add_option("--screenshot", args->screenshot, "Save the last frame as a PNG");
+    cmd->add_option("--refine", args->refine,
+                    "While nothing moves, average up to N jittered samples a pixel, traced, "
+                    "shown as they come (progressive refinement; 0: off; off with --frames "
+                    "unless given)")
+        ->capture_default_str()
+        ->check(cliRange(0, 4096))
+        ->each([args](const std::string&) { args->refineGiven = true; });
     cmd->add_option("--leak-check", args->leakCheck,
                     "Count GL objects and resident memory at this frame and at the last; exit 3 "
                     "if GL objects grew (with --frames and a --script that ends where it began)")

@@ -61,6 +61,47 @@ std::uint64_t sampleHash(int x, int y, int s) {
 
 }  // namespace
 
+Vec2 samplePoint(int x, int y, unsigned index) {
+    if (index == 0) return Vec2(0.5f);
+    // 1/phi2 and 1/phi2^2, phi2 the plastic number (x^3 = x + 1), in 32-bit fixed point: the
+    // sequence's points then wrap exactly (no float drift at large indices).
+    constexpr std::uint32_t a1 = 3242174889u, a2 = 2447445413u;
+    const std::uint64_t h = sampleHash(x, y, -1);
+    const std::uint32_t u = std::uint32_t(h) + a1 * index, v = std::uint32_t(h >> 32) + a2 * index;
+    return Vec2(float(u >> 8) * (1.0f / 16777216.0f), float(v >> 8) * (1.0f / 16777216.0f));
+}
+
+const FrameBuffers& FrameRenderer::renderSample(unsigned index) {
+    auto start = std::chrono::steady_clock::now();
+    for (Worker& w : workers_) {
+        w.state.stats = RayStats{};
+        w.state.counter = TestCounter{};
+    }
+    const int ts = options_.tileSize, width = options_.width, height = options_.height;
+    const int tilesX = (width + ts - 1) / ts;
+    const size_t tiles = size_t(tilesX) * size_t((height + ts - 1) / ts);
+    pool_.run(tiles, [&](std::size_t tile, unsigned worker) {
+        Worker& w = workers_[worker];
+        w.state.beginTile();
+        const int x0 = int(tile % size_t(tilesX)) * ts, y0 = int(tile / size_t(tilesX)) * ts;
+        for (int y = y0; y < std::min(y0 + ts, height); ++y)
+            for (int x = x0; x < std::min(x0 + ts, width); ++x) {
+                const Vec2 p = samplePoint(x, y, index);
+                store(x, y,
+                      tracer_.traceRay(tracer_.camera().rayThrough(float(x) + p.x, float(y) + p.y),
+                                       w.state));
+            }
+    });
+    stats_ = FrameStats{width, height, pool_.size(), 0.0, RayStats{}, PrimaryStats{}, GridStats{}};
+    for (Worker& w : workers_) {
+        w.state.stats.tests = w.state.counter.tests;
+        stats_.rays += w.state.stats;
+    }
+    stats_.traceMs =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    return buffers_;
+}
+
 // The mean of k x k stratified, jittered samples; the debug views take the middle stratum's.
 PixelSample FrameRenderer::supersampled(int x, int y, Worker& w) const {
     const int k = sampleSide_;

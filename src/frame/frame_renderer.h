@@ -51,6 +51,12 @@ struct FrameOptions {
     bool operator==(const FrameOptions&) const = default;
 };
 
+// Where in pixel (x, y) its sample `index` of a progressive refinement falls, each coordinate in
+// [0, 1): the centre for index 0; then the R2 sequence (the plastic number's low-discrepancy
+// points: any run of consecutive indices covers the pixel evenly), rotated per pixel by a hash
+// of (x, y), so that neighbouring pixels' errors do not line up into a pattern.
+Vec2 samplePoint(int x, int y, unsigned index);
+
 // The side k of the k x k strata of `spp` samples a pixel; 0 where spp is not a square >= 1.
 inline int sampleSide(int spp) {
     long long k = 1;
@@ -99,6 +105,11 @@ class FrameRenderer {
     // Renders with the scene's camera (or the last one set). The ID modes need the ID buffer
     // and the plan it was drawn from (for the re-trace band); trace needs neither.
     const FrameBuffers& render(const IdBuffer* ids = nullptr, const ProxyPlan* plan = nullptr);
+    // One sample of every pixel, traced through the point samplePoint(x, y, index) of it (the
+    // centre for index 0): the frames a progressive refinement averages (SampleAccumulator).
+    // Every pixel is traced, whatever the primary mode and the grid; the same image at any
+    // thread count.
+    const FrameBuffers& renderSample(unsigned index);
     void setCamera(const Camera& camera) { tracer_.setCamera(camera); }
     // Scene queries by another engine (the bench's Embree peer); nullptr: paprsek's own.
     void setQueries(const RayQueries* queries) { tracer_.setQueries(queries); }

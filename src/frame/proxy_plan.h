@@ -23,6 +23,7 @@ struct TessOptions {
     // Spheres as impostors: a quad whose fragments intersect the true sphere and write its depth
     // (no tessellation error; spheres under a transform, or around the camera, stay meshes).
     bool impostors = false;
+    bool operator==(const TessOptions&) const = default;
 };
 
 struct ProxyPart {

@@ -521,6 +521,42 @@ int countColour(const Rgba8Image& img, int r, int g, int b, int tol, int x0 = 0,
     return n;
 }
 
+// Progressive refinement: with the camera at rest the viewer averages jittered traced samples,
+// approaching a 256-sample image; any change lets the samples go and starts again.
+TEST_F(Cli, ViewRefinesAtRestTowardsTheSupersampledImageAndStartsAgainOnAChange) {
+    const std::string scene = test::sourcePath("assets/scenes/scene1.json");
+    const std::string size = " --size 160x120 --frames 40 ";
+    Result refined =
+        run("view " + scene + size + "--refine 32 --script o --screenshot " + path("refined.png"),
+            kXvfbPrefix);
+    ASSERT_EQ(refined.exitCode, 0) << refined.output;
+    // The first frame draws the interactive frame; the 39 after it rest: 32 samples, then done.
+    EXPECT_NE(refined.output.find("the last frame averages 32 of up to 32 samples a pixel"),
+              std::string::npos)
+        << refined.output;
+    // Under --frames refinement is off unless asked for: the interactive frame is measured.
+    Result plain =
+        run("view " + scene + size + "--script o --screenshot " + path("plain.png"), kXvfbPrefix);
+    ASSERT_EQ(plain.exitCode, 0) << plain.output;
+    EXPECT_EQ(plain.output.find("samples a pixel"), std::string::npos) << plain.output;
+    ASSERT_EQ(run("render " + scene + " --size 160x120 --spp 256 -o " + path("ref.png")).exitCode,
+              0);
+    const Rgba8Image ref = readImage8(path("ref.png"));
+    const double refinedDb = compareImages(readImage8(path("refined.png")), ref).psnr;
+    const double plainDb = compareImages(readImage8(path("plain.png")), ref).psnr;
+    EXPECT_GT(refinedDb, plainDb + 6.0) << "refined " << refinedDb << " dB, plain " << plainDb;
+    EXPECT_GT(refinedDb, 38.0);
+    // A change (textures off at frame 20) lets the samples go: frames 21 to 40 rest again.
+    std::string script = "o";
+    for (int i = 0; i < 18; ++i) script += " h";  // help on and off, hidden: no change
+    Result changed =
+        run("view " + scene + size + "--refine 32 --script '" + script + " t'", kXvfbPrefix);
+    ASSERT_EQ(changed.exitCode, 0) << changed.output;
+    EXPECT_NE(changed.output.find("the last frame averages 20 of up to 32 samples a pixel"),
+              std::string::npos)
+        << changed.output;
+}
+
 TEST_F(Cli, ViewShowsTheSceneAndItsOnScreenDisplay) {
     Result r = run("view --size 480x360 --frames 3 --screenshot " + path("a.png"), kXvfbPrefix);
     ASSERT_EQ(r.exitCode, 0) << r.output;
