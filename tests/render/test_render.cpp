@@ -12,6 +12,7 @@
 #include "frame/neighbours.h"
 #include "frame/primary_resolver.h"
 #include "frame/proxy_plan.h"
+#include "frame/sample_accumulator.h"
 #include "frame/views.h"
 #include "frame_test_util.h"
 #include "scene/animation.h"
@@ -463,6 +464,63 @@ TEST(AntiAliasing, StratifiedSamplesConvergeAndAreTheSameAtAnyThreadCount) {
     FrameOptions bad;
     bad.spp = 3;
     EXPECT_THROW(FrameRenderer(scene, bad), Error);
+}
+
+// Progressive refinement's samples (the viewer's, at rest): sample 0 is the pixel centre, 16
+// consecutive samples cover more of a pixel's 4x4 strata than random points would (a
+// low-discrepancy sequence), each sample frame is the same at any thread count, and their running
+// mean converges on the many-sample image as --spp does.
+TEST(AntiAliasing, RefinementSamplesCoverThePixelAndTheirMeanConverges) {
+    EXPECT_EQ(samplePoint(7, 3, 0), Vec2(0.5f));
+    // 16 consecutive samples fall in 13.9 of the 16 strata on average (16 random points: 10.3).
+    int strataHit = 0, runs = 0;
+    for (int x = 0; x < 640; x += 80)
+        for (int y = 0; y < 480; y += 60)
+            for (unsigned start : {1u, 100u, 4000u}) {
+                std::set<int> strata;
+                for (unsigned i = start; i < start + 16; ++i) {
+                    const Vec2 p = samplePoint(x, y, i);
+                    ASSERT_TRUE(p.x >= 0.0f && p.x < 1.0f && p.y >= 0.0f && p.y < 1.0f);
+                    strata.insert(int(p.x * 4.0f) * 4 + int(p.y * 4.0f));
+                }
+                strataHit += int(strata.size());
+                ++runs;
+            }
+    EXPECT_GT(double(strataHit) / runs, 12.5);
+    EXPECT_NE(samplePoint(3, 5, 1), samplePoint(4, 5, 1)) << "rotated per pixel";
+    auto scene = test::cachedScene(test::sourcePath("assets/scenes/scene1.json"));
+    FrameOptions opt;
+    opt.width = 160;
+    opt.height = 120;
+    opt.spp = 256;
+    opt.threads = 2;
+    const Rgba8Image many = toRgba8(FrameRenderer(scene, opt).render().color);
+    opt.spp = 1;
+    opt.primary = PrimaryMode::IdExact;  // ignored: every sample is traced
+    FrameRenderer r(scene, opt);
+    opt.threads = 3;
+    FrameRenderer three(scene, opt);
+    SampleAccumulator mean;
+    mean.reset(opt.width, opt.height);
+    double previous = 0.0;
+    for (unsigned i = 0; i < 16; ++i) {
+        const FrameBuffers& b = r.renderSample(i);
+        EXPECT_EQ(test::nonFinitePixels(b.color), 0u);
+        EXPECT_EQ(r.stats().rays.primary, std::uint64_t(160 * 120));
+        if (i == 5) {
+            EXPECT_TRUE(toRgba8(three.renderSample(5).color).bytes == toRgba8(b.color).bytes);
+        }
+        mean.add(b.color);
+        if (i == 0 || i == 3 || i == 15) {
+            const double psnr = compareImages(toRgba8(mean.mean()), many).psnr;
+            EXPECT_GT(psnr, previous + 3.0) << mean.count() << " samples";
+            previous = psnr;
+        }
+    }
+    EXPECT_GT(previous, 35.0);  // 16 samples
+    mean.clear();
+    mean.add(r.renderSample(0).color);
+    EXPECT_EQ(mean.count(), 1);
 }
 
 // Adaptive anti-aliasing: the one-ray frame through the primary mode, then every sample of the
