@@ -6,12 +6,14 @@
 
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
+#include <nlohmann/json.hpp>
 
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <deque>
 #include <filesystem>
+#include <fstream>
 #include <iomanip>
 #include <map>
 #include <memory>
@@ -47,6 +49,7 @@ struct ViewArgs {
     std::string screenshot;
     int leakCheck = 0;     // > 0: compare GL objects and memory at this frame and at the last
     std::string up = "y";  // how a model file given as the scene is read
+    std::string state;     // --state: where to write the viewer's state as JSON at the end
     // Progressive refinement: while nothing changes, up to this many samples a pixel are
     // averaged (0: off). Off under --frames (which measures the interactive frame) unless given.
     int refine = 64;
@@ -58,8 +61,13 @@ struct ViewArgs {
     }
 };
 
-// A --script token that resizes the window instead of pressing a key.
+// --script tokens that resize the window, or stand for the mouse, instead of pressing a key:
+// the wheel one notch closer or farther, a drag of 100 pixels left, right, up or down (through
+// the same orbit and dolly code as the mouse's).
 constexpr int kScriptResize = -100;
+constexpr int kScriptWheelUp = -101, kScriptWheelDown = -102;
+constexpr int kScriptDragLeft = -103, kScriptDragRight = -104, kScriptDragUp = -105,
+              kScriptDragDown = -106;
 
 // Resident memory of this process in MiB.
 double residentMiB() {
@@ -121,6 +129,12 @@ const char* kHelp[] = {
 
 int keyFromToken(const std::string& t) {
     if (t == "resize") return kScriptResize;
+    if (t == "wheel-up") return kScriptWheelUp;
+    if (t == "wheel-down") return kScriptWheelDown;
+    if (t == "drag-left") return kScriptDragLeft;
+    if (t == "drag-right") return kScriptDragRight;
+    if (t == "drag-up") return kScriptDragUp;
+    if (t == "drag-down") return kScriptDragDown;
     if (t == "esc") return GLFW_KEY_ESCAPE;
     if (t == "space") return GLFW_KEY_SPACE;
     if (t == "plus" || t == "+") return GLFW_KEY_EQUAL;
@@ -132,7 +146,8 @@ int keyFromToken(const std::string& t) {
     if (t.size() == 1 && std::isdigit(static_cast<unsigned char>(t[0])))
         return GLFW_KEY_0 + (t[0] - '0');
     throw Error("view: unknown key \"" + t +
-                "\" in --script (letters, digits, esc, space, +, -, [, ], resize)");
+                "\" in --script (letters, digits, esc, space, +, -, [, ], resize, wheel-up, "
+                "wheel-down, drag-left, drag-right, drag-up, drag-down)");
 }
 
 // v turned by angle about the unit axis k (Rodrigues).
@@ -191,6 +206,8 @@ class Viewer {
     bool refineAtRest();
     void drawOsd();
     void screenshot(const std::string& path);
+    // --state: what the keys, the mouse and the command line have set, as JSON.
+    void writeState(const std::string& path) const;
     static void onKey(GLFWwindow* w, int key, int, int action, int) {
         if (action == GLFW_PRESS)
             static_cast<Viewer*>(glfwGetWindowUserPointer(w))->keys_.push_back(key);
@@ -257,6 +274,7 @@ class Viewer {
     std::deque<int> keys_, script_;
     int heldThisFrame_ = -1;  // a scripted movement key counts as held for its frame
     double scroll_ = 0.0, lastX_ = 0.0, lastY_ = 0.0;
+    double scriptDragX_ = 0.0, scriptDragY_ = 0.0;  // a scripted drag, applied by move()
     bool dragging_ = false;
 
     // Timings of the last frame and the fps over the last second.
@@ -353,6 +371,17 @@ void Viewer::key(int k) {
             glfwSetWindowSize(window_->handle(), baseWidth_ * f[0] / 2, baseHeight_ * f[1] / 2);
             break;
         }
+        case kScriptWheelUp:
+        case kScriptWheelDown:
+            scroll_ += k == kScriptWheelUp ? 1.0 : -1.0;
+            break;
+        case kScriptDragLeft:
+        case kScriptDragRight:
+        case kScriptDragUp:
+        case kScriptDragDown:
+            scriptDragX_ += k == kScriptDragLeft ? -100.0 : k == kScriptDragRight ? 100.0 : 0.0;
+            scriptDragY_ += k == kScriptDragUp ? -100.0 : k == kScriptDragDown ? 100.0 : 0.0;
+            break;
         case GLFW_KEY_ESCAPE:
             quit_ = true;
             break;
@@ -468,8 +497,12 @@ void Viewer::move(double dt) {
     double x = 0.0, y = 0.0;
     glfwGetCursorPos(w, &x, &y);
     const bool down = glfwGetMouseButton(w, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
-    if (down && dragging_) {
-        const float yaw = float(x - lastX_) * -0.005f, pitch = float(y - lastY_) * -0.005f;
+    double dx = down && dragging_ ? x - lastX_ : 0.0, dy = down && dragging_ ? y - lastY_ : 0.0;
+    dx += scriptDragX_;
+    dy += scriptDragY_;
+    scriptDragX_ = scriptDragY_ = 0.0;
+    if (dx != 0.0 || dy != 0.0) {
+        const float yaw = float(dx) * -0.005f, pitch = float(dy) * -0.005f;
         offset = turn(offset, up, yaw);
         const Vec3 right = glm::normalize(glm::cross(offset, up));
         Vec3 tilted = turn(offset, right, pitch);
@@ -650,6 +683,38 @@ void Viewer::screenshot(const std::string& path) {
     writePng(path, img);
 }
 
+void Viewer::writeState(const std::string& path) const {
+    const FrameSetup& setup = pipeline_ ? pipeline_->setup() : setup_;
+    auto vec = [](const Vec3& v) { return nlohmann::json::array({v.x, v.y, v.z}); };
+    nlohmann::json j = {{"scene", path_},
+                        {"window", {width_, height_}},
+                        {"view", kViewNames[view_]},
+                        {"primary", primaryModeName(setup_.frame.primary)},
+                        {"subsample", subsample_},
+                        {"grid_square", gridSquare_},
+                        {"min_square", setup_.frame.grid.minSquare},
+                        {"fill", gridFillName(setup_.frame.grid.fill)},
+                        {"grid_in_use", setup.frame.grid.enabled() ? setup.frame.grid.square : 0},
+                        {"textures", setup_.frame.trace.textures},
+                        {"tessellation", tessName(setup_.tess)},
+                        {"animation", animate_},
+                        {"time", time_},
+                        {"show_grid", showGrid_},
+                        {"osd", osd_},
+                        {"help", help_},
+                        {"refine", refineMax_},
+                        {"refined", refine_.count()},
+                        {"screenshots", shots_},
+                        {"camera",
+                         {{"position", vec(camera_.position)},
+                          {"look_at", vec(camera_.lookAt)},
+                          {"up", vec(camera_.up)},
+                          {"fov", camera_.fovY}}}};
+    std::ofstream out(path);
+    out << j.dump(2) << "\n";
+    if (!out) throw Error("view: --state: cannot write " + path);
+}
+
 // --leak-check: GL objects and resident memory at the check's frame and now; 3 if GL objects grew.
 int Viewer::leakReport() const {
     const GlObjectCount gl = liveGlObjects();
@@ -777,6 +842,7 @@ int Viewer::run() {
                 "at rest)\n",
                 refine_.count(), refineMax_);
     }
+    if (!args_.state.empty()) writeState(args_.state);
     const int rc = args_.leakCheck > 0 ? leakReport() : kExitOk;
     // GL objects go before the window's context.
     pipeline_.reset();
@@ -805,6 +871,9 @@ Command addViewCommand(CLI::App& app) {
         ->capture_default_str()
         ->check(cliRange(0, 10000000));
     cmd->add_option("--screenshot", args->screenshot, "Save the last frame as a PNG");
+    cmd->add_option("--state", args->state,
+                    "At the end, write what the keys and the mouse have set (view, modes, grid, "
+                    "camera, ...) as JSON to this file");
     cmd->add_option("--refine", args->refine,
                     "While nothing moves, average up to N jittered samples a pixel, traced, "
                     "shown as they come (progressive refinement; 0: off; off with --frames "

@@ -557,6 +557,130 @@ TEST_F(Cli, ViewRefinesAtRestTowardsTheSupersampledImageAndStartsAgainOnAChange)
         << changed.output;
 }
 
+// Every key and mouse action of the viewer, each checked by what it sets (--state's JSON after a
+// --script), against the state of a run without keys.
+TEST_F(Cli, ViewKeysAndTheMouseChangeWhatTheyNameAndCycleBack) {
+    auto state = [&](const std::string& script, int frames, const std::string& extra = "") {
+        const std::string file = path("state.json");
+        std::filesystem::remove(file);
+        Result r = run("view --size 160x120 --frames " + std::to_string(frames) + " --script '" +
+                           script + "' --state " + file + extra,
+                       kXvfbPrefix, "cd " + dir_.string() + " &&");
+        EXPECT_EQ(r.exitCode, 0) << script << ": " << r.output;
+        nlohmann::json j = nlohmann::json::parse(std::ifstream(file), nullptr, false);
+        j["output"] = r.output;
+        return j;
+    };
+    const nlohmann::json base = state("", 2);
+    ASSERT_FALSE(base.is_discarded());
+    EXPECT_EQ(base["view"], "shaded");
+    EXPECT_EQ(base["primary"], "id-exact");
+    EXPECT_EQ(base["grid_square"], 8);
+    EXPECT_EQ(base["grid_in_use"], 8);
+    EXPECT_EQ(base["subsample"], true);
+    EXPECT_EQ(base["textures"], true);
+    EXPECT_EQ(base["animation"], false);
+    EXPECT_EQ(base["osd"], true);
+    EXPECT_EQ(base["window"], nlohmann::json::array({160, 120}));
+    // One press each: T M U N F I + V G Space O H B.
+    const nlohmann::json one = state("t m u n f i + v g space o h b", 15);
+    EXPECT_EQ(one["textures"], false);
+    EXPECT_EQ(one["grid_square"], 4) << "32, 16, 8, 4";
+    EXPECT_EQ(one["subsample"], false);
+    EXPECT_EQ(one["grid_in_use"], 0) << "U turns the grid off";
+    EXPECT_NE(one["min_square"], base["min_square"]);
+    EXPECT_NE(one["fill"], base["fill"]);
+    EXPECT_EQ(one["primary"], "trace") << "trace, id-raw, id-exact";
+    EXPECT_NE(one["tessellation"], base["tessellation"]);
+    EXPECT_EQ(one["view"], "id");
+    EXPECT_EQ(one["show_grid"], true);
+    EXPECT_EQ(one["animation"], true);
+    EXPECT_GT(one["time"].get<double>(), 0.0) << "the animation's clock runs";
+    EXPECT_EQ(one["osd"], false);
+    EXPECT_EQ(one["help"], true);
+    EXPECT_EQ(one["refine"], 64) << "B: refinement on (off under --frames)";
+    // Each cycle comes back to where it began.
+    const nlohmann::json cycled =
+        state("v v v v v i i i m m m m n n n f f f + - t t u u g g space space o o h h b b", 34);
+    for (const char* key :
+         {"view", "primary", "grid_square", "min_square", "fill", "tessellation", "textures",
+          "subsample", "grid_in_use", "show_grid", "animation", "osd", "help", "refine", "camera"})
+        EXPECT_EQ(cycled[key], base[key]) << key;
+    // The camera: W S A D Q E fly (eye and look-at together), the wheel dollies, a drag orbits,
+    // R resets, C prints it, P saves a screenshot.
+    auto eye = [](const nlohmann::json& j) {
+        const auto& p = j["camera"]["position"];
+        return Vec3(p[0].get<float>(), p[1].get<float>(), p[2].get<float>());
+    };
+    auto at = [](const nlohmann::json& j) {
+        const auto& p = j["camera"]["look_at"];
+        return Vec3(p[0].get<float>(), p[1].get<float>(), p[2].get<float>());
+    };
+    const Vec3 e0 = eye(base), a0 = at(base);
+    const float d0 = glm::length(e0 - a0);
+    const Vec3 forward = (a0 - e0) / d0;
+    for (const auto& [key, dir] : std::vector<std::pair<std::string, int>>{
+             {"w", 1}, {"s", -1}, {"e", 2}, {"q", -2}, {"a", 3}, {"d", -3}}) {
+        const nlohmann::json j = state(key, 2);
+        const Vec3 step = eye(j) - e0;
+        EXPECT_GT(glm::length(step), 0.01f * d0) << key;
+        EXPECT_NEAR(glm::length(at(j) - a0 - step), 0.0f, 1e-4f * d0) << key << ": flies both";
+        const float along = glm::dot(step, forward), up = step.y;
+        if (std::abs(dir) == 1) {
+            EXPECT_GT(along * float(dir), 0.0f) << key;
+        } else if (std::abs(dir) == 2) {
+            EXPECT_GT(up * float(dir), 0.0f) << key;
+        } else {
+            EXPECT_NEAR(along, 0.0f, 1e-4f * d0) << key << ": sideways";
+            EXPECT_NEAR(up, 0.0f, 1e-4f * d0) << key << ": level";
+        }
+    }
+    const nlohmann::json closer = state("wheel-up", 2), farther = state("wheel-down", 2);
+    EXPECT_NEAR(glm::length(eye(closer) - a0), 0.9f * d0, 1e-3f * d0);
+    EXPECT_NEAR(glm::length(eye(farther) - a0), d0 / 0.9f, 1e-3f * d0);
+    EXPECT_EQ(closer["camera"]["look_at"], base["camera"]["look_at"]);
+    for (const char* drag : {"drag-left", "drag-right", "drag-up", "drag-down"}) {
+        const nlohmann::json j = state(drag, 2);
+        EXPECT_EQ(j["camera"]["look_at"], base["camera"]["look_at"]) << drag;
+        EXPECT_NEAR(glm::length(eye(j) - a0), d0, 1e-3f * d0) << drag << ": an orbit";
+        EXPECT_GT(glm::length(eye(j) - e0), 0.1f * d0) << drag;
+    }
+    EXPECT_NE(state("drag-left", 2)["camera"], state("drag-right", 2)["camera"]);
+    const nlohmann::json reset = state("w wheel-up drag-left e r", 6);
+    EXPECT_EQ(reset["camera"], base["camera"]) << "R: the scene's camera";
+    const nlohmann::json printed = state("c p", 3);
+    const std::string& out = printed["output"].get_ref<const std::string&>();
+    EXPECT_NE(out.find("\"camera\": {\"position\": [0, 5.5, -9], \"look_at\": [0, 0, 3]"),
+              std::string::npos)
+        << out;
+    EXPECT_EQ(printed["screenshots"], 1);
+    EXPECT_NE(out.find("view: screenshot paprsek-1.png"), std::string::npos) << out;
+    EXPECT_EQ(readImage8((dir_ / "paprsek-1.png").string()).width, 160);
+    // --fullscreen: the primary monitor's size (Xvfb's screen, 1024x768).
+    EXPECT_EQ(state("", 2, " --fullscreen")["window"], nlohmann::json::array({1024, 768}));
+}
+
+// render --embree: closest hits and shadow rays through Embree give paprsek's image (to within
+// a level on a pixel or two: the two engines round their intersections each their own way).
+TEST_F(Cli, RenderThroughEmbreeGivesTheOwnTracersImage) {
+    const std::string scene = test::sourcePath("assets/scenes/scene1.json");
+    const std::string own = path("own.png");
+    ASSERT_EQ(run("render " + scene + " --size 160x120 --primary trace -o " + own).exitCode, 0);
+    Result r = run("render " + scene + " --size 160x120 --primary trace --embree -o " +
+                   path("embree.png") + " --compare " + own + " --threshold 0.05");
+#ifdef PAPRSEK_HAVE_EMBREE
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    const std::size_t at = r.output.find("PSNR ");
+    ASSERT_NE(at, std::string::npos) << r.output;
+    if (r.output.find("PSNR inf") == std::string::npos) {
+        EXPECT_GT(std::stod(r.output.substr(at + 5)), 60.0) << r.output;
+    }
+#else
+    EXPECT_EQ(r.exitCode, 1) << r.output;
+    EXPECT_NE(r.output.find("this build has no Embree"), std::string::npos) << r.output;
+#endif
+}
+
 TEST_F(Cli, ViewShowsTheSceneAndItsOnScreenDisplay) {
     Result r = run("view --size 480x360 --frames 3 --screenshot " + path("a.png"), kXvfbPrefix);
     ASSERT_EQ(r.exitCode, 0) << r.output;

@@ -2,6 +2,8 @@
 // last good scene and says why), and the animation that moves spheres and rebuilds the BVH.
 #include <gtest/gtest.h>
 
+#include <chrono>
+
 #include <fstream>
 
 #include "scene/animation.h"
@@ -34,6 +36,18 @@ TEST(SceneFileWatcher, ReloadsOnChangeAndReportsABadEditInOneLine) {
     ASSERT_NE(scene, nullptr);
     EXPECT_EQ(scene->objects.size(), 2u);
     EXPECT_TRUE(w.error().empty());
+    // An edit of the same size (a digit changed): only the modification time tells it apart,
+    // set here a second on, as an editor saving within the same second would not.
+    const auto before = std::filesystem::file_size(file);
+    writeFile(file, R"({"lights": [{"position": [0, 5, 7]}],
+                       "objects": [{"type": "sphere"}, {"type": "box"}]})");
+    ASSERT_EQ(std::filesystem::file_size(file), before);
+    std::filesystem::last_write_time(
+        file, std::filesystem::last_write_time(file) + std::chrono::seconds(1));
+    scene = w.poll();
+    ASSERT_NE(scene, nullptr) << "a same-size edit is seen";
+    EXPECT_EQ(scene->lights[0].position.z, 7.0f);
+    EXPECT_EQ(w.poll(), nullptr) << "and read once";
     std::filesystem::remove(file);
     EXPECT_EQ(w.poll(), nullptr);
     EXPECT_FALSE(w.error().empty()) << "a deleted file is an error, the scene stays";
