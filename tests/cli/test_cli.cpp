@@ -1349,13 +1349,31 @@ TEST_F(Cli, GeneratedSphereScenesAreDeterministicAndRender) {
 // output depends on the ID buffer (id-raw shows the tessellation; the grid's GL fill draws).
 TEST_F(Cli, SamePngBytesAcrossRunsThreadCountsAndEglAgainstOsMesa) {
     const std::string scene = test::sourcePath("assets/scenes/scene3.json");
+    // Each backend's renderer, as `info` names it ("works: VENDOR | RENDERER | VERSION (how)").
+    const std::string info = run("info").output;
+    auto rendererOf = [&](const std::string& backend) {
+        const std::size_t at = info.find("  " + backend + " ");
+        if (at == std::string::npos) return std::string();
+        const std::string line = info.substr(at, info.find('\n', at) - at);
+        const std::size_t from = line.find("works: ");
+        return from == std::string::npos ? std::string()
+                                         : line.substr(from + 7, line.rfind(" (") - from - 7);
+    };
+    const std::string egl = rendererOf("egl"), osmesa = rendererOf("osmesa");
+    ASSERT_FALSE(egl.empty()) << info;
+    ASSERT_FALSE(osmesa.empty()) << info;
     for (const std::string mode :
          {"--primary id-exact", "--primary id-raw --tess 1", "--subsample 20x15 --fill gl"}) {
         SCOPED_TRACE(mode);
+        // id-exact's image is the reference's on any renderer; what id-raw shows and what the GL
+        // fill draws are the renderer's own rasterization, the same bytes only on the same one
+        // (a GPU's EGL against OSMesa's llvmpipe differs there, each backend still with itself).
+        const bool acrossBackends = egl == osmesa || mode == "--primary id-exact";
         std::string first;
         int k = 0;
         for (const char* gl : {"egl", "osmesa"})
             for (const char* threads : {"1", "2", "3", "2"}) {
+                if (!acrossBackends && threads[0] == '1') first.clear();  // a backend's first
                 std::string name = std::to_string(k++);  // (GCC 12 -Wrestrict: not "d" + ...)
                 name += ".png";
                 const std::string out = path(name);

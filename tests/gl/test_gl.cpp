@@ -54,6 +54,16 @@ std::string shipped(const std::string& name) {
     return test::sourcePath("assets/scenes/" + name + ".json");
 }
 
+// A shipped-scene test's parameter: a scene's name, through the default backend (EGL where it
+// can be made), or "osmesa_" and the name: the same test through OSMesa, so that the properties
+// are checked on both backends' renderers (the same llvmpipe here; a GPU's EGL elsewhere).
+GlBackend backendOf(const std::string& param) {
+    return param.rfind("osmesa_", 0) == 0 ? GlBackend::OsMesa : GlBackend::Auto;
+}
+std::string sceneOf(const std::string& param) {
+    return param.rfind("osmesa_", 0) == 0 ? param.substr(7) : param;
+}
+
 struct Pass {
     IdBuffer ids;
     ProxyPlan plan;
@@ -281,8 +291,8 @@ TEST(GlIdPass, RowsComeBackTopFirst) {
 class IdExactShipped : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(IdExactShipped, EqualsTheReferenceAtEveryTessellation) {
-    REQUIRE_GL(ctx, GlBackend::Auto);
-    auto scene = test::cachedScene(shipped(GetParam()));
+    REQUIRE_GL(ctx, backendOf(GetParam()));
+    auto scene = test::cachedScene(shipped(sceneOf(GetParam())));
     FrameOptions refOpt;
     FrameRenderer reference(scene, refOpt);
     const std::vector<Rgb> ref = reference.render().color.pixels();
@@ -328,6 +338,10 @@ TEST_P(IdExactShipped, EqualsTheReferenceAtEveryTessellation) {
 INSTANTIATE_TEST_SUITE_P(All, IdExactShipped,
                          ::testing::Values("default", "scene1", "scene2", "scene3", "csg", "glass",
                                            "spheres1000", "spheres10000", "spheres100000"));
+// Through OSMesa too, on the scenes of every kind but the largest (seconds, not minutes).
+INSTANTIATE_TEST_SUITE_P(OsMesa, IdExactShipped,
+                         ::testing::Values("osmesa_scene1", "osmesa_scene2", "osmesa_csg",
+                                           "osmesa_glass", "osmesa_spheres1000"));
 
 // Random scenes: overlapping and touching spheres, boxes and planes, random cameras.
 std::string randomScene(Rng& rng) {
@@ -378,8 +392,11 @@ std::string randomScene(Rng& rng) {
     return o.str();
 }
 
-TEST(IdExactProperty, RandomScenesAndCamerasDifferFromTheReferenceInNoPixel) {
-    REQUIRE_GL(ctx, GlBackend::Auto);
+// The property tests, through EGL (or what the default backend gives) and through OSMesa.
+class IdExactProperty : public ::testing::TestWithParam<GlBackend> {};
+
+TEST_P(IdExactProperty, RandomScenesAndCamerasDifferFromTheReferenceInNoPixel) {
+    REQUIRE_GL(ctx, GetParam());
     Rng rng(20261212);
     size_t rawDiffering = 0, fallbackDiffering = 0, trusted = 0, pixels = 0, culledParts = 0;
     for (int s = 0; s < 200; ++s) {
@@ -438,8 +455,8 @@ TEST(IdExactProperty, RandomScenesAndCamerasDifferFromTheReferenceInNoPixel) {
 // face are hit at one distance up to rounding. Their interiors are disjoint, so no neighbour
 // list names them; only the box case of id-exact's proof (the objects whose boxes hold the hit
 // point) sends those pixels to the reference (with that case dropped this test fails).
-TEST(IdExactProperty, CoplanarFacesOfTouchingBoxesAndTheFloorDifferInNoPixel) {
-    REQUIRE_GL(ctx, GlBackend::Auto);
+TEST_P(IdExactProperty, CoplanarFacesOfTouchingBoxesAndTheFloorDifferInNoPixel) {
+    REQUIRE_GL(ctx, GetParam());
     const std::string boxes = R"({"type": "plane", "normal": [0, 1, 0], "offset": 0},
         {"type": "box", "min": [-1, 0, -1], "max": [1, 1, 1]},
         {"type": "box", "min": [-1, 1, -1], "max": [1, 2, 1]},
@@ -487,8 +504,8 @@ TEST(IdExactProperty, CoplanarFacesOfTouchingBoxesAndTheFloorDifferInNoPixel) {
 // some triangles facing away) and concave star prisms read from OBJ files through the model
 // importer (ear-clipped caps, file normals against the winding on some faces), crossing the
 // spheres and each other, from random cameras: id-exact is the reference in every pixel.
-TEST(IdExactProperty, RandomMeshScenesDifferFromTheReferenceInNoPixel) {
-    REQUIRE_GL(ctx, GlBackend::Auto);
+TEST_P(IdExactProperty, RandomMeshScenesDifferFromTheReferenceInNoPixel) {
+    REQUIRE_GL(ctx, GetParam());
     const auto dir = test::tempDir("random-meshes");
     Rng rng(20261217);
     size_t trusted = 0, pixels = 0, meshPixels = 0;
@@ -584,6 +601,12 @@ TEST(IdExactProperty, RandomMeshScenesDifferFromTheReferenceInNoPixel) {
         trusted, pixels, meshPixels);
 }
 
+INSTANTIATE_TEST_SUITE_P(Backends, IdExactProperty,
+                         ::testing::Values(GlBackend::Auto, GlBackend::OsMesa),
+                         [](const auto& info) {
+                             return std::string(info.param == GlBackend::Auto ? "auto" : "osmesa");
+                         });
+
 // The adaptive grid's GL presentation: the composed frame matches the CPU interpolation, a
 // textured square shows its texture, and the exact fill over the GL ID pass loses nothing but
 // what the light keys explain.
@@ -607,8 +630,8 @@ Image subsampled(const std::shared_ptr<const Scene>& scene, const Pass& p, int s
 class GridGlShipped : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(GridGlShipped, ComposedFrameMatchesTheCpuInterpolation) {
-    REQUIRE_GL(ctx, GlBackend::Auto);
-    auto scene = test::cachedScene(shipped(GetParam()));
+    REQUIRE_GL(ctx, backendOf(GetParam()));
+    auto scene = test::cachedScene(shipped(sceneOf(GetParam())));
     Pass p = glPass(*scene, scene->camera(), TessOptions{});
     for (auto [square, minSquare] : {std::pair{8, 1}, std::pair{32, 2}}) {
         ImageDiff d =
@@ -624,8 +647,8 @@ TEST_P(GridGlShipped, ComposedFrameMatchesTheCpuInterpolation) {
 }
 
 TEST_P(GridGlShipped, ExactFillOverTheGlIdPassDiffersOnlyWhereLightKeysDiffer) {
-    REQUIRE_GL(ctx, GlBackend::Auto);
-    auto scene = test::cachedScene(shipped(GetParam()));
+    REQUIRE_GL(ctx, backendOf(GetParam()));
+    auto scene = test::cachedScene(shipped(sceneOf(GetParam())));
     FrameOptions refOpt;
     FrameRenderer reference(scene, refOpt);
     const FrameBuffers& ref = reference.render();
@@ -661,6 +684,7 @@ TEST_P(GridGlShipped, ExactFillOverTheGlIdPassDiffersOnlyWhereLightKeysDiffer) {
 INSTANTIATE_TEST_SUITE_P(All, GridGlShipped,
                          ::testing::Values("default", "scene1", "scene2", "scene3", "csg",
                                            "glass"));
+INSTANTIATE_TEST_SUITE_P(OsMesa, GridGlShipped, ::testing::Values("osmesa_scene1", "osmesa_glass"));
 
 TEST(GridGl, TexturedSquaresShowTheTextureNotOnlyTheirCornerColours) {
     REQUIRE_GL(ctx, GlBackend::Auto);
