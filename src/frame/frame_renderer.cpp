@@ -84,13 +84,7 @@ const FrameBuffers& FrameRenderer::renderSample(unsigned index) {
         Worker& w = workers_[worker];
         w.state.beginTile();
         const int x0 = int(tile % size_t(tilesX)) * ts, y0 = int(tile / size_t(tilesX)) * ts;
-        for (int y = y0; y < std::min(y0 + ts, height); ++y)
-            for (int x = x0; x < std::min(x0 + ts, width); ++x) {
-                const Vec2 p = samplePoint(x, y, index);
-                store(x, y,
-                      tracer_.traceRay(tracer_.camera().rayThrough(float(x) + p.x, float(y) + p.y),
-                                       w.state));
-            }
+        samplePackets(x0, y0, std::min(x0 + ts, width), std::min(y0 + ts, height), index, w);
     });
     stats_ = FrameStats{width, height, pool_.size(), 0.0, RayStats{}, PrimaryStats{}, GridStats{}};
     for (Worker& w : workers_) {
@@ -100,6 +94,65 @@ const FrameBuffers& FrameRenderer::renderSample(unsigned index) {
     stats_.traceMs =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     return buffers_;
+}
+
+// A tile of renderSample: 4x4 packets of rays through each pixel's sample point, their hits
+// shaded together as tracePackets shades a trace frame's; a hit that is more than its distance
+// (a mesh, a CSG solid, a transformed shape) is traced again singly along its ray.
+void FrameRenderer::samplePackets(int x0, int y0, int x1, int y1, unsigned index, Worker& w) {
+    const int side = Tracer::kPacketSide;
+    constexpr int kLanes = Tracer::kPacketSide * Tracer::kPacketSide;
+    Tracer::State& st = w.state;
+    const Camera& camera = tracer_.camera();
+    for (int by = y0; by < y1; by += side)
+        for (int bx = x0; bx < x1; bx += side) {
+            const int ex = std::min(bx + side, x1), ey = std::min(by + side, y1);
+            Tracer::PacketRays rays;
+            std::uint32_t active = 0;
+            for (int k = 0; k < kLanes; ++k) {
+                // Lanes past the image repeat the block's first pixel (defined, inactive).
+                const bool in = bx + k % side < ex && by + k / side < ey;
+                const int x = in ? bx + k % side : bx, y = in ? by + k / side : by;
+                const Vec2 p = samplePoint(x, y, index);
+                const Vec3 d = camera.rayThrough(float(x) + p.x, float(y) + p.y).dir;
+                rays.dx[k] = d.x, rays.dy[k] = d.y, rays.dz[k] = d.z;
+                if (in) active |= 1u << k;
+            }
+            ObjectId objects[kLanes];
+            float dist[kLanes];
+            tracer_.closestHitsPrimaryThrough(bx, by, ex, ey, rays, active, objects, dist,
+                                              st.counter);
+            Scratch<Ray, kLanes> shadeRays;
+            Scratch<Hit, kLanes> hits;
+            std::uint32_t hitObjects[kLanes];
+            int at[kLanes];
+            int count = 0;
+            for (std::uint32_t bits = active; bits; bits &= bits - 1) {
+                const int k = __builtin_ctz(bits);
+                const int x = bx + k % side, y = by + k / side;
+                const Ray ray{camera.position, Vec3(rays.dx[k], rays.dy[k], rays.dz[k])};
+                Hit hit;
+                if (objects[k] == kNoObject) {
+                    ++st.stats.primary;
+                    store(x, y, tracer_.background());
+                } else if (tracer_.primaryHitAt(indexFromObjectId(objects[k]), dist[k], hit)) {
+                    ++st.stats.primary;
+                    shadeRays[count] = ray;
+                    hits[count] = hit;
+                    hitObjects[count] = indexFromObjectId(objects[k]);
+                    at[count++] = k;
+                } else {
+                    store(x, y, tracer_.traceRay(ray, st));
+                }
+            }
+            Tracer::ShadedPacket shaded;
+            tracer_.shadePrimaryPacket(shadeRays.data(), hits.data(), hitObjects, count, st,
+                                       shaded);
+            const Scene& scene = tracer_.scene();
+            for (int i = 0; i < count; ++i)
+                store(bx + at[i] % side, by + at[i] / side, shaded.color[i],
+                      scene.objects[hitObjects[i]].id, shaded.normal[i], hits[i].t, 0);
+        }
 }
 
 // The mean of k x k stratified, jittered samples; the debug views take the middle stratum's.

@@ -155,6 +155,7 @@ class FrameRenderer {
     // marked (edges_), then supersampled, a tile at a time.
     void supersampleEdges();
     void tracePackets(int x0, int y0, int x1, int y1, Worker& w);
+    void samplePackets(int x0, int y0, int x1, int y1, unsigned index, Worker& w);
     PixelSample hybridPixel(int x, int y, Worker& w, std::uint64_t lights = kAllLights,
                             ShadeSplit* split = nullptr) const;
     PixelSample primaryPixel(int x, int y, Worker& w, std::uint64_t lights,

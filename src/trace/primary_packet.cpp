@@ -108,6 +108,14 @@ void Tracer::closestHitsPrimaryPacket(int x0, int y0, ObjectId objects[], float 
     closestHitsPrimaryRays(pr, active, corner, objects, t, counter);
 }
 
+void Tracer::closestHitsPrimaryThrough(int x0, int y0, int x1, int y1, const PacketRays& rays,
+                                       std::uint32_t active, ObjectId objects[], float t[],
+                                       TestCounter& counter) const {
+    Vec3 corner[4];
+    edgePyramid(camera_, x0, y0, x1, y1, corner);
+    closestHitsPrimaryRays(rays, active, corner, objects, t, counter);
+}
+
 void Tracer::closestHitsPrimaryPixels(const int px[], const int py[], int count, ObjectId objects[],
                                       float t[], TestCounter& counter, PacketRays& rays) const {
     int x0 = px[0], x1 = px[0], y0 = py[0], y1 = py[0];

@@ -193,6 +193,13 @@ class Tracer {
     // `rays` receives lane k's direction (camera().primaryRay(px[k], py[k])'s).
     void closestHitsPrimaryPixels(const int px[], const int py[], int count, ObjectId objects[],
                                   float t[], TestCounter& counter, PacketRays& rays) const;
+    // The same for rays from the camera through any points of the pixels [x0, x1) x [y0, y1)
+    // (at most kPacketSide on a side; lane k for pixel (x0 + k % side, y0 + k / side)), the
+    // lanes of `active`: progressive refinement's jittered samples. Culled by the pyramid
+    // through the block's outer pixel edges, which holds every point of its pixels.
+    void closestHitsPrimaryThrough(int x0, int y0, int x1, int y1, const PacketRays& rays,
+                                   std::uint32_t active, ObjectId objects[], float t[],
+                                   TestCounter& counter) const;
     // The directions of the packet's rays alone (closestHitsPrimaryPacket's `rays`).
     void primaryRays(int x0, int y0, PacketRays& rays) const;
     // intersectPrimary over the lanes of `lanes` of a packet's rays: the lanes that meet `object`

@@ -523,6 +523,36 @@ TEST(AntiAliasing, RefinementSamplesCoverThePixelAndTheirMeanConverges) {
     EXPECT_EQ(mean.count(), 1);
 }
 
+// A sample frame's packets (rays through any point of their pixels, culled by the pyramid
+// through the block's outer pixel edges) give every pixel what its single ray gives: the
+// culling loses no object a jittered ray meets, at partial blocks too (an odd size).
+TEST(AntiAliasing, RefinementPacketsGiveEachPixelItsSingleRaysColour) {
+    for (const char* name : {"scene1", "scene2", "scene3", "csg", "glass"}) {
+        SCOPED_TRACE(name);
+        auto scene =
+            test::cachedScene(test::sourcePath(std::string("assets/scenes/") + name + ".json"));
+        FrameOptions opt;
+        opt.width = 101;
+        opt.height = 77;
+        opt.threads = 2;
+        FrameRenderer r(scene, opt);
+        const Tracer& tracer = r.tracer();
+        Tracer::State st = tracer.makeState();
+        for (unsigned index : {0u, 1u, 7u, 1000u}) {
+            const std::vector<Rgb> colors = r.renderSample(index).color.pixels();
+            std::size_t differ = 0;
+            for (int y = 0; y < opt.height; ++y)
+                for (int x = 0; x < opt.width; ++x) {
+                    const Vec2 p = samplePoint(x, y, index);
+                    const Ray ray = tracer.camera().rayThrough(float(x) + p.x, float(y) + p.y);
+                    differ += !(tracer.traceRay(ray, st).color ==
+                                colors[std::size_t(y) * std::size_t(opt.width) + std::size_t(x)]);
+                }
+            EXPECT_EQ(differ, 0u) << "sample " << index;
+        }
+    }
+}
+
 // Adaptive anti-aliasing: the one-ray frame through the primary mode, then every sample of the
 // pixels at its edges. A supersampled pixel is --spp's own, every other the one-ray frame's; the
 // marks fall on silhouettes and shadow edges, not on smooth shading; the same bytes at any
