@@ -23,7 +23,13 @@ FrameRenderer::FrameRenderer(std::shared_ptr<const Scene> scene, const FrameOpti
     if (options.spp > 1 && (options.grid.enabled() || options.pixelSize > 1))
         throw Error("frame: samples a pixel go with neither the grid nor a pixel size");
     tracer_.setCamera(scene_->camera(options.width, options.height));
-    for (Worker& w : workers_) w.state = tracer_.makeState();
+    for (Worker& w : workers_) {
+        w.state = tracer_.makeState();
+        if (options.spp > 1) {
+            w.sum.resize(std::size_t(options.tileSize) * std::size_t(options.tileSize));
+            w.tests.resize(w.sum.size());
+        }
+    }
     size_t n = size_t(options.width) * size_t(options.height);
     buffers_.color = Image(options.width, options.height);
     buffers_.ids.assign(n, kNoObject);
@@ -84,7 +90,11 @@ const FrameBuffers& FrameRenderer::renderSample(unsigned index) {
         Worker& w = workers_[worker];
         w.state.beginTile();
         const int x0 = int(tile % size_t(tilesX)) * ts, y0 = int(tile / size_t(tilesX)) * ts;
-        samplePackets(x0, y0, std::min(x0 + ts, width), std::min(y0 + ts, height), index, w);
+        samplePackets(
+            x0, y0, std::min(x0 + ts, width), std::min(y0 + ts, height), w,
+            [index](int x, int y) { return samplePoint(x, y, index); },
+            [this](int x, int y, const Rgb& c, ObjectId id, const Vec3& normal, float depth,
+                   std::uint32_t tests) { store(x, y, c, id, normal, depth, tests); });
     });
     stats_ = FrameStats{width, height, pool_.size(), 0.0, RayStats{}, PrimaryStats{}, GridStats{}};
     for (Worker& w : workers_) {
@@ -96,10 +106,14 @@ const FrameBuffers& FrameRenderer::renderSample(unsigned index) {
     return buffers_;
 }
 
-// A tile of renderSample: 4x4 packets of rays through each pixel's sample point, their hits
-// shaded together as tracePackets shades a trace frame's; a hit that is more than its distance
-// (a mesh, a CSG solid, a transformed shape) is traced again singly along its ray.
-void FrameRenderer::samplePackets(int x0, int y0, int x1, int y1, unsigned index, Worker& w) {
+// 4x4 packets of rays through a point of each pixel of [x0, x1) x [y0, y1) (point(x, y): its
+// offset in the pixel), their hits shaded together as tracePackets shades a trace frame's; a hit
+// that is more than its distance (a mesh, a CSG solid, a transformed shape) is traced again
+// singly along its ray. Each pixel's sample goes to sink(x, y, colour, id, normal, depth, tests).
+// The colours are the single rays' bit for bit (the packet kernels do the scalar operations).
+template <class Point, class Sink>
+void FrameRenderer::samplePackets(int x0, int y0, int x1, int y1, Worker& w, Point&& point,
+                                  Sink&& sink) {
     const int side = Tracer::kPacketSide;
     constexpr int kLanes = Tracer::kPacketSide * Tracer::kPacketSide;
     Tracer::State& st = w.state;
@@ -110,18 +124,21 @@ void FrameRenderer::samplePackets(int x0, int y0, int x1, int y1, unsigned index
             Tracer::PacketRays rays;
             std::uint32_t active = 0;
             for (int k = 0; k < kLanes; ++k) {
-                // Lanes past the image repeat the block's first pixel (defined, inactive).
+                // Lanes past the tile repeat the block's first pixel (defined, inactive).
                 const bool in = bx + k % side < ex && by + k / side < ey;
                 const int x = in ? bx + k % side : bx, y = in ? by + k / side : by;
-                const Vec2 p = samplePoint(x, y, index);
+                const Vec2 p = point(x, y);
                 const Vec3 d = camera.rayThrough(float(x) + p.x, float(y) + p.y).dir;
                 rays.dx[k] = d.x, rays.dy[k] = d.y, rays.dz[k] = d.z;
                 if (in) active |= 1u << k;
             }
             ObjectId objects[kLanes];
             float dist[kLanes];
+            const std::uint64_t before = st.counter.tests;
             tracer_.closestHitsPrimaryThrough(bx, by, ex, ey, rays, active, objects, dist,
                                               st.counter);
+            const std::uint32_t tests =
+                std::uint32_t((st.counter.tests - before) / std::uint64_t(kLanes));
             Scratch<Ray, kLanes> shadeRays;
             Scratch<Hit, kLanes> hits;
             std::uint32_t hitObjects[kLanes];
@@ -134,7 +151,8 @@ void FrameRenderer::samplePackets(int x0, int y0, int x1, int y1, unsigned index
                 Hit hit;
                 if (objects[k] == kNoObject) {
                     ++st.stats.primary;
-                    store(x, y, tracer_.background());
+                    const PixelSample b = tracer_.background();
+                    sink(x, y, b.color, b.id, b.normal, b.depth, tests);
                 } else if (tracer_.primaryHitAt(indexFromObjectId(objects[k]), dist[k], hit)) {
                     ++st.stats.primary;
                     shadeRays[count] = ray;
@@ -142,7 +160,8 @@ void FrameRenderer::samplePackets(int x0, int y0, int x1, int y1, unsigned index
                     hitObjects[count] = indexFromObjectId(objects[k]);
                     at[count++] = k;
                 } else {
-                    store(x, y, tracer_.traceRay(ray, st));
+                    const PixelSample s = tracer_.traceRay(ray, st);
+                    sink(x, y, s.color, s.id, s.normal, s.depth, s.tests);
                 }
             }
             Tracer::ShadedPacket shaded;
@@ -150,8 +169,48 @@ void FrameRenderer::samplePackets(int x0, int y0, int x1, int y1, unsigned index
                                        shaded);
             const Scene& scene = tracer_.scene();
             for (int i = 0; i < count; ++i)
-                store(bx + at[i] % side, by + at[i] / side, shaded.color[i],
-                      scene.objects[hitObjects[i]].id, shaded.normal[i], hits[i].t, 0);
+                sink(bx + at[i] % side, by + at[i] / side, shaded.color[i],
+                     scene.objects[hitObjects[i]].id, shaded.normal[i], hits[i].t, tests);
+        }
+}
+
+// A tile of --spp N (every pixel): each of the k x k strata in turn as a packet pass over the
+// tile, summed per pixel in supersampled()'s order, so the mean is its bit for bit; the debug
+// views take the middle stratum's sample.
+void FrameRenderer::supersampleTile(int x0, int y0, int x1, int y1, Worker& w) {
+    const int k = sampleSide_;
+    const float inv = 1.0f / float(k);
+    const int tw = x1 - x0;
+    const std::size_t n = std::size_t(tw) * std::size_t(y1 - y0);
+    std::fill_n(w.sum.begin(), n, Rgb(0.0f));
+    std::fill_n(w.tests.begin(), n, 0u);
+    for (int j = 0; j < k; ++j)
+        for (int i = 0; i < k; ++i) {
+            const bool middle = j == k / 2 && i == k / 2;
+            samplePackets(
+                x0, y0, x1, y1, w,
+                [&](int x, int y) {
+                    const std::uint64_t h = sampleHash(x, y, j * k + i);
+                    const float u = float(h >> 40) * (1.0f / 16777216.0f);
+                    const float v = float((h >> 16) & 0xffffff) * (1.0f / 16777216.0f);
+                    return Vec2((float(i) + u) * inv, (float(j) + v) * inv);
+                },
+                [&](int x, int y, const Rgb& c, ObjectId id, const Vec3& normal, float depth,
+                    std::uint32_t tests) {
+                    const std::size_t l =
+                        std::size_t(y - y0) * std::size_t(tw) + std::size_t(x - x0);
+                    w.sum[l] += c;
+                    w.tests[l] += tests;
+                    if (middle) store(x, y, c, id, normal, depth, 0);
+                });
+        }
+    const float samples = float(k * k);
+    for (int y = y0; y < y1; ++y)
+        for (int x = x0; x < x1; ++x) {
+            const std::size_t l = std::size_t(y - y0) * std::size_t(tw) + std::size_t(x - x0);
+            const std::size_t i = std::size_t(y) * std::size_t(options_.width) + std::size_t(x);
+            buffers_.color.pixels()[i] = w.sum[l] / samples;
+            if (options_.viewData) buffers_.cost[i] = w.tests[l];
         }
 }
 
@@ -244,8 +303,7 @@ void FrameRenderer::traceTile(std::size_t tile, Worker& w) {
     const int ps = options_.pixelSize;  // divides the tile size
     w.state.beginTile();
     if (options_.spp > 1 && !options_.adaptiveSpp) {
-        for (int y = y0; y < y1; ++y)
-            for (int x = x0; x < x1; ++x) store(x, y, supersampled(x, y, w));
+        supersampleTile(x0, y0, x1, y1, w);
         return;
     }
     if (ps == 1) {

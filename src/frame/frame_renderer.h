@@ -148,6 +148,9 @@ class FrameRenderer {
         // the lattice corners this thread claimed and those it found claimed.
         std::vector<GridSquare> level, next;
         std::vector<std::uint32_t> corners, waits;
+        // --spp's per-tile sums of the samples' colours and tests (a tile's pixels, kept).
+        std::vector<Rgb> sum;
+        std::vector<std::uint32_t> tests;
     };
     void traceTile(std::size_t tile, Worker& w);
     PixelSample supersampled(int x, int y, Worker& w) const;
@@ -155,7 +158,9 @@ class FrameRenderer {
     // marked (edges_), then supersampled, a tile at a time.
     void supersampleEdges();
     void tracePackets(int x0, int y0, int x1, int y1, Worker& w);
-    void samplePackets(int x0, int y0, int x1, int y1, unsigned index, Worker& w);
+    template <class Point, class Sink>
+    void samplePackets(int x0, int y0, int x1, int y1, Worker& w, Point&& point, Sink&& sink);
+    void supersampleTile(int x0, int y0, int x1, int y1, Worker& w);
     PixelSample hybridPixel(int x, int y, Worker& w, std::uint64_t lights = kAllLights,
                             ShadeSplit* split = nullptr) const;
     PixelSample primaryPixel(int x, int y, Worker& w, std::uint64_t lights,
