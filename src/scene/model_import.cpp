@@ -144,35 +144,22 @@ class Reader {
         throw SceneError(at_, "cannot read " + what_ + " file " + path_ + ": " + why);
     }
 
-    // A file named .ply or that opens with "ply" (the reader goes by name and by content) is
-    // checked whole before the reader sees it (scene/ply_check.h).
-    void checkPly() const {
+    // A file named .EXT or that opens with `magic` (the readers go by name and by content) is
+    // checked whole by `problem` before the reader sees it: PLY (scene/ply_check.h) and binary
+    // glTF (scene/glb_check.h).
+    void checkWhole(std::string_view magic, const char* ext,
+                    std::string (*problem)(std::string_view), const char* format) const {
         std::ifstream in(path_, std::ios::binary);
-        char magic[3] = {};
-        in.read(magic, 3);
-        const bool opensAsPly = in.gcount() == 3 && std::memcmp(magic, "ply", 3) == 0;
-        if (!opensAsPly && extensionOf(path_) != "ply") return;
+        std::string head(magic.size(), '\0');
+        in.read(head.data(), std::streamsize(head.size()));
+        const bool opens = in.gcount() == std::streamsize(head.size()) && head == magic;
+        if (!opens && extensionOf(path_) != ext) return;
         in.clear();
         in.seekg(0);
         const std::string bytes((std::istreambuf_iterator<char>(in)),
                                 std::istreambuf_iterator<char>());
-        const std::string why = plyProblem(bytes);
-        if (!why.empty()) fail("not a PLY file paprsek reads: " + why);
-    }
-
-    // The same for a binary glTF container (scene/glb_check.h).
-    void checkGlb() const {
-        std::ifstream in(path_, std::ios::binary);
-        char magic[4] = {};
-        in.read(magic, 4);
-        const bool opensAsGlb = in.gcount() == 4 && std::memcmp(magic, "glTF", 4) == 0;
-        if (!opensAsGlb && extensionOf(path_) != "glb") return;
-        in.clear();
-        in.seekg(0);
-        const std::string bytes((std::istreambuf_iterator<char>(in)),
-                                std::istreambuf_iterator<char>());
-        const std::string why = glbProblem(bytes);
-        if (!why.empty()) fail("not a binary glTF file paprsek reads: " + why);
+        const std::string why = problem(bytes);
+        if (!why.empty()) fail(std::string("not a ") + format + " file paprsek reads: " + why);
     }
 
     // Where two or more of assimp's readers claim the file's extension (.gltf and .glb: its
@@ -206,8 +193,8 @@ class Reader {
         if (type.rfind("UTF-16", 0) == 0 || type == "an empty file") fail(type);
         if (!type.empty() && type != "JSON text")  // an image, an archive, a program: not read
             fail(type + ", not a model format paprsek reads (" + modelExtensions() + ")");
-        checkPly();
-        checkGlb();
+        checkWhole("ply", "ply", plyProblem, "PLY");
+        checkWhole("glTF", "glb", glbProblem, "binary glTF");
         // One importer a thread, kept while its reads succeed: making one registers every reader
         // and step (~15 ms). One whose read failed is let go: assimp's readers keep state across
         // reads, and its PLY reader, after refusing a file, frees memory it no longer owns in a
