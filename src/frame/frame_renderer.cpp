@@ -65,6 +65,16 @@ std::uint64_t sampleHash(int x, int y, int s) {
     return z ^ (z >> 31);
 }
 
+// Where in pixel (x, y) its jittered sample of stratum (i, j) of k x k falls, each coordinate in
+// [0, 1): --spp's points, whether traced singly (supersampled) or in packets (supersampleTile).
+Vec2 stratumPoint(int x, int y, int i, int j, int k) {
+    const float inv = 1.0f / float(k);
+    const std::uint64_t h = sampleHash(x, y, j * k + i);
+    const float u = float(h >> 40) * (1.0f / 16777216.0f);
+    const float v = float((h >> 16) & 0xffffff) * (1.0f / 16777216.0f);
+    return Vec2((float(i) + u) * inv, (float(j) + v) * inv);
+}
+
 }  // namespace
 
 Vec2 samplePoint(int x, int y, unsigned index) {
@@ -77,32 +87,57 @@ Vec2 samplePoint(int x, int y, unsigned index) {
     return Vec2(float(u >> 8) * (1.0f / 16777216.0f), float(v >> 8) * (1.0f / 16777216.0f));
 }
 
-const FrameBuffers& FrameRenderer::renderSample(unsigned index) {
-    auto start = std::chrono::steady_clock::now();
-    for (Worker& w : workers_) {
-        w.state.stats = RayStats{};
-        w.state.counter = TestCounter{};
-    }
+// Runs f(x0, y0, x1, y1, worker) over the frame's tiles, each on a worker whose state has begun
+// the tile.
+template <class F>
+void FrameRenderer::forEachTile(F&& f) {
     const int ts = options_.tileSize, width = options_.width, height = options_.height;
     const int tilesX = (width + ts - 1) / ts;
-    const size_t tiles = size_t(tilesX) * size_t((height + ts - 1) / ts);
+    const std::size_t tiles = std::size_t(tilesX) * std::size_t((height + ts - 1) / ts);
     pool_.run(tiles, [&](std::size_t tile, unsigned worker) {
         Worker& w = workers_[worker];
         w.state.beginTile();
-        const int x0 = int(tile % size_t(tilesX)) * ts, y0 = int(tile / size_t(tilesX)) * ts;
-        samplePackets(
-            x0, y0, std::min(x0 + ts, width), std::min(y0 + ts, height), w,
-            [index](int x, int y) { return samplePoint(x, y, index); },
-            [this](int x, int y, const Rgb& c, ObjectId id, const Vec3& normal, float depth,
-                   std::uint32_t tests) { store(x, y, c, id, normal, depth, tests); });
+        const int x0 = int(tile % std::size_t(tilesX)) * ts,
+                  y0 = int(tile / std::size_t(tilesX)) * ts;
+        f(x0, y0, std::min(x0 + ts, width), std::min(y0 + ts, height), w);
     });
-    stats_ = FrameStats{width, height, pool_.size(), 0.0, RayStats{}, PrimaryStats{}, GridStats{}};
+}
+
+// The workers' counters, zeroed before a frame and summed into stats_ after it.
+void FrameRenderer::beginStats() {
+    for (Worker& w : workers_) {
+        w.state.stats = RayStats{};
+        w.state.counter = TestCounter{};
+        w.primary = PrimaryStats{};
+        w.grid = GridStats{};
+        w.supersampled = 0;
+    }
+}
+
+void FrameRenderer::gatherStats(std::chrono::steady_clock::time_point start) {
+    stats_ = FrameStats{options_.width, options_.height, pool_.size(), 0.0,
+                        RayStats{},     PrimaryStats{},  GridStats{}};
     for (Worker& w : workers_) {
         w.state.stats.tests = w.state.counter.tests;
         stats_.rays += w.state.stats;
+        stats_.primary += w.primary;
+        stats_.grid += w.grid;
+        stats_.supersampled += w.supersampled;  // --adaptive-spp's, counted as they are traced
     }
     stats_.traceMs =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+const FrameBuffers& FrameRenderer::renderSample(unsigned index) {
+    const auto start = std::chrono::steady_clock::now();
+    beginStats();
+    forEachTile([&](int x0, int y0, int x1, int y1, Worker& w) {
+        samplePackets(
+            x0, y0, x1, y1, w, [index](int x, int y) { return samplePoint(x, y, index); },
+            [this](int x, int y, const Rgb& c, ObjectId id, const Vec3& normal, float depth,
+                   std::uint32_t tests) { store(x, y, c, id, normal, depth, tests); });
+    });
+    gatherStats(start);
     return buffers_;
 }
 
@@ -179,7 +214,6 @@ void FrameRenderer::samplePackets(int x0, int y0, int x1, int y1, Worker& w, Poi
 // views take the middle stratum's sample.
 void FrameRenderer::supersampleTile(int x0, int y0, int x1, int y1, Worker& w) {
     const int k = sampleSide_;
-    const float inv = 1.0f / float(k);
     const int tw = x1 - x0;
     const std::size_t n = std::size_t(tw) * std::size_t(y1 - y0);
     std::fill_n(w.sum.begin(), n, Rgb(0.0f));
@@ -188,13 +222,7 @@ void FrameRenderer::supersampleTile(int x0, int y0, int x1, int y1, Worker& w) {
         for (int i = 0; i < k; ++i) {
             const bool middle = j == k / 2 && i == k / 2;
             samplePackets(
-                x0, y0, x1, y1, w,
-                [&](int x, int y) {
-                    const std::uint64_t h = sampleHash(x, y, j * k + i);
-                    const float u = float(h >> 40) * (1.0f / 16777216.0f);
-                    const float v = float((h >> 16) & 0xffffff) * (1.0f / 16777216.0f);
-                    return Vec2((float(i) + u) * inv, (float(j) + v) * inv);
-                },
+                x0, y0, x1, y1, w, [&](int x, int y) { return stratumPoint(x, y, i, j, k); },
                 [&](int x, int y, const Rgb& c, ObjectId id, const Vec3& normal, float depth,
                     std::uint32_t tests) {
                     const std::size_t l =
@@ -217,17 +245,13 @@ void FrameRenderer::supersampleTile(int x0, int y0, int x1, int y1, Worker& w) {
 // The mean of k x k stratified, jittered samples; the debug views take the middle stratum's.
 PixelSample FrameRenderer::supersampled(int x, int y, Worker& w) const {
     const int k = sampleSide_;
-    const float inv = 1.0f / float(k);
     Rgb sum(0.0f);
     PixelSample middle;
     std::uint32_t tests = 0;
     for (int j = 0; j < k; ++j)
         for (int i = 0; i < k; ++i) {
-            const std::uint64_t h = sampleHash(x, y, j * k + i);
-            const float u = float(h >> 40) * (1.0f / 16777216.0f);
-            const float v = float((h >> 16) & 0xffffff) * (1.0f / 16777216.0f);
-            const Ray ray = tracer_.camera().rayThrough(float(x) + (float(i) + u) * inv,
-                                                        float(y) + (float(j) + v) * inv);
+            const Vec2 p = stratumPoint(x, y, i, j, k);
+            const Ray ray = tracer_.camera().rayThrough(float(x) + p.x, float(y) + p.y);
             const PixelSample s = tracer_.traceRay(ray, w.state);
             sum += s.color;
             tests += s.tests;
@@ -278,16 +302,9 @@ void FrameRenderer::supersampleEdges() {
             edges_[i] = edge;
         }
     });
-    const int ts = options_.tileSize;
-    const int tilesX = (w + ts - 1) / ts;
-    const std::size_t tiles = std::size_t(tilesX) * std::size_t((h + ts - 1) / ts);
-    pool_.run(tiles, [&](std::size_t tile, unsigned worker) {
-        Worker& wk = workers_[worker];
-        wk.state.beginTile();
-        const int x0 = int(tile % std::size_t(tilesX)) * ts,
-                  y0 = int(tile / std::size_t(tilesX)) * ts;
-        for (int y = y0; y < std::min(y0 + ts, h); ++y)
-            for (int x = x0; x < std::min(x0 + ts, w); ++x)
+    forEachTile([&](int x0, int y0, int x1, int y1, Worker& wk) {
+        for (int y = y0; y < y1; ++y)
+            for (int x = x0; x < x1; ++x)
                 if (edges_[std::size_t(y) * std::size_t(w) + std::size_t(x)]) {
                     store(x, y, supersampled(x, y, wk));
                     ++wk.supersampled;
@@ -295,13 +312,8 @@ void FrameRenderer::supersampleEdges() {
     });
 }
 
-void FrameRenderer::traceTile(std::size_t tile, Worker& w) {
-    const int ts = options_.tileSize;
-    const int tilesX = (options_.width + ts - 1) / ts;
-    const int x0 = int(tile % size_t(tilesX)) * ts, y0 = int(tile / size_t(tilesX)) * ts;
-    const int x1 = std::min(x0 + ts, options_.width), y1 = std::min(y0 + ts, options_.height);
+void FrameRenderer::traceTile(int x0, int y0, int x1, int y1, Worker& w) {
     const int ps = options_.pixelSize;  // divides the tile size
-    w.state.beginTile();
     if (options_.spp > 1 && !options_.adaptiveSpp) {
         supersampleTile(x0, y0, x1, y1, w);
         return;
@@ -415,40 +427,21 @@ void FrameRenderer::tracePackets(int x0, int y0, int x1, int y1, Worker& w) {
 }
 
 const FrameBuffers& FrameRenderer::render(const IdBuffer* ids, const ProxyPlan* plan) {
-    auto start = std::chrono::steady_clock::now();
+    const auto start = std::chrono::steady_clock::now();
     // Supersampled frames trace every sample: no ID buffer is needed (but for the one-ray
     // frame under adaptive supersampling).
     const bool every = options_.spp > 1 && !options_.adaptiveSpp;
     resolver_.beginFrame(ids, plan, every ? PrimaryMode::Trace : options_.primary);
-    for (Worker& w : workers_) {
-        w.state.stats = RayStats{};
-        w.state.counter = TestCounter{};
-        w.primary = PrimaryStats{};
-        w.grid = GridStats{};
-        w.supersampled = 0;
-    }
+    beginStats();
     if (options_.grid.enabled()) {
         renderGrid();
     } else {
-        const int ts = options_.tileSize;
-        size_t tiles =
-            size_t((options_.width + ts - 1) / ts) * size_t((options_.height + ts - 1) / ts);
-        pool_.run(tiles,
-                  [&](std::size_t tile, unsigned worker) { traceTile(tile, workers_[worker]); });
+        forEachTile(
+            [&](int x0, int y0, int x1, int y1, Worker& w) { traceTile(x0, y0, x1, y1, w); });
         if (options_.spp > 1 && options_.adaptiveSpp) supersampleEdges();
     }
-    stats_ = FrameStats{options_.width, options_.height, pool_.size(), 0.0,
-                        RayStats{},     PrimaryStats{},  GridStats{}};
-    for (Worker& w : workers_) {
-        w.state.stats.tests = w.state.counter.tests;
-        stats_.rays += w.state.stats;
-        stats_.primary += w.primary;
-        stats_.grid += w.grid;
-        stats_.supersampled += options_.adaptiveSpp ? w.supersampled : 0;
-    }
+    gatherStats(start);
     if (every) stats_.supersampled = std::size_t(options_.width) * std::size_t(options_.height);
-    stats_.traceMs =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     return buffers_;
 }
 

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include <atomic>
+#include <chrono>
 
 #include "core/image.h"
 #include "core/thread_pool.h"
@@ -152,7 +153,11 @@ class FrameRenderer {
         std::vector<Rgb> sum;
         std::vector<std::uint32_t> tests;
     };
-    void traceTile(std::size_t tile, Worker& w);
+    template <class F>
+    void forEachTile(F&& f);
+    void beginStats();
+    void gatherStats(std::chrono::steady_clock::time_point start);
+    void traceTile(int x0, int y0, int x1, int y1, Worker& w);
     PixelSample supersampled(int x, int y, Worker& w) const;
     // --adaptive-spp's second pass: the pixels at an edge of the one-ray frame just made are
     // marked (edges_), then supersampled, a tile at a time.
