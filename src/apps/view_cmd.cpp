@@ -464,7 +464,7 @@ void Viewer::sceneKey(int k) {
             resetCamera();
             break;
         case GLFW_KEY_B:
-            refineMax_ = refineMax_ > 0 ? 0 : std::max(args_.refine, 64);
+            refineMax_ = refineMax_ > 0 ? 0 : args_.refine > 0 ? args_.refine : 64;
             break;
         case GLFW_KEY_C: {
             const CameraDesc& c = camera_;

@@ -599,6 +599,8 @@ TEST_F(Cli, ViewKeysAndTheMouseChangeWhatTheyNameAndCycleBack) {
     EXPECT_EQ(one["osd"], false);
     EXPECT_EQ(one["help"], true);
     EXPECT_EQ(one["refine"], 64) << "B: refinement on (off under --frames)";
+    EXPECT_EQ(state("b", 2, " --refine 16")["refine"], 0) << "B: off";
+    EXPECT_EQ(state("b b", 3, " --refine 16")["refine"], 16) << "B: on again, at --refine's N";
     // Each cycle comes back to where it began.
     const nlohmann::json cycled =
         state("v v v v v i i i m m m m n n n f f f + - t t u u g g space space o o h h b b", 34);
