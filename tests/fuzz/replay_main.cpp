@@ -25,17 +25,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The peak resident set since the last reset, in KiB (Linux: VmHWM, reset by clear_refs 5).
-long peakKiB() {
+// A field of /proc/self/status in KiB: VmRSS, the resident set, or VmHWM, its peak since the
+// last reset (Linux: clear_refs 5).
+long statusKiB(const std::string& field) {
     std::ifstream status("/proc/self/status");
     for (std::string line; std::getline(status, line);)
-        if (line.rfind("VmHWM:", 0) == 0) return std::stol(line.substr(6));
-    return -1;
-}
-long residentKiB() {
-    std::ifstream status("/proc/self/status");
-    for (std::string line; std::getline(status, line);)
-        if (line.rfind("VmRSS:", 0) == 0) return std::stol(line.substr(6));
+        if (line.rfind(field + ":", 0) == 0) return std::stol(line.substr(field.size() + 1));
     return -1;
 }
 void resetPeak() {
@@ -57,12 +52,12 @@ int runFile(const fs::path& p, const fs::path& expectations) {
     }
     paprsek::fuzz::outcome() = "not run (too large for the target)";
     resetPeak();
-    const long before = residentKiB();
+    const long before = statusKiB("VmRSS");
     const auto start = std::chrono::steady_clock::now();
     LLVMFuzzerTestOneInput(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    const double grownMiB = double(peakKiB() - before) / 1024.0;
+    const double grownMiB = double(statusKiB("VmHWM") - before) / 1024.0;
     const std::string& outcome = paprsek::fuzz::outcome();
     if (g_print)
         std::printf("%s: %s, %.3f s, peak memory +%.1f MiB\n", p.c_str(), outcome.c_str(), seconds,
