@@ -3,6 +3,7 @@
 #include "core/memory.h"
 
 #include <algorithm>
+#include <atomic>
 #include <exception>
 #include <thread>
 
@@ -12,6 +13,33 @@ namespace {
 constexpr int kBins = 16;
 constexpr float kTraversalCost = 1.0f;
 constexpr float kIntersectCost = 1.0f;
+constexpr std::uint32_t kLongestAxisItems = 64;  // nodes this large bin one axis
+
+// fn(from, to) over [0, n) cut in `parts` ranges, each on a thread of its own (the first on the
+// caller's); the first exception any of them throws is thrown once all are done.
+template <class Fn>
+void forChunks(std::size_t n, unsigned parts, Fn&& fn) {
+    parts = std::max(1u, parts);
+    std::vector<std::exception_ptr> failed(parts);
+    auto run = [&](unsigned k) {
+        try {
+            fn(n * k / parts, n * (k + 1) / parts);
+        } catch (...) {
+            failed[k] = std::current_exception();
+        }
+    };
+    std::vector<std::thread> workers;
+    try {
+        for (unsigned k = 1; k < parts; ++k) workers.emplace_back(run, k);
+    } catch (...) {
+        for (std::thread& w : workers) w.join();
+        throw;
+    }
+    run(0);
+    for (std::thread& w : workers) w.join();
+    for (const std::exception_ptr& e : failed)
+        if (e) std::rethrow_exception(e);
+}
 }  // namespace
 
 Bvh::Bvh(const std::vector<Aabb>& boxes, int threads) {
@@ -22,13 +50,17 @@ Bvh::Bvh(const std::vector<Aabb>& boxes, int threads) {
     items.reserve(boxes.size());
     adviseHugePages(items);
     items.resize(boxes.size());
-    for (size_t i = 0; i < boxes.size(); ++i)
-        items[i] = BuildItem{boxes[i].padded(), boxes[i].center(), std::uint32_t(i)};
+    const unsigned cores =
+        threads > 0 ? unsigned(threads) : std::max(1u, std::thread::hardware_concurrency());
+    // The items written on every core (and their pages first touched there) for large scenes.
+    forChunks(boxes.size(), boxes.size() >= (std::size_t(1) << 16) ? cores : 1u,
+              [&](std::size_t from, std::size_t to) {
+                  for (std::size_t i = from; i < to; ++i)
+                      items[i] = BuildItem{boxes[i].padded(), boxes[i].center(), std::uint32_t(i)};
+              });
     nodes_.reserve(2 * boxes.size() - 1);  // the most a tree of one-box leaves has
     adviseHugePages(nodes_);
     // Subtrees for twice as many threads as cores (halves are seldom even), at most 64.
-    const unsigned cores =
-        threads > 0 ? unsigned(threads) : std::max(1u, std::thread::hardware_concurrency());
     int spawnLevels = 0;
     while (cores > 1 && (1u << spawnLevels) < 2 * cores && spawnLevels < 6) ++spawnLevels;
     depth_ = buildNode(items.data(), nodes_, 0, std::uint32_t(items.size()), 1, spawnLevels,
@@ -36,7 +68,7 @@ Bvh::Bvh(const std::vector<Aabb>& boxes, int threads) {
     indices_.resize(items.size());
     for (size_t i = 0; i < items.size(); ++i) indices_[i] = items[i].index;
     std::vector<BuildItem>().swap(items);
-    makeWide();
+    makeWide(cores);
 }
 
 bool Bvh::refit(const std::vector<Aabb>& boxes) {
@@ -55,12 +87,12 @@ bool Bvh::refit(const std::vector<Aabb>& boxes) {
         n.bounds = b;
     }
     wide_.clear();
-    makeWide();
+    makeWide(std::max(1u, std::thread::hardware_concurrency()));
     return true;
 }
 
 // The 4-wide form of the binary tree.
-void Bvh::makeWide() {
+void Bvh::makeWide(unsigned cores) {
     if (nodes_[0].count > 0) {
         // A single leaf: one wide node holding it.
         Bvh4Node root;
@@ -75,16 +107,41 @@ void Bvh::makeWide() {
         for (int c = 1; c < 4; ++c) root.child[c] = root.count[c] = 0;
         root.used = 1u;
         wide_.push_back(root);
-    } else {
-        wide_.reserve(nodes_.size() / 2 + 1);
-        adviseHugePages(wide_);
-        collapse(0);
+        return;
+    }
+    wide_.reserve(nodes_.size() / 2 + 1);
+    adviseHugePages(wide_);
+    // A large tree's top kDeferDepth wide levels are collapsed here; the subtrees below them are
+    // collapsed on every core, each into a vector of its own, and appended in order after the
+    // top: the same nodes whatever the number of cores.
+    constexpr int kDeferDepth = 3;
+    constexpr std::size_t kDeferNodes = std::size_t(1) << 15;
+    std::vector<Deferred> deferred;
+    collapse(0, wide_, nodes_.size() >= kDeferNodes ? kDeferDepth : -1, deferred);
+    if (deferred.empty()) return;
+    std::vector<std::vector<Bvh4Node>> parts(deferred.size());
+    std::atomic<std::size_t> next{0};
+    forChunks(cores, cores, [&](std::size_t, std::size_t) {
+        std::vector<Deferred> none;
+        for (std::size_t t; (t = next.fetch_add(1)) < deferred.size();)
+            collapse(deferred[t].node, parts[t], -1, none);
+    });
+    for (std::size_t t = 0; t < parts.size(); ++t) {
+        const std::uint32_t offset = std::uint32_t(wide_.size());
+        for (Bvh4Node& w : parts[t])
+            for (int c = 0; c < 4; ++c)
+                if ((w.used >> c & 1u) && w.count[c] == 0) w.child[c] += offset;
+        wide_.insert(wide_.end(), parts[t].begin(), parts[t].end());
+        wide_[deferred[t].wide].child[deferred[t].slot] = offset;
     }
 }
 
-// Collapses the binary subtree at inner node `node` into wide nodes (children of the binary
-// tree's largest inner nodes pulled up until four), returning the wide node's index.
-std::uint32_t Bvh::collapse(std::uint32_t node) {
+// Collapses the binary subtree at inner node `node` into wide nodes appended to `out` (children
+// of the binary tree's largest inner nodes pulled up until four), returning the wide node's
+// index in `out`. An inner child met at wide depth `deferAt` is left to the caller: its slot
+// noted in `deferred`, in the order a preorder walk meets it.
+std::uint32_t Bvh::collapse(std::uint32_t node, std::vector<Bvh4Node>& out, int deferAt,
+                            std::vector<Deferred>& deferred) const {
     std::uint32_t kids[4] = {node + 1, nodes_[node].first, 0, 0};
     int n = 2;
     while (n < 4) {
@@ -102,11 +159,11 @@ std::uint32_t Bvh::collapse(std::uint32_t node) {
         kids[best] = inner + 1;
         kids[n++] = nodes_[inner].first;
     }
-    const std::uint32_t self = std::uint32_t(wide_.size());
-    wide_.emplace_back();
-    wide_[self].used = (1u << n) - 1u;
+    const std::uint32_t self = std::uint32_t(out.size());
+    out.emplace_back();
+    out[self].used = (1u << n) - 1u;
     for (int c = 0; c < 4; ++c) {
-        Bvh4Node& w = wide_[self];
+        Bvh4Node& w = out[self];
         if (c >= n) {
             for (int a = 0; a < 3; ++a) w.lo[a][c] = w.hi[a][c] = 0.0f;
             w.child[c] = w.count[c] = 0;
@@ -120,10 +177,13 @@ std::uint32_t Bvh::collapse(std::uint32_t node) {
         if (b.count > 0) {
             w.child[c] = b.first;
             w.count[c] = b.count;
+        } else if (deferAt == 1) {
+            w.child[c] = w.count[c] = 0;  // set by the caller
+            deferred.push_back(Deferred{self, c, kids[c]});
         } else {
-            const std::uint32_t sub = collapse(kids[c]);  // may move wide_: index again
-            wide_[self].child[c] = sub;
-            wide_[self].count[c] = 0;
+            const std::uint32_t sub = collapse(kids[c], out, deferAt - 1, deferred);
+            out[self].child[c] = sub;  // `out` may have moved: index again
+            out[self].count[c] = 0;
         }
     }
     return self;
@@ -131,11 +191,12 @@ std::uint32_t Bvh::collapse(std::uint32_t node) {
 
 namespace {
 
-// The boxes and centres binned along one axis, as SSE registers (x, y, z and a lane that is not
-// read). A bin is written when first used (`used` has a bit per bin), so small nodes do not pay
-// for clearing 16 bins three times.
+// The boxes binned along one axis, as SSE registers (x, y, z and a lane that is not read). A bin
+// is written when first used (`used` has a bit per bin), so small nodes do not pay for clearing
+// 16 bins three times. The children's centroid bounds are not binned: the partition, which sees
+// every item on its way to its side, keeps them in registers.
 struct AxisBins {
-    __m128 lo[kBins], hi[kBins], centerLo[kBins], centerHi[kBins];
+    __m128 lo[kBins], hi[kBins];
     int count[kBins];
     unsigned used;
 };
@@ -147,21 +208,188 @@ Aabb toAabb(__m128 lo, __m128 hi) {
     return Aabb{Vec3(l[0], l[1], l[2]), Vec3(h[0], h[1], h[2])};
 }
 
+// Aabb::area of a box of registers (not empty), the same operations in the same order -- 2 *
+// ((x*y + y*z) + z*x) -- without storing it: reading a lane back from memory just after a
+// 16-byte store waits for the store, and the sweeps did that for every bin.
+inline float boxArea(__m128 lo, __m128 hi) {
+    const __m128 e = _mm_sub_ps(hi, lo);
+    const __m128 p = _mm_mul_ps(e, _mm_shuffle_ps(e, e, _MM_SHUFFLE(3, 0, 2, 1)));  // xy yz zx
+    const __m128 sum = _mm_add_ss(_mm_add_ss(p, _mm_shuffle_ps(p, p, 1)), _mm_movehl_ps(p, p));
+    return 2.0f * _mm_cvtss_f32(sum);
+}
+
 // Aabb::extend (lo = p < lo ? p : lo, hi = hi < p ? p : hi) over SSE: minps(a, b) is a < b ? a : b.
 inline void extendBox(__m128& lo, __m128& hi, __m128 plo, __m128 phi) {
     lo = _mm_min_ps(plo, lo);
     hi = _mm_max_ps(phi, hi);
 }
 
+// The item's bin on each axis. The three taken from the register, not stored and read back (a
+// 4-byte load from within a 16-byte store just made waits for the store), and clamped at both
+// ends: a centroid that the scale turns to NaN or past the int range (a subnormal or overflowing
+// extent, from a model's extreme coordinates) converts to INT_MIN.
+struct ItemBins {
+    int axis[3];
+    ItemBins(__m128 center, __m128 origin, __m128 scale) {
+        const __m128i b = _mm_cvttps_epi32(_mm_mul_ps(_mm_sub_ps(center, origin), scale));
+        axis[0] = std::clamp(_mm_cvtsi128_si32(b), 0, kBins - 1);
+        axis[1] = std::clamp(_mm_cvtsi128_si32(_mm_shuffle_epi32(b, 1)), 0, kBins - 1);
+        axis[2] = std::clamp(_mm_cvtsi128_si32(_mm_shuffle_epi32(b, 2)), 0, kBins - 1);
+    }
+};
+
 }  // namespace
+
+// Where a node's centroid bounds put the bins: kBins along each axis of non-zero extent (an axis
+// of none has scale 0, every centroid in bin 0).
+struct Bvh::BinFrame {
+    alignas(16) float scale[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+    alignas(16) float origin[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+    explicit BinFrame(const Aabb& centerBounds) {
+        const Vec3 extent = centerBounds.extent();
+        for (int axis = 0; axis < 3; ++axis) {
+            origin[axis] = centerBounds.lo[axis];
+            if (extent[axis] > 0.0f) scale[axis] = float(kBins) / extent[axis];
+        }
+    }
+};
+
+// The best split a node's bins offer: the axis (-1: none), the last bin of the left side, its
+// cost (area x count, both sides) and the sides' boxes.
+struct Bvh::SahSplit {
+    float cost = kInfinity;
+    int axis = -1, bin = 0;
+    Aabb side[2];
+};
+
+// The binned SAH over n items: the three axes binned in one pass, then each axis swept over its
+// used bins. The sweeps visit the used bins only: an empty bin changes neither side's box nor
+// count, so a split after it costs what the split before it does, and the strict < keeps the
+// first.
+Bvh::SahSplit Bvh::binnedSplit(const BuildItem* items, std::uint32_t n, const BinFrame& frame,
+                               const Vec3& extent) {
+    const __m128 scale = _mm_load_ps(frame.scale), origin = _mm_load_ps(frame.origin);
+    // A large node is binned along the longest axis of its centroids only (a third of the
+    // binning, which is most of a large build's time); its best split lies along that axis
+    // almost always (a million random spheres: the tree's SAH cost 0.12% higher). Small nodes,
+    // whose binning costs little, try all three.
+    int axisFrom = 0, axisTo = 3;
+    if (n >= kLongestAxisItems) {
+        axisFrom = extent.x >= extent.y && extent.x >= extent.z ? 0 : extent.y >= extent.z ? 1 : 2;
+        axisTo = axisFrom + 1;
+    }
+    AxisBins bins[3];
+    for (AxisBins& b : bins) b.used = 0;
+    for (std::uint32_t i = 0; i < n; ++i) {
+        const BuildItem& it = items[i];
+        // lo.xyz hi.x | hi.xyz center.x | center.xyz index: the fourth lanes are never read.
+        const __m128 lo = _mm_loadu_ps(&it.box.lo.x), hi = _mm_loadu_ps(&it.box.hi.x);
+        const ItemBins bin(_mm_loadu_ps(&it.center.x), origin, scale);
+        for (int axis = axisFrom; axis < axisTo; ++axis) {
+            const int b = bin.axis[axis];
+            AxisBins& ab = bins[axis];
+            if (ab.used >> b & 1u) {
+                extendBox(ab.lo[b], ab.hi[b], lo, hi);
+                ++ab.count[b];
+            } else {
+                ab.used |= 1u << b;
+                ab.lo[b] = lo;
+                ab.hi[b] = hi;
+                ab.count[b] = 1;
+            }
+        }
+    }
+    SahSplit best;
+    for (int axis = axisFrom; axis < axisTo; ++axis) {
+        if (!(extent[axis] > 0.0f)) continue;
+        const AxisBins& ab = bins[axis];
+        int used[kBins], m = 0;
+        for (unsigned bits = ab.used; bits; bits &= bits - 1) used[m++] = __builtin_ctz(bits);
+        float rightArea[kBins];
+        int rightCount[kBins];
+        __m128 accLo = _mm_set1_ps(kInfinity), accHi = _mm_set1_ps(-kInfinity);
+        int cnt = 0;
+        for (int j = m - 1; j > 0; --j) {
+            extendBox(accLo, accHi, ab.lo[used[j]], ab.hi[used[j]]);
+            cnt += ab.count[used[j]];
+            rightArea[j] = boxArea(accLo, accHi);
+            rightCount[j] = cnt;
+        }
+        accLo = _mm_set1_ps(kInfinity);
+        accHi = _mm_set1_ps(-kInfinity);
+        cnt = 0;
+        for (int j = 0; j + 1 < m; ++j) {
+            extendBox(accLo, accHi, ab.lo[used[j]], ab.hi[used[j]]);
+            cnt += ab.count[used[j]];
+            const float cost =
+                boxArea(accLo, accHi) * float(cnt) + rightArea[j + 1] * float(rightCount[j + 1]);
+            if (cost < best.cost) {
+                best.cost = cost;
+                best.axis = axis;
+                best.bin = used[j];
+            }
+        }
+    }
+    if (best.axis >= 0) {
+        const AxisBins& ab = bins[best.axis];
+        const unsigned leftBins = (2u << best.bin) - 1u;
+        for (int k = 0; k < 2; ++k) {
+            __m128 lo = _mm_set1_ps(kInfinity), hi = _mm_set1_ps(-kInfinity);
+            for (unsigned bits = ab.used & (k ? ~leftBins : leftBins); bits; bits &= bits - 1) {
+                const int b = __builtin_ctz(bits);
+                extendBox(lo, hi, ab.lo[b], ab.hi[b]);
+            }
+            best.side[k] = toAabb(lo, hi);
+        }
+    }
+    return best;
+}
+
+// The general path's result for two items, without its bins (a third of a large tree's inner
+// nodes hold two). Each axis along which the items' centroids fall in different bins (0 and the
+// last, unless the scale overflows) offers the one split of a pair, at the same cost
+// (area + area, whichever item is first); the strict < of the sweeps keeps the first such axis.
+int Bvh::buildPair(BuildItem* items, std::vector<BvhNode>& nodes, std::uint32_t self,
+                   std::uint32_t begin, int depth, const Aabb& centerBounds) {
+    const BinFrame frame(centerBounds);
+    const __m128 scale = _mm_load_ps(frame.scale), origin = _mm_load_ps(frame.origin);
+    const ItemBins bin[2] = {ItemBins(_mm_loadu_ps(&items[begin].center.x), origin, scale),
+                             ItemBins(_mm_loadu_ps(&items[begin + 1].center.x), origin, scale)};
+    const Vec3 extent = centerBounds.extent();
+    int axis = -1;
+    for (int a = 0; a < 3 && axis < 0; ++a)
+        if (extent[a] > 0.0f && bin[0].axis[a] != bin[1].axis[a]) axis = a;
+    BvhNode& node = nodes[self];
+    auto leaf = [&] {
+        node.first = begin;
+        node.count = 2;
+        return depth;
+    };
+    if (axis < 0) return leaf();  // no split: a leaf of two (kMaxLeafSize allows it)
+    const float cost = items[begin].box.area() * 1.0f + items[begin + 1].box.area() * 1.0f;
+    const float splitCost = kTraversalCost + kIntersectCost * cost / node.bounds.area();
+    if (kIntersectCost * 2.0f <= splitCost) return leaf();
+    // std::partition of the pair: the item of the lower bin first.
+    if (bin[0].axis[axis] > bin[1].axis[axis]) std::iter_swap(items + begin, items + begin + 1);
+    node.axis = std::uint16_t(axis);
+    node.count = 0;
+    node.first = self + 2;
+    for (int k = 0; k < 2; ++k) {
+        BvhNode child;
+        child.bounds = items[begin + k].box;
+        child.first = begin + std::uint32_t(k);
+        child.count = 1;
+        nodes.push_back(child);
+    }
+    return depth + 1;
+}
 
 // Builds the subtree over items[begin, end) into `nodes` in preorder (the left child follows its
 // parent; an inner node's `first` is its right child) and returns the subtree's depth. `bounds`
-// and `centerBounds` are those of the items, known from the parent's bins (null at the root).
-// Large subtrees build their right half on a thread of its own (spawnLevels deep) into a vector
-// of their own, spliced in after the left half: the same tree, node for node, as one thread
-// builds, and the same as the one-pass-per-axis builder before it (the same bins, the same
-// candidates in the same order, the same std::partition).
+// and `centerBounds` are those of the items, known from the parent's bins and partition (null at
+// the root). Large subtrees build their right half on a thread of its own (spawnLevels deep) into
+// a vector of their own, spliced in after the left half: the same tree, node for node, as one
+// thread builds (the same bins, the same candidates in the same order, the same partition).
 int Bvh::buildNode(BuildItem* items, std::vector<BvhNode>& nodes, std::uint32_t begin,
                    std::uint32_t end, int depth, int spawnLevels, const Aabb* knownBounds,
                    const Aabb* knownCenterBounds) {
@@ -186,113 +414,60 @@ int Bvh::buildNode(BuildItem* items, std::vector<BvhNode>& nodes, std::uint32_t 
         return depth;
     };
     if (n <= 1 || depth >= kMaxDepth) return makeLeaf();
+    if (n == 2) return buildPair(items, nodes, self, begin, depth, centerBounds);
 
-    // Binned SAH: kBins-1 split planes on each axis of the centroid bounds, the three axes binned
-    // in one pass over the items.
-    const Vec3 extent = centerBounds.extent();
-    alignas(16) float scaleLanes[4] = {0.0f, 0.0f, 0.0f, 0.0f};
-    alignas(16) float originLanes[4] = {centerBounds.lo.x, centerBounds.lo.y, centerBounds.lo.z,
-                                        0.0f};
-    for (int axis = 0; axis < 3; ++axis)
-        if (extent[axis] > 0.0f) scaleLanes[axis] = float(kBins) / extent[axis];
-    const __m128 scale = _mm_load_ps(scaleLanes), origin = _mm_load_ps(originLanes);
-    AxisBins bins[3];
-    for (AxisBins& b : bins) b.used = 0;
-    for (std::uint32_t i = begin; i < end; ++i) {
-        const BuildItem& it = items[i];
-        // lo.xyz hi.x | hi.xyz center.x | center.xyz index: the fourth lanes are never read.
-        const __m128 lo = _mm_loadu_ps(&it.box.lo.x), hi = _mm_loadu_ps(&it.box.hi.x);
-        const __m128 c = _mm_loadu_ps(&it.center.x);
-        alignas(16) std::int32_t bin[4];
-        _mm_store_si128(reinterpret_cast<__m128i*>(bin),
-                        _mm_cvttps_epi32(_mm_mul_ps(_mm_sub_ps(c, origin), scale)));
-        for (int axis = 0; axis < 3; ++axis) {
-            // Clamped at both ends: a centroid that the scale turns to NaN or past the int range
-            // (a subnormal or overflowing extent, from a model's extreme coordinates) converts
-            // to INT_MIN.
-            const int b = std::clamp(bin[axis], 0, kBins - 1);
-            AxisBins& ab = bins[axis];
-            if (ab.used >> b & 1u) {
-                extendBox(ab.lo[b], ab.hi[b], lo, hi);
-                extendBox(ab.centerLo[b], ab.centerHi[b], c, c);
-                ++ab.count[b];
-            } else {
-                ab.used |= 1u << b;
-                ab.lo[b] = lo;
-                ab.hi[b] = hi;
-                ab.centerLo[b] = ab.centerHi[b] = c;
-                ab.count[b] = 1;
-            }
-        }
-    }
-    // The sweeps visit the used bins only: an empty bin changes neither side's box nor count, so
-    // a split after it costs what the split before it does, and the strict < keeps the first.
-    float bestCost = kInfinity;
-    int bestAxis = -1, bestSplit = 0;
-    for (int axis = 0; axis < 3; ++axis) {
-        if (!(extent[axis] > 0.0f)) continue;
-        const AxisBins& ab = bins[axis];
-        int used[kBins], m = 0;
-        for (unsigned bits = ab.used; bits; bits &= bits - 1) used[m++] = __builtin_ctz(bits);
-        float rightArea[kBins];
-        int rightCount[kBins];
-        __m128 accLo = _mm_set1_ps(kInfinity), accHi = _mm_set1_ps(-kInfinity);
-        int cnt = 0;
-        for (int j = m - 1; j > 0; --j) {
-            extendBox(accLo, accHi, ab.lo[used[j]], ab.hi[used[j]]);
-            cnt += ab.count[used[j]];
-            rightArea[j] = toAabb(accLo, accHi).area();
-            rightCount[j] = cnt;
-        }
-        accLo = _mm_set1_ps(kInfinity);
-        accHi = _mm_set1_ps(-kInfinity);
-        cnt = 0;
-        for (int j = 0; j + 1 < m; ++j) {
-            extendBox(accLo, accHi, ab.lo[used[j]], ab.hi[used[j]]);
-            cnt += ab.count[used[j]];
-            const float cost = toAabb(accLo, accHi).area() * float(cnt) +
-                               rightArea[j + 1] * float(rightCount[j + 1]);
-            if (cost < bestCost) {
-                bestCost = cost;
-                bestAxis = axis;
-                bestSplit = used[j];
-            }
-        }
-    }
+    // Binned SAH: kBins-1 split planes on each axis of the centroid bounds.
+    const BinFrame frame(centerBounds);
+    const SahSplit best = binnedSplit(items + begin, n, frame, centerBounds.extent());
     float leafCost = kIntersectCost * float(n);
     float splitCost =
-        bestAxis < 0 ? kInfinity : kTraversalCost + kIntersectCost * bestCost / bounds.area();
+        best.axis < 0 ? kInfinity : kTraversalCost + kIntersectCost * best.cost / bounds.area();
     if (n <= std::uint32_t(kMaxLeafSize) && leafCost <= splitCost) return makeLeaf();
 
     std::uint32_t mid;
-    Aabb side[2], sideCenters[2];  // the children's bounds, from the bins
-    const bool sidesKnown = bestAxis >= 0;
+    Aabb sideCenters[2];  // the children's centroid bounds, from the partition
+    const bool sidesKnown = best.axis >= 0;
+    const int bestAxis = best.axis, bestSplit = best.bin;
     if (sidesKnown) {
-        const AxisBins& ab = bins[bestAxis];
-        for (int k = 0; k < 2; ++k) {
-            __m128 lo = _mm_set1_ps(kInfinity), hi = _mm_set1_ps(-kInfinity);
-            __m128 clo = lo, chi = hi;
-            for (int b = k ? bestSplit + 1 : 0; b < (k ? kBins : bestSplit + 1); ++b) {
-                if (!(ab.used >> b & 1u)) continue;
-                extendBox(lo, hi, ab.lo[b], ab.hi[b]);
-                extendBox(clo, chi, ab.centerLo[b], ab.centerHi[b]);
-            }
-            side[k] = toAabb(lo, hi);
-            sideCenters[k] = toAabb(clo, chi);
-        }
-        const float s = scaleLanes[bestAxis], lo = centerBounds.lo[bestAxis];
-        auto* split = std::partition(items + begin, items + end, [&](const BuildItem& it) {
+        const float s = frame.scale[bestAxis], lo = centerBounds.lo[bestAxis];
+        auto left = [&](const BuildItem& it) {
             return std::min(kBins - 1, int((it.center[bestAxis] - lo) * s)) <= bestSplit;
-        });
-        mid = std::uint32_t(split - items);
+        };
+        // A branch-free partition (each item swapped with the first of the right side, which
+        // moves on when the item belongs left): whether an item goes left is a coin toss the
+        // branch predictor loses half the time, at every level. Each side's centroid bounds are
+        // kept on the way, the other side's lanes left as they were by a mask.
+        __m128 leftLo = _mm_set1_ps(kInfinity), leftHi = _mm_set1_ps(-kInfinity);
+        __m128 rightLo = leftLo, rightHi = leftHi;
+        BuildItem* first = items + begin;
+        for (BuildItem *it = first, *stop = items + end; it != stop; ++it) {
+            const bool goesLeft = left(*it);
+            const __m128 c = _mm_loadu_ps(&it->center.x);
+            const __m128 toLeft = _mm_castsi128_ps(_mm_set1_epi32(-int(goesLeft)));
+            leftLo =
+                _mm_or_ps(_mm_and_ps(toLeft, _mm_min_ps(c, leftLo)), _mm_andnot_ps(toLeft, leftLo));
+            leftHi =
+                _mm_or_ps(_mm_and_ps(toLeft, _mm_max_ps(c, leftHi)), _mm_andnot_ps(toLeft, leftHi));
+            rightLo = _mm_or_ps(_mm_andnot_ps(toLeft, _mm_min_ps(c, rightLo)),
+                                _mm_and_ps(toLeft, rightLo));
+            rightHi = _mm_or_ps(_mm_andnot_ps(toLeft, _mm_max_ps(c, rightHi)),
+                                _mm_and_ps(toLeft, rightHi));
+            const BuildItem moved = *it;
+            *it = *first;
+            *first = moved;
+            first += goesLeft;
+        }
+        mid = std::uint32_t(first - items);
+        sideCenters[0] = toAabb(leftLo, leftHi);
+        sideCenters[1] = toAabb(rightLo, rightHi);
         nodes[self].axis = std::uint16_t(bestAxis);
     } else {
         // All centroids coincide: split the list in half (keeps leaves small).
         mid = begin + n / 2;
         nodes[self].axis = 0;
     }
-    const Aabb* leftBounds = sidesKnown ? &side[0] : nullptr;
-    const Aabb* rightBounds = sidesKnown ? &side[1] : nullptr;
+    const Aabb* leftBounds = sidesKnown ? &best.side[0] : nullptr;
+    const Aabb* rightBounds = sidesKnown ? &best.side[1] : nullptr;
     const Aabb* leftCenters = sidesKnown ? &sideCenters[0] : nullptr;
     const Aabb* rightCenters = sidesKnown ? &sideCenters[1] : nullptr;
     nodes[self].count = 0;

@@ -83,8 +83,20 @@ class Bvh {
     static int buildNode(BuildItem* items, std::vector<BvhNode>& nodes, std::uint32_t begin,
                          std::uint32_t end, int depth, int spawnLevels, const Aabb* bounds,
                          const Aabb* centerBounds);
-    std::uint32_t collapse(std::uint32_t node);
-    void makeWide();
+    struct BinFrame;  // where a node's bins lie (bvh.cpp)
+    struct SahSplit;  // the best split of a node's items (bvh.cpp)
+    static SahSplit binnedSplit(const BuildItem* items, std::uint32_t n, const BinFrame& frame,
+                                const Vec3& extent);
+    static int buildPair(BuildItem* items, std::vector<BvhNode>& nodes, std::uint32_t self,
+                         std::uint32_t begin, int depth, const Aabb& centerBounds);
+    struct Deferred {  // a wide node's slot whose subtree is collapsed apart
+        std::uint32_t wide;
+        int slot;
+        std::uint32_t node;
+    };
+    std::uint32_t collapse(std::uint32_t node, std::vector<Bvh4Node>& out, int deferAt,
+                           std::vector<Deferred>& deferred) const;
+    void makeWide(unsigned cores);
 
     std::vector<BvhNode> nodes_;  // the binary tree (box queries)
     std::vector<Bvh4Node> wide_;  // the same tree, four children a node (ray traversal)
