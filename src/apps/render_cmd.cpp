@@ -131,12 +131,15 @@ void printSummary(const RenderArgs& args, const FramePipeline& pipeline, const F
     if (opt.spp > 1 && !opt.adaptiveSpp) {
         primary = "trace (" + std::to_string(opt.spp) + " samples a pixel, every one traced)";
     } else if (opt.primary != PrimaryMode::Trace) {
-        char buf[256];
+        char buf[320], walk[64] = "";
+        if (pipeline.plan().walkedNodes > 0)
+            std::snprintf(walk, sizeof walk, " planned over %zu BVH nodes",
+                          pipeline.plan().walkedNodes);
         std::snprintf(buf, sizeof buf,
-                      " via %s (id pass %.1f ms, readback %.2f ms, %zu triangles; %llu "
+                      " via %s (id pass %.1f ms, readback %.2f ms, %zu triangles%s; %llu "
                       "trusted, %llu fallen back, %llu re-traced)",
                       pipeline.idSourceName().c_str(), t.idMs, t.readbackMs,
-                      pipeline.plan().triangles, (unsigned long long)st.primary.trusted,
+                      pipeline.plan().triangles, walk, (unsigned long long)st.primary.trusted,
                       (unsigned long long)st.primary.fallback,
                       (unsigned long long)st.primary.retraced);
         primary += buf;

@@ -1,5 +1,8 @@
 #include "frame/proxy_plan.h"
 
+#include <algorithm>
+#include <cmath>
+
 namespace paprsek {
 
 namespace {
@@ -25,6 +28,7 @@ float maxAxisScale(const Mat3& m) {
 }
 
 constexpr float kHugeErrorPx = 1.0e6f;
+constexpr std::size_t kWalkObjects = 4096;  // id-exact plans through the BVH from this many
 
 std::size_t planeFanTriangles() {
     static const std::size_t n = planeFan().triangleCount();
@@ -173,7 +177,137 @@ bool projectBox(const Camera& cam, const Aabb& b, PixelRect& r) {
     return true;
 }
 
+// What one walk of id-exact's plan through the BVH found (planThroughBvh).
+struct BvhWalk {
+    float maxError = 0.0f;
+    bool tooNear = false;
+    std::vector<std::uint32_t> drawn;  // object indices, to be drawn
+    std::size_t visited = 0;           // nodes
+};
+
+// id-exact's plan (small objects traced, not drawn) by a walk down the BVH instead of a visit of
+// every object: a subtree wholly off the screen is left undrawn, as its objects would be one by
+// one, and a subtree whose screen rectangle is at most kTracedRect pixels wide and high is
+// traced over that rectangle, which holds each of its objects' rectangles, and not drawn.
+// Tracing more pixels than needed never changes one (a traced pixel is the reference's), so the
+// rule is exact whatever the subtree holds; the walk costs what is on the screen at the size it
+// is seen there, not the scene's count. The leaves the walk reaches are planned one object at
+// a time, as the full plan plans every object. On this machine a pixel traced in a packet costs
+// no more than one resolved from the buffer and proven (docs/performance.md), so regions this
+// small are not worth drawing; the constant is where that balance was measured.
+void planThroughBvh(const Scene& scene, const Camera& camera, Planner& planner, ProxyPlan& plan,
+                    int margin, BvhWalk& walk) {
+    constexpr int kTracedRect = 32;
+    const std::vector<BvhNode>& nodes = scene.bvh.nodes();
+    const std::vector<std::uint32_t>& indices = scene.bvh.indices();
+    auto tooNear = [&](const Aabb& b) {
+        const Vec3 q = glm::clamp(camera.position, b.lo, b.hi);
+        return glm::length(q - camera.position) < 2.0f * plan.nearPlane;
+    };
+    auto clampRect = [&](const PixelRect& r) {
+        return PixelRect{std::max(0, r.x0 - margin), std::max(0, r.y0 - margin),
+                         std::min(camera.width, r.x1 + margin),
+                         std::min(camera.height, r.y1 + margin)};
+    };
+    auto offScreen = [&](const PixelRect& r) {
+        return r.x1 <= 0 || r.y1 <= 0 || r.x0 >= camera.width || r.y0 >= camera.height;
+    };
+    // The view frustum's four sides and the eye's plane, as planes through the eye whose
+    // positive side sees nothing: a box wholly on the positive side of one is never hit by a
+    // primary ray (each passes through a pixel centre, half a pixel inside the sides, in front
+    // of the eye), whatever part of it lies behind the camera.
+    const float tx = camera.tanHalfFovY * float(camera.width) / float(camera.height);
+    const float ty = camera.tanHalfFovY;
+    const Vec3 outward[5] = {camera.right - tx * camera.forward,
+                             -camera.right - tx * camera.forward, camera.up - ty * camera.forward,
+                             -camera.up - ty * camera.forward, -camera.forward};
+    auto unseen = [&](const Aabb& b) {
+        for (const Vec3& n : outward) {
+            // The box's corner least on the plane's positive side.
+            const Vec3 c(n.x > 0.0f ? b.lo.x : b.hi.x, n.y > 0.0f ? b.lo.y : b.hi.y,
+                         n.z > 0.0f ? b.lo.z : b.hi.z);
+            if (glm::dot(n, c - camera.position) > 0.0f) return true;
+        }
+        return false;
+    };
+    std::uint32_t stack[Bvh::kMaxDepth + 1];
+    int top = 0;
+    stack[top++] = 0;
+    while (top > 0) {
+        const std::uint32_t ni = stack[--top];
+        ++walk.visited;
+        const BvhNode& node = nodes[ni];
+        PixelRect r;
+        if (unseen(node.bounds)) continue;  // every object under it out of view: undrawn
+        // (A subtree that reaches the camera's near zone or behind it is walked down: its
+        // objects are planned one by one.)
+        if (!tooNear(node.bounds) && projectBox(camera, node.bounds, r)) {
+            if (offScreen(r)) continue;  // every object under it off the screen: undrawn
+            if (r.x1 - r.x0 <= kTracedRect && r.y1 - r.y0 <= kTracedRect) {
+                const PixelRect band = clampRect(r);
+                if (band.x0 < band.x1 && band.y0 < band.y1) plan.smallObjects.push_back(band);
+                continue;
+            }
+        }
+        if (node.count == 0) {
+            stack[top++] = node.first;
+            stack[top++] = ni + 1;  // the left child, visited first
+            continue;
+        }
+        for (std::uint32_t k = 0; k < node.count; ++k) {
+            const std::uint32_t i = scene.bounded[indices[node.first + k]];
+            const SceneObject& o = scene.objects[i];
+            plan.errorPx[i] = planner.add(o.prim, o.id);
+            walk.maxError = std::max(walk.maxError, plan.errorPx[i]);
+            walk.tooNear = walk.tooNear || tooNear(o.prim.bounds);
+            if (!projectBox(camera, o.prim.bounds, r)) {
+                walk.drawn.push_back(i);  // partly behind the camera: drawn, clipped by GL
+                continue;
+            }
+            if (offScreen(r)) continue;
+            if (r.x1 - r.x0 >= 2 * margin + 2 && r.y1 - r.y0 >= 2 * margin + 2) {
+                walk.drawn.push_back(i);
+                continue;
+            }
+            const PixelRect band = clampRect(r);
+            if (band.x0 < band.x1 && band.y0 < band.y1) plan.smallObjects.push_back(band);
+        }
+    }
+}
+
 }  // namespace
+
+// planThroughBvh's plan: its walk, again with a wider small-object margin if the errors of the
+// objects it met ask for one (a wider margin only leaves more subtrees and objects traced, so
+// the second walk's errors are no larger); the unbounded objects drawn beside.
+void planVisible(const Scene& scene, const Camera& camera, const TessOptions& options,
+                 ProxyPlan& plan) {
+    plan.errorPx.assign(scene.objects.size(), 0.0f);
+    Planner dry(scene, camera, options, plan);
+    dry.dry = true;
+    BvhWalk walk;
+    auto marginFor = [](float error) { return int(std::ceil(error)) + 2; };
+    int margin = marginFor(0.0f);
+    for (int pass = 0; pass < 2; ++pass) {
+        plan.smallObjects.clear();
+        walk = BvhWalk{};
+        planThroughBvh(scene, camera, dry, plan, margin, walk);
+        for (std::uint32_t i : scene.planes) {
+            const Plane& pl = *std::get_if<Plane>(&scene.objects[i].prim.shape);
+            if (std::abs(glm::dot(pl.normal, camera.position) - pl.offset) < 2.0f * plan.nearPlane)
+                walk.tooNear = true;
+        }
+        const float error = walk.tooNear ? kHugeErrorPx : walk.maxError;
+        plan.maxErrorPx = std::max(plan.maxErrorPx, error);
+        if (marginFor(plan.maxErrorPx) <= margin) break;
+        margin = marginFor(plan.maxErrorPx);
+    }
+    plan.walkedNodes = walk.visited;
+    for (std::uint32_t i : scene.planes) walk.drawn.push_back(i);
+    std::sort(walk.drawn.begin(), walk.drawn.end());  // drawn in the objects' order, as before
+    Planner planner(scene, camera, options, plan);
+    for (std::uint32_t i : walk.drawn) planner.add(scene.objects[i].prim, scene.objects[i].id);
+}
 
 void planProxies(const Scene& scene, const Camera& camera, const TessOptions& options,
                  ProxyPlan& plan, bool smallTraced, ThreadPool* pool) {
@@ -182,9 +316,14 @@ void planProxies(const Scene& scene, const Camera& camera, const TessOptions& op
     plan.errorPx.assign(scene.objects.size(), 0.0f);
     plan.maxErrorPx = 0.0f;
     plan.triangles = 0;
+    plan.walkedNodes = 0;
     // The near plane: far below the scene's size. Whatever comes nearer would be clipped away
     // and leave a wrong ID; then every pixel is traced.
     plan.nearPlane = 1e-5f * scene.scale;
+    if (smallTraced && !scene.bvh.empty() && scene.bounded.size() >= kWalkObjects) {
+        planVisible(scene, camera, options, plan);
+        return;
+    }
     // First the errors alone, for the band's width, and each object's screen rectangle; then
     // which objects are worth drawing; then their parts. The first two run in chunks on the
     // pool's threads (a million objects are ~100 ms of one core), each chunk writing its own

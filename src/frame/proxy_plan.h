@@ -52,12 +52,18 @@ struct ProxyPlan {
     std::vector<std::vector<PixelRect>> chunkSmall;
     std::vector<PixelRect> rects;  // per object: its box on the screen (x1 < x0: none)
     std::size_t triangles = 0;
+    // id-exact's plan of a large scene walks the BVH: the nodes it visited (0: every object was
+    // planned).
+    std::size_t walkedNodes = 0;
     float nearPlane = 1e-3f;  // of the GL projection; nothing is nearer (else all is re-traced)
 };
 
 // Objects wholly off the screen are never drawn. With `smallTraced` (id-exact, which traces
 // every pixel of a small object's rectangle whatever the buffer says) small objects are not drawn
 // either: the pass then costs what is seen, not what the scene holds.
+// With `smallTraced` and thousands of bounded objects the plan walks the BVH instead: a subtree
+// off the screen is not drawn, and one that covers a few dozen pixels or fewer is traced over its
+// screen rectangle instead of drawn, so the plan and the pass cost what is on the screen.
 // With a pool the objects are visited on its threads; the plan is the same.
 void planProxies(const Scene& scene, const Camera& camera, const TessOptions& options,
                  ProxyPlan& plan, bool smallTraced = false, ThreadPool* pool = nullptr);

@@ -856,6 +856,23 @@ TEST_F(Cli, PeakMemoryGrowsByAFewHundredBytesAnObject) {
 #endif
 }
 
+// A large scene's id-exact frame plans its ID pass over the BVH (the summary says over how
+// many nodes, far fewer than the objects) and is still the trace's image byte for byte.
+TEST_F(Cli, LargeScenesPlanTheIdPassOverTheBvhAndStayExact) {
+    const std::string scene = std::string(PAPRSEK_BUILD_DIR) + "/scenes/spheres10000.json";
+    const Result exact = run("render " + scene + " --size 200x150 -v -o " + path("exact.png"));
+    const Result trace =
+        run("render " + scene + " --size 200x150 --primary trace -q -o " + path("trace.png"));
+    ASSERT_EQ(exact.exitCode, 0) << exact.output;
+    ASSERT_EQ(trace.exitCode, 0) << trace.output;
+    const std::size_t at = exact.output.find(" planned over ");
+    ASSERT_NE(at, std::string::npos) << exact.output;
+    const unsigned long nodes = std::stoul(exact.output.substr(at + 14));
+    EXPECT_GT(nodes, 0u);
+    EXPECT_LT(nodes, 10000u / 4);
+    EXPECT_TRUE(fileBytes(path("exact.png")) == fileBytes(path("trace.png")));
+}
+
 TEST_F(Cli, ViewWithoutADisplaySaysSoInOneLine) {
     Result r = run("view --frames 1", "env -u DISPLAY");
     EXPECT_EQ(r.exitCode, 1) << r.output;

@@ -450,6 +450,96 @@ TEST_P(IdExactProperty, RandomScenesAndCamerasDifferFromTheReferenceInNoPixel) {
         rawDiffering, fallbackDiffering, trusted, pixels);
 }
 
+// A scene of thousands of objects, whose id-exact plan walks the BVH (subtrees off the screen
+// or a few dozen pixels wide traced, not drawn): spheres from specks to large ones, transformed
+// spheres and boxes, a floor; cameras outside the cloud, inside it, at a sphere's surface and
+// with a tessellation whose proxies fall short of their silhouettes (the walk then widens its
+// margin). Every pixel is the reference's, and the walk visits far fewer nodes than the
+// scene has objects.
+TEST_P(IdExactProperty, LargeScenesPlannedThroughTheBvhDifferFromTheReferenceInNoPixel) {
+    REQUIRE_GL(ctx, GetParam());
+    Rng rng(20261218);
+    std::ostringstream o;
+    o << "{\"objects\": [{\"type\": \"plane\", \"normal\": [0, 1, 0], \"offset\": 0}";
+    const int n = 6000;
+    for (int i = 0; i < n; ++i) {
+        const float x = rng.uniform(-20, 20), y = rng.uniform(0, 12), z = rng.uniform(-20, 20);
+        o << ",\n";
+        switch (i % 10) {
+            case 0:
+                o << "{\"type\": \"box\", \"center\": [" << x << ", " << y << ", " << z
+                  << "], \"size\": [0.6, 0.3, 0.9], \"transform\": {\"rotate\": [20, " << i
+                  << ", 10]}}";
+                break;
+            case 1:
+                o << "{\"type\": \"sphere\", \"center\": [0, 0, 0], \"radius\": 0.4, "
+                     "\"transform\": {\"translate\": ["
+                  << x << ", " << y << ", " << z << "], \"scale\": [1.5, 0.7, 1]}}";
+                break;
+            case 2:
+                o << "{\"type\": \"sphere\", \"center\": [" << x << ", " << y << ", " << z
+                  << "], \"radius\": " << rng.uniform(0.8f, 2.0f) << ", \"material\": \"m\"}";
+                break;
+            default:
+                o << "{\"type\": \"sphere\", \"center\": [" << x << ", " << y << ", " << z
+                  << "], \"radius\": " << rng.uniform(0.01f, 0.3f) << "}";
+        }
+    }
+    o << "],\n\"camera\": {\"position\": [0, 30, 60], \"look_at\": [0, 4, 0], \"fov\": 50, "
+         "\"resolution\": [128, 96]},\n"
+      << "\"lights\": [{\"position\": [10, 40, 20]}],\n"
+      << "\"materials\": {\"m\": {\"reflect\": 0.3, \"specular\": 0.5}}}";
+    auto scene = test::sceneFromText(o.str());
+    ASSERT_GT(scene->bounded.size(), 4096u);
+    const Vec3 someSphere = shapeAs<Sphere>(scene->objects[4].prim.shape).center;
+    struct View {
+        Vec3 eye, at;
+    };
+    const View views[] = {{Vec3(0, 30, 60), Vec3(0, 4, 0)},                     // the whole cloud
+                          {Vec3(0, 6, 0), Vec3(10, 4, 3)},                      // inside it
+                          {Vec3(-30, 2, 0), Vec3(0, 6, 0)},                     // low, across it
+                          {someSphere + Vec3(0.0f, 0.0f, 0.35f), someSphere}};  // at a speck
+    size_t walked = 0, trusted = 0, pixels = 0;
+    for (const View& v : views)
+        for (bool impostors : {true, false}) {
+            SCOPED_TRACE(testing::Message() << v.eye.x << " " << v.eye.y << " " << v.eye.z
+                                            << (impostors ? " impostors" : " ico 1"));
+            CameraDesc d;
+            d.position = v.eye;
+            d.lookAt = v.at;
+            d.fovY = 50.0f;
+            const Camera cam = Camera::fromDesc(d, 128, 96);
+            TessOptions t = ico(1);
+            t.impostors = impostors;
+            Pass p = glPass(*scene, cam, t, true);
+            EXPECT_GT(p.plan.walkedNodes, 0u);
+            EXPECT_LT(p.plan.walkedNodes, size_t(n) / 2);
+            walked += p.plan.walkedNodes;
+            FrameOptions opt;
+            opt.width = cam.width;
+            opt.height = cam.height;
+            FrameRenderer reference(scene, opt);
+            reference.setCamera(cam);
+            const std::vector<Rgb> ref = reference.render().color.pixels();
+            opt.primary = PrimaryMode::IdExact;
+            opt.fit = t.fit;
+            FrameRenderer r(scene, opt);
+            r.setCamera(cam);
+            const std::vector<Rgb>& img = r.render(&p.ids, &p.plan).color.pixels();
+            size_t differing = 0;
+            for (size_t i = 0; i < img.size(); ++i) differing += !(img[i] == ref[i]);
+            EXPECT_EQ(differing, 0u);
+            trusted += r.stats().primary.trusted;
+            pixels += img.size();
+        }
+    // The buffer still serves: the large objects and the floor are drawn and trusted.
+    EXPECT_GT(trusted, pixels / 10);
+    std::printf(
+        "large scene: %zu nodes walked over 8 plans of %d objects, %zu of %zu pixels "
+        "trusted\n",
+        walked, n, trusted, pixels);
+}
+
 // Faces that lie in one plane: axis-aligned boxes standing on the floor and on each other,
 // seen from above, from the side and from below the floor, where the floor and a box's bottom
 // face are hit at one distance up to rounding. Their interiors are disjoint, so no neighbour
