@@ -471,7 +471,7 @@ int Bvh::buildNode(BuildItem* items, std::vector<BvhNode>& nodes, std::uint32_t 
     const Aabb* leftCenters = sidesKnown ? &sideCenters[0] : nullptr;
     const Aabb* rightCenters = sidesKnown ? &sideCenters[1] : nullptr;
     nodes[self].count = 0;
-    constexpr std::uint32_t kSpawnItems = 1u << 14;
+    constexpr std::uint32_t kSpawnItems = 1u << 12;  // a thread starts in ~50 us: worth 4,096 items
     if (spawnLevels > 0 && end - mid >= kSpawnItems && mid - begin >= kSpawnItems) {
         std::vector<BvhNode> right;
         right.reserve(2 * (end - mid) - 1);

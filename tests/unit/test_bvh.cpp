@@ -143,7 +143,7 @@ TEST(Bvh, RefitOverTheSameBoxesGivesTheBuiltTreeAndRefusesAnotherCount) {
 }
 
 TEST(Bvh, AnyThreadCountBuildsTheSameTreeNodeForNode) {
-    // Large enough that the build hands subtrees to threads (halves of 16,384 boxes and more),
+    // Large enough that the build hands subtrees to threads (halves of 4,096 boxes and more),
     // with a cluster of coincident centres that takes the split-in-half path.
     Rng rng(12345);
     std::vector<Aabb> boxes;
