@@ -262,8 +262,8 @@ struct Bvh::SahSplit {
     Aabb side[2];
 };
 
-// The binned SAH over n items: the three axes binned in one pass, then each axis swept over its
-// used bins. The sweeps visit the used bins only: an empty bin changes neither side's box nor
+// The binned SAH over n items: the axes binned in one pass, then each axis swept over its used
+// bins. The sweeps visit the used bins only: an empty bin changes neither side's box nor
 // count, so a split after it costs what the split before it does, and the strict < keeps the
 // first.
 Bvh::SahSplit Bvh::binnedSplit(const BuildItem* items, std::uint32_t n, const BinFrame& frame,
