@@ -3,6 +3,8 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <string_view>
+#include <unordered_map>
 
 #include "core/clock.h"
 #include "core/memory.h"
@@ -53,6 +55,9 @@ class Builder {
                 if (desc_.textures[i].name == m.texture) mat.texture = int(i);
             s.materials.push_back(mat);
         }
+        // Each name's first material, found by hashing (a million objects name one each).
+        for (size_t i = 0; i < desc_.materials.size(); ++i)
+            materialIndices_.emplace(desc_.materials[i].name, std::uint32_t(i + 1));
         s.objects.reserve(desc_.objects.size());
         adviseHugePages(s.objects);
         for (size_t i = 0; i < desc_.objects.size(); ++i) {
@@ -65,6 +70,8 @@ class Builder {
     }
 
   private:
+    std::unordered_map<std::string_view, std::uint32_t> materialIndices_;
+
     Texture loadTexture(const TextureDesc& t) {
         if (t.kind != TextureKind::Image) return Texture::procedural(t);
         if (t.image) return Texture::bitmap(*t.image, t.clamp);
@@ -79,16 +86,18 @@ class Builder {
 
     std::uint32_t materialIndex(const std::string& name, std::uint32_t inherited) const {
         if (name.empty()) return inherited;
-        for (size_t i = 0; i < desc_.materials.size(); ++i)
-            if (desc_.materials[i].name == name) return std::uint32_t(i + 1);
-        return 0;  // unreachable: the loader checked the names
+        const auto found = materialIndices_.find(name);
+        return found != materialIndices_.end() ? found->second : 0;  // 0: unreachable, the
+                                                                     // loader checked the names
     }
 
     Primitive makePrimitive(const ObjectDesc& d, const Transform& parent, std::uint32_t material) {
         Vec3 pivot(0.0f);
         if (d.type == ShapeKind::Sphere) pivot = d.center;
         if (d.type == ShapeKind::Box) pivot = 0.5f * (d.lo + d.hi);
-        Transform world = parent * d.transform->toTransform(pivot);
+        // Without a transform of its own an object is where its parent puts it: the product
+        // with the identity is the parent itself, bit for bit, without its four matrices.
+        const Transform world = d.transform ? parent * d.transform->toTransform(pivot) : parent;
         Primitive p;
         p.material = materialIndex(d.material, material);
         float s = 1.0f;

@@ -12,6 +12,8 @@
 #include <initializer_list>
 #include <optional>
 #include <sstream>
+#include <string_view>
+#include <unordered_set>
 
 #include "core/image.h"
 #include "core/memory.h"
@@ -453,12 +455,12 @@ ObjectDesc readObject(const JsonValue& v, const std::string& baseDir, int depth)
     return o;
 }
 
-void checkMaterialNames(const ObjectDesc& o, const std::vector<MaterialDesc>& materials,
-                        std::vector<std::string>& names) {
-    if (!o.material.empty() && std::find(names.begin(), names.end(), o.material) == names.end())
+void checkMaterialNames(const ObjectDesc& o, const std::unordered_set<std::string_view>& known,
+                        const std::vector<std::string>& names) {
+    if (!o.material.empty() && !known.count(o.material))
         throw SceneError(o.materialLoc,
                          "unknown material \"" + o.material + "\"" + suggestion(o.material, names));
-    for (const ObjectDesc& c : o.children) checkMaterialNames(c, materials, names);
+    for (const ObjectDesc& c : o.children) checkMaterialNames(c, known, names);
 }
 
 }  // namespace
@@ -523,7 +525,8 @@ SceneDesc readScene(const JsonValue& root, const std::string& file, const std::s
             throw SceneError(m.textureLoc, "unknown texture \"" + m.texture + "\"" +
                                                suggestion(m.texture, textureNames));
     }
-    for (const ObjectDesc& o : s.objects) checkMaterialNames(o, s.materials, materialNames);
+    const std::unordered_set<std::string_view> known(materialNames.begin(), materialNames.end());
+    for (const ObjectDesc& o : s.objects) checkMaterialNames(o, known, materialNames);
     importModelObjects(s);
     return s;
 }
