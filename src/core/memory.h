@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstddef>
+#include <thread>
 
 namespace paprsek {
 
@@ -18,5 +19,22 @@ template <class Vector>
 void adviseHugePages(Vector& v) {
     adviseHugePages(v.data(), v.capacity() * sizeof(*v.data()));
 }
+
+// Faults in the pages of [p, p + bytes) on a thread of its own while this one goes on: the kernel
+// zeroes each fresh page on the thread that first touches it, so a single-threaded loop that
+// fills a large buffer (the parse's object descriptions, the scene's objects) leaves that work
+// to the other core. The thread only asks the kernel to populate the range (it reads and writes
+// nothing), so it changes no byte; it is joined when the object goes. Buffers under 4 MB, and
+// kernels without MADV_POPULATE_WRITE (5.14), are left alone.
+class Prefault {
+  public:
+    Prefault(void* p, std::size_t bytes);
+    ~Prefault();
+    Prefault(const Prefault&) = delete;
+    Prefault& operator=(const Prefault&) = delete;
+
+  private:
+    std::thread thread_;
+};
 
 }  // namespace paprsek

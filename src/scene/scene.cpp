@@ -60,6 +60,7 @@ class Builder {
             materialIndices_.emplace(desc_.materials[i].name, std::uint32_t(i + 1));
         s.objects.reserve(desc_.objects.size());
         adviseHugePages(s.objects);
+        const Prefault prefault(s.objects.data(), s.objects.capacity() * sizeof(SceneObject));
         for (size_t i = 0; i < desc_.objects.size(); ++i) {
             SceneObject o;
             o.prim = makePrimitive(desc_.objects[i], Transform(), 0);

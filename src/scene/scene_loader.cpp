@@ -541,12 +541,16 @@ SceneDesc parseSceneDesc(const std::string& text, const std::string& file,
 SceneDesc parseSceneDesc(std::string_view text, std::size_t readable, const std::string& file,
                          const std::string& baseDir) {
     StreamedObjects streamed;
+    std::optional<Prefault> prefault;  // gone (joined) before `streamed`
     JsonArrayStream stream;
     stream.key = "objects";
     stream.begin = [&](std::size_t count) {
         streamed.used = true;
         streamed.objects.reserve(count);
         adviseHugePages(streamed.objects);
+        // The descriptions' pages (224 bytes an object) faulted in on the other core while
+        // this one parses.
+        prefault.emplace(streamed.objects.data(), count * sizeof(ObjectDesc));
     };
     stream.element = [&](const JsonValue& v) {
         if (streamed.error) return;
@@ -559,6 +563,7 @@ SceneDesc parseSceneDesc(std::string_view text, std::size_t readable, const std:
     JsonValue root;
     if (parseJsonFast(text, readable, file, root, &stream))
         return readScene(root, file, baseDir, &streamed);
+    prefault.reset();
     streamed = StreamedObjects{};
     return readScene(parseJsonCarefully(text, file), file, baseDir, nullptr);
 }
