@@ -148,6 +148,10 @@ std::string failureText(const char* why, const char* fallback) {
 
 }  // namespace
 
+bool readImageHeader(const std::string& path, int& width, int& height, int& channels) {
+    return stbi_info(path.c_str(), &width, &height, &channels) != 0;
+}
+
 Rgba8Image readImage8(const std::string& path) {
     // Refused before decoding: a tiny file can claim a huge size.
     constexpr long long kMaxPixels = 1LL << 26;

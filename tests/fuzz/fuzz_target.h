@@ -38,6 +38,11 @@ inline int refused(const std::exception& e) {
     outcome() = std::string("refused: ") + e.what();
     return 0;
 }
+// An input the target leaves alone (and says why), neither accepted nor refused.
+inline int skipped(const char* why) {
+    outcome() = std::string("skipped: ") + why;
+    return 0;
+}
 
 // A file of this process's own holding `bytes` (the OBJ and texture paths read files).
 std::string writeScratch(const char* name, const std::uint8_t* data, std::size_t size);
