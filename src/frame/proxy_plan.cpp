@@ -177,12 +177,42 @@ bool projectBox(const Camera& cam, const Aabb& b, PixelRect& r) {
     return true;
 }
 
+// Whether a box reaches within twice the near plane of the eye (its proxy could be clipped).
+bool tooNear(const Camera& cam, const Aabb& b, float nearPlane) {
+    const Vec3 q = glm::clamp(cam.position, b.lo, b.hi);
+    return glm::length(q - cam.position) < 2.0f * nearPlane;
+}
+
+// Whether a plane passes within twice the near plane of the eye.
+bool anyPlaneTooNear(const Scene& scene, const Camera& cam, float nearPlane) {
+    for (std::uint32_t i : scene.planes) {
+        const Plane& pl = *std::get_if<Plane>(&scene.objects[i].prim.shape);
+        if (std::abs(glm::dot(pl.normal, cam.position) - pl.offset) < 2.0f * nearPlane) return true;
+    }
+    return false;
+}
+
+bool offScreen(const Camera& cam, const PixelRect& r) {
+    return r.x1 <= 0 || r.y1 <= 0 || r.x0 >= cam.width || r.y0 >= cam.height;
+}
+
+// Whether an object of screen rectangle r is small: its proxy may cover no pixel centre.
+bool smallRect(const PixelRect& r, int margin) {
+    return r.x1 - r.x0 < 2 * margin + 2 || r.y1 - r.y0 < 2 * margin + 2;
+}
+
+// The rectangle id-exact traces for a small object or subtree: r widened by the margin, on the
+// screen.
+PixelRect tracedRect(const Camera& cam, const PixelRect& r, int margin) {
+    return PixelRect{std::max(0, r.x0 - margin), std::max(0, r.y0 - margin),
+                     std::min(cam.width, r.x1 + margin), std::min(cam.height, r.y1 + margin)};
+}
+
 // What one walk of id-exact's plan through the BVH found (planThroughBvh).
 struct BvhWalk {
     float maxError = 0.0f;
     bool tooNear = false;
-    std::vector<std::uint32_t> drawn;  // object indices, to be drawn
-    std::size_t visited = 0;           // nodes
+    std::size_t visited = 0;  // nodes
 };
 
 // id-exact's plan (small objects traced, not drawn) by a walk down the BVH instead of a visit of
@@ -200,17 +230,9 @@ void planThroughBvh(const Scene& scene, const Camera& camera, Planner& planner, 
     constexpr int kTracedRect = 32;
     const std::vector<BvhNode>& nodes = scene.bvh.nodes();
     const std::vector<std::uint32_t>& indices = scene.bvh.indices();
-    auto tooNear = [&](const Aabb& b) {
-        const Vec3 q = glm::clamp(camera.position, b.lo, b.hi);
-        return glm::length(q - camera.position) < 2.0f * plan.nearPlane;
-    };
-    auto clampRect = [&](const PixelRect& r) {
-        return PixelRect{std::max(0, r.x0 - margin), std::max(0, r.y0 - margin),
-                         std::min(camera.width, r.x1 + margin),
-                         std::min(camera.height, r.y1 + margin)};
-    };
-    auto offScreen = [&](const PixelRect& r) {
-        return r.x1 <= 0 || r.y1 <= 0 || r.x0 >= camera.width || r.y0 >= camera.height;
+    auto traceRect = [&](const PixelRect& r) {
+        const PixelRect band = tracedRect(camera, r, margin);
+        if (band.x0 < band.x1 && band.y0 < band.y1) plan.smallObjects.push_back(band);
     };
     // The view frustum's four sides and the eye's plane, as planes through the eye whose
     // positive side sees nothing: a box wholly on the positive side of one is never hit by a
@@ -241,11 +263,10 @@ void planThroughBvh(const Scene& scene, const Camera& camera, Planner& planner, 
         if (unseen(node.bounds)) continue;  // every object under it out of view: undrawn
         // (A subtree that reaches the camera's near zone or behind it is walked down: its
         // objects are planned one by one.)
-        if (!tooNear(node.bounds) && projectBox(camera, node.bounds, r)) {
-            if (offScreen(r)) continue;  // every object under it off the screen: undrawn
+        if (!tooNear(camera, node.bounds, plan.nearPlane) && projectBox(camera, node.bounds, r)) {
+            if (offScreen(camera, r)) continue;  // every object under it off the screen: undrawn
             if (r.x1 - r.x0 <= kTracedRect && r.y1 - r.y0 <= kTracedRect) {
-                const PixelRect band = clampRect(r);
-                if (band.x0 < band.x1 && band.y0 < band.y1) plan.smallObjects.push_back(band);
+                traceRect(r);
                 continue;
             }
         }
@@ -259,55 +280,49 @@ void planThroughBvh(const Scene& scene, const Camera& camera, Planner& planner, 
             const SceneObject& o = scene.objects[i];
             plan.errorPx[i] = planner.add(o.prim, o.id);
             walk.maxError = std::max(walk.maxError, plan.errorPx[i]);
-            walk.tooNear = walk.tooNear || tooNear(o.prim.bounds);
+            walk.tooNear = walk.tooNear || tooNear(camera, o.prim.bounds, plan.nearPlane);
             if (!projectBox(camera, o.prim.bounds, r)) {
-                walk.drawn.push_back(i);  // partly behind the camera: drawn, clipped by GL
+                plan.drawn.push_back(i);  // partly behind the camera: drawn, clipped by GL
                 continue;
             }
-            if (offScreen(r)) continue;
-            if (r.x1 - r.x0 >= 2 * margin + 2 && r.y1 - r.y0 >= 2 * margin + 2) {
-                walk.drawn.push_back(i);
-                continue;
-            }
-            const PixelRect band = clampRect(r);
-            if (band.x0 < band.x1 && band.y0 < band.y1) plan.smallObjects.push_back(band);
+            if (offScreen(camera, r)) continue;
+            if (smallRect(r, margin))
+                traceRect(r);
+            else
+                plan.drawn.push_back(i);
         }
     }
 }
-
-}  // namespace
 
 // planThroughBvh's plan: its walk, again with a wider small-object margin if the errors of the
 // objects it met ask for one (a wider margin only leaves more subtrees and objects traced, so
 // the second walk's errors are no larger); the unbounded objects drawn beside.
 void planVisible(const Scene& scene, const Camera& camera, const TessOptions& options,
                  ProxyPlan& plan) {
-    plan.errorPx.assign(scene.objects.size(), 0.0f);
     Planner dry(scene, camera, options, plan);
     dry.dry = true;
+    const bool planeTooNear = anyPlaneTooNear(scene, camera, plan.nearPlane);
     BvhWalk walk;
     auto marginFor = [](float error) { return int(std::ceil(error)) + 2; };
     int margin = marginFor(0.0f);
     for (int pass = 0; pass < 2; ++pass) {
         plan.smallObjects.clear();
+        plan.drawn.clear();
         walk = BvhWalk{};
         planThroughBvh(scene, camera, dry, plan, margin, walk);
-        for (std::uint32_t i : scene.planes) {
-            const Plane& pl = *std::get_if<Plane>(&scene.objects[i].prim.shape);
-            if (std::abs(glm::dot(pl.normal, camera.position) - pl.offset) < 2.0f * plan.nearPlane)
-                walk.tooNear = true;
-        }
-        const float error = walk.tooNear ? kHugeErrorPx : walk.maxError;
+        const float error = walk.tooNear || planeTooNear ? kHugeErrorPx : walk.maxError;
         plan.maxErrorPx = std::max(plan.maxErrorPx, error);
         if (marginFor(plan.maxErrorPx) <= margin) break;
         margin = marginFor(plan.maxErrorPx);
     }
     plan.walkedNodes = walk.visited;
-    for (std::uint32_t i : scene.planes) walk.drawn.push_back(i);
-    std::sort(walk.drawn.begin(), walk.drawn.end());  // drawn in the objects' order, as before
+    plan.drawn.insert(plan.drawn.end(), scene.planes.begin(), scene.planes.end());
+    std::sort(plan.drawn.begin(), plan.drawn.end());  // drawn in the objects' order, as before
     Planner planner(scene, camera, options, plan);
-    for (std::uint32_t i : walk.drawn) planner.add(scene.objects[i].prim, scene.objects[i].id);
+    for (std::uint32_t i : plan.drawn) planner.add(scene.objects[i].prim, scene.objects[i].id);
 }
+
+}  // namespace
 
 void planProxies(const Scene& scene, const Camera& camera, const TessOptions& options,
                  ProxyPlan& plan, bool smallTraced, ThreadPool* pool) {
@@ -343,10 +358,6 @@ void planProxies(const Scene& scene, const Camera& camera, const TessOptions& op
         else
             for (size_t c = 0; c < chunks; ++c) fn(c);
     };
-    auto tooNear = [&](const Aabb& b) {
-        Vec3 q = glm::clamp(camera.position, b.lo, b.hi);
-        return glm::length(q - camera.position) < 2.0f * plan.nearPlane;
-    };
     forChunks([&](size_t c) {
         Planner planner(scene, camera, options, plan);
         planner.dry = true;
@@ -363,7 +374,7 @@ void planProxies(const Scene& scene, const Camera& camera, const TessOptions& op
             plan.errorPx[i] = planner.add(o.prim, o.id);
             maxError = std::max(maxError, plan.errorPx[i]);
             if (!o.prim.bounded()) continue;
-            near = near || tooNear(o.prim.bounds);
+            near = near || tooNear(camera, o.prim.bounds, plan.nearPlane);
             if (!projectBox(camera, o.prim.bounds, r)) r = PixelRect{0, 0, -1, -1};
         }
         plan.chunkMaxError[c] = maxError;
@@ -373,11 +384,7 @@ void planProxies(const Scene& scene, const Camera& camera, const TessOptions& op
         plan.maxErrorPx = std::max(plan.maxErrorPx, plan.chunkMaxError[c]);
         if (plan.chunkTooNear[c]) plan.maxErrorPx = kHugeErrorPx;
     }
-    for (std::uint32_t i : scene.planes) {
-        const Plane& pl = *std::get_if<Plane>(&scene.objects[i].prim.shape);
-        if (std::abs(glm::dot(pl.normal, camera.position) - pl.offset) < 2.0f * plan.nearPlane)
-            plan.maxErrorPx = kHugeErrorPx;
-    }
+    if (anyPlaneTooNear(scene, camera, plan.nearPlane)) plan.maxErrorPx = kHugeErrorPx;
     // An object a few pixels wide may have a proxy that covers no pixel centre at all, and then
     // no ID edge marks it: its whole rectangle is traced.
     const int margin = int(std::ceil(plan.maxErrorPx)) + 2;
@@ -392,14 +399,12 @@ void planProxies(const Scene& scene, const Camera& camera, const TessOptions& op
         for (size_t i = c * kChunk; i < std::min(n, (c + 1) * kChunk); ++i) {
             PixelRect r = plan.rects[i];
             if (r.x1 < r.x0) continue;  // unbounded, empty, or partly behind the camera
-            if (r.x1 <= 0 || r.y1 <= 0 || r.x0 >= camera.width || r.y0 >= camera.height) {
+            if (offScreen(camera, r)) {
                 undrawn[i] = 1;
                 continue;
             }
-            if (r.x1 - r.x0 >= 2 * margin + 2 && r.y1 - r.y0 >= 2 * margin + 2) continue;
-            r = PixelRect{std::max(0, r.x0 - margin), std::max(0, r.y0 - margin),
-                          std::min(camera.width, r.x1 + margin),
-                          std::min(camera.height, r.y1 + margin)};
+            if (!smallRect(r, margin)) continue;
+            r = tracedRect(camera, r, margin);
             if (r.x0 < r.x1 && r.y0 < r.y1) small.push_back(r);
             undrawn[i] = smallTraced;
         }

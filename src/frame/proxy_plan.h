@@ -50,7 +50,8 @@ struct ProxyPlan {
     std::vector<float> chunkMaxError;
     std::vector<std::uint8_t> chunkTooNear;
     std::vector<std::vector<PixelRect>> chunkSmall;
-    std::vector<PixelRect> rects;  // per object: its box on the screen (x1 < x0: none)
+    std::vector<PixelRect> rects;      // per object: its box on the screen (x1 < x0: none)
+    std::vector<std::uint32_t> drawn;  // the BVH walk's objects to draw (kept for the next plan)
     std::size_t triangles = 0;
     // id-exact's plan of a large scene walks the BVH: the nodes it visited (0: every object was
     // planned).

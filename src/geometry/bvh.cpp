@@ -1,9 +1,9 @@
 #include "geometry/bvh.h"
 
 #include "core/memory.h"
+#include "core/thread_pool.h"
 
 #include <algorithm>
-#include <atomic>
 #include <exception>
 #include <thread>
 
@@ -14,32 +14,6 @@ constexpr int kBins = 16;
 constexpr float kTraversalCost = 1.0f;
 constexpr float kIntersectCost = 1.0f;
 constexpr std::uint32_t kLongestAxisItems = 64;  // nodes this large bin one axis
-
-// fn(from, to) over [0, n) cut in `parts` ranges, each on a thread of its own (the first on the
-// caller's); the first exception any of them throws is thrown once all are done.
-template <class Fn>
-void forChunks(std::size_t n, unsigned parts, Fn&& fn) {
-    parts = std::max(1u, parts);
-    std::vector<std::exception_ptr> failed(parts);
-    auto run = [&](unsigned k) {
-        try {
-            fn(n * k / parts, n * (k + 1) / parts);
-        } catch (...) {
-            failed[k] = std::current_exception();
-        }
-    };
-    std::vector<std::thread> workers;
-    try {
-        for (unsigned k = 1; k < parts; ++k) workers.emplace_back(run, k);
-    } catch (...) {
-        for (std::thread& w : workers) w.join();
-        throw;
-    }
-    run(0);
-    for (std::thread& w : workers) w.join();
-    for (const std::exception_ptr& e : failed)
-        if (e) std::rethrow_exception(e);
-}
 }  // namespace
 
 Bvh::Bvh(const std::vector<Aabb>& boxes, int threads) {
@@ -52,12 +26,19 @@ Bvh::Bvh(const std::vector<Aabb>& boxes, int threads) {
     items.resize(boxes.size());
     const unsigned cores =
         threads > 0 ? unsigned(threads) : std::max(1u, std::thread::hardware_concurrency());
-    // The items written on every core (and their pages first touched there) for large scenes.
-    forChunks(boxes.size(), boxes.size() >= (std::size_t(1) << 16) ? cores : 1u,
-              [&](std::size_t from, std::size_t to) {
-                  for (std::size_t i = from; i < to; ++i)
-                      items[i] = BuildItem{boxes[i].padded(), boxes[i].center(), std::uint32_t(i)};
-              });
+    auto writeItems = [&](std::size_t from, std::size_t to) {
+        for (std::size_t i = from; i < to; ++i)
+            items[i] = BuildItem{boxes[i].padded(), boxes[i].center(), std::uint32_t(i)};
+    };
+    if (boxes.size() >= (std::size_t(1) << 16) && cores > 1) {
+        // On every core (and the pages first touched there), a range each.
+        ThreadPool pool(cores);
+        const std::size_t n = boxes.size();
+        pool.run(cores,
+                 [&](std::size_t k, unsigned) { writeItems(n * k / cores, n * (k + 1) / cores); });
+    } else {
+        writeItems(0, boxes.size());
+    }
     nodes_.reserve(2 * boxes.size() - 1);  // the most a tree of one-box leaves has
     adviseHugePages(nodes_);
     // Subtrees for twice as many threads as cores (halves are seldom even), at most 64.
@@ -120,11 +101,10 @@ void Bvh::makeWide(unsigned cores) {
     collapse(0, wide_, nodes_.size() >= kDeferNodes ? kDeferDepth : -1, deferred);
     if (deferred.empty()) return;
     std::vector<std::vector<Bvh4Node>> parts(deferred.size());
-    std::atomic<std::size_t> next{0};
-    forChunks(cores, cores, [&](std::size_t, std::size_t) {
+    ThreadPool pool(cores);
+    pool.run(deferred.size(), [&](std::size_t t, unsigned) {
         std::vector<Deferred> none;
-        for (std::size_t t; (t = next.fetch_add(1)) < deferred.size();)
-            collapse(deferred[t].node, parts[t], -1, none);
+        collapse(deferred[t].node, parts[t], -1, none);
     });
     for (std::size_t t = 0; t < parts.size(); ++t) {
         const std::uint32_t offset = std::uint32_t(wide_.size());
@@ -209,13 +189,18 @@ Aabb toAabb(__m128 lo, __m128 hi) {
 }
 
 // Aabb::area of a box of registers (not empty), the same operations in the same order -- 2 *
-// ((x*y + y*z) + z*x) -- without storing it: reading a lane back from memory just after a
-// 16-byte store waits for the store, and the sweeps did that for every bin.
+// ((x*y + y*z) + z*x) -- without storing the box first (no faster measurably; the sweeps read
+// simpler so).
 inline float boxArea(__m128 lo, __m128 hi) {
     const __m128 e = _mm_sub_ps(hi, lo);
     const __m128 p = _mm_mul_ps(e, _mm_shuffle_ps(e, e, _MM_SHUFFLE(3, 0, 2, 1)));  // xy yz zx
     const __m128 sum = _mm_add_ss(_mm_add_ss(p, _mm_shuffle_ps(p, p, 1)), _mm_movehl_ps(p, p));
     return 2.0f * _mm_cvtss_f32(sum);
+}
+
+// mask ? a : b, lane by lane (a mask lane is all ones or all zeros).
+inline __m128 select(__m128 mask, __m128 a, __m128 b) {
+    return _mm_or_ps(_mm_and_ps(mask, a), _mm_andnot_ps(mask, b));
 }
 
 // Aabb::extend (lo = p < lo ? p : lo, hi = hi < p ? p : hi) over SSE: minps(a, b) is a < b ? a : b.
@@ -224,10 +209,9 @@ inline void extendBox(__m128& lo, __m128& hi, __m128 plo, __m128 phi) {
     hi = _mm_max_ps(phi, hi);
 }
 
-// The item's bin on each axis. The three taken from the register, not stored and read back (a
-// 4-byte load from within a 16-byte store just made waits for the store), and clamped at both
-// ends: a centroid that the scale turns to NaN or past the int range (a subnormal or overflowing
-// extent, from a model's extreme coordinates) converts to INT_MIN.
+// The item's bin on each axis, taken from the register, clamped at both ends: a centroid that
+// the scale turns to NaN or past the int range (a subnormal or overflowing extent, from a
+// model's extreme coordinates) converts to INT_MIN.
 struct ItemBins {
     int axis[3];
     ItemBins(__m128 center, __m128 origin, __m128 scale) {
@@ -444,14 +428,10 @@ int Bvh::buildNode(BuildItem* items, std::vector<BvhNode>& nodes, std::uint32_t 
             const bool goesLeft = left(*it);
             const __m128 c = _mm_loadu_ps(&it->center.x);
             const __m128 toLeft = _mm_castsi128_ps(_mm_set1_epi32(-int(goesLeft)));
-            leftLo =
-                _mm_or_ps(_mm_and_ps(toLeft, _mm_min_ps(c, leftLo)), _mm_andnot_ps(toLeft, leftLo));
-            leftHi =
-                _mm_or_ps(_mm_and_ps(toLeft, _mm_max_ps(c, leftHi)), _mm_andnot_ps(toLeft, leftHi));
-            rightLo = _mm_or_ps(_mm_andnot_ps(toLeft, _mm_min_ps(c, rightLo)),
-                                _mm_and_ps(toLeft, rightLo));
-            rightHi = _mm_or_ps(_mm_andnot_ps(toLeft, _mm_max_ps(c, rightHi)),
-                                _mm_and_ps(toLeft, rightHi));
+            leftLo = select(toLeft, _mm_min_ps(c, leftLo), leftLo);
+            leftHi = select(toLeft, _mm_max_ps(c, leftHi), leftHi);
+            rightLo = select(toLeft, rightLo, _mm_min_ps(c, rightLo));
+            rightHi = select(toLeft, rightHi, _mm_max_ps(c, rightHi));
             const BuildItem moved = *it;
             *it = *first;
             *first = moved;
@@ -471,7 +451,7 @@ int Bvh::buildNode(BuildItem* items, std::vector<BvhNode>& nodes, std::uint32_t 
     const Aabb* leftCenters = sidesKnown ? &sideCenters[0] : nullptr;
     const Aabb* rightCenters = sidesKnown ? &sideCenters[1] : nullptr;
     nodes[self].count = 0;
-    constexpr std::uint32_t kSpawnItems = 1u << 12;  // a thread starts in ~50 us: worth 4,096 items
+    constexpr std::uint32_t kSpawnItems = 1u << 12;  // 10,000 boxes gain from it (performance.md)
     if (spawnLevels > 0 && end - mid >= kSpawnItems && mid - begin >= kSpawnItems) {
         std::vector<BvhNode> right;
         right.reserve(2 * (end - mid) - 1);

@@ -87,9 +87,9 @@ class Builder {
 
     std::uint32_t materialIndex(const std::string& name, std::uint32_t inherited) const {
         if (name.empty()) return inherited;
+        // (Never missing: the loader checked the names.)
         const auto found = materialIndices_.find(name);
-        return found != materialIndices_.end() ? found->second : 0;  // 0: unreachable, the
-                                                                     // loader checked the names
+        return found != materialIndices_.end() ? found->second : 0;
     }
 
     Primitive makePrimitive(const ObjectDesc& d, const Transform& parent, std::uint32_t material) {
