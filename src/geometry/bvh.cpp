@@ -27,8 +27,10 @@ Bvh::Bvh(const std::vector<Aabb>& boxes, int threads) {
     const unsigned cores =
         threads > 0 ? unsigned(threads) : std::max(1u, std::thread::hardware_concurrency());
     auto writeItems = [&](std::size_t from, std::size_t to) {
-        for (std::size_t i = from; i < to; ++i)
-            items[i] = BuildItem{boxes[i].padded(), boxes[i].center(), std::uint32_t(i)};
+        for (std::size_t i = from; i < to; ++i) {
+            const Aabb b = boxes[i].padded();
+            items[i] = BuildItem{b.lo, std::uint32_t(i), b.hi, 0};
+        }
     };
     if (boxes.size() >= (std::size_t(1) << 16) && cores > 1) {
         // On every core (and the pages first touched there), a range each.
@@ -87,63 +89,98 @@ void Bvh::makeWide(unsigned cores) {
         root.count[0] = nodes_[0].count;
         for (int c = 1; c < 4; ++c) root.child[c] = root.count[c] = 0;
         root.used = 1u;
-        wide_.push_back(root);
+        root.reserved = 0;
+        wide_.assign(1, root);
         return;
     }
-    wide_.reserve(nodes_.size() / 2 + 1);
-    adviseHugePages(wide_);
     // A large tree's top kDeferDepth wide levels are collapsed here; the subtrees below them are
-    // collapsed on every core, each into a vector of its own, and appended in order after the
-    // top: the same nodes whatever the number of cores.
+    // counted, then collapsed on every core straight into their place after the top, in the
+    // order a preorder walk meets them: the same nodes whatever the number of cores, and each
+    // page of wide_ first touched by the core that fills it (no copy, no growing vector).
     constexpr int kDeferDepth = 3;
     constexpr std::size_t kDeferNodes = std::size_t(1) << 15;
+    if (nodes_.size() < kDeferNodes) {
+        wide_.resize(wideCount(0));
+        std::vector<Deferred> none;
+        std::uint32_t next = 0;
+        collapse(0, wide_.data(), next, -1, none);
+        return;
+    }
+    Bvh4Node top[1 + 4 + 16];  // the most kDeferDepth levels hold
     std::vector<Deferred> deferred;
-    collapse(0, wide_, nodes_.size() >= kDeferNodes ? kDeferDepth : -1, deferred);
-    if (deferred.empty()) return;
-    std::vector<std::vector<Bvh4Node>> parts(deferred.size());
+    std::uint32_t topCount = 0;
+    collapse(0, top, topCount, kDeferDepth, deferred);
+    std::vector<std::uint32_t> offset(deferred.size() + 1);
     ThreadPool pool(cores);
+    pool.run(deferred.size(),
+             [&](std::size_t t, unsigned) { offset[t + 1] = wideCount(deferred[t].node); });
+    offset[0] = topCount;
+    for (std::size_t t = 0; t < deferred.size(); ++t) offset[t + 1] += offset[t];
+    wide_.reserve(offset.back());
+    adviseHugePages(wide_);
+    wide_.resize(offset.back());  // no bytes written: Bvh4Node's constructor is empty
+    std::copy(top, top + topCount, wide_.begin());
+    for (std::size_t t = 0; t < deferred.size(); ++t)
+        wide_[deferred[t].wide].child[deferred[t].slot] = offset[t];
     pool.run(deferred.size(), [&](std::size_t t, unsigned) {
         std::vector<Deferred> none;
-        collapse(deferred[t].node, parts[t], -1, none);
+        std::uint32_t next = offset[t];
+        collapse(deferred[t].node, wide_.data(), next, -1, none);
     });
-    for (std::size_t t = 0; t < parts.size(); ++t) {
-        const std::uint32_t offset = std::uint32_t(wide_.size());
-        for (Bvh4Node& w : parts[t])
-            for (int c = 0; c < 4; ++c)
-                if ((w.used >> c & 1u) && w.count[c] == 0) w.child[c] += offset;
-        wide_.insert(wide_.end(), parts[t].begin(), parts[t].end());
-        wide_[deferred[t].wide].child[deferred[t].slot] = offset;
-    }
 }
 
-// Collapses the binary subtree at inner node `node` into wide nodes appended to `out` (children
-// of the binary tree's largest inner nodes pulled up until four), returning the wide node's
-// index in `out`. An inner child met at wide depth `deferAt` is left to the caller: its slot
-// noted in `deferred`, in the order a preorder walk meets it.
-std::uint32_t Bvh::collapse(std::uint32_t node, std::vector<Bvh4Node>& out, int deferAt,
-                            std::vector<Deferred>& deferred) const {
-    std::uint32_t kids[4] = {node + 1, nodes_[node].first, 0, 0};
+// The children of the wide node made of inner node `node`: the binary tree's largest inner
+// children pulled up (each replaced by its two) until four. Returns how many.
+int Bvh::wideChildren(std::uint32_t node, std::uint32_t kids[4]) const {
+    // Each child's area read once (a leaf's below any area, so never pulled up).
+    float area[4];
+    auto set = [&](int i, std::uint32_t child) {
+        kids[i] = child;
+        const BvhNode& b = nodes_[child];
+        area[i] = b.count == 0 ? b.bounds.area() : -2.0f;
+    };
+    set(0, node + 1);
+    set(1, nodes_[node].first);
     int n = 2;
     while (n < 4) {
         int best = -1;
         float bestArea = -1.0f;
         for (int i = 0; i < n; ++i) {
-            const BvhNode& b = nodes_[kids[i]];
-            if (b.count == 0 && b.bounds.area() > bestArea) {
-                bestArea = b.bounds.area();
+            if (area[i] > bestArea) {
+                bestArea = area[i];
                 best = i;
             }
         }
         if (best < 0) break;
         const std::uint32_t inner = kids[best];
-        kids[best] = inner + 1;
-        kids[n++] = nodes_[inner].first;
+        set(best, inner + 1);
+        set(n++, nodes_[inner].first);
     }
-    const std::uint32_t self = std::uint32_t(out.size());
-    out.emplace_back();
-    out[self].used = (1u << n) - 1u;
+    return n;
+}
+
+// How many wide nodes collapse() makes of the subtree at inner node `node`.
+std::uint32_t Bvh::wideCount(std::uint32_t node) const {
+    std::uint32_t kids[4];
+    const int n = wideChildren(node, kids);
+    std::uint32_t count = 1;
+    for (int c = 0; c < n; ++c)
+        if (nodes_[kids[c]].count == 0) count += wideCount(kids[c]);
+    return count;
+}
+
+// Collapses the binary subtree at inner node `node` into wide nodes written from out[next] on
+// in preorder, returning the wide node's index. An inner child met at wide depth `deferAt` is
+// left to the caller: its slot noted in `deferred`, in the order a preorder walk meets it.
+std::uint32_t Bvh::collapse(std::uint32_t node, Bvh4Node* out, std::uint32_t& next, int deferAt,
+                            std::vector<Deferred>& deferred) const {
+    std::uint32_t kids[4];
+    const int n = wideChildren(node, kids);
+    const std::uint32_t self = next++;
+    Bvh4Node& w = out[self];
+    w.used = (1u << n) - 1u;
+    w.reserved = 0;
     for (int c = 0; c < 4; ++c) {
-        Bvh4Node& w = out[self];
         if (c >= n) {
             for (int a = 0; a < 3; ++a) w.lo[a][c] = w.hi[a][c] = 0.0f;
             w.child[c] = w.count[c] = 0;
@@ -161,9 +198,8 @@ std::uint32_t Bvh::collapse(std::uint32_t node, std::vector<Bvh4Node>& out, int 
             w.child[c] = w.count[c] = 0;  // set by the caller
             deferred.push_back(Deferred{self, c, kids[c]});
         } else {
-            const std::uint32_t sub = collapse(kids[c], out, deferAt - 1, deferred);
-            out[self].child[c] = sub;  // `out` may have moved: index again
-            out[self].count[c] = 0;
+            w.child[c] = collapse(kids[c], out, next, deferAt - 1, deferred);
+            w.count[c] = 0;
         }
     }
     return self;
@@ -171,14 +207,34 @@ std::uint32_t Bvh::collapse(std::uint32_t node, std::vector<Bvh4Node>& out, int 
 
 namespace {
 
-// The boxes binned along one axis, as SSE registers (x, y, z and a lane that is not read). A bin
-// is written when first used (`used` has a bit per bin), so small nodes do not pay for clearing
-// 16 bins three times. The children's centroid bounds are not binned: the partition, which sees
-// every item on its way to its side, keeps them in registers.
+// The boxes binned along one axis, as SSE registers (x, y, z and a lane that is not read), and a
+// bit per bin in use. Cleared to empty boxes first: a bin's first item then costs what any other
+// does, where a test for it was a branch mispredicted at every small node. The children's
+// centroid bounds are not binned: the partition, which sees every item on its way to its side,
+// keeps them in registers.
+// The centroids' bounds of each bin along the one axis a large node bins.
+struct CenterBins {
+    __m128 lo[kBins], hi[kBins];
+    void clear() {
+        for (int b = 0; b < kBins; ++b) {
+            lo[b] = _mm_set1_ps(kInfinity);
+            hi[b] = _mm_set1_ps(-kInfinity);
+        }
+    }
+};
+
 struct AxisBins {
     __m128 lo[kBins], hi[kBins];
     int count[kBins];
     unsigned used;
+    void clear() {
+        used = 0;
+        for (int b = 0; b < kBins; ++b) {
+            lo[b] = _mm_set1_ps(kInfinity);
+            hi[b] = _mm_set1_ps(-kInfinity);
+            count[b] = 0;
+        }
+    }
 };
 
 Aabb toAabb(__m128 lo, __m128 hi) {
@@ -208,6 +264,19 @@ inline void extendBox(__m128& lo, __m128& hi, __m128 plo, __m128 phi) {
     lo = _mm_min_ps(plo, lo);
     hi = _mm_max_ps(phi, hi);
 }
+
+// An item's corners in registers, their fourth lanes (the index's bits, a zero) cleared so that
+// no arithmetic meets them, and lo + hi, the centroid the builder bins.
+struct ItemLoad {
+    __m128 lo, hi, center2;
+    template <class Item>
+    explicit ItemLoad(const Item& it) {
+        const __m128 xyz = _mm_castsi128_ps(_mm_set_epi32(0, -1, -1, -1));
+        lo = _mm_and_ps(_mm_load_ps(&it.lo.x), xyz);
+        hi = _mm_load_ps(&it.hi.x);
+        center2 = _mm_add_ps(lo, hi);
+    }
+};
 
 // The item's bin on each axis, taken from the register, clamped at both ends: a centroid that
 // the scale turns to NaN or past the int range (a subnormal or overflowing extent, from a
@@ -244,6 +313,8 @@ struct Bvh::SahSplit {
     float cost = kInfinity;
     int axis = -1, bin = 0;
     Aabb side[2];
+    bool centersKnown = false;  // the sides' centroid bounds, where the bins kept them
+    Aabb centers[2];
 };
 
 // The binned SAH over n items: the axes binned in one pass, then each axis swept over its used
@@ -263,23 +334,58 @@ Bvh::SahSplit Bvh::binnedSplit(const BuildItem* items, std::uint32_t n, const Bi
         axisTo = axisFrom + 1;
     }
     AxisBins bins[3];
-    for (AxisBins& b : bins) b.used = 0;
-    for (std::uint32_t i = 0; i < n; ++i) {
-        const BuildItem& it = items[i];
-        // lo.xyz hi.x | hi.xyz center.x | center.xyz index: the fourth lanes are never read.
-        const __m128 lo = _mm_loadu_ps(&it.box.lo.x), hi = _mm_loadu_ps(&it.box.hi.x);
-        const ItemBins bin(_mm_loadu_ps(&it.center.x), origin, scale);
-        for (int axis = axisFrom; axis < axisTo; ++axis) {
-            const int b = bin.axis[axis];
-            AxisBins& ab = bins[axis];
-            if (ab.used >> b & 1u) {
-                extendBox(ab.lo[b], ab.hi[b], lo, hi);
-                ++ab.count[b];
-            } else {
+    for (int axis = axisFrom; axis < axisTo; ++axis) bins[axis].clear();
+    CenterBins centers[2];
+    bool oneAxis = false;
+    if (axisTo == axisFrom + 1) {
+        // One axis: each item's bin by scalar arithmetic (the operations of ItemBins' lane), and
+        // the items binned alternately into two sets, merged after, so that neighbours falling
+        // in one bin do not wait on each other's stores. min, max and sums do not care in which
+        // order they meet the items: the same bins.
+        const int axis = axisFrom;
+        const float o = frame.origin[axis], s = frame.scale[axis];
+        auto binOf = [&](const BuildItem& it) {
+            const int b = _mm_cvttss_si32(_mm_set_ss((it.lo[axis] + it.hi[axis] - o) * s));
+            return std::clamp(b, 0, kBins - 1);
+        };
+        AxisBins& even = bins[axis];
+        AxisBins odd;
+        odd.clear();
+        centers[0].clear();
+        centers[1].clear();
+        unsigned used = 0;
+        auto add = [&](AxisBins& ab, CenterBins& cb, const BuildItem& item) {
+            const int b = binOf(item);
+            const ItemLoad it(item);
+            used |= 1u << b;
+            extendBox(ab.lo[b], ab.hi[b], it.lo, it.hi);
+            extendBox(cb.lo[b], cb.hi[b], it.center2, it.center2);
+            ++ab.count[b];
+        };
+        std::uint32_t i = 0;
+        for (; i + 1 < n; i += 2) {
+            add(even, centers[0], items[i]);
+            add(odd, centers[1], items[i + 1]);
+        }
+        if (i < n) add(even, centers[0], items[i]);
+        for (unsigned bits = used; bits; bits &= bits - 1) {
+            const int b = __builtin_ctz(bits);
+            extendBox(even.lo[b], even.hi[b], odd.lo[b], odd.hi[b]);
+            extendBox(centers[0].lo[b], centers[0].hi[b], centers[1].lo[b], centers[1].hi[b]);
+            even.count[b] += odd.count[b];
+        }
+        even.used = used;
+        oneAxis = true;
+    } else {
+        for (std::uint32_t i = 0; i < n; ++i) {
+            const ItemLoad it(items[i]);
+            const ItemBins bin(it.center2, origin, scale);
+            for (int axis = 0; axis < 3; ++axis) {
+                const int b = bin.axis[axis];
+                AxisBins& ab = bins[axis];
                 ab.used |= 1u << b;
-                ab.lo[b] = lo;
-                ab.hi[b] = hi;
-                ab.count[b] = 1;
+                extendBox(ab.lo[b], ab.hi[b], it.lo, it.hi);
+                ++ab.count[b];
             }
         }
     }
@@ -324,7 +430,16 @@ Bvh::SahSplit Bvh::binnedSplit(const BuildItem* items, std::uint32_t n, const Bi
                 extendBox(lo, hi, ab.lo[b], ab.hi[b]);
             }
             best.side[k] = toAabb(lo, hi);
+            if (!oneAxis) continue;
+            lo = _mm_set1_ps(kInfinity);
+            hi = _mm_set1_ps(-kInfinity);
+            for (unsigned bits = ab.used & (k ? ~leftBins : leftBins); bits; bits &= bits - 1) {
+                const int b = __builtin_ctz(bits);
+                extendBox(lo, hi, centers[0].lo[b], centers[0].hi[b]);
+            }
+            best.centers[k] = toAabb(lo, hi);
         }
+        best.centersKnown = oneAxis;
     }
     return best;
 }
@@ -337,8 +452,8 @@ int Bvh::buildPair(BuildItem* items, std::vector<BvhNode>& nodes, std::uint32_t 
                    std::uint32_t begin, int depth, const Aabb& centerBounds) {
     const BinFrame frame(centerBounds);
     const __m128 scale = _mm_load_ps(frame.scale), origin = _mm_load_ps(frame.origin);
-    const ItemBins bin[2] = {ItemBins(_mm_loadu_ps(&items[begin].center.x), origin, scale),
-                             ItemBins(_mm_loadu_ps(&items[begin + 1].center.x), origin, scale)};
+    const ItemBins bin[2] = {ItemBins(ItemLoad(items[begin]).center2, origin, scale),
+                             ItemBins(ItemLoad(items[begin + 1]).center2, origin, scale)};
     const Vec3 extent = centerBounds.extent();
     int axis = -1;
     for (int a = 0; a < 3 && axis < 0; ++a)
@@ -350,7 +465,7 @@ int Bvh::buildPair(BuildItem* items, std::vector<BvhNode>& nodes, std::uint32_t 
         return depth;
     };
     if (axis < 0) return leaf();  // no split: a leaf of two (kMaxLeafSize allows it)
-    const float cost = items[begin].box.area() * 1.0f + items[begin + 1].box.area() * 1.0f;
+    const float cost = items[begin].box().area() * 1.0f + items[begin + 1].box().area() * 1.0f;
     const float splitCost = kTraversalCost + kIntersectCost * cost / node.bounds.area();
     if (kIntersectCost * 2.0f <= splitCost) return leaf();
     // std::partition of the pair: the item of the lower bin first.
@@ -360,7 +475,7 @@ int Bvh::buildPair(BuildItem* items, std::vector<BvhNode>& nodes, std::uint32_t 
     node.first = self + 2;
     for (int k = 0; k < 2; ++k) {
         BvhNode child;
-        child.bounds = items[begin + k].box;
+        child.bounds = items[begin + k].box();
         child.first = begin + std::uint32_t(k);
         child.count = 1;
         nodes.push_back(child);
@@ -385,8 +500,8 @@ int Bvh::buildNode(BuildItem* items, std::vector<BvhNode>& nodes, std::uint32_t 
         centerBounds = *knownCenterBounds;
     } else {
         for (std::uint32_t i = begin; i < end; ++i) {
-            bounds.extend(items[i].box);
-            centerBounds.extend(items[i].center);
+            bounds.extend(items[i].box());
+            centerBounds.extend(items[i].center2());
         }
     }
     nodes[self].bounds = bounds;
@@ -415,31 +530,43 @@ int Bvh::buildNode(BuildItem* items, std::vector<BvhNode>& nodes, std::uint32_t 
     if (sidesKnown) {
         const float s = frame.scale[bestAxis], lo = centerBounds.lo[bestAxis];
         auto left = [&](const BuildItem& it) {
-            return std::min(kBins - 1, int((it.center[bestAxis] - lo) * s)) <= bestSplit;
+            return std::min(kBins - 1, int((it.lo[bestAxis] + it.hi[bestAxis] - lo) * s)) <=
+                   bestSplit;
         };
         // A branch-free partition (each item swapped with the first of the right side, which
         // moves on when the item belongs left): whether an item goes left is a coin toss the
-        // branch predictor loses half the time, at every level. Each side's centroid bounds are
-        // kept on the way, the other side's lanes left as they were by a mask.
-        __m128 leftLo = _mm_set1_ps(kInfinity), leftHi = _mm_set1_ps(-kInfinity);
-        __m128 rightLo = leftLo, rightHi = leftHi;
+        // branch predictor loses half the time, at every level. Where the bins did not keep the
+        // sides' centroid bounds (small nodes, binned on three axes), they are kept on the way,
+        // the other side's lanes left as they were by a mask.
         BuildItem* first = items + begin;
-        for (BuildItem *it = first, *stop = items + end; it != stop; ++it) {
-            const bool goesLeft = left(*it);
-            const __m128 c = _mm_loadu_ps(&it->center.x);
-            const __m128 toLeft = _mm_castsi128_ps(_mm_set1_epi32(-int(goesLeft)));
-            leftLo = select(toLeft, _mm_min_ps(c, leftLo), leftLo);
-            leftHi = select(toLeft, _mm_max_ps(c, leftHi), leftHi);
-            rightLo = select(toLeft, rightLo, _mm_min_ps(c, rightLo));
-            rightHi = select(toLeft, rightHi, _mm_max_ps(c, rightHi));
+        auto swapIn = [&](BuildItem* it, bool goesLeft) {
             const BuildItem moved = *it;
             *it = *first;
             *first = moved;
             first += goesLeft;
+        };
+        if (best.centersKnown) {
+            for (BuildItem *it = first, *stop = items + end; it != stop; ++it)
+                swapIn(it, left(*it));
+            sideCenters[0] = best.centers[0];
+            sideCenters[1] = best.centers[1];
+        } else {
+            __m128 leftLo = _mm_set1_ps(kInfinity), leftHi = _mm_set1_ps(-kInfinity);
+            __m128 rightLo = leftLo, rightHi = leftHi;
+            for (BuildItem *it = first, *stop = items + end; it != stop; ++it) {
+                const bool goesLeft = left(*it);
+                const __m128 c = ItemLoad(*it).center2;
+                const __m128 toLeft = _mm_castsi128_ps(_mm_set1_epi32(-int(goesLeft)));
+                leftLo = select(toLeft, _mm_min_ps(c, leftLo), leftLo);
+                leftHi = select(toLeft, _mm_max_ps(c, leftHi), leftHi);
+                rightLo = select(toLeft, rightLo, _mm_min_ps(c, rightLo));
+                rightHi = select(toLeft, rightHi, _mm_max_ps(c, rightHi));
+                swapIn(it, goesLeft);
+            }
+            sideCenters[0] = toAabb(leftLo, leftHi);
+            sideCenters[1] = toAabb(rightLo, rightHi);
         }
         mid = std::uint32_t(first - items);
-        sideCenters[0] = toAabb(leftLo, leftHi);
-        sideCenters[1] = toAabb(rightLo, rightHi);
         nodes[self].axis = std::uint16_t(bestAxis);
     } else {
         // All centroids coincide: split the list in half (keeps leaves small).
@@ -455,6 +582,7 @@ int Bvh::buildNode(BuildItem* items, std::vector<BvhNode>& nodes, std::uint32_t 
     if (spawnLevels > 0 && end - mid >= kSpawnItems && mid - begin >= kSpawnItems) {
         std::vector<BvhNode> right;
         right.reserve(2 * (end - mid) - 1);
+        adviseHugePages(right);
         int rightDepth = 0;
         std::exception_ptr failed;
         std::thread worker([&] {

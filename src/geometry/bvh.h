@@ -27,14 +27,19 @@ struct BvhNode {
 // The traversal form: the binary tree collapsed into nodes of up to four children whose boxes
 // are stored axis by axis, so that one ray tests all four with 4-wide SIMD (SSE2, on every
 // x86-64). A child is an inner node (count 0) or a leaf (first index into Bvh::indices, count);
-// `used` has a bit per child slot in use. 128 bytes, two cache lines.
+// `used` has a bit per child slot in use. 128 bytes, two cache lines, every byte written by the
+// builder: the constructor leaves them alone, so that the builder's threads fault in the pages
+// they fill instead of one thread zeroing them all first.
 struct alignas(64) Bvh4Node {
     float lo[3][4];
     float hi[3][4];
     std::uint32_t child[4];
     std::uint16_t count[4];
     std::uint32_t used;
+    std::uint32_t reserved;  // 0
+    Bvh4Node() noexcept {}   // NOLINT: deliberately uninitialized
 };
+static_assert(sizeof(Bvh4Node) == 128);
 
 class Bvh {
   public:
@@ -75,10 +80,17 @@ class Bvh {
     bool search(Enter&& enter, RightFirst&& rightFirst, Visit&& visit) const;
 
   private:
-    struct BuildItem {
-        Aabb box;  // padded
-        Vec3 center;
+    // A box to build over, 32 bytes (two to a cache line, none split across two): its padded
+    // corners, each with a fourth word that the SSE loads bring along -- the box's index, and a
+    // zero. The centroid is never stored: the builder bins lo + hi, twice the centre, which
+    // orders and bins the boxes as the centre does.
+    struct alignas(32) BuildItem {
+        Vec3 lo;
         std::uint32_t index;
+        Vec3 hi;
+        std::uint32_t zero;
+        Aabb box() const { return Aabb{lo, hi}; }
+        Vec3 center2() const { return lo + hi; }
     };
     static int buildNode(BuildItem* items, std::vector<BvhNode>& nodes, std::uint32_t begin,
                          std::uint32_t end, int depth, int spawnLevels, const Aabb* bounds,
@@ -94,7 +106,9 @@ class Bvh {
         int slot;
         std::uint32_t node;
     };
-    std::uint32_t collapse(std::uint32_t node, std::vector<Bvh4Node>& out, int deferAt,
+    int wideChildren(std::uint32_t node, std::uint32_t kids[4]) const;
+    std::uint32_t wideCount(std::uint32_t node) const;
+    std::uint32_t collapse(std::uint32_t node, Bvh4Node* out, std::uint32_t& next, int deferAt,
                            std::vector<Deferred>& deferred) const;
     void makeWide(unsigned cores);
 
