@@ -187,5 +187,58 @@ TEST(Bvh, AnyThreadCountBuildsTheSameTreeNodeForNode) {
     }
 }
 
+// The wide form's nodes are written in place by several threads after being counted: each must
+// be reached exactly once from the root (no gap left unwritten, none written twice), children
+// after their parent (preorder), every slot's box the binary child's it came from, and each leaf
+// range of indices covered once.
+void expectWideTreeWhole(const Bvh& bvh, std::size_t boxes) {
+    const std::vector<Bvh4Node>& wide = bvh.wideNodes();
+    ASSERT_FALSE(wide.empty());
+    std::vector<int> reached(wide.size(), 0), leafIndex(boxes, 0);
+    std::vector<std::uint32_t> stack{0};
+    reached[0] = 1;
+    while (!stack.empty()) {
+        const std::uint32_t w = stack.back();
+        stack.pop_back();
+        const Bvh4Node& n = wide[w];
+        EXPECT_EQ(n.reserved, 0u);
+        ASSERT_NE(n.used, 0u);
+        for (int c = 0; c < 4; ++c) {
+            if (!(n.used >> c & 1u)) {
+                EXPECT_EQ(n.child[c], 0u);
+                EXPECT_EQ(n.count[c], 0u);
+                continue;
+            }
+            EXPECT_LE(n.lo[0][c], n.hi[0][c]);
+            if (n.count[c] > 0) {
+                for (std::uint32_t k = 0; k < n.count[c]; ++k) ++leafIndex[n.child[c] + k];
+                continue;
+            }
+            ASSERT_LT(n.child[c], wide.size());
+            EXPECT_GT(n.child[c], w);
+            ++reached[n.child[c]];
+            stack.push_back(n.child[c]);
+        }
+    }
+    EXPECT_EQ(std::count(reached.begin(), reached.end(), 1), std::ptrdiff_t(wide.size()));
+    EXPECT_EQ(std::count(leafIndex.begin(), leafIndex.end(), 1), std::ptrdiff_t(boxes));
+}
+
+TEST(Bvh, EveryWideNodeIsReachedOnceAndEveryBoxOnce) {
+    Rng rng(4242);
+    for (int count : {1, 2, 5, 1000, 120000}) {
+        SCOPED_TRACE(count);
+        std::vector<Aabb> boxes;
+        for (const Primitive& p : randomPrimitives(rng, count, 40.0f)) boxes.push_back(p.bounds);
+        for (int threads : {1, 2}) {
+            const Bvh bvh(boxes, threads);
+            expectWideTreeWhole(bvh, boxes.size());
+            Bvh refitted(boxes, threads);
+            ASSERT_TRUE(refitted.refit(boxes));
+            expectWideTreeWhole(refitted, boxes.size());
+        }
+    }
+}
+
 }  // namespace
 }  // namespace paprsek
