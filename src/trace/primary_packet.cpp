@@ -142,9 +142,8 @@ void Tracer::closestHitsPrimaryRays(const PacketRays& pr, std::uint32_t activeLa
     const float* dy = pr.dy;
     const float* dz = pr.dz;
     const std::uint64_t rayCount = std::uint64_t(__builtin_popcount(activeLanes));
-    bool active[kLanes];
+    auto active = [&](int k) { return (activeLanes >> k & 1u) != 0; };
     for (int k = 0; k < kLanes; ++k) {
-        active[k] = activeLanes >> k & 1u;
         objects[k] = kNoObject;
         t[k] = kInfinity;
     }
@@ -153,7 +152,7 @@ void Tracer::closestHitsPrimaryRays(const PacketRays& pr, std::uint32_t activeLa
         for (int k = 0; k < kLanes; ++k) {
             Hit hit;
             std::uint32_t object = 0;
-            if (active[k] && closestHitPrimary(ray(k), hit, object, counter)) {
+            if (active(k) && closestHitPrimary(ray(k), hit, object, counter)) {
                 objects[k] = objectIdFromIndex(object);
                 t[k] = hit.t;
             }
@@ -163,7 +162,7 @@ void Tracer::closestHitsPrimaryRays(const PacketRays& pr, std::uint32_t activeLa
     // tMax: the interval's end, open to the closest hit itself, so that of objects hit at one
     // distance the lowest index can win, as in closestOver.
     alignas(64) float tMax[kLanes];
-    for (int k = 0; k < kLanes; ++k) tMax[k] = active[k] ? kInfinity : 0.0f;  // inactive: no hit
+    for (int k = 0; k < kLanes; ++k) tMax[k] = active(k) ? kInfinity : 0.0f;  // inactive: no hit
     auto take = [&](int k, std::uint32_t object, float tHit) {
         const ObjectId id = objectIdFromIndex(object);
         if (objects[k] != kNoObject && !(tHit < t[k]) && id > objects[k]) return;
@@ -187,7 +186,7 @@ void Tracer::closestHitsPrimaryRays(const PacketRays& pr, std::uint32_t activeLa
         }
         for (int k = 0; k < kLanes; ++k) {
             Hit hit;
-            if (active[k] && intersectPrimary(p, ray(k), Interval{0.0f, tMax[k]}, hit, counter))
+            if (active(k) && intersectPrimary(p, ray(k), Interval{0.0f, tMax[k]}, hit, counter))
                 take(k, p, hit.t);
         }
     }
@@ -221,7 +220,7 @@ void Tracer::closestHitsPrimaryRays(const PacketRays& pr, std::uint32_t activeLa
         }
         for (int k = 0; k < kLanes; ++k) {
             Hit hit;
-            if (active[k] &&
+            if (active(k) &&
                 intersectPrimary(object, ray(k), Interval{0.0f, tMax[k]}, hit, counter))
                 take(k, object, hit.t);
         }

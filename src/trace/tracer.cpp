@@ -470,10 +470,12 @@ void Tracer::shadeLanes(const Ray rays[], const Hit hits[], const std::uint32_t 
                         int count, int depth, const float weight[], State& st, SurfacePoint sp[],
                         Rgb color[], std::uint64_t key[], ShadeSplit split[]) const {
     static_assert(kShadowLanes == kPhongLanes, "one packet of hits, shadowed and shaded");
-    bool outside[kShadowLanes];
+    std::uint32_t outside = 0;  // lanes whose ray meets the surface from outside
     PhongLanes ph;
     ph.lights = int(scene_.lights.size());
     std::uint32_t lanes = 0, imageLanes = 0;
+    std::uint32_t tinted = 0;  // lanes whose point carries a vertex colour
+    std::uint32_t bounce = 0;  // lanes whose material reflects or transmits
     int imageTexture[kShadowLanes];
     alignas(64) float u[kShadowLanes] = {}, v[kShadowLanes] = {};
     // World-space spheres and planes: their surface points over lanes (surfaceLanes, the
@@ -506,7 +508,10 @@ void Tracer::shadeLanes(const Ray rays[], const Hit hits[], const std::uint32_t 
         sl.t[k] = hits[k].t;
     }
     const std::uint32_t laneSurfaces = sl.spheres | sl.planes;
-    if (laneSurfaces) surfaceLanes(sl, ph);
+    if (laneSurfaces) {
+        surfaceLanes(sl, ph);
+        outside = sl.outside & laneSurfaces;
+    }
     for (int k = 0; k < count; ++k) {
         if (laneSurfaces >> k & 1u) {
             // The point surfaceAt would give, from the kernel's lanes.
@@ -524,14 +529,15 @@ void Tracer::shadeLanes(const Ray rays[], const Hit hits[], const std::uint32_t 
                 s.uv = Vec2(sl.u[k], sl.v[k]);
             else
                 s.uv = uvMaterial_[s.material] ? sphereUv(n) : Vec2(0.0f);
-            outside[k] = sl.outside >> k & 1u;
         } else {
             // surfaceAt, and the side seen as the kernel gives it for its lanes.
             surface(rays[k], hits[k], sp[k]);
-            outside[k] = glm::dot(rays[k].dir, sp[k].ng) < 0.0f;
-            const Vec3 n = outside[k] ? sp[k].n : -sp[k].n;
+            if (sp[k].tint != Rgb(1.0f)) tinted |= 1u << k;
+            const bool out = glm::dot(rays[k].dir, sp[k].ng) < 0.0f;
+            outside |= std::uint32_t(out) << k;
+            const Vec3 n = out ? sp[k].n : -sp[k].n;
             const Vec3 toEye = -rays[k].dir;
-            const Vec3 ng = outside[k] ? sp[k].ng : -sp[k].ng;
+            const Vec3 ng = out ? sp[k].ng : -sp[k].ng;
             ph.nx[k] = n.x, ph.ny[k] = n.y, ph.nz[k] = n.z;
             ph.px[k] = sp[k].p.x, ph.py[k] = sp[k].p.y, ph.pz[k] = sp[k].p.z;
             ph.gx[k] = ng.x, ph.gy[k] = ng.y, ph.gz[k] = ng.z;
@@ -550,13 +556,34 @@ void Tracer::shadeLanes(const Ray rays[], const Hit hits[], const std::uint32_t 
         } else if (texture >= 0) {
             tex = scene_.textures[size_t(texture)].eval(sp[k].uv, sp[k].objectPoint);
         }
-        const Rgb amb = scene_.ambient * mat.ambient;
         ph.texR[k] = tex.r, ph.texG[k] = tex.g, ph.texB[k] = tex.b;
+    }
+    // The materials' terms: one material for the whole packet is the usual case (a tile on one
+    // object), filled as such; otherwise lane by lane.
+    auto bounces = [](const Material& mat) {
+        return mat.reflectivity > 0.0f || mat.transparency > 0.0f;
+    };
+    auto setMaterial = [&](int k, const Material& mat, const Rgb& amb) {
         ph.ambR[k] = amb.r, ph.ambG[k] = amb.g, ph.ambB[k] = amb.b;
         ph.difR[k] = mat.diffuse.r, ph.difG[k] = mat.diffuse.g, ph.difB[k] = mat.diffuse.b;
         ph.speR[k] = mat.specular.r, ph.speG[k] = mat.specular.g, ph.speB[k] = mat.specular.b;
         ph.shininess[k] = mat.shininess;
-        if (mat.specular != Rgb(0.0f)) ph.specular |= 1u << k;
+    };
+    bool oneMaterial = true;
+    for (int k = 1; k < count; ++k) oneMaterial &= sp[k].material == sp[0].material;
+    if (oneMaterial && count > 0) {
+        const Material& mat = scene_.materials[sp[0].material];
+        const Rgb amb = scene_.ambient * mat.ambient;
+        for (int k = 0; k < count; ++k) setMaterial(k, mat, amb);
+        if (mat.specular != Rgb(0.0f)) ph.specular = lanes;
+        if (bounces(mat)) bounce = lanes;
+    } else {
+        for (int k = 0; k < count; ++k) {
+            const Material& mat = scene_.materials[sp[k].material];
+            setMaterial(k, mat, scene_.ambient * mat.ambient);
+            if (mat.specular != Rgb(0.0f)) ph.specular |= 1u << k;
+            if (bounces(mat)) bounce |= 1u << k;
+        }
     }
     // Image textures: Texture::eval over lanes, one call per texture of the tile.
     for (std::uint32_t left = imageLanes; left;) {
@@ -567,12 +594,12 @@ void Tracer::shadeLanes(const Ray rays[], const Hit hits[], const std::uint32_t 
         imageTexelLanes(scene_.textures[size_t(texture)], u, v, same, ph.texR, ph.texG, ph.texB);
         left &= ~same;
     }
-    for (int k = 0; k < count; ++k)  // a mesh's vertex colours, as shadeSurface multiplies them
-        if (sp[k].tint != Rgb(1.0f)) {
-            ph.texR[k] *= sp[k].tint.r;
-            ph.texG[k] *= sp[k].tint.g;
-            ph.texB[k] *= sp[k].tint.b;
-        }
+    for (std::uint32_t m = tinted; m; m &= m - 1) {  // a mesh's vertex colours, as shadeSurface
+        const int k = __builtin_ctz(m);              // multiplies them
+        ph.texR[k] *= sp[k].tint.r;
+        ph.texG[k] *= sp[k].tint.g;
+        ph.texB[k] *= sp[k].tint.b;
+    }
     for (int k = count; k < kPhongLanes; ++k) {  // lanes without a point: defined, unused
         ph.nx[k] = ph.ny[k] = ph.nz[k] = ph.ex[k] = ph.ey[k] = ph.ez[k] = 0.0f;
         ph.px[k] = ph.py[k] = ph.pz[k] = ph.gx[k] = ph.gy[k] = ph.gz[k] = 0.0f;
@@ -620,11 +647,12 @@ void Tracer::shadeLanes(const Ray rays[], const Hit hits[], const std::uint32_t 
     Branch mirror, through, fresnelMirror;
     float fresnel[kShadowLanes];
     std::uint32_t secondary = 0;  // lanes with reflected or refracted light
-    for (int k = 0; k < count; ++k) {
+    for (std::uint32_t m = bounce; m; m &= m - 1) {
+        const int k = __builtin_ctz(m);
         const Material& mat = scene_.materials[sp[k].material];
-        if (!(mat.reflectivity > 0.0f) && !(mat.transparency > 0.0f)) continue;
         secondary |= 1u << k;
-        const SecondaryRays next = secondaryRays(rays[k], sp[k], outside[k], mat, scene_.scale);
+        const SecondaryRays next =
+            secondaryRays(rays[k], sp[k], (outside >> k & 1u) != 0, mat, scene_.scale);
         if (mat.reflectivity > 0.0f && weight[k] * mat.reflectivity >= minWeight)
             mirror.add(k, next.reflected, weight[k] * mat.reflectivity);
         if (!(mat.transparency > 0.0f)) continue;
