@@ -543,23 +543,40 @@ void Tracer::shadeLanes(const Ray rays[], const Hit hits[], const std::uint32_t 
             ph.gx[k] = ng.x, ph.gy[k] = ng.y, ph.gz[k] = ng.z;
             ph.ex[k] = toEye.x, ph.ey[k] = toEye.y, ph.ez[k] = toEye.z;
         }
-        // shadeSurface's direct part up to the lights: the texel and the material.
-        const Material& mat = scene_.materials[sp[k].material];
-        const int texture = options_.textures ? mat.texture : -1;
+    }
+    // shadeSurface's direct part up to the lights: the texel and the material's terms. One
+    // material for the whole packet is the usual case (a tile on one object), filled as such;
+    // otherwise lane by lane.
+    bool oneMaterial = true;
+    for (int k = 1; k < count; ++k) oneMaterial &= sp[k].material == sp[0].material;
+    auto isImage = [&](int texture) {
+        return texture >= 0 && scene_.textures[size_t(texture)].kind() == TextureKind::Image;
+    };
+    auto texel = [&](int k, int texture) {  // image textures are read below, over lanes
         Rgb tex(1.0f);
-        if (texture >= 0 && scene_.textures[size_t(texture)].kind() == TextureKind::Image) {
-            // Read below, over lanes, with the tile's other lanes of this texture.
-            imageTexture[k] = texture;
+        if (isImage(texture)) {
             u[k] = sp[k].uv.x;
             v[k] = sp[k].uv.y;
-            imageLanes |= 1u << k;
         } else if (texture >= 0) {
             tex = scene_.textures[size_t(texture)].eval(sp[k].uv, sp[k].objectPoint);
         }
         ph.texR[k] = tex.r, ph.texG[k] = tex.g, ph.texB[k] = tex.b;
+    };
+    int oneImage = -1;  // the image texture of every lane, when they share one
+    if (oneMaterial && count > 0) {
+        const int texture = options_.textures ? scene_.materials[sp[0].material].texture : -1;
+        for (int k = 0; k < count; ++k) texel(k, texture);
+        if (isImage(texture)) oneImage = texture;
+    } else {
+        for (int k = 0; k < count; ++k) {
+            const int texture = options_.textures ? scene_.materials[sp[k].material].texture : -1;
+            texel(k, texture);
+            if (isImage(texture)) {
+                imageTexture[k] = texture;
+                imageLanes |= 1u << k;
+            }
+        }
     }
-    // The materials' terms: one material for the whole packet is the usual case (a tile on one
-    // object), filled as such; otherwise lane by lane.
     auto bounces = [](const Material& mat) {
         return mat.reflectivity > 0.0f || mat.transparency > 0.0f;
     };
@@ -569,8 +586,6 @@ void Tracer::shadeLanes(const Ray rays[], const Hit hits[], const std::uint32_t 
         ph.speR[k] = mat.specular.r, ph.speG[k] = mat.specular.g, ph.speB[k] = mat.specular.b;
         ph.shininess[k] = mat.shininess;
     };
-    bool oneMaterial = true;
-    for (int k = 1; k < count; ++k) oneMaterial &= sp[k].material == sp[0].material;
     if (oneMaterial && count > 0) {
         const Material& mat = scene_.materials[sp[0].material];
         const Rgb amb = scene_.ambient * mat.ambient;
@@ -586,6 +601,8 @@ void Tracer::shadeLanes(const Ray rays[], const Hit hits[], const std::uint32_t 
         }
     }
     // Image textures: Texture::eval over lanes, one call per texture of the tile.
+    if (oneImage >= 0)
+        imageTexelLanes(scene_.textures[size_t(oneImage)], u, v, lanes, ph.texR, ph.texG, ph.texB);
     for (std::uint32_t left = imageLanes; left;) {
         const int texture = imageTexture[__builtin_ctz(left)];
         std::uint32_t same = 0;
