@@ -91,9 +91,10 @@ void Tracer::closestHitsPrimaryPacket(int x0, int y0, ObjectId objects[], float 
     PacketRays local;
     PacketRays& pr = raysOut ? *raysOut : local;
     primaryRayLanes(camera_, x0, y0, pr.dx, pr.dy, pr.dz);
-    std::uint32_t active = 0;
-    for (int k = 0; k < kLanes; ++k)
-        if (k % side < nx && k / side < ny) active |= 1u << k;
+    std::uint32_t active = nx == side && ny == side ? (2u << (kLanes - 1)) - 1u : 0u;
+    if (!active)
+        for (int k = 0; k < kLanes; ++k)
+            if (k % side < nx && k / side < ny) active |= 1u << k;
     auto dir = [&](int k) { return Vec3(pr.dx[k], pr.dy[k], pr.dz[k]); };
     if (nx > 1 && ny > 1) {
         const Vec3 corner[4] = {dir(0), dir(nx - 1), dir((ny - 1) * side + nx - 1),

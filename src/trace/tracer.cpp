@@ -1,5 +1,7 @@
 #include "trace/tracer.h"
 
+#include <algorithm>
+
 #include "core/scratch.h"
 #include "lanes/phong_lanes.h"
 #include "lanes/surface_lanes.h"
@@ -481,28 +483,46 @@ void Tracer::shadeLanes(const Ray rays[], const Hit hits[], const std::uint32_t 
     // World-space spheres and planes: their surface points over lanes (surfaceLanes, the
     // operations of surfaceAt); other shapes one at a time.
     SurfaceLanes sl;
-    for (int k = 0; k < count; ++k) {
-        const Primitive& leaf = *hits[k].leaf;
-        const std::uint32_t bit = 1u << k;
-        lanes |= bit;
-        if (hits[k].flip || !leaf.worldFromObject.isIdentity()) continue;
+    // Lane k's shape, if the kernel takes it (a world-space sphere or plane, not seen from
+    // inside): its fields written, the bit of its kind returned.
+    auto laneShape = [&](int k, const Primitive& leaf, bool flip) -> std::uint32_t* {
+        if (flip || !leaf.worldFromObject.isIdentity()) return nullptr;
         const ShapeKind kind = shapeKind(leaf.shape);
         if (kind == ShapeKind::Sphere) {
             const Sphere& s = shapeAs<Sphere>(leaf.shape);
-            if (s.frame) continue;
+            if (s.frame) return nullptr;
             sl.cx[k] = s.center.x, sl.cy[k] = s.center.y, sl.cz[k] = s.center.z;
             sl.r[k] = s.radius;
-            sl.spheres |= bit;
-        } else if (kind == ShapeKind::Plane) {
-            const Plane& pl = shapeAs<Plane>(leaf.shape);
-            sl.cx[k] = pl.normal.x, sl.cy[k] = pl.normal.y, sl.cz[k] = pl.normal.z;
-            sl.ux[k] = pl.uAxis.x, sl.uy[k] = pl.uAxis.y, sl.uz[k] = pl.uAxis.z;
-            sl.vx[k] = pl.vAxis.x, sl.vy[k] = pl.vAxis.y, sl.vz[k] = pl.vAxis.z;
-            sl.uvScale[k] = pl.uvScale;
-            sl.planes |= bit;
-        } else {
-            continue;
+            return &sl.spheres;
         }
+        if (kind != ShapeKind::Plane) return nullptr;
+        const Plane& pl = shapeAs<Plane>(leaf.shape);
+        sl.cx[k] = pl.normal.x, sl.cy[k] = pl.normal.y, sl.cz[k] = pl.normal.z;
+        sl.ux[k] = pl.uAxis.x, sl.uy[k] = pl.uAxis.y, sl.uz[k] = pl.uAxis.z;
+        sl.vx[k] = pl.vAxis.x, sl.vy[k] = pl.vAxis.y, sl.vz[k] = pl.vAxis.z;
+        sl.uvScale[k] = pl.uvScale;
+        return &sl.planes;
+    };
+    lanes = count > 0 ? (2u << (count - 1)) - 1u : 0u;
+    bool oneLeaf = count > 0;  // every lane on one object, seen from one side
+    for (int k = 1; k < count; ++k)
+        oneLeaf &= hits[k].leaf == hits[0].leaf && hits[k].flip == hits[0].flip;
+    std::uint32_t kernelLanes = 0;
+    if (oneLeaf) {
+        if (std::uint32_t* kind = laneShape(0, *hits[0].leaf, hits[0].flip)) {
+            for (int k = 1; k < count; ++k) laneShape(k, *hits[0].leaf, false);
+            *kind = lanes;
+            kernelLanes = lanes;
+        }
+    } else {
+        for (int k = 0; k < count; ++k)
+            if (std::uint32_t* kind = laneShape(k, *hits[k].leaf, hits[k].flip)) {
+                *kind |= 1u << k;
+                kernelLanes |= 1u << k;
+            }
+    }
+    for (std::uint32_t m = kernelLanes; m; m &= m - 1) {
+        const int k = __builtin_ctz(m);
         sl.ox[k] = rays[k].origin.x, sl.oy[k] = rays[k].origin.y, sl.oz[k] = rays[k].origin.z;
         sl.dx[k] = rays[k].dir.x, sl.dy[k] = rays[k].dir.y, sl.dz[k] = rays[k].dir.z;
         sl.t[k] = hits[k].t;
@@ -626,7 +646,8 @@ void Tracer::shadeLanes(const Ray rays[], const Hit hits[], const std::uint32_t 
     }
     // Each lane's object, every lane defined (occludedLanes compares all of them).
     alignas(64) std::uint32_t laneObjects[kShadowLanes];
-    for (int k = 0; k < kShadowLanes; ++k) laneObjects[k] = k < count ? objects[k] : kNoObjectIndex;
+    std::copy(objects, objects + count, laneObjects);
+    std::fill(laneObjects + count, laneObjects + kShadowLanes, kNoObjectIndex);
     for (size_t i = 0; i < scene_.lights.size(); ++i) {
         // lightRayLanes writes every group of lanes that has a ray, and phongLanes reads only
         // those: the light's other lanes are left unwritten.
