@@ -148,11 +148,7 @@ std::string failureText(const char* why, const char* fallback) {
 
 }  // namespace
 
-bool readImageHeader(const std::string& path, int& width, int& height, int& channels) {
-    return stbi_info(path.c_str(), &width, &height, &channels) != 0;
-}
-
-Rgba8Image readImage8(const std::string& path) {
+ImageHeader checkImageHeader(const std::string& path) {
     // Refused before decoding: a tiny file can claim a huge size.
     constexpr long long kMaxPixels = 1LL << 26;
     auto tooLarge = [&](long long w, long long h) {
@@ -181,6 +177,12 @@ Rgba8Image readImage8(const std::string& path) {
         throw Error("image: " + path + ": claims " + std::to_string(w) + "x" + std::to_string(h) +
                     " pixels, more than its " + std::to_string(fileBytes) +
                     " bytes can hold (truncated?)");
+    return ImageHeader{w, h, n};
+}
+
+Rgba8Image readImage8(const std::string& path) {
+    const ImageHeader header = checkImageHeader(path);
+    int w = header.width, h = header.height, n = header.channels;
     unsigned char* data = stbi_load(path.c_str(), &w, &h, &n, 4);
     if (!data) {
         throw Error("image: " + path + ": " + failureText(stbi_failure_reason(), "cannot decode"));

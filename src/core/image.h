@@ -47,9 +47,13 @@ void writePng(const std::string& path, const Rgba8Image& image);
 Rgba8Image readImage8(const std::string& path);
 // Reads an image as linear floats in [0, 1] (for textures).
 Image readImageFloat(const std::string& path);
-// The size and channel count an image file's header gives, without decoding it (false: not an
-// image stb_image knows). What the header claims, not what readImage8 accepts.
-bool readImageHeader(const std::string& path, int& width, int& height, int& channels);
+// What an image file's header gives, checked as readImage8 checks it before decoding (too
+// large, no pixels, more than the file can hold, a format it does not read: an Error naming the
+// file). readImage8 decodes only what passes.
+struct ImageHeader {
+    int width = 0, height = 0, channels = 0;
+};
+ImageHeader checkImageHeader(const std::string& path);
 // Decodes a PNG or JPEG held in memory (a model file's embedded texture) as readImageFloat
 // does; `what` names it in errors.
 Image decodeImageFloat(const std::uint8_t* bytes, std::size_t size, const std::string& what);

@@ -5,8 +5,6 @@
 #include "fuzz_target.h"
 #include "scene/texture.h"
 
-#include <algorithm>
-
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     using namespace paprsek;
     if (size > 1 << 20) return 0;
@@ -14,14 +12,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     // Images that would be decoded at more than 4 Mpixels are left alone: each takes seconds
     // under ASan in the same loops as a small image's, and mutations of a 65480x256 PNG of
     // zeros made one run of 20,000 inputs take over ten minutes. What a header may claim is
-    // still read and refused: sizes past paprsek's limit, and claims the file is too small to
-    // hold (readImage8's rules).
-    int w = 0, h = 0, n = 0;
-    if (readImageHeader(path, w, h, n)) {
-        const long long pixels = (long long)w * (long long)h;
-        if (pixels > (1LL << 22) && pixels <= (1LL << 26) &&
-            pixels * std::max(n, 1) <= 4096LL * (long long)size + 4096)
+    // still read and refused below (the header's checks throw, and the loader throws the same).
+    try {
+        const ImageHeader header = checkImageHeader(path);
+        if ((long long)header.width * (long long)header.height > (1LL << 22))
             return fuzz::skipped("decoded above 4 Mpixels");
+    } catch (const Error&) {
     }
     Image image;
     try {
