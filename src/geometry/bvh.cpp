@@ -207,42 +207,57 @@ std::uint32_t Bvh::collapse(std::uint32_t node, Bvh4Node* out, std::uint32_t& ne
 
 namespace {
 
-// The boxes binned along one axis, as SSE registers (x, y, z and a lane that is not read), and a
-// bit per bin in use. Cleared to empty boxes first: a bin's first item then costs what any other
-// does, where a test for it was a branch mispredicted at every small node. The children's
-// centroid bounds are not binned: the partition, which sees every item on its way to its side,
-// keeps them in registers.
-// The centroids' bounds of each bin along the one axis a large node bins.
-struct CenterBins {
-    __m128 lo[kBins], hi[kBins];
-    void clear() {
-        for (int b = 0; b < kBins; ++b) {
-            lo[b] = _mm_set1_ps(kInfinity);
-            hi[b] = _mm_set1_ps(-kInfinity);
-        }
-    }
-};
-
-struct AxisBins {
-    __m128 lo[kBins], hi[kBins];
-    int count[kBins];
-    unsigned used;
-    void clear() {
-        used = 0;
-        for (int b = 0; b < kBins; ++b) {
-            lo[b] = _mm_set1_ps(kInfinity);
-            hi[b] = _mm_set1_ps(-kInfinity);
-            count[b] = 0;
-        }
-    }
-};
-
 Aabb toAabb(__m128 lo, __m128 hi) {
     alignas(16) float l[4], h[4];
     _mm_store_ps(l, lo);
     _mm_store_ps(h, hi);
     return Aabb{Vec3(l[0], l[1], l[2]), Vec3(h[0], h[1], h[2])};
 }
+
+// Aabb::extend (lo = p < lo ? p : lo, hi = hi < p ? p : hi) over SSE: minps(a, b) is a < b ? a : b.
+inline void extendBox(__m128& lo, __m128& hi, __m128 plo, __m128 phi) {
+    lo = _mm_min_ps(plo, lo);
+    hi = _mm_max_ps(phi, hi);
+}
+
+// A box per bin, as SSE registers (x, y, z and a lane that is not read), cleared to empty boxes:
+// a bin's first item then costs what any other does, where a test for it was a branch
+// mispredicted at every small node.
+struct BoxBins {
+    __m128 lo[kBins], hi[kBins];
+    void clear() {
+        for (int b = 0; b < kBins; ++b) {
+            lo[b] = _mm_set1_ps(kInfinity);
+            hi[b] = _mm_set1_ps(-kInfinity);
+        }
+    }
+    void merge(int b, const BoxBins& o) { extendBox(lo[b], hi[b], o.lo[b], o.hi[b]); }
+    // The union of the bins in `bits`.
+    Aabb unionOf(unsigned bits) const {
+        __m128 l = _mm_set1_ps(kInfinity), h = _mm_set1_ps(-kInfinity);
+        for (; bits; bits &= bits - 1) {
+            const int b = __builtin_ctz(bits);
+            extendBox(l, h, lo[b], hi[b]);
+        }
+        return toAabb(l, h);
+    }
+};
+
+// The boxes binned along one axis, their counts, and a bit per bin in use. The children's
+// centroid bounds come from CenterBins where a node bins one axis (the bins are then those of
+// the split), else from the partition, which sees every item on its way to its side.
+struct AxisBins : BoxBins {
+    int count[kBins];
+    unsigned used;
+    void clear() {
+        BoxBins::clear();
+        used = 0;
+        for (int b = 0; b < kBins; ++b) count[b] = 0;
+    }
+};
+
+// The centroids' bounds of each bin along the one axis a large node bins.
+using CenterBins = BoxBins;
 
 // Aabb::area of a box of registers (not empty), the same operations in the same order -- 2 *
 // ((x*y + y*z) + z*x) -- without storing the box first (no faster measurably; the sweeps read
@@ -257,12 +272,6 @@ inline float boxArea(__m128 lo, __m128 hi) {
 // mask ? a : b, lane by lane (a mask lane is all ones or all zeros).
 inline __m128 select(__m128 mask, __m128 a, __m128 b) {
     return _mm_or_ps(_mm_and_ps(mask, a), _mm_andnot_ps(mask, b));
-}
-
-// Aabb::extend (lo = p < lo ? p : lo, hi = hi < p ? p : hi) over SSE: minps(a, b) is a < b ? a : b.
-inline void extendBox(__m128& lo, __m128& hi, __m128 plo, __m128 phi) {
-    lo = _mm_min_ps(plo, lo);
-    hi = _mm_max_ps(phi, hi);
 }
 
 // An item's corners in registers, their fourth lanes (the index's bits, a zero) cleared so that
@@ -370,8 +379,8 @@ Bvh::SahSplit Bvh::binnedSplit(const BuildItem* items, std::uint32_t n, const Bi
         if (i < n) add(even, centers[0], items[i]);
         for (unsigned bits = used; bits; bits &= bits - 1) {
             const int b = __builtin_ctz(bits);
-            extendBox(even.lo[b], even.hi[b], odd.lo[b], odd.hi[b]);
-            extendBox(centers[0].lo[b], centers[0].hi[b], centers[1].lo[b], centers[1].hi[b]);
+            even.merge(b, odd);
+            centers[0].merge(b, centers[1]);
             even.count[b] += odd.count[b];
         }
         even.used = used;
@@ -424,20 +433,9 @@ Bvh::SahSplit Bvh::binnedSplit(const BuildItem* items, std::uint32_t n, const Bi
         const AxisBins& ab = bins[best.axis];
         const unsigned leftBins = (2u << best.bin) - 1u;
         for (int k = 0; k < 2; ++k) {
-            __m128 lo = _mm_set1_ps(kInfinity), hi = _mm_set1_ps(-kInfinity);
-            for (unsigned bits = ab.used & (k ? ~leftBins : leftBins); bits; bits &= bits - 1) {
-                const int b = __builtin_ctz(bits);
-                extendBox(lo, hi, ab.lo[b], ab.hi[b]);
-            }
-            best.side[k] = toAabb(lo, hi);
-            if (!oneAxis) continue;
-            lo = _mm_set1_ps(kInfinity);
-            hi = _mm_set1_ps(-kInfinity);
-            for (unsigned bits = ab.used & (k ? ~leftBins : leftBins); bits; bits &= bits - 1) {
-                const int b = __builtin_ctz(bits);
-                extendBox(lo, hi, centers[0].lo[b], centers[0].hi[b]);
-            }
-            best.centers[k] = toAabb(lo, hi);
+            const unsigned side = ab.used & (k ? ~leftBins : leftBins);
+            best.side[k] = ab.unionOf(side);
+            if (oneAxis) best.centers[k] = centers[0].unionOf(side);
         }
         best.centersKnown = oneAxis;
     }
