@@ -582,21 +582,6 @@ void Tracer::shadeLanes(const Ray rays[], const Hit hits[], const std::uint32_t 
         }
         ph.texR[k] = tex.r, ph.texG[k] = tex.g, ph.texB[k] = tex.b;
     };
-    int oneImage = -1;  // the image texture of every lane, when they share one
-    if (oneMaterial && count > 0) {
-        const int texture = options_.textures ? scene_.materials[sp[0].material].texture : -1;
-        for (int k = 0; k < count; ++k) texel(k, texture);
-        if (isImage(texture)) oneImage = texture;
-    } else {
-        for (int k = 0; k < count; ++k) {
-            const int texture = options_.textures ? scene_.materials[sp[k].material].texture : -1;
-            texel(k, texture);
-            if (isImage(texture)) {
-                imageTexture[k] = texture;
-                imageLanes |= 1u << k;
-            }
-        }
-    }
     auto bounces = [](const Material& mat) {
         return mat.reflectivity > 0.0f || mat.transparency > 0.0f;
     };
@@ -606,15 +591,25 @@ void Tracer::shadeLanes(const Ray rays[], const Hit hits[], const std::uint32_t 
         ph.speR[k] = mat.specular.r, ph.speG[k] = mat.specular.g, ph.speB[k] = mat.specular.b;
         ph.shininess[k] = mat.shininess;
     };
+    int oneImage = -1;  // the image texture of every lane, when they share one
     if (oneMaterial && count > 0) {
         const Material& mat = scene_.materials[sp[0].material];
+        const int texture = options_.textures ? mat.texture : -1;
         const Rgb amb = scene_.ambient * mat.ambient;
-        for (int k = 0; k < count; ++k) setMaterial(k, mat, amb);
+        for (int k = 0; k < count; ++k) texel(k, texture);
+        for (int k = 0; k < count; ++k) setMaterial(k, mat, amb);  // broadcast stores
+        if (isImage(texture)) oneImage = texture;
         if (mat.specular != Rgb(0.0f)) ph.specular = lanes;
         if (bounces(mat)) bounce = lanes;
     } else {
         for (int k = 0; k < count; ++k) {
             const Material& mat = scene_.materials[sp[k].material];
+            const int texture = options_.textures ? mat.texture : -1;
+            texel(k, texture);
+            if (isImage(texture)) {
+                imageTexture[k] = texture;
+                imageLanes |= 1u << k;
+            }
             setMaterial(k, mat, scene_.ambient * mat.ambient);
             if (mat.specular != Rgb(0.0f)) ph.specular |= 1u << k;
             if (bounces(mat)) bounce |= 1u << k;
@@ -684,11 +679,9 @@ void Tracer::shadeLanes(const Ray rays[], const Hit hits[], const std::uint32_t 
     };
     Branch mirror, through, fresnelMirror;
     float fresnel[kShadowLanes];
-    std::uint32_t secondary = 0;  // lanes with reflected or refracted light
-    for (std::uint32_t m = bounce; m; m &= m - 1) {
+    for (std::uint32_t m = bounce; m; m &= m - 1) {  // the lanes with reflected or refracted light
         const int k = __builtin_ctz(m);
         const Material& mat = scene_.materials[sp[k].material];
-        secondary |= 1u << k;
         const SecondaryRays next =
             secondaryRays(rays[k], sp[k], (outside >> k & 1u) != 0, mat, scene_.scale);
         if (mat.reflectivity > 0.0f && weight[k] * mat.reflectivity >= minWeight)
@@ -700,7 +693,7 @@ void Tracer::shadeLanes(const Ray rays[], const Hit hits[], const std::uint32_t 
         const float w = weight[k] * mat.transparency * fresnel[k];
         if (w >= minWeight) fresnelMirror.add(k, next.reflected, w);
     }
-    if (!secondary) return;
+    if (!bounce) return;
     // A probe's first reflection is split too (the grid's second texture), a ray below the
     // weight limit leaving its split empty; deeper rays only carry the key on.
     const bool splitMirror = split && depth == 0;
@@ -713,7 +706,7 @@ void Tracer::shadeLanes(const Ray rays[], const Hit hits[], const std::uint32_t 
                 nullptr);
     shadeBranch(fresnelMirror.rays, fresnelMirror.weight, RayKind::Reflection, depth, st,
                 fresnelMirror.seen, key, nullptr);
-    for (std::uint32_t m = secondary; m; m &= m - 1) {
+    for (std::uint32_t m = bounce; m; m &= m - 1) {
         const int k = __builtin_ctz(m);
         const std::uint32_t bit = 1u << k;
         const Material& mat = scene_.materials[sp[k].material];
