@@ -167,6 +167,30 @@ void LightRayLanes(PhongLanes& p, int light, const Vec3& position, float sceneSc
     packet.active = active;
 }
 
+void PointBoxLanes(const PhongLanes& p, std::uint32_t lanes, float lo[3], float hi[3]) {
+    const hn::ScalableTag<float> d;
+    using V = hn::Vec<decltype(d)>;
+    const size_t N = hn::Lanes(d);
+    const std::uint32_t group = N >= 32 ? ~0u : (1u << N) - 1u;
+    const V inf = hn::Set(d, kInfinity), ninf = hn::Set(d, -kInfinity);
+    V l[3] = {inf, inf, inf}, h[3] = {ninf, ninf, ninf};
+    const float* c[3] = {p.px, p.py, p.pz};
+    for (size_t g = 0; g < size_t(kPhongLanes); g += N) {
+        if (!((lanes >> g) & group)) continue;
+        const auto m = ops::maskOf(d, lanes, g);
+        for (int a = 0; a < 3; ++a) {
+            const V x = hn::LoadU(d, c[a] + g);
+            const auto in = hn::AndNot(hn::IsNaN(x), m);  // (min and max would drop others)
+            l[a] = hn::Min(l[a], hn::IfThenElse(in, x, inf));
+            h[a] = hn::Max(h[a], hn::IfThenElse(in, x, ninf));
+        }
+    }
+    for (int a = 0; a < 3; ++a) {
+        lo[a] = hn::GetLane(hn::MinOfLanes(d, l[a]));
+        hi[a] = hn::GetLane(hn::MaxOfLanes(d, h[a]));
+    }
+}
+
 }  // namespace HWY_NAMESPACE
 }  // namespace paprsek
 HWY_AFTER_NAMESPACE();
@@ -176,6 +200,11 @@ namespace paprsek {
 
 HWY_EXPORT(PhongLanesKernel);
 HWY_EXPORT(LightRayLanes);
+HWY_EXPORT(PointBoxLanes);
+
+void pointBoxLanes(const PhongLanes& p, std::uint32_t lanes, float lo[3], float hi[3]) {
+    HWY_DYNAMIC_DISPATCH(PointBoxLanes)(p, lanes, lo, hi);
+}
 
 void lightRayLanes(PhongLanes& p, int light, const Vec3& position, float sceneScale,
                    std::uint32_t lanes, ShadowPacket& packet) {

@@ -51,4 +51,9 @@ void phongLanes(PhongLanes& p, std::uint32_t lanes);
 void lightRayLanes(PhongLanes& p, int light, const Vec3& position, float sceneScale,
                    std::uint32_t lanes, ShadowPacket& packet);
 
+// The box of the points (px, py, pz) of the lanes in `lanes`, a run from lane 0; an empty box
+// (lo above hi) where there are none. A NaN coordinate is left out (its point makes no shadow
+// ray).
+void pointBoxLanes(const PhongLanes& p, std::uint32_t lanes, float lo[3], float hi[3]);
+
 }  // namespace paprsek

@@ -198,10 +198,12 @@ HWY_INLINE std::uint32_t boxMask(const Bvh4Node& n, int c, const ShadowPacket& p
 
 // The lanes of `active` that one of the scene's planes occludes.
 HWY_INLINE std::uint32_t planesMask(const ShadowScene& ss, const ShadowPacket& p,
-                                    std::uint32_t active, TestCounter& counter) {
+                                    std::uint32_t active, std::uint64_t skip,
+                                    TestCounter& counter) {
     const Scene& scene = *ss.scene;
     std::uint32_t done = 0;
     for (size_t i = 0; i < scene.planes.size(); ++i) {
+        if (i < 64 && (skip >> i & 1u)) continue;
         const std::uint32_t live = active & ~done;
         if (ss.planeLanes[i]) {
             counter.tests += std::uint64_t(__builtin_popcount(live));
@@ -218,8 +220,8 @@ HWY_INLINE std::uint32_t planesMask(const ShadowScene& ss, const ShadowPacket& p
 
 std::uint32_t OccludedListed(const ShadowScene& ss, const ShadowPacket& p, std::uint32_t active,
                              const std::uint32_t* items, std::uint32_t count,
-                             TestCounter& counter) {
-    std::uint32_t done = planesMask(ss, p, active, counter);
+                             std::uint64_t skipPlanes, TestCounter& counter) {
+    std::uint32_t done = planesMask(ss, p, active, skipPlanes, counter);
     Inverse l;
     bool inverse = false;
     for (std::uint32_t i = 0; i < count && done != active; ++i) {
@@ -241,9 +243,9 @@ std::uint32_t OccludedListed(const ShadowScene& ss, const ShadowPacket& p, std::
 }
 
 std::uint32_t OccludedPacket(const ShadowScene& ss, const ShadowPacket& p, std::uint32_t active,
-                             TestCounter& counter) {
+                             std::uint64_t skipPlanes, TestCounter& counter) {
     const Scene& scene = *ss.scene;
-    std::uint32_t done = planesMask(ss, p, active, counter);  // the lanes found occluded
+    std::uint32_t done = planesMask(ss, p, active, skipPlanes, counter);  // the lanes occluded
     if (done == active) return done;
     const std::vector<Bvh4Node>& nodes = scene.bvh.wideNodes();
     if (nodes.empty()) return done;
@@ -381,6 +383,34 @@ std::uint32_t ClosestPacket(const ShadowScene& ss, ShadowPacket& p, Hit hits[],
     }
 }
 
+std::uint64_t PlanesAsideLanes(const LightPlaneSides& s, const float lo[3], const float hi[3],
+                               float grow) {
+    const D d;
+    const size_t N = hn::Lanes(d);
+    const V zero = hn::Zero(d);
+    const V l[3] = {hn::Set(d, lo[0]), hn::Set(d, lo[1]), hn::Set(d, lo[2])};
+    const V h[3] = {hn::Set(d, hi[0]), hn::Set(d, hi[1]), hn::Set(d, hi[2])};
+    const V growV = hn::Set(d, grow);
+    const float* n[3] = {s.nx.data(), s.ny.data(), s.nz.data()};
+    std::uint64_t out = 0;
+    for (size_t g = 0; g < s.side.size(); g += N) {
+        const V c = hn::LoadU(d, s.c.data() + g);
+        V near = hn::Neg(c), far = near;
+        for (int a = 0; a < 3; ++a) {
+            const V na = hn::LoadU(d, n[a] + g);
+            const V t0 = hn::Mul(na, l[a]), t1 = hn::Mul(na, h[a]);
+            near = hn::Add(near, hn::Min(t0, t1));
+            far = hn::Add(far, hn::Max(t0, t1));
+        }
+        const V side = hn::LoadU(d, s.side.data() + g);
+        const V least = hn::IfThenElse(hn::Gt(side, zero), near, hn::Neg(far));
+        const auto ok = hn::And(hn::Ne(side, zero),
+                                hn::Ge(least, hn::Add(hn::LoadU(d, s.margin.data() + g), growV)));
+        out |= std::uint64_t(bitsOf(d, ok)) << g;
+    }
+    return out;
+}
+
 }  // namespace HWY_NAMESPACE
 }  // namespace paprsek
 HWY_AFTER_NAMESPACE();
@@ -391,6 +421,12 @@ namespace paprsek {
 HWY_EXPORT(OccludedPacket);
 HWY_EXPORT(OccludedListed);
 HWY_EXPORT(ClosestPacket);
+HWY_EXPORT(PlanesAsideLanes);
+
+std::uint64_t planesAsideLanes(const LightPlaneSides& sides, const float lo[3], const float hi[3],
+                               float grow) {
+    return HWY_DYNAMIC_DISPATCH(PlanesAsideLanes)(sides, lo, hi, grow);
+}
 
 ShadowScene::ShadowScene(const Scene& s)
     : scene(&s),
@@ -422,15 +458,16 @@ ShadowScene::ShadowScene(const Scene& s)
 }
 
 std::uint32_t occludedPacket(const ShadowScene& scene, const ShadowPacket& packet,
-                             std::uint32_t lanes, TestCounter& counter) {
-    return HWY_DYNAMIC_DISPATCH(OccludedPacket)(scene, packet, lanes & packet.active, counter);
+                             std::uint32_t lanes, std::uint64_t skipPlanes, TestCounter& counter) {
+    return HWY_DYNAMIC_DISPATCH(OccludedPacket)(scene, packet, lanes & packet.active, skipPlanes,
+                                                counter);
 }
 
 std::uint32_t occludedListed(const ShadowScene& scene, const ShadowPacket& packet,
                              std::uint32_t lanes, const std::uint32_t* objects, std::uint32_t count,
-                             TestCounter& counter) {
+                             std::uint64_t skipPlanes, TestCounter& counter) {
     return HWY_DYNAMIC_DISPATCH(OccludedListed)(scene, packet, lanes & packet.active, objects,
-                                                count, counter);
+                                                count, skipPlanes, counter);
 }
 
 std::uint32_t closestPacket(const ShadowScene& scene, ShadowPacket& packet, Hit hits[],

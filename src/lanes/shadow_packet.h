@@ -62,18 +62,33 @@ struct ShadowScene {
 };
 
 // The mask of active lanes whose ray meets an object in (0, tMax); of `lanes` only, where given.
+// Bit i of `skipPlanes` leaves out plane i of `planes` (the first 64), for a caller that knows
+// it cannot occlude any of the lanes (Tracer::planesAside).
 std::uint32_t occludedPacket(const ShadowScene& scene, const ShadowPacket& packet,
-                             std::uint32_t lanes, TestCounter& counter);
+                             std::uint32_t lanes, std::uint64_t skipPlanes, TestCounter& counter);
 inline std::uint32_t occludedPacket(const ShadowScene& scene, const ShadowPacket& packet,
                                     TestCounter& counter) {
-    return occludedPacket(scene, packet, packet.active, counter);
+    return occludedPacket(scene, packet, packet.active, 0, counter);
 }
 // The same where only the planes and `objects[0..count)` (Scene::objects indices of bounded
 // objects: an occluder list, trace/occluder_lists.h) can occlude the lanes of `lanes`: each
 // listed object tested over the lanes not yet occluded, in the list's order.
 std::uint32_t occludedListed(const ShadowScene& scene, const ShadowPacket& packet,
                              std::uint32_t lanes, const std::uint32_t* objects, std::uint32_t count,
-                             TestCounter& counter);
+                             std::uint64_t skipPlanes, TestCounter& counter);
+
+// One light's sides of the planes of ShadowScene::planes (the first 64), over lanes: each plane's
+// normal and offset, the side the light is on (+1 or -1; 0: near the plane, or a plane that is
+// not ShadowScene's lane plane) and the margin the points must keep on that side
+// (Tracer::planesAside). Padded with side-0 planes to a whole number of kPlaneGroup.
+constexpr std::size_t kPlaneGroup = 16;
+struct LightPlaneSides {
+    std::vector<float> nx, ny, nz, c, side, margin;
+};
+// Bit j where every point of the box [lo, hi] lies on plane j's light side, at least
+// margin + grow from it.
+std::uint64_t planesAsideLanes(const LightPlaneSides& sides, const float lo[3], const float hi[3],
+                               float grow);
 
 // The closest hits of the active lanes' rays in (0, tMax) (reflection and refraction rays): the
 // mask of lanes that hit, with hits[k] and objects[k] (the top-level object) of each, bit for

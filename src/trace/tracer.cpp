@@ -32,6 +32,7 @@ Tracer::Tracer(const Scene& scene, const TraceOptions& options)
       primaryRadius_(scene.objects.size(), -1.0f),
       shadowScene_(scene) {
     if (options_.occluderLists && options_.anyHitShadows) lists_ = OccluderLists(scene);
+    makeLightPlanes();
     distanceHit_.assign(scene.objects.size(), 0);
     for (size_t i = 0; i < scene.objects.size(); ++i) {
         const Primitive& p = scene.objects[i].prim;
@@ -74,7 +75,66 @@ void Tracer::sceneChanged() {
     const bool small = scene_.bounded.size() * scene_.lights.size() <= 4096;
     lists_ = options_.occluderLists && options_.anyHitShadows && small ? OccluderLists(scene_)
                                                                        : OccluderLists();
+    makeLightPlanes();
     setCamera(camera_);
+}
+
+// A plane (unit normal n, offset c) cannot occlude the shadow ray o + t d, t in (0, tMax), that
+// lightRay makes from a point p toward the light L when p and L lie on one side of it, both at
+// least m from it, for
+//   m = 1e-4 (scale + |L|_1 + |p|_1 + |c|).
+// The origin o is p moved by eps = 1e-5 scale + 4e-6 |p|_inf < m / 5 and d points from p to L,
+// with tMax = |L - o|: so o is on the side at least 0.8 m from the plane, the ray's end E within
+// 2 eps of L at least 0.6 m, and the segment [o, E] does not cross the plane. Nor can the
+// kernel's float test find a crossing: with s = dot(n, o) - c, its numerator c - dot(n, o) is
+// within e_n = 2e-7 (|o|_1 + |c|) of -s, so negative, and a distance t > 0 needs a denominator
+// dot(n, d) below 0, within e_d = 3.2e-7 of the exact dot(n, d) = -(s - s_E) / tMax. Then
+//   t >= (s - e_n)(1 - u) / ((s - s_E) / tMax + e_d) >= tMax (1 + u)
+// holds when s_E >= e_n + 2u s + 1.01 tMax e_d, which 0.6 m exceeds some forty times over
+// (tMax <= |L|_1 + |o|_1); the float arithmetic that decides "at least m" below errs by under
+// 1e-6 of m's terms. The other side is the same with the signs turned.
+void Tracer::makeLightPlanes() {
+    lightPlanes_.clear();
+    const std::vector<glm::vec4>& planes = shadowScene_.planes;
+    const std::size_t count = std::min<std::size_t>(planes.size(), 64);
+    // The box and the test cost about two plane tests a light: below three planes they cost
+    // more than they save (scene 1, one plane: 4% slower; docs/performance.md).
+    std::size_t lanePlanes = 0;
+    for (std::size_t j = 0; j < count; ++j) lanePlanes += shadowScene_.planeLanes[j];
+    if (!(options_.occluderLists && options_.anyHitShadows) || lanePlanes < 3) return;
+    const std::size_t padded = (count + kPlaneGroup - 1) / kPlaneGroup * kPlaneGroup;
+    lightPlanes_.resize(scene_.lights.size());
+    for (std::size_t i = 0; i < scene_.lights.size(); ++i) {
+        LightPlaneSides& s = lightPlanes_[i];
+        for (std::vector<float>* v : {&s.nx, &s.ny, &s.nz, &s.c, &s.side, &s.margin})
+            v->assign(padded, 0.0f);
+        const glm::dvec3 l(scene_.lights[i].position);
+        const double reach = double(scene_.scale) + std::abs(l.x) + std::abs(l.y) + std::abs(l.z);
+        for (std::size_t j = 0; j < count; ++j) {
+            if (!shadowScene_.planeLanes[j]) continue;  // side 0: never aside
+            const glm::vec4& pl = planes[j];
+            const glm::dvec4 dp(pl);
+            const double side = dp.x * l.x + dp.y * l.y + dp.z * l.z - dp.w;
+            const double margin = 1e-4 * (reach + std::abs(dp.w));
+            // A light within the margin is aside of no box; so is one at a distance past floats.
+            if (!(std::abs(side) >= margin) || !(std::abs(side) < 1e30)) continue;
+            s.nx[j] = pl.x, s.ny[j] = pl.y, s.nz[j] = pl.z, s.c[j] = pl.w;
+            s.side[j] = side > 0.0 ? 1.0f : -1.0f;
+            s.margin[j] = float(margin);
+        }
+    }
+}
+
+std::uint64_t Tracer::planesAside(const Aabb& points, std::size_t light) const {
+    if (lightPlanes_.empty()) return 0;
+    const Vec3 &lo = points.lo, &hi = points.hi;
+    // The largest |p|_1 of the box; none where it is empty or not finite.
+    const float extent = std::max(std::abs(lo.x), std::abs(hi.x)) +
+                         std::max(std::abs(lo.y), std::abs(hi.y)) +
+                         std::max(std::abs(lo.z), std::abs(hi.z));
+    if (!(lo.x <= hi.x && lo.y <= hi.y && lo.z <= hi.z) || !(extent < 1e30f)) return 0;
+    const float l[3] = {lo.x, lo.y, lo.z}, h[3] = {hi.x, hi.y, hi.z};
+    return planesAsideLanes(lightPlanes_[light], l, h, 1e-4f * extent);
 }
 
 Tracer::State Tracer::makeState() const {
@@ -643,6 +703,13 @@ void Tracer::shadeLanes(const Ray rays[], const Hit hits[], const std::uint32_t 
     alignas(64) std::uint32_t laneObjects[kShadowLanes];
     std::copy(objects, objects + count, laneObjects);
     std::fill(laneObjects + count, laneObjects + kShadowLanes, kNoObjectIndex);
+    // The points' box, for the planes that each light's rays cannot meet.
+    Aabb points;
+    if (!lightPlanes_.empty()) {
+        float lo[3], hi[3];
+        pointBoxLanes(ph, lanes, lo, hi);
+        points = Aabb{Vec3(lo[0], lo[1], lo[2]), Vec3(hi[0], hi[1], hi[2])};
+    }
     for (size_t i = 0; i < scene_.lights.size(); ++i) {
         // lightRayLanes writes every group of lanes that has a ray, and phongLanes reads only
         // those: the light's other lanes are left unwritten.
@@ -651,7 +718,8 @@ void Tracer::shadeLanes(const Ray rays[], const Hit hits[], const std::uint32_t 
         lightRayLanes(ph, int(i), scene_.lights[i].position, scene_.scale, lanes, packet);
         if (!packet.active) continue;
         st.stats.shadow += std::uint64_t(__builtin_popcount(packet.active));
-        ph.lit[i] = packet.active & ~occludedLanes(packet, i, laneObjects, st.counter);
+        ph.lit[i] = packet.active & ~occludedLanes(packet, i, laneObjects, st.counter,
+                                                   planesAside(points, i));
     }
     phongLanes(ph, lanes);
     for (int k = 0; k < count; ++k) color[k] = Rgb(ph.outR[k], ph.outG[k], ph.outB[k]);
@@ -736,8 +804,10 @@ void Tracer::shadeLanes(const Ray rays[], const Hit hits[], const std::uint32_t 
 }
 
 std::uint32_t Tracer::occludedLanes(const ShadowPacket& packet, std::size_t light,
-                                    const std::uint32_t objects[], TestCounter& counter) const {
-    if (lists_.kept() == 0) return occludedPacket(shadowScene_, packet, packet.active, counter);
+                                    const std::uint32_t objects[], TestCounter& counter,
+                                    std::uint64_t aside) const {
+    if (lists_.kept() == 0)
+        return occludedPacket(shadowScene_, packet, packet.active, aside, counter);
     std::uint32_t done = 0, traverse = 0;
     for (std::uint32_t left = packet.active; left;) {
         const std::uint32_t object = objects[__builtin_ctz(left)];
@@ -748,11 +818,11 @@ std::uint32_t Tracer::occludedLanes(const ShadowPacket& packet, std::size_t ligh
         const std::uint32_t *begin, *end;
         if (lists_.find(light, object, begin, end))
             done |= occludedListed(shadowScene_, packet, same, begin, std::uint32_t(end - begin),
-                                   counter);
+                                   aside, counter);
         else
             traverse |= same;
     }
-    if (traverse) done |= occludedPacket(shadowScene_, packet, traverse, counter);
+    if (traverse) done |= occludedPacket(shadowScene_, packet, traverse, aside, counter);
     return done;
 }
 

@@ -230,8 +230,16 @@ class Tracer {
     // The lanes of a packet of shadow rays toward light `light` that something blocks; lane k
     // leaves a point of objects[k] (all kShadowLanes defined): lanes of one object with an
     // occluder list test that list, the others traverse the BVH together.
+    // `aside`: planes that no lane's ray meets (planesAside), left out.
     std::uint32_t occludedLanes(const ShadowPacket& packet, std::size_t light,
-                                const std::uint32_t objects[], TestCounter& counter) const;
+                                const std::uint32_t objects[], TestCounter& counter,
+                                std::uint64_t aside = 0) const;
+    // The planes of ShadowScene::planes (of the first 64, bit i for plane i) that no shadow ray
+    // toward light `light` from a point of the box `points` can meet, as lightRay makes it: the
+    // points and the light lie on one side of the plane, farther from it than the rays' offsets
+    // and rounding could carry them (the proof is at makeLightPlanes). 0 where occluder lists
+    // are off.
+    std::uint64_t planesAside(const Aabb& points, std::size_t light) const;
     // The occluder lists in use (empty where the option is off).
     const OccluderLists& occluderLists() const { return lists_; }
     // Whitted shading at a primary or secondary hit (on `object`, where it is known).
@@ -319,6 +327,10 @@ class Tracer {
     std::vector<float> leafRadius_;
     ShadowScene shadowScene_;
     OccluderLists lists_;
+    // Per light: its side of each plane and the part of planesAside's margin that does not
+    // depend on the points. Empty where occluder lists are off or there are no lane planes.
+    std::vector<LightPlaneSides> lightPlanes_;
+    void makeLightPlanes();
 };
 
 // The shadow ray from a point toward a light, as the shading traces it: false where the light

@@ -212,6 +212,98 @@ TEST_P(AtTarget, OccluderListsHoldEveryOccluderAndChangeNoShadow) {
     EXPECT_GT(occluders, 500u);
 }
 
+// Planes a packet's points and the light lie clear of on one side are left out of its shadow
+// test (Tracer::planesAside): never one that a ray of the packet meets. A room of six planes (two
+// of them tilted) and spheres; tiles of points hovering from 1e-7 to 1 above a wall; lights
+// inside, outside, and from 1e-6 to 0.1 off a wall on either side, at scales from 1e-3 to 1e4.
+TEST_P(AtTarget, PlanesAsideOfAPacketOccludeNoneOfItsRays) {
+    std::size_t rays = 0, occludedRays = 0, asidePlanes = 0, packets = 0;
+    for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+        Rng rng(seed * 7919);
+        const float unit = std::pow(10.0f, float(seed % 8) - 3.0f);  // 1e-3 ... 1e4
+        struct Wall {
+            Vec3 n;
+            float c;
+        };
+        std::vector<Wall> walls = {{{0, 1, 0}, -5}, {{0, -1, 0}, -5}, {{1, 0, 0}, -5},
+                                   {{-1, 0, 0}, -5}, {glm::normalize(Vec3(0.3f, 0, 1)), -5},
+                                   {glm::normalize(Vec3(-0.2f, 0.1f, -1)), -5}};
+        std::string objects, lights;
+        for (Wall& w : walls) {
+            w.c *= unit;
+            objects += std::string(objects.empty() ? "" : ", ") + R"({"type": "plane", "normal": )" +
+                       f3(w.n.x, w.n.y, w.n.z) + R"(, "offset": )" + std::to_string(w.c) + "}";
+        }
+        for (int i = 0; i < 12; ++i)
+            objects += R"(, {"type": "sphere", "center": )" +
+                       f3(rng.uniform(-4, 4) * unit, rng.uniform(-4, 4) * unit,
+                          rng.uniform(-4, 4) * unit) +
+                       R"(, "radius": )" + std::to_string(rng.uniform(0.1f, 0.8f) * unit) + "}";
+        std::vector<Vec3> lightPos;
+        for (int i = 0; i < 6; ++i) {
+            Vec3 l(rng.uniform(-4.5f, 4.5f), rng.uniform(-4.5f, 4.5f), rng.uniform(-4.5f, 4.5f));
+            l *= unit;
+            if (i >= 2) {  // just off a wall, on either side
+                const Wall& w = walls[std::size_t(i) % walls.size()];
+                const float off = std::pow(10.0f, rng.uniform(-6.0f, -1.0f)) * unit *
+                                  (rng.uniform() < 0.5f ? -1.0f : 1.0f);
+                l += (w.c + off - glm::dot(w.n, l)) * w.n;
+            }
+            if (i == 5) l = Vec3(0.0f, 9.0f, 0.0f) * unit;  // outside the room
+            lightPos.push_back(l);
+            lights += std::string(lights.empty() ? "" : ", ") + R"({"position": )" +
+                      f3(l.x, l.y, l.z) + "}";
+        }
+        auto scene = test::sceneFromText(R"({"camera": {"position": [0, 0, -3], "look_at": [0, 0, 0]},
+          "lights": [)" + lights + R"(], "objects": [)" + objects + "]}");
+        Tracer tracer(*scene, TraceOptions{});
+        TraceOptions plain;
+        plain.occluderLists = false;
+        Tracer reference(*scene, plain);
+        Tracer::State st = reference.makeState();
+        for (int n = 0; n < 300; ++n) {
+            const std::size_t light = std::size_t(n) % lightPos.size();
+            const Wall& w = walls[rng.next() % walls.size()];
+            // A tile's patch of one wall, lifted off it toward the room.
+            const Vec3 u = glm::normalize(glm::cross(w.n, Vec3(0.3f, 0.5f, 0.7f)));
+            const Vec3 v = glm::cross(w.n, u);
+            const Vec3 at = w.c * w.n + (rng.uniform(-3, 3) * u + rng.uniform(-3, 3) * v) * unit;
+            const float patch = std::pow(10.0f, rng.uniform(-4.0f, 0.0f)) * unit;
+            ShadowPacket packet{};
+            std::uint32_t objects[kShadowLanes];
+            Aabb points;  // of the points with a ray
+            for (int k = 0; k < kShadowLanes; ++k) {
+                objects[k] = kNoObjectIndex;
+                const float lift = std::pow(10.0f, rng.uniform(-7.0f, 0.0f)) * unit;
+                const Vec3 p = at + patch * (rng.uniform() * u + rng.uniform() * v) + lift * w.n;
+                LightRay lr;
+                if (!lightRay(p, w.n, w.n, lightPos[light], scene->scale, lr)) continue;
+                packet.set(k, lr.shadow, lr.maxT);
+                points.extend(p);
+            }
+            if (!packet.active) continue;
+            ++packets;
+            const std::uint64_t aside = tracer.planesAside(points, light);
+            asidePlanes += std::size_t(std::popcount(aside));
+            TestCounter counter;
+            const std::uint32_t got = tracer.occludedLanes(packet, light, objects, counter, aside);
+            for (int k = 0; k < kShadowLanes; ++k) {
+                if (!(packet.active >> k & 1u)) continue;
+                const bool single =
+                    reference.occluded(packet.ray(k), packet.tMax[k], int(light), st);
+                ++rays;
+                occludedRays += single;
+                ASSERT_EQ((got >> k & 1u) != 0, single)
+                    << "seed " << seed << ", packet " << n << ", lane " << k;
+            }
+        }
+    }
+    // Most packets leave most walls out, and both answers are well represented.
+    EXPECT_GT(asidePlanes, packets * 3);
+    EXPECT_GT(occludedRays, rays / 10);
+    EXPECT_LT(occludedRays, rays - rays / 10);
+}
+
 TEST_P(AtTarget, ClosestPacketsHitExactlyAsSingleRays) {
     std::size_t rays = 0, hitRays = 0, laneObjects = 0;
     for (std::uint64_t seed = 1; seed <= 6; ++seed) {
