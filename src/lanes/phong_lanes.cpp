@@ -167,6 +167,49 @@ void LightRayLanes(PhongLanes& p, int light, const Vec3& position, float sceneSc
     packet.active = active;
 }
 
+void MirrorRayLanes(const PhongLanes& p, std::uint32_t lanes, float sceneScale, MirrorRays& out) {
+    const hn::ScalableTag<float> d;
+    using V = hn::Vec<decltype(d)>;
+    const size_t N = hn::Lanes(d);
+    const std::uint32_t group = N >= 32 ? ~0u : (1u << N) - 1u;
+    const V zero = hn::Zero(d), one = hn::Set(d, 1.0f), two = hn::Set(d, 2.0f);
+    const V offScale = hn::Set(d, kRayOffsetScale * sceneScale),
+            offRel = hn::Set(d, kRayOffsetRelative);
+    for (size_t g = 0; g < size_t(kPhongLanes); g += N) {
+        if (!((lanes >> g) & group)) continue;
+        const V dx = hn::Neg(hn::LoadU(d, p.ex + g)), dy = hn::Neg(hn::LoadU(d, p.ey + g)),
+                dz = hn::Neg(hn::LoadU(d, p.ez + g));
+        const V nx = hn::LoadU(d, p.nx + g), ny = hn::LoadU(d, p.ny + g),
+                nz = hn::LoadU(d, p.nz + g);
+        // reflect: d - (2 dot(d, n)) n, then v * (1 / sqrt(dot(v, v)))
+        const V k = hn::Mul(two, ops::dot3(dx, dy, dz, nx, ny, nz));
+        const V vx = hn::Sub(dx, hn::Mul(k, nx)), vy = hn::Sub(dy, hn::Mul(k, ny)),
+                vz = hn::Sub(dz, hn::Mul(k, nz));
+        const V inv = hn::Div(one, hn::Sqrt(ops::dot3(vx, vy, vz, vx, vy, vz)));
+        const V mx = hn::Mul(vx, inv), my = hn::Mul(vy, inv), mz = hn::Mul(vz, inv);
+        // offsetRayOrigin(p, ng, mirror, scale)
+        const V px = hn::LoadU(d, p.px + g), py = hn::LoadU(d, p.py + g),
+                pz = hn::LoadU(d, p.pz + g);
+        const V gx = hn::LoadU(d, p.gx + g), gy = hn::LoadU(d, p.gy + g),
+                gz = hn::LoadU(d, p.gz + g);
+        const V eps = hn::Add(
+            offScale, hn::Mul(offRel, hn::Max(hn::Max(hn::Abs(px), hn::Abs(py)), hn::Abs(pz))));
+        const auto ahead = hn::Ge(ops::dot3(mx, my, mz, gx, gy, gz), zero);
+        hn::StoreU(
+            hn::IfThenElse(ahead, hn::Add(px, hn::Mul(eps, gx)), hn::Sub(px, hn::Mul(eps, gx))), d,
+            out.ox + g);
+        hn::StoreU(
+            hn::IfThenElse(ahead, hn::Add(py, hn::Mul(eps, gy)), hn::Sub(py, hn::Mul(eps, gy))), d,
+            out.oy + g);
+        hn::StoreU(
+            hn::IfThenElse(ahead, hn::Add(pz, hn::Mul(eps, gz)), hn::Sub(pz, hn::Mul(eps, gz))), d,
+            out.oz + g);
+        hn::StoreU(mx, d, out.dx + g);
+        hn::StoreU(my, d, out.dy + g);
+        hn::StoreU(mz, d, out.dz + g);
+    }
+}
+
 void PointBoxLanes(const PhongLanes& p, std::uint32_t lanes, float lo[3], float hi[3]) {
     const hn::ScalableTag<float> d;
     using V = hn::Vec<decltype(d)>;
@@ -201,6 +244,11 @@ namespace paprsek {
 HWY_EXPORT(PhongLanesKernel);
 HWY_EXPORT(LightRayLanes);
 HWY_EXPORT(PointBoxLanes);
+HWY_EXPORT(MirrorRayLanes);
+
+void mirrorRayLanes(const PhongLanes& p, std::uint32_t lanes, float sceneScale, MirrorRays& out) {
+    HWY_DYNAMIC_DISPATCH(MirrorRayLanes)(p, lanes, sceneScale, out);
+}
 
 void pointBoxLanes(const PhongLanes& p, std::uint32_t lanes, float lo[3], float hi[3]) {
     HWY_DYNAMIC_DISPATCH(PointBoxLanes)(p, lanes, lo, hi);

@@ -51,6 +51,16 @@ void phongLanes(PhongLanes& p, std::uint32_t lanes);
 void lightRayLanes(PhongLanes& p, int light, const Vec3& position, float sceneScale,
                    std::uint32_t lanes, ShadowPacket& packet);
 
+// The mirror rays of the lanes in `lanes`, as secondaryRays (trace/tracer.cpp) makes them, lane
+// for lane bit for bit: glm::normalize(reflect(dir, n)) from offsetRayOrigin(p, ng, mirror),
+// with dir = -e and n, ng the side seen's normals. Other lanes of a group with one of `lanes`
+// get values that mean nothing.
+struct alignas(64) MirrorRays {
+    float ox[kPhongLanes], oy[kPhongLanes], oz[kPhongLanes];
+    float dx[kPhongLanes], dy[kPhongLanes], dz[kPhongLanes];
+};
+void mirrorRayLanes(const PhongLanes& p, std::uint32_t lanes, float sceneScale, MirrorRays& out);
+
 // The box of the points (px, py, pz) of the lanes in `lanes`, a run from lane 0; an empty box
 // (lo above hi) where there are none. A NaN coordinate is left out (its point makes no shadow
 // ray).

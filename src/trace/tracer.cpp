@@ -289,7 +289,8 @@ namespace {
 // The rays a reflecting or transparent surface sends on, as the shading traces them (the one
 // place both the single-ray tree and the lanes make them): the mirror ray, and for a transparent
 // material the refracted ray (Snell) unless the light is totally reflected, with Schlick's
-// Fresnel weight of the reflected part (1 on total internal reflection).
+// Fresnel weight of the reflected part (1 on total internal reflection). The lanes make the
+// mirror rays over lanes (mirrorRayLanes, the same operations) and pass them in.
 struct SecondaryRays {
     Ray reflected;
     Ray refracted;
@@ -297,12 +298,16 @@ struct SecondaryRays {
     float fresnel = 1.0f;
 };
 SecondaryRays secondaryRays(const Ray& ray, const SurfacePoint& sp, bool outside,
-                            const Material& mat, float sceneScale) {
+                            const Material& mat, float sceneScale, const Ray* mirrorRay = nullptr) {
     SecondaryRays out;
     const Vec3 n = outside ? sp.n : -sp.n;
     const Vec3 ng = outside ? sp.ng : -sp.ng;
-    const Vec3 mirror = glm::normalize(reflect(ray.dir, n));
-    out.reflected = Ray{offsetRayOrigin(sp.p, ng, mirror, sceneScale), mirror};
+    if (mirrorRay) {
+        out.reflected = *mirrorRay;
+    } else {
+        const Vec3 mirror = glm::normalize(reflect(ray.dir, n));
+        out.reflected = Ray{offsetRayOrigin(sp.p, ng, mirror, sceneScale), mirror};
+    }
     if (!(mat.transparency > 0.0f)) return out;
     const float n1 = outside ? 1.0f : mat.ior, n2 = outside ? mat.ior : 1.0f;
     const float cosI = glm::dot(-ray.dir, n);
@@ -747,14 +752,18 @@ void Tracer::shadeLanes(const Ray rays[], const Hit hits[], const std::uint32_t 
     };
     Branch mirror, through, fresnelMirror;
     float fresnel[kShadowLanes];
+    MirrorRays mirrors;
+    mirrorRayLanes(ph, bounce, scene_.scale, mirrors);
     for (std::uint32_t m = bounce; m; m &= m - 1) {  // the lanes with reflected or refracted light
         const int k = __builtin_ctz(m);
         const Material& mat = scene_.materials[sp[k].material];
-        const SecondaryRays next =
-            secondaryRays(rays[k], sp[k], (outside >> k & 1u) != 0, mat, scene_.scale);
+        const Ray reflected{Vec3(mirrors.ox[k], mirrors.oy[k], mirrors.oz[k]),
+                            Vec3(mirrors.dx[k], mirrors.dy[k], mirrors.dz[k])};
         if (mat.reflectivity > 0.0f && weight[k] * mat.reflectivity >= minWeight)
-            mirror.add(k, next.reflected, weight[k] * mat.reflectivity);
+            mirror.add(k, reflected, weight[k] * mat.reflectivity);
         if (!(mat.transparency > 0.0f)) continue;
+        const SecondaryRays next = secondaryRays(rays[k], sp[k], (outside >> k & 1u) != 0, mat,
+                                                 scene_.scale, &reflected);
         fresnel[k] = next.fresnel;
         const float wThrough = weight[k] * mat.transparency * (1.0f - fresnel[k]);
         if (next.refracts && wThrough >= minWeight) through.add(k, next.refracted, wThrough);
