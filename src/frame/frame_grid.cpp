@@ -154,25 +154,28 @@ void FrameRenderer::traceCorners(const std::uint32_t lattice[], int count, Worke
     const std::uint64_t before = st.counter.tests;
     tracer_.closestHitsPrimaryPixels(px, py, count, objects, dist, st.counter, rays);
     const std::uint32_t tests = std::uint32_t((st.counter.tests - before) / std::uint64_t(count));
-    Scratch<Ray, kCornerPacket> shadeRays;
-    Scratch<Hit, kCornerPacket> hits;
-    std::uint32_t hitObjects[kCornerPacket];
-    int at[kCornerPacket];
-    int n = 0;
+    Tracer::HitLanes in;  // the corners known by their distance, in their lanes
+    in.setOrigin(tracer_.camera().position);
+    std::copy(rays.dx, rays.dx + kCornerPacket, in.dx);
+    std::copy(rays.dy, rays.dy + kCornerPacket, in.dy);
+    std::copy(rays.dz, rays.dz + kCornerPacket, in.dz);
+    std::fill(in.t, in.t + kCornerPacket, 0.0f);
+    std::fill(in.leaf, in.leaf + kCornerPacket, nullptr);
+    std::fill(in.object, in.object + kCornerPacket, kNoObjectIndex);
     for (int k = 0; k < count; ++k) {
         GridSample& g = lattice_[lattice[k]];
-        Hit hit;
         if (objects[k] == kNoObject) {
             ++st.stats.primary;
             g.pixel = tracer_.background();
             g.pixel.tests = tests;
             tracer_.splitBackground(g.split);
-        } else if (tracer_.primaryHitAt(indexFromObjectId(objects[k]), dist[k], hit)) {
+        } else if (const std::uint32_t object = indexFromObjectId(objects[k]);
+                   tracer_.knownByDistance(object)) {
             ++st.stats.primary;
-            shadeRays[n] = Ray{tracer_.camera().position, Vec3(rays.dx[k], rays.dy[k], rays.dz[k])};
-            hits[n] = hit;
-            hitObjects[n] = indexFromObjectId(objects[k]);
-            at[n++] = k;
+            in.t[k] = dist[k];
+            in.leaf[k] = &scene_->objects[object].prim;
+            in.object[k] = object;
+            in.lanes |= 1u << k;
             continue;
         } else {
             g.split = ShadeSplit{};
@@ -181,18 +184,18 @@ void FrameRenderer::traceCorners(const std::uint32_t lattice[], int count, Worke
         }
         latticeState_[lattice[k]].store(ready, std::memory_order_release);
     }
-    if (n == 0) return;
+    if (!in.lanes) return;
     Tracer::ShadedPacket shaded;
     Scratch<ShadeSplit, kCornerPacket> splits;
-    for (int i = 0; i < n; ++i) splits[i] = ShadeSplit{};
-    tracer_.shadePrimaryPacket(shadeRays.data(), hits.data(), hitObjects, n, st, shaded,
-                               splits.data());
-    for (int i = 0; i < n; ++i) {
-        GridSample& g = lattice_[lattice[at[i]]];
-        g.pixel = PixelSample{shaded.color[i], scene_->objects[hitObjects[i]].id, shaded.normal[i],
-                              hits[i].t, tests};
-        g.split = splits[i];
-        latticeState_[lattice[at[i]]].store(ready, std::memory_order_release);
+    for (std::uint32_t m = in.lanes; m; m &= m - 1) splits[__builtin_ctz(m)] = ShadeSplit{};
+    tracer_.shadePrimaryPacket(in, st, shaded, splits.data());
+    for (std::uint32_t m = in.lanes; m; m &= m - 1) {
+        const int k = __builtin_ctz(m);
+        GridSample& g = lattice_[lattice[k]];
+        g.pixel = PixelSample{shaded.color[k], scene_->objects[in.object[k]].id, shaded.normal[k],
+                              in.t[k], tests};
+        g.split = splits[k];
+        latticeState_[lattice[k]].store(ready, std::memory_order_release);
     }
 }
 

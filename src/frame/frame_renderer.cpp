@@ -174,38 +174,42 @@ void FrameRenderer::samplePackets(int x0, int y0, int x1, int y1, Worker& w, Poi
                                               st.counter);
             const std::uint32_t tests =
                 std::uint32_t((st.counter.tests - before) / std::uint64_t(kLanes));
-            Scratch<Ray, kLanes> shadeRays;
-            Scratch<Hit, kLanes> hits;
-            std::uint32_t hitObjects[kLanes];
-            int at[kLanes];
-            int count = 0;
+            const Scene& scene = tracer_.scene();
+            Tracer::HitLanes in;
+            in.setOrigin(camera.position);
+            std::copy(rays.dx, rays.dx + kLanes, in.dx);
+            std::copy(rays.dy, rays.dy + kLanes, in.dy);
+            std::copy(rays.dz, rays.dz + kLanes, in.dz);
+            std::fill(in.t, in.t + kLanes, 0.0f);
+            std::fill(in.leaf, in.leaf + kLanes, nullptr);
+            std::fill(in.object, in.object + kLanes, kNoObjectIndex);
             for (std::uint32_t bits = active; bits; bits &= bits - 1) {
                 const int k = __builtin_ctz(bits);
                 const int x = bx + k % side, y = by + k / side;
-                const Ray ray{camera.position, Vec3(rays.dx[k], rays.dy[k], rays.dz[k])};
-                Hit hit;
                 if (objects[k] == kNoObject) {
                     ++st.stats.primary;
                     const PixelSample b = tracer_.background();
                     sink(x, y, b.color, b.id, b.normal, b.depth, tests);
-                } else if (tracer_.primaryHitAt(indexFromObjectId(objects[k]), dist[k], hit)) {
+                } else if (const std::uint32_t object = indexFromObjectId(objects[k]);
+                           tracer_.knownByDistance(object)) {
                     ++st.stats.primary;
-                    shadeRays[count] = ray;
-                    hits[count] = hit;
-                    hitObjects[count] = indexFromObjectId(objects[k]);
-                    at[count++] = k;
+                    in.t[k] = dist[k];
+                    in.leaf[k] = &scene.objects[object].prim;
+                    in.object[k] = object;
+                    in.lanes |= 1u << k;
                 } else {
-                    const PixelSample s = tracer_.traceRay(ray, st);
+                    const PixelSample s = tracer_.traceRay(in.ray(k), st);
                     sink(x, y, s.color, s.id, s.normal, s.depth, s.tests);
                 }
             }
+            if (!in.lanes) continue;
             Tracer::ShadedPacket shaded;
-            tracer_.shadePrimaryPacket(shadeRays.data(), hits.data(), hitObjects, count, st,
-                                       shaded);
-            const Scene& scene = tracer_.scene();
-            for (int i = 0; i < count; ++i)
-                sink(bx + at[i] % side, by + at[i] / side, shaded.color[i],
-                     scene.objects[hitObjects[i]].id, shaded.normal[i], hits[i].t, tests);
+            tracer_.shadePrimaryPacket(in, st, shaded);
+            for (std::uint32_t m = in.lanes; m; m &= m - 1) {
+                const int k = __builtin_ctz(m);
+                sink(bx + k % side, by + k / side, shaded.color[k], scene.objects[in.object[k]].id,
+                     shaded.normal[k], in.t[k], tests);
+            }
         }
 }
 
@@ -342,6 +346,8 @@ void FrameRenderer::tracePackets(int x0, int y0, int x1, int y1, Worker& w) {
     const bool trace = options_.primary == PrimaryMode::Trace;
     const bool exact = options_.primary == PrimaryMode::IdExact;  // the only mode with a band
     Tracer::State& st = w.state;
+    const Camera& camera = tracer_.camera();
+    const Scene& scene = tracer_.scene();
     ObjectId objects[kLanes];
     float dist[kLanes];
     PrimaryResolver::Block block;
@@ -376,53 +382,61 @@ void FrameRenderer::tracePackets(int x0, int y0, int x1, int y1, Worker& w) {
                 tests = std::uint32_t((st.counter.tests - before) / std::uint64_t(kLanes));
             }
             if (!trace) w.primary.retraced += std::uint64_t(__builtin_popcount(band));
-            // Every hit known by its distance is shaded with the others (their shadow rays as
-            // packets); the rest are final already or traced singly.
-            Scratch<Ray, kLanes> shadeRays;
-            Scratch<Hit, kLanes> hits;
-            std::uint32_t hitObjects[kLanes];
-            int at[kLanes];
+            // Every hit known by its distance (or trusted from the buffer) is shaded with the
+            // others in its pixel's lane (their shadow rays as packets); the rest are final
+            // already or traced singly.
+            Tracer::HitLanes in;
+            in.setOrigin(camera.position);
+            std::copy(rays.dx, rays.dx + kLanes, in.dx);
+            std::copy(rays.dy, rays.dy + kLanes, in.dy);
+            std::copy(rays.dz, rays.dz + kLanes, in.dz);
+            std::fill(in.leaf, in.leaf + kLanes, nullptr);
+            std::fill(in.object, in.object + kLanes, kNoObjectIndex);
+            in.lanes = in.fullHits = 0;
+            in.hits = block.hit;
             std::uint32_t cost[kLanes];
-            int count = 0;
-            auto queue = [&](int k, const Hit& hit, std::uint32_t object, std::uint32_t c) {
-                shadeRays[count] =
-                    Ray{tracer_.camera().position, Vec3(rays.dx[k], rays.dy[k], rays.dz[k])};
-                hits[count] = hit;
-                hitObjects[count] = object;
-                cost[count] = c;
-                at[count++] = k;
-            };
             for (std::uint32_t bits = inside; bits; bits &= bits - 1) {
                 const int k = __builtin_ctz(bits);
+                const std::uint32_t bit = 1u << k;
                 const int x = bx + k % side, y = by + k / side;
-                if (block.done >> k & 1u) {
+                if (block.done & bit) {
                     store(x, y, block.sample[k]);
-                } else if (block.shade >> k & 1u) {
-                    queue(k, block.hit[k], block.object[k], block.sample[k].tests);
+                } else if (block.shade & bit) {
+                    in.t[k] = block.hit[k].t;
+                    in.leaf[k] = block.hit[k].leaf;
+                    in.object[k] = block.object[k];
+                    in.lanes |= bit;
+                    in.fullHits |= bit;
+                    cost[k] = block.sample[k].tests;
                 } else if (objects[k] == kNoObject) {
                     ++st.stats.primary;
                     PixelSample s = tracer_.background();
                     s.tests = tests;
                     store(x, y, s);
+                } else if (const std::uint32_t object = indexFromObjectId(objects[k]);
+                           tracer_.knownByDistance(object)) {
+                    ++st.stats.primary;
+                    in.t[k] = dist[k];
+                    in.leaf[k] = &scene.objects[object].prim;
+                    in.object[k] = object;
+                    in.lanes |= bit;
+                    cost[k] = tests;
                 } else {
-                    Hit hit;
-                    if (tracer_.primaryHitAt(indexFromObjectId(objects[k]), dist[k], hit)) {
-                        ++st.stats.primary;
-                        queue(k, hit, indexFromObjectId(objects[k]), tests);
-                    } else {
-                        PixelSample s = tracer_.tracePixel(x, y, st);
-                        s.tests = tests;
-                        store(x, y, s);
-                    }
+                    PixelSample s = tracer_.tracePixel(x, y, st);
+                    s.tests = tests;
+                    store(x, y, s);
                 }
             }
+            if (!in.lanes) continue;
+            for (std::uint32_t m = ~in.lanes & ((1u << kLanes) - 1u); m; m &= m - 1)
+                in.t[__builtin_ctz(m)] = 0.0f;  // every lane defined
             Tracer::ShadedPacket shaded;
-            tracer_.shadePrimaryPacket(shadeRays.data(), hits.data(), hitObjects, count, st,
-                                       shaded);
-            const Scene& scene = tracer_.scene();
-            for (int i = 0; i < count; ++i)
-                store(bx + at[i] % side, by + at[i] / side, shaded.color[i],
-                      scene.objects[hitObjects[i]].id, shaded.normal[i], hits[i].t, cost[i]);
+            tracer_.shadePrimaryPacket(in, st, shaded);
+            for (std::uint32_t m = in.lanes; m; m &= m - 1) {
+                const int k = __builtin_ctz(m);
+                store(bx + k % side, by + k / side, shaded.color[k], scene.objects[in.object[k]].id,
+                      shaded.normal[k], in.t[k], cost[k]);
+            }
         }
 }
 

@@ -510,11 +510,12 @@ bool Tracer::lanesShading() const {
            scene_.lights.size() <= std::size_t(kPhongLights);
 }
 
-void Tracer::shadePrimaryPacket(const Ray rays[], const Hit hits[], const std::uint32_t objects[],
-                                int count, State& st, ShadedPacket& out, ShadeSplit split[]) const {
-    if (!lanesShading() || count > kShadowLanes) {
-        for (int k = 0; k < count; ++k) {
-            const PixelSample s = shadePrimary(rays[k], hits[k], objects[k], st, kAllLights,
+void Tracer::shadePrimaryPacket(const HitLanes& in, State& st, ShadedPacket& out,
+                                ShadeSplit split[]) const {
+    if (!lanesShading()) {
+        for (std::uint32_t m = in.lanes; m; m &= m - 1) {
+            const int k = __builtin_ctz(m);
+            const PixelSample s = shadePrimary(in.ray(k), in.hit(k), in.object[k], st, kAllLights,
                                                split ? &split[k] : nullptr);
             out.color[k] = s.color;
             out.normal[k] = s.normal;
@@ -522,25 +523,28 @@ void Tracer::shadePrimaryPacket(const Ray rays[], const Hit hits[], const std::u
         return;
     }
     Scratch<SurfacePoint, kShadowLanes> sp;
-    float weight[kShadowLanes] = {};
+    float weight[kShadowLanes];
     std::uint64_t key[kShadowLanes] = {};
-    for (int k = 0; k < count; ++k) weight[k] = st.weight;
-    shadeLanes(rays, hits, objects, count, 0, weight, st, sp.data(), out.color,
-               split ? key : nullptr, split);
-    for (int k = 0; k < count; ++k) {
-        if (split) finishPrimarySplit(rays[k], hits[k].t, key[k], split[k]);
+    std::fill(weight, weight + kShadowLanes, st.weight);
+    shadeLanes(in, 0, weight, st, sp.data(), out.color, split ? key : nullptr, split);
+    for (std::uint32_t m = in.lanes; m; m &= m - 1) {
+        const int k = __builtin_ctz(m);
+        if (split) finishPrimarySplit(in.ray(k), in.t[k], key[k], split[k]);
         out.normal[k] = sp[k].n;
     }
 }
 
-void Tracer::shadeLanes(const Ray rays[], const Hit hits[], const std::uint32_t objects[],
-                        int count, int depth, const float weight[], State& st, SurfacePoint sp[],
-                        Rgb color[], std::uint64_t key[], ShadeSplit split[]) const {
+void Tracer::shadeLanes(const HitLanes& in, int depth, const float weight[], State& st,
+                        SurfacePoint sp[], Rgb color[], std::uint64_t key[],
+                        ShadeSplit split[]) const {
     static_assert(kShadowLanes == kPhongLanes, "one packet of hits, shadowed and shaded");
     std::uint32_t outside = 0;  // lanes whose ray meets the surface from outside
     PhongLanes ph;
     ph.lights = int(scene_.lights.size());
-    std::uint32_t lanes = 0, imageLanes = 0;
+    const std::uint32_t lanes = in.lanes;
+    if (!lanes) return;
+    const int first = __builtin_ctz(lanes);
+    std::uint32_t imageLanes = 0;
     std::uint32_t tinted = 0;  // lanes whose point carries a vertex colour
     std::uint32_t bounce = 0;  // lanes whose material reflects or transmits
     int imageTexture[kShadowLanes];
@@ -568,36 +572,47 @@ void Tracer::shadeLanes(const Ray rays[], const Hit hits[], const std::uint32_t 
         sl.uvScale[k] = pl.uvScale;
         return &sl.planes;
     };
-    lanes = count > 0 ? (2u << (count - 1)) - 1u : 0u;
-    bool oneLeaf = count > 0;  // every lane on one object, seen from one side
-    for (int k = 1; k < count; ++k)
-        oneLeaf &= hits[k].leaf == hits[0].leaf && hits[k].flip == hits[0].flip;
+    // Every lane on one object, seen from one side? (All lanes' leaves are defined.)
+    const Primitive* const leaf0 = in.leaf[first];
+    std::uint32_t otherLeaf = 0;
+    for (int k = 0; k < kShadowLanes; ++k) otherLeaf |= std::uint32_t(in.leaf[k] != leaf0) << k;
+    bool oneLeaf = !(otherLeaf & lanes);
+    const bool flip0 = in.flip(first);
+    for (std::uint32_t m = in.fullHits & lanes; m && oneLeaf; m &= m - 1)
+        oneLeaf = in.hits[__builtin_ctz(m)].flip == flip0;
     std::uint32_t kernelLanes = 0;
     if (oneLeaf) {
-        if (std::uint32_t* kind = laneShape(0, *hits[0].leaf, hits[0].flip)) {
-            for (int k = 1; k < count; ++k) laneShape(k, *hits[0].leaf, false);
+        if (std::uint32_t* kind = laneShape(first, *leaf0, flip0)) {
+            for (std::uint32_t m = lanes & (lanes - 1); m; m &= m - 1)
+                laneShape(__builtin_ctz(m), *leaf0, false);
             *kind = lanes;
             kernelLanes = lanes;
         }
     } else {
-        for (int k = 0; k < count; ++k)
-            if (std::uint32_t* kind = laneShape(k, *hits[k].leaf, hits[k].flip)) {
+        for (std::uint32_t m = lanes; m; m &= m - 1) {
+            const int k = __builtin_ctz(m);
+            if (std::uint32_t* kind = laneShape(k, *in.leaf[k], in.flip(k))) {
                 *kind |= 1u << k;
                 kernelLanes |= 1u << k;
             }
+        }
     }
-    for (std::uint32_t m = kernelLanes; m; m &= m - 1) {
-        const int k = __builtin_ctz(m);
-        sl.ox[k] = rays[k].origin.x, sl.oy[k] = rays[k].origin.y, sl.oz[k] = rays[k].origin.z;
-        sl.dx[k] = rays[k].dir.x, sl.dy[k] = rays[k].dir.y, sl.dz[k] = rays[k].dir.z;
-        sl.t[k] = hits[k].t;
+    if (kernelLanes) {  // the rays, whole arrays (every lane is defined)
+        std::copy(in.ox, in.ox + kShadowLanes, sl.ox);
+        std::copy(in.oy, in.oy + kShadowLanes, sl.oy);
+        std::copy(in.oz, in.oz + kShadowLanes, sl.oz);
+        std::copy(in.dx, in.dx + kShadowLanes, sl.dx);
+        std::copy(in.dy, in.dy + kShadowLanes, sl.dy);
+        std::copy(in.dz, in.dz + kShadowLanes, sl.dz);
+        std::copy(in.t, in.t + kShadowLanes, sl.t);
     }
     const std::uint32_t laneSurfaces = sl.spheres | sl.planes;
     if (laneSurfaces) {
         surfaceLanes(sl, ph);
         outside = sl.outside & laneSurfaces;
     }
-    for (int k = 0; k < count; ++k) {
+    for (std::uint32_t m = lanes; m; m &= m - 1) {
+        const int k = __builtin_ctz(m);
         if (laneSurfaces >> k & 1u) {
             // The point surfaceAt would give, from the kernel's lanes.
             // (Each field from the lanes, none copied from another just written: a copy
@@ -609,19 +624,20 @@ void Tracer::shadeLanes(const Ray rays[], const Hit hits[], const std::uint32_t 
             s.ng = n;
             s.objectPoint = p;
             s.tint = Rgb(1.0f);
-            s.material = hits[k].leaf->material;
+            s.material = in.leaf[k]->material;
             if (sl.planes >> k & 1u)
                 s.uv = Vec2(sl.u[k], sl.v[k]);
             else
                 s.uv = uvMaterial_[s.material] ? sphereUv(n) : Vec2(0.0f);
         } else {
             // surfaceAt, and the side seen as the kernel gives it for its lanes.
-            surface(rays[k], hits[k], sp[k]);
+            const Ray ray = in.ray(k);
+            surface(ray, in.hit(k), sp[k]);
             if (sp[k].tint != Rgb(1.0f)) tinted |= 1u << k;
-            const bool out = glm::dot(rays[k].dir, sp[k].ng) < 0.0f;
+            const bool out = glm::dot(ray.dir, sp[k].ng) < 0.0f;
             outside |= std::uint32_t(out) << k;
             const Vec3 n = out ? sp[k].n : -sp[k].n;
-            const Vec3 toEye = -rays[k].dir;
+            const Vec3 toEye = -ray.dir;
             const Vec3 ng = out ? sp[k].ng : -sp[k].ng;
             ph.nx[k] = n.x, ph.ny[k] = n.y, ph.nz[k] = n.z;
             ph.px[k] = sp[k].p.x, ph.py[k] = sp[k].p.y, ph.pz[k] = sp[k].p.z;
@@ -633,7 +649,8 @@ void Tracer::shadeLanes(const Ray rays[], const Hit hits[], const std::uint32_t 
     // material for the whole packet is the usual case (a tile on one object), filled as such;
     // otherwise lane by lane.
     bool oneMaterial = true;
-    for (int k = 1; k < count; ++k) oneMaterial &= sp[k].material == sp[0].material;
+    for (std::uint32_t m = lanes; m; m &= m - 1)
+        oneMaterial &= sp[__builtin_ctz(m)].material == sp[first].material;
     auto isImage = [&](int texture) {
         return texture >= 0 && scene_.textures[size_t(texture)].kind() == TextureKind::Image;
     };
@@ -657,17 +674,18 @@ void Tracer::shadeLanes(const Ray rays[], const Hit hits[], const std::uint32_t 
         ph.shininess[k] = mat.shininess;
     };
     int oneImage = -1;  // the image texture of every lane, when they share one
-    if (oneMaterial && count > 0) {
-        const Material& mat = scene_.materials[sp[0].material];
+    if (oneMaterial) {
+        const Material& mat = scene_.materials[sp[first].material];
         const int texture = options_.textures ? mat.texture : -1;
         const Rgb amb = scene_.ambient * mat.ambient;
-        for (int k = 0; k < count; ++k) texel(k, texture);
-        for (int k = 0; k < count; ++k) setMaterial(k, mat, amb);  // broadcast stores
+        for (std::uint32_t m = lanes; m; m &= m - 1) texel(__builtin_ctz(m), texture);
+        for (int k = 0; k < kPhongLanes; ++k) setMaterial(k, mat, amb);  // broadcast stores
         if (isImage(texture)) oneImage = texture;
         if (mat.specular != Rgb(0.0f)) ph.specular = lanes;
         if (bounces(mat)) bounce = lanes;
     } else {
-        for (int k = 0; k < count; ++k) {
+        for (std::uint32_t m = lanes; m; m &= m - 1) {
+            const int k = __builtin_ctz(m);
             const Material& mat = scene_.materials[sp[k].material];
             const int texture = options_.textures ? mat.texture : -1;
             texel(k, texture);
@@ -697,17 +715,14 @@ void Tracer::shadeLanes(const Ray rays[], const Hit hits[], const std::uint32_t 
         ph.texG[k] *= sp[k].tint.g;
         ph.texB[k] *= sp[k].tint.b;
     }
-    for (int k = count; k < kPhongLanes; ++k) {  // lanes without a point: defined, unused
+    for (std::uint32_t m = ~lanes & ((1u << kPhongLanes) - 1u); m; m &= m - 1) {
+        const int k = __builtin_ctz(m);  // lanes without a point: defined, unused
         ph.nx[k] = ph.ny[k] = ph.nz[k] = ph.ex[k] = ph.ey[k] = ph.ez[k] = 0.0f;
         ph.px[k] = ph.py[k] = ph.pz[k] = ph.gx[k] = ph.gy[k] = ph.gz[k] = 0.0f;
         ph.texR[k] = ph.texG[k] = ph.texB[k] = ph.ambR[k] = ph.ambG[k] = ph.ambB[k] = 0.0f;
         ph.difR[k] = ph.difG[k] = ph.difB[k] = ph.speR[k] = ph.speG[k] = ph.speB[k] = 0.0f;
         ph.shininess[k] = 1.0f;
     }
-    // Each lane's object, every lane defined (occludedLanes compares all of them).
-    alignas(64) std::uint32_t laneObjects[kShadowLanes];
-    std::copy(objects, objects + count, laneObjects);
-    std::fill(laneObjects + count, laneObjects + kShadowLanes, kNoObjectIndex);
     // The points' box, for the planes that each light's rays cannot meet.
     Aabb points;
     if (!lightPlanes_.empty()) {
@@ -723,12 +738,15 @@ void Tracer::shadeLanes(const Ray rays[], const Hit hits[], const std::uint32_t 
         lightRayLanes(ph, int(i), scene_.lights[i].position, scene_.scale, lanes, packet);
         if (!packet.active) continue;
         st.stats.shadow += std::uint64_t(__builtin_popcount(packet.active));
-        ph.lit[i] = packet.active & ~occludedLanes(packet, i, laneObjects, st.counter,
-                                                   planesAside(points, i));
+        ph.lit[i] = packet.active &
+                    ~occludedLanes(packet, i, in.object, st.counter, planesAside(points, i));
     }
     phongLanes(ph, lanes);
-    for (int k = 0; k < count; ++k) color[k] = Rgb(ph.outR[k], ph.outG[k], ph.outB[k]);
-    if (key) probeLanes(ph, rays, sp, count, key, split);
+    for (std::uint32_t m = lanes; m; m &= m - 1) {
+        const int k = __builtin_ctz(m);
+        color[k] = Rgb(ph.outR[k], ph.outG[k], ph.outB[k]);
+    }
+    if (key) probeLanes(ph, in, sp, key, split);
     if (depth >= maxDepth_) return;
 
     // The secondary light, addSecondary's, level by level: each lane's mirror ray (a reflecting
@@ -762,7 +780,7 @@ void Tracer::shadeLanes(const Ray rays[], const Hit hits[], const std::uint32_t 
         if (mat.reflectivity > 0.0f && weight[k] * mat.reflectivity >= minWeight)
             mirror.add(k, reflected, weight[k] * mat.reflectivity);
         if (!(mat.transparency > 0.0f)) continue;
-        const SecondaryRays next = secondaryRays(rays[k], sp[k], (outside >> k & 1u) != 0, mat,
+        const SecondaryRays next = secondaryRays(in.ray(k), sp[k], (outside >> k & 1u) != 0, mat,
                                                  scene_.scale, &reflected);
         fresnel[k] = next.fresnel;
         const float wThrough = weight[k] * mat.transparency * (1.0f - fresnel[k]);
@@ -776,7 +794,7 @@ void Tracer::shadeLanes(const Ray rays[], const Hit hits[], const std::uint32_t 
     const bool splitMirror = split && depth == 0;
     Scratch<ShadeSplit, kShadowLanes> mirrorSplit;
     if (splitMirror)
-        for (int k = 0; k < count; ++k) mirrorSplit[k] = ShadeSplit{};
+        for (std::uint32_t m = lanes; m; m &= m - 1) mirrorSplit[__builtin_ctz(m)] = ShadeSplit{};
     shadeBranch(mirror.rays, mirror.weight, RayKind::Reflection, depth, st, mirror.seen, key,
                 splitMirror ? mirrorSplit.data() : nullptr);
     shadeBranch(through.rays, through.weight, RayKind::Refraction, depth, st, through.seen, key,
@@ -835,9 +853,10 @@ std::uint32_t Tracer::occludedLanes(const ShadowPacket& packet, std::size_t ligh
     return done;
 }
 
-void Tracer::probeLanes(const PhongLanes& ph, const Ray rays[], const SurfacePoint sp[], int count,
+void Tracer::probeLanes(const PhongLanes& ph, const HitLanes& in, const SurfacePoint sp[],
                         std::uint64_t key[], ShadeSplit split[]) const {
-    for (int k = 0; k < count; ++k) {
+    for (std::uint32_t m = in.lanes; m; m &= m - 1) {
+        const int k = __builtin_ctz(m);
         std::uint64_t lit = 0;
         for (int i = 0; i < ph.lights; ++i)
             if (ph.lit[i] >> k & 1u) lit |= lightBit(std::size_t(i));
@@ -847,7 +866,7 @@ void Tracer::probeLanes(const PhongLanes& ph, const Ray rays[], const SurfacePoi
         const Material& mat = scene_.materials[sp[k].material];
         const int texture = options_.textures ? mat.texture : -1;
         const Vec3 n(ph.nx[k], ph.ny[k], ph.nz[k]);
-        const Vec3 toEye = -rays[k].dir;
+        const Vec3 toEye = -Vec3(in.dx[k], in.dy[k], in.dz[k]);
         Rgb mod = scene_.ambient * mat.ambient, spec(0.0f);
         for (int i = 0; i < ph.lights; ++i) {
             if (!(ph.lit[i] >> k & 1u)) continue;
@@ -883,14 +902,18 @@ void Tracer::shadeBranch(ShadowPacket& packet, const float weight[], RayKind kin
     Scratch<Hit, kShadowLanes> hit;
     std::uint32_t object[kShadowLanes];
     const std::uint32_t met = closestPacket(shadowScene_, packet, hit.data(), object, st.counter);
-    // The hits, packed into the next level's lanes; a miss sees the background.
-    Scratch<Ray, kShadowLanes> next;
-    Scratch<Hit, kShadowLanes> nextHit;
-    std::uint32_t nextObject[kShadowLanes];
-    float nextWeight[kShadowLanes];
+    // The hits, in their lanes, the next level's; a miss sees the background.
+    HitLanes next;
+    std::copy(packet.ox, packet.ox + kShadowLanes, next.ox);  // every lane defined (cleared)
+    std::copy(packet.oy, packet.oy + kShadowLanes, next.oy);
+    std::copy(packet.oz, packet.oz + kShadowLanes, next.oz);
+    std::copy(packet.dx, packet.dx + kShadowLanes, next.dx);
+    std::copy(packet.dy, packet.dy + kShadowLanes, next.dy);
+    std::copy(packet.dz, packet.dz + kShadowLanes, next.dz);
+    std::fill(next.t, next.t + kShadowLanes, 0.0f);
+    std::fill(next.leaf, next.leaf + kShadowLanes, nullptr);
+    std::fill(next.object, next.object + kShadowLanes, kNoObjectIndex);
     std::uint64_t nextKey[kShadowLanes];
-    int from[kShadowLanes];
-    int n = 0;
     for (std::uint32_t m = packet.active; m; m &= m - 1) {
         const int k = __builtin_ctz(m);
         if (!(met >> k & 1u)) {
@@ -899,26 +922,26 @@ void Tracer::shadeBranch(ShadowPacket& packet, const float weight[], RayKind kin
             if (split) split[k].add = scene_.background;
             continue;
         }
-        if (key) nextKey[n] = mixKey(key[k], scene_.objects[object[k]].id);
-        next[n] = packet.ray(k);
-        nextHit[n] = hit[k];
-        nextObject[n] = object[k];
-        nextWeight[n] = weight[k];
-        from[n] = k;
-        ++n;
+        if (key) nextKey[k] = mixKey(key[k], scene_.objects[object[k]].id);
+        next.t[k] = hit[k].t;
+        next.leaf[k] = hit[k].leaf;
+        next.object[k] = object[k];
     }
-    if (n == 0) return;
+    next.lanes = next.fullHits = met & packet.active;
+    next.hits = hit.data();
+    if (!next.lanes) return;
     Scratch<SurfacePoint, kShadowLanes> nextSp;
     Scratch<ShadeSplit, kShadowLanes> nextSplit;
     Rgb shaded[kShadowLanes];
-    shadeLanes(next.data(), nextHit.data(), nextObject, n, depth + 1, nextWeight, st, nextSp.data(),
-               shaded, key ? nextKey : nullptr, split ? nextSplit.data() : nullptr);
-    for (int i = 0; i < n; ++i) {
-        seen[from[i]] = shaded[i];
-        if (key) key[from[i]] = nextKey[i];
+    shadeLanes(next, depth + 1, weight, st, nextSp.data(), shaded, key ? nextKey : nullptr,
+               split ? nextSplit.data() : nullptr);
+    for (std::uint32_t m = next.lanes; m; m &= m - 1) {
+        const int k = __builtin_ctz(m);
+        seen[k] = shaded[k];
+        if (key) key[k] = nextKey[k];
         if (split) {
-            split[from[i]] = nextSplit[i];
-            split[from[i]].hitDist = nextHit[i].t;
+            split[k] = nextSplit[k];
+            split[k].hitDist = hit[k].t;
         }
     }
 }

@@ -153,8 +153,46 @@ class Tracer {
         Rgb color[kShadowLanes];
         Vec3 normal[kShadowLanes];
     };
-    void shadePrimaryPacket(const Ray rays[], const Hit hits[], const std::uint32_t objects[],
-                            int count, State& st, ShadedPacket& out,
+    // A packet of hits to shade: lane k holds a ray and its hit where bit k of `lanes` is set,
+    // the lanes in any pattern (a tile's pixels stay in place). Every lane's ray, t, leaf and
+    // object are defined (off `lanes`: any finite ray, leaf nullptr, object kNoObjectIndex), so
+    // whole groups can be copied and compared. A lane's hit is {t, leaf} (a sphere's or plane's,
+    // known by its distance) unless bit k of `fullHits` says hits[k] holds it (t and leaf equal
+    // to its own).
+    struct HitLanes {
+        alignas(64) float ox[kShadowLanes], oy[kShadowLanes], oz[kShadowLanes];
+        alignas(64) float dx[kShadowLanes], dy[kShadowLanes], dz[kShadowLanes];
+        alignas(64) float t[kShadowLanes];
+        const Primitive* leaf[kShadowLanes];
+        std::uint32_t object[kShadowLanes];  // Scene::objects indices
+        const Hit* hits = nullptr;
+        std::uint32_t lanes = 0, fullHits = 0;
+        Ray ray(int k) const { return Ray{Vec3(ox[k], oy[k], oz[k]), Vec3(dx[k], dy[k], dz[k])}; }
+        Hit hit(int k) const {
+            return fullHits >> k & 1u ? hits[k] : Hit{t[k], leaf[k], 0, 0.0f, 0.0f, false};
+        }
+        bool flip(int k) const { return (fullHits >> k & 1u) && hits[k].flip; }
+        // Every lane from one origin (camera rays).
+        void setOrigin(const Vec3& o) {
+            std::fill(ox, ox + kShadowLanes, o.x);
+            std::fill(oy, oy + kShadowLanes, o.y);
+            std::fill(oz, oz + kShadowLanes, o.z);
+        }
+        // No lane yet: every lane empty and defined, the rays along z.
+        void clear() {
+            setOrigin(Vec3(0.0f));
+            std::fill(dx, dx + kShadowLanes, 0.0f);
+            std::fill(dy, dy + kShadowLanes, 0.0f);
+            std::fill(dz, dz + kShadowLanes, 1.0f);
+            std::fill(t, t + kShadowLanes, 0.0f);
+            std::fill(leaf, leaf + kShadowLanes, nullptr);
+            std::fill(object, object + kShadowLanes, kNoObjectIndex);
+            lanes = fullHits = 0;
+        }
+    };
+    // The primary hits of a packet shaded: out's lane k for each lane of `in` (split[k] too,
+    // where given).
+    void shadePrimaryPacket(const HitLanes& in, State& st, ShadedPacket& out,
                             ShadeSplit split[] = nullptr) const;
     // The split of a primary ray that met nothing.
     void splitBackground(ShadeSplit& split) const;
@@ -219,6 +257,8 @@ class Tracer {
         hit = Hit{t, &scene_.objects[object].prim, 0, 0.0f, 0.0f, false};
         return true;
     }
+    // Is a hit on the object {t, &prim} (an untransformed sphere or plane; primaryHitAt)?
+    bool knownByDistance(std::uint32_t object) const { return distanceHit_[object] != 0; }
     // Primary-ray test against one object only (the hybrid mode's per-pixel test).
     bool intersectPrimary(std::uint32_t object, const Ray& ray, const Interval& iv, Hit& hit,
                           TestCounter& counter) const;
@@ -260,12 +300,13 @@ class Tracer {
     // as the next level's packets. `sp` receives each hit's surface point. A probe (the grid's
     // corners) passes `key`, each lane's secondary key carried on as shadeSurface<true> does,
     // and `split` where the lanes' splits are wanted (the first reflection's too at depth 0).
-    void shadeLanes(const Ray rays[], const Hit hits[], const std::uint32_t objects[], int count,
-                    int depth, const float weight[], State& st, SurfacePoint sp[], Rgb color[],
-                    std::uint64_t key[] = nullptr, ShadeSplit split[] = nullptr) const;
+    // Every array is indexed by lane, as `in` is.
+    void shadeLanes(const HitLanes& in, int depth, const float weight[], State& st,
+                    SurfacePoint sp[], Rgb color[], std::uint64_t key[] = nullptr,
+                    ShadeSplit split[] = nullptr) const;
     // A probe's lanes after the direct light: the light key mixed into each lane's key and, with
     // `split`, shadeSurface's split terms from the lanes' light directions.
-    void probeLanes(const PhongLanes& ph, const Ray rays[], const SurfacePoint sp[], int count,
+    void probeLanes(const PhongLanes& ph, const HitLanes& in, const SurfacePoint sp[],
                     std::uint64_t key[], ShadeSplit split[]) const;
     // shadePrimary's last touches to a split: the key and the interpolation's depths.
     void finishPrimarySplit(const Ray& ray, float t, std::uint64_t key, ShadeSplit& split) const;

@@ -225,14 +225,18 @@ TEST_P(AtTarget, PlanesAsideOfAPacketOccludeNoneOfItsRays) {
             Vec3 n;
             float c;
         };
-        std::vector<Wall> walls = {{{0, 1, 0}, -5}, {{0, -1, 0}, -5}, {{1, 0, 0}, -5},
-                                   {{-1, 0, 0}, -5}, {glm::normalize(Vec3(0.3f, 0, 1)), -5},
+        std::vector<Wall> walls = {{{0, 1, 0}, -5},
+                                   {{0, -1, 0}, -5},
+                                   {{1, 0, 0}, -5},
+                                   {{-1, 0, 0}, -5},
+                                   {glm::normalize(Vec3(0.3f, 0, 1)), -5},
                                    {glm::normalize(Vec3(-0.2f, 0.1f, -1)), -5}};
         std::string objects, lights;
         for (Wall& w : walls) {
             w.c *= unit;
-            objects += std::string(objects.empty() ? "" : ", ") + R"({"type": "plane", "normal": )" +
-                       f3(w.n.x, w.n.y, w.n.z) + R"(, "offset": )" + std::to_string(w.c) + "}";
+            objects += std::string(objects.empty() ? "" : ", ") +
+                       R"({"type": "plane", "normal": )" + f3(w.n.x, w.n.y, w.n.z) +
+                       R"(, "offset": )" + std::to_string(w.c) + "}";
         }
         for (int i = 0; i < 12; ++i)
             objects += R"(, {"type": "sphere", "center": )" +
@@ -254,8 +258,10 @@ TEST_P(AtTarget, PlanesAsideOfAPacketOccludeNoneOfItsRays) {
             lights += std::string(lights.empty() ? "" : ", ") + R"({"position": )" +
                       f3(l.x, l.y, l.z) + "}";
         }
-        auto scene = test::sceneFromText(R"({"camera": {"position": [0, 0, -3], "look_at": [0, 0, 0]},
-          "lights": [)" + lights + R"(], "objects": [)" + objects + "]}");
+        auto scene =
+            test::sceneFromText(R"({"camera": {"position": [0, 0, -3], "look_at": [0, 0, 0]},
+          "lights": [)" + lights +
+                                R"(], "objects": [)" + objects + "]}");
         Tracer tracer(*scene, TraceOptions{});
         TraceOptions plain;
         plain.occluderLists = false;
