@@ -522,21 +522,19 @@ void Tracer::shadePrimaryPacket(const HitLanes& in, State& st, ShadedPacket& out
         }
         return;
     }
-    Scratch<SurfacePoint, kShadowLanes> sp;
     float weight[kShadowLanes];
     std::uint64_t key[kShadowLanes] = {};
     std::fill(weight, weight + kShadowLanes, st.weight);
-    shadeLanes(in, 0, weight, st, sp.data(), out.color, split ? key : nullptr, split);
-    for (std::uint32_t m = in.lanes; m; m &= m - 1) {
-        const int k = __builtin_ctz(m);
-        if (split) finishPrimarySplit(in.ray(k), in.t[k], key[k], split[k]);
-        out.normal[k] = sp[k].n;
-    }
+    shadeLanes(in, 0, weight, st, out.normal, out.color, split ? key : nullptr, split);
+    if (split)
+        for (std::uint32_t m = in.lanes; m; m &= m - 1) {
+            const int k = __builtin_ctz(m);
+            finishPrimarySplit(in.ray(k), in.t[k], key[k], split[k]);
+        }
 }
 
 void Tracer::shadeLanes(const HitLanes& in, int depth, const float weight[], State& st,
-                        SurfacePoint sp[], Rgb color[], std::uint64_t key[],
-                        ShadeSplit split[]) const {
+                        Vec3 normal[], Rgb color[], std::uint64_t key[], ShadeSplit split[]) const {
     static_assert(kShadowLanes == kPhongLanes, "one packet of hits, shadowed and shaded");
     std::uint32_t outside = 0;  // lanes whose ray meets the surface from outside
     PhongLanes ph;
@@ -583,8 +581,14 @@ void Tracer::shadeLanes(const HitLanes& in, int depth, const float weight[], Sta
     std::uint32_t kernelLanes = 0;
     if (oneLeaf) {
         if (std::uint32_t* kind = laneShape(first, *leaf0, flip0)) {
-            for (std::uint32_t m = lanes & (lanes - 1); m; m &= m - 1)
-                laneShape(__builtin_ctz(m), *leaf0, false);
+            // The shape's fields in every lane (broadcast stores).
+            auto spread = [&](float* a) { std::fill(a, a + kPhongLanes, a[first]); };
+            for (float* a : {sl.cx, sl.cy, sl.cz}) spread(a);
+            if (kind == &sl.spheres) {
+                spread(sl.r);
+            } else {
+                for (float* a : {sl.ux, sl.uy, sl.uz, sl.vx, sl.vy, sl.vz, sl.uvScale}) spread(a);
+            }
             *kind = lanes;
             kernelLanes = lanes;
         }
@@ -611,12 +615,26 @@ void Tracer::shadeLanes(const HitLanes& in, int depth, const float weight[], Sta
         surfaceLanes(sl, ph);
         outside = sl.outside & laneSurfaces;
     }
-    for (std::uint32_t m = lanes; m; m &= m - 1) {
-        const int k = __builtin_ctz(m);
-        if (laneSurfaces >> k & 1u) {
-            // The point surfaceAt would give, from the kernel's lanes.
-            // (Each field from the lanes, none copied from another just written: a copy
-            // read back over the stores writing it would wait for them.)
+    // Each lane's surface point: the scalar lanes' written here, the kernel's lanes' only where
+    // something needs one as a whole (point(k)); their materials and coordinates are read from
+    // the lanes.
+    Scratch<SurfacePoint, kShadowLanes> sp;
+    std::uint32_t material[kShadowLanes];
+    std::uint32_t pointed = ~laneSurfaces;  // lanes whose sp[] is written
+    if (oneLeaf && laneSurfaces) {
+        std::fill(material, material + kShadowLanes, leaf0->material);
+    } else {
+        for (std::uint32_t m = laneSurfaces; m; m &= m - 1)
+            material[__builtin_ctz(m)] = in.leaf[__builtin_ctz(m)]->material;
+    }
+    // A kernel lane's texture coordinates, as surfaceAt gives them.
+    auto laneUv = [&](int k) {
+        if (sl.planes >> k & 1u) return Vec2(sl.u[k], sl.v[k]);
+        return uvMaterial_[material[k]] ? sphereUv(Vec3(sl.nx[k], sl.ny[k], sl.nz[k])) : Vec2(0.0f);
+    };
+    // The point surfaceAt would give, from the kernel's lanes.
+    auto point = [&](int k) -> const SurfacePoint& {
+        if (!(pointed >> k & 1u)) {
             SurfacePoint& s = sp[k];
             const Vec3 p(ph.px[k], ph.py[k], ph.pz[k]), n(sl.nx[k], sl.ny[k], sl.nz[k]);
             s.p = p;
@@ -624,12 +642,15 @@ void Tracer::shadeLanes(const HitLanes& in, int depth, const float weight[], Sta
             s.ng = n;
             s.objectPoint = p;
             s.tint = Rgb(1.0f);
-            s.material = in.leaf[k]->material;
-            if (sl.planes >> k & 1u)
-                s.uv = Vec2(sl.u[k], sl.v[k]);
-            else
-                s.uv = uvMaterial_[s.material] ? sphereUv(n) : Vec2(0.0f);
-        } else {
+            s.material = material[k];
+            s.uv = laneUv(k);
+            pointed |= 1u << k;
+        }
+        return sp[k];
+    };
+    for (std::uint32_t m = lanes & ~laneSurfaces; m; m &= m - 1) {
+        const int k = __builtin_ctz(m);
+        {
             // surfaceAt, and the side seen as the kernel gives it for its lanes.
             const Ray ray = in.ray(k);
             surface(ray, in.hit(k), sp[k]);
@@ -643,24 +664,28 @@ void Tracer::shadeLanes(const HitLanes& in, int depth, const float weight[], Sta
             ph.px[k] = sp[k].p.x, ph.py[k] = sp[k].p.y, ph.pz[k] = sp[k].p.z;
             ph.gx[k] = ng.x, ph.gy[k] = ng.y, ph.gz[k] = ng.z;
             ph.ex[k] = toEye.x, ph.ey[k] = toEye.y, ph.ez[k] = toEye.z;
+            material[k] = sp[k].material;
         }
     }
     // shadeSurface's direct part up to the lights: the texel and the material's terms. One
     // material for the whole packet is the usual case (a tile on one object), filled as such;
     // otherwise lane by lane.
     bool oneMaterial = true;
-    for (std::uint32_t m = lanes; m; m &= m - 1)
-        oneMaterial &= sp[__builtin_ctz(m)].material == sp[first].material;
+    if (!(oneLeaf && laneSurfaces))
+        for (std::uint32_t m = lanes; m; m &= m - 1)
+            oneMaterial &= material[__builtin_ctz(m)] == material[first];
     auto isImage = [&](int texture) {
         return texture >= 0 && scene_.textures[size_t(texture)].kind() == TextureKind::Image;
     };
     auto texel = [&](int k, int texture) {  // image textures are read below, over lanes
         Rgb tex(1.0f);
         if (isImage(texture)) {
-            u[k] = sp[k].uv.x;
-            v[k] = sp[k].uv.y;
+            const Vec2 uv = laneSurfaces >> k & 1u ? laneUv(k) : sp[k].uv;
+            u[k] = uv.x;
+            v[k] = uv.y;
         } else if (texture >= 0) {
-            tex = scene_.textures[size_t(texture)].eval(sp[k].uv, sp[k].objectPoint);
+            const SurfacePoint& s = point(k);
+            tex = scene_.textures[size_t(texture)].eval(s.uv, s.objectPoint);
         }
         ph.texR[k] = tex.r, ph.texG[k] = tex.g, ph.texB[k] = tex.b;
     };
@@ -675,7 +700,7 @@ void Tracer::shadeLanes(const HitLanes& in, int depth, const float weight[], Sta
     };
     int oneImage = -1;  // the image texture of every lane, when they share one
     if (oneMaterial) {
-        const Material& mat = scene_.materials[sp[first].material];
+        const Material& mat = scene_.materials[material[first]];
         const int texture = options_.textures ? mat.texture : -1;
         const Rgb amb = scene_.ambient * mat.ambient;
         for (std::uint32_t m = lanes; m; m &= m - 1) texel(__builtin_ctz(m), texture);
@@ -686,7 +711,7 @@ void Tracer::shadeLanes(const HitLanes& in, int depth, const float weight[], Sta
     } else {
         for (std::uint32_t m = lanes; m; m &= m - 1) {
             const int k = __builtin_ctz(m);
-            const Material& mat = scene_.materials[sp[k].material];
+            const Material& mat = scene_.materials[material[k]];
             const int texture = options_.textures ? mat.texture : -1;
             texel(k, texture);
             if (isImage(texture)) {
@@ -746,7 +771,15 @@ void Tracer::shadeLanes(const HitLanes& in, int depth, const float weight[], Sta
         const int k = __builtin_ctz(m);
         color[k] = Rgb(ph.outR[k], ph.outG[k], ph.outB[k]);
     }
-    if (key) probeLanes(ph, in, sp, key, split);
+    if (normal)
+        for (std::uint32_t m = lanes; m; m &= m - 1) {
+            const int k = __builtin_ctz(m);
+            normal[k] = laneSurfaces >> k & 1u ? Vec3(sl.nx[k], sl.ny[k], sl.nz[k]) : sp[k].n;
+        }
+    if (key) {
+        for (std::uint32_t m = lanes; m; m &= m - 1) point(__builtin_ctz(m));
+        probeLanes(ph, in, sp.data(), key, split);
+    }
     if (depth >= maxDepth_) return;
 
     // The secondary light, addSecondary's, level by level: each lane's mirror ray (a reflecting
@@ -774,13 +807,13 @@ void Tracer::shadeLanes(const HitLanes& in, int depth, const float weight[], Sta
     mirrorRayLanes(ph, bounce, scene_.scale, mirrors);
     for (std::uint32_t m = bounce; m; m &= m - 1) {  // the lanes with reflected or refracted light
         const int k = __builtin_ctz(m);
-        const Material& mat = scene_.materials[sp[k].material];
+        const Material& mat = scene_.materials[material[k]];
         const Ray reflected{Vec3(mirrors.ox[k], mirrors.oy[k], mirrors.oz[k]),
                             Vec3(mirrors.dx[k], mirrors.dy[k], mirrors.dz[k])};
         if (mat.reflectivity > 0.0f && weight[k] * mat.reflectivity >= minWeight)
             mirror.add(k, reflected, weight[k] * mat.reflectivity);
         if (!(mat.transparency > 0.0f)) continue;
-        const SecondaryRays next = secondaryRays(in.ray(k), sp[k], (outside >> k & 1u) != 0, mat,
+        const SecondaryRays next = secondaryRays(in.ray(k), point(k), (outside >> k & 1u) != 0, mat,
                                                  scene_.scale, &reflected);
         fresnel[k] = next.fresnel;
         const float wThrough = weight[k] * mat.transparency * (1.0f - fresnel[k]);
@@ -804,7 +837,7 @@ void Tracer::shadeLanes(const HitLanes& in, int depth, const float weight[], Sta
     for (std::uint32_t m = bounce; m; m &= m - 1) {
         const int k = __builtin_ctz(m);
         const std::uint32_t bit = 1u << k;
-        const Material& mat = scene_.materials[sp[k].material];
+        const Material& mat = scene_.materials[material[k]];
         // A ray below the weight limit brings no light (addSecondary's secondary() gives 0).
         if (mat.reflectivity > 0.0f) {
             const Rgb c = mirror.rays.active & bit ? mirror.seen[k] : Rgb(0.0f);
@@ -930,10 +963,9 @@ void Tracer::shadeBranch(ShadowPacket& packet, const float weight[], RayKind kin
     next.lanes = next.fullHits = met & packet.active;
     next.hits = hit.data();
     if (!next.lanes) return;
-    Scratch<SurfacePoint, kShadowLanes> nextSp;
     Scratch<ShadeSplit, kShadowLanes> nextSplit;
     Rgb shaded[kShadowLanes];
-    shadeLanes(next, depth + 1, weight, st, nextSp.data(), shaded, key ? nextKey : nullptr,
+    shadeLanes(next, depth + 1, weight, st, nullptr, shaded, key ? nextKey : nullptr,
                split ? nextSplit.data() : nullptr);
     for (std::uint32_t m = next.lanes; m; m &= m - 1) {
         const int k = __builtin_ctz(m);

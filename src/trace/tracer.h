@@ -297,13 +297,13 @@ class Tracer {
     // The colours of up to kShadowLanes hits of rays at one depth, with the rays' weights in
     // their pixels: shadeSurface's, bit for bit, with the direct light and its shadow rays over
     // lanes, and the mirror, refracted and Fresnel-reflected rays of the lanes traced and shaded
-    // as the next level's packets. `sp` receives each hit's surface point. A probe (the grid's
+    // as the next level's packets. A probe (the grid's
     // corners) passes `key`, each lane's secondary key carried on as shadeSurface<true> does,
     // and `split` where the lanes' splits are wanted (the first reflection's too at depth 0).
-    // Every array is indexed by lane, as `in` is.
-    void shadeLanes(const HitLanes& in, int depth, const float weight[], State& st,
-                    SurfacePoint sp[], Rgb color[], std::uint64_t key[] = nullptr,
-                    ShadeSplit split[] = nullptr) const;
+    // Every array is indexed by lane, as `in` is; `normal` (where given) receives each hit's
+    // shading normal.
+    void shadeLanes(const HitLanes& in, int depth, const float weight[], State& st, Vec3 normal[],
+                    Rgb color[], std::uint64_t key[] = nullptr, ShadeSplit split[] = nullptr) const;
     // A probe's lanes after the direct light: the light key mixed into each lane's key and, with
     // `split`, shadeSurface's split terms from the lanes' light directions.
     void probeLanes(const PhongLanes& ph, const HitLanes& in, const SurfacePoint sp[],
