@@ -51,21 +51,94 @@ void PrimaryRayLanes(const Camera& cam, int x0, int y0, float dxOut[], float dyO
     }
 }
 
+// intersectPlaneWorld for one group of lanes: den = dot(n, dir); a zero den misses; t = num / den.
+template <class D, class V>
+HWY_INLINE auto planeGroup(D d, V nx, V ny, V nz, V num, const float dx[], const float dy[],
+                           const float dz[], const float tMax[], size_t g, V& t) {
+    const V zero = hn::Zero(d);
+    const V den =
+        hn::Add(hn::Add(hn::Mul(nx, hn::LoadU(d, dx + g)), hn::Mul(ny, hn::LoadU(d, dy + g))),
+                hn::Mul(nz, hn::LoadU(d, dz + g)));
+    t = hn::Div(num, den);
+    return hn::And(hn::Not(hn::Eq(den, zero)),
+                   hn::And(hn::Gt(t, zero), hn::Lt(t, hn::LoadU(d, tMax + g))));
+}
+
+// intersectSpherePrimary for one group of lanes (the sphere's constants set once per call).
+struct SphereConstants {
+    float ocx, ocy, ocz, c, rr, limit;
+};
+template <class D, class V>
+HWY_INLINE auto sphereGroup(D d, const SphereConstants& k, const float dx[], const float dy[],
+                            const float dz[], const float tMax[], size_t g, V& t) {
+    const V ocx = hn::Set(d, k.ocx), ocy = hn::Set(d, k.ocy), ocz = hn::Set(d, k.ocz);
+    const V cc = hn::Set(d, k.c), zero = hn::Zero(d), two = hn::Set(d, 2.0f);
+    const V rr = hn::Set(d, k.rr), limit = hn::Set(d, k.limit);
+    const V slack = hn::Set(d, -kSphereRejectSlack);
+    const V ddx = hn::LoadU(d, dx + g), ddy = hn::LoadU(d, dy + g), ddz = hn::LoadU(d, dz + g),
+            tm = hn::LoadU(d, tMax + g);
+    // b = dot(oc, dir), as glm sums: (x + y) + z.
+    const V b = hn::Add(hn::Add(hn::Mul(ocx, ddx), hn::Mul(ocy, ddy)), hn::Mul(ocz, ddz));
+    const V bb = hn::Mul(b, b);
+    const V disc = hn::Sub(bb, cc);
+    // Rejected where disc < -slack (b^2 + |c|).
+    const auto thesisHit = hn::Not(hn::Lt(disc, hn::Mul(slack, hn::Add(bb, hn::Abs(cc)))));
+    const V fx = hn::Sub(ocx, hn::Mul(b, ddx)), fy = hn::Sub(ocy, hn::Mul(b, ddy)),
+            fz = hn::Sub(ocz, hn::Mul(b, ddz));
+    const V ff = hn::Add(hn::Add(hn::Mul(fx, fx), hn::Mul(fy, fy)), hn::Mul(fz, fz));
+    const V h = hn::Sub(rr, ff);
+    const auto meets = hn::And(thesisHit, hn::Not(hn::Lt(h, zero)));
+    if (hn::AllFalse(d, meets)) {
+        t = zero;
+        return meets;
+    }
+    const V s = hn::Sqrt(h);  // NaN where h < 0: those lanes are out already
+    const V nb = hn::Neg(b);
+    t = hn::Sub(nb, s);
+    t = hn::IfThenElse(hn::Gt(t, zero), t, hn::Add(nb, s));
+    const V qx = hn::Add(ocx, hn::Mul(t, ddx)), qy = hn::Add(ocy, hn::Mul(t, ddy)),
+            qz = hn::Add(ocz, hn::Mul(t, ddz));
+    const V qq = hn::Add(hn::Add(hn::Mul(qx, qx), hn::Mul(qy, qy)), hn::Mul(qz, qz));
+    const V qd = hn::Add(hn::Add(hn::Mul(qx, ddx), hn::Mul(qy, ddy)), hn::Mul(qz, ddz));
+    const V step = hn::Div(hn::Sub(qq, rr), hn::Mul(two, qd));
+    t = hn::IfThenElse(hn::Le(hn::Abs(step), limit), hn::Sub(t, step), t);
+    return hn::And(meets, hn::And(hn::Gt(t, zero), hn::Lt(t, tm)));
+}
+
+SphereConstants sphereConstants(const Vec3& oc, float c, float radius) {
+    return SphereConstants{oc.x, oc.y, oc.z, c, radius * radius, 1e-3f * radius};
+}
+
+// The hits of one group taken into the closest-hit state as closestOver takes them: where none
+// is held yet, nearer, or as near (tMax is open to the held distance) and of a lower or equal id.
+template <class D, class V, class M>
+HWY_INLINE void takeGroup(D d, M hit, V tv, ObjectId id, PrimaryClosest& c, size_t g) {
+    const hn::RebindToSigned<D> di;
+    using VI = hn::Vec<decltype(di)>;
+    const V held = hn::LoadU(d, c.t + g);
+    const VI object = hn::LoadU(di, reinterpret_cast<const std::int32_t*>(c.objects) + g);
+    const VI idV = hn::Set(di, std::int32_t(id));  // ids fit: fewer than 2^31 objects
+    const auto none = hn::RebindMask(d, hn::Eq(object, hn::Zero(di)));
+    const auto lower = hn::RebindMask(d, hn::Not(hn::Lt(object, idV)));
+    const auto take = hn::And(hit, hn::Or(none, hn::Or(hn::Lt(tv, held), lower)));
+    if (hn::AllFalse(d, take)) return;
+    hn::StoreU(hn::IfThenElse(take, tv, held), d, c.t + g);
+    hn::StoreU(hn::IfThenElse(hn::RebindMask(di, take), idV, object), di,
+               reinterpret_cast<std::int32_t*>(c.objects) + g);
+    const V up = hn::BitCast(d, hn::Add(hn::BitCast(di, tv), hn::Set(di, 1)));  // nextUp
+    hn::StoreU(hn::IfThenElse(take, up, hn::LoadU(d, c.tMax + g)), d, c.tMax + g);
+}
+
 std::uint32_t PrimaryPlaneLanes(const Vec3& n, float numerator, const float dx[], const float dy[],
                                 const float dz[], const float tMax[], float tOut[]) {
     const hn::ScalableTag<float> d;
     const size_t N = hn::Lanes(d);
     const auto nx = hn::Set(d, n.x), ny = hn::Set(d, n.y), nz = hn::Set(d, n.z);
-    const auto num = hn::Set(d, numerator), zero = hn::Zero(d);
+    const auto num = hn::Set(d, numerator);
     std::uint32_t out = 0;
     for (size_t g = 0; g < size_t(kPrimaryLanes); g += N) {
-        // intersectPlaneWorld: den = dot(n, dir); a zero den misses; t = num / den.
-        const auto den =
-            hn::Add(hn::Add(hn::Mul(nx, hn::LoadU(d, dx + g)), hn::Mul(ny, hn::LoadU(d, dy + g))),
-                    hn::Mul(nz, hn::LoadU(d, dz + g)));
-        const auto t = hn::Div(num, den);
-        const auto hit = hn::And(hn::Not(hn::Eq(den, zero)),
-                                 hn::And(hn::Gt(t, zero), hn::Lt(t, hn::LoadU(d, tMax + g))));
+        hn::Vec<decltype(d)> t;
+        const auto hit = planeGroup(d, nx, ny, nz, num, dx, dy, dz, tMax, g, t);
         const std::uint32_t m = bitsOf(d, hit);
         if (!m) continue;
         hn::StoreU(t, d, tOut + g);
@@ -74,48 +147,47 @@ std::uint32_t PrimaryPlaneLanes(const Vec3& n, float numerator, const float dx[]
     return out;
 }
 
+void PrimaryPlaneTake(const Vec3& n, float numerator, const float dx[], const float dy[],
+                      const float dz[], ObjectId id, PrimaryClosest& c) {
+    const hn::ScalableTag<float> d;
+    const size_t N = hn::Lanes(d);
+    const auto nx = hn::Set(d, n.x), ny = hn::Set(d, n.y), nz = hn::Set(d, n.z);
+    const auto num = hn::Set(d, numerator);
+    for (size_t g = 0; g < size_t(kPrimaryLanes); g += N) {
+        hn::Vec<decltype(d)> t;
+        const auto hit = planeGroup(d, nx, ny, nz, num, dx, dy, dz, c.tMax, g, t);
+        takeGroup(d, hit, t, id, c, g);
+    }
+}
+
 std::uint32_t PrimarySphereLanes(const Vec3& oc, float c, float radius, const float dx[],
                                  const float dy[], const float dz[], const float tMax[],
                                  float tOut[]) {
     const hn::ScalableTag<float> d;
     const size_t N = hn::Lanes(d);
-    const auto ocx = hn::Set(d, oc.x), ocy = hn::Set(d, oc.y), ocz = hn::Set(d, oc.z);
-    const auto cc = hn::Set(d, c), zero = hn::Zero(d), two = hn::Set(d, 2.0f);
-    const auto rr = hn::Set(d, radius * radius), limit = hn::Set(d, 1e-3f * radius);
-    const auto slack = hn::Set(d, -kSphereRejectSlack);
+    const SphereConstants k = sphereConstants(oc, c, radius);
     std::uint32_t out = 0;
     for (size_t g = 0; g < size_t(kPrimaryLanes); g += N) {
-        const auto ddx = hn::LoadU(d, dx + g), ddy = hn::LoadU(d, dy + g),
-                   ddz = hn::LoadU(d, dz + g), tm = hn::LoadU(d, tMax + g);
-        // b = dot(oc, dir), as glm sums: (x + y) + z.
-        const auto b = hn::Add(hn::Add(hn::Mul(ocx, ddx), hn::Mul(ocy, ddy)), hn::Mul(ocz, ddz));
-        const auto bb = hn::Mul(b, b);
-        const auto disc = hn::Sub(bb, cc);
-        // Rejected where disc < -slack (b^2 + |c|).
-        const auto thesisHit = hn::Not(hn::Lt(disc, hn::Mul(slack, hn::Add(bb, hn::Abs(cc)))));
-        const auto fx = hn::Sub(ocx, hn::Mul(b, ddx)), fy = hn::Sub(ocy, hn::Mul(b, ddy)),
-                   fz = hn::Sub(ocz, hn::Mul(b, ddz));
-        const auto ff = hn::Add(hn::Add(hn::Mul(fx, fx), hn::Mul(fy, fy)), hn::Mul(fz, fz));
-        const auto h = hn::Sub(rr, ff);
-        const auto meets = hn::And(thesisHit, hn::Not(hn::Lt(h, zero)));
-        if (hn::AllFalse(d, meets)) continue;
-        const auto s = hn::Sqrt(h);  // NaN where h < 0: those lanes are out already
-        const auto nb = hn::Neg(b);
-        auto t = hn::Sub(nb, s);
-        t = hn::IfThenElse(hn::Gt(t, zero), t, hn::Add(nb, s));
-        const auto qx = hn::Add(ocx, hn::Mul(t, ddx)), qy = hn::Add(ocy, hn::Mul(t, ddy)),
-                   qz = hn::Add(ocz, hn::Mul(t, ddz));
-        const auto qq = hn::Add(hn::Add(hn::Mul(qx, qx), hn::Mul(qy, qy)), hn::Mul(qz, qz));
-        const auto qd = hn::Add(hn::Add(hn::Mul(qx, ddx), hn::Mul(qy, ddy)), hn::Mul(qz, ddz));
-        const auto step = hn::Div(hn::Sub(qq, rr), hn::Mul(two, qd));
-        t = hn::IfThenElse(hn::Le(hn::Abs(step), limit), hn::Sub(t, step), t);
-        const auto hit = hn::And(meets, hn::And(hn::Gt(t, zero), hn::Lt(t, tm)));
+        hn::Vec<decltype(d)> t;
+        const auto hit = sphereGroup(d, k, dx, dy, dz, tMax, g, t);
         const std::uint32_t m = bitsOf(d, hit);
         if (!m) continue;
         hn::StoreU(t, d, tOut + g);
         out |= m << g;
     }
     return out;
+}
+
+void PrimarySphereTake(const Vec3& oc, float c, float radius, const float dx[], const float dy[],
+                       const float dz[], ObjectId id, PrimaryClosest& closest) {
+    const hn::ScalableTag<float> d;
+    const size_t N = hn::Lanes(d);
+    const SphereConstants k = sphereConstants(oc, c, radius);
+    for (size_t g = 0; g < size_t(kPrimaryLanes); g += N) {
+        hn::Vec<decltype(d)> t;
+        const auto hit = sphereGroup(d, k, dx, dy, dz, closest.tMax, g, t);
+        takeGroup(d, hit, t, id, closest, g);
+    }
 }
 
 }  // namespace HWY_NAMESPACE
@@ -128,6 +200,18 @@ namespace paprsek {
 HWY_EXPORT(PrimaryRayLanes);
 HWY_EXPORT(PrimaryPlaneLanes);
 HWY_EXPORT(PrimarySphereLanes);
+HWY_EXPORT(PrimaryPlaneTake);
+HWY_EXPORT(PrimarySphereTake);
+
+void primaryPlaneTake(const Vec3& n, float numerator, const float dx[], const float dy[],
+                      const float dz[], ObjectId id, PrimaryClosest& c) {
+    HWY_DYNAMIC_DISPATCH(PrimaryPlaneTake)(n, numerator, dx, dy, dz, id, c);
+}
+
+void primarySphereTake(const Vec3& oc, float c, float radius, const float dx[], const float dy[],
+                       const float dz[], ObjectId id, PrimaryClosest& closest) {
+    HWY_DYNAMIC_DISPATCH(PrimarySphereTake)(oc, c, radius, dx, dy, dz, id, closest);
+}
 
 void primaryRayLanes(const Camera& camera, int x0, int y0, float dx[], float dy[], float dz[]) {
     HWY_DYNAMIC_DISPATCH(PrimaryRayLanes)(camera, x0, y0, dx, dy, dz);

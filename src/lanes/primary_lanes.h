@@ -12,6 +12,7 @@
 #include <cstdint>
 
 #include "core/math.h"
+#include "core/object_id.h"
 
 namespace paprsek {
 
@@ -31,6 +32,21 @@ std::uint32_t primaryPlaneLanes(const Vec3& n, float numerator, const float dx[]
 // `oc` (eye - centre) and `c` (|oc|^2 - r^2) are the sphere's per-frame constants; dx, dy, dz the
 // rays' unit directions and tMax their intervals' ends (0 for a lane without a ray). Returns the
 // lanes that hit within (0, tMax), their distances in t.
+// A packet's closest hits so far, as Tracer::closestHitsPrimaryRays keeps them: per lane the
+// object (kNoObject: none yet), its distance and tMax, the interval's end (nextUp of the
+// distance; 0 for a lane without a ray, infinity before a hit).
+struct alignas(64) PrimaryClosest {
+    ObjectId objects[kPrimaryLanes];
+    float t[kPrimaryLanes];
+    float tMax[kPrimaryLanes];
+};
+// primaryPlaneLanes and primarySphereLanes against tMax, each hit taken into `c` for object
+// `id` as closestOver takes it (nearer, or as near and of a lower id), lane by lane.
+void primaryPlaneTake(const Vec3& n, float numerator, const float dx[], const float dy[],
+                      const float dz[], ObjectId id, PrimaryClosest& c);
+void primarySphereTake(const Vec3& oc, float c, float radius, const float dx[], const float dy[],
+                       const float dz[], ObjectId id, PrimaryClosest& closest);
+
 std::uint32_t primarySphereLanes(const Vec3& oc, float c, float radius, const float dx[],
                                  const float dy[], const float dz[], const float tMax[], float t[]);
 

@@ -162,27 +162,31 @@ void Tracer::closestHitsPrimaryRays(const PacketRays& pr, std::uint32_t activeLa
     }
     // tMax: the interval's end, open to the closest hit itself, so that of objects hit at one
     // distance the lowest index can win, as in closestOver.
-    alignas(64) float tMax[kLanes];
-    for (int k = 0; k < kLanes; ++k) tMax[k] = active(k) ? kInfinity : 0.0f;  // inactive: no hit
+    PrimaryClosest best;
+    float* const tMax = best.tMax;
+    for (int k = 0; k < kLanes; ++k) {
+        best.objects[k] = kNoObject;
+        best.t[k] = kInfinity;
+        tMax[k] = active(k) ? kInfinity : 0.0f;  // inactive: no hit
+    }
     auto take = [&](int k, std::uint32_t object, float tHit) {
         const ObjectId id = objectIdFromIndex(object);
-        if (objects[k] != kNoObject && !(tHit < t[k]) && id > objects[k]) return;
-        objects[k] = id;
-        t[k] = tHit;
+        if (best.objects[k] != kNoObject && !(tHit < best.t[k]) && id > best.objects[k]) return;
+        best.objects[k] = id;
+        best.t[k] = tHit;
         tMax[k] = nextUp(tHit);
+    };
+    auto finish = [&] {
+        std::copy(best.objects, best.objects + kLanes, objects);
+        std::copy(best.t, best.t + kLanes, t);
     };
     for (std::uint32_t p : scene_.planes) {
         const Primitive& prim = scene_.objects[p].prim;
         if (prim.worldFromObject.isIdentity()) {
             // intersectPrimary's plane form, over lanes.
-            alignas(64) float tv[kLanes];
-            const std::uint32_t hits = primaryPlaneLanes(
-                shapeAs<Plane>(prim.shape).normal, primaryConstants_[p].w, dx, dy, dz, tMax, tv);
+            primaryPlaneTake(shapeAs<Plane>(prim.shape).normal, primaryConstants_[p].w, dx, dy, dz,
+                             objectIdFromIndex(p), best);
             counter.tests += rayCount;
-            for (std::uint32_t m = hits; m; m &= m - 1) {
-                const int k = __builtin_ctz(m);
-                take(k, p, tv[k]);
-            }
             continue;
         }
         for (int k = 0; k < kLanes; ++k) {
@@ -192,13 +196,22 @@ void Tracer::closestHitsPrimaryRays(const PacketRays& pr, std::uint32_t activeLa
         }
     }
     const std::vector<Bvh4Node>& nodes = scene_.bvh.wideNodes();
-    if (nodes.empty()) return;
+    if (nodes.empty()) return finish();
     const Frustum fr = tileFrustum(corner);
     const Vec3 eye = camera_.position;
     auto farthestHit = [&] {
+#if defined(__SSE2__)
+        static_assert(kLanes == 16, "four SSE vectors");
+        __m128 m = _mm_max_ps(_mm_max_ps(_mm_load_ps(tMax), _mm_load_ps(tMax + 4)),
+                              _mm_max_ps(_mm_load_ps(tMax + 8), _mm_load_ps(tMax + 12)));
+        m = _mm_max_ps(m, _mm_movehl_ps(m, m));
+        m = _mm_max_ss(m, _mm_shuffle_ps(m, m, 1));
+        return std::max(0.0f, _mm_cvtss_f32(m));
+#else
         float m = 0.0f;
         for (int k = 0; k < kLanes; ++k) m = std::max(m, tMax[k]);
         return m;
+#endif
     };
     float maxT = farthestHit();
 
@@ -209,13 +222,7 @@ void Tracer::closestHitsPrimaryRays(const PacketRays& pr, std::uint32_t activeLa
         const float radius = leafRadius_[slot];
         if (radius >= 0.0f) {
             const glm::vec4& kc = leafPrimary_[slot];
-            alignas(64) float tv[kLanes];
-            const std::uint32_t hits =
-                primarySphereLanes(Vec3(kc), kc.w, radius, dx, dy, dz, tMax, tv);
-            for (std::uint32_t m = hits; m; m &= m - 1) {
-                const int k = __builtin_ctz(m);
-                take(k, object, tv[k]);
-            }
+            primarySphereTake(Vec3(kc), kc.w, radius, dx, dy, dz, objectIdFromIndex(object), best);
             counter.tests += rayCount;
             return;
         }
@@ -285,6 +292,7 @@ void Tracer::closestHitsPrimaryRays(const PacketRays& pr, std::uint32_t activeLa
 #endif
         pushNearestLast(n, mask, dist2, stack, top);
     }
+    finish();
 }
 
 }  // namespace paprsek
