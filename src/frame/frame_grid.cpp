@@ -170,7 +170,7 @@ void FrameRenderer::traceCorners(const std::uint32_t lattice[], int count, Worke
             g.pixel.tests = tests;
             tracer_.splitBackground(g.split);
         } else if (const std::uint32_t object = indexFromObjectId(objects[k]);
-                   tracer_.knownByDistance(object)) {
+                   tracer_.distanceHit(object)) {
             ++st.stats.primary;
             in.t[k] = dist[k];
             in.leaf[k] = &scene_->objects[object].prim;

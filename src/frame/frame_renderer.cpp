@@ -191,7 +191,7 @@ void FrameRenderer::samplePackets(int x0, int y0, int x1, int y1, Worker& w, Poi
                     const PixelSample b = tracer_.background();
                     sink(x, y, b.color, b.id, b.normal, b.depth, tests);
                 } else if (const std::uint32_t object = indexFromObjectId(objects[k]);
-                           tracer_.knownByDistance(object)) {
+                           tracer_.distanceHit(object)) {
                     ++st.stats.primary;
                     in.t[k] = dist[k];
                     in.leaf[k] = &scene.objects[object].prim;
@@ -354,24 +354,33 @@ void FrameRenderer::tracePackets(int x0, int y0, int x1, int y1, Worker& w) {
     for (int by = y0; by < y1; by += side)
         for (int bx = x0; bx < x1; bx += side) {
             const int ex = std::min(bx + side, x1), ey = std::min(by + side, y1);
+            const std::uint32_t row = (1u << (ex - bx)) - 1u;
             std::uint32_t inside = 0, band = 0;
-            for (int y = by; y < ey; ++y)
-                for (int x = bx; x < ex; ++x) {
-                    const std::uint32_t bit = 1u << ((y - by) * side + (x - bx));
-                    inside |= bit;
-                    if (trace || (exact && resolver_.inBand(x, y))) band |= bit;
-                }
+            for (int y = by; y < ey; ++y) inside |= row << ((y - by) * side);
+            if (trace) {
+                band = inside;
+            } else if (exact) {
+                for (int y = by; y < ey && !band; ++y)
+                    for (int x = bx; x < ex; ++x)
+                        if (resolver_.inBand(x, y)) band = inside;
+            }
             // id-exact: a block that the band touches is traced fully as one packet whatever
             // the proof would say of its other pixels, as the packet costs the same for 16 lanes
             // as for one.
             if (band) band = inside;
             Tracer::PacketRays rays;
+            // The hits to shade together, each in its pixel's lane: the resolver's trusted ones
+            // first, then those of the packet traced below.
+            Tracer::HitLanes in;
+            std::fill(in.leaf, in.leaf + kLanes, nullptr);
+            std::fill(in.object, in.object + kLanes, kNoObjectIndex);
+            in.lanes = in.fullHits = 0;
             // id-exact: the pixels off the band trust the ID buffer, resolved together.
-            block.shade = block.full = block.done = 0;
+            block.full = block.done = 0;
             if (inside & ~band) {
                 tracer_.primaryRays(bx, by, rays);
                 resolver_.resolveBlock(bx, by, inside & ~band, rays, options_.primary, st,
-                                       w.primary, block);
+                                       w.primary, block, in);
             }
             // The band and the pixels the proof gave up on are traced fully, as one packet.
             const std::uint32_t full = band | block.full;
@@ -385,14 +394,10 @@ void FrameRenderer::tracePackets(int x0, int y0, int x1, int y1, Worker& w) {
             // Every hit known by its distance (or trusted from the buffer) is shaded with the
             // others in its pixel's lane (their shadow rays as packets); the rest are final
             // already or traced singly.
-            Tracer::HitLanes in;
             in.setOrigin(camera.position);
             std::copy(rays.dx, rays.dx + kLanes, in.dx);
             std::copy(rays.dy, rays.dy + kLanes, in.dy);
             std::copy(rays.dz, rays.dz + kLanes, in.dz);
-            std::fill(in.leaf, in.leaf + kLanes, nullptr);
-            std::fill(in.object, in.object + kLanes, kNoObjectIndex);
-            in.lanes = in.fullHits = 0;
             in.hits = block.hit;
             std::uint32_t cost[kLanes];
             for (std::uint32_t bits = inside; bits; bits &= bits - 1) {
@@ -401,12 +406,7 @@ void FrameRenderer::tracePackets(int x0, int y0, int x1, int y1, Worker& w) {
                 const int x = bx + k % side, y = by + k / side;
                 if (block.done & bit) {
                     store(x, y, block.sample[k]);
-                } else if (block.shade & bit) {
-                    in.t[k] = block.hit[k].t;
-                    in.leaf[k] = block.hit[k].leaf;
-                    in.object[k] = block.object[k];
-                    in.lanes |= bit;
-                    in.fullHits |= bit;
+                } else if (in.lanes & bit) {  // trusted by the resolver
                     cost[k] = block.sample[k].tests;
                 } else if (objects[k] == kNoObject) {
                     ++st.stats.primary;
@@ -414,7 +414,7 @@ void FrameRenderer::tracePackets(int x0, int y0, int x1, int y1, Worker& w) {
                     s.tests = tests;
                     store(x, y, s);
                 } else if (const std::uint32_t object = indexFromObjectId(objects[k]);
-                           tracer_.knownByDistance(object)) {
+                           tracer_.distanceHit(object)) {
                     ++st.stats.primary;
                     in.t[k] = dist[k];
                     in.leaf[k] = &scene.objects[object].prim;
@@ -431,6 +431,7 @@ void FrameRenderer::tracePackets(int x0, int y0, int x1, int y1, Worker& w) {
             for (std::uint32_t m = ~in.lanes & ((1u << kLanes) - 1u); m; m &= m - 1)
                 in.t[__builtin_ctz(m)] = 0.0f;  // every lane defined
             Tracer::ShadedPacket shaded;
+            shaded.normals = options_.viewData;  // (store reads them only then)
             tracer_.shadePrimaryPacket(in, st, shaded);
             for (std::uint32_t m = in.lanes; m; m &= m - 1) {
                 const int k = __builtin_ctz(m);

@@ -197,9 +197,11 @@ std::uint32_t PrimaryResolver::doubtLanes(std::uint32_t object, const Tracer::Pa
 
 void PrimaryResolver::resolveBlock(int x0, int y0, std::uint32_t lanes,
                                    const Tracer::PacketRays& rays, PrimaryMode mode,
-                                   Tracer::State& st, PrimaryStats& stats, Block& out) const {
+                                   Tracer::State& st, PrimaryStats& stats, Block& out,
+                                   Tracer::HitLanes& shade) const {
     constexpr int side = Tracer::kPacketSide;
-    out.shade = out.full = out.done = 0;
+    out.full = out.done = 0;
+    shade.hits = out.hit;
     // The block's buffered objects, each with the lanes that name it.
     std::uint32_t groupObject[side * side], groupLanes[side * side];
     int groups = 0;
@@ -219,11 +221,17 @@ void PrimaryResolver::resolveBlock(int x0, int y0, std::uint32_t lanes,
             continue;
         }
         Ray ray;
-        if (resolveHit(x, y, id, mode, st, stats, nullptr, ray, out.hit[k], out.object[k],
-                       out.sample[k]) == Resolved::Shade)
-            out.shade |= 1u << k;
-        else
+        ObjectIndex object = 0;
+        if (resolveHit(x, y, id, mode, st, stats, nullptr, ray, out.hit[k], object,
+                       out.sample[k]) == Resolved::Shade) {
+            shade.t[k] = out.hit[k].t;
+            shade.leaf[k] = out.hit[k].leaf;
+            shade.object[k] = object;
+            shade.lanes |= 1u << k;
+            shade.fullHits |= 1u << k;
+        } else {
             out.done |= 1u << k;
+        }
     }
     alignas(64) float t[side * side], open[side * side];
     for (int k = 0; k < side * side; ++k) open[k] = kInfinity;
@@ -253,13 +261,15 @@ void PrimaryResolver::resolveBlock(int x0, int y0, std::uint32_t lanes,
             stats.fallback += std::uint64_t(__builtin_popcount(missed));
             out.full |= missed;
         }
+        const Primitive* const leaf = &scene_.objects[object].prim;
         for (std::uint32_t bits = trusted; bits; bits &= bits - 1) {
             const int k = __builtin_ctz(bits);
-            out.object[k] = object;
-            tracer_.primaryHitAt(object, t[k], out.hit[k]);
+            shade.t[k] = t[k];
+            shade.leaf[k] = leaf;
+            shade.object[k] = object;
             out.sample[k].tests = 0;
         }
-        out.shade |= trusted;
+        shade.lanes |= trusted;
     }
 }
 

@@ -76,17 +76,18 @@ class PrimaryResolver {
     // pixel's doubt tests: never fewer pixels traced fully than resolve's); other pixels go
     // through resolveHit one by one. The stats count as resolve's.
     struct Block {
-        std::uint32_t shade = 0;  // trusted: hit[k] on object[k], to be shaded by the caller
-        std::uint32_t full = 0;   // missed the buffered object, or doubted: to be traced fully
-        std::uint32_t done = 0;   // sample[k] is the pixel (background, or resolved singly)
-        ObjectIndex object[Tracer::kPacketSide * Tracer::kPacketSide];
-        Hit hit[Tracer::kPacketSide * Tracer::kPacketSide];
-        PixelSample sample[Tracer::kPacketSide * Tracer::kPacketSide];
+        std::uint32_t full = 0;  // missed the buffered object, or doubted: to be traced fully
+        std::uint32_t done = 0;  // sample[k] is the pixel (background, or resolved singly)
+        Hit hit[Tracer::kPacketSide * Tracer::kPacketSide];  // the shade lanes' full hits
+        PixelSample sample[Tracer::kPacketSide * Tracer::kPacketSide];  // .tests of shade lanes
     };
     // `mode` is id-raw, id-fallback or id-exact, each as resolve does it per pixel: a lane that
     // misses its buffered object is background (id-raw) or traced fully; only id-exact doubts.
+    // The trusted lanes join `shade`, the packet to be shaded by the caller: their t, leaf and
+    // object, and a full hit in out.hit where a lane needs one (shade.hits is pointed there).
     void resolveBlock(int x0, int y0, std::uint32_t lanes, const Tracer::PacketRays& rays,
-                      PrimaryMode mode, Tracer::State& st, PrimaryStats& stats, Block& out) const;
+                      PrimaryMode mode, Tracer::State& st, PrimaryStats& stats, Block& out,
+                      Tracer::HitLanes& shade) const;
 
   private:
     // doubt over lanes: of the `lanes` that hit `object` at t[k], those a nearer object could

@@ -525,7 +525,8 @@ void Tracer::shadePrimaryPacket(const HitLanes& in, State& st, ShadedPacket& out
     float weight[kShadowLanes];
     std::uint64_t key[kShadowLanes] = {};
     std::fill(weight, weight + kShadowLanes, st.weight);
-    shadeLanes(in, 0, weight, st, out.normal, out.color, split ? key : nullptr, split);
+    shadeLanes(in, 0, weight, st, out.normals ? out.normal : nullptr, out.color,
+               split ? key : nullptr, split);
     if (split)
         for (std::uint32_t m = in.lanes; m; m &= m - 1) {
             const int k = __builtin_ctz(m);

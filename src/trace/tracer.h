@@ -151,7 +151,8 @@ class Tracer {
     // objects and hit distances.
     struct ShadedPacket {
         Rgb color[kShadowLanes];
-        Vec3 normal[kShadowLanes];
+        Vec3 normal[kShadowLanes];  // written where `normals` is set
+        bool normals = true;
     };
     // A packet of hits to shade: lane k holds a ray and its hit where bit k of `lanes` is set,
     // the lanes in any pattern (a tile's pixels stay in place). Every lane's ray, t, leaf and
@@ -246,19 +247,9 @@ class Tracer {
     std::uint32_t intersectPrimaryLanes(std::uint32_t object, const PacketRays& rays,
                                         std::uint32_t lanes, const float tMax[], float t[],
                                         TestCounter& counter) const;
-    // Whether a primary hit on `object` is all in its distance (primaryHitAt succeeds).
+    // Whether a primary hit on `object` is all in its distance: an untransformed sphere or plane,
+    // whose hit is {t, &prim} as intersectPrimary makes it (Tracer::HitLanes holds such hits).
     bool distanceHit(std::uint32_t object) const { return distanceHit_[object] != 0; }
-    // The hit of a primary ray on `object` at distance t, where a distance is all the hit holds
-    // (an untransformed sphere or plane, as intersectPrimary makes it); false for other objects.
-    // Inline: the hit is built where the caller keeps it (a copy through memory just written
-    // field by field stalls the store buffer, measured in docs/performance.md).
-    bool primaryHitAt(std::uint32_t object, float t, Hit& hit) const {
-        if (!distanceHit_[object]) return false;
-        hit = Hit{t, &scene_.objects[object].prim, 0, 0.0f, 0.0f, false};
-        return true;
-    }
-    // Is a hit on the object {t, &prim} (an untransformed sphere or plane; primaryHitAt)?
-    bool knownByDistance(std::uint32_t object) const { return distanceHit_[object] != 0; }
     // Primary-ray test against one object only (the hybrid mode's per-pixel test).
     bool intersectPrimary(std::uint32_t object, const Ray& ray, const Interval& iv, Hit& hit,
                           TestCounter& counter) const;
