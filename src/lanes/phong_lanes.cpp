@@ -15,7 +15,7 @@ namespace paprsek {
 namespace HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 
-void PhongLanesKernel(PhongLanes& p, std::uint32_t lanes) {
+void PhongLanesKernel(const PhongLanes& p, std::uint32_t lanes, Rgb color[]) {
     const hn::ScalableTag<float> d;
     const hn::RebindToSigned<decltype(d)> di;
     using V = hn::Vec<decltype(d)>;
@@ -104,9 +104,9 @@ void PhongLanesKernel(PhongLanes& p, std::uint32_t lanes) {
                 shiny,
                 hn::Add(cb, hn::Mul(hn::Mul(hn::LoadU(d, p.speB + g), hn::Set(d, lc.b)), pw)), cb);
         }
-        hn::StoreU(cr, d, p.outR + g);
-        hn::StoreU(cg, d, p.outG + g);
-        hn::StoreU(cb, d, p.outB + g);
+        // Rgb is three floats: the lanes' colours interleaved are the array's.
+        static_assert(sizeof(Rgb) == 3 * sizeof(float), "Rgb packs three floats");
+        hn::StoreInterleaved3(cr, cg, cb, d, reinterpret_cast<float*>(color) + 3 * g);
     }
 }
 
@@ -259,8 +259,8 @@ void lightRayLanes(PhongLanes& p, int light, const Vec3& position, float sceneSc
     HWY_DYNAMIC_DISPATCH(LightRayLanes)(p, light, position, sceneScale, lanes, packet);
 }
 
-void phongLanes(PhongLanes& p, std::uint32_t lanes) {
-    HWY_DYNAMIC_DISPATCH(PhongLanesKernel)(p, lanes);
+void phongLanes(const PhongLanes& p, std::uint32_t lanes, Rgb color[]) {
+    HWY_DYNAMIC_DISPATCH(PhongLanesKernel)(p, lanes, color);
 }
 
 }  // namespace paprsek

@@ -38,12 +38,11 @@ struct alignas(64) PhongLanes {
     std::uint32_t lit[kPhongLights] = {};
     Rgb lightColor[kPhongLights];
     int lights = 0;
-    // Out: each lane's colour.
-    float outR[kPhongLanes], outG[kPhongLanes], outB[kPhongLanes];
 };
 
-// Fills out* for the lanes in `lanes`.
-void phongLanes(PhongLanes& p, std::uint32_t lanes);
+// Writes color[k] for the lanes in `lanes` (and values that mean nothing to the other lanes of a
+// SIMD group with one of them: color has kPhongLanes entries).
+void phongLanes(const PhongLanes& p, std::uint32_t lanes, Rgb color[]);
 
 // The shadow rays toward light `light` at `position` of the points in `lanes`, as lightRay
 // (trace/tracer.h) makes them, lane for lane bit for bit: the lanes where the light is in front

@@ -129,6 +129,18 @@ HWY_INLINE void takeGroup(D d, M hit, V tv, ObjectId id, PrimaryClosest& c, size
     hn::StoreU(hn::IfThenElse(take, up, hn::LoadU(d, c.tMax + g)), d, c.tMax + g);
 }
 
+void PrimaryClosestStart(PrimaryClosest& c, std::uint32_t active) {
+    const hn::ScalableTag<float> d;
+    const hn::RebindToSigned<decltype(d)> di;
+    const size_t N = hn::Lanes(d);
+    const auto inf = hn::Set(d, kInfinity);
+    for (size_t g = 0; g < size_t(kPrimaryLanes); g += N) {
+        hn::StoreU(hn::Zero(di), di, reinterpret_cast<std::int32_t*>(c.objects) + g);
+        hn::StoreU(inf, d, c.t + g);
+        hn::StoreU(hn::IfThenElseZero(ops::maskOf(d, active, g), inf), d, c.tMax + g);
+    }
+}
+
 std::uint32_t PrimaryPlaneLanes(const Vec3& n, float numerator, const float dx[], const float dy[],
                                 const float dz[], const float tMax[], float tOut[]) {
     const hn::ScalableTag<float> d;
@@ -201,6 +213,11 @@ HWY_EXPORT(PrimaryRayLanes);
 HWY_EXPORT(PrimaryPlaneLanes);
 HWY_EXPORT(PrimarySphereLanes);
 HWY_EXPORT(PrimaryPlaneTake);
+HWY_EXPORT(PrimaryClosestStart);
+
+void primaryClosestStart(PrimaryClosest& c, std::uint32_t active) {
+    HWY_DYNAMIC_DISPATCH(PrimaryClosestStart)(c, active);
+}
 HWY_EXPORT(PrimarySphereTake);
 
 void primaryPlaneTake(const Vec3& n, float numerator, const float dx[], const float dy[],

@@ -40,6 +40,9 @@ struct alignas(64) PrimaryClosest {
     float t[kPrimaryLanes];
     float tMax[kPrimaryLanes];
 };
+// No hit yet: objects kNoObject, t infinite, tMax infinite in the lanes of `active` and 0 in
+// the others (full vector stores, which the take kernels' loads then read).
+void primaryClosestStart(PrimaryClosest& c, std::uint32_t active);
 // primaryPlaneLanes and primarySphereLanes against tMax, each hit taken into `c` for object
 // `id` as closestOver takes it (nearer, or as near and of a lower id), lane by lane.
 void primaryPlaneTake(const Vec3& n, float numerator, const float dx[], const float dy[],

@@ -144,12 +144,12 @@ void Tracer::closestHitsPrimaryRays(const PacketRays& pr, std::uint32_t activeLa
     const float* dz = pr.dz;
     const std::uint64_t rayCount = std::uint64_t(__builtin_popcount(activeLanes));
     auto active = [&](int k) { return (activeLanes >> k & 1u) != 0; };
-    for (int k = 0; k < kLanes; ++k) {
-        objects[k] = kNoObject;
-        t[k] = kInfinity;
-    }
     auto ray = [&](int k) { return Ray{camera_.position, Vec3(dx[k], dy[k], dz[k])}; };
     if (queries_ || !options_.useBvh || !options_.precompute || !options_.cameraSpace) {
+        for (int k = 0; k < kLanes; ++k) {
+            objects[k] = kNoObject;
+            t[k] = kInfinity;
+        }
         for (int k = 0; k < kLanes; ++k) {
             Hit hit;
             std::uint32_t object = 0;
@@ -164,11 +164,7 @@ void Tracer::closestHitsPrimaryRays(const PacketRays& pr, std::uint32_t activeLa
     // distance the lowest index can win, as in closestOver.
     PrimaryClosest best;
     float* const tMax = best.tMax;
-    for (int k = 0; k < kLanes; ++k) {
-        best.objects[k] = kNoObject;
-        best.t[k] = kInfinity;
-        tMax[k] = active(k) ? kInfinity : 0.0f;  // inactive: no hit
-    }
+    primaryClosestStart(best, activeLanes);  // an inactive lane's tMax is 0: no hit
     auto take = [&](int k, std::uint32_t object, float tHit) {
         const ObjectId id = objectIdFromIndex(object);
         if (best.objects[k] != kNoObject && !(tHit < best.t[k]) && id > best.objects[k]) return;

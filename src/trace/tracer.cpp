@@ -704,9 +704,27 @@ void Tracer::shadeLanes(const HitLanes& in, int depth, const float weight[], Sta
         const Material& mat = scene_.materials[material[first]];
         const int texture = options_.textures ? mat.texture : -1;
         const Rgb amb = scene_.ambient * mat.ambient;
-        for (std::uint32_t m = lanes; m; m &= m - 1) texel(__builtin_ctz(m), texture);
+        if (isImage(texture)) {  // the lanes' coordinates; the texels are read below
+            oneImage = texture;
+            if (sl.planes == lanes && lanes == (1u << kPhongLanes) - 1u) {  // (all written)
+                std::copy(sl.u, sl.u + kPhongLanes, u);
+                std::copy(sl.v, sl.v + kPhongLanes, v);
+            } else {
+                for (std::uint32_t m = lanes; m; m &= m - 1) {
+                    const int k = __builtin_ctz(m);
+                    const Vec2 uv = laneSurfaces >> k & 1u ? laneUv(k) : sp[k].uv;
+                    u[k] = uv.x;
+                    v[k] = uv.y;
+                }
+            }
+        } else if (texture < 0) {
+            std::fill(ph.texR, ph.texR + kPhongLanes, 1.0f);
+            std::fill(ph.texG, ph.texG + kPhongLanes, 1.0f);
+            std::fill(ph.texB, ph.texB + kPhongLanes, 1.0f);
+        } else {
+            for (std::uint32_t m = lanes; m; m &= m - 1) texel(__builtin_ctz(m), texture);
+        }
         for (int k = 0; k < kPhongLanes; ++k) setMaterial(k, mat, amb);  // broadcast stores
-        if (isImage(texture)) oneImage = texture;
         if (mat.specular != Rgb(0.0f)) ph.specular = lanes;
         if (bounces(mat)) bounce = lanes;
     } else {
@@ -767,11 +785,7 @@ void Tracer::shadeLanes(const HitLanes& in, int depth, const float weight[], Sta
         ph.lit[i] = packet.active &
                     ~occludedLanes(packet, i, in.object, st.counter, planesAside(points, i));
     }
-    phongLanes(ph, lanes);
-    for (std::uint32_t m = lanes; m; m &= m - 1) {
-        const int k = __builtin_ctz(m);
-        color[k] = Rgb(ph.outR[k], ph.outG[k], ph.outB[k]);
-    }
+    phongLanes(ph, lanes, color);
     if (normal)
         for (std::uint32_t m = lanes; m; m &= m - 1) {
             const int k = __builtin_ctz(m);
