@@ -146,30 +146,41 @@ std::uint32_t PrimaryResolver::doubtLanes(std::uint32_t object, const Tracer::Pa
     // the box around every lane's point.
     const float m = neighbours_.margin;
     const Vec3 eye = tracer_.camera().position;
-    Vec3 p[kLanes];
-    Aabb around;
-    for (std::uint32_t bits = lanes & ~doubtful; bits; bits &= bits - 1) {
-        const int k = __builtin_ctz(bits);
-        p[k] = Ray{eye, Vec3(rays.dx[k], rays.dy[k], rays.dz[k])}.at(t[k]);
-        around.extend(p[k] - Vec3(m));
-        around.extend(p[k] + Vec3(m));
+    // Every lane's point (Ray::at's operations), over whole arrays: t is defined in every lane.
+    alignas(64) float px[kLanes], py[kLanes], pz[kLanes];
+    for (int k = 0; k < kLanes; ++k) {
+        px[k] = eye.x + t[k] * rays.dx[k];
+        py[k] = eye.y + t[k] * rays.dy[k];
+        pz[k] = eye.z + t[k] * rays.dz[k];
     }
-    if (around.empty()) return doubtful;
+    // The lanes of `live` whose point lies in [lo, hi] (branch-free over all lanes).
+    auto inside = [&](const Vec3& lo, const Vec3& hi, std::uint32_t live) {
+        std::uint32_t in = 0;
+        for (int k = 0; k < kLanes; ++k)
+            in |= std::uint32_t(px[k] >= lo.x && py[k] >= lo.y && pz[k] >= lo.z && px[k] <= hi.x &&
+                                py[k] <= hi.y && pz[k] <= hi.z)
+                  << k;
+        return in & live;
+    };
+    // The box around the live points, widened by m (rounding is monotone: the least of p - m
+    // is the least p, less m).
+    const std::uint32_t live = lanes & ~doubtful;
+    if (!live) return doubtful;
+    Vec3 lo(kInfinity), hi(-kInfinity);
+    for (std::uint32_t bits = live; bits; bits &= bits - 1) {
+        const int k = __builtin_ctz(bits);
+        lo = Vec3(std::min(lo.x, px[k]), std::min(lo.y, py[k]), std::min(lo.z, pz[k]));
+        hi = Vec3(std::max(hi.x, px[k]), std::max(hi.y, py[k]), std::max(hi.z, pz[k]));
+    }
+    const Aabb around{lo - Vec3(m), hi + Vec3(m)};
     if (!neighbours_.boxQuery(object)) {
         // A bounded object's few box neighbours, each tested on the lanes whose point its box
         // holds (within m): each pixel's own doubt, without a query.
         for (const std::uint32_t* b = neighbours_.boxBegin(object); b != neighbours_.boxEnd(object);
              ++b) {
             const Aabb& box = scene_.objects[*b].prim.bounds;
-            const Vec3 lo = box.lo - Vec3(m), hi = box.hi + Vec3(m);
-            std::uint32_t close = 0;
-            for (std::uint32_t bits = lanes & ~doubtful; bits; bits &= bits - 1) {
-                const int k = __builtin_ctz(bits);
-                const Vec3& q = p[k];
-                if (q.x >= lo.x && q.y >= lo.y && q.z >= lo.z && q.x <= hi.x && q.y <= hi.y &&
-                    q.z <= hi.z)
-                    close |= 1u << k;
-            }
+            const std::uint32_t close =
+                inside(box.lo - Vec3(m), box.hi + Vec3(m), lanes & ~doubtful);
             if (close)
                 doubtful |=
                     tracer_.intersectPrimaryLanes(*b, rays, close, nearer, scratch, counter);
@@ -185,11 +196,13 @@ std::uint32_t PrimaryResolver::doubtLanes(std::uint32_t object, const Tracer::Pa
     for (std::uint32_t pl : scene_.planes) {
         if (pl == object) continue;
         const Plane& plane = shapeAs<Plane>(scene_.objects[pl].prim.shape);
+        const Vec3 n = plane.normal;
         std::uint32_t close = 0;
-        for (std::uint32_t bits = lanes & ~doubtful; bits; bits &= bits - 1) {
-            const int k = __builtin_ctz(bits);
-            if (std::abs(glm::dot(plane.normal, p[k]) - plane.offset) <= m) close |= 1u << k;
-        }
+        for (int k = 0; k < kLanes; ++k)  // glm::dot's sum, (x + y) + z
+            close |=
+                std::uint32_t(std::abs(n.x * px[k] + n.y * py[k] + n.z * pz[k] - plane.offset) <= m)
+                << k;
+        close &= lanes & ~doubtful;
         doubtful |= tracer_.intersectPrimaryLanes(pl, rays, close, nearer, scratch, counter);
     }
     return doubtful;
@@ -205,7 +218,24 @@ void PrimaryResolver::resolveBlock(int x0, int y0, std::uint32_t lanes,
     // The block's buffered objects, each with the lanes that name it.
     std::uint32_t groupObject[side * side], groupLanes[side * side];
     int groups = 0;
-    for (std::uint32_t bits = lanes; bits; bits &= bits - 1) {
+    // The usual block: every lane on one object whose hit is a distance, one group at once.
+    std::uint32_t rest = lanes;
+    if (lanes) {
+        const int k0 = __builtin_ctz(lanes);
+        const ObjectId first = buffered(x0 + k0 % side, y0 + k0 / side);
+        bool same = first != kNoObject && tracer_.distanceHit(indexFromObjectId(first));
+        for (std::uint32_t bits = lanes; bits && same; bits &= bits - 1) {
+            const int k = __builtin_ctz(bits);
+            same = buffered(x0 + k % side, y0 + k / side) == first;
+        }
+        if (same) {
+            groupObject[0] = indexFromObjectId(first);
+            groupLanes[0] = lanes;
+            groups = 1;
+            rest = 0;
+        }
+    }
+    for (std::uint32_t bits = rest; bits; bits &= bits - 1) {
         const int k = __builtin_ctz(bits);
         const int x = x0 + k % side, y = y0 + k / side;
         const ObjectId id = buffered(x, y);
@@ -234,7 +264,10 @@ void PrimaryResolver::resolveBlock(int x0, int y0, std::uint32_t lanes,
         }
     }
     alignas(64) float t[side * side], open[side * side];
-    for (int k = 0; k < side * side; ++k) open[k] = kInfinity;
+    for (int k = 0; k < side * side; ++k) {
+        open[k] = kInfinity;
+        t[k] = 0.0f;  // every lane defined (doubtLanes reads whole arrays)
+    }
     for (int g = 0; g < groups; ++g) {
         const std::uint32_t object = groupObject[g], mask = groupLanes[g];
         const std::uint32_t hit =
