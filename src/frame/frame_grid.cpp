@@ -155,13 +155,8 @@ void FrameRenderer::traceCorners(const std::uint32_t lattice[], int count, Worke
     tracer_.closestHitsPrimaryPixels(px, py, count, objects, dist, st.counter, rays);
     const std::uint32_t tests = std::uint32_t((st.counter.tests - before) / std::uint64_t(count));
     Tracer::HitLanes in;  // the corners known by their distance, in their lanes
-    in.setOrigin(tracer_.camera().position);
-    std::copy(rays.dx, rays.dx + kCornerPacket, in.dx);
-    std::copy(rays.dy, rays.dy + kCornerPacket, in.dy);
-    std::copy(rays.dz, rays.dz + kCornerPacket, in.dz);
-    std::fill(in.t, in.t + kCornerPacket, 0.0f);
-    std::fill(in.leaf, in.leaf + kCornerPacket, nullptr);
-    std::fill(in.object, in.object + kCornerPacket, kNoObjectIndex);
+    in.setRays(tracer_.camera().position, rays);
+    in.clearHits();
     for (int k = 0; k < count; ++k) {
         GridSample& g = lattice_[lattice[k]];
         if (objects[k] == kNoObject) {
@@ -172,10 +167,7 @@ void FrameRenderer::traceCorners(const std::uint32_t lattice[], int count, Worke
         } else if (const std::uint32_t object = indexFromObjectId(objects[k]);
                    tracer_.distanceHit(object)) {
             ++st.stats.primary;
-            in.t[k] = dist[k];
-            in.leaf[k] = &scene_->objects[object].prim;
-            in.object[k] = object;
-            in.lanes |= 1u << k;
+            in.add(k, dist[k], &scene_->objects[object].prim, object);
             continue;
         } else {
             g.split = ShadeSplit{};

@@ -176,13 +176,8 @@ void FrameRenderer::samplePackets(int x0, int y0, int x1, int y1, Worker& w, Poi
                 std::uint32_t((st.counter.tests - before) / std::uint64_t(kLanes));
             const Scene& scene = tracer_.scene();
             Tracer::HitLanes in;
-            in.setOrigin(camera.position);
-            std::copy(rays.dx, rays.dx + kLanes, in.dx);
-            std::copy(rays.dy, rays.dy + kLanes, in.dy);
-            std::copy(rays.dz, rays.dz + kLanes, in.dz);
-            std::fill(in.t, in.t + kLanes, 0.0f);
-            std::fill(in.leaf, in.leaf + kLanes, nullptr);
-            std::fill(in.object, in.object + kLanes, kNoObjectIndex);
+            in.setRays(camera.position, rays);
+            in.clearHits();
             for (std::uint32_t bits = active; bits; bits &= bits - 1) {
                 const int k = __builtin_ctz(bits);
                 const int x = bx + k % side, y = by + k / side;
@@ -193,10 +188,7 @@ void FrameRenderer::samplePackets(int x0, int y0, int x1, int y1, Worker& w, Poi
                 } else if (const std::uint32_t object = indexFromObjectId(objects[k]);
                            tracer_.distanceHit(object)) {
                     ++st.stats.primary;
-                    in.t[k] = dist[k];
-                    in.leaf[k] = &scene.objects[object].prim;
-                    in.object[k] = object;
-                    in.lanes |= 1u << k;
+                    in.add(k, dist[k], &scene.objects[object].prim, object);
                 } else {
                     const PixelSample s = tracer_.traceRay(in.ray(k), st);
                     sink(x, y, s.color, s.id, s.normal, s.depth, s.tests);
@@ -372,9 +364,7 @@ void FrameRenderer::tracePackets(int x0, int y0, int x1, int y1, Worker& w) {
             // The hits to shade together, each in its pixel's lane: the resolver's trusted ones
             // first, then those of the packet traced below.
             Tracer::HitLanes in;
-            std::fill(in.leaf, in.leaf + kLanes, nullptr);
-            std::fill(in.object, in.object + kLanes, kNoObjectIndex);
-            in.lanes = in.fullHits = 0;
+            in.clearHits();
             // id-exact: the pixels off the band trust the ID buffer, resolved together.
             block.full = block.done = 0;
             if (inside & ~band) {
@@ -394,10 +384,7 @@ void FrameRenderer::tracePackets(int x0, int y0, int x1, int y1, Worker& w) {
             // Every hit known by its distance (or trusted from the buffer) is shaded with the
             // others in its pixel's lane (their shadow rays as packets); the rest are final
             // already or traced singly.
-            in.setOrigin(camera.position);
-            std::copy(rays.dx, rays.dx + kLanes, in.dx);
-            std::copy(rays.dy, rays.dy + kLanes, in.dy);
-            std::copy(rays.dz, rays.dz + kLanes, in.dz);
+            in.setRays(camera.position, rays);
             in.hits = block.hit;
             std::uint32_t cost[kLanes];
             for (std::uint32_t bits = inside; bits; bits &= bits - 1) {
@@ -416,10 +403,7 @@ void FrameRenderer::tracePackets(int x0, int y0, int x1, int y1, Worker& w) {
                 } else if (const std::uint32_t object = indexFromObjectId(objects[k]);
                            tracer_.distanceHit(object)) {
                     ++st.stats.primary;
-                    in.t[k] = dist[k];
-                    in.leaf[k] = &scene.objects[object].prim;
-                    in.object[k] = object;
-                    in.lanes |= bit;
+                    in.add(k, dist[k], &scene.objects[object].prim, object);
                     cost[k] = tests;
                 } else {
                     PixelSample s = tracer_.tracePixel(x, y, st);
@@ -428,8 +412,6 @@ void FrameRenderer::tracePackets(int x0, int y0, int x1, int y1, Worker& w) {
                 }
             }
             if (!in.lanes) continue;
-            for (std::uint32_t m = ~in.lanes & ((1u << kLanes) - 1u); m; m &= m - 1)
-                in.t[__builtin_ctz(m)] = 0.0f;  // every lane defined
             Tracer::ShadedPacket shaded;
             shaded.normals = options_.viewData;  // (store reads them only then)
             tracer_.shadePrimaryPacket(in, st, shaded);

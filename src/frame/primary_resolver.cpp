@@ -254,10 +254,7 @@ void PrimaryResolver::resolveBlock(int x0, int y0, std::uint32_t lanes,
         ObjectIndex object = 0;
         if (resolveHit(x, y, id, mode, st, stats, nullptr, ray, out.hit[k], object,
                        out.sample[k]) == Resolved::Shade) {
-            shade.t[k] = out.hit[k].t;
-            shade.leaf[k] = out.hit[k].leaf;
-            shade.object[k] = object;
-            shade.lanes |= 1u << k;
+            shade.add(k, out.hit[k].t, out.hit[k].leaf, object);
             shade.fullHits |= 1u << k;
         } else {
             out.done |= 1u << k;
@@ -297,12 +294,9 @@ void PrimaryResolver::resolveBlock(int x0, int y0, std::uint32_t lanes,
         const Primitive* const leaf = &scene_.objects[object].prim;
         for (std::uint32_t bits = trusted; bits; bits &= bits - 1) {
             const int k = __builtin_ctz(bits);
-            shade.t[k] = t[k];
-            shade.leaf[k] = leaf;
-            shade.object[k] = object;
+            shade.add(k, t[k], leaf, object);
             out.sample[k].tests = 0;
         }
-        shade.lanes |= trusted;
     }
 }
 

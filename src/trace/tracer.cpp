@@ -952,15 +952,8 @@ void Tracer::shadeBranch(ShadowPacket& packet, const float weight[], RayKind kin
     const std::uint32_t met = closestPacket(shadowScene_, packet, hit.data(), object, st.counter);
     // The hits, in their lanes, the next level's; a miss sees the background.
     HitLanes next;
-    std::copy(packet.ox, packet.ox + kShadowLanes, next.ox);  // every lane defined (cleared)
-    std::copy(packet.oy, packet.oy + kShadowLanes, next.oy);
-    std::copy(packet.oz, packet.oz + kShadowLanes, next.oz);
-    std::copy(packet.dx, packet.dx + kShadowLanes, next.dx);
-    std::copy(packet.dy, packet.dy + kShadowLanes, next.dy);
-    std::copy(packet.dz, packet.dz + kShadowLanes, next.dz);
-    std::fill(next.t, next.t + kShadowLanes, 0.0f);
-    std::fill(next.leaf, next.leaf + kShadowLanes, nullptr);
-    std::fill(next.object, next.object + kShadowLanes, kNoObjectIndex);
+    next.setRays(packet);  // every lane defined (the packet was cleared)
+    next.clearHits();
     std::uint64_t nextKey[kShadowLanes];
     for (std::uint32_t m = packet.active; m; m &= m - 1) {
         const int k = __builtin_ctz(m);
@@ -971,11 +964,9 @@ void Tracer::shadeBranch(ShadowPacket& packet, const float weight[], RayKind kin
             continue;
         }
         if (key) nextKey[k] = mixKey(key[k], scene_.objects[object[k]].id);
-        next.t[k] = hit[k].t;
-        next.leaf[k] = hit[k].leaf;
-        next.object[k] = object[k];
+        next.add(k, hit[k].t, hit[k].leaf, object[k]);
     }
-    next.lanes = next.fullHits = met & packet.active;
+    next.fullHits = next.lanes;
     next.hits = hit.data();
     if (!next.lanes) return;
     Scratch<ShadeSplit, kShadowLanes> nextSplit;

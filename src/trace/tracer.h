@@ -154,6 +154,15 @@ class Tracer {
         Vec3 normal[kShadowLanes];  // written where `normals` is set
         bool normals = true;
     };
+    // A primary packet's ray directions, lane k for pixel (x0 + k % side, y0 + k / side) of its
+    // 4x4 tile.
+    static constexpr int kPacketSide = 4;
+    struct PacketRays {
+        alignas(64) float dx[kPacketSide * kPacketSide];
+        alignas(64) float dy[kPacketSide * kPacketSide];
+        alignas(64) float dz[kPacketSide * kPacketSide];
+    };
+    static_assert(kPacketSide * kPacketSide == kShadowLanes, "a tile's rays fill a packet");
     // A packet of hits to shade: lane k holds a ray and its hit where bit k of `lanes` is set,
     // the lanes in any pattern (a tile's pixels stay in place). Every lane's ray, t, leaf and
     // object are defined (off `lanes`: any finite ray, leaf nullptr, object kNoObjectIndex), so
@@ -173,22 +182,36 @@ class Tracer {
             return fullHits >> k & 1u ? hits[k] : Hit{t[k], leaf[k], 0, 0.0f, 0.0f, false};
         }
         bool flip(int k) const { return (fullHits >> k & 1u) && hits[k].flip; }
-        // Every lane from one origin (camera rays).
-        void setOrigin(const Vec3& o) {
-            std::fill(ox, ox + kShadowLanes, o.x);
-            std::fill(oy, oy + kShadowLanes, o.y);
-            std::fill(oz, oz + kShadowLanes, o.z);
+        // The rays: a packet's camera rays from `eye`, or a packet of secondary rays.
+        void setRays(const Vec3& eye, const PacketRays& r) {
+            std::fill(ox, ox + kShadowLanes, eye.x);
+            std::fill(oy, oy + kShadowLanes, eye.y);
+            std::fill(oz, oz + kShadowLanes, eye.z);
+            std::copy(r.dx, r.dx + kShadowLanes, dx);
+            std::copy(r.dy, r.dy + kShadowLanes, dy);
+            std::copy(r.dz, r.dz + kShadowLanes, dz);
         }
-        // No lane yet: every lane empty and defined, the rays along z.
-        void clear() {
-            setOrigin(Vec3(0.0f));
-            std::fill(dx, dx + kShadowLanes, 0.0f);
-            std::fill(dy, dy + kShadowLanes, 0.0f);
-            std::fill(dz, dz + kShadowLanes, 1.0f);
+        void setRays(const ShadowPacket& p) {
+            std::copy(p.ox, p.ox + kShadowLanes, ox);
+            std::copy(p.oy, p.oy + kShadowLanes, oy);
+            std::copy(p.oz, p.oz + kShadowLanes, oz);
+            std::copy(p.dx, p.dx + kShadowLanes, dx);
+            std::copy(p.dy, p.dy + kShadowLanes, dy);
+            std::copy(p.dz, p.dz + kShadowLanes, dz);
+        }
+        // No hit yet: every lane empty and defined.
+        void clearHits() {
             std::fill(t, t + kShadowLanes, 0.0f);
             std::fill(leaf, leaf + kShadowLanes, nullptr);
             std::fill(object, object + kShadowLanes, kNoObjectIndex);
             lanes = fullHits = 0;
+        }
+        // Lane k's hit {t, leaf} on `objectIndex` (a distance hit: Tracer::distanceHit).
+        void add(int k, float tHit, const Primitive* hitLeaf, std::uint32_t objectIndex) {
+            t[k] = tHit;
+            leaf[k] = hitLeaf;
+            object[k] = objectIndex;
+            lanes |= 1u << k;
         }
     };
     // The primary hits of a packet shaded: out's lane k for each lane of `in` (split[k] too,
@@ -219,12 +242,6 @@ class Tracer {
     // `rays`, if given, receives the packet's ray directions (camera().primaryRay's, bit for
     // bit), lane k for the pixel (x0 + k % side, y0 + k / side) or, beyond the image, the last
     // column's or row's.
-    static constexpr int kPacketSide = 4;
-    struct PacketRays {
-        alignas(64) float dx[kPacketSide * kPacketSide];
-        alignas(64) float dy[kPacketSide * kPacketSide];
-        alignas(64) float dz[kPacketSide * kPacketSide];
-    };
     void closestHitsPrimaryPacket(int x0, int y0, ObjectId objects[], float t[],
                                   TestCounter& counter, PacketRays* rays = nullptr) const;
     // The same for up to kPacketSide^2 pixels anywhere in the image, (px[k], py[k]) for k below
