@@ -349,6 +349,9 @@ void FrameRenderer::tracePackets(int x0, int y0, int x1, int y1, Worker& w) {
             const std::uint32_t row = (1u << (ex - bx)) - 1u;
             std::uint32_t inside = 0, band = 0;
             for (int y = by; y < ey; ++y) inside |= row << ((y - by) * side);
+            // id-exact: a block that the band touches is traced fully as one packet whatever
+            // the proof would say of its other pixels, as the packet costs the same for 16 lanes
+            // as for one.
             if (trace) {
                 band = inside;
             } else if (exact) {
@@ -356,10 +359,6 @@ void FrameRenderer::tracePackets(int x0, int y0, int x1, int y1, Worker& w) {
                     for (int x = bx; x < ex; ++x)
                         if (resolver_.inBand(x, y)) band = inside;
             }
-            // id-exact: a block that the band touches is traced fully as one packet whatever
-            // the proof would say of its other pixels, as the packet costs the same for 16 lanes
-            // as for one.
-            if (band) band = inside;
             Tracer::PacketRays rays;
             // The hits to shade together, each in its pixel's lane: the resolver's trusted ones
             // first, then those of the packet traced below.
@@ -384,8 +383,7 @@ void FrameRenderer::tracePackets(int x0, int y0, int x1, int y1, Worker& w) {
             // Every hit known by its distance (or trusted from the buffer) is shaded with the
             // others in its pixel's lane (their shadow rays as packets); the rest are final
             // already or traced singly.
-            in.setRays(camera.position, rays);
-            in.hits = block.hit;
+            in.setRays(camera.position, rays);  // (the resolver pointed in.hits at block.hit)
             std::uint32_t cost[kLanes];
             for (std::uint32_t bits = inside; bits; bits &= bits - 1) {
                 const int k = __builtin_ctz(bits);

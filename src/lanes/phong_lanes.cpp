@@ -15,6 +15,19 @@ namespace paprsek {
 namespace HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 
+// offsetRayOrigin(p, ng, dir, scale) over one group of lanes: eps = c1 scale + c2 maxAbs(p), to
+// the side of dir.
+template <class D, class V>
+HWY_INLINE void offsetOriginLanes(D d, V px, V py, V pz, V gx, V gy, V gz, V dx, V dy, V dz,
+                                  V offScale, V offRel, V& ox, V& oy, V& oz) {
+    const V eps =
+        hn::Add(offScale, hn::Mul(offRel, hn::Max(hn::Max(hn::Abs(px), hn::Abs(py)), hn::Abs(pz))));
+    const auto ahead = hn::Ge(ops::dot3(dx, dy, dz, gx, gy, gz), hn::Zero(d));
+    ox = hn::IfThenElse(ahead, hn::Add(px, hn::Mul(eps, gx)), hn::Sub(px, hn::Mul(eps, gx)));
+    oy = hn::IfThenElse(ahead, hn::Add(py, hn::Mul(eps, gy)), hn::Sub(py, hn::Mul(eps, gy)));
+    oz = hn::IfThenElse(ahead, hn::Add(pz, hn::Mul(eps, gz)), hn::Sub(pz, hn::Mul(eps, gz)));
+}
+
 void PhongLanesKernel(const PhongLanes& p, std::uint32_t lanes, Rgb color[]) {
     const hn::ScalableTag<float> d;
     const hn::RebindToSigned<decltype(d)> di;
@@ -140,16 +153,8 @@ void LightRayLanes(PhongLanes& p, int light, const Vec3& position, float sceneSc
         const std::uint32_t okBits = (ops::bitsOf(d, ok) << g) & lanes;
         if (!okBits) continue;
         active |= okBits;
-        // offsetRayOrigin(p, ng, l, scale): eps = c1 scale + c2 maxAbs(p), to the side of l
-        const V eps = hn::Add(
-            offScale, hn::Mul(offRel, hn::Max(hn::Max(hn::Abs(px), hn::Abs(py)), hn::Abs(pz))));
-        const auto ahead = hn::Ge(ops::dot3(lx, ly, lz, gx, gy, gz), zero);
-        const V ox =
-            hn::IfThenElse(ahead, hn::Add(px, hn::Mul(eps, gx)), hn::Sub(px, hn::Mul(eps, gx)));
-        const V oy =
-            hn::IfThenElse(ahead, hn::Add(py, hn::Mul(eps, gy)), hn::Sub(py, hn::Mul(eps, gy)));
-        const V oz =
-            hn::IfThenElse(ahead, hn::Add(pz, hn::Mul(eps, gz)), hn::Sub(pz, hn::Mul(eps, gz)));
+        V ox, oy, oz;
+        offsetOriginLanes(d, px, py, pz, gx, gy, gz, lx, ly, lz, offScale, offRel, ox, oy, oz);
         const V rx = hn::Sub(Lx, ox), ry = hn::Sub(Ly, oy), rz = hn::Sub(Lz, oz);
         const V maxT = hn::Sqrt(ops::dot3(rx, ry, rz, rx, ry, rz));
         hn::StoreU(ox, d, packet.ox + g);
@@ -172,7 +177,7 @@ void MirrorRayLanes(const PhongLanes& p, std::uint32_t lanes, float sceneScale, 
     using V = hn::Vec<decltype(d)>;
     const size_t N = hn::Lanes(d);
     const std::uint32_t group = N >= 32 ? ~0u : (1u << N) - 1u;
-    const V zero = hn::Zero(d), one = hn::Set(d, 1.0f), two = hn::Set(d, 2.0f);
+    const V one = hn::Set(d, 1.0f), two = hn::Set(d, 2.0f);
     const V offScale = hn::Set(d, kRayOffsetScale * sceneScale),
             offRel = hn::Set(d, kRayOffsetRelative);
     for (size_t g = 0; g < size_t(kPhongLanes); g += N) {
@@ -192,18 +197,11 @@ void MirrorRayLanes(const PhongLanes& p, std::uint32_t lanes, float sceneScale, 
                 pz = hn::LoadU(d, p.pz + g);
         const V gx = hn::LoadU(d, p.gx + g), gy = hn::LoadU(d, p.gy + g),
                 gz = hn::LoadU(d, p.gz + g);
-        const V eps = hn::Add(
-            offScale, hn::Mul(offRel, hn::Max(hn::Max(hn::Abs(px), hn::Abs(py)), hn::Abs(pz))));
-        const auto ahead = hn::Ge(ops::dot3(mx, my, mz, gx, gy, gz), zero);
-        hn::StoreU(
-            hn::IfThenElse(ahead, hn::Add(px, hn::Mul(eps, gx)), hn::Sub(px, hn::Mul(eps, gx))), d,
-            out.ox + g);
-        hn::StoreU(
-            hn::IfThenElse(ahead, hn::Add(py, hn::Mul(eps, gy)), hn::Sub(py, hn::Mul(eps, gy))), d,
-            out.oy + g);
-        hn::StoreU(
-            hn::IfThenElse(ahead, hn::Add(pz, hn::Mul(eps, gz)), hn::Sub(pz, hn::Mul(eps, gz))), d,
-            out.oz + g);
+        V ox, oy, oz;
+        offsetOriginLanes(d, px, py, pz, gx, gy, gz, mx, my, mz, offScale, offRel, ox, oy, oz);
+        hn::StoreU(ox, d, out.ox + g);
+        hn::StoreU(oy, d, out.oy + g);
+        hn::StoreU(oz, d, out.oz + g);
         hn::StoreU(mx, d, out.dx + g);
         hn::StoreU(my, d, out.dy + g);
         hn::StoreU(mz, d, out.dz + g);

@@ -60,8 +60,8 @@ struct alignas(64) MirrorRays {
 };
 void mirrorRayLanes(const PhongLanes& p, std::uint32_t lanes, float sceneScale, MirrorRays& out);
 
-// The box of the points (px, py, pz) of the lanes in `lanes`, a run from lane 0; an empty box
-// (lo above hi) where there are none. A NaN coordinate is left out (its point makes no shadow
+// The box of the points (px, py, pz) of the lanes in `lanes`; an empty box (lo above hi) where
+// there are none. A NaN coordinate is left out (its point makes no shadow
 // ray).
 void pointBoxLanes(const PhongLanes& p, std::uint32_t lanes, float lo[3], float hi[3]);
 

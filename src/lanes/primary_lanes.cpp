@@ -212,13 +212,13 @@ namespace paprsek {
 HWY_EXPORT(PrimaryRayLanes);
 HWY_EXPORT(PrimaryPlaneLanes);
 HWY_EXPORT(PrimarySphereLanes);
-HWY_EXPORT(PrimaryPlaneTake);
 HWY_EXPORT(PrimaryClosestStart);
+HWY_EXPORT(PrimaryPlaneTake);
+HWY_EXPORT(PrimarySphereTake);
 
 void primaryClosestStart(PrimaryClosest& c, std::uint32_t active) {
     HWY_DYNAMIC_DISPATCH(PrimaryClosestStart)(c, active);
 }
-HWY_EXPORT(PrimarySphereTake);
 
 void primaryPlaneTake(const Vec3& n, float numerator, const float dx[], const float dy[],
                       const float dz[], ObjectId id, PrimaryClosest& c) {

@@ -29,9 +29,6 @@ void primaryRayLanes(const Camera& camera, int x0, int y0, float dx[], float dy[
 std::uint32_t primaryPlaneLanes(const Vec3& n, float numerator, const float dx[], const float dy[],
                                 const float dz[], const float tMax[], float t[]);
 
-// `oc` (eye - centre) and `c` (|oc|^2 - r^2) are the sphere's per-frame constants; dx, dy, dz the
-// rays' unit directions and tMax their intervals' ends (0 for a lane without a ray). Returns the
-// lanes that hit within (0, tMax), their distances in t.
 // A packet's closest hits so far, as Tracer::closestHitsPrimaryRays keeps them: per lane the
 // object (kNoObject: none yet), its distance and tMax, the interval's end (nextUp of the
 // distance; 0 for a lane without a ray, infinity before a hit).
@@ -50,6 +47,9 @@ void primaryPlaneTake(const Vec3& n, float numerator, const float dx[], const fl
 void primarySphereTake(const Vec3& oc, float c, float radius, const float dx[], const float dy[],
                        const float dz[], ObjectId id, PrimaryClosest& closest);
 
+// `oc` (eye - centre) and `c` (|oc|^2 - r^2) are the sphere's per-frame constants; dx, dy, dz the
+// rays' unit directions and tMax their intervals' ends (0 for a lane without a ray). Returns the
+// lanes that hit within (0, tMax), their distances in t.
 std::uint32_t primarySphereLanes(const Vec3& oc, float c, float radius, const float dx[],
                                  const float dy[], const float dz[], const float tMax[], float t[]);
 

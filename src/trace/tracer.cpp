@@ -577,8 +577,9 @@ void Tracer::shadeLanes(const HitLanes& in, int depth, const float weight[], Sta
     for (int k = 0; k < kShadowLanes; ++k) otherLeaf |= std::uint32_t(in.leaf[k] != leaf0) << k;
     bool oneLeaf = !(otherLeaf & lanes);
     const bool flip0 = in.flip(first);
-    for (std::uint32_t m = in.fullHits & lanes; m && oneLeaf; m &= m - 1)
-        oneLeaf = in.hits[__builtin_ctz(m)].flip == flip0;
+    if (in.fullHits & lanes)  // (only a full hit can be flipped)
+        for (std::uint32_t m = lanes; m && oneLeaf; m &= m - 1)
+            oneLeaf = in.flip(__builtin_ctz(m)) == flip0;
     std::uint32_t kernelLanes = 0;
     if (oneLeaf) {
         if (std::uint32_t* kind = laneShape(first, *leaf0, flip0)) {
@@ -621,8 +622,9 @@ void Tracer::shadeLanes(const HitLanes& in, int depth, const float weight[], Sta
     // the lanes.
     Scratch<SurfacePoint, kShadowLanes> sp;
     std::uint32_t material[kShadowLanes];
-    std::uint32_t pointed = ~laneSurfaces;  // lanes whose sp[] is written
-    if (oneLeaf && laneSurfaces) {
+    std::uint32_t pointed = ~laneSurfaces;               // lanes whose sp[] is written
+    const bool oneKernelLeaf = oneLeaf && laneSurfaces;  // then laneSurfaces == lanes
+    if (oneKernelLeaf) {
         std::fill(material, material + kShadowLanes, leaf0->material);
     } else {
         for (std::uint32_t m = laneSurfaces; m; m &= m - 1)
@@ -651,28 +653,28 @@ void Tracer::shadeLanes(const HitLanes& in, int depth, const float weight[], Sta
     };
     for (std::uint32_t m = lanes & ~laneSurfaces; m; m &= m - 1) {
         const int k = __builtin_ctz(m);
-        {
-            // surfaceAt, and the side seen as the kernel gives it for its lanes.
-            const Ray ray = in.ray(k);
-            surface(ray, in.hit(k), sp[k]);
-            if (sp[k].tint != Rgb(1.0f)) tinted |= 1u << k;
-            const bool out = glm::dot(ray.dir, sp[k].ng) < 0.0f;
-            outside |= std::uint32_t(out) << k;
-            const Vec3 n = out ? sp[k].n : -sp[k].n;
-            const Vec3 toEye = -ray.dir;
-            const Vec3 ng = out ? sp[k].ng : -sp[k].ng;
-            ph.nx[k] = n.x, ph.ny[k] = n.y, ph.nz[k] = n.z;
-            ph.px[k] = sp[k].p.x, ph.py[k] = sp[k].p.y, ph.pz[k] = sp[k].p.z;
-            ph.gx[k] = ng.x, ph.gy[k] = ng.y, ph.gz[k] = ng.z;
-            ph.ex[k] = toEye.x, ph.ey[k] = toEye.y, ph.ez[k] = toEye.z;
-            material[k] = sp[k].material;
-        }
+        // surfaceAt, and the side seen as the kernel gives it for its lanes.
+        const Ray ray = in.ray(k);
+        surface(ray, in.hit(k), sp[k]);
+        if (sp[k].tint != Rgb(1.0f)) tinted |= 1u << k;
+        const bool out = glm::dot(ray.dir, sp[k].ng) < 0.0f;
+        outside |= std::uint32_t(out) << k;
+        const Vec3 n = out ? sp[k].n : -sp[k].n;
+        const Vec3 toEye = -ray.dir;
+        const Vec3 ng = out ? sp[k].ng : -sp[k].ng;
+        ph.nx[k] = n.x, ph.ny[k] = n.y, ph.nz[k] = n.z;
+        ph.px[k] = sp[k].p.x, ph.py[k] = sp[k].p.y, ph.pz[k] = sp[k].p.z;
+        ph.gx[k] = ng.x, ph.gy[k] = ng.y, ph.gz[k] = ng.z;
+        ph.ex[k] = toEye.x, ph.ey[k] = toEye.y, ph.ez[k] = toEye.z;
+        material[k] = sp[k].material;
     }
+    // Any lane's texture coordinates.
+    auto uvOf = [&](int k) { return laneSurfaces >> k & 1u ? laneUv(k) : sp[k].uv; };
     // shadeSurface's direct part up to the lights: the texel and the material's terms. One
     // material for the whole packet is the usual case (a tile on one object), filled as such;
     // otherwise lane by lane.
     bool oneMaterial = true;
-    if (!(oneLeaf && laneSurfaces))
+    if (!oneKernelLeaf)
         for (std::uint32_t m = lanes; m; m &= m - 1)
             oneMaterial &= material[__builtin_ctz(m)] == material[first];
     auto isImage = [&](int texture) {
@@ -681,7 +683,7 @@ void Tracer::shadeLanes(const HitLanes& in, int depth, const float weight[], Sta
     auto texel = [&](int k, int texture) {  // image textures are read below, over lanes
         Rgb tex(1.0f);
         if (isImage(texture)) {
-            const Vec2 uv = laneSurfaces >> k & 1u ? laneUv(k) : sp[k].uv;
+            const Vec2 uv = uvOf(k);
             u[k] = uv.x;
             v[k] = uv.y;
         } else if (texture >= 0) {
@@ -712,7 +714,7 @@ void Tracer::shadeLanes(const HitLanes& in, int depth, const float weight[], Sta
             } else {
                 for (std::uint32_t m = lanes; m; m &= m - 1) {
                     const int k = __builtin_ctz(m);
-                    const Vec2 uv = laneSurfaces >> k & 1u ? laneUv(k) : sp[k].uv;
+                    const Vec2 uv = uvOf(k);
                     u[k] = uv.x;
                     v[k] = uv.y;
                 }
