@@ -97,6 +97,7 @@ struct Config {
     bool primaryOnly = false, packets = false;  // primary rays only: own BVH, or Embree x16
     bool shadowOnly = false;   // the primary hits' shadow rays only (packets: Embree's x16)
     bool meshSpheres = false;  // the ID pass draws icospheres, not impostors
+    bool inFlight = false;     // each frame queues the next one's ID pass before its trace
 
     FrameSetup apply(FrameSetup s, float tessError) const {
         FrameOptions& f = s.frame;
@@ -266,7 +267,7 @@ Record Bench::run(const std::string& sceneName, const std::shared_ptr<const Scen
             t.traceMs = shadowRays(pipeline, c, packets, shadows);
             if (timed) rays.shadow += shadowCount;
         } else {
-            pipeline.render();
+            pipeline.render(c.inFlight ? &pipeline.camera() : nullptr);
             t = pipeline.times();
             if (timed) rays += pipeline.stats().rays;
         }
@@ -334,10 +335,13 @@ const char* const kConfigs[] = {"trace",
                                 "id-fallback",
                                 "id-exact",
                                 "id-exact --tess auto",
+                                "id-exact in flight",
                                 "subsample 20x15",
                                 "subsample 80x60",
+                                "subsample 80x60 in flight",
                                 "subsample 32",
                                 "subsample 8",
+                                "subsample 8 in flight",
                                 "primary rays",
                                 "embree",
                                 "embree primary rays x16",
@@ -365,6 +369,10 @@ std::vector<Config> sceneConfigs(bool gl, int w, int h) {
         meshes.primary = PrimaryMode::IdExact;
         meshes.meshSpheres = true;
         configs.push_back(meshes);
+        Config inFlight = named("id-exact in flight");
+        inFlight.primary = PrimaryMode::IdExact;
+        inFlight.inFlight = true;
+        configs.push_back(inFlight);
         // The thesis's grids of a 640x480 image: 32- and 8-pixel squares, named as the render
         // flag that gives them at this size.
         for (auto [grid, px] : {std::pair{"20x15", "32"}, std::pair{"80x60", "8"}}) {
@@ -373,6 +381,11 @@ std::vector<Config> sceneConfigs(bool gl, int w, int h) {
             c.primary = PrimaryMode::IdExact;
             c.grid = px;
             configs.push_back(c);
+            if (c.grid == "8") {
+                c.name += " in flight";
+                c.inFlight = true;
+                configs.push_back(c);
+            }
         }
     }
     Config primary = named("primary rays");

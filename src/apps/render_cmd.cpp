@@ -135,13 +135,13 @@ void printSummary(const RenderArgs& args, const FramePipeline& pipeline, const F
         if (pipeline.plan().walkedNodes > 0)
             std::snprintf(walk, sizeof walk, " planned over %zu BVH nodes",
                           pipeline.plan().walkedNodes);
-        std::snprintf(buf, sizeof buf,
-                      " via %s (id pass %.1f ms, readback %.2f ms, %zu triangles%s; %llu "
-                      "trusted, %llu fallen back, %llu re-traced)",
-                      pipeline.idSourceName().c_str(), t.idMs, t.readbackMs,
-                      pipeline.plan().triangles, walk, (unsigned long long)st.primary.trusted,
-                      (unsigned long long)st.primary.fallback,
-                      (unsigned long long)st.primary.retraced);
+        std::snprintf(
+            buf, sizeof buf,
+            " via %s (id pass %.1f ms%s, readback %.2f ms, %zu triangles%s; %llu "
+            "trusted, %llu fallen back, %llu re-traced)",
+            pipeline.idSourceName().c_str(), t.idMs, pipeline.times().inFlight ? " in flight" : "",
+            t.readbackMs, pipeline.plan().triangles, walk, (unsigned long long)st.primary.trusted,
+            (unsigned long long)st.primary.fallback, (unsigned long long)st.primary.retraced);
         primary += buf;
     }
     if (opt.grid.enabled())
@@ -246,7 +246,9 @@ int run(const RenderArgs& args) {
         for (int f = 0; f < args.frames; ++f) {
             t0 = StageClock::now();
             inFrame.store(true);
-            pipeline.render();
+            // The frames share one camera: the next one's ID pass is queued behind this trace.
+            const bool another = setup.framesInFlight != FramesInFlight::Off && f + 1 < args.frames;
+            pipeline.render(another ? &pipeline.camera() : nullptr);
             inFrame.store(false);
             done.store(f + 1);
             if (f == 0) stages.firstMs = msSince(t0);

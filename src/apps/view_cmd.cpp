@@ -277,6 +277,12 @@ class Viewer {
     double scriptDragX_ = 0.0, scriptDragY_ = 0.0;  // a scripted drag, applied by move()
     bool dragging_ = false;
 
+    // The camera whose ID pass the last frame queued (frames in flight), and whether it did.
+    Camera queued_;
+    bool queuedValid_ = false;
+    bool finalFrame_ = false;  // the last of --frames: shown at its own camera
+    bool softwareGl_ = false;  // the window's GL runs on the CPU (llvmpipe)
+
     // Timings of the last frame and the fps over the last second.
     double idMs_ = 0.0, traceMs_ = 0.0, presentMs_ = 0.0, fps_ = 0.0;
     std::deque<double> frameTimes_;
@@ -545,10 +551,22 @@ void Viewer::frame(double dt) {
         animation_->apply(time_, *scene_);
         pipeline_->sceneChanged();
     }
-    pipeline_->setCamera(Camera::fromDesc(camera_, w, h));
+    // Frames in flight: a frame shows the camera of the loop before, whose ID pass was queued
+    // then, and queues the pass of the camera now (one frame of latency); the last frame of
+    // --frames shows its own camera, and an animated scene draws each frame's pass in the frame
+    // (the scene moves in place between frames). At rest the two cameras are one.
+    const Camera now = Camera::fromDesc(camera_, w, h);
+    const FramesInFlight mode = pipeline_->setup().framesInFlight;
+    const bool inFlight =
+        (mode == FramesInFlight::On || (mode == FramesInFlight::Auto && !softwareGl_)) &&
+        !animate_ && !finalFrame_;
+    const bool delayed = inFlight && queuedValid_ && queued_.width == w && queued_.height == h;
+    pipeline_->setCamera(delayed ? queued_ : now);
     const bool refined = refineAtRest();
     if (!refined) {
-        pipeline_->render();
+        pipeline_->render(inFlight ? &now : nullptr);
+        queued_ = now;
+        queuedValid_ = inFlight;
         stats_ = pipeline_->stats();
         idMs_ = pipeline_->times().idMs + pipeline_->times().readbackMs;
         traceMs_ = pipeline_->times().traceMs;
@@ -622,7 +640,8 @@ void Viewer::drawOsd() {
     else
         lines.push_back("subsampling off");
     lines.push_back("frame " + fixedNumber(idMs_ + traceMs_ + presentMs_, 1) + " ms: id pass " +
-                    fixedNumber(idMs_, 1) + ", trace " + fixedNumber(traceMs_, 1) + ", present " +
+                    fixedNumber(idMs_, 1) + (pipeline_->times().inFlight ? " in flight" : "") +
+                    ", trace " + fixedNumber(traceMs_, 1) + ", present " +
                     fixedNumber(presentMs_, 1));
     const double mrays = traceMs_ > 0 ? double(stats_.rays.total()) / (traceMs_ * 1000.0) : 0.0;
     lines.push_back(fixedNumber(mrays, 2) + " Mrays/s, " + std::to_string(stats_.rays.total()) +
@@ -757,6 +776,7 @@ void Viewer::open() {
     glfwSetDropCallback(window_->handle(), onDrop);
     glfwSwapInterval(0);
     glRenderer_ = currentGlInfo().renderer;
+    softwareGl_ = softwareRenderer(glRenderer_);
     // The auto fill: gl on a GPU, the CPU's lane fill where GL itself runs on the CPU.
     if (fillAuto)
         setup_.frame.grid.fill = softwareRenderer(glRenderer_) ? GridFill::Cpu : GridFill::Gl;
@@ -802,6 +822,7 @@ int Viewer::run() {
         }
         move(dt);
         const auto frameStart = std::chrono::steady_clock::now();
+        finalFrame_ = args_.frames > 0 && n + 1 >= args_.frames;
         frame(dt);
         if (args_.frames > 0) {
             frameMs_.push_back(std::chrono::duration<double, std::milli>(

@@ -24,17 +24,22 @@ void primaryHits(const Tracer& tracer, ThreadPool& pool, std::vector<ObjectId>& 
     });
 }
 
-void CpuIdSource::render(const Camera& camera, const ProxyPlan&, IdBuffer& out) {
+void CpuIdSource::submit(const Camera& camera, const ProxyPlan&) {
     auto start = std::chrono::steady_clock::now();
-    out.resize(camera.width, camera.height);
     if (!tracer_) tracer_ = std::make_unique<Tracer>(scene_, TraceOptions{});
     Tracer& tracer = *tracer_;
     tracer.setCamera(camera);
     primaryHits(tracer, pool_, hits_);
-    std::copy(hits_.begin(), hits_.end(), out.ids.begin());
+    width_ = camera.width;
+    height_ = camera.height;
     stats_ = IdPassStats{};
-    stats_.renderMs =
+    stats_.submitMs = stats_.renderMs =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+void CpuIdSource::collect(IdBuffer& out) {
+    out.resize(width_, height_);
+    std::copy(hits_.begin(), hits_.end(), out.ids.begin());
 }
 
 }  // namespace paprsek

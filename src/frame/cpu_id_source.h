@@ -20,7 +20,9 @@ class CpuIdSource : public IdSource {
   public:
     // The plan is not needed: every primary ray is traced against the scene.
     CpuIdSource(const Scene& scene, ThreadPool& pool) : scene_(scene), pool_(pool) {}
-    void render(const Camera& camera, const ProxyPlan& plan, IdBuffer& out) override;
+    // The rays are traced in submit, on the pool the trace uses too.
+    void submit(const Camera& camera, const ProxyPlan& plan) override;
+    void collect(IdBuffer& out) override;
     std::string name() const override { return "cpu"; }
 
   private:
@@ -29,6 +31,7 @@ class CpuIdSource : public IdSource {
     // Kept between frames: building a tracer allocates its per-object constants.
     std::unique_ptr<Tracer> tracer_;
     std::vector<ObjectId> hits_;
+    int width_ = 0, height_ = 0;
 };
 
 }  // namespace paprsek

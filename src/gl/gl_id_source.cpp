@@ -40,7 +40,8 @@ Mat4 clipFromEye(const Camera& cam, float nearPlane) {
 
 }  // namespace
 
-GlIdSource::GlIdSource(const std::string& shaderDir) {
+GlIdSource::GlIdSource(const std::string& shaderDir, bool readInSubmit)
+    : readInSubmit_(readInSubmit) {
     program_ = compileProgram("id.vert", "id.frag", shaderDir);
     clipFromWorldLoc_ = glGetUniformLocation(program_, "clipFromWorld");
     impostorProgram_ = compileProgram("impostor.vert", "impostor.frag", shaderDir);
@@ -57,8 +58,10 @@ GlIdSource::~GlIdSource() {
         GLuint buffers[3] = {g.vertices, g.indices, g.instances};
         glDeleteBuffers(3, buffers);
     }
+    if (fence_) glDeleteSync(static_cast<GLsync>(fence_));
     if (colour_) glDeleteTextures(1, &colour_);
     if (depth_) glDeleteRenderbuffers(1, &depth_);
+    if (pack_) glDeleteBuffers(1, &pack_);
     glDeleteFramebuffers(1, &fbo_);
     glDeleteProgram(program_);
     glDeleteProgram(impostorProgram_);
@@ -79,9 +82,14 @@ void GlIdSource::resize(int width, int height) {
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_);
     if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
         throw Error("GL: the ID framebuffer (R32UI + DEPTH32F) is incomplete");
+    if (!pack_) glGenBuffers(1, &pack_);
+    glBindBuffer(GL_PIXEL_PACK_BUFFER, pack_);
+    glBufferData(GL_PIXEL_PACK_BUFFER,
+                 GLsizeiptr(size_t(width) * size_t(height) * sizeof(std::uint32_t)), nullptr,
+                 GL_STREAM_READ);
+    glBindBuffer(GL_PIXEL_PACK_BUFFER, 0);
     width_ = width;
     height_ = height;
-    readback_.assign(size_t(width) * size_t(height), 0u);
 }
 
 GlIdSource::Group& GlIdSource::group(const ProxyPart& part) {
@@ -149,7 +157,17 @@ GlIdSource::Group& GlIdSource::group(const ProxyPart& part) {
     return groups_.emplace(key, std::move(g)).first->second;
 }
 
-void GlIdSource::render(const Camera& camera, const ProxyPlan& plan, IdBuffer& out) {
+void GlIdSource::readIntoPackBuffer(int width, int height) {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
+    glReadBuffer(GL_COLOR_ATTACHMENT0);
+    glPixelStorei(GL_PACK_ALIGNMENT, 4);
+    glBindBuffer(GL_PIXEL_PACK_BUFFER, pack_);
+    glReadPixels(0, 0, width, height, GL_RED_INTEGER, GL_UNSIGNED_INT, nullptr);
+    glBindBuffer(GL_PIXEL_PACK_BUFFER, 0);
+}
+
+void GlIdSource::submit(const Camera& camera, const ProxyPlan& plan) {
+    if (fence_) throw Error("GL: an ID pass was submitted while one was in flight");
     auto start = Clock::now();
     resize(camera.width, camera.height);
     for (auto& [key, g] : groups_) g.batch.clear();
@@ -200,22 +218,56 @@ void GlIdSource::render(const Camera& camera, const ProxyPlan& plan, IdBuffer& o
                                 GLsizei(g.batch.size()));
     }
     glBindVertexArray(0);
-    glFinish();
-    stats_.renderMs = msSince(start);
-    stats_.triangles = plan.triangles;
-
-    auto readStart = Clock::now();
-    glReadBuffer(GL_COLOR_ATTACHMENT0);
-    glPixelStorei(GL_PACK_ALIGNMENT, 4);
-    glReadPixels(0, 0, camera.width, camera.height, GL_RED_INTEGER, GL_UNSIGNED_INT,
-                 readback_.data());
+    // On a GPU the copy into the pack buffer is queued behind the draw, and the fence follows
+    // both; where GL runs on the CPU the copy is done at once by the calling thread, waiting for
+    // the draw, so there it is left to collect.
+    if (readInSubmit_) readIntoPackBuffer(camera.width, camera.height);
     if (GLenum e = glGetError(); e != GL_NO_ERROR)
         throw Error("GL: the ID pass failed (error 0x" + std::to_string(e) + ")");
+    fence_ = glFenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0);
+    glFlush();
+    passWidth_ = camera.width;
+    passHeight_ = camera.height;
+    stats_ = IdPassStats{};
+    stats_.submitMs = msSince(start);
+    stats_.triangles = plan.triangles;
+}
+
+void GlIdSource::collect(IdBuffer& out) {
+    if (!fence_) throw Error("GL: no ID pass to collect");
+    auto waitStart = Clock::now();
+    GLsync fence = static_cast<GLsync>(fence_);
+    fence_ = nullptr;
+    GLenum waited = GL_TIMEOUT_EXPIRED;
+    // Flushed in submit already; a second of waits at a time, so that a lost context cannot hang.
+    for (int i = 0; i < 60 && waited == GL_TIMEOUT_EXPIRED; ++i)
+        waited = glClientWaitSync(fence, 0, GLuint64(1000000000));
+    glDeleteSync(fence);
+    if (waited != GL_ALREADY_SIGNALED && waited != GL_CONDITION_SATISFIED)
+        throw Error("GL: the ID pass did not finish (fence wait 0x" + std::to_string(waited) + ")");
+    stats_.renderMs = stats_.submitMs + msSince(waitStart);
+
+    auto readStart = Clock::now();
+    const int w = passWidth_, h = passHeight_;
+    if (!readInSubmit_) readIntoPackBuffer(w, h);
+    glBindBuffer(GL_PIXEL_PACK_BUFFER, pack_);
+    const auto* ids = static_cast<const std::uint32_t*>(glMapBufferRange(
+        GL_PIXEL_PACK_BUFFER, 0, GLsizeiptr(size_t(w) * size_t(h) * sizeof(std::uint32_t)),
+        GL_MAP_READ_BIT));
+    if (!ids) {
+        glBindBuffer(GL_PIXEL_PACK_BUFFER, 0);
+        throw Error("GL: the ID buffer could not be mapped (error 0x" +
+                    std::to_string(glGetError()) + ")");
+    }
     // GL's row 0 is the bottom row; the ID buffer's is the top. Flipped here, once.
-    out.resize(camera.width, camera.height);
-    const size_t w = size_t(camera.width);
-    for (int y = 0; y < camera.height; ++y)
-        std::copy_n(&readback_[size_t(camera.height - 1 - y) * w], w, &out.ids[size_t(y) * w]);
+    out.width = w;
+    out.height = h;
+    out.ids.resize(size_t(w) * size_t(h));
+    const size_t sw = size_t(w);
+    for (int y = 0; y < h; ++y)
+        std::copy_n(&ids[size_t(h - 1 - y) * sw], sw, &out.ids[size_t(y) * sw]);
+    glUnmapBuffer(GL_PIXEL_PACK_BUFFER);
+    glBindBuffer(GL_PIXEL_PACK_BUFFER, 0);
     stats_.readbackMs = msSince(readStart);
 }
 

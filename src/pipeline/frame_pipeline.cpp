@@ -105,7 +105,8 @@ void FramePipeline::buildGl() {
     if (needsIdPass(setup_, check_) && !idSource_) {
         // With a context, a shader or GL failure is an error, not a reason to fall back.
         if (gl_) {
-            idSource_ = std::make_unique<GlIdSource>(setup_.shaderDir);
+            idSource_ = std::make_unique<GlIdSource>(setup_.shaderDir,
+                                                     !softwareRenderer(currentGlInfo().renderer));
             idSourceName_ = glName_.empty() ? "gl" : glName_;
         } else {
             idSource_ = std::make_unique<CpuIdSource>(*scene_, renderer_->pool());
@@ -130,19 +131,43 @@ bool FramePipeline::glFill() const {
     return grid.enabled() && grid.fill == GridFill::Gl;
 }
 
-void FramePipeline::render() {
+void FramePipeline::dropQueued() {
+    if (!queued_) return;
+    queued_ = false;
+    IdBuffer stale;
+    idSource_->collect(stale);
+}
+
+void FramePipeline::render(const Camera* next) {
     times_ = FrameTimes{};
     idPassRan_ = needsIdPass(setup_, check_);
-    if (idPassRan_) {
-        // The grid reads the buffer's IDs to find uniform squares: there every object is drawn.
+    // The grid reads the buffer's IDs to find uniform squares: there every object is drawn.
+    const bool smallTraced =
+        setup_.frame.primary == PrimaryMode::IdExact && !setup_.frame.grid.enabled();
+    if (queued_ && (!idPassRan_ || !(queuedCamera_ == camera_))) dropQueued();
+    if (queued_) {
+        queued_ = false;
+        idSource_->collect(ids_);
+        std::swap(plan_, queuedPlan_);
+        const IdPassStats& st = idSource_->stats();
+        times_.idMs = st.renderMs - st.submitMs;  // the wait; the submission was the last frame's
+        times_.readbackMs = st.readbackMs;
+        times_.inFlight = true;
+    } else if (idPassRan_) {
         const auto planStart = std::chrono::steady_clock::now();
-        planProxies(*scene_, camera_, setup_.tess, plan_,
-                    setup_.frame.primary == PrimaryMode::IdExact && !setup_.frame.grid.enabled(),
-                    &renderer_->pool());
+        planProxies(*scene_, camera_, setup_.tess, plan_, smallTraced, &renderer_->pool());
         const double planMs = msSince(planStart);
         idSource_->render(camera_, plan_, ids_);
         times_.idMs = planMs + idSource_->stats().renderMs;
         times_.readbackMs = idSource_->stats().readbackMs;
+    }
+    if (next && idPassRan_ && idSource_->overlaps()) {
+        const auto planStart = std::chrono::steady_clock::now();
+        planProxies(*scene_, *next, setup_.tess, queuedPlan_, smallTraced, &renderer_->pool());
+        idSource_->submit(*next, queuedPlan_);
+        queued_ = true;
+        queuedCamera_ = *next;
+        times_.idMs += msSince(planStart);
     }
     renderer_->render(idPassRan_ ? &ids_ : nullptr, &plan_);
     times_.traceMs = renderer_->stats().traceMs;
@@ -159,6 +184,7 @@ const Image& FramePipeline::image() const {
 
 void FramePipeline::reconfigure(const FrameSetup& setup) {
     const FrameSetup next = withFill(setup, gl_);
+    if (!(next.frame == setup_.frame) || !(next.tess == setup_.tess)) dropQueued();
     selectSimd(next.simd);
     FrameOptions withOldGrid = next.frame;
     withOldGrid.grid = setup_.frame.grid;
@@ -174,6 +200,7 @@ void FramePipeline::reconfigure(const FrameSetup& setup) {
 }
 
 void FramePipeline::setScene(std::shared_ptr<const Scene> scene) {
+    dropQueued();
     scene_ = std::move(scene);
     queries_.reset();
     idSource_.reset();

@@ -19,11 +19,17 @@ class GlPresenter;
 class RayQueries;
 
 // The phases of the last frame, in milliseconds.
+//
+// With frames in flight (render(next)) the ID pass that a frame uses was drawn while the frame
+// before it traced, and the frame queues the next one's: its idMs is then what the pass cost
+// this frame's caller -- the next pass's plan and submission and the wait for this one's -- and
+// the phases still add up to the frame's time.
 struct FrameTimes {
     double idMs = 0.0;        // the ID pass: its proxy plan and its draw (or the CPU ID source)
     double readbackMs = 0.0;  // the ID buffer's readback
     double traceMs = 0.0;     // FrameRenderer: primary rays, shading, the grid
     double presentMs = 0.0;   // the gl fill's upload, draw and readback
+    bool inFlight = false;    // this frame's ID pass was queued during the frame before
     double total() const { return idMs + readbackMs + traceMs + presentMs; }
 };
 
@@ -60,13 +66,23 @@ class FramePipeline {
     void setCamera(const Camera& camera);
     const Camera& camera() const { return camera_; }
     // Proxies, ID pass, trace and (headless) composition of one frame.
-    void render();
+    //
+    // Frames in flight: with `next` (the camera of the frame to come, and the scene as it is
+    // now), the next frame's ID pass is planned and queued before this frame's trace, where the
+    // ID source can run it meanwhile (GL: IdSource::overlaps); the next render() uses it if its
+    // camera is still `next` and neither the scene nor the setup changed in between, and draws
+    // its own pass otherwise. The frame is the same either way; on a GPU the pass then costs
+    // the trace nothing, on llvmpipe its threads share the tracer's cores.
+    void render(const Camera* next = nullptr);
 
     // Between frames: the setup changed (the viewer's keys, a resize). The grid alone changes in
     // place; anything else of the frame builds a new FrameRenderer; GL objects are kept.
     void reconfigure(const FrameSetup& setup);
-    // The scene's objects moved (animation).
-    void sceneChanged() { renderer_->sceneChanged(); }
+    // The scene's objects moved (animation); a pass queued for the next frame drew them before.
+    void sceneChanged() {
+        dropQueued();
+        renderer_->sceneChanged();
+    }
     // Another scene (the viewer's reload): GL objects keyed by its meshes start afresh.
     void setScene(std::shared_ptr<const Scene> scene);
 
@@ -91,6 +107,8 @@ class FramePipeline {
   private:
     void buildRenderer();
     void buildGl();
+    // Collects a queued pass and forgets it (the scene, the setup or the source changed).
+    void dropQueued();
 
     std::shared_ptr<const Scene> scene_;
     FrameSetup setup_;
@@ -106,6 +124,10 @@ class FramePipeline {
     std::unique_ptr<GlPresenter> presenter_;
     IdBuffer ids_;
     ProxyPlan plan_;
+    // The pass queued for the next frame: its camera, its plan and the plan's time.
+    bool queued_ = false;
+    Camera queuedCamera_;
+    ProxyPlan queuedPlan_;
     Image composed_;
     FrameTimes times_;
     bool idPassRan_ = false;

@@ -133,6 +133,12 @@ void bindHybridSettings(CLI::App& cmd, FrameSettings& s, const std::string& grou
            "shadow, highlight or texture step to a neighbour); the rest keep one ray, through "
            "--primary")
         ->group(group);
+    opt("--frames-in-flight", s.framesInFlight,
+        "Of several frames (render --frames, view): on queues each frame's ID pass while the "
+        "frame before traces, off draws it in its own frame; auto: on, but in the viewer only on "
+        "a GPU (a frame of latency, which on a software GL buys nothing)")
+        ->capture_default_str()
+        ->check(CLI::IsMember({"auto", "on", "off"}));
     opt("--camera", s.camera,
         "The camera as JSON, e.g. the line the viewer's C key prints: {\"position\": [0, 1, -6], "
         "\"look_at\": [0, 0, 0], \"up\": [0, 1, 0], \"fov\": 45}");
@@ -301,6 +307,9 @@ FrameSetup resolveUnprefixed(const FrameSettings& s, int sceneWidth, int sceneHe
     if (s.embree) throw Error("--embree: this build has no Embree (libembree-dev)");
 #endif
     setup.embree = s.embree;
+    setup.framesInFlight = s.framesInFlight == "on"    ? FramesInFlight::On
+                           : s.framesInFlight == "off" ? FramesInFlight::Off
+                                                       : FramesInFlight::Auto;
     setup.shaderDir = s.shaderDir;
     setup.camera = parseCameraEdit(s);
     return setup;

@@ -5,6 +5,7 @@
 // whichever subcommand took the option.
 #pragma once
 
+#include <cstdint>
 #include <string>
 
 #include "frame/frame_renderer.h"
@@ -38,6 +39,7 @@ struct FrameSettings {
     int pixelSize = 1;
     int spp = 1;
     bool adaptiveSpp = false;
+    std::string framesInFlight = "auto";
     bool embree = false;
     std::string shaderDir;
     // The camera: --camera takes the JSON the viewer's C key prints (the whole camera but its
@@ -56,6 +58,8 @@ struct CameraEdit {
     bool any() const { return replace || eye || lookAt || up || fov > 0.0f; }
 };
 
+enum class FramesInFlight : std::uint8_t { Auto, On, Off };
+
 // The resolved form: what the frame pipeline runs.
 struct FrameSetup {
     FrameOptions frame;
@@ -63,6 +67,10 @@ struct FrameSetup {
     std::string gl = "auto";  // auto, egl, osmesa (GlBackend's names)
     bool fillAuto = true;     // the grid's fill is gl on a GPU's context, else cpu
     bool embree = false;      // closest hits and shadow rays through the Embree peer
+    // Of a run of frames, each queues the next one's ID pass before its own trace
+    // (FramePipeline::render(next)); off: each frame draws its own; auto: the subcommand decides
+    // where it pays (render --frames: always; view: on a GPU, docs/performance.md).
+    FramesInFlight framesInFlight = FramesInFlight::Auto;
     std::string shaderDir;
     CameraEdit camera;
     std::string simd = "auto";  // the lane kernels' target (lanes/simd.h), checked by resolve

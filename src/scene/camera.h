@@ -17,6 +17,7 @@ struct Camera {
     int height = 480;
 
     static Camera fromDesc(const CameraDesc& d, int width, int height);
+    bool operator==(const Camera&) const = default;
 
     // Unnormalised direction through image point (px, py) in pixels.
     Vec3 rayDirection(float px, float py) const {

@@ -27,6 +27,7 @@
 #include "pipeline/frame_pipeline.h"
 #include "pipeline/frame_settings.h"
 #include "platform/gl_context.h"
+#include "scene/animation.h"
 
 #include "test_util.h"
 
@@ -681,6 +682,34 @@ TEST_F(Cli, RenderThroughEmbreeGivesTheOwnTracersImage) {
     EXPECT_EQ(r.exitCode, 1) << r.output;
     EXPECT_NE(r.output.find("this build has no Embree"), std::string::npos) << r.output;
 #endif
+}
+
+// render --frames queues each frame's ID pass behind the frame before (its summary says so
+// where the pass is GL's), and the image is the frame drawn alone. The viewer's frames in
+// flight show a camera a frame late and the last frame at its own camera: a scripted walk ends
+// on the same image with them on and off (the on-screen display, whose timings differ, hidden).
+TEST_F(Cli, FramesInFlightChangeNoImage) {
+    const std::string size = " --size 160x120 ";
+    ASSERT_EQ(run("render" + size + "-o " + path("one.png")).exitCode, 0);
+    Result on = run("render" + size + "--frames 3 -v -o " + path("on.png"));
+    Result off =
+        run("render" + size + "--frames 3 -v --frames-in-flight off -o " + path("off.png"));
+    ASSERT_EQ(on.exitCode, 0) << on.output;
+    ASSERT_EQ(off.exitCode, 0) << off.output;
+    if (on.output.find("via cpu") == std::string::npos)
+        EXPECT_NE(on.output.find("ms in flight"), std::string::npos) << on.output;
+    EXPECT_EQ(off.output.find("in flight"), std::string::npos) << off.output;
+    const Rgba8Image one = readImage8(path("one.png"));
+    EXPECT_EQ(readImage8(path("on.png")).bytes, one.bytes);
+    EXPECT_EQ(readImage8(path("off.png")).bytes, one.bytes);
+    EXPECT_NE(run("render --frames-in-flight sometimes").output.find("--frames-in-flight"),
+              std::string::npos);
+
+    const std::string walk = "view" + size + "--frames 6 --script 'o w w d d a' --screenshot ";
+    ASSERT_EQ(run(walk + path("walk_on.png") + " --frames-in-flight on", kXvfbPrefix).exitCode, 0);
+    ASSERT_EQ(run(walk + path("walk_off.png") + " --frames-in-flight off", kXvfbPrefix).exitCode,
+              0);
+    EXPECT_EQ(readImage8(path("walk_on.png")).bytes, readImage8(path("walk_off.png")).bytes);
 }
 
 TEST_F(Cli, ViewShowsTheSceneAndItsOnScreenDisplay) {
@@ -1456,6 +1485,73 @@ TEST(FrameSettings, AutoFillIsGlOnAGpuAndCpuOnASoftwareRenderer) {
     }
     FramePipeline none(scene, setup, false);
     EXPECT_EQ(none.setup().frame.grid.fill, GridFill::Cpu);
+}
+
+// Frames in flight: frames whose camera moves every frame, each queueing the next frame's ID
+// pass before its trace, are the frames drawn one at a time, in id-exact and subsampled (whose
+// squares read the IDs); a queued pass whose camera is not the next frame's, or that drew the
+// scene before it changed, is not used. Without GL the frames are drawn one at a time.
+TEST(FramePipeline, FramesInFlightAreTheFramesOfTheirOwnCameras) {
+    std::unique_ptr<GlContext> context = makeHeadlessContext("auto");
+    if (!context) GTEST_SKIP() << "no GL context can be created here";
+    auto scene = test::cachedScene(test::sourcePath("assets/scenes/scene1.json"));
+    for (const char* grid : {"", "8"}) {
+        SCOPED_TRACE(*grid ? "subsampled" : "id-exact");
+        FrameSettings s;
+        s.size = "160x120";
+        s.subsample = grid;
+        const FrameSetup setup = resolve(s, "render", 640, 480);
+        FramePipeline flight(scene, setup, true, context->name());
+        FramePipeline plain(scene, setup, true, context->name());
+        std::vector<Camera> cams;
+        for (int k = 0; k < 5; ++k) {
+            Camera c = flight.camera();
+            c.position += (0.3f * float(k)) * c.right;
+            cams.push_back(c);
+        }
+        auto same = [&](const char* what) {
+            plain.render();
+            EXPECT_EQ(flight.buffers().color.pixels(), plain.buffers().color.pixels()) << what;
+            EXPECT_EQ(flight.buffers().ids, plain.buffers().ids) << what;
+        };
+        for (size_t k = 0; k < cams.size(); ++k) {
+            flight.setCamera(cams[k]);
+            flight.render(k + 1 < cams.size() ? &cams[k + 1] : nullptr);
+            EXPECT_EQ(flight.times().inFlight, k > 0) << "frame " << k;
+            plain.setCamera(cams[k]);
+            same("a moving camera");
+        }
+        // The guess was wrong: the frame draws its own pass.
+        flight.render(&cams[0]);
+        flight.setCamera(cams[2]);
+        flight.render();
+        EXPECT_FALSE(flight.times().inFlight);
+        plain.setCamera(cams[2]);
+        same("a queued pass of another camera");
+        // The scene changed after the pass was queued (the viewer's animation moves the
+        // spheres in place).
+        auto moving = std::make_shared<Scene>(*scene);
+        const SceneAnimation animation(*moving);
+        FramePipeline animated(moving, setup, true, context->name());
+        FramePipeline still(moving, setup, true, context->name());
+        animated.setCamera(cams[2]);
+        still.setCamera(cams[2]);
+        animated.render(&cams[2]);
+        animation.apply(0.4, *moving);
+        animated.sceneChanged();
+        still.sceneChanged();
+        animated.render();
+        EXPECT_FALSE(animated.times().inFlight);
+        still.render();
+        EXPECT_EQ(animated.buffers().color.pixels(), still.buffers().color.pixels());
+        EXPECT_EQ(animated.buffers().ids, still.buffers().ids);
+        // The CPU ID source draws in the frame.
+        FramePipeline cpu(scene, setup, false);
+        cpu.setCamera(cams[1]);
+        cpu.render(&cams[1]);
+        cpu.render(&cams[1]);
+        EXPECT_FALSE(cpu.times().inFlight);
+    }
 }
 
 TEST(FrameSettings, ResolveChecksOnceAndNamesTheSubcommand) {

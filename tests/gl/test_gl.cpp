@@ -287,6 +287,46 @@ TEST(GlIdPass, RowsComeBackTopFirst) {
     EXPECT_EQ(bottom, 0u);
 }
 
+// Frames in flight: a pass is submitted, other GL work (the presenter composing a frame of
+// another size) and the plan's reuse come between, then it is collected: the IDs are those of
+// the camera it was submitted for, as a pass drawn at once gives them, with the copy of the IDs
+// queued in submit (a GPU) or made in collect (software GL). One pass is in flight at a time.
+TEST(GlIdPass, APassCollectedAfterOtherWorkIsThePassOfItsOwnCamera) {
+    REQUIRE_GL(ctx, GlBackend::Auto);
+    auto scene = test::cachedScene(shipped("scene1"));
+    const Camera a = scene->camera(160, 120);
+    Camera b = a;
+    b.position += 0.8f * b.right + 0.3f * b.up;
+    for (bool readInSubmit : {true, false}) {
+        SCOPED_TRACE(readInSubmit ? "read in submit" : "read in collect");
+        GlIdSource source("", readInSubmit);
+        EXPECT_TRUE(source.overlaps());
+        ProxyPlan plan;
+        IdBuffer atOnceA, atOnceB, got;
+        planProxies(*scene, a, ico(2), plan);
+        source.render(a, plan, atOnceA);
+        planProxies(*scene, b, ico(2), plan);
+        source.render(b, plan, atOnceB);
+        ASSERT_NE(atOnceA.ids, atOnceB.ids) << "the cameras must see different buffers";
+
+        source.submit(b, plan);
+        EXPECT_THROW(source.submit(b, plan), Error) << "a second pass while one is in flight";
+        planProxies(*scene, a, ico(2), plan);  // the plan is the caller's again
+        GlPresenter presenter;
+        Image cpu(64, 48, Rgb(0.25f)), composed;
+        presenter.compose(cpu, GridMesh{}, composed);
+        source.collect(got);
+        EXPECT_EQ(got.width, 160);
+        EXPECT_EQ(got.height, 120);
+        EXPECT_EQ(got.ids, atOnceB.ids);
+        EXPECT_THROW(source.collect(got), Error) << "nothing is in flight";
+
+        source.submit(a, plan);
+        source.collect(got);
+        EXPECT_EQ(got.ids, atOnceA.ids);
+    }
+}
+
 // id-exact against the reference, on every shipped scene and tessellation.
 class IdExactShipped : public ::testing::TestWithParam<std::string> {};
 
