@@ -141,9 +141,10 @@ void FramePipeline::dropQueued() {
 void FramePipeline::render(const Camera* next) {
     times_ = FrameTimes{};
     idPassRan_ = needsIdPass(setup_, check_);
-    // The grid reads the buffer's IDs to find uniform squares: there every object is drawn.
-    const bool smallTraced =
-        setup_.frame.primary == PrimaryMode::IdExact && !setup_.frame.grid.enabled();
+    // id-exact traces small objects over their screen rectangles (its band), so they are not
+    // drawn; the grid over id-exact splits every square the band touches, so it may leave them
+    // out too. The other modes trust the buffer: there every object is drawn.
+    const bool smallTraced = setup_.frame.primary == PrimaryMode::IdExact;
     if (queued_ && (!idPassRan_ || !(queuedCamera_ == camera_))) dropQueued();
     if (queued_) {
         queued_ = false;

@@ -776,6 +776,38 @@ TEST_P(GridGlShipped, ComposedFrameMatchesTheCpuInterpolation) {
     }
 }
 
+// The grid over id-exact takes id-exact's plan, which draws no small object (its rectangle is
+// in the band that id-exact re-traces): every square that the band touches is split, so no
+// small sphere between the corners is lost. Every pixel shows the reference's object, on the
+// sphere families whose spheres are a few pixels across, in every fill.
+TEST(GridGl, SmallObjectsLeftOutOfTheIdPassAreNotLostBetweenCorners) {
+    REQUIRE_GL(ctx, GlBackend::Auto);
+    for (const char* name : {"spheres10000", "spheres100000"}) {
+        auto scene = test::cachedScene(shipped(name));
+        FrameRenderer reference(scene, FrameOptions{});
+        const std::vector<ObjectId> exact = reference.render().ids;
+        TessOptions tess;
+        tess.impostors = true;
+        Pass p = glPass(*scene, scene->camera(), tess, true);
+        ASSERT_LT(p.plan.parts.size(), scene->objects.size() / 2)
+            << name << ": the plan must leave most small objects out";
+        ASSERT_FALSE(p.plan.smallObjects.empty()) << name;
+        for (GridFill fill : {GridFill::Cpu, GridFill::Exact}) {
+            FrameOptions opt = test::gridOptions(*scene, 8, 4, fill);
+            opt.primary = PrimaryMode::IdExact;
+            FrameRenderer r(scene, opt);
+            const FrameBuffers& b = r.render(&p.ids, &p.plan);
+            EXPECT_GT(r.stats().grid.pixels[int(SquareFill::Interpolated)] +
+                          r.stats().grid.pixels[int(SquareFill::Exact)],
+                      0u)
+                << name << ": some squares are filled";
+            size_t wrong = 0;
+            for (size_t i = 0; i < exact.size(); ++i) wrong += b.ids[i] != exact[i];
+            EXPECT_EQ(wrong, 0u) << name << " with the " << gridFillName(fill) << " fill";
+        }
+    }
+}
+
 TEST_P(GridGlShipped, ExactFillOverTheGlIdPassDiffersOnlyWhereLightKeysDiffer) {
     REQUIRE_GL(ctx, backendOf(GetParam()));
     auto scene = test::cachedScene(shipped(sceneOf(GetParam())));
