@@ -151,6 +151,7 @@ endif()
 add_library(paprsek_pipeline STATIC
     src/pipeline/frame_settings.cpp
     src/pipeline/frame_pipeline.cpp
+    src/pipeline/mode_choice.cpp
 )
 target_link_libraries(paprsek_pipeline PUBLIC paprsek_core paprsek_gl CLI11::CLI11
                       PRIVATE paprsek_warnings)

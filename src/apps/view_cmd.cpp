@@ -31,6 +31,7 @@
 #include "gl/presenter.h"
 #include "pipeline/cli_range.h"
 #include "pipeline/frame_pipeline.h"
+#include "pipeline/mode_choice.h"
 #include "platform/gl_context.h"
 #include "scene/animation.h"
 #include "scene/model_import.h"
@@ -55,6 +56,9 @@ struct ViewArgs {
     int refine = 64;
     bool refineGiven = false;
     FrameSettings frame;  // the first frame's; the keys change it from there
+    // Neither --primary nor --subsample given: each scene opens in the fastest mode that keeps
+    // kModeMinPsnrDb, measured (pipeline/mode_choice.h).
+    bool autoMode = false;
     ViewArgs() {
         frame.size = "640x480";  // the window's
         frame.subsample = "8";   // 8-pixel squares (80x60 at 640x480)
@@ -277,6 +281,17 @@ class Viewer {
     double scriptDragX_ = 0.0, scriptDragY_ = 0.0;  // a scripted drag, applied by move()
     bool dragging_ = false;
 
+    // The measured default mode: on until a key picks the primary mode or the grid; chosen
+    // again for every scene opened or reloaded.
+    bool autoMode_ = false, chooseMode_ = false;
+    std::string modeSummary_;
+    void chooseMode(const Camera& camera, int w, int h);
+    // A key chose the primary mode or the grid: the user's choice stays, scene after scene.
+    void keepMode() {
+        autoMode_ = chooseMode_ = false;
+        modeSummary_.clear();
+    }
+
     // The camera whose ID pass the last frame queued (frames in flight), and whether it did.
     Camera queued_;
     bool queuedValid_ = false;
@@ -332,6 +347,7 @@ std::string Viewer::sceneInFolder(int step) const {
 
 void Viewer::setScene(std::shared_ptr<Scene> scene) {
     ++sceneGeneration_;
+    chooseMode_ = autoMode_;
     base_ = std::make_shared<const Scene>(*scene);
     scene_ = std::move(scene);
     animation_ = std::make_unique<SceneAnimation>(*base_);
@@ -422,12 +438,14 @@ void Viewer::frameKey(int k) {
             break;
         case GLFW_KEY_M:
             gridSquare_ = nextIn(kGridSquares, gridSquare_);
+            keepMode();
             break;
         case GLFW_KEY_G:
             showGrid_ = !showGrid_;
             break;
         case GLFW_KEY_U:
             subsample_ = !subsample_;
+            keepMode();
             break;
         case GLFW_KEY_N:
             setup_.frame.grid.minSquare = nextIn(kMinSquares, setup_.frame.grid.minSquare);
@@ -439,6 +457,7 @@ void Viewer::frameKey(int k) {
             setup_.frame.primary = setup_.frame.primary == PrimaryMode::IdFallback
                                        ? PrimaryMode::IdExact
                                        : nextIn(kPrimaryModes, setup_.frame.primary);
+            keepMode();
             break;
         case GLFW_KEY_EQUAL:
         case GLFW_KEY_KP_ADD:
@@ -560,6 +579,10 @@ void Viewer::frame(double dt) {
     const bool inFlight =
         (mode == FramesInFlight::On || (mode == FramesInFlight::Auto && !softwareGl_)) &&
         !animate_ && !finalFrame_;
+    if (chooseMode_) {
+        chooseMode(now, w, h);
+        queuedValid_ = false;
+    }
     const bool delayed = inFlight && queuedValid_ && queued_.width == w && queued_.height == h;
     pipeline_->setCamera(delayed ? queued_ : now);
     const bool refined = refineAtRest();
@@ -597,6 +620,24 @@ void Viewer::frame(double dt) {
     glFinish();
     presentMs_ =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+// The scene's fastest mode within the quality bound, measured at the camera now (five frames
+// each of the trace, id-exact and the grid over it), with the frames in flight the frames will
+// have; the HUD and stdout say what was measured.
+void Viewer::chooseMode(const Camera& camera, int w, int h) {
+    chooseMode_ = false;
+    pipeline_->setCamera(camera);
+    const FramesInFlight m = setup_.framesInFlight;
+    const bool inFlight = m == FramesInFlight::On || (m == FramesInFlight::Auto && !softwareGl_);
+    FrameSetup chosen;
+    const ModeChoice c =
+        chooseFastestMode(*pipeline_, frameSetup(w, h), gridSquare_, 5, inFlight, chosen);
+    setup_.frame.primary = chosen.frame.primary;
+    subsample_ = chosen.frame.grid.enabled();
+    modeSummary_ = c.summary();
+    std::printf("view: the fastest mode within %.0f dB of the trace, measured: %s\n",
+                kModeMinPsnrDb, modeSummary_.c_str());
 }
 
 bool Viewer::refineAtRest() {
@@ -646,6 +687,7 @@ void Viewer::drawOsd() {
     const double mrays = traceMs_ > 0 ? double(stats_.rays.total()) / (traceMs_ * 1000.0) : 0.0;
     lines.push_back(fixedNumber(mrays, 2) + " Mrays/s, " + std::to_string(stats_.rays.total()) +
                     " rays, " + std::to_string(stats_.rays.tests) + " tests");
+    if (!modeSummary_.empty()) lines.push_back("fastest within 40 dB: " + modeSummary_);
     lines.push_back(std::string("primary ") + primaryModeName(pipeline_->setup().frame.primary) +
                     ", tessellation " + tessName(pipeline_->setup().tess) + ", " +
                     std::to_string(pipeline_->plan().triangles) + " triangles");
@@ -710,6 +752,8 @@ void Viewer::writeState(const std::string& path) const {
                         {"view", kViewNames[view_]},
                         {"primary", primaryModeName(setup_.frame.primary)},
                         {"subsample", subsample_},
+                        {"auto_mode", autoMode_},
+                        {"mode_choice", modeSummary_},
                         {"grid_square", gridSquare_},
                         {"min_square", setup_.frame.grid.minSquare},
                         {"fill", gridFillName(setup_.frame.grid.fill)},
@@ -761,6 +805,7 @@ void Viewer::open() {
     setup_.fillAuto = false;
     subsample_ = setup_.frame.grid.enabled();
     if (subsample_) gridSquare_ = setup_.frame.grid.square;
+    autoMode_ = args_.autoMode && setup_.frame.spp == 1 && setup_.frame.pixelSize == 1;
     const std::string first = args_.scene.empty() ? builtInScene(1) : args_.scene;
     // The scene is read before the window opens: a bad one is a plain one-line error.
     modelUp_ = parseModelUp(args_.up);
@@ -907,7 +952,8 @@ Command addViewCommand(CLI::App& app) {
                     "if GL objects grew (with --frames and a --script that ends where it began)")
         ->check(cliRange(0, 10000000));
     bindFrameSettings(*cmd, args->frame);
-    return [args] {
+    return [args, cmd] {
+        args->autoMode = cmd->count("--primary") == 0 && cmd->count("--subsample") == 0;
         Viewer viewer(*args);
         return viewer.run();
     };

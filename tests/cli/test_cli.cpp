@@ -26,6 +26,7 @@
 #include "core/image_file.h"
 #include "pipeline/frame_pipeline.h"
 #include "pipeline/frame_settings.h"
+#include "pipeline/mode_choice.h"
 #include "platform/gl_context.h"
 #include "scene/animation.h"
 
@@ -564,8 +565,9 @@ TEST_F(Cli, ViewKeysAndTheMouseChangeWhatTheyNameAndCycleBack) {
     auto state = [&](const std::string& script, int frames, const std::string& extra = "") {
         const std::string file = path("state.json");
         std::filesystem::remove(file);
-        Result r = run("view --size 160x120 --frames " + std::to_string(frames) + " --script '" +
-                           script + "' --state " + file + extra,
+        // The mode given (--subsample): no measured choice, so the keys start from it.
+        Result r = run("view --size 160x120 --subsample 8 --frames " + std::to_string(frames) +
+                           " --script '" + script + "' --state " + file + extra,
                        kXvfbPrefix, "cd " + dir_.string() + " &&");
         EXPECT_EQ(r.exitCode, 0) << script << ": " << r.output;
         nlohmann::json j = nlohmann::json::parse(std::ifstream(file), nullptr, false);
@@ -688,6 +690,43 @@ TEST_F(Cli, RenderThroughEmbreeGivesTheOwnTracersImage) {
 // where the pass is GL's), and the image is the frame drawn alone. The viewer's frames in
 // flight show a camera a frame late and the last frame at its own camera: a scripted walk ends
 // on the same image with them on and off (the on-screen display, whose timings differ, hidden).
+// Without --primary or --subsample the viewer opens each scene in the fastest of trace, id-exact
+// and subsampled id-exact whose image is within 40 dB of the trace's, measured, and says which
+// (stdout, the display, --state); a key that picks the mode or the grid keeps the user's choice.
+TEST_F(Cli, ViewOpensInTheFastestModeWithinFortyDecibelsMeasured) {
+    const std::string file = path("auto.json");
+    Result r = run("view --size 160x120 --frames 3 --state " + file, kXvfbPrefix);
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    const std::string said = "view: the fastest mode within 40 dB of the trace, measured: ";
+    const size_t at = r.output.find(said);
+    ASSERT_NE(at, std::string::npos) << r.output;
+    const std::string chosen =
+        r.output.substr(at + said.size(), r.output.find(':', at + said.size()) - at - said.size());
+    nlohmann::json j = nlohmann::json::parse(std::ifstream(file), nullptr, false);
+    ASSERT_FALSE(j.is_discarded());
+    EXPECT_EQ(j["auto_mode"], true);
+    EXPECT_EQ(j["mode_choice"].get<std::string>().rfind(chosen + ":", 0), 0u) << j["mode_choice"];
+    for (const char* mode : {"trace", "id-exact", "subsampled"})
+        EXPECT_NE(j["mode_choice"].get<std::string>().find(mode), std::string::npos) << mode;
+    if (chosen == "trace") {
+        EXPECT_EQ(j["primary"], "trace");
+        EXPECT_EQ(j["grid_in_use"], 0);
+    } else {
+        ASSERT_TRUE(chosen == "id-exact" || chosen == "subsampled") << chosen;
+        EXPECT_EQ(j["primary"], "id-exact");
+        EXPECT_EQ(j["grid_in_use"], chosen == "subsampled" ? 8 : 0);
+    }
+    // U: the user's grid, kept; a given mode is never measured.
+    Result u = run("view --size 160x120 --frames 3 --script u --state " + file, kXvfbPrefix);
+    ASSERT_EQ(u.exitCode, 0) << u.output;
+    j = nlohmann::json::parse(std::ifstream(file), nullptr, false);
+    EXPECT_EQ(j["auto_mode"], false);
+    EXPECT_EQ(j["mode_choice"], "");
+    Result given = run("view --size 160x120 --frames 2 --primary trace", kXvfbPrefix);
+    ASSERT_EQ(given.exitCode, 0) << given.output;
+    EXPECT_EQ(given.output.find(said), std::string::npos) << given.output;
+}
+
 TEST_F(Cli, FramesInFlightChangeNoImage) {
     const std::string size = " --size 160x120 ";
     ASSERT_EQ(run("render" + size + "-o " + path("one.png")).exitCode, 0);
@@ -696,8 +735,9 @@ TEST_F(Cli, FramesInFlightChangeNoImage) {
         run("render" + size + "--frames 3 -v --frames-in-flight off -o " + path("off.png"));
     ASSERT_EQ(on.exitCode, 0) << on.output;
     ASSERT_EQ(off.exitCode, 0) << off.output;
-    if (on.output.find("via cpu") == std::string::npos)
+    if (on.output.find("via cpu") == std::string::npos) {
         EXPECT_NE(on.output.find("ms in flight"), std::string::npos) << on.output;
+    }
     EXPECT_EQ(off.output.find("in flight"), std::string::npos) << off.output;
     const Rgba8Image one = readImage8(path("one.png"));
     EXPECT_EQ(readImage8(path("on.png")).bytes, one.bytes);
@@ -766,7 +806,8 @@ TEST_F(Cli, ViewKeysSwitchScenesDrawTheGridAndEscQuits) {
     EXPECT_EQ(back.output.find("csg.json"), std::string::npos) << back.output;
 
     Result grid =
-        run("view --size 320x240 --frames 3 --script g --screenshot " + path("g.png"), kXvfbPrefix);
+        run("view --size 320x240 --subsample 8 --frames 3 --script g --screenshot " + path("g.png"),
+            kXvfbPrefix);
     ASSERT_EQ(grid.exitCode, 0) << grid.output;
     // Grid lines: cyan at 80% over the frame.
     const int before = countColour(a, 0, 230, 230, 30),
@@ -790,13 +831,15 @@ TEST_F(Cli, ViewKeepsTheLastGoodSceneAndShowsTheError) {
     const std::string env =
         std::string("PAPRSEK_ASSETS=") + (dir_ / "assets").string() + " " + kXvfbPrefix;
     Result r =
-        run("view " + good + " --size 480x360 --frames 3 --script 1 --screenshot " + path("e.png"),
+        run("view " + good + " --size 480x360 --subsample 8 --frames 3 --script 1 --screenshot " +
+                path("e.png"),
             env);
     ASSERT_EQ(r.exitCode, 0) << r.output;
     EXPECT_NE(r.output.find("scene1.json:1:14: scene: malformed JSON"), std::string::npos)
         << r.output;
     EXPECT_NE(r.output.find("keeping the last good scene"), std::string::npos) << r.output;
-    ASSERT_EQ(run("view " + good + " --size 480x360 --frames 3 --screenshot " + path("ok.png"),
+    ASSERT_EQ(run("view " + good + " --size 480x360 --subsample 8 --frames 3 --screenshot " +
+                      path("ok.png"),
                   kXvfbPrefix)
                   .exitCode,
               0);
@@ -1551,6 +1594,40 @@ TEST(FramePipeline, FramesInFlightAreTheFramesOfTheirOwnCameras) {
         cpu.render(&cams[1]);
         cpu.render(&cams[1]);
         EXPECT_FALSE(cpu.times().inFlight);
+    }
+}
+
+// The measured choice keeps the fastest candidate that meets the bound: with no bound the
+// fastest of all three, with an unreachable one never the subsampled frame (trace and id-exact
+// are the trace's bytes); the pipeline is left in the setup it returns.
+TEST(ModeChoice, TheFastestCandidateWithinTheBoundIsKept) {
+    std::unique_ptr<GlContext> context = makeHeadlessContext("auto");
+    auto scene = test::cachedScene(test::sourcePath("assets/scenes/scene3.json"));
+    FrameSettings s;
+    s.size = "160x120";
+    const FrameSetup base = resolve(s, "render", 640, 480);
+    FramePipeline pipeline(scene, base, context != nullptr, context ? context->name() : "");
+    for (double bound : {0.0, double(INFINITY)}) {
+        FrameSetup chosen;
+        const ModeChoice c = chooseFastestMode(pipeline, base, 8, 2, false, chosen, bound);
+        ASSERT_EQ(c.trials.size(), 3u);
+        EXPECT_EQ(c.trials[0].name, "trace");
+        EXPECT_TRUE(std::isinf(c.trials[0].psnrDb) && std::isinf(c.trials[1].psnrDb));
+        EXPECT_TRUE(std::isfinite(c.trials[2].psnrDb)) << "the grid interpolates";
+        EXPECT_GT(c.trials[2].psnrDb, 30.0);
+        EXPECT_EQ(c.trials[2].eligible, bound == 0.0);
+        for (const ModeTrial& t : c.trials) {
+            EXPECT_GT(t.ms, 0.0) << t.name;
+            if (t.eligible) {
+                EXPECT_LE(c.trials[size_t(c.best)].ms, t.ms) << t.name;
+            }
+        }
+        const std::string& best = c.trials[size_t(c.best)].name;
+        EXPECT_EQ(chosen.frame.primary,
+                  best == "trace" ? PrimaryMode::Trace : PrimaryMode::IdExact);
+        EXPECT_EQ(chosen.frame.grid.enabled(), best == "subsampled");
+        EXPECT_TRUE(pipeline.setup().frame == chosen.frame);
+        EXPECT_EQ(c.summary().rfind(best + ": ", 0), 0u) << c.summary();
     }
 }
 
