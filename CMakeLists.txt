@@ -55,6 +55,9 @@ find_package(assimp CONFIG REQUIRED)
 find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
 find_package(glfw3 3.3 REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+# PNG output: libpng (with zlib), whose adaptive filters and compression level are ours to set;
+# stb_image still reads images (docs/architecture.md, "Outputs").
+find_package(PNG REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 
@@ -107,7 +110,7 @@ target_include_directories(paprsek_core PUBLIC src)
 target_link_libraries(paprsek_core
     PUBLIC glm::glm Threads::Threads
     PRIVATE paprsek_warnings hwy::hwy nlohmann_json::nlohmann_json simdjson::simdjson assimp::assimp PkgConfig::STB
-            OpenEXR::OpenEXR)
+            OpenEXR::OpenEXR PNG::PNG)
 
 paprsek_embed(paprsek_embedded_shaders ${CMAKE_CURRENT_BINARY_DIR}/embedded_shaders.cpp
     id_vert shaders/id.vert id_frag shaders/id.frag

@@ -10,7 +10,7 @@ packages=(
     libglm-dev libglfw3-dev libegl-dev libgl-dev libopengl-dev libegl-mesa0 libgl1-mesa-dri libosmesa6-dev
     libstb-dev nlohmann-json3-dev libcli11-dev libassimp-dev
     libgtest-dev libbenchmark-dev python3-glad clang-format xvfb xauth gnuplot-nox help2man libembree-dev
-    libopenexr-dev libhwy-dev libsimdjson-dev
+    libopenexr-dev libhwy-dev libsimdjson-dev libpng-dev
 )
 source scripts/packages.sh
 ensure_packages "${packages[@]}"

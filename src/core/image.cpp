@@ -1,7 +1,7 @@
 #include "core/image.h"
 
+#include <png.h>
 #include <stb_image.h>
-#include <stb_image_write.h>
 
 #include <unistd.h>
 #include <algorithm>
@@ -81,13 +81,49 @@ void writeFileAtomic(const std::string& path, const std::string& bytes) {
     }
 }
 
+namespace {
+
+// libpng's writes into a string.
+void appendPng(png_structp png, png_bytep data, png_size_t size) {
+    static_cast<std::string*>(png_get_io_ptr(png))
+        ->append(reinterpret_cast<const char*>(data), size_t(size));
+}
+void flushPng(png_structp) {}
+
+// The image as a PNG (8-bit RGBA) into `out`; false where libpng fails. libpng reports errors
+// by longjmp: nothing with a destructor lives in this frame after the setjmp.
+bool encodePng(const Rgba8Image& image, std::string* out) {
+    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+    if (!png) return false;
+    png_infop info = png_create_info_struct(png);
+    if (!info || setjmp(png_jmpbuf(png))) {
+        png_destroy_write_struct(&png, info ? &info : nullptr);
+        return false;
+    }
+    png_set_write_fn(png, out, appendPng, flushPng);
+    png_set_IHDR(png, info, png_uint_32(image.width), png_uint_32(image.height), 8,
+                 PNG_COLOR_TYPE_RGB_ALPHA, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
+                 PNG_FILTER_TYPE_DEFAULT);
+    // zlib level 2 with libpng's adaptive filters: a 640x480 frame in ~25 ms at ~19% fewer bytes
+    // than stb_image_write's default in ~68 (docs/performance.md).
+    png_set_compression_level(png, 2);
+    png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_ALL_FILTERS);
+    png_write_info(png, info);
+    const size_t stride = size_t(image.width) * 4;
+    for (int y = 0; y < image.height; ++y)
+        png_write_row(png, const_cast<png_bytep>(image.bytes.data() + size_t(y) * stride));
+    png_write_end(png, nullptr);
+    png_destroy_write_struct(&png, &info);
+    return true;
+}
+
+}  // namespace
+
 void writePng(const std::string& path, const Rgba8Image& image) {
     std::string encoded;
-    auto sink = [](void* ctx, void* data, int size) {
-        static_cast<std::string*>(ctx)->append(static_cast<const char*>(data), size_t(size));
-    };
-    if (!stbi_write_png_to_func(sink, &encoded, image.width, image.height, 4, image.bytes.data(),
-                                image.width * 4))
+    if (image.width <= 0 || image.height <= 0 ||
+        image.bytes.size() != size_t(image.width) * size_t(image.height) * 4 ||
+        !encodePng(image, &encoded))
         throw Error("png: cannot encode " + path);
     writeFileAtomic(path, encoded);
 }

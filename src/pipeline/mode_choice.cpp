@@ -35,7 +35,8 @@ std::string ModeChoice::summary() const {
     char buf[96];
     const ModeTrial& b = trials[size_t(best)];
     std::string s = b.name + ": " + (std::snprintf(buf, sizeof buf, "%.1f ms", b.ms), buf);
-    if (std::isfinite(b.psnrDb)) s += (std::snprintf(buf, sizeof buf, " at %.1f dB", b.psnrDb), buf);
+    if (std::isfinite(b.psnrDb))
+        s += (std::snprintf(buf, sizeof buf, " at %.1f dB", b.psnrDb), buf);
     std::string others;
     for (size_t i = 0; i < trials.size(); ++i) {
         if (int(i) == best) continue;
@@ -95,7 +96,8 @@ ModeChoice chooseFastestMode(FramePipeline& pipeline, const FrameSetup& base, in
         setups.push_back(s);
     }
     for (size_t i = 1; i < choice.trials.size(); ++i)
-        if (choice.trials[i].eligible && choice.trials[i].ms < choice.trials[size_t(choice.best)].ms)
+        if (choice.trials[i].eligible &&
+            choice.trials[i].ms < choice.trials[size_t(choice.best)].ms)
             choice.best = int(i);
     pipeline.reconfigure(setups[size_t(choice.best)]);
     chosen = pipeline.setup();
