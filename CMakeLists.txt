@@ -96,6 +96,7 @@ add_library(paprsek_core STATIC
     src/lanes/texture_lanes.cpp
     src/lanes/surface_lanes.cpp
     src/lanes/fill_lanes.cpp
+    src/lanes/image_lanes.cpp
     src/geometry/tessellate.cpp
     src/frame/frame_renderer.cpp
     src/frame/frame_grid.cpp

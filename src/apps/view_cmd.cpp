@@ -602,11 +602,12 @@ void Viewer::frame(double dt) {
     const View view = kViews[view_];
     GlPresenter& presenter = *pipeline_->presenter();
     if (refined)
-        presenter.draw(refine_.mean(), noMesh_);
+        presenter.present(refine_.mean(), noMesh_);
     else if (view == View::Shaded)
-        presenter.draw(b.color, pipeline_->glFill() ? pipeline_->renderer().gridMesh() : noMesh_);
+        presenter.present(b.color,
+                          pipeline_->glFill() ? pipeline_->renderer().gridMesh() : noMesh_);
     else
-        presenter.draw(makeViewImage(b, view, nullptr, &bounded_), noMesh_);
+        presenter.present(makeViewImage(b, view, nullptr, &bounded_), noMesh_);
     overlay_->clear();
     if (showGrid_ && grid.enabled())
         for (const GridSquare& sq : pipeline_->renderer().gridSquares()) {

@@ -7,6 +7,7 @@
 
 #include "core/error.h"
 #include "gl/shader.h"
+#include "lanes/image_lanes.h"
 
 namespace paprsek {
 
@@ -76,6 +77,8 @@ GlPresenter::~GlPresenter() {
     releaseTextures();
     glDeleteTextures(1, &white_.name);
     if (image_) glDeleteTextures(1, &image_);
+    if (byteImage_) glDeleteTextures(1, &byteImage_);
+    if (byteFbo_) glDeleteFramebuffers(1, &byteFbo_);
     if (colour_) glDeleteRenderbuffers(1, &colour_);
     glDeleteFramebuffers(1, &fbo_);
     glDeleteBuffers(1, &vbo_);
@@ -144,13 +147,7 @@ void GlPresenter::draw(const Image& cpu, const GridMesh& mesh) {
     glBindTexture(GL_TEXTURE_2D, image_);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
     glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, w, h, GL_RGB, GL_FLOAT, cpu.pixels().data());
-    glBindBuffer(GL_ARRAY_BUFFER, vbo_);
-    const std::size_t bytes = mesh.vertices.size() * sizeof(GridVertex);
-    if (bytes > vboCapacity_) {
-        vboCapacity_ = std::max(bytes, vboCapacity_ * 2);
-        glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(vboCapacity_), nullptr, GL_STREAM_DRAW);
-    }
-    if (bytes) glBufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(bytes), mesh.vertices.data());
+    uploadMesh(mesh);
     stats_.uploadMs = msSince(start);
 
     start = Clock::now();
@@ -165,6 +162,25 @@ void GlPresenter::draw(const Image& cpu, const GridMesh& mesh) {
     glBindVertexArray(emptyVao_);
     glDrawArrays(GL_TRIANGLES, 0, 3);
 
+    drawSquares(mesh, w, h);
+    glFinish();
+    stats_.drawMs = msSince(start);
+    stats_.quads = mesh.quads();
+}
+
+void GlPresenter::uploadMesh(const GridMesh& mesh) {
+    glBindBuffer(GL_ARRAY_BUFFER, vbo_);
+    const std::size_t bytes = mesh.vertices.size() * sizeof(GridVertex);
+    if (bytes > vboCapacity_) {
+        vboCapacity_ = std::max(bytes, vboCapacity_ * 2);
+        glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(vboCapacity_), nullptr, GL_STREAM_DRAW);
+    }
+    if (bytes) glBufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(bytes), mesh.vertices.data());
+}
+
+// The grid's interpolated squares over what the framebuffer holds (viewport at 0, 0, w x h).
+void GlPresenter::drawSquares(const GridMesh& mesh, int w, int h) {
+    if (mesh.batches.empty()) return;
     glUseProgram(grid_);
     glUniform2f(viewportLoc_, float(w), float(h));
     glBindVertexArray(vao_);
@@ -181,8 +197,56 @@ void GlPresenter::draw(const Image& cpu, const GridMesh& mesh) {
     }
     glActiveTexture(GL_TEXTURE0);
     glBindVertexArray(0);
-    glFinish();
-    stats_.drawMs = msSince(start);
+}
+
+void GlPresenter::resizeBytes(int width, int height) {
+    if (width == byteWidth_ && height == byteHeight_) return;
+    if (byteImage_) glDeleteTextures(1, &byteImage_);
+    if (!byteFbo_) glGenFramebuffers(1, &byteFbo_);
+    glGenTextures(1, &byteImage_);
+    glBindTexture(GL_TEXTURE_2D, byteImage_);
+    glTexStorage2D(GL_TEXTURE_2D, 1, GL_RGBA8, width, height);
+    GLint drawn = 0, read = 0;
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &drawn);
+    glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &read);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, byteFbo_);
+    glFramebufferTexture2D(GL_READ_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, byteImage_, 0);
+    const bool complete = glCheckFramebufferStatus(GL_READ_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, GLuint(read));
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, GLuint(drawn));
+    if (!complete) throw Error("GL: the presenter's byte framebuffer (RGBA8) is incomplete");
+    byteWidth_ = width;
+    byteHeight_ = height;
+    bytes_.assign(size_t(width) * size_t(height), 0u);
+}
+
+void GlPresenter::present(const Image& cpu, const GridMesh& mesh) {
+    const int w = cpu.width(), h = cpu.height();
+    auto start = Clock::now();
+    resizeBytes(w, h);
+    // GL's row 0 is the bottom one.
+    const Rgb* px = cpu.pixels().data();
+    for (int y = 0; y < h; ++y)
+        rgba8Lanes(px + size_t(h - 1 - y) * size_t(w), size_t(w), &bytes_[size_t(y) * size_t(w)]);
+    glBindTexture(GL_TEXTURE_2D, byteImage_);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, bytes_.data());
+    uploadMesh(mesh);
+    stats_.uploadMs = msSince(start);
+
+    start = Clock::now();
+    GLint read = 0;
+    glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &read);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, byteFbo_);
+    glDisable(GL_SCISSOR_TEST);
+    glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, GLuint(read));
+    glViewport(0, 0, w, h);
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_BLEND);
+    glDisable(GL_CULL_FACE);
+    drawSquares(mesh, w, h);
+    stats_.drawMs = msSince(start);  // submitted; the caller's wait for GL follows its overlay
     stats_.quads = mesh.quads();
 }
 

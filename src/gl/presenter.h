@@ -5,6 +5,7 @@
 // both outputs come from the same draw. Assumes a current GL 4.5 context for its whole life.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,10 @@ class GlPresenter {
     // Draws into the bound framebuffer (viewport at 0, 0, image size): the CPU image, then the
     // grid's squares over it.
     void draw(const Image& cpu, const GridMesh& mesh);
+    // The same into a window's 8-bit framebuffer (bound): the CPU image rounded to bytes on the
+    // CPU as a PNG of it is (lanes/image_lanes.h), uploaded as bytes and copied, not drawn, to
+    // the framebuffer; then the grid's squares. The caller waits for GL (its overlay follows).
+    void present(const Image& cpu, const GridMesh& mesh);
     // Draws into the presenter's own RGBA32F framebuffer and reads it back, row 0 at the top.
     void compose(const Image& cpu, const GridMesh& mesh, Image& out);
     const PresentStats& stats() const { return stats_; }
@@ -45,6 +50,9 @@ class GlPresenter {
     };
     const Tex& textureFor(int index) const;
     void resizeTargets(int width, int height);
+    void resizeBytes(int width, int height);
+    void uploadMesh(const GridMesh& mesh);
+    void drawSquares(const GridMesh& mesh, int width, int height);
     void releaseTextures();
 
     unsigned blit_ = 0, grid_ = 0;
@@ -57,6 +65,10 @@ class GlPresenter {
     Tex white_;
     std::vector<Tex> textures_;  // per scene texture; name 0 where it is not a uv texture
     std::vector<float> readback_;
+    // present(): the image as RGBA bytes, bottom row first, its texture and a read framebuffer.
+    std::vector<std::uint32_t> bytes_;
+    unsigned byteImage_ = 0, byteFbo_ = 0;
+    int byteWidth_ = 0, byteHeight_ = 0;
     PresentStats stats_;
 };
 

@@ -727,6 +727,26 @@ TEST_F(Cli, ViewOpensInTheFastestModeWithinFortyDecibelsMeasured) {
     EXPECT_EQ(given.output.find(said), std::string::npos) << given.output;
 }
 
+// The window shows the bytes a PNG of the frame holds: the viewer rounds the frame to 8 bits as
+// render writes it, uploads the bytes and copies them (no GL conversion of its own between).
+TEST_F(Cli, TheWindowShowsThePngsBytes) {
+    const std::string scene = test::sourcePath("assets/scenes/scene1.json");
+    ASSERT_EQ(
+        run("render " + scene + " --size 160x120 --primary trace -q -o " + path("r.png")).exitCode,
+        0);
+    // O hides the on-screen display; the mode is given, so nothing is measured.
+    Result v = run("view " + scene +
+                       " --size 160x120 --primary trace --subsample off --frames 3 --script o "
+                       "--screenshot " +
+                       path("v.png"),
+                   kXvfbPrefix);
+    ASSERT_EQ(v.exitCode, 0) << v.output;
+    const Rgba8Image rendered = readImage8(path("r.png")), shown = readImage8(path("v.png"));
+    ASSERT_EQ(shown.width, 160);
+    EXPECT_TRUE(rendered.bytes == shown.bytes)
+        << compareImages(rendered, shown).differingPixels << " pixels differ";
+}
+
 TEST_F(Cli, FramesInFlightChangeNoImage) {
     const std::string size = " --size 160x120 ";
     ASSERT_EQ(run("render" + size + "-o " + path("one.png")).exitCode, 0);

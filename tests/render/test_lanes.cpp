@@ -17,6 +17,7 @@
 #include "frame/proxy_plan.h"
 #include "frame_test_util.h"
 #include "lanes/fill_lanes.h"
+#include "lanes/image_lanes.h"
 #include "lanes/primary_lanes.h"
 #include "lanes/shadow_packet.h"
 #include "lanes/simd.h"
@@ -632,6 +633,38 @@ std::size_t differing(const FrameBuffers& a, const FrameBuffers& b) {
     for (std::size_t i = 0; i < a.color.pixels().size(); ++i)
         n += !(a.color.pixels()[i] == b.color.pixels()[i]) || a.ids[i] != b.ids[i];
     return n;
+}
+
+// The window's bytes are the PNG's: rgba8Lanes rounds every channel as toRgba8 does, at every
+// target and count (the lanes' groups and the tail), over values below 0, around each rounding
+// step's half, at and above 1, and not finite (magenta).
+TEST_P(AtTarget, WindowBytesAreThePngsBytes) {
+    std::vector<Rgb> colours;
+    Rng rng(36);
+    const float inf = std::numeric_limits<float>::infinity();
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    const float odd[] = {-1.0f, -0.0f, 0.0f,  1e-9f, 0.5f / 255.0f, 0.5f, 1.0f - 1e-7f,
+                         1.0f,  1.5f,  1e30f, inf,   -inf,          nan};
+    for (float a : odd)
+        for (float b : {0.25f, a}) colours.push_back(Rgb(a, b, 0.75f));
+    for (int k = 0; k < 2000; ++k) {
+        // Near a step's half (k + 0.5) / 255, where the rounding decides.
+        const float step = (float(rng.next() % 256u) + 0.5f) / 255.0f;
+        const float near = step + (rng.uniform() - 0.5f) * 1e-6f;
+        colours.push_back(Rgb(near, rng.uniform() * 1.2f - 0.1f, rng.uniform()));
+    }
+    for (size_t count : {colours.size(), size_t(1), size_t(15), size_t(17), size_t(31)}) {
+        Image img(int(count), 1);
+        std::copy_n(colours.begin(), count, img.pixels().begin());
+        const Rgba8Image expected = toRgba8(img);
+        std::vector<std::uint32_t> words(count);
+        rgba8Lanes(img.pixels().data(), count, words.data());
+        std::vector<std::uint8_t> bytes(count * 4);
+        for (size_t i = 0; i < count; ++i)
+            for (int c = 0; c < 4; ++c)
+                bytes[4 * i + size_t(c)] = std::uint8_t(words[i] >> (8 * c));
+        EXPECT_EQ(bytes, expected.bytes) << count << " pixels";
+    }
 }
 
 TEST_P(AtTarget, EveryShippedSceneIsTheScalarTargetsTraceBitForBitAndIdExactEqualsIt) {
