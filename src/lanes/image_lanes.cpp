@@ -27,8 +27,8 @@ void Rgba8Lanes(const Rgb* rgb, std::size_t count, std::uint32_t* out) {
     auto byteOf = [&](hn::Vec<DF> v) {
         const auto inside = hn::And(hn::Gt(v, zero), hn::Lt(v, one));
         const auto rounded = hn::ConvertTo(di, hn::Add(hn::Mul(v, scale), half));
-        const auto clamped = hn::IfThenElse(hn::RebindMask(di, hn::Ge(v, one)), hn::Set(di, 255),
-                                            hn::Zero(di));
+        const auto clamped =
+            hn::IfThenElse(hn::RebindMask(di, hn::Ge(v, one)), hn::Set(di, 255), hn::Zero(di));
         return hn::BitCast(du, hn::IfThenElse(hn::RebindMask(di, inside), rounded, clamped));
     };
     auto finite = [&](hn::Vec<DF> v) { return hn::Eq(hn::Sub(v, v), zero); };
@@ -44,9 +44,10 @@ void Rgba8Lanes(const Rgb* rgb, std::size_t count, std::uint32_t* out) {
     }
     for (; i < count; ++i) {
         const Rgb& c = rgb[i];
-        out[i] = finiteRgb(c) ? 0xff000000u | std::uint32_t(toByte(c.r)) |
-                                    std::uint32_t(toByte(c.g)) << 8 | std::uint32_t(toByte(c.b)) << 16
-                              : 0xffff00ffu;
+        out[i] = finiteRgb(c)
+                     ? 0xff000000u | std::uint32_t(toByte(c.r)) | std::uint32_t(toByte(c.g)) << 8 |
+                           std::uint32_t(toByte(c.b)) << 16
+                     : 0xffff00ffu;
     }
 }
 
