@@ -234,7 +234,8 @@ void Sweep::measure(const Level* level, PrimaryMode mode) {
     }
     FramePipeline pipeline(scene_, setup, true, context_.name());
     std::vector<double> idMs, readMs, cpuMs, totalMs;
-    // Frame 0 warms up (shader compilation, mesh uploads) and is not counted.
+    // Frame 0 warms up (shader compilation, mesh uploads) and is not counted. Each frame draws
+    // its own ID pass (no frames in flight): the sweep measures what the pass costs by level.
     for (int f = 0; f <= args_.frames; ++f) {
         progress_.show(step_, r.level + " " + r.mode, f, args_.frames);
         pipeline.render();
