@@ -601,13 +601,6 @@ void Viewer::frame(double dt) {
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     const View view = kViews[view_];
     GlPresenter& presenter = *pipeline_->presenter();
-    if (refined)
-        presenter.present(refine_.mean(), noMesh_);
-    else if (view == View::Shaded)
-        presenter.present(b.color,
-                          pipeline_->glFill() ? pipeline_->renderer().gridMesh() : noMesh_);
-    else
-        presenter.present(makeViewImage(b, view, nullptr, &bounded_), noMesh_);
     overlay_->clear();
     if (showGrid_ && grid.enabled())
         for (const GridSquare& sq : pipeline_->renderer().gridSquares()) {
@@ -617,7 +610,18 @@ void Viewer::frame(double dt) {
             overlay_->rect(float(sq.x), float(sq.y), 1.0f, float(sq.size), c, 0.8f);
         }
     if (osd_) drawOsd();
-    overlay_->draw(w, h);
+    // The display goes with the frame's bytes where GL draws nothing over them (no gl fill).
+    bool shown = false;
+    if (refined)
+        shown = presenter.present(refine_.mean(), noMesh_, overlay_.get());
+    else if (view == View::Shaded)
+        shown = presenter.present(b.color,
+                                  pipeline_->glFill() ? pipeline_->renderer().gridMesh() : noMesh_,
+                                  overlay_.get());
+    else
+        shown =
+            presenter.present(makeViewImage(b, view, nullptr, &bounded_), noMesh_, overlay_.get());
+    if (!shown) overlay_->draw(w, h);
     glFinish();
     presentMs_ =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

@@ -2,6 +2,8 @@
 
 #include <glad/gl.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstddef>
 
 #include "gl/shader.h"
@@ -76,6 +78,34 @@ void Overlay::draw(int width, int height) {
     glDrawArrays(GL_TRIANGLES, 0, GLsizei(vertices_.size()));
     glBindVertexArray(0);
     glDisable(GL_BLEND);
+}
+
+void Overlay::composite(std::uint32_t* rgba, int width, int height) const {
+    // rect() collects six vertices a rectangle: top left first, bottom right third.
+    for (std::size_t q = 0; q + 6 <= vertices_.size(); q += 6) {
+        const Vertex& tl = vertices_[q];
+        const Vertex& br = vertices_[q + 2];
+        // The pixels whose centres lie in [x0, x1) x [y0, y1) (window pixels, y down).
+        const int x0 = std::max(0, int(std::ceil(tl.x - 0.5f)));
+        const int x1 = std::min(width, int(std::ceil(br.x - 0.5f)));
+        const int y0 = std::max(0, int(std::ceil(tl.y - 0.5f)));
+        const int y1 = std::min(height, int(std::ceil(br.y - 0.5f)));
+        if (x0 >= x1 || y0 >= y1) continue;
+        const float a = std::clamp(tl.a, 0.0f, 1.0f), keep = 1.0f - a;
+        const float src[3] = {tl.r * a * 255.0f, tl.g * a * 255.0f, tl.b * a * 255.0f};
+        for (int y = y0; y < y1; ++y) {
+            std::uint32_t* row = rgba + std::size_t(height - 1 - y) * std::size_t(width);
+            for (int x = x0; x < x1; ++x) {
+                std::uint32_t out = 0xff000000u;
+                for (int c = 0; c < 3; ++c) {
+                    const float d = float(row[x] >> (8 * c) & 0xffu);
+                    const float v = std::clamp(src[c] + d * keep, 0.0f, 255.0f);
+                    out |= std::uint32_t(v + 0.5f) << (8 * c);
+                }
+                row[x] = out;
+            }
+        }
+    }
 }
 
 }  // namespace paprsek

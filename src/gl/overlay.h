@@ -3,6 +3,7 @@
 // whatever the bound framebuffer holds. Assumes a current GL 4.5 context for its whole life.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,11 @@ class Overlay {
     void rect(float x, float y, float w, float h, Rgb color, float alpha = 1.0f);
     // Draws everything collected over the bound framebuffer (viewport 0, 0, width, height).
     void draw(int width, int height);
+    // The same blended on the CPU into an image's RGBA bytes (GL's rows: bottom first), each
+    // rectangle over the pixels whose centres it holds, in the order collected, as GL's
+    // src-alpha blend does (to 8-bit rounding): the window's frame made on the CPU anyway is
+    // then uploaded with its display, and GL draws nothing more.
+    void composite(std::uint32_t* rgba, int width, int height) const;
 
   private:
     struct Vertex {

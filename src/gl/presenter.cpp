@@ -6,6 +6,7 @@
 #include <cstddef>
 
 #include "core/error.h"
+#include "gl/overlay.h"
 #include "gl/shader.h"
 #include "lanes/image_lanes.h"
 
@@ -220,7 +221,7 @@ void GlPresenter::resizeBytes(int width, int height) {
     bytes_.assign(size_t(width) * size_t(height), 0u);
 }
 
-void GlPresenter::present(const Image& cpu, const GridMesh& mesh) {
+bool GlPresenter::present(const Image& cpu, const GridMesh& mesh, const Overlay* overlay) {
     const int w = cpu.width(), h = cpu.height();
     auto start = Clock::now();
     resizeBytes(w, h);
@@ -228,6 +229,8 @@ void GlPresenter::present(const Image& cpu, const GridMesh& mesh) {
     const Rgb* px = cpu.pixels().data();
     for (int y = 0; y < h; ++y)
         rgba8Lanes(px + size_t(h - 1 - y) * size_t(w), size_t(w), &bytes_[size_t(y) * size_t(w)]);
+    const bool composited = overlay && mesh.batches.empty();
+    if (composited) overlay->composite(bytes_.data(), w, h);
     glBindTexture(GL_TEXTURE_2D, byteImage_);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
     glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, bytes_.data());
@@ -246,8 +249,9 @@ void GlPresenter::present(const Image& cpu, const GridMesh& mesh) {
     glDisable(GL_BLEND);
     glDisable(GL_CULL_FACE);
     drawSquares(mesh, w, h);
-    stats_.drawMs = msSince(start);  // submitted; the caller's wait for GL follows its overlay
+    stats_.drawMs = msSince(start);  // submitted; the caller waits for GL
     stats_.quads = mesh.quads();
+    return composited;
 }
 
 void GlPresenter::compose(const Image& cpu, const GridMesh& mesh, Image& out) {

@@ -15,6 +15,8 @@
 
 namespace paprsek {
 
+class Overlay;
+
 struct PresentStats {
     double uploadMs = 0.0;    // the CPU image and the grid's vertices
     double drawMs = 0.0;      // until GL has finished
@@ -37,8 +39,10 @@ class GlPresenter {
     void draw(const Image& cpu, const GridMesh& mesh);
     // The same into a window's 8-bit framebuffer (bound): the CPU image rounded to bytes on the
     // CPU as a PNG of it is (lanes/image_lanes.h), uploaded as bytes and copied, not drawn, to
-    // the framebuffer; then the grid's squares. The caller waits for GL (its overlay follows).
-    void present(const Image& cpu, const GridMesh& mesh);
+    // the framebuffer; then the grid's squares. With no squares to draw, `overlay` (if given) is
+    // blended into the bytes on the CPU before they go (Overlay::composite), and true says so;
+    // else the caller draws it. The caller waits for GL.
+    bool present(const Image& cpu, const GridMesh& mesh, const Overlay* overlay = nullptr);
     // Draws into the presenter's own RGBA32F framebuffer and reads it back, row 0 at the top.
     void compose(const Image& cpu, const GridMesh& mesh, Image& out);
     const PresentStats& stats() const { return stats_; }

@@ -4,6 +4,8 @@
 // no context can be created, and says so.
 #include <gtest/gtest.h>
 
+#include <glad/gl.h>
+
 #include <cstdio>
 #include <cstdlib>
 
@@ -17,6 +19,7 @@
 #include "frame/frame_renderer.h"
 #include "frame_test_util.h"
 #include "gl/gl_id_source.h"
+#include "gl/overlay.h"
 #include "gl/presenter.h"
 #include "platform/gl_context.h"
 #include "precision_oracle.h"
@@ -325,6 +328,50 @@ TEST(GlIdPass, APassCollectedAfterOtherWorkIsThePassOfItsOwnCamera) {
         source.collect(got);
         EXPECT_EQ(got.ids, atOnceA.ids);
     }
+}
+
+// The viewer's display blended on the CPU (Overlay::composite, where GL draws nothing over the
+// frame's bytes) is GL's own blend of it: the same pixels covered, each channel within one step.
+TEST(GlOverlay, TheDisplayBlendedOnTheCpuIsGlsBlend) {
+    REQUIRE_GL(ctx, GlBackend::Auto);
+    const int w = 96, h = 64;
+    std::vector<std::uint32_t> base(size_t(w) * size_t(h));
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x)
+            base[size_t(y) * size_t(w) + size_t(x)] =
+                0xff000000u | std::uint32_t(x * 2) | std::uint32_t(y * 3) << 8 | 0x400000u;
+    Overlay overlay;
+    overlay.rect(0.0f, 0.0f, 60.0f, 30.0f, Rgb(0.1f, 0.1f, 0.12f), 0.55f);
+    overlay.text(4.0f, 4.0f, "fps 123.4\nid-exact", Rgb(1.0f, 0.3f, 0.3f), 2.0f);
+    overlay.rect(50.0f, 20.0f, 1.0f, 40.0f, Rgb(0.0f, 1.0f, 1.0f), 0.8f);
+    // GL: the bytes in an RGBA8 target, the overlay drawn over them, read back.
+    GLuint tex = 0, fbo = 0;
+    glGenTextures(1, &tex);
+    glBindTexture(GL_TEXTURE_2D, tex);
+    glTexStorage2D(GL_TEXTURE_2D, 1, GL_RGBA8, w, h);
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, base.data());
+    glGenFramebuffers(1, &fbo);
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, tex, 0);
+    ASSERT_EQ(glCheckFramebufferStatus(GL_FRAMEBUFFER), GLenum(GL_FRAMEBUFFER_COMPLETE));
+    overlay.draw(w, h);
+    std::vector<std::uint32_t> gl(base.size());
+    glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, gl.data());
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glDeleteFramebuffers(1, &fbo);
+    glDeleteTextures(1, &tex);
+    std::vector<std::uint32_t> cpu = base;
+    overlay.composite(cpu.data(), w, h);
+    size_t changed = 0, far = 0;
+    for (size_t i = 0; i < cpu.size(); ++i) {
+        changed += cpu[i] != base[i];
+        for (int c = 0; c < 3; ++c) {
+            const int a = int(cpu[i] >> (8 * c) & 0xffu), b = int(gl[i] >> (8 * c) & 0xffu);
+            far += std::abs(a - b) > 1;
+        }
+    }
+    EXPECT_GT(changed, 1000u) << "the display covers the panel";
+    EXPECT_EQ(far, 0u) << "channels more than one step from GL's blend";
 }
 
 // id-exact against the reference, on every shipped scene and tessellation.
