@@ -91,18 +91,37 @@ void Overlay::composite(std::uint32_t* rgba, int width, int height) const {
         const int y0 = std::max(0, int(std::ceil(tl.y - 0.5f)));
         const int y1 = std::min(height, int(std::ceil(br.y - 0.5f)));
         if (x0 >= x1 || y0 >= y1) continue;
-        const float a = std::clamp(tl.a, 0.0f, 1.0f), keep = 1.0f - a;
-        const float src[3] = {tl.r * a * 255.0f, tl.g * a * 255.0f, tl.b * a * 255.0f};
+        // In 8.8 fixed point, per channel: out = src * a + dst * (1 - a), rounded; alpha stays
+        // 255. R and B (the even bytes) and G go through one multiply each, two channels a
+        // word; an opaque rectangle (the text) is a fill.
+        const float a = std::clamp(tl.a, 0.0f, 1.0f);
+        // Each term rounded, within one step of the exact blend; a channel's sum is held below
+        // 2^16 (dst * keep + add <= 255 * keep + add), so that it never carries into its
+        // neighbour.
+        const std::uint32_t keep = std::uint32_t((1.0f - a) * 256.0f + 0.5f);
+        auto scaled = [&](float c, float by) {
+            const std::uint32_t t =
+                std::uint32_t(std::clamp(c, 0.0f, 1.0f) * by * 255.0f * 256.0f + 0.5f) + 128u;
+            return std::min(t, 65535u - 255u * keep);
+        };
+        const std::uint32_t opaque = 0xff000000u | std::uint32_t(scaled(tl.r, 1.0f) >> 8) |
+                                     std::uint32_t(scaled(tl.g, 1.0f) >> 8) << 8 |
+                                     std::uint32_t(scaled(tl.b, 1.0f) >> 8) << 16;
+        const std::uint32_t addRB = scaled(tl.r, a) | scaled(tl.b, a) << 16;
+        const std::uint32_t addG = scaled(tl.g, a);
         for (int y = y0; y < y1; ++y) {
-            std::uint32_t* row = rgba + std::size_t(height - 1 - y) * std::size_t(width);
-            for (int x = x0; x < x1; ++x) {
-                std::uint32_t out = 0xff000000u;
-                for (int c = 0; c < 3; ++c) {
-                    const float d = float(row[x] >> (8 * c) & 0xffu);
-                    const float v = std::clamp(src[c] + d * keep, 0.0f, 255.0f);
-                    out |= std::uint32_t(v + 0.5f) << (8 * c);
-                }
-                row[x] = out;
+            std::uint32_t* row =
+                rgba + std::size_t(height - 1 - y) * std::size_t(width) + std::size_t(x0);
+            const int n = x1 - x0;
+            if (a >= 1.0f) {
+                std::fill(row, row + n, opaque);
+                continue;
+            }
+            for (int i = 0; i < n; ++i) {
+                const std::uint32_t d = row[i];
+                const std::uint32_t rb = ((d & 0x00ff00ffu) * keep + addRB) >> 8 & 0x00ff00ffu;
+                const std::uint32_t g = (((d >> 8) & 0xffu) * keep + addG) >> 8 & 0xffu;
+                row[i] = 0xff000000u | rb | g << 8;
             }
         }
     }
