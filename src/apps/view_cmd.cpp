@@ -612,15 +612,16 @@ void Viewer::frame(double dt) {
     if (osd_) drawOsd();
     // The display goes with the frame's bytes where GL draws nothing over them (no gl fill).
     bool shown = false;
+    ThreadPool* pool = &pipeline_->renderer().pool();
     if (refined)
-        shown = presenter.present(refine_.mean(), noMesh_, overlay_.get());
+        shown = presenter.present(refine_.mean(), noMesh_, overlay_.get(), pool);
     else if (view == View::Shaded)
         shown = presenter.present(b.color,
                                   pipeline_->glFill() ? pipeline_->renderer().gridMesh() : noMesh_,
-                                  overlay_.get());
+                                  overlay_.get(), pool);
     else
-        shown =
-            presenter.present(makeViewImage(b, view, nullptr, &bounded_), noMesh_, overlay_.get());
+        shown = presenter.present(makeViewImage(b, view, nullptr, &bounded_), noMesh_,
+                                  overlay_.get(), pool);
     if (!shown) overlay_->draw(w, h);
     glFinish();
     presentMs_ =

@@ -6,6 +6,7 @@
 #include <cstddef>
 
 #include "core/error.h"
+#include "core/thread_pool.h"
 #include "gl/overlay.h"
 #include "gl/shader.h"
 #include "lanes/image_lanes.h"
@@ -221,14 +222,25 @@ void GlPresenter::resizeBytes(int width, int height) {
     bytes_.assign(size_t(width) * size_t(height), 0u);
 }
 
-bool GlPresenter::present(const Image& cpu, const GridMesh& mesh, const Overlay* overlay) {
+bool GlPresenter::present(const Image& cpu, const GridMesh& mesh, const Overlay* overlay,
+                          ThreadPool* pool) {
     const int w = cpu.width(), h = cpu.height();
     auto start = Clock::now();
     resizeBytes(w, h);
     // GL's row 0 is the bottom one.
     const Rgb* px = cpu.pixels().data();
-    for (int y = 0; y < h; ++y)
-        rgba8Lanes(px + size_t(h - 1 - y) * size_t(w), size_t(w), &bytes_[size_t(y) * size_t(w)]);
+    auto rows = [&](int y0, int y1) {
+        for (int y = y0; y < y1; ++y)
+            rgba8Lanes(px + size_t(h - 1 - y) * size_t(w), size_t(w),
+                       &bytes_[size_t(y) * size_t(w)]);
+    };
+    constexpr int kBand = 32;  // rows a task
+    if (pool && pool->size() > 1 && h > kBand)
+        pool->run(size_t((h + kBand - 1) / kBand), [&](std::size_t band, unsigned) {
+            rows(int(band) * kBand, std::min(h, int(band + 1) * kBand));
+        });
+    else
+        rows(0, h);
     const bool composited = overlay && mesh.batches.empty();
     if (composited) overlay->composite(bytes_.data(), w, h);
     glBindTexture(GL_TEXTURE_2D, byteImage_);

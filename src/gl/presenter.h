@@ -16,6 +16,7 @@
 namespace paprsek {
 
 class Overlay;
+class ThreadPool;
 
 struct PresentStats {
     double uploadMs = 0.0;    // the CPU image and the grid's vertices
@@ -42,7 +43,9 @@ class GlPresenter {
     // the framebuffer; then the grid's squares. With no squares to draw, `overlay` (if given) is
     // blended into the bytes on the CPU before they go (Overlay::composite), and true says so;
     // else the caller draws it. The caller waits for GL.
-    bool present(const Image& cpu, const GridMesh& mesh, const Overlay* overlay = nullptr);
+    // With a pool, the rows are converted on its threads (the tracer's, idle between frames).
+    bool present(const Image& cpu, const GridMesh& mesh, const Overlay* overlay = nullptr,
+                 ThreadPool* pool = nullptr);
     // Draws into the presenter's own RGBA32F framebuffer and reads it back, row 0 at the top.
     void compose(const Image& cpu, const GridMesh& mesh, Image& out);
     const PresentStats& stats() const { return stats_; }
