@@ -297,6 +297,12 @@ class Viewer {
     bool queuedValid_ = false;
     bool finalFrame_ = false;  // the last of --frames: shown at its own camera
     bool softwareGl_ = false;  // the window's GL runs on the CPU (llvmpipe)
+    // --frames-in-flight: on, or auto on a GPU (on a software GL it buys nothing for its frame of
+    // latency).
+    bool framesInFlight() const {
+        const FramesInFlight m = setup_.framesInFlight;
+        return m == FramesInFlight::On || (m == FramesInFlight::Auto && !softwareGl_);
+    }
 
     // Timings of the last frame and the fps over the last second.
     double idMs_ = 0.0, traceMs_ = 0.0, presentMs_ = 0.0, fps_ = 0.0;
@@ -575,10 +581,7 @@ void Viewer::frame(double dt) {
     // --frames shows its own camera, and an animated scene draws each frame's pass in the frame
     // (the scene moves in place between frames). At rest the two cameras are one.
     const Camera now = Camera::fromDesc(camera_, w, h);
-    const FramesInFlight mode = pipeline_->setup().framesInFlight;
-    const bool inFlight =
-        (mode == FramesInFlight::On || (mode == FramesInFlight::Auto && !softwareGl_)) &&
-        !animate_ && !finalFrame_;
+    const bool inFlight = framesInFlight() && !animate_ && !finalFrame_;
     if (chooseMode_) {
         chooseMode(now, w, h);
         queuedValid_ = false;
@@ -634,11 +637,9 @@ void Viewer::frame(double dt) {
 void Viewer::chooseMode(const Camera& camera, int w, int h) {
     chooseMode_ = false;
     pipeline_->setCamera(camera);
-    const FramesInFlight m = setup_.framesInFlight;
-    const bool inFlight = m == FramesInFlight::On || (m == FramesInFlight::Auto && !softwareGl_);
     FrameSetup chosen;
     const ModeChoice c =
-        chooseFastestMode(*pipeline_, frameSetup(w, h), gridSquare_, 5, inFlight, chosen);
+        chooseFastestMode(*pipeline_, frameSetup(w, h), gridSquare_, 5, framesInFlight(), chosen);
     setup_.frame.primary = chosen.frame.primary;
     subsample_ = chosen.frame.grid.enabled();
     modeSummary_ = c.summary();
@@ -693,7 +694,9 @@ void Viewer::drawOsd() {
     const double mrays = traceMs_ > 0 ? double(stats_.rays.total()) / (traceMs_ * 1000.0) : 0.0;
     lines.push_back(fixedNumber(mrays, 2) + " Mrays/s, " + std::to_string(stats_.rays.total()) +
                     " rays, " + std::to_string(stats_.rays.tests) + " tests");
-    if (!modeSummary_.empty()) lines.push_back("fastest within 40 dB: " + modeSummary_);
+    if (!modeSummary_.empty())
+        lines.push_back("fastest within " + fixedNumber(kModeMinPsnrDb, 0) +
+                        " dB: " + modeSummary_);
     lines.push_back(std::string("primary ") + primaryModeName(pipeline_->setup().frame.primary) +
                     ", tessellation " + tessName(pipeline_->setup().tess) + ", " +
                     std::to_string(pipeline_->plan().triangles) + " triangles");
@@ -829,8 +832,7 @@ void Viewer::open() {
     glRenderer_ = currentGlInfo().renderer;
     softwareGl_ = softwareRenderer(glRenderer_);
     // The auto fill: gl on a GPU, the CPU's lane fill where GL itself runs on the CPU.
-    if (fillAuto)
-        setup_.frame.grid.fill = softwareRenderer(glRenderer_) ? GridFill::Cpu : GridFill::Gl;
+    if (fillAuto) setup_.frame.grid.fill = softwareGl_ ? GridFill::Cpu : GridFill::Gl;
     overlay_ = std::make_unique<Overlay>(setup_.shaderDir);
     openScene(first, std::move(firstScene));
 }

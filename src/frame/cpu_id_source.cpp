@@ -38,8 +38,9 @@ void CpuIdSource::submit(const Camera& camera, const ProxyPlan&) {
 }
 
 void CpuIdSource::collect(IdBuffer& out) {
-    out.resize(width_, height_);
-    std::copy(hits_.begin(), hits_.end(), out.ids.begin());
+    out.width = width_;
+    out.height = height_;
+    out.ids.assign(hits_.begin(), hits_.end());
 }
 
 }  // namespace paprsek

@@ -134,8 +134,7 @@ bool FramePipeline::glFill() const {
 void FramePipeline::dropQueued() {
     if (!queued_) return;
     queued_ = false;
-    IdBuffer stale;
-    idSource_->collect(stale);
+    idSource_->collect(dropped_);
 }
 
 void FramePipeline::render(const Camera* next) {

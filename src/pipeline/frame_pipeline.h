@@ -128,6 +128,7 @@ class FramePipeline {
     bool queued_ = false;
     Camera queuedCamera_;
     ProxyPlan queuedPlan_;
+    IdBuffer dropped_;  // where a dropped pass is collected to (kept: no allocation a drop)
     Image composed_;
     FrameTimes times_;
     bool idPassRan_ = false;

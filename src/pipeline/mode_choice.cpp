@@ -32,22 +32,26 @@ double medianFrameMs(FramePipeline& pipeline, int frames, bool inFlight) {
 
 std::string ModeChoice::summary() const {
     if (trials.empty()) return "";
-    char buf[96];
+    // "subsampled 7.6 ms at 50.2 dB": the trials' time, and the PSNR of an interpolated one.
+    auto describe = [](const ModeTrial& t, const char* unit) {
+        char buf[96];
+        std::snprintf(buf, sizeof buf, "%.1f%s", t.ms, unit);
+        std::string s = buf;
+        if (std::isfinite(t.psnrDb)) {
+            std::snprintf(buf, sizeof buf, " at %.1f dB", t.psnrDb);
+            s += buf;
+        }
+        return s;
+    };
     const ModeTrial& b = trials[size_t(best)];
-    std::string s = b.name + ": " + (std::snprintf(buf, sizeof buf, "%.1f ms", b.ms), buf);
-    if (std::isfinite(b.psnrDb))
-        s += (std::snprintf(buf, sizeof buf, " at %.1f dB", b.psnrDb), buf);
     std::string others;
     for (size_t i = 0; i < trials.size(); ++i) {
         if (int(i) == best) continue;
         const ModeTrial& t = trials[i];
-        std::snprintf(buf, sizeof buf, "%s %.1f", t.name.c_str(), t.ms);
-        std::string other = buf;
-        if (std::isfinite(t.psnrDb))
-            other += (std::snprintf(buf, sizeof buf, " at %.1f dB", t.psnrDb), buf);
-        if (!t.eligible) other += ", under the bound";
-        others += (others.empty() ? "" : ", ") + other;
+        others += (others.empty() ? "" : ", ") + t.name + " " + describe(t, "") +
+                  (t.eligible ? "" : ", under the bound");
     }
+    const std::string s = b.name + ": " + describe(b, " ms");
     return others.empty() ? s : s + " (" + others + ")";
 }
 
