@@ -9,16 +9,30 @@ void primaryHits(const Tracer& tracer, ThreadPool& pool, std::vector<ObjectId>& 
     const int w = tracer.camera().width, h = tracer.camera().height;
     const int side = Tracer::kPacketSide;
     objects.assign(size_t(w) * size_t(h), kNoObject);
-    pool.run(size_t((h + side - 1) / side), [&](std::size_t row, unsigned) {
+    // A row of 16x16 tiles a task, their whole packets walked together, the rest one by one.
+    const int tileSide = 4 * side;
+    pool.run(size_t((h + tileSide - 1) / tileSide), [&](std::size_t row, unsigned) {
         TestCounter counter;
+        Tracer::PrimaryTile tile;
         ObjectId packet[Tracer::kPacketSide * Tracer::kPacketSide];
         float t[Tracer::kPacketSide * Tracer::kPacketSide];
-        const int y0 = int(row) * side;
-        for (int x0 = 0; x0 < w; x0 += side) {
-            tracer.closestHitsPrimaryPacket(x0, y0, packet, t, counter);
-            for (int k = 0; k < side * side; ++k) {
-                const int x = x0 + k % side, y = y0 + k / side;
-                if (x < w && y < h) objects[size_t(y) * size_t(w) + size_t(x)] = packet[k];
+        const int ty = int(row) * tileSide;
+        for (int tx = 0; tx < w; tx += tileSide) {
+            std::uint32_t tiled = tracer.wholeTilePackets(tx, ty, w, h);
+            if (tiled && !tracer.closestHitsPrimaryTile(tx, ty, tiled, tile, counter)) tiled = 0;
+            for (int p = 0; p < kTilePackets; ++p) {
+                const int x0 = tx + side * (p % 4), y0 = ty + side * (p / 4);
+                if (x0 >= w || y0 >= h) continue;
+                const ObjectId* hit = packet;
+                if (tiled >> p & 1u) {
+                    hit = tile.hits[p].objects;
+                } else {
+                    tracer.closestHitsPrimaryPacket(x0, y0, packet, t, counter);
+                }
+                for (int k = 0; k < side * side; ++k) {
+                    const int x = x0 + k % side, y = y0 + k / side;
+                    if (x < w && y < h) objects[size_t(y) * size_t(w) + size_t(x)] = hit[k];
+                }
             }
         }
     });

@@ -333,6 +333,31 @@ void FrameRenderer::traceTile(int x0, int y0, int x1, int y1, Worker& w) {
 // (meshes, CSG, transformed shapes) are traced again singly.
 void FrameRenderer::tracePackets(int x0, int y0, int x1, int y1, Worker& w) {
     const int side = Tracer::kPacketSide;
+    // In trace mode the whole packets of each 16x16 tile walk the BVH together (the levels they
+    // share visited once: Tracer::closestHitsPrimaryTile), with the hits of one packet at a
+    // time, bit for bit.
+    const bool trace = options_.primary == PrimaryMode::Trace;
+    constexpr int kTileSide = 4 * Tracer::kPacketSide;
+    Tracer::PrimaryTile tile;
+    for (int ty = y0; ty < y1; ty += kTileSide)
+        for (int tx = x0; tx < x1; tx += kTileSide) {
+            const int tx1 = std::min(tx + kTileSide, x1), ty1 = std::min(ty + kTileSide, y1);
+            std::uint32_t tiled = trace ? tracer_.wholeTilePackets(tx, ty, tx1, ty1) : 0u;
+            if (tiled && !tracer_.closestHitsPrimaryTile(tx, ty, tiled, tile, w.state.counter))
+                tiled = 0;
+            for (int by = ty; by < ty1; by += side)
+                for (int bx = tx; bx < tx1; bx += side) {
+                    const int p = (bx - tx) / side + 4 * ((by - ty) / side);
+                    tracePacket(bx, by, x1, y1, w, tiled >> p & 1u ? &tile : nullptr, p);
+                }
+        }
+}
+
+// One packet of tracePackets: its rays (from `tile`, packet p, where given), the resolver's blocks,
+// and the shading of its hits.
+void FrameRenderer::tracePacket(int bx, int by, int x1, int y1, Worker& w,
+                                const Tracer::PrimaryTile* tile, int p) {
+    const int side = Tracer::kPacketSide;
     constexpr int kLanes = Tracer::kPacketSide * Tracer::kPacketSide;
     static_assert(kLanes <= kShadowLanes, "a primary packet's hits fit one shadow packet");
     const bool trace = options_.primary == PrimaryMode::Trace;
@@ -343,82 +368,84 @@ void FrameRenderer::tracePackets(int x0, int y0, int x1, int y1, Worker& w) {
     ObjectId objects[kLanes];
     float dist[kLanes];
     PrimaryResolver::Block block;
-    for (int by = y0; by < y1; by += side)
-        for (int bx = x0; bx < x1; bx += side) {
-            const int ex = std::min(bx + side, x1), ey = std::min(by + side, y1);
-            const std::uint32_t row = (1u << (ex - bx)) - 1u;
-            std::uint32_t inside = 0, band = 0;
-            for (int y = by; y < ey; ++y) inside |= row << ((y - by) * side);
-            // id-exact: a block that the band touches is traced fully as one packet whatever
-            // the proof would say of its other pixels, as the packet costs the same for 16 lanes
-            // as for one.
-            if (trace) {
-                band = inside;
-            } else if (exact) {
-                for (int y = by; y < ey && !band; ++y)
-                    for (int x = bx; x < ex; ++x)
-                        if (resolver_.inBand(x, y)) band = inside;
-            }
-            Tracer::PacketRays rays;
-            // The hits to shade together, each in its pixel's lane: the resolver's trusted ones
-            // first, then those of the packet traced below.
-            Tracer::HitLanes in;
-            in.clearHits();
-            // id-exact: the pixels off the band trust the ID buffer, resolved together.
-            block.full = block.done = 0;
-            if (inside & ~band) {
-                tracer_.primaryRays(bx, by, rays);
-                resolver_.resolveBlock(bx, by, inside & ~band, rays, options_.primary, st,
-                                       w.primary, block, in);
-            }
-            // The band and the pixels the proof gave up on are traced fully, as one packet.
-            const std::uint32_t full = band | block.full;
-            std::uint32_t tests = 0;
-            if (full) {
-                const std::uint64_t before = st.counter.tests;
-                tracer_.closestHitsPrimaryPacket(bx, by, objects, dist, st.counter, &rays);
-                tests = std::uint32_t((st.counter.tests - before) / std::uint64_t(kLanes));
-            }
-            if (!trace) w.primary.retraced += std::uint64_t(__builtin_popcount(band));
-            // Every hit known by its distance (or trusted from the buffer) is shaded with the
-            // others in its pixel's lane (their shadow rays as packets); the rest are final
-            // already or traced singly.
-            in.setRays(camera.position, rays);  // (the resolver pointed in.hits at block.hit)
-            std::uint32_t cost[kLanes];
-            for (std::uint32_t bits = inside; bits; bits &= bits - 1) {
-                const int k = __builtin_ctz(bits);
-                const std::uint32_t bit = 1u << k;
-                const int x = bx + k % side, y = by + k / side;
-                if (block.done & bit) {
-                    store(x, y, block.sample[k]);
-                } else if (in.lanes & bit) {  // trusted by the resolver
-                    cost[k] = block.sample[k].tests;
-                } else if (objects[k] == kNoObject) {
-                    ++st.stats.primary;
-                    PixelSample s = tracer_.background();
-                    s.tests = tests;
-                    store(x, y, s);
-                } else if (const std::uint32_t object = indexFromObjectId(objects[k]);
-                           tracer_.distanceHit(object)) {
-                    ++st.stats.primary;
-                    in.add(k, dist[k], &scene.objects[object].prim, object);
-                    cost[k] = tests;
-                } else {
-                    PixelSample s = tracer_.tracePixel(x, y, st);
-                    s.tests = tests;
-                    store(x, y, s);
-                }
-            }
-            if (!in.lanes) continue;
-            Tracer::ShadedPacket shaded;
-            shaded.normals = options_.viewData;  // (store reads them only then)
-            tracer_.shadePrimaryPacket(in, st, shaded);
-            for (std::uint32_t m = in.lanes; m; m &= m - 1) {
-                const int k = __builtin_ctz(m);
-                store(bx + k % side, by + k / side, shaded.color[k], scene.objects[in.object[k]].id,
-                      shaded.normal[k], in.t[k], cost[k]);
-            }
+    const int ex = std::min(bx + side, x1), ey = std::min(by + side, y1);
+    const std::uint32_t row = (1u << (ex - bx)) - 1u;
+    std::uint32_t inside = 0, band = 0;
+    for (int y = by; y < ey; ++y) inside |= row << ((y - by) * side);
+    // id-exact: a block that the band touches is traced fully as one packet whatever
+    // the proof would say of its other pixels, as the packet costs the same for 16 lanes
+    // as for one.
+    if (trace) {
+        band = inside;
+    } else if (exact) {
+        for (int y = by; y < ey && !band; ++y)
+            for (int x = bx; x < ex; ++x)
+                if (resolver_.inBand(x, y)) band = inside;
+    }
+    Tracer::PacketRays rays;
+    // The hits to shade together, each in its pixel's lane: the resolver's trusted ones
+    // first, then those of the packet traced below.
+    Tracer::HitLanes in;
+    in.clearHits();
+    // id-exact: the pixels off the band trust the ID buffer, resolved together.
+    block.full = block.done = 0;
+    if (inside & ~band) {
+        tracer_.primaryRays(bx, by, rays);
+        resolver_.resolveBlock(bx, by, inside & ~band, rays, options_.primary, st, w.primary, block,
+                               in);
+    }
+    // The band and the pixels the proof gave up on are traced fully, as one packet.
+    const std::uint32_t full = band | block.full;
+    std::uint32_t tests = 0;
+    if (tile) {  // traced with its tile (trace mode: full)
+        std::copy(tile->hits[p].objects, tile->hits[p].objects + kLanes, objects);
+        std::copy(tile->hits[p].t, tile->hits[p].t + kLanes, dist);
+        rays = tile->rays[p];
+        tests = std::uint32_t(tile->tests[p] / std::uint64_t(kLanes));
+    } else if (full) {
+        const std::uint64_t before = st.counter.tests;
+        tracer_.closestHitsPrimaryPacket(bx, by, objects, dist, st.counter, &rays);
+        tests = std::uint32_t((st.counter.tests - before) / std::uint64_t(kLanes));
+    }
+    if (!trace) w.primary.retraced += std::uint64_t(__builtin_popcount(band));
+    // Every hit known by its distance (or trusted from the buffer) is shaded with the
+    // others in its pixel's lane (their shadow rays as packets); the rest are final
+    // already or traced singly.
+    in.setRays(camera.position, rays);  // (the resolver pointed in.hits at block.hit)
+    std::uint32_t cost[kLanes];
+    for (std::uint32_t bits = inside; bits; bits &= bits - 1) {
+        const int k = __builtin_ctz(bits);
+        const std::uint32_t bit = 1u << k;
+        const int x = bx + k % side, y = by + k / side;
+        if (block.done & bit) {
+            store(x, y, block.sample[k]);
+        } else if (in.lanes & bit) {  // trusted by the resolver
+            cost[k] = block.sample[k].tests;
+        } else if (objects[k] == kNoObject) {
+            ++st.stats.primary;
+            PixelSample s = tracer_.background();
+            s.tests = tests;
+            store(x, y, s);
+        } else if (const std::uint32_t object = indexFromObjectId(objects[k]);
+                   tracer_.distanceHit(object)) {
+            ++st.stats.primary;
+            in.add(k, dist[k], &scene.objects[object].prim, object);
+            cost[k] = tests;
+        } else {
+            PixelSample s = tracer_.tracePixel(x, y, st);
+            s.tests = tests;
+            store(x, y, s);
         }
+    }
+    if (!in.lanes) return;
+    Tracer::ShadedPacket shaded;
+    shaded.normals = options_.viewData;  // (store reads them only then)
+    tracer_.shadePrimaryPacket(in, st, shaded);
+    for (std::uint32_t m = in.lanes; m; m &= m - 1) {
+        const int k = __builtin_ctz(m);
+        store(bx + k % side, by + k / side, shaded.color[k], scene.objects[in.object[k]].id,
+              shaded.normal[k], in.t[k], cost[k]);
+    }
 }
 
 const FrameBuffers& FrameRenderer::render(const IdBuffer* ids, const ProxyPlan* plan) {

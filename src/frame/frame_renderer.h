@@ -163,6 +163,8 @@ class FrameRenderer {
     // marked (edges_), then supersampled, a tile at a time.
     void supersampleEdges();
     void tracePackets(int x0, int y0, int x1, int y1, Worker& w);
+    void tracePacket(int bx, int by, int x1, int y1, Worker& w, const Tracer::PrimaryTile* tile,
+                     int p);
     template <class Point, class Sink>
     void samplePackets(int x0, int y0, int x1, int y1, Worker& w, Point&& point, Sink&& sink);
     void supersampleTile(int x0, int y0, int x1, int y1, Worker& w);

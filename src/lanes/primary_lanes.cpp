@@ -6,6 +6,8 @@
 
 #include "lanes/lane_ops-inl.h"
 
+#include "core/object_id.h"
+#include "geometry/bvh.h"
 #include "geometry/shapes.h"
 #include "lanes/primary_lanes.h"
 #include "scene/camera.h"
@@ -202,6 +204,161 @@ void PrimarySphereTake(const Vec3& oc, float c, float radius, const float dx[], 
     }
 }
 
+// Packet p's farthest interval end (0 for none): what its walk culls the boxes by.
+HWY_INLINE float farthestEnd(const PrimaryClosest& c) {
+    const hn::ScalableTag<float> d;
+    const size_t N = hn::Lanes(d);
+    auto m = hn::LoadU(d, c.tMax);
+    for (size_t g = N; g < size_t(kPrimaryLanes); g += N) m = hn::Max(m, hn::LoadU(d, c.tMax + g));
+    return std::max(0.0f, hn::GetLane(hn::MaxOfLanes(d, m)));
+}
+
+// The packets (bits) whose farthest end reaches a box entered at squared distance `enter` from
+// the eye: not (enter > reach * reach), the single packet's cull.
+HWY_INLINE std::uint32_t packetsReaching(const float reach[], float enter) {
+    const hn::ScalableTag<float> d;
+    const size_t N = hn::Lanes(d);
+    const auto e = hn::Set(d, enter);
+    std::uint32_t out = 0;
+    for (size_t g = 0; g < size_t(kTilePackets); g += N) {
+        const auto r = hn::Load(d, reach + g);
+        out |= bitsOf(d, hn::Not(hn::Gt(e, hn::Mul(r, r)))) << g;
+    }
+    return out;
+}
+
+// Packet bits of a tile's columns (bit j of `columns`) and rows (bit i of `rows`).
+constexpr std::uint32_t columnPackets(std::uint32_t columns) {
+    return columns * 0x1111u;
+}
+constexpr std::uint32_t rowPackets(std::uint32_t rows) {
+    return (rows & 1u ? 0x000Fu : 0u) | (rows & 2u ? 0x00F0u : 0u) | (rows & 4u ? 0x0F00u : 0u) |
+           (rows & 8u ? 0xF000u : 0u);
+}
+
+// The packets whose frustum the box [lo, hi] (relative to the eye) may meet: for each of the
+// sixteen planes the box's corner farthest along its normal, outside if even that is behind it
+// by more than the rounding of the sum -- the single packet's plane test, plane by plane.
+HWY_INLINE std::uint32_t packetsMeeting(const PrimaryTilePlanes& pl, const float lo[3],
+                                        const float hi[3]) {
+    const hn::ScalableTag<float> d;
+    const size_t N = hn::Lanes(d);
+    const auto zero = hn::Zero(d), slackScale = hn::Set(d, -1e-5f);
+    const float* n[3] = {pl.nx, pl.ny, pl.nz};
+    std::uint32_t bits = 0;
+    for (size_t g = 0; g < size_t(kTilePackets); g += N) {
+        auto v = zero, size = zero;
+        for (int a = 0; a < 3; ++a) {
+            const auto na = hn::Load(d, n[a] + g);
+            const auto sel = hn::IfThenElse(hn::Ge(na, zero), hn::Set(d, hi[a]), hn::Set(d, lo[a]));
+            const auto term = hn::Mul(na, sel);
+            v = hn::Add(v, term);
+            size = hn::Add(size, hn::Abs(term));
+        }
+        bits |= bitsOf(d, hn::Ge(v, hn::Mul(size, slackScale))) << g;
+    }
+    const std::uint32_t columns = bits & (bits >> 4) & 0xFu;
+    const std::uint32_t rows = (bits >> 8) & (bits >> 12) & 0xFu;
+    return columnPackets(columns) & rowPackets(rows);
+}
+
+void PrimaryTileWalk(const PrimaryTileScene& s, const PrimaryTilePlanes& pl, const float dx[],
+                     const float dy[], const float dz[], std::uint32_t packets,
+                     PrimaryClosest closest[], std::uint64_t tests[]) {
+    const hn::ScalableTag<float> d;
+    const size_t N = hn::Lanes(d);
+    alignas(64) float reach[kTilePackets];
+    for (int p = 0; p < kTilePackets; ++p)
+        reach[p] = packets >> p & 1u ? farthestEnd(closest[p]) : 0.0f;
+    struct Entry {
+        std::uint32_t child, count, packets;
+        float enter;  // the squared distance from the eye to the box
+    };
+    Entry stack[3 * Bvh::kMaxDepth + 4];
+    int top = 0;
+    stack[top++] = Entry{0, 0, packets, 0.0f};
+    const Vec3 eye = s.eye;
+    while (top > 0) {
+        const Entry e = stack[--top];
+        const std::uint32_t live = e.packets & packetsReaching(reach, e.enter);
+        if (!live) continue;
+        if (e.count > 0) {
+            for (std::uint32_t i = 0; i < e.count; ++i) {
+                const std::uint32_t slot = e.child + i;
+                const std::uint32_t object = s.leafObjects[slot];
+                const float radius = s.leafRadius[slot];
+                if (radius >= 0.0f) {
+                    const glm::vec4& kc = s.leafPrimary[slot];
+                    const SphereConstants k = sphereConstants(Vec3(kc), kc.w, radius);
+                    const ObjectId id = objectIdFromIndex(object);
+                    for (std::uint32_t m = live; m; m &= m - 1) {
+                        const int p = __builtin_ctz(m);
+                        const size_t at = size_t(p) * size_t(kPrimaryLanes);
+                        for (size_t g = 0; g < size_t(kPrimaryLanes); g += N) {
+                            hn::Vec<decltype(d)> t;
+                            const auto hit =
+                                sphereGroup(d, k, dx + at, dy + at, dz + at, closest[p].tMax, g, t);
+                            takeGroup(d, hit, t, id, closest[p], g);
+                        }
+                        tests[p] += std::uint64_t(kPrimaryLanes);
+                    }
+                } else {
+                    for (std::uint32_t m = live; m; m &= m - 1) {
+                        const int p = __builtin_ctz(m);
+                        const size_t at = size_t(p) * size_t(kPrimaryLanes);
+                        s.other(s.context, object, dx + at, dy + at, dz + at, closest[p]);
+                    }
+                }
+            }
+            for (std::uint32_t m = live; m; m &= m - 1) {
+                const int p = __builtin_ctz(m);
+                reach[p] = farthestEnd(closest[p]);
+            }
+            continue;
+        }
+        const Bvh4Node& n = s.nodes[e.child];
+        // The children, nearest last, as pushNearestLast orders a packet's.
+        Entry kids[4];
+        int count = 0;
+        for (std::uint32_t used = n.used; used; used &= used - 1) {
+            const int c = __builtin_ctz(used);
+            float lo[3], hi[3], d2 = 0.0f;
+            for (int a = 0; a < 3; ++a) {
+                lo[a] = n.lo[a][c] - eye[a];
+                hi[a] = n.hi[a][c] - eye[a];
+                const float gap = std::max(std::max(lo[a], -hi[a]), 0.0f);
+                d2 += gap * gap;
+            }
+            std::uint32_t m = live & packetsReaching(reach, d2);
+            if (!m) continue;
+            m &= packetsMeeting(pl, lo, hi);
+            if (!m) continue;
+            const Entry x{n.child[c], n.count[c], m, d2};
+            int j = count++;
+            while (j > 0 && kids[j - 1].enter < x.enter) {
+                kids[j] = kids[j - 1];
+                --j;
+            }
+            kids[j] = x;
+        }
+        // The children's data fetched ahead (at a million spheres the walk otherwise waits on
+        // a node's two cache lines and a leaf's constants for a third of its time).
+        for (int j = 0; j < count; ++j) {
+            const Entry& k = kids[j];
+            if (k.count > 0) {
+                __builtin_prefetch(s.leafPrimary + k.child);
+                __builtin_prefetch(s.leafRadius + k.child);
+                __builtin_prefetch(s.leafObjects + k.child);
+            } else {
+                const char* node = reinterpret_cast<const char*>(s.nodes + k.child);
+                __builtin_prefetch(node);
+                __builtin_prefetch(node + 64);
+            }
+            stack[top++] = k;
+        }
+    }
+}
+
 }  // namespace HWY_NAMESPACE
 }  // namespace paprsek
 HWY_AFTER_NAMESPACE();
@@ -215,6 +372,13 @@ HWY_EXPORT(PrimarySphereLanes);
 HWY_EXPORT(PrimaryClosestStart);
 HWY_EXPORT(PrimaryPlaneTake);
 HWY_EXPORT(PrimarySphereTake);
+HWY_EXPORT(PrimaryTileWalk);
+
+void primaryTileWalk(const PrimaryTileScene& scene, const PrimaryTilePlanes& planes,
+                     const float dx[], const float dy[], const float dz[], std::uint32_t packets,
+                     PrimaryClosest closest[], std::uint64_t tests[]) {
+    HWY_DYNAMIC_DISPATCH(PrimaryTileWalk)(scene, planes, dx, dy, dz, packets, closest, tests);
+}
 
 void primaryClosestStart(PrimaryClosest& c, std::uint32_t active) {
     HWY_DYNAMIC_DISPATCH(PrimaryClosestStart)(c, active);

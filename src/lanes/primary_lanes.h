@@ -47,6 +47,46 @@ void primaryPlaneTake(const Vec3& n, float numerator, const float dx[], const fl
 void primarySphereTake(const Vec3& oc, float c, float radius, const float dx[], const float dy[],
                        const float dz[], ObjectId id, PrimaryClosest& closest);
 
+// A tile of up to 4x4 complete primary packets (16x16 pixels) walked through the 4-wide BVH at
+// once (Tracer::closestHitsPrimaryTile): a node is visited once for every packet of the tile
+// that its frustum and farthest hit let in, instead of once a packet, so the levels the packets
+// share are walked once (at a million 1-3-pixel spheres 2.6 times fewer visits than 16 walks;
+// docs/performance.md). Packet p is the one at column p % 4 and row p / 4 of the tile.
+constexpr int kTilePackets = 16;
+
+// The sixteen side planes of the tile's packets, normals inwards: lanes 0-3 the left sides of
+// the packets' columns 0-3, lanes 4-7 their right sides, 8-11 the top sides of rows 0-3 and 12-15
+// their bottom sides. Each is the plane through the eye and the tile's rays along that column or
+// row of pixel centres, so that packet (row i, column j) has the four planes of its own frustum.
+struct alignas(64) PrimaryTilePlanes {
+    float nx[kTilePackets], ny[kTilePackets], nz[kTilePackets];
+};
+
+struct Bvh4Node;
+// What the walk reads of the scene: the wide nodes, and per slot of the BVH's leaf order its
+// object, its radius (below 0 for an object that is not an untransformed sphere) and its
+// primary constants (oc, c); other objects go to `other`, which tests the packet's rays against
+// the object and takes the hits into `closest` (the callback runs only at such leaves).
+struct PrimaryTileScene {
+    const Bvh4Node* nodes = nullptr;
+    const std::uint32_t* leafObjects = nullptr;
+    const float* leafRadius = nullptr;
+    const glm::vec4* leafPrimary = nullptr;
+    Vec3 eye{0.0f};
+    void (*other)(const void* context, std::uint32_t object, const float dx[], const float dy[],
+                  const float dz[], PrimaryClosest& closest) = nullptr;
+    const void* context = nullptr;
+};
+
+// The walk of the packets in `packets` (bit p: packet p, all 16 lanes rays), whose directions are
+// dx[16 p + k] (and dy, dz) and whose closest hits so far (the planes taken already) are
+// closest[p]: every sphere a packet's frustum and farthest hit do not rule out is taken into it
+// with primarySphereTake's operations, so each packet ends with the hits its own walk
+// (Tracer::closestHitsPrimaryRays) finds, bit for bit. tests[p] counts its ray-sphere tests.
+void primaryTileWalk(const PrimaryTileScene& scene, const PrimaryTilePlanes& planes,
+                     const float dx[], const float dy[], const float dz[], std::uint32_t packets,
+                     PrimaryClosest closest[], std::uint64_t tests[]);
+
 // `oc` (eye - centre) and `c` (|oc|^2 - r^2) are the sphere's per-frame constants; dx, dy, dz the
 // rays' unit directions and tMax their intervals' ends (0 for a lane without a ray). Returns the
 // lanes that hit within (0, tMax), their distances in t.

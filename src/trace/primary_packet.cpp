@@ -48,6 +48,16 @@ Frustum tileFrustum(const Vec3 corner[4]) {
     return f;
 }
 
+// closestOver's rule for a lane's candidate hit on `object` at tHit: taken where none is held,
+// nearer, or as near (tMax is open to the held distance) and of a lower index.
+void takePrimary(PrimaryClosest& best, int k, std::uint32_t object, float tHit) {
+    const ObjectId id = objectIdFromIndex(object);
+    if (best.objects[k] != kNoObject && !(tHit < best.t[k]) && id > best.objects[k]) return;
+    best.objects[k] = id;
+    best.t[k] = tHit;
+    best.tMax[k] = nextUp(tHit);
+}
+
 }  // namespace
 
 void Tracer::primaryRays(int x0, int y0, PacketRays& rays) const {
@@ -136,6 +146,136 @@ void Tracer::closestHitsPrimaryPixels(const int px[], const int py[], int count,
     closestHitsPrimaryRays(rays, active, corner, objects, t, counter);
 }
 
+void Tracer::primaryPlanes(const PacketRays& pr, std::uint32_t activeLanes, PrimaryClosest& best,
+                           TestCounter& counter) const {
+    const std::uint64_t rayCount = std::uint64_t(__builtin_popcount(activeLanes));
+    for (std::uint32_t p : scene_.planes) {
+        const Primitive& prim = scene_.objects[p].prim;
+        if (prim.worldFromObject.isIdentity()) {
+            // intersectPrimary's plane form, over lanes.
+            primaryPlaneTake(shapeAs<Plane>(prim.shape).normal, primaryConstants_[p].w, pr.dx,
+                             pr.dy, pr.dz, objectIdFromIndex(p), best);
+            counter.tests += rayCount;
+            continue;
+        }
+        for (int k = 0; k < kLanes; ++k) {
+            Hit hit;
+            const Ray ray{camera_.position, Vec3(pr.dx[k], pr.dy[k], pr.dz[k])};
+            if ((activeLanes >> k & 1u) &&
+                intersectPrimary(p, ray, Interval{0.0f, best.tMax[k]}, hit, counter))
+                takePrimary(best, k, p, hit.t);
+        }
+    }
+}
+
+std::uint32_t Tracer::wholeTilePackets(int x0, int y0, int x1, int y1) const {
+    x1 = std::min(x1, camera_.width);
+    y1 = std::min(y1, camera_.height);
+    std::uint32_t out = 0;
+    for (int p = 0; p < kTilePackets; ++p) {
+        const int bx = x0 + kPacketSide * (p % 4), by = y0 + kPacketSide * (p / 4);
+        if (bx + kPacketSide <= x1 && by + kPacketSide <= y1) out |= 1u << p;
+    }
+    return out;
+}
+
+namespace {
+
+// A leaf object that is not an untransformed sphere, against a tile packet's 16 rays: the
+// single packet's testLeaf for such objects.
+struct TileOther {
+    const Tracer* tracer;
+    TestCounter* counter;
+    Tracer::PrimaryTile* tile;  // its tests[p] count the packet's tests
+    Vec3 eye;
+};
+
+}  // namespace
+
+bool Tracer::closestHitsPrimaryTile(int x0, int y0, std::uint32_t packets, PrimaryTile& tile,
+                                    TestCounter& counter) const {
+    const std::vector<Bvh4Node>& nodes = scene_.bvh.wideNodes();
+    if (queries_ || !options_.useBvh || !options_.precompute || !options_.cameraSpace) return false;
+    if (!packets) return true;
+    for (std::uint32_t m = packets; m; m &= m - 1) {
+        const int p = __builtin_ctz(m);
+        PacketRays& pr = tile.rays[p];
+        primaryRayLanes(camera_, x0 + kPacketSide * (p % 4), y0 + kPacketSide * (p / 4), pr.dx,
+                        pr.dy, pr.dz);
+        primaryClosestStart(tile.hits[p], ~0u >> (32 - kLanes));
+        const std::uint64_t before = counter.tests;
+        primaryPlanes(pr, ~0u >> (32 - kLanes), tile.hits[p], counter);
+        tile.tests[p] = counter.tests - before;
+    }
+    if (nodes.empty()) return true;
+    // The planes through the eye and the rays along the tile's columns and rows of pixel
+    // centres (Camera::rayDirection before its normalisation: the same plane), each oriented
+    // towards the middle of its packets.
+    PrimaryTilePlanes planes;
+    auto dir = [&](float x, float y) { return camera_.rayDirection(x, y); };
+    const float left = float(x0) + 0.5f, top = float(y0) + 0.5f;
+    const float right = left + float(4 * kPacketSide - 1),
+                bottom = top + float(4 * kPacketSide - 1);
+    auto set = [&](int lane, const Vec3& a, const Vec3& b, const Vec3& inside) {
+        Vec3 n = glm::cross(a, b);
+        if (glm::dot(n, inside) < 0.0f) n = -n;
+        planes.nx[lane] = n.x;
+        planes.ny[lane] = n.y;
+        planes.nz[lane] = n.z;
+    };
+    const float middleX = float(x0) + 8.0f, middleY = float(y0) + 8.0f;
+    for (int j = 0; j < 4; ++j) {
+        const float first = float(x0 + kPacketSide * j) + 0.5f;
+        const float last = first + float(kPacketSide - 1);
+        const float mid = first + 1.5f;
+        set(j, dir(first, top), dir(first, bottom), dir(mid, middleY));
+        set(4 + j, dir(last, top), dir(last, bottom), dir(mid, middleY));
+        const float firstY = float(y0 + kPacketSide * j) + 0.5f;
+        const float lastY = firstY + float(kPacketSide - 1);
+        const float midY = firstY + 1.5f;
+        set(8 + j, dir(left, firstY), dir(right, firstY), dir(middleX, midY));
+        set(12 + j, dir(left, lastY), dir(right, lastY), dir(middleX, midY));
+    }
+    TileOther other{this, &counter, &tile, camera_.position};
+    PrimaryTileScene ts;
+    ts.nodes = nodes.data();
+    ts.leafObjects = shadowScene_.leafObjects.data();
+    ts.leafRadius = leafRadius_.data();
+    ts.leafPrimary = leafPrimary_.data();
+    ts.eye = camera_.position;
+    ts.context = &other;
+    ts.other = [](const void* context, std::uint32_t object, const float dx[], const float dy[],
+                  const float dz[], PrimaryClosest& best) {
+        const TileOther& o = *static_cast<const TileOther*>(context);
+        const std::uint64_t before = o.counter->tests;
+        for (int k = 0; k < kLanes; ++k) {
+            Hit hit;
+            const Ray ray{o.eye, Vec3(dx[k], dy[k], dz[k])};
+            if (o.tracer->intersectPrimary(object, ray, Interval{0.0f, best.tMax[k]}, hit,
+                                           *o.counter))
+                takePrimary(best, k, object, hit.t);
+        }
+        o.tile->tests[&best - o.tile->hits] += o.counter->tests - before;
+    };
+    // Rays packed packet after packet, as the walk reads them.
+    alignas(64) float dx[kTilePackets * kLanes], dy[kTilePackets * kLanes],
+        dz[kTilePackets * kLanes];
+    for (std::uint32_t m = packets; m; m &= m - 1) {
+        const int p = __builtin_ctz(m);
+        std::copy(tile.rays[p].dx, tile.rays[p].dx + kLanes, dx + p * kLanes);
+        std::copy(tile.rays[p].dy, tile.rays[p].dy + kLanes, dy + p * kLanes);
+        std::copy(tile.rays[p].dz, tile.rays[p].dz + kLanes, dz + p * kLanes);
+    }
+    std::uint64_t sphereTests[kTilePackets] = {};
+    primaryTileWalk(ts, planes, dx, dy, dz, packets, tile.hits, sphereTests);
+    for (std::uint32_t m = packets; m; m &= m - 1) {
+        const int p = __builtin_ctz(m);
+        tile.tests[p] += sphereTests[p];
+        counter.tests += sphereTests[p];
+    }
+    return true;
+}
+
 void Tracer::closestHitsPrimaryRays(const PacketRays& pr, std::uint32_t activeLanes,
                                     const Vec3 corner[4], ObjectId objects[], float t[],
                                     TestCounter& counter) const {
@@ -166,31 +306,13 @@ void Tracer::closestHitsPrimaryRays(const PacketRays& pr, std::uint32_t activeLa
     float* const tMax = best.tMax;
     primaryClosestStart(best, activeLanes);  // an inactive lane's tMax is 0: no hit
     auto take = [&](int k, std::uint32_t object, float tHit) {
-        const ObjectId id = objectIdFromIndex(object);
-        if (best.objects[k] != kNoObject && !(tHit < best.t[k]) && id > best.objects[k]) return;
-        best.objects[k] = id;
-        best.t[k] = tHit;
-        tMax[k] = nextUp(tHit);
+        takePrimary(best, k, object, tHit);
     };
     auto finish = [&] {
         std::copy(best.objects, best.objects + kLanes, objects);
         std::copy(best.t, best.t + kLanes, t);
     };
-    for (std::uint32_t p : scene_.planes) {
-        const Primitive& prim = scene_.objects[p].prim;
-        if (prim.worldFromObject.isIdentity()) {
-            // intersectPrimary's plane form, over lanes.
-            primaryPlaneTake(shapeAs<Plane>(prim.shape).normal, primaryConstants_[p].w, dx, dy, dz,
-                             objectIdFromIndex(p), best);
-            counter.tests += rayCount;
-            continue;
-        }
-        for (int k = 0; k < kLanes; ++k) {
-            Hit hit;
-            if (active(k) && intersectPrimary(p, ray(k), Interval{0.0f, tMax[k]}, hit, counter))
-                take(k, p, hit.t);
-        }
-    }
+    primaryPlanes(pr, activeLanes, best, counter);
     const std::vector<Bvh4Node>& nodes = scene_.bvh.wideNodes();
     if (nodes.empty()) return finish();
     const Frustum fr = tileFrustum(corner);

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/object_id.h"
+#include "lanes/primary_lanes.h"
 #include "lanes/shadow_packet.h"
 #include "scene/scene.h"
 #include "trace/occluder_lists.h"
@@ -244,6 +245,23 @@ class Tracer {
     // column's or row's.
     void closestHitsPrimaryPacket(int x0, int y0, ObjectId objects[], float t[],
                                   TestCounter& counter, PacketRays* rays = nullptr) const;
+    // The closest hits of a tile of up to 4x4 such packets (16x16 pixels) at (x0, y0), walked
+    // through the BVH together (lanes/primary_lanes.h, primaryTileWalk): packet p is the one at
+    // (x0 + 4 (p % 4), y0 + 4 (p / 4)); hits[p] and rays[p] are what closestHitsPrimaryPacket
+    // gives it, bit for bit, and tests[p] its tests.
+    struct PrimaryTile {
+        PrimaryClosest hits[kTilePackets];
+        PacketRays rays[kTilePackets];
+        std::uint64_t tests[kTilePackets];
+    };
+    // Traces the packets of `packets` (bit p: packet p, which must lie wholly inside the
+    // image) as one tile; false, tracing nothing, where the walk does not apply (Embree's
+    // queries, no BVH, no per-frame constants): trace them one by one then.
+    bool closestHitsPrimaryTile(int x0, int y0, std::uint32_t packets, PrimaryTile& tile,
+                                TestCounter& counter) const;
+    // The packets of the 16x16 tile at (x0, y0) that lie wholly inside [0, x1) x [0, y1) (and
+    // the image): those closestHitsPrimaryTile takes.
+    std::uint32_t wholeTilePackets(int x0, int y0, int x1, int y1) const;
     // The same for up to kPacketSide^2 pixels anywhere in the image, (px[k], py[k]) for k below
     // `count` (the grid's corners): objects[k] and t[k] as above, kNoObject past the count;
     // `rays` receives lane k's direction (camera().primaryRay(px[k], py[k])'s).
@@ -342,6 +360,9 @@ class Tracer {
 
     // The packet traversal of both: the lanes of `active`, culled by the pyramid of the four
     // corner directions (in order around it), which holds every ray of the packet.
+    // The scene's planes taken into a packet's closest hits (the lanes of `active`).
+    void primaryPlanes(const PacketRays& rays, std::uint32_t active, PrimaryClosest& best,
+                       TestCounter& counter) const;
     void closestHitsPrimaryRays(const PacketRays& rays, std::uint32_t active, const Vec3 corner[4],
                                 ObjectId objects[], float t[], TestCounter& counter) const;
 

@@ -375,6 +375,74 @@ TEST_P(AtTarget, ClosestPacketsHitExactlyAsSingleRays) {
     EXPECT_LT(laneObjects, hitRays - hitRays / 10);
 }
 
+// A tile's packets walked together find each ray's single-ray hit bit for bit (ties, the lane
+// spheres and the other kinds included) from cameras outside, at the edge of and inside the
+// random scenes' cube, at sizes with partial tiles on the right and bottom.
+TEST_P(AtTarget, PrimaryTilesHitExactlyAsSingleRays) {
+    constexpr int kLanes = Tracer::kPacketSide * Tracer::kPacketSide;
+    std::size_t rays = 0, hitRays = 0, otherKinds = 0, tiles = 0;
+    for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+        auto scene = randomScene(seed);
+        Rng rng(seed * 7919);
+        ShadowScene lanes(*scene);
+        for (int view = 0; view < 3; ++view) {
+            CameraDesc desc;
+            const float reach = view == 0 ? 20.0f : view == 1 ? 7.0f : 3.0f;
+            desc.position = Vec3(rng.uniform(-1, 1), rng.uniform(-1, 1), -1.0f) * reach;
+            desc.lookAt = Vec3(rng.uniform(-2, 2), rng.uniform(-2, 2), rng.uniform(-2, 2));
+            desc.fovY = view == 2 ? 100.0f : 50.0f;
+            const int w = 100 + 13 * view, h = 75 + 6 * view;
+            Tracer tracer(*scene, TraceOptions{});
+            tracer.setCamera(Camera::fromDesc(desc, w, h));
+            const Camera& cam = tracer.camera();
+            TestCounter counter;
+            Tracer::PrimaryTile tile;
+            for (int ty = 0; ty < h; ty += 16)
+                for (int tx = 0; tx < w; tx += 16) {
+                    const std::uint32_t whole = tracer.wholeTilePackets(tx, ty, w, h);
+                    for (int p = 0; p < kTilePackets; ++p) {
+                        const int bx = tx + 4 * (p % 4), by = ty + 4 * (p / 4);
+                        EXPECT_EQ(whole >> p & 1u, std::uint32_t(bx + 4 <= w && by + 4 <= h))
+                            << "the whole packets, and only they";
+                    }
+                    if (!whole) continue;
+                    ++tiles;
+                    ASSERT_TRUE(tracer.closestHitsPrimaryTile(tx, ty, whole, tile, counter));
+                    for (std::uint32_t m = whole; m; m &= m - 1) {
+                        const int p = std::countr_zero(m);
+                        EXPECT_GT(tile.tests[p], 0u);
+                        for (int k = 0; k < kLanes; ++k) {
+                            const int x = tx + 4 * (p % 4) + k % 4, y = ty + 4 * (p / 4) + k / 4;
+                            const Ray ray = cam.primaryRay(x, y);
+                            ASSERT_EQ(std::bit_cast<std::uint32_t>(tile.rays[p].dx[k]),
+                                      std::bit_cast<std::uint32_t>(ray.dir.x));
+                            ASSERT_EQ(std::bit_cast<std::uint32_t>(tile.rays[p].dz[k]),
+                                      std::bit_cast<std::uint32_t>(ray.dir.z));
+                            Hit hit;
+                            std::uint32_t object = 0;
+                            const bool single = tracer.closestHitPrimary(ray, hit, object, counter);
+                            ++rays;
+                            const ObjectId id = single ? objectIdFromIndex(object) : kNoObject;
+                            ASSERT_EQ(tile.hits[p].objects[k], id)
+                                << "seed " << seed << ", view " << view << ", pixel " << x << ","
+                                << y;
+                            if (!single) continue;
+                            ++hitRays;
+                            otherKinds += !(lanes.spheres[object].w >= 0.0f);
+                            ASSERT_EQ(std::bit_cast<std::uint32_t>(tile.hits[p].t[k]),
+                                      std::bit_cast<std::uint32_t>(hit.t))
+                                << "seed " << seed << ", view " << view;
+                        }
+                    }
+                }
+        }
+    }
+    EXPECT_GT(tiles, 100u);
+    EXPECT_GT(hitRays, rays / 4);
+    EXPECT_LT(hitRays, rays - rays / 20);
+    EXPECT_GT(otherKinds, hitRays / 20) << "boxes, meshes, CSG and scaled spheres are hit too";
+}
+
 TEST_P(AtTarget, PrimaryRayLanesAreTheCamerasRaysBitForBit) {
     CameraDesc desc;
     desc.position = Vec3(0.3f, 1.7f, -9.1f);

@@ -3,6 +3,8 @@
 // count changes nothing.
 #include <gtest/gtest.h>
 
+#include <bit>
+
 #include <set>
 
 #include "core/image_compare.h"
@@ -356,6 +358,47 @@ TEST_P(ShippedScene, PrimaryPacketsFindTheSingleRayHitsBitForBit) {
             }
         EXPECT_EQ(differing, 0u) << w << "x" << h;
         EXPECT_GT(hits, size_t(w) * size_t(h) / 4) << w << "x" << h;
+    }
+}
+
+// A frame's tiles of 4x4 packets walked together give each packet the hits, distances, rays and
+// the same order of magnitude of tests as its own walk.
+TEST_P(ShippedScene, PrimaryTilesAreThePacketsBitForBit) {
+    auto scene = test::cachedScene(GetParam());
+    constexpr int kLanes = Tracer::kPacketSide * Tracer::kPacketSide;
+    for (auto [w, h] : {std::pair{642, 481}, std::pair{160, 120}}) {
+        Tracer tracer(*scene, TraceOptions{});
+        tracer.setCamera(scene->camera(w, h));
+        TestCounter counter;
+        Tracer::PrimaryTile tile;
+        std::uint64_t tileTests = 0, packetTests = 0;
+        std::size_t differing = 0, packets = 0;
+        for (int ty = 0; ty < h; ty += 16)
+            for (int tx = 0; tx < w; tx += 16) {
+                const std::uint32_t whole = tracer.wholeTilePackets(tx, ty, w, h);
+                ASSERT_TRUE(tracer.closestHitsPrimaryTile(tx, ty, whole, tile, counter));
+                for (std::uint32_t m = whole; m; m &= m - 1) {
+                    const int p = std::countr_zero(m);
+                    ObjectId objects[kLanes];
+                    float t[kLanes];
+                    Tracer::PacketRays rays;
+                    TestCounter own;
+                    tracer.closestHitsPrimaryPacket(tx + 4 * (p % 4), ty + 4 * (p / 4), objects, t,
+                                                    own, &rays);
+                    ++packets;
+                    tileTests += tile.tests[p];
+                    packetTests += own.tests;
+                    for (int k = 0; k < kLanes; ++k)
+                        differing += tile.hits[p].objects[k] != objects[k] ||
+                                     std::bit_cast<std::uint32_t>(tile.hits[p].t[k]) !=
+                                         std::bit_cast<std::uint32_t>(t[k]) ||
+                                     tile.rays[p].dy[k] != rays.dy[k];
+                }
+            }
+        EXPECT_EQ(differing, 0u) << w << "x" << h;
+        EXPECT_EQ(packets, std::size_t(w / 4) * std::size_t(h / 4)) << "every whole packet";
+        EXPECT_GT(tileTests, packetTests / 2);
+        EXPECT_LT(tileTests, packetTests * 2);
     }
 }
 
