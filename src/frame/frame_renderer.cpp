@@ -331,18 +331,32 @@ void FrameRenderer::traceTile(int x0, int y0, int x1, int y1, Worker& w) {
 // rays, which finds each ray's closestHitPrimary hit bit for bit; the rest go through the
 // resolver, a block at a time, in every ID mode. Objects whose hit needs more than a distance
 // (meshes, CSG, transformed shapes) are traced again singly.
+bool FrameRenderer::blockInBand(int x0, int y0, int x1, int y1) const {
+    for (int y = y0; y < y1; ++y)
+        for (int x = x0; x < x1; ++x)
+            if (resolver_.inBand(x, y)) return true;
+    return false;
+}
+
 void FrameRenderer::tracePackets(int x0, int y0, int x1, int y1, Worker& w) {
     const int side = Tracer::kPacketSide;
-    // In trace mode the whole packets of each 16x16 tile walk the BVH together (the levels they
-    // share visited once: Tracer::closestHitsPrimaryTile), with the hits of one packet at a
-    // time, bit for bit.
+    // The whole packets of each 16x16 tile that are traced fully (every one in trace mode, those
+    // the band touches in id-exact) walk the BVH together (the levels they share visited once:
+    // Tracer::closestHitsPrimaryTile), with the hits of one packet at a time, bit for bit.
     const bool trace = options_.primary == PrimaryMode::Trace;
+    const bool exact = options_.primary == PrimaryMode::IdExact;
     constexpr int kTileSide = 4 * Tracer::kPacketSide;
     Tracer::PrimaryTile tile;
     for (int ty = y0; ty < y1; ty += kTileSide)
         for (int tx = x0; tx < x1; tx += kTileSide) {
             const int tx1 = std::min(tx + kTileSide, x1), ty1 = std::min(ty + kTileSide, y1);
-            std::uint32_t tiled = trace ? tracer_.wholeTilePackets(tx, ty, tx1, ty1) : 0u;
+            std::uint32_t tiled = trace || exact ? tracer_.wholeTilePackets(tx, ty, tx1, ty1) : 0u;
+            if (exact)
+                for (std::uint32_t m = tiled; m; m &= m - 1) {
+                    const int p = __builtin_ctz(m);
+                    const int bx = tx + side * (p % 4), by = ty + side * (p / 4);
+                    if (!blockInBand(bx, by, bx + side, by + side)) tiled &= ~(1u << p);
+                }
             if (tiled && !tracer_.closestHitsPrimaryTile(tx, ty, tiled, tile, w.state.counter))
                 tiled = 0;
             for (int by = ty; by < ty1; by += side)
@@ -375,13 +389,7 @@ void FrameRenderer::tracePacket(int bx, int by, int x1, int y1, Worker& w,
     // id-exact: a block that the band touches is traced fully as one packet whatever
     // the proof would say of its other pixels, as the packet costs the same for 16 lanes
     // as for one.
-    if (trace) {
-        band = inside;
-    } else if (exact) {
-        for (int y = by; y < ey && !band; ++y)
-            for (int x = bx; x < ex; ++x)
-                if (resolver_.inBand(x, y)) band = inside;
-    }
+    if (trace || (exact && blockInBand(bx, by, ex, ey))) band = inside;
     Tracer::PacketRays rays;
     // The hits to shade together, each in its pixel's lane: the resolver's trusted ones
     // first, then those of the packet traced below.
@@ -397,7 +405,7 @@ void FrameRenderer::tracePacket(int bx, int by, int x1, int y1, Worker& w,
     // The band and the pixels the proof gave up on are traced fully, as one packet.
     const std::uint32_t full = band | block.full;
     std::uint32_t tests = 0;
-    if (tile) {  // traced with its tile (trace mode: full)
+    if (tile) {  // traced with its tile (the band's, or trace mode's: full)
         std::copy(tile->hits[p].objects, tile->hits[p].objects + kLanes, objects);
         std::copy(tile->hits[p].t, tile->hits[p].t + kLanes, dist);
         rays = tile->rays[p];

@@ -163,6 +163,8 @@ class FrameRenderer {
     // marked (edges_), then supersampled, a tile at a time.
     void supersampleEdges();
     void tracePackets(int x0, int y0, int x1, int y1, Worker& w);
+    // Whether id-exact's band touches a pixel of [x0, x1) x [y0, y1).
+    bool blockInBand(int x0, int y0, int x1, int y1) const;
     void tracePacket(int bx, int by, int x1, int y1, Worker& w, const Tracer::PrimaryTile* tile,
                      int p);
     template <class Point, class Sink>
