@@ -151,56 +151,84 @@ void FrameRenderer::samplePackets(int x0, int y0, int x1, int y1, Worker& w, Poi
                                   Sink&& sink) {
     const int side = Tracer::kPacketSide;
     constexpr int kLanes = Tracer::kPacketSide * Tracer::kPacketSide;
+    constexpr int kTileSide = 4 * Tracer::kPacketSide;
     Tracer::State& st = w.state;
     const Camera& camera = tracer_.camera();
-    for (int by = y0; by < y1; by += side)
-        for (int bx = x0; bx < x1; bx += side) {
-            const int ex = std::min(bx + side, x1), ey = std::min(by + side, y1);
-            Tracer::PacketRays rays;
-            std::uint32_t active = 0;
-            for (int k = 0; k < kLanes; ++k) {
-                // Lanes past the tile repeat the block's first pixel (defined, inactive).
-                const bool in = bx + k % side < ex && by + k / side < ey;
-                const int x = in ? bx + k % side : bx, y = in ? by + k / side : by;
-                const Vec2 p = point(x, y);
-                const Vec3 d = camera.rayThrough(float(x) + p.x, float(y) + p.y).dir;
-                rays.dx[k] = d.x, rays.dy[k] = d.y, rays.dz[k] = d.z;
-                if (in) active |= 1u << k;
-            }
-            ObjectId objects[kLanes];
-            float dist[kLanes];
-            const std::uint64_t before = st.counter.tests;
-            tracer_.closestHitsPrimaryThrough(bx, by, ex, ey, rays, active, objects, dist,
-                                              st.counter);
-            const std::uint32_t tests =
-                std::uint32_t((st.counter.tests - before) / std::uint64_t(kLanes));
-            const Scene& scene = tracer_.scene();
-            Tracer::HitLanes in;
-            in.setRays(camera.position, rays);
-            in.clearHits();
-            for (std::uint32_t bits = active; bits; bits &= bits - 1) {
-                const int k = __builtin_ctz(bits);
-                const int x = bx + k % side, y = by + k / side;
-                if (objects[k] == kNoObject) {
-                    ++st.stats.primary;
-                    const PixelSample b = tracer_.background();
-                    sink(x, y, b.color, b.id, b.normal, b.depth, tests);
-                } else if (const std::uint32_t object = indexFromObjectId(objects[k]);
-                           tracer_.distanceHit(object)) {
-                    ++st.stats.primary;
-                    in.add(k, dist[k], &scene.objects[object].prim, object);
-                } else {
-                    const PixelSample s = tracer_.traceRay(in.ray(k), st);
-                    sink(x, y, s.color, s.id, s.normal, s.depth, s.tests);
+    // Each 16x16 tile's rays first; its whole packets walk the BVH together
+    // (closestHitsPrimaryTileThrough), the others one by one.
+    Tracer::PrimaryTile tile;
+    std::uint32_t actives[kTilePackets];
+    for (int ty = y0; ty < y1; ty += kTileSide)
+        for (int tx = x0; tx < x1; tx += kTileSide) {
+            std::uint32_t present = 0, whole = 0;
+            for (int p = 0; p < kTilePackets; ++p) {
+                const int bx = tx + side * (p % 4), by = ty + side * (p / 4);
+                if (bx >= x1 || by >= y1) continue;
+                const int ex = std::min(bx + side, x1), ey = std::min(by + side, y1);
+                Tracer::PacketRays& rays = tile.rays[p];
+                std::uint32_t active = 0;
+                for (int k = 0; k < kLanes; ++k) {
+                    // Lanes past the tile repeat the block's first pixel (defined, inactive).
+                    const bool in = bx + k % side < ex && by + k / side < ey;
+                    const int x = in ? bx + k % side : bx, y = in ? by + k / side : by;
+                    const Vec2 at = point(x, y);
+                    const Vec3 d = camera.rayThrough(float(x) + at.x, float(y) + at.y).dir;
+                    rays.dx[k] = d.x, rays.dy[k] = d.y, rays.dz[k] = d.z;
+                    if (in) active |= 1u << k;
                 }
+                actives[p] = active;
+                present |= 1u << p;
+                if (active == ~0u >> (32 - kLanes)) whole |= 1u << p;
             }
-            if (!in.lanes) continue;
-            Tracer::ShadedPacket shaded;
-            tracer_.shadePrimaryPacket(in, st, shaded);
-            for (std::uint32_t m = in.lanes; m; m &= m - 1) {
-                const int k = __builtin_ctz(m);
-                sink(bx + k % side, by + k / side, shaded.color[k], scene.objects[in.object[k]].id,
-                     shaded.normal[k], in.t[k], tests);
+            if (whole && !tracer_.closestHitsPrimaryTileThrough(tx, ty, whole, tile, st.counter))
+                whole = 0;
+            for (std::uint32_t left = present; left; left &= left - 1) {
+                const int p = __builtin_ctz(left);
+                const int bx = tx + side * (p % 4), by = ty + side * (p / 4);
+                const Tracer::PacketRays& rays = tile.rays[p];
+                const std::uint32_t active = actives[p];
+                ObjectId objects[kLanes];
+                float dist[kLanes];
+                std::uint32_t tests = 0;
+                if (whole >> p & 1u) {
+                    std::copy(tile.hits[p].objects, tile.hits[p].objects + kLanes, objects);
+                    std::copy(tile.hits[p].t, tile.hits[p].t + kLanes, dist);
+                    tests = std::uint32_t(tile.tests[p] / std::uint64_t(kLanes));
+                } else {
+                    const int ex = std::min(bx + side, x1), ey = std::min(by + side, y1);
+                    const std::uint64_t before = st.counter.tests;
+                    tracer_.closestHitsPrimaryThrough(bx, by, ex, ey, rays, active, objects, dist,
+                                                      st.counter);
+                    tests = std::uint32_t((st.counter.tests - before) / std::uint64_t(kLanes));
+                }
+                const Scene& scene = tracer_.scene();
+                Tracer::HitLanes in;
+                in.setRays(camera.position, rays);
+                in.clearHits();
+                for (std::uint32_t bits = active; bits; bits &= bits - 1) {
+                    const int k = __builtin_ctz(bits);
+                    const int x = bx + k % side, y = by + k / side;
+                    if (objects[k] == kNoObject) {
+                        ++st.stats.primary;
+                        const PixelSample b = tracer_.background();
+                        sink(x, y, b.color, b.id, b.normal, b.depth, tests);
+                    } else if (const std::uint32_t object = indexFromObjectId(objects[k]);
+                               tracer_.distanceHit(object)) {
+                        ++st.stats.primary;
+                        in.add(k, dist[k], &scene.objects[object].prim, object);
+                    } else {
+                        const PixelSample s = tracer_.traceRay(in.ray(k), st);
+                        sink(x, y, s.color, s.id, s.normal, s.depth, s.tests);
+                    }
+                }
+                if (!in.lanes) continue;
+                Tracer::ShadedPacket shaded;
+                tracer_.shadePrimaryPacket(in, st, shaded);
+                for (std::uint32_t m = in.lanes; m; m &= m - 1) {
+                    const int k = __builtin_ctz(m);
+                    sink(bx + k % side, by + k / side, shaded.color[k],
+                         scene.objects[in.object[k]].id, shaded.normal[k], in.t[k], tests);
+                }
             }
         }
 }

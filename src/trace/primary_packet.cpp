@@ -194,28 +194,49 @@ struct TileOther {
 
 bool Tracer::closestHitsPrimaryTile(int x0, int y0, std::uint32_t packets, PrimaryTile& tile,
                                     TestCounter& counter) const {
-    const std::vector<Bvh4Node>& nodes = scene_.bvh.wideNodes();
-    if (queries_ || !options_.useBvh || !options_.precompute || !options_.cameraSpace) return false;
-    if (!packets) return true;
+    if (!tileWalks()) return false;
     for (std::uint32_t m = packets; m; m &= m - 1) {
         const int p = __builtin_ctz(m);
         PacketRays& pr = tile.rays[p];
         primaryRayLanes(camera_, x0 + kPacketSide * (p % 4), y0 + kPacketSide * (p / 4), pr.dx,
                         pr.dy, pr.dz);
+    }
+    walkPrimaryTile(x0, y0, packets, 0.5f, float(kPacketSide) - 0.5f, tile, counter);
+    return true;
+}
+
+bool Tracer::closestHitsPrimaryTileThrough(int x0, int y0, std::uint32_t packets, PrimaryTile& tile,
+                                           TestCounter& counter) const {
+    if (!tileWalks()) return false;
+    walkPrimaryTile(x0, y0, packets, 0.0f, float(kPacketSide), tile, counter);
+    return true;
+}
+
+bool Tracer::tileWalks() const {
+    return !queries_ && options_.useBvh && options_.precompute && options_.cameraSpace;
+}
+
+void Tracer::walkPrimaryTile(int x0, int y0, std::uint32_t packets, float from, float to,
+                             PrimaryTile& tile, TestCounter& counter) const {
+    if (!packets) return;
+    for (std::uint32_t m = packets; m; m &= m - 1) {
+        const int p = __builtin_ctz(m);
         primaryClosestStart(tile.hits[p], ~0u >> (32 - kLanes));
         const std::uint64_t before = counter.tests;
-        primaryPlanes(pr, ~0u >> (32 - kLanes), tile.hits[p], counter);
+        primaryPlanes(tile.rays[p], ~0u >> (32 - kLanes), tile.hits[p], counter);
         tile.tests[p] = counter.tests - before;
     }
-    if (nodes.empty()) return true;
-    // The planes through the eye and the rays along the tile's columns and rows of pixel
-    // centres (Camera::rayDirection before its normalisation: the same plane), each oriented
-    // towards the middle of its packets.
+    const std::vector<Bvh4Node>& nodes = scene_.bvh.wideNodes();
+    if (nodes.empty()) return;
+    // The planes through the eye and the lines of the image at `from` and `to` within each
+    // column and row of packets (the pixel centres' outer lines, or the pixels' outer edges),
+    // each through the tile's rays at two ends of that line (Camera::rayDirection before its
+    // normalisation: the same plane), oriented towards the middle of its packets.
     PrimaryTilePlanes planes;
     auto dir = [&](float x, float y) { return camera_.rayDirection(x, y); };
-    const float left = float(x0) + 0.5f, top = float(y0) + 0.5f;
-    const float right = left + float(4 * kPacketSide - 1),
-                bottom = top + float(4 * kPacketSide - 1);
+    const float span = float(3 * kPacketSide);
+    const float left = float(x0) + from, right = float(x0) + span + to;
+    const float top = float(y0) + from, bottom = float(y0) + span + to;
     auto set = [&](int lane, const Vec3& a, const Vec3& b, const Vec3& inside) {
         Vec3 n = glm::cross(a, b);
         if (glm::dot(n, inside) < 0.0f) n = -n;
@@ -223,18 +244,15 @@ bool Tracer::closestHitsPrimaryTile(int x0, int y0, std::uint32_t packets, Prima
         planes.ny[lane] = n.y;
         planes.nz[lane] = n.z;
     };
-    const float middleX = float(x0) + 8.0f, middleY = float(y0) + 8.0f;
+    const float half = 0.5f * float(kPacketSide);
+    const float middleX = float(x0) + 2.0f * float(kPacketSide),
+                middleY = float(y0) + 2.0f * float(kPacketSide);
     for (int j = 0; j < 4; ++j) {
-        const float first = float(x0 + kPacketSide * j) + 0.5f;
-        const float last = first + float(kPacketSide - 1);
-        const float mid = first + 1.5f;
-        set(j, dir(first, top), dir(first, bottom), dir(mid, middleY));
-        set(4 + j, dir(last, top), dir(last, bottom), dir(mid, middleY));
-        const float firstY = float(y0 + kPacketSide * j) + 0.5f;
-        const float lastY = firstY + float(kPacketSide - 1);
-        const float midY = firstY + 1.5f;
-        set(8 + j, dir(left, firstY), dir(right, firstY), dir(middleX, midY));
-        set(12 + j, dir(left, lastY), dir(right, lastY), dir(middleX, midY));
+        const float x = float(x0 + kPacketSide * j), y = float(y0 + kPacketSide * j);
+        set(j, dir(x + from, top), dir(x + from, bottom), dir(x + half, middleY));
+        set(4 + j, dir(x + to, top), dir(x + to, bottom), dir(x + half, middleY));
+        set(8 + j, dir(left, y + from), dir(right, y + from), dir(middleX, y + half));
+        set(12 + j, dir(left, y + to), dir(right, y + to), dir(middleX, y + half));
     }
     TileOther other{this, &counter, &tile, camera_.position};
     PrimaryTileScene ts;
@@ -273,7 +291,6 @@ bool Tracer::closestHitsPrimaryTile(int x0, int y0, std::uint32_t packets, Prima
         tile.tests[p] += sphereTests[p];
         counter.tests += sphereTests[p];
     }
-    return true;
 }
 
 void Tracer::closestHitsPrimaryRays(const PacketRays& pr, std::uint32_t activeLanes,

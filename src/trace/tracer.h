@@ -259,6 +259,12 @@ class Tracer {
     // queries, no BVH, no per-frame constants): trace them one by one then.
     bool closestHitsPrimaryTile(int x0, int y0, std::uint32_t packets, PrimaryTile& tile,
                                 TestCounter& counter) const;
+    // The same for rays through any points of their pixels, given in tile.rays (lane k of
+    // packet p through pixel (x0 + 4 (p % 4) + k % 4, y0 + 4 (p / 4) + k / 4)): supersampling's
+    // jittered samples. Culled by the planes through the packets' outer pixel edges, as
+    // closestHitsPrimaryThrough culls one packet.
+    bool closestHitsPrimaryTileThrough(int x0, int y0, std::uint32_t packets, PrimaryTile& tile,
+                                       TestCounter& counter) const;
     // The packets of the 16x16 tile at (x0, y0) that lie wholly inside [0, x1) x [0, y1) (and
     // the image): those closestHitsPrimaryTile takes.
     std::uint32_t wholeTilePackets(int x0, int y0, int x1, int y1) const;
@@ -360,6 +366,12 @@ class Tracer {
 
     // The packet traversal of both: the lanes of `active`, culled by the pyramid of the four
     // corner directions (in order around it), which holds every ray of the packet.
+    // Whether the tile walk applies: the BVH and the per-frame constants in use, no peer.
+    bool tileWalks() const;
+    // The tile's packets' hits from their rays (tile.rays), culled by the planes at `from` and
+    // `to` pixels into each packet's columns and rows.
+    void walkPrimaryTile(int x0, int y0, std::uint32_t packets, float from, float to,
+                         PrimaryTile& tile, TestCounter& counter) const;
     // The scene's planes taken into a packet's closest hits (the lanes of `active`).
     void primaryPlanes(const PacketRays& rays, std::uint32_t active, PrimaryClosest& best,
                        TestCounter& counter) const;

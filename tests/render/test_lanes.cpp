@@ -443,6 +443,68 @@ TEST_P(AtTarget, PrimaryTilesHitExactlyAsSingleRays) {
     EXPECT_GT(otherKinds, hitRays / 20) << "boxes, meshes, CSG and scaled spheres are hit too";
 }
 
+// The same for rays through any point of their pixels (supersampling's jittered samples, the
+// pixels' corners and edges included): the planes through the packets' outer pixel edges cull
+// none of their hits.
+TEST_P(AtTarget, PrimaryTilesThroughAnyPointOfThePixelsHitAsSingleRays) {
+    constexpr int kLanes = Tracer::kPacketSide * Tracer::kPacketSide;
+    std::size_t rays = 0, hitRays = 0;
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+        auto scene = randomScene(seed);
+        Rng rng(seed * 104729);
+        for (int view = 0; view < 2; ++view) {
+            CameraDesc desc;
+            desc.position =
+                Vec3(rng.uniform(-1, 1), rng.uniform(-1, 1), -1.0f) * (view == 0 ? 16.0f : 4.0f);
+            desc.lookAt = Vec3(rng.uniform(-2, 2), rng.uniform(-2, 2), rng.uniform(-2, 2));
+            const int w = 96, h = 64;
+            Tracer tracer(*scene, TraceOptions{});
+            tracer.setCamera(Camera::fromDesc(desc, w, h));
+            const Camera& cam = tracer.camera();
+            TestCounter counter;
+            Tracer::PrimaryTile tile;
+            for (int ty = 0; ty < h; ty += 16)
+                for (int tx = 0; tx < w; tx += 16) {
+                    const std::uint32_t whole = tracer.wholeTilePackets(tx, ty, w, h);
+                    Ray sample[kTilePackets][kLanes];
+                    for (int p = 0; p < kTilePackets; ++p)
+                        for (int k = 0; k < kLanes; ++k) {
+                            const int x = tx + 4 * (p % 4) + k % 4, y = ty + 4 * (p / 4) + k / 4;
+                            // Corners and edges of the pixel, and points inside it.
+                            const float pick = rng.uniform();
+                            const float u = pick < 0.2f ? 0.0f : pick < 0.4f ? 1.0f : rng.uniform();
+                            const float v = pick < 0.1f || pick > 0.9f ? 1.0f - u : rng.uniform();
+                            sample[p][k] = cam.rayThrough(float(x) + u, float(y) + v);
+                            tile.rays[p].dx[k] = sample[p][k].dir.x;
+                            tile.rays[p].dy[k] = sample[p][k].dir.y;
+                            tile.rays[p].dz[k] = sample[p][k].dir.z;
+                        }
+                    ASSERT_TRUE(tracer.closestHitsPrimaryTileThrough(tx, ty, whole, tile, counter));
+                    for (std::uint32_t m = whole; m; m &= m - 1) {
+                        const int p = std::countr_zero(m);
+                        for (int k = 0; k < kLanes; ++k) {
+                            Hit hit;
+                            std::uint32_t object = 0;
+                            const bool single =
+                                tracer.closestHitPrimary(sample[p][k], hit, object, counter);
+                            ++rays;
+                            hitRays += single;
+                            ASSERT_EQ(tile.hits[p].objects[k],
+                                      single ? objectIdFromIndex(object) : kNoObject)
+                                << "seed " << seed << ", view " << view;
+                            if (single) {
+                                ASSERT_EQ(std::bit_cast<std::uint32_t>(tile.hits[p].t[k]),
+                                          std::bit_cast<std::uint32_t>(hit.t));
+                            }
+                        }
+                    }
+                }
+        }
+    }
+    EXPECT_GT(hitRays, rays / 4);
+    EXPECT_LT(hitRays, rays - rays / 20);
+}
+
 TEST_P(AtTarget, PrimaryRayLanesAreTheCamerasRaysBitForBit) {
     CameraDesc desc;
     desc.position = Vec3(0.3f, 1.7f, -9.1f);
