@@ -187,12 +187,11 @@ void FrameRenderer::samplePackets(int x0, int y0, int x1, int y1, Worker& w, Poi
                 const int bx = tx + side * (p % 4), by = ty + side * (p / 4);
                 const Tracer::PacketRays& rays = tile.rays[p];
                 const std::uint32_t active = actives[p];
-                ObjectId objects[kLanes];
-                float dist[kLanes];
+                // The hits in the tile's slots, whether walked with it or alone.
+                ObjectId* const objects = tile.hits[p].objects;
+                float* const dist = tile.hits[p].t;
                 std::uint32_t tests = 0;
                 if (whole >> p & 1u) {
-                    std::copy(tile.hits[p].objects, tile.hits[p].objects + kLanes, objects);
-                    std::copy(tile.hits[p].t, tile.hits[p].t + kLanes, dist);
                     tests = std::uint32_t(tile.tests[p] / std::uint64_t(kLanes));
                 } else {
                     const int ex = std::min(bx + side, x1), ey = std::min(by + side, y1);
@@ -375,6 +374,9 @@ void FrameRenderer::tracePackets(int x0, int y0, int x1, int y1, Worker& w) {
     const bool exact = options_.primary == PrimaryMode::IdExact;
     constexpr int kTileSide = 4 * Tracer::kPacketSide;
     Tracer::PrimaryTile tile;
+    // Made once for all the region's packets: its default members (16 hits and samples) cost
+    // a tenth of a frame when each packet made its own.
+    PrimaryResolver::Block block;
     for (int ty = y0; ty < y1; ty += kTileSide)
         for (int tx = x0; tx < x1; tx += kTileSide) {
             const int tx1 = std::min(tx + kTileSide, x1), ty1 = std::min(ty + kTileSide, y1);
@@ -390,7 +392,7 @@ void FrameRenderer::tracePackets(int x0, int y0, int x1, int y1, Worker& w) {
             for (int by = ty; by < ty1; by += side)
                 for (int bx = tx; bx < tx1; bx += side) {
                     const int p = (bx - tx) / side + 4 * ((by - ty) / side);
-                    tracePacket(bx, by, x1, y1, w, tiled >> p & 1u ? &tile : nullptr, p);
+                    tracePacket(bx, by, x1, y1, w, tiled >> p & 1u ? &tile : nullptr, p, block);
                 }
         }
 }
@@ -398,7 +400,8 @@ void FrameRenderer::tracePackets(int x0, int y0, int x1, int y1, Worker& w) {
 // One packet of tracePackets: its rays (from `tile`, packet p, where given), the resolver's blocks,
 // and the shading of its hits.
 void FrameRenderer::tracePacket(int bx, int by, int x1, int y1, Worker& w,
-                                const Tracer::PrimaryTile* tile, int p) {
+                                const Tracer::PrimaryTile* tile, int p,
+                                PrimaryResolver::Block& block) {
     const int side = Tracer::kPacketSide;
     constexpr int kLanes = Tracer::kPacketSide * Tracer::kPacketSide;
     static_assert(kLanes <= kShadowLanes, "a primary packet's hits fit one shadow packet");
@@ -409,7 +412,6 @@ void FrameRenderer::tracePacket(int bx, int by, int x1, int y1, Worker& w,
     const Scene& scene = tracer_.scene();
     ObjectId objects[kLanes];
     float dist[kLanes];
-    PrimaryResolver::Block block;
     const int ex = std::min(bx + side, x1), ey = std::min(by + side, y1);
     const std::uint32_t row = (1u << (ex - bx)) - 1u;
     std::uint32_t inside = 0, band = 0;
@@ -433,10 +435,15 @@ void FrameRenderer::tracePacket(int bx, int by, int x1, int y1, Worker& w,
     // The band and the pixels the proof gave up on are traced fully, as one packet.
     const std::uint32_t full = band | block.full;
     std::uint32_t tests = 0;
-    if (tile) {  // traced with its tile (the band's, or trace mode's: full)
-        std::copy(tile->hits[p].objects, tile->hits[p].objects + kLanes, objects);
-        std::copy(tile->hits[p].t, tile->hits[p].t + kLanes, dist);
-        rays = tile->rays[p];
+    // The packet's hits and rays: its tile's where it was traced with its tile (the band's, or
+    // trace mode's: full), read in place.
+    const ObjectId* hitObjects = objects;
+    const float* hitDist = dist;
+    const Tracer::PacketRays* hitRays = &rays;
+    if (tile) {
+        hitObjects = tile->hits[p].objects;
+        hitDist = tile->hits[p].t;
+        hitRays = &tile->rays[p];
         tests = std::uint32_t(tile->tests[p] / std::uint64_t(kLanes));
     } else if (full) {
         const std::uint64_t before = st.counter.tests;
@@ -447,7 +454,7 @@ void FrameRenderer::tracePacket(int bx, int by, int x1, int y1, Worker& w,
     // Every hit known by its distance (or trusted from the buffer) is shaded with the
     // others in its pixel's lane (their shadow rays as packets); the rest are final
     // already or traced singly.
-    in.setRays(camera.position, rays);  // (the resolver pointed in.hits at block.hit)
+    in.setRays(camera.position, *hitRays);  // (the resolver pointed in.hits at block.hit)
     std::uint32_t cost[kLanes];
     for (std::uint32_t bits = inside; bits; bits &= bits - 1) {
         const int k = __builtin_ctz(bits);
@@ -457,15 +464,15 @@ void FrameRenderer::tracePacket(int bx, int by, int x1, int y1, Worker& w,
             store(x, y, block.sample[k]);
         } else if (in.lanes & bit) {  // trusted by the resolver
             cost[k] = block.sample[k].tests;
-        } else if (objects[k] == kNoObject) {
+        } else if (hitObjects[k] == kNoObject) {
             ++st.stats.primary;
             PixelSample s = tracer_.background();
             s.tests = tests;
             store(x, y, s);
-        } else if (const std::uint32_t object = indexFromObjectId(objects[k]);
+        } else if (const std::uint32_t object = indexFromObjectId(hitObjects[k]);
                    tracer_.distanceHit(object)) {
             ++st.stats.primary;
-            in.add(k, dist[k], &scene.objects[object].prim, object);
+            in.add(k, hitDist[k], &scene.objects[object].prim, object);
             cost[k] = tests;
         } else {
             PixelSample s = tracer_.tracePixel(x, y, st);

@@ -166,7 +166,7 @@ class FrameRenderer {
     // Whether id-exact's band touches a pixel of [x0, x1) x [y0, y1).
     bool blockInBand(int x0, int y0, int x1, int y1) const;
     void tracePacket(int bx, int by, int x1, int y1, Worker& w, const Tracer::PrimaryTile* tile,
-                     int p);
+                     int p, PrimaryResolver::Block& block);
     template <class Point, class Sink>
     void samplePackets(int x0, int y0, int x1, int y1, Worker& w, Point&& point, Sink&& sink);
     void supersampleTile(int x0, int y0, int x1, int y1, Worker& w);
