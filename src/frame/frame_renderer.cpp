@@ -387,7 +387,9 @@ void FrameRenderer::tracePackets(int x0, int y0, int x1, int y1, Worker& w) {
                     const int bx = tx + side * (p % 4), by = ty + side * (p / 4);
                     if (!blockInBand(bx, by, bx + side, by + side)) tiled &= ~(1u << p);
                 }
-            if (tiled && !tracer_.closestHitsPrimaryTile(tx, ty, tiled, tile, w.state.counter))
+            // (A lone packet walks alone: the tile's planes would cost it more than they share.)
+            if (__builtin_popcount(tiled) < 2 ||
+                !tracer_.closestHitsPrimaryTile(tx, ty, tiled, tile, w.state.counter))
                 tiled = 0;
             for (int by = ty; by < ty1; by += side)
                 for (int bx = tx; bx < tx1; bx += side) {
