@@ -375,6 +375,27 @@ TEST_P(AtTarget, ClosestPacketsHitExactlyAsSingleRays) {
     EXPECT_LT(laneObjects, hitRays - hitRays / 10);
 }
 
+// A camera `reach` units before the random scenes' cube (inside it when small), looking at a
+// point near its middle.
+CameraDesc randomView(Rng& rng, float reach, float fovY) {
+    CameraDesc desc;
+    desc.position = Vec3(rng.uniform(-1, 1), rng.uniform(-1, 1), -1.0f) * reach;
+    desc.lookAt = Vec3(rng.uniform(-2, 2), rng.uniform(-2, 2), rng.uniform(-2, 2));
+    desc.fovY = fovY;
+    return desc;
+}
+
+// visit(tracer, tx, ty, whole) for each 16x16 tile of a w x h view of `scene`, with the tile's
+// whole packets (Tracer::wholeTilePackets).
+template <class Visit>
+void eachViewTile(const Scene& scene, const CameraDesc& desc, int w, int h, Visit&& visit) {
+    Tracer tracer(scene, TraceOptions{});
+    tracer.setCamera(Camera::fromDesc(desc, w, h));
+    for (int ty = 0; ty < h; ty += 16)
+        for (int tx = 0; tx < w; tx += 16)
+            visit(tracer, tx, ty, tracer.wholeTilePackets(tx, ty, w, h));
+}
+
 // A tile's packets walked together find each ray's single-ray hit bit for bit (ties, the lane
 // spheres and the other kinds included) from cameras outside, at the edge of and inside the
 // random scenes' cube, at sizes with partial tiles on the right and bottom.
@@ -386,26 +407,19 @@ TEST_P(AtTarget, PrimaryTilesHitExactlyAsSingleRays) {
         Rng rng(seed * 7919);
         ShadowScene lanes(*scene);
         for (int view = 0; view < 3; ++view) {
-            CameraDesc desc;
             const float reach = view == 0 ? 20.0f : view == 1 ? 7.0f : 3.0f;
-            desc.position = Vec3(rng.uniform(-1, 1), rng.uniform(-1, 1), -1.0f) * reach;
-            desc.lookAt = Vec3(rng.uniform(-2, 2), rng.uniform(-2, 2), rng.uniform(-2, 2));
-            desc.fovY = view == 2 ? 100.0f : 50.0f;
+            const CameraDesc desc = randomView(rng, reach, view == 2 ? 100.0f : 50.0f);
             const int w = 100 + 13 * view, h = 75 + 6 * view;
-            Tracer tracer(*scene, TraceOptions{});
-            tracer.setCamera(Camera::fromDesc(desc, w, h));
-            const Camera& cam = tracer.camera();
             TestCounter counter;
             Tracer::PrimaryTile tile;
-            for (int ty = 0; ty < h; ty += 16)
-                for (int tx = 0; tx < w; tx += 16) {
-                    const std::uint32_t whole = tracer.wholeTilePackets(tx, ty, w, h);
+            eachViewTile(
+                *scene, desc, w, h, [&](const Tracer& tracer, int tx, int ty, std::uint32_t whole) {
                     for (int p = 0; p < kTilePackets; ++p) {
                         const int bx = tx + 4 * (p % 4), by = ty + 4 * (p / 4);
                         EXPECT_EQ(whole >> p & 1u, std::uint32_t(bx + 4 <= w && by + 4 <= h))
                             << "the whole packets, and only they";
                     }
-                    if (!whole) continue;
+                    if (!whole) return;
                     ++tiles;
                     ASSERT_TRUE(tracer.closestHitsPrimaryTile(tx, ty, whole, tile, counter));
                     for (std::uint32_t m = whole; m; m &= m - 1) {
@@ -413,7 +427,7 @@ TEST_P(AtTarget, PrimaryTilesHitExactlyAsSingleRays) {
                         EXPECT_GT(tile.tests[p], 0u);
                         for (int k = 0; k < kLanes; ++k) {
                             const int x = tx + 4 * (p % 4) + k % 4, y = ty + 4 * (p / 4) + k / 4;
-                            const Ray ray = cam.primaryRay(x, y);
+                            const Ray ray = tracer.camera().primaryRay(x, y);
                             ASSERT_EQ(std::bit_cast<std::uint32_t>(tile.rays[p].dx[k]),
                                       std::bit_cast<std::uint32_t>(ray.dir.x));
                             ASSERT_EQ(std::bit_cast<std::uint32_t>(tile.rays[p].dz[k]),
@@ -434,7 +448,7 @@ TEST_P(AtTarget, PrimaryTilesHitExactlyAsSingleRays) {
                                 << "seed " << seed << ", view " << view;
                         }
                     }
-                }
+                });
         }
     }
     EXPECT_GT(tiles, 100u);
@@ -453,19 +467,12 @@ TEST_P(AtTarget, PrimaryTilesThroughAnyPointOfThePixelsHitAsSingleRays) {
         auto scene = randomScene(seed);
         Rng rng(seed * 104729);
         for (int view = 0; view < 2; ++view) {
-            CameraDesc desc;
-            desc.position =
-                Vec3(rng.uniform(-1, 1), rng.uniform(-1, 1), -1.0f) * (view == 0 ? 16.0f : 4.0f);
-            desc.lookAt = Vec3(rng.uniform(-2, 2), rng.uniform(-2, 2), rng.uniform(-2, 2));
-            const int w = 96, h = 64;
-            Tracer tracer(*scene, TraceOptions{});
-            tracer.setCamera(Camera::fromDesc(desc, w, h));
-            const Camera& cam = tracer.camera();
+            const CameraDesc desc = randomView(rng, view == 0 ? 16.0f : 4.0f, 45.0f);
             TestCounter counter;
             Tracer::PrimaryTile tile;
-            for (int ty = 0; ty < h; ty += 16)
-                for (int tx = 0; tx < w; tx += 16) {
-                    const std::uint32_t whole = tracer.wholeTilePackets(tx, ty, w, h);
+            eachViewTile(
+                *scene, desc, 96, 64,
+                [&](const Tracer& tracer, int tx, int ty, std::uint32_t whole) {
                     Ray sample[kTilePackets][kLanes];
                     for (int p = 0; p < kTilePackets; ++p)
                         for (int k = 0; k < kLanes; ++k) {
@@ -474,7 +481,7 @@ TEST_P(AtTarget, PrimaryTilesThroughAnyPointOfThePixelsHitAsSingleRays) {
                             const float pick = rng.uniform();
                             const float u = pick < 0.2f ? 0.0f : pick < 0.4f ? 1.0f : rng.uniform();
                             const float v = pick < 0.1f || pick > 0.9f ? 1.0f - u : rng.uniform();
-                            sample[p][k] = cam.rayThrough(float(x) + u, float(y) + v);
+                            sample[p][k] = tracer.camera().rayThrough(float(x) + u, float(y) + v);
                             tile.rays[p].dx[k] = sample[p][k].dir.x;
                             tile.rays[p].dy[k] = sample[p][k].dir.y;
                             tile.rays[p].dz[k] = sample[p][k].dir.z;
@@ -498,7 +505,7 @@ TEST_P(AtTarget, PrimaryTilesThroughAnyPointOfThePixelsHitAsSingleRays) {
                             }
                         }
                     }
-                }
+                });
         }
     }
     EXPECT_GT(hitRays, rays / 4);
