@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstdint>
+#include <cstring>
 #include <vector>
 
 #include "core/object_id.h"
@@ -203,7 +204,10 @@ class Tracer {
         // No hit yet: every lane empty and defined.
         void clearHits() {
             std::fill(t, t + kShadowLanes, 0.0f);
-            std::fill(leaf, leaf + kShadowLanes, nullptr);
+            // Copied from zeros: GCC makes the fill a `rep stos`, whose start-up cost a packet
+            // paid (~3% of scene 1's frame), and the copy plain vector stores.
+            static constexpr const Primitive* kNone[kShadowLanes] = {};
+            std::memcpy(leaf, kNone, sizeof leaf);
             std::fill(object, object + kShadowLanes, kNoObjectIndex);
             lanes = fullHits = 0;
         }
