@@ -353,11 +353,6 @@ void FrameRenderer::traceTile(int x0, int y0, int x1, int y1, Worker& w) {
         }
 }
 
-// The pixels that trace their primary ray fully (all of them in trace mode, id-exact's band, the
-// pixels id-fallback and id-exact give up on) take it from a packet of Tracer::kPacketSide^2
-// rays, which finds each ray's closestHitPrimary hit bit for bit; the rest go through the
-// resolver, a block at a time, in every ID mode. Objects whose hit needs more than a distance
-// (meshes, CSG, transformed shapes) are traced again singly.
 bool FrameRenderer::blockInBand(int x0, int y0, int x1, int y1) const {
     for (int y = y0; y < y1; ++y)
         for (int x = x0; x < x1; ++x)
@@ -365,6 +360,11 @@ bool FrameRenderer::blockInBand(int x0, int y0, int x1, int y1) const {
     return false;
 }
 
+// The pixels that trace their primary ray fully (all of them in trace mode, id-exact's band, the
+// pixels id-fallback and id-exact give up on) take it from a packet of Tracer::kPacketSide^2
+// rays, which finds each ray's closestHitPrimary hit bit for bit; the rest go through the
+// resolver, a block at a time, in every ID mode. Objects whose hit needs more than a distance
+// (meshes, CSG, transformed shapes) are traced again singly.
 void FrameRenderer::tracePackets(int x0, int y0, int x1, int y1, Worker& w) {
     const int side = Tracer::kPacketSide;
     // The whole packets of each 16x16 tile that are traced fully (every one in trace mode, those
@@ -421,7 +421,8 @@ void FrameRenderer::tracePacket(int bx, int by, int x1, int y1, Worker& w,
     // id-exact: a block that the band touches is traced fully as one packet whatever
     // the proof would say of its other pixels, as the packet costs the same for 16 lanes
     // as for one.
-    if (trace || (exact && blockInBand(bx, by, ex, ey))) band = inside;
+    // (A packet traced with its tile is one the band touches, or trace mode's.)
+    if (trace || tile || (exact && blockInBand(bx, by, ex, ey))) band = inside;
     Tracer::PacketRays rays;
     // The hits to shade together, each in its pixel's lane: the resolver's trusted ones
     // first, then those of the packet traced below.

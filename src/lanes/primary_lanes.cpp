@@ -262,8 +262,8 @@ HWY_INLINE std::uint32_t packetsMeeting(const PrimaryTilePlanes& pl, const float
     return columnPackets(columns) & rowPackets(rows);
 }
 
-void PrimaryTileWalk(const PrimaryTileScene& s, const PrimaryTilePlanes& pl, const float dx[],
-                     const float dy[], const float dz[], std::uint32_t packets,
+void PrimaryTileWalk(const PrimaryTileScene& s, const PrimaryTilePlanes& pl,
+                     const PrimaryPacketRays rays[], std::uint32_t packets,
                      PrimaryClosest closest[], std::uint64_t tests[]) {
     const hn::ScalableTag<float> d;
     const size_t N = hn::Lanes(d);
@@ -293,11 +293,11 @@ void PrimaryTileWalk(const PrimaryTileScene& s, const PrimaryTilePlanes& pl, con
                     const ObjectId id = objectIdFromIndex(object);
                     for (std::uint32_t m = live; m; m &= m - 1) {
                         const int p = __builtin_ctz(m);
-                        const size_t at = size_t(p) * size_t(kPrimaryLanes);
+                        const PrimaryPacketRays& r = rays[p];
                         for (size_t g = 0; g < size_t(kPrimaryLanes); g += N) {
                             hn::Vec<decltype(d)> t;
                             const auto hit =
-                                sphereGroup(d, k, dx + at, dy + at, dz + at, closest[p].tMax, g, t);
+                                sphereGroup(d, k, r.dx, r.dy, r.dz, closest[p].tMax, g, t);
                             takeGroup(d, hit, t, id, closest[p], g);
                         }
                         tests[p] += std::uint64_t(kPrimaryLanes);
@@ -305,8 +305,7 @@ void PrimaryTileWalk(const PrimaryTileScene& s, const PrimaryTilePlanes& pl, con
                 } else {
                     for (std::uint32_t m = live; m; m &= m - 1) {
                         const int p = __builtin_ctz(m);
-                        const size_t at = size_t(p) * size_t(kPrimaryLanes);
-                        s.other(s.context, object, dx + at, dy + at, dz + at, closest[p]);
+                        s.other(s.context, object, rays[p], closest[p]);
                     }
                 }
             }
@@ -375,9 +374,9 @@ HWY_EXPORT(PrimarySphereTake);
 HWY_EXPORT(PrimaryTileWalk);
 
 void primaryTileWalk(const PrimaryTileScene& scene, const PrimaryTilePlanes& planes,
-                     const float dx[], const float dy[], const float dz[], std::uint32_t packets,
+                     const PrimaryPacketRays rays[], std::uint32_t packets,
                      PrimaryClosest closest[], std::uint64_t tests[]) {
-    HWY_DYNAMIC_DISPATCH(PrimaryTileWalk)(scene, planes, dx, dy, dz, packets, closest, tests);
+    HWY_DYNAMIC_DISPATCH(PrimaryTileWalk)(scene, planes, rays, packets, closest, tests);
 }
 
 void primaryClosestStart(PrimaryClosest& c, std::uint32_t active) {

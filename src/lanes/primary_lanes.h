@@ -29,6 +29,14 @@ void primaryRayLanes(const Camera& camera, int x0, int y0, float dx[], float dy[
 std::uint32_t primaryPlaneLanes(const Vec3& n, float numerator, const float dx[], const float dy[],
                                 const float dz[], const float tMax[], float t[]);
 
+// A packet's ray directions over lanes (Tracer::PacketRays): lane k for pixel
+// (x0 + k % 4, y0 + k / 4) of its 4x4 tile.
+struct PrimaryPacketRays {
+    alignas(64) float dx[kPrimaryLanes];
+    alignas(64) float dy[kPrimaryLanes];
+    alignas(64) float dz[kPrimaryLanes];
+};
+
 // A packet's closest hits so far, as Tracer::closestHitsPrimaryRays keeps them: per lane the
 // object (kNoObject: none yet), its distance and tMax, the interval's end (nextUp of the
 // distance; 0 for a lane without a ray, infinity before a hit).
@@ -73,18 +81,18 @@ struct PrimaryTileScene {
     const float* leafRadius = nullptr;
     const glm::vec4* leafPrimary = nullptr;
     Vec3 eye{0.0f};
-    void (*other)(const void* context, std::uint32_t object, const float dx[], const float dy[],
-                  const float dz[], PrimaryClosest& closest) = nullptr;
+    void (*other)(const void* context, std::uint32_t object, const PrimaryPacketRays& rays,
+                  PrimaryClosest& closest) = nullptr;
     const void* context = nullptr;
 };
 
 // The walk of the packets in `packets` (bit p: packet p, all 16 lanes rays), whose directions are
-// dx[16 p + k] (and dy, dz) and whose closest hits so far (the planes taken already) are
-// closest[p]: every sphere a packet's frustum and farthest hit do not rule out is taken into it
-// with primarySphereTake's operations, so each packet ends with the hits its own walk
-// (Tracer::closestHitsPrimaryRays) finds, bit for bit. tests[p] counts its ray-sphere tests.
+// rays[p] and whose closest hits so far (the planes taken already) are closest[p]: every sphere a
+// packet's frustum and farthest hit do not rule out is taken into it with primarySphereTake's
+// operations, so each packet ends with the hits its own walk (Tracer::closestHitsPrimaryRays)
+// finds, bit for bit. tests[p] counts its ray-sphere tests.
 void primaryTileWalk(const PrimaryTileScene& scene, const PrimaryTilePlanes& planes,
-                     const float dx[], const float dy[], const float dz[], std::uint32_t packets,
+                     const PrimaryPacketRays rays[], std::uint32_t packets,
                      PrimaryClosest closest[], std::uint64_t tests[]);
 
 // `oc` (eye - centre) and `c` (|oc|^2 - r^2) are the sphere's per-frame constants; dx, dy, dz the

@@ -262,30 +262,21 @@ void Tracer::walkPrimaryTile(int x0, int y0, std::uint32_t packets, float from, 
     ts.leafPrimary = leafPrimary_.data();
     ts.eye = camera_.position;
     ts.context = &other;
-    ts.other = [](const void* context, std::uint32_t object, const float dx[], const float dy[],
-                  const float dz[], PrimaryClosest& best) {
+    ts.other = [](const void* context, std::uint32_t object, const PacketRays& rays,
+                  PrimaryClosest& best) {
         const TileOther& o = *static_cast<const TileOther*>(context);
         const std::uint64_t before = o.counter->tests;
         for (int k = 0; k < kLanes; ++k) {
             Hit hit;
-            const Ray ray{o.eye, Vec3(dx[k], dy[k], dz[k])};
+            const Ray ray{o.eye, Vec3(rays.dx[k], rays.dy[k], rays.dz[k])};
             if (o.tracer->intersectPrimary(object, ray, Interval{0.0f, best.tMax[k]}, hit,
                                            *o.counter))
                 takePrimary(best, k, object, hit.t);
         }
         o.tile->tests[&best - o.tile->hits] += o.counter->tests - before;
     };
-    // Rays packed packet after packet, as the walk reads them.
-    alignas(64) float dx[kTilePackets * kLanes], dy[kTilePackets * kLanes],
-        dz[kTilePackets * kLanes];
-    for (std::uint32_t m = packets; m; m &= m - 1) {
-        const int p = __builtin_ctz(m);
-        std::copy(tile.rays[p].dx, tile.rays[p].dx + kLanes, dx + p * kLanes);
-        std::copy(tile.rays[p].dy, tile.rays[p].dy + kLanes, dy + p * kLanes);
-        std::copy(tile.rays[p].dz, tile.rays[p].dz + kLanes, dz + p * kLanes);
-    }
     std::uint64_t sphereTests[kTilePackets] = {};
-    primaryTileWalk(ts, planes, dx, dy, dz, packets, tile.hits, sphereTests);
+    primaryTileWalk(ts, planes, tile.rays, packets, tile.hits, sphereTests);
     for (std::uint32_t m = packets; m; m &= m - 1) {
         const int p = __builtin_ctz(m);
         tile.tests[p] += sphereTests[p];

@@ -159,11 +159,8 @@ class Tracer {
     // A primary packet's ray directions, lane k for pixel (x0 + k % side, y0 + k / side) of its
     // 4x4 tile.
     static constexpr int kPacketSide = 4;
-    struct PacketRays {
-        alignas(64) float dx[kPacketSide * kPacketSide];
-        alignas(64) float dy[kPacketSide * kPacketSide];
-        alignas(64) float dz[kPacketSide * kPacketSide];
-    };
+    using PacketRays = PrimaryPacketRays;  // the lane kernels' type, the tile walk's too
+    static_assert(kPacketSide * kPacketSide == kPrimaryLanes, "a tile's rays fill a packet");
     static_assert(kPacketSide * kPacketSide == kShadowLanes, "a tile's rays fill a packet");
     // A packet of hits to shade: lane k holds a ray and its hit where bit k of `lanes` is set,
     // the lanes in any pattern (a tile's pixels stay in place). Every lane's ray, t, leaf and
@@ -368,8 +365,6 @@ class Tracer {
     Rgb traceSplit(const Ray& ray, int depth, RayKind kind, State& st, ShadeSplit* split,
                    std::uint64_t* key) const;
 
-    // The packet traversal of both: the lanes of `active`, culled by the pyramid of the four
-    // corner directions (in order around it), which holds every ray of the packet.
     // Whether the tile walk applies: the BVH and the per-frame constants in use, no peer.
     bool tileWalks() const;
     // The tile's packets' hits from their rays (tile.rays), culled by the planes at `from` and
@@ -379,6 +374,8 @@ class Tracer {
     // The scene's planes taken into a packet's closest hits (the lanes of `active`).
     void primaryPlanes(const PacketRays& rays, std::uint32_t active, PrimaryClosest& best,
                        TestCounter& counter) const;
+    // The packet traversal of both: the lanes of `active`, culled by the pyramid of the four
+    // corner directions (in order around it), which holds every ray of the packet.
     void closestHitsPrimaryRays(const PacketRays& rays, std::uint32_t active, const Vec3 corner[4],
                                 ObjectId objects[], float t[], TestCounter& counter) const;
 
