@@ -81,6 +81,7 @@ add_library(paprsek_core STATIC
     src/scene/scene_loader.cpp
     src/scene/model_import.cpp
     src/scene/glb_check.cpp
+    src/scene/off_check.cpp
     src/scene/ply_check.cpp
     src/scene/texture.cpp
     src/scene/scene.cpp

@@ -58,10 +58,10 @@ fuzz)
     configure build-fuzz -DPAPRSEK_FUZZ=ON -DPAPRSEK_SANITIZE=address,undefined \
         -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
         -DPAPRSEK_FUZZ_RUNS="${PAPRSEK_FUZZ_RUNS:-20000}"
-    cmake --build build-fuzz --parallel "$jobs" --target fuzz_scene fuzz_obj fuzz_ply fuzz_stl fuzz_gltf fuzz_texture
+    cmake --build build-fuzz --parallel "$jobs" --target fuzz_scene fuzz_obj fuzz_ply fuzz_stl fuzz_off fuzz_gltf fuzz_texture
     ASAN_OPTIONS="detect_leaks=1" UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" \
         LSAN_OPTIONS="suppressions=$root/tests/sanitize/lsan.supp:print_suppressions=0" \
-        ctest --test-dir build-fuzz --output-on-failure -R '^fuzz_(scene|obj|ply|stl|gltf|texture)$'
+        ctest --test-dir build-fuzz --output-on-failure -R '^fuzz_(scene|obj|ply|stl|off|gltf|texture)$'
     ;;
 *)
     echo "usage: scripts/sanitize.sh address|thread|fuzz" >&2

@@ -91,6 +91,9 @@ struct TrackingIterator {
     bool operator!=(const TrackingIterator& o) const { return p != o.p; }
 };
 
+// simdjson's default depth limit, so that both paths accept the same documents.
+constexpr std::size_t kMaxJsonNesting = 1024;
+
 class LocatingSax : public nlohmann::json_sax<nlohmann::json> {
   public:
     LocatingSax(std::string_view text, const std::string& file, const char** last)
@@ -174,6 +177,11 @@ class LocatingSax : public nlohmann::json_sax<nlohmann::json> {
         JsonValue j;
         j.kind = kind;
         j.loc = locAt(current());
+        // The tree is walked, compared and freed by recursion: a depth that input could drive
+        // past the stack is refused at the bracket that passes it (the fast path's limit too).
+        if (stack_.size() >= kMaxJsonNesting)
+            throw SceneError(j.loc, "malformed JSON: arrays and objects nested deeper than " +
+                                        std::to_string(kMaxJsonNesting) + " levels");
         stack_.push_back({std::move(j), std::move(pendingKey_), pendingKeyLoc_});
         return true;
     }
@@ -331,12 +339,15 @@ class FastFiller {
     explicit FastFiller(Locator& locate) : locate_(locate) {}
 
     // Fills dst from v, reusing dst's storage (its strings and vectors keep their capacity).
-    void fill(JsonValue& dst, od::value v) {
+    // `depth` counts the arrays and objects around v (the root object is 1): past the limit the
+    // fast path declines, and the careful one names the bracket.
+    void fill(JsonValue& dst, od::value v, std::size_t depth = 1) {
         const char* start = v.raw_json_token().data();
         dst.loc = locate_.at(start);
         const od::json_type type = v.type().value();
         switch (type) {
             case od::json_type::object: {
+                if (depth >= kMaxJsonNesting) throw Decline{};
                 dst.kind = JsonValue::Kind::Object;
                 dst.items.clear();
                 std::size_t n = 0;
@@ -347,18 +358,19 @@ class FastFiller {
                     JsonMember& m = dst.members[n];
                     fillKey(m, f);
                     if (repeatsKey(dst.members, ++n)) throw Decline{};
-                    fill(m.value, f.value());
+                    fill(m.value, f.value(), depth + 1);
                 }
                 dst.members.resize(n);
                 return;
             }
             case od::json_type::array: {
+                if (depth >= kMaxJsonNesting) throw Decline{};
                 dst.kind = JsonValue::Kind::Array;
                 dst.members.clear();
                 std::size_t n = 0;
                 for (auto item : v.get_array()) {
                     if (n == dst.items.size()) dst.items.emplace_back();
-                    fill(dst.items[n++], item.value());
+                    fill(dst.items[n++], item.value(), depth + 1);
                 }
                 dst.items.resize(n);
                 return;
@@ -474,7 +486,7 @@ bool parseFast(const char* data, std::size_t size, std::size_t capacity, const s
                 // count_elements checks the array's structure and rewinds it.
                 stream->begin(array.count_elements().value());
                 for (auto item : array) {
-                    filler.fill(element, item.value());
+                    filler.fill(element, item.value(), 2);  // in the array, in the root
                     stream->element(element);
                 }
             } else {

@@ -77,7 +77,9 @@ std::string plyProblem(std::string_view bytes) {
         if (end == std::string_view::npos) end = bytes.size();
         line = bytes.substr(pos, end - pos);
         if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-        pos = end + 1;
+        // A last line without a line break ends at the end: the body then starts there, not
+        // one past it (the binary reads below take `bytes.size() - pos` as what is left).
+        pos = end == bytes.size() ? end : end + 1;
         return true;
     };
     std::string_view line;
@@ -120,9 +122,9 @@ std::string plyProblem(std::string_view bytes) {
                 return "a property line is not \"property TYPE NAME\" or a list";
             }
             elements.back().properties.push_back(p);
-        } else {
-            return "an unknown header line \"" + std::string(line.substr(0, 20)) + "\"";
         }
+        // Any other line is read as a comment, as assimp's reader reads it (exporters write
+        // lines such as "Created by Blender3D 247 - www.blender.org" without "comment").
     }
     if (!ended) return "no end_header";
     // The body: every declared element in full.

@@ -6,9 +6,9 @@
 #   - PAPRSEK_FUZZ=ON (clang): <target> links libFuzzer and a test fuzzes it for
 #     PAPRSEK_FUZZ_RUNS executions from the seeds (scripts/sanitize.sh fuzz).
 set(PAPRSEK_FUZZ_RUNS 20000 CACHE STRING "Executions per fuzz target in the fuzz tests")
-set(fuzz_targets scene obj ply stl gltf texture)
+set(fuzz_targets scene obj ply stl off gltf texture)
 # The targets whose files go through assimp (see the runs below).
-set(model_targets obj ply stl gltf)
+set(model_targets obj ply stl off gltf)
 
 # The seed corpus: the shipped scenes, meshes and textures, and the small seeds kept here.
 set(corpus_root ${PROJECT_BINARY_DIR}/fuzz-corpus)

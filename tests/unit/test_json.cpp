@@ -56,6 +56,18 @@ TEST(Json, MalformedInputNamesTheOffendingCharacter) {
     expectError("{\"a\": 1,\n \"a\": 2}", "f.json:2:2", "duplicate key");
 }
 
+// Nesting is bounded: the tree is freed and compared by recursion, so a file of 200,000 brackets
+// (which once overflowed the stack) is refused at the bracket past the limit, on both paths.
+TEST(Json, NestingPastTheLimitIsRefusedWhereItPassesIt) {
+    const std::string deep = std::string(200000, '[') + std::string(200000, ']');
+    expectError(deep, "f.json:1:1025", "nested deeper than 1024 levels");
+    expectError("{\"a\": " + std::string(1100, '[') + std::string(1100, ']') + "}", "f.json:1:1030",
+                "nested deeper than 1024 levels");
+    // At the limit both paths still read it, to the same tree.
+    const std::string most = "{\"a\": " + std::string(1023, '[') + std::string(1023, ']') + "}";
+    EXPECT_EQ(parseJson(most, "f.json"), parseJsonCarefully(most, "f.json"));
+}
+
 // The fast path (simdjson) and the careful one (nlohmann) must build the same tree with the same
 // locations wherever the fast one accepts; wherever it declines, the careful one names the error.
 const char* const kAgreeing[] = {
