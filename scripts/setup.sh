@@ -11,6 +11,9 @@ packages=(
     libstb-dev nlohmann-json3-dev libcli11-dev libassimp-dev
     libgtest-dev libbenchmark-dev python3-glad clang-format xvfb xauth gnuplot-nox help2man libembree-dev
     libopenexr-dev libhwy-dev libsimdjson-dev libpng-dev
+    # The test suite's model corpus (tests/models/corpus.sh): assimp's own test models, and GNU
+    # time for each render's peak memory.
+    assimp-testmodels time
 )
 source scripts/packages.sh
 ensure_packages "${packages[@]}"

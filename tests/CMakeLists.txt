@@ -37,6 +37,7 @@ paprsek_test(render_tests
     render/test_precision.cpp
     render/test_lanes.cpp
     render/test_models.cpp
+    render/test_model_files.cpp
 )
 add_dependencies(render_tests paprsek_scenes)
 # Its own binary: it replaces the global operator new and wraps the C allocation functions of
@@ -70,3 +71,11 @@ find_program(PAPRSEK_CLANG_FORMAT clang-format)
 if(PAPRSEK_CLANG_FORMAT)
     add_test(NAME format COMMAND ${PROJECT_SOURCE_DIR}/scripts/format.sh --check)
 endif()
+
+# Every model file of Debian's assimp-testmodels (scripts/setup.sh installs it) through
+# `paprsek render`: each renders or is refused in one line (tests/models/corpus.sh). Skipped
+# where the package is not installed.
+add_test(NAME model_corpus
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/models/corpus.sh $<TARGET_FILE:paprsek>
+                 /usr/share/assimp/models ${CMAKE_CURRENT_BINARY_DIR}/model_corpus.tsv)
+set_tests_properties(model_corpus PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 1200)

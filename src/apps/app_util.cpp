@@ -42,6 +42,8 @@ SceneDesc loadSceneOrDefault(const std::string& path, const ModelOptions& model)
                          ? parseSceneDesc(std::string(embedded::default_scene), "<built-in>", "")
                          : loadSceneDesc(path, model);
     for (const std::string& note : desc.notes) std::fprintf(stderr, "note: %s\n", note.c_str());
+    for (const std::string& w : desc.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+    if (!model.textures) dropTextures(desc);
     return desc;
 }
 

@@ -9,6 +9,7 @@
 #include "core/error.h"
 #include "lanes/simd.h"
 #include "platform/gl_context.h"
+#include "scene/model_import.h"
 
 namespace paprsek {
 
@@ -25,7 +26,14 @@ void probe(const char* name, const std::function<std::unique_ptr<GlContext>()>& 
     }
 }
 
+bool g_formatsOnly = false;
+
 int run() {
+    const std::vector<std::string>& formats = allModelExtensions();
+    if (g_formatsOnly) {  // for scripts: one extension a line
+        for (const std::string& e : formats) std::printf("%s\n", e.c_str());
+        return kExitOk;
+    }
     std::printf("paprsek 0.1.0\n");
     std::printf("cpu threads: %u\n", std::thread::hardware_concurrency());
     std::printf("assets: %s\n", assetDir().c_str());
@@ -38,13 +46,27 @@ int run() {
     probe("egl", createEglContext);
     probe("osmesa", createOsMesaContext);
     probe("glfw", [] { return createGlfwContext(64, 64, false); });
+    std::printf("model formats (read through assimp), %zu extensions:\n ", formats.size());
+    int column = 1;
+    for (const std::string& e : formats) {
+        if (column + int(e.size()) + 2 > 100) {
+            std::printf("\n ");
+            column = 1;
+        }
+        column += std::printf(" .%s", e.c_str());
+    }
+    std::printf("\n");
     return kExitOk;
 }
 
 }  // namespace
 
 Command addInfoCommand(CLI::App& app) {
-    app.add_subcommand("info", "List the GL backends and whether they work here");
+    CLI::App* cmd = app.add_subcommand("info",
+                                       "List the GL backends and whether they work here, the SIMD "
+                                       "targets and the model formats");
+    cmd->add_flag("--model-formats", g_formatsOnly,
+                  "Print only the model files' extensions paprsek reads, one a line");
     return run;
 }
 

@@ -303,8 +303,10 @@ void Sweep::finish() {
 
 int run(const SweepArgs& args) {
     if (args.output.empty()) throw Error("sweep: -o DIR is required");
+    ModelOptions model;
+    model.textures = !args.frame.noTextures;  // --no-textures: none is read
     auto scene =
-        std::make_shared<const Scene>(buildRenderableScene(loadSceneOrDefault(args.scene)));
+        std::make_shared<const Scene>(buildRenderableScene(loadSceneOrDefault(args.scene, model)));
     const FrameSetup base =
         resolve(args.frame, "sweep", scene->cameraDesc.width, scene->cameraDesc.height);
     scene = withCamera(scene, base, "sweep");

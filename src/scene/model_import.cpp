@@ -4,10 +4,12 @@
 #include <assimp/material.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <assimp/version.h>
 #include <malloc.h>
 #include <assimp/Importer.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <chrono>
 #include <cmath>
@@ -15,21 +17,46 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <iostream>
 #include <iterator>
 #include <memory>
 #include <set>
 
 #include "core/image.h"
 #include "scene/glb_check.h"
+#include "scene/off_check.h"
 #include "scene/ply_check.h"
 
 namespace paprsek {
 
 namespace {
 
-// What assimp reads that paprsek has tried: the common interchange formats.
+// The common interchange formats, named first in help and errors; every other extension that
+// assimp's readers claim is read too (assimpExtensions).
 constexpr const char* kExtensions[] = {"obj", "gltf", "glb", "ply", "stl", "off",
                                        "3ds", "dae",  "fbx", "x3d", "lwo", "ase"};
+
+// Every extension one of assimp's readers claims, lower case, without the dot ("3mf", "blend",
+// "mesh.xml"), as assimp itself lists them (Importer::GetExtensionList).
+const std::vector<std::string>& assimpExtensions() {
+    static const std::vector<std::string> list = [] {
+        std::string text;
+        Assimp::Importer().GetExtensionList(text);  // "*.3d;*.3ds;...;*.zgl"
+        std::vector<std::string> out;
+        std::size_t start = 0;
+        while (start < text.size()) {
+            std::size_t end = text.find(';', start);
+            if (end == std::string::npos) end = text.size();
+            std::string e = text.substr(start, end - start);
+            if (e.rfind("*.", 0) == 0) e = e.substr(2);
+            for (char& c : e) c = char(std::tolower(static_cast<unsigned char>(c)));
+            if (!e.empty() && e != "json") out.push_back(e);
+            start = end + 1;
+        }
+        return out;
+    }();
+    return list;
+}
 // Beyond these a file is refused before it is read (a scene of a million triangles is ~40 MB
 // of mesh in paprsek): one line instead of running out of memory.
 constexpr std::size_t kMaxTriangles = std::size_t(1) << 26;
@@ -128,10 +155,101 @@ bool finite(const Vec3& v) {
     return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
 }
 
+// The sides a model is framed from when it has no camera (x right, y up, z the model's front, as
+// glTF and most exporters face a model): a three-quarter view from the front, right and above
+// first; the others are for a model that view would see edge-on.
+constexpr std::size_t kViewCount = 5;
+const std::array<Vec3, kViewCount> kViews = {
+    glm::normalize(Vec3(0.55f, 0.45f, 1.0f)), glm::normalize(Vec3(1.0f, 0.45f, 0.55f)),
+    glm::normalize(Vec3(0.3f, 1.0f, 0.45f)), glm::normalize(Vec3(0.25f, 0.3f, 1.0f)),
+    glm::normalize(Vec3(1.0f, 0.3f, 0.25f))};
+
+// While it lives, what is written to std::cout and std::cerr goes nowhere (paprsek itself writes
+// through stdio, not the streams).
+class QuietStreams {
+  public:
+    QuietStreams() : out_(std::cout.rdbuf(nullptr)), err_(std::cerr.rdbuf(nullptr)) {}
+    ~QuietStreams() {
+        std::cout.rdbuf(out_);
+        std::cerr.rdbuf(err_);
+        std::cout.clear();
+        std::cerr.clear();
+    }
+    QuietStreams(const QuietStreams&) = delete;
+    QuietStreams& operator=(const QuietStreams&) = delete;
+
+  private:
+    std::streambuf* out_;
+    std::streambuf* err_;
+};
+
+// Whether two file names are the same but for case (ASCII).
+bool sameButCase(const std::string& a, const std::string& b) {
+    return a.size() == b.size() && lower(a) == lower(b);
+}
+
+}  // namespace
+
+std::string findModelTexture(const std::filesystem::path& dir, const std::string& written) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    auto isFile = [&](const fs::path& p) { return fs::is_regular_file(p, ec); };
+    std::string name = written;
+    std::replace(name.begin(), name.end(), '\\', '/');
+    // A "file://" URI or a drive letter ("D:/textures/x.jpg") names no path here.
+    if (name.rfind("file://", 0) == 0) name = name.substr(7);
+    const bool drive =
+        name.size() >= 2 && std::isalpha(static_cast<unsigned char>(name[0])) && name[1] == ':';
+    if (!drive && !name.empty()) {
+        const fs::path asWritten = fs::path(name).is_absolute() ? fs::path(name) : dir / name;
+        if (isFile(asWritten)) return asWritten.lexically_normal().string();
+    }
+    const std::string bare = fs::path(name).filename().string();
+    if (bare.empty() || bare == "." || bare == "..") return "";
+    // The bare name beside the model, then in the model folder's immediate subfolders (sorted,
+    // so that the same file is found on every machine), then both again ignoring case.
+    std::vector<fs::path> folders{dir};
+    std::vector<fs::path> subfolders;
+    for (fs::directory_iterator it(dir.empty() ? fs::path(".") : dir, ec), end; !ec && it != end;
+         it.increment(ec))
+        if (it->is_directory(ec)) subfolders.push_back(it->path());
+    std::sort(subfolders.begin(), subfolders.end());
+    folders.insert(folders.end(), subfolders.begin(), subfolders.end());
+    for (const fs::path& f : folders)
+        if (isFile(f / bare)) return (f / bare).string();
+    // The written path's tail under a folder above the model's ("D:\\models\\OBJ\\wood.jpg" from
+    // models/FBX/spider.fbx finds models/OBJ/wood.jpg), the longest tail first, three levels up.
+    std::vector<std::string> parts;
+    for (const fs::path& p : fs::path(name).relative_path())
+        if (p != "." && p != ".." && !p.empty()) parts.push_back(p.string());
+    fs::path above = fs::absolute(dir.empty() ? fs::path(".") : dir, ec).lexically_normal();
+    for (int level = 0; level < 3 && above.has_parent_path() && above != above.parent_path();
+         ++level) {
+        above = above.parent_path();
+        for (std::size_t from = 0; from + 1 < parts.size(); ++from) {
+            fs::path candidate = above;
+            for (std::size_t k = from; k < parts.size(); ++k) candidate /= parts[k];
+            if (isFile(candidate)) return candidate.lexically_normal().string();
+        }
+    }
+    for (const fs::path& f : folders) {
+        std::vector<fs::path> matches;
+        for (fs::directory_iterator it(f.empty() ? fs::path(".") : f, ec), end; !ec && it != end;
+             it.increment(ec))
+            if (sameButCase(it->path().filename().string(), bare) && it->is_regular_file(ec))
+                matches.push_back(it->path());
+        std::sort(matches.begin(), matches.end());
+        if (!matches.empty()) return matches.front().string();
+    }
+    return "";
+}
+
+namespace {
+
 class Reader {
   public:
     Reader(const std::string& path, const SourceLoc& at, const ModelOptions& options)
-        : path_(path), at_(at) {
+        : path_(path), at_(at), textures_(options.textures) {
         what_ = extensionOf(path) == "obj" ? "OBJ" : "model";
         if (options.zUp) {  // (x, y, z) -> (x, z, -y)
             root_[1] = glm::vec4(0.0f, 0.0f, -1.0f, 0.0f);
@@ -144,8 +262,8 @@ class Reader {
     }
 
     // A file named .EXT or that opens with `magic` (the readers go by name and by content) is
-    // checked whole by `problem` before the reader sees it: PLY (scene/ply_check.h) and binary
-    // glTF (scene/glb_check.h).
+    // checked whole by `problem` before the reader sees it: PLY (scene/ply_check.h), binary
+    // glTF (scene/glb_check.h) and OFF (scene/off_check.h). `format` has its article ("an OFF").
     void checkWhole(std::string_view magic, const char* ext,
                     std::string (*problem)(std::string_view), const char* format) const {
         std::ifstream in(path_, std::ios::binary);
@@ -158,7 +276,7 @@ class Reader {
         const std::string bytes((std::istreambuf_iterator<char>(in)),
                                 std::istreambuf_iterator<char>());
         const std::string why = problem(bytes);
-        if (!why.empty()) fail(std::string("not a ") + format + " file paprsek reads: " + why);
+        if (!why.empty()) fail(std::string("not ") + format + " file paprsek reads: " + why);
     }
 
     // Where two or more of assimp's readers claim the file's extension (.gltf and .glb: its
@@ -166,34 +284,67 @@ class Reader {
     // so it tries the file on every other reader by content. A .gltf that was no glTF then
     // reached its Quick3D reader, which asked for a 2 TB allocation (found by fuzzing). paprsek
     // asks the claiming readers itself and refuses the file when none recognises it.
+    // A reader that knows the format by its content alone (an XGL or Ogre file named .xml, which
+    // four readers claim) is asked for its signature too.
     void checkClaimed(Assimp::Importer& importer) const {
         const std::string ext = extensionOf(path_);
+        const std::string name = lower(std::filesystem::path(path_).filename().string());
+        auto claimed = [&](const std::string& e) {  // by the whole name: "mesh.xml"
+            return name.size() > e.size() &&
+                   name.compare(name.size() - e.size(), e.size(), e) == 0 &&
+                   name[name.size() - e.size() - 1] == '.';
+        };
         int claims = 0;
         bool recognised = false;
+        std::vector<Assimp::BaseImporter*> claimers;
         for (std::size_t i = 0; i < importer.GetImporterCount(); ++i) {
             Assimp::BaseImporter* reader = importer.GetImporter(i);
             std::set<std::string> extensions;
             reader->GetExtensionList(extensions);
-            if (!extensions.count(ext)) continue;
+            if (std::none_of(extensions.begin(), extensions.end(), claimed)) continue;
             ++claims;
+            claimers.push_back(reader);
             recognised = recognised || reader->CanRead(path_, importer.GetIOHandler(), false);
         }
+        for (Assimp::BaseImporter* reader : claimers)
+            recognised = recognised || reader->CanRead(path_, importer.GetIOHandler(), true);
         if (claims >= 2 && !recognised)
             fail("not a ." + ext + " file: none of the readers for ." + ext +
                  " recognises its content");
     }
 
     ImportedModel read() {
+        try {
+            return readWhole();
+        } catch (const SceneError&) {
+            if (utf16_) fail("UTF-16 text (save it as UTF-8 or ASCII)");
+            throw;
+        }
+    }
+
+  private:
+    ImportedModel readWhole() {
         std::error_code ec;
         if (!std::filesystem::is_regular_file(path_, ec)) fail("no such file");
         const std::uintmax_t bytes = std::filesystem::file_size(path_, ec);
         if (!ec && bytes > kMaxFileBytes) fail("larger than 4 GiB");
         const std::string type = detectedType(path_);
-        if (type.rfind("UTF-16", 0) == 0 || type == "an empty file") fail(type);
-        if (!type.empty() && type != "JSON text")  // an image, an archive, a program: not read
+        if (type == "an empty file") fail(type);
+        // UTF-16 text goes to the reader (assimp converts it for some formats, ASE among them);
+        // where it fails, the encoding is what the user hears of.
+        utf16_ = type.rfind("UTF-16", 0) == 0;
+        // Formats that are zip archives (3MF, zipped Collada and IFC, Quake 3 packs) or may be
+        // gzipped (Blender) are theirs to read.
+        const std::string ext = extensionOf(path_);
+        const bool zipFormat = ext == "3mf" || ext == "zae" || ext == "ifczip" || ext == "pk3";
+        const bool archiveOk = (type == "a zip archive" && zipFormat) ||
+                               (type == "gzip-compressed data" && ext == "blend");
+        if (!type.empty() && type != "JSON text" && !archiveOk &&
+            !utf16_)  // an image, a program: not read
             fail(type + ", not a model format paprsek reads (" + modelExtensions() + ")");
-        checkWhole("ply", "ply", plyProblem, "PLY");
-        checkWhole("glTF", "glb", glbProblem, "binary glTF");
+        checkWhole("ply", "ply", plyProblem, "a PLY");
+        checkWhole("glTF", "glb", glbProblem, "a binary glTF");
+        checkWhole("OFF", "off", offProblem, "an OFF");
         // One importer a thread, kept while its reads succeed: making one registers every reader
         // and step (~15 ms). One whose read failed is let go: assimp's readers keep state across
         // reads, and its PLY reader, after refusing a file, frees memory it no longer owns in a
@@ -221,12 +372,19 @@ class Reader {
         // The steps run in two calls: a reader may mark a mesh's primitive types wrongly (assimp's
         // PLY reader marks polygons in a file with none; its triangulation then stops the process
         // on an assertion), so between them each mesh's types are recounted from its faces.
-        const aiScene* scene = importer.ReadFile(path_, aiProcess_ValidateDataStructure);
-        if (scene) {
-            for (unsigned m = 0; m < scene->mNumMeshes; ++m)
-                recountPrimitiveTypes(*scene->mMeshes[m]);
-            scene = importer.ApplyPostProcessing(aiProcess_Triangulate | aiProcess_SortByPType |
-                                                 aiProcess_FlipUVs);
+        const aiScene* scene = nullptr;
+        {
+            // Some of assimp's readers write to std::cerr themselves (its OpenGEX parser:
+            // "nullptr returned by creating DDLNode."): the reasons reach the user once, as
+            // paprsek's one line.
+            const QuietStreams quiet;
+            scene = importer.ReadFile(path_, aiProcess_ValidateDataStructure);
+            if (scene) {
+                for (unsigned m = 0; m < scene->mNumMeshes; ++m)
+                    recountPrimitiveTypes(*scene->mMeshes[m]);
+                scene = importer.ApplyPostProcessing(aiProcess_Triangulate | aiProcess_SortByPType |
+                                                     aiProcess_FlipUVs);
+            }
         }
         if (!scene) {
             std::string why = firstLine(importer.GetErrorString());
@@ -278,6 +436,12 @@ class Reader {
         out.parts = std::move(model_.parts);
         out.cameras = std::move(model_.cameras);
         out.lights = std::move(model_.lights);
+        out.warnings = std::move(model_.warnings);
+        // The first view, unless it sees the model nearly edge-on (a flat model in a plane
+        // that holds the view's direction): then the view that sees most of it.
+        const std::size_t best =
+            std::size_t(std::max_element(seen_.begin(), seen_.end()) - seen_.begin());
+        out.viewFrom = seen_[0] >= 0.6 * seen_[best] ? kViews[0] : kViews[best];
         out.points = model_.points;
         out.lines = model_.lines;
         out.triangles = model_.triangles;
@@ -331,14 +495,25 @@ class Reader {
                 m.shininess = std::clamp(2.0f / std::pow(roughness, 4.0f) - 2.0f, 1.0f, 10000.0f);
                 m.reflectivity = metallic * (1.0f - roughness);
             }
+            // Emission (glTF's emissiveFactor, OBJ's Ke, Collada's <emission>), times glTF's
+            // KHR_materials_emissive_strength where the file gives it.
+            float emissiveStrength = 1.0f;
+            if (a.Get(AI_MATKEY_COLOR_EMISSIVE, c) == AI_SUCCESS && finite(rgb(c))) {
+                if (a.Get(AI_MATKEY_EMISSIVE_INTENSITY, emissiveStrength) != AI_SUCCESS ||
+                    !std::isfinite(emissiveStrength) || emissiveStrength < 0.0f)
+                    emissiveStrength = 1.0f;
+                m.emission = glm::clamp(rgb(c) * emissiveStrength, Rgb(0.0f), Rgb(10.0f));
+            }
             m.diffuse = glm::clamp(m.diffuse, Rgb(0.0f), Rgb(1.0f));
             m.ambient = glm::clamp(m.ambient, Rgb(0.0f), Rgb(1.0f));
             m.specular = glm::clamp(m.specular, Rgb(0.0f), Rgb(1.0f));
+            uvMaps_.emplace_back();
             readTexture(scene, a, m);
             model_.materials.push_back(m);
             model_.fileMaterial.push_back(fromFile);
         }
         if (model_.materials.empty()) {
+            uvMaps_.emplace_back();
             MaterialDesc m;
             m.name = stem() + "/default";
             model_.materials.push_back(m);
@@ -346,16 +521,38 @@ class Reader {
         }
     }
 
+    // A material has one texture in paprsek, which multiplies its diffuse, ambient and emitted
+    // colours: the base colour's; or, where there is none, the emissive map of a material that
+    // emits (glTF's emissiveTexture: the labels of ClearCoatTest.gltf, on a black base). A
+    // material with both keeps the base colour's map, and its emission is left out (the map
+    // that masks it cannot be had).
     void readTexture(const aiScene& scene, const aiMaterial& a, MaterialDesc& m) {
         aiString file;
-        if (a.GetTexture(aiTextureType_BASE_COLOR, 0, &file) != AI_SUCCESS &&
-            a.GetTexture(aiTextureType_DIFFUSE, 0, &file) != AI_SUCCESS)
-            return;
+        if (!textures_) return;
+        aiTextureType type = aiTextureType_BASE_COLOR;
+        bool base = a.GetTexture(type, 0, &file) == AI_SUCCESS;
+        if (!base) base = a.GetTexture(type = aiTextureType_DIFFUSE, 0, &file) == AI_SUCCESS;
+        aiString emissive;
+        const bool emits = m.emission != Rgb(0.0f) &&
+                           a.GetTexture(aiTextureType_EMISSIVE, 0, &emissive) == AI_SUCCESS;
+        if (base && emits) m.emission = Rgb(0.0f);
+        if (!base && emits) {
+            file = emissive;
+            type = aiTextureType_EMISSIVE;
+        }
+        if (!base && !emits) return;
+        readUvMap(a, type);
         TextureDesc t;
         t.kind = TextureKind::Image;
         t.loc = at_;
         t.name = m.name + "/texture";
         const std::string name = file.C_Str();
+        // A texture that cannot be had is no reason to refuse the model its author saw: the
+        // material is drawn untextured, and one warning says which texture and why.
+        auto untextured = [&](const std::string& why) {
+            model_.warnings.push_back("model " + path_ + ": material \"" + m.name + "\" drawn " +
+                                      "untextured: its texture \"" + name + "\" " + why);
+        };
         if (const aiTexture* embedded = scene.GetEmbeddedTexture(file.C_Str())) {
             try {
                 if (embedded->mHeight == 0) {
@@ -371,15 +568,69 @@ class Reader {
                     t.image = std::make_shared<const Image>(std::move(img));
                 }
             } catch (const Error& e) {
-                fail(e.what());
+                untextured(std::string("(embedded) cannot be decoded: ") + e.what());
+                return;
             }
+        } else if (name.empty() || name[0] == '*') {
+            untextured("names an embedded texture the file does not hold");
+            return;
         } else {
-            t.path = (std::filesystem::path(path_).parent_path() / name).string();
+            t.path = findModelTexture(std::filesystem::path(path_).parent_path(), name);
+            if (t.path.empty()) {
+                untextured("is not found beside the model");
+                return;
+            }
+            // Its header read now, so that a format paprsek cannot decode (DDS, TIFF) is a
+            // warning here rather than an error when the scene is built.
+            if (lower(std::filesystem::path(t.path).extension().string()) != ".exr") {
+                try {
+                    checkImageHeader(t.path);
+                } catch (const Error& e) {
+                    std::string why = e.what();
+                    if (why.rfind("image: ", 0) == 0) why = why.substr(7);
+                    untextured("cannot be read: " + why);
+                    return;
+                }
+            }
         }
         // A texture multiplies the diffuse colour in paprsek as in the formats paprsek reads.
         m.texture = t.name;
         m.textureLoc = at_;
         model_.textures.push_back(std::move(t));
+    }
+
+    // The texture's coordinate set, and glTF's KHR_texture_transform of it (offset, rotation
+    // and scale, in glTF's own uv space, which is paprsek's), for the material being read.
+    void readUvMap(const aiMaterial& a, aiTextureType type) {
+        UvMap& map = uvMaps_.back();
+        unsigned channel = 0;
+        if (a.Get(AI_MATKEY_UVWSRC(type, 0), channel) == AI_SUCCESS &&
+            channel < AI_MAX_NUMBER_OF_TEXTURECOORDS)
+            map.channel = channel;
+        const std::string e = extensionOf(path_);
+        aiUVTransform t;
+        if ((e != "gltf" && e != "glb") ||
+            a.Get(_AI_MATKEY_UVTRANSFORM_BASE, type, 0, t) != AI_SUCCESS)
+            return;
+        // assimp's glTF reader turns the extension's values into its own convention (about the
+        // texture's centre, v from the bottom), which they are turned back from. Its versions
+        // differ: 5.2 (Debian 12's, the one tested) keeps the rotation's sign and writes
+        // t.y = -(sy/2 (sin r + cos r - 1) + 1 - sy - offset.y); later ones negate the rotation
+        // and drop the outer minus.
+        const bool v52 = aiGetVersionMajor() == 5 && aiGetVersionMinor() <= 2;
+        const float r = v52 ? t.mRotation : -t.mRotation, c = std::cos(r), s = std::sin(r);
+        const float sx = t.mScaling.x, sy = t.mScaling.y;
+        const float ox = t.mTranslation.x - 0.5f * sx * (1.0f - c + s);
+        const float turned = 0.5f * sy * (s + c - 1.0f) + 1.0f - sy;
+        const float oy = v52 ? t.mTranslation.y + turned : turned - t.mTranslation.y;
+        if (!std::isfinite(r) || !std::isfinite(sx) || !std::isfinite(sy) || !std::isfinite(ox) ||
+            !std::isfinite(oy))
+            return;
+        // uv' = T(offset) R(rotation) S(scale) uv: u' = c sx u + s sy v + offset.x, v' = -s sx u +
+        // c sy v + offset.y in paprsek's uv space (v down). Checked against the Khronos test
+        // model glTF2/textureTransform: every arrow points at its green mark.
+        map.transformed = r != 0.0f || sx != 1.0f || sy != 1.0f || ox != 0.0f || oy != 0.0f;
+        map.m = glm::mat3x2(c * sx, -s * sx, s * sy, c * sy, ox, oy);
     }
 
     void walk(const aiScene& scene, const aiNode& node, const Mat4& parent, int depth) {
@@ -415,7 +666,8 @@ class Reader {
             fail("more than 4 billion vertices");
         // Normals and coordinates are kept only where every mesh of the part has them.
         const bool normals = mesh.HasNormals() && (base == 0 || !out.normals.empty());
-        const bool uvs = mesh.HasTextureCoords(0) && (base == 0 || !out.uvs.empty());
+        const UvMap& map = uvMaps_[material];
+        const bool uvs = mesh.HasTextureCoords(map.channel) && (base == 0 || !out.uvs.empty());
         const bool colors = mesh.HasVertexColors(0) && (base == 0 || !out.colors.empty());
         if (!normals) out.normals.clear();
         if (!uvs) out.uvs.clear();
@@ -426,7 +678,11 @@ class Reader {
             out.vertices.push_back(p);
             model_.bounds.extend(p);
             if (normals) out.normals.push_back(normalMatrix * vec(mesh.mNormals[v]));
-            if (uvs) out.uvs.emplace_back(mesh.mTextureCoords[0][v].x, mesh.mTextureCoords[0][v].y);
+            if (uvs) {
+                const aiVector3D& t = mesh.mTextureCoords[map.channel][v];
+                out.uvs.push_back(map.transformed ? map.m * glm::vec3(t.x, t.y, 1.0f)
+                                                  : Vec2(t.x, t.y));
+            }
             if (colors) {
                 const aiColor4D& c = mesh.mColors[0][v];
                 const Rgb rgb(c.r, c.g, c.b);
@@ -449,6 +705,8 @@ class Reader {
                 droppedDegenerate_ = true;
                 continue;
             }
+            for (std::size_t k = 0; k < kViewCount; ++k)
+                seen_[k] += std::abs(glm::dot(n, kViews[k]));
             if (++model_.triangles > kMaxTriangles) fail("more than 67 million triangles");
             for (unsigned k = 0; k < 3; ++k) out.indices.push_back(base + face.mIndices[k]);
         }
@@ -478,8 +736,12 @@ class Reader {
             // A glTF camera sits at its node's origin looking down its -z, +y up (assimp's
             // glTF reader also copies the node's translation into mPosition, so that is not
             // used); elsewhere assimp's position, look and up vectors are in the node's space.
-            // paprsek's camera takes the vertical angle: assimp's glTF reader stores glTF's
-            // vertical angle times the aspect ratio, its other readers half the horizontal one.
+            // paprsek's camera takes the vertical angle. assimp documents mHorizontalFOV as
+            // half the horizontal angle, but its readers store other things: the glTF reader
+            // glTF's vertical angle times the aspect ratio; the Collada reader the whole
+            // horizontal angle (from xfov, or from yfov and the aspect ratio: duck.dae's yfov
+            // 37.85 comes back as 54.4 degrees at aspect 1.5), and so do the FBX, 3DS, ASE and
+            // OpenGEX readers, whose formats store the whole angle.
             const std::string e = extensionOf(path_);
             const bool gltf = e == "gltf" || e == "glb";
             const Vec3 local = gltf ? Vec3(0.0f) : vec(c.mPosition);
@@ -488,18 +750,28 @@ class Reader {
             CameraDesc d;
             d.position = Vec3(world * glm::vec4(local, 1.0f));
             const Vec3 forward = Mat3(world) * look;
-            d.lookAt = d.position + forward;
+            // The look-at point (what the viewer orbits about) as far along the view as the
+            // model's centre, not a unit in front of the eye.
+            const Vec3 toCentre = model_.bounds.center() - d.position;
+            const float along =
+                glm::length(forward) > 0.0f ? glm::dot(toCentre, glm::normalize(forward)) : 0.0f;
+            const float reach = along > 0.0f ? along : glm::length(toCentre);
+            d.lookAt = d.position + (glm::length(forward) > 0.0f && reach > 0.0f
+                                         ? glm::normalize(forward) * reach
+                                         : forward);
             d.up = Mat3(world) * up;
             const float aspect = c.mAspect > 0.0f ? c.mAspect : 4.0f / 3.0f;
             const float fovY = gltf ? c.mHorizontalFOV / (c.mAspect > 0.0f ? c.mAspect : 1.0f)
-                                    : 2.0f * std::atan(std::tan(c.mHorizontalFOV) / aspect);
+                                    : 2.0f * std::atan(std::tan(0.5f * c.mHorizontalFOV) / aspect);
             d.fovY = fovY * 180.0f / kPi;
             d.given = true;
             d.loc = at_;
             if (!finite(d.position) || !finite(forward) || !(glm::length(forward) > 0.0f) ||
-                !(glm::length(glm::cross(forward, d.up)) > 0.0f) || !(d.fovY > 0.5f) ||
+                !(glm::length(glm::cross(forward, d.up)) > 0.0f) || !(d.fovY >= 1.0f) ||
                 !(d.fovY < 179.0f))
-                continue;  // a camera paprsek cannot use: framed instead
+                continue;  // a camera paprsek cannot use: framed instead (below a degree:
+                           // assimp's defaults, converted from degrees once more, for a Collada
+                           // camera that has no name)
             model_.cameras.push_back(d);
         }
     }
@@ -539,9 +811,18 @@ class Reader {
     std::string path_;
     SourceLoc at_;
     std::string what_;
-    Mat4 root_{1.0f};  // above the file's root node: the up axis
+    bool textures_ = true;
+    bool utf16_ = false;  // the file is UTF-16 text
+    Mat4 root_{1.0f};     // above the file's root node: the up axis
     ImportedModel model_;
     std::vector<int> used_;  // per material: its part, or -1
+    struct UvMap {
+        unsigned channel = 0;      // the mesh's texture coordinate set
+        bool transformed = false;  // by m (KHR_texture_transform)
+        glm::mat3x2 m{1.0f};
+    };
+    std::vector<UvMap> uvMaps_;              // per material
+    std::array<double, kViewCount> seen_{};  // per view: twice the area it sees
     bool droppedDegenerate_ = false;
 };
 
@@ -586,6 +867,13 @@ std::string skippedNote(const std::string& path, const ImportedModel& m) {
     return "model " + path + ": " + pointsAndLines(m) + " skipped (paprsek renders faces only)";
 }
 
+// The model's notes and warnings, handed to the scene.
+void report(const std::string& path, ImportedModel& m, SceneDesc& desc) {
+    if (const std::string note = skippedNote(path, m); !note.empty()) desc.notes.push_back(note);
+    for (std::string& w : m.warnings) desc.warnings.push_back(std::move(w));
+    m.warnings.clear();
+}
+
 // Adds the model's materials and textures to the scene under unique names.
 void addMaterials(SceneDesc& desc, ImportedModel& model) {
     auto unique = [](const auto& list, std::string name) {
@@ -612,8 +900,7 @@ void addMaterials(SceneDesc& desc, ImportedModel& model) {
 
 void mergeInto(ObjectDesc& o, const std::string& path, SceneDesc& desc) {
     ImportedModel model = timedImport(path, o.mesh->fileLoc, desc, ModelOptions{o.mesh->zUp});
-    if (const std::string note = skippedNote(path, model); !note.empty())
-        desc.notes.push_back(note);
+    report(path, model, desc);
     o.mesh = mergedParts(model);
 }
 
@@ -630,8 +917,7 @@ void importChildren(ObjectDesc& o, SceneDesc& desc) {
 void expandObject(const ObjectDesc& o, ImportedModel model, SceneDesc& desc,
                   std::vector<ObjectDesc>& out) {
     const std::string path = o.mesh->file;
-    if (const std::string note = skippedNote(path, model); !note.empty())
-        desc.notes.push_back(note);
+    report(path, model, desc);
     addMaterials(desc, model);
     for (std::size_t i = 0; i < model.parts.size(); ++i) {
         ObjectDesc part = o;
@@ -645,12 +931,32 @@ void expandObject(const ObjectDesc& o, ImportedModel model, SceneDesc& desc,
     }
 }
 
+// Whether any of `b` can lie in the camera's view: its bounding sphere against the cone around
+// the view that holds the image's corners at the widest aspect ratio paprsek renders for a
+// model (16:9), so that a camera that frames some of the model is never replaced.
+bool seesBounds(const CameraDesc& c, const Aabb& b) {
+    const Vec3 toCentre = b.center() - c.position;
+    const float distance = glm::length(toCentre);
+    const float radius = 0.5f * glm::length(b.extent());
+    if (!(distance > radius)) return true;  // the eye is inside the box's sphere
+    const Vec3 forward = glm::normalize(c.lookAt - c.position);
+    const float off = std::acos(std::clamp(glm::dot(forward, toCentre) / distance, -1.0f, 1.0f));
+    const float aspect = std::max(float(c.width) / float(c.height), 16.0f / 9.0f);
+    const float corner =
+        std::atan(std::tan(0.5f * c.fovY * kPi / 180.0f) * std::sqrt(1.0f + aspect * aspect));
+    return off - std::asin(radius / distance) < corner;
+}
+
 }  // namespace
 
 bool isModelFile(const std::string& path) {
-    const std::string e = extensionOf(path);
-    return std::find_if(std::begin(kExtensions), std::end(kExtensions),
-                        [&](const char* k) { return e == k; }) != std::end(kExtensions);
+    // By the whole file name, for the extensions of two parts ("mesh.xml").
+    const std::string name = lower(std::filesystem::path(path).filename().string());
+    for (const std::string& e : assimpExtensions())
+        if (name.size() > e.size() + 1 && name.compare(name.size() - e.size(), e.size(), e) == 0 &&
+            name[name.size() - e.size() - 1] == '.')
+            return true;
+    return false;
 }
 
 const std::string& modelExtensions() {
@@ -659,9 +965,15 @@ const std::string& modelExtensions() {
         for (const char* e : kExtensions)
             l += (l.empty() ? "." : ", .") + std::string(e) +
                  (std::string(e) == "obj" ? " (with .mtl)" : "");
-        return l;
+        return l + " and the " +
+               std::to_string(allModelExtensions().size() - std::size(kExtensions)) +
+               " other formats assimp reads; paprsek info lists them";
     }();
     return list;
+}
+
+const std::vector<std::string>& allModelExtensions() {
+    return assimpExtensions();
 }
 
 ImportedModel importModel(const std::string& path, const SourceLoc& at,
@@ -711,15 +1023,33 @@ SceneDesc modelSceneDesc(const std::string& path, const ModelOptions& options) {
     m.fileLoc = desc.loc;
     // One read of the file gives the parts, the cameras and the lights.
     ImportedModel model = timedImport(path, desc.loc, desc, options);
-    if (!model.cameras.empty()) desc.camera = model.cameras.front();
-    desc.camera.frameFrom = Vec3(0.0f, 2.0f, 6.0f);  // the model's front (+z), from 18 degrees up
+    // The file's first camera, unless it sees none of the model (an animated camera read at
+    // its first key, looking away): then the model is framed, and a warning says so.
+    if (!model.cameras.empty()) {
+        if (seesBounds(model.cameras.front(), model.bounds))
+            desc.camera = model.cameras.front();
+        else
+            desc.warnings.push_back("model " + path +
+                                    ": the file's camera sees none of the model; framed from "
+                                    "its bounds instead (--camera gives another)");
+    }
+    desc.camera.frameFrom = model.viewFrom;
     desc.lights = model.lights;
     if (desc.lights.empty()) {
         const Vec3 c = model.bounds.center();
         const float r = std::max(0.5f * glm::length(model.bounds.extent()), 1e-3f);
+        // Placed about the view (the file's camera, or the side it is framed from), so that
+        // the side the camera sees is the lit one: the key above, left and in front of the
+        // model as the camera sees it, the fill from its right.
+        Vec3 back = desc.camera.given ? desc.camera.position - desc.camera.lookAt : model.viewFrom;
+        back = glm::length(back) > 0.0f ? glm::normalize(back) : Vec3(0.0f, 0.0f, 1.0f);
+        const Vec3 worldUp =
+            std::abs(back.y) > 0.999f ? Vec3(0.0f, 0.0f, -1.0f) : Vec3(0.0f, 1.0f, 0.0f);
+        const Vec3 right = glm::normalize(glm::cross(-back, worldUp));
+        const Vec3 up = glm::cross(right, -back);
         LightDesc key, fill;
-        key.position = c + r * Vec3(-2.0f, 4.0f, 3.0f);
-        fill.position = c + r * Vec3(3.0f, 1.5f, 2.0f);
+        key.position = c + r * (-1.5f * right + 2.5f * up + 4.0f * back);
+        fill.position = c + r * (2.5f * right + 0.5f * up + 3.0f * back);
         key.intensity = 0.8f;  // together at most 1.1 of the diffuse colour: nothing clips
         fill.intensity = 0.3f;
         key.loc = fill.loc = desc.loc;

@@ -48,6 +48,7 @@ class Builder {
             mat.ambient = m.ambient;
             mat.specular = m.specular;
             mat.shininess = m.shininess;
+            mat.emission = m.emission;
             mat.reflectivity = m.reflectivity;
             mat.transparency = m.transparency;
             mat.ior = m.ior;
@@ -247,21 +248,37 @@ void refitAcceleration(Scene& s) {
     s.bvhMs = msSince(start);
 }
 
-namespace {
-
-// A camera for a scene file without one: the whole of its bounded objects in view, from the
-// front and a little above (the default camera's direction), with the file's field of view.
-void frameBounds(CameraDesc& c, const Aabb& bounds) {
+void frameCamera(CameraDesc& c, const Aabb& bounds) {
+    // The box's eight corners fitted in the view (with a 5% margin), not its bounding sphere:
+    // a long or flat model fills the frame as far as its silhouette allows.
     const Vec3 centre = bounds.center();
-    const float radius = std::max(0.5f * glm::length(bounds.extent()), 1e-6f);
-    const float half = 0.5f * c.fovY * kPi / 180.0f;
-    const float aspect = float(c.width) / float(c.height);
-    const float fit = std::sin(std::min(half, std::atan(std::tan(half) * aspect)));
     const Vec3 from = glm::normalize(c.frameFrom);
+    const Vec3 up = std::abs(from.y) > 0.999f ? Vec3(0.0f, 0.0f, -1.0f) : Vec3(0.0f, 1.0f, 0.0f);
+    const Vec3 forward = -from;
+    const Vec3 right = glm::normalize(glm::cross(forward, up));
+    const Vec3 trueUp = glm::cross(right, forward);
+    const float tanY = std::tan(0.5f * c.fovY * kPi / 180.0f) / 1.05f;
+    const float tanX = tanY * float(c.width) / float(c.height);
+    const float radius = std::max(0.5f * glm::length(bounds.extent()), 1e-6f);
+    float distance = 0.0f;
+    for (int k = 0; k < 8; ++k) {
+        const Vec3 corner((k & 1) ? bounds.hi.x : bounds.lo.x, (k & 2) ? bounds.hi.y : bounds.lo.y,
+                          (k & 4) ? bounds.hi.z : bounds.lo.z);
+        const Vec3 q = corner - centre;
+        const float depth = glm::dot(q, forward);  // past the centre, seen from the camera
+        distance = std::max({distance, std::abs(glm::dot(q, right)) / tanX - depth,
+                             std::abs(glm::dot(q, trueUp)) / tanY - depth});
+    }
+    // Never inside the box's sphere (a near corner would sit on the eye).
+    distance = std::max(distance, 1.05f * radius);
     c.lookAt = centre;
-    c.position = centre + from * (1.05f * radius / fit);
-    c.up = Vec3(0.0f, 1.0f, 0.0f);
+    c.position = centre + from * distance;
+    // Straight down (a model framed from above): the image's up is the model's back.
+    c.up = up;
+    c.given = false;
 }
+
+namespace {
 
 // Everything of the scene but its BVH, whose boxes go to `boxes`: the objects built and placed,
 // the camera framed where the file has none.
@@ -270,7 +287,7 @@ Scene buildWithoutBvh(const SceneDesc& desc, std::vector<Aabb>& boxes) {
     Scene s = builder.build();
     s.meshBvhMs = builder.meshBvhMs_;
     boxes = placeObjects(s);
-    if (!desc.camera.given && !s.bounds.empty()) frameBounds(s.cameraDesc, s.bounds);
+    if (!desc.camera.given && !s.bounds.empty()) frameCamera(s.cameraDesc, s.bounds);
     return s;
 }
 

@@ -19,12 +19,20 @@ struct Material {
     Rgb ambient{0.8f};
     Rgb diffuse{0.8f};
     Rgb specular{0.0f};
+    Rgb emission{0.0f};  // unlit light of its own: colour += emission x texture
     float shininess = 32.0f;
     float reflectivity = 0.0f;
     float transparency = 0.0f;
     float ior = 1.5f;
     int texture = -1;  // index into Scene::textures, -1: none
 };
+
+// A material's light that no shadow takes: the scene's ambient light times its ambient colour,
+// plus its own emission (0 for most: the sum is then the product's bits). Both are multiplied by
+// the texture, so that an emissive texture (glTF's labels) shows where it is drawn.
+inline Rgb unlitTerm(const Rgb& sceneAmbient, const Material& m) {
+    return sceneAmbient * m.ambient + m.emission;
+}
 
 struct Light {
     Vec3 position{0.0f};
@@ -64,6 +72,11 @@ struct Scene {
 
 // Throws SceneError (with the file location) when a texture or OBJ file cannot be read.
 Scene buildScene(const SceneDesc& desc);
+
+// A camera that frames `bounds` (a scene without a camera of its own, and --camera auto): the
+// whole box in view from the side c.frameFrom names (a scene file's front and a little above,
+// a model's three-quarter view), at c's field of view and image size.
+void frameCamera(CameraDesc& c, const Aabb& bounds);
 // (Re)builds what depends on the objects' places: the bounded and plane lists, the BVH, the
 // bounds and the scale. Call after moving objects.
 void buildAcceleration(Scene& scene);

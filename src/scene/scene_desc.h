@@ -57,6 +57,7 @@ struct MaterialDesc {
     Rgb ambient{0.8f};
     bool ambientGiven = false;
     Rgb specular{0.0f};
+    Rgb emission{0.0f};  // light of its own, times the texture; added as the ambient term is
     float shininess = 32.0f;
     float reflectivity = 0.0f;
     float transparency = 0.0f;
@@ -165,6 +166,8 @@ struct SceneDesc {
     SourceLoc objectsLoc;  // the "objects" array
     // What the loader skipped and the user should hear of (a model file's points and lines).
     std::vector<std::string> notes;
+    // What the loader worked around and the user should fix (a model's texture not found).
+    std::vector<std::string> warnings;
     double importMs = 0.0;  // spent reading model files (scene/model_import.h)
 };
 

@@ -278,6 +278,7 @@ MaterialDesc readMaterial(const std::string& name, const JsonValue& v) {
     m.ambientGiven = f.value().find("ambient") != nullptr;
     m.ambient = f.color("ambient", m.diffuse);
     m.specular = f.color("specular", m.specular);
+    m.emission = f.color("emission", m.emission);
     m.shininess = f.positive("shininess", m.shininess);
     m.reflectivity = f.unit("reflect", m.reflectivity);
     m.transparency = f.unit("transparency", m.transparency);
@@ -568,11 +569,23 @@ SceneDesc parseSceneDesc(std::string_view text, std::size_t readable, const std:
     return readScene(parseJsonCarefully(text, file), file, baseDir, nullptr);
 }
 
+void dropTextures(SceneDesc& desc) {
+    desc.textures.clear();
+    for (MaterialDesc& m : desc.materials) m.texture.clear();
+}
+
 SceneDesc loadSceneDesc(const std::string& path, const ModelOptions& model) {
     std::error_code ec;
     if (std::filesystem::is_directory(path, ec))
         throw Error("scene: " + path + " is a folder, not a scene file");
     if (isModelFile(path)) return modelSceneDesc(path, model);
+    // A file named as neither (notes.txt, a .tif): said so, rather than a JSON syntax error at
+    // its first byte. A name without an extension (a pipe, /dev/stdin) is read as JSON.
+    const std::string ext = std::filesystem::path(path).extension().string();
+    if (!ext.empty() && ext != ".json" && ext != ".JSON")
+        throw Error("scene: " + path + ": " + ext +
+                    " is neither a scene file (.json) nor a model format paprsek reads (" +
+                    modelExtensions() + ")");
     if (model.zUp)
         throw Error(
             "scene: --model-up z reads a model file given as the scene; in a scene file, give "

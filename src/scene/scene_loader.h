@@ -22,6 +22,10 @@ SceneDesc parseSceneDesc(const std::string& text, const std::string& file,
 SceneDesc parseSceneDesc(std::string_view text, std::size_t readable, const std::string& file,
                          const std::string& baseDir);
 
+// Takes every texture out of the scene (--no-textures): its materials keep their plain colours
+// and no texture file is read when the scene is built.
+void dropTextures(SceneDesc& desc);
+
 // Edit distance, for "did you mean" suggestions.
 int editDistance(const std::string& a, const std::string& b);
 

@@ -351,9 +351,9 @@ Rgb Tracer::shadeSurface(const Ray& ray, const SurfacePoint& sp, std::uint32_t o
     Vec3 ng = outside ? sp.ng : -sp.ng;
     Vec3 toEye = -ray.dir;
 
-    Rgb color = scene_.ambient * mat.ambient * tex;
+    Rgb color = unlitTerm(scene_.ambient, mat) * tex;
     Rgb mod(0.0f), spec(0.0f);  // the split's terms, summed only when one is asked for
-    if (split) mod = scene_.ambient * mat.ambient;
+    if (split) mod = unlitTerm(scene_.ambient, mat);
     std::uint64_t lit = 0;
     for (size_t i = 0; i < scene_.lights.size(); ++i) {
         if (!(lights & lightBit(i))) continue;
@@ -705,7 +705,7 @@ void Tracer::shadeLanes(const HitLanes& in, int depth, const float weight[], Sta
     if (oneMaterial) {
         const Material& mat = scene_.materials[material[first]];
         const int texture = options_.textures ? mat.texture : -1;
-        const Rgb amb = scene_.ambient * mat.ambient;
+        const Rgb amb = unlitTerm(scene_.ambient, mat);
         if (isImage(texture)) {  // the lanes' coordinates; the texels are read below
             oneImage = texture;
             if (sl.planes == lanes && lanes == (1u << kPhongLanes) - 1u) {  // (all written)
@@ -739,7 +739,7 @@ void Tracer::shadeLanes(const HitLanes& in, int depth, const float weight[], Sta
                 imageTexture[k] = texture;
                 imageLanes |= 1u << k;
             }
-            setMaterial(k, mat, scene_.ambient * mat.ambient);
+            setMaterial(k, mat, unlitTerm(scene_.ambient, mat));
             if (mat.specular != Rgb(0.0f)) ph.specular |= 1u << k;
             if (bounces(mat)) bounce |= 1u << k;
         }
@@ -917,7 +917,7 @@ void Tracer::probeLanes(const PhongLanes& ph, const HitLanes& in, const SurfaceP
         const int texture = options_.textures ? mat.texture : -1;
         const Vec3 n(ph.nx[k], ph.ny[k], ph.nz[k]);
         const Vec3 toEye = -Vec3(in.dx[k], in.dy[k], in.dz[k]);
-        Rgb mod = scene_.ambient * mat.ambient, spec(0.0f);
+        Rgb mod = unlitTerm(scene_.ambient, mat), spec(0.0f);
         for (int i = 0; i < ph.lights; ++i) {
             if (!(ph.lit[i] >> k & 1u)) continue;
             const Rgb& lightColor = scene_.lights[size_t(i)].color;
