@@ -160,6 +160,26 @@ void printSummary(const RenderArgs& args, const FramePipeline& pipeline, const F
         args.output.c_str());
 }
 
+// -v: the camera the frame used, where it came from, and the scene's bounds.
+void printCamera(const Scene& scene, const FrameSetup& setup) {
+    const CameraDesc& c = scene.cameraDesc;
+    const char* source = setup.camera.frame   ? "framed from the bounds (--camera auto)"
+                         : setup.camera.any() ? "the file's, as the command line changes it"
+                         : c.given            ? "the file's"
+                                              : "framed from the bounds (the file has none)";
+    std::printf("camera: %s: position %g,%g,%g, look-at %g,%g,%g, up %g,%g,%g, fov %g\n", source,
+                double(c.position.x), double(c.position.y), double(c.position.z),
+                double(c.lookAt.x), double(c.lookAt.y), double(c.lookAt.z), double(c.up.x),
+                double(c.up.y), double(c.up.z), double(c.fovY));
+    if (scene.bounds.empty()) {
+        std::printf("bounds: none (nothing bounded)\n");
+        return;
+    }
+    const Aabb& b = scene.bounds;
+    std::printf("bounds: %g,%g,%g to %g,%g,%g\n", double(b.lo.x), double(b.lo.y), double(b.lo.z),
+                double(b.hi.x), double(b.hi.y), double(b.hi.z));
+}
+
 // --check: exact first-hit IDs and the reference image, against the buffer and this render.
 void printCheck(FramePipeline& pipeline, const std::shared_ptr<const Scene>& scene, View view,
                 const Rgba8Image& out) {
@@ -208,7 +228,9 @@ void warnIfNothingInView(const Scene& scene, const FrameBuffers& frame) {
 int run(const RenderArgs& args) {
     Stages stages;
     auto t0 = StageClock::now();
-    SceneDesc desc = loadSceneOrDefault(args.scene, parseModelUp(args.up));
+    ModelOptions model = parseModelUp(args.up);
+    model.textures = !args.frame.noTextures;  // --no-textures: none is read
+    SceneDesc desc = loadSceneOrDefault(args.scene, model);
     stages.parseMs = msSince(t0);
     stages.importMs = desc.importMs;
     auto scene = std::make_shared<const Scene>(buildRenderableScene(std::move(desc)));
@@ -271,9 +293,10 @@ int run(const RenderArgs& args) {
     warnIfNothingInView(*scene, pipeline.buffers());
     if (!args.idsOutput.empty()) writePng(args.idsOutput, rawIdImage(pipeline.buffers()));
     if (!args.quiet) {
-        if (args.verbose)
+        if (args.verbose) {
             printSummary(args, pipeline, st, t);
-        else
+            printCamera(*scene, setup);
+        } else
             printShortSummary(args, pipeline, st, t);
         printStages(args, stages);
     }
@@ -307,7 +330,7 @@ Command addRenderCommand(CLI::App& app) {
     cmd->add_option("--threshold", args->threshold,
                     "Largest mean absolute channel difference (0-255) that passes --compare")
         ->capture_default_str()
-        ->check(CLI::NonNegativeNumber);
+        ->check(cliRange(0.0, 255.0));
     cmd->add_option("--frames", args->frames, "Render this many frames and report the median")
         ->capture_default_str()
         ->check(cliRange(1, 100000));

@@ -45,6 +45,7 @@ namespace {
 struct ViewArgs {
     std::string scene;
     bool fullscreen = false;
+    bool keys = false;  // --keys: print the keys and stop (no window)
     std::string script;
     int frames = 0;  // 0: until Esc or the window closes
     std::string screenshot;
@@ -193,7 +194,7 @@ class Viewer {
     // The scene's camera as the command line changes it (the start, and the R key's).
     void resetCamera() {
         camera_ = base_->cameraDesc;
-        applyCamera(setup_.camera, camera_, "view");
+        applyCamera(setup_.camera, camera_, "view", base_->bounds);
     }
     // The frame's setup at the window's size, with what the keys set.
     FrameSetup frameSetup(int width, int height) const;
@@ -935,6 +936,9 @@ Command addViewCommand(CLI::App& app) {
                     "scene 1 if omitted");
     addUpOption(cmd, args->up);
     cmd->add_flag("--fullscreen", args->fullscreen, "Full screen on the primary monitor");
+    cmd->add_flag("--keys", args->keys,
+                  "Print the viewer's keys (what H shows in the window) and stop; no display "
+                  "needed");
     cmd->add_option(
         "--script", args->script,
         "Keys to press, one per frame, e.g. \"2 g m p\" (letters, digits, esc, space, resize, "
@@ -961,6 +965,10 @@ Command addViewCommand(CLI::App& app) {
         ->check(cliRange(0, 10000000));
     bindFrameSettings(*cmd, args->frame);
     return [args, cmd] {
+        if (args->keys) {
+            for (const char* line : kHelp) std::printf("%s\n", line);
+            return kExitOk;
+        }
         args->autoMode = cmd->count("--primary") == 0 && cmd->count("--subsample") == 0;
         Viewer viewer(*args);
         return viewer.run();

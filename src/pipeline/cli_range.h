@@ -38,7 +38,7 @@ CLI::Validator cliRange(T lo, T hi) {
             if (!number && input.size() > 1 && input[0] == '-')
                 return "needs a number from " + range + ", not the option " + input;
             if (!number) return "needs a number from " + range + ", not \"" + input + "\"";
-            return "Value " + input + " not in range " + range;
+            return "needs a number from " + range + ", not " + input;
         },
         desc.str());
 }

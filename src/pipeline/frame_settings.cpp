@@ -13,6 +13,7 @@
 #include "lanes/simd.h"
 #include "pipeline/cli_range.h"
 #include "platform/gl_context.h"
+#include "scene/scene.h"
 #include "scene/scene_loader.h"
 
 namespace paprsek {
@@ -47,7 +48,9 @@ void bindTraceSettings(CLI::App& cmd, FrameSettings& s, const std::string& group
         return cmd.add_flag(name, value, help)->group(group);
     };
     opt("--size", s.size, "Image size WIDTHxHEIGHT (default: the scene's)")->capture_default_str();
-    opt("--threads", s.threads, "Threads (0: all cores)")->capture_default_str();
+    opt("--threads", s.threads, "Threads (0: all cores)")
+        ->capture_default_str()
+        ->check(cliRange(0u, 1024u));
     opt("--depth", s.depth, "Reflection/refraction depth (default: the scene's)")
         ->check(cliRange(0, 64));
     opt("--min-weight", s.minWeight,
@@ -101,7 +104,7 @@ void bindHybridSettings(CLI::App& cmd, FrameSettings& s, const std::string& grou
         "Silhouette error in pixels of auto's icospheres (and of spheres that cannot be "
         "impostors: transformed, or around the camera)")
         ->capture_default_str()
-        ->check(CLI::PositiveNumber);
+        ->check(cliRange(0.01f, 1000.0f));
     opt("--proxy", s.proxy, "Proxies inscribed (vertices on the surface) or circumscribed")
         ->capture_default_str();
     opt("--subsample", s.subsample,
@@ -112,7 +115,7 @@ void bindHybridSettings(CLI::App& cmd, FrameSettings& s, const std::string& grou
         "Smallest square of the grid's subdivision, in pixels (1, 2, 4, ...); default 4 (or the "
         "square size if smaller), where a square that is not uniform is traced as one 4x4 "
         "packet")
-        ->check(CLI::PositiveNumber);
+        ->check(cliRange(1, 1024));
     opt("--grid-test", s.gridTest,
         "A square is uniform when its corner keys agree (corners) and also every ID-buffer "
         "pixel inside names the same object (ids)")
@@ -122,11 +125,13 @@ void bindHybridSettings(CLI::App& cmd, FrameSettings& s, const std::string& grou
         "auto: gl on a GPU, cpu without one or on a software renderer such as llvmpipe)")
         ->capture_default_str();
     opt("--pixel-size", s.pixelSize, "One ray per NxN block of pixels (thesis table 4.2)")
-        ->capture_default_str();
+        ->capture_default_str()
+        ->check(cliRange(1, 16));
     opt("--spp", s.spp,
         "Anti-aliasing: samples a pixel, a square (4: 2x2 strata, jittered; the same image at "
         "any thread count); above 1 every sample is traced")
-        ->capture_default_str();
+        ->capture_default_str()
+        ->check(cliRange(1, 1024));
     cmd.add_flag(
            "--adaptive-spp", s.adaptiveSpp,
            "With --spp: supersample only the pixels at an edge of the one-ray frame (an object, "
@@ -141,12 +146,13 @@ void bindHybridSettings(CLI::App& cmd, FrameSettings& s, const std::string& grou
         ->check(CLI::IsMember({"auto", "on", "off"}));
     opt("--camera", s.camera,
         "The camera as JSON, e.g. the line the viewer's C key prints: {\"position\": [0, 1, -6], "
-        "\"look_at\": [0, 0, 0], \"up\": [0, 1, 0], \"fov\": 45}");
+        "\"look_at\": [0, 0, 0], \"up\": [0, 1, 0], \"fov\": 45}; or auto: framed from the "
+        "scene's bounds even where the file has a camera");
     opt("--eye", s.eye, "Camera position X,Y,Z (after --camera)");
     opt("--look-at", s.lookAt, "Point the camera looks at, X,Y,Z (after --camera)");
     opt("--up", s.up, "Camera up direction X,Y,Z (after --camera)");
     opt("--fov", s.fov, "Vertical field of view in degrees (after --camera)")
-        ->check(cliRange(0.0f, 179.9f));
+        ->check(cliRange(0.1f, 179.9f));
     opt("--shader-dir", s.shaderDir,
         "Read the GLSL from this folder instead of the embedded copies (development)");
 }
@@ -159,8 +165,10 @@ void bindFrameSettings(CLI::App& cmd, FrameSettings& s) {
     bindHybridSettings(cmd, s, group);
 }
 
-void applyCamera(const CameraEdit& e, CameraDesc& c, const std::string& command) {
+void applyCamera(const CameraEdit& e, CameraDesc& c, const std::string& command,
+                 const Aabb& bounds) {
     if (!e.any()) return;
+    if (e.frame && !bounds.empty()) frameCamera(c, bounds);
     if (e.replace) {
         const int w = c.width, h = c.height;
         c = e.whole;
@@ -225,9 +233,23 @@ Vec3 parseVec3(const std::string& option, const std::string& text) {
     return v;
 }
 
+// A point of the camera: three numbers, none farther from the origin than single-precision rays
+// can aim from (a coordinate of 1e30 squares past float's range, and the view turns to NaN).
+Vec3 parsePoint(const std::string& option, const std::string& text) {
+    const Vec3 p = parseVec3(option, text);
+    constexpr float kFar = 1e7f;
+    for (int i = 0; i < 3; ++i)
+        if (std::abs(p[i]) > kFar)
+            throw Error(option + " " + text + " is too far from the origin: each coordinate at " +
+                        "most 1e7 (paprsek's rays are single precision)");
+    return p;
+}
+
 CameraEdit parseCameraEdit(const FrameSettings& s) {
     CameraEdit e;
-    if (!s.camera.empty()) {
+    if (s.camera == "auto") {
+        e.frame = true;
+    } else if (!s.camera.empty()) {
         // The viewer prints `"camera": {...}`; a bare object is taken too.
         std::string text = s.camera;
         const auto brace = text.find('{');
@@ -239,8 +261,8 @@ CameraEdit parseCameraEdit(const FrameSettings& s) {
         e.replace = true;
         e.whole = d.camera;
     }
-    if ((e.eye = !s.eye.empty())) e.eyeAt = parseVec3("--eye", s.eye);
-    if ((e.lookAt = !s.lookAt.empty())) e.lookAtPoint = parseVec3("--look-at", s.lookAt);
+    if ((e.eye = !s.eye.empty())) e.eyeAt = parsePoint("--eye", s.eye);
+    if ((e.lookAt = !s.lookAt.empty())) e.lookAtPoint = parsePoint("--look-at", s.lookAt);
     if ((e.up = !s.up.empty())) e.upDir = parseVec3("--up", s.up);
     e.fov = s.fov;
     return e;

@@ -54,8 +54,9 @@ struct CameraEdit {
     CameraDesc whole;
     bool eye = false, lookAt = false, up = false;
     Vec3 eyeAt{0.0f}, lookAtPoint{0.0f}, upDir{0.0f};
-    float fov = 0.0f;  // 0: unchanged
-    bool any() const { return replace || eye || lookAt || up || fov > 0.0f; }
+    float fov = 0.0f;    // 0: unchanged
+    bool frame = false;  // --camera auto: framed from the scene's bounds, before the rest
+    bool any() const { return replace || frame || eye || lookAt || up || fov > 0.0f; }
 };
 
 enum class FramesInFlight : std::uint8_t { Auto, On, Off };
@@ -78,7 +79,9 @@ struct FrameSetup {
 
 // The scene's camera as the command line changes it; throws Error("<command>: ...") when the
 // result is not a camera (the eye on the look-at point, up along the view).
-void applyCamera(const CameraEdit& edit, CameraDesc& camera, const std::string& command);
+// `bounds` are the scene's, for --camera auto.
+void applyCamera(const CameraEdit& edit, CameraDesc& camera, const std::string& command,
+                 const Aabb& bounds);
 
 // Adds every frame option to `cmd`, writing into `settings` (which must outlive the parse).
 void bindFrameSettings(CLI::App& cmd, FrameSettings& settings);

@@ -320,15 +320,29 @@ const BadInput kBadInputs[] = {
     {"bad_proxy", "", "--proxy outside", "--proxy must be inscribed or circumscribed"},
     {"missing_shader_dir", "", "--shader-dir /nonexistent", "GL: cannot read shader"},
     {"unknown_option", "", "--frobnicate", "frobnicate", 2},
-    {"not_a_number", "", "--threads abc", "Could not convert: --threads = abc", 2},
-    {"out_of_range", "", "--depth 99", "--depth: Value 99 not in range 0 to 64", 2},
+    {"not_a_number", "", "--threads abc", "--threads: needs a number from 0 to 1024, not \"abc\"",
+     2},
+    {"negative_threads", "", "--threads -1", "--threads: needs a number from 0 to 1024, not", 2},
+    {"out_of_range", "", "--depth 99", "--depth: needs a number from 0 to 64, not 99", 2},
     // A float bound in its shortest words, not std::to_string's "179.899994".
-    {"float_out_of_range", "", "--fov 200", "--fov: Value 200 not in range 0 to 179.9 (", 2},
+    {"float_out_of_range", "", "--fov 200", "--fov: needs a number from 0.1 to 179.9, not 200 (",
+     2},
+    {"zero_fov", "", "--fov 0", "--fov: needs a number from 0.1 to 179.9, not 0 (", 2},
+    {"far_eye", "", "--eye 1e30,0,0",
+     "--eye 1e30,0,0 is too far from the origin: each coordinate at most 1e7"},
+    {"far_look_at", "", "--look-at 0,-2e8,0", "--look-at 0,-2e8,0 is too far from the origin"},
+    {"negative_tess_error", "", "--tess-error -1",
+     "--tess-error: needs a number from 0.01 to 1000, not -1 (", 2},
+    {"zero_min_square", "", "--min-square 0", "--min-square: needs a number from 1 to 1024", 2},
+    {"negative_threshold", "", "--threshold -1", "--threshold: needs a number from 0 to 255", 2},
+    {"zero_spp", "", "--spp 0", "--spp: needs a number from 1 to 1024, not 0", 2},
+    {"huge_pixel_size", "", "--pixel-size 99", "--pixel-size: needs a number from 1 to 16", 2},
     {"extra_argument", "", "one.json two.json", "not expected: two.json", 2},
     // An option without its value takes the next option as it ("--depth -o out.png").
     {"option_as_value", "", "--depth", "--depth: needs a number from 0 to 64, not the option -o",
      2},
-    {"word_as_number", "", "--fov wide", "--fov: needs a number from 0 to 179.9, not \"wide\"", 2},
+    {"word_as_number", "", "--fov wide", "--fov: needs a number from 0.1 to 179.9, not \"wide\"",
+     2},
     {"bad_grid", "", "--subsample 30x20", "does not cut 640x480 into square cells"},
     {"grid_not_power_of_two", "", "--subsample 12", "must be a power of two"},
     {"bad_grid_spec", "", "--subsample fine", "--subsample must be COLUMNSxROWS"},
@@ -429,7 +443,8 @@ TEST_F(Cli, AutoFallsBackToOsMesaThenToTheCpuIdSource) {
     Result cpu =
         run("render -v --size 32x24 -o " + path("b.png"), std::string(kNoEgl) + " " + kNoOsMesa);
     ASSERT_EQ(cpu.exitCode, 0) << cpu.output;
-    EXPECT_EQ(lineCount(cpu.output), 3) << cpu.output;  // the reason, the summary, the stages
+    // The reason, the summary, the camera, the bounds, the stages.
+    EXPECT_EQ(lineCount(cpu.output), 5) << cpu.output;
     EXPECT_NE(cpu.output.find("using the CPU ID source"), std::string::npos) << cpu.output;
     EXPECT_NE(cpu.output.find("via cpu"), std::string::npos) << cpu.output;
     EXPECT_TRUE(std::filesystem::exists(path("b.png")));
@@ -1809,6 +1824,35 @@ TEST_F(Cli, TakesTheCameraFromTheCommandLine) {
         EXPECT_NE(r.output.find(words), std::string::npos) << r.output;
         EXPECT_FALSE(std::filesystem::exists(path("bad.png")));
     }
+}
+
+// --camera auto frames a scene from its bounds even where the file has a camera, before the
+// other camera flags; -v says which camera the frame used and the scene's bounds.
+TEST_F(Cli, CameraAutoFramesFromTheBoundsAndVerboseSaysWhichCamera) {
+    const std::string scene =
+        write("looks-away.json",
+              "{\"camera\": {\"position\": [0, 0, -5], \"look_at\": [0, 0, -10]}, \"lights\": "
+              "[{\"position\": [3, 5, -6]}], \"objects\": [{\"type\": \"sphere\", \"center\": "
+              "[0, 0, 3], \"radius\": 1}]}");
+    Result own = run("render -v " + scene + " --size 64x48 -o " + path("own.png"));
+    ASSERT_EQ(own.exitCode, 0) << own.output;
+    EXPECT_NE(own.output.find("nothing in view"), std::string::npos) << own.output;
+    EXPECT_NE(own.output.find("camera: the file's: position 0,0,-5, look-at 0,0,-10"),
+              std::string::npos)
+        << own.output;
+    EXPECT_NE(own.output.find("bounds: -1,-1,2 to 1,1,4"), std::string::npos) << own.output;
+    Result framed = run("render -v " + scene + " --size 64x48 --camera auto -o " + path("a.png"));
+    ASSERT_EQ(framed.exitCode, 0) << framed.output;
+    EXPECT_EQ(framed.output.find("nothing in view"), std::string::npos) << framed.output;
+    EXPECT_NE(framed.output.find("camera: framed from the bounds (--camera auto): "),
+              std::string::npos)
+        << framed.output;
+    EXPECT_NE(framed.output.find("look-at 0,0,3,"), std::string::npos) << framed.output;
+    // Framed, then turned by --fov: the flags after it still apply.
+    Result narrow =
+        run("render -v " + scene + " --size 64x48 --camera auto --fov 20 -o " + path("n.png"));
+    ASSERT_EQ(narrow.exitCode, 0) << narrow.output;
+    EXPECT_NE(narrow.output.find(", fov 20\n"), std::string::npos) << narrow.output;
 }
 
 TEST_F(Cli, FramesASceneWithoutACameraAndWarnsWhenNothingIsInView) {

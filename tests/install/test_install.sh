@@ -34,6 +34,11 @@ grep -q "| terrain1000000 | trace |" <<<"$out" || fail "bench did not run its ge
 for sub in render view sweep bench report info generate; do
     grep -q "^\.SS $sub" "$prefix/share/man/man1/paprsek.1" || fail "man page lacks $sub"
 done
+# And the sections a user looks for: the viewer's keys (one of them), exit codes, files, examples.
+for section in "VIEWER KEYS" "EXIT STATUS" "ENVIRONMENT" "FILES" "EXAMPLES"; do
+    grep -q "^\.SH \"\?$section" "$prefix/share/man/man1/paprsek.1" || fail "man page lacks $section"
+done
+grep -q "textures on/off" "$prefix/share/man/man1/paprsek.1" || fail "man page lacks the viewer's T key"
 source "$prefix/share/bash-completion/completions/paprsek"
 complete_words() {  # the words of a command line, the last one being completed
     COMP_WORDS=("$@")
