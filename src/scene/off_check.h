@@ -9,11 +9,12 @@
 
 namespace paprsek {
 
-// Empty where the counts line of an OFF file (after its optional "OFF", "COFF", "NOFF", ...
-// keyword and '#' comments) declares no more vertices and faces than the bytes after it can
-// hold, each vertex at least three numbers and each face at least one, every number at least a
-// character and a separator; else why not, in a few words. Text it cannot read as an OFF
-// header is left to the reader (empty): only sizes are judged here.
+// Empty where the counts of an OFF file (after its optional keyword, "OFF", "COFF", "NOFF",
+// "nOFF" with its dimension, ..., as assimp's reader parses it, and '#' comments) declare no
+// more vertices and faces than the bytes after them can hold, each vertex at least three numbers
+// and each face at least one, every number at least a character and a separator, and no count
+// past 4 billion (the reader's 32 bits); else why not, in a few words. Text it cannot read as an
+// OFF header is left to the reader (empty): only sizes are judged here.
 std::string offProblem(std::string_view bytes);
 
 }  // namespace paprsek

@@ -172,15 +172,24 @@ TEST(ModelFiles, AnOffFileDeclaringMoreThanItsBytesHoldIsRefusedAtOnce) {
     const fs::path dir = test::tempDir("off-count");
     std::ofstream(dir / "big.off") << "OFF\n# vertices past the file\n353535235358 6 0\n0 0 0\n"
                                       "1 0 0\n0 1 0\n3 0 1 2\n";
+    // Past the reader's 32 bits; within them but past the file; glued to the keyword, as
+    // assimp's reader reads it (found by fuzz_off).
+    std::ofstream(dir / "file.off") << "OFF\n3000000000 6 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+    std::ofstream(dir / "glued.off") << "OFF300000 6 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
     const auto start = std::chrono::steady_clock::now();
-    try {
-        loadSceneDesc((dir / "big.off").string());
-        ADD_FAILURE() << "read";
-    } catch (const SceneError& e) {
-        EXPECT_NE(std::string(e.what()).find("it declares 353535235358 vertices and 6 faces, more "
-                                             "than its"),
-                  std::string::npos)
-            << e.what();
+    for (const auto& [file, words] :
+         {std::pair{"big.off",
+                    "it declares 353535235358 vertices and 6 faces, more than 4 billion"},
+          std::pair{"file.off",
+                    "it declares 3000000000 vertices and 6 faces, more than its 45 bytes can hold"},
+          std::pair{"glued.off",
+                    "it declares 300000 vertices and 6 faces, more than its 40 bytes can hold"}}) {
+        try {
+            loadSceneDesc((dir / file).string());
+            ADD_FAILURE() << file << " read";
+        } catch (const SceneError& e) {
+            EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
+        }
     }
     EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 1.0);
     std::ofstream(dir / "ok.off") << "OFF\n3 1 0\n0 0 0\n3 0 0\n0 3 0\n3 0 1 2\n";
