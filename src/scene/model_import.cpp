@@ -674,7 +674,14 @@ class Reader {
         if (!colors) out.colors.clear();
         for (unsigned v = 0; v < mesh.mNumVertices; ++v) {
             const Vec3 p = Vec3(world * glm::vec4(vec(mesh.mVertices[v]), 1.0f));
-            if (!finite(p)) fail("a vertex is not finite");
+            if (!finite(p)) {
+                // Which one: its number in the file's mesh (from 1), and the numbers it holds.
+                const aiVector3D& raw = mesh.mVertices[v];
+                char at[160];
+                std::snprintf(at, sizeof at, "vertex %u of mesh \"%.40s\" is (%g, %g, %g)", v + 1,
+                              mesh.mName.C_Str(), double(raw.x), double(raw.y), double(raw.z));
+                fail(std::string("a vertex is not finite: ") + at);
+            }
             out.vertices.push_back(p);
             model_.bounds.extend(p);
             if (normals) out.normals.push_back(normalMatrix * vec(mesh.mNormals[v]));

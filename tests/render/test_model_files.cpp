@@ -152,6 +152,20 @@ TEST(ModelFiles, EveryFormatAssimpReadsIsAModelAndOtherNamesAreSaidToBeNeither) 
     }
 }
 
+// A vertex that is not finite is refused, naming the vertex and what it holds.
+TEST(ModelFiles, ANonFiniteVertexIsRefusedByNumber) {
+    const fs::path dir = test::tempDir("nan-vertex");
+    std::ofstream(dir / "n.obj") << "v 0 0 0\nv 1 0 0\nv nan 1 1\nf 1 2 3\n";
+    try {
+        loadSceneDesc((dir / "n.obj").string());
+        ADD_FAILURE() << "read";
+    } catch (const SceneError& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find("a vertex is not finite: vertex 3 of mesh"), std::string::npos) << what;
+        EXPECT_NE(what.find("is (nan, 1, 1)"), std::string::npos) << what;
+    }
+}
+
 // A header line without "comment" (Blender 2.47's PLY export) is read as assimp reads it.
 TEST(ModelFiles, APlyHeaderLineOfNoKnownKindIsAComment) {
     const fs::path dir = test::tempDir("ply-header");
