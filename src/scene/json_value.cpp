@@ -334,6 +334,22 @@ bool repeatsKey(const std::vector<JsonMember>& members, std::size_t n) {
     return false;
 }
 
+// Whether a number's text (from its first character) starts "0." or "-0." and has more than 19
+// digits before its exponent: where simdjson 3.0.1 leaves its fast number path and misreads.
+bool longMantissa(const char* p) {
+    if (*p == '-') ++p;
+    if (p[0] != '0' || p[1] != '.') return false;
+    int digits = 0;
+    for (;; ++p) {
+        const char c = *p;
+        if (c >= '0' && c <= '9')
+            ++digits;
+        else if (c != '-' && c != '+' && c != '.')
+            break;
+    }
+    return digits > 19;
+}
+
 class FastFiller {
   public:
     explicit FastFiller(Locator& locate) : locate_(locate) {}
@@ -410,6 +426,10 @@ class FastFiller {
                         dst.integer = true;
                         break;
                     case od::number_type::floating_point_number:
+                        // simdjson 3.0.1 misreads a mantissa of more than 19 digits that starts
+                        // "0." (0.2222222222222222222222 as 0.00086; found by fuzz_scene): such a
+                        // number goes to the careful path, which reads it correctly rounded.
+                        if (longMantissa(start)) throw Decline{};
                         dst.number = v.get_double().value();
                         dst.integer = false;
                         break;

@@ -1,6 +1,8 @@
 // The located JSON reader: every value and key knows its line and column.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+
 #include <string>
 #include <vector>
 
@@ -54,6 +56,19 @@ TEST(Json, MalformedInputNamesTheOffendingCharacter) {
     expectError("", "f.json:1:1", "empty");
     expectError("{\"a\": 1e999}", "f.json:1:7", "not finite");
     expectError("{\"a\": 1,\n \"a\": 2}", "f.json:2:2", "duplicate key");
+}
+
+// Long mantissas read correctly rounded whichever path reads them (simdjson 3.0.1's fast path
+// read 0.2222222222222222222222 as 0.00086; found by fuzz_scene): each equals strtod's value.
+TEST(Json, LongMantissasReadAsStrtodReadsThem) {
+    for (const char* n :
+         {"0.2222222222222222222222", "-0.9999999999999999999999", "0.22222222222222222222e2",
+          "12.222222222222222222222", "0.123456789012345678901234567890123456789", "1.5", "0.25"}) {
+        SCOPED_TRACE(n);
+        const JsonValue v = parseJson(std::string("{\"a\": ") + n + "}", "f.json");
+        ASSERT_EQ(v.members.size(), 1u);
+        EXPECT_EQ(v.members[0].value.number, std::strtod(n, nullptr));
+    }
 }
 
 // Nesting is bounded: the tree is freed and compared by recursion, so a file of 200,000 brackets
