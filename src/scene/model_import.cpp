@@ -348,7 +348,10 @@ class Reader {
         // One importer a thread, kept while its reads succeed: making one registers every reader
         // and step (~15 ms). One whose read failed is let go: assimp's readers keep state across
         // reads, and its PLY reader, after refusing a file, frees memory it no longer owns in a
-        // later read (found by fuzzing: a bad free in the next good file's read).
+        // later read (found by fuzzing: a bad free in the next good file's read). After a PLY
+        // file it is let go whatever the read came to: a fresh-seed run of fuzz_ply (stop 38)
+        // found a chunk freed twice inside that reader that its input alone does not repeat,
+        // so the state an earlier read left is in it.
         static thread_local std::unique_ptr<Assimp::Importer> kept;
         if (!kept) kept = std::make_unique<Assimp::Importer>();
         Assimp::Importer& importer = *kept;
@@ -392,7 +395,7 @@ class Reader {
                 fail("not a model format paprsek reads (" + modelExtensions() + ")");
             fail(why.empty() ? "parse error" : why);
         }
-        freeAfter.read = true;
+        freeAfter.read = !plyFile();
         if (!scene->mRootNode) fail("no scene nodes");
         readMaterials(*scene);
         used_.assign(model_.materials.size(), -1);
@@ -451,6 +454,14 @@ class Reader {
 
   private:
     std::string stem() const { return std::filesystem::path(path_).stem().string(); }
+
+    // Whether assimp's PLY reader reads the file: by its name, or by its first bytes.
+    bool plyFile() const {
+        if (extensionOf(path_) == "ply") return true;
+        char head[3] = {};
+        std::ifstream(path_, std::ios::binary).read(head, 3);
+        return std::string_view(head, 3) == "ply" || std::string_view(head, 3) == "PLY";
+    }
 
     void readMaterials(const aiScene& scene) {
         for (unsigned i = 0; i < scene.mNumMaterials; ++i) {

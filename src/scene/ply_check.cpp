@@ -127,6 +127,11 @@ std::string plyProblem(std::string_view bytes) {
         // lines such as "Created by Blender3D 247 - www.blender.org" without "comment").
     }
     if (!ended) return "no end_header";
+    // An element of no properties holds nothing, and assimp's reader came to a double free on
+    // one (a face element whose property line was misspelt, found by fuzz_ply).
+    for (const Element& e : elements)
+        if (e.properties.empty() && e.count > 0)
+            return "the element \"" + e.name.substr(0, 20) + "\" has no properties";
     // The body: every declared element in full.
     for (const Element& e : elements) {
         const std::string ends = "the body ends inside the " + e.name + " elements";

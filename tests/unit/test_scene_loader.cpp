@@ -308,6 +308,18 @@ TEST(PlyCheck, RefusesWhatTheReaderWouldReadPastAndPassesWellFormedFiles) {
     EXPECT_EQ(plyProblem(ascii.substr(0, ascii.find("end_header"))), "no end_header");
     EXPECT_NE(plyProblem("ply\nformat text 1.0\n"), "");
     EXPECT_NE(plyProblem("ply\nformat ascii 1.0\nproperty float x\nend_header\n"), "");
+    // A line of no known kind is a comment, as assimp reads it (Blender 2.47 writes one), but an
+    // element it leaves without properties is refused (assimp freed a chunk twice on one).
+    std::string blender = ascii;
+    blender.insert(blender.find("comment"), "Created by Blender3D 247 - www.blender.org\r\n");
+    EXPECT_EQ(plyProblem(blender), "");
+    std::string misspelt = ascii;
+    misspelt.replace(misspelt.find("property list"), 8, "mroperty");
+    EXPECT_EQ(plyProblem(misspelt), "the element \"face\" has no properties");
+    // A last header line without its line break: the body starts at the end, not past it.
+    EXPECT_EQ(plyProblem("ply\nformat binary_little_endian 1.0\nelement vertex 2\nproperty "
+                         "float x\nend_header\t\x01\x02"),
+              "the body ends inside the vertex elements");
 }
 
 }  // namespace
