@@ -1,5 +1,6 @@
 #include "scene/ply_check.h"
 
+#include <cctype>
 #include <charconv>
 #include <cstdint>
 #include <cstring>
@@ -103,6 +104,12 @@ std::string plyProblem(std::string_view bytes) {
             if (w.size() != 3 || !readCount(w[2], e.count) || e.count > (std::uint64_t(1) << 32))
                 return "an element line is not \"element NAME COUNT\"";
             e.name = std::string(w[1]);
+            // assimp's reader takes the count of an element it does not know from where its
+            // name starts: a name of digits ("element 9999...face 2") became a count past 4
+            // billion and a 100 GB allocation (found by fuzz_ply).
+            if (!std::isalpha(static_cast<unsigned char>(e.name[0])) && e.name[0] != '_')
+                return "an element's name \"" + e.name.substr(0, 20) +
+                       "\" does not start with a letter";
             elements.push_back(std::move(e));
         } else if (w[0] == "property") {
             if (elements.empty()) return "a property before any element";

@@ -316,6 +316,9 @@ TEST(PlyCheck, RefusesWhatTheReaderWouldReadPastAndPassesWellFormedFiles) {
     std::string misspelt = ascii;
     misspelt.replace(misspelt.find("property list"), 8, "mroperty");
     EXPECT_EQ(plyProblem(misspelt), "the element \"face\" has no properties");
+    std::string digits = ascii;
+    digits.replace(digits.find("element face"), 12, "element 99999face");
+    EXPECT_EQ(plyProblem(digits), "an element's name \"99999face\" does not start with a letter");
     // A last header line without its line break: the body starts at the end, not past it.
     EXPECT_EQ(plyProblem("ply\nformat binary_little_endian 1.0\nelement vertex 2\nproperty "
                          "float x\nend_header\t\x01\x02"),
