@@ -94,12 +94,25 @@ std::string plyProblem(std::string_view bytes) {
     const bool ascii = format[1] == "ascii", big = format[1] == "binary_big_endian";
     std::vector<Element> elements;
     bool ended = false;
+    // assimp's reader reads an element's properties up to the first line that is neither a
+    // property nor a comment, and skips a property line after that: a file whose property lines
+    // do not follow their element is one paprsek and the reader would see differently (found by
+    // fuzz_ply: a list property after a stray line, and a heap the reader corrupted).
+    bool propertiesEnded = false;
     while (!ended && nextLine(line)) {
         const std::vector<std::string_view> w = words(line);
-        if (w.empty() || w[0] == "comment" || w[0] == "obj_info") continue;
+        if (!w.empty() && w[0] == "comment") continue;
+        if (w.empty() || (w[0] != "end_header" && w[0] != "element" && w[0] != "property")) {
+            // Blank lines, obj_info and lines of no known kind ("Created by Blender3D 247 -
+            // www.blender.org", written without "comment"): read as comments, as assimp reads
+            // them, where no property line follows before the next element.
+            propertiesEnded = true;
+            continue;
+        }
         if (w[0] == "end_header") {
             ended = true;
         } else if (w[0] == "element") {
+            propertiesEnded = false;
             Element e;
             if (w.size() != 3 || !readCount(w[2], e.count) || e.count > (std::uint64_t(1) << 32))
                 return "an element line is not \"element NAME COUNT\"";
@@ -113,6 +126,9 @@ std::string plyProblem(std::string_view bytes) {
             elements.push_back(std::move(e));
         } else if (w[0] == "property") {
             if (elements.empty()) return "a property before any element";
+            if (propertiesEnded)
+                return "a property line after a line that is no property or comment (the "
+                       "reader would leave it out)";
             Property p;
             bool integer = false;
             if (w.size() == 5 && w[1] == "list") {
@@ -130,8 +146,6 @@ std::string plyProblem(std::string_view bytes) {
             }
             elements.back().properties.push_back(p);
         }
-        // Any other line is read as a comment, as assimp's reader reads it (exporters write
-        // lines such as "Created by Blender3D 247 - www.blender.org" without "comment").
     }
     if (!ended) return "no end_header";
     // An element of no properties holds nothing, and assimp's reader came to a double free on

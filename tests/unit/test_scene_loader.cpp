@@ -316,6 +316,17 @@ TEST(PlyCheck, RefusesWhatTheReaderWouldReadPastAndPassesWellFormedFiles) {
     std::string misspelt = ascii;
     misspelt.replace(misspelt.find("property list"), 8, "mroperty");
     EXPECT_EQ(plyProblem(misspelt), "the element \"face\" has no properties");
+    std::string stray = ascii;
+    stray.insert(stray.find("property float y"), "0\r\n");
+    EXPECT_EQ(plyProblem(stray),
+              "a property line after a line that is no property or comment (the reader would "
+              "leave it out)");
+    std::string info = ascii;  // obj_info is no comment to assimp's reader either
+    info.insert(info.find("property float z"), "obj_info scanned\r\n");
+    EXPECT_NE(plyProblem(info), "");
+    std::string between = ascii;  // between elements it is harmless
+    between.insert(between.find("element face"), "obj_info scanned\r\n\r\n");
+    EXPECT_EQ(plyProblem(between), "");
     std::string digits = ascii;
     digits.replace(digits.find("element face"), 12, "element 99999face");
     EXPECT_EQ(plyProblem(digits), "an element's name \"99999face\" does not start with a letter");
