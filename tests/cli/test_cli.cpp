@@ -175,6 +175,15 @@ void writeBadFiles(const std::function<void(const std::string&, const std::strin
     write("deep.ppm", std::string("P6 # 16-bit\n2 2\n65535\n") + std::string(24, '\x7f'));
     write("picture.glb", png);  // an image under a model's name
     write("lines.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nl 1 2 3\n");
+    write("big.off", "OFF\n353535235358 6 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+    write("noprop.ply",
+          "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+          "property float y\nproperty float z\nelement face 1\n"
+          "mroperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n"
+          "0 1 0\n3 0 1 2\n");
+    write("nan.obj", "v 0 0 0\nv 1 0 0\nv nan 1 1\nf 1 2 3\n");
+    write("notes.txt", "{}");
+    write("deep.json", "{\"a\": " + std::string(2000, '[') + std::string(2000, ']') + "}");
 }
 
 TEST_P(CliErrors, OneLineNonZeroExitAndNoOutputFile) {
@@ -183,7 +192,8 @@ TEST_P(CliErrors, OneLineNonZeroExitAndNoOutputFile) {
     std::string args = c.args;
     if (*c.scene) args = write("bad.json", c.scene) + " " + args;
     std::string out = path("out.png");
-    Result r = run("render " + args + " -o " + out);
+    // From the test's folder, so that a case may name a file written there (notes.txt).
+    Result r = run("render " + args + " -o " + out, "", "cd " + dir_.string() + " &&");
     // docs/errors.md: exit 1 for bad input, 2 for a command line the parser refuses; never a
     // signal; one line, "paprsek: " first.
     EXPECT_FALSE(diedBySignal(r)) << "signal " << r.signal << ": " << r.output;
@@ -290,6 +300,17 @@ const BadInput kBadInputs[] = {
      "lines.obj: no faces (2 lines, which paprsek does not render)"},
     {"degenerate_obj", "{\"objects\": [{\"type\": \"mesh\", \"file\": \"flat.obj\"}]}", "",
      "bad.json:1:39: scene: cannot read OBJ file"},
+    {"off_count_past_the_file", "{\"objects\": [{\"type\": \"mesh\", \"file\": \"big.off\"}]}", "",
+     "big.off: not an OFF file paprsek reads: it declares 353535235358 vertices and 6 faces"},
+    {"ply_element_without_properties",
+     "{\"objects\": [{\"type\": \"mesh\", \"file\": \"noprop.ply\"}]}", "",
+     "noprop.ply: not a PLY file paprsek reads: the element \"face\" has no properties"},
+    {"non_finite_vertex", "{\"objects\": [{\"type\": \"mesh\", \"file\": \"nan.obj\"}]}", "",
+     "nan.obj: a vertex is not finite: vertex 3 of mesh"},
+    {"neither_scene_nor_model", "", "notes.txt",
+     "notes.txt: .txt is neither a scene file (.json) nor a model format paprsek reads"},
+    {"nested_too_deep", "", "deep.json",
+     "deep.json:1:1030: scene: malformed JSON: arrays and objects nested deeper than 1024 levels"},
     {"truncated_texture",
      "{\"textures\": {\"t\": {\"type\": \"image\", \"file\": \"half.png\"}}, \"objects\": []}", "",
      "half.png: truncated (the file ends early)"},
@@ -389,6 +410,24 @@ TEST_F(Cli, RendersAModelFileGivenAsTheScene) {
     int lit = 0;
     for (size_t p = 0; p < img.bytes.size(); p += 4) lit += img.bytes[p] > 100;
     EXPECT_GT(lit, 200);
+}
+
+// A model whose texture cannot be found renders all the same: one warning names the texture and
+// its material, exit 0, the image written.
+TEST_F(Cli, AModelsMissingTextureIsAWarningAndTheModelRenders) {
+    write("q.mtl", "newmtl paint\nKd 1 1 1\nmap_Kd D:\\art\\gone.png\n");
+    const std::string model = write("q.obj",
+                                    "mtllib q.mtl\nv 0 0 0\nv 3 0 0\nv 3 3 0\nvt 0 0\n"
+                                    "vt 1 0\nvt 1 1\nusemtl paint\nf 1/1 2/2 3/3\n");
+    const Result r = run("render " + model + " --size 64x48 -q -o " + path("q.png"));
+    EXPECT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_EQ(lineCount(r.output), 1) << r.output;
+    EXPECT_NE(r.output.find("warning: model " + model +
+                            ": material \"q/paint\" drawn untextured: its texture "
+                            "\"D:\\art\\gone.png\" is not found beside the model"),
+              std::string::npos)
+        << r.output;
+    EXPECT_TRUE(std::filesystem::exists(path("q.png")));
 }
 
 // The bench's large mesh: a generated terrain renders as a model scene, with its colours.
