@@ -94,17 +94,18 @@ std::string plyProblem(std::string_view bytes) {
     const bool ascii = format[1] == "ascii", big = format[1] == "binary_big_endian";
     std::vector<Element> elements;
     bool ended = false;
-    // assimp's reader reads an element's properties up to the first line that is neither a
-    // property nor a comment, and skips a property line after that: a file whose property lines
-    // do not follow their element is one paprsek and the reader would see differently (found by
-    // fuzz_ply: a list property after a stray line, and a heap the reader corrupted).
+    // assimp 5.2's reader reads an element's properties up to the first line that is not a
+    // property, a comment among them (a comment between "property float x" and "property float
+    // y" leaves it a vertex of x alone), and skips property lines after that: a file whose
+    // property lines do not all directly follow their element is one paprsek and the reader would
+    // read differently, a binary body at another stride (found by fuzz_ply: a list property
+    // after a stray line, and a heap the reader corrupted).
     bool propertiesEnded = false;
     while (!ended && nextLine(line)) {
         const std::vector<std::string_view> w = words(line);
-        if (!w.empty() && w[0] == "comment") continue;
         if (w.empty() || (w[0] != "end_header" && w[0] != "element" && w[0] != "property")) {
-            // Blank lines, obj_info and lines of no known kind ("Created by Blender3D 247 -
-            // www.blender.org", written without "comment"): read as comments, as assimp reads
+            // Comments, blank lines, obj_info and lines of no known kind ("Created by Blender3D
+            // 247 - www.blender.org", written without "comment"): skipped, as assimp skips
             // them, where no property line follows before the next element.
             propertiesEnded = true;
             continue;
@@ -127,7 +128,7 @@ std::string plyProblem(std::string_view bytes) {
         } else if (w[0] == "property") {
             if (elements.empty()) return "a property before any element";
             if (propertiesEnded)
-                return "a property line after a line that is no property or comment (the "
+                return "a property line after a comment or other line inside its element (the "
                        "reader would leave it out)";
             Property p;
             bool integer = false;

@@ -319,14 +319,19 @@ TEST(PlyCheck, RefusesWhatTheReaderWouldReadPastAndPassesWellFormedFiles) {
     std::string stray = ascii;
     stray.insert(stray.find("property float y"), "0\r\n");
     EXPECT_EQ(plyProblem(stray),
-              "a property line after a line that is no property or comment (the reader would "
-              "leave it out)");
+              "a property line after a comment or other line inside its element (the reader "
+              "would leave it out)");
+    // A comment among the properties ends them for assimp 5.2's reader too (it read such a
+    // vertex as x alone: a triangle of zero area).
+    std::string between = ascii;
+    between.insert(between.find("property float y"), "comment here\r\n");
+    EXPECT_NE(plyProblem(between), "");
     std::string info = ascii;  // obj_info is no comment to assimp's reader either
     info.insert(info.find("property float z"), "obj_info scanned\r\n");
     EXPECT_NE(plyProblem(info), "");
-    std::string between = ascii;  // between elements it is harmless
-    between.insert(between.find("element face"), "obj_info scanned\r\n\r\n");
-    EXPECT_EQ(plyProblem(between), "");
+    std::string elements = ascii;  // between elements it is harmless
+    elements.insert(elements.find("element face"), "obj_info scanned\r\ncomment x\r\n\r\n");
+    EXPECT_EQ(plyProblem(elements), "");
     std::string digits = ascii;
     digits.replace(digits.find("element face"), 12, "element 99999face");
     EXPECT_EQ(plyProblem(digits), "an element's name \"99999face\" does not start with a letter");
