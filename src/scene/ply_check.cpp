@@ -149,6 +149,16 @@ std::string plyProblem(std::string_view bytes) {
         }
     }
     if (!ended) return "no end_header";
+    // assimp 5.2's reader knows five element names; for any other it takes the count from where
+    // the name starts (0 for a name of letters) and reads none of its records, so that an
+    // element after one would be read at the wrong place.
+    auto known = [](const std::string& n) {
+        return n == "vertex" || n == "face" || n == "tristrips" || n == "edge" || n == "material";
+    };
+    for (std::size_t i = 0; i + 1 < elements.size(); ++i)
+        if (!known(elements[i].name) && elements[i].count > 0)
+            return "the element \"" + elements[i].name.substr(0, 20) +
+                   "\", of a kind the reader skips, comes before others";
     // An element of no properties holds nothing, and assimp's reader came to a double free on
     // one (a face element whose property line was misspelt, found by fuzz_ply).
     for (const Element& e : elements)

@@ -332,6 +332,15 @@ TEST(PlyCheck, RefusesWhatTheReaderWouldReadPastAndPassesWellFormedFiles) {
     std::string elements = ascii;  // between elements it is harmless
     elements.insert(elements.find("element face"), "obj_info scanned\r\ncomment x\r\n\r\n");
     EXPECT_EQ(plyProblem(elements), "");
+    // An element of a kind assimp's reader skips (it reads none of its records) only last.
+    std::string last = ascii + "0\r\n";
+    last.insert(last.find("end_header"), "element range_grid 1\r\nproperty uchar n\r\n");
+    EXPECT_EQ(plyProblem(last), "");
+    std::string first = ascii;
+    first.insert(first.find("element vertex"), "element range_grid 1\r\nproperty uchar n\r\n");
+    first.insert(first.find("end_header\r\n") + 12, "0\r\n");
+    EXPECT_EQ(plyProblem(first),
+              "the element \"range_grid\", of a kind the reader skips, comes before others");
     std::string digits = ascii;
     digits.replace(digits.find("element face"), 12, "element 99999face");
     EXPECT_EQ(plyProblem(digits), "an element's name \"99999face\" does not start with a letter");
