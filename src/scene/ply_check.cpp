@@ -170,13 +170,24 @@ std::string plyProblem(std::string_view bytes) {
         // A face listing no vertex: assimp's PLY reader frees memory it does not own on one.
         const bool face = e.name == "face";
         const char* emptyFace = "a face with no vertex indices";
+        // ASCII: one record a line, as assimp's reader reads them (it takes a line for each
+        // record: a record whose values ran on into the next line made it read a list count
+        // of that line's, 4999...9, and ask for 32 GB; found by fuzz_ply).
+        const std::string shortLine =
+            "a line of the " + e.name + " elements holds fewer values than the header declares";
         for (std::uint64_t n = 0; n < e.count; ++n) {
+            if (ascii) {  // to the record's line: past the line break and blank lines
+                while (pos < bytes.size() && std::strchr(" \t\r\n", bytes[pos]) &&
+                       bytes[pos] != '\0')
+                    ++pos;
+                if (pos >= bytes.size()) return ends;
+            }
             for (const Property& p : e.properties) {
                 if (ascii) {
-                    // A token: the next run of non-space characters.
+                    // A token: the next run of non-space characters on the record's line.
                     auto token = [&](std::string_view& t) {
-                        while (pos < bytes.size() && std::strchr(" \t\r\n", bytes[pos]) &&
-                               bytes[pos] != '\0')
+                        while (pos < bytes.size() &&
+                               (bytes[pos] == ' ' || bytes[pos] == '\t' || bytes[pos] == '\r'))
                             ++pos;
                         const std::size_t start = pos;
                         while (pos < bytes.size() && !std::strchr(" \t\r\n", bytes[pos])) ++pos;
@@ -184,7 +195,7 @@ std::string plyProblem(std::string_view bytes) {
                         return !t.empty();
                     };
                     std::string_view t;
-                    if (!token(t)) return ends;
+                    if (!token(t)) return pos >= bytes.size() ? ends : shortLine;
                     if (!p.countSize) continue;
                     std::uint64_t items = 0;
                     if (!readCount(t, items) || items > (1u << 20))
@@ -192,7 +203,7 @@ std::string plyProblem(std::string_view bytes) {
                                e.name + " elements";
                     if (items == 0 && face) return emptyFace;
                     for (std::uint64_t i = 0; i < items; ++i)
-                        if (!token(t)) return ends;
+                        if (!token(t)) return pos >= bytes.size() ? ends : shortLine;
                 } else if (p.countSize) {
                     if (bytes.size() - pos < std::size_t(p.countSize)) return ends;
                     const std::int64_t items =
@@ -211,6 +222,9 @@ std::string plyProblem(std::string_view bytes) {
                     pos += std::size_t(p.size);
                 }
             }
+            // What else the record's line holds is not read, as the reader leaves it.
+            if (ascii)
+                while (pos < bytes.size() && bytes[pos] != '\n') ++pos;
         }
     }
     return "";

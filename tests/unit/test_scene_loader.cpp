@@ -341,6 +341,15 @@ TEST(PlyCheck, RefusesWhatTheReaderWouldReadPastAndPassesWellFormedFiles) {
     first.insert(first.find("end_header\r\n") + 12, "0\r\n");
     EXPECT_EQ(plyProblem(first),
               "the element \"range_grid\", of a kind the reader skips, comes before others");
+    // One record a line, as the reader reads them: a vertex short of a value is refused, not
+    // made up from the next line (the reader took that line's first value as a list count).
+    std::string shortRow = ascii;
+    shortRow.replace(shortRow.find("1 0 0\r\n"), 7, "1 0\r\n");
+    EXPECT_EQ(plyProblem(shortRow),
+              "a line of the vertex elements holds fewer values than the header declares");
+    std::string extra = ascii;  // more values than declared: the rest of the line is left
+    extra.replace(extra.find("1 0 0\r\n"), 7, "1 0 0 9 9\r\n");
+    EXPECT_EQ(plyProblem(extra), "");
     std::string digits = ascii;
     digits.replace(digits.find("element face"), 12, "element 99999face");
     EXPECT_EQ(plyProblem(digits), "an element's name \"99999face\" does not start with a letter");
