@@ -36,27 +36,6 @@ namespace {
 constexpr const char* kExtensions[] = {"obj", "gltf", "glb", "ply", "stl", "off",
                                        "3ds", "dae",  "fbx", "x3d", "lwo", "ase"};
 
-// Every extension one of assimp's readers claims, lower case, without the dot ("3mf", "blend",
-// "mesh.xml"), as assimp itself lists them (Importer::GetExtensionList).
-const std::vector<std::string>& assimpExtensions() {
-    static const std::vector<std::string> list = [] {
-        std::string text;
-        Assimp::Importer().GetExtensionList(text);  // "*.3d;*.3ds;...;*.zgl"
-        std::vector<std::string> out;
-        std::size_t start = 0;
-        while (start < text.size()) {
-            std::size_t end = text.find(';', start);
-            if (end == std::string::npos) end = text.size();
-            std::string e = text.substr(start, end - start);
-            if (e.rfind("*.", 0) == 0) e = e.substr(2);
-            for (char& c : e) c = char(std::tolower(static_cast<unsigned char>(c)));
-            if (!e.empty() && e != "json") out.push_back(e);
-            start = end + 1;
-        }
-        return out;
-    }();
-    return list;
-}
 // Beyond these a file is refused before it is read (a scene of a million triangles is ~40 MB
 // of mesh in paprsek): one line instead of running out of memory.
 constexpr std::size_t kMaxTriangles = std::size_t(1) << 26;
@@ -70,6 +49,35 @@ std::string lower(std::string s) {
 std::string extensionOf(const std::string& path) {
     std::string e = std::filesystem::path(path).extension().string();
     return lower(e.empty() ? e : e.substr(1));
+}
+
+// Whether a lower-case file name ends in ".EXT" (EXT lower case, perhaps of two parts: "mesh.xml").
+bool namedWithExtension(const std::string& name, const std::string& ext) {
+    return name.size() > ext.size() + 1 &&
+           name.compare(name.size() - ext.size(), ext.size(), ext) == 0 &&
+           name[name.size() - ext.size() - 1] == '.';
+}
+
+// Every extension one of assimp's readers claims, lower case, without the dot ("3mf", "blend",
+// "mesh.xml"), as assimp itself lists them (Importer::GetExtensionList).
+const std::vector<std::string>& assimpExtensions() {
+    static const std::vector<std::string> list = [] {
+        std::string text;
+        Assimp::Importer().GetExtensionList(text);  // "*.3d;*.3ds;...;*.zgl"
+        std::vector<std::string> out;
+        std::size_t start = 0;
+        while (start < text.size()) {
+            std::size_t end = text.find(';', start);
+            if (end == std::string::npos) end = text.size();
+            std::string e = text.substr(start, end - start);
+            if (e.rfind("*.", 0) == 0) e = e.substr(2);
+            e = lower(e);
+            if (!e.empty() && e != "json") out.push_back(e);
+            start = end + 1;
+        }
+        return out;
+    }();
+    return list;
 }
 
 // What a file's first bytes say it is, for the error on a file that is no model.
@@ -264,19 +272,21 @@ class Reader {
     // A file named .EXT or that opens with `magic` (the readers go by name and by content) is
     // checked whole by `problem` before the reader sees it: PLY (scene/ply_check.h), binary
     // glTF (scene/glb_check.h) and OFF (scene/off_check.h). `format` has its article ("an OFF").
-    void checkWhole(std::string_view magic, const char* ext,
+    // Returns whether the file was checked (it is of that format by its name or its bytes).
+    bool checkWhole(std::string_view magic, const char* ext,
                     std::string (*problem)(std::string_view), const char* format) const {
         std::ifstream in(path_, std::ios::binary);
         std::string head(magic.size(), '\0');
         in.read(head.data(), std::streamsize(head.size()));
         const bool opens = in.gcount() == std::streamsize(head.size()) && head == magic;
-        if (!opens && extensionOf(path_) != ext) return;
+        if (!opens && extensionOf(path_) != ext) return false;
         in.clear();
         in.seekg(0);
         const std::string bytes((std::istreambuf_iterator<char>(in)),
                                 std::istreambuf_iterator<char>());
         const std::string why = problem(bytes);
         if (!why.empty()) fail(std::string("not ") + format + " file paprsek reads: " + why);
+        return true;
     }
 
     // Where two or more of assimp's readers claim the file's extension (.gltf and .glb: its
@@ -289,11 +299,7 @@ class Reader {
     void checkClaimed(Assimp::Importer& importer) const {
         const std::string ext = extensionOf(path_);
         const std::string name = lower(std::filesystem::path(path_).filename().string());
-        auto claimed = [&](const std::string& e) {  // by the whole name: "mesh.xml"
-            return name.size() > e.size() &&
-                   name.compare(name.size() - e.size(), e.size(), e) == 0 &&
-                   name[name.size() - e.size() - 1] == '.';
-        };
+        auto claimed = [&](const std::string& e) { return namedWithExtension(name, e); };
         int claims = 0;
         bool recognised = false;
         std::vector<Assimp::BaseImporter*> claimers;
@@ -339,10 +345,10 @@ class Reader {
         const bool zipFormat = ext == "3mf" || ext == "zae" || ext == "ifczip" || ext == "pk3";
         const bool archiveOk = (type == "a zip archive" && zipFormat) ||
                                (type == "gzip-compressed data" && ext == "blend");
-        if (!type.empty() && type != "JSON text" && !archiveOk &&
-            !utf16_)  // an image, a program: not read
+        // An image, a program: not read.
+        if (!type.empty() && type != "JSON text" && !archiveOk && !utf16_)
             fail(type + ", not a model format paprsek reads (" + modelExtensions() + ")");
-        checkWhole("ply", "ply", plyProblem, "a PLY");
+        const bool ply = checkWhole("ply", "ply", plyProblem, "a PLY");
         checkWhole("glTF", "glb", glbProblem, "a binary glTF");
         checkWhole("OFF", "off", offProblem, "an OFF");
         // One importer a thread, kept while its reads succeed: making one registers every reader
@@ -395,7 +401,7 @@ class Reader {
                 fail("not a model format paprsek reads (" + modelExtensions() + ")");
             fail(why.empty() ? "parse error" : why);
         }
-        freeAfter.read = !plyFile();
+        freeAfter.read = !ply;
         if (!scene->mRootNode) fail("no scene nodes");
         readMaterials(*scene);
         used_.assign(model_.materials.size(), -1);
@@ -454,14 +460,6 @@ class Reader {
 
   private:
     std::string stem() const { return std::filesystem::path(path_).stem().string(); }
-
-    // Whether assimp's PLY reader reads the file: by its name, or by its first bytes.
-    bool plyFile() const {
-        if (extensionOf(path_) == "ply") return true;
-        char head[3] = {};
-        std::ifstream(path_, std::ios::binary).read(head, 3);
-        return std::string_view(head, 3) == "ply" || std::string_view(head, 3) == "PLY";
-    }
 
     void readMaterials(const aiScene& scene) {
         for (unsigned i = 0; i < scene.mNumMaterials; ++i) {
@@ -770,13 +768,12 @@ class Reader {
             const Vec3 forward = Mat3(world) * look;
             // The look-at point (what the viewer orbits about) as far along the view as the
             // model's centre, not a unit in front of the eye.
+            // (A camera of no direction is left out below.)
             const Vec3 toCentre = model_.bounds.center() - d.position;
-            const float along =
-                glm::length(forward) > 0.0f ? glm::dot(toCentre, glm::normalize(forward)) : 0.0f;
+            const Vec3 dir = glm::length(forward) > 0.0f ? glm::normalize(forward) : forward;
+            const float along = glm::dot(toCentre, dir);
             const float reach = along > 0.0f ? along : glm::length(toCentre);
-            d.lookAt = d.position + (glm::length(forward) > 0.0f && reach > 0.0f
-                                         ? glm::normalize(forward) * reach
-                                         : forward);
+            d.lookAt = d.position + (reach > 0.0f ? dir * reach : forward);
             d.up = Mat3(world) * up;
             const float aspect = c.mAspect > 0.0f ? c.mAspect : 4.0f / 3.0f;
             const float fovY = gltf ? c.mHorizontalFOV / (c.mAspect > 0.0f ? c.mAspect : 1.0f)
@@ -970,11 +967,9 @@ bool seesBounds(const CameraDesc& c, const Aabb& b) {
 bool isModelFile(const std::string& path) {
     // By the whole file name, for the extensions of two parts ("mesh.xml").
     const std::string name = lower(std::filesystem::path(path).filename().string());
-    for (const std::string& e : assimpExtensions())
-        if (name.size() > e.size() + 1 && name.compare(name.size() - e.size(), e.size(), e) == 0 &&
-            name[name.size() - e.size() - 1] == '.')
-            return true;
-    return false;
+    const std::vector<std::string>& all = assimpExtensions();
+    return std::any_of(all.begin(), all.end(),
+                       [&](const std::string& e) { return namedWithExtension(name, e); });
 }
 
 const std::string& modelExtensions() {

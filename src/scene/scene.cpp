@@ -253,6 +253,7 @@ void frameCamera(CameraDesc& c, const Aabb& bounds) {
     // a long or flat model fills the frame as far as its silhouette allows.
     const Vec3 centre = bounds.center();
     const Vec3 from = glm::normalize(c.frameFrom);
+    // Straight down (a model framed from above): the image's up is the model's back.
     const Vec3 up = std::abs(from.y) > 0.999f ? Vec3(0.0f, 0.0f, -1.0f) : Vec3(0.0f, 1.0f, 0.0f);
     const Vec3 forward = -from;
     const Vec3 right = glm::normalize(glm::cross(forward, up));
@@ -273,7 +274,6 @@ void frameCamera(CameraDesc& c, const Aabb& bounds) {
     distance = std::max(distance, 1.05f * radius);
     c.lookAt = centre;
     c.position = centre + from * distance;
-    // Straight down (a model framed from above): the image's up is the model's back.
     c.up = up;
     c.given = false;
 }

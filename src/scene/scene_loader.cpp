@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -582,7 +583,9 @@ SceneDesc loadSceneDesc(const std::string& path, const ModelOptions& model) {
     // A file named as neither (notes.txt, a .tif): said so, rather than a JSON syntax error at
     // its first byte. A name without an extension (a pipe, /dev/stdin) is read as JSON.
     const std::string ext = std::filesystem::path(path).extension().string();
-    if (!ext.empty() && ext != ".json" && ext != ".JSON")
+    std::string lowerExt = ext;
+    for (char& c : lowerExt) c = char(std::tolower(static_cast<unsigned char>(c)));
+    if (!ext.empty() && lowerExt != ".json")
         throw Error("scene: " + path + ": " + ext +
                     " is neither a scene file (.json) nor a model format paprsek reads (" +
                     modelExtensions() + ")");
