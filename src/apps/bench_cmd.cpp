@@ -189,7 +189,7 @@ std::vector<ShadowWork> primaryShadowPackets(const Tracer& tracer) {
                 const bool outside = glm::dot(ray.dir, sp.ng) < 0.0f;
                 for (size_t i = 0; i < scene.lights.size(); ++i) {
                     LightRay lr;
-                    if (lightRay(sp.p, outside ? sp.n : -sp.n, outside ? sp.ng : -sp.ng,
+                    if (lightRay(sp.p, sp.pError, outside ? sp.n : -sp.n, outside ? sp.ng : -sp.ng,
                                  scene.lights[i].position, scene.scale, lr)) {
                         tile[i].packet.set(k, lr.shadow, lr.maxT);
                         tile[i].objects[k] = object;

@@ -109,14 +109,35 @@ inline bool hitsBox(const Aabb& b, const Vec3& origin, const Vec3& invDir, Inter
     return enter <= exit;
 }
 
-// The one place where secondary rays leave a surface. The offset scales with the magnitude of the
-// hit point, so scenes from millimetres to kilometres leave their surfaces without acne, and it
-// moves along the normal to the side that the new ray travels into.
+// The rounding bound of n float operations in a row, as pbrt's gamma(n): n u / (1 - n u) for the
+// unit roundoff u = 2^-24.
+constexpr float gammaBound(int n) {
+    return float(n) * 0x1p-24f / (1.0f - float(n) * 0x1p-24f);
+}
+
+// The one place where secondary rays leave a surface. surfaceAt puts a hit point on its surface
+// and bounds its error (SurfacePoint::pError, per axis); the new ray starts beyond that bound
+// along the geometric normal, to the side it travels into, so that its own surface lies behind
+// it (docs/architecture.md, "Where a secondary ray starts"). The distance is
+//   eps = kSpawnMargin (pError + u |p|_inf),
+// the second term the rounding of p + eps ng itself, and kSpawnMargin = 4 > 2 sqrt(3) leaves the
+// origin at least sqrt(3) (pError + u |p|_inf) from the surface along ng with any error vector
+// within the bound; that clearance exceeds the rounding of each shape's own test on the new ray
+// (shapes.cpp). It never exceeds the earlier fixed offset, kRayOffsetScale scale +
+// kRayOffsetRelative |p|_inf, which the proofs of the occluder lists and of the planes aside
+// assume (trace/tracer.cpp, trace/occluder_lists.cpp); that cap is far above every bound a
+// shape gives at a scene's own scale.
+constexpr float kSpawnMargin = 4.0f;
 constexpr float kRayOffsetScale = 1.0e-5f;
 constexpr float kRayOffsetRelative = 4.0e-6f;
-inline Vec3 offsetRayOrigin(const Vec3& p, const Vec3& geometricNormal, const Vec3& dir,
-                            float sceneScale) {
-    float eps = kRayOffsetScale * sceneScale + kRayOffsetRelative * maxAbs(p);
+inline float spawnOffset(const Vec3& p, float pError, float sceneScale) {
+    const float m = maxAbs(p);
+    return std::min(kSpawnMargin * (pError + 0x1p-24f * m),
+                    kRayOffsetScale * sceneScale + kRayOffsetRelative * m);
+}
+inline Vec3 offsetRayOrigin(const Vec3& p, float pError, const Vec3& geometricNormal,
+                            const Vec3& dir, float sceneScale) {
+    const float eps = spawnOffset(p, pError, sceneScale);
     return glm::dot(dir, geometricNormal) >= 0.0f ? p + eps * geometricNormal
                                                   : p - eps * geometricNormal;
 }

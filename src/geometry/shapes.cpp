@@ -1,6 +1,7 @@
 #include "geometry/shapes.h"
 
 #include <algorithm>
+#include <optional>
 
 #include "geometry/csg.h"
 #include "geometry/mesh.h"
@@ -16,18 +17,18 @@ Ray toObject(const Primitive& prim, const Ray& ray) {
                prim.worldFromObject.vectorToObject(ray.dir)};
 }
 
-// Both roots of a ray-sphere equation for any direction; false if the line misses.
+// Both roots of a ray-sphere equation for any direction; false if the line misses. A transformed
+// sphere's direction is not unit in object space: its roots are the unit direction's, from the
+// robust form, divided by |d| (the quadratic in d itself, b^2 - a c, cancels as |oc| / r grows:
+// at 40 radii away its near root was off by 1e-4 of the radius, an ellipsoid's shadow rays
+// found their own surface in half its lit pixels).
 bool sphereRoots(const Sphere& s, const Ray& r, bool unitDir, float& t0, float& t1) {
     Vec3 oc = r.origin - s.center;
     if (unitDir) return sphereRootsUnit(oc, s.radius, r.dir, t0, t1);
-    float a = glm::dot(r.dir, r.dir);
-    float b = glm::dot(oc, r.dir);
-    float c = sphereConstant(oc, s.radius);
-    float disc = b * b - a * c;
-    if (disc < 0.0f || a == 0.0f) return false;
-    float q = std::sqrt(disc);
-    t0 = (-b - q) / a;
-    t1 = (-b + q) / a;
+    const float len = glm::length(r.dir);
+    if (!(len > 0.0f) || !sphereRootsUnit(oc, s.radius, r.dir / len, t0, t1)) return false;
+    t0 /= len;
+    t1 /= len;
     return true;
 }
 
@@ -245,25 +246,45 @@ Vec2 sphereUv(const Vec3& n) {
                 std::acos(std::clamp(n.y, -1.0f, 1.0f)) / kPi);
 }
 
+// surfaceAt puts the point back on its surface in object space and bounds what is left of its
+// error there (docs/architecture.md, "Where a secondary ray starts"):
+// - a sphere: c + r n for the unit normal n of (p - c) / r. However far p was from the surface,
+//   this is on it up to n's rounding (|n| = 1 within 3u, r n within 4u r) and the sum's
+//   (u |c + r n|): per axis within gamma(6) (|c|_inf + r).
+// - a plane: p - s n with s = dot(n, p) - offset: s within gamma(4) (|n|_1 |p|_inf + |offset|),
+//   the step and the difference add 2u of |s| and u |p|; along the normal within
+//   gamma(8) (3 |p|_inf + |offset|) (|n|_1 <= sqrt(3), |s| below the same terms).
+// - a box: the face's own coordinate is the face's value, exactly; the others lie along it.
+// - a triangle: b0 p0 + b1 p1 + b2 p2 (pbrt's bound, gamma(7) |b0 p0| + |b1 p1| + |b2 p2|,
+//   the weights summing to 1 within 2u), and what the intersection test itself needs to see the
+//   new ray leave: its distance is a triple product of (o - p0) and the edges, exact to
+//   gamma(8) |o - p0| |e1| |e2|, against the exact |e1 x e2| times the distance from the plane,
+//   so the origin must lie gamma(8) longest edge / sin(angle at p0) off the plane.
+// A transform to world space adds Transform::pointError's bound.
 void surfaceAt(const Ray& ray, const Hit& hit, bool wantUv, SurfacePoint& sp) {
     const Primitive& leaf = *hit.leaf;
     const Transform& xf = leaf.worldFromObject;
     sp.uv = Vec2(0.0f);
     sp.tint = Rgb(1.0f);
-    sp.p = ray.at(hit.t);
     sp.material = leaf.material;
-    Vec3 po = xf.isIdentity() ? sp.p : xf.pointToObject(sp.p);
-    sp.objectPoint = po;
+    const Vec3 onRay = ray.at(hit.t);
+    Vec3 po = xf.isIdentity() ? onRay : xf.pointToObject(onRay);
+    float error = 0.0f;  // po's, in object space
     Vec3 n(0.0f, 1.0f, 0.0f), ng(0.0f);
+    std::optional<Vec3> framedPoint;  // a sphere's point in its textures' frame
     switch (shapeKind(leaf.shape)) {
         case ShapeKind::Sphere: {
             const Sphere& s = shapeAs<Sphere>(leaf.shape);
             n = (po - s.center) / s.radius;
             float len = glm::length(n);
-            if (len > 0.0f) n /= len;
-            Vec3 nt = n;  // the normal in the textures' frame
-            if (s.frame) {
-                sp.objectPoint = s.frame->pointToObject(sp.p);
+            if (len > 0.0f) {
+                n /= len;
+                po = s.center + s.radius * n;
+            }
+            error = gammaBound(6) * (maxAbs(s.center) + s.radius);
+            Vec3 nt = n;    // the normal in the textures' frame
+            if (s.frame) {  // (then xf is the identity: po is the world point)
+                framedPoint = s.frame->pointToObject(po);
                 nt = s.frame->vectorToObject(n);
                 const float lt = glm::length(nt);
                 if (lt > 0.0f) nt /= lt;
@@ -274,6 +295,9 @@ void surfaceAt(const Ray& ray, const Hit& hit, bool wantUv, SurfacePoint& sp) {
         case ShapeKind::Plane: {
             const Plane& pl = shapeAs<Plane>(leaf.shape);
             n = pl.normal;
+            const float dist = glm::dot(pl.normal, po) - pl.offset;
+            error = gammaBound(8) * (3.0f * maxAbs(po) + std::abs(pl.offset));
+            po = po - dist * pl.normal;
             sp.uv = Vec2(glm::dot(po, pl.uAxis), glm::dot(po, pl.vAxis)) / pl.uvScale;
             break;
         }
@@ -286,6 +310,7 @@ void surfaceAt(const Ray& ray, const Hit& hit, bool wantUv, SurfacePoint& sp) {
             if (std::abs(q.z) > std::abs(q[axis])) axis = 2;
             n = Vec3(0.0f);
             n[axis] = q[axis] >= 0.0f ? 1.0f : -1.0f;
+            po[axis] = q[axis] >= 0.0f ? b.hi[axis] : b.lo[axis];
             int ua = axis == 0 ? 2 : 0, va = axis == 1 ? 2 : 1;
             // Each face maps its two other axes onto [0, 1]^2.
             sp.uv = Vec2(0.5f + 0.5f * q[ua], 0.5f - 0.5f * q[va]);
@@ -295,9 +320,18 @@ void surfaceAt(const Ray& ray, const Hit& hit, bool wantUv, SurfacePoint& sp) {
             const MeshData& m = *shapeAs<Mesh>(leaf.shape).data;
             const std::uint32_t* ix = &m.indices[3 * size_t(hit.triangle)];
             float b0 = 1.0f - hit.b1 - hit.b2;
-            ng = glm::normalize(glm::cross(m.positions[ix[1]] - m.positions[ix[0]],
-                                           m.positions[ix[2]] - m.positions[ix[0]]));
+            const Vec3 &p0 = m.positions[ix[0]], &p1 = m.positions[ix[1]], &p2 = m.positions[ix[2]];
+            const Vec3 e1 = p1 - p0, e2 = p2 - p0;
+            const Vec3 cross = glm::cross(e1, e2);
+            ng = glm::normalize(cross);
             n = ng;
+            po = b0 * p0 + hit.b1 * p1 + hit.b2 * p2;
+            const float l1 = glm::length(e1), l2 = glm::length(e2), area2 = glm::length(cross);
+            error = gammaBound(7) *
+                    maxAbs(glm::abs(b0 * p0) + glm::abs(hit.b1 * p1) + glm::abs(hit.b2 * p2));
+            if (area2 > 0.0f)
+                error +=
+                    gammaBound(8) * std::max({l1, l2, glm::length(p2 - p1)}) * (l1 * l2 / area2);
             if (!m.normals.empty()) {
                 Vec3 sn =
                     b0 * m.normals[ix[0]] + hit.b1 * m.normals[ix[1]] + hit.b2 * m.normals[ix[2]];
@@ -319,7 +353,13 @@ void surfaceAt(const Ray& ray, const Hit& hit, bool wantUv, SurfacePoint& sp) {
         case ShapeKind::Csg:  // hits name the leaf they met, never a CSG node
             break;
     }
-    if (!xf.isIdentity()) {
+    sp.objectPoint = framedPoint ? *framedPoint : po;
+    if (xf.isIdentity()) {
+        sp.p = po;
+        sp.pError = error;
+    } else {
+        sp.p = xf.pointToWorld(po);
+        sp.pError = xf.pointError(po, error);
         n = xf.normalToWorld(n);
         if (ng != Vec3(0.0f)) ng = xf.normalToWorld(ng);
     }

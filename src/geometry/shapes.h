@@ -135,6 +135,13 @@ struct SurfacePoint {
     Vec3 objectPoint{0.0f};  // for solid procedural textures
     Rgb tint{1.0f};          // a mesh's vertex colour, multiplying the texel; 1 elsewhere
     std::uint32_t material = 0;
+    // A bound on p's distance from the exact surface, per axis: p is put back on the surface
+    // (a sphere's centre plus radius times normal, a plane's point less its distance, a box's
+    // face coordinate, a triangle's barycentric combination) rather than taken as o + t d, whose
+    // error grows with t and with the intersection's conditioning; pError bounds the rounding of
+    // that step and of the transform to world space. Secondary rays start beyond it
+    // (offsetRayOrigin, core/math.h).
+    float pError = 0.0f;
 };
 
 // Counts intersection tests (the thesis's measure of work; the "cost" debug view shows it).

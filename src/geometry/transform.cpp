@@ -67,4 +67,25 @@ Aabb Transform::boundsToWorld(const Aabb& b) const {
     return out;
 }
 
+float Transform::pointError(const Vec3& p, float error) const {
+    // glm is column-major: linear_[c][r] is row r, column c.
+    const Vec3 world = pointToWorld(p);
+    float forward = 0.0f, rowSum = 0.0f, inverseRowSum = 0.0f;
+    for (int r = 0; r < 3; ++r) {
+        float magnitude = std::abs(offset_[r]), row = 0.0f, inverseRow = 0.0f;
+        for (int c = 0; c < 3; ++c) {
+            magnitude += std::abs(linear_[c][r] * p[c]);
+            row += std::abs(linear_[c][r]);
+            inverseRow += std::abs(inverse_[c][r]);
+        }
+        forward = std::max(forward, gammaBound(3) * magnitude);
+        rowSum = std::max(rowSum, row);
+        inverseRowSum = std::max(inverseRowSum, inverseRow);
+    }
+    // pointToObject(q) = inverse (q - offset): the difference and the row's three products and
+    // two sums, |inverse| (|q| + |offset|) gamma(4) in object space, |linear| times that here.
+    const float back = gammaBound(4) * rowSum * inverseRowSum * (maxAbs(world) + maxAbs(offset_));
+    return forward + (1.0f + gammaBound(3)) * rowSum * error + back;
+}
+
 }  // namespace paprsek

@@ -22,6 +22,12 @@ class Transform {
     bool isIdentity() const { return identity_; }
     const Mat3& linear() const { return linear_; }
     const Vec3& offset() const { return offset_; }
+    // A bound on the error, per axis, of pointToWorld(p) for a p that is itself within `error`
+    // of the exact point per axis (pbrt's bound for a transformed point: the three products and
+    // two sums of each row and the offset's sum, then the input's error through |linear|), plus
+    // the rounding that the way back (pointToObject of a point near it) adds, carried to world
+    // space: a ray that leaves a transformed shape is tested in object space again.
+    float pointError(const Vec3& p, float error) const;
 
     Vec3 pointToWorld(const Vec3& p) const { return linear_ * p + offset_; }
     Vec3 vectorToWorld(const Vec3& v) const { return linear_ * v; }

@@ -15,13 +15,17 @@ namespace paprsek {
 namespace HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 
-// offsetRayOrigin(p, ng, dir, scale) over one group of lanes: eps = c1 scale + c2 maxAbs(p), to
-// the side of dir.
+// offsetRayOrigin(p, pError, ng, dir, scale) over one group of lanes: spawnOffset's
+// eps = min(kSpawnMargin (pError + u |p|_inf), c1 scale + c2 |p|_inf), to the side of dir.
 template <class D, class V>
-HWY_INLINE void offsetOriginLanes(D d, V px, V py, V pz, V gx, V gy, V gz, V dx, V dy, V dz,
+HWY_INLINE void offsetOriginLanes(D d, V px, V py, V pz, V err, V gx, V gy, V gz, V dx, V dy, V dz,
                                   V offScale, V offRel, V& ox, V& oy, V& oz) {
-    const V eps =
-        hn::Add(offScale, hn::Mul(offRel, hn::Max(hn::Max(hn::Abs(px), hn::Abs(py)), hn::Abs(pz))));
+    const V m = hn::Max(hn::Max(hn::Abs(px), hn::Abs(py)), hn::Abs(pz));
+    const V bound =
+        hn::Mul(hn::Set(d, kSpawnMargin), hn::Add(err, hn::Mul(hn::Set(d, 0x1p-24f), m)));
+    const V cap = hn::Add(offScale, hn::Mul(offRel, m));
+    // std::min(bound, cap): cap only where cap < bound
+    const V eps = hn::IfThenElse(hn::Lt(cap, bound), cap, bound);
     const auto ahead = hn::Ge(ops::dot3(dx, dy, dz, gx, gy, gz), hn::Zero(d));
     ox = hn::IfThenElse(ahead, hn::Add(px, hn::Mul(eps, gx)), hn::Sub(px, hn::Mul(eps, gx)));
     oy = hn::IfThenElse(ahead, hn::Add(py, hn::Mul(eps, gy)), hn::Sub(py, hn::Mul(eps, gy)));
@@ -154,7 +158,8 @@ void LightRayLanes(PhongLanes& p, int light, const Vec3& position, float sceneSc
         if (!okBits) continue;
         active |= okBits;
         V ox, oy, oz;
-        offsetOriginLanes(d, px, py, pz, gx, gy, gz, lx, ly, lz, offScale, offRel, ox, oy, oz);
+        offsetOriginLanes(d, px, py, pz, hn::LoadU(d, p.perr + g), gx, gy, gz, lx, ly, lz, offScale,
+                          offRel, ox, oy, oz);
         const V rx = hn::Sub(Lx, ox), ry = hn::Sub(Ly, oy), rz = hn::Sub(Lz, oz);
         const V maxT = hn::Sqrt(ops::dot3(rx, ry, rz, rx, ry, rz));
         hn::StoreU(ox, d, packet.ox + g);
@@ -192,13 +197,14 @@ void MirrorRayLanes(const PhongLanes& p, std::uint32_t lanes, float sceneScale, 
                 vz = hn::Sub(dz, hn::Mul(k, nz));
         const V inv = hn::Div(one, hn::Sqrt(ops::dot3(vx, vy, vz, vx, vy, vz)));
         const V mx = hn::Mul(vx, inv), my = hn::Mul(vy, inv), mz = hn::Mul(vz, inv);
-        // offsetRayOrigin(p, ng, mirror, scale)
+        // offsetRayOrigin(p, pError, ng, mirror, scale)
         const V px = hn::LoadU(d, p.px + g), py = hn::LoadU(d, p.py + g),
                 pz = hn::LoadU(d, p.pz + g);
         const V gx = hn::LoadU(d, p.gx + g), gy = hn::LoadU(d, p.gy + g),
                 gz = hn::LoadU(d, p.gz + g);
         V ox, oy, oz;
-        offsetOriginLanes(d, px, py, pz, gx, gy, gz, mx, my, mz, offScale, offRel, ox, oy, oz);
+        offsetOriginLanes(d, px, py, pz, hn::LoadU(d, p.perr + g), gx, gy, gz, mx, my, mz, offScale,
+                          offRel, ox, oy, oz);
         hn::StoreU(ox, d, out.ox + g);
         hn::StoreU(oy, d, out.oy + g);
         hn::StoreU(oz, d, out.oz + g);

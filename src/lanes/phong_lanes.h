@@ -23,6 +23,7 @@ struct alignas(64) PhongLanes {
     // shininess; specular: bit k where lane k's specular colour is not black.
     float nx[kPhongLanes], ny[kPhongLanes], nz[kPhongLanes];
     float px[kPhongLanes], py[kPhongLanes], pz[kPhongLanes];  // the point
+    float perr[kPhongLanes];  // its error bound, SurfacePoint::pError
     float gx[kPhongLanes], gy[kPhongLanes], gz[kPhongLanes];  // the side seen's geometric normal
     float ex[kPhongLanes], ey[kPhongLanes], ez[kPhongLanes];
     float texR[kPhongLanes], texG[kPhongLanes], texB[kPhongLanes];

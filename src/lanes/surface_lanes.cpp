@@ -46,16 +46,40 @@ void SurfaceLanesKernel(SurfaceLanes& s, PhongLanes& p) {
         const V nx = hn::IfThenElse(sphere, hn::IfThenElse(unit, hn::Div(qx, lenOr1), qx), cx),
                 ny = hn::IfThenElse(sphere, hn::IfThenElse(unit, hn::Div(qy, lenOr1), qy), cy),
                 nz = hn::IfThenElse(sphere, hn::IfThenElse(unit, hn::Div(qz, lenOr1), qz), cz);
+        // Back on the surface, and the bound of the error left (surfaceAt): a sphere's c + r n,
+        // within gamma(6) (|c|_inf + r); a plane's p - dist n for dist = dot(n, p) - w, within
+        // gamma(8) (3 |p|_inf + |w|).
+        const V w = hn::MaskedLoad(plane, d, s.w + g);
+        const V dist = hn::Sub(ops::dot3(cx, cy, cz, px, py, pz), w);
+        const V sphereErr =
+            hn::Mul(hn::Set(d, gammaBound(6)),
+                    hn::Add(hn::Max(hn::Max(hn::Abs(cx), hn::Abs(cy)), hn::Abs(cz)), r));
+        const V planeErr = hn::Mul(
+            hn::Set(d, gammaBound(8)),
+            hn::Add(
+                hn::Mul(hn::Set(d, 3.0f), hn::Max(hn::Max(hn::Abs(px), hn::Abs(py)), hn::Abs(pz))),
+                hn::Abs(w)));
+        const V err = hn::IfThenElse(sphere, sphereErr, planeErr);
+        const V sx0 = hn::IfThenElse(unit, hn::Add(cx, hn::Mul(r, nx)),
+                                     hn::Sub(px, hn::Mul(dist, cx))),
+                sy0 = hn::IfThenElse(unit, hn::Add(cy, hn::Mul(r, ny)),
+                                     hn::Sub(py, hn::Mul(dist, cy))),
+                sz0 = hn::IfThenElse(unit, hn::Add(cz, hn::Mul(r, nz)),
+                                     hn::Sub(pz, hn::Mul(dist, cz)));
+        // (A sphere lane whose p is its centre keeps p.)
+        const V qpx = hn::IfThenElse(hn::AndNot(unit, sphere), px, sx0),
+                qpy = hn::IfThenElse(hn::AndNot(unit, sphere), py, sy0),
+                qpz = hn::IfThenElse(hn::AndNot(unit, sphere), pz, sz0);
         // A plane's coordinates: (dot(p, u), dot(p, v)) / scale.
         if ((s.planes >> g) & group) {
             const V scale =
                 hn::IfThenElse(plane, hn::MaskedLoad(plane, d, s.uvScale + g), hn::Set(d, 1.0f));
             const V u = hn::Div(
-                ops::dot3(px, py, pz, hn::MaskedLoad(plane, d, s.ux + g),
+                ops::dot3(qpx, qpy, qpz, hn::MaskedLoad(plane, d, s.ux + g),
                           hn::MaskedLoad(plane, d, s.uy + g), hn::MaskedLoad(plane, d, s.uz + g)),
                 scale);
             const V v = hn::Div(
-                ops::dot3(px, py, pz, hn::MaskedLoad(plane, d, s.vx + g),
+                ops::dot3(qpx, qpy, qpz, hn::MaskedLoad(plane, d, s.vx + g),
                           hn::MaskedLoad(plane, d, s.vy + g), hn::MaskedLoad(plane, d, s.vz + g)),
                 scale);
             hn::StoreU(u, d, s.u + g);
@@ -70,9 +94,10 @@ void SurfaceLanesKernel(SurfaceLanes& s, PhongLanes& p) {
         hn::StoreU(nx, d, s.nx + g);
         hn::StoreU(ny, d, s.ny + g);
         hn::StoreU(nz, d, s.nz + g);
-        hn::StoreU(px, d, p.px + g);
-        hn::StoreU(py, d, p.py + g);
-        hn::StoreU(pz, d, p.pz + g);
+        hn::StoreU(qpx, d, p.px + g);
+        hn::StoreU(qpy, d, p.py + g);
+        hn::StoreU(qpz, d, p.pz + g);
+        hn::StoreU(err, d, p.perr + g);
         hn::StoreU(sx, d, p.nx + g);
         hn::StoreU(sy, d, p.ny + g);
         hn::StoreU(sz, d, p.nz + g);

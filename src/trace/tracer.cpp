@@ -306,7 +306,7 @@ SecondaryRays secondaryRays(const Ray& ray, const SurfacePoint& sp, bool outside
         out.reflected = *mirrorRay;
     } else {
         const Vec3 mirror = glm::normalize(reflect(ray.dir, n));
-        out.reflected = Ray{offsetRayOrigin(sp.p, ng, mirror, sceneScale), mirror};
+        out.reflected = Ray{offsetRayOrigin(sp.p, sp.pError, ng, mirror, sceneScale), mirror};
     }
     if (!(mat.transparency > 0.0f)) return out;
     const float n1 = outside ? 1.0f : mat.ior, n2 = outside ? mat.ior : 1.0f;
@@ -316,7 +316,7 @@ SecondaryRays secondaryRays(const Ray& ray, const SurfacePoint& sp, bool outside
         // Schlick wants the angle on the side of the lower index.
         const float cosT = -glm::dot(refracted, n);
         out.fresnel = schlick(n1 <= n2 ? cosI : cosT, n1, n2);
-        out.refracted = Ray{offsetRayOrigin(sp.p, ng, refracted, sceneScale), refracted};
+        out.refracted = Ray{offsetRayOrigin(sp.p, sp.pError, ng, refracted, sceneScale), refracted};
         out.refracts = true;
     }
     return out;
@@ -359,7 +359,7 @@ Rgb Tracer::shadeSurface(const Ray& ray, const SurfacePoint& sp, std::uint32_t o
         if (!(lights & lightBit(i))) continue;
         const Light& light = scene_.lights[i];
         LightRay lr;
-        if (!lightRay(sp.p, n, ng, light.position, scene_.scale, lr)) continue;
+        if (!lightRay(sp.p, sp.pError, n, ng, light.position, scene_.scale, lr)) continue;
         ++st.stats.shadow;
         if (occluded(lr.shadow, lr.maxT, int(i), st, object)) continue;
         const Vec3& l = lr.l;
@@ -569,6 +569,7 @@ void Tracer::shadeLanes(const HitLanes& in, int depth, const float weight[], Sta
         sl.ux[k] = pl.uAxis.x, sl.uy[k] = pl.uAxis.y, sl.uz[k] = pl.uAxis.z;
         sl.vx[k] = pl.vAxis.x, sl.vy[k] = pl.vAxis.y, sl.vz[k] = pl.vAxis.z;
         sl.uvScale[k] = pl.uvScale;
+        sl.w[k] = pl.offset;
         return &sl.planes;
     };
     // Every lane on one object, seen from one side? (All lanes' leaves are defined.)
@@ -589,7 +590,8 @@ void Tracer::shadeLanes(const HitLanes& in, int depth, const float weight[], Sta
             if (kind == &sl.spheres) {
                 spread(sl.r);
             } else {
-                for (float* a : {sl.ux, sl.uy, sl.uz, sl.vx, sl.vy, sl.vz, sl.uvScale}) spread(a);
+                for (float* a : {sl.ux, sl.uy, sl.uz, sl.vx, sl.vy, sl.vz, sl.uvScale, sl.w})
+                    spread(a);
             }
             *kind = lanes;
             kernelLanes = lanes;
@@ -641,6 +643,7 @@ void Tracer::shadeLanes(const HitLanes& in, int depth, const float weight[], Sta
             SurfacePoint& s = sp[k];
             const Vec3 p(ph.px[k], ph.py[k], ph.pz[k]), n(sl.nx[k], sl.ny[k], sl.nz[k]);
             s.p = p;
+            s.pError = ph.perr[k];
             s.n = n;
             s.ng = n;
             s.objectPoint = p;
@@ -664,6 +667,7 @@ void Tracer::shadeLanes(const HitLanes& in, int depth, const float weight[], Sta
         const Vec3 ng = out ? sp[k].ng : -sp[k].ng;
         ph.nx[k] = n.x, ph.ny[k] = n.y, ph.nz[k] = n.z;
         ph.px[k] = sp[k].p.x, ph.py[k] = sp[k].p.y, ph.pz[k] = sp[k].p.z;
+        ph.perr[k] = sp[k].pError;
         ph.gx[k] = ng.x, ph.gy[k] = ng.y, ph.gz[k] = ng.z;
         ph.ex[k] = toEye.x, ph.ey[k] = toEye.y, ph.ez[k] = toEye.z;
         material[k] = sp[k].material;
@@ -764,7 +768,7 @@ void Tracer::shadeLanes(const HitLanes& in, int depth, const float weight[], Sta
     for (std::uint32_t m = ~lanes & ((1u << kPhongLanes) - 1u); m; m &= m - 1) {
         const int k = __builtin_ctz(m);  // lanes without a point: defined, unused
         ph.nx[k] = ph.ny[k] = ph.nz[k] = ph.ex[k] = ph.ey[k] = ph.ez[k] = 0.0f;
-        ph.px[k] = ph.py[k] = ph.pz[k] = ph.gx[k] = ph.gy[k] = ph.gz[k] = 0.0f;
+        ph.px[k] = ph.py[k] = ph.pz[k] = ph.gx[k] = ph.gy[k] = ph.gz[k] = ph.perr[k] = 0.0f;
         ph.texR[k] = ph.texG[k] = ph.texB[k] = ph.ambR[k] = ph.ambG[k] = ph.ambB[k] = 0.0f;
         ph.difR[k] = ph.difG[k] = ph.difB[k] = ph.speR[k] = ph.speG[k] = ph.speB[k] = 0.0f;
         ph.shininess[k] = 1.0f;

@@ -424,15 +424,15 @@ struct LightRay {
     Ray shadow;   // from the offset point
     float maxT;   // to the light
 };
-inline bool lightRay(const Vec3& p, const Vec3& n, const Vec3& ng, const Vec3& lightPosition,
-                     float sceneScale, LightRay& out) {
+inline bool lightRay(const Vec3& p, float pError, const Vec3& n, const Vec3& ng,
+                     const Vec3& lightPosition, float sceneScale, LightRay& out) {
     const Vec3 toLight = lightPosition - p;
     const float dist = glm::length(toLight);
     if (!(dist > 0.0f)) return false;
     out.l = toLight / dist;
     out.nDotL = glm::dot(n, out.l);
     if (out.nDotL <= 0.0f || glm::dot(ng, out.l) <= 0.0f) return false;
-    out.shadow = Ray{offsetRayOrigin(p, ng, out.l, sceneScale), out.l};
+    out.shadow = Ray{offsetRayOrigin(p, pError, ng, out.l, sceneScale), out.l};
     out.maxT = glm::length(lightPosition - out.shadow.origin);
     return true;
 }

@@ -178,8 +178,8 @@ TEST_P(AtTarget, OccluderListsHoldEveryOccluderAndChangeNoShadow) {
                 const SurfacePoint sp = surfaceAt(ray, hit, false);
                 const bool outside = glm::dot(ray.dir, sp.ng) < 0.0f;
                 LightRay lr;
-                if (!lightRay(sp.p, outside ? sp.n : -sp.n, outside ? sp.ng : -sp.ng, lightPos,
-                              scene->scale, lr))
+                if (!lightRay(sp.p, sp.pError, outside ? sp.n : -sp.n, outside ? sp.ng : -sp.ng,
+                              lightPos, scene->scale, lr))
                     continue;
                 packet.set(k, lr.shadow, lr.maxT);
                 objects[k] = object;
@@ -284,7 +284,9 @@ TEST_P(AtTarget, PlanesAsideOfAPacketOccludeNoneOfItsRays) {
                 const float lift = std::pow(10.0f, rng.uniform(-7.0f, 0.0f)) * unit;
                 const Vec3 p = at + patch * (rng.uniform() * u + rng.uniform() * v) + lift * w.n;
                 LightRay lr;
-                if (!lightRay(p, w.n, w.n, lightPos[light], scene->scale, lr)) continue;
+                // Half the points at the largest offset lightRay makes (its cap), half at none.
+                const float pError = rng.next() % 2 ? kInfinity : 0.0f;
+                if (!lightRay(p, pError, w.n, w.n, lightPos[light], scene->scale, lr)) continue;
                 packet.set(k, lr.shadow, lr.maxT);
                 points.extend(p);
             }
@@ -534,9 +536,9 @@ TEST_P(AtTarget, PrimaryRayLanesAreTheCamerasRaysBitForBit) {
     }
 }
 
-// The surface kernel against surfaceAt and shadeLanes's scalar view of the point, bit for bit,
-// on random spheres and planes, rays from either side, hits at the centre (a zero normal) and
-// lanes of neither kind in between.
+// The surface kernel against surfaceAt and shadeLanes's scalar view of the point, bit for bit
+// (the point put back on its surface and its error bound among them), on random spheres and planes,
+// rays from either side, hits at the centre (a zero normal) and lanes of neither kind in between.
 TEST_P(AtTarget, SurfaceLanesAreSurfaceAtBitForBit) {
     Rng rng(77);
     const auto same = [](float a, float b) {
@@ -575,11 +577,13 @@ TEST_P(AtTarget, SurfaceLanesAreSurfaceAtBitForBit) {
                 pl.uAxis = unit();
                 pl.vAxis = glm::cross(pl.normal, pl.uAxis);
                 pl.uvScale = rng.uniform(0.1f, 8.0f);
+                pl.offset = rng.uniform(-20.0f, 20.0f);
                 prims[k].shape = pl;
                 sl.cx[k] = pl.normal.x, sl.cy[k] = pl.normal.y, sl.cz[k] = pl.normal.z;
                 sl.ux[k] = pl.uAxis.x, sl.uy[k] = pl.uAxis.y, sl.uz[k] = pl.uAxis.z;
                 sl.vx[k] = pl.vAxis.x, sl.vy[k] = pl.vAxis.y, sl.vz[k] = pl.vAxis.z;
                 sl.uvScale[k] = pl.uvScale;
+                sl.w[k] = pl.offset;
                 sl.planes |= 1u << k;
             } else {
                 continue;
@@ -598,7 +602,7 @@ TEST_P(AtTarget, SurfaceLanesAreSurfaceAtBitForBit) {
             const bool outside = glm::dot(rays[k].dir, sp.ng) < 0.0f;
             insides += !outside;
             const Vec3 n = outside ? sp.n : -sp.n, e = -rays[k].dir;
-            bool ok = (sl.outside >> k & 1u) == unsigned(outside);
+            bool ok = (sl.outside >> k & 1u) == unsigned(outside) && same(ph.perr[k], sp.pError);
             for (int a = 0; a < 3; ++a) {
                 const float* lanesP[3] = {ph.px, ph.py, ph.pz};
                 const float* lanesN[3] = {sl.nx, sl.ny, sl.nz};

@@ -5,6 +5,7 @@
 #include "core/rng.h"
 #include "geometry/mesh.h"
 #include "geometry/shapes.h"
+#include "geometry/tessellate.h"
 #include "test_util.h"
 
 namespace paprsek {
@@ -263,13 +264,94 @@ TEST(RayOffset, NoSelfHitAtGrazingAnglesAcrossScales) {
                 Vec3 t = glm::normalize(glm::cross(sp.ng, Vec3(0.3f, 0.5f, 0.7f)));
                 Vec3 out = glm::normalize(t + 1e-3f * sp.ng);
                 float sceneScale = 3.0f * scale;
-                Ray leave{offsetRayOrigin(sp.p, sp.ng, out, sceneScale), out};
+                Ray leave{offsetRayOrigin(sp.p, sp.pError, sp.ng, out, sceneScale), out};
                 Hit again;
                 // For the convex shapes an outward tangent ray can only re-hit itself.
                 if (intersect(p, leave, Interval{0.0f, 1e-2f * scale}, again, c)) ++selfHits;
             }
             EXPECT_GT(hits, 500) << "scale " << scale;
             EXPECT_EQ(selfHits, 0) << "scale " << scale;
+        }
+    }
+}
+
+// Spawn points from error bounds (SurfacePoint::pError): for every shape kind, transformed or
+// not, at sizes from 1e-3 to 1e5 and placed up to 40 of their sizes from the origin, a ray that
+// leaves a hit point through offsetRayOrigin to either side (outward as reflections and shadow
+// rays leave, inward as refractions) at a grazing angle never meets the surface it left within
+// a ten-thousandth of the shape's size. Every shape here is convex, so an outward ray meets nothing
+// of it, and an inward one first meets its far side.
+TEST(SpawnPoint, NoShapeMeetsItselfAgainAtAnyScaleOrPlace) {
+    Rng rng(4242);
+    auto ico = icosphere(3);
+    for (float scale : {1e-3f, 1.0f, 1e3f, 1e5f}) {
+        for (float away : {0.0f, 8.0f, 40.0f}) {
+            const Vec3 at = Vec3(0.6f, -0.3f, 0.75f) * away * scale;
+            auto mesh = std::make_shared<MeshData>();
+            for (const Vec3& v : ico.positions) mesh->positions.push_back(at + 0.8f * scale * v);
+            mesh->indices = ico.indices;
+            mesh->finalize();
+            Plane tilted;
+            tilted.normal = glm::normalize(Vec3(0.2f, 1.0f, -0.3f));
+            tilted.offset = glm::dot(tilted.normal, at);
+            const Transform ellipsoid = Transform::translate(at) *
+                                        Transform::rotateXyz({89.7159f, -74.2319f, -92.2622f}) *
+                                        Transform::scale({0.6731f, 1.9421f, 1.884f});
+            const Primitive shapes[] = {
+                make(Sphere{at + Vec3(0.3f, -0.2f, 0.1f) * scale, 0.7f * scale}),
+                make(Box{at - Vec3(0.5f) * scale, at + Vec3(0.6f, 0.4f, 0.5f) * scale}),
+                make(Sphere{Vec3(0.0f), 0.5f * scale}, ellipsoid),
+                // The ellipsoid: its centre in object space, its transform about it.
+                make(Sphere{at + Vec3(0.3f) * scale, 0.2631f * scale},
+                     Transform::translate(at + Vec3(0.3f) * scale) *
+                         Transform::rotateXyz({89.7159f, -74.2319f, -92.2622f}) *
+                         Transform::scale({0.6731f, 1.9421f, 1.884f}) *
+                         Transform::translate(-(at + Vec3(0.3f) * scale))),
+                make(Box{Vec3(-0.5f) * scale, Vec3(0.5f) * scale},
+                     Transform::translate(at) * Transform::rotateXyz({30, -50, 70}) *
+                         Transform::scale({0.3f, 2.0f, 1.1f})),
+                make(Plane{tilted}),
+                make(Mesh{mesh}),
+            };
+            for (const Primitive& p : shapes) {
+                const bool plane = !p.bounded();
+                const Vec3 centre = plane ? at : p.bounds.center();
+                int selfHits = 0, hits = 0;
+                for (int i = 0; i < 1500; ++i) {
+                    const Vec3 o =
+                        centre +
+                        Vec3(rng.uniform(-3, 3), rng.uniform(-3, 3), rng.uniform(-3, 3)) * scale;
+                    const Vec3 d =
+                        glm::normalize(centre - o +
+                                       Vec3(rng.uniform(-.5f, .5f), rng.uniform(-.5f, .5f),
+                                            rng.uniform(-.5f, .5f)) *
+                                           scale);
+                    const Ray r{o, d};
+                    Hit h;
+                    TestCounter c;
+                    if (!intersect(p, r, Interval{}, h, c)) continue;
+                    ++hits;
+                    const SurfacePoint sp = surfaceAt(r, h);
+                    const Vec3 t = glm::normalize(glm::cross(sp.ng, Vec3(0.3f, 0.5f, 0.7f)));
+                    const float sceneScale = 3.0f * scale * (1.0f + away);
+                    for (float side : {1.0f, -1.0f}) {
+                        const Vec3 dir = glm::normalize(t + side * 1e-3f * sp.ng);
+                        const Ray leave{offsetRayOrigin(sp.p, sp.pError, sp.ng, dir, sceneScale),
+                                        dir};
+                        Hit again;
+                        // A plane is one-sided here too: the inward ray must not meet it at all.
+                        const float reach = plane ? kInfinity : 1e-4f * scale;
+                        // (An inward ray near a mesh's edge leaves through the next
+                        // triangle, as it should: only its own triangle counts.)
+                        if (intersect(p, leave, Interval{0.0f, reach}, again, c) &&
+                            again.triangle == h.triangle)
+                            ++selfHits;
+                    }
+                }
+                EXPECT_GT(hits, 300) << "scale " << scale << " away " << away;
+                EXPECT_EQ(selfHits, 0) << "shape " << int(shapeKind(p.shape)) << " scale " << scale
+                                       << " away " << away << " of " << hits;
+            }
         }
     }
 }
