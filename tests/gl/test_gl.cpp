@@ -677,6 +677,56 @@ TEST_P(IdExactProperty, CoplanarFacesOfTouchingBoxesAndTheFloorDifferInNoPixel) 
     EXPECT_GT(trusted, pixels / 2);
 }
 
+// Spheres resting on the floor, seen from straight below through the centre pixel of an image
+// of odd size, so that the pixel's ray meets the floor and the sphere at the one contact point:
+// one distance up to rounding, and the reference shows the sphere wherever its distance rounds
+// to no more than the floor's. The two touch without overlapping, so no neighbour list names
+// them, and the sphere's proxy, inside it, lost the depth test to the floor: only the box case
+// of id-exact's proof (the objects whose boxes hold A's hit point) sends that pixel to the
+// reference, in the packets' doubtLanes and, with --pixel-size 2 (one ray a block, through
+// resolve), in the scalar doubt(). With either case dropped this test fails.
+TEST_P(IdExactProperty, ASphereTouchingTheFloorAtAPixelCentreDiffersInNoPixel) {
+    REQUIRE_GL(ctx, GetParam());
+    for (int pixelSize : {1, 2}) {
+        Rng rng(31337);
+        int sphereAtContact = 0, differing = 0;
+        for (int s = 0; s < 40; ++s) {
+            const float r = rng.uniform(0.2f, 3.0f), d = rng.uniform(2.0f, 30.0f);
+            const float cx = rng.uniform(-5.0f, 5.0f), cz = rng.uniform(-5.0f, 5.0f);
+            std::ostringstream o;
+            o << R"({"camera": {"position": [)" << cx << ", " << -d << ", " << cz
+              << R"(], "look_at": [)" << cx << ", 0, " << cz << R"(], "up": [0, 0, 1], "fov": 20},
+                "lights": [{"position": [3, 8, -4]}, {"position": [-2, -5, -3]}],
+                "objects": [{"type": "plane", "normal": [0, 1, 0], "offset": 0},
+                            {"type": "sphere", "center": [)"
+              << cx << ", " << r << ", " << cz << R"(], "radius": )" << r << "}]}";
+            auto scene = test::sceneFromText(o.str());
+            // The centre pixel (20, 16) starts a block of two.
+            const Camera cam = scene->camera(41, 33);
+            const Pass p = glPass(*scene, cam, ico(0));
+            FrameOptions opt;
+            opt.width = cam.width;
+            opt.height = cam.height;
+            opt.pixelSize = pixelSize;
+            FrameRenderer reference(scene, opt);
+            reference.setCamera(cam);
+            const FrameBuffers ref = reference.render();
+            const std::size_t centre =
+                std::size_t(cam.height / 2) * std::size_t(cam.width) + std::size_t(cam.width / 2);
+            sphereAtContact += ref.ids[centre] == objectIdFromIndex(1);
+            opt.primary = PrimaryMode::IdExact;
+            FrameRenderer r2(scene, opt);
+            r2.setCamera(cam);
+            const FrameBuffers& img = r2.render(&p.ids, &p.plan);
+            for (size_t i = 0; i < img.ids.size(); ++i)
+                differing +=
+                    !(img.color.pixels()[i] == ref.color.pixels()[i]) || img.ids[i] != ref.ids[i];
+        }
+        EXPECT_EQ(differing, 0) << "pixel size " << pixelSize;
+        EXPECT_GT(sphereAtContact, 3) << "pixel size " << pixelSize;  // the case happened
+    }
+}
+
 // Random meshes beside spheres and a floor: triangle soups (non-manifold, self-intersecting,
 // some triangles facing away) and concave star prisms read from OBJ files through the model
 // importer (ear-clipped caps, file normals against the winding on some faces), crossing the
