@@ -38,6 +38,7 @@ paprsek_test(render_tests
     render/test_lanes.cpp
     render/test_models.cpp
     render/test_model_files.cpp
+    render/test_shading.cpp
 )
 add_dependencies(render_tests paprsek_scenes)
 # Its own binary: it replaces the global operator new and wraps the C allocation functions of
