@@ -167,17 +167,20 @@ void printCamera(const Scene& scene, const FrameSetup& setup) {
                          : setup.camera.any() ? "the file's, as the command line changes it"
                          : c.given            ? "the file's"
                                               : "framed from the bounds (the file has none)";
+    // In the file's coordinates: the scene's are the file's less its origin.
+    const glm::dvec3 o = scene.origin, at = glm::dvec3(c.position) + o,
+                     look = glm::dvec3(c.lookAt) + o;
     std::printf("camera: %s: position %g,%g,%g, look-at %g,%g,%g, up %g,%g,%g, fov %g\n", source,
-                double(c.position.x), double(c.position.y), double(c.position.z),
-                double(c.lookAt.x), double(c.lookAt.y), double(c.lookAt.z), double(c.up.x),
-                double(c.up.y), double(c.up.z), double(c.fovY));
+                at.x, at.y, at.z, look.x, look.y, look.z, double(c.up.x), double(c.up.y),
+                double(c.up.z), double(c.fovY));
+    if (o != glm::dvec3(0.0))
+        std::printf("origin: %g,%g,%g (the scene is traced relative to it)\n", o.x, o.y, o.z);
     if (scene.bounds.empty()) {
         std::printf("bounds: none (nothing bounded)\n");
         return;
     }
-    const Aabb& b = scene.bounds;
-    std::printf("bounds: %g,%g,%g to %g,%g,%g\n", double(b.lo.x), double(b.lo.y), double(b.lo.z),
-                double(b.hi.x), double(b.hi.y), double(b.hi.z));
+    const glm::dvec3 lo = glm::dvec3(scene.bounds.lo) + o, hi = glm::dvec3(scene.bounds.hi) + o;
+    std::printf("bounds: %g,%g,%g to %g,%g,%g\n", lo.x, lo.y, lo.z, hi.x, hi.y, hi.z);
 }
 
 // --check: exact first-hit IDs and the reference image, against the buffer and this render.

@@ -194,7 +194,7 @@ class Viewer {
     // The scene's camera as the command line changes it (the start, and the R key's).
     void resetCamera() {
         camera_ = base_->cameraDesc;
-        applyCamera(setup_.camera, camera_, "view", base_->bounds);
+        applyCamera(setup_.camera, camera_, "view", base_->bounds, base_->origin);
     }
     // The frame's setup at the window's size, with what the keys set.
     FrameSetup frameSetup(int width, int height) const;
@@ -756,7 +756,9 @@ void Viewer::screenshot(const std::string& path) {
 
 void Viewer::writeState(const std::string& path) const {
     const FrameSetup& setup = pipeline_ ? pipeline_->setup() : setup_;
-    auto vec = [](const Vec3& v) { return nlohmann::json::array({v.x, v.y, v.z}); };
+    auto vec = [](const glm::dvec3& v) { return nlohmann::json::array({v.x, v.y, v.z}); };
+    // A point in the file's coordinates (SceneDesc::origin).
+    auto worldPoint = [&](const Vec3& p) { return glm::dvec3(p) + base_->origin; };
     nlohmann::json j = {{"scene", path_},
                         {"window", {width_, height_}},
                         {"view", kViewNames[view_]},
@@ -779,8 +781,8 @@ void Viewer::writeState(const std::string& path) const {
                         {"refined", refine_.count()},
                         {"screenshots", shots_},
                         {"camera",
-                         {{"position", vec(camera_.position)},
-                          {"look_at", vec(camera_.lookAt)},
+                         {{"position", vec(worldPoint(camera_.position))},
+                          {"look_at", vec(worldPoint(camera_.lookAt))},
                           {"up", vec(camera_.up)},
                           {"fov", camera_.fovY}}}};
     std::ofstream out(path);

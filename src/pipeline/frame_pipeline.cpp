@@ -20,7 +20,7 @@ std::shared_ptr<const Scene> withCamera(std::shared_ptr<const Scene> scene, cons
                                         const std::string& command) {
     if (!setup.camera.any()) return scene;
     auto edited = std::make_shared<Scene>(*scene);
-    applyCamera(setup.camera, edited->cameraDesc, command, edited->bounds);
+    applyCamera(setup.camera, edited->cameraDesc, command, edited->bounds, edited->origin);
     return edited;
 }
 

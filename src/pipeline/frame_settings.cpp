@@ -165,18 +165,22 @@ void bindFrameSettings(CLI::App& cmd, FrameSettings& s) {
     bindHybridSettings(cmd, s, group);
 }
 
-void applyCamera(const CameraEdit& e, CameraDesc& c, const std::string& command,
-                 const Aabb& bounds) {
+void applyCamera(const CameraEdit& e, CameraDesc& c, const std::string& command, const Aabb& bounds,
+                 const glm::dvec3& origin) {
     if (!e.any()) return;
+    // A point of the file's coordinates in the scene's (SceneDesc::origin).
+    auto local = [&](const Vec3& p) { return Vec3(glm::dvec3(p) - origin); };
     if (e.frame && !bounds.empty()) frameCamera(c, bounds);
     if (e.replace) {
         const int w = c.width, h = c.height;
         c = e.whole;
+        c.position = local(c.position);
+        c.lookAt = local(c.lookAt);
         c.width = w;
         c.height = h;
     }
-    if (e.eye) c.position = e.eyeAt;
-    if (e.lookAt) c.lookAt = e.lookAtPoint;
+    if (e.eye) c.position = local(e.eyeAt);
+    if (e.lookAt) c.lookAt = local(e.lookAtPoint);
     if (e.up) c.up = e.upDir;
     if (e.fov > 0.0f) c.fovY = e.fov;
     if (!(glm::length(c.lookAt - c.position) > 0.0f))

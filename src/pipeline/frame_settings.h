@@ -79,9 +79,10 @@ struct FrameSetup {
 
 // The scene's camera as the command line changes it; throws Error("<command>: ...") when the
 // result is not a camera (the eye on the look-at point, up along the view).
-// `bounds` are the scene's, for --camera auto.
+// `bounds` are the scene's, for --camera auto; `origin` its SceneDesc::origin, which --eye and
+// --look-at (the file's coordinates) are taken less.
 void applyCamera(const CameraEdit& edit, CameraDesc& camera, const std::string& command,
-                 const Aabb& bounds);
+                 const Aabb& bounds, const glm::dvec3& origin);
 
 // Adds every frame option to `cmd`, writing into `settings` (which must outlive the parse).
 void bindFrameSettings(CLI::App& cmd, FrameSettings& settings);

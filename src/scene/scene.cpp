@@ -34,6 +34,7 @@ class Builder {
     Scene build() {
         Scene s;
         s.file = desc_.file;
+        s.origin = desc_.origin;
         s.cameraDesc = desc_.camera;
         s.background = desc_.background;
         s.ambient = desc_.ambient;

@@ -48,6 +48,7 @@ struct SceneObject {
 
 struct Scene {
     std::string file;
+    glm::dvec3 origin{0.0};  // SceneDesc::origin: positions here are the file's less it
     CameraDesc cameraDesc;
     Rgb background{0.0f};
     Rgb ambient{0.1f};

@@ -128,6 +128,8 @@ struct MeshDesc {
     std::vector<Vec2> uvs;
     std::vector<Rgb> colors;  // per vertex, in [0, 1]; multiply the material's colour
     std::vector<std::uint32_t> indices;
+    // A model file's vertices are taken less this, once read (readObject's shift).
+    glm::dvec3 shift{0.0};
 };
 
 struct ObjectDesc {
@@ -153,6 +155,11 @@ struct ObjectDesc {
 
 struct SceneDesc {
     std::string file;  // where it came from ("<built-in>" for the default scene)
+    // Where the scene's (0, 0, 0) lies in the file's coordinates: every position in the scene
+    // (and in Scene) is the file's less it, subtracted in double as the file is read, so that a
+    // scene placed far from the origin keeps float's precision (docs/architecture.md, "Far from
+    // the origin"). 0 for a scene whose camera is near the origin, and for model files.
+    glm::dvec3 origin{0.0};
     CameraDesc camera;
     Rgb background{0.0f};
     Rgb ambient{0.1f};

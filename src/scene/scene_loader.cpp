@@ -83,6 +83,19 @@ int readInt(const JsonValue& v, const std::string& what, int lo, int hi) {
     return int(v.number);
 }
 
+// A position in double, as the file gives it: the scene's origin is taken from it before it is
+// rounded to float (SceneDesc::origin).
+glm::dvec3 readDVec3(const JsonValue& v, const std::string& what) {
+    if (v.kind != Kind::Array || v.items.size() != 3)
+        fail(v, what + " must be an array of 3 numbers");
+    glm::dvec3 p;
+    for (int a = 0; a < 3; ++a) {
+        readNumber(v.items[size_t(a)], what);  // its kind and range
+        p[a] = v.items[size_t(a)].number;
+    }
+    return p;
+}
+
 Vec3 readVec3(const JsonValue& v, const std::string& what) {
     if (v.kind != Kind::Array || v.items.size() != 3)
         fail(v, what + " must be an array of 3 numbers");
@@ -147,6 +160,10 @@ class Fields {
         const JsonValue* f = get(key);
         return f ? readVec3(*f, quoted(key)) : fallback;
     }
+    glm::dvec3 dvec3(std::string_view key, glm::dvec3 fallback) {
+        const JsonValue* f = get(key);
+        return f ? readDVec3(*f, quoted(key)) : fallback;
+    }
     Rgb color(std::string_view key, Rgb fallback) {
         const JsonValue* f = get(key);
         return f ? readColor(*f, quoted(key)) : fallback;
@@ -190,13 +207,13 @@ std::string resolvePath(const std::string& baseDir, const std::string& path) {
     return (std::filesystem::path(baseDir) / p).lexically_normal().string();
 }
 
-CameraDesc readCamera(const JsonValue& v) {
+CameraDesc readCamera(const JsonValue& v, const glm::dvec3& origin) {
     Fields f(v, "camera");
     CameraDesc c;
     c.loc = v.loc;
     c.given = true;
-    c.position = f.vec3("position", c.position);
-    c.lookAt = f.vec3("look_at", c.lookAt);
+    c.position = Vec3(f.dvec3("position", glm::dvec3(c.position)) - origin);
+    c.lookAt = Vec3(f.dvec3("look_at", glm::dvec3(c.lookAt)) - origin);
     c.up = f.vec3("up", c.up);
     if (const JsonValue* fov = f.get("fov")) {
         c.fovY = readNumber(*fov, "\"fov\"");
@@ -220,11 +237,11 @@ CameraDesc readCamera(const JsonValue& v) {
     return c;
 }
 
-LightDesc readLight(const JsonValue& v) {
+LightDesc readLight(const JsonValue& v, const glm::dvec3& origin) {
     Fields f(v, "light");
     LightDesc l;
     l.loc = v.loc;
-    l.position = f.vec3("position", l.position);
+    l.position = Vec3(f.dvec3("position", glm::dvec3(l.position)) - origin);
     if (!f.value().find("position")) fail(v, "light needs \"position\"");
     l.color = f.color("color", l.color);
     if (const JsonValue* i = f.get("intensity")) {
@@ -291,13 +308,16 @@ MaterialDesc readMaterial(const std::string& name, const JsonValue& v) {
     return m;
 }
 
-TransformDesc readTransform(const JsonValue& v) {
+// translate and pivot also in double, for a scene placed far from the origin (readObject).
+TransformDesc readTransform(const JsonValue& v, glm::dvec3& translate, glm::dvec3& pivot) {
     Fields f(v, "transform");
     TransformDesc t;
-    t.translate = f.vec3("translate", t.translate);
+    translate = f.dvec3("translate", glm::dvec3(t.translate));
+    t.translate = Vec3(translate);
     t.rotate = f.vec3("rotate", t.rotate);
     if (const JsonValue* p = f.get("pivot")) {
-        t.pivot = readVec3(*p, "\"pivot\"");
+        pivot = readDVec3(*p, "\"pivot\"");
+        t.pivot = Vec3(pivot);
         t.pivotGiven = true;
     }
     if (const JsonValue* s = f.get("scale")) {
@@ -317,8 +337,19 @@ std::vector<Vec3> readVec3List(const JsonValue& v, const std::string& what) {
     return out;
 }
 
-void readInlineMesh(Fields& f, MeshDesc& o) {
-    o.vertices = readVec3List(f.require("vertices"), "\"vertices\"");
+// Positions less `shift`, subtracted in double (none: each as readVec3 reads it).
+std::vector<Vec3> readPointList(const JsonValue& v, const std::string& what,
+                                const glm::dvec3& shift) {
+    if (shift == glm::dvec3(0.0)) return readVec3List(v, what);
+    expectKind(v, Kind::Array, what);
+    std::vector<Vec3> out;
+    for (const JsonValue& item : v.items)
+        out.push_back(Vec3(readDVec3(item, what + " item") - shift));
+    return out;
+}
+
+void readInlineMesh(Fields& f, MeshDesc& o, const glm::dvec3& shift) {
+    o.vertices = readPointList(f.require("vertices"), "\"vertices\"", shift);
     const JsonValue& tris = f.require("triangles");
     expectKind(tris, Kind::Array, "\"triangles\"");
     int n = int(o.vertices.size());
@@ -362,8 +393,16 @@ void readInlineMesh(Fields& f, MeshDesc& o) {
     }
 }
 
-ObjectDesc readObject(const JsonValue& v, const std::string& baseDir, int depth) {
+// An object whose coordinates are taken less `shift` (in its parent's space; the scene's origin
+// at the top level, SceneDesc::origin), subtracted in double before they are rounded to float. A
+// transformed object with a shift gets a frame of its own at its pivot P: its translation becomes
+// translate + P - shift, its pivot 0 and its own coordinates less P, so that neither far
+// coordinates nor their differences pass through float. Without a shift nothing changes.
+ObjectDesc readObject(const JsonValue& v, const std::string& baseDir, int depth,
+                      const glm::dvec3& shift) {
     if (depth > 64) fail(v, "CSG nesting is deeper than 64");
+    const bool rebase = shift != glm::dvec3(0.0);
+    glm::dvec3 translate(0.0), pivot(0.0);
     Fields f(v, "object");
     ObjectDesc o;
     o.loc = v.loc;
@@ -374,10 +413,24 @@ ObjectDesc readObject(const JsonValue& v, const std::string& baseDir, int depth)
         o.material = readString(*m, "\"material\"");
         o.materialLoc = m->loc;
     }
-    if (const JsonValue* t = f.get("transform")) o.transform = readTransform(*t);
+    if (const JsonValue* t = f.get("transform")) o.transform = readTransform(*t, translate, pivot);
+    // The shift of the object's own coordinates (`own`), known once its default pivot is.
+    glm::dvec3 own = shift;
+    auto placeFrame = [&](const glm::dvec3& defaultPivot) {
+        if (!rebase || !o.transform) return;
+        TransformDesc& t = o.transform.make();
+        const glm::dvec3 p = t.pivotGiven ? pivot : defaultPivot;
+        t.translate = Vec3(translate + p - shift);
+        t.pivot = Vec3(0.0f);
+        t.pivotGiven = true;
+        own = p;
+    };
+    auto place = [&](const glm::dvec3& point) { return rebase ? Vec3(point - own) : Vec3(point); };
     if (type == "sphere") {
         o.type = ShapeKind::Sphere;
-        o.center = f.vec3("center", o.center);
+        const glm::dvec3 c = f.dvec3("center", glm::dvec3(o.center));
+        placeFrame(c);
+        o.center = place(c);
         o.radius = f.positive("radius", o.radius);
     } else if (type == "plane") {
         o.type = ShapeKind::Plane;
@@ -385,10 +438,17 @@ ObjectDesc readObject(const JsonValue& v, const std::string& baseDir, int depth)
         o.normal = nv ? readVec3(*nv, "\"normal\"") : o.normal;
         if (glm::length(o.normal) == 0.0f) fail(*nv, "\"normal\" must not be zero");
         o.normal = glm::normalize(o.normal);
+        placeFrame(glm::dvec3(0.0));
         o.offset = f.number("offset", 0.0f);
+        if (rebase) {
+            const JsonValue* off = v.find("offset");
+            o.offset = float((off ? off->number : 0.0) - glm::dot(glm::dvec3(o.normal), own));
+        }
         if (const JsonValue* p = f.get("point")) {
             if (f.value().find("offset")) fail(*p, "give \"point\" or \"offset\", not both");
-            o.offset = glm::dot(o.normal, readVec3(*p, "\"point\""));
+            o.offset = rebase
+                           ? float(glm::dot(glm::dvec3(o.normal), readDVec3(*p, "\"point\"") - own))
+                           : glm::dot(o.normal, readVec3(*p, "\"point\""));
         }
         o.uvScale = f.positive("uv_scale", 1.0f);
     } else if (type == "box") {
@@ -397,15 +457,26 @@ ObjectDesc readObject(const JsonValue& v, const std::string& baseDir, int depth)
         if (size) {
             Vec3 s = readVec3(*size, "\"size\"");
             if (!(s.x > 0 && s.y > 0 && s.z > 0)) fail(*size, "\"size\" must be > 0 in x, y and z");
-            Vec3 c = f.vec3("center", Vec3(0.0f));
-            o.lo = c - 0.5f * s;
-            o.hi = c + 0.5f * s;
+            const glm::dvec3 cd = f.dvec3("center", glm::dvec3(0.0));
+            placeFrame(cd);
+            if (rebase) {
+                const glm::dvec3 half = 0.5 * readDVec3(*size, "\"size\"");
+                o.lo = Vec3(cd - half - own);
+                o.hi = Vec3(cd + half - own);
+            } else {
+                Vec3 c = Vec3(cd);
+                o.lo = c - 0.5f * s;
+                o.hi = c + 0.5f * s;
+            }
             if (const JsonValue* bad = f.get("min"))
                 fail(*bad, "give \"size\" or \"min\"/\"max\", not both");
         } else {
-            o.lo = f.vec3("min", o.lo);
+            const glm::dvec3 lo = f.dvec3("min", glm::dvec3(o.lo));
             const JsonValue* hi = f.get("max");
-            o.hi = hi ? readVec3(*hi, "\"max\"") : o.hi;
+            const glm::dvec3 hiD = hi ? readDVec3(*hi, "\"max\"") : glm::dvec3(o.hi);
+            placeFrame(0.5 * (lo + hiD));
+            o.lo = place(lo);
+            o.hi = place(hiD);
             if (!(o.hi.x > o.lo.x && o.hi.y > o.lo.y && o.hi.z > o.lo.z))
                 fail(hi ? *hi : v, "box \"max\" must exceed \"min\" in x, y and z");
             f.allow({"center"});
@@ -413,8 +484,10 @@ ObjectDesc readObject(const JsonValue& v, const std::string& baseDir, int depth)
         }
     } else if (type == "mesh") {
         o.type = ShapeKind::Mesh;
+        placeFrame(glm::dvec3(0.0));
         if (const JsonValue* file = f.get("file")) {
             MeshDesc& mesh = o.mesh.make();
+            if (rebase) mesh.shift = own;
             mesh.file = resolvePath(baseDir, readString(*file, "\"file\""));
             mesh.fileLoc = file->loc;
             if (const JsonValue* up = f.get("up")) {
@@ -425,10 +498,11 @@ ObjectDesc readObject(const JsonValue& v, const std::string& baseDir, int depth)
             f.allow({"vertices", "triangles", "normals", "uvs", "colors"});
             if (v.find("vertices")) fail(*file, "give \"file\" or \"vertices\", not both");
         } else {
-            readInlineMesh(f, o.mesh.make());
+            readInlineMesh(f, o.mesh.make(), rebase ? own : glm::dvec3(0.0));
         }
     } else if (type == "csg") {
         o.type = ShapeKind::Csg;
+        placeFrame(glm::dvec3(0.0));
         const JsonValue& opV = f.require("op");
         std::string op = readString(opV, "\"op\"");
         if (op == "union")
@@ -444,7 +518,7 @@ ObjectDesc readObject(const JsonValue& v, const std::string& baseDir, int depth)
         expectKind(kids, Kind::Array, "\"children\"");
         if (kids.items.size() < 2) fail(kids, "a CSG node needs at least 2 children");
         for (const JsonValue& k : kids.items) {
-            ObjectDesc child = readObject(k, baseDir, depth + 1);
+            ObjectDesc child = readObject(k, baseDir, depth + 1, rebase ? own : glm::dvec3(0.0));
             if (child.type == ShapeKind::Plane)
                 fail(k, "a plane is unbounded and cannot be a CSG child");
             o.children.push_back(std::move(child));
@@ -479,6 +553,32 @@ struct StreamedObjects {
     std::optional<SceneError> error;
 };
 
+// Where the scene's coordinates are taken from (SceneDesc::origin): 0 while the camera (else the
+// first light) lies within 512 of the world's origin, so that a scene there is read exactly as
+// written; otherwise that point rounded to a multiple of 64 in each axis, so that the scene's
+// coordinates, in float, stay within about the scene's own size of 0.
+glm::dvec3 sceneOrigin(const JsonValue& root) {
+    const JsonValue* at = nullptr;
+    if (const JsonValue* c = root.find("camera"); c && c->kind == Kind::Object)
+        at = c->find("position");
+    if (const JsonValue* l = root.find("lights");
+        !at && l && l->kind == Kind::Array && !l->items.empty() && l->items[0].kind == Kind::Object)
+        at = l->items[0].find("position");
+    if (!at || at->kind != Kind::Array || at->items.size() != 3) return glm::dvec3(0.0);
+    glm::dvec3 p;
+    for (int a = 0; a < 3; ++a) {
+        const JsonValue& x = at->items[size_t(a)];
+        if (x.kind != Kind::Number || !(std::abs(x.number) < 1e30)) return glm::dvec3(0.0);
+        p[a] = x.number;
+    }
+    if (std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z)}) < 512.0) return glm::dvec3(0.0);
+    return 64.0 * glm::round(p / 64.0);
+}
+
+// Thrown by readScene when the fast path streamed the objects of a scene that needs an origin
+// (they were read before the camera was known): it is read again, carefully.
+struct FarScene {};
+
 SceneDesc readScene(const JsonValue& root, const std::string& file, const std::string& baseDir,
                     StreamedObjects* streamed) {
     Fields f(root, "the scene");
@@ -486,7 +586,9 @@ SceneDesc readScene(const JsonValue& root, const std::string& file, const std::s
     s.file = file;
     s.loc = root.loc;
     s.lightsLoc = root.loc;
-    if (const JsonValue* c = f.get("camera")) s.camera = readCamera(*c);
+    s.origin = sceneOrigin(root);
+    if (streamed && streamed->used && s.origin != glm::dvec3(0.0)) throw FarScene{};
+    if (const JsonValue* c = f.get("camera")) s.camera = readCamera(*c, s.origin);
     s.background = f.color("background", s.background);
     s.ambient = f.color("ambient", s.ambient);
     if (const JsonValue* d = f.get("max_depth")) s.maxDepth = readInt(*d, "\"max_depth\"", 0, 64);
@@ -494,7 +596,7 @@ SceneDesc readScene(const JsonValue& root, const std::string& file, const std::s
     if (const JsonValue* l = f.get("lights")) {
         expectKind(*l, Kind::Array, "\"lights\"");
         s.lightsLoc = l->loc;
-        for (const JsonValue& item : l->items) s.lights.push_back(readLight(item));
+        for (const JsonValue& item : l->items) s.lights.push_back(readLight(item, s.origin));
     }
     if (const JsonValue* t = f.get("textures")) {
         expectKind(*t, Kind::Object, "\"textures\"");
@@ -514,7 +616,8 @@ SceneDesc readScene(const JsonValue& root, const std::string& file, const std::s
         s.objects = std::move(streamed->objects);
     } else {
         s.objects.reserve(objects.items.size());
-        for (const JsonValue& o : objects.items) s.objects.push_back(readObject(o, baseDir, 0));
+        for (const JsonValue& o : objects.items)
+            s.objects.push_back(readObject(o, baseDir, 0, s.origin));
     }
     f.finish();
 
@@ -557,14 +660,20 @@ SceneDesc parseSceneDesc(std::string_view text, std::size_t readable, const std:
     stream.element = [&](const JsonValue& v) {
         if (streamed.error) return;
         try {
-            streamed.objects.push_back(readObject(v, baseDir, 0));
+            streamed.objects.push_back(readObject(v, baseDir, 0, glm::dvec3(0.0)));
         } catch (const SceneError& e) {
             streamed.error = e;
         }
     };
     JsonValue root;
-    if (parseJsonFast(text, readable, file, root, &stream))
-        return readScene(root, file, baseDir, &streamed);
+    if (parseJsonFast(text, readable, file, root, &stream)) {
+        try {
+            return readScene(root, file, baseDir, &streamed);
+        } catch (const FarScene&) {
+            // A scene far from the origin whose objects streamed before its camera: read again
+            // with the origin known (once per load; the careful parse keeps the whole tree).
+        }
+    }
     prefault.reset();
     streamed = StreamedObjects{};
     return readScene(parseJsonCarefully(text, file), file, baseDir, nullptr);

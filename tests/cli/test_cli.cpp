@@ -1865,6 +1865,36 @@ TEST_F(Cli, TakesTheCameraFromTheCommandLine) {
     }
 }
 
+// A scene far from the origin is traced relative to an origin of its own (SceneDesc::origin):
+// -v prints it, and the camera and bounds in the file's coordinates; --eye and --look-at take
+// the file's coordinates, and the sphere they aim at fills the image's centre (its unlit side:
+// the ambient term, where the background is black).
+TEST_F(Cli, AFarSceneIsTracedRelativeToItsOriginAndSpokenOfInTheFilesCoordinates) {
+    const std::string scene =
+        write("far.json",
+              "{\"camera\": {\"position\": [20000, 0, 29995], \"look_at\": [20000, 0, 30003]}, "
+              "\"lights\": [{\"position\": [20003, 5, 29994]}], \"objects\": [{\"type\": "
+              "\"sphere\", \"center\": [20000, 0, 30003], \"radius\": 1}]}");
+    Result r = run("render -v " + scene + " --size 64x48 -o " + path("far.png"));
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_NE(r.output.find("camera: the file's: position 20000,0,29995, look-at 20000,0,30003"),
+              std::string::npos)
+        << r.output;
+    EXPECT_NE(r.output.find("origin: 20032,0,30016"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("bounds: 19999,-1,30002 to 20001,1,30004"), std::string::npos)
+        << r.output;
+    Result eye =
+        run("render -v " + scene + " --size 64x48 --eye 19990,0,30003 --look-at 20000,0,30003 -o " +
+            path("side.png"));
+    ASSERT_EQ(eye.exitCode, 0) << eye.output;
+    EXPECT_NE(eye.output.find("position 19990,0,30003, look-at 20000,0,30003"), std::string::npos)
+        << eye.output;
+    const Rgba8Image img = readImage8(path("side.png"));
+    const std::size_t centre = (std::size_t(24) * 64 + 32) * 4;
+    EXPECT_GT(int(img.bytes[centre]) + img.bytes[centre + 1] + img.bytes[centre + 2], 30)
+        << "the sphere is not at the image's centre";
+}
+
 // --camera auto frames a scene from its bounds even where the file has a camera, before the
 // other camera flags; -v says which camera the frame used and the scene's bounds.
 TEST_F(Cli, CameraAutoFramesFromTheBoundsAndVerboseSaysWhichCamera) {

@@ -42,20 +42,27 @@ std::string vec(double x, double y, double z) {
 // A random scene over a floor: spheres, ellipsoids, boxes upright and turned, closed octahedra
 // (some turned), and CSG nodes (a sphere less a box, a lens of two spheres, a box and a sphere
 // united, each sometimes turned), in random Phong materials under two lights.
-std::string randomShadingScene(std::uint64_t seed) {
+std::string randomShadingScene(std::uint64_t seed, const glm::dvec3& move = glm::dvec3(0.0)) {
     Rng rng(seed);
     auto pick = [&](float lo, float hi) { return double(rng.uniform(lo, hi)); };
+    // A position, moved (every digit of the double: the file says exactly where it is).
+    auto pos = [&](double x, double y, double z) {
+        std::ostringstream p;
+        p.precision(17);
+        p << "[" << x + move.x << ", " << y + move.y << ", " << z + move.z << "]";
+        return p.str();
+    };
     std::ostringstream s;
     s.precision(9);
     const double az = pick(0.0f, 6.2831853f), el = pick(0.25f, 0.9f), dist = pick(9.0f, 16.0f);
     s << "{\"camera\": {\"position\": "
-      << vec(dist * std::cos(el) * std::cos(az), dist * std::sin(el),
+      << pos(dist * std::cos(el) * std::cos(az), dist * std::sin(el),
              dist * std::cos(el) * std::sin(az))
-      << ", \"look_at\": " << vec(pick(-1, 1), pick(0.3f, 1.2f), pick(-1, 1))
+      << ", \"look_at\": " << pos(pick(-1, 1), pick(0.3f, 1.2f), pick(-1, 1))
       << ", \"fov\": " << pick(35, 55)
       << "},\n \"ambient\": 0.1, \"background\": [0.1, 0.1, 0.15],\n"
-      << " \"lights\": [{\"position\": " << vec(pick(-8, 8), pick(6, 12), pick(-8, 8))
-      << ", \"intensity\": 0.8}, {\"position\": " << vec(pick(-8, 8), pick(3, 8), pick(-8, 8))
+      << " \"lights\": [{\"position\": " << pos(pick(-8, 8), pick(6, 12), pick(-8, 8))
+      << ", \"intensity\": 0.8}, {\"position\": " << pos(pick(-8, 8), pick(3, 8), pick(-8, 8))
       << ", \"intensity\": 0.5}],\n \"materials\": {";
     const int materials = 5;
     for (int m = 0; m < materials; ++m)
@@ -63,8 +70,13 @@ std::string randomShadingScene(std::uint64_t seed) {
           << "\": {\"diffuse\": " << vec(pick(0.2f, 0.9f), pick(0.2f, 0.9f), pick(0.2f, 0.9f))
           << ", \"specular\": " << pick(0.0f, 0.6f)
           << ", \"shininess\": " << std::array<int, 3>{8, 20, 50}[rng.next() % 3] << "}";
-    s << "},\n \"objects\": [{\"type\": \"plane\", \"normal\": [0, 1, 0], \"offset\": 0, "
-         "\"material\": \"m0\"}";
+    {
+        std::ostringstream floor;
+        floor.precision(17);
+        floor << move.y;
+        s << "},\n \"objects\": [{\"type\": \"plane\", \"normal\": [0, 1, 0], \"offset\": "
+          << floor.str() << ", \"material\": \"m0\"}";
+    }
     auto material = [&] { return "\"m" + std::to_string(1 + rng.next() % (materials - 1)) + "\""; };
     auto turn = [&] {
         return "\"transform\": {\"rotate\": " + vec(pick(-90, 90), pick(-90, 90), pick(-90, 90)) +
@@ -76,15 +88,15 @@ std::string randomShadingScene(std::uint64_t seed) {
         s << ",\n  ";
         switch (rng.next() % 6) {
             case 0:
-                s << "{\"type\": \"sphere\", \"center\": " << vec(x, y, z) << ", \"radius\": " << r
+                s << "{\"type\": \"sphere\", \"center\": " << pos(x, y, z) << ", \"radius\": " << r
                   << ", \"material\": " << material() << "}";
                 break;
             case 1:
-                s << "{\"type\": \"sphere\", \"center\": " << vec(x, y, z) << ", \"radius\": " << r
+                s << "{\"type\": \"sphere\", \"center\": " << pos(x, y, z) << ", \"radius\": " << r
                   << ", \"material\": " << material() << ", " << turn() << "}";
                 break;
             case 2:
-                s << "{\"type\": \"box\", \"center\": " << vec(x, y, z)
+                s << "{\"type\": \"box\", \"center\": " << pos(x, y, z)
                   << ", \"size\": " << vec(2 * r, pick(0.4f, 2.0f), pick(0.4f, 2.0f))
                   << ", \"material\": " << material()
                   << (rng.next() % 2 ? ", " + turn() : std::string()) << "}";
@@ -94,7 +106,7 @@ std::string randomShadingScene(std::uint64_t seed) {
                 const double c[6][3] = {{r, 0, 0},  {-r, 0, 0}, {0, r, 0},
                                         {0, -r, 0}, {0, 0, r},  {0, 0, -r}};
                 for (int k = 0; k < 6; ++k)
-                    s << (k ? ", " : "") << vec(x + c[k][0], y + c[k][1], z + c[k][2]);
+                    s << (k ? ", " : "") << pos(x + c[k][0], y + c[k][1], z + c[k][2]);
                 s << "], \"triangles\": [[0, 2, 4], [2, 1, 4], [1, 3, 4], [3, 0, 4], [2, 0, 5], "
                      "[1, 2, 5], [3, 1, 5], [0, 3, 5]], \"material\": "
                   << material() << "}";
@@ -105,7 +117,7 @@ std::string randomShadingScene(std::uint64_t seed) {
                 s << "{\"type\": \"csg\", \"op\": \""
                   << std::array<const char*, 3>{"difference", "intersection", "union"}[op]
                   << "\", \"material\": " << material()
-                  << ", \"transform\": {\"translate\": " << vec(x, y, z)
+                  << ", \"transform\": {\"translate\": " << pos(x, y, z)
                   << ", \"rotate\": " << vec(pick(-60, 60), pick(-60, 60), pick(-60, 60))
                   << "}, \"children\": [";
                 if (op == 0)
@@ -184,6 +196,43 @@ TEST(Shading, RandomScenesOfEveryKindMatchTheOracleAtEveryJudgedPixel) {
     EXPECT_GT(transformed, judged / 40);
     std::printf("shading oracle: %zu judged pixels over %d scenes, %zu on transformed leaves\n",
                 judged, scenes, transformed);
+}
+
+// Translation invariance: the random scenes moved with their camera and lights by 1e3, 1e4 and
+// 1e5 render the images they render at the origin, every pixel but 0.5% within 2/255 (measured:
+// all but a few pixels are the same bytes). The loader takes a far scene's coordinates less its
+// origin, in double (SceneDesc::origin), so the far scene's floats are the near one's up to the
+// rounding of one subtraction.
+TEST(Shading, ScenesMovedFarFromTheOriginRenderTheImageTheyRenderThere) {
+    int scenes = 6;
+    if (const char* env = std::getenv("PAPRSEK_SHADING_SCENES")) scenes = std::atoi(env);
+    const int w = 160, h = 120;
+    std::size_t pixels = 0, close = 0, identical = 0;
+    for (int k = 0; k < scenes; ++k) {
+        const std::uint64_t seed = 0xfa4ull + std::uint64_t(k) * 104729u;
+        const FrameBuffers atOrigin =
+            renderTrace(test::sceneFromText(randomShadingScene(seed)), w, h, true);
+        for (const glm::dvec3 move : {glm::dvec3(1e3, -7e2, 4e2), glm::dvec3(2e4, -1.5e4, 3e4),
+                                      glm::dvec3(-6e4, 3e4, 1e5)}) {
+            auto far = test::sceneFromText(randomShadingScene(seed, move));
+            EXPECT_NE(far->origin, glm::dvec3(0.0));
+            const FrameBuffers moved = renderTrace(far, w, h, true);
+            std::size_t sceneClose = 0;
+            for (std::size_t i = 0; i < moved.color.pixels().size(); ++i) {
+                const Rgb a = glm::clamp(atOrigin.color.pixels()[i], Rgb(0.0f), Rgb(1.0f)),
+                          b = glm::clamp(moved.color.pixels()[i], Rgb(0.0f), Rgb(1.0f));
+                const Rgb d = glm::abs(a - b);
+                sceneClose += std::max({d.r, d.g, d.b}) <= float(kTolerance);
+                identical += a == b;
+            }
+            EXPECT_GE(double(sceneClose), 0.995 * double(w * h))
+                << "scene " << k << " moved by " << move.x << "," << move.y << "," << move.z;
+            close += sceneClose;
+            pixels += std::size_t(w * h);
+        }
+    }
+    std::printf("moved scenes: %zu of %zu pixels within 2/255, %zu the same\n", close, pixels,
+                identical);
 }
 
 }  // namespace
