@@ -30,16 +30,20 @@ inline double margin(double r, double t) {
 struct DRay {
     DVec3 o, d;
 };
-inline DRay oracleRay(const CameraDesc& c, int width, int height, int x, int y) {
+// The ray through image point (px, py) in pixels.
+inline DRay oracleRayThrough(const CameraDesc& c, int width, int height, double px, double py) {
     const DVec3 pos(c.position), look(c.lookAt), up0(c.up);
     const DVec3 f = glm::normalize(look - pos);
     const DVec3 r = glm::normalize(glm::cross(f, up0));
     const DVec3 u = glm::cross(r, f);
     const double t = std::tan(0.5 * double(c.fovY) * 3.14159265358979323846 / 180.0);
     const double aspect = double(width) / double(height);
-    const double sx = (2.0 * (x + 0.5) / width - 1.0) * t * aspect;
-    const double sy = (1.0 - 2.0 * (y + 0.5) / height) * t;
+    const double sx = (2.0 * px / width - 1.0) * t * aspect;
+    const double sy = (1.0 - 2.0 * py / height) * t;
     return DRay{pos, glm::normalize(f + sx * r + sy * u)};
+}
+inline DRay oracleRay(const CameraDesc& c, int width, int height, int x, int y) {
+    return oracleRayThrough(c, width, height, x + 0.5, y + 0.5);
 }
 
 // What the oracle says of one object along one ray.

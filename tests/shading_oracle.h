@@ -16,28 +16,14 @@
 #include "frame/frame_renderer.h"
 #include "geometry/csg.h"
 #include "geometry/mesh.h"
+#include "precision_oracle.h"
 #include "scene/scene.h"
 
 namespace paprsek::test::shading {
 
-using DVec3 = glm::dvec3;
 using DMat3 = glm::dmat3;
 
-struct DRay {
-    DVec3 o, d;  // d unit
-};
-
-// The float camera's ray through image point (px, py), in double.
-inline DRay cameraRay(const CameraDesc& c, int width, int height, double px, double py) {
-    const DVec3 pos(c.position), look(c.lookAt), up0(c.up);
-    const DVec3 f = glm::normalize(look - pos);
-    const DVec3 r = glm::normalize(glm::cross(f, up0));
-    const DVec3 u = glm::cross(r, f);
-    const double t = std::tan(0.5 * double(c.fovY) * 3.14159265358979323846 / 180.0);
-    const double sx = (2.0 * px / width - 1.0) * t * (double(width) / double(height));
-    const double sy = (1.0 - 2.0 * py / height) * t;
-    return DRay{pos, glm::normalize(f + sx * r + sy * u)};
-}
+using test::DRay;  // the precision oracle's camera ray, in double from the float camera
 
 // A boundary of a solid along a ray: where, the outward unit normal there (world) and the leaf.
 struct Event {
@@ -324,13 +310,13 @@ struct PixelVerdict {
 inline PixelVerdict pixelVerdict(const Scene& scene, int width, int height, int x, int y) {
     const CameraDesc& c = scene.cameraDesc;
     PixelVerdict v;
-    v.centre = shadeRay(scene, cameraRay(c, width, height, x + 0.5, y + 0.5));
+    v.centre = shadeRay(scene, test::oracleRayThrough(c, width, height, x + 0.5, y + 0.5));
     if (v.centre.unsure) return v;
     constexpr double kJitter = 0.05;  // of a pixel
     const double offsets[4][2] = {{kJitter, 0}, {-kJitter, 0}, {0, kJitter}, {0, -kJitter}};
     for (const auto& o : offsets) {
-        const Shaded s =
-            shadeRay(scene, cameraRay(c, width, height, x + 0.5 + o[0], y + 0.5 + o[1]));
+        const Shaded s = shadeRay(
+            scene, test::oracleRayThrough(c, width, height, x + 0.5 + o[0], y + 0.5 + o[1]));
         if (s.unsure || s.object != v.centre.object || s.leaf != v.centre.leaf ||
             s.lit != v.centre.lit)
             return v;

@@ -1,5 +1,6 @@
 #include "geometry/mesh.h"
 
+#include <algorithm>
 #include <cmath>
 #include <utility>
 #include <vector>
@@ -13,6 +14,18 @@ void MeshData::finalize() {
     for (size_t i = 0; i < boxes.size(); ++i)
         for (int k = 0; k < 3; ++k) boxes[i].extend(positions[indices[3 * i + size_t(k)]]);
     bvh = Bvh(boxes);
+    spawnError.resize(triangleCount());
+    for (size_t i = 0; i < spawnError.size(); ++i) {
+        const Vec3 &a = positions[indices[3 * i]], &b = positions[indices[3 * i + 1]],
+                   &c = positions[indices[3 * i + 2]];
+        float edges[3] = {glm::length(b - a), glm::length(c - b), glm::length(a - c)};
+        std::sort(edges, edges + 3);
+        const float area2 = glm::length(glm::cross(b - a, c - a));
+        // The smallest angle is opposite the shortest edge, between the two longer ones.
+        spawnError[i] = area2 > 0.0f ? gammaBound(7) * std::max({maxAbs(a), maxAbs(b), maxAbs(c)}) +
+                                           gammaBound(8) * edges[2] * (edges[1] * edges[2] / area2)
+                                     : 0.0f;
+    }
     // Planar texture coordinates use the two longest axes of the bounds.
     Vec3 e = bounds.extent();
     int minAxis = (e.x <= e.y && e.x <= e.z) ? 0 : (e.y <= e.z ? 1 : 2);

@@ -20,6 +20,13 @@ struct MeshData {
     Aabb bounds;
     Bvh bvh;
     int uAxis = 0, vAxis = 2;  // planar fallback axes
+    // Per triangle, a bound on the error of a hit point b0 p0 + b1 p1 + b2 p2 (per axis) and on
+    // what the intersection test needs to see a ray leave it (surfaceAt's pError): pbrt's
+    // gamma(7) |b0 p0| + |b1 p1| + |b2 p2|, at most gamma(7) max |p_i| (the weights sum to 1 within
+    // 2u), plus gamma(8) longest edge / sin(smallest angle): Moller-Trumbore's distance is a
+    // triple product of o - p0 and the edges, exact to gamma(8) |o - p0| |e1| |e2|, against the
+    // exact |e1 x e2| times the distance from the plane. 0 for a degenerate triangle (never hit).
+    std::vector<float> spawnError;
 
     std::size_t triangleCount() const { return indices.size() / 3; }
     // Computes bounds and the BVH; drops no triangle (degenerate ones are never hit).

@@ -1,7 +1,6 @@
 #include "geometry/shapes.h"
 
 #include <algorithm>
-#include <optional>
 
 #include "geometry/csg.h"
 #include "geometry/mesh.h"
@@ -18,17 +17,25 @@ Ray toObject(const Primitive& prim, const Ray& ray) {
 }
 
 // Both roots of a ray-sphere equation for any direction; false if the line misses. A transformed
-// sphere's direction is not unit in object space: its roots are the unit direction's, from the
-// robust form, divided by |d| (the quadratic in d itself, b^2 - a c, cancels as |oc| / r grows:
-// at 40 radii away its near root was off by 1e-4 of the radius, an ellipsoid's shadow rays
-// found their own surface in half its lit pixels).
+// sphere's direction is not unit in object space: its roots come from the robust form too, the
+// discriminant b^2 - a c as a (r^2 - |oc - (b / a) d|^2) from the line's closest approach and the
+// roots without cancellation, q = -(b + sign(b) sqrt(disc)), t = c / q and q / a (the
+// quadratic's own b^2 - a c cancels as |oc| / r grows: at 40 radii away its near root was off by
+// 1e-4 of the radius, and an ellipsoid's shadow rays found their own surface in half its lit
+// pixels).
 bool sphereRoots(const Sphere& s, const Ray& r, bool unitDir, float& t0, float& t1) {
     Vec3 oc = r.origin - s.center;
     if (unitDir) return sphereRootsUnit(oc, s.radius, r.dir, t0, t1);
-    const float len = glm::length(r.dir);
-    if (!(len > 0.0f) || !sphereRootsUnit(oc, s.radius, r.dir / len, t0, t1)) return false;
-    t0 /= len;
-    t1 /= len;
+    const float a = glm::dot(r.dir, r.dir), b = glm::dot(oc, r.dir);
+    const Vec3 f = oc - (b / a) * r.dir;
+    const float disc = a * (s.radius * s.radius - glm::dot(f, f));
+    if (!(disc >= 0.0f)) return false;  // (a zero direction: NaN)
+    const float root = std::sqrt(disc);
+    const float q = b > 0.0f ? -b - root : -b + root;
+    if (q == 0.0f) return false;  // the origin touches the sphere along a tangent
+    t0 = sphereConstant(oc, s.radius) / q;
+    t1 = q / a;
+    if (t0 > t1) std::swap(t0, t1);
     return true;
 }
 
@@ -255,11 +262,7 @@ Vec2 sphereUv(const Vec3& n) {
 //   the step and the difference add 2u of |s| and u |p|; along the normal within
 //   gamma(8) (3 |p|_inf + |offset|) (|n|_1 <= sqrt(3), |s| below the same terms).
 // - a box: the face's own coordinate is the face's value, exactly; the others lie along it.
-// - a triangle: b0 p0 + b1 p1 + b2 p2 (pbrt's bound, gamma(7) |b0 p0| + |b1 p1| + |b2 p2|,
-//   the weights summing to 1 within 2u), and what the intersection test itself needs to see the
-//   new ray leave: its distance is a triple product of (o - p0) and the edges, exact to
-//   gamma(8) |o - p0| |e1| |e2|, against the exact |e1 x e2| times the distance from the plane,
-//   so the origin must lie gamma(8) longest edge / sin(angle at p0) off the plane.
+// - a triangle: b0 p0 + b1 p1 + b2 p2, within MeshData::spawnError's bound for the triangle.
 // A transform to world space adds Transform::pointError's bound.
 void surfaceAt(const Ray& ray, const Hit& hit, bool wantUv, SurfacePoint& sp) {
     const Primitive& leaf = *hit.leaf;
@@ -271,7 +274,7 @@ void surfaceAt(const Ray& ray, const Hit& hit, bool wantUv, SurfacePoint& sp) {
     Vec3 po = xf.isIdentity() ? onRay : xf.pointToObject(onRay);
     float error = 0.0f;  // po's, in object space
     Vec3 n(0.0f, 1.0f, 0.0f), ng(0.0f);
-    std::optional<Vec3> framedPoint;  // a sphere's point in its textures' frame
+    bool framed = false;  // a sphere placed by a rotation: its textures' frame gives objectPoint
     switch (shapeKind(leaf.shape)) {
         case ShapeKind::Sphere: {
             const Sphere& s = shapeAs<Sphere>(leaf.shape);
@@ -284,7 +287,8 @@ void surfaceAt(const Ray& ray, const Hit& hit, bool wantUv, SurfacePoint& sp) {
             error = gammaBound(6) * (maxAbs(s.center) + s.radius);
             Vec3 nt = n;    // the normal in the textures' frame
             if (s.frame) {  // (then xf is the identity: po is the world point)
-                framedPoint = s.frame->pointToObject(po);
+                sp.objectPoint = s.frame->pointToObject(po);
+                framed = true;
                 nt = s.frame->vectorToObject(n);
                 const float lt = glm::length(nt);
                 if (lt > 0.0f) nt /= lt;
@@ -321,17 +325,10 @@ void surfaceAt(const Ray& ray, const Hit& hit, bool wantUv, SurfacePoint& sp) {
             const std::uint32_t* ix = &m.indices[3 * size_t(hit.triangle)];
             float b0 = 1.0f - hit.b1 - hit.b2;
             const Vec3 &p0 = m.positions[ix[0]], &p1 = m.positions[ix[1]], &p2 = m.positions[ix[2]];
-            const Vec3 e1 = p1 - p0, e2 = p2 - p0;
-            const Vec3 cross = glm::cross(e1, e2);
-            ng = glm::normalize(cross);
+            ng = glm::normalize(glm::cross(p1 - p0, p2 - p0));
             n = ng;
             po = b0 * p0 + hit.b1 * p1 + hit.b2 * p2;
-            const float l1 = glm::length(e1), l2 = glm::length(e2), area2 = glm::length(cross);
-            error = gammaBound(7) *
-                    maxAbs(glm::abs(b0 * p0) + glm::abs(hit.b1 * p1) + glm::abs(hit.b2 * p2));
-            if (area2 > 0.0f)
-                error +=
-                    gammaBound(8) * std::max({l1, l2, glm::length(p2 - p1)}) * (l1 * l2 / area2);
+            error = m.spawnError[hit.triangle];
             if (!m.normals.empty()) {
                 Vec3 sn =
                     b0 * m.normals[ix[0]] + hit.b1 * m.normals[ix[1]] + hit.b2 * m.normals[ix[2]];
@@ -353,7 +350,7 @@ void surfaceAt(const Ray& ray, const Hit& hit, bool wantUv, SurfacePoint& sp) {
         case ShapeKind::Csg:  // hits name the leaf they met, never a CSG node
             break;
     }
-    sp.objectPoint = framedPoint ? *framedPoint : po;
+    if (!framed) sp.objectPoint = po;
     if (xf.isIdentity()) {
         sp.p = po;
         sp.pError = error;

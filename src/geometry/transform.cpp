@@ -5,6 +5,18 @@ namespace paprsek {
 Transform::Transform(const Mat3& linear, const Vec3& offset)
     : linear_(linear), offset_(offset), inverse_(glm::inverse(linear)) {
     identity_ = linear_ == Mat3(1.0f) && offset_ == Vec3(0.0f);
+    // glm is column-major: linear_[c][r] is row r, column c.
+    rowNorm_ = inverseRowNorm_ = 0.0f;
+    for (int r = 0; r < 3; ++r) {
+        float row = 0.0f, inverseRow = 0.0f;
+        for (int c = 0; c < 3; ++c) {
+            row += std::abs(linear_[c][r]);
+            inverseRow += std::abs(inverse_[c][r]);
+        }
+        rowNorm_ = std::max(rowNorm_, row);
+        inverseRowNorm_ = std::max(inverseRowNorm_, inverseRow);
+    }
+    offsetNorm_ = maxAbs(offset_);
 }
 
 Transform Transform::scale(const Vec3& s) {
@@ -68,24 +80,13 @@ Aabb Transform::boundsToWorld(const Aabb& b) const {
 }
 
 float Transform::pointError(const Vec3& p, float error) const {
-    // glm is column-major: linear_[c][r] is row r, column c.
-    const Vec3 world = pointToWorld(p);
-    float forward = 0.0f, rowSum = 0.0f, inverseRowSum = 0.0f;
-    for (int r = 0; r < 3; ++r) {
-        float magnitude = std::abs(offset_[r]), row = 0.0f, inverseRow = 0.0f;
-        for (int c = 0; c < 3; ++c) {
-            magnitude += std::abs(linear_[c][r] * p[c]);
-            row += std::abs(linear_[c][r]);
-            inverseRow += std::abs(inverse_[c][r]);
-        }
-        forward = std::max(forward, gammaBound(3) * magnitude);
-        rowSum = std::max(rowSum, row);
-        inverseRowSum = std::max(inverseRowSum, inverseRow);
-    }
-    // pointToObject(q) = inverse (q - offset): the difference and the row's three products and
-    // two sums, |inverse| (|q| + |offset|) gamma(4) in object space, |linear| times that here.
-    const float back = gammaBound(4) * rowSum * inverseRowSum * (maxAbs(world) + maxAbs(offset_));
-    return forward + (1.0f + gammaBound(3)) * rowSum * error + back;
+    // |linear p + offset| per row is at most rowNorm |p|_inf + |offset|_inf: the three products
+    // and two sums and the offset's sum are within gamma(3) of it; the input's error comes through
+    // |linear|; pointToObject of a point near the result, inverse (q - offset), is within
+    // gamma(4) |inverse| (|q| + |offset|) in object space, |linear| times that here.
+    const float reach = rowNorm_ * maxAbs(p) + offsetNorm_;
+    return gammaBound(3) * reach + (1.0f + gammaBound(3)) * rowNorm_ * error +
+           gammaBound(4) * rowNorm_ * inverseRowNorm_ * (reach + offsetNorm_);
 }
 
 }  // namespace paprsek

@@ -48,6 +48,8 @@ class Transform {
     Vec3 offset_{0.0f};
     Mat3 inverse_{1.0f};
     bool identity_ = true;
+    // pointError's constants: the largest row sum of |linear| and of |inverse|, and |offset|_inf.
+    float rowNorm_ = 1.0f, inverseRowNorm_ = 1.0f, offsetNorm_ = 0.0f;
 };
 
 }  // namespace paprsek
