@@ -39,6 +39,7 @@ struct SweepArgs {
     bool resume = false;
     bool images = false;
     FrameSettings frame;  // every row's; the levels and modes replace --tess and --primary
+    const CLI::App* settingsCommand = nullptr;  // the parsed command line, for sweepSettings
 };
 
 struct Level {
@@ -171,14 +172,57 @@ Sweep::Sweep(const SweepArgs& args, std::shared_ptr<const Scene> scene, const Fr
     cpu.render(reference.tracer().camera(), ProxyPlan{}, exact_);
 }
 
-// What a sweep's rows depend on besides their level and mode: a resumed sweep must match it.
-std::string sweepSettings(const SweepArgs& args, const FrameSetup& base) {
-    std::ostringstream s;
-    s << "scene=" << (args.scene.empty() ? "<built-in>" : args.scene)
-      << " size=" << base.frame.width << "x" << base.frame.height << " frames=" << args.frames
-      << " proxy=" << args.frame.proxy << " tess-error=" << args.frame.tessError
-      << " simd=" << args.frame.simd << " threads=" << base.frame.threads << "\n";
-    return s.str();
+// What a sweep's rows depend on besides their level and mode, which a resumed sweep must match:
+// every option of the command line, with its value or its default (CLI11's config listing), but
+// those that choose only which rows (--levels, --modes, which replace --primary and --tess), where
+// they go (--output) or what else is written (--images, --resume); then the frame size as resolved
+// (a scene's own, where --size is not given). One "key=value" a line; a new option is compared
+// without a change here.
+std::string sweepSettings(const CLI::App& cmd, const FrameSetup& base) {
+    static const std::set<std::string> rowsOnly = {"levels", "modes",   "output", "images",
+                                                   "resume", "primary", "tess"};
+    std::istringstream all(cmd.config_to_str(true, false));
+    std::ostringstream kept;
+    for (std::string line; std::getline(all, line);) {
+        const std::size_t eq = line.find('=');
+        if (eq == std::string::npos || line[0] == '#' || line[0] == '[') continue;
+        std::string key = line.substr(0, eq), value = line.substr(eq + 1);
+        while (!key.empty() && key.back() == ' ') key.pop_back();
+        while (!value.empty() && value.front() == ' ') value.erase(0, 1);
+        if (rowsOnly.count(key)) continue;
+        if (value.size() >= 2 && value.front() == '"' && value.back() == '"')
+            value = value.substr(1, value.size() - 2);
+        kept << key << "=" << value << "\n";
+    }
+    kept << "frame=" << base.frame.width << "x" << base.frame.height << "\n";
+    return kept.str();
+}
+
+// The lines of `now` that differ from `before`'s, as "key=was, not key=is" (comma-separated).
+std::string settingsChanges(const std::string& before, const std::string& now) {
+    auto parse = [](const std::string& text) {
+        std::map<std::string, std::string> m;
+        std::istringstream in(text);
+        for (std::string line; std::getline(in, line);) {
+            const std::size_t eq = line.find('=');
+            if (eq != std::string::npos) m[line.substr(0, eq)] = line.substr(eq + 1);
+        }
+        return m;
+    };
+    const auto was = parse(before), is = parse(now);
+    std::set<std::string> keys;
+    for (const auto& [k, v] : was) keys.insert(k);
+    for (const auto& [k, v] : is) keys.insert(k);
+    std::string out;
+    for (const std::string& k : keys) {
+        const auto a = was.find(k), b = is.find(k);
+        auto shown = [](const std::string& v) { return v.empty() ? "(default)" : v; };
+        const std::string va = a == was.end() ? "(none)" : shown(a->second),
+                          vb = b == is.end() ? "(none)" : shown(b->second);
+        if (va == vb) continue;
+        out += (out.empty() ? "" : ", ") + k + "=" + va + ", not " + k + "=" + vb;
+    }
+    return out;
 }
 
 // The CSV is rewritten from what --resume keeps, then grows a row at a time. --resume keeps the
@@ -188,15 +232,17 @@ void Sweep::openCsv() {
     std::filesystem::create_directories(dir_);
     const std::string csv = (dir_ / "sweep.csv").string();
     const std::string settingsFile = (dir_ / "sweep.settings").string();
-    const std::string settings = sweepSettings(args_, base_);
+    const std::string settings = sweepSettings(*args_.settingsCommand, base_);
     if (args_.resume && std::filesystem::exists(csv)) {
         std::ifstream in(settingsFile);
-        std::string before;
-        std::getline(in, before);
-        if (in && before + "\n" != settings)
-            throw Error("sweep: --resume: " + csv + " was measured with " + before + ", not " +
-                        settings.substr(0, settings.size() - 1) +
+        const std::string before((std::istreambuf_iterator<char>(in)),
+                                 std::istreambuf_iterator<char>());
+        if (before != settings) {
+            const std::string changes = settingsChanges(before, settings);
+            throw Error("sweep: --resume: " + csv + " was measured with " +
+                        (changes.empty() ? "other settings" : changes) +
                         " (sweep without --resume, or into another folder)");
+        }
         std::set<std::pair<std::string, std::string>> wanted;
         for (PrimaryMode m : modes_)
             for (const Level& l : levels_)
@@ -351,7 +397,10 @@ Command addSweepCommand(CLI::App& app) {
                   "only the missing ones");
     cmd->add_flag("--images", args->images, "Also write each row's render (render-LEVEL-MODE.png)");
     bindFrameSettings(*cmd, args->frame);
-    return [args] { return run(*args); };
+    return [args, cmd] {
+        args->settingsCommand = cmd;
+        return run(*args);
+    };
 }
 
 }  // namespace paprsek

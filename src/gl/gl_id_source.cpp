@@ -3,11 +3,50 @@
 #include <glad/gl.h>
 
 #include <chrono>
+#include <cstdio>
 
 #include "core/error.h"
 #include "gl/shader.h"
 
 namespace paprsek {
+
+std::string glCodeText(unsigned code) {
+    const char* name = nullptr;
+    switch (code) {
+        case GL_INVALID_ENUM:
+            name = "GL_INVALID_ENUM";
+            break;
+        case GL_INVALID_VALUE:
+            name = "GL_INVALID_VALUE";
+            break;
+        case GL_INVALID_OPERATION:
+            name = "GL_INVALID_OPERATION";
+            break;
+        case GL_STACK_OVERFLOW:
+            name = "GL_STACK_OVERFLOW";
+            break;
+        case GL_STACK_UNDERFLOW:
+            name = "GL_STACK_UNDERFLOW";
+            break;
+        case GL_OUT_OF_MEMORY:
+            name = "GL_OUT_OF_MEMORY";
+            break;
+        case GL_INVALID_FRAMEBUFFER_OPERATION:
+            name = "GL_INVALID_FRAMEBUFFER_OPERATION";
+            break;
+        case GL_TIMEOUT_EXPIRED:
+            name = "GL_TIMEOUT_EXPIRED";
+            break;
+        case GL_WAIT_FAILED:
+            name = "GL_WAIT_FAILED";
+            break;
+        default:
+            break;
+    }
+    char hex[16];
+    std::snprintf(hex, sizeof hex, "0x%04X", code);
+    return name ? std::string(name) + " (" + hex + ")" : std::string(hex);
+}
 
 namespace {
 
@@ -223,7 +262,7 @@ void GlIdSource::submit(const Camera& camera, const ProxyPlan& plan) {
     // the draw, so there it is left to collect.
     if (readInSubmit_) readIntoPackBuffer(camera.width, camera.height);
     if (GLenum e = glGetError(); e != GL_NO_ERROR)
-        throw Error("GL: the ID pass failed (error 0x" + std::to_string(e) + ")");
+        throw Error("GL: the ID pass failed (" + glCodeText(e) + ")");
     fence_ = glFenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0);
     glFlush();
     passWidth_ = camera.width;
@@ -244,7 +283,7 @@ void GlIdSource::collect(IdBuffer& out) {
         waited = glClientWaitSync(fence, 0, GLuint64(1000000000));
     glDeleteSync(fence);
     if (waited != GL_ALREADY_SIGNALED && waited != GL_CONDITION_SATISFIED)
-        throw Error("GL: the ID pass did not finish (fence wait 0x" + std::to_string(waited) + ")");
+        throw Error("GL: the ID pass did not finish (fence wait " + glCodeText(waited) + ")");
     stats_.renderMs = stats_.submitMs + msSince(waitStart);
 
     auto readStart = Clock::now();
@@ -256,8 +295,7 @@ void GlIdSource::collect(IdBuffer& out) {
         GL_MAP_READ_BIT));
     if (!ids) {
         glBindBuffer(GL_PIXEL_PACK_BUFFER, 0);
-        throw Error("GL: the ID buffer could not be mapped (error 0x" +
-                    std::to_string(glGetError()) + ")");
+        throw Error("GL: the ID buffer could not be mapped (" + glCodeText(glGetError()) + ")");
     }
     // GL's row 0 is the bottom row; the ID buffer's is the top. Flipped here, once.
     out.width = w;

@@ -16,6 +16,10 @@
 
 namespace paprsek {
 
+// A GL error or sync status as its name and hexadecimal value, "GL_INVALID_OPERATION (0x0502)"
+// (an unknown one by its value alone), for the ID pass's messages.
+std::string glCodeText(unsigned code);
+
 class GlIdSource : public IdSource {
   public:
     // readInSubmit: the copy of the IDs into the pack buffer is queued in submit, behind the

@@ -1094,8 +1094,18 @@ TEST_F(Cli, SweepWritesCsvJsonPlotAndImagesAndResumes) {
                        path("sw"));
     EXPECT_EQ(other.exitCode, 1);
     EXPECT_EQ(lineCount(other.output), 1) << other.output;
-    EXPECT_NE(other.output.find("size=96x72"), std::string::npos) << other.output;
-    EXPECT_NE(other.output.find("not scene="), std::string::npos) << other.output;
+    EXPECT_NE(other.output.find("size=96x72, not size=64x48"), std::string::npos) << other.output;
+    // Any other setting the rows depend on is refused too, by name: the depth, the camera, an
+    // optimisation switch, the SIMD target.
+    for (const char* changed :
+         {"--depth 2", "--eye 0,3,-9", "--no-shadow-cache", "--simd scalar"}) {
+        Result r = run("sweep " + scene + " --size 96x72 --frames 1 --levels 20,1px --modes " +
+                       "id-raw,trace --resume -o " + path("sw") + " " + changed);
+        EXPECT_EQ(r.exitCode, 1) << changed << ": " << r.output;
+        EXPECT_EQ(lineCount(r.output), 1) << r.output;
+        const std::string key = std::string(changed).substr(2, std::string(changed).find(' ') - 2);
+        EXPECT_NE(r.output.find(", not " + key + "="), std::string::npos) << r.output;
+    }
     Result fewer =
         run("sweep " + scene + " --size 96x72 --frames 1 --levels 20,1px --modes id-raw,trace -o " +
             path("sw") + " --resume");

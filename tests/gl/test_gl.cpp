@@ -276,6 +276,16 @@ TEST(GlIdPass, EglAndOsMesaGiveIdenticalBuffersOnTheSameRenderer) {
     }
 }
 
+// The ID pass's GL errors and sync statuses are named and written in hexadecimal (they were
+// decimal numbers after "0x").
+TEST(GlIdPass, ErrorCodesAreNamedInHexadecimal) {
+    EXPECT_EQ(glCodeText(0x0502), "GL_INVALID_OPERATION (0x0502)");
+    EXPECT_EQ(glCodeText(0x0505), "GL_OUT_OF_MEMORY (0x0505)");
+    EXPECT_EQ(glCodeText(0x911B), "GL_TIMEOUT_EXPIRED (0x911B)");
+    EXPECT_EQ(glCodeText(0x911D), "GL_WAIT_FAILED (0x911D)");
+    EXPECT_EQ(glCodeText(0x1234), "0x1234");
+}
+
 TEST(GlIdPass, RowsComeBackTopFirst) {
     REQUIRE_GL(ctx, GlBackend::Auto);
     // One sphere in the upper half of the view: its IDs must be in the upper rows.
