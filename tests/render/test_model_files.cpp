@@ -152,17 +152,24 @@ TEST(ModelFiles, EveryFormatAssimpReadsIsAModelAndOtherNamesAreSaidToBeNeither) 
     }
 }
 
-// A vertex that is not finite is refused, naming the vertex and what it holds.
+// A vertex that is not finite (NaN, or a number past float's range) is refused, naming the
+// file, the vertex and what it holds.
 TEST(ModelFiles, ANonFiniteVertexIsRefusedByNumber) {
     const fs::path dir = test::tempDir("nan-vertex");
-    std::ofstream(dir / "n.obj") << "v 0 0 0\nv 1 0 0\nv nan 1 1\nf 1 2 3\n";
-    try {
-        loadSceneDesc((dir / "n.obj").string());
-        ADD_FAILURE() << "read";
-    } catch (const SceneError& e) {
-        const std::string what = e.what();
-        EXPECT_NE(what.find("a vertex is not finite: vertex 3 of mesh"), std::string::npos) << what;
-        EXPECT_NE(what.find("is (nan, 1, 1)"), std::string::npos) << what;
+    const std::pair<const char*, const char*> cases[] = {{"nan 1 1", "is (nan, 1, 1)"},
+                                                         {"1e39 1 1", "is (inf, 1, 1)"}};
+    for (const auto& [vertex, shown] : cases) {
+        std::ofstream(dir / "n.obj") << "v 0 0 0\nv 1 0 0\nv " << vertex << "\nf 1 2 3\n";
+        try {
+            loadSceneDesc((dir / "n.obj").string());
+            ADD_FAILURE() << "read " << vertex;
+        } catch (const SceneError& e) {
+            const std::string what = e.what();
+            EXPECT_NE(what.find("n.obj"), std::string::npos) << what;
+            EXPECT_NE(what.find("a vertex is not finite: vertex 3 of mesh"), std::string::npos)
+                << what;
+            EXPECT_NE(what.find(shown), std::string::npos) << what;
+        }
     }
 }
 
