@@ -285,15 +285,11 @@ void surfaceAt(const Ray& ray, const Hit& hit, bool wantUv, SurfacePoint& sp) {
                 po = s.center + s.radius * n;
             }
             error = gammaBound(6) * (maxAbs(s.center) + s.radius);
-            Vec3 nt = n;    // the normal in the textures' frame
             if (s.frame) {  // (then xf is the identity: po is the world point)
                 sp.objectPoint = s.frame->pointToObject(po);
                 framed = true;
-                nt = s.frame->vectorToObject(n);
-                const float lt = glm::length(nt);
-                if (lt > 0.0f) nt /= lt;
             }
-            if (wantUv) sp.uv = sphereUv(nt);
+            if (wantUv) sp.uv = sphereUv(s.frame ? textureFrameNormal(*s.frame, n) : n);
             break;
         }
         case ShapeKind::Plane: {

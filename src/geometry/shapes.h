@@ -274,11 +274,21 @@ Vec2 sphereUv(const Vec3& n);
 // The surface at a hit. Without `wantUv` a sphere's texture coordinates (two inverse
 // trigonometric calls) are left at zero: the tracer asks for them only where a texture reads them.
 // Written into `sp` (every field): a hot loop's array of points is filled in place.
+// (A sphere placed by a rotation takes its texture coordinates at textureFrameNormal(frame, n)
+// and its objectPoint at frame.pointToObject(p).)
 void surfaceAt(const Ray& ray, const Hit& hit, bool wantUv, SurfacePoint& sp);
 inline SurfacePoint surfaceAt(const Ray& ray, const Hit& hit, bool wantUv = true) {
     SurfacePoint sp;
     surfaceAt(ray, hit, wantUv, sp);
     return sp;
+}
+
+// A sphere's unit normal n in its textures' frame (Sphere::frame), made unit again.
+inline Vec3 textureFrameNormal(const Transform& frame, const Vec3& n) {
+    Vec3 nt = frame.vectorToObject(n);
+    const float lt = glm::length(nt);
+    if (lt > 0.0f) nt /= lt;
+    return nt;
 }
 
 // World bounds of a shape under a transform (planes: empty).

@@ -49,29 +49,31 @@ void SurfaceLanesKernel(SurfaceLanes& s, PhongLanes& p) {
         // Back on the surface, and the bound of the error left (surfaceAt): a sphere's c + r n,
         // within gamma(6) (|c|_inf + r); a plane's p - dist n for dist = dot(n, p) - w, within
         // gamma(8) (3 |p|_inf + |w|).
-        const V w = hn::MaskedLoad(plane, d, s.w + g);
-        const V dist = hn::Sub(ops::dot3(cx, cy, cz, px, py, pz), w);
-        const V sphereErr =
-            hn::Mul(hn::Set(d, gammaBound(6)),
-                    hn::Add(hn::Max(hn::Max(hn::Abs(cx), hn::Abs(cy)), hn::Abs(cz)), r));
-        const V planeErr = hn::Mul(
-            hn::Set(d, gammaBound(8)),
-            hn::Add(
-                hn::Mul(hn::Set(d, 3.0f), hn::Max(hn::Max(hn::Abs(px), hn::Abs(py)), hn::Abs(pz))),
-                hn::Abs(w)));
-        const V err = hn::IfThenElse(sphere, sphereErr, planeErr);
-        const V sx0 = hn::IfThenElse(unit, hn::Add(cx, hn::Mul(r, nx)),
-                                     hn::Sub(px, hn::Mul(dist, cx))),
-                sy0 = hn::IfThenElse(unit, hn::Add(cy, hn::Mul(r, ny)),
-                                     hn::Sub(py, hn::Mul(dist, cy))),
-                sz0 = hn::IfThenElse(unit, hn::Add(cz, hn::Mul(r, nz)),
-                                     hn::Sub(pz, hn::Mul(dist, cz)));
-        // (A sphere lane whose p is its centre keeps p.)
-        const V qpx = hn::IfThenElse(hn::AndNot(unit, sphere), px, sx0),
-                qpy = hn::IfThenElse(hn::AndNot(unit, sphere), py, sy0),
-                qpz = hn::IfThenElse(hn::AndNot(unit, sphere), pz, sz0);
+        // Each kind's part only where the group holds one (a tile on a sphere has no plane).
+        const bool groupSpheres = (s.spheres >> g) & group, groupPlanes = (s.planes >> g) & group;
+        V qpx = px, qpy = py, qpz = pz, err = zero;
+        if (groupSpheres) {  // (a sphere lane whose p is its centre keeps p)
+            qpx = hn::IfThenElse(unit, hn::Add(cx, hn::Mul(r, nx)), px);
+            qpy = hn::IfThenElse(unit, hn::Add(cy, hn::Mul(r, ny)), py);
+            qpz = hn::IfThenElse(unit, hn::Add(cz, hn::Mul(r, nz)), pz);
+            err = hn::Mul(hn::Set(d, gammaBound(6)),
+                          hn::Add(hn::Max(hn::Max(hn::Abs(cx), hn::Abs(cy)), hn::Abs(cz)), r));
+        }
+        if (groupPlanes) {
+            const V w = hn::MaskedLoad(plane, d, s.w + g);
+            const V dist = hn::Sub(ops::dot3(cx, cy, cz, px, py, pz), w);
+            const V planeErr =
+                hn::Mul(hn::Set(d, gammaBound(8)),
+                        hn::Add(hn::Mul(hn::Set(d, 3.0f),
+                                        hn::Max(hn::Max(hn::Abs(px), hn::Abs(py)), hn::Abs(pz))),
+                                hn::Abs(w)));
+            qpx = hn::IfThenElse(plane, hn::Sub(px, hn::Mul(dist, cx)), qpx);
+            qpy = hn::IfThenElse(plane, hn::Sub(py, hn::Mul(dist, cy)), qpy);
+            qpz = hn::IfThenElse(plane, hn::Sub(pz, hn::Mul(dist, cz)), qpz);
+            err = hn::IfThenElse(plane, planeErr, err);
+        }
         // A plane's coordinates: (dot(p, u), dot(p, v)) / scale.
-        if ((s.planes >> g) & group) {
+        if (groupPlanes) {
             const V scale =
                 hn::IfThenElse(plane, hn::MaskedLoad(plane, d, s.uvScale + g), hn::Set(d, 1.0f));
             const V u = hn::Div(

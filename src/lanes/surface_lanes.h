@@ -1,5 +1,6 @@
 // The surface at the hits of a packet over SIMD lanes, for the two shapes that fill the thesis's
-// scenes: world-space spheres and planes (no transform, no texture frame, no CSG flip). Lane for
+// scenes: world-space spheres and planes (no transform, no CSG flip; a sphere's texture frame is
+// the caller's, Tracer::shadeLanes's laneUv). Lane for
 // lane the operations of surfaceAt (geometry/shapes.h) in its order, with no fused multiply-add:
 // the point o + t d, the sphere's normal (p - c) / r made unit by its length, the point put back
 // on the surface (c + r n; a plane's p less its distance along the normal) with the bound of its

@@ -558,7 +558,6 @@ void Tracer::shadeLanes(const HitLanes& in, int depth, const float weight[], Sta
         const ShapeKind kind = shapeKind(leaf.shape);
         if (kind == ShapeKind::Sphere) {
             const Sphere& s = shapeAs<Sphere>(leaf.shape);
-            if (s.frame) return nullptr;
             sl.cx[k] = s.center.x, sl.cy[k] = s.center.y, sl.cz[k] = s.center.z;
             sl.r[k] = s.radius;
             return &sl.spheres;
@@ -632,10 +631,14 @@ void Tracer::shadeLanes(const HitLanes& in, int depth, const float weight[], Sta
         for (std::uint32_t m = laneSurfaces; m; m &= m - 1)
             material[__builtin_ctz(m)] = in.leaf[__builtin_ctz(m)]->material;
     }
-    // A kernel lane's texture coordinates, as surfaceAt gives them.
+    // A kernel lane's texture coordinates, as surfaceAt gives them (a sphere placed by a
+    // rotation reads them in its textures' frame).
     auto laneUv = [&](int k) {
         if (sl.planes >> k & 1u) return Vec2(sl.u[k], sl.v[k]);
-        return uvMaterial_[material[k]] ? sphereUv(Vec3(sl.nx[k], sl.ny[k], sl.nz[k])) : Vec2(0.0f);
+        if (!uvMaterial_[material[k]]) return Vec2(0.0f);
+        const Vec3 n(sl.nx[k], sl.ny[k], sl.nz[k]);
+        const Sphere& s = shapeAs<Sphere>(in.leaf[k]->shape);
+        return sphereUv(s.frame ? textureFrameNormal(*s.frame, n) : n);
     };
     // The point surfaceAt would give, from the kernel's lanes.
     auto point = [&](int k) -> const SurfacePoint& {
@@ -646,7 +649,9 @@ void Tracer::shadeLanes(const HitLanes& in, int depth, const float weight[], Sta
             s.pError = ph.perr[k];
             s.n = n;
             s.ng = n;
-            s.objectPoint = p;
+            const Sphere* sphere =
+                sl.spheres >> k & 1u ? &shapeAs<Sphere>(in.leaf[k]->shape) : nullptr;
+            s.objectPoint = sphere && sphere->frame ? sphere->frame->pointToObject(p) : p;
             s.tint = Rgb(1.0f);
             s.material = material[k];
             s.uv = laneUv(k);
