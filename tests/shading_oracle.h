@@ -328,12 +328,14 @@ inline PixelVerdict pixelVerdict(const Scene& scene, int width, int height, int 
 // A frame against the oracle: pixels judged, of them those whose colour (each channel clamped
 // to [0, 1]) is within `tolerance`, and the judged pixels by the kind of the leaf they show.
 struct ShadingTally {
-    std::size_t judged = 0, agree = 0, lit = 0, litAgree = 0;
+    std::size_t judged = 0, agree = 0, lit = 0, litAgree = 0, wrongObject = 0;
     std::size_t byKind[5] = {};
     std::size_t transformed = 0;  // judged pixels on a transformed leaf
     std::string first;            // the first pixel that disagrees
 };
-inline void tallyShading(const Scene& scene, const Image& img, double tolerance, ShadingTally& t) {
+// With `ids` (the frame's object IDs) the object each judged pixel shows is compared as well.
+inline void tallyShading(const Scene& scene, const Image& img, double tolerance, ShadingTally& t,
+                         const std::vector<ObjectId>* ids = nullptr) {
     const int w = img.width(), h = img.height();
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x) {
@@ -351,7 +353,12 @@ inline void tallyShading(const Scene& scene, const Image& img, double tolerance,
                                                    std::clamp(v.centre.color.g, 0.0, 1.0)),
                                           std::abs(std::clamp(double(got.b), 0.0, 1.0) -
                                                    std::clamp(v.centre.color.b, 0.0, 1.0))});
-            const bool ok = diff <= tolerance;
+            const ObjectId want =
+                v.centre.object < 0 ? kNoObject : objectIdFromIndex(std::uint32_t(v.centre.object));
+            const bool sameObject =
+                !ids || (*ids)[std::size_t(y) * std::size_t(w) + std::size_t(x)] == want;
+            t.wrongObject += !sameObject;
+            const bool ok = diff <= tolerance && sameObject;
             t.agree += ok;
             if (v.centre.lit) {
                 ++t.lit;

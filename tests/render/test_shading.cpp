@@ -156,16 +156,16 @@ TEST(Shading, TheTransformedEllipsoidShowsNoSpeckle) {
     for (bool packets : {true, false}) {
         const FrameBuffers b = renderTrace(scene, 320, 240, packets);
         ShadingTally t;
-        test::shading::tallyShading(*scene, b.color, kTolerance, t);
+        test::shading::tallyShading(*scene, b.color, kTolerance, t, &b.ids);
         EXPECT_GT(t.lit, 5000u);
         EXPECT_GE(double(t.litAgree), 0.999 * double(t.lit))
             << t.litAgree << " of " << t.lit << " lit pixels, first " << t.first;
     }
 }
 
-// Random scenes of every kind: every pixel the oracle judges (most of each image) has its
-// colour within 2/255, in the tracer's lanes and in its single rays; transformed shapes, meshes
-// and CSG are judged, not skipped.
+// Random scenes of every kind: every pixel the oracle judges (most of each image) shows the
+// oracle's object and has its colour within 2/255, in the tracer's lanes and in its single rays;
+// transformed shapes, meshes and CSG are judged, not skipped.
 TEST(Shading, RandomScenesOfEveryKindMatchTheOracleAtEveryJudgedPixel) {
     int scenes = 12;
     if (const char* env = std::getenv("PAPRSEK_SHADING_SCENES")) scenes = std::atoi(env);
@@ -177,13 +177,14 @@ TEST(Shading, RandomScenesOfEveryKindMatchTheOracleAtEveryJudgedPixel) {
         for (bool packets : {true, false}) {
             const FrameBuffers b = renderTrace(scene, w, h, packets);
             ShadingTally t;
-            test::shading::tallyShading(*scene, b.color, kTolerance, t);
+            test::shading::tallyShading(*scene, b.color, kTolerance, t, &b.ids);
             EXPECT_EQ(t.agree, t.judged)
                 << "scene " << k << (packets ? " (lanes)" : " (single rays)") << ": "
                 << t.judged - t.agree << " of " << t.judged << " judged pixels differ, first "
                 << t.first << "\n"
                 << text;
             EXPECT_GT(t.judged, std::size_t(w * h) / 2) << "scene " << k;
+            EXPECT_EQ(t.wrongObject, 0u) << "scene " << k;
             judged += t.judged;
             transformed += t.transformed;
             for (int i = 0; i < 5; ++i) byKind[i] += t.byKind[i];
