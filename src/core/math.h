@@ -87,6 +87,18 @@ inline float nextUp(float x) {
     return std::bit_cast<float>(std::bit_cast<std::uint32_t>(x) + 1u);
 }
 
+// A double rounded to float, past float's range to an infinity of its sign, as float arithmetic
+// would give (the plain conversion is undefined there): differences of far coordinates in double.
+inline float narrowToFloat(double d) {
+    if (std::abs(d) > double(std::numeric_limits<float>::max()))
+        return d > 0.0 ? std::numeric_limits<float>::infinity()
+                       : -std::numeric_limits<float>::infinity();
+    return float(d);
+}
+inline Vec3 narrowToFloat(const glm::dvec3& p) {
+    return Vec3(narrowToFloat(p.x), narrowToFloat(p.y), narrowToFloat(p.z));
+}
+
 inline float maxAbs(const Vec3& v) {
     return std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
 }

@@ -938,7 +938,8 @@ void expandObject(const ObjectDesc& o, ImportedModel model, SceneDesc& desc,
         ObjectDesc part = o;
         part.mesh = std::move(model.parts[i].mesh);
         if (o.mesh->shift != glm::dvec3(0.0))  // the scene's origin (SceneDesc::origin)
-            for (Vec3& v : part.mesh.make().vertices) v = Vec3(glm::dvec3(v) - o.mesh->shift);
+            for (Vec3& v : part.mesh.make().vertices)
+                v = narrowToFloat(glm::dvec3(v) - o.mesh->shift);
         const std::size_t m = model.parts[i].material;
         if (model.fileMaterial[m]) part.material = model.materials[m].name;
         if (model.parts.size() > 1)

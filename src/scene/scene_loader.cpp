@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
+#include <limits>
 #include <optional>
 #include <sstream>
 #include <string_view>
@@ -212,8 +213,8 @@ CameraDesc readCamera(const JsonValue& v, const glm::dvec3& origin) {
     CameraDesc c;
     c.loc = v.loc;
     c.given = true;
-    c.position = Vec3(f.dvec3("position", glm::dvec3(c.position)) - origin);
-    c.lookAt = Vec3(f.dvec3("look_at", glm::dvec3(c.lookAt)) - origin);
+    c.position = narrowToFloat(f.dvec3("position", glm::dvec3(c.position)) - origin);
+    c.lookAt = narrowToFloat(f.dvec3("look_at", glm::dvec3(c.lookAt)) - origin);
     c.up = f.vec3("up", c.up);
     if (const JsonValue* fov = f.get("fov")) {
         c.fovY = readNumber(*fov, "\"fov\"");
@@ -241,7 +242,7 @@ LightDesc readLight(const JsonValue& v, const glm::dvec3& origin) {
     Fields f(v, "light");
     LightDesc l;
     l.loc = v.loc;
-    l.position = Vec3(f.dvec3("position", glm::dvec3(l.position)) - origin);
+    l.position = narrowToFloat(f.dvec3("position", glm::dvec3(l.position)) - origin);
     if (!f.value().find("position")) fail(v, "light needs \"position\"");
     l.color = f.color("color", l.color);
     if (const JsonValue* i = f.get("intensity")) {
@@ -344,7 +345,7 @@ std::vector<Vec3> readPointList(const JsonValue& v, const std::string& what,
     expectKind(v, Kind::Array, what);
     std::vector<Vec3> out;
     for (const JsonValue& item : v.items)
-        out.push_back(Vec3(readDVec3(item, what + " item") - shift));
+        out.push_back(narrowToFloat(readDVec3(item, what + " item") - shift));
     return out;
 }
 
@@ -420,12 +421,14 @@ ObjectDesc readObject(const JsonValue& v, const std::string& baseDir, int depth,
         if (!rebase || !o.transform) return;
         TransformDesc& t = o.transform.make();
         const glm::dvec3 p = t.pivotGiven ? pivot : defaultPivot;
-        t.translate = Vec3(translate + p - shift);
+        t.translate = narrowToFloat(translate + p - shift);
         t.pivot = Vec3(0.0f);
         t.pivotGiven = true;
         own = p;
     };
-    auto place = [&](const glm::dvec3& point) { return rebase ? Vec3(point - own) : Vec3(point); };
+    auto place = [&](const glm::dvec3& point) {
+        return rebase ? narrowToFloat(point - own) : Vec3(point);
+    };
     if (type == "sphere") {
         o.type = ShapeKind::Sphere;
         const glm::dvec3 c = f.dvec3("center", glm::dvec3(o.center));
@@ -442,13 +445,14 @@ ObjectDesc readObject(const JsonValue& v, const std::string& baseDir, int depth,
         o.offset = f.number("offset", 0.0f);
         if (rebase) {
             const JsonValue* off = v.find("offset");
-            o.offset = float((off ? off->number : 0.0) - glm::dot(glm::dvec3(o.normal), own));
+            o.offset =
+                narrowToFloat((off ? off->number : 0.0) - glm::dot(glm::dvec3(o.normal), own));
         }
         if (const JsonValue* p = f.get("point")) {
             if (f.value().find("offset")) fail(*p, "give \"point\" or \"offset\", not both");
-            o.offset = rebase
-                           ? float(glm::dot(glm::dvec3(o.normal), readDVec3(*p, "\"point\"") - own))
-                           : glm::dot(o.normal, readVec3(*p, "\"point\""));
+            o.offset = rebase ? narrowToFloat(glm::dot(glm::dvec3(o.normal),
+                                                       readDVec3(*p, "\"point\"") - own))
+                              : glm::dot(o.normal, readVec3(*p, "\"point\""));
         }
         o.uvScale = f.positive("uv_scale", 1.0f);
     } else if (type == "box") {
@@ -461,8 +465,8 @@ ObjectDesc readObject(const JsonValue& v, const std::string& baseDir, int depth,
             placeFrame(cd);
             if (rebase) {
                 const glm::dvec3 half = 0.5 * readDVec3(*size, "\"size\"");
-                o.lo = Vec3(cd - half - own);
-                o.hi = Vec3(cd + half - own);
+                o.lo = narrowToFloat(cd - half - own);
+                o.hi = narrowToFloat(cd + half - own);
             } else {
                 Vec3 c = Vec3(cd);
                 o.lo = c - 0.5f * s;
