@@ -499,12 +499,19 @@ void Viewer::sceneKey(int k) {
             refineMax_ = refineMax_ > 0 ? 0 : args_.refine > 0 ? args_.refine : 64;
             break;
         case GLFW_KEY_C: {
+            // In the file's coordinates (SceneDesc::origin), to paste into the scene file.
             const CameraDesc& c = camera_;
-            std::printf(
-                "\"camera\": {\"position\": [%g, %g, %g], \"look_at\": [%g, %g, %g], \"up\": [%g, "
-                "%g, %g], \"fov\": %g}\n",
-                c.position.x, c.position.y, c.position.z, c.lookAt.x, c.lookAt.y, c.lookAt.z,
-                c.up.x, c.up.y, c.up.z, c.fovY);
+            const glm::dvec3 at = glm::dvec3(c.position) + base_->origin,
+                             look = glm::dvec3(c.lookAt) + base_->origin;
+            // (Far from the origin with every digit that matters; near it as floats print.)
+            const char* format =
+                base_->origin == glm::dvec3(0.0)
+                    ? "\"camera\": {\"position\": [%g, %g, %g], \"look_at\": [%g, %g, %g], "
+                      "\"up\": [%g, %g, %g], \"fov\": %g}\n"
+                    : "\"camera\": {\"position\": [%.9g, %.9g, %.9g], \"look_at\": [%.9g, %.9g, "
+                      "%.9g], \"up\": [%g, %g, %g], \"fov\": %g}\n";
+            std::printf(format, at.x, at.y, at.z, look.x, look.y, look.z, c.up.x, c.up.y, c.up.z,
+                        c.fovY);
             std::fflush(stdout);
             break;
         }

@@ -1899,6 +1899,18 @@ TEST_F(Cli, AFarSceneIsTracedRelativeToItsOriginAndSpokenOfInTheFilesCoordinates
     ASSERT_EQ(eye.exitCode, 0) << eye.output;
     EXPECT_NE(eye.output.find("position 19990,0,30003, look-at 20000,0,30003"), std::string::npos)
         << eye.output;
+    // The viewer's --state and its C key give the camera in the file's coordinates too.
+    const std::string state = path("far-state.json");
+    Result view = run("view " + scene + " --size 160x120 --frames 3 --script 'c' --state " + state,
+                      kXvfbPrefix);
+    ASSERT_EQ(view.exitCode, 0) << view.output;
+    EXPECT_NE(view.output.find("\"camera\": {\"position\": [20000, 0, 29995], \"look_at\": "
+                               "[20000, 0, 30003]"),
+              std::string::npos)
+        << view.output;
+    const nlohmann::json j = nlohmann::json::parse(std::ifstream(state), nullptr, false);
+    ASSERT_FALSE(j.is_discarded());
+    EXPECT_EQ(j["camera"]["position"], nlohmann::json::array({20000.0, 0.0, 29995.0}));
     const Rgba8Image img = readImage8(path("side.png"));
     const std::size_t centre = (std::size_t(24) * 64 + 32) * 4;
     EXPECT_GT(int(img.bytes[centre]) + img.bytes[centre + 1] + img.bytes[centre + 2], 30)
