@@ -67,6 +67,12 @@ add_subdirectory(fuzz)
 add_test(NAME install COMMAND ${PROJECT_SOURCE_DIR}/tests/install/test_install.sh ${PROJECT_BINARY_DIR})
 set_tests_properties(install PROPERTIES TIMEOUT 300)
 
+# Every code identifier that docs/architecture.md quotes exists in the code (tests/docs; Python
+# is required by the top-level build, for glad).
+add_test(NAME doc_identifiers
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/identifiers.py
+                 ${PROJECT_SOURCE_DIR})
+
 # Formatting is part of the suite: every source matches .clang-format.
 find_program(PAPRSEK_CLANG_FORMAT clang-format)
 if(PAPRSEK_CLANG_FORMAT)
