@@ -130,7 +130,7 @@ constexpr float gammaBound(int n) {
 // The one place where secondary rays leave a surface. surfaceAt puts a hit point on its surface
 // and bounds its error (SurfacePoint::pError, per axis); the new ray starts beyond that bound
 // along the geometric normal, to the side it travels into, so that its own surface lies behind
-// it (docs/architecture.md, "Where a secondary ray starts"). The distance is
+// it (docs/architecture.md, "Rays leaving surfaces"). The distance is
 //   eps = kSpawnMargin (pError + u |p|_inf),
 // the second term the rounding of p + eps ng itself, and kSpawnMargin = 4 > 2 sqrt(3) leaves the
 // origin at least sqrt(3) (pError + u |p|_inf) from the surface along ng with any error vector

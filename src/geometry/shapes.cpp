@@ -254,7 +254,7 @@ Vec2 sphereUv(const Vec3& n) {
 }
 
 // surfaceAt puts the point back on its surface in object space and bounds what is left of its
-// error there (docs/architecture.md, "Where a secondary ray starts"):
+// error there (docs/architecture.md, "Rays leaving surfaces"):
 // - a sphere: c + r n for the unit normal n of (p - c) / r. However far p was from the surface,
 //   this is on it up to n's rounding (|n| = 1 within 3u, r n within 4u r) and the sum's
 //   (u |c + r n|): per axis within gamma(6) (|c|_inf + r).

@@ -98,10 +98,7 @@ glm::dvec3 readDVec3(const JsonValue& v, const std::string& what) {
 }
 
 Vec3 readVec3(const JsonValue& v, const std::string& what) {
-    if (v.kind != Kind::Array || v.items.size() != 3)
-        fail(v, what + " must be an array of 3 numbers");
-    return Vec3(readNumber(v.items[0], what), readNumber(v.items[1], what),
-                readNumber(v.items[2], what));
+    return Vec3(readDVec3(v, what));
 }
 
 Rgb readColor(const JsonValue& v, const std::string& what) {
@@ -338,10 +335,9 @@ std::vector<Vec3> readVec3List(const JsonValue& v, const std::string& what) {
     return out;
 }
 
-// Positions less `shift`, subtracted in double (none: each as readVec3 reads it).
+// Positions less `shift`, subtracted in double (with none, each as readVec3 reads it).
 std::vector<Vec3> readPointList(const JsonValue& v, const std::string& what,
                                 const glm::dvec3& shift) {
-    if (shift == glm::dvec3(0.0)) return readVec3List(v, what);
     expectKind(v, Kind::Array, what);
     std::vector<Vec3> out;
     for (const JsonValue& item : v.items)
@@ -426,9 +422,8 @@ ObjectDesc readObject(const JsonValue& v, const std::string& baseDir, int depth,
         t.pivotGiven = true;
         own = p;
     };
-    auto place = [&](const glm::dvec3& point) {
-        return rebase ? narrowToFloat(point - own) : Vec3(point);
-    };
+    // (Without a shift, own is 0 and this is the point as readVec3 reads it.)
+    auto place = [&](const glm::dvec3& point) { return narrowToFloat(point - own); };
     if (type == "sphere") {
         o.type = ShapeKind::Sphere;
         const glm::dvec3 c = f.dvec3("center", glm::dvec3(o.center));
@@ -491,7 +486,7 @@ ObjectDesc readObject(const JsonValue& v, const std::string& baseDir, int depth,
         placeFrame(glm::dvec3(0.0));
         if (const JsonValue* file = f.get("file")) {
             MeshDesc& mesh = o.mesh.make();
-            if (rebase) mesh.shift = own;
+            mesh.shift = own;
             mesh.file = resolvePath(baseDir, readString(*file, "\"file\""));
             mesh.fileLoc = file->loc;
             if (const JsonValue* up = f.get("up")) {
@@ -502,7 +497,7 @@ ObjectDesc readObject(const JsonValue& v, const std::string& baseDir, int depth,
             f.allow({"vertices", "triangles", "normals", "uvs", "colors"});
             if (v.find("vertices")) fail(*file, "give \"file\" or \"vertices\", not both");
         } else {
-            readInlineMesh(f, o.mesh.make(), rebase ? own : glm::dvec3(0.0));
+            readInlineMesh(f, o.mesh.make(), own);
         }
     } else if (type == "csg") {
         o.type = ShapeKind::Csg;
@@ -522,7 +517,7 @@ ObjectDesc readObject(const JsonValue& v, const std::string& baseDir, int depth,
         expectKind(kids, Kind::Array, "\"children\"");
         if (kids.items.size() < 2) fail(kids, "a CSG node needs at least 2 children");
         for (const JsonValue& k : kids.items) {
-            ObjectDesc child = readObject(k, baseDir, depth + 1, rebase ? own : glm::dvec3(0.0));
+            ObjectDesc child = readObject(k, baseDir, depth + 1, own);
             if (child.type == ShapeKind::Plane)
                 fail(k, "a plane is unbounded and cannot be a CSG child");
             o.children.push_back(std::move(child));
@@ -553,6 +548,7 @@ namespace {
 // error anywhere wins, as it does on the careful path).
 struct StreamedObjects {
     bool used = false;
+    glm::dvec3 origin{0.0};  // the scene's origin as the members before "objects" give it
     std::vector<ObjectDesc> objects;
     std::optional<SceneError> error;
 };
@@ -579,9 +575,9 @@ glm::dvec3 sceneOrigin(const JsonValue& root) {
     return 64.0 * glm::round(p / 64.0);
 }
 
-// Thrown by readScene when the fast path streamed the objects of a scene that needs an origin
-// (they were read before the camera was known): it is read again, carefully.
-struct FarScene {};
+// Thrown by readScene when the fast path streamed the objects at another origin than the whole
+// file gives (its camera comes after them): the file is read again, carefully.
+struct OtherOrigin {};
 
 SceneDesc readScene(const JsonValue& root, const std::string& file, const std::string& baseDir,
                     StreamedObjects* streamed) {
@@ -591,7 +587,7 @@ SceneDesc readScene(const JsonValue& root, const std::string& file, const std::s
     s.loc = root.loc;
     s.lightsLoc = root.loc;
     s.origin = sceneOrigin(root);
-    if (streamed && streamed->used && s.origin != glm::dvec3(0.0)) throw FarScene{};
+    if (streamed && streamed->used && s.origin != streamed->origin) throw OtherOrigin{};
     if (const JsonValue* c = f.get("camera")) s.camera = readCamera(*c, s.origin);
     s.background = f.color("background", s.background);
     s.ambient = f.color("ambient", s.ambient);
@@ -651,10 +647,14 @@ SceneDesc parseSceneDesc(std::string_view text, std::size_t readable, const std:
                          const std::string& baseDir) {
     StreamedObjects streamed;
     std::optional<Prefault> prefault;  // gone (joined) before `streamed`
+    JsonValue root;  // filled as the fast path reads; the members before "objects" at begin
     JsonArrayStream stream;
     stream.key = "objects";
     stream.begin = [&](std::size_t count) {
         streamed.used = true;
+        // The origin from the camera or the lights read so far: where the camera comes after the
+        // objects, readScene finds another and the file is read again.
+        streamed.origin = sceneOrigin(root);
         streamed.objects.reserve(count);
         adviseHugePages(streamed.objects);
         // The descriptions' pages (224 bytes an object) faulted in on the other core while
@@ -664,18 +664,17 @@ SceneDesc parseSceneDesc(std::string_view text, std::size_t readable, const std:
     stream.element = [&](const JsonValue& v) {
         if (streamed.error) return;
         try {
-            streamed.objects.push_back(readObject(v, baseDir, 0, glm::dvec3(0.0)));
+            streamed.objects.push_back(readObject(v, baseDir, 0, streamed.origin));
         } catch (const SceneError& e) {
             streamed.error = e;
         }
     };
-    JsonValue root;
     if (parseJsonFast(text, readable, file, root, &stream)) {
         try {
             return readScene(root, file, baseDir, &streamed);
-        } catch (const FarScene&) {
-            // A scene far from the origin whose objects streamed before its camera: read again
-            // with the origin known (once per load; the careful parse keeps the whole tree).
+        } catch (const OtherOrigin&) {
+            // A scene far from the origin whose objects came before its camera: read again with
+            // the origin known (the careful parse keeps the whole tree).
         }
     }
     prefault.reset();

@@ -218,6 +218,37 @@ TEST(SceneLoader, StreamedObjectsReportErrorsInTheOrderOfTheWholeFileRead) {
               "s.json:1:33 duplicate key \"type\"");
 }
 
+// A far scene is read relative to its camera's origin whether the camera comes before its
+// objects (the fast path streams them at that origin) or after them (read again, carefully):
+// the same origin and the same coordinates; near the origin nothing moves.
+TEST(SceneLoader, AFarSceneReadsAtItsOriginInEitherOrderOfItsMembers) {
+    const std::string camera =
+        R"("camera": {"position": [20000, 1, 29990], "look_at": [20000, 1, 30003]})";
+    const std::string rest = R"("lights": [{"position": [20003, 5, 29994]}],
+        "objects": [{"type": "sphere", "center": [20000.25, 1, 30003], "radius": 1},
+                    {"type": "box", "center": [19998, 0, 30001], "size": [1, 2, 3],
+                     "transform": {"rotate": [0, 30, 0]}},
+                    {"type": "plane", "normal": [0, 1, 0], "offset": -1}])";
+    const SceneDesc first = parseSceneDesc("{" + camera + ", " + rest + "}", "a.json", "");
+    const SceneDesc last = parseSceneDesc("{" + rest + ", " + camera + "}", "b.json", "");
+    EXPECT_EQ(first.origin, glm::dvec3(20032.0, 0.0, 30016.0));
+    EXPECT_EQ(last.origin, first.origin);
+    EXPECT_EQ(first.camera.position, Vec3(-32.0f, 1.0f, -26.0f));
+    ASSERT_EQ(last.objects.size(), 3u);
+    EXPECT_EQ(first.objects[0].center, Vec3(-31.75f, 1.0f, -13.0f));
+    EXPECT_EQ(last.objects[0].center, first.objects[0].center);
+    EXPECT_EQ(last.objects[1].transform->translate, first.objects[1].transform->translate);
+    EXPECT_EQ(first.objects[1].transform->translate, Vec3(-34.0f, 0.0f, -15.0f));
+    EXPECT_EQ(last.objects[2].offset, first.objects[2].offset);
+    EXPECT_EQ(first.objects[2].offset, -1.0f);
+    const SceneDesc near = parseSceneDesc(
+        R"({"camera": {"position": [0, 1, -9]}, "lights": [{"position": [3, 5, -6]}],
+            "objects": [{"type": "sphere", "center": [0.1, 0.2, 0.3], "radius": 1}]})",
+        "c.json", "");
+    EXPECT_EQ(near.origin, glm::dvec3(0.0));
+    EXPECT_EQ(near.objects[0].center, Vec3(0.1f, 0.2f, 0.3f));
+}
+
 TEST(SceneLoader, UnreadableFileIsAnErrorNotACrash) {
     EXPECT_THROW(loadSceneDesc("/nonexistent/scene.json"), Error);
     EXPECT_THROW(loadSceneDesc(test::sourcePath("assets")), Error);
