@@ -75,6 +75,9 @@ add_library(paprsek_core STATIC
     src/geometry/transform.cpp
     src/geometry/bvh.cpp
     src/geometry/shapes.cpp
+    src/geometry/sphere.cpp
+    src/geometry/plane.cpp
+    src/geometry/box.cpp
     src/geometry/csg.cpp
     src/geometry/mesh.cpp
     src/scene/json_value.cpp

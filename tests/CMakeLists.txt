@@ -73,6 +73,14 @@ add_test(NAME doc_identifiers
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/identifiers.py
                  ${PROJECT_SOURCE_DIR})
 
+# The house rules: at most 12 shape type tests outside src/geometry, no source over 800 lines,
+# no function over 150 (80 in src/apps) (tests/house/house_rules.py); and the shape dispatch is
+# checked by the compiler: leaving one kind out of a kernel, visitor or switch fails to compile
+# (tests/house/shape_dispatch.sh).
+add_test(NAME shape_dispatch
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/house/shape_dispatch.sh ${CMAKE_CXX_COMPILER}
+                 ${PROJECT_SOURCE_DIR})
+
 # Formatting is part of the suite: every source matches .clang-format.
 find_program(PAPRSEK_CLANG_FORMAT clang-format)
 if(PAPRSEK_CLANG_FORMAT)

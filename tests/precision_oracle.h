@@ -13,6 +13,7 @@
 #include "core/rng.h"
 #include "frame/frame_renderer.h"
 #include "geometry/mesh.h"
+#include "geometry/shapes.h"
 
 namespace paprsek::test {
 

@@ -16,6 +16,7 @@
 #include "frame/frame_renderer.h"
 #include "geometry/csg.h"
 #include "geometry/mesh.h"
+#include "geometry/shapes.h"
 #include "precision_oracle.h"
 #include "scene/scene.h"
 

@@ -201,8 +201,7 @@ SquareVerdict FrameRenderer::uniformSquare(const GridSquare& sq,
         // keys agree across it) and texture coordinates without a seam. A plane's uv is
         // linear across any square; other shapes' charts wrap or change (a sphere's u goes
         // from 1 to 0), seen as a jump of more than half the texture.
-        const bool plane = std::holds_alternative<Plane>(
-            scene_->objects[indexFromObjectId(a.pixel.id)].prim.shape);
+        const bool plane = worldForm(scene_->objects[indexFromObjectId(a.pixel.id)].prim).plane;
         // What a refracted ray sees moves across the square as no linear term does (the split
         // keeps it as one colour, its textures unread), nor would it in a smaller square.
         if (scene_->materials[a.split.material].transparency > 0.0f) return SquareVerdict::Whole;
@@ -292,7 +291,7 @@ struct ConvexRegion {
 // of the four blocked points).
 bool FrameRenderer::shadowBetween(const GridSquare& sq, const GridSample* const c[4]) const {
     const std::uint32_t object = indexFromObjectId(c[0]->pixel.id);
-    const Plane* own = std::get_if<Plane>(&scene_->objects[object].prim.shape);
+    const Plane* own = worldForm(scene_->objects[object].prim).plane;
     if (!own) return false;
     const std::uint64_t lit = c[0]->split.lights;
     const Camera& camera = tracer_.camera();
@@ -340,8 +339,8 @@ bool FrameRenderer::shadowBetween(const GridSquare& sq, const GridSample* const 
         for (std::uint32_t plane : scene_->planes) {
             if (plane == object) continue;
             const Primitive& other = scene_->objects[plane].prim;
-            const Plane* pl = std::get_if<Plane>(&other.shape);
-            if (!pl || !other.worldFromObject.isIdentity()) return true;  // not bounded here
+            const Plane* pl = worldForm(other).plane;
+            if (!pl) return true;  // not bounded here
             // A plane cuts the pyramid where its corners do not all lie on one side.
             int below = glm::dot(pl->normal, l) < pl->offset;
             for (const Vec3& q : p) below += glm::dot(pl->normal, q) < pl->offset;
@@ -359,9 +358,7 @@ bool FrameRenderer::shadowBetween(const GridSquare& sq, const GridSample* const 
         const bool covered = scene_->bvh.search(enter, leftFirst, [&](std::uint32_t k) {
             const std::uint32_t index = scene_->bounded[k];
             const Primitive& o = scene_->objects[index].prim;
-            const ShapeKind kind = shapeKind(o.shape);
-            if ((kind != ShapeKind::Sphere && kind != ShapeKind::Box) || !mayMeetObject(r, index))
-                return false;
+            if (!convexSolid(o) || !mayMeetObject(r, index)) return false;
             TestCounter counter;
             for (const Vec3& q : p) {
                 const Vec3 d = l - q;

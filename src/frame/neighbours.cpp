@@ -29,7 +29,8 @@ bool straddles(const Plane& p, const Aabb& b, float m) {
     }
     return lo <= m && hi >= -m;
 }
-// A world-space sphere, axis-aligned box or plane, for the convex-pair tests.
+// A world-space sphere, axis-aligned box or plane, for the convex-pair tests (each kind's
+// worldForm says whether it has such a form; WorldForm::convex).
 struct Convex {
     enum Kind { None, Sphere, Box, Plane } kind = None;
     Vec3 c{0.0f};
@@ -40,28 +41,17 @@ struct Convex {
 
 Convex convex(const Primitive& p) {
     Convex c;
-    if (!p.worldFromObject.isIdentity()) return c;
-    switch (shapeKind(p.shape)) {
-        case ShapeKind::Sphere: {
-            const paprsek::Sphere& s = shapeAs<paprsek::Sphere>(p.shape);
-            c.kind = Convex::Sphere;
-            c.c = s.center;
-            c.r = s.radius;
-            break;
-        }
-        case ShapeKind::Box: {
-            const paprsek::Box& b = shapeAs<paprsek::Box>(p.shape);
-            c.kind = Convex::Box;
-            c.box = Aabb{b.lo, b.hi};
-            break;
-        }
-        case ShapeKind::Plane:
-            c.kind = Convex::Plane;
-            c.plane = shapeAs<paprsek::Plane>(p.shape);
-            break;
-        case ShapeKind::Mesh:  // not convex in general
-        case ShapeKind::Csg:
-            break;
+    const WorldForm f = worldForm(p);
+    if (f.sphere) {
+        c.kind = Convex::Sphere;
+        c.c = f.sphere->center;
+        c.r = f.sphere->radius;
+    } else if (f.box) {
+        c.kind = Convex::Box;
+        c.box = Aabb{f.box->lo, f.box->hi};
+    } else if (f.plane) {
+        c.kind = Convex::Plane;
+        c.plane = *f.plane;
     }
     return c;
 }
@@ -109,18 +99,24 @@ bool interiorsMayOverlap(const Primitive& a, const Primitive& b) {
 }
 
 Aabb neighbourBox(const Primitive& prim, ProxyFit fit) {
-    if (const Csg* c = std::get_if<Csg>(&prim.shape)) {
-        Aabb b = prim.bounds;
-        b.extend(neighbourBox(*c->a, fit));
-        b.extend(neighbourBox(*c->b, fit));
-        return b;
-    }
+    // How far each kind's proxy reaches beyond its bounds (proxy_plan.cpp draws them).
     Aabb b = prim.bounds;
-    if (fit == ProxyFit::Circumscribed && std::holds_alternative<Sphere>(prim.shape)) {
-        // The coarsest circumscribed icosphere reaches 1/0.7947 - 1 = 0.259 radii beyond.
-        float r = 0.5f * maxAbs(b.extent());
-        b = widen(b, 0.26f * r);
-    }
+    visitShape(prim.shape, Overloaded{
+                               [&](const Sphere&) {
+                                   // The coarsest circumscribed icosphere reaches 1/0.7947 - 1 =
+                                   // 0.259 radii beyond; an inscribed one stays inside.
+                                   if (fit != ProxyFit::Circumscribed) return;
+                                   const float r = 0.5f * maxAbs(b.extent());
+                                   b = widen(b, 0.26f * r);
+                               },
+                               [](const Plane&) {},  // the fan lies in the plane
+                               [](const Box&) {},    // the cube is the box
+                               [](const Mesh&) {},   // the triangles themselves
+                               [&](const Csg& c) {   // its children's proxies
+                                   b.extend(neighbourBox(*c.a, fit));
+                                   b.extend(neighbourBox(*c.b, fit));
+                               },
+                           });
     return b;
 }
 
@@ -148,9 +144,7 @@ NeighbourLists buildNeighbours(const Scene& scene, ProxyFit fit, float margin) {
         return fit == ProxyFit::Circumscribed ||
                interiorsMayOverlap(scene.objects[a].prim, scene.objects[b].prim);
     };
-    auto planeOf = [&](std::uint32_t p) -> const Plane& {
-        return *std::get_if<Plane>(&scene.objects[p].prim.shape);
-    };
+    auto planeOf = [&](std::uint32_t p) -> const Plane& { return scene.plane(p); };
     // One object's list, sorted and without repeats: a bounded object's overlapping bounded
     // objects and the planes through its box; a plane's objects through it and the planes it
     // meets (or runs beside within the margin).

@@ -63,7 +63,7 @@ bool PrimaryResolver::doubt(std::uint32_t object, const Ray& ray, const Hit& hit
     });
     for (std::uint32_t pl : scene_.planes) {
         if (found) break;
-        const Plane& plane = shapeAs<Plane>(scene_.objects[pl].prim.shape);
+        const Plane& plane = scene_.plane(pl);
         if (pl != object && std::abs(glm::dot(plane.normal, p) - plane.offset) <= m)
             found = tracer_.intersectPrimary(pl, ray, nearer, other, counter);
     }
@@ -195,7 +195,7 @@ std::uint32_t PrimaryResolver::doubtLanes(std::uint32_t object, const Tracer::Pa
     }
     for (std::uint32_t pl : scene_.planes) {
         if (pl == object) continue;
-        const Plane& plane = shapeAs<Plane>(scene_.objects[pl].prim.shape);
+        const Plane& plane = scene_.plane(pl);
         const Vec3 n = plane.normal;
         std::uint32_t close = 0;
         for (int k = 0; k < kLanes; ++k)  // glm::dot's sum, (x + y) + z

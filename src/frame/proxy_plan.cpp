@@ -47,53 +47,52 @@ class Planner {
     // Planning only (the errors, no parts), or drawing too.
     bool dry = false;
 
+    // Each kind's proxy: its silhouette error in pixels (0: exact).
     float add(const Primitive& p, ObjectId id) {
-        switch (shapeKind(p.shape)) {
-            case ShapeKind::Sphere:
-                return addSphere(p, shapeAs<Sphere>(p.shape), id);
-            case ShapeKind::Plane: {
-                const Plane& pl = shapeAs<Plane>(p.shape);
-                Vec3 centre = camera_.position -
-                              (glm::dot(pl.normal, camera_.position) - pl.offset) * pl.normal;
-                // The fan's unit is the scene's size; its rings reach 2^40 of them.
-                float s = std::max(scene_.scale, glm::length(camera_.position - centre));
-                Mat4 m(1.0f);
-                m[0] = glm::vec4(pl.uAxis * s, 0.0f);
-                m[1] = glm::vec4(pl.normal, 0.0f);
-                m[2] = glm::vec4(pl.vAxis * s, 0.0f);
-                m[3] = glm::vec4(centre, 1.0f);
-                push(ProxyPart::Kind::Plane, m, id, planeFanTriangles());
-                return 0.0f;
-            }
-            case ShapeKind::Box: {
-                const Box& b = shapeAs<Box>(p.shape);
-                push(ProxyPart::Kind::Cube,
-                     toMat4(p.worldFromObject) * translateScale(0.5f * (b.lo + b.hi), b.hi - b.lo),
-                     id, 12);
-                return 0.0f;
-            }
-            case ShapeKind::Mesh: {
-                const MeshData& m = *shapeAs<Mesh>(p.shape).data;
-                ProxyPart part;
-                part.kind = ProxyPart::Kind::Mesh;
-                part.mesh = &m;
-                part.id = id;
-                keep(part, m.triangleCount());
-                return 0.0f;
-            }
-            case ShapeKind::Csg: {
-                // A union is covered by all its children; an intersection or difference lies
-                // inside its first child, whose proxy stands for it.
-                const Csg& c = shapeAs<Csg>(p.shape);
-                float e = add(*c.a, id);
-                if (c.op == CsgOp::Union) e = std::max(e, add(*c.b, id));
-                return e;
-            }
-        }
-        return 0.0f;
+        return visitShape(p.shape, Overloaded{
+                                       [&](const Sphere& s) { return addSphere(p, s, id); },
+                                       [&](const Plane& pl) { return addPlane(pl, id); },
+                                       [&](const Box& b) { return addBox(p, b, id); },
+                                       [&](const Mesh& m) { return addMesh(*m.data, id); },
+                                       [&](const Csg& c) { return addCsg(c, id); },
+                                   });
     }
 
   private:
+    float addPlane(const Plane& pl, ObjectId id) {
+        Vec3 centre =
+            camera_.position - (glm::dot(pl.normal, camera_.position) - pl.offset) * pl.normal;
+        // The fan's unit is the scene's size; its rings reach 2^40 of them.
+        float s = std::max(scene_.scale, glm::length(camera_.position - centre));
+        Mat4 m(1.0f);
+        m[0] = glm::vec4(pl.uAxis * s, 0.0f);
+        m[1] = glm::vec4(pl.normal, 0.0f);
+        m[2] = glm::vec4(pl.vAxis * s, 0.0f);
+        m[3] = glm::vec4(centre, 1.0f);
+        push(ProxyPart::Kind::Plane, m, id, planeFanTriangles());
+        return 0.0f;
+    }
+    float addBox(const Primitive& p, const Box& b, ObjectId id) {
+        push(ProxyPart::Kind::Cube,
+             toMat4(p.worldFromObject) * translateScale(0.5f * (b.lo + b.hi), b.hi - b.lo), id, 12);
+        return 0.0f;
+    }
+    float addMesh(const MeshData& m, ObjectId id) {
+        ProxyPart part;
+        part.kind = ProxyPart::Kind::Mesh;
+        part.mesh = &m;
+        part.id = id;
+        keep(part, m.triangleCount());
+        return 0.0f;
+    }
+    float addCsg(const Csg& c, ObjectId id) {
+        // A union is covered by all its children; an intersection or difference lies inside its
+        // first child, whose proxy stands for it.
+        float e = add(*c.a, id);
+        if (c.op == CsgOp::Union) e = std::max(e, add(*c.b, id));
+        return e;
+    }
+
     void keep(const ProxyPart& part, std::size_t triangles) {
         if (dry) return;
         plan_.parts.push_back(part);
@@ -186,7 +185,7 @@ bool tooNear(const Camera& cam, const Aabb& b, float nearPlane) {
 // Whether a plane passes within twice the near plane of the eye.
 bool anyPlaneTooNear(const Scene& scene, const Camera& cam, float nearPlane) {
     for (std::uint32_t i : scene.planes) {
-        const Plane& pl = *std::get_if<Plane>(&scene.objects[i].prim.shape);
+        const Plane& pl = scene.plane(i);
         if (std::abs(glm::dot(pl.normal, cam.position) - pl.offset) < 2.0f * nearPlane) return true;
     }
     return false;

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "geometry/shapes.h"
+
 namespace paprsek {
 
 namespace {

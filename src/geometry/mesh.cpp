@@ -91,4 +91,136 @@ bool intersectTriangle(const Vec3& p0, const Vec3& p1, const Vec3& p2, const Ray
     return true;
 }
 
+namespace {
+
+// Triangle `tri` of a mesh against a ray.
+bool hitTriangle(const MeshData& m, std::uint32_t tri, const Ray& ray, const Interval& iv, float& t,
+                 float& b1, float& b2) {
+    const std::uint32_t* ix = &m.indices[3 * size_t(tri)];
+    return intersectTriangle(m.positions[ix[0]], m.positions[ix[1]], m.positions[ix[2]], ray, iv, t,
+                             b1, b2);
+}
+
+}  // namespace
+
+bool intersectMesh(const MeshData& m, const Primitive* self, const Ray& ray, const Interval& iv,
+                   Hit& hit, TestCounter& counter) {
+    Interval range = iv;
+    bool found = false;
+    m.bvh.traverse(ray, range, [&](std::uint32_t tri, Interval& r) {
+        ++counter.tests;
+        float t, b1, b2;
+        if (hitTriangle(m, tri, ray, r, t, b1, b2)) {
+            r.tMax = t;
+            hit = Hit{t, self, tri, b1, b2, false};
+            found = true;
+        }
+        return false;
+    });
+    return found;
+}
+
+bool occludedMesh(const MeshData& m, const Ray& ray, const Interval& iv, TestCounter& counter) {
+    Interval range = iv;
+    bool found = false;
+    m.bvh.traverse(ray, range, [&](std::uint32_t tri, Interval& r) {
+        ++counter.tests;
+        float t, b1, b2;
+        found = hitTriangle(m, tri, ray, r, t, b1, b2);
+        return found;
+    });
+    return found;
+}
+
+bool meshSpans(const MeshData& m, const Primitive* self, const Ray& ray, SpanList& out,
+               TestCounter& counter) {
+    // The nearest crossings from out.from on, kept sorted as the BVH finds them in any order;
+    // `cut` is the nearest one that did not fit (the list is exact before it).
+    constexpr int kMaxCrossings = 2 * kMaxSpans;
+    Hit crossings[kMaxCrossings];
+    int n = 0;
+    float cut = kInfinity;
+    // Before out.from only the last crossing matters: the ray is inside after it if it enters.
+    float lastBefore = -kInfinity;
+    bool insideAtFrom = false;
+    auto entering = [&](std::uint32_t tri) {
+        const std::uint32_t* ix = &m.indices[3 * size_t(tri)];
+        const Vec3 ng = glm::cross(m.positions[ix[1]] - m.positions[ix[0]],
+                                   m.positions[ix[2]] - m.positions[ix[0]]);
+        return glm::dot(ng, ray.dir) < 0.0f;
+    };
+    Interval all{-kInfinity, kInfinity};
+    m.bvh.traverse(ray, all, [&](std::uint32_t tri, Interval& r) {
+        ++counter.tests;
+        float t, b1, b2;
+        if (!hitTriangle(m, tri, ray, r, t, b1, b2)) return false;
+        if (t < out.from) {
+            if (t > lastBefore) lastBefore = t, insideAtFrom = entering(tri);
+            return false;
+        }
+        if (t >= cut) return false;
+        const Hit h{t, self, tri, b1, b2, false};
+        if (n == kMaxCrossings) {
+            if (t >= crossings[n - 1].t) {
+                cut = t;
+                return false;
+            }
+            cut = crossings[--n].t;  // the farthest kept makes room
+        }
+        int i = n++;
+        for (; i > 0 && crossings[i - 1].t > t; --i) crossings[i] = crossings[i - 1];
+        crossings[i] = h;
+        return false;
+    });
+    bool inside = insideAtFrom;
+    Span current;
+    current.enter = Hit{out.from, nullptr, 0, 0.0f, 0.0f, false};  // the window's start
+    for (int i = 0; i < n; ++i) {
+        const bool in = entering(crossings[i].triangle);
+        if (in && !inside) {
+            current.enter = crossings[i];
+            inside = true;
+        } else if (!in && inside) {
+            current.exit = crossings[i];
+            inside = false;
+            out.push(current);
+        }
+    }
+    if (cut < kInfinity) {
+        // Inside where the kept crossings end: the span is open at the cut.
+        if (inside) {
+            current.exit = Hit{cut, nullptr, 0, 0.0f, 0.0f, false};
+            out.push(current);
+        }
+        out.validTo = std::min(out.validTo, cut);
+    }
+    return out.complete();
+}
+
+void surfaceInObject(const Mesh& mesh, const Hit& hit, bool, ObjectSurface& out) {
+    const MeshData& m = *mesh.data;
+    const std::uint32_t* ix = &m.indices[3 * size_t(hit.triangle)];
+    const float b0 = 1.0f - hit.b1 - hit.b2;
+    const Vec3 &p0 = m.positions[ix[0]], &p1 = m.positions[ix[1]], &p2 = m.positions[ix[2]];
+    out.ng = glm::normalize(glm::cross(p1 - p0, p2 - p0));
+    out.n = out.ng;
+    out.po = b0 * p0 + hit.b1 * p1 + hit.b2 * p2;
+    out.error = m.spawnError[hit.triangle];
+    if (!m.normals.empty()) {
+        const Vec3 sn =
+            b0 * m.normals[ix[0]] + hit.b1 * m.normals[ix[1]] + hit.b2 * m.normals[ix[2]];
+        const float len = glm::length(sn);
+        if (len > 0.0f) out.n = sn / len;
+    }
+    if (!m.colors.empty())
+        out.tint = b0 * m.colors[ix[0]] + hit.b1 * m.colors[ix[1]] + hit.b2 * m.colors[ix[2]];
+    if (!m.uvs.empty()) {
+        out.uv = b0 * m.uvs[ix[0]] + hit.b1 * m.uvs[ix[1]] + hit.b2 * m.uvs[ix[2]];
+    } else {
+        const Vec3 e = glm::max(m.bounds.extent(), Vec3(1e-20f));
+        out.uv = Vec2((out.po[m.uAxis] - m.bounds.lo[m.uAxis]) / e[m.uAxis],
+                      (out.po[m.vAxis] - m.bounds.lo[m.vAxis]) / e[m.vAxis]);
+    }
+}
+
 }  // namespace paprsek

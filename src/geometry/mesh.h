@@ -1,13 +1,16 @@
 // Triangle meshes: world-space triangles (the object's transform is baked in when the scene is
-// built), optional vertex normals and texture coordinates, and a BVH over the triangles.
+// built), optional vertex normals and texture coordinates, and a BVH over the triangles; the
+// mesh kind's kernels, surface point and spawn-error bound.
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "core/math.h"
 #include "core/rgb.h"
 #include "geometry/bvh.h"
+#include "geometry/hit.h"
 
 namespace paprsek {
 
@@ -43,5 +46,49 @@ void orientToNormals(MeshData& m);
 // Möller–Trumbore; returns t and barycentrics.
 bool intersectTriangle(const Vec3& p0, const Vec3& p1, const Vec3& p2, const Ray& ray,
                        const Interval& iv, float& t, float& b1, float& b2);
+
+// The shape: a mesh's data, shared by the primitives that show it.
+struct Mesh {
+    std::shared_ptr<const MeshData> data;
+};
+
+// Closest hit of the mesh's triangles within iv (through its BVH).
+bool intersectMesh(const MeshData& mesh, const Primitive* self, const Ray& ray, const Interval& iv,
+                   Hit& hit, TestCounter& counter);
+// Any hit of a mesh within iv (stops at the first triangle found).
+bool occludedMesh(const MeshData& mesh, const Ray& ray, const Interval& iv, TestCounter& counter);
+// Spans of a closed mesh: crossings sorted along the line; entering where the ray runs against
+// the outward normal.
+bool meshSpans(const MeshData& mesh, const Primitive* self, const Ray& ray, SpanList& out,
+               TestCounter& counter);
+
+// The kind's kernels. A mesh is in world space (its transform baked in).
+inline bool intersectShape(const Mesh& m, const Placed& at, const Ray& ray, const Interval& iv,
+                           Hit& hit, TestCounter& counter) {
+    return intersectMesh(*m.data, at.self, ray, iv, hit, counter);
+}
+inline bool occludedShape(const Mesh& m, const Placed&, const Ray& ray, const Interval& iv,
+                          TestCounter& counter) {
+    return occludedMesh(*m.data, ray, iv, counter);
+}
+inline bool shapeSpans(const Mesh& m, const Placed& at, const Ray& ray, SpanList& out,
+                       TestCounter& counter) {
+    return meshSpans(*m.data, at.self, ray, out, counter);
+}
+// po is b0 p0 + b1 p1 + b2 p2, within MeshData::spawnError's bound for the triangle; normals,
+// uvs and vertex colours interpolated (planar uvs from the bounds without a file's own).
+void surfaceInObject(const Mesh& m, const Hit& hit, bool wantUv, ObjectSurface& out);
+inline Aabb worldBounds(const Mesh& m, const Transform& xf) {
+    return xf.boundsToWorld(m.data->bounds);
+}
+// Not convex in general.
+inline bool convexSolid(const Mesh&) {
+    return false;
+}
+inline WorldForm worldForm(const Mesh& m, const Transform& worldFromObject) {
+    WorldForm f;
+    if (worldFromObject.isIdentity()) f.mesh = m.data.get();
+    return f;
+}
 
 }  // namespace paprsek

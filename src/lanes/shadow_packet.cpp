@@ -434,11 +434,8 @@ ShadowScene::ShadowScene(const Scene& s)
       planes(s.planes.size(), glm::vec4(0.0f)),
       planeLanes(s.planes.size(), 0) {
     for (size_t i = 0; i < s.objects.size(); ++i) {
-        const Primitive& p = s.objects[i].prim;
-        if (shapeKind(p.shape) == ShapeKind::Sphere && p.worldFromObject.isIdentity()) {
-            const Sphere& sp = shapeAs<Sphere>(p.shape);
-            spheres[i] = glm::vec4(sp.center, sp.radius);
-        }
+        if (const Sphere* sp = worldForm(s.objects[i].prim).sphere)
+            spheres[i] = glm::vec4(sp->center, sp->radius);
     }
     const std::vector<std::uint32_t>& indices = s.bvh.indices();
     leafObjects.resize(indices.size());
@@ -448,10 +445,8 @@ ShadowScene::ShadowScene(const Scene& s)
         leafSpheres[j] = spheres[leafObjects[j]];
     }
     for (size_t i = 0; i < s.planes.size(); ++i) {
-        const Primitive& p = s.objects[s.planes[i]].prim;
-        if (shapeKind(p.shape) == ShapeKind::Plane && p.worldFromObject.isIdentity()) {
-            const Plane& pl = shapeAs<Plane>(p.shape);
-            planes[i] = glm::vec4(pl.normal, pl.offset);
+        if (const Plane* pl = worldForm(s.objects[s.planes[i]].prim).plane) {
+            planes[i] = glm::vec4(pl->normal, pl->offset);
             planeLanes[i] = 1;
         }
     }

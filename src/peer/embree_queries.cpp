@@ -6,6 +6,7 @@
 
 #include "core/error.h"
 #include "geometry/mesh.h"
+#include "geometry/shapes.h"
 
 namespace paprsek {
 
@@ -30,11 +31,11 @@ EmbreeQueries::EmbreeQueries(const Scene& scene) : scene_(scene) {
     std::vector<std::uint32_t> spheres;
     for (std::uint32_t i = 0; i < scene.objects.size(); ++i) {
         const Primitive& p = scene.objects[i].prim;
-        if (std::holds_alternative<Sphere>(p.shape) && p.worldFromObject.isIdentity()) {
+        const WorldForm f = worldForm(p);
+        if (f.sphere) {
             spheres.push_back(i);
-        } else if (const Mesh* m = std::get_if<Mesh>(&p.shape);
-                   m && p.worldFromObject.isIdentity()) {
-            const MeshData& d = *m->data;
+        } else if (f.mesh) {
+            const MeshData& d = *f.mesh;
             RTCGeometry g = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
             auto* v = static_cast<float*>(
                 rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
@@ -59,7 +60,7 @@ EmbreeQueries::EmbreeQueries(const Scene& scene) : scene_(scene) {
         auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(
             g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, 4 * sizeof(float), spheres.size()));
         for (size_t k = 0; k < spheres.size(); ++k) {
-            const Sphere& s = std::get<Sphere>(scene.objects[spheres[k]].prim.shape);
+            const Sphere& s = *worldForm(scene.objects[spheres[k]].prim).sphere;
             v[4 * k] = s.center.x;
             v[4 * k + 1] = s.center.y;
             v[4 * k + 2] = s.center.z;

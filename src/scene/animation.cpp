@@ -6,9 +6,8 @@ namespace paprsek {
 
 SceneAnimation::SceneAnimation(const Scene& base) {
     for (std::uint32_t i = 0; i < base.objects.size(); ++i) {
-        const Primitive& p = base.objects[i].prim;
-        const Sphere* s = std::get_if<Sphere>(&p.shape);
-        if (!s || s->frame || !p.worldFromObject.isIdentity()) continue;
+        const Sphere* s = worldForm(base.objects[i].prim).sphere;
+        if (!s || s->frame) continue;
         // A fixed, well-spread phase per object (the golden angle).
         movers_.push_back(Mover{i, s->center, s->radius, 2.39996323f * float(i)});
     }

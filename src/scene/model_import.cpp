@@ -921,8 +921,7 @@ void mergeInto(ObjectDesc& o, const std::string& path, SceneDesc& desc) {
 
 void importChildren(ObjectDesc& o, SceneDesc& desc) {
     for (ObjectDesc& c : o.children) {
-        if (c.type == ShapeKind::Mesh && c.mesh && !c.mesh->file.empty())
-            mergeInto(c, c.mesh->file, desc);
+        if (const std::string* file = c.modelFile()) mergeInto(c, *file, desc);
         importChildren(c, desc);
     }
 }
@@ -1000,13 +999,13 @@ ImportedModel importModel(const std::string& path, const SourceLoc& at,
 void importModelObjects(SceneDesc& desc) {
     bool any = false;
     for (const ObjectDesc& o : desc.objects)
-        if (o.type == ShapeKind::Mesh || o.type == ShapeKind::Csg) any = true;
+        if (o.mesh || !o.children.empty()) any = true;  // a mesh or a CSG node
     if (!any) return;  // a million spheres: nothing to look at twice
     std::vector<ObjectDesc> objects;
     objects.reserve(desc.objects.size());
     for (ObjectDesc& o : desc.objects) {
         importChildren(o, desc);
-        if (o.type != ShapeKind::Mesh || !o.mesh || o.mesh->file.empty()) {
+        if (!o.modelFile()) {
             objects.push_back(std::move(o));
             continue;
         }

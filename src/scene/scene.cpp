@@ -95,62 +95,43 @@ class Builder {
     }
 
     Primitive makePrimitive(const ObjectDesc& d, const Transform& parent, std::uint32_t material) {
-        Vec3 pivot(0.0f);
-        if (d.type == ShapeKind::Sphere) pivot = d.center;
-        if (d.type == ShapeKind::Box) pivot = 0.5f * (d.lo + d.hi);
-        // Without a transform of its own an object is where its parent puts it: the product
-        // with the identity is the parent itself, bit for bit, without its four matrices.
-        const Transform world = d.transform ? parent * d.transform->toTransform(pivot) : parent;
         Primitive p;
         p.material = materialIndex(d.material, material);
-        float s = 1.0f;
+        // Without a transform of its own an object is where its parent puts it: the product
+        // with the identity is the parent itself, bit for bit, without its four matrices. A
+        // sphere or box turns about its centre unless the file names a pivot.
+        auto world = [&](const Vec3& pivot) {
+            return d.transform ? parent * d.transform->toTransform(pivot) : parent;
+        };
+        // A sphere, plane or box of the file's object space, placed by its kind (placeShape).
+        auto place = [&](const auto& objectSpace, const Vec3& pivot) {
+            std::decay_t<decltype(objectSpace)> placed;
+            placeShape(objectSpace, world(pivot), placed, p.worldFromObject);
+            p.shape = std::move(placed);
+        };
         switch (d.type) {
             case ShapeKind::Sphere:
-                if (world.isTranslateUniformScale(&s)) {
-                    // Exact: a translated, uniformly scaled sphere is a world-space sphere.
-                    p.shape = Sphere{world.pointToWorld(d.center), d.radius * s};
-                } else if (world.isSimilarity(&s)) {
-                    // Rotated too: a world-space sphere whose textures keep the rotation.
-                    p.shape = Sphere{world.pointToWorld(d.center), d.radius * s,
-                                     std::make_shared<const Transform>(world)};
-                } else {
-                    p.shape = Sphere{d.center, d.radius};
-                    p.worldFromObject = world;
-                }
+                place(Sphere{d.center, d.radius}, d.center);
                 break;
             case ShapeKind::Plane: {
-                Vec3 n = world.normalToWorld(d.normal);
-                Vec3 onPlane = world.pointToWorld(d.normal * d.offset);
                 Plane pl;
-                pl.normal = n;
-                pl.offset = glm::dot(n, onPlane);
-                Vec3 helper = std::abs(n.y) < 0.9f ? Vec3(0, 1, 0) : Vec3(0, 0, 1);
-                pl.uAxis = glm::normalize(glm::cross(helper, n));
-                pl.vAxis = glm::cross(n, pl.uAxis);
+                pl.normal = d.normal;
+                pl.offset = d.offset;
                 pl.uvScale = d.uvScale;
-                p.shape = pl;
+                place(pl, Vec3(0.0f));
                 break;
             }
-            case ShapeKind::Box: {
-                const Mat3& m = world.linear();
-                bool diagonal = m[0][1] == 0 && m[0][2] == 0 && m[1][0] == 0 && m[1][2] == 0 &&
-                                m[2][0] == 0 && m[2][1] == 0 && m[0][0] > 0 && m[1][1] > 0 &&
-                                m[2][2] > 0;
-                if (diagonal)
-                    p.shape = Box{world.pointToWorld(d.lo), world.pointToWorld(d.hi)};
-                else {
-                    p.shape = Box{d.lo, d.hi};
-                    p.worldFromObject = world;
-                }
+            case ShapeKind::Box:
+                place(Box{d.lo, d.hi}, 0.5f * (d.lo + d.hi));
                 break;
-            }
             case ShapeKind::Mesh:
-                p.shape = Mesh{makeMesh(*d.mesh, world)};
+                p.shape = Mesh{makeMesh(*d.mesh, world(Vec3(0.0f)))};
                 break;
             case ShapeKind::Csg: {
+                const Transform w = world(Vec3(0.0f));
                 auto child = [&](size_t i) {
                     return std::make_shared<const Primitive>(
-                        makePrimitive(d.children[i], world, p.material));
+                        makePrimitive(d.children[i], w, p.material));
                 };
                 Csg node{d.op, child(0), child(1)};
                 for (size_t i = 2; i < d.children.size(); ++i) {
@@ -309,22 +290,6 @@ std::string pointText(const Vec3& p) {
     return buf;
 }
 
-const char* typeName(ShapeKind t) {
-    switch (t) {
-        case ShapeKind::Sphere:
-            return "sphere";
-        case ShapeKind::Plane:
-            return "plane";
-        case ShapeKind::Box:
-            return "box";
-        case ShapeKind::Mesh:
-            return "mesh";
-        case ShapeKind::Csg:
-            return "CSG object";
-    }
-    return "object";
-}
-
 }  // namespace
 
 void checkRenderable(const SceneDesc& desc, const Scene& scene) {
@@ -354,7 +319,7 @@ void checkRenderable(const SceneDesc& desc, const Scene& scene) {
         const float reach = std::max(maxAbs(p.bounds.lo), maxAbs(p.bounds.hi));
         if (!(reach <= kReach)) {
             const ObjectDesc& o = desc.objects[i];
-            throw SceneError(o.loc, tooFar("the " + std::string(typeName(o.type)) +
+            throw SceneError(o.loc, tooFar("the " + std::string(shapeKindName(o.type)) +
                                                (o.name.empty() ? "" : " \"" + o.name + "\""),
                                            reach));
         }
@@ -369,7 +334,7 @@ void checkRenderable(const SceneDesc& desc, const Scene& scene) {
     const float margin = 1e-5f * scene.scale;
     for (size_t i = 0; i < scene.objects.size(); ++i) {
         const Primitive& p = scene.objects[i].prim;
-        if (!p.bounded() || std::holds_alternative<Mesh>(p.shape) || p.bounds.empty()) continue;
+        if (!p.bounded() || worldForm(p).mesh || p.bounds.empty()) continue;
         if (glm::any(glm::lessThan(eye, p.bounds.lo)) ||
             glm::any(glm::greaterThan(eye, p.bounds.hi)))
             continue;
@@ -381,7 +346,7 @@ void checkRenderable(const SceneDesc& desc, const Scene& scene) {
             if (list.items[k].enter.t < -margin && list.items[k].exit.t > margin) {
                 const ObjectDesc& o = desc.objects[i];
                 throw SceneError(where, "the camera at " + pointText(eye) + " is inside the " +
-                                            typeName(o.type) +
+                                            shapeKindName(o.type) +
                                             (o.name.empty() ? "" : " \"" + o.name + "\"") + " at " +
                                             o.loc.str() + "; move it outside");
             }

@@ -69,6 +69,10 @@ struct Scene {
         return Camera::fromDesc(cameraDesc, width, height);
     }
     Camera camera() const { return camera(cameraDesc.width, cameraDesc.height); }
+    // The plane an entry of `planes` names (every unbounded object is a world-space plane).
+    const Plane& plane(std::uint32_t object) const {
+        return *worldForm(objects[object].prim).plane;
+    }
 };
 
 // Throws SceneError (with the file location) when a texture or OBJ file cannot be read.

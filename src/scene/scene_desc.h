@@ -151,6 +151,10 @@ struct ObjectDesc {
     Part<MeshDesc> mesh;
     std::vector<ObjectDesc> children;  // csg
     SourceLoc loc;
+    // The model file a mesh object names (nullptr: none, or not a mesh).
+    const std::string* modelFile() const {
+        return mesh && !mesh->file.empty() ? &mesh->file : nullptr;
+    }
 };
 
 struct SceneDesc {

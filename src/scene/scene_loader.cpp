@@ -518,8 +518,9 @@ ObjectDesc readObject(const JsonValue& v, const std::string& baseDir, int depth,
         if (kids.items.size() < 2) fail(kids, "a CSG node needs at least 2 children");
         for (const JsonValue& k : kids.items) {
             ObjectDesc child = readObject(k, baseDir, depth + 1, own);
-            if (child.type == ShapeKind::Plane)
-                fail(k, "a plane is unbounded and cannot be a CSG child");
+            if (!shapeKindBounded(child.type))
+                fail(k, std::string("a ") + shapeKindName(child.type) +
+                            " is unbounded and cannot be a CSG child");
             o.children.push_back(std::move(child));
         }
     } else {

@@ -116,8 +116,8 @@ OccluderLists::OccluderLists(const Scene& scene, std::uint32_t most)
     for (const SceneObject& o : scene.objects) {
         // A world-space sphere is its own ball; anything else, the ball around its box.
         const Primitive& p = o.prim;
-        if (shapeKind(p.shape) == ShapeKind::Sphere && p.worldFromObject.isIdentity()) {
-            const Sphere& sp = shapeAs<Sphere>(p.shape);
+        if (const Sphere* s = worldForm(p).sphere) {
+            const Sphere& sp = *s;
             balls.objects.push_back(Ball{glm::dvec3(sp.center), double(sp.radius) + margin});
         } else {
             balls.objects.push_back(ballOf(p.bounds, margin));

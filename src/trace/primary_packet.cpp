@@ -73,12 +73,12 @@ std::uint32_t Tracer::intersectPrimaryLanes(std::uint32_t object, const PacketRa
         for (int k = 0; k < kLanes; ++k) tm[k] = lanes >> k & 1u ? tMax[k] : 0.0f;
         counter.tests += std::uint64_t(__builtin_popcount(lanes));
         const glm::vec4& kc = primaryConstants_[object];
-        if (primaryRadius_[object] >= 0.0f)
+        const WorldForm f = worldForm(scene_.objects[object].prim);
+        if (f.sphere)
             return primarySphereLanes(Vec3(kc), kc.w, primaryRadius_[object], rays.dx, rays.dy,
                                       rays.dz, tm, t) &
                    lanes;
-        const Plane& pl = shapeAs<Plane>(scene_.objects[object].prim.shape);
-        return primaryPlaneLanes(pl.normal, kc.w, rays.dx, rays.dy, rays.dz, tm, t) & lanes;
+        return primaryPlaneLanes(f.plane->normal, kc.w, rays.dx, rays.dy, rays.dz, tm, t) & lanes;
     }
     std::uint32_t out = 0;
     for (std::uint32_t m = lanes; m; m &= m - 1) {
@@ -151,10 +151,10 @@ void Tracer::primaryPlanes(const PacketRays& pr, std::uint32_t activeLanes, Prim
     const std::uint64_t rayCount = std::uint64_t(__builtin_popcount(activeLanes));
     for (std::uint32_t p : scene_.planes) {
         const Primitive& prim = scene_.objects[p].prim;
-        if (prim.worldFromObject.isIdentity()) {
+        if (const Plane* pl = worldForm(prim).plane) {
             // intersectPrimary's plane form, over lanes.
-            primaryPlaneTake(shapeAs<Plane>(prim.shape).normal, primaryConstants_[p].w, pr.dx,
-                             pr.dy, pr.dz, objectIdFromIndex(p), best);
+            primaryPlaneTake(pl->normal, primaryConstants_[p].w, pr.dx, pr.dy, pr.dz,
+                             objectIdFromIndex(p), best);
             counter.tests += rayCount;
             continue;
         }

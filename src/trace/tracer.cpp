@@ -35,10 +35,8 @@ Tracer::Tracer(const Scene& scene, const TraceOptions& options)
     makeLightPlanes();
     distanceHit_.assign(scene.objects.size(), 0);
     for (size_t i = 0; i < scene.objects.size(); ++i) {
-        const Primitive& p = scene.objects[i].prim;
-        const ShapeKind k = shapeKind(p.shape);
-        distanceHit_[i] =
-            p.worldFromObject.isIdentity() && (k == ShapeKind::Sphere || k == ShapeKind::Plane);
+        const WorldForm f = worldForm(scene.objects[i].prim);
+        distanceHit_[i] = f.sphere || f.plane;
     }
     for (const Material& m : scene.materials)
         uvMaterial_.push_back(options.textures && uvTexture(m.texture) ? 1 : 0);
@@ -48,13 +46,12 @@ Tracer::Tracer(const Scene& scene, const TraceOptions& options)
 void Tracer::setCamera(const Camera& camera) {
     camera_ = camera;
     for (size_t i = 0; i < scene_.objects.size(); ++i) {
-        const Primitive& p = scene_.objects[i].prim;
-        if (!p.worldFromObject.isIdentity()) continue;
-        if (const Sphere* s = std::get_if<Sphere>(&p.shape)) {
+        const WorldForm f = worldForm(scene_.objects[i].prim);
+        if (const Sphere* s = f.sphere) {
             Vec3 oc = camera.position - s->center;
             primaryConstants_[i] = glm::vec4(oc, sphereConstant(oc, s->radius));
             primaryRadius_[i] = s->radius;
-        } else if (const Plane* pl = std::get_if<Plane>(&p.shape)) {
+        } else if (const Plane* pl = f.plane) {
             primaryConstants_[i] =
                 glm::vec4(0.0f, 0.0f, 0.0f, pl->offset - glm::dot(pl->normal, camera.position));
         }
@@ -184,9 +181,10 @@ bool Tracer::closestHit(const Ray& ray, Interval iv, Hit& hit, std::uint32_t& ob
 bool Tracer::intersectPrimary(std::uint32_t object, const Ray& ray, const Interval& iv, Hit& hit,
                               TestCounter& counter) const {
     const Primitive& p = scene_.objects[object].prim;
-    if (p.worldFromObject.isIdentity()) {
+    if (distanceHit_[object]) {
         // The thesis's primary-ray form; the per-frame parts are looked up or recomputed.
-        if (const Sphere* s = std::get_if<Sphere>(&p.shape)) {
+        const WorldForm f = worldForm(p);
+        if (const Sphere* s = f.sphere) {
             ++counter.tests;
             const glm::vec4& k = primaryConstants_[object];
             Vec3 oc = options_.cameraSpace ? Vec3(k) : ray.origin - s->center;
@@ -196,7 +194,7 @@ bool Tracer::intersectPrimary(std::uint32_t object, const Ray& ray, const Interv
             hit = Hit{t, &p, 0, 0.0f, 0.0f, false};
             return true;
         }
-        if (const Plane* pl = std::get_if<Plane>(&p.shape)) {
+        if (const Plane* pl = f.plane) {
             ++counter.tests;
             float num = options_.precompute ? primaryConstants_[object].w
                                             : pl->offset - glm::dot(pl->normal, ray.origin);
@@ -554,16 +552,16 @@ void Tracer::shadeLanes(const HitLanes& in, int depth, const float weight[], Sta
     // Lane k's shape, if the kernel takes it (a world-space sphere or plane, not seen from
     // inside): its fields written, the bit of its kind returned.
     auto laneShape = [&](int k, const Primitive& leaf, bool flip) -> std::uint32_t* {
-        if (flip || !leaf.worldFromObject.isIdentity()) return nullptr;
-        const ShapeKind kind = shapeKind(leaf.shape);
-        if (kind == ShapeKind::Sphere) {
-            const Sphere& s = shapeAs<Sphere>(leaf.shape);
+        if (flip) return nullptr;
+        const WorldForm f = worldForm(leaf);
+        if (f.sphere) {
+            const Sphere& s = *f.sphere;
             sl.cx[k] = s.center.x, sl.cy[k] = s.center.y, sl.cz[k] = s.center.z;
             sl.r[k] = s.radius;
             return &sl.spheres;
         }
-        if (kind != ShapeKind::Plane) return nullptr;
-        const Plane& pl = shapeAs<Plane>(leaf.shape);
+        if (!f.plane) return nullptr;
+        const Plane& pl = *f.plane;
         sl.cx[k] = pl.normal.x, sl.cy[k] = pl.normal.y, sl.cz[k] = pl.normal.z;
         sl.ux[k] = pl.uAxis.x, sl.uy[k] = pl.uAxis.y, sl.uz[k] = pl.uAxis.z;
         sl.vx[k] = pl.vAxis.x, sl.vy[k] = pl.vAxis.y, sl.vz[k] = pl.vAxis.z;
@@ -637,8 +635,7 @@ void Tracer::shadeLanes(const HitLanes& in, int depth, const float weight[], Sta
         if (sl.planes >> k & 1u) return Vec2(sl.u[k], sl.v[k]);
         if (!uvMaterial_[material[k]]) return Vec2(0.0f);
         const Vec3 n(sl.nx[k], sl.ny[k], sl.nz[k]);
-        const Sphere& s = shapeAs<Sphere>(in.leaf[k]->shape);
-        return sphereUv(s.frame ? textureFrameNormal(*s.frame, n) : n);
+        return sphereUvAt(*worldForm(*in.leaf[k]).sphere, n);
     };
     // The point surfaceAt would give, from the kernel's lanes.
     auto point = [&](int k) -> const SurfacePoint& {
@@ -649,8 +646,7 @@ void Tracer::shadeLanes(const HitLanes& in, int depth, const float weight[], Sta
             s.pError = ph.perr[k];
             s.n = n;
             s.ng = n;
-            const Sphere* sphere =
-                sl.spheres >> k & 1u ? &shapeAs<Sphere>(in.leaf[k]->shape) : nullptr;
+            const Sphere* sphere = sl.spheres >> k & 1u ? worldForm(*in.leaf[k]).sphere : nullptr;
             s.objectPoint = sphere && sphere->frame ? sphere->frame->pointToObject(p) : p;
             s.tint = Rgb(1.0f);
             s.material = material[k];

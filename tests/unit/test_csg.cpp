@@ -9,6 +9,7 @@
 #include "core/rng.h"
 #include "geometry/csg.h"
 #include "geometry/mesh.h"
+#include "geometry/shapes.h"
 
 namespace paprsek {
 namespace {

@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "geometry/mesh.h"
+#include "geometry/shapes.h"
 #include "scene/glb_check.h"
 #include "scene/ply_check.h"
 #include "test_util.h"
