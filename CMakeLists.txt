@@ -91,6 +91,9 @@ add_library(paprsek_core STATIC
     src/scene/animation.cpp
     src/scene/scene_watch.cpp
     src/trace/tracer.cpp
+    src/trace/shadow.cpp
+    src/trace/shade.cpp
+    src/trace/shade_lanes.cpp
     src/trace/primary_packet.cpp
     src/trace/occluder_lists.cpp
     src/lanes/simd.cpp

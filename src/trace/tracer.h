@@ -337,6 +337,15 @@ class Tracer {
     // shading normal.
     void shadeLanes(const HitLanes& in, int depth, const float weight[], State& st, Vec3 normal[],
                     Rgb color[], std::uint64_t key[] = nullptr, ShadeSplit split[] = nullptr) const;
+    // shadeLanes's phases (trace/shade_lanes.cpp), over one packet's LaneShading: the surface
+    // points (the kernel's lanes and the others), the materials and texels, the lights with their
+    // shadow packets and Phong, and the secondary rays as the next level's packets.
+    struct LaneShading;
+    void laneSurfaces(LaneShading& ls) const;
+    void laneMaterials(LaneShading& ls) const;
+    void laneLights(LaneShading& ls, State& st, Rgb color[]) const;
+    void laneSecondaries(LaneShading& ls, int depth, const float weight[], State& st, Rgb color[],
+                         std::uint64_t key[], ShadeSplit split[]) const;
     // A probe's lanes after the direct light: the light key mixed into each lane's key and, with
     // `split`, shadeSurface's split terms from the lanes' light directions.
     void probeLanes(const PhongLanes& ph, const HitLanes& in, const SurfacePoint sp[],
