@@ -83,6 +83,8 @@ add_library(paprsek_core STATIC
     src/scene/json_value.cpp
     src/scene/scene_loader.cpp
     src/scene/model_import.cpp
+    src/scene/model_files.cpp
+    src/scene/model_reader.cpp
     src/scene/glb_check.cpp
     src/scene/off_check.cpp
     src/scene/ply_check.cpp
@@ -193,6 +195,10 @@ add_executable(paprsek
     src/apps/info_cmd.cpp
     src/apps/generate_cmd.cpp
     src/apps/view_cmd.cpp
+    src/apps/viewer/input.cpp
+    src/apps/viewer/display.cpp
+    src/apps/viewer/refine.cpp
+    src/apps/viewer/state.cpp
     src/apps/app_util.cpp
     src/apps/help_formatter.cpp
     src/apps/sweep_cmd.cpp

@@ -77,6 +77,9 @@ add_test(NAME doc_identifiers
 # no function over 150 (80 in src/apps) (tests/house/house_rules.py); and the shape dispatch is
 # checked by the compiler: leaving one kind out of a kernel, visitor or switch fails to compile
 # (tests/house/shape_dispatch.sh).
+add_test(NAME house_rules
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/house/house_rules.py
+                 ${PROJECT_SOURCE_DIR})
 add_test(NAME shape_dispatch
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/house/shape_dispatch.sh ${CMAKE_CXX_COMPILER}
                  ${PROJECT_SOURCE_DIR})

@@ -126,6 +126,15 @@ Config named(std::string name) {
     return c;
 }
 
+// The timed frames of one row: each frame's time and its phases, the rays traced and the time
+// spent tracing them; record() gives the row's medians and ray rates.
+struct FrameSamples {
+    std::vector<double> total, id, trace, present;
+    RayStats rays;
+    double traceSum = 0.0;
+    Record record() const;
+};
+
 class Bench {
   public:
     Bench(const BenchArgs& args, const FrameSetup& base, GlContext* context)
@@ -228,6 +237,25 @@ double Bench::shadowRays(FramePipeline& pipeline, const Config& c, const EmbreeQ
     return std::chrono::duration<double, std::milli>(Clock::now() - p0).count();
 }
 
+Record FrameSamples::record() const {
+    Record r;
+    r.frames = int(total.size());
+    r.totalMs = median(total);
+    r.minMs = total.empty() ? 0.0 : *std::min_element(total.begin(), total.end());
+    r.maxMs = total.empty() ? 0.0 : *std::max_element(total.begin(), total.end());
+    r.fps = r.totalMs > 0 ? 1000.0 / r.totalMs : 0.0;
+    r.idMs = median(id);
+    r.traceMs = median(trace);
+    r.presentMs = median(present);
+    const double us = traceSum * 1000.0;  // rays per microsecond = Mrays/s
+    r.mraysPrimary = double(rays.primary) / us;
+    r.mraysShadow = double(rays.shadow) / us;
+    r.mraysReflection = double(rays.reflection) / us;
+    r.mraysRefraction = double(rays.refraction) / us;
+    r.mraysTotal = double(rays.total()) / us;
+    return r;
+}
+
 Record Bench::run(const std::string& sceneName, const std::shared_ptr<const Scene>& scene,
                   const Config& c, const Rgba8Image& reference, bool lightSeries) {
     FrameSetup setup = c.apply(base_, args_.frame.tessError);
@@ -251,9 +279,11 @@ Record Bench::run(const std::string& sceneName, const std::shared_ptr<const Scen
         for (const ShadowWork& p : shadows)
             shadowCount += std::uint64_t(__builtin_popcount(p.packet.active));
     }
-    std::vector<double> total, id, trace, present;
-    RayStats rays;
-    double traceSum = 0.0;
+    FrameSamples samples;
+    std::vector<double>&total = samples.total, &id = samples.id, &trace = samples.trace,
+    &present = samples.present;
+    RayStats& rays = samples.rays;
+    double& traceSum = samples.traceSum;
     using Clock = std::chrono::steady_clock;
     const auto start = Clock::now();
     for (int f = 0;; ++f) {
@@ -283,25 +313,11 @@ Record Bench::run(const std::string& sceneName, const std::shared_ptr<const Scen
         if (int(total.size()) >= 3 && elapsed >= args_.seconds) break;
         if (int(total.size()) >= 1000) break;
     }
-    Record r;
+    Record r = samples.record();
     r.scene = sceneName;
     r.config = c.name;
     r.lightSeries = lightSeries;
     r.lights = scene->lights.size();
-    r.frames = int(total.size());
-    r.totalMs = median(total);
-    r.minMs = total.empty() ? 0.0 : *std::min_element(total.begin(), total.end());
-    r.maxMs = total.empty() ? 0.0 : *std::max_element(total.begin(), total.end());
-    r.fps = r.totalMs > 0 ? 1000.0 / r.totalMs : 0.0;
-    r.idMs = median(id);
-    r.traceMs = median(trace);
-    r.presentMs = median(present);
-    const double us = traceSum * 1000.0;  // rays per microsecond = Mrays/s
-    r.mraysPrimary = double(rays.primary) / us;
-    r.mraysShadow = double(rays.shadow) / us;
-    r.mraysReflection = double(rays.reflection) / us;
-    r.mraysRefraction = double(rays.refraction) / us;
-    r.mraysTotal = double(rays.total()) / us;
     if (c.primaryOnly || c.shadowOnly) {
         r.psnr = NAN;  // no image
     } else {

@@ -67,6 +67,76 @@ std::int64_t binaryCount(const unsigned char* p, int size, bool big, bool isSign
     return std::int64_t(v);
 }
 
+// The body after the header (from pos): every declared element in full, as assimp's reader
+// would read it; "" if it holds them.
+std::string bodyProblem(std::string_view bytes, std::size_t pos,
+                        const std::vector<Element>& elements, bool ascii, bool big) {
+    // The body: every declared element in full.
+    for (const Element& e : elements) {
+        const std::string ends = "the body ends inside the " + e.name + " elements";
+        // A face listing no vertex: assimp's PLY reader frees memory it does not own on one.
+        const bool face = e.name == "face";
+        const char* emptyFace = "a face with no vertex indices";
+        // ASCII: one record a line, as assimp's reader reads them (it takes a line for each
+        // record: a record whose values ran on into the next line made it read a list count
+        // of that line's, 4999...9, and ask for 32 GB; found by fuzz_ply).
+        const std::string shortLine =
+            "a line of the " + e.name + " elements holds fewer values than the header declares";
+        for (std::uint64_t n = 0; n < e.count; ++n) {
+            if (ascii) {  // to the record's line: past the line break and blank lines
+                while (pos < bytes.size() && std::strchr(" \t\r\n", bytes[pos]) &&
+                       bytes[pos] != '\0')
+                    ++pos;
+                if (pos >= bytes.size()) return ends;
+            }
+            for (const Property& p : e.properties) {
+                if (ascii) {
+                    // A token: the next run of non-space characters on the record's line.
+                    auto token = [&](std::string_view& t) {
+                        while (pos < bytes.size() &&
+                               (bytes[pos] == ' ' || bytes[pos] == '\t' || bytes[pos] == '\r'))
+                            ++pos;
+                        const std::size_t start = pos;
+                        while (pos < bytes.size() && !std::strchr(" \t\r\n", bytes[pos])) ++pos;
+                        t = bytes.substr(start, pos - start);
+                        return !t.empty();
+                    };
+                    std::string_view t;
+                    if (!token(t)) return pos >= bytes.size() ? ends : shortLine;
+                    if (!p.countSize) continue;
+                    std::uint64_t items = 0;
+                    if (!readCount(t, items) || items > (1u << 20))
+                        return "a list count \"" + std::string(t.substr(0, 12)) + "\" in the " +
+                               e.name + " elements";
+                    if (items == 0 && face) return emptyFace;
+                    for (std::uint64_t i = 0; i < items; ++i)
+                        if (!token(t)) return pos >= bytes.size() ? ends : shortLine;
+                } else if (p.countSize) {
+                    if (bytes.size() - pos < std::size_t(p.countSize)) return ends;
+                    const std::int64_t items =
+                        binaryCount(reinterpret_cast<const unsigned char*>(bytes.data() + pos),
+                                    p.countSize, big, p.signedCount);
+                    pos += std::size_t(p.countSize);
+                    if (items < 0 || items > (1 << 20))
+                        return "a list count out of range in the " + e.name + " elements";
+                    if (items == 0 && face) return emptyFace;
+                    if (std::uint64_t(bytes.size() - pos) <
+                        std::uint64_t(items) * std::uint64_t(p.size))
+                        return ends;
+                    pos += std::size_t(items) * std::size_t(p.size);
+                } else {
+                    if (bytes.size() - pos < std::size_t(p.size)) return ends;
+                    pos += std::size_t(p.size);
+                }
+            }
+            // What else the record's line holds is not read, as the reader leaves it.
+            if (ascii)
+                while (pos < bytes.size() && bytes[pos] != '\n') ++pos;
+        }
+    }
+    return "";
+}
+
 }  // namespace
 
 std::string plyProblem(std::string_view bytes) {
@@ -164,70 +234,7 @@ std::string plyProblem(std::string_view bytes) {
     for (const Element& e : elements)
         if (e.properties.empty() && e.count > 0)
             return "the element \"" + e.name.substr(0, 20) + "\" has no properties";
-    // The body: every declared element in full.
-    for (const Element& e : elements) {
-        const std::string ends = "the body ends inside the " + e.name + " elements";
-        // A face listing no vertex: assimp's PLY reader frees memory it does not own on one.
-        const bool face = e.name == "face";
-        const char* emptyFace = "a face with no vertex indices";
-        // ASCII: one record a line, as assimp's reader reads them (it takes a line for each
-        // record: a record whose values ran on into the next line made it read a list count
-        // of that line's, 4999...9, and ask for 32 GB; found by fuzz_ply).
-        const std::string shortLine =
-            "a line of the " + e.name + " elements holds fewer values than the header declares";
-        for (std::uint64_t n = 0; n < e.count; ++n) {
-            if (ascii) {  // to the record's line: past the line break and blank lines
-                while (pos < bytes.size() && std::strchr(" \t\r\n", bytes[pos]) &&
-                       bytes[pos] != '\0')
-                    ++pos;
-                if (pos >= bytes.size()) return ends;
-            }
-            for (const Property& p : e.properties) {
-                if (ascii) {
-                    // A token: the next run of non-space characters on the record's line.
-                    auto token = [&](std::string_view& t) {
-                        while (pos < bytes.size() &&
-                               (bytes[pos] == ' ' || bytes[pos] == '\t' || bytes[pos] == '\r'))
-                            ++pos;
-                        const std::size_t start = pos;
-                        while (pos < bytes.size() && !std::strchr(" \t\r\n", bytes[pos])) ++pos;
-                        t = bytes.substr(start, pos - start);
-                        return !t.empty();
-                    };
-                    std::string_view t;
-                    if (!token(t)) return pos >= bytes.size() ? ends : shortLine;
-                    if (!p.countSize) continue;
-                    std::uint64_t items = 0;
-                    if (!readCount(t, items) || items > (1u << 20))
-                        return "a list count \"" + std::string(t.substr(0, 12)) + "\" in the " +
-                               e.name + " elements";
-                    if (items == 0 && face) return emptyFace;
-                    for (std::uint64_t i = 0; i < items; ++i)
-                        if (!token(t)) return pos >= bytes.size() ? ends : shortLine;
-                } else if (p.countSize) {
-                    if (bytes.size() - pos < std::size_t(p.countSize)) return ends;
-                    const std::int64_t items =
-                        binaryCount(reinterpret_cast<const unsigned char*>(bytes.data() + pos),
-                                    p.countSize, big, p.signedCount);
-                    pos += std::size_t(p.countSize);
-                    if (items < 0 || items > (1 << 20))
-                        return "a list count out of range in the " + e.name + " elements";
-                    if (items == 0 && face) return emptyFace;
-                    if (std::uint64_t(bytes.size() - pos) <
-                        std::uint64_t(items) * std::uint64_t(p.size))
-                        return ends;
-                    pos += std::size_t(items) * std::size_t(p.size);
-                } else {
-                    if (bytes.size() - pos < std::size_t(p.size)) return ends;
-                    pos += std::size_t(p.size);
-                }
-            }
-            // What else the record's line holds is not read, as the reader leaves it.
-            if (ascii)
-                while (pos < bytes.size() && bytes[pos] != '\n') ++pos;
-        }
-    }
-    return "";
+    return bodyProblem(bytes, pos, elements, ascii, big);
 }
 
 }  // namespace paprsek
