@@ -22,6 +22,7 @@
 #include "core/error.h"
 #include "lanes/simd.h"
 #include "platform/gl_context.h"
+#include "scene/scene.h"
 #include "scene/scene_loader.h"
 
 namespace paprsek::embedded {
@@ -53,10 +54,23 @@ void addUpOption(CLI::App* cmd, std::string& up) {
                     "and PLY exports: turned to stand up)");
 }
 
-double median(std::vector<double> v) {
-    if (v.empty()) return 0.0;
-    std::sort(v.begin(), v.end());
-    return v[v.size() / 2];
+ModelOptions modelOptions(const std::string& up, bool noTextures) {
+    ModelOptions model = parseModelUp(up);
+    model.textures = !noTextures;  // --no-textures: none is read
+    return model;
+}
+
+std::shared_ptr<Scene> openScene(const std::string& path, const ModelOptions& model,
+                                 SceneOpenTimes* times) {
+    const auto start = std::chrono::steady_clock::now();
+    SceneDesc desc = loadSceneOrDefault(path, model);
+    if (times) {
+        times->parseMs = msSince(start);
+        times->importMs = desc.importMs;
+    }
+    auto scene = std::make_shared<Scene>(buildRenderableScene(std::move(desc)));
+    if (times) times->loadMs = msSince(start);
+    return scene;
 }
 
 ProgressLine::ProgressLine(std::string what, bool enabled, std::function<double()> fraction)

@@ -3,10 +3,12 @@
 
 #include <atomic>
 #include <functional>
+#include <memory>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include "core/clock.h"
 #include "report/bench_data.h"
 #include "report/text_out.h"
 #include "scene/model_import.h"
@@ -19,8 +21,7 @@ class App;
 namespace paprsek {
 
 class GlContext;
-
-double median(std::vector<double> v);
+struct Scene;
 
 // The scene file at `path`, or the built-in default scene when path is empty; the loader's notes
 // on stderr. `model` is how a model file given as the scene is read.
@@ -28,6 +29,18 @@ SceneDesc loadSceneOrDefault(const std::string& path, const ModelOptions& model 
 // --model-up for the commands that take a model file as the scene, and its word read.
 void addUpOption(CLI::App* cmd, std::string& up);
 ModelOptions parseModelUp(const std::string& up);
+// How a command reads a model file: --model-up's word, and whether its textures are read
+// (--no-textures: none).
+ModelOptions modelOptions(const std::string& up, bool noTextures);
+
+// A scene as every command opens it: read (loadSceneOrDefault), built and checked
+// (buildRenderableScene). `times`, where given, receives the read's milliseconds (parse, of
+// which model import) and the whole load's.
+struct SceneOpenTimes {
+    double parseMs = 0.0, importMs = 0.0, loadMs = 0.0;
+};
+std::shared_ptr<Scene> openScene(const std::string& path, const ModelOptions& model,
+                                 SceneOpenTimes* times = nullptr);
 
 // A progress line on stderr for long work: after a second, "render: [#####     ] 42%"
 // rewritten in place every tenth of a second from `fraction` (0 to 1, read on its own thread),

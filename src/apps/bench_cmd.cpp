@@ -45,6 +45,7 @@ namespace {
 
 struct BenchArgs {
     std::vector<std::string> scenes;
+    std::string up = "y";  // --model-up: how the model files among the scenes are read
     int warmup = 2;
     double seconds = 1.0;
     std::string json;
@@ -171,7 +172,7 @@ double Bench::primaryRays(FramePipeline& pipeline, const Config& c, const Embree
         hits.assign(size_t(w) * size_t(h), 0u);
         primaryHits(pipeline.renderer().tracer(), pipeline.renderer().pool(), hits);
     }
-    return std::chrono::duration<double, std::milli>(Clock::now() - p0).count();
+    return msSince(p0);
 }
 
 // The shadow rays of the frame's primary hits, one packet per 4x4 tile and light, made as the
@@ -234,7 +235,7 @@ double Bench::shadowRays(FramePipeline& pipeline, const Config& c, const EmbreeQ
                                                packets[i].objects, counter);
         }
     });
-    return std::chrono::duration<double, std::milli>(Clock::now() - p0).count();
+    return msSince(p0);
 }
 
 Record FrameSamples::record() const {
@@ -301,7 +302,7 @@ Record Bench::run(const std::string& sceneName, const std::shared_ptr<const Scen
             t = pipeline.times();
             if (timed) rays += pipeline.stats().rays;
         }
-        const double totalMs = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+        const double totalMs = msSince(t0);
         if (timed) {
             total.push_back(totalMs);
             id.push_back(t.idMs + t.readbackMs);
@@ -483,12 +484,14 @@ void printRecord(const Record& r) {
 // What a scene costs before its first frame: reading and parsing the file, building the scene
 // (objects, checks, BVH), and the BVH alone against Embree's over the same objects.
 std::shared_ptr<const Scene> loadTimed(const std::string& path, const std::string& name,
-                                       Load& load) {
-    auto t0 = std::chrono::steady_clock::now();
-    SceneDesc desc = loadSceneOrDefault(path);
-    load.parseMs = msSince(t0);
-    auto scene = std::make_shared<const Scene>(buildRenderableScene(std::move(desc)));
-    load.buildMs = msSince(t0) - load.parseMs;
+                                       const ModelOptions& model, Load& load) {
+    SceneOpenTimes times;
+    // --model-up for the model files; a scene file says its own.
+    ModelOptions options = model;
+    options.zUp = model.zUp && isModelFile(path);
+    std::shared_ptr<const Scene> scene = openScene(path, options, &times);
+    load.parseMs = times.parseMs;
+    load.buildMs = times.loadMs - times.parseMs;
     load.scene = name;
     load.objects = scene->objects.size();
     // The BVH: the median of three builds over the bounded objects' boxes; Embree's the same
@@ -498,7 +501,7 @@ std::shared_ptr<const Scene> loadTimed(const std::string& path, const std::strin
     for (std::uint32_t i : scene->bounded) boxes.push_back(scene->objects[i].prim.bounds);
     std::vector<double> own, peer;
     for (int k = 0; k < 3; ++k) {
-        t0 = std::chrono::steady_clock::now();
+        auto t0 = std::chrono::steady_clock::now();
         const Bvh bvh(boxes);
         own.push_back(msSince(t0));
 #ifdef PAPRSEK_HAVE_EMBREE
@@ -614,7 +617,9 @@ int run(const BenchArgs& args) {
     std::vector<std::shared_ptr<const Scene>> loaded;
     std::vector<Load> loads(scenes.size());
     for (size_t i = 0; i < scenes.size(); ++i)
-        loaded.push_back(withCamera(loadTimed(scenes[i], names[i], loads[i]), base, "bench"));
+        loaded.push_back(withCamera(
+            loadTimed(scenes[i], names[i], modelOptions(args.up, args.frame.noTextures), loads[i]),
+            base, "bench"));
     if (!args.images.empty()) std::filesystem::create_directories(args.images);
 
     auto context = makeHeadlessContext(base.gl);
@@ -669,6 +674,10 @@ Command addBenchCommand(CLI::App& app) {
         ->delimiter(',');
     cmd->add_option("--images", args->images,
                     "Also write each row's image to this folder (SCENE-CONFIG.png)");
+    cmd->add_option("--model-up", args->up,
+                    "The model files among the scenes are y-up (glTF's rule) or z-up (many CAD, "
+                    "STL and PLY exports: turned to stand up); scene files say their own")
+        ->capture_default_str();
     bindFrameSettings(*cmd, args->frame);
     return [args] { return run(*args); };
 }

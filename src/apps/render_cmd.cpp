@@ -231,12 +231,11 @@ void warnIfNothingInView(const Scene& scene, const FrameBuffers& frame) {
 int run(const RenderArgs& args) {
     Stages stages;
     auto t0 = StageClock::now();
-    ModelOptions model = parseModelUp(args.up);
-    model.textures = !args.frame.noTextures;  // --no-textures: none is read
-    SceneDesc desc = loadSceneOrDefault(args.scene, model);
-    stages.parseMs = msSince(t0);
-    stages.importMs = desc.importMs;
-    auto scene = std::make_shared<const Scene>(buildRenderableScene(std::move(desc)));
+    SceneOpenTimes load;
+    std::shared_ptr<const Scene> scene =
+        openScene(args.scene, modelOptions(args.up, args.frame.noTextures), &load);
+    stages.parseMs = load.parseMs;
+    stages.importMs = load.importMs;
     stages.loadMs = msSince(t0);
     stages.bvhMs = scene->bvhMs;
     stages.meshBvhMs = scene->meshBvhMs;

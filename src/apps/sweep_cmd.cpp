@@ -32,6 +32,7 @@ namespace {
 
 struct SweepArgs {
     std::string scene;
+    std::string up = "y";  // --model-up
     std::string levels = "20,80,320,1280,5120,uv:8x6,uv:30x22,4px,2px,1px,0.5px,0.25px";
     std::string modes = "id-raw,id-fallback,id-exact,trace";
     int frames = 3;
@@ -349,10 +350,8 @@ void Sweep::finish() {
 
 int run(const SweepArgs& args) {
     if (args.output.empty()) throw Error("sweep: -o DIR is required");
-    ModelOptions model;
-    model.textures = !args.frame.noTextures;  // --no-textures: none is read
-    auto scene =
-        std::make_shared<const Scene>(buildRenderableScene(loadSceneOrDefault(args.scene, model)));
+    std::shared_ptr<const Scene> scene =
+        openScene(args.scene, modelOptions(args.up, args.frame.noTextures));
     const FrameSetup base =
         resolve(args.frame, "sweep", scene->cameraDesc.width, scene->cameraDesc.height);
     scene = withCamera(scene, base, "sweep");
@@ -396,6 +395,7 @@ Command addSweepCommand(CLI::App& app) {
                   "Keep the rows of an earlier sweep.csv and measure "
                   "only the missing ones");
     cmd->add_flag("--images", args->images, "Also write each row's render (render-LEVEL-MODE.png)");
+    addUpOption(cmd, args->up);
     bindFrameSettings(*cmd, args->frame);
     return [args, cmd] {
         args->settingsCommand = cmd;

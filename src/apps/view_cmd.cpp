@@ -3,6 +3,7 @@
 // GLFW window with an on-screen display. Scriptable for tests: --script names one key per frame,
 // --frames stops, --screenshot saves the last frame.
 #include "apps/viewer/viewer.h"
+#include "core/clock.h"
 
 #include <chrono>
 #include <cstdio>
@@ -30,8 +31,7 @@ void Viewer::open() {
     // The scene is read before the window opens: a bad one is a plain one-line error.
     modelUp_ = parseModelUp(args_.up);
     // The first scene is the one --model-up names: a scene file refuses it.
-    auto firstScene = std::make_shared<Scene>(buildRenderableScene(
-        loadSceneOrDefault(first, args_.scene.empty() ? ModelOptions{} : modelUp_)));
+    auto firstScene = paprsek::openScene(first, args_.scene.empty() ? ModelOptions{} : modelUp_);
     window_ = createGlfwWindow(w, h, true, args_.fullscreen);
     baseWidth_ = w;
     baseHeight_ = h;
@@ -74,9 +74,7 @@ int Viewer::run() {
         finalFrame_ = args_.frames > 0 && n + 1 >= args_.frames;
         frame(dt);
         if (args_.frames > 0) {
-            frameMs_.push_back(std::chrono::duration<double, std::milli>(
-                                   std::chrono::steady_clock::now() - frameStart)
-                                   .count());
+            frameMs_.push_back(msSince(frameStart));
             idMsAll_.push_back(idMs_);
             traceMsAll_.push_back(traceMs_);
             presentMsAll_.push_back(presentMs_);

@@ -1,4 +1,5 @@
 #include "frame/cpu_id_source.h"
+#include "core/clock.h"
 
 #include <algorithm>
 #include <chrono>
@@ -47,8 +48,7 @@ void CpuIdSource::submit(const Camera& camera, const ProxyPlan&) {
     width_ = camera.width;
     height_ = camera.height;
     stats_ = IdPassStats{};
-    stats_.submitMs = stats_.renderMs =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    stats_.submitMs = stats_.renderMs = msSince(start);
 }
 
 void CpuIdSource::collect(IdBuffer& out) {

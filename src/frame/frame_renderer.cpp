@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 
+#include "core/clock.h"
 #include "core/error.h"
 #include "core/scratch.h"
 
@@ -124,8 +125,7 @@ void FrameRenderer::gatherStats(std::chrono::steady_clock::time_point start) {
         stats_.grid += w.grid;
         stats_.supersampled += w.supersampled;  // --adaptive-spp's, counted as they are traced
     }
-    stats_.traceMs =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    stats_.traceMs = msSince(start);
 }
 
 const FrameBuffers& FrameRenderer::renderSample(unsigned index) {

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cstdio>
 
+#include "core/clock.h"
 #include "core/error.h"
 #include "gl/shader.h"
 
@@ -51,9 +52,6 @@ std::string glCodeText(unsigned code) {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double msSince(Clock::time_point t) {
-    return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
-}
 
 // Reversed-Z perspective with the far plane at infinity: depth = near / distance, 1 at the near
 // plane, falling towards 0; with a float depth buffer this keeps a relative precision of about

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cstddef>
 
+#include "core/clock.h"
 #include "core/error.h"
 #include "core/thread_pool.h"
 #include "gl/overlay.h"
@@ -16,9 +17,6 @@ namespace paprsek {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double msSince(Clock::time_point t) {
-    return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
-}
 
 GLuint makeTexture(int width, int height, const Rgb* texels, GLint filter, GLint wrap) {
     GLuint t = 0;

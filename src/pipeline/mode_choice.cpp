@@ -24,8 +24,7 @@ double medianFrameMs(FramePipeline& pipeline, int frames, bool inFlight) {
         pipeline.render(next);
         ms.push_back(msSince(start));
     }
-    std::sort(ms.begin(), ms.end());
-    return ms.empty() ? 0.0 : ms[ms.size() / 2];
+    return median(std::move(ms));
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "core/clock.h"
 #include "scene/model_files.h"
 
 namespace paprsek {
@@ -19,8 +20,7 @@ ImportedModel timedImport(const std::string& path, const SourceLoc& at, SceneDes
                           const ModelOptions& options) {
     const auto start = std::chrono::steady_clock::now();
     ImportedModel m = importModel(path, at, options);
-    desc.importMs +=
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    desc.importMs += msSince(start);
     return m;
 }
 

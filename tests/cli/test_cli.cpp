@@ -412,6 +412,29 @@ TEST_F(Cli, RendersAModelFileGivenAsTheScene) {
     EXPECT_GT(lit, 200);
 }
 
+// --model-up reads a model file the same way in every command that renders one: render, bench
+// and sweep give one image of a Z-up wall (and render's without it is another).
+TEST_F(Cli, RenderBenchAndSweepReadAModelUpTheSameWay) {
+    const std::string model =
+        write("wall.obj", "v 0 0 0\nv 2 0 0\nv 0 0 1.5\nv 2 0 1.5\nf 1 2 4\nf 1 4 3\n");
+    const std::string common = model + " --model-up z --size 64x48 --primary trace ";
+    ASSERT_EQ(run("render " + common + "-q -o " + path("render.png")).exitCode, 0);
+    const Result b =
+        run("bench " + common + "--only trace --seconds 0 --warmup 0 --lights none --images " +
+            path("bench"));
+    ASSERT_EQ(b.exitCode, 0) << b.output;
+    const Result w = run("sweep " + common + "--levels 20 --modes trace --frames 1 --images -o " +
+                         path("sweep"));
+    ASSERT_EQ(w.exitCode, 0) << w.output;
+    ASSERT_EQ(
+        run("render " + model + " --size 64x48 --primary trace -q -o " + path("y.png")).exitCode,
+        0);
+    const std::string z = fileBytes(path("render.png"));
+    EXPECT_EQ(fileBytes(path("bench/wall-trace.png")), z);
+    EXPECT_EQ(fileBytes(path("sweep/render-reference-trace.png")), z);
+    EXPECT_NE(fileBytes(path("y.png")), z);
+}
+
 // A model whose texture cannot be found renders all the same: one warning names the texture and
 // its material, exit 0, the image written.
 TEST_F(Cli, AModelsMissingTextureIsAWarningAndTheModelRenders) {

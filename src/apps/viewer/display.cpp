@@ -1,6 +1,7 @@
 // The viewer's display: a frame rendered through the pipeline and presented, with the grid's
 // outline and the on-screen display; screenshots.
 #include "apps/viewer/viewer.h"
+#include "core/clock.h"
 
 namespace paprsek::viewer {
 
@@ -71,8 +72,7 @@ void Viewer::frame(double dt) {
                                   overlay_.get(), pool);
     if (!shown) overlay_->draw(w, h);
     glFinish();
-    presentMs_ =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    presentMs_ = msSince(start);
 }
 
 void Viewer::drawOsd() {

@@ -116,8 +116,7 @@ class Viewer {
         return ModelOptions{modelUp_.zUp && isModelFile(path)};
     }
     void openScene(const std::string& path) {
-        openScene(path, std::make_shared<Scene>(
-                            buildRenderableScene(loadSceneOrDefault(path, modelOptions(path)))));
+        openScene(path, paprsek::openScene(path, modelOptions(path)));
     }
     void openScene(const std::string& path, std::shared_ptr<Scene> scene);
     void setScene(std::shared_ptr<Scene> scene);
