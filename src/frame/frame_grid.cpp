@@ -165,7 +165,7 @@ void FrameRenderer::traceCorners(const std::uint32_t lattice[], int count, Worke
             g.pixel.tests = tests;
             tracer_.splitBackground(g.split);
         } else if (const std::uint32_t object = indexFromObjectId(objects[k]);
-                   tracer_.distanceHit(object)) {
+                   tracer_.hasLaneKernels(object)) {
             ++st.stats.primary;
             in.add(k, dist[k], &scene_->objects[object].prim, object);
             continue;

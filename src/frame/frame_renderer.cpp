@@ -212,11 +212,11 @@ void FrameRenderer::samplePackets(int x0, int y0, int x1, int y1, Worker& w, Poi
                         const PixelSample b = tracer_.background();
                         sink(x, y, b.color, b.id, b.normal, b.depth, tests);
                     } else if (const std::uint32_t object = indexFromObjectId(objects[k]);
-                               tracer_.distanceHit(object)) {
+                               tracer_.hasLaneKernels(object)) {
                         ++st.stats.primary;
                         in.add(k, dist[k], &scene.objects[object].prim, object);
                     } else {
-                        const PixelSample s = tracer_.traceRay(in.ray(k), st);
+                        const PixelSample s = tracer_.traceCameraRay(in.ray(k), st);
                         sink(x, y, s.color, s.id, s.normal, s.depth, s.tests);
                     }
                 }
@@ -275,7 +275,7 @@ PixelSample FrameRenderer::supersampled(int x, int y, Worker& w) const {
         for (int i = 0; i < k; ++i) {
             const Vec2 p = stratumPoint(x, y, i, j, k);
             const Ray ray = tracer_.camera().rayThrough(float(x) + p.x, float(y) + p.y);
-            const PixelSample s = tracer_.traceRay(ray, w.state);
+            const PixelSample s = tracer_.traceCameraRay(ray, w.state);
             sum += s.color;
             tests += s.tests;
             if (j == k / 2 && i == k / 2) middle = s;
@@ -473,7 +473,7 @@ void FrameRenderer::tracePacket(int bx, int by, int x1, int y1, Worker& w,
             s.tests = tests;
             store(x, y, s);
         } else if (const std::uint32_t object = indexFromObjectId(hitObjects[k]);
-                   tracer_.distanceHit(object)) {
+                   tracer_.hasLaneKernels(object)) {
             ++st.stats.primary;
             in.add(k, hitDist[k], &scene.objects[object].prim, object);
             cost[k] = tests;

@@ -25,7 +25,8 @@ struct NeighbourLists {
     }
     // For a bounded object with inscribed proxies: the other bounded objects whose widened boxes
     // overlap its own and are not in its list above, i.e. every object whose box can hold one of
-    // its hit points (id-exact's case a, found without a box query per pixel), unless there are
+    // its hit points (the proof's case (a), the boxes, found without a box query per pixel;
+    // the list above is its case (b), the neighbours), unless there are
     // more than kMostBoxed: then, and for planes, boxQuery(object) and the list is empty.
     static constexpr std::uint32_t kMostBoxed = 16;
     std::vector<std::uint32_t> boxOffsets;  // objects + 1 entries

@@ -50,10 +50,12 @@ bool PrimaryResolver::doubt(std::uint32_t object, const Ray& ray, const Hit& hit
     // Anything at or before the hit makes the reference's choice uncertain.
     const Interval nearer{0.0f, nextUp(hit.t)};  // hit.t is positive and finite
     Hit other;
+    // Case (b), the neighbours (docs/architecture.md, "id-exact: why the image equals the
+    // reference").
     for (const std::uint32_t* n = neighbours_.begin(object); n != neighbours_.end(object); ++n)
         if (tracer_.intersectPrimary(*n, ray, nearer, other, counter)) return true;
     if (fit_ != ProxyFit::Inscribed) return false;
-    // The objects whose boxes hold the hit point (docs/architecture.md, case i).
+    // Case (a), the boxes: the objects whose boxes hold the hit point.
     bool found = false;
     const Vec3 p = ray.at(hit.t);
     const float m = neighbours_.margin;
@@ -136,14 +138,16 @@ std::uint32_t PrimaryResolver::doubtLanes(std::uint32_t object, const Tracer::Pa
     alignas(64) float nearer[kLanes], scratch[kLanes];
     for (int k = 0; k < kLanes; ++k) nearer[k] = lanes >> k & 1u ? nextUp(t[k]) : 0.0f;
     std::uint32_t doubtful = 0;
+    // Case (b), the neighbours (docs/architecture.md, "id-exact: why the image equals the
+    // reference").
     for (const std::uint32_t* n = neighbours_.begin(object); n != neighbours_.end(object); ++n) {
         const std::uint32_t live = lanes & ~doubtful;
         if (!live) return doubtful;
         doubtful |= tracer_.intersectPrimaryLanes(*n, rays, live, nearer, scratch, counter);
     }
     if (fit_ != ProxyFit::Inscribed) return doubtful;
-    // The objects whose boxes hold a hit point (docs/architecture.md, case i): one query for
-    // the box around every lane's point.
+    // Case (a), the boxes: the objects whose boxes hold a hit point; one query for the box
+    // around every lane's point.
     const float m = neighbours_.margin;
     const Vec3 eye = tracer_.camera().position;
     // Every lane's point (Ray::at's operations), over whole arrays: t is defined in every lane.
@@ -223,7 +227,7 @@ void PrimaryResolver::resolveBlock(int x0, int y0, std::uint32_t lanes,
     if (lanes) {
         const int k0 = __builtin_ctz(lanes);
         const ObjectId first = buffered(x0 + k0 % side, y0 + k0 / side);
-        bool same = first != kNoObject && tracer_.distanceHit(indexFromObjectId(first));
+        bool same = first != kNoObject && tracer_.hasLaneKernels(indexFromObjectId(first));
         for (std::uint32_t bits = lanes; bits && same; bits &= bits - 1) {
             const int k = __builtin_ctz(bits);
             same = buffered(x0 + k % side, y0 + k / side) == first;
@@ -239,7 +243,7 @@ void PrimaryResolver::resolveBlock(int x0, int y0, std::uint32_t lanes,
         const int k = __builtin_ctz(bits);
         const int x = x0 + k % side, y = y0 + k / side;
         const ObjectId id = buffered(x, y);
-        if (id != kNoObject && tracer_.distanceHit(indexFromObjectId(id))) {
+        if (id != kNoObject && tracer_.hasLaneKernels(indexFromObjectId(id))) {
             const std::uint32_t object = indexFromObjectId(id);
             int g = 0;
             while (g < groups && groupObject[g] != object) ++g;
@@ -373,7 +377,7 @@ void PrimaryResolver::buildBand(const ProxyPlan& plan) {
         }
         band_.swap(scratch_);
     }
-    for (const PixelRect& rect : plan.smallObjects)
+    for (const PixelRect& rect : plan.tracedRects)
         for (int y = rect.y0; y < rect.y1; ++y)
             std::fill(&band_[size_t(y) * size_t(w) + size_t(rect.x0)],
                       &band_[size_t(y) * size_t(w) + size_t(rect.x1)], std::uint8_t(1));

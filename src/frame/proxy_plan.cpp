@@ -231,7 +231,7 @@ void planThroughBvh(const Scene& scene, const Camera& camera, Planner& planner, 
     const std::vector<std::uint32_t>& indices = scene.bvh.indices();
     auto traceRect = [&](const PixelRect& r) {
         const PixelRect band = tracedRect(camera, r, margin);
-        if (band.x0 < band.x1 && band.y0 < band.y1) plan.smallObjects.push_back(band);
+        if (band.x0 < band.x1 && band.y0 < band.y1) plan.tracedRects.push_back(band);
     };
     // The view frustum's four sides and the eye's plane, as planes through the eye whose
     // positive side sees nothing: a box wholly on the positive side of one is never hit by a
@@ -305,7 +305,7 @@ void planVisible(const Scene& scene, const Camera& camera, const TessOptions& op
     auto marginFor = [](float error) { return int(std::ceil(error)) + 2; };
     int margin = marginFor(0.0f);
     for (int pass = 0; pass < 2; ++pass) {
-        plan.smallObjects.clear();
+        plan.tracedRects.clear();
         plan.drawn.clear();
         walk = BvhWalk{};
         planThroughBvh(scene, camera, dry, plan, margin, walk);
@@ -326,7 +326,7 @@ void planVisible(const Scene& scene, const Camera& camera, const TessOptions& op
 void planProxies(const Scene& scene, const Camera& camera, const TessOptions& options,
                  ProxyPlan& plan, bool smallTraced, ThreadPool* pool) {
     plan.parts.clear();
-    plan.smallObjects.clear();
+    plan.tracedRects.clear();
     plan.errorPx.assign(scene.objects.size(), 0.0f);
     plan.maxErrorPx = 0.0f;
     plan.triangles = 0;
@@ -409,8 +409,8 @@ void planProxies(const Scene& scene, const Camera& camera, const TessOptions& op
         }
     });
     for (size_t c = 0; c < chunks; ++c)
-        plan.smallObjects.insert(plan.smallObjects.end(), plan.chunkSmall[c].begin(),
-                                 plan.chunkSmall[c].end());
+        plan.tracedRects.insert(plan.tracedRects.end(), plan.chunkSmall[c].begin(),
+                                plan.chunkSmall[c].end());
     Planner planner(scene, camera, options, plan);
     for (size_t i = 0; i < n; ++i)
         if (!undrawn[i]) planner.add(scene.objects[i].prim, scene.objects[i].id);

@@ -44,8 +44,10 @@ struct ProxyPlan {
     std::vector<ProxyPart> parts;
     std::vector<float> errorPx;  // per object: how far its proxy's silhouette may fall short
     float maxErrorPx = 0.0f;     // over all objects: the re-trace band's width
-    std::vector<PixelRect> smallObjects;  // screen rectangles of objects too small to trust
-    std::vector<std::uint8_t> undrawn;    // per object: off the screen (or small), so not drawn
+    // Screen rectangles traced whatever the buffer says: of objects too small to trust, and of
+    // BVH subtrees whose objects are all that small (planThroughBvh).
+    std::vector<PixelRect> tracedRects;
+    std::vector<std::uint8_t> undrawn;  // per object: off the screen (or small), so not drawn
     // Scratch of the planning, per chunk of objects (kept for the next frame's plan).
     std::vector<float> chunkMaxError;
     std::vector<std::uint8_t> chunkTooNear;

@@ -59,7 +59,11 @@ void bindTraceSettings(CLI::App& cmd, FrameSettings& s, const std::string& group
         ->default_str("1/1024")
         ->check(cliRange(0.0f, 1.0f));
     flag("--no-precompute", s.noPrecompute,
-         "Do not precompute per-frame primary-ray constants (thesis 3.1.1)");
+         "Do not precompute per-frame primary-ray constants: each test computes its own (thesis "
+         "3.1.1); the tile walk, which reads them per BVH leaf, gives way to single packets");
+    flag("--no-primary-packets", s.noPrimaryPackets,
+         "Trace primary rays one by one, not as 4x4 packets and 16x16 tiles over SIMD lanes "
+         "(3.1.6)");
     flag("--no-camera-space", s.noCameraSpace,
          "Do not trace primary rays relative to the camera origin (3.1.2.1)");
     flag("--no-any-hit", s.noAnyHit,
@@ -283,6 +287,7 @@ FrameSetup resolveUnprefixed(const FrameSettings& s, int sceneWidth, int sceneHe
     opt.trace.minWeight = s.minWeight;
     opt.trace.precompute = !s.noPrecompute;
     opt.trace.cameraSpace = !s.noCameraSpace;
+    opt.trace.primaryPackets = !s.noPrimaryPackets;
     opt.trace.anyHitShadows = !s.noAnyHit;
     opt.trace.shadowCache = !s.noShadowCache;
     opt.trace.useBvh = !s.noBvh;

@@ -19,15 +19,20 @@ namespace paprsek {
 
 // The command-line form. A subcommand may change a default before binding (the viewer
 // subsamples unless told otherwise; the bench measures at 640x480).
+// The commands' primary mode where --primary is not given: the hybrid, exact (equals the
+// trace), its ID buffer from the GL pass (or the CPU's where there is no GL).
+inline constexpr const char* kCommandPrimaryMode = "id-exact";
+
 struct FrameSettings {
     std::string size;  // WIDTHxHEIGHT; empty: the scene's
     unsigned threads = 0;
     int depth = -1;
     float minWeight = TraceOptions{}.minWeight;
     bool noPrecompute = false, noCameraSpace = false, noAnyHit = false, noShadowCache = false;
+    bool noPrimaryPackets = false;
     bool noBvh = false, noTextures = false, noShadowPackets = false, noOccluderLists = false;
     std::string simd = "auto";
-    std::string primary = "id-exact";
+    std::string primary = kCommandPrimaryMode;
     std::string gl = "auto";
     std::string tess = "impostor";  // or auto (per-object levels from tessError), N, uv:SxT
     float tessError = 1.0f;

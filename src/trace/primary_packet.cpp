@@ -68,11 +68,12 @@ std::uint32_t Tracer::intersectPrimaryLanes(std::uint32_t object, const PacketRa
                                             std::uint32_t lanes, const float tMax[], float t[],
                                             TestCounter& counter) const {
     if (!lanes) return 0;
-    if (options_.precompute && options_.cameraSpace && distanceHit_[object]) {
+    if (options_.cameraSpace && laneKernels_[object]) {
         alignas(64) float tm[kLanes];
         for (int k = 0; k < kLanes; ++k) tm[k] = lanes >> k & 1u ? tMax[k] : 0.0f;
         counter.tests += std::uint64_t(__builtin_popcount(lanes));
-        const glm::vec4& kc = primaryConstants_[object];
+        glm::vec4 scratch;
+        const glm::vec4& kc = frameConstant(object, scratch);
         const WorldForm f = worldForm(scene_.objects[object].prim);
         if (f.sphere)
             return primarySphereLanes(Vec3(kc), kc.w, primaryRadius_[object], rays.dx, rays.dy,
@@ -153,7 +154,8 @@ void Tracer::primaryPlanes(const PacketRays& pr, std::uint32_t activeLanes, Prim
         const Primitive& prim = scene_.objects[p].prim;
         if (const Plane* pl = worldForm(prim).plane) {
             // intersectPrimary's plane form, over lanes.
-            primaryPlaneTake(pl->normal, primaryConstants_[p].w, pr.dx, pr.dy, pr.dz,
+            glm::vec4 scratch;
+            primaryPlaneTake(pl->normal, frameConstant(p, scratch).w, pr.dx, pr.dy, pr.dz,
                              objectIdFromIndex(p), best);
             counter.tests += rayCount;
             continue;
@@ -212,8 +214,12 @@ bool Tracer::closestHitsPrimaryTileThrough(int x0, int y0, std::uint32_t packets
     return true;
 }
 
+bool Tracer::primaryPacketsApply() const {
+    return options_.primaryPackets && !queries_ && options_.useBvh && options_.cameraSpace;
+}
+
 bool Tracer::tileWalks() const {
-    return !queries_ && options_.useBvh && options_.precompute && options_.cameraSpace;
+    return primaryPacketsApply() && options_.precompute;
 }
 
 void Tracer::walkPrimaryTile(int x0, int y0, std::uint32_t packets, float from, float to,
@@ -293,7 +299,7 @@ void Tracer::closestHitsPrimaryRays(const PacketRays& pr, std::uint32_t activeLa
     const std::uint64_t rayCount = std::uint64_t(__builtin_popcount(activeLanes));
     auto active = [&](int k) { return (activeLanes >> k & 1u) != 0; };
     auto ray = [&](int k) { return Ray{camera_.position, Vec3(dx[k], dy[k], dz[k])}; };
-    if (queries_ || !options_.useBvh || !options_.precompute || !options_.cameraSpace) {
+    if (!primaryPacketsApply()) {
         for (int k = 0; k < kLanes; ++k) {
             objects[k] = kNoObject;
             t[k] = kInfinity;
@@ -347,7 +353,9 @@ void Tracer::closestHitsPrimaryRays(const PacketRays& pr, std::uint32_t activeLa
         const std::uint32_t object = leafObjects[slot];
         const float radius = leafRadius_[slot];
         if (radius >= 0.0f) {
-            const glm::vec4& kc = leafPrimary_[slot];
+            glm::vec4 scratch;
+            const glm::vec4& kc =
+                options_.precompute ? leafPrimary_[slot] : (scratch = primaryConstant(object));
             primarySphereTake(Vec3(kc), kc.w, radius, dx, dy, dz, objectIdFromIndex(object), best);
             counter.tests += rayCount;
             return;

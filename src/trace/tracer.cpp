@@ -17,10 +17,10 @@ Tracer::Tracer(const Scene& scene, const TraceOptions& options)
       shadowScene_(scene) {
     if (options_.occluderLists && options_.anyHitShadows) lists_ = OccluderLists(scene);
     makeLightPlanes();
-    distanceHit_.assign(scene.objects.size(), 0);
+    laneKernels_.assign(scene.objects.size(), 0);
     for (size_t i = 0; i < scene.objects.size(); ++i) {
         const WorldForm f = worldForm(scene.objects[i].prim);
-        distanceHit_[i] = f.sphere || f.plane;
+        laneKernels_[i] = f.sphere || f.plane;
     }
     for (const Material& m : scene.materials)
         uvMaterial_.push_back(options.textures && uvTexture(m.texture) ? 1 : 0);
@@ -30,15 +30,10 @@ Tracer::Tracer(const Scene& scene, const TraceOptions& options)
 void Tracer::setCamera(const Camera& camera) {
     camera_ = camera;
     for (size_t i = 0; i < scene_.objects.size(); ++i) {
-        const WorldForm f = worldForm(scene_.objects[i].prim);
-        if (const Sphere* s = f.sphere) {
-            Vec3 oc = camera.position - s->center;
-            primaryConstants_[i] = glm::vec4(oc, sphereConstant(oc, s->radius));
+        if (!laneKernels_[i]) continue;
+        primaryConstants_[i] = primaryConstant(std::uint32_t(i));
+        if (const Sphere* s = worldForm(scene_.objects[i].prim).sphere)
             primaryRadius_[i] = s->radius;
-        } else if (const Plane* pl = f.plane) {
-            primaryConstants_[i] =
-                glm::vec4(0.0f, 0.0f, 0.0f, pl->offset - glm::dot(pl->normal, camera.position));
-        }
     }
     const std::vector<std::uint32_t>& leaf = shadowScene_.leafObjects;
     leafPrimary_.resize(leaf.size());
@@ -47,6 +42,17 @@ void Tracer::setCamera(const Camera& camera) {
         leafPrimary_[j] = primaryConstants_[leaf[j]];
         leafRadius_[j] = primaryRadius_[leaf[j]];
     }
+}
+
+glm::vec4 Tracer::primaryConstant(std::uint32_t object) const {
+    const WorldForm f = worldForm(scene_.objects[object].prim);
+    if (const Sphere* s = f.sphere) {
+        const Vec3 oc = camera_.position - s->center;
+        return glm::vec4(oc, sphereConstant(oc, s->radius));
+    }
+    if (const Plane* pl = f.plane)
+        return glm::vec4(0.0f, 0.0f, 0.0f, pl->offset - glm::dot(pl->normal, camera_.position));
+    return glm::vec4(0.0f);
 }
 
 void Tracer::sceneChanged() {
@@ -165,7 +171,7 @@ bool Tracer::closestHit(const Ray& ray, Interval iv, Hit& hit, std::uint32_t& ob
 bool Tracer::intersectPrimary(std::uint32_t object, const Ray& ray, const Interval& iv, Hit& hit,
                               TestCounter& counter) const {
     const Primitive& p = scene_.objects[object].prim;
-    if (distanceHit_[object]) {
+    if (laneKernels_[object]) {
         // The thesis's primary-ray form; the per-frame parts are looked up or recomputed.
         const WorldForm f = worldForm(p);
         if (const Sphere* s = f.sphere) {
@@ -202,11 +208,11 @@ bool Tracer::closestHitPrimary(const Ray& ray, Hit& hit, std::uint32_t& object,
 
 PixelSample Tracer::tracePixel(int x, int y, State& st, std::uint64_t lights,
                                ShadeSplit* split) const {
-    return traceRay(camera_.primaryRay(x, y), st, lights, split);
+    return traceCameraRay(camera_.primaryRay(x, y), st, lights, split);
 }
 
-PixelSample Tracer::traceRay(const Ray& ray, State& st, std::uint64_t lights,
-                             ShadeSplit* split) const {
+PixelSample Tracer::traceCameraRay(const Ray& ray, State& st, std::uint64_t lights,
+                                   ShadeSplit* split) const {
     std::uint64_t before = st.counter.tests;
     ++st.stats.primary;
     Hit hit;

@@ -21,9 +21,14 @@ namespace paprsek {
 struct PhongLanes;
 
 struct TraceOptions {
-    int maxDepth = -1;          // reflection/refraction depth; -1: the scene's
-    bool precompute = true;     // 3.1.1: per-frame constant C = |o-c|^2 - r^2 of primary rays
-    bool cameraSpace = true;    // 3.1.2.1: primary rays relative to the camera origin
+    int maxDepth = -1;  // reflection/refraction depth; -1: the scene's
+    // 3.1.1: the per-frame constant C = |o-c|^2 - r^2 of primary rays (and a plane's numerator)
+    // computed once a frame; off, each test computes it again (the same value, bit for bit).
+    bool precompute = true;
+    bool cameraSpace = true;  // 3.1.2.1: primary rays relative to the camera origin
+    // 3.1.6 for primary rays: 4x4 packets through the BVH over SIMD lanes, and 16x16 tiles of
+    // them walked together where the frame's constants are precomputed; off, one ray at a time.
+    bool primaryPackets = true;
     bool anyHitShadows = true;  // 3.1.2.2: shadow rays stop at the first occluder
     bool shadowCache = true;    // 3.1.5.1: each light tests its last occluder first
     // 3.1.6 for shadows: the shadow rays of a packet of primary hits traverse the BVH together,
@@ -138,9 +143,10 @@ class Tracer {
     // the grid's decomposition of the pixel.
     PixelSample tracePixel(int x, int y, State& st, std::uint64_t lights = kAllLights,
                            ShadeSplit* split = nullptr) const;
-    // The same for any ray from the camera's position (an anti-aliasing sample).
-    PixelSample traceRay(const Ray& ray, State& st, std::uint64_t lights = kAllLights,
-                         ShadeSplit* split = nullptr) const;
+    // The same for any ray from the camera's position (an anti-aliasing sample); the ray must
+    // start there (the per-frame primary constants are the camera's).
+    PixelSample traceCameraRay(const Ray& ray, State& st, std::uint64_t lights = kAllLights,
+                               ShadeSplit* split = nullptr) const;
     // The pixel of a primary ray whose closest hit (on `object`) is already known.
     PixelSample shadePrimary(const Ray& ray, const Hit& hit, std::uint32_t object, State& st,
                              std::uint64_t lights = kAllLights, ShadeSplit* split = nullptr) const;
@@ -208,7 +214,7 @@ class Tracer {
             std::fill(object, object + kShadowLanes, kNoObjectIndex);
             lanes = fullHits = 0;
         }
-        // Lane k's hit {t, leaf} on `objectIndex` (a distance hit: Tracer::distanceHit).
+        // Lane k's hit {t, leaf} on `objectIndex` (a distance hit: Tracer::hasLaneKernels).
         void add(int k, float tHit, const Primitive* hitLeaf, std::uint32_t objectIndex) {
             t[k] = tHit;
             leaf[k] = hitLeaf;
@@ -289,9 +295,11 @@ class Tracer {
     std::uint32_t intersectPrimaryLanes(std::uint32_t object, const PacketRays& rays,
                                         std::uint32_t lanes, const float tMax[], float t[],
                                         TestCounter& counter) const;
-    // Whether a primary hit on `object` is all in its distance: an untransformed sphere or plane,
-    // whose hit is {t, &prim} as intersectPrimary makes it (Tracer::HitLanes holds such hits).
-    bool distanceHit(std::uint32_t object) const { return distanceHit_[object] != 0; }
+    // Whether `object` has lane kernels (its world form is a sphere or a plane, worldForm): the
+    // primary, shadow and surface kernels over SIMD lanes take it, with its per-frame constants,
+    // and its primary hit is all in its distance, {t, &prim} as intersectPrimary makes it
+    // (Tracer::HitLanes holds such hits).
+    bool hasLaneKernels(std::uint32_t object) const { return laneKernels_[object] != 0; }
     // Primary-ray test against one object only (the hybrid mode's per-pixel test).
     bool intersectPrimary(std::uint32_t object, const Ray& ray, const Interval& iv, Hit& hit,
                           TestCounter& counter) const;
@@ -374,8 +382,17 @@ class Tracer {
     Rgb traceSplit(const Ray& ray, int depth, RayKind kind, State& st, ShadeSplit* split,
                    std::uint64_t* key) const;
 
-    // Whether the tile walk applies: the BVH and the per-frame constants in use, no peer.
+    // Whether primary rays go in packets: the option, the BVH and camera space in use, no peer.
+    bool primaryPacketsApply() const;
+    // Whether the tile walk applies: the packets, and the per-frame constants it reads per leaf.
     bool tileWalks() const;
+    // An untransformed sphere's or plane's primary-ray constant for the camera now, as
+    // primaryConstants_ holds it (computed again where precompute is off).
+    glm::vec4 primaryConstant(std::uint32_t object) const;
+    const glm::vec4& frameConstant(std::uint32_t object, glm::vec4& scratch) const {
+        if (options_.precompute) return primaryConstants_[object];
+        return scratch = primaryConstant(object);
+    }
     // The tile's packets' hits from their rays (tile.rays), culled by the planes at `from` and
     // `to` pixels into each packet's columns and rows.
     void walkPrimaryTile(int x0, int y0, std::uint32_t packets, float from, float to,
@@ -412,7 +429,7 @@ class Tracer {
     // w = offset - dot(n, o).
     std::vector<glm::vec4> primaryConstants_;
     std::vector<float> primaryRadius_;  // per object: an untransformed sphere's radius, else -1
-    std::vector<std::uint8_t> distanceHit_;  // per object: an untransformed sphere or plane
+    std::vector<std::uint8_t> laneKernels_;  // per object: hasLaneKernels
     // primaryConstants_ and primaryRadius_ per slot of the BVH's leaf order (ShadowScene's
     // leafObjects), read contiguously by the primary packets' leaves.
     std::vector<glm::vec4> leafPrimary_;

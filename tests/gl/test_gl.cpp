@@ -898,7 +898,7 @@ TEST(GridGl, SmallObjectsLeftOutOfTheIdPassAreNotLostBetweenCorners) {
         Pass p = glPass(*scene, scene->camera(), tess, true);
         ASSERT_LT(p.plan.parts.size(), scene->objects.size() / 2)
             << name << ": the plan must leave most small objects out";
-        ASSERT_FALSE(p.plan.smallObjects.empty()) << name;
+        ASSERT_FALSE(p.plan.tracedRects.empty()) << name;
         for (GridFill fill : {GridFill::Cpu, GridFill::Exact}) {
             FrameOptions opt = test::gridOptions(*scene, 8, 4, fill);
             opt.primary = PrimaryMode::IdExact;

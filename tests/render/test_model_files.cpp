@@ -25,7 +25,7 @@ Rgba8Image render(const SceneDesc& desc, bool lanes = true) {
     FrameOptions opt;
     opt.width = 96;
     opt.height = 72;
-    opt.trace.precompute = lanes;  // off: one ray at a time through the scalar reference
+    opt.trace.primaryPackets = lanes;  // off: one ray at a time through the scalar reference
     FrameRenderer r(scene, opt);
     return toRgba8(r.render().color);
 }

@@ -282,6 +282,7 @@ TEST_P(ShippedScene, EveryOptimisationOffLeavesEveryPixelUnchanged) {
     };
     std::vector<Switch> switches = {
         {"precompute", [](TraceOptions& t) { t.precompute = false; }},
+        {"primary-packets", [](TraceOptions& t) { t.primaryPackets = false; }},
         {"camera-space", [](TraceOptions& t) { t.cameraSpace = false; }},
         {"any-hit", [](TraceOptions& t) { t.anyHitShadows = false; }},
         {"shadow-cache", [](TraceOptions& t) { t.shadowCache = false; }},
@@ -290,7 +291,7 @@ TEST_P(ShippedScene, EveryOptimisationOffLeavesEveryPixelUnchanged) {
         {"all",
          [](TraceOptions& t) {
              t.precompute = t.cameraSpace = t.anyHitShadows = t.shadowCache = false;
-             t.shadowPackets = t.occluderLists = false;
+             t.shadowPackets = t.occluderLists = t.primaryPackets = false;
          }},
     };
     if (scene->objects.size() <= 2000)  // brute force over 10,000+ objects takes minutes
@@ -588,7 +589,7 @@ TEST(AntiAliasing, RefinementPacketsGiveEachPixelItsSingleRaysColour) {
                 for (int x = 0; x < opt.width; ++x) {
                     const Vec2 p = samplePoint(x, y, index);
                     const Ray ray = tracer.camera().rayThrough(float(x) + p.x, float(y) + p.y);
-                    differ += !(tracer.traceRay(ray, st).color ==
+                    differ += !(tracer.traceCameraRay(ray, st).color ==
                                 colors[std::size_t(y) * std::size_t(opt.width) + std::size_t(x)]);
                 }
             EXPECT_EQ(differ, 0u) << "sample " << index;
@@ -748,7 +749,7 @@ TEST(Band, IsTheSquareDilationOfTheIdEdgesAndTheSmallObjects) {
             ids.ids[size_t(int(rng.uniform(0, float(h))) * w + int(rng.uniform(0, float(w))))] = 9;
         ProxyPlan plan;
         plan.maxErrorPx = error;
-        plan.smallObjects.push_back(PixelRect{150, 2, 155, 4});
+        plan.tracedRects.push_back(PixelRect{150, 2, 155, 4});
         PrimaryResolver resolver(*scene, tracer, ProxyFit::Inscribed, w, h);
         resolver.beginFrame(&ids, &plan, PrimaryMode::IdExact);
         const int r = int(std::ceil(error)) + 1;
