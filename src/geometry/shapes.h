@@ -94,7 +94,7 @@ const T& shapeAs(const Shape& shape) {
 // kind and no default (-Werror=switch, on in every build, fails on a kind left out), each case
 // calling f with its own type, so an f without an overload for a kind does not compile either.
 template <class F>
-decltype(auto) visitShape(const Shape& shape, F&& f) {
+PAPRSEK_ALWAYS_INLINE decltype(auto) visitShape(const Shape& shape, F&& f) {
     switch (shapeKind(shape)) {
         case ShapeKind::Sphere:
             return f(shapeAs<Sphere>(shape));
@@ -190,7 +190,7 @@ inline bool convexSolid(const Primitive& prim) {
     return visitShape(prim.shape, [](const auto& s) { return convexSolid(s); });
 }
 // The world-space form of a primitive that specialised kernels take, if it has one.
-inline WorldForm worldForm(const Primitive& prim) {
+PAPRSEK_ALWAYS_INLINE WorldForm worldForm(const Primitive& prim) {
     return visitShape(prim.shape,
                       [&](const auto& s) { return worldForm(s, prim.worldFromObject); });
 }

@@ -145,7 +145,7 @@ void Tracer::shadeLanes(const HitLanes& in, int depth, const float weight[], Sta
     laneSecondaries(ls, depth, weight, st, color, key, split);
 }
 
-void Tracer::laneSurfaces(LaneShading& ls) const {
+PAPRSEK_ALWAYS_INLINE void Tracer::laneSurfaces(LaneShading& ls) const {
     const HitLanes& in = ls.in;
     const std::uint32_t lanes = ls.lanes;
     const int first = ls.first;
@@ -241,7 +241,7 @@ void setMaterial(PhongLanes& ph, int k, const Material& mat, const Rgb& amb) {
 }
 }  // namespace
 
-void Tracer::laneMaterials(LaneShading& ls) const {
+PAPRSEK_ALWAYS_INLINE void Tracer::laneMaterials(LaneShading& ls) const {
     // shadeSurface's direct part up to the lights: the texel and the material's terms. One
     // material for the whole packet is the usual case (a tile on one object), filled as such;
     // otherwise lane by lane.
@@ -339,7 +339,7 @@ void Tracer::laneMaterials(LaneShading& ls) const {
     }
 }
 
-void Tracer::laneLights(LaneShading& ls, State& st, Rgb color[]) const {
+PAPRSEK_ALWAYS_INLINE void Tracer::laneLights(LaneShading& ls, State& st, Rgb color[]) const {
     PhongLanes& ph = ls.ph;
     // The points' box, for the planes that each light's rays cannot meet.
     Aabb points;
@@ -362,8 +362,9 @@ void Tracer::laneLights(LaneShading& ls, State& st, Rgb color[]) const {
     phongLanes(ph, ls.lanes, color);
 }
 
-void Tracer::laneSecondaries(LaneShading& ls, int depth, const float weight[], State& st,
-                             Rgb color[], std::uint64_t key[], ShadeSplit split[]) const {
+PAPRSEK_ALWAYS_INLINE void Tracer::laneSecondaries(LaneShading& ls, int depth, const float weight[],
+                                                   State& st, Rgb color[], std::uint64_t key[],
+                                                   ShadeSplit split[]) const {
     // The secondary light, addSecondary's, level by level: each lane's mirror ray (a reflecting
     // material), refracted ray and Fresnel-reflected ray (a transparent one) join one packet per
     // kind; each packet is traced and its hits shaded together, one level deeper, and the colours

@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""Every code identifier that docs/architecture.md quotes exists in the code.
+"""Every code identifier that docs/architecture.md and docs/life-of-a-frame.md quote exists in
+the code, and every "FILE: function" step of docs/life-of-a-frame.md names a file that has it.
 
 A quoted token (between backticks) counts as code when it is a C++ name: qualified (A::b),
 camelCase, PascalCase with more than one word, a k-constant (kName) or written as a call (name()).
@@ -17,7 +18,8 @@ EXTERNAL = {"BlendedStore", "FlipUVs", "JoinIdenticalVertices", "OffsetRayOrigin
             "ValidateDataStructure"}
 
 root = sys.argv[1] if len(sys.argv) > 1 else os.path.join(os.path.dirname(__file__), "..", "..")
-doc = open(os.path.join(root, "docs", "architecture.md"), encoding="utf-8").read()
+DOCS = ("architecture.md", "life-of-a-frame.md")
+doc = "\n".join(open(os.path.join(root, "docs", d), encoding="utf-8").read() for d in DOCS)
 
 names = set()
 for token in re.findall(r"`([^`\n]+)`", doc):
@@ -43,6 +45,24 @@ words = set(re.findall(r"[A-Za-z_~][A-Za-z0-9_]*", code))
 missing = sorted(n for n in names - EXTERNAL
                  if not all(part in words for part in n.split("::")))
 for n in missing:
-    print(f"docs/architecture.md quotes `{n}`, which the code does not have")
-print(f"identifiers: {len(names)} quoted, {len(missing)} missing")
+    print(f"docs quote `{n}`, which the code does not have")
+
+# The life of a frame: "src/x/y.cpp: Name" and the names after it in that step ("`a`, `b`")
+# are in that file; every file it names exists.
+life = open(os.path.join(root, "docs", "life-of-a-frame.md"), encoding="utf-8").read()
+steps = 0
+for m in re.finditer(r"`?((?:src|shaders)/[\w/.]+)(?::\s+([A-Za-z_][\w:~]*))?[`,.):\s]", life):
+    path, name = m.group(1).rstrip("/."), m.group(2)
+    full = os.path.join(root, path)
+    if not os.path.exists(full):
+        print(f"docs/life-of-a-frame.md names {path}, which does not exist")
+        missing.append(path)
+        continue
+    if name and os.path.isfile(full):
+        steps += 1
+        text = open(full, encoding="utf-8", errors="ignore").read()
+        if name.split("::")[-1] not in re.findall(r"[A-Za-z_~][A-Za-z0-9_]*", text):
+            print(f"docs/life-of-a-frame.md: {path} has no {name}")
+            missing.append(name)
+print(f"identifiers: {len(names)} quoted, {steps} life-of-a-frame steps, {len(missing)} missing")
 sys.exit(1 if missing else 0)
