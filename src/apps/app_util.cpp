@@ -86,6 +86,7 @@ ProgressLine::ProgressLine(std::string what, bool enabled, std::function<double(
             const double f = std::clamp(fraction_(), 0.0, 1.0);
             constexpr int kWidth = 30;
             const int filled = int(f * kWidth);
+            const std::lock_guard<std::mutex> lock(mutex_);
             std::fprintf(stderr, "\r%s: [%s%s] %3d%%", what_.c_str(),
                          std::string(size_t(filled), '#').c_str(),
                          std::string(size_t(kWidth - filled), ' ').c_str(), int(f * 100.0));
@@ -95,14 +96,25 @@ ProgressLine::ProgressLine(std::string what, bool enabled, std::function<double(
     });
 }
 
+void ProgressLine::blank() {
+    if (!shown_) return;
+    std::fprintf(stderr, "\r%s\r", std::string(what_.size() + 40, ' ').c_str());
+    shown_ = false;
+}
+
+void ProgressLine::note(const std::string& line) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    blank();
+    std::fprintf(stderr, "%s\n", line.c_str());
+    std::fflush(stderr);
+}
+
 ProgressLine::~ProgressLine() {
     if (!thread_.joinable()) return;
     stop_.store(true, std::memory_order_relaxed);
     thread_.join();
-    if (shown_) {
-        std::fprintf(stderr, "\r%s\r", std::string(what_.size() + 40, ' ').c_str());
-        std::fflush(stderr);
-    }
+    blank();
+    std::fflush(stderr);
 }
 
 bool progressWanted(const std::string& mode) {

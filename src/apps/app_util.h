@@ -4,6 +4,7 @@
 #include <atomic>
 #include <functional>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <thread>
 #include <vector>
@@ -45,19 +46,24 @@ std::shared_ptr<Scene> openScene(const std::string& path, const ModelOptions& mo
 // A progress line on stderr for long work: after a second, "render: [#####     ] 42%"
 // rewritten in place every tenth of a second from `fraction` (0 to 1, read on its own thread),
 // and blanked when the work ends (the destructor), so that the report after it starts on a clean
-// line. `enabled` false: nothing at all.
+// line. `enabled` false: no line (notes are still printed).
 class ProgressLine {
   public:
     ProgressLine(std::string what, bool enabled, std::function<double()> fraction);
     ~ProgressLine();
     ProgressLine(const ProgressLine&) = delete;
     ProgressLine& operator=(const ProgressLine&) = delete;
+    // A line of its own on stderr above the progress line (which is blanked first and drawn
+    // again at the next tick): what a long run reports as it goes (the sweep's rows).
+    void note(const std::string& line);
 
   private:
+    void blank();  // with mutex_ held
     std::string what_;
     std::function<double()> fraction_;
     std::atomic<bool> stop_{false};
-    bool shown_ = false;  // written by the thread, read after it is joined
+    std::mutex mutex_;    // stderr's line between the thread and note()
+    bool shown_ = false;  // the line is on screen (under mutex_)
     std::thread thread_;
 };
 

@@ -4,6 +4,8 @@
 // keeps what it measured and --resume continues it.
 #include <unistd.h>
 
+#include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -82,34 +84,16 @@ void writeWrongIdImage(const std::string& path, const Image& render, const IdBuf
     writePng(path, img);
 }
 
-class Progress {
-  public:
-    explicit Progress(std::size_t steps) : steps_(steps), tty_(isatty(2)) {}
-    void show(std::size_t step, const std::string& what, int frame, int frames) {
-        const double s = std::chrono::duration<double>(Clock::now() - start_).count();
-        if (!tty_) return;
-        const int width = 30, done = int(double(width) * double(step) / double(steps_));
-        std::fprintf(stderr, "\r[%s%s] %zu/%zu %s, frame %d/%d, %.1f s   ",
-                     std::string(size_t(done), '#').c_str(),
-                     std::string(size_t(width - done), '.').c_str(), step + 1, steps_, what.c_str(),
-                     frame, frames, s);
-        std::fflush(stderr);
-    }
-    void finished(const Row& r) {
-        const double s = std::chrono::duration<double>(Clock::now() - start_).count();
-        char psnr[32];
-        std::snprintf(psnr, sizeof psnr, "%.2f dB", r.psnr);
-        std::fprintf(stderr, "%ssweep: %s %s: %.1f ms, %zu wrong IDs, PSNR %s (%.1f s)\n",
-                     tty_ ? "\r" : "", r.level.c_str(), r.mode.c_str(), r.totalMs, r.wrongIds,
-                     std::isinf(r.psnr) ? "inf" : psnr, s);
-    }
-
-  private:
-    using Clock = std::chrono::steady_clock;
-    std::size_t steps_;
-    bool tty_;
-    Clock::time_point start_ = Clock::now();
-};
+// A finished row as the sweep reports it on stderr, with the seconds since the sweep began.
+std::string rowNote(const Row& r, double seconds) {
+    char psnr[32];
+    std::snprintf(psnr, sizeof psnr, "%.2f dB", r.psnr);
+    char line[512];
+    std::snprintf(line, sizeof line, "sweep: %s %s: %.1f ms, %zu wrong IDs, PSNR %s (%.1f s)",
+                  r.level.c_str(), r.mode.c_str(), r.totalMs, r.wrongIds,
+                  std::isinf(r.psnr) ? "inf" : psnr, seconds);
+    return line;
+}
 
 // The sweep's state: what is measured against, and where rows go.
 class Sweep {
@@ -136,7 +120,12 @@ class Sweep {
     std::ofstream out_;
     Rgba8Image ref_;
     IdBuffer exact_;  // the exact first-hit IDs
-    Progress progress_;
+    // The shared progress line (when stderr is a terminal), over rows and their frames; the
+    // rows' notes above it.
+    std::atomic<double> progressed_{0.0};  // rows done, and the fraction of the current one
+    const std::size_t steps_;
+    ProgressLine progress_;
+    const std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
     std::size_t step_ = 0;
     // The mode whose frames show each level's wrong IDs: the least exact measured (the contact
     // sheet picks the same).
@@ -163,7 +152,9 @@ Sweep::Sweep(const SweepArgs& args, std::shared_ptr<const Scene> scene, const Fr
       base_(base),
       context_(context),
       dir_(args.output),
-      progress_(rowCount(levels_.size(), modes_)) {
+      steps_(std::max<std::size_t>(1, rowCount(levels_.size(), modes_))),
+      progress_("sweep", progressWanted("auto"),
+                [this] { return progressed_.load(std::memory_order_relaxed) / double(steps_); }) {
     for (PrimaryMode m : {PrimaryMode::IdExact, PrimaryMode::IdFallback, PrimaryMode::IdRaw})
         if (hasMode(modes_, m)) imageMode_ = m;
     openCsv();
@@ -284,7 +275,8 @@ void Sweep::measure(const Level* level, PrimaryMode mode) {
     // Frame 0 warms up (shader compilation, mesh uploads) and is not counted. Each frame draws
     // its own ID pass (no frames in flight): the sweep measures what the pass costs by level.
     for (int f = 0; f <= args_.frames; ++f) {
-        progress_.show(step_, r.level + " " + r.mode, f, args_.frames);
+        progressed_.store(double(step_) + double(f) / double(args_.frames + 1),
+                          std::memory_order_relaxed);
         pipeline.render();
         if (f == 0) continue;
         const FrameTimes& t = pipeline.times();
@@ -315,7 +307,7 @@ void Sweep::measure(const Level* level, PrimaryMode mode) {
     out_ << sweepCsvLine(r) << "\n";
     out_.flush();
     rows_.push_back(r);
-    progress_.finished(r);
+    progress_.note(rowNote(r, msSince(start_) / 1000.0));
     ++step_;
 }
 

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <variant>
 
 #include "core/image_compare.h"
 #include "core/rng.h"
@@ -74,7 +75,8 @@ std::shared_ptr<const Scene> randomScene(
             objects += R"(, {"type": "sphere", "center": [0, 0, 0], "radius": )" + std::string(rs) +
                        R"(, "transform": {"translate": )" + p() + R"(, "scale": [1, 0.5, 2]}})";
         } else if (kind == 4) {
-            objects += R"(, {"type": "box", "center": )" + p() + R"(, "size": [0.8, 0.3, 1.1]})";
+            objects += R"(, {"type": "box", "center": )" + p() + R"(, "size": [0.8, 0.3, 1.1])" +
+                       (i % 12 == 4 ? R"(, "transform": {"rotate": [20, 35, 0]}})" : "}");
         } else {
             objects += R"(, {"type": "mesh", "vertices": [)" + p() + ", " + p() + ", " + p() +
                        R"(], "triangles": [[0, 1, 2]]})";
@@ -315,6 +317,8 @@ TEST_P(AtTarget, PlanesAsideOfAPacketOccludeNoneOfItsRays) {
 
 TEST_P(AtTarget, ClosestPacketsHitExactlyAsSingleRays) {
     std::size_t rays = 0, hitRays = 0, laneObjects = 0;
+    // Hits per object kind, in world space [0] and under a transform [1].
+    std::size_t kindHits[std::variant_size_v<Shape>][2] = {};
     for (std::uint64_t seed = 1; seed <= 6; ++seed) {
         auto scene = randomScene(seed);
         Tracer tracer(*scene, TraceOptions{});
@@ -359,6 +363,9 @@ TEST_P(AtTarget, ClosestPacketsHitExactlyAsSingleRays) {
                 if (!single) continue;
                 ++hitRays;
                 laneObjects += packets.spheres[object].w >= 0.0f;
+                const Primitive& hitObject = scene->objects[object].prim;  // (a CSG node's leaf
+                ++kindHits[std::size_t(shapeKind(hitObject.shape))]        //  is its own kind)
+                          [hitObject.worldFromObject.isIdentity() ? 0 : 1];
                 ASSERT_EQ(objects[k], object) << "seed " << seed << ", packet " << n;
                 EXPECT_EQ(std::bit_cast<std::uint32_t>(hits[k].t),
                           std::bit_cast<std::uint32_t>(h.t));
@@ -368,6 +375,15 @@ TEST_P(AtTarget, ClosestPacketsHitExactlyAsSingleRays) {
                 EXPECT_EQ(hits[k].b2, h.b2);
                 EXPECT_EQ(hits[k].flip, h.flip);
             }
+        }
+    }
+    // Every shape kind was hit (and the spheres and boxes also under a transform): the lanes
+    // are held to the single rays on each kind, so a kind added to Shape must join randomScene.
+    for (std::size_t k = 0; k < std::variant_size_v<Shape>; ++k) {
+        const ShapeKind kind = ShapeKind(k);
+        EXPECT_GT(kindHits[k][0], 0u) << shapeKindName(kind);
+        if (kind == ShapeKind::Sphere || kind == ShapeKind::Box) {
+            EXPECT_GT(kindHits[k][1], 0u) << "transformed " << shapeKindName(kind);
         }
     }
     // Hits and misses, lane spheres and the other kinds all represented.
