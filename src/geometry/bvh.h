@@ -67,6 +67,10 @@ class Bvh {
     // iv.tMax (closest hit) and returns true to stop the traversal (any hit).
     template <class LeafFn>
     void traverse(const Ray& ray, Interval& iv, LeafFn&& leaf) const;
+    // The same by whole leaves: leaves(first, count, iv) tests the primitives indices()[first]
+    // to indices()[first + count - 1] (count <= kMaxLeafSize), in that order as traverse does.
+    template <class LeavesFn>
+    void traverseLeaves(const Ray& ray, Interval& iv, LeavesFn&& leaves) const;
 
     // Calls visit(index) for every primitive whose box overlaps `box`.
     template <class Visit>
@@ -186,6 +190,15 @@ inline void pushNearestLast(const Bvh4Node& n, int mask, const float enter[4], W
 
 template <class LeafFn>
 void Bvh::traverse(const Ray& ray, Interval& iv, LeafFn&& leaf) const {
+    traverseLeaves(ray, iv, [&](std::uint32_t first, std::uint32_t count, Interval& r) {
+        for (std::uint32_t i = 0; i < count; ++i)
+            if (leaf(indices_[first + i], r)) return true;
+        return false;
+    });
+}
+
+template <class LeavesFn>
+void Bvh::traverseLeaves(const Ray& ray, Interval& iv, LeavesFn&& leaves) const {
     if (wide_.empty()) return;
     const WideRay r(ray.origin, 1.0f / ray.dir);
     // An entry entered beyond the closest hit found since it was pushed is skipped.
@@ -194,8 +207,7 @@ void Bvh::traverse(const Ray& ray, Interval& iv, LeafFn&& leaf) const {
     WideEntry cur{0, 0, iv.tMin};
     for (;;) {
         if (cur.count > 0) {
-            for (std::uint32_t i = 0; i < cur.count; ++i)
-                if (leaf(indices_[cur.child + i], iv)) return;
+            if (leaves(cur.child, cur.count, iv)) return;
         } else {
             const Bvh4Node& n = wide_[cur.child];
             float enter[4];

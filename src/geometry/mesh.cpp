@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 #include <utility>
 #include <vector>
 
@@ -14,6 +17,19 @@ void MeshData::finalize() {
     for (size_t i = 0; i < boxes.size(); ++i)
         for (int k = 0; k < 3; ++k) boxes[i].extend(positions[indices[3 * i + size_t(k)]]);
     bvh = Bvh(boxes);
+    const std::vector<std::uint32_t>& order = bvh.indices();
+    for (int a = 0; a < 3; ++a)
+        for (std::vector<float>* v : {&leaf.p0[a], &leaf.e1[a], &leaf.e2[a]})
+            v->assign(order.size() + kLeafPad, 0.0f);
+    for (std::size_t s = 0; s < order.size(); ++s) {
+        const std::uint32_t* ix = &indices[3 * std::size_t(order[s])];
+        const Vec3 &p0 = positions[ix[0]], e1 = positions[ix[1]] - p0, e2 = positions[ix[2]] - p0;
+        for (int a = 0; a < 3; ++a) {
+            leaf.p0[a][s] = p0[a];
+            leaf.e1[a][s] = e1[a];
+            leaf.e2[a][s] = e2[a];
+        }
+    }
     spawnError.resize(triangleCount());
     for (size_t i = 0; i < spawnError.size(); ++i) {
         const Vec3 &a = positions[indices[3 * i]], &b = positions[indices[3 * i + 1]],
@@ -91,6 +107,66 @@ bool intersectTriangle(const Vec3& p0, const Vec3& p1, const Vec3& p2, const Ray
     return true;
 }
 
+std::uint32_t hitTriangleSlots(const MeshData& m, std::uint32_t first, std::uint32_t n,
+                               const Ray& ray, const Interval& iv, float t[4], float b1[4],
+                               float b2[4]) {
+#if defined(__SSE2__)
+    const MeshData::LeafTriangles& L = m.leaf;
+    // intersectTriangle's operations lane by lane: glm's cross (x.y y.z - y.y x.z, ...) and dot
+    // ((x + y) + z), no fused multiply-add, its tests as ordered comparisons (NaN fails them as
+    // it fails the scalar ones).
+    auto load = [&](const std::vector<float>& v) { return _mm_loadu_ps(v.data() + first); };
+    const __m128 p0x = load(L.p0[0]), p0y = load(L.p0[1]), p0z = load(L.p0[2]);
+    const __m128 e1x = load(L.e1[0]), e1y = load(L.e1[1]), e1z = load(L.e1[2]);
+    const __m128 e2x = load(L.e2[0]), e2y = load(L.e2[1]), e2z = load(L.e2[2]);
+    const __m128 dx = _mm_set1_ps(ray.dir.x), dy = _mm_set1_ps(ray.dir.y),
+                 dz = _mm_set1_ps(ray.dir.z);
+    const auto mul = [](__m128 a, __m128 b) { return _mm_mul_ps(a, b); };
+    const auto sub = [](__m128 a, __m128 b) { return _mm_sub_ps(a, b); };
+    const auto dot = [&](__m128 ax, __m128 ay, __m128 az, __m128 bx, __m128 by, __m128 bz) {
+        return _mm_add_ps(_mm_add_ps(mul(ax, bx), mul(ay, by)), mul(az, bz));
+    };
+    // pv = cross(d, e2)
+    const __m128 pvx = sub(mul(dy, e2z), mul(e2y, dz));
+    const __m128 pvy = sub(mul(dz, e2x), mul(e2z, dx));
+    const __m128 pvz = sub(mul(dx, e2y), mul(e2x, dy));
+    const __m128 det = dot(e1x, e1y, e1z, pvx, pvy, pvz);
+    const __m128 absDet = _mm_andnot_ps(_mm_set1_ps(-0.0f), det);
+    __m128 ok = _mm_and_ps(_mm_cmpneq_ps(det, _mm_setzero_ps()),
+                           _mm_cmplt_ps(absDet, _mm_set1_ps(kInfinity)));
+    const __m128 inv = _mm_div_ps(_mm_set1_ps(1.0f), det);
+    // tv = origin - p0
+    const __m128 tvx = sub(_mm_set1_ps(ray.origin.x), p0x),
+                 tvy = sub(_mm_set1_ps(ray.origin.y), p0y),
+                 tvz = sub(_mm_set1_ps(ray.origin.z), p0z);
+    const __m128 u = mul(dot(tvx, tvy, tvz, pvx, pvy, pvz), inv);
+    const __m128 zero = _mm_setzero_ps(), one = _mm_set1_ps(1.0f);
+    ok = _mm_andnot_ps(_mm_or_ps(_mm_cmplt_ps(u, zero), _mm_cmpgt_ps(u, one)), ok);
+    // qv = cross(tv, e1)
+    const __m128 qvx = sub(mul(tvy, e1z), mul(e1y, tvz));
+    const __m128 qvy = sub(mul(tvz, e1x), mul(e1z, tvx));
+    const __m128 qvz = sub(mul(tvx, e1y), mul(e1x, tvy));
+    const __m128 v = mul(dot(dx, dy, dz, qvx, qvy, qvz), inv);
+    ok = _mm_andnot_ps(_mm_or_ps(_mm_cmplt_ps(v, zero), _mm_cmpgt_ps(_mm_add_ps(u, v), one)), ok);
+    const __m128 tt = mul(dot(e2x, e2y, e2z, qvx, qvy, qvz), inv);
+    ok = _mm_and_ps(ok, _mm_and_ps(_mm_cmpgt_ps(tt, _mm_set1_ps(iv.tMin)),
+                                   _mm_cmplt_ps(tt, _mm_set1_ps(iv.tMax))));
+    _mm_storeu_ps(t, tt);
+    _mm_storeu_ps(b1, u);
+    _mm_storeu_ps(b2, v);
+    return std::uint32_t(_mm_movemask_ps(ok)) & ((1u << n) - 1u);
+#else
+    std::uint32_t mask = 0;
+    for (std::uint32_t i = 0; i < n; ++i) {
+        const std::uint32_t* ix = &m.indices[3 * std::size_t(m.bvh.indices()[first + i])];
+        if (intersectTriangle(m.positions[ix[0]], m.positions[ix[1]], m.positions[ix[2]], ray, iv,
+                              t[i], b1[i], b2[i]))
+            mask |= 1u << i;
+    }
+    return mask;
+#endif
+}
+
 namespace {
 
 // Triangle `tri` of a mesh against a ray.
@@ -103,19 +179,40 @@ bool hitTriangle(const MeshData& m, std::uint32_t tri, const Ray& ray, const Int
 
 }  // namespace
 
+// A leaf's slots, four at a time (a leaf holds up to Bvh::kMaxLeafSize, more only at the
+// BVH's depth limit): visit(slot, t, b1, b2) for each hit in slot order, tested against r as
+// it stands before the group (the caller's closest-hit rule takes the nearest, ties to the
+// first, as one test after another would); true from visit stops.
+template <class Visit>
+bool leafHits(const MeshData& m, std::uint32_t first, std::uint32_t count, const Ray& ray,
+              Interval& r, TestCounter& counter, Visit&& visit) {
+    for (std::uint32_t g = 0; g < count; g += 4) {
+        const std::uint32_t n = std::min<std::uint32_t>(4, count - g);
+        counter.tests += n;
+        float t[4], b1[4], b2[4];
+        for (std::uint32_t mask = hitTriangleSlots(m, first + g, n, ray, r, t, b1, b2); mask;
+             mask &= mask - 1) {
+            const int i = __builtin_ctz(mask);
+            if (visit(first + g + std::uint32_t(i), t[i], b1[i], b2[i])) return true;
+        }
+    }
+    return false;
+}
+
 bool intersectMesh(const MeshData& m, const Primitive* self, const Ray& ray, const Interval& iv,
                    Hit& hit, TestCounter& counter) {
     Interval range = iv;
     bool found = false;
-    m.bvh.traverse(ray, range, [&](std::uint32_t tri, Interval& r) {
-        ++counter.tests;
-        float t, b1, b2;
-        if (hitTriangle(m, tri, ray, r, t, b1, b2)) {
-            r.tMax = t;
-            hit = Hit{t, self, tri, b1, b2, false};
-            found = true;
-        }
-        return false;
+    const std::vector<std::uint32_t>& order = m.bvh.indices();
+    m.bvh.traverseLeaves(ray, range, [&](std::uint32_t first, std::uint32_t count, Interval& r) {
+        return leafHits(m, first, count, ray, r, counter,
+                        [&](std::uint32_t slot, float t, float b1, float b2) {
+                            if (!(t < r.tMax)) return false;  // a nearer one of the group won
+                            r.tMax = t;
+                            hit = Hit{t, self, order[slot], b1, b2, false};
+                            found = true;
+                            return false;
+                        });
     });
     return found;
 }
@@ -123,10 +220,9 @@ bool intersectMesh(const MeshData& m, const Primitive* self, const Ray& ray, con
 bool occludedMesh(const MeshData& m, const Ray& ray, const Interval& iv, TestCounter& counter) {
     Interval range = iv;
     bool found = false;
-    m.bvh.traverse(ray, range, [&](std::uint32_t tri, Interval& r) {
-        ++counter.tests;
-        float t, b1, b2;
-        found = hitTriangle(m, tri, ray, r, t, b1, b2);
+    m.bvh.traverseLeaves(ray, range, [&](std::uint32_t first, std::uint32_t count, Interval& r) {
+        found = leafHits(m, first, count, ray, r, counter,
+                         [](std::uint32_t, float, float, float) { return true; });
         return found;
     });
     return found;

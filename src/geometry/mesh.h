@@ -30,6 +30,15 @@ struct MeshData {
     // triple product of o - p0 and the edges, exact to gamma(8) |o - p0| |e1| |e2|, against the
     // exact |e1 x e2| times the distance from the plane. 0 for a degenerate triangle (never hit).
     std::vector<float> spawnError;
+    // The triangles in the BVH's leaf order (slot s is triangle bvh.indices()[s]), structure of
+    // arrays with what Moller-Trumbore needs (p0, e1 = p1 - p0, e2 = p2 - p0, as
+    // intersectTriangle computes them), each array padded by kLeafPad so that a leaf's four
+    // slots load as one vector: the leaf kernel tests a ray against a leaf's triangles at once
+    // (hitTriangleSlots).
+    static constexpr std::size_t kLeafPad = 4;
+    struct LeafTriangles {
+        std::vector<float> p0[3], e1[3], e2[3];
+    } leaf;
 
     std::size_t triangleCount() const { return indices.size() / 3; }
     // Computes bounds and the BVH; drops no triangle (degenerate ones are never hit).
@@ -46,6 +55,13 @@ void orientToNormals(MeshData& m);
 // Möller–Trumbore; returns t and barycentrics.
 bool intersectTriangle(const Vec3& p0, const Vec3& p1, const Vec3& p2, const Ray& ray,
                        const Interval& iv, float& t, float& b1, float& b2);
+// intersectTriangle for up to four triangles at once: the leaf slots first .. first + n - 1
+// (n <= 4) of MeshData::leaf against one ray within iv, each as its own call would find it, bit
+// for bit (the same operations in the same order, four lanes of SSE2; one call per slot where
+// there is no SSE2). Bit i of the result: slot first + i hit, at t[i] with b1[i], b2[i].
+std::uint32_t hitTriangleSlots(const MeshData& m, std::uint32_t first, std::uint32_t n,
+                               const Ray& ray, const Interval& iv, float t[4], float b1[4],
+                               float b2[4]);
 
 // The shape: a mesh's data, shared by the primitives that show it.
 struct Mesh {

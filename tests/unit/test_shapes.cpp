@@ -2,6 +2,10 @@
 // offset's promise: leaving a surface never hits that surface again.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <bit>
+#include <cmath>
+
 #include "core/rng.h"
 #include "geometry/mesh.h"
 #include "geometry/shapes.h"
@@ -237,6 +241,108 @@ TEST(Mesh, DegenerateTriangleIsNeverHit) {
 
 // Property: from any hit, a ray leaving through the offset origin into the open side (outside
 // for reflections, inside for refractions) never hits the same surface at t ~ 0.
+// The leaf kernel (hitTriangleSlots, four triangles a call) is intersectTriangle bit for bit, in
+// every slot of every leaf: hits, misses, t and barycentrics, for rays through the triangles'
+// corners and edges (u, v at 0 and 1 exactly), grazing their planes, from points on them,
+// along an axis, and of triangles large and tiny, slivers and degenerate ones, far from the
+// origin; and intersectMesh and occludedMesh, which use it, find what the BVH walked with one
+// triangle test at a time finds.
+TEST(Mesh, LeafKernelIsTheTriangleTestBitForBit) {
+    Rng rng(42);
+    std::size_t hits = 0, tested = 0, edges = 0;
+    for (int round = 0; round < 40; ++round) {
+        auto m = std::make_shared<MeshData>();
+        const float scale = std::pow(10.0f, rng.uniform(-3.0f, 4.0f));
+        const Vec3 centre = round % 4 == 3 ? Vec3(1e5f, -3e4f, 2e5f) : Vec3(0.0f);
+        auto point = [&] {
+            return centre +
+                   scale * Vec3(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1));
+        };
+        for (int t = 0; t < 61; ++t) {  // leaves of 1 to 4, and groups cut short
+            const std::uint32_t base = std::uint32_t(m->positions.size());
+            Vec3 a = point(), b = point(), c = point();
+            if (t % 13 == 5) c = a + 1e-7f * (b - a);  // a sliver
+            if (t % 17 == 3) c = b;                    // degenerate: never hit
+            m->positions.insert(m->positions.end(), {a, b, c});
+            m->indices.insert(m->indices.end(), {base, base + 1, base + 2});
+        }
+        m->finalize();
+        Primitive prim;
+        prim.shape = Mesh{m};
+        const std::vector<std::uint32_t>& order = m->bvh.indices();
+        for (int n = 0; n < 300; ++n) {
+            // A ray at a random triangle's corner, edge or inside, or anywhere.
+            const std::uint32_t tri = std::uint32_t(rng.uniform() * 61.0f) % 61u;
+            const Vec3& p0 = m->positions[m->indices[3 * tri]];
+            const Vec3& p1 = m->positions[m->indices[3 * tri + 1]];
+            const Vec3& p2 = m->positions[m->indices[3 * tri + 2]];
+            const float pick = rng.uniform();
+            Vec3 target = pick < 0.2f   ? p0
+                          : pick < 0.4f ? 0.5f * (p1 + p2)
+                          : pick < 0.7f ? (p0 + p1 + p2) / 3.0f
+                                        : point();
+            Vec3 origin = n % 7 == 0 ? p0 : point() + scale * Vec3(0.0f, 0.0f, -3.0f);
+            if (n % 11 == 0) origin = target + Vec3(scale, 0.0f, 0.0f);  // along an axis
+            Vec3 d = target - origin;
+            if (n % 7 == 0) d = glm::cross(p1 - p0, p2 - p0) + (p1 - p0);  // from a point on it
+            if (glm::length(d) == 0.0f) continue;
+            const Ray ray{origin, glm::normalize(d)};
+            const Interval iv{n % 5 == 0 ? 1e-4f * scale : 0.0f, n % 9 == 0 ? scale : kInfinity};
+            for (std::uint32_t first = 0; first < order.size(); first += 4) {
+                const std::uint32_t count =
+                    std::min<std::uint32_t>(4, std::uint32_t(order.size()) - first);
+                float t[4], b1[4], b2[4];
+                const std::uint32_t mask = hitTriangleSlots(*m, first, count, ray, iv, t, b1, b2);
+                for (std::uint32_t i = 0; i < count; ++i) {
+                    const std::uint32_t* ix = &m->indices[3 * std::size_t(order[first + i])];
+                    float ts = 0, b1s = 0, b2s = 0;
+                    const bool single =
+                        intersectTriangle(m->positions[ix[0]], m->positions[ix[1]],
+                                          m->positions[ix[2]], ray, iv, ts, b1s, b2s);
+                    ++tested;
+                    ASSERT_EQ((mask >> i & 1u) != 0, single)
+                        << "round " << round << ", ray " << n << ", slot " << first + i;
+                    if (!single) continue;
+                    ++hits;
+                    edges += b1s == 0.0f || b2s == 0.0f || b1s + b2s == 1.0f;
+                    EXPECT_EQ(std::bit_cast<std::uint32_t>(t[i]), std::bit_cast<std::uint32_t>(ts));
+                    EXPECT_EQ(std::bit_cast<std::uint32_t>(b1[i]),
+                              std::bit_cast<std::uint32_t>(b1s));
+                    EXPECT_EQ(std::bit_cast<std::uint32_t>(b2[i]),
+                              std::bit_cast<std::uint32_t>(b2s));
+                }
+            }
+            // The mesh's own queries against the same BVH walked one triangle test at a time
+            // (the nearest, ties to the first found).
+            Hit expect;
+            bool any = false;
+            Interval r = iv;
+            m->bvh.traverse(ray, r, [&](std::uint32_t tri, Interval& range) {
+                const std::uint32_t* ix = &m->indices[3 * std::size_t(tri)];
+                float ts, b1s, b2s;
+                if (intersectTriangle(m->positions[ix[0]], m->positions[ix[1]], m->positions[ix[2]],
+                                      ray, range, ts, b1s, b2s)) {
+                    range.tMax = ts;
+                    expect = Hit{ts, &prim, tri, b1s, b2s, false};
+                    any = true;
+                }
+                return false;
+            });
+            TestCounter counter;
+            Hit got;
+            ASSERT_EQ(intersectMesh(*m, &prim, ray, iv, got, counter), any);
+            EXPECT_EQ(occludedMesh(*m, ray, iv, counter), any);
+            if (!any) continue;
+            EXPECT_EQ(std::bit_cast<std::uint32_t>(got.t), std::bit_cast<std::uint32_t>(expect.t));
+            EXPECT_EQ(got.triangle, expect.triangle);
+            EXPECT_EQ(got.b1, expect.b1);
+            EXPECT_EQ(got.b2, expect.b2);
+        }
+    }
+    EXPECT_GT(hits, tested / 50);
+    EXPECT_GT(edges, 0u);  // rays through corners and edges were among them
+}
+
 TEST(RayOffset, NoSelfHitAtGrazingAnglesAcrossScales) {
     Rng rng(42);
     for (float scale : {1e-3f, 1.0f, 1e3f, 1e5f}) {
