@@ -457,7 +457,8 @@ void FrameRenderer::tracePacket(int bx, int by, int x1, int y1, Worker& w,
     // Every hit known by its distance (or trusted from the buffer) is shaded with the
     // others in its pixel's lane (their shadow rays as packets); the rest are final
     // already or traced singly.
-    in.setRays(camera.position, *hitRays);  // (the resolver pointed in.hits at block.hit)
+    in.setRays(camera.position, *hitRays);
+    in.hits = block.hit;  // (the resolver's full hits are there, and those found below)
     std::uint32_t cost[kLanes];
     for (std::uint32_t bits = inside; bits; bits &= bits - 1) {
         const int k = __builtin_ctz(bits);
@@ -476,6 +477,17 @@ void FrameRenderer::tracePacket(int bx, int by, int x1, int y1, Worker& w,
                    tracer_.hasLaneKernels(object)) {
             ++st.stats.primary;
             in.add(k, hitDist[k], &scene.objects[object].prim, object);
+            cost[k] = tests;
+        } else if (Hit& h = block.hit[k];
+                   tracer_.intersectPrimary(object, in.ray(k), Interval{0.0f, nextUp(hitDist[k])},
+                                            h, st.counter) &&
+                   h.t == hitDist[k]) {
+            // A hit the packet knows by its object and distance only (a mesh, a box, CSG, a
+            // transformed sphere): its full hit from that object alone (the same test the
+            // packet made of it), shaded with the others.
+            ++st.stats.primary;
+            in.add(k, h.t, h.leaf, object);
+            in.fullHits |= bit;
             cost[k] = tests;
         } else {
             PixelSample s = tracer_.tracePixel(x, y, st);
