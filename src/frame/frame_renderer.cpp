@@ -204,6 +204,8 @@ void FrameRenderer::samplePackets(int x0, int y0, int x1, int y1, Worker& w, Poi
                 Tracer::HitLanes in;
                 in.setRays(camera.position, rays);
                 in.clearHits();
+                Scratch<Hit, kLanes> full;  // the lanes' full hits (tracePacket's rule)
+                in.hits = full.data();
                 for (std::uint32_t bits = active; bits; bits &= bits - 1) {
                     const int k = __builtin_ctz(bits);
                     const int x = bx + k % side, y = by + k / side;
@@ -215,6 +217,14 @@ void FrameRenderer::samplePackets(int x0, int y0, int x1, int y1, Worker& w, Poi
                                tracer_.hasLaneKernels(object)) {
                         ++st.stats.primary;
                         in.add(k, dist[k], &scene.objects[object].prim, object);
+                    } else if (Hit& h = full[k];
+                               tracer_.intersectPrimary(object, in.ray(k),
+                                                        Interval{0.0f, nextUp(dist[k])}, h,
+                                                        st.counter) &&
+                               h.t == dist[k]) {
+                        ++st.stats.primary;
+                        in.add(k, h.t, h.leaf, object);
+                        in.fullHits |= 1u << k;
                     } else {
                         const PixelSample s = tracer_.traceCameraRay(in.ray(k), st);
                         sink(x, y, s.color, s.id, s.normal, s.depth, s.tests);
