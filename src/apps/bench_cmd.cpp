@@ -550,8 +550,7 @@ void benchScene(Bench& bench, const BenchArgs& args, const FrameSetup& base,
                 const std::string& name, const std::shared_ptr<const Scene>& scene, bool gl,
                 const std::vector<std::size_t>& lightCounts, std::vector<Record>& records) {
     auto referenceOf = [&](const std::shared_ptr<const Scene>& s) {
-        FrameRenderer r(s, referenceOptions(base.frame));
-        return toRgba8(r.render().color);
+        return toRgba8(referenceFrame(s, base.frame).color);
     };
     auto wanted = [&](const std::string& config) { return wantedConfig(args, config); };
     auto emit = [&](const Record& r) {

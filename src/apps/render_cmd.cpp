@@ -195,9 +195,9 @@ void printCheck(FramePipeline& pipeline, const std::shared_ptr<const Scene>& sce
         wrongBuffered += exact.ids[i] != pipeline.ids().ids[i];
         wrongImage += exact.ids[i] != frame.ids[i];
     }
-    FrameRenderer reference(scene, referenceOptions(pipeline.setup().frame));
-    reference.setCamera(pipeline.camera());
-    ImageDiff d = compareImages(toRgba8(makeViewImage(reference.render(), view)), out);
+    const FrameBuffers reference =
+        referenceFrame(scene, pipeline.setup().frame, &pipeline.camera());
+    ImageDiff d = compareImages(toRgba8(makeViewImage(reference, view)), out);
     std::printf(
         "check: %zu pixels with a wrong buffered ID, %zu with a wrong object in the image; "
         "%zu pixels differ from the reference (mean %.4f, max %d, PSNR %.2f dB)\n",

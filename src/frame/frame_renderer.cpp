@@ -535,4 +535,11 @@ const FrameBuffers& FrameRenderer::render(const IdBuffer* ids, const ProxyPlan* 
     return buffers_;
 }
 
+FrameBuffers referenceFrame(const std::shared_ptr<const Scene>& scene, const FrameOptions& options,
+                            const Camera* camera) {
+    FrameRenderer reference(scene, referenceOptions(options));
+    if (camera) reference.setCamera(*camera);
+    return reference.render();
+}
+
 }  // namespace paprsek

@@ -232,4 +232,9 @@ class FrameRenderer {
     GridMesh mesh_;
 };
 
+// The reference trace of a frame (referenceOptions of `options`), at `camera` where given (else
+// the scene's): what --check, the sweep and the bench compare with, rendered the one way.
+FrameBuffers referenceFrame(const std::shared_ptr<const Scene>& scene, const FrameOptions& options,
+                            const Camera* camera = nullptr);
+
 }  // namespace paprsek
