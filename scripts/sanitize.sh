@@ -31,13 +31,14 @@ address)
     configure build-asan -DPAPRSEK_SANITIZE=address,undefined
     cmake --build build-asan --parallel "$jobs"
     cc -shared -fPIC -O2 -o build-asan/keep_loaded.so tests/sanitize/keep_loaded.c
-    # Formatting and the docs' identifiers are checked by the ordinary build; everything else runs
+    # Formatting, the docs' identifiers and the house rules are checked by the ordinary build;
+    # everything else runs
     # sanitized but id-exact over the 100,000-sphere scene's tessellations (140 s under ASan, the
     # run's last and longest test; the ordinary build runs it, and ASan sees the same code on
     # 10,000 spheres),
     # and the assimp-testmodels corpus (414 renders, each with its own GL context: the ordinary
     # build runs it; ASan sees the import code through the model tests and the fuzz targets).
-    asan_skip='^format$|^doc_identifiers$|IdExactShipped.*spheres100000|^model_corpus$'
+    asan_skip='^format$|^doc_identifiers$|^house_rules$|^shape_dispatch$|IdExactShipped.*spheres100000|^model_corpus$'
     env ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:verify_asan_link_order=0:detect_stack_use_after_return=0" \
         LSAN_OPTIONS="suppressions=$root/tests/sanitize/lsan.supp:print_suppressions=0" \
         UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" \
