@@ -32,8 +32,7 @@ address)
     cmake --build build-asan --parallel "$jobs"
     cc -shared -fPIC -O2 -o build-asan/keep_loaded.so tests/sanitize/keep_loaded.c
     # Formatting, the docs' identifiers and the house rules are checked by the ordinary build;
-    # everything else runs
-    # sanitized but id-exact over the 100,000-sphere scene's tessellations (140 s under ASan, the
+    # everything else runs sanitized but id-exact over the 100,000-sphere scene's tessellations (140 s under ASan, the
     # run's last and longest test; the ordinary build runs it, and ASan sees the same code on
     # 10,000 spheres),
     # and the assimp-testmodels corpus (414 renders, each with its own GL context: the ordinary
