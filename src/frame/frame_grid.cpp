@@ -154,9 +154,11 @@ void FrameRenderer::traceCorners(const std::uint32_t lattice[], int count, Worke
     const std::uint64_t before = st.counter.tests;
     tracer_.closestHitsPrimaryPixels(px, py, count, objects, dist, st.counter, rays);
     const std::uint32_t tests = std::uint32_t((st.counter.tests - before) / std::uint64_t(count));
-    Tracer::HitLanes in;  // the corners known by their distance, in their lanes
+    Tracer::HitLanes in;  // the corners shaded together, in their lanes
     in.setRays(tracer_.camera().position, rays);
     in.clearHits();
+    Scratch<Hit, kCornerPacket> full;  // the full hits of the corners not known by distance
+    in.hits = full.data();
     for (int k = 0; k < count; ++k) {
         GridSample& g = lattice_[lattice[k]];
         if (objects[k] == kNoObject) {
@@ -168,6 +170,15 @@ void FrameRenderer::traceCorners(const std::uint32_t lattice[], int count, Worke
                    tracer_.hasLaneKernels(object)) {
             ++st.stats.primary;
             in.add(k, dist[k], &scene_->objects[object].prim, object);
+            continue;
+        } else if (Hit& h = full[k];
+                   tracer_.intersectPrimary(object, in.ray(k), Interval{0.0f, nextUp(dist[k])}, h,
+                                            st.counter) &&
+                   h.t == dist[k]) {
+            // Its full hit from the object the packet found (FrameRenderer::tracePacket's rule).
+            ++st.stats.primary;
+            in.add(k, h.t, h.leaf, object);
+            in.fullHits |= 1u << k;
             continue;
         } else {
             g.split = ShadeSplit{};
