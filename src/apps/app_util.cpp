@@ -141,6 +141,20 @@ BenchMachine probeMachine(unsigned threads, const GlContext* context) {
 #ifdef PAPRSEK_HAVE_EMBREE
     m.embree = "Embree " + std::to_string(RTC_VERSION_MAJOR) + "." +
                std::to_string(RTC_VERSION_MINOR) + "." + std::to_string(RTC_VERSION_PATCH);
+    // The packet widths Embree's kernels run natively on this CPU (16: its AVX-512 kernels, 8:
+    // AVX/AVX2, 4: SSE), so that a reader of its rows knows what it ran.
+    if (RTCDevice device = rtcNewDevice(nullptr)) {
+        std::string widths;
+        const std::pair<RTCDeviceProperty, const char*> kWidths[] = {
+            {RTC_DEVICE_PROPERTY_NATIVE_RAY4_SUPPORTED, "4"},
+            {RTC_DEVICE_PROPERTY_NATIVE_RAY8_SUPPORTED, "8"},
+            {RTC_DEVICE_PROPERTY_NATIVE_RAY16_SUPPORTED, "16"}};
+        for (const auto& [property, name] : kWidths)
+            if (rtcGetDeviceProperty(device, property))
+                widths += (widths.empty() ? "" : ", ") + std::string(name);
+        rtcReleaseDevice(device);
+        m.embree += " (native packets of " + (widths.empty() ? std::string("1") : widths) + ")";
+    }
 #else
     m.embree = "missing";
 #endif

@@ -1332,6 +1332,9 @@ TEST_F(Cli, BenchPrintsTheMachineAndWritesOneRecordPerSceneAndConfiguration) {
     EXPECT_TRUE(byConfig["id-exact 2"]["psnr_db"].is_null()) << byConfig["id-exact 2"];
     EXPECT_TRUE(byConfig["trace --no-shadow-cache 1"]["psnr_db"].is_null());
     if (m["embree"] != "missing") {
+        // The machine says which packet widths Embree runs natively here.
+        EXPECT_NE(m["embree"].get<std::string>().find("native packets of "), std::string::npos)
+            << m["embree"];
         ASSERT_EQ(byConfig.count("embree 2"), 1u);
         // Embree's own sphere and triangle tests may round a grazing hit the other way: the
         // reference image, or one a rounding away (60 dB: a few pixels one step apart).
