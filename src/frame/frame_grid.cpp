@@ -157,8 +157,7 @@ void FrameRenderer::traceCorners(const std::uint32_t lattice[], int count, Worke
     Tracer::HitLanes in;  // the corners shaded together, in their lanes
     in.setRays(tracer_.camera().position, rays);
     in.clearHits();
-    Scratch<Hit, kCornerPacket> full;  // the full hits of the corners not known by distance
-    in.hits = full.data();
+    Scratch<Hit, kCornerPacket> full;  // the corners' full hits (Tracer::addPrimaryHit)
     for (int k = 0; k < count; ++k) {
         GridSample& g = lattice_[lattice[k]];
         if (objects[k] == kNoObject) {
@@ -166,19 +165,9 @@ void FrameRenderer::traceCorners(const std::uint32_t lattice[], int count, Worke
             g.pixel = tracer_.background();
             g.pixel.tests = tests;
             tracer_.splitBackground(g.split);
-        } else if (const std::uint32_t object = indexFromObjectId(objects[k]);
-                   tracer_.hasLaneKernels(object)) {
+        } else if (tracer_.addPrimaryHit(in, full.data(), k, indexFromObjectId(objects[k]), dist[k],
+                                         st.counter)) {
             ++st.stats.primary;
-            in.add(k, dist[k], &scene_->objects[object].prim, object);
-            continue;
-        } else if (Hit& h = full[k];
-                   tracer_.intersectPrimary(object, in.ray(k), Interval{0.0f, nextUp(dist[k])}, h,
-                                            st.counter) &&
-                   h.t == dist[k]) {
-            // Its full hit from the object the packet found (FrameRenderer::tracePacket's rule).
-            ++st.stats.primary;
-            in.add(k, h.t, h.leaf, object);
-            in.fullHits |= 1u << k;
             continue;
         } else {
             g.split = ShadeSplit{};

@@ -204,8 +204,7 @@ void FrameRenderer::samplePackets(int x0, int y0, int x1, int y1, Worker& w, Poi
                 Tracer::HitLanes in;
                 in.setRays(camera.position, rays);
                 in.clearHits();
-                Scratch<Hit, kLanes> full;  // the lanes' full hits (tracePacket's rule)
-                in.hits = full.data();
+                Scratch<Hit, kLanes> full;  // the lanes' full hits (Tracer::addPrimaryHit)
                 for (std::uint32_t bits = active; bits; bits &= bits - 1) {
                     const int k = __builtin_ctz(bits);
                     const int x = bx + k % side, y = by + k / side;
@@ -213,18 +212,10 @@ void FrameRenderer::samplePackets(int x0, int y0, int x1, int y1, Worker& w, Poi
                         ++st.stats.primary;
                         const PixelSample b = tracer_.background();
                         sink(x, y, b.color, b.id, b.normal, b.depth, tests);
-                    } else if (const std::uint32_t object = indexFromObjectId(objects[k]);
-                               tracer_.hasLaneKernels(object)) {
+                    } else if (tracer_.addPrimaryHit(in, full.data(), k,
+                                                     indexFromObjectId(objects[k]), dist[k],
+                                                     st.counter)) {
                         ++st.stats.primary;
-                        in.add(k, dist[k], &scene.objects[object].prim, object);
-                    } else if (Hit& h = full[k];
-                               tracer_.intersectPrimary(object, in.ray(k),
-                                                        Interval{0.0f, nextUp(dist[k])}, h,
-                                                        st.counter) &&
-                               h.t == dist[k]) {
-                        ++st.stats.primary;
-                        in.add(k, h.t, h.leaf, object);
-                        in.fullHits |= 1u << k;
                     } else {
                         const PixelSample s = tracer_.traceCameraRay(in.ray(k), st);
                         sink(x, y, s.color, s.id, s.normal, s.depth, s.tests);
@@ -468,7 +459,6 @@ void FrameRenderer::tracePacket(int bx, int by, int x1, int y1, Worker& w,
     // others in its pixel's lane (their shadow rays as packets); the rest are final
     // already or traced singly.
     in.setRays(camera.position, *hitRays);
-    in.hits = block.hit;  // (the resolver's full hits are there, and those found below)
     std::uint32_t cost[kLanes];
     for (std::uint32_t bits = inside; bits; bits &= bits - 1) {
         const int k = __builtin_ctz(bits);
@@ -483,21 +473,10 @@ void FrameRenderer::tracePacket(int bx, int by, int x1, int y1, Worker& w,
             PixelSample s = tracer_.background();
             s.tests = tests;
             store(x, y, s);
-        } else if (const std::uint32_t object = indexFromObjectId(hitObjects[k]);
-                   tracer_.hasLaneKernels(object)) {
+        } else if (tracer_.addPrimaryHit(in, block.hit, k, indexFromObjectId(hitObjects[k]),
+                                         hitDist[k], st.counter)) {
+            // Shaded with the others (block.hit holds the resolver's full hits too).
             ++st.stats.primary;
-            in.add(k, hitDist[k], &scene.objects[object].prim, object);
-            cost[k] = tests;
-        } else if (Hit& h = block.hit[k];
-                   tracer_.intersectPrimary(object, in.ray(k), Interval{0.0f, nextUp(hitDist[k])},
-                                            h, st.counter) &&
-                   h.t == hitDist[k]) {
-            // A hit the packet knows by its object and distance only (a mesh, a box, CSG, a
-            // transformed sphere): its full hit from that object alone (the same test the
-            // packet made of it), shaded with the others.
-            ++st.stats.primary;
-            in.add(k, h.t, h.leaf, object);
-            in.fullHits |= bit;
             cost[k] = tests;
         } else {
             PixelSample s = tracer_.tracePixel(x, y, st);

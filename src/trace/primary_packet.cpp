@@ -214,6 +214,21 @@ bool Tracer::closestHitsPrimaryTileThrough(int x0, int y0, std::uint32_t packets
     return true;
 }
 
+bool Tracer::addPrimaryHit(HitLanes& in, Hit full[], int k, std::uint32_t object, float t,
+                           TestCounter& counter) const {
+    if (hasLaneKernels(object)) {
+        in.add(k, t, &scene_.objects[object].prim, object);
+        return true;
+    }
+    Hit& h = full[k];
+    if (!intersectPrimary(object, in.ray(k), Interval{0.0f, nextUp(t)}, h, counter) || h.t != t)
+        return false;
+    in.hits = full;
+    in.add(k, h.t, h.leaf, object);
+    in.fullHits |= 1u << k;
+    return true;
+}
+
 bool Tracer::primaryPacketsApply() const {
     return options_.primaryPackets && !queries_ && options_.useBvh && options_.cameraSpace;
 }

@@ -300,6 +300,14 @@ class Tracer {
     // and its primary hit is all in its distance, {t, &prim} as intersectPrimary makes it
     // (Tracer::HitLanes holds such hits).
     bool hasLaneKernels(std::uint32_t object) const { return laneKernels_[object] != 0; }
+    // Lane k of a packet of primary hits to shade, for a ray (in.ray(k)) that a packet found
+    // first on `object` at distance t: a hit known by its distance where the object has lane
+    // kernels; otherwise its full hit (a mesh's triangle and barycentrics, a CSG leaf) from that
+    // object alone, by the test the packet made of it, written into full[k], with in.hits
+    // pointed at `full`. False, adding nothing, where that test does not give t again: the
+    // caller traces the pixel instead.
+    bool addPrimaryHit(HitLanes& in, Hit full[], int k, std::uint32_t object, float t,
+                       TestCounter& counter) const;
     // Primary-ray test against one object only (the hybrid mode's per-pixel test).
     bool intersectPrimary(std::uint32_t object, const Ray& ray, const Interval& iv, Hit& hit,
                           TestCounter& counter) const;
