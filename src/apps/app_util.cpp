@@ -48,10 +48,13 @@ SceneDesc loadSceneOrDefault(const std::string& path, const ModelOptions& model)
     return desc;
 }
 
-void addUpOption(CLI::App* cmd, std::string& up) {
+void addUpOption(CLI::App* cmd, std::string& up, bool several) {
     cmd->add_option("--model-up", up,
-                    "A model file given as the scene is y-up (glTF's rule) or z-up (many CAD, STL "
-                    "and PLY exports: turned to stand up)");
+                    std::string(several ? "The model files among the scenes are"
+                                        : "A model file given as the scene is") +
+                        " y-up (glTF's rule) or z-up (many CAD, STL and PLY exports: turned to "
+                        "stand up)" +
+                        (several ? "; scene files say their own" : ""));
 }
 
 ModelOptions modelOptions(const std::string& up, bool noTextures) {

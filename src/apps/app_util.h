@@ -28,7 +28,8 @@ struct Scene;
 // on stderr. `model` is how a model file given as the scene is read.
 SceneDesc loadSceneOrDefault(const std::string& path, const ModelOptions& model = {});
 // --model-up for the commands that take a model file as the scene, and its word read.
-void addUpOption(CLI::App* cmd, std::string& up);
+// (`several`: the command takes several scenes, and --model-up reads the model files among them.)
+void addUpOption(CLI::App* cmd, std::string& up, bool several = false);
 ModelOptions parseModelUp(const std::string& up);
 // How a command reads a model file: --model-up's word, and whether its textures are read
 // (--no-textures: none).

@@ -673,10 +673,7 @@ Command addBenchCommand(CLI::App& app) {
         ->delimiter(',');
     cmd->add_option("--images", args->images,
                     "Also write each row's image to this folder (SCENE-CONFIG.png)");
-    cmd->add_option("--model-up", args->up,
-                    "The model files among the scenes are y-up (glTF's rule) or z-up (many CAD, "
-                    "STL and PLY exports: turned to stand up); scene files say their own")
-        ->capture_default_str();
+    addUpOption(cmd, args->up, true);
     bindFrameSettings(*cmd, args->frame);
     return [args] { return run(*args); };
 }

@@ -2,7 +2,6 @@
 // figure 3.9: a sphere of 80 triangles against one of 1260, measured). For each level and primary
 // mode it renders N frames and writes a row as soon as it is measured, so an interrupted sweep
 // keeps what it measured and --resume continues it.
-#include <unistd.h>
 
 #include <algorithm>
 #include <atomic>

@@ -10,6 +10,10 @@
 
 #include <glm/glm.hpp>
 
+// A function the hot paths want inlined wherever it is called (GCC and Clang): the shape
+// dispatch and the phases of one kernel, which the compiler would otherwise call.
+#define PAPRSEK_ALWAYS_INLINE inline __attribute__((always_inline))
+
 namespace paprsek {
 
 using Vec2 = glm::vec2;

@@ -11,10 +11,6 @@
 #include "core/rgb.h"
 #include "geometry/transform.h"
 
-// A function the hot paths want inlined wherever it is called (GCC and Clang): the shape
-// dispatch and the phases of one kernel, which the compiler would otherwise call.
-#define PAPRSEK_ALWAYS_INLINE inline __attribute__((always_inline))
-
 namespace paprsek {
 
 struct Primitive;

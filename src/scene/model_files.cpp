@@ -31,6 +31,8 @@ bool namedWithExtension(const std::string& name, const std::string& ext) {
            name[name.size() - ext.size() - 1] == '.';
 }
 
+namespace {
+
 // Every extension one of assimp's readers claims, lower case, without the dot ("3mf", "blend",
 // "mesh.xml"), as assimp itself lists them (Importer::GetExtensionList).
 const std::vector<std::string>& assimpExtensions() {
@@ -52,6 +54,8 @@ const std::vector<std::string>& assimpExtensions() {
     }();
     return list;
 }
+
+}  // namespace
 
 // What a file's first bytes say it is, for the error on a file that is no model.
 std::string detectedType(const std::string& path) {
@@ -80,9 +84,13 @@ std::string detectedType(const std::string& path) {
     return "";
 }
 
+namespace {
+
 std::string count(std::size_t n, const char* what) {
     return std::to_string(n) + " " + what + (n == 1 ? "" : "s");
 }
+
+}  // namespace
 
 // "3 points and 1 line", or only the kind there is.
 std::string pointsAndLines(const ImportedModel& m) {
@@ -98,10 +106,14 @@ std::string firstLine(std::string s) {
     return s;
 }
 
+namespace {
+
 // Whether two file names are the same but for case (ASCII).
 bool sameButCase(const std::string& a, const std::string& b) {
     return a.size() == b.size() && lower(a) == lower(b);
 }
+
+}  // namespace
 
 std::string findModelTexture(const std::filesystem::path& dir, const std::string& written) {
     namespace fs = std::filesystem;

@@ -11,7 +11,7 @@
 namespace paprsek {
 
 // The common interchange formats, named first in help and errors; every other extension that
-// assimp's readers claim is read too (assimpExtensions).
+// assimp's readers claim is read too (model_files.cpp: assimpExtensions).
 inline constexpr const char* kExtensions[] = {"obj", "gltf", "glb", "ply", "stl", "off",
                                               "3ds", "dae",  "fbx", "x3d", "lwo", "ase"};
 // Beyond these a file is refused before it is read (a scene of a million triangles is ~40 MB
@@ -24,18 +24,11 @@ std::string lower(std::string s);
 std::string extensionOf(const std::string& path);
 // Whether a lower-case file name ends in ".EXT" (EXT lower case, perhaps of two parts: "mesh.xml").
 bool namedWithExtension(const std::string& name, const std::string& ext);
-// Every extension one of assimp's readers claims, lower case, without the dot ("3mf", "blend",
-// "mesh.xml"), as assimp itself lists them (Importer::GetExtensionList).
-const std::vector<std::string>& assimpExtensions();
 // What a file's first bytes say it is, for the error on a file that is no model ("" if nothing).
 std::string detectedType(const std::string& path);
-// "3 lines", "1 point".
-std::string count(std::size_t n, const char* what);
 // "3 points and 1 line", or only the kind there is.
 std::string pointsAndLines(const ImportedModel& m);
 // The first line of a message, without trailing blanks.
 std::string firstLine(std::string s);
-// Whether two file names are the same but for case (ASCII).
-bool sameButCase(const std::string& a, const std::string& b);
 
 }  // namespace paprsek
