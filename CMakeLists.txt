@@ -100,6 +100,7 @@ add_library(paprsek_core STATIC
     src/trace/occluder_lists.cpp
     src/lanes/simd.cpp
     src/lanes/shadow_packet.cpp
+    src/lanes/mesh_lanes.cpp
     src/lanes/primary_lanes.cpp
     src/lanes/phong_lanes.cpp
     src/lanes/texture_lanes.cpp

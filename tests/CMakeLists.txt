@@ -36,6 +36,7 @@ paprsek_test(render_tests
     render/test_grid.cpp
     render/test_precision.cpp
     render/test_lanes.cpp
+    render/test_mesh_lanes.cpp
     render/test_models.cpp
     render/test_model_files.cpp
     render/test_shading.cpp
@@ -97,3 +98,8 @@ add_test(NAME model_corpus
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/models/corpus.sh $<TARGET_FILE:paprsek>
                  /usr/share/assimp/models ${CMAKE_CURRENT_BINARY_DIR}/model_corpus.tsv)
 set_tests_properties(model_corpus PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 1200)
+# The Embree peer's packets against its single rays, where the build found Embree.
+if(TARGET paprsek_embree)
+    paprsek_test(embree_tests render/test_embree_peer.cpp)
+    target_link_libraries(embree_tests PRIVATE paprsek_embree)
+endif()

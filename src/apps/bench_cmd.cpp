@@ -224,7 +224,8 @@ double Bench::shadowRays(FramePipeline& pipeline, const Config& c, const EmbreeQ
         for (std::size_t i = job * chunk; i < std::min(n, (job + 1) * chunk); ++i) {
 #ifdef PAPRSEK_HAVE_EMBREE
             if (c.packets) {
-                occluded[i] = embree->occludedPacket(packets[i].packet, counter);
+                occluded[i] =
+                    embree->occludedLanes(packets[i].packet, packets[i].packet.active, counter);
                 continue;
             }
 #else
@@ -568,6 +569,10 @@ void benchScene(Bench& bench, const BenchArgs& args, const FrameSetup& base,
     }
 }
 
+// The default set's real model: 121,000 triangles in 34 parts, a user's glTF.
+constexpr const char* kBenchModel =
+    "/usr/share/assimp/models/glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb";
+
 int run(const BenchArgs& args) {
     const FrameSetup base = resolve(args.frame, "bench", 640, 480);
     // Its rows measure the primary modes and the grid, which --spp would replace by tracing.
@@ -582,6 +587,8 @@ int run(const BenchArgs& args) {
         for (int n = 1; n <= 3; ++n)
             scenes.push_back(assetDir() + "/scenes/scene" + std::to_string(n) + ".json");
         scenes.push_back("terrain:1000000");  // the large mesh
+        // A real model of many parts (Debian's assimp-testmodels, which setup.sh installs).
+        if (std::filesystem::exists(kBenchModel)) scenes.push_back(kBenchModel);
     }
     // Generated scenes, `terrain:N`: written to a temporary PLY, read as any model file, removed.
     std::vector<std::filesystem::path> generated;
@@ -654,7 +661,8 @@ Command addBenchCommand(CLI::App& app) {
         "bench", "Benchmarks: fps, ms per phase and Mrays/s per scene and configuration");
     cmd->add_option("scenes", args->scenes,
                     "Scene or model files, or terrain:N (a generated terrain of N triangles); "
-                    "the thesis's scenes 1-3 and terrain:1000000 if none");
+                    "the thesis's scenes 1-3, terrain:1000000 and (where Debian's "
+                    "assimp-testmodels is installed) its 2CylinderEngine.glb if none");
     cmd->add_option("--warmup", args->warmup, "Untimed frames before each row")
         ->capture_default_str()
         ->check(cliRange(0, 1000));

@@ -15,8 +15,7 @@ void primaryHits(const Tracer& tracer, ThreadPool& pool, std::vector<ObjectId>& 
     pool.run(size_t((h + tileSide - 1) / tileSide), [&](std::size_t row, unsigned) {
         TestCounter counter;
         Tracer::PrimaryTile tile;
-        ObjectId packet[Tracer::kPacketSide * Tracer::kPacketSide];
-        float t[Tracer::kPacketSide * Tracer::kPacketSide];
+        PrimaryClosest packet;
         const int ty = int(row) * tileSide;
         for (int tx = 0; tx < w; tx += tileSide) {
             std::uint32_t tiled = tracer.wholeTilePackets(tx, ty, w, h);
@@ -24,11 +23,11 @@ void primaryHits(const Tracer& tracer, ThreadPool& pool, std::vector<ObjectId>& 
             for (int p = 0; p < kTilePackets; ++p) {
                 const int x0 = tx + side * (p % 4), y0 = ty + side * (p / 4);
                 if (x0 >= w || y0 >= h) continue;
-                const ObjectId* hit = packet;
+                const ObjectId* hit = packet.objects;
                 if (tiled >> p & 1u) {
                     hit = tile.hits[p].objects;
                 } else {
-                    tracer.closestHitsPrimaryPacket(x0, y0, packet, t, counter);
+                    tracer.closestHitsPrimaryPacket(x0, y0, packet, counter);
                 }
                 for (int k = 0; k < side * side; ++k) {
                     const int x = x0 + k % side, y = y0 + k / side;

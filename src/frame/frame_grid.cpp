@@ -148,11 +148,10 @@ void FrameRenderer::traceCorners(const std::uint32_t lattice[], int count, Worke
         return;
     }
     static_assert(kCornerPacket == std::size_t(Tracer::kPacketSide * Tracer::kPacketSide));
-    ObjectId objects[kCornerPacket];
-    float dist[kCornerPacket];
+    PrimaryClosest hits;
     Tracer::PacketRays rays;
     const std::uint64_t before = st.counter.tests;
-    tracer_.closestHitsPrimaryPixels(px, py, count, objects, dist, st.counter, rays);
+    tracer_.closestHitsPrimaryPixels(px, py, count, hits, st.counter, rays);
     const std::uint32_t tests = std::uint32_t((st.counter.tests - before) / std::uint64_t(count));
     Tracer::HitLanes in;  // the corners shaded together, in their lanes
     in.setRays(tracer_.camera().position, rays);
@@ -160,13 +159,12 @@ void FrameRenderer::traceCorners(const std::uint32_t lattice[], int count, Worke
     Scratch<Hit, kCornerPacket> full;  // the corners' full hits (Tracer::addPrimaryHit)
     for (int k = 0; k < count; ++k) {
         GridSample& g = lattice_[lattice[k]];
-        if (objects[k] == kNoObject) {
+        if (hits.objects[k] == kNoObject) {
             ++st.stats.primary;
             g.pixel = tracer_.background();
             g.pixel.tests = tests;
             tracer_.splitBackground(g.split);
-        } else if (tracer_.addPrimaryHit(in, full.data(), k, indexFromObjectId(objects[k]), dist[k],
-                                         st.counter)) {
+        } else if (tracer_.addPrimaryHit(in, full.data(), k, hits, st.counter)) {
             ++st.stats.primary;
             continue;
         } else {

@@ -188,15 +188,14 @@ void FrameRenderer::samplePackets(int x0, int y0, int x1, int y1, Worker& w, Poi
                 const Tracer::PacketRays& rays = tile.rays[p];
                 const std::uint32_t active = actives[p];
                 // The hits in the tile's slots, whether walked with it or alone.
-                ObjectId* const objects = tile.hits[p].objects;
-                float* const dist = tile.hits[p].t;
+                PrimaryClosest& hits = tile.hits[p];
                 std::uint32_t tests = 0;
                 if (whole >> p & 1u) {
                     tests = std::uint32_t(tile.tests[p] / std::uint64_t(kLanes));
                 } else {
                     const int ex = std::min(bx + side, x1), ey = std::min(by + side, y1);
                     const std::uint64_t before = st.counter.tests;
-                    tracer_.closestHitsPrimaryThrough(bx, by, ex, ey, rays, active, objects, dist,
+                    tracer_.closestHitsPrimaryThrough(bx, by, ex, ey, rays, active, hits,
                                                       st.counter);
                     tests = std::uint32_t((st.counter.tests - before) / std::uint64_t(kLanes));
                 }
@@ -208,13 +207,11 @@ void FrameRenderer::samplePackets(int x0, int y0, int x1, int y1, Worker& w, Poi
                 for (std::uint32_t bits = active; bits; bits &= bits - 1) {
                     const int k = __builtin_ctz(bits);
                     const int x = bx + k % side, y = by + k / side;
-                    if (objects[k] == kNoObject) {
+                    if (hits.objects[k] == kNoObject) {
                         ++st.stats.primary;
                         const PixelSample b = tracer_.background();
                         sink(x, y, b.color, b.id, b.normal, b.depth, tests);
-                    } else if (tracer_.addPrimaryHit(in, full.data(), k,
-                                                     indexFromObjectId(objects[k]), dist[k],
-                                                     st.counter)) {
+                    } else if (tracer_.addPrimaryHit(in, full.data(), k, hits, st.counter)) {
                         ++st.stats.primary;
                     } else {
                         const PixelSample s = tracer_.traceCameraRay(in.ray(k), st);
@@ -413,8 +410,7 @@ void FrameRenderer::tracePacket(int bx, int by, int x1, int y1, Worker& w,
     Tracer::State& st = w.state;
     const Camera& camera = tracer_.camera();
     const Scene& scene = tracer_.scene();
-    ObjectId objects[kLanes];
-    float dist[kLanes];
+    PrimaryClosest traced;  // the packet's hits where it was not traced with its tile
     const int ex = std::min(bx + side, x1), ey = std::min(by + side, y1);
     const std::uint32_t row = (1u << (ex - bx)) - 1u;
     std::uint32_t inside = 0, band = 0;
@@ -441,17 +437,15 @@ void FrameRenderer::tracePacket(int bx, int by, int x1, int y1, Worker& w,
     std::uint32_t tests = 0;
     // The packet's hits and rays: its tile's where it was traced with its tile (the band's, or
     // trace mode's: full), read in place.
-    const ObjectId* hitObjects = objects;
-    const float* hitDist = dist;
+    const PrimaryClosest* hits = &traced;
     const Tracer::PacketRays* hitRays = &rays;
     if (tile) {
-        hitObjects = tile->hits[p].objects;
-        hitDist = tile->hits[p].t;
+        hits = &tile->hits[p];
         hitRays = &tile->rays[p];
         tests = std::uint32_t(tile->tests[p] / std::uint64_t(kLanes));
     } else if (full) {
         const std::uint64_t before = st.counter.tests;
-        tracer_.closestHitsPrimaryPacket(bx, by, objects, dist, st.counter, &rays);
+        tracer_.closestHitsPrimaryPacket(bx, by, traced, st.counter, &rays);
         tests = std::uint32_t((st.counter.tests - before) / std::uint64_t(kLanes));
     }
     if (!trace) w.primary.retraced += std::uint64_t(__builtin_popcount(band));
@@ -468,13 +462,12 @@ void FrameRenderer::tracePacket(int bx, int by, int x1, int y1, Worker& w,
             store(x, y, block.sample[k]);
         } else if (in.lanes & bit) {  // trusted by the resolver
             cost[k] = block.sample[k].tests;
-        } else if (hitObjects[k] == kNoObject) {
+        } else if (hits->objects[k] == kNoObject) {
             ++st.stats.primary;
             PixelSample s = tracer_.background();
             s.tests = tests;
             store(x, y, s);
-        } else if (tracer_.addPrimaryHit(in, block.hit, k, indexFromObjectId(hitObjects[k]),
-                                         hitDist[k], st.counter)) {
+        } else if (tracer_.addPrimaryHit(in, block.hit, k, *hits, st.counter)) {
             // Shaded with the others (block.hit holds the resolver's full hits too).
             ++st.stats.primary;
             cost[k] = tests;

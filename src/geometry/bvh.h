@@ -6,6 +6,7 @@
 // inlined and no virtual call or allocation happens per ray.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -67,10 +68,19 @@ class Bvh {
     // iv.tMax (closest hit) and returns true to stop the traversal (any hit).
     template <class LeafFn>
     void traverse(const Ray& ray, Interval& iv, LeafFn&& leaf) const;
-    // The same by whole leaves: leaves(first, count, iv) tests the primitives indices()[first]
-    // to indices()[first + count - 1] (count <= kMaxLeafSize), in that order as traverse does.
+    // The same by whole leaves: leaves(first, count, iv, enter) tests the primitives
+    // indices()[first] to indices()[first + count - 1] (count <= kMaxLeafSize but at the depth
+    // limit), in that order as traverse does; `enter` is where the ray enters the leaf's box
+    // (hitsBoxes4's tNear, which is never above that of a box inside it: the rounding of each
+    // step is monotonic).
     template <class LeavesFn>
-    void traverseLeaves(const Ray& ray, Interval& iv, LeavesFn&& leaves) const;
+    void traverseLeaves(const Ray& ray, Interval& iv, LeavesFn&& leaves) const {
+        traverseLeavesFrom(0, ray, iv, leaves);
+    }
+    // The same through the subtree of wide node `root` alone.
+    template <class LeavesFn>
+    void traverseLeavesFrom(std::uint32_t root, const Ray& ray, Interval& iv,
+                            LeavesFn&& leaves) const;
 
     // Calls visit(index) for every primitive whose box overlaps `box`.
     template <class Visit>
@@ -164,6 +174,57 @@ inline int hitsBoxes4(const Bvh4Node& n, const WideRay& r, const Interval& iv, f
 #endif
 }
 
+// A wide node's four boxes against a pyramid of rays from `eye` (a packet of primary rays): the
+// four planes through the eye with normals `planes` pointing inwards, and the distance maxT from
+// the eye. Returns the children that may hold a point the pyramid's rays reach within maxT (a box
+// wholly behind one plane, by more than the rounding of the test, or farther than maxT is out),
+// with each one's squared distance from the eye in dist2 (no ray of the pyramid meets the box
+// before its square root).
+inline int frustumBoxes4(const Bvh4Node& n, const Vec3& eye, const Vec3 planes[4], float maxT,
+                         float dist2[4]) {
+    int mask = int(n.used);
+#if defined(__SSE2__)
+    __m128 d2 = _mm_setzero_ps();
+    for (int a = 0; a < 3; ++a) {
+        const __m128 ea = _mm_set1_ps(eye[a]);
+        const __m128 below = _mm_sub_ps(_mm_load_ps(n.lo[a]), ea);
+        const __m128 above = _mm_sub_ps(ea, _mm_load_ps(n.hi[a]));
+        const __m128 gap = _mm_max_ps(_mm_max_ps(below, above), _mm_setzero_ps());
+        d2 = _mm_add_ps(d2, _mm_mul_ps(gap, gap));
+    }
+    _mm_storeu_ps(dist2, d2);
+    mask &= _mm_movemask_ps(_mm_cmple_ps(d2, _mm_set1_ps(maxT * maxT)));
+    const __m128 absMask = _mm_castsi128_ps(_mm_set1_epi32(0x7fffffff));
+    for (int i = 0; i < 4 && mask; ++i) {
+        // The box's corner farthest along the plane's normal; outside if even it is behind the
+        // plane (by more than the rounding of the sum).
+        __m128 v = _mm_setzero_ps(), size = _mm_setzero_ps();
+        for (int a = 0; a < 3; ++a) {
+            const float na = planes[i][a];
+            const __m128 sel =
+                _mm_sub_ps(_mm_load_ps(na >= 0.0f ? n.hi[a] : n.lo[a]), _mm_set1_ps(eye[a]));
+            const __m128 term = _mm_mul_ps(_mm_set1_ps(na), sel);
+            v = _mm_add_ps(v, term);
+            size = _mm_add_ps(size, _mm_and_ps(term, absMask));
+        }
+        const __m128 slack = _mm_mul_ps(size, _mm_set1_ps(-1e-5f));
+        mask &= _mm_movemask_ps(_mm_cmpge_ps(v, slack));
+    }
+#else
+    for (int c = 0; c < 4; ++c) {
+        float d2 = 0.0f;
+        for (int a = 0; a < 3; ++a) {
+            const float gap = std::max({n.lo[a][c] - eye[a], eye[a] - n.hi[a][c], 0.0f});
+            d2 += gap * gap;
+        }
+        dist2[c] = d2;
+        if (d2 > maxT * maxT) mask &= ~(1 << c);
+    }
+    (void)planes;
+#endif
+    return mask;
+}
+
 // A child of a wide node waiting on a traversal stack, with the distance at which the ray (or
 // packet) enters its box.
 struct WideEntry {
@@ -190,7 +251,7 @@ inline void pushNearestLast(const Bvh4Node& n, int mask, const float enter[4], W
 
 template <class LeafFn>
 void Bvh::traverse(const Ray& ray, Interval& iv, LeafFn&& leaf) const {
-    traverseLeaves(ray, iv, [&](std::uint32_t first, std::uint32_t count, Interval& r) {
+    traverseLeaves(ray, iv, [&](std::uint32_t first, std::uint32_t count, Interval& r, float) {
         for (std::uint32_t i = 0; i < count; ++i)
             if (leaf(indices_[first + i], r)) return true;
         return false;
@@ -198,16 +259,17 @@ void Bvh::traverse(const Ray& ray, Interval& iv, LeafFn&& leaf) const {
 }
 
 template <class LeavesFn>
-void Bvh::traverseLeaves(const Ray& ray, Interval& iv, LeavesFn&& leaves) const {
+void Bvh::traverseLeavesFrom(std::uint32_t root, const Ray& ray, Interval& iv,
+                             LeavesFn&& leaves) const {
     if (wide_.empty()) return;
     const WideRay r(ray.origin, 1.0f / ray.dir);
     // An entry entered beyond the closest hit found since it was pushed is skipped.
     WideEntry stack[3 * kMaxDepth + 4];
     int top = 0;
-    WideEntry cur{0, 0, iv.tMin};
+    WideEntry cur{root, 0, iv.tMin};
     for (;;) {
         if (cur.count > 0) {
-            if (leaves(cur.child, cur.count, iv)) return;
+            if (leaves(cur.child, cur.count, iv, cur.enter)) return;
         } else {
             const Bvh4Node& n = wide_[cur.child];
             float enter[4];

@@ -181,8 +181,8 @@ bool hitTriangle(const MeshData& m, std::uint32_t tri, const Ray& ray, const Int
 
 // A leaf's slots, four at a time (a leaf holds up to Bvh::kMaxLeafSize, more only at the
 // BVH's depth limit): visit(slot, t, b1, b2) for each hit in slot order, tested against r as
-// it stands before the group (the caller's closest-hit rule takes the nearest, ties to the
-// first, as one test after another would); true from visit stops.
+// it stands before the group (the caller's closest-hit rule decides among them); true from
+// visit stops.
 template <class Visit>
 bool leafHits(const MeshData& m, std::uint32_t first, std::uint32_t count, const Ray& ray,
               Interval& r, TestCounter& counter, Visit&& visit) {
@@ -199,33 +199,55 @@ bool leafHits(const MeshData& m, std::uint32_t first, std::uint32_t count, const
     return false;
 }
 
-bool intersectMesh(const MeshData& m, const Primitive* self, const Ray& ray, const Interval& iv,
-                   Hit& hit, TestCounter& counter) {
+void closestInMesh(const MeshData& m, std::uint32_t root, const Ray& ray, const Interval& iv,
+                   MeshClosest& c, TestCounter& counter) {
+    Interval boxes{iv.tMin, c.boxMax};
+    Interval test{iv.tMin, c.testMax};
+    m.bvh.traverseLeavesFrom(
+        root, ray, boxes, [&](std::uint32_t first, std::uint32_t count, Interval& r, float enter) {
+            return leafHits(m, first, count, ray, test, counter,
+                            [&](std::uint32_t slot, float t, float b1, float b2) {
+                                // (A hit before the leaf's box, beyond kMeshBoxSlack, is not
+                                // taken: every box around a hit taken is entered within it.)
+                                if (t * kMeshBoxSlack < enter) return false;
+                                if (!(t < c.t || (t == c.t && slot < c.slot))) return false;
+                                c.t = t;
+                                c.b1 = b1;
+                                c.b2 = b2;
+                                c.slot = slot;
+                                c.testMax = test.tMax = nextUp(t);
+                                c.boxMax = r.tMax = std::min(iv.tMax, t * kMeshBoxSlack);
+                                return false;
+                            });
+        });
+}
+
+bool occludedInMesh(const MeshData& m, std::uint32_t root, const Ray& ray, const Interval& iv,
+                    TestCounter& counter) {
     Interval range = iv;
     bool found = false;
-    const std::vector<std::uint32_t>& order = m.bvh.indices();
-    m.bvh.traverseLeaves(ray, range, [&](std::uint32_t first, std::uint32_t count, Interval& r) {
-        return leafHits(m, first, count, ray, r, counter,
-                        [&](std::uint32_t slot, float t, float b1, float b2) {
-                            if (!(t < r.tMax)) return false;  // a nearer one of the group won
-                            r.tMax = t;
-                            hit = Hit{t, self, order[slot], b1, b2, false};
-                            found = true;
-                            return false;
-                        });
-    });
+    m.bvh.traverseLeavesFrom(
+        root, ray, range, [&](std::uint32_t first, std::uint32_t count, Interval& r, float enter) {
+            found = leafHits(
+                m, first, count, ray, r, counter,
+                [&](std::uint32_t, float t, float, float) { return !(t * kMeshBoxSlack < enter); });
+            return found;
+        });
     return found;
 }
 
+bool intersectMesh(const MeshData& m, const Primitive* self, const Ray& ray, const Interval& iv,
+                   Hit& hit, TestCounter& counter) {
+    MeshClosest c;
+    c.testMax = c.boxMax = iv.tMax;
+    closestInMesh(m, 0, ray, iv, c, counter);
+    if (c.slot == MeshClosest::kNone) return false;
+    hit = Hit{c.t, self, m.bvh.indices()[c.slot], c.b1, c.b2, false};
+    return true;
+}
+
 bool occludedMesh(const MeshData& m, const Ray& ray, const Interval& iv, TestCounter& counter) {
-    Interval range = iv;
-    bool found = false;
-    m.bvh.traverseLeaves(ray, range, [&](std::uint32_t first, std::uint32_t count, Interval& r) {
-        found = leafHits(m, first, count, ray, r, counter,
-                         [](std::uint32_t, float, float, float) { return true; });
-        return found;
-    });
-    return found;
+    return occludedInMesh(m, 0, ray, iv, counter);
 }
 
 bool meshSpans(const MeshData& m, const Primitive* self, const Ray& ray, SpanList& out,

@@ -68,6 +68,33 @@ struct Mesh {
     std::shared_ptr<const MeshData> data;
 };
 
+// How far before its leaf's box (as a factor of its distance) a triangle's hit may lie and still
+// be taken, and how far beyond the closest hit so far boxes are still entered: a hit's distance
+// and a box's entry are rounded apart (a triangle in a face of its box, a sliver), and a hit
+// that no box around it is culled for (every one is entered within this factor of it) is found
+// whatever order the leaves come in -- the single ray's and the packet's alike.
+constexpr float kMeshBoxSlack = 1.0f + 1.0f / 65536.0f;
+
+// The closest hit of a mesh walk so far, as intersectMesh keeps it (and a packet's lane that
+// walks a subtree alone, lanes/mesh_lanes.cpp): the nearest triangle, and of several at one
+// distance the one of the lowest leaf slot, whatever order the leaves come in -- once there is
+// a hit the triangles' interval ends just above it (testMax), so one as near is still tested
+// and taken only from a lower slot, and the boxes are culled at it times kMeshBoxSlack
+// (boxMax).
+struct MeshClosest {
+    static constexpr std::uint32_t kNone = ~0u;
+    float t = kInfinity, b1 = 0.0f, b2 = 0.0f;
+    std::uint32_t slot = kNone;  // into the BVH's leaf order; kNone: no hit yet
+    float testMax = kInfinity, boxMax = kInfinity;
+};
+// One ray through the subtree of the mesh BVH's wide node `root` (0: the whole mesh) over iv
+// (iv.tMax the caller's end, which no box passes), taken into c.
+void closestInMesh(const MeshData& mesh, std::uint32_t root, const Ray& ray, const Interval& iv,
+                   MeshClosest& c, TestCounter& counter);
+// Whether a triangle under wide node `root` meets the ray within iv (occludedMesh's rule).
+bool occludedInMesh(const MeshData& mesh, std::uint32_t root, const Ray& ray, const Interval& iv,
+                    TestCounter& counter);
+
 // Closest hit of the mesh's triangles within iv (through its BVH).
 bool intersectMesh(const MeshData& mesh, const Primitive* self, const Ray& ray, const Interval& iv,
                    Hit& hit, TestCounter& counter);

@@ -19,9 +19,12 @@ namespace HWY_NAMESPACE {
 namespace ops {
 namespace hn = hwy::HWY_NAMESPACE;
 
-// The bits of a vector mask, lane 0 lowest.
+// The bits of a vector mask, lane 0 lowest (AVX-512's mask registers hold them as they are).
 template <class D, class M>
 HWY_INLINE std::uint32_t bitsOf(D d, M m) {
+#if HWY_ARCH_X86 && HWY_TARGET <= HWY_AVX3
+    if constexpr (sizeof(m.raw) <= 4 && hn::MaxLanes(d) == 16) return std::uint32_t(m.raw);
+#endif
     alignas(64) std::uint8_t bytes[8] = {};
     hn::StoreMaskBits(d, m, bytes);
     std::uint32_t b = 0;

@@ -141,6 +141,7 @@ void PrimaryClosestStart(PrimaryClosest& c, std::uint32_t active) {
         hn::StoreU(inf, d, c.t + g);
         hn::StoreU(hn::IfThenElseZero(ops::maskOf(d, active, g), inf), d, c.tMax + g);
     }
+    c.meshHits = 0;
 }
 
 std::uint32_t PrimaryPlaneLanes(const Vec3& n, float numerator, const float dx[], const float dy[],

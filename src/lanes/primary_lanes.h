@@ -40,13 +40,20 @@ struct PrimaryPacketRays {
 // A packet's closest hits so far, as Tracer::closestHitsPrimaryRays keeps them: per lane the
 // object (kNoObject: none yet), its distance and tMax, the interval's end (nextUp of the
 // distance; 0 for a lane without a ray, infinity before a hit).
+// Where a lane's hit is a mesh's, taken by the mesh's packet walk (or a single ray), bit k of
+// `meshHits` is set and triangle, b1 and b2 hold the rest of its Hit, so that its shading need
+// not find it again (Tracer::addPrimaryHit); a later hit on a sphere or plane leaves them stale,
+// and the lane's object then says they are not its.
 struct alignas(64) PrimaryClosest {
     ObjectId objects[kPrimaryLanes];
     float t[kPrimaryLanes];
     float tMax[kPrimaryLanes];
+    std::uint32_t triangle[kPrimaryLanes];
+    float b1[kPrimaryLanes], b2[kPrimaryLanes];
+    std::uint32_t meshHits = 0;
 };
 // No hit yet: objects kNoObject, t infinite, tMax infinite in the lanes of `active` and 0 in
-// the others (full vector stores, which the take kernels' loads then read).
+// the others (full vector stores, which the take kernels' loads then read), no mesh hits.
 void primaryClosestStart(PrimaryClosest& c, std::uint32_t active);
 // primaryPlaneLanes and primarySphereLanes against tMax, each hit taken into `c` for object
 // `id` as closestOver takes it (nearer, or as near and of a lower id), lane by lane.

@@ -5,8 +5,11 @@
 #include <hwy/highway.h>
 
 #include "lanes/lane_ops-inl.h"
+#include "lanes/packet_ops-inl.h"
 
 #include "geometry/bvh.h"
+#include "geometry/mesh.h"
+#include "lanes/mesh_lanes.h"
 #include "lanes/shadow_packet.h"
 #include "scene/scene.h"
 
@@ -22,30 +25,9 @@ using V = hn::Vec<D>;
 
 using ops::bitsOf;  // the mask bits of a comparison, lane 0 lowest
 
-// a < b ? a : b and a > b ? a : b, as SSE's minps/maxps (and glm::min/max) decide them, NaN
-// included: the second operand where the comparison fails.
-HWY_INLINE V minLike(V a, V b) {
-    return hn::IfThenElse(hn::Lt(a, b), a, b);
-}
-HWY_INLINE V maxLike(V a, V b) {
-    return hn::IfThenElse(hn::Gt(a, b), a, b);
-}
-
-// The reciprocal directions of the packet's rays, lane by lane (WideRay's 1 / dir).
-struct Inverse {
-    alignas(64) float ix[kShadowLanes], iy[kShadowLanes], iz[kShadowLanes];
-};
-HWY_INLINE Inverse inverseOf(const ShadowPacket& p) {
-    Inverse l;
-    const D d;
-    const V one = hn::Set(d, 1.0f);
-    for (size_t g = 0; g < size_t(kShadowLanes); g += hn::Lanes(d)) {
-        hn::Store(hn::Div(one, hn::LoadU(d, p.dx + g)), d, l.ix + g);
-        hn::Store(hn::Div(one, hn::LoadU(d, p.dy + g)), d, l.iy + g);
-        hn::Store(hn::Div(one, hn::LoadU(d, p.dz + g)), d, l.iz + g);
-    }
-    return l;
-}
+using ops::Inverse;
+using ops::inverseOf;
+using ops::slabMask;
 
 // The roots of an untransformed sphere for one SIMD group of lanes, sphereRootsUnit's
 // operations in its order: `valid` where the line meets the sphere (and q is not 0), t0 <= t1.
@@ -141,6 +123,7 @@ HWY_INLINE std::uint32_t objectMask(const ShadowScene& ss, std::uint32_t object,
         counter.tests += std::uint64_t(__builtin_popcount(mask));
         return sphereMask(s, p, mask);
     }
+    if (const MeshData* mesh = ss.meshes[object]) return occludedMeshLanes(*mesh, p, mask, counter);
     const Primitive& prim = ss.scene->objects[object].prim;
     std::uint32_t out = 0;
     for (std::uint32_t m = mask; m; m &= m - 1) {
@@ -150,50 +133,13 @@ HWY_INLINE std::uint32_t objectMask(const ShadowScene& ss, std::uint32_t object,
     return out;
 }
 
-// Child c of a wide node against the lanes in `mask`: hitsBoxes4's slab test, lane by lane.
-// kEnter: `enter` receives the least distance at which a lane that hits enters the box (the
-// traversal order and culling of closestPacket).
-template <bool kEnter>
-HWY_INLINE std::uint32_t slabMask(const float boxLo[3], const float boxHi[3], const ShadowPacket& p,
-                                  const Inverse& l, std::uint32_t mask, float& enter) {
-    const D d;
-    const size_t N = hn::Lanes(d);
-    const std::uint32_t group = N >= 32 ? ~0u : (1u << N) - 1u;
-    const V widen = hn::Set(d, kBoxExitWiden);
-    const V lo[3] = {hn::Set(d, boxLo[0]), hn::Set(d, boxLo[1]), hn::Set(d, boxLo[2])};
-    const V hi[3] = {hn::Set(d, boxHi[0]), hn::Set(d, boxHi[1]), hn::Set(d, boxHi[2])};
-    const float* o[3] = {p.ox, p.oy, p.oz};
-    const float* inv[3] = {l.ix, l.iy, l.iz};
-    std::uint32_t out = 0;
-    V least = hn::Set(d, kInfinity);
-    for (size_t g = 0; g < size_t(kShadowLanes); g += N) {
-        const std::uint32_t want = (mask >> g) & group;
-        if (!want) continue;
-        V tNear = hn::Zero(d);  // the interval's start, 0
-        V tFar = hn::LoadU(d, p.tMax + g);
-        for (int a = 0; a < 3; ++a) {
-            const V org = hn::LoadU(d, o[a] + g), id = hn::LoadU(d, inv[a] + g);
-            const V t0 = hn::Mul(hn::Sub(lo[a], org), id);
-            const V t1 = hn::Mul(hn::Sub(hi[a], org), id);
-            const V near = minLike(t1, t0), far = hn::Mul(maxLike(t1, t0), widen);
-            tNear = maxLike(near, tNear);
-            tFar = minLike(far, tFar);
-        }
-        const auto hit = hn::Le(tNear, tFar);
-        const std::uint32_t bits = bitsOf(d, hit) & want;
-        if (!bits) continue;
-        out |= bits << g;
-        if (kEnter) least = hn::Min(least, hn::IfThenElse(hit, tNear, hn::Set(d, kInfinity)));
-    }
-    if (kEnter) enter = hn::GetLane(hn::MinOfLanes(d, least));
-    return out;
-}
+// Child c of a wide node against the lanes in `mask` (slabMask).
 template <bool kEnter>
 HWY_INLINE std::uint32_t boxMask(const Bvh4Node& n, int c, const ShadowPacket& p, const Inverse& l,
                                  std::uint32_t mask, float& enter) {
     const float lo[3] = {n.lo[0][c], n.lo[1][c], n.lo[2][c]};
     const float hi[3] = {n.hi[0][c], n.hi[1][c], n.hi[2][c]};
-    return slabMask<kEnter>(lo, hi, p, l, mask, enter);
+    return slabMask<kEnter>(lo, hi, p, l, p.tMax, mask, enter);
 }
 
 // The lanes of `active` that one of the scene's planes occludes.
@@ -234,7 +180,7 @@ std::uint32_t OccludedListed(const ShadowScene& ss, const ShadowPacket& p, std::
             const Aabb& b = ss.scene->objects[o].prim.bounds;
             const float lo[3] = {b.lo.x, b.lo.y, b.lo.z}, hi[3] = {b.hi.x, b.hi.y, b.hi.z};
             float unused;
-            live = slabMask<false>(lo, hi, p, l, live, unused);
+            live = slabMask<false>(lo, hi, p, l, p.tMax, live, unused);
             if (!live) continue;
         }
         done |= objectMask(ss, o, ss.spheres[o], p, live, counter);
@@ -316,6 +262,14 @@ struct ClosestState {
             return;
         }
         const Primitive& prim = ss.scene->objects[object].prim;
+        if (const MeshData* mesh = ss.meshes[object]) {
+            MeshLaneHits mh;
+            for (std::uint32_t m = closestMeshLanes(*mesh, p, mask, mh, counter); m; m &= m - 1) {
+                const int k = __builtin_ctz(m);
+                take(k, Hit{mh.t[k], &prim, mh.triangle[k], mh.b1[k], mh.b2[k], false}, object);
+            }
+            return;
+        }
         for (std::uint32_t m = mask; m; m &= m - 1) {
             const int k = __builtin_ctz(m);
             Hit h;
@@ -431,11 +385,13 @@ std::uint64_t planesAsideLanes(const LightPlaneSides& sides, const float lo[3], 
 ShadowScene::ShadowScene(const Scene& s)
     : scene(&s),
       spheres(s.objects.size(), glm::vec4(-1.0f)),
+      meshes(s.objects.size(), nullptr),
       planes(s.planes.size(), glm::vec4(0.0f)),
       planeLanes(s.planes.size(), 0) {
     for (size_t i = 0; i < s.objects.size(); ++i) {
-        if (const Sphere* sp = worldForm(s.objects[i].prim).sphere)
-            spheres[i] = glm::vec4(sp->center, sp->radius);
+        const WorldForm f = worldForm(s.objects[i].prim);
+        if (const Sphere* sp = f.sphere) spheres[i] = glm::vec4(sp->center, sp->radius);
+        meshes[i] = f.mesh;
     }
     const std::vector<std::uint32_t>& indices = s.bvh.indices();
     leafObjects.resize(indices.size());

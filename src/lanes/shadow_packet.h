@@ -5,8 +5,9 @@
 // Exact by construction: a lane's box tests are those of Bvh::traverse's single ray (the same
 // operations in the same order, NaN cases included), so it reaches the same leaves; untransformed
 // spheres are tested over lanes with sphereRootsUnit's operations (no fused multiply-add: the
-// project builds with -ffp-contract=off and the kernel calls no MulAdd), every other object with
-// the single-ray occluded(). So a lane is occluded exactly when Tracer::occluded says so for its
+// project builds with -ffp-contract=off and the kernel calls no MulAdd), untransformed meshes with
+// their own packet walk (lanes/mesh_lanes.h), every other object with the single-ray
+// occluded(). So a lane is occluded exactly when Tracer::occluded says so for its
 // ray, on every target; only the count of tests differs (no shadow cache, other order).
 #pragma once
 
@@ -18,6 +19,7 @@
 namespace paprsek {
 
 struct Hit;
+struct MeshData;
 struct Scene;
 struct TestCounter;
 
@@ -51,6 +53,9 @@ struct alignas(64) ShadowPacket {
 struct ShadowScene {
     const Scene* scene = nullptr;
     std::vector<glm::vec4> spheres;
+    // Per object its triangles where it is an untransformed mesh (null otherwise), walked with the
+    // packet's rays together (lanes/mesh_lanes.h).
+    std::vector<const MeshData*> meshes;
     std::vector<glm::vec4> planes;         // xyz: normal, w: offset
     std::vector<std::uint8_t> planeLanes;  // per plane: 1 where `planes` holds it
     // Per slot of the BVH's leaf order (Bvh::indices): the object and its `spheres` entry, so

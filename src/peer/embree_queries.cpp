@@ -103,24 +103,30 @@ bool EmbreeQueries::closestHit(const Ray& ray, const Interval& iv, Hit& hit, std
     rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
     rtcIntersect1(rtc_, &ctx, &rh);
     ++counter.tests;
+    return finishHit(ray, iv, rh.hit.geomID, rh.hit.primID, rh.hit.u, rh.hit.v, rh.ray.tfar, hit,
+                     object, counter);
+}
+
+bool EmbreeQueries::finishHit(const Ray& ray, const Interval& iv, unsigned geomID, unsigned primID,
+                              float u, float v, float tfar, Hit& hit, std::uint32_t& object,
+                              TestCounter& counter) const {
     bool found = false;
     Interval range = iv;
-    if (rh.hit.geomID != RTC_INVALID_GEOMETRY_ID) {
+    if (geomID != RTC_INVALID_GEOMETRY_ID) {
         found = true;
-        range.tMax = rh.ray.tfar;
-        if (rh.hit.geomID == sphereGeom_) {
-            object = sphereObject_[rh.hit.primID];
+        range.tMax = tfar;
+        if (geomID == sphereGeom_) {
+            object = sphereObject_[primID];
             const Primitive& prim = scene_.objects[object].prim;
             // Embree's sphere test is made for point clouds: at 36 units it places hits about
             // 1e-3 off the surface, enough to flip shadows where spheres overlap. paprsek's
             // test places the hit on the sphere Embree found.
             if (!intersect(prim, ray, iv, hit, counter))
-                hit = Hit{rh.ray.tfar, &prim, 0, 0.0f, 0.0f, false};
+                hit = Hit{tfar, &prim, 0, 0.0f, 0.0f, false};
             range.tMax = hit.t;
         } else {
-            object = meshObject_[rh.hit.geomID];
-            hit = Hit{rh.ray.tfar, &scene_.objects[object].prim, rh.hit.primID, rh.hit.u, rh.hit.v,
-                      false};
+            object = meshObject_[geomID];
+            hit = Hit{tfar, &scene_.objects[object].prim, primID, u, v, false};
         }
     }
     for (std::uint32_t o : beside_)
@@ -156,67 +162,13 @@ bool EmbreeQueries::occluded(const Ray& ray, const Interval& iv, TestCounter& co
     return r.tfar < 0.0f;
 }
 
-void EmbreeQueries::primaryPackets(const Camera& camera, int width, int height, ThreadPool& pool,
-                                   std::vector<std::uint32_t>& objects) const {
-    objects.assign(size_t(width) * size_t(height), 0u);
-    const int bw = (width + 3) / 4, bh = (height + 3) / 4;
-    pool.run(size_t(bw) * size_t(bh), [&](std::size_t block, unsigned) {
-        flushDenormals();
-        const int x0 = int(block % size_t(bw)) * 4, y0 = int(block / size_t(bw)) * 4;
-        alignas(64) RTCRayHit16 rh;
-        alignas(64) int valid[16];
-        for (int k = 0; k < 16; ++k) {
-            const int x = x0 + k % 4, y = y0 + k / 4;
-            valid[k] = x < width && y < height ? -1 : 0;
-            const Ray ray = camera.primaryRay(std::min(x, width - 1), std::min(y, height - 1));
-            rh.ray.org_x[k] = ray.origin.x;
-            rh.ray.org_y[k] = ray.origin.y;
-            rh.ray.org_z[k] = ray.origin.z;
-            rh.ray.dir_x[k] = ray.dir.x;
-            rh.ray.dir_y[k] = ray.dir.y;
-            rh.ray.dir_z[k] = ray.dir.z;
-            rh.ray.tnear[k] = 0.0f;
-            rh.ray.tfar[k] = kInfinity;
-            rh.ray.time[k] = 0.0f;
-            rh.ray.mask[k] = ~0u;
-            rh.ray.id[k] = unsigned(k);
-            rh.ray.flags[k] = 0;
-            rh.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
-            rh.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
-        }
-        RTCIntersectContext ctx;
-        rtcInitIntersectContext(&ctx);
-        ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-        rtcIntersect16(valid, rtc_, &ctx, &rh);
-        for (int k = 0; k < 16; ++k) {
-            const int x = x0 + k % 4, y = y0 + k / 4;
-            if (!valid[k] || rh.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID) continue;
-            const std::uint32_t o = rh.hit.geomID[k] == sphereGeom_
-                                        ? sphereObject_[rh.hit.primID[k]]
-                                        : meshObject_[rh.hit.geomID[k]];
-            objects[size_t(y) * size_t(width) + size_t(x)] = objectIdFromIndex(o);
-        }
-    });
-}
+namespace {
 
-std::uint32_t EmbreeQueries::occludedPacket(const ShadowPacket& packet,
-                                            TestCounter& counter) const {
-    flushDenormals();
-    std::uint32_t done = 0;
-    for (std::uint32_t o : beside_)
-        for (std::uint32_t m = packet.active & ~done; m; m &= m - 1) {
-            const int k = __builtin_ctz(m);
-            if (paprsek::occluded(scene_.objects[o].prim, packet.ray(k),
-                                  Interval{0.0f, packet.tMax[k]}, counter))
-                done |= 1u << k;
-        }
-    const std::uint32_t live = packet.active & ~done;
-    if (!live) return done;
-    static_assert(kShadowLanes == 16, "one Embree packet of 16 a shadow packet");
-    alignas(64) RTCRay16 r;
-    alignas(64) int valid[16];
+// A packet's rays as Embree's, the lanes of `lanes` valid (the others with an empty interval).
+template <class Rays>
+void toEmbree(const ShadowPacket& packet, std::uint32_t lanes, Rays& r, int valid[16]) {
     for (int k = 0; k < 16; ++k) {
-        valid[k] = live >> k & 1u ? -1 : 0;
+        valid[k] = lanes >> k & 1u ? -1 : 0;
         r.org_x[k] = packet.ox[k];
         r.org_y[k] = packet.oy[k];
         r.org_z[k] = packet.oz[k];
@@ -230,6 +182,70 @@ std::uint32_t EmbreeQueries::occludedPacket(const ShadowPacket& packet,
         r.id[k] = unsigned(k);
         r.flags[k] = 0;
     }
+}
+
+// rtcIntersect16 of the packet's lanes in `lanes`, coherent (the tile's or a shading packet's).
+void intersect16(RTCSceneTy* scene, const ShadowPacket& packet, std::uint32_t lanes,
+                 RTCRayHit16& rh, int valid[16]) {
+    toEmbree(packet, lanes, rh.ray, valid);
+    for (int k = 0; k < 16; ++k) {
+        rh.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
+        rh.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
+    }
+    RTCIntersectContext ctx;
+    rtcInitIntersectContext(&ctx);
+    ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    rtcIntersect16(valid, scene, &ctx, &rh);
+}
+
+}  // namespace
+
+void EmbreeQueries::primaryPackets(const Camera& camera, int width, int height, ThreadPool& pool,
+                                   std::vector<std::uint32_t>& objects) const {
+    objects.assign(size_t(width) * size_t(height), 0u);
+    const int bw = (width + 3) / 4, bh = (height + 3) / 4;
+    pool.run(size_t(bw) * size_t(bh), [&](std::size_t block, unsigned) {
+        flushDenormals();
+        const int x0 = int(block % size_t(bw)) * 4, y0 = int(block / size_t(bw)) * 4;
+        ShadowPacket packet{};
+        std::uint32_t lanes = 0;
+        for (int k = 0; k < 16; ++k) {
+            const int x = x0 + k % 4, y = y0 + k / 4;
+            packet.set(k, camera.primaryRay(std::min(x, width - 1), std::min(y, height - 1)),
+                       kInfinity);
+            if (x < width && y < height) lanes |= 1u << k;
+        }
+        alignas(64) RTCRayHit16 rh;
+        alignas(64) int valid[16];
+        intersect16(rtc_, packet, lanes, rh, valid);
+        for (int k = 0; k < 16; ++k) {
+            const int x = x0 + k % 4, y = y0 + k / 4;
+            if (!valid[k] || rh.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID) continue;
+            const std::uint32_t o = rh.hit.geomID[k] == sphereGeom_
+                                        ? sphereObject_[rh.hit.primID[k]]
+                                        : meshObject_[rh.hit.geomID[k]];
+            objects[size_t(y) * size_t(width) + size_t(x)] = objectIdFromIndex(o);
+        }
+    });
+}
+
+std::uint32_t EmbreeQueries::occludedLanes(const ShadowPacket& packet, std::uint32_t lanes,
+                                           TestCounter& counter) const {
+    flushDenormals();
+    std::uint32_t done = 0;
+    for (std::uint32_t o : beside_)
+        for (std::uint32_t m = lanes & ~done; m; m &= m - 1) {
+            const int k = __builtin_ctz(m);
+            if (paprsek::occluded(scene_.objects[o].prim, packet.ray(k),
+                                  Interval{0.0f, packet.tMax[k]}, counter))
+                done |= 1u << k;
+        }
+    const std::uint32_t live = lanes & ~done;
+    if (!live) return done;
+    static_assert(kShadowLanes == 16, "one Embree packet of 16 a shadow packet");
+    alignas(64) RTCRay16 r;
+    alignas(64) int valid[16];
+    toEmbree(packet, live, r, valid);
     RTCIntersectContext ctx;
     rtcInitIntersectContext(&ctx);
     ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
@@ -238,6 +254,26 @@ std::uint32_t EmbreeQueries::occludedPacket(const ShadowPacket& packet,
     for (int k = 0; k < 16; ++k)
         if (valid[k] && r.tfar[k] < 0.0f) done |= 1u << k;
     return done;
+}
+
+std::uint32_t EmbreeQueries::closestLanes(const ShadowPacket& packet, std::uint32_t lanes,
+                                          Hit hits[], std::uint32_t objects[],
+                                          TestCounter& counter) const {
+    if (!lanes) return 0;
+    flushDenormals();
+    alignas(64) RTCRayHit16 rh;
+    alignas(64) int valid[16];
+    intersect16(rtc_, packet, lanes, rh, valid);
+    counter.tests += std::uint64_t(__builtin_popcount(lanes));
+    std::uint32_t out = 0;
+    for (std::uint32_t m = lanes; m; m &= m - 1) {
+        const int k = __builtin_ctz(m);
+        if (finishHit(packet.ray(k), Interval{0.0f, packet.tMax[k]}, rh.hit.geomID[k],
+                      rh.hit.primID[k], rh.hit.u[k], rh.hit.v[k], rh.ray.tfar[k], hits[k],
+                      objects[k], counter))
+            out |= 1u << k;
+    }
+    return out;
 }
 
 }  // namespace paprsek

@@ -36,13 +36,23 @@ class EmbreeQueries : public RayQueries {
 
     // Shadow rays in packets of 16 (rtcOccluded16), the objects beside Embree tested per lane
     // by paprsek's code: the mask of lanes occluded, as lanes/shadow_packet.h's occludedPacket.
-    std::uint32_t occludedPacket(const ShadowPacket& packet, TestCounter& counter) const;
+    std::uint32_t occludedLanes(const ShadowPacket& packet, std::uint32_t lanes,
+                                TestCounter& counter) const override;
+    // Closest hits in packets of 16 (rtcIntersect16), finished as closestHit finishes one ray's
+    // (paprsek's sphere test on the sphere Embree found, the objects beside Embree per lane).
+    std::uint32_t closestLanes(const ShadowPacket& packet, std::uint32_t lanes, Hit hits[],
+                               std::uint32_t objects[], TestCounter& counter) const override;
 
     std::size_t spheres() const { return sphereObject_.size(); }
     std::size_t meshes() const { return meshObject_.size(); }
     std::size_t beside() const { return beside_.size(); }
 
   private:
+    // One ray's Embree hit (geomID, primID, u, v at tfar) made paprsek's, then the objects
+    // beside Embree tested within it.
+    bool finishHit(const Ray& ray, const Interval& iv, unsigned geomID, unsigned primID, float u,
+                   float v, float tfar, Hit& hit, std::uint32_t& object,
+                   TestCounter& counter) const;
     const Scene& scene_;
     RTCDeviceTy* device_ = nullptr;
     RTCSceneTy* rtc_ = nullptr;

@@ -7,6 +7,7 @@
 // single-ray one bit for bit.
 #include <cstring>
 
+#include "lanes/mesh_lanes.h"
 #include "lanes/primary_lanes.h"
 #include "trace/tracer.h"
 
@@ -50,12 +51,22 @@ Frustum tileFrustum(const Vec3 corner[4]) {
 
 // closestOver's rule for a lane's candidate hit on `object` at tHit: taken where none is held,
 // nearer, or as near (tMax is open to the held distance) and of a lower index.
-void takePrimary(PrimaryClosest& best, int k, std::uint32_t object, float tHit) {
+bool takePrimary(PrimaryClosest& best, int k, std::uint32_t object, float tHit) {
     const ObjectId id = objectIdFromIndex(object);
-    if (best.objects[k] != kNoObject && !(tHit < best.t[k]) && id > best.objects[k]) return;
+    if (best.objects[k] != kNoObject && !(tHit < best.t[k]) && id > best.objects[k]) return false;
     best.objects[k] = id;
     best.t[k] = tHit;
     best.tMax[k] = nextUp(tHit);
+    return true;
+}
+
+// takePrimary of a full hit, keeping a mesh's triangle and barycentrics (PrimaryClosest).
+void takePrimaryHit(PrimaryClosest& best, int k, std::uint32_t object, const Hit& hit, bool mesh) {
+    if (!takePrimary(best, k, object, hit.t) || !mesh) return;
+    best.triangle[k] = hit.triangle;
+    best.b1[k] = hit.b1;
+    best.b2[k] = hit.b2;
+    best.meshHits |= 1u << k;
 }
 
 }  // namespace
@@ -94,8 +105,28 @@ std::uint32_t Tracer::intersectPrimaryLanes(std::uint32_t object, const PacketRa
     return out;
 }
 
-void Tracer::closestHitsPrimaryPacket(int x0, int y0, ObjectId objects[], float t[],
-                                      TestCounter& counter, PacketRays* raysOut) const {
+void Tracer::primaryMeshTake(const MeshData& mesh, std::uint32_t object, const PacketRays& rays,
+                             PrimaryClosest& best, TestCounter& counter) const {
+    ShadowPacket p;
+    std::uint32_t lanes = 0;
+    const Vec3 eye = camera_.position;
+    for (int k = 0; k < kLanes; ++k) {
+        p.ox[k] = eye.x, p.oy[k] = eye.y, p.oz[k] = eye.z;
+        p.dx[k] = rays.dx[k], p.dy[k] = rays.dy[k], p.dz[k] = rays.dz[k];
+        p.tMax[k] = best.tMax[k];
+        if (best.tMax[k] > 0.0f) lanes |= 1u << k;
+    }
+    MeshLaneHits h;
+    const Primitive* prim = &scene_.objects[object].prim;
+    for (std::uint32_t m = closestMeshLanes(mesh, p, lanes, h, counter); m; m &= m - 1) {
+        const int k = __builtin_ctz(m);
+        takePrimaryHit(best, k, object, Hit{h.t[k], prim, h.triangle[k], h.b1[k], h.b2[k], false},
+                       true);
+    }
+}
+
+void Tracer::closestHitsPrimaryPacket(int x0, int y0, PrimaryClosest& hits, TestCounter& counter,
+                                      PacketRays* raysOut) const {
     const int side = kPacketSide;
     const int nx = std::min(side, camera_.width - x0), ny = std::min(side, camera_.height - y0);
     // The rays over lanes, each camera_.primaryRay's direction bit for bit.
@@ -110,26 +141,27 @@ void Tracer::closestHitsPrimaryPacket(int x0, int y0, ObjectId objects[], float 
     if (nx > 1 && ny > 1) {
         const Vec3 corner[4] = {dir(0), dir(nx - 1), dir((ny - 1) * side + nx - 1),
                                 dir((ny - 1) * side)};
-        closestHitsPrimaryRays(pr, active, corner, objects, t, counter);
+        closestHitsPrimaryRays(pr, active, corner, hits, counter);
         return;
     }
     // A block of one row or column (at the image's edge): the pyramid through its outer pixel
     // edges, as one through its centres would have no width.
     Vec3 corner[4];
     edgePyramid(camera_, x0, y0, x0 + nx, y0 + ny, corner);
-    closestHitsPrimaryRays(pr, active, corner, objects, t, counter);
+    closestHitsPrimaryRays(pr, active, corner, hits, counter);
 }
 
 void Tracer::closestHitsPrimaryThrough(int x0, int y0, int x1, int y1, const PacketRays& rays,
-                                       std::uint32_t active, ObjectId objects[], float t[],
+                                       std::uint32_t active, PrimaryClosest& hits,
                                        TestCounter& counter) const {
     Vec3 corner[4];
     edgePyramid(camera_, x0, y0, x1, y1, corner);
-    closestHitsPrimaryRays(rays, active, corner, objects, t, counter);
+    closestHitsPrimaryRays(rays, active, corner, hits, counter);
 }
 
-void Tracer::closestHitsPrimaryPixels(const int px[], const int py[], int count, ObjectId objects[],
-                                      float t[], TestCounter& counter, PacketRays& rays) const {
+void Tracer::closestHitsPrimaryPixels(const int px[], const int py[], int count,
+                                      PrimaryClosest& hits, TestCounter& counter,
+                                      PacketRays& rays) const {
     int x0 = px[0], x1 = px[0], y0 = py[0], y1 = py[0];
     for (int k = 0; k < kLanes; ++k) {
         // Lanes past the count repeat the first ray (defined, inactive).
@@ -144,7 +176,7 @@ void Tracer::closestHitsPrimaryPixels(const int px[], const int py[], int count,
     Vec3 corner[4];
     edgePyramid(camera_, x0, y0, x1 + 1, y1 + 1, corner);
     const std::uint32_t active = count >= kLanes ? ~0u >> (32 - kLanes) : (1u << count) - 1u;
-    closestHitsPrimaryRays(rays, active, corner, objects, t, counter);
+    closestHitsPrimaryRays(rays, active, corner, hits, counter);
 }
 
 void Tracer::primaryPlanes(const PacketRays& pr, std::uint32_t activeLanes, PrimaryClosest& best,
@@ -214,15 +246,21 @@ bool Tracer::closestHitsPrimaryTileThrough(int x0, int y0, std::uint32_t packets
     return true;
 }
 
-bool Tracer::addPrimaryHit(HitLanes& in, Hit full[], int k, std::uint32_t object, float t,
+bool Tracer::addPrimaryHit(HitLanes& in, Hit full[], int k, const PrimaryClosest& hits,
                            TestCounter& counter) const {
+    const std::uint32_t object = indexFromObjectId(hits.objects[k]);
+    const float t = hits.t[k];
     if (hasLaneKernels(object)) {
         in.add(k, t, &scene_.objects[object].prim, object);
         return true;
     }
     Hit& h = full[k];
-    if (!intersectPrimary(object, in.ray(k), Interval{0.0f, nextUp(t)}, h, counter) || h.t != t)
+    if ((hits.meshHits >> k & 1u) && shadowScene_.meshes[object]) {
+        h = Hit{t, &scene_.objects[object].prim, hits.triangle[k], hits.b1[k], hits.b2[k], false};
+    } else if (!intersectPrimary(object, in.ray(k), Interval{0.0f, nextUp(t)}, h, counter) ||
+               h.t != t) {
         return false;
+    }
     in.hits = full;
     in.add(k, h.t, h.leaf, object);
     in.fullHits |= 1u << k;
@@ -230,11 +268,11 @@ bool Tracer::addPrimaryHit(HitLanes& in, Hit full[], int k, std::uint32_t object
 }
 
 bool Tracer::primaryPacketsApply() const {
-    return options_.primaryPackets && !queries_ && options_.useBvh && options_.cameraSpace;
+    return options_.primaryPackets && options_.useBvh && options_.cameraSpace;
 }
 
 bool Tracer::tileWalks() const {
-    return primaryPacketsApply() && options_.precompute;
+    return primaryPacketsApply() && options_.precompute && !queries_;
 }
 
 void Tracer::walkPrimaryTile(int x0, int y0, std::uint32_t packets, float from, float to,
@@ -287,6 +325,11 @@ void Tracer::walkPrimaryTile(int x0, int y0, std::uint32_t packets, float from, 
                   PrimaryClosest& best) {
         const TileOther& o = *static_cast<const TileOther*>(context);
         const std::uint64_t before = o.counter->tests;
+        if (const MeshData* mesh = o.tracer->shadowScene_.meshes[object]) {
+            o.tracer->primaryMeshTake(*mesh, object, rays, best, *o.counter);
+            o.tile->tests[&best - o.tile->hits] += o.counter->tests - before;
+            return;
+        }
         for (int k = 0; k < kLanes; ++k) {
             Hit hit;
             const Ray ray{o.eye, Vec3(rays.dx[k], rays.dy[k], rays.dz[k])};
@@ -306,7 +349,7 @@ void Tracer::walkPrimaryTile(int x0, int y0, std::uint32_t packets, float from, 
 }
 
 void Tracer::closestHitsPrimaryRays(const PacketRays& pr, std::uint32_t activeLanes,
-                                    const Vec3 corner[4], ObjectId objects[], float t[],
+                                    const Vec3 corner[4], PrimaryClosest& best,
                                     TestCounter& counter) const {
     const float* dx = pr.dx;
     const float* dy = pr.dy;
@@ -314,36 +357,38 @@ void Tracer::closestHitsPrimaryRays(const PacketRays& pr, std::uint32_t activeLa
     const std::uint64_t rayCount = std::uint64_t(__builtin_popcount(activeLanes));
     auto active = [&](int k) { return (activeLanes >> k & 1u) != 0; };
     auto ray = [&](int k) { return Ray{camera_.position, Vec3(dx[k], dy[k], dz[k])}; };
+    // tMax: the interval's end, open to the closest hit itself, so that of objects hit at one
+    // distance the lowest index can win, as in closestOver.
+    float* const tMax = best.tMax;
+    primaryClosestStart(best, activeLanes);  // an inactive lane's tMax is 0: no hit
     if (!primaryPacketsApply()) {
-        for (int k = 0; k < kLanes; ++k) {
-            objects[k] = kNoObject;
-            t[k] = kInfinity;
-        }
         for (int k = 0; k < kLanes; ++k) {
             Hit hit;
             std::uint32_t object = 0;
-            if (active(k) && closestHitPrimary(ray(k), hit, object, counter)) {
-                objects[k] = objectIdFromIndex(object);
-                t[k] = hit.t;
-            }
+            if (active(k) && closestHitPrimary(ray(k), hit, object, counter))
+                takePrimaryHit(best, k, object, hit, shadowScene_.meshes[object] != nullptr);
         }
         return;
     }
-    // tMax: the interval's end, open to the closest hit itself, so that of objects hit at one
-    // distance the lowest index can win, as in closestOver.
-    PrimaryClosest best;
-    float* const tMax = best.tMax;
-    primaryClosestStart(best, activeLanes);  // an inactive lane's tMax is 0: no hit
+    if (queries_) {  // another engine's traversal, as a packet
+        ShadowPacket p;
+        for (int k = 0; k < kLanes; ++k) p.set(k, ray(k), kInfinity);
+        Hit hits[kLanes];
+        std::uint32_t objects[kLanes];
+        for (std::uint32_t m = queries_->closestLanes(p, activeLanes, hits, objects, counter); m;
+             m &= m - 1) {
+            const int k = __builtin_ctz(m);
+            takePrimaryHit(best, k, objects[k], hits[k],
+                           shadowScene_.meshes[objects[k]] != nullptr);
+        }
+        return;
+    }
     auto take = [&](int k, std::uint32_t object, float tHit) {
         takePrimary(best, k, object, tHit);
     };
-    auto finish = [&] {
-        std::copy(best.objects, best.objects + kLanes, objects);
-        std::copy(best.t, best.t + kLanes, t);
-    };
     primaryPlanes(pr, activeLanes, best, counter);
     const std::vector<Bvh4Node>& nodes = scene_.bvh.wideNodes();
-    if (nodes.empty()) return finish();
+    if (nodes.empty()) return;
     const Frustum fr = tileFrustum(corner);
     const Vec3 eye = camera_.position;
     auto farthestHit = [&] {
@@ -375,6 +420,10 @@ void Tracer::closestHitsPrimaryRays(const PacketRays& pr, std::uint32_t activeLa
             counter.tests += rayCount;
             return;
         }
+        if (const MeshData* mesh = shadowScene_.meshes[object]) {
+            primaryMeshTake(*mesh, object, pr, best, counter);
+            return;
+        }
         for (int k = 0; k < kLanes; ++k) {
             Hit hit;
             if (active(k) &&
@@ -398,50 +447,9 @@ void Tracer::closestHitsPrimaryRays(const PacketRays& pr, std::uint32_t activeLa
         }
         const Bvh4Node& n = nodes[e.child];
         alignas(16) float dist2[4];
-        int mask = int(n.used);
-#if defined(__SSE2__)
-        {
-            __m128 d2 = _mm_setzero_ps();
-            for (int a = 0; a < 3; ++a) {
-                const __m128 ea = _mm_set1_ps(eye[a]);
-                const __m128 below = _mm_sub_ps(_mm_load_ps(n.lo[a]), ea);
-                const __m128 above = _mm_sub_ps(ea, _mm_load_ps(n.hi[a]));
-                const __m128 gap = _mm_max_ps(_mm_max_ps(below, above), _mm_setzero_ps());
-                d2 = _mm_add_ps(d2, _mm_mul_ps(gap, gap));
-            }
-            _mm_store_ps(dist2, d2);
-            mask &= _mm_movemask_ps(_mm_cmple_ps(d2, _mm_set1_ps(maxT * maxT)));
-            const __m128 absMask = _mm_castsi128_ps(_mm_set1_epi32(0x7fffffff));
-            for (int i = 0; i < 4 && mask; ++i) {
-                // The box's corner farthest along the plane's normal; outside if even it is
-                // behind the plane (by more than the rounding of the sum).
-                __m128 v = _mm_setzero_ps(), size = _mm_setzero_ps();
-                for (int a = 0; a < 3; ++a) {
-                    const float na = fr.n[i][a];
-                    const __m128 sel = _mm_sub_ps(_mm_load_ps(na >= 0.0f ? n.hi[a] : n.lo[a]),
-                                                  _mm_set1_ps(eye[a]));
-                    const __m128 term = _mm_mul_ps(_mm_set1_ps(na), sel);
-                    v = _mm_add_ps(v, term);
-                    size = _mm_add_ps(size, _mm_and_ps(term, absMask));
-                }
-                const __m128 slack = _mm_mul_ps(size, _mm_set1_ps(-1e-5f));
-                mask &= _mm_movemask_ps(_mm_cmpge_ps(v, slack));
-            }
-        }
-#else
-        for (int c = 0; c < 4; ++c) {
-            float d2 = 0.0f;
-            for (int a = 0; a < 3; ++a) {
-                const float gap = std::max({n.lo[a][c] - eye[a], eye[a] - n.hi[a][c], 0.0f});
-                d2 += gap * gap;
-            }
-            dist2[c] = d2;
-            if (d2 > maxT * maxT) mask &= ~(1 << c);
-        }
-#endif
+        const int mask = frustumBoxes4(n, eye, fr.n, maxT, dist2);
         pushNearestLast(n, mask, dist2, stack, top);
     }
-    finish();
 }
 
 }  // namespace paprsek

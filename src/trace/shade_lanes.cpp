@@ -13,7 +13,7 @@
 namespace paprsek {
 
 bool Tracer::lanesShading() const {
-    return options_.shadowPackets && options_.anyHitShadows && options_.useBvh && !queries_ &&
+    return options_.shadowPackets && options_.anyHitShadows && options_.useBvh &&
            scene_.lights.size() <= std::size_t(kPhongLights);
 }
 
@@ -496,7 +496,9 @@ void Tracer::shadeBranch(ShadowPacket& packet, const float weight[], RayKind kin
         st.stats.reflection += traced;
     Scratch<Hit, kShadowLanes> hit;
     std::uint32_t object[kShadowLanes];
-    const std::uint32_t met = closestPacket(shadowScene_, packet, hit.data(), object, st.counter);
+    const std::uint32_t met =
+        queries_ ? queries_->closestLanes(packet, packet.active, hit.data(), object, st.counter)
+                 : closestPacket(shadowScene_, packet, hit.data(), object, st.counter);
     // The hits, in their lanes, the next level's; a miss sees the background.
     HitLanes next;
     next.setRays(packet);  // every lane defined (the packet was cleared)

@@ -64,6 +64,7 @@ bool Tracer::occluded(const Ray& ray, float maxT, int light, State& st,
 std::uint32_t Tracer::occludedLanes(const ShadowPacket& packet, std::size_t light,
                                     const std::uint32_t objects[], TestCounter& counter,
                                     std::uint64_t aside) const {
+    if (queries_) return queries_->occludedLanes(packet, packet.active, counter);
     if (lists_.kept() == 0)
         return occludedPacket(shadowScene_, packet, packet.active, aside, counter);
     std::uint32_t done = 0, traverse = 0;

@@ -8,6 +8,27 @@
 
 namespace paprsek {
 
+std::uint32_t RayQueries::closestLanes(const ShadowPacket& packet, std::uint32_t lanes, Hit hits[],
+                                       std::uint32_t objects[], TestCounter& counter) const {
+    std::uint32_t out = 0;
+    for (std::uint32_t m = lanes; m; m &= m - 1) {
+        const int k = __builtin_ctz(m);
+        if (closestHit(packet.ray(k), Interval{0.0f, packet.tMax[k]}, hits[k], objects[k], counter))
+            out |= 1u << k;
+    }
+    return out;
+}
+
+std::uint32_t RayQueries::occludedLanes(const ShadowPacket& packet, std::uint32_t lanes,
+                                        TestCounter& counter) const {
+    std::uint32_t out = 0;
+    for (std::uint32_t m = lanes; m; m &= m - 1) {
+        const int k = __builtin_ctz(m);
+        if (occluded(packet.ray(k), Interval{0.0f, packet.tMax[k]}, counter)) out |= 1u << k;
+    }
+    return out;
+}
+
 Tracer::Tracer(const Scene& scene, const TraceOptions& options)
     : scene_(scene),
       options_(options),

@@ -101,12 +101,23 @@ struct PixelSample {
 // Another engine's scene queries (the Embree peer of `paprsek bench`): with one set, closest hits
 // and shadow rays go through it while the shading stays the tracer's. One indirect call per ray
 // there; the tracer's own path pays one null test.
+//
+// The packets of the tracer's own lanes (primary packets, shadow packets, reflection and
+// refraction packets) go to it as packets too, so that a frame through it differs from the
+// tracer's own only in the traversal: the packet calls' default asks one ray at a time.
 class RayQueries {
   public:
     virtual ~RayQueries() = default;
     virtual bool closestHit(const Ray& ray, const Interval& iv, Hit& hit, std::uint32_t& object,
                             TestCounter& counter) const = 0;
     virtual bool occluded(const Ray& ray, const Interval& iv, TestCounter& counter) const = 0;
+    // The lanes of `lanes` whose ray meets something in (0, tMax), with hits[k] and objects[k]
+    // (a Scene::objects index) of each: closestHit's, lane by lane.
+    virtual std::uint32_t closestLanes(const ShadowPacket& packet, std::uint32_t lanes, Hit hits[],
+                                       std::uint32_t objects[], TestCounter& counter) const;
+    // The lanes of `lanes` whose ray meets something in (0, tMax): occluded's, lane by lane.
+    virtual std::uint32_t occludedLanes(const ShadowPacket& packet, std::uint32_t lanes,
+                                        TestCounter& counter) const;
 };
 
 class Tracer {
@@ -243,15 +254,15 @@ class Tracer {
     bool closestHitPrimary(const Ray& ray, Hit& hit, std::uint32_t& object,
                            TestCounter& counter) const;
     // The closest hits of the primary rays of the tile of kPacketSide^2 pixels at (x0, y0),
-    // traced as one packet (trace/primary_packet.cpp); objects[k] (k = row * side + column)
-    // receives the ObjectId hit, or kNoObject for a miss or a pixel beyond the image, t[k] the
-    // distance. Each ray's hit is closestHitPrimary's, bit for bit (ties included: the lowest
-    // index wins in both).
+    // traced as one packet (trace/primary_packet.cpp); hits.objects[k] (k = row * side +
+    // column) receives the ObjectId hit, or kNoObject for a miss or a pixel beyond the image,
+    // hits.t[k] the distance (and a mesh's hit the rest of its Hit: PrimaryClosest). Each ray's
+    // hit is closestHitPrimary's, bit for bit (ties included: the lowest index wins in both).
     // `rays`, if given, receives the packet's ray directions (camera().primaryRay's, bit for
     // bit), lane k for the pixel (x0 + k % side, y0 + k / side) or, beyond the image, the last
     // column's or row's.
-    void closestHitsPrimaryPacket(int x0, int y0, ObjectId objects[], float t[],
-                                  TestCounter& counter, PacketRays* rays = nullptr) const;
+    void closestHitsPrimaryPacket(int x0, int y0, PrimaryClosest& hits, TestCounter& counter,
+                                  PacketRays* rays = nullptr) const;
     // The closest hits of a tile of up to 4x4 such packets (16x16 pixels) at (x0, y0), walked
     // through the BVH together (lanes/primary_lanes.h, primaryTileWalk): packet p is the one at
     // (x0 + 4 (p % 4), y0 + 4 (p / 4)); hits[p] and rays[p] are what closestHitsPrimaryPacket
@@ -276,16 +287,16 @@ class Tracer {
     // the image): those closestHitsPrimaryTile takes.
     std::uint32_t wholeTilePackets(int x0, int y0, int x1, int y1) const;
     // The same for up to kPacketSide^2 pixels anywhere in the image, (px[k], py[k]) for k below
-    // `count` (the grid's corners): objects[k] and t[k] as above, kNoObject past the count;
+    // `count` (the grid's corners): hits as above, kNoObject past the count;
     // `rays` receives lane k's direction (camera().primaryRay(px[k], py[k])'s).
-    void closestHitsPrimaryPixels(const int px[], const int py[], int count, ObjectId objects[],
-                                  float t[], TestCounter& counter, PacketRays& rays) const;
+    void closestHitsPrimaryPixels(const int px[], const int py[], int count, PrimaryClosest& hits,
+                                  TestCounter& counter, PacketRays& rays) const;
     // The same for rays from the camera through any points of the pixels [x0, x1) x [y0, y1)
     // (at most kPacketSide on a side; lane k for pixel (x0 + k % side, y0 + k / side)), the
     // lanes of `active`: progressive refinement's jittered samples. Culled by the pyramid
     // through the block's outer pixel edges, which holds every point of its pixels.
     void closestHitsPrimaryThrough(int x0, int y0, int x1, int y1, const PacketRays& rays,
-                                   std::uint32_t active, ObjectId objects[], float t[],
+                                   std::uint32_t active, PrimaryClosest& hits,
                                    TestCounter& counter) const;
     // The directions of the packet's rays alone (closestHitsPrimaryPacket's `rays`).
     void primaryRays(int x0, int y0, PacketRays& rays) const;
@@ -301,12 +312,13 @@ class Tracer {
     // (Tracer::HitLanes holds such hits).
     bool hasLaneKernels(std::uint32_t object) const { return laneKernels_[object] != 0; }
     // Lane k of a packet of primary hits to shade, for a ray (in.ray(k)) that a packet found
-    // first on `object` at distance t: a hit known by its distance where the object has lane
-    // kernels; otherwise its full hit (a mesh's triangle and barycentrics, a CSG leaf) from that
-    // object alone, by the test the packet made of it, written into full[k], with in.hits
-    // pointed at `full`. False, adding nothing, where that test does not give t again: the
-    // caller traces the pixel instead.
-    bool addPrimaryHit(HitLanes& in, Hit full[], int k, std::uint32_t object, float t,
+    // first on hits.objects[k] at distance hits.t[k]: a hit known by its distance where the
+    // object has lane kernels; otherwise its full hit (a mesh's triangle and barycentrics, a CSG
+    // leaf) written into full[k], with in.hits pointed at `full` -- a mesh's as the packet found
+    // it (hits.meshHits), any other's from that object alone, by the test the packet made of
+    // it. False, adding nothing, where that test does not give t again: the caller traces the
+    // pixel instead.
+    bool addPrimaryHit(HitLanes& in, Hit full[], int k, const PrimaryClosest& hits,
                        TestCounter& counter) const;
     // Primary-ray test against one object only (the hybrid mode's per-pixel test).
     bool intersectPrimary(std::uint32_t object, const Ray& ray, const Interval& iv, Hit& hit,
@@ -411,7 +423,12 @@ class Tracer {
     // The packet traversal of both: the lanes of `active`, culled by the pyramid of the four
     // corner directions (in order around it), which holds every ray of the packet.
     void closestHitsPrimaryRays(const PacketRays& rays, std::uint32_t active, const Vec3 corner[4],
-                                ObjectId objects[], float t[], TestCounter& counter) const;
+                                PrimaryClosest& best, TestCounter& counter) const;
+    // The lanes of a packet of primary rays that can still hit (tMax above 0) against an
+    // untransformed mesh's packet walk (lanes/mesh_lanes.h), its hits taken into `best` with
+    // their triangles.
+    void primaryMeshTake(const MeshData& mesh, std::uint32_t object, const PacketRays& rays,
+                         PrimaryClosest& best, TestCounter& counter) const;
 
     template <class TestObject>
     bool closestOver(const Ray& ray, Interval iv, Hit& hit, std::uint32_t& object,

@@ -26,30 +26,15 @@
 #include "lanes/texture_lanes.h"
 #include "scene/camera.h"
 #include "scene/texture.h"
+#include "simd_test_util.h"
 #include "test_util.h"
 #include "trace/tracer.h"
 
 namespace paprsek {
 namespace {
 
-std::vector<std::string> targetNames() {
-    std::vector<std::string> out;
-    for (const SimdTarget& t : simdTargets()) out.push_back(t.name);
-    return out;
-}
-
-// Selects a target for one test and gives the CPU's own choice back after it.
-class AtTarget : public ::testing::TestWithParam<std::string> {
-  protected:
-    void SetUp() override {
-        for (const SimdTarget& t : simdTargets())
-            if (t.name == GetParam() && !t.supported)
-                GTEST_SKIP() << "this CPU does not support " << t.name;
-        selectSimd(GetParam());
-        ASSERT_EQ(simdInUseName(), GetParam());
-    }
-    void TearDown() override { selectSimd("auto"); }
-};
+using test::AtTarget;
+using test::targetNames;
 
 std::string f3(float x, float y, float z) {
     char buf[96];

@@ -332,11 +332,12 @@ TEST_P(ShippedScene, PrimaryPacketsFindTheSingleRayHitsBitForBit) {
         TestCounter counter;
         size_t differing = 0, hits = 0;
         const int side = Tracer::kPacketSide;
-        std::uint32_t objects[Tracer::kPacketSide * Tracer::kPacketSide];
-        float t[Tracer::kPacketSide * Tracer::kPacketSide];
+        PrimaryClosest packet;
+        const ObjectId* objects = packet.objects;
+        const float* t = packet.t;
         for (int y0 = 0; y0 < h; y0 += side)
             for (int x0 = 0; x0 < w; x0 += side) {
-                tracer.closestHitsPrimaryPacket(x0, y0, objects, t, counter);
+                tracer.closestHitsPrimaryPacket(x0, y0, packet, counter);
                 for (int k = 0; k < side * side; ++k) {
                     const int x = x0 + k % side, y = y0 + k / side;
                     if (x >= w || y >= h) {
@@ -380,12 +381,13 @@ TEST_P(ShippedScene, PrimaryTilesAreThePacketsBitForBit) {
                 ASSERT_TRUE(tracer.closestHitsPrimaryTile(tx, ty, whole, tile, counter));
                 for (std::uint32_t m = whole; m; m &= m - 1) {
                     const int p = std::countr_zero(m);
-                    ObjectId objects[kLanes];
-                    float t[kLanes];
+                    PrimaryClosest alone;
+                    const ObjectId* objects = alone.objects;
+                    const float* t = alone.t;
                     Tracer::PacketRays rays;
                     TestCounter own;
-                    tracer.closestHitsPrimaryPacket(tx + 4 * (p % 4), ty + 4 * (p / 4), objects, t,
-                                                    own, &rays);
+                    tracer.closestHitsPrimaryPacket(tx + 4 * (p % 4), ty + 4 * (p / 4), alone, own,
+                                                    &rays);
                     ++packets;
                     tileTests += tile.tests[p];
                     packetTests += own.tests;
@@ -449,11 +451,12 @@ TEST(PrimaryPackets, ScatteredPixelsOnARowOrAColumnAreCulledAndFindTheSingleRayH
         const int count = int(pixels.size());
         for (int k = 0; k < count; ++k)
             px[k] = pixels[size_t(k)].first, py[k] = pixels[size_t(k)].second;
-        std::uint32_t ids[kLanes];
-        float t[kLanes];
+        PrimaryClosest corners;
+        const ObjectId* ids = corners.objects;
+        const float* t = corners.t;
         Tracer::PacketRays rays;
         TestCounter packet, single;
-        tracer.closestHitsPrimaryPixels(px, py, count, ids, t, packet, rays);
+        tracer.closestHitsPrimaryPixels(px, py, count, corners, packet, rays);
         for (int k = 0; k < count; ++k) {
             Hit hit;
             std::uint32_t object = 0;

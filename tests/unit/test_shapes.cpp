@@ -312,22 +312,30 @@ TEST(Mesh, LeafKernelIsTheTriangleTestBitForBit) {
                               std::bit_cast<std::uint32_t>(b2s));
                 }
             }
-            // The mesh's own queries against the same BVH walked one triangle test at a time
-            // (the nearest, ties to the first found).
+            // The mesh's own queries against every leaf of the same BVH that the ray's box
+            // tests reach, with no culling by distance, one triangle test at a time (the nearest
+            // at or beyond its leaf's box, and of several at one distance the one of the lowest
+            // leaf slot): what culling leaves out can never change the answer.
             Hit expect;
             bool any = false;
+            std::uint32_t expectSlot = ~0u;
             Interval r = iv;
-            m->bvh.traverse(ray, r, [&](std::uint32_t tri, Interval& range) {
-                const std::uint32_t* ix = &m->indices[3 * std::size_t(tri)];
-                float ts, b1s, b2s;
-                if (intersectTriangle(m->positions[ix[0]], m->positions[ix[1]], m->positions[ix[2]],
-                                      ray, range, ts, b1s, b2s)) {
-                    range.tMax = ts;
-                    expect = Hit{ts, &prim, tri, b1s, b2s, false};
-                    any = true;
-                }
-                return false;
-            });
+            m->bvh.traverseLeaves(
+                ray, r, [&](std::uint32_t first, std::uint32_t count, Interval&, float enter) {
+                    for (std::uint32_t s = first; s < first + count; ++s) {
+                        const std::uint32_t* ix = &m->indices[3 * std::size_t(order[s])];
+                        float ts, b1s, b2s;
+                        if (!intersectTriangle(m->positions[ix[0]], m->positions[ix[1]],
+                                               m->positions[ix[2]], ray, iv, ts, b1s, b2s) ||
+                            ts * kMeshBoxSlack < enter ||
+                            (any && !(ts < expect.t || (ts == expect.t && s < expectSlot))))
+                            continue;
+                        expect = Hit{ts, &prim, order[s], b1s, b2s, false};
+                        expectSlot = s;
+                        any = true;
+                    }
+                    return false;
+                });
             TestCounter counter;
             Hit got;
             ASSERT_EQ(intersectMesh(*m, &prim, ray, iv, got, counter), any);
