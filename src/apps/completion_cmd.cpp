@@ -19,7 +19,7 @@ namespace {
 std::map<std::string, std::string> choices() {
     std::string simd;  // "auto" and the targets
     for (const std::string& n : simdNames()) simd += (simd.empty() ? "" : " ") + n;
-    return {{"--primary", "trace id-raw id-fallback id-exact"},
+    return {{"--primary", "auto trace id-raw id-fallback id-exact"},
             {"--gl", "auto egl osmesa"},
             {"--tess", "impostor auto 0 1 2 3 4 5 uv:8x6 uv:30x22"},
             {"--proxy", "inscribed circumscribed"},

@@ -95,6 +95,7 @@ void printShortSummary(const RenderArgs& args, const FramePipeline& pipeline, co
                        const FrameTimes& t) {
     const FrameOptions& opt = pipeline.setup().frame;
     std::string mode = primaryModeName(opt.primary);
+    if (pipeline.setup().primaryAuto) mode += " (auto)";
     if (opt.primary != PrimaryMode::Trace && (opt.spp == 1 || opt.adaptiveSpp))
         mode += " via " + pipeline.idSourceName();
     if (opt.spp > 1 && !opt.adaptiveSpp)
@@ -128,6 +129,7 @@ void printSummary(const RenderArgs& args, const FramePipeline& pipeline, const F
                   const FrameTimes& t) {
     const FrameOptions& opt = pipeline.setup().frame;
     std::string primary = primaryModeName(opt.primary);
+    if (pipeline.setup().primaryAuto) primary += std::string(" (") + kAutoPrimaryReason + ")";
     if (opt.spp > 1 && !opt.adaptiveSpp) {
         primary = "trace (" + std::to_string(opt.spp) + " samples a pixel, every one traced)";
     } else if (opt.primary != PrimaryMode::Trace) {

@@ -185,7 +185,8 @@ Command addViewCommand(CLI::App& app) {
             for (const char* line : viewer::helpLines()) std::printf("%s\n", line);
             return kExitOk;
         }
-        args->autoMode = cmd->count("--primary") == 0 && cmd->count("--subsample") == 0;
+        // No mode asked for (--primary auto is the same): measured at each scene.
+        args->autoMode = args->frame.primary == "auto" && cmd->count("--subsample") == 0;
         viewer::Viewer viewer(*args);
         return viewer.run();
     };

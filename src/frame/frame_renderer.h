@@ -32,8 +32,8 @@ struct FrameOptions {
     unsigned threads = 0;  // 0: all cores
     int tileSize = 16;
     TraceOptions trace;
-    // A FrameRenderer of its own has no ID buffer to read, so it traces; the commands, which
-    // have the GL ID pass, start from FrameSettings::primary (kCommandPrimaryMode).
+    // A FrameRenderer of its own has no ID buffer to read, so it traces; the commands start from
+    // FrameSettings::primary (kCommandPrimaryMode, auto: autoPrimaryMode).
     PrimaryMode primary = PrimaryMode::Trace;
     ProxyFit fit = ProxyFit::Inscribed;  // of the ID pass's proxies (for id-exact's neighbours)
     GridOptions grid;                    // adaptive subsampling (off unless grid.square > 0)

@@ -95,7 +95,9 @@ void bindHybridSettings(CLI::App& cmd, FrameSettings& s, const std::string& grou
         return cmd.add_option(name, value, help)->group(group);
     };
     opt("--primary", s.primary,
-        "Primary rays: trace, id-raw, id-fallback or id-exact (equals trace)")
+        "Primary rays: auto (the fastest exact mode: trace, as measured; the viewer measures "
+        "each scene), trace, id-raw, id-fallback or id-exact (equals trace, through the ID "
+        "pass)")
         ->capture_default_str();
     opt("--gl", s.gl, "GL backend of the ID pass: auto (EGL, then OSMesa, then CPU), egl, osmesa")
         ->capture_default_str();
@@ -296,7 +298,12 @@ FrameSetup resolveUnprefixed(const FrameSettings& s, int sceneWidth, int sceneHe
     checkSimd(s.simd);
     setup.simd = s.simd;
     opt.trace.textures = !s.noTextures;
-    opt.primary = parsePrimaryMode(s.primary);
+    setup.primaryAuto = s.primary == "auto";
+    if (!setup.primaryAuto && s.primary != "trace" && s.primary != "id-raw" &&
+        s.primary != "id-fallback" && s.primary != "id-exact")
+        throw Error("unknown primary mode \"" + s.primary +
+                    "\" (auto, trace, id-raw, id-fallback, id-exact)");
+    if (!setup.primaryAuto) opt.primary = parsePrimaryMode(s.primary);
     if (s.proxy != "inscribed" && s.proxy != "circumscribed")
         throw Error("--proxy must be inscribed or circumscribed");
     opt.fit = s.proxy == "inscribed" ? ProxyFit::Inscribed : ProxyFit::Circumscribed;
@@ -320,6 +327,7 @@ FrameSetup resolveUnprefixed(const FrameSettings& s, int sceneWidth, int sceneHe
             opt.grid.minSquare = std::min(kDefaultMinSquare, opt.grid.square);
         if (s.pixelSize != 1) throw Error("--pixel-size and --subsample cannot be combined");
     }
+    if (setup.primaryAuto) opt.primary = autoPrimaryMode(opt);
     setup.fillAuto = s.fill == "auto";
     if (!setup.fillAuto) opt.grid.fill = parseGridFill(s.fill);
     opt.pixelSize = s.pixelSize;
@@ -347,6 +355,12 @@ FrameSetup resolveUnprefixed(const FrameSettings& s, int sceneWidth, int sceneHe
 }
 
 }  // namespace
+
+PrimaryMode autoPrimaryMode(const FrameOptions& frame) {
+    // The rule and its measurements: frame_settings.h.
+    const bool gridReadsIds = frame.grid.enabled() && frame.grid.idTest;
+    return gridReadsIds ? PrimaryMode::IdExact : PrimaryMode::Trace;
+}
 
 FrameSetup resolve(const FrameSettings& s, const std::string& command, int sceneWidth,
                    int sceneHeight) {

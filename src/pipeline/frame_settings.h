@@ -19,9 +19,22 @@ namespace paprsek {
 
 // The command-line form. A subcommand may change a default before binding (the viewer
 // subsamples unless told otherwise; the bench measures at 640x480).
-// The commands' primary mode where --primary is not given: the hybrid, exact (equals the
-// trace), its ID buffer from the GL pass (or the CPU's where there is no GL).
-inline constexpr const char* kCommandPrimaryMode = "id-exact";
+// The commands' primary mode where --primary is not given: auto, the fastest mode that is exact
+// (autoPrimaryMode). The viewer measures its own (pipeline/mode_choice.h).
+inline constexpr const char* kCommandPrimaryMode = "auto";
+
+// What --primary auto stands for: the fastest exact primary mode, trace or id-exact, by the rule
+// measured in docs/performance.md ("--primary auto"). Without a grid, the trace: id-exact's CPU
+// side alone (one object's test a pixel, the proof's neighbours, the re-traced pixels) took
+// 8% to 2.3x longer than the whole trace on every scene measured but the million-triangle
+// terrain, where it was 2% shorter, so even a GPU's free ID pass would not make it faster by
+// more than the noise. With a grid whose uniformity test reads the ID buffer, id-exact: the
+// buffer is drawn either way, the frame costs the same, and the test then knows which buffered
+// IDs are proven (50.0 dB against the trace's 47.5 on scene 1).
+PrimaryMode autoPrimaryMode(const FrameOptions& frame);
+// Why, in a few words, for -v and the viewer's HUD.
+inline constexpr const char* kAutoPrimaryReason =
+    "auto: the fastest exact mode, as measured in docs/performance.md";
 
 struct FrameSettings {
     std::string size;  // WIDTHxHEIGHT; empty: the scene's
@@ -70,9 +83,10 @@ enum class FramesInFlight : std::uint8_t { Auto, On, Off };
 struct FrameSetup {
     FrameOptions frame;
     TessOptions tess;
-    std::string gl = "auto";  // auto, egl, osmesa (GlBackend's names)
-    bool fillAuto = true;     // the grid's fill is gl on a GPU's context, else cpu
-    bool embree = false;      // closest hits and shadow rays through the Embree peer
+    std::string gl = "auto";   // auto, egl, osmesa (GlBackend's names)
+    bool fillAuto = true;      // the grid's fill is gl on a GPU's context, else cpu
+    bool primaryAuto = false;  // --primary auto chose frame.primary (autoPrimaryMode)
+    bool embree = false;       // closest hits and shadow rays through the Embree peer
     // Of a run of frames, each queues the next one's ID pass before its own trace
     // (FramePipeline::render(next)); off: each frame draws its own; auto: the subcommand decides
     // where it pays (render --frames: always; view: on a GPU, docs/performance.md).

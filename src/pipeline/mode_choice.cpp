@@ -4,30 +4,43 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <iterator>
 
 #include "core/clock.h"
 #include "core/image_compare.h"
 
 namespace paprsek {
 
-namespace {
-
-// The median of a few frames' times: each frame's ID pass and trace, timed around the render
-// (with frames in flight, each frame queueing the next one's pass, as the caller will run them).
-double medianFrameMs(FramePipeline& pipeline, int frames, bool inFlight) {
-    const Camera camera = pipeline.camera();
-    const Camera* next = inFlight ? &camera : nullptr;
-    pipeline.render(next);  // warm-up: shaders, uploads, the first plan
-    std::vector<double> ms;
-    for (int f = 0; f < frames; ++f) {
-        const auto start = std::chrono::steady_clock::now();
-        pipeline.render(next);
-        ms.push_back(msSince(start));
-    }
-    return median(std::move(ms));
+std::vector<std::vector<double>> timeModeRounds(int candidates, int rounds, int frames,
+                                                const std::function<void(int)>& setUp,
+                                                const std::function<double()>& frame) {
+    std::vector<std::vector<double>> ms(static_cast<size_t>(candidates));
+    for (int r = 0; r < rounds; ++r)
+        for (int c = 0; c < candidates; ++c) {
+            setUp(c);
+            frame();  // warm-up: shaders, uploads, the first plan, a rebuilt renderer's buffers
+            for (int f = 0; f < frames; ++f) ms[size_t(c)].push_back(frame());
+        }
+    return ms;
 }
 
-}  // namespace
+int pickFastestMode(const std::vector<std::vector<double>>& frameMs, std::vector<ModeTrial>& trials,
+                    double margin) {
+    for (size_t c = 0; c < trials.size(); ++c) {
+        const std::vector<double>& f = frameMs[c];
+        trials[c].ms = f.empty() ? 0.0 : *std::min_element(f.begin(), f.end());
+    }
+    int best = 0;
+    double bestRatio = 1.0 - margin;
+    for (size_t c = 0; c < trials.size(); ++c) {
+        trials[c].ratio = trials[0].ms > 0.0 ? trials[c].ms / trials[0].ms : 1.0;
+        if (c > 0 && trials[c].eligible && trials[c].ratio < bestRatio) {
+            best = int(c);
+            bestRatio = trials[c].ratio;
+        }
+    }
+    return best;
+}
 
 std::string ModeChoice::summary() const {
     if (trials.empty()) return "";
@@ -55,7 +68,8 @@ std::string ModeChoice::summary() const {
 }
 
 ModeChoice chooseFastestMode(FramePipeline& pipeline, const FrameSetup& base, int gridSquare,
-                             int frames, bool inFlight, FrameSetup& chosen, double minPsnrDb) {
+                             int rounds, int frames, bool inFlight, FrameSetup& chosen,
+                             double minPsnrDb) {
     struct Candidate {
         const char* name;
         PrimaryMode primary;
@@ -64,44 +78,53 @@ ModeChoice chooseFastestMode(FramePipeline& pipeline, const FrameSetup& base, in
     const Candidate candidates[] = {{"trace", PrimaryMode::Trace, false},
                                     {"id-exact", PrimaryMode::IdExact, false},
                                     {"subsampled", PrimaryMode::IdExact, true}};
+    constexpr int kCandidates = int(std::size(candidates));
     ModeChoice choice;
     std::vector<FrameSetup> setups;
-    Rgba8Image reference;
     for (const Candidate& c : candidates) {
         FrameSetup s = base;
         s.frame.primary = c.primary;
+        s.primaryAuto = false;
         s.frame.spp = 1;
         s.frame.pixelSize = 1;
         s.frame.grid.square = c.grid ? gridSquare : 0;
         if (c.grid) s.frame.grid.minSquare = std::min(s.frame.grid.minSquare, gridSquare);
-        pipeline.reconfigure(s);
+        setups.push_back(s);
         ModeTrial t;
         t.name = c.name;
-        t.ms = medianFrameMs(pipeline, frames, inFlight);
-        if (!c.grid) {
-            // The trace's bytes (id-exact equals it by construction, and its tests say so).
-            if (c.primary == PrimaryMode::Trace) reference = toRgba8(pipeline.buffers().color);
-            t.psnrDb = INFINITY;
-            t.eligible = true;
-        } else {
-            // The window draws a gl fill's squares itself: the quality is the cpu fill's, which
-            // interpolates the same planes (the GL tests bound the difference).
-            if (s.frame.grid.fill == GridFill::Gl) {
-                FrameSetup cpu = s;
-                cpu.frame.grid.fill = GridFill::Cpu;
-                pipeline.reconfigure(cpu);
-                pipeline.render();
-            }
-            t.psnrDb = compareImages(toRgba8(pipeline.buffers().color), reference).psnr;
-            t.eligible = t.psnrDb >= minPsnrDb;
-        }
+        // Trace and id-exact are the trace's bytes (id-exact equals it by construction, and its
+        // tests say so); the grid's image is judged below.
+        t.psnrDb = c.grid ? 0.0 : INFINITY;
+        t.eligible = !c.grid;
         choice.trials.push_back(t);
-        setups.push_back(s);
     }
-    for (size_t i = 1; i < choice.trials.size(); ++i)
-        if (choice.trials[i].eligible &&
-            choice.trials[i].ms < choice.trials[size_t(choice.best)].ms)
-            choice.best = int(i);
+    const Camera camera = pipeline.camera();
+    const Camera* next = inFlight ? &camera : nullptr;
+    const std::vector<std::vector<double>> ms = timeModeRounds(
+        kCandidates, rounds, frames, [&](int c) { pipeline.reconfigure(setups[size_t(c)]); },
+        [&] {
+            const auto start = std::chrono::steady_clock::now();
+            pipeline.render(next);
+            return msSince(start);
+        });
+    // The quality of the grid's frame against the trace's.
+    pipeline.reconfigure(setups[0]);
+    pipeline.render();
+    const Rgba8Image reference = toRgba8(pipeline.buffers().color);
+    for (int c = 0; c < kCandidates; ++c) {
+        if (!candidates[c].grid) continue;
+        // The window draws a gl fill's squares itself: the quality is the cpu fill's, which
+        // interpolates the same planes (the GL tests bound the difference).
+        FrameSetup judged = setups[size_t(c)];
+        judged.fillAuto = false;
+        judged.frame.grid.fill = GridFill::Cpu;
+        pipeline.reconfigure(judged);
+        pipeline.render();
+        ModeTrial& t = choice.trials[size_t(c)];
+        t.psnrDb = compareImages(toRgba8(pipeline.buffers().color), reference).psnr;
+        t.eligible = t.psnrDb >= minPsnrDb;
+    }
+    choice.best = pickFastestMode(ms, choice.trials);
     pipeline.reconfigure(setups[size_t(choice.best)]);
     chosen = pipeline.setup();
     return choice;

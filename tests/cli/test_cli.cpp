@@ -24,6 +24,7 @@
 #include "core/image.h"
 #include "core/image_compare.h"
 #include "core/image_file.h"
+#include "core/rng.h"
 #include "pipeline/frame_pipeline.h"
 #include "pipeline/frame_settings.h"
 #include "pipeline/mode_choice.h"
@@ -110,7 +111,8 @@ TEST_F(Cli, RendersTheBuiltInSceneWithNoArgumentsAndPrintsOneSummaryLine) {
     ASSERT_EQ(WEXITSTATUS(pclose(p)), 0) << out;
     // The short report: size, mode, time a frame, fps, Mrays/s; then the process's stages.
     EXPECT_EQ(lineCount(out), 2) << out;
-    EXPECT_EQ(out.rfind("render: 640x480, id-exact via ", 0), 0u) << out;
+    // --primary auto: the trace, the fastest exact mode (no GL context opened for it).
+    EXPECT_EQ(out.rfind("render: 640x480, trace (auto), ", 0), 0u) << out;
     EXPECT_NE(out.find(" ms a frame ("), std::string::npos) << out;
     EXPECT_NE(out.find(" fps), "), std::string::npos) << out;
     EXPECT_NE(out.find("Mrays/s"), std::string::npos) << out;
@@ -339,7 +341,8 @@ const BadInput kBadInputs[] = {
     {"bad_tess_level", "", "--tess 9", "icosphere level 0..7"},
     {"bad_uv_tess", "", "--tess uv:2x1", "uv:SLICESxSTACKS"},
     {"bad_proxy", "", "--proxy outside", "--proxy must be inscribed or circumscribed"},
-    {"missing_shader_dir", "", "--shader-dir /nonexistent", "GL: cannot read shader"},
+    {"missing_shader_dir", "", "--primary id-exact --shader-dir /nonexistent",
+     "GL: cannot read shader"},
     {"unknown_option", "", "--frobnicate", "frobnicate", 2},
     {"not_a_number", "", "--threads abc", "--threads: needs a number from 0 to 1024, not \"abc\"",
      2},
@@ -469,9 +472,29 @@ TEST_F(Cli, GeneratedTerrainIsAModelThatRenders) {
     EXPECT_GT(green, 50);
 }
 
-TEST_F(Cli, RendersThroughTheGlIdPassByDefaultAndIdExactEqualsTheReference) {
+// --primary auto, the default: the trace (the fastest exact mode, as measured), or id-exact under
+// a grid whose test reads the ID buffer; -v says it was chosen, and why.
+TEST_F(Cli, AutoPrimaryIsTheTraceOrIdExactUnderTheGrid) {
+    const std::string scene = test::sourcePath("assets/scenes/scene1.json") + " --size 160x120 ";
+    Result def = run("render -v " + scene + "-o " + path("default.png"));
+    ASSERT_EQ(def.exitCode, 0) << def.output;
+    EXPECT_NE(def.output.find("primary trace (auto: the fastest exact mode"), std::string::npos)
+        << def.output;
+    Result trace = run("render -q " + scene + "--primary trace -o " + path("trace.png"));
+    ASSERT_EQ(trace.exitCode, 0) << trace.output;
+    EXPECT_TRUE(fileBytes(path("default.png")) == fileBytes(path("trace.png")));
+    Result grid = run("render -v " + scene + "--primary auto --subsample 8 -o " + path("g.png"));
+    ASSERT_EQ(grid.exitCode, 0) << grid.output;
+    EXPECT_NE(grid.output.find("primary id-exact (auto: "), std::string::npos) << grid.output;
+    Result corners =
+        run("render -v " + scene + "--subsample 8 --grid-test corners -o " + path("c.png"));
+    ASSERT_EQ(corners.exitCode, 0) << corners.output;
+    EXPECT_NE(corners.output.find("primary trace (auto: "), std::string::npos) << corners.output;
+}
+
+TEST_F(Cli, IdExactRendersThroughTheGlIdPassAndEqualsTheReference) {
     Result r = run("render -v " + test::sourcePath("assets/scenes/scene1.json") +
-                   " --size 160x120 --check -o " + path("a.png"));
+                   " --size 160x120 --primary id-exact --check -o " + path("a.png"));
     ASSERT_EQ(r.exitCode, 0) << r.output;
     EXPECT_NE(r.output.find("primary id-exact via egl"), std::string::npos) << r.output;
     EXPECT_NE(r.output.find("check: "), std::string::npos) << r.output;
@@ -484,26 +507,29 @@ TEST_F(Cli, RendersThroughTheGlIdPassByDefaultAndIdExactEqualsTheReference) {
 }
 
 TEST_F(Cli, ForcedBackendThatIsMissingIsAnError) {
-    Result egl = run("render -v --size 32x24 --gl egl -o " + path("e.png"), kNoEgl);
+    // (The ID pass's backend: the default primary mode, the trace, opens none.)
+    Result egl =
+        run("render -v --size 32x24 --primary id-exact --gl egl -o " + path("e.png"), kNoEgl);
     EXPECT_EQ(egl.exitCode, 1) << egl.output;
     EXPECT_EQ(lineCount(egl.output), 1) << egl.output;
     EXPECT_NE(egl.output.find("paprsek: EGL: "), std::string::npos) << egl.output;
     EXPECT_FALSE(std::filesystem::exists(path("e.png")));
-    Result osmesa = run("render -v --size 32x24 --gl osmesa -o " + path("o.png"), kNoOsMesa);
+    Result osmesa =
+        run("render -v --size 32x24 --primary id-exact --gl osmesa -o " + path("o.png"), kNoOsMesa);
     EXPECT_EQ(osmesa.exitCode, 1) << osmesa.output;
     EXPECT_NE(osmesa.output.find("paprsek: OSMesa: "), std::string::npos) << osmesa.output;
-    Result bogus =
-        run("render -v --size 32x24 --gl osmesa -o " + path("g.png"), "GALLIUM_DRIVER=bogus");
+    Result bogus = run("render -v --size 32x24 --primary id-exact --gl osmesa -o " + path("g.png"),
+                       "GALLIUM_DRIVER=bogus");
     EXPECT_EQ(bogus.exitCode, 1) << bogus.output;
     EXPECT_NE(bogus.output.find("not a software driver"), std::string::npos) << bogus.output;
 }
 
 TEST_F(Cli, AutoFallsBackToOsMesaThenToTheCpuIdSource) {
-    Result osmesa = run("render -v --size 32x24 -o " + path("a.png"), kNoEgl);
+    Result osmesa = run("render -v --size 32x24 --primary id-exact -o " + path("a.png"), kNoEgl);
     ASSERT_EQ(osmesa.exitCode, 0) << osmesa.output;
     EXPECT_NE(osmesa.output.find("via osmesa"), std::string::npos) << osmesa.output;
-    Result cpu =
-        run("render -v --size 32x24 -o " + path("b.png"), std::string(kNoEgl) + " " + kNoOsMesa);
+    Result cpu = run("render -v --size 32x24 --primary id-exact -o " + path("b.png"),
+                     std::string(kNoEgl) + " " + kNoOsMesa);
     ASSERT_EQ(cpu.exitCode, 0) << cpu.output;
     // The reason, the summary, the camera, the bounds, the stages.
     EXPECT_EQ(lineCount(cpu.output), 5) << cpu.output;
@@ -654,7 +680,7 @@ TEST_F(Cli, ViewKeysAndTheMouseChangeWhatTheyNameAndCycleBack) {
     const nlohmann::json base = state("", 2);
     ASSERT_FALSE(base.is_discarded());
     EXPECT_EQ(base["view"], "shaded");
-    EXPECT_EQ(base["primary"], "id-exact");
+    EXPECT_EQ(base["primary"], "id-exact") << "--primary auto, with a grid";
     EXPECT_EQ(base["grid_square"], 8);
     EXPECT_EQ(base["grid_in_use"], 8);
     EXPECT_EQ(base["subsample"], true);
@@ -825,7 +851,7 @@ TEST_F(Cli, TheWindowShowsThePngsBytes) {
 }
 
 TEST_F(Cli, FramesInFlightChangeNoImage) {
-    const std::string size = " --size 160x120 ";
+    const std::string size = " --size 160x120 --primary id-exact ";
     ASSERT_EQ(run("render" + size + "-o " + path("one.png")).exitCode, 0);
     Result on = run("render" + size + "--frames 3 -v -o " + path("on.png"));
     Result off =
@@ -1029,7 +1055,8 @@ TEST_F(Cli, PeakMemoryGrowsByAFewHundredBytesAnObject) {
 // many nodes, far fewer than the objects) and is still the trace's image byte for byte.
 TEST_F(Cli, LargeScenesPlanTheIdPassOverTheBvhAndStayExact) {
     const std::string scene = std::string(PAPRSEK_BUILD_DIR) + "/scenes/spheres10000.json";
-    const Result exact = run("render " + scene + " --size 200x150 -v -o " + path("exact.png"));
+    const Result exact =
+        run("render " + scene + " --size 200x150 --primary id-exact -v -o " + path("exact.png"));
     const Result trace =
         run("render " + scene + " --size 200x150 --primary trace -q -o " + path("trace.png"));
     ASSERT_EQ(exact.exitCode, 0) << exact.output;
@@ -1652,6 +1679,7 @@ TEST(FramePipeline, FramesInFlightAreTheFramesOfTheirOwnCameras) {
         SCOPED_TRACE(*grid ? "subsampled" : "id-exact");
         FrameSettings s;
         s.size = "160x120";
+        s.primary = "id-exact";
         s.subsample = grid;
         const FrameSetup setup = resolve(s, "render", 640, 480);
         FramePipeline flight(scene, setup, true, context->name());
@@ -1707,8 +1735,8 @@ TEST(FramePipeline, FramesInFlightAreTheFramesOfTheirOwnCameras) {
     }
 }
 
-// The measured choice keeps the fastest candidate that meets the bound: with no bound the
-// fastest of all three, with an unreachable one never the subsampled frame (trace and id-exact
+// The measured choice keeps the fastest candidate that meets the bound, by kModeMargin: with no
+// bound any of the three, with an unreachable one never the subsampled frame (trace and id-exact
 // are the trace's bytes); the pipeline is left in the setup it returns.
 TEST(ModeChoice, TheFastestCandidateWithinTheBoundIsKept) {
     std::unique_ptr<GlContext> context = makeHeadlessContext("auto");
@@ -1719,33 +1747,107 @@ TEST(ModeChoice, TheFastestCandidateWithinTheBoundIsKept) {
     FramePipeline pipeline(scene, base, context != nullptr, context ? context->name() : "");
     for (double bound : {0.0, double(INFINITY)}) {
         FrameSetup chosen;
-        const ModeChoice c = chooseFastestMode(pipeline, base, 8, 2, false, chosen, bound);
+        const ModeChoice c = chooseFastestMode(pipeline, base, 8, 2, 1, false, chosen, bound);
         ASSERT_EQ(c.trials.size(), 3u);
         EXPECT_EQ(c.trials[0].name, "trace");
         EXPECT_TRUE(std::isinf(c.trials[0].psnrDb) && std::isinf(c.trials[1].psnrDb));
         EXPECT_TRUE(std::isfinite(c.trials[2].psnrDb)) << "the grid interpolates";
         EXPECT_GT(c.trials[2].psnrDb, 30.0);
         EXPECT_EQ(c.trials[2].eligible, bound == 0.0);
+        const ModeTrial& best = c.trials[size_t(c.best)];
+        EXPECT_TRUE(best.eligible);
         for (const ModeTrial& t : c.trials) {
             EXPECT_GT(t.ms, 0.0) << t.name;
-            if (t.eligible) {
-                EXPECT_LE(c.trials[size_t(c.best)].ms, t.ms) << t.name;
+            if (t.eligible && c.best != 0) {
+                EXPECT_LE(best.ratio, t.ratio) << t.name;
             }
         }
-        const std::string& best = c.trials[size_t(c.best)].name;
+        if (c.best != 0) {
+            EXPECT_LT(best.ratio, 1.0 - kModeMargin);
+        }
         EXPECT_EQ(chosen.frame.primary,
-                  best == "trace" ? PrimaryMode::Trace : PrimaryMode::IdExact);
-        EXPECT_EQ(chosen.frame.grid.enabled(), best == "subsampled");
+                  best.name == "trace" ? PrimaryMode::Trace : PrimaryMode::IdExact);
+        EXPECT_EQ(chosen.frame.grid.enabled(), best.name == "subsampled");
         EXPECT_TRUE(pipeline.setup().frame == chosen.frame);
-        EXPECT_EQ(c.summary().rfind(best + ": ", 0), 0u) << c.summary();
+        EXPECT_EQ(c.summary().rfind(best.name + ": ", 0), 0u) << c.summary();
     }
+}
+
+// A machine that is busy sometimes: candidate c's frames cost cost[c] ms times the load at that
+// moment (step: how many frames the machine has drawn).
+struct FakeMachine {
+    std::vector<double> cost;
+    std::function<double(int)> load;
+    int current = 0, step = 0;
+    int choose(int rounds, int frames, std::vector<ModeTrial> trials) {
+        const auto ms = timeModeRounds(
+            int(cost.size()), rounds, frames, [&](int c) { current = c; },
+            [&] { return cost[size_t(current)] * load(step++); });
+        return pickFastestMode(ms, trials);
+    }
+};
+
+// The viewer's rule holds on a busy machine: with the trials in rounds and each candidate judged
+// by its fastest frame, bursts of load (a second render loop beside the viewer) and a load that
+// grows leave the choice as on a quiet machine, for costs as measured
+// on scene 1 (trace 7.6, id-exact 12.3, subsampled 10.1 ms), the 2CylinderEngine, a scene the
+// grid wins and one id-exact wins by 30% (a GPU's ID pass, say); one round of frames one
+// candidate after another does not. (A candidate that measures near the margin can go either
+// way on any machine: these are clear of it.)
+TEST(ModeChoice, ABusyMachineChoosesAsAQuietOne) {
+    std::vector<ModeTrial> trials(3);
+    for (ModeTrial& t : trials) t.eligible = true;
+    const std::vector<std::vector<double>> costs = {
+        {7.6, 12.3, 10.1}, {25.6, 91.7, 40.0}, {10.0, 12.0, 6.0}, {10.0, 7.0, 9.5}};
+    Rng rng(3);
+    std::vector<double> noise(400);
+    for (double& n : noise)
+        n = rng.uniform(0.0f, 1.0f) < 0.3f ? 2.0 + rng.uniform(0.0f, 1.0f) : 1.0;
+    const std::vector<std::function<double(int)>> loads = {
+        [](int s) { return s % 7 < 3 ? 2.2 : 1.0; },              // bursts of three frames in seven
+        [](int s) { return 1.0 + 0.05 * s; },                     // a loop beside that grows
+        [&](int s) { return noise[size_t(s) % noise.size()]; }};  // random bursts
+    for (const std::vector<double>& cost : costs) {
+        FakeMachine quiet{cost, [](int) { return 1.0; }};
+        const int calm = quiet.choose(3, 2, trials);
+        for (size_t l = 0; l < loads.size(); ++l) {
+            FakeMachine busy{cost, loads[l]};
+            EXPECT_EQ(busy.choose(3, 2, trials), calm) << "load " << l << ", trace " << cost[0];
+        }
+    }
+    auto calmChoice = [&](size_t i) {
+        FakeMachine m{costs[i], [](int) { return 1.0; }};
+        return m.choose(3, 2, trials);
+    };
+    EXPECT_EQ(calmChoice(0), 0);
+    EXPECT_EQ(calmChoice(2), 2);
+    EXPECT_EQ(calmChoice(3), 1);
+    // Frames of one candidate after another in one round: load while the trace runs makes
+    // another mode look faster on scene 1.
+    FakeMachine sequential{costs[0], [](int s) { return s < 6 ? 2.0 : 1.0; }};
+    EXPECT_NE(sequential.choose(1, 5, trials), 0);
+}
+
+// Another mode must beat the trace by kModeMargin, and be eligible.
+TEST(ModeChoice, TheTraceIsKeptWithinTheMargin) {
+    std::vector<ModeTrial> trials(3);
+    for (ModeTrial& t : trials) t.eligible = true;
+    const double within = 10.0 * (1.0 - 0.5 * kModeMargin);
+    EXPECT_EQ(pickFastestMode({{10.0, 12.0}, {within, 14.0}, {11.0}}, trials), 0);
+    EXPECT_NEAR(trials[1].ratio, within / 10.0, 1e-12);
+    EXPECT_EQ(pickFastestMode({{10.0}, {within}, {7.0}}, trials), 2);
+    trials[2].eligible = false;
+    EXPECT_EQ(pickFastestMode({{10.0}, {within}, {7.0}}, trials), 0);
+    EXPECT_EQ(pickFastestMode({{10.0}, {9.0, 7.5}, {7.0}}, trials), 1);
+    EXPECT_DOUBLE_EQ(trials[1].ms, 7.5);
 }
 
 TEST(FrameSettings, ResolveChecksOnceAndNamesTheSubcommand) {
     FrameSettings s;
     FrameSetup setup = resolve(s, "render", 320, 240);
     EXPECT_EQ(setup.frame.width, 320);
-    EXPECT_EQ(setup.frame.primary, PrimaryMode::IdExact);
+    EXPECT_EQ(setup.frame.primary, PrimaryMode::Trace) << "--primary auto";
+    EXPECT_TRUE(setup.primaryAuto);
     EXPECT_FALSE(setup.frame.grid.enabled());
     EXPECT_TRUE(setup.tess.impostors);
     s.subsample = "80x60";
@@ -1754,6 +1856,7 @@ TEST(FrameSettings, ResolveChecksOnceAndNamesTheSubcommand) {
     s.noShadowCache = true;
     setup = resolve(s, "render", 320, 240);
     EXPECT_EQ(setup.frame.grid.square, 8);
+    EXPECT_EQ(setup.frame.primary, PrimaryMode::IdExact) << "auto, with the grid's ID test";
     EXPECT_EQ(setup.frame.threads, 3u);
     EXPECT_FALSE(setup.frame.trace.shadowCache);
     s.subsample = "off";

@@ -4,15 +4,16 @@
 
 namespace paprsek::viewer {
 
-// The scene's fastest mode within the quality bound, measured at the camera now (five frames
-// each of the trace, id-exact and the grid over it), with the frames in flight the frames will
-// have; the HUD and stdout say what was measured.
+// The scene's fastest mode within the quality bound, measured at the camera now (three rounds
+// of two frames each of the trace, id-exact and the grid over it, kModeMargin to beat the
+// trace), with the frames in flight the frames will have; the HUD and stdout say what was
+// measured.
 void Viewer::chooseMode(const Camera& camera, int w, int h) {
     chooseMode_ = false;
     pipeline_->setCamera(camera);
     FrameSetup chosen;
-    const ModeChoice c =
-        chooseFastestMode(*pipeline_, frameSetup(w, h), gridSquare_, 5, framesInFlight(), chosen);
+    const ModeChoice c = chooseFastestMode(*pipeline_, frameSetup(w, h), gridSquare_, 3, 2,
+                                           framesInFlight(), chosen);
     setup_.frame.primary = chosen.frame.primary;
     subsample_ = chosen.frame.grid.enabled();
     modeSummary_ = c.summary();
