@@ -131,6 +131,7 @@ Config named(std::string name) {
 // spent tracing them; record() gives the row's medians and ray rates.
 struct FrameSamples {
     std::vector<double> total, id, trace, present;
+    std::vector<double> grid[kGridPhases];  // a grid row's phases, ms of a core
     RayStats rays;
     double traceSum = 0.0;
     Record record() const;
@@ -249,6 +250,8 @@ Record FrameSamples::record() const {
     r.idMs = median(id);
     r.traceMs = median(trace);
     r.presentMs = median(present);
+    if (!grid[0].empty())
+        for (const std::vector<double>& phase : grid) r.gridMs.push_back(median(phase));
     const double us = traceSum * 1000.0;  // rays per microsecond = Mrays/s
     r.mraysPrimary = double(rays.primary) / us;
     r.mraysShadow = double(rays.shadow) / us;
@@ -310,6 +313,9 @@ Record Bench::run(const std::string& sceneName, const std::shared_ptr<const Scen
             trace.push_back(t.traceMs);
             present.push_back(t.presentMs);
             traceSum += t.traceMs;
+            if (pipeline.setup().frame.grid.enabled() && !c.primaryOnly && !c.shadowOnly)
+                for (int k = 0; k < kGridPhases; ++k)
+                    samples.grid[k].push_back(pipeline.stats().grid.phaseMs[k]);
         }
         const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
         if (int(total.size()) >= 3 && elapsed >= args_.seconds) break;

@@ -64,6 +64,10 @@ std::string gridSummary(const FrameOptions& opt, const GridStats& g, bool idsTes
         s << (k ? " / " : " ") << g.squares[k] << " " << squareFillName(SquareFill(k)) << " ("
           << std::fixed << std::setprecision(1) << 100.0 * double(g.pixels[k]) / pixels << "%)";
     if (grid.fill == GridFill::Gl) s << ", present " << std::setprecision(1) << presentMs << " ms";
+    s << "; ms of a core:";
+    for (int k = 0; k < kGridPhases; ++k)
+        s << (k ? ", " : " ") << gridPhaseName(GridPhase(k)) << " " << std::setprecision(2)
+          << g.phaseMs[k];
     return s.str();
 }
 

@@ -38,6 +38,20 @@ const char* squareFillName(SquareFill fill) {
     return "?";
 }
 
+const char* gridPhaseName(GridPhase phase) {
+    switch (phase) {
+        case GridPhase::Corners:
+            return "corners";
+        case GridPhase::Tests:
+            return "tests";
+        case GridPhase::Traced:
+            return "traced";
+        case GridPhase::Fill:
+            return "fill";
+    }
+    return "?";
+}
+
 namespace {
 bool powerOfTwo(int v) {
     return v > 0 && (v & (v - 1)) == 0;

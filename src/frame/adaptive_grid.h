@@ -86,17 +86,30 @@ struct GridSquare {
     SquareFill fill = SquareFill::Traced;
 };
 
+// Where a grid frame's time goes, summed over the threads: its corners (traced as packets,
+// and the waits for corners another thread traces), the uniformity tests, the squares traced
+// pixel by pixel, and the uniform squares' fill (interpolated, or exact).
+enum class GridPhase : std::uint8_t { Corners, Tests, Traced, Fill };
+inline constexpr int kGridPhases = 4;
+const char* gridPhaseName(GridPhase phase);  // "corners", "tests", "traced", "fill"
+
 struct GridStats {
-    std::uint64_t samples = 0;                 // corner rays (each lattice point once)
-    std::uint64_t squares[kSquareFills] = {};  // leaf squares by fill
-    std::uint64_t pixels[kSquareFills] = {};   // pixels by the fill of their square
-    std::uint64_t splits = 0;                  // squares divided into four
+    std::uint64_t samples = 0;                    // corner rays (each lattice point once)
+    std::uint64_t squares[kSquareFills] = {};     // leaf squares by fill
+    std::uint64_t pixels[kSquareFills] = {};      // pixels by the fill of their square
+    std::uint64_t splits = 0;                     // squares divided into four
+    std::uint64_t phaseCycles[kGridPhases] = {};  // cycleCount() ticks per GridPhase
+    double phaseMs[kGridPhases] = {};  // the same in ms of a core (FrameRenderer's frame stats)
     GridStats& operator+=(const GridStats& o) {
         samples += o.samples;
         splits += o.splits;
         for (int i = 0; i < kSquareFills; ++i) {
             squares[i] += o.squares[i];
             pixels[i] += o.pixels[i];
+        }
+        for (int i = 0; i < kGridPhases; ++i) {
+            phaseCycles[i] += o.phaseCycles[i];
+            phaseMs[i] += o.phaseMs[i];
         }
         return *this;
     }

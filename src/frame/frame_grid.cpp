@@ -8,6 +8,7 @@
 // what or with which other corners.
 #include <thread>
 
+#include "core/clock.h"
 #include "core/error.h"
 #include "core/scratch.h"
 #include "frame/frame_renderer.h"
@@ -74,18 +75,30 @@ void FrameRenderer::gridRow(std::size_t row, Worker& w) {
     for (int x = 0; x < options_.width; x += s)
         w.level.push_back(GridSquare{x, y, s, SquareFill::Traced});
     w.state.beginTile();
+    // Each step's time to its phase (GridStats::phaseCycles).
+    auto timed = [&](GridPhase phase, auto&& step) {
+        const std::uint64_t start = cycleCount();
+        step();
+        w.grid.phaseCycles[int(phase)] += cycleCount() - start;
+    };
     subdivideLevels(
         w.level, w.next, options_.grid.minSquare, options_.width, options_.height,
-        [&](const std::vector<GridSquare>& level) { sampleCorners(level, w); },
+        [&](const std::vector<GridSquare>& level) {
+            timed(GridPhase::Corners, [&] { sampleCorners(level, w); });
+        },
         [&](int cx, int cy) -> const GridSample& { return lattice_[latticeIndex(cx, cy)]; },
-        [&](const GridSquare& sq, const GridSample* const c[4]) { return uniformSquare(sq, c); },
+        [&](const GridSquare& sq, const GridSample* const c[4]) {
+            SquareVerdict v{};
+            timed(GridPhase::Tests, [&] { v = uniformSquare(sq, c); });
+            return v;
+        },
         [&](const GridSquare& sq, bool uniform, const GridSample* const c[4]) {
             leaves.push_back(sq);
             GridSquare& leaf = leaves.back();  // written in place, read back whole below
             leaf.fill = !uniform                                ? SquareFill::Traced
                         : options_.grid.fill == GridFill::Exact ? SquareFill::Exact
                                                                 : SquareFill::Interpolated;
-            fillSquare(leaf, c, w);
+            timed(uniform ? GridPhase::Fill : GridPhase::Traced, [&] { fillSquare(leaf, c, w); });
         },
         [&](const GridSquare&) { ++w.grid.splits; });
 }

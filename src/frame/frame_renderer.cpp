@@ -113,6 +113,7 @@ void FrameRenderer::beginStats() {
         w.grid = GridStats{};
         w.supersampled = 0;
     }
+    frameCycles_ = cycleCount();
 }
 
 void FrameRenderer::gatherStats(std::chrono::steady_clock::time_point start) {
@@ -126,6 +127,11 @@ void FrameRenderer::gatherStats(std::chrono::steady_clock::time_point start) {
         stats_.supersampled += w.supersampled;  // --adaptive-spp's, counted as they are traced
     }
     stats_.traceMs = msSince(start);
+    // The grid's phases in ms of a core: the counter's ticks at the frame's rate.
+    const std::uint64_t ticks = cycleCount() - frameCycles_;
+    for (int k = 0; k < kGridPhases; ++k)
+        stats_.grid.phaseMs[k] =
+            ticks > 0 ? double(stats_.grid.phaseCycles[k]) * stats_.traceMs / double(ticks) : 0.0;
 }
 
 const FrameBuffers& FrameRenderer::renderSample(unsigned index) {

@@ -142,6 +142,7 @@ class FrameRenderer {
     const GridSample& gridSample(int x, int y) const { return lattice_[latticeIndex(x, y)]; }
 
   private:
+    std::uint64_t frameCycles_ = 0;  // cycleCount() at beginStats: the grid phases' rate
     struct alignas(64) Worker {
         Tracer::State state;
         PrimaryStats primary;

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.h"
+#include "frame/adaptive_grid.h"
 #include "report/text_out.h"
 
 namespace paprsek {
@@ -41,7 +42,15 @@ std::string benchRecordJson(const BenchRecord& r) {
       << ", \"reflection\": " << jsonNumber(r.mraysReflection)
       << ", \"refraction\": " << jsonNumber(r.mraysRefraction)
       << ", \"total\": " << jsonNumber(r.mraysTotal) << "}, \"psnr_db\": " << jsonNumber(r.psnr)
-      << ", \"image\": " << jsonString(r.image()) << "}";
+      << ", \"image\": " << jsonString(r.image());
+    if (!r.gridMs.empty()) {
+        o << ", \"grid_core_ms\": {";
+        for (size_t k = 0; k < r.gridMs.size(); ++k)
+            o << (k ? ", " : "") << jsonString(gridPhaseName(GridPhase(k))) << ": "
+              << jsonNumber(r.gridMs[k]);
+        o << "}";
+    }
+    o << "}";
     return o.str();
 }
 
@@ -130,6 +139,10 @@ BenchRun readBenchJson(const std::string& path) {
             r.psnr = image == "none"        ? nan
                      : image == "identical" ? double(INFINITY)
                                             : number(e, "psnr_db", INFINITY);
+            if (e.contains("grid_core_ms"))
+                for (int k = 0; k < kGridPhases; ++k)
+                    r.gridMs.push_back(
+                        number(e.at("grid_core_ms"), gridPhaseName(GridPhase(k)), nan));
             run.records.push_back(r);
         }
         if (j.contains("loads"))

@@ -28,6 +28,9 @@ struct BenchRecord {
     double mraysPrimary = 0, mraysShadow = 0, mraysReflection = 0, mraysRefraction = 0,
            mraysTotal = 0;
     double psnr = 0;  // against the reference trace; infinite when identical, NaN: no image
+    // A grid row's medians of its phases, in ms of a core summed over the threads (GridPhase's
+    // order: corners, tests, traced, fill); empty for other rows.
+    std::vector<double> gridMs;
     // The name in the table: the configuration, and the light count of a light-series row.
     std::string label() const;
     // What the PSNR column says: "identical", "differs" or "none" (a row without an image).

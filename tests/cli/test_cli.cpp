@@ -546,6 +546,11 @@ TEST_F(Cli, SubsamplesWithEachFillAndDrawsTheGridView) {
     // The default smallest square is 4 pixels (one packet), or the square where that is smaller.
     EXPECT_NE(gl.output.find("grid 8 px (20x15) min 4, test ids, fill gl"), std::string::npos)
         << gl.output;
+    // Where the grid frame's time went, per phase.
+    EXPECT_NE(gl.output.find("; ms of a core: corners "), std::string::npos) << gl.output;
+    EXPECT_NE(gl.output.find(", tests "), std::string::npos) << gl.output;
+    EXPECT_NE(gl.output.find(", traced "), std::string::npos) << gl.output;
+    EXPECT_NE(gl.output.find(", fill "), std::string::npos) << gl.output;
     EXPECT_NE(gl.output.find("present "), std::string::npos) << gl.output;
     EXPECT_NE(gl.output.find("0 with a wrong object in the image"), std::string::npos) << gl.output;
     Result exact = run("render -v " + scene +
@@ -1314,6 +1319,19 @@ TEST_F(Cli, BenchPrintsTheMachineAndWritesOneRecordPerSceneAndConfiguration) {
                              mr["reflection"].get<double>() + mr["refraction"].get<double>();
         EXPECT_NEAR(kinds, mr["total"].get<double>(), 1e-3 * mr["total"].get<double>() + 1e-6)
             << rec;
+        // A grid row's phases (ms of a core, summed over the threads): each positive (every
+        // phase runs on scene 3), together at most the threads' share of the slowest frame.
+        const std::string config = rec["config"];
+        EXPECT_EQ(rec.contains("grid_core_ms"), config.rfind("subsample", 0) == 0) << rec;
+        if (rec.contains("grid_core_ms")) {
+            double core = 0.0;
+            for (const char* k : {"corners", "tests", "traced", "fill"}) {
+                EXPECT_GT(rec["grid_core_ms"][k].get<double>(), 0.0) << k << ": " << rec;
+                core += rec["grid_core_ms"][k].get<double>();
+            }
+            EXPECT_LE(core, m["threads"].get<double>() * ms["total_max"].get<double>() * 1.05)
+                << rec;
+        }
         // The spread: the fastest and slowest frame around the median.
         EXPECT_LE(rec["ms"]["total_min"].get<double>(), rec["ms"]["total"].get<double>());
         EXPECT_GE(rec["ms"]["total_max"].get<double>(), rec["ms"]["total"].get<double>());
