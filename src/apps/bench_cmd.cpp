@@ -25,6 +25,7 @@
 #include "frame/cpu_id_source.h"
 #include "lanes/simd.h"
 #include "pipeline/cli_range.h"
+#include "pipeline/mode_choice.h"
 #include "report/bench_data.h"
 #include "report/bench_plot.h"
 #include "scene/scene_loader.h"
@@ -472,11 +473,15 @@ void printHeader(const BenchMachine& m, const BenchArgs& args, int w, int h, std
     std::fflush(stdout);
 }
 
+// The bench marks rows below the bound that the viewer's choice keeps.
+static_assert(kAccurateDb == kModeMinPsnrDb);
+
 void printRecord(const Record& r) {
     const std::string spread = fixedNumber(r.minMs, 2) + "-" + fixedNumber(r.maxMs, 2);
-    const std::string psnr = std::isnan(r.psnr)   ? "-"
-                             : std::isinf(r.psnr) ? "identical"
-                                                  : fixedNumber(r.psnr, 2);
+    std::string psnr = std::isnan(r.psnr)   ? "-"
+                       : std::isinf(r.psnr) ? "identical"
+                                            : fixedNumber(r.psnr, 2);
+    if (r.approximate()) psnr += " (below " + fixedNumber(kAccurateDb, 0) + ")";
     std::printf("| %s | %s | %zu | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n",
                 r.scene.c_str(), r.label().c_str(), r.lights, fixedNumber(r.fps, 1).c_str(),
                 fixedNumber(r.totalMs, 2).c_str(), spread.c_str(), fixedNumber(r.idMs, 2).c_str(),

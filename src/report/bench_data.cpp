@@ -23,6 +23,10 @@ std::string BenchRecord::label() const {
     return lightSeries ? config + " (lights " + std::to_string(lights) + ")" : config;
 }
 
+bool BenchRecord::approximate() const {
+    return std::isfinite(psnr) && psnr < kAccurateDb;
+}
+
 bool BenchRecord::kernelOnly() const {
     return config.find("primary rays") != std::string::npos ||
            config.find("shadow rays") != std::string::npos;

@@ -18,6 +18,10 @@ struct BenchMachine {
     std::string line() const;
 };
 
+// The PSNR against the reference below which a row's speed is marked as that of another
+// picture: the viewer's quality bound (pipeline/mode_choice.h's kModeMinPsnrDb).
+constexpr double kAccurateDb = 40.0;
+
 struct BenchRecord {
     std::string scene, config;  // config as on the render command line ("id-exact")
     bool lightSeries = false;   // one of the optimisation rows over light counts (graph 4.2)
@@ -38,6 +42,9 @@ struct BenchRecord {
         if (std::isnan(psnr)) return "none";
         return std::isinf(psnr) ? "identical" : "differs";
     }
+    // An image of the row below kAccurateDb: fast, but not the picture (the table and the plot
+    // mark it).
+    bool approximate() const;
     // A row that times one kernel (primary or shadow rays) rather than whole frames.
     bool kernelOnly() const;
     bool peer() const { return config.rfind("embree", 0) == 0; }

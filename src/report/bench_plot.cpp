@@ -16,30 +16,44 @@ namespace {
 
 const char* kOwn = "#1f5fb4";
 const char* kPeer = "#e08a1e";
+const char* kApproximate = "#b8b8b8";  // a row whose image is below kAccurateDb
 
-// A value and its spread: the row's frames from slowest to fastest, as the same quantity.
+// A value and its spread: the row's frames from slowest to fastest, as the same quantity; a
+// frame row's accuracy ("50.2 dB", empty where identical or without an image).
 struct Bar {
     std::string name;
     double value, lo, hi;
     bool peer;
+    std::string accuracy;
+    bool approximate = false;
 };
 
 Bar frameBar(const BenchRecord& r) {
     const double lo = r.maxMs > 0 ? 1000.0 / r.maxMs : r.fps,
                  hi = r.minMs > 0 ? 1000.0 / r.minMs : r.fps;
-    return {r.config, r.fps, lo, hi, r.peer()};
+    Bar b{r.config, r.fps, lo, hi, r.peer(), "", false};
+    if (std::isfinite(r.psnr)) b.accuracy = fixedNumber(r.psnr, 1) + " dB";
+    b.approximate = r.approximate();
+    if (b.approximate) b.accuracy += ", below " + fixedNumber(kAccurateDb, 0);
+    return b;
 }
 
 // Mrays/s of a kernel row; the spread scales with its frames' (the rays are the same each time).
 Bar kernelBar(const BenchRecord& r) {
     const double v = r.config.find("shadow") != std::string::npos ? r.mraysShadow : r.mraysPrimary;
     const double m = r.totalMs > 0 ? r.totalMs : 1;
-    return {r.config, v, r.maxMs > 0 ? v * m / r.maxMs : v, r.minMs > 0 ? v * m / r.minMs : v,
-            r.peer()};
+    return {r.config,
+            v,
+            r.maxMs > 0 ? v * m / r.maxMs : v,
+            r.minMs > 0 ? v * m / r.minMs : v,
+            r.peer(),
+            "",
+            false};
 }
 
 std::string valueText(const Bar& b, const std::string& unit) {
-    return fixedNumber(b.value, b.value < 10 ? 2 : 1) + " " + unit;
+    const std::string v = fixedNumber(b.value, b.value < 10 ? 2 : 1) + " " + unit;
+    return b.accuracy.empty() ? v : v + " at " + b.accuracy;
 }
 
 struct Layout {
@@ -68,15 +82,20 @@ void barPanel(std::ostringstream& g, const PlotPanel& p, const std::vector<Bar>&
           << plotNumber(std::max(b.hi, b.value)) << ", first " << n - 1 - i
           << " offset 0.8,0 left front font ',9'\n";
     }
-    std::ostringstream own, peer;
+    // Rows below kAccurateDb drawn apart, in grey: their speed is another picture's.
+    std::ostringstream own, peer, approximate;
     for (int i = 0; i < n; ++i) {
         const Bar& b = bars[size_t(i)];
         if (!std::isfinite(b.value)) continue;
-        (b.peer ? peer : own) << plotNumber(b.value) << " " << n - 1 - i << " " << plotNumber(b.lo)
-                              << " " << plotNumber(b.hi) << "\n";
+        (b.approximate ? approximate
+         : b.peer      ? peer
+                       : own)
+            << plotNumber(b.value) << " " << n - 1 - i << " " << plotNumber(b.lo) << " "
+            << plotNumber(b.hi) << "\n";
     }
     std::string plot = "plot NaN notitle";
-    for (auto [data, colour] : {std::pair{own.str(), kOwn}, std::pair{peer.str(), kPeer}}) {
+    for (auto [data, colour] : {std::pair{own.str(), kOwn}, std::pair{peer.str(), kPeer},
+                                std::pair{approximate.str(), kApproximate}}) {
         if (data.empty()) continue;
         // Inline data, once for the bars and once for their error bars.
         plot +=
@@ -87,7 +106,7 @@ void barPanel(std::ostringstream& g, const PlotPanel& p, const std::vector<Bar>&
             "lc rgb '#202020' notitle";
     }
     g << plot << "\n";
-    for (const std::string& data : {own.str(), peer.str()})
+    for (const std::string& data : {own.str(), peer.str(), approximate.str()})
         if (!data.empty()) g << data << "e\n" << data << "e\n";
 }
 
@@ -152,7 +171,9 @@ std::string writeBenchPlot(const std::string& png, const BenchRun& run) {
         };
         PlotPanel a{
             W, H, {215, y0, 590, y1}, barAxis(frames[s], 375, "fps"), rowAxis(frames[s].size())};
-        barPanel(g, a, frames[s], scenes[s] + ": frames per second (blue paprsek, orange Embree)",
+        barPanel(g, a, frames[s],
+                 scenes[s] + ": frames per second (blue paprsek, orange Embree, grey below " +
+                     fixedNumber(kAccurateDb, 0) + " dB)",
                  "frames per second", "fps");
         PlotPanel b{W,
                     H,

@@ -140,7 +140,9 @@ std::string benchSection(const fs::path& json, const fs::path& base, ReportSumma
           << "</td><td>" << fixed(r.fps, 1) << "</td><td>" << fixed(r.totalMs, 2) << "</td><td>"
           << fixed(r.minMs, 2) << "-" << fixed(r.maxMs, 2) << "</td><td>" << fixed(r.idMs, 2)
           << "</td><td>" << fixed(r.traceMs, 2) << "</td><td>" << fixed(r.mraysTotal, 2)
-          << "</td><td>" << (std::isnan(r.psnr) ? std::string("no image") : fixed(r.psnr, 2))
+          << "</td><td>"
+          << (std::isnan(r.psnr) ? std::string("no image")
+                                 : fixed(r.psnr, 2) + (r.approximate() ? " (below 40)" : ""))
           << "</td></tr>\n";
     h << "</table>\n";
     if (!run.loads.empty()) {

@@ -6,10 +6,12 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <random>
 
 #include "core/image.h"
 #include "report/bench_data.h"
+#include "report/bench_plot.h"
 #include "report/plot.h"
 #include "report/raster_text.h"
 #include "report/sweep_data.h"
@@ -182,6 +184,11 @@ TEST(Report, SweepAndBenchJsonReadBackAsWritten) {
     EXPECT_NEAR(b.records[1].psnr, 31.5, 1e-9);
     EXPECT_TRUE(std::isnan(b.records[2].psnr));
     EXPECT_TRUE(b.records[2].kernelOnly());
+    // Below kAccurateDb a row is approximate; identical and imageless rows are not.
+    EXPECT_FALSE(b.records[0].approximate());
+    EXPECT_TRUE(b.records[1].approximate());
+    EXPECT_FALSE(b.records[2].approximate());
+    EXPECT_TRUE(b.records[0].gridMs.empty());
     EXPECT_EQ(b.records[0].maxMs, 25);
 
     // A file from before light_series: a configuration seen again in a scene is one.
@@ -256,6 +263,44 @@ TEST(Report, TextOutEscapesWhatJsonAndFileNamesCannotHold) {
     EXPECT_EQ(fileSafe("uv:8x6 a/b"), "uv_8x6_a_b");
     EXPECT_EQ(gnuplotQuote("it's"), "'it''s'");
     EXPECT_EQ(gnuplotLines({"a \"b\"", "c"}), "\"a \\\"b\\\"\\nc\"");
+}
+
+// A grid row's phases come back from the JSON, and the plot draws a row below kAccurateDb apart
+// (grey) with its PSNR beside its speed, an accurate one in the own colour with its PSNR.
+TEST(Report, BenchRowsBelowTheBoundAreMarkedAndTheirPhasesReadBack) {
+    const auto dir = test::tempDir("report-accuracy");
+    BenchRun run;
+    run.machine = {"CPU", "avx2", "llvmpipe", "Embree 3", 2, 8};
+    run.width = 64;
+    run.height = 48;
+    BenchRecord r;
+    r.scene = "scene3";
+    r.config = "subsample 20x15";
+    r.fps = 66.4;
+    r.totalMs = 15.06;
+    r.minMs = 13.5;
+    r.maxMs = 16.9;
+    r.psnr = 39.09;
+    r.gridMs = {1.5, 2.5, 3.5, 4.5};
+    BenchRecord fine = r;
+    fine.config = "subsample 80x60";
+    fine.psnr = 46.9;
+    fine.gridMs.clear();
+    run.records = {r, fine};
+    writeFileAtomic((dir / "b.json").string(), benchJson(run));
+    const BenchRun b = readBenchJson((dir / "b.json").string());
+    ASSERT_EQ(b.records.size(), 2u);
+    EXPECT_EQ(b.records[0].gridMs, r.gridMs);
+    EXPECT_TRUE(b.records[1].gridMs.empty());
+    EXPECT_TRUE(b.records[0].approximate());
+    EXPECT_FALSE(b.records[1].approximate());
+
+    writeBenchPlot((dir / "b.png").string(), b);  // the script is written whether gnuplot runs
+    std::ifstream in(dir / "b.gp");
+    const std::string gp((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_NE(gp.find("66.4 fps at 39.1 dB, below 40"), std::string::npos) << gp;
+    EXPECT_NE(gp.find("66.4 fps at 46.9 dB"), std::string::npos) << gp;
+    EXPECT_NE(gp.find("#b8b8b8"), std::string::npos) << "the grey bars";
 }
 
 }  // namespace
