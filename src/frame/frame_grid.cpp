@@ -46,6 +46,7 @@ void FrameRenderer::setGrid(const GridOptions& grid) {
         w.next.reserve(squares);
         w.corners.reserve(4 * squares);
         w.waits.reserve(4 * squares);
+        w.traced.reserve(squares);
     }
 }
 
@@ -101,6 +102,37 @@ void FrameRenderer::gridRow(std::size_t row, Worker& w) {
             timed(uniform ? GridPhase::Fill : GridPhase::Traced, [&] { fillSquare(leaf, c, w); });
         },
         [&](const GridSquare&) { ++w.grid.splits; });
+    timed(GridPhase::Traced, [&] { traceGridSquares(y, w); });
+}
+
+void FrameRenderer::traceGridSquares(int y0, Worker& w) {
+    // Each square's packets into the 16x16 tiles of the row (columns from the image's left
+    // edge, rows from the row's top), tile by tile in order.
+    constexpr int kTileSide = 4 * Tracer::kPacketSide, side = Tracer::kPacketSide;
+    const int width = options_.width, height = options_.height;
+    const int tilesX = (width + kTileSide - 1) / kTileSide;
+    const int tilesY = (options_.grid.square + kTileSide - 1) / kTileSide;
+    std::vector<std::uint32_t>& masks = w.corners;  // free scratch once the row's corners are in
+    masks.assign(size_t(tilesX) * size_t(tilesY), 0u);
+    for (const GridSquare& sq : w.traced) {
+        const int xe = std::min(sq.x + sq.size, width), ye = std::min(sq.y + sq.size, height);
+        for (int by = sq.y; by < ye; by += side)
+            for (int bx = sq.x; bx < xe; bx += side) {
+                const int tx = bx / kTileSide, ty = (by - y0) / kTileSide;
+                const int p = (bx % kTileSide) / side + 4 * (((by - y0) % kTileSide) / side);
+                masks[size_t(ty) * size_t(tilesX) + size_t(tx)] |= 1u << p;
+            }
+    }
+    w.traced.clear();
+    Tracer::PrimaryTile tile;
+    PrimaryResolver::Block block;
+    for (int ty = 0; ty < tilesY; ++ty)
+        for (int tx = 0; tx < tilesX; ++tx)
+            if (const std::uint32_t m = masks[size_t(ty) * size_t(tilesX) + size_t(tx)]) {
+                w.state.beginTile();
+                tracePacketTile(tx * kTileSide, y0 + ty * kTileSide, width, height, m, w, tile,
+                                block);
+            }
 }
 
 void FrameRenderer::sampleCorners(const std::vector<GridSquare>& level, Worker& w) {
@@ -459,14 +491,15 @@ void FrameRenderer::fillSquare(const GridSquare& sq, const GridSample* const c[4
             for (int x = sq.x; x < xe; ++x) store(x, y, s);
         return;
     }
-    w.state.beginTile();
     if (sq.fill == SquareFill::Traced && sq.size >= Tracer::kPacketSide) {
-        // Every pixel as the frame without a grid traces it: 4x4 packets, shaded over lanes.
-        // A pixel's sample does not depend on how it is traced, so the square's corners come out
-        // as the lattice has them.
-        tracePackets(sq.x, sq.y, xe, ye, w);
+        // Every pixel as the frame without a grid traces it: 4x4 packets, shaded over lanes,
+        // after the row's squares are decided, with the row's other traced packets of the same
+        // 16x16 tile (traceGridSquares). A pixel's sample does not depend on how it is traced,
+        // so the square's corners come out as the lattice has them.
+        w.traced.push_back(sq);
         return;
     }
+    w.state.beginTile();
     // Exact squares and traced ones smaller than a packet: every pixel traced (an exact one
     // against the square's object), but the square's own corners (its top left, and those
     // clamped into it at the image's edges) are reused. Only these: whether another square's

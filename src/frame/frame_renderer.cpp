@@ -371,11 +371,6 @@ bool FrameRenderer::blockInBand(int x0, int y0, int x1, int y1) const {
 // (meshes, CSG, transformed shapes) are traced again singly.
 void FrameRenderer::tracePackets(int x0, int y0, int x1, int y1, Worker& w) {
     const int side = Tracer::kPacketSide;
-    // The whole packets of each 16x16 tile that are traced fully (every one in trace mode, those
-    // the band touches in id-exact) walk the BVH together (the levels they share visited once:
-    // Tracer::closestHitsPrimaryTile), with the hits of one packet at a time, bit for bit.
-    const bool trace = options_.primary == PrimaryMode::Trace;
-    const bool exact = options_.primary == PrimaryMode::IdExact;
     constexpr int kTileSide = 4 * Tracer::kPacketSide;
     Tracer::PrimaryTile tile;
     // Made once for all the region's packets: its default members (16 hits and samples) cost
@@ -384,23 +379,43 @@ void FrameRenderer::tracePackets(int x0, int y0, int x1, int y1, Worker& w) {
     for (int ty = y0; ty < y1; ty += kTileSide)
         for (int tx = x0; tx < x1; tx += kTileSide) {
             const int tx1 = std::min(tx + kTileSide, x1), ty1 = std::min(ty + kTileSide, y1);
-            std::uint32_t tiled = trace || exact ? tracer_.wholeTilePackets(tx, ty, tx1, ty1) : 0u;
-            if (exact)
-                for (std::uint32_t m = tiled; m; m &= m - 1) {
-                    const int p = __builtin_ctz(m);
-                    const int bx = tx + side * (p % 4), by = ty + side * (p / 4);
-                    if (!blockInBand(bx, by, bx + side, by + side)) tiled &= ~(1u << p);
-                }
-            // (A lone packet walks alone: the tile's planes would cost it more than they share.)
-            if (__builtin_popcount(tiled) < 2 ||
-                !tracer_.closestHitsPrimaryTile(tx, ty, tiled, tile, w.state.counter))
-                tiled = 0;
+            std::uint32_t packets = 0;
             for (int by = ty; by < ty1; by += side)
-                for (int bx = tx; bx < tx1; bx += side) {
-                    const int p = (bx - tx) / side + 4 * ((by - ty) / side);
-                    tracePacket(bx, by, x1, y1, w, tiled >> p & 1u ? &tile : nullptr, p, block);
-                }
+                for (int bx = tx; bx < tx1; bx += side)
+                    packets |= 1u << ((bx - tx) / side + 4 * ((by - ty) / side));
+            tracePacketTile(tx, ty, x1, y1, packets, w, tile, block);
         }
+}
+
+// The packets of `packets` of the 16x16 tile at (tx, ty), clipped to [0, x1) x [0, y1). The
+// whole packets that are traced fully (every one in trace mode, those the band touches in
+// id-exact) walk the BVH together (the levels they share visited once:
+// Tracer::closestHitsPrimaryTile), with the hits of one packet at a time, bit for bit.
+void FrameRenderer::tracePacketTile(int tx, int ty, int x1, int y1, std::uint32_t packets,
+                                    Worker& w, Tracer::PrimaryTile& tile,
+                                    PrimaryResolver::Block& block) {
+    const int side = Tracer::kPacketSide;
+    const bool trace = options_.primary == PrimaryMode::Trace;
+    const bool exact = options_.primary == PrimaryMode::IdExact;
+    constexpr int kTileSide = 4 * Tracer::kPacketSide;
+    const int tx1 = std::min(tx + kTileSide, x1), ty1 = std::min(ty + kTileSide, y1);
+    std::uint32_t tiled =
+        trace || exact ? tracer_.wholeTilePackets(tx, ty, tx1, ty1) & packets : 0u;
+    if (exact)
+        for (std::uint32_t m = tiled; m; m &= m - 1) {
+            const int p = __builtin_ctz(m);
+            const int bx = tx + side * (p % 4), by = ty + side * (p / 4);
+            if (!blockInBand(bx, by, bx + side, by + side)) tiled &= ~(1u << p);
+        }
+    // (A lone packet walks alone: the tile's planes would cost it more than they share.)
+    if (__builtin_popcount(tiled) < 2 ||
+        !tracer_.closestHitsPrimaryTile(tx, ty, tiled, tile, w.state.counter))
+        tiled = 0;
+    for (std::uint32_t m = packets; m; m &= m - 1) {
+        const int p = __builtin_ctz(m);
+        tracePacket(tx + side * (p % 4), ty + side * (p / 4), x1, y1, w,
+                    tiled >> p & 1u ? &tile : nullptr, p, block);
+    }
 }
 
 // One packet of tracePackets: its rays (from `tile`, packet p, where given), the resolver's blocks,

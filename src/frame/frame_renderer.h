@@ -152,6 +152,7 @@ class FrameRenderer {
         // the lattice corners this thread claimed and those it found claimed.
         std::vector<GridSquare> level, next;
         std::vector<std::uint32_t> corners, waits;
+        std::vector<GridSquare> traced;  // a row's squares traced whole (traceGridSquares)
         // --spp's per-tile sums of the samples' colours and tests (a tile's pixels, kept).
         std::vector<Rgb> sum;
         std::vector<std::uint32_t> tests;
@@ -166,6 +167,11 @@ class FrameRenderer {
     // marked (edges_), then supersampled, a tile at a time.
     void supersampleEdges();
     void tracePackets(int x0, int y0, int x1, int y1, Worker& w);
+    void tracePacketTile(int tx, int ty, int x1, int y1, std::uint32_t packets, Worker& w,
+                         Tracer::PrimaryTile& tile, PrimaryResolver::Block& block);
+    // The grid's traced squares of at least a packet, gathered over a row of top-level squares
+    // (row y0) and traced by 16x16 tiles of their packets.
+    void traceGridSquares(int y0, Worker& w);
     // Whether id-exact's band touches a pixel of [x0, x1) x [y0, y1).
     bool blockInBand(int x0, int y0, int x1, int y1) const;
     void tracePacket(int bx, int by, int x1, int y1, Worker& w, const Tracer::PrimaryTile* tile,
