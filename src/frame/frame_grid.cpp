@@ -464,10 +464,13 @@ void FrameRenderer::fillSquare(const GridSquare& sq, const GridSample* const c[4
     // Outlines only where they leave something to see inside.
     const std::uint8_t mark = std::uint8_t(1 + int(sq.fill));
     const bool outline = sq.size >= 4;
-    for (int y = sq.y; y < ye; ++y)
-        for (int x = sq.x; x < xe; ++x)
-            buffers_.fill[size_t(y) * size_t(width) + size_t(x)] =
-                mark | ((outline && (x == sq.x || y == sq.y)) ? kGridBorder : 0);
+    const std::uint8_t border = outline ? std::uint8_t(mark | kGridBorder) : mark;
+    for (int y = sq.y; y < ye; ++y) {
+        auto row = buffers_.fill.begin() + std::ptrdiff_t(size_t(y) * size_t(width) + size_t(sq.x));
+        // The top row and the left column outlined.
+        std::fill_n(row, xe - sq.x, y == sq.y ? border : mark);
+        *row = border;
+    }
 
     if (sq.fill == SquareFill::Interpolated && sq.size == 1) {
         // A one-pixel square is its own top-left corner: the interpolation is the sample.
@@ -533,30 +536,25 @@ void FrameRenderer::fillInterpolated(const GridSquare& sq, const GridSample* con
     const SquareRamp ramp(sq, c, options_.width, options_.height);
     const GridSample& a = *c[0];
     const int textures[2] = {a.split.texture, a.split.reflTexture};
-    const int count = (ramp.xe - ramp.xs) * (ramp.ye - ramp.ys);
+    const int w = ramp.xe - ramp.xs, h = ramp.ye - ramp.ys, count = w * h;
+    // What every pixel of the square takes from its corner A: the object, normal and depth
+    // (store()'s fields but the colour), a row at a time.
+    const size_t width = size_t(options_.width);
+    for (int y = ramp.ys; y < ramp.ye; ++y) {
+        const size_t at = size_t(y) * width + size_t(ramp.xs);
+        std::fill_n(buffers_.ids.begin() + std::ptrdiff_t(at), w, a.pixel.id);
+        if (!options_.viewData) continue;
+        std::fill_n(buffers_.normals.begin() + std::ptrdiff_t(at), w, a.pixel.normal);
+        std::fill_n(buffers_.depth.begin() + std::ptrdiff_t(at), w, a.pixel.depth);
+        std::fill_n(buffers_.cost.begin() + std::ptrdiff_t(at), w, 0u);
+    }
+    Rgb* const colour = buffers_.color.pixels().data();
     FillLanes f;
     ramp.planes(f.base, f.dx, f.dy);
-    int px[L], py[L];
-    int x = ramp.xs, y = ramp.ys;
     for (int first = 0; first < count; first += L) {
         const int n = std::min(L, count - first);
         // The square's pixels row by row; lanes past the last repeat it.
-        for (int i = 0; i < L; ++i) {
-            if (i < n) {
-                px[i] = x;
-                py[i] = y;
-                if (++x == ramp.xe) {
-                    x = ramp.xs;
-                    ++y;
-                }
-            } else {
-                px[i] = px[n - 1];
-                py[i] = py[n - 1];
-            }
-            f.u[i] = float(px[i]) - float(sq.x);
-            f.v[i] = float(py[i]) - float(sq.y);
-            f.upper[i] = ramp.upper(px[i], py[i]) ? -1 : 0;
-        }
+        fillPixelLanes(f, first, count, w, h);
         fillTermLanes(f);
         const std::uint32_t chunk = (1u << n) - 1u;  // n <= 16
         for (int unit = 0; unit < 2; ++unit) {
@@ -579,8 +577,8 @@ void FrameRenderer::fillInterpolated(const GridSquare& sq, const GridSample* con
         }
         fillColourLanes(f);
         for (int i = 0; i < n; ++i)
-            store(px[i], py[i], Rgb(f.colour[0][i], f.colour[1][i], f.colour[2][i]), a.pixel.id,
-                  a.pixel.normal, a.pixel.depth, 0);
+            colour[size_t(ramp.ys + f.row[i]) * width + size_t(ramp.xs + f.column[i])] =
+                Rgb(f.colour[0][i], f.colour[1][i], f.colour[2][i]);
     }
 }
 

@@ -19,6 +19,35 @@ using DI = hn::RebindToSigned<DF>;
 using VF = hn::Vec<DF>;
 }  // namespace
 
+void FillPixelLanes(FillLanes& f, int first, int count, int width, int height) {
+    const DF d;
+    const DI di;
+    const std::size_t N = hn::Lanes(d);
+    // Lane k's pixel: first + min(k, count - 1 - first), from the first lane's row and column
+    // by whole rows taken off while a column is past the row (at most 16 / width times).
+    const int row0 = first / width, column0 = first % width, lastK = count - 1 - first;
+    const auto w = hn::Set(di, width), h = hn::Set(di, height), one = hn::Set(di, 1);
+    for (std::size_t g = 0; g < std::size_t(kFillLanes); g += N) {
+        const auto k = hn::Min(hn::Iota(di, std::int32_t(g)), hn::Set(di, lastK));
+        auto column = hn::Add(hn::Set(di, column0), k);
+        auto row = hn::Set(di, row0);
+        // (Highway here has no integer Ge: not less.)
+        for (auto past = hn::Not(hn::Lt(column, w)); !hn::AllFalse(di, past);
+             past = hn::Not(hn::Lt(column, w))) {
+            column = hn::IfThenElse(past, hn::Sub(column, w), column);
+            row = hn::IfThenElse(past, hn::Add(row, one), row);
+        }
+        hn::StoreU(column, di, f.column + g);
+        hn::StoreU(row, di, f.row + g);
+        hn::StoreU(hn::ConvertTo(d, column), d, f.u + g);
+        hn::StoreU(hn::ConvertTo(d, row), d, f.v + g);
+        // (2 column + 1) height >= (2 row + 1) width, in integers.
+        const auto lhs = hn::Mul(hn::Add(hn::Add(column, column), one), h);
+        const auto rhs = hn::Mul(hn::Add(hn::Add(row, row), one), w);
+        hn::StoreU(hn::IfThenElseZero(hn::Not(hn::Lt(lhs, rhs)), hn::Set(di, -1)), di, f.upper + g);
+    }
+}
+
 void FillTermLanes(FillLanes& f) {
     const DF d;
     const DI di;
@@ -78,9 +107,13 @@ HWY_AFTER_NAMESPACE();
 #if HWY_ONCE
 namespace paprsek {
 
+HWY_EXPORT(FillPixelLanes);
 HWY_EXPORT(FillTermLanes);
 HWY_EXPORT(FillColourLanes);
 
+void fillPixelLanes(FillLanes& f, int first, int count, int width, int height) {
+    HWY_DYNAMIC_DISPATCH(FillPixelLanes)(f, first, count, width, height);
+}
 void fillTermLanes(FillLanes& f) {
     HWY_DYNAMIC_DISPATCH(FillTermLanes)(f);
 }

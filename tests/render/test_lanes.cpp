@@ -624,6 +624,47 @@ TEST_P(AtTarget, SurfaceLanesAreSurfaceAtBitForBit) {
     EXPECT_GT(insides, checked / 4);  // both sides seen
 }
 
+// The fill's pixels in lanes: each lane's column, row, u, v and triangle as the square's
+// row-major walk and SquareRamp::upper give them, for squares of every shape the grid makes
+// (powers of two, clipped at the image's edge to any width, one pixel wide) and chunks that
+// end inside the lanes.
+TEST_P(AtTarget, FillPixelLanesWalkTheSquareRowByRow) {
+    std::size_t checked = 0;
+    for (const auto& [w, h] : std::vector<std::pair<int, int>>{{1, 1},
+                                                               {1, 7},
+                                                               {2, 2},
+                                                               {3, 5},
+                                                               {4, 4},
+                                                               {8, 8},
+                                                               {16, 16},
+                                                               {32, 32},
+                                                               {5, 32},
+                                                               {1000, 3}}) {
+        const GridSquare sq{0, 0, std::max(w, h)};
+        GridSample corners[4];
+        const GridSample* c[4] = {&corners[0], &corners[1], &corners[2], &corners[3]};
+        const SquareRamp ramp(sq, c, w, h);  // the image's edge clips the square to w x h
+        ASSERT_EQ(ramp.xe - ramp.xs, w);
+        ASSERT_EQ(ramp.ye - ramp.ys, h);
+        const int count = w * h;
+        for (int first = 0; first < count; first += kFillLanes) {
+            FillLanes f;
+            fillPixelLanes(f, first, count, w, h);
+            for (int k = 0; k < kFillLanes; ++k) {
+                const int i = first + std::min(k, count - 1 - first);
+                const int column = i % w, row = i / w;
+                EXPECT_EQ(f.column[k], column) << w << "x" << h << " pixel " << i;
+                EXPECT_EQ(f.row[k], row) << w << "x" << h << " pixel " << i;
+                EXPECT_EQ(f.u[k], float(column));
+                EXPECT_EQ(f.v[k], float(row));
+                EXPECT_EQ(f.upper[k], ramp.upper(column, row) ? -1 : 0) << w << "x" << h;
+                ++checked;
+            }
+        }
+    }
+    EXPECT_GT(checked, 3000u);
+}
+
 TEST_P(AtTarget, FillLanesAreTheScalarInterpolationBitForBit) {
     // Random corner terms (q of either sign, so some lanes have no texture coordinates), squares
     // of 1 to 8 pixels, every pixel: the lanes' terms, coordinates and colour against
