@@ -476,20 +476,17 @@ TEST_F(Cli, GeneratedTerrainIsAModelThatRenders) {
 // a grid whose test reads the ID buffer; -v says it was chosen, and why.
 TEST_F(Cli, AutoPrimaryIsTheTraceOrIdExactUnderTheGrid) {
     const std::string scene = test::sourcePath("assets/scenes/scene1.json") + " --size 160x120 ";
-    Result def = run("render -v " + scene + "-o " + path("default.png"));
-    ASSERT_EQ(def.exitCode, 0) << def.output;
-    EXPECT_NE(def.output.find("primary trace (auto: the fastest exact mode"), std::string::npos)
-        << def.output;
-    Result trace = run("render -q " + scene + "--primary trace -o " + path("trace.png"));
-    ASSERT_EQ(trace.exitCode, 0) << trace.output;
+    // render -v with `flags` to `out` says `words`.
+    auto says = [&](const std::string& flags, const std::string& out, const std::string& words) {
+        Result r = run("render -v " + scene + flags + " -o " + path(out));
+        ASSERT_EQ(r.exitCode, 0) << r.output;
+        EXPECT_NE(r.output.find(words), std::string::npos) << r.output;
+    };
+    says("", "default.png", "primary trace (auto: the fastest exact mode");
+    says("--primary trace", "trace.png", "primary trace, rays");
     EXPECT_TRUE(fileBytes(path("default.png")) == fileBytes(path("trace.png")));
-    Result grid = run("render -v " + scene + "--primary auto --subsample 8 -o " + path("g.png"));
-    ASSERT_EQ(grid.exitCode, 0) << grid.output;
-    EXPECT_NE(grid.output.find("primary id-exact (auto: "), std::string::npos) << grid.output;
-    Result corners =
-        run("render -v " + scene + "--subsample 8 --grid-test corners -o " + path("c.png"));
-    ASSERT_EQ(corners.exitCode, 0) << corners.output;
-    EXPECT_NE(corners.output.find("primary trace (auto: "), std::string::npos) << corners.output;
+    says("--primary auto --subsample 8", "g.png", "primary id-exact (auto: ");
+    says("--subsample 8 --grid-test corners", "c.png", "primary trace (auto: ");
 }
 
 TEST_F(Cli, IdExactRendersThroughTheGlIdPassAndEqualsTheReference) {

@@ -133,6 +133,26 @@ TEST(Report, EverySweepSeriesIsInTheOrderOfItsTriangles) {
     EXPECT_EQ(series.size(), 1u + 3u * 2u);  // the reference, three families in two modes
 }
 
+// A bench run's machine and size, and a row of it, for the JSON and plot tests.
+BenchRun someBenchRun() {
+    BenchRun run;
+    run.machine = {"CPU", "avx2", "llvmpipe", "Embree 3", 2, 8};
+    run.width = 64;
+    run.height = 48;
+    return run;
+}
+BenchRecord someBenchRecord(const std::string& scene, const std::string& config, double psnr) {
+    BenchRecord r;
+    r.scene = scene;
+    r.config = config;
+    r.fps = 50;
+    r.totalMs = 20;
+    r.minMs = 19;
+    r.maxMs = 25;
+    r.psnr = psnr;
+    return r;
+}
+
 TEST(Report, SweepAndBenchJsonReadBackAsWritten) {
     const auto dir = test::tempDir("report-json");
     const std::vector<SweepRow> rows = someRows();
@@ -151,19 +171,9 @@ TEST(Report, SweepAndBenchJsonReadBackAsWritten) {
         EXPECT_EQ(std::isinf(read[i].psnr), std::isinf(rows[i].psnr)) << i;
     }
 
-    BenchRun run;
-    run.machine = {"CPU", "avx2", "llvmpipe", "Embree 3", 2, 8};
+    BenchRun run = someBenchRun();
     run.command = "paprsek bench";
-    run.width = 64;
-    run.height = 48;
-    BenchRecord r;
-    r.scene = "scene1";
-    r.config = "trace";
-    r.fps = 50;
-    r.totalMs = 20;
-    r.minMs = 19;
-    r.maxMs = 25;
-    r.psnr = INFINITY;
+    BenchRecord r = someBenchRecord("scene1", "trace", INFINITY);
     run.records = {r, r};
     run.records[1].lightSeries = true;
     run.records[1].lights = 4;
@@ -269,18 +279,9 @@ TEST(Report, TextOutEscapesWhatJsonAndFileNamesCannotHold) {
 // (grey) with its PSNR beside its speed, an accurate one in the own colour with its PSNR.
 TEST(Report, BenchRowsBelowTheBoundAreMarkedAndTheirPhasesReadBack) {
     const auto dir = test::tempDir("report-accuracy");
-    BenchRun run;
-    run.machine = {"CPU", "avx2", "llvmpipe", "Embree 3", 2, 8};
-    run.width = 64;
-    run.height = 48;
-    BenchRecord r;
-    r.scene = "scene3";
-    r.config = "subsample 20x15";
+    BenchRun run = someBenchRun();
+    BenchRecord r = someBenchRecord("scene3", "subsample 20x15", 39.09);
     r.fps = 66.4;
-    r.totalMs = 15.06;
-    r.minMs = 13.5;
-    r.maxMs = 16.9;
-    r.psnr = 39.09;
     r.gridMs = {1.5, 2.5, 3.5, 4.5};
     BenchRecord fine = r;
     fine.config = "subsample 80x60";
