@@ -39,14 +39,18 @@ void FrameRenderer::setGrid(const GridOptions& grid) {
     latticeFrame_ = 0;
     buffers_.fill.assign(size_t(options_.width) * size_t(options_.height), 0);
     // Any worker may take any row: each holds room for a row's largest level (all its squares of
-    // the minimum size) and their corners, so that no frame allocates.
+    // the minimum size), their corners and the row's tiles of traced packets, so that no frame
+    // allocates.
     const size_t squares = size_t((options_.width + m - 1) / m) * size_t(s / m);
+    const int tile = 4 * Tracer::kPacketSide;
+    const size_t tiles = size_t((options_.width + tile - 1) / tile) * size_t((s + tile - 1) / tile);
     for (Worker& w : workers_) {
         w.level.reserve(squares);
         w.next.reserve(squares);
         w.corners.reserve(4 * squares);
         w.waits.reserve(4 * squares);
         w.traced.reserve(squares);
+        w.tilePackets.reserve(tiles);
     }
 }
 
@@ -112,7 +116,7 @@ void FrameRenderer::traceGridSquares(int y0, Worker& w) {
     const int width = options_.width, height = options_.height;
     const int tilesX = (width + kTileSide - 1) / kTileSide;
     const int tilesY = (options_.grid.square + kTileSide - 1) / kTileSide;
-    std::vector<std::uint32_t>& masks = w.corners;  // free scratch once the row's corners are in
+    std::vector<std::uint32_t>& masks = w.tilePackets;
     masks.assign(size_t(tilesX) * size_t(tilesY), 0u);
     for (const GridSquare& sq : w.traced) {
         const int xe = std::min(sq.x + sq.size, width), ye = std::min(sq.y + sq.size, height);

@@ -152,7 +152,8 @@ class FrameRenderer {
         // the lattice corners this thread claimed and those it found claimed.
         std::vector<GridSquare> level, next;
         std::vector<std::uint32_t> corners, waits;
-        std::vector<GridSquare> traced;  // a row's squares traced whole (traceGridSquares)
+        std::vector<GridSquare> traced;          // a row's squares traced whole (traceGridSquares)
+        std::vector<std::uint32_t> tilePackets;  // and their packets by 16x16 tile
         // --spp's per-tile sums of the samples' colours and tests (a tile's pixels, kept).
         std::vector<Rgb> sum;
         std::vector<std::uint32_t> tests;

@@ -299,11 +299,13 @@ FrameSetup resolveUnprefixed(const FrameSettings& s, int sceneWidth, int sceneHe
     setup.simd = s.simd;
     opt.trace.textures = !s.noTextures;
     setup.primaryAuto = s.primary == "auto";
-    if (!setup.primaryAuto && s.primary != "trace" && s.primary != "id-raw" &&
-        s.primary != "id-fallback" && s.primary != "id-exact")
-        throw Error("unknown primary mode \"" + s.primary +
-                    "\" (auto, trace, id-raw, id-fallback, id-exact)");
-    if (!setup.primaryAuto) opt.primary = parsePrimaryMode(s.primary);
+    if (!setup.primaryAuto) {
+        try {
+            opt.primary = parsePrimaryMode(s.primary);
+        } catch (const Error& e) {
+            throw Error(std::string(e.what()) + " or auto");  // --primary's one more name
+        }
+    }
     if (s.proxy != "inscribed" && s.proxy != "circumscribed")
         throw Error("--proxy must be inscribed or circumscribed");
     opt.fit = s.proxy == "inscribed" ? ProxyFit::Inscribed : ProxyFit::Circumscribed;
