@@ -18,31 +18,12 @@
 #include "geometry/shapes.h"
 #include "lanes/mesh_lanes.h"
 #include "simd_test_util.h"
+#include "test_util.h"
 
 namespace paprsek {
 namespace {
 
 using test::AtTarget;
-
-// Random triangles around `centre` at `scale`, every fifth one twice (exact ties), with slivers
-// and degenerate ones.
-std::shared_ptr<MeshData> triangleSoup(Rng& rng, const Vec3& centre, float scale, int count) {
-    auto m = std::make_shared<MeshData>();
-    auto point = [&] {
-        return centre + scale * Vec3(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1));
-    };
-    for (int t = 0; t < count; ++t) {
-        const std::uint32_t base = std::uint32_t(m->positions.size());
-        Vec3 a = point(), b = point(), c = point();
-        if (t % 13 == 5) c = a + 1e-7f * (b - a);  // a sliver
-        if (t % 17 == 3) c = b;                    // degenerate: never hit
-        m->positions.insert(m->positions.end(), {a, b, c});
-        m->indices.insert(m->indices.end(), {base, base + 1, base + 2});
-        if (t % 5 == 0) m->indices.insert(m->indices.end(), {base, base + 1, base + 2});
-    }
-    m->finalize();
-    return m;
-}
 
 // An n x n height field over [-scale, scale]^2 (y up), two triangles a cell, sharing edges and
 // vertices.
@@ -158,7 +139,7 @@ TEST_P(AtTarget, MeshPacketsHitAndOccludeExactlyAsSingleRays) {
     for (int round = 0; round < rounds; ++round) {
         const float scale = std::pow(10.0f, rng.uniform(-3.0f, 4.0f));
         const Vec3 centre = round % 4 == 3 ? Vec3(1e5f, -3e4f, 2e5f) : Vec3(0.0f);
-        const auto m = triangleSoup(rng, centre, scale, 40 + 23 * (round % 12));
+        const auto m = test::triangleSoup(rng, centre, scale, 40 + 23 * (round % 12), true);
         randomPackets(*m, rng, scale, centre, 60, soup);
         ASSERT_FALSE(HasFatalFailure()) << "soup round " << round;
         const auto f = heightField(rng, scale, 6 + round % 12);

@@ -251,22 +251,14 @@ TEST(Mesh, LeafKernelIsTheTriangleTestBitForBit) {
     Rng rng(42);
     std::size_t hits = 0, tested = 0, edges = 0;
     for (int round = 0; round < 40; ++round) {
-        auto m = std::make_shared<MeshData>();
         const float scale = std::pow(10.0f, rng.uniform(-3.0f, 4.0f));
         const Vec3 centre = round % 4 == 3 ? Vec3(1e5f, -3e4f, 2e5f) : Vec3(0.0f);
         auto point = [&] {
             return centre +
                    scale * Vec3(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1));
         };
-        for (int t = 0; t < 61; ++t) {  // leaves of 1 to 4, and groups cut short
-            const std::uint32_t base = std::uint32_t(m->positions.size());
-            Vec3 a = point(), b = point(), c = point();
-            if (t % 13 == 5) c = a + 1e-7f * (b - a);  // a sliver
-            if (t % 17 == 3) c = b;                    // degenerate: never hit
-            m->positions.insert(m->positions.end(), {a, b, c});
-            m->indices.insert(m->indices.end(), {base, base + 1, base + 2});
-        }
-        m->finalize();
+        // Leaves of 1 to 4, and groups cut short.
+        const auto m = test::triangleSoup(rng, centre, scale, 61, false);
         Primitive prim;
         prim.shape = Mesh{m};
         const std::vector<std::uint32_t>& order = m->bvh.indices();
